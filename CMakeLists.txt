@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(werkbank VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "An assembly assistant for a workbench (Fritsch 2003)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WERKBANK_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(WERKBANK_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(WERKBANK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(WerkbankModules)
+
+# Third-party packages, all from Debian (scripts/install-deps.sh).
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(SQLiteCpp REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect)
+
+set(WERKBANK_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# The modules, bottom-up (DESIGN.md). Allowed dependencies: cmake/WerkbankModules.cmake.
+add_subdirectory(assembly)
+add_subdirectory(reasoning)
+add_subdirectory(perception)
+add_subdirectory(db)
+add_subdirectory(dialog)
+add_subdirectory(sim)
+add_subdirectory(app)
+
+if(WERKBANK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(WERKBANK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# Fails the configure step when a module links something DESIGN.md does not allow.
+werkbank_check_dependencies()

@@ -1,0 +1,70 @@
+#pragma once
+// How the werkbank command is put together without one file that everybody edits:
+// each app/cmd_*.cpp registers its subcommands and its demo sections here, at static
+// initialisation, e.g.
+//
+//   namespace {
+//   void setup(CLI::App& root, werkbank::app::Invocation& invocation) {
+//     auto* cmd = root.add_subcommand("catalogue", "List the baufix part catalogue");
+//     auto json = std::make_shared<bool>(false);
+//     cmd->add_flag("--json", *json, "One JSON object per part type");
+//     werkbank::app::on_run(cmd, invocation, [json] { return list_catalogue(*json); });
+//   }
+//   const werkbank::app::CommandRegistration registration{10, &setup};
+//   }  // namespace
+//
+// Subcommands are listed in --help by `order`; demo sections run by `order`.
+// Exit codes: 0 success, 1 a failure the command reports (bad file, mismatch, …),
+// 2 a usage error (unknown subcommand or flag, bad option value).
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace werkbank::app {
+
+// What the parsed command line asks to run; set by the chosen subcommand's callback.
+struct Invocation {
+  std::function<int()> run;
+};
+
+// Makes `cmd`, when chosen on the command line, run `body` after parsing.
+void on_run(CLI::App* cmd, Invocation& invocation, std::function<int()> body);
+
+using CommandSetup = void (*)(CLI::App& root, Invocation& invocation);
+
+struct CommandRegistration {
+  CommandRegistration(int order, CommandSetup setup);
+};
+
+// Shared by the demo's sections, which run in order and may leave facts for later ones
+// (the session's assembly for the database section, say).
+struct DemoContext {
+  std::ostream& out;
+  std::filesystem::path database;  // the database file the demo writes (--db)
+  std::map<std::string, std::string> facts;
+};
+
+using DemoBody = int (*)(DemoContext& context);
+
+struct DemoRegistration {
+  DemoRegistration(int order, std::string title, DemoBody body);
+};
+
+struct RegisteredCommand {
+  int order;
+  CommandSetup setup;
+};
+struct RegisteredDemo {
+  int order;
+  std::string title;
+  DemoBody body;
+};
+std::vector<RegisteredCommand>& registered_commands();
+std::vector<RegisteredDemo>& registered_demos();
+
+}  // namespace werkbank::app

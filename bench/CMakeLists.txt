@@ -1,0 +1,13 @@
+# Google Benchmark programs: bench/<name>.cpp -> werkbank_bench_<name>. Each compares its
+# subject with a baseline in the same run (DESIGN.md, "How we know it works").
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source IN LISTS bench_sources)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(werkbank_bench_${name} ${source})
+  target_link_libraries(werkbank_bench_${name} PRIVATE
+    werkbank::dialog werkbank::db werkbank::perception werkbank::sim werkbank::reasoning
+    werkbank::assembly benchmark::benchmark nlohmann_json::nlohmann_json ${OpenCV_LIBS}
+    Boost::headers SQLite::SQLite3 Eigen3::Eigen)
+  target_include_directories(werkbank_bench_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  werkbank_project_options(werkbank_bench_${name})
+endforeach()

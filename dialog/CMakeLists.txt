@@ -1,0 +1,3 @@
+# Text dialog: understanding, reference resolution, naming, guidance, plan verification.
+werkbank_module(dialog PUBLIC werkbank::db werkbank::reasoning
+                       PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Configures and builds werkbank. Usage: scripts/build.sh [--sanitize]
+#   (default)    Release build in build/
+#   --sanitize   -fsanitize=address,undefined build in build-asan/ (no benchmarks)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode=release
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) mode=sanitize ;;
+    *) echo "build.sh: unknown option '$arg'" >&2; exit 2 ;;
+  esac
+done
+
+jobs=$(nproc 2>/dev/null || echo 2)
+if [ "$mode" = sanitize ]; then
+  dir=build-asan
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWERKBANK_SANITIZE=ON \
+    -DWERKBANK_BUILD_BENCHMARKS=OFF >/dev/null
+else
+  dir=build
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$dir" -j "$jobs"

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian packages werkbank needs that are missing, and nothing else.
+# A no-op (no apt-get at all) when everything is there. Runs apt-get update only when it
+# has something to install. Needs root, or sudo.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libopencv-dev opencv-data
+  libeigen3-dev
+  libsqlite3-dev libsqlitecpp-dev
+  libboost-graph-dev
+  nlohmann-json3-dev
+  libcli11-dev
+  googletest libgtest-dev
+  libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo=()
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then sudo=(sudo); else
+    echo "install-deps: need root (or sudo) to install: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -q
+"${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# README command 2: install what is missing, build, run the whole test suite.
+# Usage: scripts/test.sh [--sanitize]
+#   --sanitize  builds with -fsanitize=address,undefined and runs the tests labelled "unit",
+#               except the long evaluations (test suites whose name contains "Evaluation"),
+#               which run in the normal build.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+bash scripts/build.sh "$@"
+jobs=$(nproc 2>/dev/null || echo 2)
+if [ "${1:-}" = --sanitize ]; then
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  ctest --test-dir build-asan -L unit -E Evaluation --output-on-failure -j "$jobs"
+else
+  ctest --test-dir build --output-on-failure -j "$jobs"
+fi

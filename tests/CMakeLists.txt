@@ -1,0 +1,45 @@
+# One GoogleTest binary per module: tests/<module>/*.cpp -> werkbank_<module>_tests.
+# Tests labelled "unit" also run in the sanitizer build; label slow evaluations "eval".
+function(werkbank_module_tests module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(werkbank_${module}_tests ${sources})
+  if(module STREQUAL "app")
+    # The app's tests run the werkbank binary itself.
+    add_dependencies(werkbank_app_tests werkbank)
+  else()
+    target_link_libraries(werkbank_${module}_tests PRIVATE werkbank::${module})
+  endif()
+  target_link_libraries(werkbank_${module}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(werkbank_${module}_tests PRIVATE
+    WERKBANK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    WERKBANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    WERKBANK_BINARY="$<TARGET_FILE:werkbank>")
+  werkbank_project_options(werkbank_${module}_tests)
+  gtest_discover_tests(werkbank_${module}_tests
+    PROPERTIES LABELS unit
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+werkbank_module_tests(assembly nlohmann_json::nlohmann_json)
+werkbank_module_tests(reasoning nlohmann_json::nlohmann_json)
+werkbank_module_tests(perception nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+werkbank_module_tests(db nlohmann_json::nlohmann_json SQLite::SQLite3)
+werkbank_module_tests(dialog nlohmann_json::nlohmann_json)
+werkbank_module_tests(sim nlohmann_json::nlohmann_json)
+werkbank_module_tests(app nlohmann_json::nlohmann_json)
+
+# The dependency rules of DESIGN.md are enforced at configure time; these configure a
+# small project with a forbidden link and expect the check to stop it.
+foreach(case upward opencv_in_assembly sqlite_in_assembly opencv_in_reasoning allowed)
+  add_test(NAME dependency_check.${case}
+           COMMAND ${CMAKE_COMMAND}
+             -DCASE=${case}
+             -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/dependency_check
+             -DMODULES=${PROJECT_SOURCE_DIR}/cmake
+             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/dependency_check/${case}
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_check/run_case.cmake)
+  set_tests_properties(dependency_check.${case} PROPERTIES LABELS unit)
+endforeach()
