@@ -1,0 +1,250 @@
+#pragma once
+// The assembly database: what was built, what it is called, how it was built (thesis p. 135,
+// 137-141, Fig. 7.2 "assembly database (plans + names)").
+//
+// One embedded SQLite file holds
+//   - assemblies: the notation as given, its liaison graph (one line per bolt, DESIGN.md),
+//     the canonical key of that graph (assembly/'s canonical form, the key under which an
+//     assembly is found by structure), where the structure came from (visual, process,
+//     fused or typed) and when it was recorded;
+//   - names: an assembly may have several; a name is unique regardless of case (Unicode
+//     simple case folding) and may hold any text, quotes included;
+//   - subassembly links with their role (bolt, misc, nut), so that fusion can retrieve the
+//     structure of a subassembly built earlier (thesis p. 140, step 1);
+//   - construction plans, each linked to the assembly it builds;
+//   - sessions with their event logs (one JSON object per event).
+//
+// Nothing outside db/ sees SQL or an SQLite type. Every failure the caller can do something
+// about (a file that is not a database, a newer schema, a duplicate name, a busy database
+// that stayed busy) is a Result with a one-line message; lookups that find nothing return
+// an empty optional.
+//
+//   auto db = werkbank::db::Database::open(werkbank::db::Database::default_path());
+//   if (!db) { std::cerr << db.error().message << '\n'; return 1; }
+//   auto added = db->add_assembly({.notation = "(red-round-bolt#1 wood-bar3#1 yellow-cube#1)"});
+//   db->name_assembly(added->id, "Flugzeug-Flügel");
+//   auto wing = db->find_by_name("FLUGZEUG-FLÜGEL");   // the same assembly
+//
+// A Database is one connection; it is movable, not copyable, and not to be shared between
+// threads without a lock. Several processes may open the same file at once (WAL journal,
+// busy timeout, write transactions that take the write lock up front and retry when busy).
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "werkbank/assembly/result.hpp"
+
+namespace werkbank::db {
+
+using AssemblyId = std::int64_t;
+using PlanId = std::int64_t;
+using SessionId = std::int64_t;
+
+// Where a stored structure came from (thesis Fig. 7.2): syntactic assembly recognition on
+// the table image (visual), the observed construction actions (process), their fusion
+// (fused), or a person who typed the notation (typed, e.g. `werkbank db add`).
+enum class Source { visual, process, fused, typed };
+std::string_view to_string(Source source);
+std::optional<Source> source_from_string(std::string_view text);
+
+// The role a subassembly plays in the assembly it is part of (grammar of Fig. 2.5:
+// ASSEMBLY -> BOLT-PART MISC-PART* NUT-PART).
+enum class SubassemblyRole { bolt, misc, nut };
+std::string_view to_string(SubassemblyRole role);
+std::optional<SubassemblyRole> role_from_string(std::string_view text);
+
+// An assembly as stored.
+struct AssemblyRecord {
+  AssemblyId id = 0;
+  std::string notation;                    // as it was added, e.g. "(bolt#1 bar3 cube#1)"
+  std::vector<std::string> liaison_lines;  // one per bolt: "bolt#1 - bar3 - cube#1"
+  std::string canonical_key;               // canonical liaison-graph text (assembly/)
+  Source source = Source::typed;
+  std::string recorded_at;         // ISO 8601 UTC, "2026-12-14T03:45:00Z"
+  std::vector<std::string> names;  // as given, in the order they were given
+};
+
+// A subassembly of `parent`: the element at `position` (0 = bolt part) is the assembly
+// `child`, in role `role`.
+struct SubassemblyLink {
+  AssemblyId parent = 0;
+  int position = 0;
+  AssemblyId child = 0;
+  SubassemblyRole role = SubassemblyRole::misc;
+};
+
+// What to store. The liaison lines and the canonical key are computed from the notation
+// (assembly/'s parser and canonical form); the caller gives only what it knows.
+struct NewAssembly {
+  std::string notation;
+  Source source = Source::typed;
+  // When it was recorded, ISO 8601 UTC; empty = now (system clock). Tests inject a time.
+  std::string recorded_at;
+  // Store every nested assembly of the notation ("misc:( … )") as an assembly of its own
+  // (or find it, when its structure is stored already) and link it with its role.
+  bool store_subassemblies = true;
+};
+
+// The result of add_assembly: the id, and whether a new row was written (false: an
+// assembly with the same structure was stored already, and that one is returned).
+struct AddedAssembly {
+  AssemblyId id = 0;
+  bool inserted = false;
+};
+
+// A construction plan (DESIGN.md "Construction plans": one step per line).
+struct PlanRecord {
+  PlanId id = 0;
+  AssemblyId assembly = 0;  // the assembly the plan builds
+  std::string title;
+  std::string steps;  // the plan text, lines as given
+  std::string recorded_at;
+};
+
+// One entry of a session's event log: the time `t` in seconds, and the event as one JSON
+// object (e.g. reasoning's events written as JSON, {"t":12.9,"event":"pick",...}).
+struct SessionEvent {
+  int sequence = 0;  // 0, 1, 2 … in the order appended
+  double t = 0.0;
+  std::string json;
+};
+
+struct SessionRecord {
+  SessionId id = 0;
+  std::string title;
+  std::string started_at;  // ISO 8601 UTC
+  int event_count = 0;
+};
+
+// How a database file is opened. Defaults are the ones the werkbank command uses.
+struct OpenOptions {
+  // Create the file (and its folder) when it does not exist. false: a missing file is an
+  // error, e.g. for `werkbank db list` on a typo'd --db path.
+  bool create = true;
+  // How long a statement waits for another process's lock before it reports busy, in
+  // milliseconds (SQLite busy timeout). Must be >= 0.
+  int busy_timeout_ms = 5000;
+  // How often a write transaction is retried when it still finds the database busy after
+  // the timeout. Must be >= 0.
+  int busy_retries = 3;
+  Status validate() const;
+};
+
+class Database {
+ public:
+  // The schema version this program writes (PRAGMA user_version). Older files are migrated
+  // forward when opened; newer ones are refused and left untouched.
+  static int schema_version_supported();
+
+  // The default file a new user gets (XDG base directory convention):
+  // $XDG_DATA_HOME/werkbank/werkbank.db when XDG_DATA_HOME is set and absolute, else
+  // $HOME/.local/share/werkbank/werkbank.db, else ./werkbank.db.
+  static std::filesystem::path default_path();
+
+  // Opens (and, with options.create, creates) the database file: foreign keys on, WAL
+  // journal, busy timeout, schema migrated to schema_version_supported(). Fails with one
+  // line naming the file when it is not an SQLite database, is corrupt, has a newer schema,
+  // or cannot be created.
+  static Result<Database> open(const std::filesystem::path& file, const OpenOptions& options = {});
+  // A private database in memory (tests, scratch work); same schema, no file.
+  static Result<Database> open_in_memory();
+
+  Database(Database&&) noexcept;
+  Database& operator=(Database&&) noexcept;
+  Database(const Database&) = delete;
+  Database& operator=(const Database&) = delete;
+  ~Database();
+
+  // The file ("" in memory) and the schema version it has after opening.
+  const std::filesystem::path& path() const;
+  int schema_version() const;
+
+  // --- assemblies ---------------------------------------------------------------------
+  // Stores an assembly (parsed and canonicalised by assembly/), or returns the stored one
+  // with the same structure. A notation that does not parse is an error with the parser's
+  // message.
+  Result<AddedAssembly> add_assembly(const NewAssembly& assembly);
+
+  Result<std::optional<AssemblyRecord>> find_by_id(AssemblyId id);
+  // By name, regardless of case: "airplane", "Airplane" and "AIRPLANE" are one name.
+  Result<std::optional<AssemblyRecord>> find_by_name(std::string_view name);
+  // By structure: the canonical key of `notation`'s liaison graph, confirmed by an exact
+  // comparison of the liaison graphs. Any description of the same assembly finds it
+  // (the three descriptions of Fig. 2.5 find one row).
+  Result<std::optional<AssemblyRecord>> find_by_structure(std::string_view notation);
+  // By a canonical key as computed by assembly/ (exact text comparison).
+  Result<std::optional<AssemblyRecord>> find_by_canonical_key(std::string_view key);
+  // A reference as a person types it: "#12" or "12" (an id), a name, or a notation (by
+  // structure). An error says what was tried.
+  Result<AssemblyRecord> resolve(std::string_view reference);
+
+  // Every stored assembly, by id.
+  Result<std::vector<AssemblyRecord>> list_assemblies();
+  Result<std::int64_t> assembly_count();
+
+  // --- subassemblies ------------------------------------------------------------------
+  // Links `child` as the element at `position` of `parent`, in `role`. add_assembly does
+  // this for nested notations; use this for structures known otherwise (process view).
+  Status link_subassembly(AssemblyId parent, int position, AssemblyId child, SubassemblyRole role);
+  // The subassemblies of `parent`, by position.
+  Result<std::vector<SubassemblyLink>> subassemblies_of(AssemblyId parent);
+  // The stored assemblies that contain `child` directly as a subassembly, by id.
+  Result<std::vector<AssemblyRecord>> assemblies_containing(AssemblyId child);
+
+  // --- names --------------------------------------------------------------------------
+  // Gives `id` the name `name` (trimmed of surrounding white space; must not be empty).
+  // Naming an assembly with a name it already has is fine; a name another assembly holds
+  // is an error that says which assembly has it.
+  Status name_assembly(AssemblyId id, std::string_view name);
+  // Removes a name (regardless of case); an unknown name is an error.
+  Status unname(std::string_view name);
+
+  // --- plans --------------------------------------------------------------------------
+  Result<PlanId> add_plan(AssemblyId assembly, std::string_view title, std::string_view steps,
+                          std::string_view recorded_at = {});
+  // The plans that build `assembly`, oldest first.
+  Result<std::vector<PlanRecord>> plans_of(AssemblyId assembly);
+
+  // --- sessions -----------------------------------------------------------------------
+  Result<SessionId> begin_session(std::string_view title, std::string_view started_at = {});
+  // Appends one event (a JSON object; anything else is an error) to the session's log.
+  Status append_event(SessionId session, double t, std::string_view event_json);
+  Result<std::vector<SessionEvent>> session_events(SessionId session);
+  Result<std::vector<SessionRecord>> list_sessions();
+
+  // --- transactions -------------------------------------------------------------------
+  // Runs `body` in one write transaction (BEGIN IMMEDIATE): committed when it returns ok,
+  // rolled back when it returns an error. Calls inside a transaction join it. Use it to
+  // batch many inserts (100 000 inserts in batches of 1000 take about a second).
+  Status in_transaction(const std::function<Status()>& body);
+
+  // --- whole contents -----------------------------------------------------------------
+  // Everything as one JSON document (format "werkbank-db", with the schema version).
+  // import_json of it into an empty database gives the same contents, ids included; into
+  // a non-empty one the ids are renumbered and a name already present is an error (and
+  // nothing is imported).
+  Result<std::string> export_json();
+  Status import_json(std::string_view json);
+
+  // PRAGMA integrity_check: ok, or the first problem SQLite reports.
+  Status check_integrity();
+
+  struct Impl;  // defined in db/src; holds the SQLite connection
+
+ private:
+  explicit Database(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// The case folding names are compared under: Unicode simple lower-case mapping of every
+// code point (so "Ä" and "ä", "Σ" and "σ" are the same), leading and trailing white space
+// removed. Invalid UTF-8 bytes are kept as they are.
+std::string fold_name(std::string_view name);
+
+}  // namespace werkbank::db
