@@ -1,0 +1,121 @@
+#pragma once
+// ActionDetector: the rule-based inference of thesis p. 44-45 (Fig. 2.12) and the
+// placed-assembly rule of p. 137-138, on the scene changes of the part memory.
+//
+// Rules (preconditions on the scene change and the two-hand model, effects on both):
+//   X disappeared, a hand empty       -> Pick(X) into that hand (assignment: two_hand_model.hpp)
+//   X disappeared, both hands full    -> Put or Screw of the two contents (Put preferred),
+//                                        then Pick(X) into the freed hand (p. 44); when the
+//                                        contents cannot be connected: an error event, the
+//                                        hand states stay as they are (p. 47)
+//   X new, a hand holds a similar part (same type and colour) -> Place(X) from it
+//                                        (footnote 4 of p. 47), else New(X)
+//   several new parts at once / a new recognised assembly   -> the placed-assembly rule:
+//       candidates are a complete assembly in one hand, the Screw of both hands' contents
+//       (p. 44), or a partial assembly alone in one hand (a Connect is inferred, p. 138);
+//       the candidate that contains the largest share of the recognised parts is taken as
+//       placed when that share is >= placed_fraction (75 %, p. 138): [Screw|Connect],
+//       Place, and a Fusion hand-off of the process and visual structures (§7.2).
+//       Without a candidate the parts are added as New; with candidates below the share,
+//       an error event says so and the parts are added as New.
+// Every event carries its reason ("Put inferred: both hands full and wood-bar5 disappeared").
+//
+//   ActionDetector detector;
+//   for (const auto& change : memory.process(frame))
+//     for (const auto& event : detector.apply(change)) std::cout << describe(event) << "\n";
+//   detector.scene();   // table, hands, history
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "werkbank/assembly/assembly.hpp"
+#include "werkbank/reasoning/observation.hpp"
+#include "werkbank/reasoning/scene_state.hpp"
+#include "werkbank/reasoning/two_hand_model.hpp"
+
+namespace werkbank::reasoning {
+
+struct ActionDetectorOptions {
+  // p. 138: share of the recognised new parts that must be in the held assembly for it to
+  // be taken as placed. In (0,1].
+  double placed_fraction = 0.75;
+  // Hand positions from a "hands" stream older than this (seconds) are not used to choose
+  // the picking hand. >= 0.
+  double hand_position_max_age = 1.0;
+  Status validate() const;
+};
+
+// What the detector hands on for liaison-graph fusion when it takes an assembly as placed
+// (p. 138): the process structure from the hands and what the table camera saw.
+struct FusionHandOff {
+  double t = 0;
+  std::string id;                             // scene id of the placed assembly
+  assembly::Assembly process;                 // the structure built by the hands
+  std::optional<assembly::Assembly> visual;   // a recognised assembly, when the camera gave one
+  std::vector<std::string> recognised_parts;  // colour-type of every recognised new part
+  double matched_fraction = 0;                // share of them found in `process`
+};
+
+class ActionDetector {
+ public:
+  explicit ActionDetector(ActionDetectorOptions options = {});
+
+  // Applies one scene change and returns the action events it caused (also appended to
+  // scene().history).
+  std::vector<ActionEvent> apply(const SceneChange& change);
+  // The latest hand positions (a "hands" observation), used to choose the picking hand.
+  void observe_hands(double t, const std::vector<HandObservation>& hands);
+  // Advances the scene's time without a change.
+  void set_time(double t) { scene_.t = t; }
+
+  const SceneState& scene() const { return scene_; }
+  const TwoHandModel& hands() const { return hands_; }
+  // Placed assemblies handed on for fusion, in order.
+  const std::vector<FusionHandOff>& fusion_hand_offs() const { return fusions_; }
+
+ private:
+  struct Item {
+    TableItem item;
+    std::vector<int> tracks;
+    std::optional<assembly::Assembly> structure;  // parts: with their identity
+  };
+  struct Candidate {
+    ActionKind before = ActionKind::place;  // place (nothing first), screw or connect
+    Hand hand = Hand::left;
+    std::optional<Connection> connection;
+    assembly::Assembly structure;
+    double fraction = 0;
+  };
+
+  ActionEvent& emit(std::vector<ActionEvent>& out, double t, ActionKind kind,
+                    std::optional<Hand> hand, std::string id, std::string subject,
+                    std::string reason);
+  void on_disappeared(const SceneChange& change, std::vector<ActionEvent>& out);
+  void on_new_part(const SceneChange& change, const StableObject& object,
+                   std::vector<ActionEvent>& out);
+  void on_new_group(const SceneChange& change, std::vector<ActionEvent>& out);
+  void add_part(double t, const StableObject& object, std::vector<ActionEvent>& out,
+                const std::string& reason);
+  Hand choose_picking_hand(const TablePosition& at) const;
+  std::string new_part_id();
+  std::string new_assembly_id();
+  std::string result_id(const Connection& connection);
+  void sync_table();
+
+  ActionDetectorOptions options_;
+  TwoHandModel hands_;
+  SceneState scene_;
+  std::map<std::string, Item> items_;
+  std::map<int, std::string> track_item_;
+  std::set<int> consumed_tracks_;
+  std::vector<FusionHandOff> fusions_;
+  int next_part_ = 1;
+  int next_assembly_ = 1;
+  std::optional<TablePosition> hand_position_[2];
+  double hand_position_t_[2] = {0, 0};
+};
+
+}  // namespace werkbank::reasoning

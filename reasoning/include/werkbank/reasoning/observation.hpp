@@ -1,0 +1,65 @@
+#pragma once
+// Reading observation streams (DESIGN.md, "Observation and event streams"): JSON Lines with
+// a time `t` in seconds and a `stream` — "table" (the recognised objects of one table image),
+// "hands" (hand positions), "text" (an utterance). Event lines ({"event":…}) and unknown
+// streams are kept as `other` so a reader can say what it skipped. A line that is not JSON,
+// is not an object or lacks a numeric `t` is reported with its line number and skipped;
+// nothing else in the stream is lost.
+//
+//   auto stream = read_observations(file, "demo-session.jsonl");
+//   for (const auto& p : stream.problems) std::cerr << p.message << "\n";
+//   // "demo-session.jsonl:7: not valid JSON (syntax error at byte 12) — skipped"
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "werkbank/assembly/result.hpp"
+#include "werkbank/reasoning/events.hpp"
+
+namespace werkbank::reasoning {
+
+struct HandObservation {
+  Hand hand = Hand::left;
+  TablePosition position;
+};
+
+enum class StreamKind { table, hands, text, other };
+
+struct Observation {
+  double t = 0;
+  StreamKind stream = StreamKind::other;
+  int line = 0;                        // 1-based line number in its file, 0 when not from a file
+  TableFrame table;                    // stream == table
+  std::vector<HandObservation> hands;  // stream == hands
+  std::string text;                    // stream == text
+};
+
+// Parses one line. The error says what is wrong without the line number ("object 2 has no
+// \"type\" and no \"assembly\"").
+Result<Observation> parse_observation_line(std::string_view line);
+
+struct StreamProblem {
+  int line = 0;
+  std::string message;  // "SOURCE:LINE: what is wrong — skipped"
+};
+
+struct ObservationStream {
+  std::vector<Observation> observations;  // in file order
+  std::vector<StreamProblem> problems;    // malformed lines, in file order
+};
+
+// Reads every line of `in`; blank lines are ignored, malformed ones become problems.
+ObservationStream read_observations(std::istream& in, std::string_view source);
+// As above from a file; fails only when the file cannot be opened.
+Result<ObservationStream> load_observations(const std::filesystem::path& path);
+
+// The JSON line of a table frame ({"t":…,"stream":"table","objects":[…]}), as the
+// session generator writes it.
+std::string to_json_line(const TableFrame& frame);
+// {"t":…,"stream":"hands","hands":[{"hand":"left","x":…,"y":…},…]}
+std::string to_json_line(double t, const std::vector<HandObservation>& hands);
+
+}  // namespace werkbank::reasoning

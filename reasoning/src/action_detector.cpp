@@ -1,0 +1,389 @@
+// The action rules of thesis Fig. 2.12 and the placed-assembly rule of p. 137-138
+// (action_detector.hpp).
+#include "werkbank/reasoning/action_detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "werkbank/assembly/notation.hpp"
+
+namespace werkbank::reasoning {
+
+namespace {
+
+std::string percent(double fraction) {
+  std::ostringstream out;
+  out << std::lround(fraction * 100) << " %";
+  return out.str();
+}
+
+// Share of `recognised` (colour-type labels) found in `structure`'s parts, each part used
+// once (p. 138: "at least 75% of the objects from object recognition are matched").
+double matched_fraction(const assembly::Assembly& structure,
+                        const std::vector<std::string>& recognised) {
+  if (recognised.empty()) return 0;
+  std::vector<std::string> available;
+  for (const auto& p : structure.parts()) available.push_back(p.kind());
+  int matched = 0;
+  for (const auto& label : recognised) {
+    auto it = std::find(available.begin(), available.end(), label);
+    if (it == available.end()) continue;
+    ++matched;
+    available.erase(it);
+  }
+  return static_cast<double>(matched) / static_cast<double>(recognised.size());
+}
+
+int id_number(const std::string& id) { return std::atoi(id.c_str() + 1); }
+
+}  // namespace
+
+Status ActionDetectorOptions::validate() const {
+  if (!(placed_fraction > 0 && placed_fraction <= 1))
+    return Status::failure("action_detector.placed_fraction must be in (0,1], got " +
+                           std::to_string(placed_fraction));
+  if (!(hand_position_max_age >= 0))
+    return Status::failure("action_detector.hand_position_max_age must be >= 0, got " +
+                           std::to_string(hand_position_max_age));
+  return ok_status();
+}
+
+ActionDetector::ActionDetector(ActionDetectorOptions options) : options_(options) {
+  assert(options_.validate().ok());
+}
+
+std::string ActionDetector::new_part_id() {
+  std::string id(1, 'p');
+  id.append(std::to_string(next_part_++));
+  return id;
+}
+
+std::string ActionDetector::new_assembly_id() {
+  std::string id(1, 'a');
+  id.append(std::to_string(next_assembly_++));
+  return id;
+}
+
+std::string ActionDetector::result_id(const Connection& connection) {
+  // An assembly keeps its id while parts are added to it (Fig. 2.13: the partial assembly
+  // of row 3 becomes the placed "assembly2" of row 4); a bolt alone starts a new one.
+  const auto& bolt = hands_.hand(connection.bolt_hand);
+  if (bolt && !bolt->id.empty() && bolt->id.front() == 'a') return bolt->id;
+  return new_assembly_id();
+}
+
+void ActionDetector::observe_hands(double t, const std::vector<HandObservation>& hands) {
+  for (const auto& h : hands) {
+    hand_position_[static_cast<int>(h.hand)] = h.position;
+    hand_position_t_[static_cast<int>(h.hand)] = t;
+  }
+  scene_.t = std::max(scene_.t, t);
+}
+
+ActionEvent& ActionDetector::emit(std::vector<ActionEvent>& out, double t, ActionKind kind,
+                                  std::optional<Hand> hand, std::string id, std::string subject,
+                                  std::string reason) {
+  ActionEvent e;
+  e.t = t;
+  e.kind = kind;
+  e.hand = hand;
+  e.id = std::move(id);
+  e.subject = std::move(subject);
+  e.reason = std::move(reason);
+  e.hands = hands_.states();
+  out.push_back(e);
+  return out.back();
+}
+
+std::vector<ActionEvent> ActionDetector::apply(const SceneChange& change) {
+  std::vector<ActionEvent> out;
+  scene_.t = std::max(scene_.t, change.t);
+  switch (change.kind) {
+    case SceneChangeKind::disappeared:
+      on_disappeared(change, out);
+      break;
+    case SceneChangeKind::appeared:
+      if (change.objects.size() == 1 && !change.objects[0].object.is_assembly())
+        on_new_part(change, change.objects[0], out);
+      else
+        on_new_group(change, out);
+      break;
+    case SceneChangeKind::cluster_appeared:
+      on_new_group(change, out);
+      break;
+  }
+  sync_table();
+  for (const auto& e : out) scene_.history.push_back(e);
+  return out;
+}
+
+Hand ActionDetector::choose_picking_hand(const TablePosition& at) const {
+  if (auto empty = hands_.first_empty(); empty && !hands_.both_empty()) return *empty;
+  // Both empty: the nearer hand when recent hand positions are known, else hand 1 (left).
+  double best = -1;
+  Hand chosen = Hand::left;
+  for (Hand h : {Hand::left, Hand::right}) {
+    const auto& p = hand_position_[static_cast<int>(h)];
+    if (!p || scene_.t - hand_position_t_[static_cast<int>(h)] > options_.hand_position_max_age)
+      return Hand::left;
+    const double d = std::hypot(p->x - at.x, p->y - at.y);
+    if (best < 0 || d < best) {
+      best = d;
+      chosen = h;
+    }
+  }
+  return chosen;
+}
+
+void ActionDetector::on_disappeared(const SceneChange& change, std::vector<ActionEvent>& out) {
+  const int track = change.objects.at(0).track;
+  if (consumed_tracks_.erase(track)) return;  // a part of an assembly already taken
+  auto where = track_item_.find(track);
+  if (where == track_item_.end()) return;  // never reported new: nothing to take
+  const std::string item_id = where->second;
+  Item item = items_.at(item_id);
+  items_.erase(item_id);
+  for (int t : item.tracks) {
+    track_item_.erase(t);
+    if (t != track) consumed_tracks_.insert(t);
+  }
+  const std::string label =
+      item.structure ? assembly::print_notation(*item.structure) : item.item.notation;
+  Held held = item.structure ? Held::of(*item.structure, item_id) : Held::unknown(label, item_id);
+  std::string why = label + " disappeared (" + change.reason + ")";
+
+  if (hands_.both_full()) {
+    // p. 44: both hands full and another part disappears — the two contents must have been
+    // connected, so that one hand was free to take it.
+    auto connection = hands_.connect(ConnectMode::put_or_screw);
+    if (!connection) {
+      emit(out, change.t, ActionKind::error, std::nullopt, item_id, label,
+           why + " while both hands were full, but " + connection.error().message +
+               "; the hand states stay as they are (p. 47)");
+      return;
+    }
+    const auto& c = connection.value();
+    const std::string name = c.kind == ActionKind::put ? "Put" : "Screw";
+    const std::string assembly_id = result_id(c);
+    hands_.apply(c, assembly_id);
+    auto& e =
+        emit(out, change.t, c.kind, c.bolt_hand, assembly_id, c.bolt_label,
+             name + " inferred: both hands full and " + label + " disappeared; " + c.other_label +
+                 (c.kind == ActionKind::put ? " put onto " : " screwed onto ") + c.bolt_label);
+    e.object = c.other_label;
+    e.result = assembly::print_notation(c.result);
+  }
+  const Hand hand = choose_picking_hand(item.item.position);
+  hands_.take(hand, held);
+  emit(out, change.t, ActionKind::pick, hand, item_id, label,
+       why + " and the " + std::string(to_string(hand)) + " hand was empty: Pick (Fig. 2.12)");
+}
+
+void ActionDetector::add_part(double t, const StableObject& object, std::vector<ActionEvent>& out,
+                              const std::string& reason) {
+  Item item;
+  item.item.id = new_part_id();
+  item.item.notation = object.object.label();
+  item.item.position = object.object.position;
+  item.item.since = t;
+  item.tracks = {object.track};
+  std::string subject = item.item.notation;
+  if (auto part = assembly::parse_part(object.object.label())) {
+    auto p = part.value();
+    p.id = std::to_string(id_number(item.item.id));
+    if (auto a = assembly::Assembly::of(p)) {
+      item.structure = a.value();
+      subject = assembly::to_string(p);
+    }
+  }
+  track_item_[object.track] = item.item.id;
+  const std::string id = item.item.id;
+  items_[id] = std::move(item);
+  emit(out, t, ActionKind::new_part, std::nullopt, id, subject, reason);
+}
+
+void ActionDetector::on_new_part(const SceneChange& change, const StableObject& object,
+                                 std::vector<ActionEvent>& out) {
+  const std::string label = object.object.label();
+  // Footnote 4 of p. 47: a new part while a hand holds a similar one (same type and
+  // colour) was placed by that hand.
+  for (Hand h : {Hand::left, Hand::right}) {
+    const auto& held = hands_.hand(h);
+    if (!held || !held->structure || !held->structure->is_part() ||
+        held->structure->part().kind() != label)
+      continue;
+    Held placed = hands_.release(h);
+    Item item;
+    item.item.id = placed.id;
+    item.item.notation = label;
+    item.item.position = object.object.position;
+    item.item.since = change.t;
+    item.tracks = {object.track};
+    item.structure = placed.structure;
+    track_item_[object.track] = placed.id;
+    items_[placed.id] = item;
+    emit(out, change.t, ActionKind::place, h, placed.id, placed.label,
+         label + " new (" + change.reason + ") while the " + std::string(to_string(h)) +
+             " hand held a similar part: Place (p. 47, footnote 4)");
+    return;
+  }
+  add_part(change.t, object, out,
+           label + " new (" + change.reason +
+               ") and no hand holds a similar part: New, a part added to the table");
+}
+
+void ActionDetector::on_new_group(const SceneChange& change, std::vector<ActionEvent>& out) {
+  // The recognised parts: every part of the cluster, the parts of a recognised assembly.
+  std::vector<std::string> recognised;
+  std::optional<assembly::Assembly> visual;
+  TablePosition centre;
+  for (const auto& o : change.objects) {
+    centre.x += o.object.position.x / static_cast<double>(change.objects.size());
+    centre.y += o.object.position.y / static_cast<double>(change.objects.size());
+    if (!o.object.is_assembly()) {
+      recognised.push_back(o.object.label());
+      continue;
+    }
+    if (auto a = assembly::parse_assembly(o.object.assembly)) {
+      for (const auto& p : a->parts()) recognised.push_back(p.kind());
+      if (change.objects.size() == 1) visual = a.value();
+    }
+  }
+
+  std::vector<Candidate> candidates;
+  for (Hand h : {Hand::left, Hand::right}) {
+    const auto& held = hands_.hand(h);
+    if (held && held->structure && held->structure->is_complete())
+      candidates.push_back({ActionKind::place, h, std::nullopt, *held->structure});
+    if (held && held->structure && held->structure->is_partial() && hands_.is_empty(other(h)))
+      candidates.push_back({ActionKind::connect, h, std::nullopt, *held->structure});
+  }
+  std::string connect_problem;
+  if (hands_.both_full()) {
+    if (auto c = hands_.connect(ConnectMode::screw_only))
+      candidates.push_back({ActionKind::screw, c->bolt_hand, c.value(), c->result});
+    else
+      connect_problem = c.error().message;
+  }
+  const Candidate* best = nullptr;
+  for (auto& c : candidates) {
+    c.fraction = matched_fraction(c.structure, recognised);
+    auto distance = [&](const Candidate& x) {
+      return std::abs(static_cast<double>(x.structure.size()) -
+                      static_cast<double>(recognised.size()));
+    };
+    if (!best || c.fraction > best->fraction ||
+        (c.fraction == best->fraction && distance(c) < distance(*best)))
+      best = &c;
+  }
+  std::string seen;
+  for (const auto& r : recognised) seen += (seen.empty() ? "" : ", ") + r;
+  const std::string what =
+      std::to_string(change.objects.size() == 1 ? recognised.size() : change.objects.size()) +
+      " new parts at once (" + seen + ")";
+
+  if (best && best->fraction >= options_.placed_fraction) {
+    const Candidate chosen = *best;
+    const std::string share = percent(chosen.fraction) + " of the recognised parts are in " +
+                              assembly::print_notation(chosen.structure) +
+                              " (>= " + percent(options_.placed_fraction) + ", p. 138)";
+    std::string id;
+    Hand hand = chosen.hand;
+    if (chosen.before == ActionKind::screw) {
+      const auto& c = *chosen.connection;
+      id = result_id(c);
+      hands_.apply(c, id);
+      auto& e = emit(out, change.t, ActionKind::screw, c.bolt_hand, id, c.bolt_label,
+                     "Screw inferred: " + what +
+                         " and the hands' contents make a complete "
+                         "assembly (p. 44); " +
+                         c.other_label + " screwed onto " + c.bolt_label);
+      e.object = c.other_label;
+      e.result = assembly::print_notation(c.result);
+    } else if (chosen.before == ActionKind::connect) {
+      id = hands_.hand(hand)->id;
+      auto& e = emit(out, change.t, ActionKind::connect, hand, id,
+                     assembly::print_notation(chosen.structure),
+                     "Connect inferred: " + what + " while only the incomplete " +
+                         assembly::print_notation(chosen.structure) + " was held (p. 138)");
+      e.result = e.subject;
+    } else {
+      id = hands_.hand(hand)->id;
+    }
+    Held placed = hands_.release(hand);
+    Item item;
+    item.item.id = placed.id;
+    item.item.notation = placed.label;
+    item.item.is_assembly = true;
+    item.item.position = centre;
+    item.item.since = change.t;
+    item.structure = placed.structure;
+    for (const auto& o : change.objects) {
+      item.tracks.push_back(o.track);
+      track_item_[o.track] = placed.id;
+    }
+    items_[placed.id] = item;
+    emit(out, change.t, ActionKind::place, hand, placed.id, placed.label,
+         what + ": Place, " + share);
+    fusions_.push_back(
+        {change.t, placed.id, chosen.structure, visual, recognised, chosen.fraction});
+    auto& f = emit(out, change.t, ActionKind::fusion, std::nullopt, placed.id, placed.label,
+                   "process structure from the hands and the table camera's " +
+                       std::string(visual ? "recognised assembly" : "parts") +
+                       " handed on for liaison-graph fusion (§7.2)");
+    f.object = visual ? assembly::print_notation(*visual) : seen;
+    return;
+  }
+
+  std::string why;
+  if (best) {
+    why = what + ", but the best candidate " + assembly::print_notation(best->structure) +
+          " contains only " + percent(best->fraction) + " of them (< " +
+          percent(options_.placed_fraction) + ", p. 138)";
+    emit(out, change.t, ActionKind::error, std::nullopt, "", seen,
+         why + "; the hand states stay as they are");
+  } else if (!hands_.both_empty()) {
+    why = what + ", but no hand holds an assembly that could have been placed" +
+          (connect_problem.empty() ? "" : " (" + connect_problem + ")");
+    emit(out, change.t, ActionKind::error, std::nullopt, "", seen,
+         why + "; the hand states stay as they are");
+  } else {
+    why = what + " while both hands were empty";
+  }
+  // The objects are on the table all the same (partial closed world, p. 47).
+  for (const auto& o : change.objects) {
+    if (!o.object.is_assembly()) {
+      add_part(change.t, o, out, why + ": New");
+      continue;
+    }
+    Item item;
+    item.item.id = new_assembly_id();
+    item.item.notation = o.object.assembly;
+    item.item.is_assembly = true;
+    item.item.position = o.object.position;
+    item.item.since = change.t;
+    item.tracks = {o.track};
+    if (auto a = assembly::parse_assembly(o.object.assembly)) {
+      item.structure = a.value();
+      item.item.notation = assembly::print_notation(a.value());
+    }
+    track_item_[o.track] = item.item.id;
+    const std::string id = item.item.id;
+    const std::string notation = item.item.notation;
+    items_[id] = std::move(item);
+    emit(out, change.t, ActionKind::new_part, std::nullopt, id, notation, why + ": New");
+  }
+}
+
+void ActionDetector::sync_table() {
+  scene_.table.clear();
+  for (const auto& [id, item] : items_) scene_.table.push_back(item.item);
+  std::sort(scene_.table.begin(), scene_.table.end(), [](const TableItem& a, const TableItem& b) {
+    if (a.is_assembly != b.is_assembly) return !a.is_assembly;
+    return id_number(a.id) < id_number(b.id);
+  });
+  scene_.hands = hands_.states();
+}
+
+}  // namespace werkbank::reasoning

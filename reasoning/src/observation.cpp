@@ -1,0 +1,157 @@
+// Observation stream reader (observation.hpp).
+#include "werkbank/reasoning/observation.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <istream>
+
+#include "json_util.hpp"
+
+namespace werkbank::reasoning {
+
+namespace {
+
+using nlohmann::json;
+
+// A finite number field, or an error naming it.
+Result<double> number_field(const json& j, const char* key, const std::string& where) {
+  auto it = j.find(key);
+  if (it == j.end() || !it->is_number())
+    return Result<double>::failure(where + " has no numeric \"" + key + "\"");
+  double v = it->get<double>();
+  if (!std::isfinite(v))
+    return Result<double>::failure(where + " has a non-finite \"" + key + "\"");
+  return v;
+}
+
+Result<TableObject> parse_object(const json& j, size_t index) {
+  const std::string where = "object " + std::to_string(index + 1);
+  if (!j.is_object()) return Result<TableObject>::failure(where + " is not a JSON object");
+  TableObject o;
+  o.assembly = detail::string_field(j, "assembly");
+  o.type = detail::string_field(j, "type");
+  o.colour = detail::string_field(j, "colour");
+  if (o.assembly.empty()) {
+    if (o.type.empty())
+      return Result<TableObject>::failure(where + " has no \"type\" and no \"assembly\"");
+    if (o.colour.empty()) return Result<TableObject>::failure(where + " has no \"colour\"");
+  }
+  auto x = number_field(j, "x", where);
+  if (!x) return x.error();
+  auto y = number_field(j, "y", where);
+  if (!y) return y.error();
+  o.position = {*x, *y};
+  if (j.contains("conf")) {
+    auto c = number_field(j, "conf", where);
+    if (!c) return c.error();
+    if (*c < 0 || *c > 1)
+      return Result<TableObject>::failure(where + " has \"conf\" " + std::to_string(*c) +
+                                          ", expected a number in [0,1]");
+    o.confidence = *c;
+  }
+  return o;
+}
+
+}  // namespace
+
+Result<Observation> parse_observation_line(std::string_view line) {
+  auto j = json::parse(line, nullptr, false);
+  if (j.is_discarded()) return Result<Observation>::failure("not valid JSON");
+  if (!j.is_object()) return Result<Observation>::failure("not a JSON object");
+  auto t = number_field(j, "t", "the line");
+  if (!t) return t.error();
+  Observation o;
+  o.t = *t;
+  const std::string stream = detail::string_field(j, "stream");
+  if (stream == "table") {
+    o.stream = StreamKind::table;
+    o.table.t = o.t;
+    auto it = j.find("objects");
+    if (it == j.end() || !it->is_array())
+      return Result<Observation>::failure("a table line needs an \"objects\" array");
+    for (size_t i = 0; i < it->size(); ++i) {
+      auto obj = parse_object((*it)[i], i);
+      if (!obj) return obj.error();
+      o.table.objects.push_back(std::move(obj).value());
+    }
+  } else if (stream == "hands") {
+    o.stream = StreamKind::hands;
+    auto it = j.find("hands");
+    if (it == j.end() || !it->is_array())
+      return Result<Observation>::failure("a hands line needs a \"hands\" array");
+    for (size_t i = 0; i < it->size(); ++i) {
+      const auto& hj = (*it)[i];
+      const std::string where = "hand " + std::to_string(i + 1);
+      auto name = detail::string_field(hj, "hand");
+      auto hand = hand_from_string(name);
+      if (!hand)
+        return Result<Observation>::failure(where + " has hand \"" + name +
+                                            "\", expected \"left\" or \"right\"");
+      auto x = number_field(hj, "x", where);
+      if (!x) return x.error();
+      auto y = number_field(hj, "y", where);
+      if (!y) return y.error();
+      o.hands.push_back({*hand, {*x, *y}});
+    }
+  } else if (stream == "text") {
+    o.stream = StreamKind::text;
+    o.text = detail::string_field(j, "text");
+  } else {
+    o.stream = StreamKind::other;
+  }
+  return o;
+}
+
+ObservationStream read_observations(std::istream& in, std::string_view source) {
+  ObservationStream out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    auto parsed = parse_observation_line(line);
+    if (!parsed) {
+      out.problems.push_back({number, std::string(source) + ":" + std::to_string(number) + ": " +
+                                          parsed.error().message + " - skipped"});
+      continue;
+    }
+    parsed.value().line = number;
+    out.observations.push_back(std::move(parsed).value());
+  }
+  return out;
+}
+
+Result<ObservationStream> load_observations(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in)
+    return Result<ObservationStream>::failure("cannot open observation stream " + path.string());
+  return read_observations(in, path.string());
+}
+
+std::string to_json_line(const TableFrame& frame) {
+  json j{{"t", frame.t}, {"stream", "table"}, {"objects", json::array()}};
+  for (const auto& o : frame.objects) {
+    json oj;
+    if (o.is_assembly()) {
+      oj["assembly"] = o.assembly;
+    } else {
+      oj["type"] = o.type;
+      oj["colour"] = o.colour;
+    }
+    oj["x"] = o.position.x;
+    oj["y"] = o.position.y;
+    if (o.confidence != 1.0) oj["conf"] = o.confidence;
+    j["objects"].push_back(oj);
+  }
+  return j.dump();
+}
+
+std::string to_json_line(double t, const std::vector<HandObservation>& hands) {
+  json j{{"t", t}, {"stream", "hands"}, {"hands", json::array()}};
+  for (const auto& h : hands)
+    j["hands"].push_back(
+        {{"hand", std::string(to_string(h.hand))}, {"x", h.position.x}, {"y", h.position.y}});
+  return j.dump();
+}
+
+}  // namespace werkbank::reasoning

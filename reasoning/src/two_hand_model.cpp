@@ -1,0 +1,96 @@
+// The two-hand model of thesis p. 42 and the Put/Screw preconditions of Fig. 2.12.
+#include "werkbank/reasoning/two_hand_model.hpp"
+
+#include <cassert>
+
+#include "werkbank/assembly/notation.hpp"
+
+namespace werkbank::reasoning {
+
+Held Held::of(assembly::Assembly structure, std::string id) {
+  Held h;
+  h.label = assembly::print_notation(structure);
+  h.structure = std::move(structure);
+  h.id = std::move(id);
+  return h;
+}
+
+Held Held::unknown(std::string label, std::string id) {
+  Held h;
+  h.label = std::move(label);
+  h.id = std::move(id);
+  return h;
+}
+
+HandKind Held::kind() const {
+  if (!structure) return HandKind::unknown;
+  if (structure->is_part()) return HandKind::part;
+  if (structure->is_partial()) return HandKind::partial_assembly;
+  return HandKind::complete_assembly;
+}
+
+std::optional<Hand> TwoHandModel::first_empty() const {
+  if (!hands_[0]) return Hand::left;
+  if (!hands_[1]) return Hand::right;
+  return std::nullopt;
+}
+
+void TwoHandModel::take(Hand h, Held held) {
+  assert(is_empty(h) && "TwoHandModel::take into a full hand");
+  hands_[static_cast<int>(h)] = std::move(held);
+}
+
+Held TwoHandModel::release(Hand h) {
+  assert(!is_empty(h) && "TwoHandModel::release of an empty hand");
+  Held held = std::move(*hands_[static_cast<int>(h)]);
+  hands_[static_cast<int>(h)].reset();
+  return held;
+}
+
+Result<Connection> TwoHandModel::connect(ConnectMode mode) const {
+  if (!both_full())
+    return Result<Connection>::failure("Put and Screw need a part or assembly in each hand");
+  const Held& l = *hands_[0];
+  const Held& r = *hands_[1];
+  const std::string holding = "the hands hold " + l.label + " and " + r.label;
+  if (!l.structure || !r.structure)
+    return Result<Connection>::failure(holding + ", and " + (!l.structure ? l.label : r.label) +
+                                       " is not a part the catalogue knows");
+  std::string reasons;
+  auto attempt = [&](ActionKind kind, Hand bolt) -> std::optional<Connection> {
+    const Held& b = *hands_[static_cast<int>(bolt)];
+    const Held& o = *hands_[static_cast<int>(other(bolt))];
+    auto made = kind == ActionKind::put ? assembly::put(*b.structure, *o.structure)
+                                        : assembly::screw(*b.structure, *o.structure);
+    if (made) return Connection{kind, bolt, std::move(made).value(), b.label, o.label};
+    reasons += std::string(reasons.empty() ? "" : "; ") + std::string(to_string(kind)) + " " +
+               o.label + " onto " + b.label + ": " + made.error().message;
+    return std::nullopt;
+  };
+  // Fig. 2.12: Put needs a BOLT-PART and a MISC-PART, Screw a BOLT-PART and a NUT-PART.
+  if (mode == ConnectMode::put_or_screw) {
+    for (Hand bolt : {Hand::left, Hand::right})
+      if (auto c = attempt(ActionKind::put, bolt)) return *c;
+  }
+  for (Hand bolt : {Hand::left, Hand::right})
+    if (auto c = attempt(ActionKind::screw, bolt)) return *c;
+  return Result<Connection>::failure(holding + ", which cannot be connected (" + reasons + ")");
+}
+
+void TwoHandModel::apply(const Connection& connection, std::string id) {
+  hands_[static_cast<int>(other(connection.bolt_hand))].reset();
+  hands_[static_cast<int>(connection.bolt_hand)] = Held::of(connection.result, std::move(id));
+}
+
+HandStates TwoHandModel::states() const {
+  HandStates states;
+  for (int i = 0; i < 2; ++i) {
+    if (!hands_[i]) continue;
+    states[i].kind = hands_[i]->kind();
+    states[i].id = hands_[i]->id;
+    states[i].notation = hands_[i]->label;
+  }
+  return states;
+}
+
+}  // namespace werkbank::reasoning
