@@ -54,6 +54,13 @@ struct PartUse {
   bool thread_closed = false;  // bolts: screwed into a part that takes all thread (cube)
 };
 
+class Assembly;
+namespace internal {
+struct ComposeFailure;
+std::optional<Assembly> compose(std::vector<Assembly> components, std::vector<int> functions,
+                                bool complete, ComposeFailure& failure);
+}  // namespace internal
+
 class Assembly {
  public:
   // A single part; fails for an unknown type or colour.
@@ -98,6 +105,8 @@ class Assembly {
   friend bool operator==(const Assembly& a, const Assembly& b);
 
  private:
+  friend std::optional<Assembly> internal::compose(std::vector<Assembly>, std::vector<int>, bool,
+                                                   internal::ComposeFailure&);
   enum class Kind { part, partial, complete };
   Kind kind_ = Kind::part;
   std::vector<Assembly> components_;

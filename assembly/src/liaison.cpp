@@ -1,0 +1,526 @@
+#include "werkbank/assembly/liaison.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "werkbank/assembly/notation.hpp"
+
+namespace werkbank::assembly {
+
+namespace {
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+bool numeric(const std::string& s) {
+  return !s.empty() && s.size() < 10 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// Natural order of identities: numbers by value, before words.
+bool id_less(const std::string& a, const std::string& b) {
+  const bool na = numeric(a), nb = numeric(b);
+  if (na && nb) return std::stol(a) < std::stol(b);
+  if (na != nb) return na;
+  return a < b;
+}
+
+bool part_less(const Part& a, const Part& b) {
+  if (a.kind() != b.kind()) return a.kind() < b.kind();
+  return id_less(a.id, b.id);
+}
+
+// Gives parts that occur on several lines without an identity the smallest free number of
+// their kind, so that printing keeps them one part.
+void name_shared_parts(std::vector<Part>& parts, const std::vector<std::vector<int>>& lines) {
+  std::vector<int> occurrences(parts.size(), 0);
+  for (const auto& l : lines) {
+    for (int v : l) ++occurrences[v];
+  }
+  std::map<std::string, std::set<std::string>> used;
+  for (const auto& p : parts) {
+    if (!p.id.empty()) used[p.kind()].insert(p.id);
+  }
+  for (std::size_t v = 0; v < parts.size(); ++v) {
+    if (occurrences[v] < 2 || !parts[v].id.empty()) continue;
+    auto& ids = used[parts[v].kind()];
+    int n = 1;
+    while (ids.count(std::to_string(n)) != 0) ++n;
+    parts[v].id = std::to_string(n);
+    ids.insert(parts[v].id);
+  }
+}
+
+struct LineFailure {
+  int line = -1;  // index into lines, -1 for the whole graph
+  std::string reason;
+};
+
+std::optional<LineFailure> validate(const std::vector<Part>& parts,
+                                    const std::vector<std::vector<int>>& lines,
+                                    const Catalogue* catalogue) {
+  const int n = static_cast<int>(parts.size());
+  std::vector<int> on_lines(parts.size(), 0);
+  std::vector<int> heads(parts.size(), 0);
+  for (std::size_t li = 0; li < lines.size(); ++li) {
+    const auto& line = lines[li];
+    const int l = static_cast<int>(li);
+    if (line.empty()) return LineFailure{l, "an empty line"};
+    for (int v : line) {
+      if (v < 0 || v >= n) return LineFailure{l, "part index out of range"};
+    }
+    const Part& head = parts[line[0]];
+    const PartType* ht = type_of(head, catalogue);
+    if (ht == nullptr) return LineFailure{l, "unknown part type \"" + head.type + "\""};
+    if (line.size() > 1 && ht->function != PartFunction::bolt) {
+      return LineFailure{l, "a line begins with its bolt; " + to_string(head) + " is a " +
+                                std::string(to_string(ht->function)) + " part"};
+    }
+    if (++heads[line[0]] > 1) {
+      return LineFailure{l, to_string(head) + " begins two lines; a bolt has one line"};
+    }
+    double used = 0;
+    std::set<int> seen{line[0]};
+    for (std::size_t i = 1; i < line.size(); ++i) {
+      const Part& p = parts[line[i]];
+      const PartType* t = type_of(p, catalogue);
+      if (t == nullptr) return LineFailure{l, "unknown part type \"" + p.type + "\""};
+      if (t->function == PartFunction::bolt) {
+        return LineFailure{l, to_string(p) + " is a bolt; a bolt can only begin a line"};
+      }
+      if (!seen.insert(line[i]).second) {
+        return LineFailure{l, to_string(p) + " occurs twice on the line of " + to_string(head)};
+      }
+      if (t->consumes_thread && i + 1 != line.size()) {
+        return LineFailure{l, to_string(p) + " takes all the thread of " + to_string(head) +
+                                  "; it must be the last part on its line"};
+      }
+      used += t->thickness;
+      ++on_lines[line[i]];
+      const int capacity = t->function == PartFunction::misc ? t->holes : t->threads;
+      if (on_lines[line[i]] > capacity) {
+        return LineFailure{l, to_string(p) + " is on " + std::to_string(on_lines[line[i]]) +
+                                  " bolts but has " + std::to_string(capacity) +
+                                  (t->function == PartFunction::misc ? " holes" : " threads")};
+      }
+    }
+    if (used > ht->thread_length) {
+      return LineFailure{l, to_string(head) + " carries " + number(used) +
+                                " units of parts but its thread is " + number(ht->thread_length) +
+                                " long"};
+    }
+  }
+  for (int v = 0; v < n; ++v) {
+    const PartFunction f = type_of(parts[v], catalogue)->function;
+    if (f == PartFunction::bolt && heads[v] == 0) {
+      return LineFailure{-1, to_string(parts[v]) + " begins no line"};
+    }
+    if (f != PartFunction::bolt && heads[v] + on_lines[v] == 0) {
+      return LineFailure{-1, to_string(parts[v]) + " is on no line"};
+    }
+    if (f != PartFunction::bolt && heads[v] > 0 && on_lines[v] > 0) {
+      return LineFailure{-1, to_string(parts[v]) + " stands alone on a line and is on a bolt"};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+LiaisonGraph LiaisonGraph::from_assembly(const Assembly& assembly) {
+  LiaisonGraph g;
+  g.parts_ = assembly.parts();
+  g.lines_ = assembly.lines();
+  if (g.lines_.empty() && !g.parts_.empty()) g.lines_.push_back({0});  // a single misc part
+  name_shared_parts(g.parts_, g.lines_);
+  std::stable_sort(g.lines_.begin(), g.lines_.end(), [&](const auto& a, const auto& b) {
+    return part_less(g.parts_[a[0]], g.parts_[b[0]]);
+  });
+  return g;
+}
+
+Result<LiaisonGraph> LiaisonGraph::make(std::vector<Part> parts,
+                                        std::vector<std::vector<int>> lines,
+                                        const Catalogue* catalogue) {
+  if (auto failure = validate(parts, lines, catalogue)) {
+    std::string where =
+        failure->line >= 0 ? "line " + std::to_string(failure->line + 1) + ": " : "";
+    return Result<LiaisonGraph>::failure(where + failure->reason);
+  }
+  LiaisonGraph g;
+  name_shared_parts(parts, lines);
+  g.parts_ = std::move(parts);
+  g.lines_ = std::move(lines);
+  return g;
+}
+
+Result<LiaisonGraph> LiaisonGraph::parse(std::string_view text, std::string_view source,
+                                         const Catalogue* catalogue) {
+  auto where = [&](int number) {
+    return (source.empty() ? "line " + std::to_string(number)
+                           : std::string(source) + ":" + std::to_string(number)) +
+           ": ";
+  };
+  std::vector<Part> parts;
+  std::vector<std::vector<int>> lines;
+  std::vector<int> line_numbers;
+  std::map<std::string, int> named;
+  int number = 0;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find_first_of("\n;", start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view segment = text.substr(start, end - start);
+    start = end + 1;
+    ++number;
+    std::istringstream words{std::string(segment)};
+    std::vector<std::string> tokens;
+    for (std::string w; words >> w;) tokens.push_back(w);
+    if (tokens.empty() || tokens[0].front() == '#') continue;
+    std::vector<int> line;
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+      const bool separator_expected = i % 2 == 1;
+      if (separator_expected) {
+        if (tokens[i] != "-") {
+          return Result<LiaisonGraph>::failure(where(number) + "expected ' - ' between " +
+                                               tokens[i - 1] + " and " + tokens[i]);
+        }
+        if (i + 1 == tokens.size()) {
+          return Result<LiaisonGraph>::failure(where(number) + "a line cannot end with '-'");
+        }
+        continue;
+      }
+      if (tokens[i] == "-") {
+        return Result<LiaisonGraph>::failure(where(number) + "a part is missing before '-'");
+      }
+      auto part = parse_part(tokens[i], catalogue);
+      if (!part) return Result<LiaisonGraph>::failure(where(number) + part.error().message);
+      int v;
+      if (!part->id.empty()) {
+        auto [it, fresh] = named.emplace(to_string(*part), static_cast<int>(parts.size()));
+        if (fresh) parts.push_back(*part);
+        v = it->second;
+      } else {
+        v = static_cast<int>(parts.size());
+        parts.push_back(*part);
+      }
+      line.push_back(v);
+    }
+    lines.push_back(std::move(line));
+    line_numbers.push_back(number);
+    if (end == text.size()) break;
+  }
+  if (lines.empty()) {
+    return Result<LiaisonGraph>::failure(
+        (source.empty() ? std::string() : std::string(source) + ": ") +
+        "no liaison lines (write one line per bolt: bolt - part - … - nut)");
+  }
+  if (auto failure = validate(parts, lines, catalogue)) {
+    if (failure->line >= 0) {
+      return Result<LiaisonGraph>::failure(where(line_numbers[failure->line]) + failure->reason);
+    }
+    return Result<LiaisonGraph>::failure(
+        (source.empty() ? std::string() : std::string(source) + ": ") + failure->reason);
+  }
+  LiaisonGraph g;
+  g.parts_ = std::move(parts);
+  g.lines_ = std::move(lines);
+  return g;
+}
+
+std::vector<std::string> LiaisonGraph::line_texts() const {
+  std::vector<std::string> out;
+  for (const auto& line : lines_) {
+    std::string text;
+    for (int v : line) {
+      if (!text.empty()) text += " - ";
+      text += to_string(parts_[v]);
+    }
+    out.push_back(std::move(text));
+  }
+  return out;
+}
+
+std::string LiaisonGraph::print(std::string_view separator) const {
+  std::string out;
+  for (const auto& line : line_texts()) {
+    if (!out.empty()) out += separator;
+    out += line;
+  }
+  return out;
+}
+
+bool operator==(const LiaisonGraph& a, const LiaisonGraph& b) {
+  if (a.parts_.size() != b.parts_.size()) return false;
+  auto ta = a.line_texts();
+  auto tb = b.line_texts();
+  std::sort(ta.begin(), ta.end());
+  std::sort(tb.begin(), tb.end());
+  return ta == tb;
+}
+
+// ---- canonical labelling -------------------------------------------------------------
+//
+// The liaison graph as a vertex-coloured graph with labelled arcs bolt -> part (label: the
+// position on the bolt). Colour refinement (1-dimensional Weisfeiler-Leman) splits the
+// parts by kind and neighbourhood; the remaining ties are individualised one vertex at a
+// time and the search tree is explored completely, pruned only by automorphisms found on
+// the way (equal leaves), as in McKay's canonical labelling. The canonical text is the
+// smallest leaf text, so it is exact: equal texts mean isomorphic graphs and vice versa.
+
+namespace {
+
+class Canonicaliser {
+ public:
+  explicit Canonicaliser(const LiaisonGraph& g) : g_(g), n_(static_cast<int>(g.size())) {
+    std::vector<std::string> kinds;
+    for (const auto& p : g.parts()) kinds.push_back(p.kind());
+    std::vector<std::string> sorted = kinds;
+    std::sort(sorted.begin(), sorted.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    initial_.resize(n_);
+    for (int v = 0; v < n_; ++v) {
+      initial_[v] = static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), kinds[v]) -
+                                     sorted.begin());
+    }
+    out_.resize(n_);
+    in_.resize(n_);
+    head_line_.assign(n_, -1);
+    occurrences_.assign(n_, 0);
+    for (std::size_t l = 0; l < g.lines().size(); ++l) {
+      const auto& line = g.lines()[l];
+      head_line_[line[0]] = static_cast<int>(l);
+      for (int v : line) ++occurrences_[v];
+      for (std::size_t i = 1; i < line.size(); ++i) {
+        out_[line[0]].push_back({static_cast<int>(i), line[i]});
+        in_[line[i]].push_back({static_cast<int>(i), line[0]});
+      }
+    }
+  }
+
+  void run() {
+    std::vector<int> colours = initial_;
+    refine(colours);
+    search(colours, {});
+  }
+
+  const std::string& text() const { return best_text_; }
+  const std::vector<int>& order() const { return best_order_; }  // vertex -> rank
+
+ private:
+  // Refines until stable; colours become ranks 0..k-1 ordered consistently.
+  void refine(std::vector<int>& colours) const {
+    int classes = count(colours);
+    std::vector<std::vector<int>> sig(n_);
+    while (true) {
+      for (int v = 0; v < n_; ++v) {
+        auto& s = sig[v];
+        s.clear();
+        s.push_back(colours[v]);
+        s.push_back(-1);
+        for (auto [label, w] : out_[v]) {
+          s.push_back(label);
+          s.push_back(colours[w]);
+        }
+        s.push_back(-2);
+        std::vector<std::pair<int, int>> ins;
+        for (auto [label, b] : in_[v]) ins.push_back({label, colours[b]});
+        std::sort(ins.begin(), ins.end());
+        for (auto [label, c] : ins) {
+          s.push_back(label);
+          s.push_back(c);
+        }
+      }
+      std::vector<int> idx(n_);
+      for (int v = 0; v < n_; ++v) idx[v] = v;
+      std::sort(idx.begin(), idx.end(), [&](int a, int b) { return sig[a] < sig[b]; });
+      std::vector<int> next(n_);
+      int rank = -1;
+      for (int i = 0; i < n_; ++i) {
+        if (i == 0 || sig[idx[i]] != sig[idx[i - 1]]) ++rank;
+        next[idx[i]] = rank;
+      }
+      colours = std::move(next);
+      const int now = rank + 1;
+      if (now == classes) return;
+      classes = now;
+    }
+  }
+
+  static int count(const std::vector<int>& colours) {
+    std::set<int> s(colours.begin(), colours.end());
+    return static_cast<int>(s.size());
+  }
+
+  void search(std::vector<int> colours, std::vector<int> prefix) {
+    // The first smallest colour class with several vertices is the target cell.
+    std::vector<int> size(n_ + 1, 0);
+    for (int c : colours) ++size[c];
+    int target = -1;
+    for (int c = 0; c < n_; ++c) {
+      if (size[c] > 1) {
+        target = c;
+        break;
+      }
+    }
+    if (target < 0) {
+      leaf(colours);
+      return;
+    }
+    std::vector<int> cell;
+    for (int v = 0; v < n_; ++v) {
+      if (colours[v] == target) cell.push_back(v);
+    }
+    std::vector<int> tried;
+    for (int v : cell) {
+      if (!tried.empty() && equivalent_to_tried(v, tried, prefix)) continue;
+      std::vector<int> next(n_);
+      for (int u = 0; u < n_; ++u) next[u] = 2 * colours[u] + (colours[u] == target && u != v);
+      refine(next);
+      std::vector<int> p = prefix;
+      p.push_back(v);
+      search(std::move(next), std::move(p));
+      tried.push_back(v);
+    }
+  }
+
+  // Whether an automorphism found so far that fixes `prefix` pointwise maps v into the
+  // orbit of a vertex already tried.
+  bool equivalent_to_tried(int v, const std::vector<int>& tried,
+                           const std::vector<int>& prefix) const {
+    std::vector<int> parent(n_);
+    for (int i = 0; i < n_; ++i) parent[i] = i;
+    auto find = [&](int x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    bool any = false;
+    for (const auto& gamma : automorphisms_) {
+      bool fixes = true;
+      for (int p : prefix) fixes = fixes && gamma[p] == p;
+      if (!fixes) continue;
+      any = true;
+      for (int x = 0; x < n_; ++x) parent[find(x)] = find(gamma[x]);
+    }
+    if (!any) return false;
+    for (int t : tried) {
+      if (find(t) == find(v)) return true;
+    }
+    return false;
+  }
+
+  void leaf(const std::vector<int>& rank) {
+    // Lines in the order of their heads' ranks; shared parts numbered per kind by rank.
+    std::vector<int> by_rank(n_);
+    for (int v = 0; v < n_; ++v) by_rank[rank[v]] = v;
+    std::vector<std::string> ids(n_);
+    std::map<int, int> counter;
+    for (int r = 0; r < n_; ++r) {
+      const int v = by_rank[r];
+      if (occurrences_[v] >= 2) ids[v] = std::to_string(++counter[initial_[v]]);
+    }
+    std::string text;
+    std::vector<int> layout;
+    std::vector<int> line_order;
+    for (int r = 0; r < n_; ++r) {
+      const int v = by_rank[r];
+      if (head_line_[v] < 0) continue;
+      line_order.push_back(head_line_[v]);
+      if (!text.empty()) text += "; ";
+      const auto& line = g_.lines()[head_line_[v]];
+      for (std::size_t i = 0; i < line.size(); ++i) {
+        if (i > 0) text += " - ";
+        text += g_.parts()[line[i]].kind();
+        if (!ids[line[i]].empty()) {
+          text += '#';
+          text += ids[line[i]];
+        }
+        layout.push_back(line[i]);
+      }
+    }
+    if (best_order_.empty() || text < best_text_) {
+      best_text_ = std::move(text);
+      best_layout_ = std::move(layout);
+      best_order_ = rank;
+      best_ids_ = std::move(ids);
+      best_lines_ = std::move(line_order);
+    } else if (text == best_text_) {
+      std::vector<int> gamma(n_, -1);
+      for (std::size_t k = 0; k < layout.size(); ++k) gamma[layout[k]] = best_layout_[k];
+      automorphisms_.push_back(std::move(gamma));
+    }
+  }
+
+ public:
+  LiaisonGraph build() const {
+    std::vector<int> by_rank(n_);
+    for (int v = 0; v < n_; ++v) by_rank[best_order_[v]] = v;
+    std::vector<int> new_index(n_);
+    std::vector<Part> parts;
+    for (int r = 0; r < n_; ++r) {
+      const int v = by_rank[r];
+      new_index[v] = r;
+      Part p = g_.parts()[v];
+      p.id = best_ids_[v];
+      parts.push_back(std::move(p));
+    }
+    std::vector<std::vector<int>> lines;
+    for (int l : best_lines_) {
+      std::vector<int> line;
+      for (int v : g_.lines()[l]) line.push_back(new_index[v]);
+      lines.push_back(std::move(line));
+    }
+    return *LiaisonGraph::make(std::move(parts), std::move(lines));
+  }
+
+ private:
+  const LiaisonGraph& g_;
+  int n_;
+  std::vector<int> initial_;
+  std::vector<std::vector<std::pair<int, int>>> out_, in_;
+  std::vector<int> head_line_;
+  std::vector<int> occurrences_;
+  std::string best_text_;
+  std::vector<int> best_layout_;
+  std::vector<int> best_order_;
+  std::vector<std::string> best_ids_;
+  std::vector<int> best_lines_;
+  std::vector<std::vector<int>> automorphisms_;
+};
+
+}  // namespace
+
+LiaisonGraph LiaisonGraph::canonical() const {
+  if (parts_.empty()) return {};
+  Canonicaliser c(*this);
+  c.run();
+  return c.build();
+}
+
+std::string LiaisonGraph::canonical_key() const {
+  if (parts_.empty()) return {};
+  Canonicaliser c(*this);
+  c.run();
+  return c.text();
+}
+
+bool isomorphic(const LiaisonGraph& a, const LiaisonGraph& b) {
+  if (a.size() != b.size() || a.lines().size() != b.lines().size()) return false;
+  return a.canonical_key() == b.canonical_key();
+}
+
+Result<LiaisonGraph> parse_structure(std::string_view text, const Catalogue* catalogue) {
+  if (text.find_first_of("([") != std::string_view::npos) {
+    auto a = parse_assembly(text, catalogue);
+    if (!a) return Result<LiaisonGraph>::failure(a.error().message);
+    return LiaisonGraph::from_assembly(*a);
+  }
+  return LiaisonGraph::parse(text, "", catalogue);
+}
+
+}  // namespace werkbank::assembly
