@@ -366,6 +366,19 @@ Result<Assembly> join(const Assembly& bolt_part, const Assembly& other, Role rol
 
 }  // namespace
 
+Result<Assembly> relabel(const Assembly& assembly, const std::function<Part(const Part&)>& rename) {
+  if (assembly.is_part()) return Assembly::of(rename(assembly.part()));
+  std::vector<Assembly> components;
+  std::vector<int> functions;
+  for (std::size_t i = 0; i < assembly.components().size(); ++i) {
+    auto c = relabel(assembly.components()[i], rename);
+    if (!c) return c;
+    components.push_back(std::move(c).value());
+    functions.push_back(assembly.function_part(i));
+  }
+  return Assembly::compose(std::move(components), std::move(functions), assembly.is_complete());
+}
+
 Result<Assembly> put(const Assembly& bolt_part, const Assembly& misc_part) {
   return join(bolt_part, misc_part, Role::misc);
 }

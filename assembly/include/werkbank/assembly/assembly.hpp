@@ -21,6 +21,7 @@
 //   auto whole = screw(*partial, *Assembly::of(*parse_part("yellow-cube")));
 //   whole->notation();                                // "(red-round-bolt#1 wood-bar3 yellow-cube)"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -115,6 +116,10 @@ class Assembly {
   std::vector<std::vector<int>> lines_;
   std::vector<PartUse> uses_;
 };
+
+// The same structure with every part replaced by rename(part) (colours, types or
+// identities); fails when the new parts do not fit (another function, a duplicate identity).
+Result<Assembly> relabel(const Assembly& assembly, const std::function<Part(const Part&)>& rename);
 
 // The two-hand model's Put (thesis p. 41): `misc_part` put onto `bolt_part`; the result is
 // a partial assembly. Errors: "a yellow-cube is a nut part; it cannot be put onto a bolt

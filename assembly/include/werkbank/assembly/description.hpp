@@ -23,4 +23,8 @@ struct DescribeOptions {
 // (two bolts through the same two bars, say).
 std::vector<Assembly> describe(const LiaisonGraph& graph, const DescribeOptions& options = {});
 
+// Every structural description of the assembly `assembly` describes (its own among them),
+// written with its own part tokens (identities the liaison graph had to add are left out).
+std::vector<Assembly> describe(const Assembly& assembly, const DescribeOptions& options = {});
+
 }  // namespace werkbank::assembly
