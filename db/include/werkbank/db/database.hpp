@@ -19,11 +19,12 @@
 // that stayed busy) is a Result with a one-line message; lookups that find nothing return
 // an empty optional.
 //
-//   auto db = werkbank::db::Database::open(werkbank::db::Database::default_path());
-//   if (!db) { std::cerr << db.error().message << '\n'; return 1; }
-//   auto added = db->add_assembly({.notation = "(red-round-bolt#1 wood-bar3#1 yellow-cube#1)"});
-//   db->name_assembly(added->id, "Flugzeug-Flügel");
-//   auto wing = db->find_by_name("FLUGZEUG-FLÜGEL");   // the same assembly
+//   auto opened = werkbank::db::Database::open(werkbank::db::Database::default_path());
+//   if (!opened) { std::cerr << opened.error().message << '\n'; return 1; }
+//   werkbank::db::Database& db = opened.value();
+//   auto added = db.add_assembly("(red-round-bolt#1 wood-bar3#1 yellow-cube#1)");
+//   db.name_assembly(added->id, "Flugzeug-Flügel");
+//   auto wing = db.find_by_name("FLUGZEUG-FLÜGEL");   // the same assembly
 //
 // A Database is one connection; it is movable, not copyable, and not to be shared between
 // threads without a lock. Several processes may open the same file at once (WAL journal,
@@ -62,7 +63,8 @@ std::optional<SubassemblyRole> role_from_string(std::string_view text);
 // An assembly as stored.
 struct AssemblyRecord {
   AssemblyId id = 0;
-  std::string notation;                    // as it was added, e.g. "(bolt#1 bar3 cube#1)"
+  std::string notation;  // as it was added, e.g. "(bolt#1 bar3 cube#1)"; empty when the
+                         // structure was stored as liaison lines only (fusion results)
   std::vector<std::string> liaison_lines;  // one per bolt: "bolt#1 - bar3 - cube#1"
   std::string canonical_key;               // canonical liaison-graph text (assembly/)
   Source source = Source::typed;
@@ -82,6 +84,9 @@ struct SubassemblyLink {
 // What to store. The liaison lines and the canonical key are computed from the notation
 // (assembly/'s parser and canonical form); the caller gives only what it knows.
 struct NewAssembly {
+  // The assembly notation, e.g. "(bolt#2 misc:(bolt#1 bar3 cube#1) nut:(bolt#3 cube#2))";
+  // or, for a structure known only as a liaison graph (a fusion result, thesis p. 141),
+  // its liaison lines separated by newlines or "; " — then the stored notation is empty.
   std::string notation;
   Source source = Source::typed;
   // When it was recorded, ISO 8601 UTC; empty = now (system clock). Tests inject a time.
@@ -170,16 +175,22 @@ class Database {
   // with the same structure. A notation that does not parse is an error with the parser's
   // message.
   Result<AddedAssembly> add_assembly(const NewAssembly& assembly);
+  // The same for a notation (or liaison lines) recorded now, with its subassemblies.
+  Result<AddedAssembly> add_assembly(std::string_view notation, Source source = Source::typed);
 
   Result<std::optional<AssemblyRecord>> find_by_id(AssemblyId id);
   // By name, regardless of case: "airplane", "Airplane" and "AIRPLANE" are one name.
   Result<std::optional<AssemblyRecord>> find_by_name(std::string_view name);
-  // By structure: the canonical key of `notation`'s liaison graph, confirmed by an exact
-  // comparison of the liaison graphs. Any description of the same assembly finds it
-  // (the three descriptions of Fig. 2.5 find one row).
-  Result<std::optional<AssemblyRecord>> find_by_structure(std::string_view notation);
+  // By structure: the canonical key of the liaison graph of `structure` (a notation, or
+  // liaison lines separated by newlines or "; "), confirmed by an exact comparison of the
+  // liaison graphs (isomorphism). Any description of the same assembly finds it (the three
+  // descriptions of Fig. 2.5 find one row).
+  Result<std::optional<AssemblyRecord>> find_by_structure(std::string_view structure);
   // By a canonical key as computed by assembly/ (exact text comparison).
   Result<std::optional<AssemblyRecord>> find_by_canonical_key(std::string_view key);
+  // Every stored assembly with canonical key `key` (one, unless rows were imported or linked
+  // by hand), by id.
+  Result<std::vector<AssemblyRecord>> assemblies_with_key(std::string_view key);
   // A reference as a person types it: "#12" or "12" (an id), a name, or a notation (by
   // structure). An error says what was tried.
   Result<AssemblyRecord> resolve(std::string_view reference);

@@ -1,0 +1,847 @@
+// The assembly database: opening, migrations, assemblies, names, subassemblies, plans,
+// sessions. Every statement is parameterised; no text from outside is ever spliced into SQL.
+#include "werkbank/db/database.hpp"
+
+#include <sqlite3.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <system_error>
+
+#include "connection.hpp"
+#include "schema.hpp"
+#include "structure.hpp"
+
+namespace werkbank::db {
+
+using detail::guarded;
+
+// ---- small helpers --------------------------------------------------------------------
+
+std::string_view to_string(Source source) {
+  switch (source) {
+    case Source::visual:
+      return "visual";
+    case Source::process:
+      return "process";
+    case Source::fused:
+      return "fused";
+    case Source::typed:
+      return "typed";
+  }
+  return "typed";
+}
+
+std::optional<Source> source_from_string(std::string_view text) {
+  for (Source s : {Source::visual, Source::process, Source::fused, Source::typed})
+    if (to_string(s) == text) return s;
+  return std::nullopt;
+}
+
+std::string_view to_string(SubassemblyRole role) {
+  switch (role) {
+    case SubassemblyRole::bolt:
+      return "bolt";
+    case SubassemblyRole::misc:
+      return "misc";
+    case SubassemblyRole::nut:
+      return "nut";
+  }
+  return "misc";
+}
+
+std::optional<SubassemblyRole> role_from_string(std::string_view text) {
+  for (SubassemblyRole r : {SubassemblyRole::bolt, SubassemblyRole::misc, SubassemblyRole::nut})
+    if (to_string(r) == text) return r;
+  return std::nullopt;
+}
+
+Status OpenOptions::validate() const {
+  if (busy_timeout_ms < 0)
+    return Status::failure("db.busy_timeout_ms must be >= 0, got " +
+                           std::to_string(busy_timeout_ms));
+  if (busy_retries < 0)
+    return Status::failure("db.busy_retries must be >= 0, got " + std::to_string(busy_retries));
+  return ok_status();
+}
+
+namespace detail {
+
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& l : lines) {
+    if (!out.empty()) out += '\n';
+    out += l;
+  }
+  return out;
+}
+
+std::vector<std::string> split_lines(std::string_view text) {
+  std::vector<std::string> out;
+  if (text.empty()) return out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find('\n', start);
+    out.emplace_back(text.substr(start, end == std::string_view::npos ? end : end - start));
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+std::string now_utc() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+Status check_utf8(std::string_view text, std::string_view what) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto b0 = static_cast<unsigned char>(text[i]);
+    std::size_t length = b0 < 0x80             ? 1
+                         : (b0 & 0xE0) == 0xC0 ? 2
+                         : (b0 & 0xF0) == 0xE0 ? 3
+                         : (b0 & 0xF8) == 0xF0 ? 4
+                                               : 0;
+    bool valid = length != 0 && i + length <= text.size();
+    char32_t value = length == 1   ? b0
+                     : length == 2 ? (b0 & 0x1F)
+                     : length == 3 ? (b0 & 0x0F)
+                                   : (b0 & 0x07);
+    for (std::size_t k = 1; valid && k < length; ++k) {
+      const auto b = static_cast<unsigned char>(text[i + k]);
+      valid = (b & 0xC0) == 0x80;
+      value = (value << 6) | (b & 0x3F);
+    }
+    static constexpr char32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (valid)
+      valid =
+          value >= kSmallest[length] && value <= 0x10FFFF && !(value >= 0xD800 && value <= 0xDFFF);
+    if (!valid)
+      return Status::failure(std::string(what) + " is not valid UTF-8 text (bad byte at offset " +
+                             std::to_string(i) + ")");
+    i += length;
+  }
+  return ok_status();
+}
+
+bool is_busy(const SQLite::Exception& e) {
+  const int code = e.getErrorCode();
+  return code == SQLITE_BUSY || code == SQLITE_LOCKED;
+}
+
+Error describe_failure(const Database::Impl& impl, const SQLite::Exception& e,
+                       std::string_view doing) {
+  const std::string file = impl.display_name();
+  const std::string sqlite = e.getErrorStr() ? e.getErrorStr() : "";
+  const std::string said = std::string(e.what());
+  switch (e.getErrorCode()) {
+    case SQLITE_NOTADB:
+      return Error{file + " is not an SQLite database file (SQLite: " + said + ")"};
+    case SQLITE_CORRUPT:
+      return Error{file + " is corrupt (SQLite: " + said + ", while " + std::string(doing) +
+                   "); restore a backup, or open another file with --db PATH"};
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+      return Error{file + " stayed busy while " + std::string(doing) + ": another process held " +
+                   "its lock for longer than " + std::to_string(impl.options.busy_timeout_ms) +
+                   " ms (tried " + std::to_string(impl.options.busy_retries + 1) +
+                   " times); try again"};
+    case SQLITE_CANTOPEN:
+      return Error{"cannot open the database file " + file + " (SQLite: " + said +
+                   "); check that its folder exists and is writable"};
+    case SQLITE_READONLY:
+      return Error{file + " is read-only, so " + std::string(doing) + " failed (SQLite: " + said +
+                   ")"};
+    case SQLITE_FULL:
+      return Error{"the disk holding " + file + " is full (" + std::string(doing) + ")"};
+    default:
+      return Error{file + ": " + std::string(doing) + " failed (SQLite: " + said + ")"};
+  }
+}
+
+}  // namespace detail
+
+SQLite::Statement& Database::Impl::statement(const char* text) {
+  auto& slot = statements[text];
+  if (!slot) {
+    slot = std::make_unique<SQLite::Statement>(*sql, text);
+  } else {
+    slot->reset();
+    slot->clearBindings();
+  }
+  return *slot;
+}
+
+std::string Database::Impl::display_name() const {
+  return path.empty() ? std::string("the in-memory database") : path.string();
+}
+
+// ---- opening ----------------------------------------------------------------------------
+
+int Database::schema_version_supported() { return static_cast<int>(detail::migrations().size()); }
+
+std::filesystem::path Database::default_path() {
+  const char* xdg = std::getenv("XDG_DATA_HOME");
+  if (xdg != nullptr && *xdg != '\0' && std::filesystem::path(xdg).is_absolute())
+    return std::filesystem::path(xdg) / "werkbank" / "werkbank.db";
+  const char* home = std::getenv("HOME");
+  if (home != nullptr && *home != '\0')
+    return std::filesystem::path(home) / ".local" / "share" / "werkbank" / "werkbank.db";
+  return std::filesystem::path("werkbank.db");
+}
+
+Database::Database(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Database::Database(Database&&) noexcept = default;
+Database& Database::operator=(Database&&) noexcept = default;
+Database::~Database() {
+  if (impl_) impl_->statements.clear();  // statements before their connection
+}
+
+const std::filesystem::path& Database::path() const { return impl_->path; }
+int Database::schema_version() const { return impl_->version; }
+
+namespace {
+
+int pragma_int(SQLite::Database& sql, const char* pragma) {
+  SQLite::Statement q(sql, pragma);
+  return q.executeStep() ? q.getColumn(0).getInt() : 0;
+}
+
+// Brings the schema forward, one migration per transaction. Another process may be doing
+// the same: the version is read again under the write lock.
+Status migrate(Database::Impl& impl) {
+  const int target = static_cast<int>(detail::migrations().size());
+  while (impl.version < target) {
+    for (int attempt = 0;; ++attempt) {
+      try {
+        impl.sql->exec("BEGIN IMMEDIATE");
+        break;
+      } catch (const SQLite::Exception& e) {
+        if (!detail::is_busy(e) || attempt >= impl.options.busy_retries)
+          return detail::describe_failure(impl, e, "migrating the schema");
+      }
+    }
+    try {
+      const int current = pragma_int(*impl.sql, "PRAGMA user_version");
+      if (current == impl.version) {
+        impl.sql->exec(std::string(detail::migrations()[static_cast<std::size_t>(current)]));
+        impl.sql->exec("PRAGMA user_version = " + std::to_string(current + 1));
+      }
+      impl.sql->exec("COMMIT");
+      impl.version = current == impl.version ? current + 1 : current;
+    } catch (const SQLite::Exception& e) {
+      try {
+        impl.sql->exec("ROLLBACK");
+      } catch (const SQLite::Exception&) {
+      }
+      return detail::describe_failure(
+          impl, e, "migrating the schema to version " + std::to_string(impl.version + 1));
+    }
+  }
+  return ok_status();
+}
+
+Result<Database::Impl*> configure(Database::Impl& impl, bool in_memory) {
+  impl.version = pragma_int(*impl.sql, "PRAGMA user_version");
+  const int supported = Database::schema_version_supported();
+  if (impl.version > supported)
+    return Error{impl.display_name() + " has schema version " + std::to_string(impl.version) +
+                 ", newer than this werkbank knows (" + std::to_string(supported) +
+                 "); it was left untouched — use a newer werkbank to open it"};
+  const int application = pragma_int(*impl.sql, "PRAGMA application_id");
+  if (application != 0 && application != detail::kApplicationId)
+    return Error{impl.display_name() +
+                 " is an SQLite database of another program (application id " +
+                 std::to_string(application) + "), not a werkbank database; it was left untouched"};
+  if (impl.version == 0 && pragma_int(*impl.sql, "SELECT count(*) FROM sqlite_schema") > 0)
+    return Error{impl.display_name() +
+                 " is an SQLite database, but not a werkbank database (it has tables and no "
+                 "werkbank schema version); it was left untouched"};
+  impl.sql->exec("PRAGMA foreign_keys = ON");
+  if (!in_memory) {
+    SQLite::Statement mode(*impl.sql, "PRAGMA journal_mode = WAL");
+    if (!mode.executeStep() || mode.getColumn(0).getString() != "wal")
+      return Error{impl.display_name() + ": cannot switch to the WAL journal (SQLite kept '" +
+                   mode.getColumn(0).getString() + "')"};
+    // In WAL mode NORMAL keeps every committed transaction through a crash of the process;
+    // only a power loss may cost the last transactions (never the file's integrity).
+    impl.sql->exec("PRAGMA synchronous = NORMAL");
+  }
+  if (auto migrated = migrate(impl); !migrated) return migrated.error();
+  return &impl;
+}
+
+}  // namespace
+
+Result<Database> Database::open(const std::filesystem::path& file, const OpenOptions& options) {
+  if (auto valid = options.validate(); !valid) return valid.error();
+  if (file.empty()) return Error{"no database file given (an empty path)"};
+  auto impl = std::make_unique<Impl>();
+  impl->path = file;
+  impl->options = options;
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(file, ec);
+  if (exists && std::filesystem::is_directory(file, ec))
+    return Error{file.string() + " is a folder, not a database file"};
+  if (!exists) {
+    if (!options.create)
+      return Error{"there is no database at " + file.string() +
+                   " (create one with `werkbank db init --db " + file.string() + "`)"};
+    if (file.has_parent_path()) {
+      std::filesystem::create_directories(file.parent_path(), ec);
+      if (ec)
+        return Error{"cannot create the folder " + file.parent_path().string() +
+                     " for the database (" + ec.message() + ")"};
+    }
+  }
+  try {
+    const int flags = SQLite::OPEN_READWRITE | (options.create ? SQLite::OPEN_CREATE : 0);
+    impl->sql = std::make_unique<SQLite::Database>(file.string(), flags, options.busy_timeout_ms);
+  } catch (const SQLite::Exception& e) {
+    return detail::describe_failure(*impl, e, "opening");
+  }
+  auto configured = guarded(*impl, "opening", [&] { return configure(*impl, false); });
+  if (!configured) return configured.error();
+  return Database(std::move(impl));
+}
+
+Result<Database> Database::open_in_memory() {
+  auto impl = std::make_unique<Impl>();
+  try {
+    impl->sql = std::make_unique<SQLite::Database>(
+        ":memory:", SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE | SQLite::OPEN_MEMORY);
+  } catch (const SQLite::Exception& e) {
+    return detail::describe_failure(*impl, e, "opening");
+  }
+  auto configured = guarded(*impl, "opening", [&] { return configure(*impl, true); });
+  if (!configured) return configured.error();
+  return Database(std::move(impl));
+}
+
+// ---- transactions -----------------------------------------------------------------------
+
+Status Database::in_transaction(const std::function<Status()>& body) {
+  Impl& impl = *impl_;
+  const bool outermost = impl.depth == 0;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      impl.sql->exec(outermost ? "BEGIN IMMEDIATE" : "SAVEPOINT werkbank_nested");
+      break;
+    } catch (const SQLite::Exception& e) {
+      if (!outermost || !detail::is_busy(e) || attempt >= impl.options.busy_retries)
+        return detail::describe_failure(impl, e, "starting a write transaction");
+    }
+  }
+  ++impl.depth;
+  Status result = guarded(impl, "writing", body);
+  --impl.depth;
+  try {
+    if (result) {
+      impl.sql->exec(outermost ? "COMMIT" : "RELEASE werkbank_nested");
+      return result;
+    }
+  } catch (const SQLite::Exception& e) {
+    result = detail::describe_failure(impl, e, "committing");
+  }
+  try {
+    if (outermost) {
+      impl.sql->exec("ROLLBACK");
+    } else {
+      impl.sql->exec("ROLLBACK TO werkbank_nested");
+      impl.sql->exec("RELEASE werkbank_nested");
+    }
+  } catch (const SQLite::Exception&) {
+    // SQLite may have rolled back on its own (e.g. after SQLITE_FULL); nothing left to undo.
+  }
+  return result;
+}
+
+// ---- assemblies -------------------------------------------------------------------------
+
+namespace {
+
+constexpr const char* kSelectAssembly =
+    "SELECT id, notation, liaison, canonical_key, source, recorded_at FROM assemblies "
+    "WHERE id = ?";
+constexpr const char* kSelectNames = "SELECT name FROM names WHERE assembly_id = ? ORDER BY rowid";
+constexpr const char* kSelectByKey = "SELECT id, liaison FROM assemblies WHERE canonical_key = ?";
+
+std::optional<AssemblyRecord> load_assembly(Database::Impl& impl, AssemblyId id) {
+  auto& q = impl.statement(kSelectAssembly);
+  q.bind(1, static_cast<std::int64_t>(id));
+  if (!q.executeStep()) return std::nullopt;
+  AssemblyRecord r;
+  r.id = q.getColumn(0).getInt64();
+  r.notation = q.getColumn(1).getString();
+  r.liaison_lines = detail::split_lines(q.getColumn(2).getString());
+  r.canonical_key = q.getColumn(3).getString();
+  r.source = source_from_string(q.getColumn(4).getString()).value_or(Source::typed);
+  r.recorded_at = q.getColumn(5).getString();
+  q.reset();
+  auto& n = impl.statement(kSelectNames);
+  n.bind(1, static_cast<std::int64_t>(id));
+  while (n.executeStep()) r.names.push_back(n.getColumn(0).getString());
+  n.reset();
+  return r;
+}
+
+std::vector<AssemblyId> ids_of(SQLite::Statement& q) {
+  std::vector<AssemblyId> ids;
+  while (q.executeStep()) ids.push_back(q.getColumn(0).getInt64());
+  q.reset();
+  return ids;
+}
+
+// The stored assembly whose canonical key is `key` and whose liaison graph is exactly
+// `lines` (the key finds the candidates through its index; the comparison confirms).
+std::optional<AssemblyId> find_structure(Database::Impl& impl, const std::string& key,
+                                         const std::vector<std::string>& lines) {
+  auto& q = impl.statement(kSelectByKey);
+  q.bind(1, key);
+  std::vector<std::pair<AssemblyId, std::string>> candidates;
+  while (q.executeStep())
+    candidates.emplace_back(q.getColumn(0).getInt64(), q.getColumn(1).getString());
+  q.reset();
+  for (const auto& [id, liaison] : candidates)
+    if (detail::same_structure(detail::split_lines(liaison), lines)) return id;
+  return std::nullopt;
+}
+
+bool looks_like_id(std::string_view text, AssemblyId& id) {
+  if (!text.empty() && text.front() == '#') text.remove_prefix(1);
+  if (text.empty() || text.size() > 18) return false;
+  AssemblyId value = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') return false;
+    value = value * 10 + (c - '0');
+  }
+  id = value;
+  return true;
+}
+
+std::string describe_assembly(const AssemblyRecord& r) {
+  std::string text = "#" + std::to_string(r.id) + " " + r.notation;
+  return text;
+}
+
+}  // namespace
+
+Result<AddedAssembly> Database::add_assembly(const NewAssembly& assembly) {
+  if (auto utf8 = detail::check_utf8(assembly.notation, "the notation"); !utf8) return utf8.error();
+  auto structure = detail::describe(assembly.notation);
+  if (!structure) return structure.error();
+  const std::string recorded =
+      assembly.recorded_at.empty() ? detail::now_utc() : assembly.recorded_at;
+  if (auto utf8 = detail::check_utf8(recorded, "the time"); !utf8) return utf8.error();
+  AddedAssembly added;
+  auto status = in_transaction([&]() -> Status {
+    if (auto existing =
+            find_structure(*impl_, structure->canonical_key, structure->liaison_lines)) {
+      added = {*existing, false};
+      return ok_status();
+    }
+    std::vector<std::pair<const detail::NestedAssembly*, AssemblyId>> children;
+    if (assembly.store_subassemblies) {
+      for (const auto& nested : structure->nested) {
+        NewAssembly sub;
+        sub.notation = nested.notation;
+        sub.source = assembly.source;
+        sub.recorded_at = recorded;
+        auto child = add_assembly(sub);
+        if (!child) return child.error();
+        children.emplace_back(&nested, child->id);
+      }
+    }
+    auto& insert = impl_->statement(
+        "INSERT INTO assemblies (notation, liaison, canonical_key, source, recorded_at) "
+        "VALUES (?, ?, ?, ?, ?)");
+    insert.bind(1, structure->notation);
+    insert.bind(2, detail::join_lines(structure->liaison_lines));
+    insert.bind(3, structure->canonical_key);
+    insert.bind(4, std::string(to_string(assembly.source)));
+    insert.bind(5, recorded);
+    insert.exec();
+    added = {impl_->sql->getLastInsertRowid(), true};
+    for (const auto& [nested, child] : children) {
+      if (auto linked = link_subassembly(added.id, nested->position, child, nested->role); !linked)
+        return linked.error();
+    }
+    return ok_status();
+  });
+  if (!status) return status.error();
+  return added;
+}
+
+Result<AddedAssembly> Database::add_assembly(std::string_view notation, Source source) {
+  NewAssembly assembly;
+  assembly.notation = std::string(notation);
+  assembly.source = source;
+  return add_assembly(assembly);
+}
+
+Result<std::optional<AssemblyRecord>> Database::find_by_id(AssemblyId id) {
+  return guarded(*impl_, "reading an assembly", [&]() -> Result<std::optional<AssemblyRecord>> {
+    return load_assembly(*impl_, id);
+  });
+}
+
+Result<std::optional<AssemblyRecord>> Database::find_by_name(std::string_view name) {
+  return guarded(*impl_, "finding a name", [&]() -> Result<std::optional<AssemblyRecord>> {
+    auto& q = impl_->statement("SELECT assembly_id FROM names WHERE folded = ?");
+    q.bind(1, fold_name(name));
+    if (!q.executeStep()) return std::optional<AssemblyRecord>{};
+    const AssemblyId id = q.getColumn(0).getInt64();
+    q.reset();
+    return load_assembly(*impl_, id);
+  });
+}
+
+Result<std::optional<AssemblyRecord>> Database::find_by_structure(std::string_view notation) {
+  auto structure = detail::describe(notation);
+  if (!structure) return structure.error();
+  return guarded(*impl_, "finding a structure", [&]() -> Result<std::optional<AssemblyRecord>> {
+    auto id = find_structure(*impl_, structure->canonical_key, structure->liaison_lines);
+    if (!id) return std::optional<AssemblyRecord>{};
+    return load_assembly(*impl_, *id);
+  });
+}
+
+Result<std::optional<AssemblyRecord>> Database::find_by_canonical_key(std::string_view key) {
+  return guarded(*impl_, "finding a canonical key", [&]() -> Result<std::optional<AssemblyRecord>> {
+    auto& q = impl_->statement("SELECT id FROM assemblies WHERE canonical_key = ? ORDER BY id");
+    q.bind(1, std::string(key));
+    const auto ids = ids_of(q);
+    if (ids.empty()) return std::optional<AssemblyRecord>{};
+    return load_assembly(*impl_, ids.front());
+  });
+}
+
+Result<std::vector<AssemblyRecord>> Database::assemblies_with_key(std::string_view key) {
+  return guarded(*impl_, "finding a canonical key", [&]() -> Result<std::vector<AssemblyRecord>> {
+    auto& q = impl_->statement("SELECT id FROM assemblies WHERE canonical_key = ? ORDER BY id");
+    q.bind(1, std::string(key));
+    std::vector<AssemblyRecord> out;
+    for (AssemblyId id : ids_of(q))
+      if (auto r = load_assembly(*impl_, id)) out.push_back(std::move(*r));
+    return out;
+  });
+}
+
+Result<AssemblyRecord> Database::resolve(std::string_view reference) {
+  const std::string ref = detail::trim_name(reference);
+  if (ref.empty()) return Error{"an empty reference: give a name, #ID or a notation"};
+  AssemblyId id = 0;
+  const bool numeric = looks_like_id(ref, id);
+  if (ref.front() != '#') {
+    auto named = find_by_name(ref);
+    if (!named) return named.error();
+    if (*named) return std::move(**named);
+  }
+  if (numeric) {
+    auto found = find_by_id(id);
+    if (!found) return found.error();
+    if (*found) return std::move(**found);
+    return Error{"there is no assembly #" + std::to_string(id) +
+                 (ref.front() == '#' ? "" : " and no assembly named '" + ref + "'")};
+  }
+  if (ref.front() == '(' || ref.front() == '[') {
+    auto found = find_by_structure(ref);
+    if (!found) return found.error();
+    if (*found) return std::move(**found);
+    return Error{"the assembly " + ref + " is not stored (store it with `werkbank db add '" + ref +
+                 "'`)"};
+  }
+  return Error{"no assembly is named '" + ref + "' (`werkbank db list` shows the names)"};
+}
+
+Result<std::vector<AssemblyRecord>> Database::list_assemblies() {
+  return guarded(*impl_, "listing assemblies", [&]() -> Result<std::vector<AssemblyRecord>> {
+    std::vector<AssemblyRecord> out;
+    auto& q = impl_->statement(
+        "SELECT a.id, a.notation, a.liaison, a.canonical_key, a.source, a.recorded_at, n.name "
+        "FROM assemblies a LEFT JOIN names n ON n.assembly_id = a.id ORDER BY a.id, n.rowid");
+    while (q.executeStep()) {
+      const AssemblyId id = q.getColumn(0).getInt64();
+      if (out.empty() || out.back().id != id) {
+        AssemblyRecord r;
+        r.id = id;
+        r.notation = q.getColumn(1).getString();
+        r.liaison_lines = detail::split_lines(q.getColumn(2).getString());
+        r.canonical_key = q.getColumn(3).getString();
+        r.source = source_from_string(q.getColumn(4).getString()).value_or(Source::typed);
+        r.recorded_at = q.getColumn(5).getString();
+        out.push_back(std::move(r));
+      }
+      if (!q.getColumn(6).isNull()) out.back().names.push_back(q.getColumn(6).getString());
+    }
+    q.reset();
+    return out;
+  });
+}
+
+Result<std::int64_t> Database::assembly_count() {
+  return guarded(*impl_, "counting assemblies", [&]() -> Result<std::int64_t> {
+    auto& q = impl_->statement("SELECT count(*) FROM assemblies");
+    q.executeStep();
+    const std::int64_t n = q.getColumn(0).getInt64();
+    q.reset();
+    return n;
+  });
+}
+
+// ---- subassemblies ----------------------------------------------------------------------
+
+Status Database::link_subassembly(AssemblyId parent, int position, AssemblyId child,
+                                  SubassemblyRole role) {
+  if (position < 0)
+    return Status::failure("a subassembly position must be >= 0, got " + std::to_string(position));
+  if (parent == child)
+    return Status::failure("assembly #" + std::to_string(parent) +
+                           " cannot be a subassembly of itself");
+  return in_transaction([&]() -> Status {
+    for (AssemblyId id : {parent, child}) {
+      auto& q = impl_->statement("SELECT 1 FROM assemblies WHERE id = ?");
+      q.bind(1, static_cast<std::int64_t>(id));
+      const bool found = q.executeStep();
+      q.reset();
+      if (!found) return Status::failure("there is no assembly #" + std::to_string(id));
+    }
+    auto& existing = impl_->statement(
+        "SELECT child_id, role FROM subassemblies WHERE parent_id = ? AND position = ?");
+    existing.bind(1, static_cast<std::int64_t>(parent));
+    existing.bind(2, position);
+    if (existing.executeStep()) {
+      const AssemblyId other = existing.getColumn(0).getInt64();
+      const std::string other_role = existing.getColumn(1).getString();
+      existing.reset();
+      if (other == child && other_role == to_string(role)) return ok_status();
+      return Status::failure("element " + std::to_string(position) + " of assembly #" +
+                             std::to_string(parent) + " is already linked to assembly #" +
+                             std::to_string(other) + " (" + other_role + ")");
+    }
+    existing.reset();
+    auto& insert = impl_->statement(
+        "INSERT INTO subassemblies (parent_id, position, child_id, role) VALUES (?, ?, ?, ?)");
+    insert.bind(1, static_cast<std::int64_t>(parent));
+    insert.bind(2, position);
+    insert.bind(3, static_cast<std::int64_t>(child));
+    insert.bind(4, std::string(to_string(role)));
+    insert.exec();
+    return ok_status();
+  });
+}
+
+Result<std::vector<SubassemblyLink>> Database::subassemblies_of(AssemblyId parent) {
+  return guarded(*impl_, "reading subassemblies", [&]() -> Result<std::vector<SubassemblyLink>> {
+    std::vector<SubassemblyLink> out;
+    auto& q = impl_->statement(
+        "SELECT position, child_id, role FROM subassemblies WHERE parent_id = ? ORDER BY position");
+    q.bind(1, static_cast<std::int64_t>(parent));
+    while (q.executeStep()) {
+      out.push_back({parent, q.getColumn(0).getInt(), q.getColumn(1).getInt64(),
+                     role_from_string(q.getColumn(2).getString()).value_or(SubassemblyRole::misc)});
+    }
+    q.reset();
+    return out;
+  });
+}
+
+Result<std::vector<AssemblyRecord>> Database::assemblies_containing(AssemblyId child) {
+  return guarded(*impl_, "finding parents", [&]() -> Result<std::vector<AssemblyRecord>> {
+    auto& q = impl_->statement(
+        "SELECT DISTINCT parent_id FROM subassemblies WHERE child_id = ? ORDER BY parent_id");
+    q.bind(1, static_cast<std::int64_t>(child));
+    std::vector<AssemblyRecord> out;
+    for (AssemblyId id : ids_of(q))
+      if (auto r = load_assembly(*impl_, id)) out.push_back(std::move(*r));
+    return out;
+  });
+}
+
+// ---- names ------------------------------------------------------------------------------
+
+Status Database::name_assembly(AssemblyId id, std::string_view name) {
+  if (auto utf8 = detail::check_utf8(name, "the name"); !utf8) return utf8;
+  const std::string trimmed = detail::trim_name(name);
+  if (trimmed.empty()) return Status::failure("a name must not be empty");
+  for (char c : trimmed) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b < 0x20 || b == 0x7F)
+      return Status::failure("a name must not hold control characters (line breaks, tabs): '" +
+                             std::string(trimmed) + "'");
+  }
+  AssemblyId numeric = 0;
+  if (trimmed.front() == '#' && looks_like_id(trimmed, numeric))
+    return Status::failure("'" + trimmed + "' would read as assembly number " +
+                           std::to_string(numeric) + "; choose a name that is not #NUMBER");
+  const std::string folded = fold_name(trimmed);
+  return in_transaction([&]() -> Status {
+    auto target = load_assembly(*impl_, id);
+    if (!target) return Status::failure("there is no assembly #" + std::to_string(id));
+    auto& q = impl_->statement("SELECT assembly_id, name FROM names WHERE folded = ?");
+    q.bind(1, folded);
+    if (q.executeStep()) {
+      const AssemblyId holder = q.getColumn(0).getInt64();
+      const std::string held = q.getColumn(1).getString();
+      q.reset();
+      if (holder == id) return ok_status();
+      auto other = load_assembly(*impl_, holder);
+      return Status::failure("the name '" + held + "' already belongs to assembly " +
+                             (other ? describe_assembly(*other) : "#" + std::to_string(holder)) +
+                             "; remove it first with `werkbank db unname '" + held + "'`");
+    }
+    q.reset();
+    auto& insert =
+        impl_->statement("INSERT INTO names (folded, name, assembly_id) VALUES (?, ?, ?)");
+    insert.bind(1, folded);
+    insert.bind(2, trimmed);
+    insert.bind(3, static_cast<std::int64_t>(id));
+    insert.exec();
+    return ok_status();
+  });
+}
+
+Status Database::unname(std::string_view name) {
+  const std::string folded = fold_name(name);
+  return in_transaction([&]() -> Status {
+    auto& q = impl_->statement("DELETE FROM names WHERE folded = ?");
+    q.bind(1, folded);
+    if (q.exec() == 0)
+      return Status::failure("no assembly is named '" + detail::trim_name(name) + "'");
+    return ok_status();
+  });
+}
+
+// ---- plans ------------------------------------------------------------------------------
+
+Result<PlanId> Database::add_plan(AssemblyId assembly, std::string_view title,
+                                  std::string_view steps, std::string_view recorded_at) {
+  if (auto utf8 = detail::check_utf8(title, "the plan title"); !utf8) return utf8.error();
+  if (auto utf8 = detail::check_utf8(steps, "the plan"); !utf8) return utf8.error();
+  const std::string when = recorded_at.empty() ? detail::now_utc() : std::string(recorded_at);
+  PlanId id = 0;
+  auto status = in_transaction([&]() -> Status {
+    if (!load_assembly(*impl_, assembly))
+      return Status::failure("there is no assembly #" + std::to_string(assembly) +
+                             " for the plan to build");
+    auto& insert = impl_->statement(
+        "INSERT INTO plans (assembly_id, title, steps, recorded_at) VALUES (?, ?, ?, ?)");
+    insert.bind(1, static_cast<std::int64_t>(assembly));
+    insert.bind(2, std::string(title));
+    insert.bind(3, std::string(steps));
+    insert.bind(4, when);
+    insert.exec();
+    id = impl_->sql->getLastInsertRowid();
+    return ok_status();
+  });
+  if (!status) return status.error();
+  return id;
+}
+
+Result<std::vector<PlanRecord>> Database::plans_of(AssemblyId assembly) {
+  return guarded(*impl_, "reading plans", [&]() -> Result<std::vector<PlanRecord>> {
+    std::vector<PlanRecord> out;
+    auto& q = impl_->statement(
+        "SELECT id, title, steps, recorded_at FROM plans WHERE assembly_id = ? ORDER BY id");
+    q.bind(1, static_cast<std::int64_t>(assembly));
+    while (q.executeStep())
+      out.push_back({q.getColumn(0).getInt64(), assembly, q.getColumn(1).getString(),
+                     q.getColumn(2).getString(), q.getColumn(3).getString()});
+    q.reset();
+    return out;
+  });
+}
+
+// ---- sessions ---------------------------------------------------------------------------
+
+Result<SessionId> Database::begin_session(std::string_view title, std::string_view started_at) {
+  if (auto utf8 = detail::check_utf8(title, "the session title"); !utf8) return utf8.error();
+  const std::string when = started_at.empty() ? detail::now_utc() : std::string(started_at);
+  SessionId id = 0;
+  auto status = in_transaction([&]() -> Status {
+    auto& insert = impl_->statement("INSERT INTO sessions (title, started_at) VALUES (?, ?)");
+    insert.bind(1, std::string(title));
+    insert.bind(2, when);
+    insert.exec();
+    id = impl_->sql->getLastInsertRowid();
+    return ok_status();
+  });
+  if (!status) return status.error();
+  return id;
+}
+
+Status Database::append_event(SessionId session, double t, std::string_view event_json) {
+  if (!std::isfinite(t)) return Status::failure("an event time must be a finite number of seconds");
+  const auto parsed = nlohmann::json::parse(event_json, nullptr, false);
+  if (parsed.is_discarded() || !parsed.is_object())
+    return Status::failure("an event must be one JSON object, got: " +
+                           std::string(event_json.substr(0, 80)));
+  const std::string compact = parsed.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return in_transaction([&]() -> Status {
+    auto& exists = impl_->statement("SELECT 1 FROM sessions WHERE id = ?");
+    exists.bind(1, static_cast<std::int64_t>(session));
+    const bool found = exists.executeStep();
+    exists.reset();
+    if (!found) return Status::failure("there is no session #" + std::to_string(session));
+    auto& insert = impl_->statement(
+        "INSERT INTO session_events (session_id, sequence, t, event) VALUES (?1, "
+        "(SELECT coalesce(max(sequence) + 1, 0) FROM session_events WHERE session_id = ?1), ?2, "
+        "?3)");
+    insert.bind(1, static_cast<std::int64_t>(session));
+    insert.bind(2, t);
+    insert.bind(3, compact);
+    insert.exec();
+    return ok_status();
+  });
+}
+
+Result<std::vector<SessionEvent>> Database::session_events(SessionId session) {
+  return guarded(*impl_, "reading a session", [&]() -> Result<std::vector<SessionEvent>> {
+    std::vector<SessionEvent> out;
+    auto& q = impl_->statement(
+        "SELECT sequence, t, event FROM session_events WHERE session_id = ? ORDER BY sequence");
+    q.bind(1, static_cast<std::int64_t>(session));
+    while (q.executeStep())
+      out.push_back(
+          {q.getColumn(0).getInt(), q.getColumn(1).getDouble(), q.getColumn(2).getString()});
+    q.reset();
+    return out;
+  });
+}
+
+Result<std::vector<SessionRecord>> Database::list_sessions() {
+  return guarded(*impl_, "listing sessions", [&]() -> Result<std::vector<SessionRecord>> {
+    std::vector<SessionRecord> out;
+    auto& q = impl_->statement(
+        "SELECT s.id, s.title, s.started_at, (SELECT count(*) FROM session_events e WHERE "
+        "e.session_id = s.id) FROM sessions s ORDER BY s.id");
+    while (q.executeStep())
+      out.push_back({q.getColumn(0).getInt64(), q.getColumn(1).getString(),
+                     q.getColumn(2).getString(), q.getColumn(3).getInt()});
+    q.reset();
+    return out;
+  });
+}
+
+// ---- integrity --------------------------------------------------------------------------
+
+Status Database::check_integrity() {
+  return guarded(*impl_, "checking integrity", [&]() -> Status {
+    SQLite::Statement q(*impl_->sql, "PRAGMA integrity_check");
+    std::string first = q.executeStep() ? q.getColumn(0).getString() : "no answer";
+    if (first == "ok") return ok_status();
+    return Status::failure(impl_->display_name() + " failed the integrity check: " + first);
+  });
+}
+
+}  // namespace werkbank::db
