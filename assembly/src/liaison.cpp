@@ -170,18 +170,42 @@ Result<LiaisonGraph> LiaisonGraph::parse(std::string_view text, std::string_view
   std::vector<std::vector<int>> lines;
   std::vector<int> line_numbers;
   std::map<std::string, int> named;
-  int number = 0;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    std::size_t end = text.find_first_of("\n;", start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view segment = text.substr(start, end - start);
-    start = end + 1;
-    ++number;
-    std::istringstream words{std::string(segment)};
+  // Lines are separated by newlines or ';'. Comment lines ('#' first) are dropped whole.
+  // Errors count newline lines, or ';' segments when the text is one line.
+  const bool one_line = text.find('\n') == std::string_view::npos;
+  std::vector<std::pair<int, std::string>> segments;
+  {
+    int line_number = 0;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string_view::npos) end = text.size();
+      std::string_view line = text.substr(start, end - start);
+      ++line_number;
+      const auto first = line.find_first_not_of(" \t\r");
+      if (first != std::string_view::npos && line[first] != '#') {
+        std::size_t s0 = 0;
+        int segment = 0;
+        while (true) {
+          const std::size_t e = line.find(';', s0);
+          ++segment;
+          segments.push_back(
+              {one_line ? segment : line_number,
+               std::string(line.substr(
+                   s0, e == std::string_view::npos ? std::string_view::npos : e - s0))});
+          if (e == std::string_view::npos) break;
+          s0 = e + 1;
+        }
+      }
+      if (end == text.size()) break;
+      start = end + 1;
+    }
+  }
+  for (const auto& [number, segment] : segments) {
+    std::istringstream words{segment};
     std::vector<std::string> tokens;
     for (std::string w; words >> w;) tokens.push_back(w);
-    if (tokens.empty() || tokens[0].front() == '#') continue;
+    if (tokens.empty()) continue;
     std::vector<int> line;
     for (std::size_t i = 0; i < tokens.size(); ++i) {
       const bool separator_expected = i % 2 == 1;
@@ -213,7 +237,6 @@ Result<LiaisonGraph> LiaisonGraph::parse(std::string_view text, std::string_view
     }
     lines.push_back(std::move(line));
     line_numbers.push_back(number);
-    if (end == text.size()) break;
   }
   if (lines.empty()) {
     return Result<LiaisonGraph>::failure(

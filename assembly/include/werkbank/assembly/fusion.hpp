@@ -33,6 +33,7 @@ struct ProcessLine {
 
 struct ProcessStructure {
   std::vector<ProcessLine> lines;  // lines[0] is the assembly that was built
+  std::string source;              // names the text in error messages
 };
 
 // Parses lines `NAME: e - e - …` ('#' comments and blank lines skipped). Errors:
