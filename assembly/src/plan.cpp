@@ -1,0 +1,230 @@
+#include "werkbank/assembly/plan.hpp"
+
+#include <map>
+#include <sstream>
+
+namespace werkbank::assembly {
+
+std::string_view to_string(StepKind kind) {
+  switch (kind) {
+    case StepKind::pick:
+      return "pick";
+    case StepKind::put:
+      return "put";
+    case StepKind::screw:
+      return "screw";
+    case StepKind::place:
+      return "place";
+    case StepKind::new_part:
+      return "new";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+std::string where(std::string_view source, int line) {
+  return (source.empty() ? "line " + std::to_string(line)
+                         : std::string(source) + ":" + std::to_string(line)) +
+         ": ";
+}
+
+}  // namespace
+
+Result<Plan> parse_plan(std::string_view text, std::string_view source) {
+  Plan plan;
+  std::istringstream in{std::string(text)};
+  int number = 0;
+  for (std::string raw; std::getline(in, raw);) {
+    ++number;
+    const std::string line = trim(raw);
+    if (line.empty()) continue;
+    if (line.front() == '#') {
+      if (plan.steps.empty()) plan.comments.push_back(trim(line.substr(1)));
+      continue;
+    }
+    const auto space = line.find_first_of(" \t");
+    const std::string word = line.substr(0, space);
+    const std::string argument = space == std::string::npos ? "" : trim(line.substr(space));
+    PlanStep step;
+    step.line_number = number;
+    step.argument = argument;
+    if (word == "pick") {
+      step.kind = StepKind::pick;
+    } else if (word == "put") {
+      step.kind = StepKind::put;
+    } else if (word == "screw") {
+      step.kind = StepKind::screw;
+    } else if (word == "place") {
+      step.kind = StepKind::place;
+    } else if (word == "new") {
+      step.kind = StepKind::new_part;
+    } else {
+      return Result<Plan>::failure(where(source, number) + "unknown step \"" + word +
+                                   "\" (steps: pick, put, screw, place, new)");
+    }
+    if ((step.kind == StepKind::pick || step.kind == StepKind::new_part) && argument.empty()) {
+      return Result<Plan>::failure(where(source, number) + word +
+                                   " needs a part or the name of an assembly");
+    }
+    if ((step.kind == StepKind::put || step.kind == StepKind::screw) && !argument.empty()) {
+      return Result<Plan>::failure(where(source, number) + word +
+                                   " takes no argument (it joins what the hands hold), got \"" +
+                                   argument + "\"");
+    }
+    if (step.kind == StepKind::new_part) {
+      if (auto p = parse_part_pattern(argument); !p) {
+        return Result<Plan>::failure(where(source, number) +
+                                     "new needs a part: " + p.error().message);
+      }
+    }
+    plan.steps.push_back(std::move(step));
+  }
+  if (plan.steps.empty()) {
+    return Result<Plan>::failure((source.empty() ? std::string() : std::string(source) + ": ") +
+                                 "the plan has no steps");
+  }
+  return plan;
+}
+
+std::string print_plan(const Plan& plan) {
+  std::string out;
+  for (const auto& c : plan.comments) out += "# " + c + "\n";
+  for (const auto& s : plan.steps) {
+    out += std::string(to_string(s.kind));
+    if (!s.argument.empty()) out += " " + s.argument;
+    out += "\n";
+  }
+  return out;
+}
+
+namespace {
+
+// Fig. 7.6: each subassembly is built (bolt part in one hand, the others put or screwed
+// on with the other hand) and placed back on the table before the larger one is built.
+class PlanWriter {
+ public:
+  Plan plan;
+
+  std::string build(const Assembly& a) {
+    if (a.is_part()) return to_string(a.part());
+    std::vector<std::string> refs;
+    for (const auto& c : a.components()) {
+      if (c.is_part()) {
+        refs.push_back(to_string(c.part()));
+      } else {
+        refs.push_back(build(c));
+        const std::string name = "ASSEMBLY " + std::to_string(++count_);
+        step(StepKind::place, name);
+        plan.comments.push_back(name + " = " + c.notation());
+        refs.back() = name;
+      }
+    }
+    step(StepKind::pick, refs[0]);
+    for (std::size_t i = 1; i < refs.size(); ++i) {
+      step(StepKind::pick, refs[i]);
+      step(a.role(i) == Role::nut ? StepKind::screw : StepKind::put, "");
+    }
+    return {};
+  }
+
+  void step(StepKind kind, std::string argument) {
+    plan.steps.push_back(PlanStep{kind, std::move(argument), 0});
+  }
+
+ private:
+  int count_ = 0;
+};
+
+}  // namespace
+
+Result<Plan> generate_plan(const Assembly& assembly) {
+  PlanWriter w;
+  if (assembly.is_part()) {
+    w.step(StepKind::pick, to_string(assembly.part()));
+    w.step(StepKind::place, "");
+    return w.plan;
+  }
+  w.build(assembly);
+  if (assembly.is_complete()) w.step(StepKind::place, "");
+  w.plan.comments.insert(w.plan.comments.begin(), "builds " + assembly.notation());
+  return w.plan;
+}
+
+Result<std::vector<Assembly>> execute_plan(const Plan& plan, const AssemblyResolver& resolve) {
+  std::optional<Assembly> hands[2];
+  std::map<std::string, Assembly> placed_by_name;
+  std::vector<Assembly> placed;
+  auto fail = [](const PlanStep& s, const std::string& why) {
+    return Result<std::vector<Assembly>>::failure(
+        (s.line_number > 0 ? "line " + std::to_string(s.line_number) + ": " : std::string()) +
+        std::string(to_string(s.kind)) + (s.argument.empty() ? "" : " " + s.argument) + ": " + why);
+  };
+  for (const PlanStep& s : plan.steps) {
+    switch (s.kind) {
+      case StepKind::new_part:
+        break;
+      case StepKind::pick: {
+        int hand = !hands[0] ? 0 : (!hands[1] ? 1 : -1);
+        if (hand < 0) return fail(s, "both hands are full");
+        if (auto it = placed_by_name.find(s.argument); it != placed_by_name.end()) {
+          hands[hand] = it->second;
+          placed_by_name.erase(it);
+          break;
+        }
+        if (resolve) {
+          if (auto a = resolve(s.argument)) {
+            hands[hand] = *a;
+            break;
+          }
+        }
+        auto part = parse_part(s.argument);
+        if (!part) {
+          return fail(s, "no placed assembly has that name, and it is not a part (" +
+                             part.error().message + ")");
+        }
+        auto a = Assembly::of(*part);
+        if (!a) return fail(s, a.error().message);
+        hands[hand] = *a;
+        break;
+      }
+      case StepKind::put:
+      case StepKind::screw: {
+        if (!hands[0] || !hands[1]) return fail(s, "needs something in both hands");
+        auto join = s.kind == StepKind::put ? put : screw;
+        auto a = join(*hands[0], *hands[1]);
+        int bolt_hand = 0;
+        if (!a) {
+          auto b = join(*hands[1], *hands[0]);
+          if (!b) return fail(s, a.error().message);
+          a = std::move(b);
+          bolt_hand = 1;
+        }
+        hands[bolt_hand] = std::move(a).value();
+        hands[1 - bolt_hand].reset();
+        break;
+      }
+      case StepKind::place: {
+        int hand = -1;
+        for (int h : {0, 1}) {
+          if (hands[h] && hand < 0) hand = h;
+        }
+        if (hand < 0) return fail(s, "both hands are empty");
+        if (!s.argument.empty()) placed_by_name.emplace(s.argument, *hands[hand]);
+        placed.push_back(*hands[hand]);
+        hands[hand].reset();
+        break;
+      }
+    }
+  }
+  return placed;
+}
+
+}  // namespace werkbank::assembly
