@@ -1,0 +1,783 @@
+// `werkbank skin run|eval|pixels|fit|locus`: adaptive skin colour segmentation (thesis Ch. 4).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <sstream>
+
+#include "registry.hpp"
+#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/perception/skin_evaluation.hpp"
+#include "werkbank/perception/skin_segmenter.hpp"
+
+namespace werkbank::app {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace werkbank::perception;
+
+constexpr std::uint64_t kSplitSeed = 7;  // the fixed train/test split of the pixel commands
+constexpr double kTrainShare = 0.5;
+
+bool is_image_file(const fs::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  return e == ".jpg" || e == ".jpeg" || e == ".png" || e == ".bmp" || e == ".ppm" || e == ".tif" ||
+         e == ".tiff";
+}
+
+// Frames from an image, an image folder (sorted by name), a video file or a camera index.
+class FrameSource {
+ public:
+  static Result<FrameSource> open(const std::string& input) {
+    FrameSource s;
+    const bool digits =
+        !input.empty() &&
+        std::all_of(input.begin(), input.end(), [](unsigned char c) { return std::isdigit(c); });
+    if (digits && !fs::exists(input)) {
+      s.capture_ = std::make_unique<cv::VideoCapture>(std::stoi(input));
+      if (!s.capture_->isOpened()) return Error{"cannot open camera " + input};
+      s.camera_ = true;
+      return s;
+    }
+    if (fs::is_directory(input)) {
+      for (const auto& e : fs::directory_iterator(input))
+        if (e.is_regular_file() && is_image_file(e.path())) s.files_.push_back(e.path());
+      std::sort(s.files_.begin(), s.files_.end());
+      if (s.files_.empty()) return Error{input + ": no image files (.jpg, .png, ...) in folder"};
+      return s;
+    }
+    if (!fs::exists(input)) return Error{input + ": no such file, folder or camera index"};
+    if (is_image_file(input)) {
+      s.files_.push_back(input);
+      return s;
+    }
+    s.capture_ = std::make_unique<cv::VideoCapture>(input);
+    if (!s.capture_->isOpened())
+      return Error{input + ": not an image and not a video OpenCV reads"};
+    s.fps_ = s.capture_->get(cv::CAP_PROP_FPS);
+    if (!(s.fps_ > 0)) s.fps_ = 25.0;
+    s.total_ = static_cast<int>(s.capture_->get(cv::CAP_PROP_FRAME_COUNT));
+    return s;
+  }
+  // The next frame, its time and name; false at the end.
+  bool next(cv::Mat& frame, double& t, std::string& name) {
+    if (capture_) {
+      if (!capture_->read(frame) || frame.empty()) return false;
+      t = camera_ ? index_ / 25.0 : index_ / fps_;
+      name = "frame" + std::to_string(index_);
+      ++index_;
+      return true;
+    }
+    while (index_ < static_cast<int>(files_.size())) {
+      const fs::path p = files_[index_];
+      frame = cv::imread(p.string(), cv::IMREAD_COLOR);
+      t = index_ / 25.0;
+      name = p.stem().string();
+      ++index_;
+      if (!frame.empty()) return true;
+      std::cerr << "werkbank skin: cannot read image " << p << ", skipped\n";
+    }
+    return false;
+  }
+  int total() const { return capture_ ? (camera_ ? -1 : total_) : static_cast<int>(files_.size()); }
+  double fps() const { return capture_ && !camera_ ? fps_ : 25.0; }
+
+ private:
+  std::vector<fs::path> files_;
+  std::unique_ptr<cv::VideoCapture> capture_;
+  bool camera_ = false;
+  double fps_ = 25.0;
+  int total_ = -1;
+  int index_ = 0;
+};
+
+void progress(int done, int total) {
+  if (total <= 0) return;
+  const int width = 30;
+  const int filled = std::min(width, done * width / std::max(1, total));
+  std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done
+            << "/" << total << std::flush;
+  if (done >= total) std::cerr << "\n";
+}
+
+Result<SkinOptions> load_options(const std::string& file) {
+  return SkinOptions::load_file(file.empty() ? data_file("skin/options.json") : fs::path(file));
+}
+
+Result<SkinModel> load_model(const std::string& file) {
+  return SkinModel::load_file(file.empty() ? data_file("skin/global-model.json") : fs::path(file));
+}
+
+nlohmann::json region_json(const SkinRegion& r) {
+  nlohmann::json poly = nlohmann::json::array();
+  for (const auto& p : r.polygon) poly.push_back({p.x, p.y});
+  auto round3 = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+  return {{"x", round3(r.x)},
+          {"y", round3(r.y)},
+          {"area", r.area},
+          {"box", {r.box.x, r.box.y, r.box.width, r.box.height}},
+          {"compactness", round3(r.compactness)},
+          {"eccentricity", round3(r.eccentricity)},
+          {"moving", r.moving},
+          {"face", r.face},
+          {"polygon", poly}};
+}
+
+cv::Mat overlay(const cv::Mat& bgr, const SkinFrame& f) {
+  cv::Mat out = bgr.clone();
+  cv::Mat tint(bgr.size(), CV_8UC3, cv::Scalar(255, 0, 255));
+  cv::Mat blended;
+  cv::addWeighted(bgr, 0.5, tint, 0.5, 0, blended);
+  blended.copyTo(out, f.mask);
+  for (const auto& r : f.regions) {
+    cv::polylines(out, r.polygon, true, r.face ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 255, 255),
+                  2);
+    cv::circle(out, cv::Point(static_cast<int>(r.x), static_cast<int>(r.y)), 3,
+               cv::Scalar(0, 255, 0), -1);
+  }
+  return out;
+}
+
+// ------------------------------------------------------------------------------------
+// skin run
+
+struct RunArgs {
+  std::string input, init = "face", model, out, options;
+  int max_frames = 0;
+  double wave_seconds = 3.0;
+};
+
+Status initialise(SkinSegmenter& seg, const std::string& init, const std::string& model_file,
+                  const cv::Mat& first, const FaceDetector* detector) {
+  if (init == "global") {
+    auto m = load_model(model_file);
+    if (!m) return m.error();
+    seg.initialise_model(*m);
+    return ok_status();
+  }
+  if (init == "face") {
+    if (detector == nullptr) return Error{"no face detector"};
+    return seg.initialise_face(first, *detector);
+  }
+  if (init.rfind("patch:", 0) == 0) {
+    int x, y, w, h;
+    char tail;
+    if (std::sscanf(init.c_str() + 6, "%d,%d,%d,%d%c", &x, &y, &w, &h, &tail) != 4 || w <= 0 ||
+        h <= 0)
+      return Error{"--init patch:X,Y,W,H needs four integers with W, H > 0, got '" + init + "'"};
+    return seg.initialise_patch(first, cv::Rect(x, y, w, h));
+  }
+  return Error{"--init must be face, patch:X,Y,W,H, wave or global, got '" + init + "'"};
+}
+
+int run_skin(const RunArgs& a) {
+  auto options = load_options(a.options);
+  if (!options) {
+    std::cerr << "werkbank skin run: " << options.error().message << "\n";
+    return 1;
+  }
+  auto created = SkinSegmenter::create(*options);
+  if (!created) {
+    std::cerr << "werkbank skin run: " << created.error().message << "\n";
+    return 1;
+  }
+  auto opened = FrameSource::open(a.input);
+  if (!opened) {
+    std::cerr << "werkbank skin run: " << opened.error().message << "\n";
+    return 1;
+  }
+  SkinSegmenter* seg = &created.value();
+  FrameSource* source = &opened.value();
+  std::unique_ptr<FaceDetector> detector;
+  if (a.init == "face" || options->face_interval > 0) {
+    auto d = FaceDetector::create();
+    if (!d) {
+      std::cerr << "werkbank skin run: " << d.error().message << "\n";
+      return 1;
+    }
+    detector = std::make_unique<FaceDetector>(std::move(d).value());
+    seg->set_face_detector(detector.get());
+  }
+  if (!a.out.empty()) {
+    std::error_code ec;
+    fs::create_directories(a.out, ec);
+    if (ec) {
+      std::cerr << "werkbank skin run: cannot create " << a.out << ": " << ec.message() << "\n";
+      return 1;
+    }
+  }
+  const int total = a.max_frames > 0 && source->total() > 0
+                        ? std::min(a.max_frames, source->total())
+                        : (a.max_frames > 0 ? a.max_frames : source->total());
+  cv::Mat frame;
+  double t = 0;
+  std::string name;
+  int done = 0;
+  std::vector<cv::Mat> wave;
+  while ((a.max_frames <= 0 || done < a.max_frames) && source->next(frame, t, name)) {
+    if (!seg->initialised()) {
+      if (a.init == "wave") {
+        wave.push_back(frame.clone());
+        if (static_cast<double>(wave.size()) < a.wave_seconds * source->fps() &&
+            (source->total() < 0 || static_cast<int>(wave.size()) < source->total())) {
+          ++done;
+          continue;
+        }
+        if (auto s = seg->initialise_wave(wave); !s) {
+          std::cerr << "werkbank skin run: " << s.error().message << "\n";
+          return 1;
+        }
+      } else if (auto s = initialise(*seg, a.init, a.model, frame, detector.get()); !s) {
+        // A face may appear later in a video; a single image has no later frame.
+        if (a.init == "face" && source->total() != 1) {
+          nlohmann::json note;
+          note["t"] = t;
+          note["frame"] = name;
+          note["regions"] = nlohmann::json::array();
+          note["note"] = s.error().message;
+          std::cout << note.dump() << "\n";
+          ++done;
+          if (source->total() > 0) progress(done, total);
+          continue;
+        }
+        std::cerr << "werkbank skin run: " << name << ": " << s.error().message << "\n";
+        return 1;
+      }
+    }
+    const SkinFrame f = seg->process(frame, t);
+    nlohmann::json line;
+    line["t"] = t;
+    line["frame"] = name;
+    line["regions"] = nlohmann::json::array();
+    for (const auto& r : f.regions) line["regions"].push_back(region_json(r));
+    line["training_pixels"] = f.training_pixels;
+    std::cout << line.dump() << "\n";
+    if (!a.out.empty()) {
+      cv::imwrite((fs::path(a.out) / (name + "-overlay.png")).string(), overlay(frame, f));
+      cv::imwrite((fs::path(a.out) / (name + "-label.png")).string(), f.mask);
+    }
+    ++done;
+    if (source->total() > 0) progress(done, total);
+  }
+  if (!seg->initialised()) {
+    std::cerr << "werkbank skin run: the model was never initialised (" << a.init << ")\n";
+    return 1;
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------
+// skin eval
+
+struct EvalArgs {
+  std::string images, masks, init = "face", model, options;
+  int ramp = 0;  // frames of a lighting ramp per image (0 = single photos)
+  int max_images = 0;
+};
+
+cv::Mat load_mask(const fs::path& masks, const std::string& stem, cv::Size size) {
+  for (const char* ext : {".png", ".jpg", ".jpeg", ".bmp"}) {
+    const fs::path p = masks / (stem + ext);
+    if (!fs::exists(p)) continue;
+    cv::Mat m = cv::imread(p.string(), cv::IMREAD_GRAYSCALE);
+    if (m.empty()) continue;
+    if (m.size() != size) cv::resize(m, m, size, 0, 0, cv::INTER_NEAREST);
+    return m;
+  }
+  return {};
+}
+
+// Segments one photo (adaptive: face-initialised; static: the global model).
+struct PhotoResult {
+  MaskScore score;
+  std::string note;
+};
+
+int run_eval(const EvalArgs& a) {
+  auto options = load_options(a.options);
+  if (!options) {
+    std::cerr << "werkbank skin eval: " << options.error().message << "\n";
+    return 1;
+  }
+  if (a.init != "face" && a.init != "global") {
+    std::cerr << "werkbank skin eval: --init must be face or global, got '" << a.init << "'\n";
+    return 2;
+  }
+  auto global = load_model(a.model);
+  if (!global) {
+    std::cerr << "werkbank skin eval: " << global.error().message << "\n";
+    return 1;
+  }
+  std::unique_ptr<FaceDetector> detector;
+  if (a.init == "face") {
+    auto d = FaceDetector::create();
+    if (!d) {
+      std::cerr << "werkbank skin eval: " << d.error().message << "\n";
+      return 1;
+    }
+    detector = std::make_unique<FaceDetector>(std::move(d).value());
+  }
+  std::vector<fs::path> files;
+  if (!fs::is_directory(a.images)) {
+    std::cerr << "werkbank skin eval: " << a.images << " is not a folder\n";
+    return 1;
+  }
+  for (const auto& e : fs::directory_iterator(a.images))
+    if (e.is_regular_file() && is_image_file(e.path())) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  if (a.max_images > 0 && static_cast<int>(files.size()) > a.max_images) files.resize(a.max_images);
+  if (files.empty()) {
+    std::cerr << "werkbank skin eval: no images in " << a.images << "\n";
+    return 1;
+  }
+  double sum_p = 0, sum_r = 0, sum_f = 0, sum_first = 0, sum_last = 0, sum_min = 0;
+  int n = 0, fallbacks = 0;
+  std::cout << std::fixed << std::setprecision(3);
+  if (a.ramp > 0)
+    std::cout << "image  F1(frame 0)  F1(last frame)  min F1  (" << a.init << ", " << a.ramp
+              << "-frame lighting ramp)\n";
+  else
+    std::cout << "image  precision  recall  F1  (" << a.init << ")\n";
+  int done = 0;
+  for (const auto& file : files) {
+    ++done;
+    const cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
+    const cv::Mat truth =
+        image.empty() ? cv::Mat() : load_mask(a.masks, file.stem().string(), image.size());
+    if (image.empty() || truth.empty()) {
+      std::cerr << "\nwerkbank skin eval: " << file.filename().string()
+                << (image.empty() ? ": unreadable image" : ": no mask in " + a.masks)
+                << ", skipped\n";
+      continue;
+    }
+    SkinOptions o = *options;
+    if (a.init == "global") o.adapt = false;
+    auto created = SkinSegmenter::create(o);
+    if (!created) {
+      std::cerr << "werkbank skin eval: " << created.error().message << "\n";
+      return 1;
+    }
+    SkinSegmenter* seg = &created.value();
+    std::string note;
+    if (a.init == "face") {
+      if (auto s = seg->initialise_face(image, *detector); !s) {
+        seg->initialise_model(*global);  // no face: the global model, said so
+        note = "  (no face found: global model)";
+        ++fallbacks;
+      }
+    } else {
+      seg->initialise_model(*global);
+    }
+    if (a.ramp <= 0) {
+      const SkinFrame f = seg->process(image, 0.0);
+      const MaskScore s = score_mask(f.mask, truth);
+      std::cout << file.filename().string() << "  " << s.precision() << "  " << s.recall() << "  "
+                << s.f1() << note << "\n";
+      sum_p += s.precision();
+      sum_r += s.recall();
+      sum_f += s.f1();
+    } else {
+      double first = 0, last = 0, lowest = 1;
+      for (int k = 0; k < a.ramp; ++k) {
+        const double s = a.ramp > 1 ? static_cast<double>(k) / (a.ramp - 1) : 0.0;
+        const SkinFrame f = seg->process(lighting_ramp_frame(image, s), k / 25.0);
+        const double f1 = score_mask(f.mask, truth).f1();
+        if (k == 0) first = f1;
+        last = f1;
+        lowest = std::min(lowest, f1);
+      }
+      std::cout << file.filename().string() << "  " << first << "  " << last << "  " << lowest
+                << note << "\n";
+      sum_first += first;
+      sum_last += last;
+      sum_min += lowest;
+      sum_f += last;
+    }
+    ++n;
+    std::cout.flush();
+    progress(done, static_cast<int>(files.size()));
+  }
+  if (n == 0) {
+    std::cerr << "werkbank skin eval: no image had a mask\n";
+    return 1;
+  }
+  if (a.ramp > 0) {
+    std::cout << "images: " << n << ", without a face: " << fallbacks << "\n";
+    std::cout << "mean F1 frame 0: " << sum_first / n << "\n";
+    std::cout << "mean min F1: " << sum_min / n << "\n";
+    std::cout << "mean F1: " << sum_last / n << "  (last frame)\n";
+    return 0;
+  }
+  std::cout << "images: " << n << ", without a face: " << fallbacks << "\n";
+  std::cout << "mean precision: " << sum_p / n << "\n";
+  std::cout << "mean recall: " << sum_r / n << "\n";
+  std::cout << "mean F1: " << sum_f / n << "\n";
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------
+// skin pixels, fit, locus
+
+Result<std::pair<std::vector<LabelledPixel>, std::vector<LabelledPixel>>> load_split(
+    const std::string& file) {
+  auto pixels = load_uci_pixels(file);
+  if (!pixels) return pixels.error();
+  if (pixels->empty()) return Error{file + ": no pixels"};
+  return split_pixels(*pixels, kTrainShare, kSplitSeed);
+}
+
+std::vector<Chromaticity> skin_chromaticities(const std::vector<LabelledPixel>& pixels) {
+  std::vector<Chromaticity> out;
+  for (const auto& p : pixels)
+    if (p.skin) out.push_back(p.chroma());
+  return out;
+}
+
+ModelTrainOptions train_options(const SkinOptions& o, const std::string& kind, int components) {
+  ModelTrainOptions t = o.model;
+  if (kind == "unimodal") t.kind = ModelKind::unimodal;
+  if (kind == "mixture") t.kind = ModelKind::mixture;
+  if (components > 0) t.mixture_components = components;
+  return t;
+}
+
+struct PixelsArgs {
+  std::string file, locus, model, options;
+};
+
+int run_pixels(const PixelsArgs& a) {
+  auto split = load_split(a.file);
+  if (!split) {
+    std::cerr << "werkbank skin pixels: " << split.error().message << "\n";
+    return 1;
+  }
+  auto options = load_options(a.options);
+  if (!options) {
+    std::cerr << "werkbank skin pixels: " << options.error().message << "\n";
+    return 1;
+  }
+  const auto& [train, test] = *split;
+  auto fitted =
+      SkinLocus::load_file(a.locus.empty() ? data_file("skin/locus-uci.json") : fs::path(a.locus));
+  if (!fitted) {
+    std::cerr << "werkbank skin pixels: " << fitted.error().message << "\n";
+    return 1;
+  }
+  const auto skin = skin_chromaticities(train);
+  std::cout << "pixels: " << train.size() + test.size() << " (" << a.file << "), train half "
+            << train.size() << ", test half " << test.size() << " (seed " << kSplitSeed << ")\n";
+  std::cout << std::left << std::setw(38) << "model (test half)" << std::right << std::setw(9)
+            << "TPR" << std::setw(9) << "FPR" << std::setw(16) << "TPR@FPR<=1%"
+            << "\n";
+  std::cout << std::fixed << std::setprecision(4);
+  auto row = [&](const std::string& name, const std::function<bool(const LabelledPixel&)>& says,
+                 const std::function<double(const LabelledPixel&)>& score) {
+    const PixelRates r = rate_pixels(test, says);
+    std::cout << std::left << std::setw(38) << name << std::right << std::setw(9)
+              << r.true_positive_rate() << std::setw(9) << r.false_positive_rate();
+    if (score) {
+      // The operating point at <= 1 % false positives, threshold chosen on the train half.
+      std::vector<double> neg;
+      for (const auto& p : train)
+        if (!p.skin) neg.push_back(score(p));
+      const double th = threshold_at_false_positive_rate(neg, 0.01);
+      const PixelRates at =
+          rate_pixels(test, [&](const LabelledPixel& p) { return score(p) >= th; });
+      std::cout << std::setw(9) << at.true_positive_rate() << " @" << at.false_positive_rate();
+    } else {
+      std::cout << std::setw(16) << "-";
+    }
+    std::cout << "\n";
+    nlohmann::json j{
+        {"model", name}, {"tpr", r.true_positive_rate()}, {"fpr", r.false_positive_rate()}};
+    std::clog << j.dump() << "\n";
+  };
+  const SkinLocus thesis = SkinLocus::thesis();
+  row(
+      "locus of the thesis (Eq. 4.3-4.9)",
+      [&](const LabelledPixel& p) { return thesis.contains(p.chroma()); }, nullptr);
+  row(
+      "fitted locus (" +
+          fs::path(a.locus.empty() ? "locus-uci.json" : a.locus).filename().string() + ")",
+      [&](const LabelledPixel& p) { return fitted->contains(p.chroma()); }, nullptr);
+  for (const char* kind : {"unimodal", "mixture"}) {
+    auto m = train_skin_model(skin, train_options(*options, kind, 0));
+    if (!m) {
+      std::cerr << "werkbank skin pixels: " << m.error().message << "\n";
+      return 1;
+    }
+    const SkinModel model = *m;
+    const std::string name =
+        std::string(kind == std::string("unimodal") ? "Gaussian" : "mixture M=") +
+        (kind == std::string("unimodal") ? "" : std::to_string(model.components.size()));
+    auto score = [model](const LabelledPixel& p) {
+      const auto c = p.chroma();
+      return model.probability(c.r, c.g);
+    };
+    row(
+        name + ", S_class (Eq. 4.12)",
+        [&](const LabelledPixel& p) { return score(p) >= model.s_class; }, score);
+    row(
+        name + " and fitted locus",
+        [&](const LabelledPixel& p) {
+          return score(p) >= model.s_class && fitted->contains(p.chroma());
+        },
+        nullptr);
+  }
+  if (auto g = load_model(a.model); g) {
+    const SkinModel model = *g;
+    auto score = [model](const LabelledPixel& p) {
+      const auto c = p.chroma();
+      return model.probability(c.r, c.g);
+    };
+    row(
+        "global model file, S_class",
+        [&](const LabelledPixel& p) { return score(p) >= model.s_class; }, score);
+  } else {
+    std::cerr << "werkbank skin pixels: " << g.error().message << " (row skipped)\n";
+  }
+  return 0;
+}
+
+struct FitArgs {
+  std::string file, out, kind = "mixture", options;
+  int components = 0;
+};
+
+int run_fit(const FitArgs& a) {
+  auto split = load_split(a.file);
+  auto options = load_options(a.options);
+  if (!split || !options) {
+    std::cerr << "werkbank skin fit: " << (!split ? split.error().message : options.error().message)
+              << "\n";
+    return 1;
+  }
+  if (a.kind != "mixture" && a.kind != "unimodal") {
+    std::cerr << "werkbank skin fit: --kind must be mixture or unimodal\n";
+    return 2;
+  }
+  const auto skin = skin_chromaticities(split->first);
+  auto m = train_skin_model(skin, train_options(*options, a.kind, a.components));
+  if (!m) {
+    std::cerr << "werkbank skin fit: " << m.error().message << "\n";
+    return 1;
+  }
+  SkinModel model = *m;
+  std::ostringstream about;
+  about << "Global skin model (" << to_string(model.kind) << ", " << model.components.size()
+        << " components, online k-means p. 89, Eq. 4.14/4.15, S_class at "
+        << options->model.classification_fraction * 100
+        << " % (Eq. 4.12)) fitted by 'werkbank skin fit " << fs::path(a.file).filename().string()
+        << "' on the " << skin.size() << " skin pixels of the training half (seed " << kSplitSeed
+        << ") of the UCI Skin Segmentation data set (Bhatt & Dhall, UCI ML Repository, CC BY 4.0): "
+           "numbers only, no pixels.";
+  model.about = about.str();
+  if (!a.out.empty()) {
+    if (auto s = model.save_file(a.out); !s) {
+      std::cerr << "werkbank skin fit: " << s.error().message << "\n";
+      return 1;
+    }
+    std::cerr << "wrote " << a.out << "\n";
+  } else {
+    std::cout << model.to_json_text();
+  }
+  return 0;
+}
+
+struct LocusArgs {
+  std::string fit, out, locus, test;
+  double fraction = 0.95;
+};
+
+int run_locus(const LocusArgs& a) {
+  if (!a.fit.empty()) {
+    auto split = load_split(a.fit);
+    if (!split) {
+      std::cerr << "werkbank skin locus: " << split.error().message << "\n";
+      return 1;
+    }
+    const auto skin = skin_chromaticities(split->first);
+    LocusFitOptions o;
+    o.fraction = a.fraction;
+    auto fit = fit_skin_locus(skin, o);
+    if (!fit) {
+      std::cerr << "werkbank skin locus: " << fit.error().message << "\n";
+      return 1;
+    }
+    std::ostringstream about;
+    about << "Skin locus fitted by 'werkbank skin locus --fit "
+          << fs::path(a.fit).filename().string() << " --fraction " << a.fraction
+          << "' (thesis p. 78-80): two quadratics enclosing " << std::fixed << std::setprecision(4)
+          << fit->enclosed << " of the " << skin.size()
+          << " skin pixels of the training half (seed " << kSplitSeed
+          << ") of the UCI Skin Segmentation data set (CC BY 4.0); white box of Eq. 4.8.";
+    SkinLocus locus(fit->locus.upper(), fit->locus.lower(), fit->locus.white(), about.str());
+    std::cout << "enclosed: " << fit->enclosed << " of " << skin.size() << " skin pixels (tail "
+              << fit->tail << ")\n";
+    if (!a.out.empty()) {
+      if (auto s = locus.save_file(a.out); !s) {
+        std::cerr << "werkbank skin locus: " << s.error().message << "\n";
+        return 1;
+      }
+      std::cout << "wrote " << a.out << "\n";
+    } else {
+      std::cout << locus.to_json_text();
+    }
+    return 0;
+  }
+  auto locus = a.locus == "thesis"
+                   ? Result<SkinLocus>(SkinLocus::thesis())
+                   : SkinLocus::load_file(a.locus.empty() ? data_file("skin/locus-uci.json")
+                                                          : fs::path(a.locus));
+  if (!locus) {
+    std::cerr << "werkbank skin locus: " << locus.error().message << "\n";
+    return 1;
+  }
+  const auto& u = locus->upper();
+  const auto& d = locus->lower();
+  std::cout << std::setprecision(4) << "F_u(r) = " << u.a << " r^2 + " << u.b << " r + " << u.c
+            << "\nF_d(r) = " << d.a << " r^2 + " << d.b << " r + " << d.c << "\ncurves meet at r =";
+  for (double r : locus->crossings()) std::cout << " " << r;
+  std::cout << "\n";
+  if (!a.test.empty()) {
+    auto pixels = load_uci_pixels(a.test);
+    if (!pixels) {
+      std::cerr << "werkbank skin locus: " << pixels.error().message << "\n";
+      return 1;
+    }
+    const PixelRates r =
+        rate_pixels(*pixels, [&](const LabelledPixel& p) { return locus->contains(p.chroma()); });
+    std::cout << "skin inside: " << r.true_positive_rate()
+              << ", non-skin inside: " << r.false_positive_rate() << " (" << pixels->size()
+              << " pixels)\n";
+  }
+  return 0;
+}
+
+void setup(CLI::App& root, Invocation& invocation) {
+  auto* skin = root.add_subcommand("skin", "Adaptive skin colour segmentation (thesis Ch. 4)");
+  skin->require_subcommand(1);
+
+  auto* run = skin->add_subcommand("run", "Segment an image, image folder, video or camera");
+  auto ra = std::make_shared<RunArgs>();
+  run->add_option("INPUT", ra->input, "Image, folder of images, video file or camera index")
+      ->required();
+  run->add_option("--init", ra->init, "face | patch:X,Y,W,H | wave | global (default face)");
+  run->add_option("--model", ra->model,
+                  "Model file for --init global (default data/skin/global-model.json)");
+  run->add_option("--out", ra->out, "Folder for overlay and label images");
+  run->add_option("--options", ra->options, "Options file (default data/skin/options.json)");
+  run->add_option("--max-frames", ra->max_frames, "Stop after N frames");
+  run->add_option("--wave-seconds", ra->wave_seconds, "Length of the waving-hands initialisation");
+  on_run(run, invocation, [ra] { return run_skin(*ra); });
+
+  auto* eval = skin->add_subcommand("eval", "Precision, recall, F1 against ground-truth masks");
+  auto ea = std::make_shared<EvalArgs>();
+  eval->add_option("--images", ea->images, "Folder of photos")->required();
+  eval->add_option("--masks", ea->masks, "Folder of masks of the same base names")->required();
+  eval->add_option("--init", ea->init, "face (adaptive) or global (static model)");
+  eval->add_option("--model", ea->model, "Global model (default data/skin/global-model.json)");
+  eval->add_option("--options", ea->options, "Options file (default data/skin/options.json)");
+  eval->add_option("--ramp", ea->ramp, "Frames of a lighting ramp made from every photo (0 = off)");
+  eval->add_option("--max-images", ea->max_images, "Only the first N photos");
+  on_run(eval, invocation, [ea] { return run_eval(*ea); });
+
+  auto* pixels = skin->add_subcommand("pixels", "Pixel models on a UCI-format file (B G R label)");
+  auto pa = std::make_shared<PixelsArgs>();
+  pixels->add_option("FILE", pa->file, "UCI-format pixel file")->required();
+  pixels->add_option("--locus", pa->locus, "Fitted locus (default data/skin/locus-uci.json)");
+  pixels->add_option("--model", pa->model, "Global model (default data/skin/global-model.json)");
+  pixels->add_option("--options", pa->options, "Options file (default data/skin/options.json)");
+  on_run(pixels, invocation, [pa] { return run_pixels(*pa); });
+
+  auto* fit = skin->add_subcommand("fit", "Fit a global skin model on UCI-format pixels");
+  auto fa = std::make_shared<FitArgs>();
+  fit->add_option("FILE", fa->file, "UCI-format pixel file (the training half is used)")
+      ->required();
+  fit->add_option("--out", fa->out, "Model file to write (default: stdout)");
+  fit->add_option("--kind", fa->kind, "mixture or unimodal");
+  fit->add_option("--components", fa->components, "M (default from the options file)");
+  fit->add_option("--options", fa->options, "Options file (default data/skin/options.json)");
+  on_run(fit, invocation, [fa] { return run_fit(*fa); });
+
+  auto* locus = skin->add_subcommand("locus", "Show, test or fit a skin locus");
+  auto la = std::make_shared<LocusArgs>();
+  locus->add_option("--fit", la->fit, "Fit a locus to the skin pixels of this UCI-format file");
+  locus->add_option("--fraction", la->fraction, "Share of skin pixels to enclose (default 0.95)");
+  locus->add_option("--out", la->out, "Locus file to write");
+  locus->add_option("--locus", la->locus, "Locus file to show (or 'thesis')");
+  locus->add_option("--test", la->test, "UCI-format file: share of skin/non-skin inside");
+  on_run(locus, invocation, [la] { return run_locus(*la); });
+}
+
+// ------------------------------------------------------------------------------------
+// demo
+
+int demo_skin(DemoContext& context) {
+  auto& out = context.out;
+  auto options = load_options("");
+  if (!options) {
+    out << "skin options: " << options.error().message << "\n";
+    return 1;
+  }
+  auto created = SkinSegmenter::create(*options);
+  if (!created) {
+    out << created.error().message << "\n";
+    return 1;
+  }
+  SkinSegmenter* seg = &created.value();
+  const fs::path photo = shared_data_directory() / "images" / "messi5.jpg";
+  cv::Mat image = fs::exists(photo) ? cv::imread(photo.string()) : cv::Mat();
+  std::string what;
+  cv::Rect face;
+  if (!image.empty()) {
+    auto detector = FaceDetector::create();
+    if (detector) {
+      const auto faces = detector->detect(image);
+      if (!faces.empty()) face = faces.front();
+    }
+    what = photo.string();
+  }
+  if (image.empty() || face.area() == 0) {
+    // A generated frame: a skin-coloured face ellipse and two hands on a wooden-grey table.
+    image = cv::Mat(240, 320, CV_8UC3, cv::Scalar(90, 110, 120));
+    cv::ellipse(image, {160, 80}, {30, 40}, 0, 0, 360, cv::Scalar(120, 150, 205), -1);
+    cv::circle(image, {80, 190}, 22, cv::Scalar(115, 145, 200), -1);
+    cv::circle(image, {240, 185}, 22, cv::Scalar(118, 148, 204), -1);
+    face = cv::Rect(130, 40, 60, 80);
+    what = "a generated frame (../shared/data/images/messi5.jpg not found)";
+  }
+  if (auto s = seg->initialise_face(image, face); !s) {
+    out << s.error().message << "\n";
+    return 1;
+  }
+  const SkinFrame f = seg->process(image, 0.0);
+  out << "Skin colour segmentation of " << what << " (" << image.cols << "x" << image.rows
+      << "), initialised from the face at " << face.x << "," << face.y << " " << face.width << "x"
+      << face.height << " (p. 83):\n";
+  out << "model: " << to_string(seg->model().kind) << " with " << seg->model().components.size()
+      << " components, S_class = " << std::setprecision(4) << seg->model().s_class << "\n";
+  out << "regions (area >= " << options->min_region_area << " px):\n";
+  for (const auto& r : f.regions)
+    out << "  area " << r.area << " at (" << std::fixed << std::setprecision(1) << r.x << ", "
+        << r.y << "), box " << r.box.width << "x" << r.box.height << ", compactness "
+        << std::setprecision(2) << r.compactness << ", eccentricity " << r.eccentricity
+        << (r.face ? ", face" : "") << "\n";
+  out.unsetf(std::ios::fixed);
+  context.facts["skin.regions"] = std::to_string(f.regions.size());
+  return 0;
+}
+
+const CommandRegistration registration{60, &setup};
+const DemoRegistration demo{60, "Skin colour segmentation", &demo_skin};
+
+}  // namespace
+}  // namespace werkbank::app

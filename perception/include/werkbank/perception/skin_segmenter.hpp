@@ -1,0 +1,182 @@
+#pragma once
+// Adaptive skin colour segmentation (thesis Fig. 4.4, p. 72-90).
+//
+//   auto options = SkinOptions::load_file(data_file("skin/options.json"));
+//   auto seg = SkinSegmenter::create(*options);
+//   seg->initialise_face(first_frame, detector);          // p. 83, initialisation 3
+//   for (frame, t : video) {
+//     SkinFrame out = seg->process(frame, t);               // regions, label image
+//   }
+//
+// Per frame: r-g chromaticity (Eq. 4.1) and the skin probability (Eq. 4.2, 4.10/4.11)
+// through a lookup table over quantised chromaticity, the classification threshold S_class
+// (Eq. 4.12), a 5x5 median, connected components and region features (p. 85); then the
+// model update (p. 87-89) from update regions (moving regions stretched to twice their
+// area, face ellipses), skin-locus filtering (Eq. 4.9), the training threshold S_train
+// (Eq. 4.13) and Eq. 4.14/4.15 (unimodal) or online k-means (mixture).
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "werkbank/assembly/result.hpp"
+#include "werkbank/perception/skin_colour.hpp"
+#include "werkbank/perception/skin_model.hpp"
+
+namespace werkbank::perception {
+
+// Every option of the segmenter; defaults here are the ones in data/skin/options.json.
+struct SkinOptions {
+  // Locus file for skin-locus filtering, relative to data/ unless absolute.
+  std::string locus_file = "skin/locus-uci.json";
+  ModelTrainOptions model;          // kind, M, 98.5 % (Eq. 4.12), S_train, variance clamps
+  int median_size = 5;              // p. 85: median of size 5x5 (odd, >= 1; 1 = none)
+  int min_region_area = 50;         // smaller connected components are not regions (pixels)
+  int min_intensity = 30;           // R+G+B below this is too dark for chromaticity: non-skin
+  bool adapt = true;                // update the model every frame (p. 87); false = static
+  double update_area_factor = 2.0;  // p. 87: moving regions stretched to twice their area
+  double motion_threshold = 1.5;    // centre-of-mass motion (pixels/frame) of a moving region
+  int min_training_pixels = 100;    // fewer pixels after filtering: the model stays as it is
+  int max_training_pixels = 4000;   // the training set is thinned evenly to at most this
+  double face_ellipse_scale = 0.5;  // face ellipse semi-axes = scale * detected box size
+  int face_interval = 0;            // run the face detector every N frames (0 = never)
+  int roi_margin = -1;              // p. 89: ROI segmentation, bounding boxes enlarged by this
+                                    // many pixels; -1 = classify the whole frame
+  int wave_difference = 25;         // waving-hand init: |I_t - I_{t-1}| summed over B,G,R
+  std::string about;
+
+  Status validate() const;
+  static Result<SkinOptions> load_file(const std::filesystem::path& path);
+  static Result<SkinOptions> from_json_text(const std::string& text, const std::string& where);
+};
+
+// A connected skin-coloured region and its features (p. 85).
+struct SkinRegion {
+  int area = 0;                    // pixels
+  double x = 0.0, y = 0.0;         // centre of mass
+  cv::Rect box;                    // bounding box
+  std::vector<cv::Point> polygon;  // outer contour, simplified
+  double compactness = 0.0;        // 4 pi area / perimeter^2 (1 for a disc)
+  double eccentricity = 0.0;       // of the second-moment ellipse, 0 = circle .. 1 = line
+  double orientation = 0.0;        // major axis angle (radians, image coordinates)
+  bool moving = false;             // centre of mass moved > motion_threshold since last frame
+  bool face = false;               // overlaps a detected face
+};
+
+struct SkinFrame {
+  double t = 0.0;
+  std::vector<SkinRegion> regions;
+  cv::Mat mask;             // CV_8U, 255 = skin after the median
+  int training_pixels = 0;  // pixels the model was updated with this frame (0 = no update)
+};
+
+// A 256 x 256 lookup table over quantised chromaticity (r, g in steps of 1/255): the label
+// (p >= S_class, Eq. 4.12) of every chromaticity bin, and the index computation from B, G, R
+// with a reciprocal table (no division, no exp per pixel).
+class ChromaticityLut {
+ public:
+  static constexpr int bins = 256;
+  void build(const SkinModel& model, int min_intensity);
+  // Classifies a CV_8UC3 BGR image (or ROI) into a CV_8U mask (255 = skin).
+  void classify(const cv::Mat& bgr, cv::Mat& mask) const;
+  std::uint8_t label(int r_bin, int g_bin) const { return labels_[r_bin * bins + g_bin]; }
+  int entries_evaluated() const { return evaluated_; }
+
+ private:
+  std::vector<std::uint8_t> labels_ = std::vector<std::uint8_t>(bins * bins, 0);
+  std::vector<std::uint32_t> reciprocal_ = std::vector<std::uint32_t>(766, 0);
+  int evaluated_ = 0;
+};
+
+// An update region: a filled polygon (moving region stretched to twice its area) or a
+// face ellipse.
+struct UpdateRegion {
+  std::vector<cv::Point> polygon;
+  bool face = false;
+};
+
+// Scales `polygon` about `centre` by sqrt(factor): the area grows by `factor` (p. 87).
+std::vector<cv::Point> stretch_polygon(const std::vector<cv::Point>& polygon, cv::Point2d centre,
+                                       double factor);
+// The face ellipse (p. 83) for a detected face box, as a polygon.
+std::vector<cv::Point> face_ellipse(const cv::Rect& face, double scale);
+
+// Median (p. 85), connected components and region features of a binary mask.
+std::vector<SkinRegion> extract_regions(const cv::Mat& mask, int min_area);
+
+// Chromaticities of the pixels of `bgr` under `region_mask` (!= 0) that lie in the locus
+// (Eq. 4.9) and are not darker than min_intensity; thinned evenly to `max_pixels`.
+std::vector<Chromaticity> skin_like_pixels(const cv::Mat& bgr, const cv::Mat& region_mask,
+                                           const SkinLocus& locus, int min_intensity,
+                                           int max_pixels);
+
+// Finds frontal faces with OpenCV's Haar cascade (Debian's opencv-data); the thesis used
+// eigenfaces (p. 82). Movable, not copyable.
+class FaceDetector {
+ public:
+  static Result<FaceDetector> create(const std::filesystem::path& cascade = default_cascade());
+  static std::filesystem::path default_cascade();
+  ~FaceDetector();
+  FaceDetector(FaceDetector&&) noexcept;
+  FaceDetector& operator=(FaceDetector&&) noexcept;
+  // Faces in a BGR image, largest first. min_size: smallest face side in pixels; images
+  // larger than max_side are searched downscaled (0 = never).
+  std::vector<cv::Rect> detect(const cv::Mat& bgr, int min_size = 24, int max_side = 640) const;
+
+ private:
+  FaceDetector();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+class SkinSegmenter {
+ public:
+  static Result<SkinSegmenter> create(const SkinOptions& options);
+  static Result<SkinSegmenter> create(const SkinOptions& options, const SkinLocus& locus);
+
+  // Initialisation (p. 82-84). Each fails when too few skin-like pixels are found.
+  // 1. A fixed patch: the pixels of `patch` inside the locus.
+  Status initialise_patch(const cv::Mat& bgr, const cv::Rect& patch);
+  // 2. Waving hands: frames with motion (difference of consecutive frames > wave_difference)
+  //    over a few seconds; the moving pixels inside the locus.
+  Status initialise_wave(const std::vector<cv::Mat>& frames);
+  // 3. A detected face: the pixels in the face ellipse inside the locus. Also remembers the
+  //    face as an update region for the first frame.
+  Status initialise_face(const cv::Mat& bgr, const FaceDetector& detector);
+  Status initialise_face(const cv::Mat& bgr, const cv::Rect& face);
+  Status initialise_faces(const cv::Mat& bgr, const std::vector<cv::Rect>& faces);
+  // 4. A global model fitted offline on labelled pixels (data/skin/global-model.json).
+  void initialise_model(const SkinModel& model);
+
+  // Segments one frame at time t and (when adapt) updates the model for the next frame.
+  // `faces`: face boxes found in this frame by the caller (optional); with face_interval > 0
+  // and a detector given to set_face_detector(), the segmenter looks for faces itself.
+  SkinFrame process(const cv::Mat& bgr, double t, const std::vector<cv::Rect>& faces = {});
+
+  void set_face_detector(const FaceDetector* detector) { detector_ = detector; }
+  const SkinModel& model() const { return model_; }
+  const SkinLocus& locus() const { return locus_; }
+  const SkinOptions& options() const { return options_; }
+  bool initialised() const { return !model_.empty(); }
+
+ private:
+  SkinSegmenter(const SkinOptions& options, const SkinLocus& locus);
+  Status train_from(const std::vector<Chromaticity>& pixels, const char* how);
+  void update(const cv::Mat& bgr, const std::vector<UpdateRegion>& regions, SkinFrame& out);
+  void set_model(SkinModel model);
+
+  SkinOptions options_;
+  SkinLocus locus_;
+  SkinModel model_;
+  ChromaticityLut lut_;
+  const FaceDetector* detector_ = nullptr;
+  std::vector<SkinRegion> previous_;
+  std::vector<cv::Rect> faces_;  // last faces seen (kept until a detection replaces them)
+  long frame_index_ = 0;
+  cv::Mat mask_, region_mask_;
+};
+
+}  // namespace werkbank::perception
