@@ -1,0 +1,91 @@
+#pragma once
+// The words of werkbank's controlled but forgiving English (thesis p. 42, 133-136): verb and
+// noun synonyms, colours, numbers and function words from data/dialog/lexicon.json, plus the
+// colours and type words of the part catalogue (data/parts.json). It also finds the closest
+// known word for a word it does not know (Levenshtein distance), so the dialog can say
+// "I don't know the word 'sprocket'. Did you mean 'socket'?".
+//
+//   auto lexicon = Lexicon::load_file(data_file("dialog/lexicon.json"), Catalogue::standard());
+//   lexicon->verb({"pick", "up"});       // {"take", 2}: the longest phrase that matches
+//   lexicon->closest_word("sprocket");   // "socket"
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "werkbank/assembly/catalogue.hpp"
+#include "werkbank/assembly/result.hpp"
+
+namespace werkbank::dialog {
+
+// The dialog's tunable numbers, from the "options" object of lexicon.json.
+struct DialogOptions {
+  double near_distance = 150;           // "next to" / "near": at most this far apart (table units)
+  int suggestion_distance = 2;          // an unknown word's closest word must be at most this far
+  std::size_t max_input_length = 2000;  // longer lines are refused as a whole
+  // "dialog.near_distance must be > 0, got -1", or ok.
+  Status validate() const;
+};
+
+// A phrase that matched at the start of a token sequence: what it means and how many
+// tokens it took.
+struct PhraseMatch {
+  std::string meaning;  // "take", "bar3", "bolt", "red", …
+  std::size_t length = 0;
+};
+
+// Levenshtein distance between two words (insertions, deletions, substitutions cost 1).
+int edit_distance(std::string_view a, std::string_view b);
+
+class Lexicon {
+ public:
+  static Result<Lexicon> parse(std::string_view json_text, std::string_view source,
+                               const assembly::Catalogue& catalogue);
+  static Result<Lexicon> load_file(const std::filesystem::path& path,
+                                   const assembly::Catalogue& catalogue);
+  // data_file("dialog/lexicon.json") with the standard catalogue, loaded once; aborts with
+  // the message when the shipped file is broken.
+  static const Lexicon& standard();
+
+  // The longest verb / noun / colour phrase at the start of `tokens`, if any.
+  std::optional<PhraseMatch> verb(const std::vector<std::string>& tokens, std::size_t at) const;
+  std::optional<PhraseMatch> noun(const std::vector<std::string>& tokens, std::size_t at) const;
+  std::optional<PhraseMatch> colour(const std::vector<std::string>& tokens, std::size_t at) const;
+  // "three" -> 3, "3" -> 3; nullopt for anything else.
+  std::optional<int> number(std::string_view token) const;
+
+  // Whether the dialog knows this single word (any phrase contains it, or it is a
+  // function word, a number or a catalogue word).
+  bool knows(std::string_view word) const;
+  // The known word nearest to `word` within options().suggestion_distance, or "" when
+  // there is none. Ties go to the alphabetically first word.
+  std::string closest_word(std::string_view word) const;
+
+  // Catalogue types a noun meaning stands for: "bolt" -> {round-bolt, hexagon-bolt},
+  // "bar3" -> {bar3}; empty for "assembly", "part", "one".
+  std::vector<std::string> types_of(std::string_view noun_meaning) const;
+
+  const DialogOptions& options() const { return options_; }
+  const assembly::Catalogue& catalogue() const { return *catalogue_; }
+
+ private:
+  using PhraseTable = std::map<std::vector<std::string>, std::string>;
+  static std::optional<PhraseMatch> longest(const PhraseTable& table,
+                                            const std::vector<std::string>& tokens, std::size_t at);
+
+  const assembly::Catalogue* catalogue_ = nullptr;
+  DialogOptions options_;
+  PhraseTable verbs_, nouns_, colours_;
+  std::map<std::string, int, std::less<>> numbers_;
+  std::set<std::string, std::less<>> words_;
+};
+
+// Splits a phrase into its words the way the tokenizer does ("three-hole bar" ->
+// {"three", "hole", "bar"}).
+std::vector<std::string> phrase_words(std::string_view phrase);
+
+}  // namespace werkbank::dialog

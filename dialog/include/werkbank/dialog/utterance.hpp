@@ -1,0 +1,104 @@
+#pragma once
+// The semantic form of one utterance and the parser that produces it.
+//
+// The parser reads a controlled but forgiving English (thesis p. 42, 133-136): any case and
+// punctuation, articles or none, the synonyms of the lexicon, colours, hole counts, bolt
+// heads, pronouns (it, this, that, the other one), hands ("the one in my left hand", "what I
+// am holding"), spatial relations in table coordinates and superlatives. It knows nothing
+// about the scene: "take the red bolt" becomes {intent take, object {types round-bolt,
+// hexagon-bolt; colour red}}, and the resolver decides which part that is.
+//
+//   Utterance u = parse_utterance("Put the bar on the red bolt!", Lexicon::standard(), names);
+//   u.intent == Intent::put; u.object->types == {"bar3","bar5","bar7"}; u.target->colour == "red"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "werkbank/dialog/lexicon.hpp"
+#include "werkbank/reasoning/events.hpp"
+
+namespace werkbank::dialog {
+
+using reasoning::Hand;  // left / right, as in the two-hand model
+
+// Relations in table coordinates: x to the person's right, y away from the person.
+enum class Relation { none, left_of, right_of, in_front_of, behind, next_to };
+enum class Extreme { none, leftmost, rightmost, nearest, farthest, middle };
+enum class Pronoun { none, it, this_one, other };
+
+// A description of one thing (or, for "how many", of a kind of thing).
+struct NounPhrase {
+  std::vector<std::string> types;  // catalogue types allowed; empty: any
+  bool assembly_only = false;      // "the assembly"
+  bool part_only = false;          // a catalogue noun was used ("bolt"): no assemblies
+  std::string colour;              // catalogue colour, or ""
+  int holes = 0;                   // "three-hole", "with 5 holes"; 0: not said
+  std::string head;                // "round" / "hexagon" for bolts, or ""
+  std::optional<Hand> hand;        // "in my left hand"
+  bool held = false;               // "what I am holding", "in my hands"
+  bool on_table = false;           // "on the table"
+  Extreme extreme = Extreme::none;
+  Relation relation = Relation::none;
+  std::shared_ptr<NounPhrase> landmark;  // the thing the relation is to
+  Pronoun pronoun = Pronoun::none;
+  std::string name;  // a named assembly ("the airplane")
+  bool plural = false;
+  std::string noun;  // the head noun as typed ("bolt", "slat"), "" when there was none
+  std::string text;  // the words as typed, for replies
+  // Whether anything but the head noun "one" was said ("the red one": yes).
+  bool has_attributes() const;
+};
+
+enum class Intent {
+  take,
+  put,
+  screw,
+  place,
+  connect,  // instructions
+  ask_hand,
+  ask_table,
+  ask_count,
+  ask_where,
+  ask_made_of,
+  ask_complete,  // questions
+  ask_fits,
+  ask_next,
+  ask_match,
+  name,      // "this is the airplane", "call X the wing"
+  build,     // "let's build the airplane"
+  fragment,  // a bare noun phrase: the answer to a clarification question
+  greeting,
+  thanks,
+  empty,         // nothing but spaces or punctuation
+  unknown_word,  // a word the lexicon does not know
+  not_understood
+};
+std::string_view to_string(Intent intent);
+
+struct Utterance {
+  Intent intent = Intent::not_understood;
+  std::optional<NounPhrase> object;  // take X, put X on …, where is X, name X …
+  std::optional<NounPhrase> target;  // … on Y
+  std::optional<Hand> hand;  // the hand of "take X with my left hand", "what is in my left hand"
+  bool into = false;         // "screw X into Y": Y is the nut part
+  std::string name;          // naming, build, match
+  std::string word;          // unknown_word: the word; not_understood: what was left
+  std::string suggestion;    // unknown_word: the closest known word, or ""
+};
+
+// Lower case words; punctuation dropped, hyphens split, contractions expanded ("what's" ->
+// "what is"); a quoted span ("…" or '…' after call/name/is) stays one token with its
+// original spelling, prefixed by '"'. An unbalanced quote runs to the end of the line.
+std::vector<std::string> tokenize(std::string_view text);
+
+// Names of stored assemblies the parser should recognise in noun phrases ("take the
+// airplane"); compared case-insensitively word by word.
+using KnownNames = std::vector<std::string>;
+
+Utterance parse_utterance(std::string_view text, const Lexicon& lexicon,
+                          const KnownNames& names = {});
+
+}  // namespace werkbank::dialog
