@@ -1,0 +1,37 @@
+#pragma once
+// The $1 unistroke recogniser (Wobbrock, Wilson & Li, UIST 2007), the baseline against which
+// the Condensation recogniser is measured on real trajectories: resample to 64 points, rotate
+// by the indicative angle, scale to a 250 square, translate to the origin, and take the
+// template with the smallest path distance under a golden-section search over ±45°.
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace werkbank::perception {
+
+using Point2 = std::array<double, 2>;
+
+class DollarRecognizer {
+ public:
+  static constexpr int kPoints = 64;
+  static constexpr double kSquare = 250.0;
+
+  void add_template(const std::string& label, const std::vector<Point2>& stroke);
+  // Best template label and its score 1 - d / (½ √(2·250²)); empty label without templates.
+  std::pair<std::string, double> recognize(const std::vector<Point2>& stroke) const;
+  size_t size() const { return templates_.size(); }
+
+  static std::vector<Point2> resample(const std::vector<Point2>& stroke, int n);
+  static std::vector<Point2> normalise(const std::vector<Point2>& stroke);
+  static double path_length(const std::vector<Point2>& stroke);
+
+ private:
+  struct Template {
+    std::string label;
+    std::vector<Point2> points;
+  };
+  std::vector<Template> templates_;
+};
+
+}  // namespace werkbank::perception

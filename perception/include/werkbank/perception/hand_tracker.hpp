@@ -1,0 +1,104 @@
+#pragma once
+// Kalman tracking of skin-coloured regions and hand selection (thesis p. 97-100, Fig. 5.2).
+// Every region's centre of mass is tracked by a constant-acceleration Kalman filter; each
+// filter takes the region nearest its prediction within a gate; untracked regions start new
+// filters anywhere; filters end after `max_misses` frames without a region. Two filters on
+// one region (hands together, a hand at the face) split it by the perpendicular bisector of
+// their previous centres and are updated with their "imaginary" centres. The two hands are
+// the two tracks with the longest lifetime and the largest distance from their start point;
+// a track whose own (unmerged) region was a detected face is not a hand.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "werkbank/assembly/result.hpp"
+
+namespace werkbank::perception {
+
+// The tracker's own input: one segmented region (independent of the skin segmentation's type).
+struct TrackerRegion {
+  double cx = 0, cy = 0;  // centre of mass
+  double area = 0;
+  int x = 0, y = 0, width = 0, height = 0;  // bounding box
+  bool is_face = false;
+  // The region's pixels (x, y), used to split merged regions; when empty the bounding box
+  // stands in for them.
+  std::vector<std::pair<int, int>> pixels;
+};
+
+struct TrackerOptions {
+  double gate = 30.0;              // pixels: the farthest a region may be from a prediction
+  int max_misses = 5;              // frames without a region before a filter ends
+  double process_noise = 0.5;      // σ of the jerk driving the constant-acceleration model
+  double measurement_noise = 1.0;  // σ of a measured centre, pixels
+  Status validate() const;
+};
+
+// Constant-acceleration Kalman filter of one point: state (x, y, vx, vy, ax, ay), dt = 1 frame.
+class KalmanTracker {
+ public:
+  KalmanTracker(double x, double y, double process_noise, double measurement_noise);
+  void predict();
+  void update(double x, double y);
+  std::array<double, 2> position() const { return {state_[0], state_[1]}; }
+  std::array<double, 2> velocity() const { return {state_[2], state_[3]}; }
+  std::array<double, 2> acceleration() const { return {state_[4], state_[5]}; }
+  double position_variance() const { return cov_[0]; }
+
+ private:
+  // Each axis is an independent 3-state filter (position, velocity, acceleration).
+  std::array<double, 6> state_{};
+  std::array<double, 18> cov_{};  // two 3x3 covariances, row-major (x axis, then y axis)
+  double q_, r_;
+};
+
+struct Track {
+  int id = 0;
+  int born = 0;      // frame
+  int lifetime = 0;  // frames with a region
+  int misses = 0;
+  bool merged = false;  // shares its region with another filter this frame
+  bool face = false;
+  double start_x = 0, start_y = 0;
+  double max_distance = 0;  // from the start point
+  double x = 0, y = 0;      // filtered position
+  KalmanTracker filter;
+};
+
+struct HandState {
+  bool valid = false;
+  int track = -1;
+  double x = 0, y = 0;
+};
+struct HandsFrame {
+  int frame = 0;
+  HandState left, right;  // left: the hand at smaller image x when first selected
+};
+
+class HandTracker {
+ public:
+  explicit HandTracker(TrackerOptions options = {});
+  // One frame of regions; returns the two hands after it.
+  HandsFrame step(const std::vector<TrackerRegion>& regions);
+  const std::vector<Track>& tracks() const { return tracks_; }
+  int frame() const { return frame_; }
+
+  // Fig. 5.2: splits `pixels` by the perpendicular bisector of a and b; returns the centres
+  // of mass of the a-side and the b-side (a centre is nullopt when its side is empty).
+  static std::pair<std::optional<std::array<double, 2>>, std::optional<std::array<double, 2>>>
+  split_by_bisector(const std::vector<std::pair<int, int>>& pixels, std::array<double, 2> a,
+                    std::array<double, 2> b);
+
+ private:
+  void select_hands();
+  TrackerOptions options_;
+  std::vector<Track> tracks_;
+  int next_id_ = 1;
+  int frame_ = 0;
+  int left_id_ = -1, right_id_ = -1;
+};
+
+}  // namespace werkbank::perception

@@ -1,0 +1,242 @@
+// Kalman tracking of skin regions, merged-region split and hand selection (thesis p. 97-100).
+#include "werkbank/perception/hand_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace werkbank::perception {
+
+Status TrackerOptions::validate() const {
+  if (!(gate > 0)) return Status::failure("tracker options: gate must be > 0 pixels");
+  if (max_misses < 0) return Status::failure("tracker options: max_misses must be >= 0");
+  if (!(process_noise > 0 && measurement_noise > 0))
+    return Status::failure("tracker options: process and measurement noise must be > 0");
+  return ok_status();
+}
+
+KalmanTracker::KalmanTracker(double x, double y, double process_noise, double measurement_noise)
+    : q_(process_noise), r_(measurement_noise) {
+  state_ = {x, y, 0, 0, 0, 0};
+  for (int a = 0; a < 2; ++a) {
+    double* P = &cov_[a * 9];
+    P[0] = r_ * r_;
+    P[4] = 100.0;  // unknown velocity, (10 px/frame)²
+    P[8] = 10.0;   // unknown acceleration
+  }
+}
+
+void KalmanTracker::predict() {
+  // Constant acceleration, dt = 1: x' = x + v + a/2, v' = v + a, a' = a; F P F^T + Q with Q
+  // from a white jerk of variance q² (discrete Wiener process acceleration model).
+  const double F[9] = {1, 1, 0.5, 0, 1, 1, 0, 0, 1};
+  const double q2 = q_ * q_;
+  const double Q[9] = {q2 / 36, q2 / 12, q2 / 6, q2 / 12, q2 / 4, q2 / 2, q2 / 6, q2 / 2, q2};
+  for (int a = 0; a < 2; ++a) {
+    double* s = &state_[0];
+    const int p = a, v = 2 + a, acc = 4 + a;
+    s[p] = s[p] + s[v] + 0.5 * s[acc];
+    s[v] = s[v] + s[acc];
+    double* P = &cov_[a * 9];
+    double FP[9] = {}, N[9] = {};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) FP[i * 3 + j] += F[i * 3 + k] * P[k * 3 + j];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        for (int k = 0; k < 3; ++k) N[i * 3 + j] += FP[i * 3 + k] * F[j * 3 + k];
+        N[i * 3 + j] += Q[i * 3 + j];
+      }
+    std::copy(N, N + 9, P);
+  }
+}
+
+void KalmanTracker::update(double x, double y) {
+  const double z[2] = {x, y};
+  for (int a = 0; a < 2; ++a) {
+    double* P = &cov_[a * 9];
+    const int idx[3] = {a, 2 + a, 4 + a};
+    // H = (1 0 0): innovation variance S = P00 + r², gain K = P[:,0] / S.
+    const double S = P[0] + r_ * r_;
+    const double K[3] = {P[0] / S, P[3] / S, P[6] / S};
+    const double innovation = z[a] - state_[idx[0]];
+    for (int i = 0; i < 3; ++i) state_[idx[i]] += K[i] * innovation;
+    double N[9];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) N[i * 3 + j] = P[i * 3 + j] - K[i] * P[j];  // (I - K H) P
+    std::copy(N, N + 9, P);
+  }
+}
+
+HandTracker::HandTracker(TrackerOptions options) : options_(options) {}
+
+std::pair<std::optional<std::array<double, 2>>, std::optional<std::array<double, 2>>>
+HandTracker::split_by_bisector(const std::vector<std::pair<int, int>>& pixels,
+                               std::array<double, 2> a, std::array<double, 2> b) {
+  // A pixel p lies on a's side of the perpendicular bisector of a-b when it is nearer to a:
+  // (p - m) · (b - a) < 0 with m the midpoint.
+  const double mx = 0.5 * (a[0] + b[0]), my = 0.5 * (a[1] + b[1]);
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  double sa[3] = {0, 0, 0}, sb[3] = {0, 0, 0};
+  for (const auto& [px, py] : pixels) {
+    const double side = (px - mx) * dx + (py - my) * dy;
+    double* s = side < 0 ? sa : sb;
+    s[0] += px;
+    s[1] += py;
+    s[2] += 1;
+  }
+  std::optional<std::array<double, 2>> ca, cb;
+  if (sa[2] > 0) ca = std::array<double, 2>{sa[0] / sa[2], sa[1] / sa[2]};
+  if (sb[2] > 0) cb = std::array<double, 2>{sb[0] / sb[2], sb[1] / sb[2]};
+  return {ca, cb};
+}
+
+namespace {
+std::vector<std::pair<int, int>> region_pixels(const TrackerRegion& r) {
+  if (!r.pixels.empty()) return r.pixels;
+  std::vector<std::pair<int, int>> px;
+  for (int y = r.y; y < r.y + std::max(1, r.height); ++y)
+    for (int x = r.x; x < r.x + std::max(1, r.width); ++x) px.emplace_back(x, y);
+  return px;
+}
+}  // namespace
+
+HandsFrame HandTracker::step(const std::vector<TrackerRegion>& regions) {
+  // 1. Every filter predicts and takes the nearest region within the gate.
+  std::vector<int> assigned(tracks_.size(), -1);
+  std::vector<std::array<double, 2>> previous(tracks_.size());
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    previous[i] = {tracks_[i].x, tracks_[i].y};
+    tracks_[i].filter.predict();
+    const auto p = tracks_[i].filter.position();
+    double best = options_.gate;
+    for (size_t r = 0; r < regions.size(); ++r) {
+      const double d = std::hypot(regions[r].cx - p[0], regions[r].cy - p[1]);
+      if (d <= best) {
+        best = d;
+        assigned[i] = static_cast<int>(r);
+      }
+    }
+  }
+  std::map<int, std::vector<size_t>> by_region;
+  for (size_t i = 0; i < tracks_.size(); ++i)
+    if (assigned[i] >= 0) by_region[assigned[i]].push_back(i);
+  for (auto& [r, owners] : by_region) {
+    const TrackerRegion& region = regions[static_cast<size_t>(r)];
+    if (owners.size() == 1) {
+      Track& t = tracks_[owners[0]];
+      t.filter.update(region.cx, region.cy);
+      t.merged = false;
+      if (region.is_face) t.face = true;
+      continue;
+    }
+    // Merged region: split it. With two filters, by the perpendicular bisector of their
+    // previous centres (Fig. 5.2); with more, the same rule pairwise (each pixel to the
+    // nearest previous centre, which is the bisector for two).
+    const auto pixels = region_pixels(region);
+    std::vector<std::array<double, 3>> sums(owners.size(), {0, 0, 0});
+    for (const auto& [px, py] : pixels) {
+      size_t best = 0;
+      double bd = INFINITY;
+      for (size_t k = 0; k < owners.size(); ++k) {
+        const double d = std::hypot(px - previous[owners[k]][0], py - previous[owners[k]][1]);
+        if (d < bd) {
+          bd = d;
+          best = k;
+        }
+      }
+      sums[best][0] += px;
+      sums[best][1] += py;
+      sums[best][2] += 1;
+    }
+    for (size_t k = 0; k < owners.size(); ++k) {
+      Track& t = tracks_[owners[k]];
+      t.merged = true;
+      if (sums[k][2] > 0)
+        t.filter.update(sums[k][0] / sums[k][2], sums[k][1] / sums[k][2]);  // imaginary COM
+    }
+  }
+  // Bookkeeping: lifetime, misses, distance from the start point; end stale filters.
+  std::vector<bool> taken(regions.size(), false);
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    Track& t = tracks_[i];
+    if (assigned[i] >= 0) {
+      taken[static_cast<size_t>(assigned[i])] = true;
+      ++t.lifetime;
+      t.misses = 0;
+    } else {
+      ++t.misses;
+    }
+    const auto p = t.filter.position();
+    t.x = p[0];
+    t.y = p[1];
+    t.max_distance = std::max(t.max_distance, std::hypot(t.x - t.start_x, t.y - t.start_y));
+  }
+  std::erase_if(tracks_, [&](const Track& t) { return t.misses > options_.max_misses; });
+  // 2. Every untracked region starts a new filter, anywhere in the image.
+  for (size_t r = 0; r < regions.size(); ++r) {
+    if (taken[r]) continue;
+    const auto& region = regions[r];
+    Track t{
+        next_id_++,
+        frame_,
+        1,
+        0,
+        false,
+        region.is_face,
+        region.cx,
+        region.cy,
+        0.0,
+        region.cx,
+        region.cy,
+        KalmanTracker(region.cx, region.cy, options_.process_noise, options_.measurement_noise)};
+    tracks_.push_back(std::move(t));
+  }
+  select_hands();
+  HandsFrame out;
+  out.frame = frame_++;
+  for (const auto& t : tracks_) {
+    if (t.id == left_id_) out.left = {true, t.id, t.x, t.y};
+    if (t.id == right_id_) out.right = {true, t.id, t.x, t.y};
+  }
+  return out;
+}
+
+void HandTracker::select_hands() {
+  // p. 100: the two tracks with the longest lifetime and the largest distance from their start
+  // point (score = lifetime x (1 + max distance)), never a face. A selected hand keeps its
+  // side for as long as its track lives.
+  auto alive = [&](int id) {
+    for (const auto& t : tracks_)
+      if (t.id == id && !t.face) return true;
+    return false;
+  };
+  if (!alive(left_id_)) left_id_ = -1;
+  if (!alive(right_id_)) right_id_ = -1;
+  if (left_id_ >= 0 && right_id_ >= 0) return;
+  std::vector<const Track*> candidates;
+  for (const auto& t : tracks_)
+    if (!t.face && t.id != left_id_ && t.id != right_id_ && t.misses == 0 && t.lifetime >= 3)
+      candidates.push_back(&t);
+  std::sort(candidates.begin(), candidates.end(), [](const Track* a, const Track* b) {
+    const double sa = a->lifetime * (1 + a->max_distance), sb = b->lifetime * (1 + b->max_distance);
+    return sa != sb ? sa > sb : a->id < b->id;
+  });
+  if (left_id_ < 0 && right_id_ < 0 && candidates.size() >= 2) {
+    const Track* a = candidates[0];
+    const Track* b = candidates[1];
+    if (a->x > b->x) std::swap(a, b);
+    left_id_ = a->id;
+    right_id_ = b->id;
+    return;
+  }
+  if (candidates.empty()) return;
+  const Track* c = candidates[0];
+  if (left_id_ < 0 && right_id_ < 0) return;  // need two to tell left from right
+  if (left_id_ < 0)
+    left_id_ = c->id;
+  else
+    right_id_ = c->id;
+}
+
+}  // namespace werkbank::perception

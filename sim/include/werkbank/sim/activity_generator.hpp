@@ -1,0 +1,79 @@
+#pragma once
+// Simulated persons performing the thesis's construction test sequence (p. 105): pick a bolt,
+// pick a bar, put the bar on the bolt, pick a cube, screw the cube on, place the assembly —
+// 6 parent activities (Pick/Place L and R, Connect) made of 12 child models. Hand positions
+// are in a 192 x 144 person-camera image at 25 Hz (image y grows towards the table). Each
+// person has a speed, an amplitude, a skew of the vertical movements toward the table centre,
+// a jitter and a pause length; the screwing hand(s) move up and down while regrasping.
+// Also renders the hands and a moving face as skin regions (discs) that merge when they
+// touch and vanish during occlusions, for the tracker.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace werkbank::sim {
+
+struct SimPerson {
+  int id = 0;
+  double speed = 1.0;      // >1 faster
+  double amplitude = 1.0;  // scale of all movements
+  double skew = 0.5;       // 0..1: how much hand down/up leans toward the table centre
+  double jitter = 0.5;     // σ of the measured hand position, pixels
+  double pause = 1.0;      // scale of the pauses between activities
+  // A person drawn from the population, reproducibly from (id, seed).
+  static SimPerson random(int id, std::uint64_t seed);
+};
+
+struct ActivitySegment {  // one child model instance, frames [start, end)
+  std::string child;
+  std::string parent;
+  int start = 0, end = 0;
+};
+struct ActivityInstance {  // one parent model instance
+  std::string parent;
+  int start = 0, end = 0;
+  std::string connect_type;   // Put, Screw L, Screw R, Screw LR for a Connect
+  std::vector<int> segments;  // indices into ActivitySequence::segments
+};
+
+struct ActivitySequence {
+  double frame_rate = 25.0;
+  int person = 0;
+  std::vector<std::array<double, 2>> left, right, face;  // measured (with jitter)
+  std::vector<ActivitySegment> segments;
+  std::vector<ActivityInstance> activities;
+  int frames() const { return static_cast<int>(left.size()); }
+};
+
+// Child and parent model names used by the generator and data/gestures/construction.json.
+inline constexpr const char* kPickPlaceL = "Pick/Place L";
+inline constexpr const char* kPickPlaceR = "Pick/Place R";
+inline constexpr const char* kConnect = "Connect";
+
+// The thesis's test sequence. `screw_type` "" draws Screw L/R/LR at random.
+ActivitySequence generate_construction_sequence(const SimPerson& person, std::uint64_t seed,
+                                                const std::string& screw_type = "");
+
+struct SimRegion {
+  double cx = 0, cy = 0;
+  int x = 0, y = 0, width = 0, height = 0;
+  bool is_face = false;
+  std::vector<std::pair<int, int>> pixels;
+  int sources = 0;  // bit 0 left hand, bit 1 right hand, bit 2 face (ground truth)
+};
+struct RegionOptions {
+  int width = 192, height = 144;
+  double hand_radius = 9.0, face_radius = 12.0;
+  double occlusion_rate = 0.01;  // per hand and frame: an occlusion starts
+  int occlusion_frames = 4;
+};
+// Per frame: the skin regions. Overlapping discs form one region (is_face when the face is
+// part of it and was detected, i.e. the face alone or with at most a small overlap).
+std::vector<std::vector<SimRegion>> render_regions(const ActivitySequence& sequence,
+                                                   const RegionOptions& options,
+                                                   std::uint64_t seed);
+
+}  // namespace werkbank::sim

@@ -1,0 +1,104 @@
+// Evaluations: generated construction sequences (Table 5.1, Put/Screw) and the shared real
+// trajectory sets against the $1 baseline. Skip with a message when shared data is absent.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/perception/activity_recognizer.hpp"
+#include "werkbank/perception/gesture_evaluation.hpp"
+#include "werkbank/sim/activity_generator.hpp"
+
+using namespace werkbank::perception;
+
+TEST(ActivityRecognition, GeneratedSequenceIsRecognised) {
+  auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/construction.json"));
+  ASSERT_TRUE(spec) << spec.error().message;
+  ActivityTrainingOptions train;
+  train.persons = 3;
+  train.sequences_per_person = 4;
+  auto models = train_construction_models(*spec, train);
+  ASSERT_TRUE(models) << models.error().message;
+  EXPECT_EQ(models->children[0].examples, 3 * 4 * 2);  // two Pick/Place L per sequence
+  EXPECT_EQ(models->connect.references.size(), 4u);
+  models.value().parameters.samples = 1000;
+  ActivityEvaluationOptions eval;
+  eval.persons = 1;
+  eval.sequences_per_person = 1;
+  const auto report = evaluate_activities(*models, eval);
+  EXPECT_EQ(report.sequences, 1);
+  int total = 0;
+  for (const auto& p : report.parents) total += p.total;
+  EXPECT_EQ(total, 6);  // 6 parent models of 12 child models
+  EXPECT_GE(report.parent_rate(), 4.0 / 6) << format_report(report);
+}
+
+TEST(ActivityEvaluation, ThirtySixSequencesOfSixUnseenPersons) {
+  auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/construction.json"));
+  ASSERT_TRUE(spec) << spec.error().message;
+  auto models = train_construction_models(*spec, {});
+  ASSERT_TRUE(models) << models.error().message;
+  const auto report = evaluate_activities(*models, {});
+  std::cout << format_report(report);
+  EXPECT_EQ(report.sequences, 36);
+  EXPECT_GE(report.parent_rate(), 0.95);
+  EXPECT_EQ(report.connect_correct, report.connects_recognised);
+}
+
+namespace {
+std::vector<TrajectoryExample> subset(const std::vector<TrajectoryExample>& all,
+                                      const std::vector<std::string>& subjects, int every = 1) {
+  std::vector<TrajectoryExample> out;
+  int k = 0;
+  for (const auto& e : all)
+    if (std::find(subjects.begin(), subjects.end(), e.subject) != subjects.end() &&
+        k++ % every == 0)
+      out.push_back(e);
+  return out;
+}
+}  // namespace
+
+TEST(TrajectoryEvaluation, DollarLogsAgainstTheDollarRecogniser) {
+  const auto dir = werkbank::shared_data_directory() / "trajectories" / "dollar1";
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "shared data missing: " << dir;
+  auto all = import_dollar1(dir);
+  ASSERT_TRUE(all) << all.error().message;
+  EXPECT_EQ(all->size(), 5280u);
+  // A reduced run (every 10th test example, one template set): the full run is
+  // `werkbank gestures eval` (README).
+  const auto train = subset(*all, {"s02", "s03", "s04", "s05", "s06"}, 3);
+  const auto test = subset(*all, {"s07", "s08", "s09", "s10", "s11"}, 10);
+  auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/one_hand.json"));
+  ASSERT_TRUE(spec) << spec.error().message;
+  auto models = train_from_examples(*spec, train);
+  ASSERT_TRUE(models) << models.error().message;
+  EXPECT_EQ(models->parents.size(), 16u);
+  const auto ours = evaluate_condensation(*models, test);
+  const auto dollar = evaluate_dollar(train, test);
+  std::cout << "condensation " << ours.accuracy() << "  $1 " << dollar.accuracy() << "\n";
+  EXPECT_GT(dollar.accuracy(), 0.9);
+  EXPECT_GT(ours.accuracy(), 0.5);  // far above chance (1/16); the README has the full numbers
+}
+
+TEST(TrajectoryEvaluation, MidairAuthorsSplitAgainstTheDollarRecogniser) {
+  const auto dir = werkbank::shared_data_directory() / "trajectories" / "midair";
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "shared data missing: " << dir;
+  auto all = import_midair(dir);
+  ASSERT_TRUE(all) << all.error().message;
+  std::vector<TrajectoryExample> train, test;
+  for (const auto& e : *all) {
+    if (e.extra.at("split") == "train") train.push_back(e);
+    if (e.extra.at("split") == "test") test.push_back(e);
+  }
+  EXPECT_EQ(train.size(), 5u * 26u);
+  auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/one_hand.json"));
+  ASSERT_TRUE(spec) << spec.error().message;
+  auto models = train_from_examples(*spec, train);
+  ASSERT_TRUE(models) << models.error().message;
+  const auto ours = evaluate_condensation(*models, test);
+  const auto dollar = evaluate_dollar(train, test);
+  std::cout << "condensation " << ours.accuracy() << "  $1 " << dollar.accuracy() << "\n";
+  EXPECT_GT(dollar.accuracy(), 0.3);
+  EXPECT_GT(ours.accuracy(), 0.3);  // chance is 1/26
+}

@@ -1,0 +1,108 @@
+// Trajectory files, feature frames (Eq. 5.2), the $1 baseline and Put/Screw post-processing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+
+#include "werkbank/perception/dollar_recognizer.hpp"
+#include "werkbank/perception/put_screw.hpp"
+#include "werkbank/perception/trajectory_io.hpp"
+
+using namespace werkbank::perception;
+
+TEST(TrajectoryIo, RoundTripsAnExample) {
+  TrajectoryExample e{"circle", "s02", {{"speed", "fast"}}, {0, 0.1}, {{1, 2}, {3, 4}}, {}};
+  auto back = parse_example_line(to_json_line(e), "mem");
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->label, "circle");
+  EXPECT_EQ(back->extra.at("speed"), "fast");
+  EXPECT_EQ(back->right[1][1], 4);
+  EXPECT_TRUE(back->left.empty());
+}
+
+TEST(TrajectoryIo, BadLinesNameTheirLine) {
+  const auto path = std::filesystem::temp_directory_path() / "werkbank_traj_bad.jsonl";
+  {
+    std::ofstream out(path);
+    out << R"({"label":"a","t":[0],"hands":{"right":[[1,2]]}})"
+        << "\n"
+        << R"({"label":"a","t":[0,1],"hands":{"right":[[1,2]]}})"
+        << "\n";
+  }
+  auto r = read_examples(path);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find(":2:"), std::string::npos) << r.error().message;
+  std::filesystem::remove(path);
+}
+
+TEST(TrajectoryIo, FuzzedLinesDoNotCrash) {
+  std::mt19937 rng(11);
+  const std::string base =
+      R"({"label":"x","subject":"s","t":[0,1],"hands":{"right":[[1,2],[3,4]]}})";
+  for (int i = 0; i < 2000; ++i) {
+    std::string s = base;
+    for (int e = 0; e < 1 + static_cast<int>(rng() % 4); ++e)
+      s[rng() % s.size()] = static_cast<char>(rng() % 256);
+    (void)parse_example_line(s, "fuzz");
+  }
+}
+
+TEST(TrajectoryIo, TwoHandFeaturesAreEq52) {
+  const auto f = two_hand_features({{0, 0}, {1, 2}}, {{10, 0}, {13, 4}});
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[1], (std::vector<double>{1, 2, 3, 4, std::hypot(12.0, 2.0)}));
+  EXPECT_EQ(f[0], (std::vector<double>{0, 0, 0, 0, 10}));
+  const auto one = one_hand_features({{0, 0}, {0, 50}}, 3);  // 3 points, scaled to 100
+  ASSERT_EQ(one.size(), 2u);
+  EXPECT_DOUBLE_EQ(one[0][1], 50);
+}
+
+TEST(Dollar, ResamplesAndRecognises) {
+  std::vector<Point2> circle, tri, line;
+  for (int i = 0; i <= 40; ++i) {
+    const double a = 2 * std::numbers::pi * i / 40;
+    circle.push_back({std::cos(a) * 50, std::sin(a) * 50});
+  }
+  tri = {{0, 0}, {50, 80}, {100, 0}, {0, 0}};
+  const auto r = DollarRecognizer::resample(tri, 64);
+  ASSERT_EQ(r.size(), 64u);
+  const double step = DollarRecognizer::path_length(tri) / 63;
+  EXPECT_NEAR(std::hypot(r[1][0] - r[0][0], r[1][1] - r[0][1]), step, 1e-9);
+  DollarRecognizer d;
+  d.add_template("circle", circle);
+  d.add_template("triangle", tri);
+  std::vector<Point2> c2;
+  for (const auto& p : circle) c2.push_back({p[0] * 0.5 + 7, p[1] * 0.6 - 3});
+  EXPECT_EQ(d.recognize(c2).first, "circle");
+  EXPECT_EQ(d.recognize({{0, 0}, {45, 85}, {95, 5}, {3, -2}}).first, "triangle");
+}
+
+TEST(PutScrew, FourierFeaturesOfASinusoid) {
+  // x_t = sin(2π 4 t / 32): |X_4| = 16, every other |X_k| = 0 (k = 0..16).
+  std::vector<double> x(32), still(32, 0.0);
+  for (int t = 0; t < 32; ++t) x[t] = std::sin(2 * std::numbers::pi * 4 * t / 32);
+  const auto mag = dft_magnitudes(x);
+  ASSERT_EQ(mag.size(), 17u);
+  EXPECT_NEAR(mag[4], 16, 1e-9);
+  EXPECT_NEAR(mag[3], 0, 1e-9);
+  const auto f = connect_features(x, still, 25);
+  // max - mean over k = 1..16: 16 - 16/16 = 15; a still hand: 0; duration 32/25 s.
+  EXPECT_NEAR(f[0], 15, 1e-9);
+  EXPECT_NEAR(f[1], 0, 1e-9);
+  EXPECT_DOUBLE_EQ(f[2], 1.28);
+}
+
+TEST(PutScrew, NearestReferenceAndRejection) {
+  std::vector<ConnectExample> ex{{"Put", {0, 0, 1}},      {"Put", {0.2, 0.2, 1.2}},
+                                 {"Screw L", {10, 0, 3}}, {"Screw L", {12, 0.4, 3.4}},
+                                 {"Screw R", {0, 11, 3}}, {"Screw LR", {10, 10, 3}}};
+  const auto m = train_connect_classifier(ex, 1.5);
+  ASSERT_EQ(m.references.size(), 4u);
+  EXPECT_EQ(classify_connect(m, {0.1, 0.1, 1.1}).label, "Put");
+  EXPECT_EQ(classify_connect(m, {11, 1, 3}).label, "Screw L");
+  EXPECT_EQ(classify_connect(m, {10, 10.5, 3}).label, "Screw LR");
+  EXPECT_EQ(classify_connect(m, {60, -40, 20}).label, "");  // too far from every reference
+}
