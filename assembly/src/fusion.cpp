@@ -441,7 +441,8 @@ class Fuser {
 
   bool small(int p) const {
     const PartType* t = type_of(nodes_[p]);
-    return t->function != PartFunction::bolt && t->thickness <= options_.small_part_max_thickness;
+    return t->function != PartFunction::bolt && !t->consumes_thread &&
+           t->thickness <= options_.small_part_max_thickness;
   }
 
   void enrich(int visual_line, const std::vector<int>& p, const std::vector<int>& embedding,

@@ -87,7 +87,8 @@ PartFunction function_of(const Part& part, const Catalogue* catalogue) {
 
 bool is_small(const Part& part, const Catalogue* catalogue) {
   const PartType* t = type_of(part, catalogue);
-  return t != nullptr && t->function != PartFunction::bolt && t->thickness <= 1.0;
+  return t != nullptr && t->function != PartFunction::bolt && !t->consumes_thread &&
+         t->thickness <= 1.0;
 }
 
 namespace {

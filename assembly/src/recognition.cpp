@@ -255,6 +255,13 @@ Result<RecognitionResult> recognise(const Cluster& cluster, const RecognitionOpt
     }
     graph_lines.push_back(gl);
   }
+  if (kept.empty() && n == 1) {
+    // A cluster of one part is that part.
+    parts.push_back(cluster.parts[0].part);
+    graph_lines.push_back({0});
+    result.graph_part_to_region.push_back(0);
+    explained[0] = true;
+  }
   for (int i = 0; i < n; ++i) {
     if (!explained[i]) result.unexplained.push_back(i);
   }

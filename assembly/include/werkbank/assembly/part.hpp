@@ -40,7 +40,8 @@ Result<Part> parse_part(std::string_view token, const Catalogue* catalogue = nul
 // "bolt" and the shorter of the two bolts' thread lengths. Null for unknown types.
 const PartType* type_of(const Part& part, const Catalogue* catalogue = nullptr);
 PartFunction function_of(const Part& part, const Catalogue* catalogue = nullptr);
-// Small parts the camera easily misses (thesis p. 141): thickness <= 1 (ring, rhomb nut).
+// Small parts the camera easily misses (thesis p. 141): thickness <= 1 and not a bolt or a
+// part that takes all thread (so: ring, rhomb nut; not the cube).
 bool is_small(const Part& part, const Catalogue* catalogue = nullptr);
 
 // A part pattern as used in plans and the dialog: `red-round-bolt`, `bar3`, `bolt`
