@@ -43,6 +43,8 @@ Status ActionDetectorOptions::validate() const {
   if (!(placed_fraction > 0 && placed_fraction <= 1))
     return Status::failure("action_detector.placed_fraction must be in (0,1], got " +
                            std::to_string(placed_fraction));
+  if (!(late_part_window >= 0) || !(late_part_radius >= 0))
+    return Status::failure("action_detector.late_part_window and late_part_radius must be >= 0");
   if (!(hand_position_max_age >= 0))
     return Status::failure("action_detector.hand_position_max_age must be >= 0, got " +
                            std::to_string(hand_position_max_age));
@@ -203,9 +205,30 @@ void ActionDetector::add_part(double t, const StableObject& object, std::vector<
   emit(out, t, ActionKind::new_part, std::nullopt, id, subject, reason);
 }
 
+bool ActionDetector::absorb_late_part(const SceneChange& change, const StableObject& object) {
+  const std::string label = object.object.label();
+  for (auto& [id, item] : items_) {
+    if (!item.item.is_assembly || !item.structure || item.recognised.empty()) continue;
+    if (change.t - item.item.since > options_.late_part_window) continue;
+    if (std::hypot(item.item.position.x - object.object.position.x,
+                   item.item.position.y - object.object.position.y) > options_.late_part_radius)
+      continue;
+    long in_structure = 0;
+    for (const auto& p : item.structure->parts()) in_structure += p.kind() == label;
+    const long seen = std::count(item.recognised.begin(), item.recognised.end(), label);
+    if (seen >= in_structure) continue;
+    item.recognised.push_back(label);
+    item.tracks.push_back(object.track);
+    track_item_[object.track] = id;
+    return true;
+  }
+  return false;
+}
+
 void ActionDetector::on_new_part(const SceneChange& change, const StableObject& object,
                                  std::vector<ActionEvent>& out) {
   const std::string label = object.object.label();
+  if (absorb_late_part(change, object)) return;
   // Footnote 4 of p. 47: a new part while a hand holds a similar one (same type and
   // colour) was placed by that hand.
   for (Hand h : {Hand::left, Hand::right}) {
@@ -319,6 +342,7 @@ void ActionDetector::on_new_group(const SceneChange& change, std::vector<ActionE
     item.item.position = centre;
     item.item.since = change.t;
     item.structure = placed.structure;
+    item.recognised = recognised;
     for (const auto& o : change.objects) {
       item.tracks.push_back(o.track);
       track_item_[o.track] = placed.id;

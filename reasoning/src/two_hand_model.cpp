@@ -68,12 +68,14 @@ Result<Connection> TwoHandModel::connect(ConnectMode mode) const {
     return std::nullopt;
   };
   // Fig. 2.12: Put needs a BOLT-PART and a MISC-PART, Screw a BOLT-PART and a NUT-PART.
-  if (mode == ConnectMode::put_or_screw) {
+  if (mode != ConnectMode::screw_only) {
     for (Hand bolt : {Hand::left, Hand::right})
       if (auto c = attempt(ActionKind::put, bolt)) return *c;
   }
-  for (Hand bolt : {Hand::left, Hand::right})
-    if (auto c = attempt(ActionKind::screw, bolt)) return *c;
+  if (mode != ConnectMode::put_only) {
+    for (Hand bolt : {Hand::left, Hand::right})
+      if (auto c = attempt(ActionKind::screw, bolt)) return *c;
+  }
   return Result<Connection>::failure(holding + ", which cannot be connected (" + reasons + ")");
 }
 

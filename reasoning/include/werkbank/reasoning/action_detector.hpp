@@ -45,6 +45,12 @@ struct ActionDetectorOptions {
   // Hand positions from a "hands" stream older than this (seconds) are not used to choose
   // the picking hand. >= 0.
   double hand_position_max_age = 1.0;
+  // A new part that the camera sees only after the rest of a placed assembly (it was
+  // occluded when the assembly was put down) is taken as that assembly's part when it
+  // appears within late_part_window seconds of the Place, within late_part_radius (table
+  // units) of the assembly, and the assembly has a part of its kind not yet seen. >= 0.
+  double late_part_window = 1.5;
+  double late_part_radius = 150;
   Status validate() const;
 };
 
@@ -81,7 +87,9 @@ class ActionDetector {
     TableItem item;
     std::vector<int> tracks;
     std::optional<assembly::Assembly> structure;  // parts: with their identity
+    std::vector<std::string> recognised;          // placed assemblies: kinds seen so far
   };
+  bool absorb_late_part(const SceneChange& change, const StableObject& object);
   struct Candidate {
     ActionKind before = ActionKind::place;  // place (nothing first), screw or connect
     Hand hand = Hand::left;

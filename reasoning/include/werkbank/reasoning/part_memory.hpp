@@ -36,9 +36,9 @@ namespace werkbank::reasoning {
 struct PartMemoryOptions {
   // N_rec (p. 43): recognitions of a new region accumulated before it is reported; the
   // dominant label among them is its label. >= 1.
-  int n_rec = 4;
+  int n_rec = 5;
   // T_skip (p. 43), seconds: a stored object missing longer than this is "disappeared". >= 0.
-  double t_skip = 0.6;
+  double t_skip = 0.8;
   // A candidate (not yet N_rec recognitions) missing longer than this, in seconds, is
   // dropped as a spurious detection. >= 0.
   double candidate_timeout = 0.4;

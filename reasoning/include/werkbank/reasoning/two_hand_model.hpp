@@ -42,6 +42,7 @@ struct Held {
 enum class ConnectMode {
   put_or_screw,  // a part disappeared while both hands were full (p. 44): Put preferred
   screw_only,    // a complete assembly is needed (an assembly appeared, p. 44 / p. 138)
+  put_only,      // a plan's `put` step
 };
 
 // A possible Put or Screw between the two hands.

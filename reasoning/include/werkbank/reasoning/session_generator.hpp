@@ -1,0 +1,79 @@
+#pragma once
+// Observation streams of construction sessions with known ground truth: a random valid plan
+// (run on the two-hand model, plan_execution.hpp), the table images it produces, and noise
+// injected at chosen rates. Used by `werkbank eval symbolic`, the tests and the benchmark.
+//
+// A session: the parts the plan needs lie on a grid (120 mm apart), the plan's steps start
+// at `start` and take `step_duration` seconds each; a Pick removes the part from the table at
+// the start of its step, a Place lays the assembly's parts out in a row (30 mm apart) in a
+// free place, a New adds a part. Between, the table camera delivers `frame_rate` images per
+// second with noise (NoiseOptions). Plans: one assembly — a bolt, one to three misc parts,
+// a nut — and with probability `second_assembly_probability` a second one that takes the
+// first as its nut or misc part (as in Fig. 2.13); sometimes a `new` part first.
+//
+//   std::mt19937 rng(7);
+//   auto s = generate_session(rng, GeneratorOptions{});
+//   for (const auto& frame : s.frames) session.process(frame);
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "werkbank/assembly/plan.hpp"
+#include "werkbank/reasoning/events.hpp"
+
+namespace werkbank::reasoning {
+
+// The noise of the table camera's recognition results. Defaults: the "default noise" of
+// the README's evaluation (level 1).
+struct NoiseOptions {
+  // Short occlusions (a hand passing, p. 43 case 1): per visible part and second, the rate
+  // at which an occlusion starts; each lasts uniformly 0.1 .. occlusion_max seconds.
+  double occlusion_rate = 0.05;
+  double occlusion_max = 0.4;
+  // Label flips (case 3): per detection, the probability that the type is replaced by
+  // another type of the same colour (a bar3 seen as a bar5).
+  double label_flip_probability = 0.05;
+  // Spurious detections (case 2, a hand's shade): per image, the probability that a part
+  // that is not there is detected for 1 .. spurious_max_frames images.
+  double spurious_probability = 0.1;
+  int spurious_max_frames = 3;
+  // Dropped images: per image, the probability that no result is delivered at all.
+  double dropped_frame_probability = 0.05;
+  // Position jitter of every detection (mm, standard deviation).
+  double position_sigma = 2.0;
+
+  // Every rate multiplied by `level` (0: no noise); durations stay.
+  NoiseOptions scaled(double level) const;
+};
+
+struct GeneratorOptions {
+  double frame_rate = 10;      // table images per second
+  double start = 1.5;          // seconds of the initial scene before the first step
+  double step_duration = 1.5;  // seconds per plan step
+  double second_assembly_probability = 0.5;
+  double new_part_probability = 0.3;
+  NoiseOptions noise;
+};
+
+// One action of the ground truth, comparable with detected events.
+struct TruthAction {
+  ActionKind kind = ActionKind::pick;
+  std::string subject;  // colour-type of a part for pick/new, "assembly" for a picked assembly
+};
+
+struct GeneratedSession {
+  assembly::Plan plan;
+  std::vector<TruthAction> truth;  // what the plan does, step by step
+  std::vector<TableFrame> frames;  // the noisy table stream
+  double start = 0;                // actions before this time are the initial scene
+};
+
+GeneratedSession generate_session(std::mt19937& rng, const GeneratorOptions& options);
+
+// The comparable form of a detected event (fusion and error events have none: kind error
+// is compared as itself so that an error counts as a wrong detection).
+TruthAction comparable(const ActionEvent& event);
+bool operator==(const TruthAction& a, const TruthAction& b);
+
+}  // namespace werkbank::reasoning
