@@ -1,8 +1,10 @@
 #pragma once
 // Seeded random valid assemblies for the property tests and the benchmark: built through
 // put/screw, so every one is valid by construction.
+#include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "werkbank/assembly/assembly.hpp"
 
@@ -20,6 +22,50 @@ class RandomAssemblies {
       if (a && a->is_complete()) return *a;
     }
     return *screw(part("round-bolt", "red"), part("cube", "yellow"));
+  }
+
+  // A complete assembly of exactly `parts` parts (>= 2): a random assembly grown by
+  // building new bolts around it (as misc or nut part) and joining other random assemblies.
+  Assembly grown(int parts) {
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      Assembly a = complete(std::min(parts, 2 + static_cast<int>(rng_() % 7)));
+      while (static_cast<int>(a.size()) < parts) {
+        const int left = parts - static_cast<int>(a.size());
+        const FreePorts ports = a.free_ports();
+        std::vector<std::optional<Assembly>> options;
+        if (ports.can_be_nut()) {
+          options.push_back(screw(bolt(), a).ok() ? std::optional(*screw(bolt(), a))
+                                                  : std::nullopt);
+        }
+        if (left >= 2 && ports.can_be_misc()) {
+          auto p = put(bolt(), a);
+          if (p)
+            options.push_back(screw(*p, nut()).ok() ? std::optional(*screw(*p, nut()))
+                                                    : std::nullopt);
+        }
+        if (left >= 2 && ports.can_be_nut()) {
+          auto p = put(bolt(), misc());
+          if (p) options.push_back(screw(*p, a).ok() ? std::optional(*screw(*p, a)) : std::nullopt);
+        }
+        if (left >= 4 && ports.can_be_nut()) {
+          Assembly other = complete(std::min(left - 1, 2 + static_cast<int>(rng_() % 5)));
+          if (static_cast<int>(other.size()) + static_cast<int>(a.size()) + 1 <= parts &&
+              other.free_ports().can_be_misc()) {
+            auto p = put(bolt(), other);
+            if (p)
+              options.push_back(screw(*p, a).ok() ? std::optional(*screw(*p, a)) : std::nullopt);
+          }
+        }
+        std::vector<Assembly> valid;
+        for (auto& o : options) {
+          if (o && static_cast<int>(o->size()) <= parts) valid.push_back(*o);
+        }
+        if (valid.empty()) break;
+        a = valid[rng_() % valid.size()];
+      }
+      if (static_cast<int>(a.size()) == parts) return a;
+    }
+    return complete(parts);
   }
 
   std::mt19937& rng() { return rng_; }
