@@ -93,23 +93,23 @@ std::vector<int> online_kmeans(std::span<const Chromaticity> pixels, int cluster
                                std::vector<Chromaticity>& centres) {
   centres.clear();
   std::vector<double> counts;
-  std::size_t next = 0;
-  // Initial centres: the first `clusters` distinct colour values (p. 89).
-  for (; next < pixels.size() && static_cast<int>(centres.size()) < clusters; ++next) {
-    bool seen = false;
-    for (const auto& c : centres) seen = seen || distance2(c, pixels[next]) < 1e-18;
-    if (!seen) {
-      centres.push_back(pixels[next]);
-      counts.push_back(1.0);
+  for (const auto& x : pixels) {
+    // Initial centres: the first `clusters` distinct colour values (p. 89).
+    if (static_cast<int>(centres.size()) < clusters) {
+      bool seen = false;
+      for (const auto& c : centres) seen = seen || distance2(c, x) < 1e-18;
+      if (!seen) {
+        centres.push_back(x);
+        counts.push_back(1.0);
+        continue;
+      }
     }
-  }
-  // Every further pixel: 1. assign to the closest centre, 2. new centre of mass of that
-  // cluster, 3. move the centre there.
-  for (std::size_t j = next; j < pixels.size(); ++j) {
-    const int k = closest(centres, pixels[j]);
+    // Every further pixel: 1. assign it to the closest centre, 2. compute the new centre of
+    // mass of that cluster, 3. move the centre there.
+    const int k = closest(centres, x);
     counts[k] += 1.0;
-    centres[k].r += (pixels[j].r - centres[k].r) / counts[k];
-    centres[k].g += (pixels[j].g - centres[k].g) / counts[k];
+    centres[k].r += (x.r - centres[k].r) / counts[k];
+    centres[k].g += (x.g - centres[k].g) / counts[k];
   }
   std::vector<int> assignment(pixels.size());
   for (std::size_t j = 0; j < pixels.size(); ++j) assignment[j] = closest(centres, pixels[j]);

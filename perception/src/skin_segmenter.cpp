@@ -85,6 +85,9 @@ Result<SkinOptions> SkinOptions::from_json_text(const std::string& text, const s
         o.model.kind = ModelKind::unimodal;
       else
         return Error{where + ": model must be \"mixture\" or \"unimodal\""};
+    } else if (k == "classify_in_locus") {
+      if (!v.is_boolean()) return Error{where + ": classify_in_locus must be true or false"};
+      o.classify_in_locus = v.get<bool>();
     } else if (k == "adapt") {
       if (!v.is_boolean()) return Error{where + ": adapt must be true or false"};
       o.adapt = v.get<bool>();
@@ -144,7 +147,7 @@ Result<SkinOptions> SkinOptions::load_file(const std::filesystem::path& path) {
 // ---------------------------------------------------------------------------------------
 // Lookup table
 
-void ChromaticityLut::build(const SkinModel& model, int min_intensity) {
+void ChromaticityLut::build(const SkinModel& model, int min_intensity, const SkinLocus* locus) {
   // r_bin = round(255 R / (R+G+B)) = (R * reciprocal[sum] + 2^15) >> 16. Sums below
   // min_intensity get 0, which sends the pixel to bin (0,0), never skin.
   for (int s = 0; s < static_cast<int>(reciprocal_.size()); ++s) {
@@ -182,7 +185,9 @@ void ChromaticityLut::build(const SkinModel& model, int min_intensity) {
         if (visited[k]) continue;
         visited[k] = 1;
         ++evaluated_;
-        const double p = model.probability(ri / 255.0, gi / 255.0);
+        const double r = ri / 255.0, g = gi / 255.0;
+        if (locus != nullptr && !locus->contains(r, g)) continue;
+        const double p = model.probability(r, g);
         labels_[k] = p >= model.s_class ? 255 : 0;  // Eq. 4.12: below S_class is non-skin
       }
     }
@@ -372,7 +377,7 @@ Result<SkinSegmenter> SkinSegmenter::create(const SkinOptions& options) {
 
 void SkinSegmenter::set_model(SkinModel model) {
   model_ = std::move(model);
-  lut_.build(model_, options_.min_intensity);
+  lut_.build(model_, options_.min_intensity, options_.classify_in_locus ? &locus_ : nullptr);
 }
 
 void SkinSegmenter::initialise_model(const SkinModel& model) {

@@ -41,11 +41,12 @@ struct SkinOptions {
   double motion_threshold = 1.5;    // centre-of-mass motion (pixels/frame) of a moving region
   int min_training_pixels = 100;    // fewer pixels after filtering: the model stays as it is
   int max_training_pixels = 4000;   // the training set is thinned evenly to at most this
-  double face_ellipse_scale = 0.5;  // face ellipse semi-axes = scale * detected box size
+  double face_ellipse_scale = 0.4;  // face ellipse semi-axes = scale * detected box size
   int face_interval = 0;            // run the face detector every N frames (0 = never)
   int roi_margin = -1;              // p. 89: ROI segmentation, bounding boxes enlarged by this
                                     // many pixels; -1 = classify the whole frame
   int wave_difference = 25;         // waving-hand init: |I_t - I_{t-1}| summed over B,G,R
+  bool classify_in_locus = true;    // a skin pixel must also lie in the locus (Eq. 4.9)
   std::string about;
 
   Status validate() const;
@@ -79,7 +80,8 @@ struct SkinFrame {
 class ChromaticityLut {
  public:
   static constexpr int bins = 256;
-  void build(const SkinModel& model, int min_intensity);
+  // locus: when given, bins outside it (Eq. 4.9) are never skin.
+  void build(const SkinModel& model, int min_intensity, const SkinLocus* locus = nullptr);
   // Classifies a CV_8UC3 BGR image (or ROI) into a CV_8U mask (255 = skin).
   void classify(const cv::Mat& bgr, cv::Mat& mask) const;
   std::uint8_t label(int r_bin, int g_bin) const { return labels_[r_bin * bins + g_bin]; }

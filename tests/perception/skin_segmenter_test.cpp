@@ -1,0 +1,401 @@
+// The adaptive skin segmentation pipeline (thesis Fig. 4.4) on generated frames, its options
+// file, and evaluations on the shared real data (SkinEvaluation, skipped when absent).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/perception/skin_evaluation.hpp"
+#include "werkbank/perception/skin_segmenter.hpp"
+
+namespace werkbank::perception {
+namespace {
+
+namespace fs = std::filesystem;
+
+const cv::Scalar kSkin(120, 150, 205);       // B, G, R: r = 0.432, g = 0.316
+const cv::Scalar kBackground(160, 110, 70);  // bluish: outside the locus
+
+SkinOptions test_options() {
+  auto o = SkinOptions::load_file(data_file("skin/options.json"));
+  EXPECT_TRUE(o) << o.error().message;
+  return o ? *o : SkinOptions{};
+}
+
+SkinSegmenter make(const SkinOptions& o) {
+  auto s = SkinSegmenter::create(o, SkinLocus::thesis());
+  EXPECT_TRUE(s) << s.error().message;
+  return std::move(s).value();
+}
+
+cv::Mat noisy(cv::Mat img, unsigned seed) {
+  cv::Mat n(img.size(), CV_16SC3);
+  cv::theRNG().state = seed;
+  cv::randn(n, cv::Scalar::all(0), cv::Scalar::all(4));
+  cv::Mat f;
+  img.convertTo(f, CV_16SC3);
+  f += n;
+  f.convertTo(img, CV_8UC3);
+  return img;
+}
+
+TEST(SkinOptionsFile, DefaultsAreTheFileAndEveryKeyIsDocumented) {
+  const SkinOptions file = test_options();
+  const SkinOptions defaults;
+  EXPECT_EQ(file.locus_file, defaults.locus_file);
+  EXPECT_EQ(file.model.mixture_components, defaults.model.mixture_components);
+  EXPECT_DOUBLE_EQ(file.model.classification_fraction, 0.985);
+  EXPECT_DOUBLE_EQ(file.model.clamp.sigma_min, defaults.model.clamp.sigma_min);
+  EXPECT_DOUBLE_EQ(file.model.clamp.sigma_max, defaults.model.clamp.sigma_max);
+  EXPECT_EQ(file.median_size, 5);
+  EXPECT_DOUBLE_EQ(file.update_area_factor, 2.0);
+  EXPECT_EQ(file.roi_margin, defaults.roi_margin);
+  std::ifstream in(data_file("skin/options.json"));
+  const auto j = nlohmann::json::parse(in);
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (it.key() == "about" || it.key() == "documentation") continue;
+    EXPECT_TRUE(j["documentation"].contains(it.key())) << it.key() << " is not documented";
+  }
+}
+
+TEST(SkinOptionsFile, ValidateNamesTheViolatedConstraint) {
+  auto bad = SkinOptions::from_json_text(R"({"classification_fraction": 1.5})", "o.json");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message,
+            "o.json: skin.classification_fraction must be in (0,1], got 1.500000");
+  auto even = SkinOptions::from_json_text(R"({"median_size": 4})", "o.json");
+  ASSERT_FALSE(even);
+  EXPECT_NE(even.error().message.find("median_size must be odd"), std::string::npos);
+  auto typo = SkinOptions::from_json_text(R"({"median": 5})", "o.json");
+  ASSERT_FALSE(typo);
+  EXPECT_NE(typo.error().message.find("unknown option 'median'"), std::string::npos);
+  std::mt19937 rng(9);
+  std::ifstream in(data_file("skin/options.json"));
+  std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (int i = 0; i < 500; ++i) {
+    std::string s = good;
+    for (int e = 0; e < 4; ++e) {
+      const auto pos = rng() % s.size();
+      s[pos] = "{}[]\":,0-9e.tf"[rng() % 14];
+    }
+    (void)SkinOptions::from_json_text(s, "fuzz").ok();
+  }
+}
+
+TEST(SkinLut, AgreesWithTheExactModel) {
+  SkinModel m;
+  m.kind = ModelKind::mixture;
+  m.components = {{0.6, {0.44, 0.31, 0.0003, 0.00005, 0.0001}},
+                  {0.4, {0.40, 0.32, 0.0002, 0.0, 0.0001}}};
+  m.s_class = 100.0;
+  ChromaticityLut lut;
+  lut.build(m, 30);
+  EXPECT_GT(lut.entries_evaluated(), 0);
+  EXPECT_LT(lut.entries_evaluated(), 256 * 256 / 10);  // only near the components
+  cv::Mat img(64, 64, CV_8UC3);
+  cv::randu(img, cv::Scalar(40, 40, 40), cv::Scalar(255, 255, 255));
+  // Bias half of the pixels towards skin so that both labels occur.
+  img(cv::Rect(0, 0, 64, 32)) = cv::Scalar(110, 150, 200);
+  cv::Mat noise(32, 64, CV_8UC3);
+  cv::randu(noise, cv::Scalar::all(0), cv::Scalar::all(20));
+  img(cv::Rect(0, 0, 64, 32)) += noise;
+  cv::Mat mask;
+  lut.classify(img, mask);
+  int agree = 0, skin = 0;
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const auto p = img.at<cv::Vec3b>(y, x);
+      const Chromaticity c = chromaticity(p[2], p[1], p[0]);
+      const bool exact = m.probability(c.r, c.g) >= m.s_class;
+      skin += exact ? 1 : 0;
+      agree += (exact == (mask.at<std::uint8_t>(y, x) != 0)) ? 1 : 0;
+    }
+  EXPECT_GT(skin, 200);
+  EXPECT_GE(agree, 0.97 * 64 * 64);  // quantisation to 1/255 only moves the boundary
+  cv::Mat dark(2, 2, CV_8UC3, cv::Scalar(5, 7, 12));  // R+G+B = 24 < 30: non-skin
+  lut.classify(dark, mask);
+  EXPECT_EQ(cv::countNonZero(mask), 0);
+}
+
+TEST(SkinRegions, FeaturesOfADiscAndABar) {
+  cv::Mat mask = cv::Mat::zeros(120, 160, CV_8U);
+  cv::circle(mask, {40, 50}, 20, 255, -1);
+  mask(cv::Rect(90, 40, 40, 10)).setTo(255);
+  mask.at<std::uint8_t>(110, 150) = 255;  // too small to be a region
+  const auto regions = extract_regions(mask, 50);
+  ASSERT_EQ(regions.size(), 2u);
+  const auto& disc = regions[0].x < regions[1].x ? regions[0] : regions[1];
+  const auto& bar = regions[0].x < regions[1].x ? regions[1] : regions[0];
+  EXPECT_NEAR(disc.x, 40.0, 0.05);
+  EXPECT_NEAR(disc.y, 50.0, 0.05);
+  EXPECT_NEAR(disc.area, std::numbers::pi * 400, 40);
+  EXPECT_LT(disc.eccentricity, 0.1);
+  EXPECT_GT(disc.compactness, 0.85);
+  EXPECT_EQ(bar.area, 400);
+  EXPECT_EQ(bar.box, cv::Rect(90, 40, 40, 10));
+  EXPECT_DOUBLE_EQ(bar.x, 109.5);
+  EXPECT_DOUBLE_EQ(bar.y, 44.5);
+  // Second moments of a 40x10 block: (40^2-1)/12 and (10^2-1)/12.
+  EXPECT_NEAR(bar.eccentricity, std::sqrt(1.0 - 99.0 / 1599.0), 1e-9);
+  EXPECT_NEAR(bar.orientation, 0.0, 1e-9);
+  EXPECT_LT(bar.compactness, 0.7);
+  EXPECT_GE(bar.polygon.size(), 4u);
+}
+
+TEST(SkinRegions, UpdateRegionHasTwiceTheAreaP87) {
+  const std::vector<cv::Point> square{{100, 100}, {140, 100}, {140, 140}, {100, 140}};
+  const auto big = stretch_polygon(square, {120, 120}, 2.0);
+  EXPECT_NEAR(cv::contourArea(big), 2.0 * 1600.0, 60.0);
+  const auto e = face_ellipse(cv::Rect(0, 0, 100, 120), 0.5);
+  EXPECT_NEAR(cv::contourArea(e), std::numbers::pi * 50 * 60, 100.0);
+}
+
+TEST(SkinRegions, MedianRemovesIsolatedPixelsP85) {
+  SkinOptions o = test_options();
+  o.adapt = false;
+  SkinSegmenter seg = make(o);
+  cv::Mat img(100, 100, CV_8UC3, kBackground);
+  img(cv::Rect(30, 30, 30, 30)) = kSkin;
+  for (int k = 0; k < 40; ++k) img.at<cv::Vec3b>((k * 37) % 100, (k * 53) % 20) = {120, 150, 205};
+  ASSERT_TRUE(seg.initialise_patch(img, cv::Rect(35, 35, 20, 20)));
+  const SkinFrame f = seg.process(img, 0.0);
+  ASSERT_EQ(f.regions.size(), 1u);
+  EXPECT_EQ(f.regions[0].area, 900);
+  EXPECT_EQ(cv::countNonZero(f.mask(cv::Rect(0, 0, 20, 100))), 0);
+}
+
+// A hand that moves to the right and changes colour a little every frame.
+cv::Mat hand_frame(int k, double colour_drift) {
+  cv::Mat img(120, 160, CV_8UC3, kBackground);
+  const cv::Scalar c(kSkin[0] - colour_drift * k, kSkin[1], kSkin[2] + 0.3 * colour_drift * k);
+  cv::ellipse(img, {40 + 2 * k, 60}, {18, 24}, 0, 0, 360, c, -1);
+  // A wooden table edge that stays (skin-like colour, never moves).
+  img(cv::Rect(0, 105, 160, 15)) = cv::Scalar(60, 110, 170);
+  return noisy(img, 100 + k);
+}
+
+TEST(SkinAdaptation, MovingRegionKeepsTheModelOnTheHand) {
+  SkinOptions o = test_options();
+  SkinSegmenter adaptive = make(o);
+  o.adapt = false;
+  SkinSegmenter fixed = make(o);
+  const cv::Mat first = hand_frame(0, 1.5);
+  ASSERT_TRUE(adaptive.initialise_patch(first, cv::Rect(32, 50, 16, 20)));
+  ASSERT_TRUE(fixed.initialise_patch(first, cv::Rect(32, 50, 16, 20)));
+  int last_adaptive = 0, last_fixed = 0, updates = 0;
+  for (int k = 0; k < 40; ++k) {
+    const cv::Mat f = hand_frame(k, 1.5);
+    const SkinFrame a = adaptive.process(f, k / 25.0);
+    const SkinFrame s = fixed.process(f, k / 25.0);
+    updates += a.training_pixels > 0 ? 1 : 0;
+    const cv::Rect hand(40 + 2 * k - 18, 36, 37, 49);
+    last_adaptive = cv::countNonZero(a.mask(hand));
+    last_fixed = cv::countNonZero(s.mask(hand));
+    // The table is never learned: it does not move (p. 73) and is far from the hand colour.
+    EXPECT_LT(cv::countNonZero(a.mask(cv::Rect(0, 108, 160, 10))), 50) << "frame " << k;
+  }
+  const double hand_area = std::numbers::pi * 18 * 24;
+  EXPECT_GE(updates, 35);
+  EXPECT_GT(last_adaptive, 0.9 * hand_area);
+  EXPECT_LT(last_fixed, 0.2 * hand_area);
+}
+
+TEST(SkinAdaptation, TrainingThresholdKeepsWoodOutEq413) {
+  SkinOptions o = test_options();
+  o.model.kind = ModelKind::unimodal;
+  SkinSegmenter seg = make(o);
+  cv::Mat img(100, 100, CV_8UC3, kBackground);
+  img(cv::Rect(20, 20, 40, 40)) = kSkin;
+  img = noisy(img, 3);
+  ASSERT_TRUE(seg.initialise_patch(img, cv::Rect(25, 25, 30, 30)));
+  const Gaussian2 before = seg.model().components[0].gaussian;
+  // The face box covers skin and a wooden (skin-locus) patch beside it.
+  cv::Mat next = img.clone();
+  next(cv::Rect(60, 20, 20, 40)) = cv::Scalar(60, 120, 185);  // r = 0.509, g = 0.330: in locus
+  const SkinFrame f = seg.process(next, 0.04, {cv::Rect(20, 10, 60, 60)});
+  EXPECT_GT(f.training_pixels, 100);
+  const Gaussian2 after = seg.model().components[0].gaussian;
+  EXPECT_NEAR(after.mean_r, before.mean_r, 0.005);
+  EXPECT_NEAR(after.mean_g, before.mean_g, 0.005);
+}
+
+TEST(SkinAdaptation, RegionOfInterestSegmentationP89) {
+  SkinOptions o = test_options();
+  o.adapt = false;
+  o.roi_margin = 10;
+  SkinSegmenter roi = make(o);
+  o.roi_margin = -1;
+  SkinSegmenter full = make(o);
+  const cv::Mat f0 = hand_frame(0, 0.0);
+  ASSERT_TRUE(roi.initialise_patch(f0, cv::Rect(32, 50, 16, 20)));
+  ASSERT_TRUE(full.initialise_patch(f0, cv::Rect(32, 50, 16, 20)));
+  (void)roi.process(f0, 0);
+  (void)full.process(f0, 0);
+  cv::Mat f1 = hand_frame(2, 0.0);           // moved 4 px: still inside the enlarged box
+  cv::circle(f1, {140, 20}, 10, kSkin, -1);  // a new object outside every ROI (closed world)
+  const SkinFrame a = roi.process(f1, 0.04), b = full.process(f1, 0.04);
+  ASSERT_EQ(a.regions.size(), 1u);
+  EXPECT_EQ(b.regions.size(), 2u);
+  EXPECT_NEAR(a.regions[0].x, 44.0, 1.0);
+}
+
+TEST(SkinInitialisation, WavingHandsP83) {
+  SkinOptions o = test_options();
+  SkinSegmenter seg = make(o);
+  std::vector<cv::Mat> frames;
+  for (int k = 0; k < 10; ++k) {
+    cv::Mat img(120, 160, CV_8UC3, cv::Scalar(90, 90, 90));
+    cv::circle(img, {40 + 8 * k, 60}, 15, kSkin, -1);
+    frames.push_back(noisy(img, 50 + k));
+  }
+  ASSERT_TRUE(seg.initialise_wave(frames));
+  double r = 0, g = 0;
+  for (const auto& c : seg.model().components) {
+    r += c.weight * c.gaussian.mean_r;
+    g += c.weight * c.gaussian.mean_g;
+  }
+  EXPECT_NEAR(r, 205.0 / 475.0, 0.01);
+  EXPECT_NEAR(g, 150.0 / 475.0, 0.01);
+  std::vector<cv::Mat> still(5, frames[0]);
+  EXPECT_FALSE(make(o).initialise_wave(still));  // nothing moves: no pixels
+}
+
+// ---------------------------------------------------------------------------------------
+// Real data (../shared/data): evaluations, not run under the sanitizers.
+
+fs::path shared(const std::string& relative) { return shared_data_directory() / relative; }
+
+TEST(SkinEvaluation, UciPixelsSubsample) {
+  const fs::path file = shared("skin/uci/Skin_NonSkin.txt");
+  if (!fs::exists(file)) GTEST_SKIP() << "UCI skin pixels not found at " << file;
+  auto all = load_uci_pixels(file);
+  ASSERT_TRUE(all) << all.error().message;
+  ASSERT_EQ(all->size(), 245057u);
+  std::vector<LabelledPixel> sub;
+  for (std::size_t i = 0; i < all->size(); i += 5) sub.push_back((*all)[i]);
+  auto [train, test] = split_pixels(sub, 0.5, 7);
+  std::vector<Chromaticity> skin;
+  for (const auto& p : train)
+    if (p.skin) skin.push_back(p.chroma());
+  // The thesis's locus keeps only ~69 % of this camera-independent skin (issue 7).
+  const SkinLocus thesis = SkinLocus::thesis();
+  const auto t =
+      rate_pixels(test, [&](const LabelledPixel& p) { return thesis.contains(p.chroma()); });
+  EXPECT_NEAR(t.true_positive_rate(), 0.69, 0.03);
+  auto fit = fit_skin_locus(skin, LocusFitOptions{});
+  ASSERT_TRUE(fit);
+  const auto f =
+      rate_pixels(test, [&](const LabelledPixel& p) { return fit->locus.contains(p.chroma()); });
+  EXPECT_NEAR(f.true_positive_rate(), 0.95, 0.01);
+  auto m = train_skin_model(skin, ModelTrainOptions{});
+  ASSERT_TRUE(m);
+  const auto g = rate_pixels(test, [&](const LabelledPixel& p) {
+    const auto c = p.chroma();
+    return m->probability(c.r, c.g) >= m->s_class;
+  });
+  EXPECT_NEAR(g.true_positive_rate(), 0.985, 0.01);
+  std::cout << "UCI subsample (test): thesis locus TPR " << t.true_positive_rate() << " FPR "
+            << t.false_positive_rate() << "; fitted locus TPR " << f.true_positive_rate() << " FPR "
+            << f.false_positive_rate() << "; mixture TPR " << g.true_positive_rate() << " FPR "
+            << g.false_positive_rate() << "\n";
+}
+
+struct Photo {
+  cv::Mat image, truth;
+};
+
+std::vector<Photo> photos(const std::string& folder, int count, int max_side) {
+  const fs::path images = shared("skin/pratheepan/images/" + folder);
+  const fs::path masks = shared("skin/pratheepan/masks/masks_" + folder);
+  std::vector<fs::path> files;
+  if (fs::is_directory(images))
+    for (const auto& e : fs::directory_iterator(images)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<Photo> out;
+  for (const auto& f : files) {
+    if (static_cast<int>(out.size()) >= count) break;
+    cv::Mat img = cv::imread(f.string());
+    cv::Mat mask =
+        cv::imread((masks / (f.stem().string() + ".png")).string(), cv::IMREAD_GRAYSCALE);
+    if (img.empty() || mask.empty()) continue;
+    const double s = std::min(1.0, static_cast<double>(max_side) / std::max(img.cols, img.rows));
+    cv::resize(img, img, cv::Size(), s, s, cv::INTER_AREA);
+    cv::resize(mask, mask, img.size(), 0, 0, cv::INTER_NEAREST);
+    out.push_back({img, mask});
+  }
+  return out;
+}
+
+TEST(SkinEvaluation, FacePhotosAdaptiveBeatsStatic) {
+  const auto set = photos("face_photo", 10, 400);
+  if (set.empty()) GTEST_SKIP() << "Pratheepan face photos not found under " << shared("skin");
+  auto detector = FaceDetector::create();
+  if (!detector) GTEST_SKIP() << detector.error().message;
+  auto global = SkinModel::load_file(data_file("skin/global-model.json"));
+  ASSERT_TRUE(global) << global.error().message;
+  SkinOptions o = test_options();
+  double adaptive = 0, fixed = 0;
+  int faces = 0;
+  for (const auto& p : set) {
+    auto a = SkinSegmenter::create(o);
+    auto s = SkinSegmenter::create(o);
+    ASSERT_TRUE(a && s);
+    s.value().initialise_model(*global);
+    const double fs = score_mask(s.value().process(p.image, 0).mask, p.truth).f1();
+    if (!a.value().initialise_face(p.image, *detector)) continue;
+    ++faces;
+    adaptive += score_mask(a.value().process(p.image, 0).mask, p.truth).f1();
+    fixed += fs;
+  }
+  ASSERT_GE(faces, 6);
+  std::cout << faces << " face photos: mean F1 adaptive " << adaptive / faces << ", static "
+            << fixed / faces << "\n";
+  EXPECT_GT(adaptive / faces, fixed / faces);
+}
+
+TEST(SkinEvaluation, LightingRampAdaptiveFollowsStaticFalls) {
+  const auto set = photos("face_photo", 3, 200);
+  if (set.empty()) GTEST_SKIP() << "Pratheepan face photos not found under " << shared("skin");
+  auto detector = FaceDetector::create();
+  if (!detector) GTEST_SKIP() << detector.error().message;
+  SkinOptions o = test_options();
+  double drop_adaptive = 0, drop_static = 0;
+  int n = 0;
+  for (const auto& p : set) {
+    auto a = SkinSegmenter::create(o);
+    SkinOptions so = o;
+    so.adapt = false;
+    auto s = SkinSegmenter::create(so);
+    ASSERT_TRUE(a && s);
+    if (!a.value().initialise_face(p.image, *detector)) continue;
+    ASSERT_TRUE(s.value().initialise_face(p.image, *detector));
+    double a0 = 0, s0 = 0, a1 = 0, s1 = 0;
+    for (int k = 0; k < 100; ++k) {  // 100 frames: colour temperature and brightness ramp
+      const cv::Mat f = lighting_ramp_frame(p.image, k / 99.0);
+      const double fa = score_mask(a.value().process(f, k / 25.0).mask, p.truth).f1();
+      const double fs = score_mask(s.value().process(f, k / 25.0).mask, p.truth).f1();
+      if (k == 0) {
+        a0 = fa;
+        s0 = fs;
+      }
+      a1 = fa;
+      s1 = fs;
+    }
+    drop_adaptive += a0 - a1;
+    drop_static += s0 - s1;
+    ++n;
+  }
+  ASSERT_GE(n, 2);
+  std::cout << n << " ramps: F1 drop adaptive " << drop_adaptive / n << ", static (face model "
+            << "frozen) " << drop_static / n << "\n";
+  EXPECT_LT(drop_adaptive / n, drop_static / n);
+  EXPECT_GT(drop_static / n, 0.2);
+}
+
+}  // namespace
+}  // namespace werkbank::perception
