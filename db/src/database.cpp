@@ -335,7 +335,7 @@ Status Database::in_transaction(const std::function<Status()>& body) {
   const bool outermost = impl.depth == 0;
   for (int attempt = 0;; ++attempt) {
     try {
-      impl.sql->exec(outermost ? "BEGIN IMMEDIATE" : "SAVEPOINT werkbank_nested");
+      impl.statement(outermost ? "BEGIN IMMEDIATE" : "SAVEPOINT werkbank_nested").exec();
       break;
     } catch (const SQLite::Exception& e) {
       if (!outermost || !detail::is_busy(e) || attempt >= impl.options.busy_retries)
@@ -347,7 +347,7 @@ Status Database::in_transaction(const std::function<Status()>& body) {
   --impl.depth;
   try {
     if (result) {
-      impl.sql->exec(outermost ? "COMMIT" : "RELEASE werkbank_nested");
+      impl.statement(outermost ? "COMMIT" : "RELEASE werkbank_nested").exec();
       return result;
     }
   } catch (const SQLite::Exception& e) {
@@ -686,8 +686,11 @@ Status Database::name_assembly(AssemblyId id, std::string_view name) {
                            std::to_string(numeric) + "; choose a name that is not #NUMBER");
   const std::string folded = fold_name(trimmed);
   return in_transaction([&]() -> Status {
-    auto target = load_assembly(*impl_, id);
-    if (!target) return Status::failure("there is no assembly #" + std::to_string(id));
+    auto& exists = impl_->statement("SELECT 1 FROM assemblies WHERE id = ?");
+    exists.bind(1, static_cast<std::int64_t>(id));
+    const bool found = exists.executeStep();
+    exists.reset();
+    if (!found) return Status::failure("there is no assembly #" + std::to_string(id));
     auto& q = impl_->statement("SELECT assembly_id, name FROM names WHERE folded = ?");
     q.bind(1, folded);
     if (q.executeStep()) {
