@@ -108,10 +108,10 @@ int demo_replay(DemoContext& context) {
   }
   context.out << "A recorded construction session (" << file.filename().string() << ", "
               << stream->observations.size()
-              << " observations from the table camera at 10 images per second, with occlusions,\n"
-                 "label flips, spurious detections and dropped images) replayed through the part\n"
-                 "memory and the action rules of Fig. 2.12. Each inferred action with its "
-                 "reason and the\nhand states after it (hand 1 = left, hand 2 = right):\n\n";
+              << " table images,\n10 per second, with occlusions, label flips, spurious "
+                 "detections and dropped images)\nreplayed through the part memory and the "
+                 "action rules of Fig. 2.12: each inferred action\nwith its reason and the hand "
+                 "states after it (hand 1 = left, hand 2 = right):\n\n";
   for (const auto& p : stream->problems) context.out << "  " << p.message << "\n";
   auto memory = PartMemoryOptions::load_file(data_file("reasoning/part-memory.json"));
   if (!memory) {
