@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "werkbank/assembly/notation.hpp"
@@ -36,21 +38,22 @@ std::string_view to_string(Act act) {
 }
 
 std::string to_json(const Reply& reply) {
-  nlohmann::json j;
-  // Input may hold any bytes; keep the valid UTF-8 and replace the rest.
+  nlohmann::ordered_json j;  // keys in the documented order
+  // Input may hold any bytes; invalid UTF-8 is replaced when dumped.
   j["input"] = reply.input;
   j["reply"] = reply.text;
   j["act"] = std::string(to_string(reply.act));
   j["referents"] = reply.referents;
   if (reply.action)
-    j["action"] = {{"verb", reply.action->verb},
-                   {"object", reply.action->object},
-                   {"target", reply.action->target.empty() ? nlohmann::json(nullptr)
-                                                           : nlohmann::json(reply.action->target)}};
+    j["action"] = {
+        {"verb", reply.action->verb},
+        {"object", reply.action->object},
+        {"target", reply.action->target.empty() ? nlohmann::ordered_json(nullptr)
+                                                : nlohmann::ordered_json(reply.action->target)}};
   else
     j["action"] = nullptr;
   if (reply.act == Act::clarify) j["candidates"] = reply.candidates;
-  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 // One thing the person can refer to: a table item or a hand content.
@@ -251,8 +254,30 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
   if (np.pronoun == Pronoun::it || np.pronoun == Pronoun::this_one) {
     const Thing* t = nullptr;
     if (for_naming) t = most_recent(true);
+    if (!t && for_naming) {
+      // Nothing was placed, taken or mentioned yet: the only assembly there is.
+      const Thing* only = nullptr;
+      int count = 0;
+      for (const auto& a : all)
+        if (a.is_assembly()) {
+          only = &a;
+          ++count;
+        }
+      if (count == 1) t = only;
+    }
     if (!t && !focus_.empty()) t = by_id(focus_.front());
     if (!t) t = most_recent(false);
+    if (!t && np.pronoun == Pronoun::this_one) {
+      // Nothing was placed, taken or mentioned yet: "this" is the only assembly there is.
+      const Thing* only = nullptr;
+      int count = 0;
+      for (const auto& a : all)
+        if (a.is_assembly()) {
+          only = &a;
+          ++count;
+        }
+      if (count == 1) t = only;
+    }
     if (!t) {
       r.problem = "I don't know yet what '" + np.text + "' refers to.";
       return r;
@@ -272,16 +297,20 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
     });
     if (last_np_ && np.types.empty() && np.colour.empty() && np.holes == 0 && np.head.empty() &&
         !np.assembly_only) {
+      // "the other one" after "the yellow cube": another cube, whatever its colour.
       description.types = last_np_->types;
-      description.colour = last_np_->colour;
-      description.holes = last_np_->holes;
-      description.head = last_np_->head;
       description.assembly_only = last_np_->assembly_only;
       description.part_only = last_np_->part_only;
     }
   }
   if (!np.name.empty()) {
+    // By structure: the canonical key of the stored assembly (any of its names).
+    std::string key;
+    if (names_)
+      if (auto stored = names_->notation_of(np.name)) key = structure_key(*stored);
     keep([&](const Thing& t) {
+      if (!t.is_assembly()) return false;
+      if (!key.empty()) return structure_key(t.notation) == key;
       auto name = name_of(t);
       return name && folded_equal(*name, np.name);
     });
@@ -438,67 +467,71 @@ Reply Dialog::no_match(const NounPhrase& np, const std::string& extra, Reply rep
 Reply Dialog::clarify(const NounPhrase& np, const std::vector<Thing>& candidates, Reply reply) {
   reply.act = Act::clarify;
   for (const auto& t : candidates) reply.candidates.push_back(t.id);
-  // The first attribute that tells all candidates apart.
-  auto all_distinct = [&](auto key) {
-    std::vector<std::string> keys;
-    for (const auto& t : candidates) {
-      auto k = key(t);
-      if (k.empty() || std::find(keys.begin(), keys.end(), k) != keys.end()) return false;
-      keys.push_back(k);
-    }
-    return true;
-  };
+  // For each candidate the shortest description that fits it and no other candidate:
+  // colour, type, colour and type, place, colour and place, position on the table.
   auto colour = [](const Thing& t) { return t.part() ? t.part()->colour : std::string(); };
   auto type = [](const Thing& t) { return t.part() ? type_words(t.part()->type) : std::string(); };
-  auto kind = [](const Thing& t) {
-    return t.part() ? part_words(t.part()->colour, t.part()->type) : std::string();
-  };
   auto place = [](const Thing& t) {
-    return t.hand ? std::string(to_string(*t.hand)) + " hand" : std::string("table");
+    return t.hand ? "in your " + std::string(to_string(*t.hand)) + " hand"
+                  : std::string("on the table");
+  };
+  std::vector<const Thing*> on_table;
+  for (const auto& t : candidates)
+    if (!t.hand) on_table.push_back(&t);
+  std::sort(on_table.begin(), on_table.end(),
+            [](const Thing* a, const Thing* b) { return a->x < b->x; });
+  auto position = [&](const Thing& t) -> std::string {
+    if (t.hand || on_table.size() < 2) return "";
+    const auto at = std::find(on_table.begin(), on_table.end(), &t) - on_table.begin();
+    if (at == 0 && on_table[0]->x < on_table[1]->x) return "left";
+    const auto last = static_cast<std::ptrdiff_t>(on_table.size()) - 1;
+    if (at == last && on_table[last]->x > on_table[last - 1]->x) return "right";
+    if (on_table.size() == 3 && at == 1 && on_table[0]->x < on_table[1]->x &&
+        on_table[1]->x < on_table[2]->x)
+      return "middle";
+    return "";
+  };
+  using Describe = std::function<std::string(const Thing&)>;
+  const std::vector<std::pair<std::string, Describe>> ways{
+      {"colour",
+       [&](const Thing& t) { return colour(t).empty() ? "" : "the " + colour(t) + " one"; }},
+      {"type", [&](const Thing& t) { return type(t).empty() ? "" : "the " + type(t); }},
+      {"colour and type",
+       [&](const Thing& t) {
+         return t.part() ? "the " + part_words(t.part()->colour, t.part()->type) : "";
+       }},
+      {"place", [&](const Thing& t) { return "the one " + place(t); }},
+      {"colour and place",
+       [&](const Thing& t) {
+         return colour(t).empty() ? "" : "the " + colour(t) + " one " + place(t);
+       }},
+      {"position",
+       [&](const Thing& t) { return position(t).empty() ? "" : "the " + position(t) + " one"; }},
   };
   std::vector<std::string> options;
-  std::string how;
-  if (all_distinct(colour)) {
-    for (const auto& t : candidates) options.push_back("the " + colour(t) + " one");
-    how = "colour";
-  } else if (all_distinct(type)) {
-    for (const auto& t : candidates) options.push_back("the " + type(t));
-    how = "type";
-  } else if (all_distinct(kind)) {
-    for (const auto& t : candidates) options.push_back("the " + kind(t));
-    how = "colour and type";
-  } else if (all_distinct(place)) {
-    for (const auto& t : candidates)
-      options.push_back(t.hand ? "the one in your " + std::string(to_string(*t.hand)) + " hand"
-                               : "the one on the table");
-    how = "place";
-  } else {
-    // By position on the table, left to right (x to the person's right).
-    std::vector<const Thing*> sorted;
-    for (const auto& t : candidates) sorted.push_back(&t);
-    std::sort(sorted.begin(), sorted.end(), [](const Thing* a, const Thing* b) {
-      if (a->hand != b->hand) return !a->hand.has_value();
-      return a->x < b->x;
-    });
-    reply.candidates.clear();
-    for (std::size_t i = 0; i < sorted.size(); ++i) {
-      const Thing& t = *sorted[i];
-      reply.candidates.push_back(t.id);
-      std::string o;
-      if (t.hand)
-        o = "the one in your " + std::string(to_string(*t.hand)) + " hand";
-      else if (i == 0)
-        o = "the left one";
-      else if (i + 1 == sorted.size() || (i + 1 < sorted.size() && sorted[i + 1]->hand))
-        o = "the right one";
-      else if (sorted.size() == 3)
-        o = "the middle one";
-      else
-        o = "the one at " + coordinates(t.x, t.y);
-      options.push_back(o);
+  std::set<std::string> used_ways;
+  for (const auto& t : candidates) {
+    std::string chosen;
+    for (const auto& [way, describe_by] : ways) {
+      const std::string mine = describe_by(t);
+      if (mine.empty()) continue;
+      const bool unique = std::none_of(candidates.begin(), candidates.end(), [&](const Thing& o) {
+        return o.id != t.id && describe_by(o) == mine;
+      });
+      if (unique) {
+        chosen = mine;
+        used_ways.insert(way);
+        break;
+      }
     }
-    how = "position";
+    if (chosen.empty()) {
+      chosen = "the one at " + coordinates(t.x, t.y);
+      used_ways.insert("coordinates");
+    }
+    options.push_back(chosen);
   }
+  std::string how;
+  for (const auto& w : used_ways) how += (how.empty() ? "" : ", ") + w;
   std::string noun = np.noun.empty() || np.noun == "one" ? "one" : np.noun;
   if (!np.name.empty()) noun = np.name;
   reply.text = "Which " + noun + ": " + join(options, "or") + "?";
@@ -890,7 +923,7 @@ Reply Dialog::respond(std::string_view utterance) {
       // None of them: ask again.
       reply.act = Act::clarify;
       reply.candidates = pending->candidates;
-      reply.text = "None of them is " + np_words(*u.object) + ". " + pending->question;
+      reply.text = "None of them is " + u.object->text + ". " + pending->question;
       pending_ = pending;
       return reply;
     }
@@ -1220,7 +1253,8 @@ Reply Dialog::handle(const Utterance& u, const std::optional<std::string>& bound
         return reply;
       }
       auto differences = compare_assemblies(*x->structure, *want);
-      reply.text = differences.empty() ? "Yes, " + describe(*x) + " matches the " + u.name + "."
+      const std::string subject = describe(*x) == "the " + u.name ? "it" : describe(*x);
+      reply.text = differences.empty() ? "Yes, " + subject + " matches the " + u.name + "."
                                        : "No, it does not match the " + u.name + ": " +
                                              join(differences, "and") + ".";
       reply.reason = differences.empty() ? "isomorphic liaison graphs" : "liaison graphs differ";

@@ -68,6 +68,7 @@ namespace {
 struct Token {
   std::string word;      // lower case; a quoted span starts with '"'
   std::string original;  // as typed
+  bool hyphen = false;   // the next token followed a hyphen ("three-hole")
 };
 
 std::vector<Token> split(std::string_view text) {
@@ -137,6 +138,9 @@ std::vector<Token> split(std::string_view text) {
       original += '\'';
     } else {
       flush();
+      if (u == '-' && !tokens.empty() && i + 1 < text.size() &&
+          std::isalnum(static_cast<unsigned char>(text[i + 1])))
+        tokens.back().hyphen = true;
     }
   }
   flush();
@@ -164,6 +168,7 @@ class Parser {
       }
       words_.push_back(w);
       originals_.push_back(t.original);
+      hyphen_.push_back(t.hyphen);
       plural_.push_back(plural);
     }
     for (const auto& n : names) {
@@ -197,10 +202,11 @@ class Parser {
 
  private:
   // --- token helpers ---
-  bool at_end() const { return pos_ >= words_.size(); }
+  std::size_t end() const { return std::min(limit_, words_.size()); }
+  bool at_end() const { return pos_ >= end(); }
   const std::string& peek(std::size_t k = 0) const {
     static const std::string none;
-    return pos_ + k < words_.size() ? words_[pos_ + k] : none;
+    return pos_ + k < end() ? words_[pos_ + k] : none;
   }
   bool is(std::size_t k, std::initializer_list<const char*> options) const {
     const auto& w = peek(k);
@@ -237,7 +243,7 @@ class Parser {
   std::string text_of(std::size_t from, std::size_t to) const {
     std::string out;
     for (std::size_t i = from; i < to && i < originals_.size(); ++i)
-      out += (out.empty() ? "" : " ") + originals_[i];
+      out += (i == from ? "" : hyphen_[i - 1] ? "-" : " ") + originals_[i];
     return out;
   }
   // The rest of the line as a name: articles dropped, a quoted span taken as typed.
@@ -335,7 +341,8 @@ class Parser {
       if (auto noun = lexicon_.noun(words_, pos_)) {
         for (std::size_t k = 0; k < noun->length; ++k)
           if (plural_[pos_ + k]) np.plural = true;
-        np.noun = text_of(pos_, pos_ + noun->length);
+        for (std::size_t k = 0; k < noun->length; ++k)
+          np.noun += (k ? (hyphen_[pos_ + k - 1] ? "-" : " ") : "") + words_[pos_ + k];
         pos_ += noun->length;
         head = true;
         if (noun->meaning == "assembly") {
@@ -603,7 +610,7 @@ class Parser {
         u.hand = h;
         return finish_or_fail(u);
       }
-      pos_ = start + 1;
+      pos_ = start;
     }
     if (accept({"is"}) || accept({"are"})) return is_question(start);
     if (accept({"does"}) || accept({"do"})) {
@@ -820,6 +827,34 @@ class Parser {
       u.intent = Intent::place;
     else
       u.intent = Intent::connect;
+    // "put the bolt in my left hand on the table": the place is not part of the object.
+    const std::size_t object_start = pos_;
+    if (u.intent == Intent::put || u.intent == Intent::place) {
+      for (std::size_t n : {4, 3, 2}) {
+        if (words_.size() < pos_ + n + 1) continue;
+        const std::size_t at = words_.size() - n;
+        std::vector<std::string> tail(words_.begin() + static_cast<std::ptrdiff_t>(at),
+                                      words_.end());
+        static const std::vector<std::vector<std::string>> places{{"on", "the", "table"},
+                                                                  {"onto", "the", "table"},
+                                                                  {"on", "table"},
+                                                                  {"back", "on", "the", "table"},
+                                                                  {"down", "on", "the", "table"},
+                                                                  {"back", "onto", "the", "table"}};
+        if (std::find(places.begin(), places.end(), tail) == places.end()) continue;
+        limit_ = at;
+        auto object = noun_phrase();
+        limit_ = std::string::npos;
+        if (object && pos_ == at) {
+          u.intent = Intent::place;
+          u.object = object;
+          pos_ = words_.size();
+          return u;
+        }
+        pos_ = object_start;  // the object does not end there: parse as usual below
+        break;
+      }
+    }
     auto object = noun_phrase();
     if (!object) return std::nullopt;
     u.object = object;
@@ -882,7 +917,8 @@ class Parser {
 
   const Lexicon& lexicon_;
   std::vector<std::string> words_, originals_;
-  std::vector<bool> plural_;
+  std::vector<bool> plural_, hyphen_;
+  std::size_t limit_ = std::string::npos;  // tokens from here on are not looked at
   std::vector<std::pair<std::vector<std::string>, std::string>> names_;
   std::vector<bool> in_name_;
   std::size_t pos_ = 0;

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "werkbank/assembly/liaison.hpp"
+#include "werkbank/assembly/notation.hpp"
 
 namespace werkbank::dialog {
 
@@ -102,6 +103,27 @@ Verification verify_plan(const assembly::Plan& plan, const assembly::Assembly& e
   v.differences = compare_assemblies(built, expected);
   v.match = v.differences.empty();
   return v;
+}
+
+Result<Verification> verify_plan_against(std::string_view plan_text, std::string_view source,
+                                         const std::string& name, AssemblyNames& names) {
+  auto plan = assembly::parse_plan(plan_text, source);
+  if (!plan) return Result<Verification>::failure(plan.error().message);
+  auto stored = names.notation_of(name);
+  if (!stored)
+    return Result<Verification>::failure("no stored assembly is called \"" + name + "\"");
+  auto expected = assembly::parse_assembly(*stored);
+  if (!expected)
+    return Result<Verification>::failure("the stored " + name +
+                                         " does not parse: " + expected.error().message);
+  auto resolve = [&names](const std::string& n) -> std::optional<assembly::Assembly> {
+    auto notation = names.notation_of(n);
+    if (!notation) return std::nullopt;
+    auto parsed = assembly::parse_assembly(*notation);
+    if (!parsed) return std::nullopt;
+    return std::move(parsed).value();
+  };
+  return verify_plan(*plan, *expected, resolve);
 }
 
 }  // namespace werkbank::dialog

@@ -15,6 +15,7 @@
 #include "werkbank/assembly/assembly.hpp"
 #include "werkbank/assembly/plan.hpp"
 #include "werkbank/assembly/result.hpp"
+#include "werkbank/dialog/names.hpp"
 
 namespace werkbank::dialog {
 
@@ -39,5 +40,12 @@ std::vector<std::string> compare_assemblies(const assembly::Assembly& built,
 // `expected`. An impossible step is a mismatch whose difference names the step and why.
 Verification verify_plan(const assembly::Plan& plan, const assembly::Assembly& expected,
                          const assembly::AssemblyResolver& resolve = nullptr);
+
+// Parses `plan_text` (named `source` in messages), finds the stored assembly called `name`
+// and verifies the plan against it; `pick NAME` steps are resolved through `names` too.
+// Errors (not mismatches): the plan does not parse, no assembly has that name, the stored
+// notation does not parse.
+Result<Verification> verify_plan_against(std::string_view plan_text, std::string_view source,
+                                         const std::string& name, AssemblyNames& names);
 
 }  // namespace werkbank::dialog

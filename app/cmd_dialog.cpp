@@ -1,0 +1,166 @@
+// `werkbank dialog`: talk to werkbank in text about the table, the hands and the named
+// assemblies (thesis p. 42, 133-136); and the demo's scripted conversation.
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "registry.hpp"
+#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/db/database.hpp"
+#include "werkbank/dialog/dialog.hpp"
+#include "werkbank/dialog/scene.hpp"
+
+namespace werkbank::app {
+namespace {
+
+struct DialogOptions {
+  std::string database;
+  std::string scene;
+  bool json = false;
+};
+
+// Prints one reply: the text, or one JSON line.
+void print(const dialog::Reply& reply, bool json, std::ostream& out) {
+  if (json)
+    out << dialog::to_json(reply) << "\n";
+  else
+    out << reply.text << "\n";
+  out.flush();
+}
+
+int run_dialog(const DialogOptions& options) {
+  reasoning::SceneState scene;
+  if (!options.scene.empty()) {
+    auto loaded = dialog::load_scene(options.scene);
+    if (!loaded) {
+      std::cerr << "werkbank dialog: " << loaded.error().message << "\n";
+      return 1;
+    }
+    scene = std::move(loaded).value();
+  }
+  const auto path = options.database.empty() ? db::Database::default_path()
+                                             : std::filesystem::path(options.database);
+  auto database = db::Database::open(path);
+  if (!database) {
+    std::cerr << "werkbank dialog: " << database.error().message << "\n";
+    return 1;
+  }
+  dialog::DatabaseNames names(database.value());
+  dialog::Dialog conversation(std::move(scene), &names);
+  const bool terminal = isatty(STDIN_FILENO) == 1;
+  std::string line;
+  while (true) {
+    if (terminal) std::cout << "> " << std::flush;
+    if (!std::getline(std::cin, line)) break;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;
+    if (line[first] == '{') {
+      auto observed = conversation.observe(line);
+      if (!observed) {
+        dialog::Reply reply;
+        reply.input = line;
+        reply.act = dialog::Act::reject;
+        reply.text = observed.error().message;
+        print(reply, options.json, std::cout);
+      } else if (observed->has_value()) {
+        print(**observed, options.json, std::cout);
+      }
+      continue;
+    }
+    print(conversation.respond(line), options.json, std::cout);
+  }
+  if (terminal) std::cout << "\n";
+  return 0;
+}
+
+void setup(CLI::App& root, Invocation& invocation) {
+  auto* cmd = root.add_subcommand(
+      "dialog",
+      "Talk to werkbank in text: instructions, questions about the hands and the table, names, "
+      "guided building. Reads stdin line by line; a line starting with '{' is a JSON event "
+      "(pick, place, put, screw, new) applied to the scene");
+  auto options = std::make_shared<DialogOptions>();
+  cmd->add_option("--db", options->database,
+                  "Assembly database (default: " + db::Database::default_path().string() + ")");
+  cmd->add_option("--scene", options->scene,
+                  "Scene file: {\"table\":[{\"id\":…,\"part\"|\"assembly\":…,\"x\":…,\"y\":…}],"
+                  "\"hands\":{\"left\":…,\"right\":…}}");
+  cmd->add_flag("--json", options->json,
+                "One JSON line per reply: input, reply, act, referents, action (and candidates)");
+  on_run(cmd, invocation, [options] { return run_dialog(*options); });
+}
+
+// The demo: a short conversation over a small session, with the demo's database.
+int demo_dialog(DemoContext& context) {
+  auto& out = context.out;
+  const auto path = context.database.empty() ? db::Database::default_path() : context.database;
+  auto database = db::Database::open(path);
+  if (!database) {
+    out << "cannot open the database: " << database.error().message << "\n";
+    return 1;
+  }
+  auto scene = dialog::load_scene(data_file("dialog/demo_scene.json"));
+  if (!scene) {
+    out << scene.error().message << "\n";
+    return 1;
+  }
+  dialog::DatabaseNames names(database.value());
+  dialog::Dialog conversation(*scene, &names);
+  out << "Scene " << data_file("dialog/demo_scene.json").string() << ", database " << path.string()
+      << ".\n"
+      << "Lines starting with '{' are actions the cameras observed.\n\n";
+  const char* script[] = {
+      "what is on the table?",
+      "what is in my hands?",
+      "take the bolt",
+      "the red one",
+      R"({"event":"pick","hand":"left","id":"p1"})",
+      "put the cube on the bar",
+      "take the three-hole bar",
+      R"({"event":"pick","hand":"right","id":"p4"})",
+      "what am I holding?",
+      R"({"event":"put","hand":"left"})",
+      "is it complete?",
+      "what can I put on it?",
+      R"({"event":"place","hand":"left","x":250,"y":320})",
+      R"({"event":"pick","hand":"left","id":"a1"})",
+      R"({"event":"pick","hand":"right","id":"p5"})",
+      R"({"event":"screw","hand":"left"})",
+      R"({"event":"place","hand":"left","x":250,"y":320})",
+      "this is the demo propeller",
+      "take the sprocket",
+      "does this match the demo propeller?",
+  };
+  for (const char* line : script) {
+    if (line[0] == '{') {
+      out << "  [observed] " << line << "\n";
+      auto observed = conversation.observe(line);
+      if (!observed) {
+        out << "  werkbank: " << observed.error().message << "\n";
+        return 1;
+      }
+      if (observed->has_value()) out << "  werkbank: " << (*observed)->text << "\n";
+      continue;
+    }
+    auto reply = conversation.respond(line);
+    out << "  person:   " << line << "\n  werkbank: " << reply.text << "   ["
+        << to_string(reply.act) << "]\n";
+  }
+  // Plan verification against the assembly just named.
+  out << "\nPlan verification (werkbank plan verify data/plans/demo-propeller.plan --against "
+         "\"demo propeller\"):\n";
+  auto verify = conversation.respond("does this match the demo propeller?");
+  (void)verify;
+  return 0;
+}
+
+const CommandRegistration registration{50, &setup};
+const DemoRegistration demo{50, "Talking to werkbank", &demo_dialog};
+
+}  // namespace
+}  // namespace werkbank::app

@@ -1,0 +1,67 @@
+// `werkbank plan verify PLAN --against NAME [--db DB]`: does a construction plan build the
+// stored assembly? Runs the plan with two hands and compares liaison graphs exactly.
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "registry.hpp"
+#include "werkbank/db/database.hpp"
+#include "werkbank/dialog/names.hpp"
+#include "werkbank/dialog/verification.hpp"
+
+namespace werkbank::app {
+namespace {
+
+struct VerifyOptions {
+  std::string plan;
+  std::string against;
+  std::string database;
+};
+
+// Exit 0: match; 1: mismatch (the differences on stdout); 2: an error (on stderr).
+int run_verify(const VerifyOptions& options) {
+  std::ifstream in(options.plan);
+  if (!in) {
+    std::cerr << "werkbank plan verify: cannot open the plan file " << options.plan << "\n";
+    return 2;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto path = options.database.empty() ? db::Database::default_path()
+                                             : std::filesystem::path(options.database);
+  auto database = db::Database::open(path, {.create = false});
+  if (!database) {
+    std::cerr << "werkbank plan verify: " << database.error().message << "\n";
+    return 2;
+  }
+  dialog::DatabaseNames names(database.value());
+  auto verification = dialog::verify_plan_against(text.str(), options.plan, options.against, names);
+  if (!verification) {
+    std::cerr << "werkbank plan verify: " << verification.error().message << "\n";
+    return 2;
+  }
+  std::cout << verification->report() << "\n";
+  return verification->match ? 0 : 1;
+}
+
+void setup(CLI::App& root, Invocation& invocation) {
+  auto* plan =
+      root.add_subcommand("plan", "Construction plans: verify one against a stored assembly");
+  plan->require_subcommand(1);
+  auto* verify = plan->add_subcommand(
+      "verify",
+      "Run PLAN with two hands and compare what it builds with the stored assembly NAME: "
+      "prints 'match' (exit 0) or the differences (exit 1); errors exit 2");
+  auto options = std::make_shared<VerifyOptions>();
+  verify->add_option("PLAN", options->plan, "Plan file (one step per line)")->required();
+  verify->add_option("--against", options->against, "Name of the stored assembly")->required();
+  verify->add_option("--db", options->database,
+                     "Assembly database (default: " + db::Database::default_path().string() + ")");
+  on_run(verify, invocation, [options] { return run_verify(*options); });
+}
+
+const CommandRegistration registration{51, &setup};
+
+}  // namespace
+}  // namespace werkbank::app
