@@ -252,18 +252,27 @@ Status migrate(Database::Impl& impl) {
 }
 
 Result<Database::Impl*> configure(Database::Impl& impl, bool in_memory) {
-  impl.version = pragma_int(*impl.sql, "PRAGMA user_version");
+  // One statement, so one snapshot: another process may be creating the schema right now,
+  // and its tables and its version must be seen together.
+  SQLite::Statement header(*impl.sql,
+                           "SELECT (SELECT user_version FROM pragma_user_version), "
+                           "(SELECT application_id FROM pragma_application_id), "
+                           "(SELECT count(*) FROM sqlite_schema)");
+  header.executeStep();
+  impl.version = header.getColumn(0).getInt();
+  const int application = header.getColumn(1).getInt();
+  const int objects = header.getColumn(2).getInt();
+  header.reset();
   const int supported = Database::schema_version_supported();
   if (impl.version > supported)
     return Error{impl.display_name() + " has schema version " + std::to_string(impl.version) +
                  ", newer than this werkbank knows (" + std::to_string(supported) +
                  "); it was left untouched — use a newer werkbank to open it"};
-  const int application = pragma_int(*impl.sql, "PRAGMA application_id");
   if (application != 0 && application != detail::kApplicationId)
     return Error{impl.display_name() +
                  " is an SQLite database of another program (application id " +
                  std::to_string(application) + "), not a werkbank database; it was left untouched"};
-  if (impl.version == 0 && pragma_int(*impl.sql, "SELECT count(*) FROM sqlite_schema") > 0)
+  if (impl.version == 0 && objects > 0)
     return Error{impl.display_name() +
                  " is an SQLite database, but not a werkbank database (it has tables and no "
                  "werkbank schema version); it was left untouched"};

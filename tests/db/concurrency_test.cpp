@@ -76,14 +76,18 @@ std::vector<Committed> read_reports(int fd, std::size_t stop_after, pid_t kill_p
   return reports;
 }
 
-TEST(DatabaseConcurrency, TwoWritersAtOnceLoseNothing) {
+// Two writers, each inserting `each` assemblies at the same moment; `create_first`: the
+// file and its schema exist before they start, else both race to create it.
+void two_writers(bool create_first, long each) {
   TempFolder tmp;
   const auto file = tmp / "shared.db";
-  ASSERT_TRUE(Database::open(file).ok());  // created before the race, schema in place
+  if (create_first) {
+    ASSERT_TRUE(Database::open(file).ok());
+  }
   int start[2];
   int reports[2][2];
   ASSERT_EQ(::pipe(start), 0);
-  constexpr long kEach = 150;
+  const long kEach = each;
   std::vector<pid_t> children;
   for (int k = 0; k < 2; ++k) {
     ASSERT_EQ(::pipe(reports[k]), 0);
@@ -92,6 +96,11 @@ TEST(DatabaseConcurrency, TwoWritersAtOnceLoseNothing) {
     if (pid == 0) {
       ::close(start[1]);
       ::close(reports[k][0]);
+      if (!create_first) {  // open only after the start signal: both create the file at once
+        char go = 0;
+        if (::read(start[0], &go, 1) != 1) ::_exit(3);
+        writer(file, 100000L * (k + 1), kEach, -1, reports[k][1]);
+      }
       writer(file, 100000L * (k + 1), kEach, start[0], reports[k][1]);
     }
     ::close(reports[k][1]);
@@ -130,6 +139,10 @@ TEST(DatabaseConcurrency, TwoWritersAtOnceLoseNothing) {
                     "notation LIKE '% nut:(%'"),
             std::to_string(2 * kEach));
 }
+
+TEST(DatabaseConcurrency, TwoWritersAtOnceLoseNothing) { two_writers(true, 150); }
+
+TEST(DatabaseConcurrency, TwoProcessesCreatingTheFileAtOnceBothSucceed) { two_writers(false, 50); }
 
 TEST(DatabaseConcurrency, WriterKilledMidLoopLosesNoCommittedInsert) {
   TempFolder tmp;
