@@ -122,7 +122,8 @@ Result<GestureModelSet> train_construction_models(const GestureModelSet& spec,
   auto trained = train_models(spec, examples);
   if (!trained) return trained;
   GestureModelSet out = std::move(trained).value();
-  if (!out.connect_parent.empty()) out.connect = train_connect_classifier(connects);
+  if (!out.connect_parent.empty())
+    out.connect = train_connect_classifier(connects, out.connect_reject_factor);
   return out;
 }
 

@@ -10,6 +10,8 @@ namespace werkbank::perception {
 Status TrackerOptions::validate() const {
   if (!(gate > 0)) return Status::failure("tracker options: gate must be > 0 pixels");
   if (max_misses < 0) return Status::failure("tracker options: max_misses must be >= 0");
+  if (!(merge_area_fraction >= 0))
+    return Status::failure("tracker options: merge_area_fraction must be >= 0");
   if (!(process_noise > 0 && measurement_noise > 0))
     return Status::failure("tracker options: process and measurement noise must be > 0");
   return ok_status();
@@ -92,6 +94,11 @@ HandTracker::split_by_bisector(const std::vector<std::pair<int, int>>& pixels,
 }
 
 namespace {
+double area_of(const TrackerRegion& r) {
+  if (r.area > 0) return r.area;
+  if (!r.pixels.empty()) return static_cast<double>(r.pixels.size());
+  return static_cast<double>(r.width) * r.height;
+}
 std::vector<std::pair<int, int>> region_pixels(const TrackerRegion& r) {
   if (!r.pixels.empty()) return r.pixels;
   std::vector<std::pair<int, int>> px;
@@ -122,11 +129,33 @@ HandsFrame HandTracker::step(const std::vector<TrackerRegion>& regions) {
   for (size_t i = 0; i < tracks_.size(); ++i)
     if (assigned[i] >= 0) by_region[assigned[i]].push_back(i);
   for (auto& [r, owners] : by_region) {
+    if (owners.size() < 2) continue;
+    double expected = 0;
+    for (size_t i : owners) expected += tracks_[i].area;
+    const TrackerRegion& region = regions[static_cast<size_t>(r)];
+    if (area_of(region) >= options_.merge_area_fraction * expected) continue;
+    // Too small to hold them all: the nearest filter keeps it, the others miss this frame.
+    size_t best = owners[0];
+    double bd = INFINITY;
+    for (size_t i : owners) {
+      const auto p = tracks_[i].filter.position();
+      const double d = std::hypot(region.cx - p[0], region.cy - p[1]);
+      if (d < bd) {
+        bd = d;
+        best = i;
+      }
+    }
+    for (size_t i : owners)
+      if (i != best) assigned[i] = -1;
+    owners = {best};
+  }
+  for (auto& [r, owners] : by_region) {
     const TrackerRegion& region = regions[static_cast<size_t>(r)];
     if (owners.size() == 1) {
       Track& t = tracks_[owners[0]];
       t.filter.update(region.cx, region.cy);
       t.merged = false;
+      t.area = area_of(region);
       if (region.is_face) t.face = true;
       continue;
     }
@@ -177,19 +206,19 @@ HandsFrame HandTracker::step(const std::vector<TrackerRegion>& regions) {
   for (size_t r = 0; r < regions.size(); ++r) {
     if (taken[r]) continue;
     const auto& region = regions[r];
-    Track t{
-        next_id_++,
-        frame_,
-        1,
-        0,
-        false,
-        region.is_face,
-        region.cx,
-        region.cy,
-        0.0,
-        region.cx,
-        region.cy,
-        KalmanTracker(region.cx, region.cy, options_.process_noise, options_.measurement_noise)};
+    Track t{next_id_++,
+            frame_,
+            1,
+            0,
+            false,
+            region.is_face,
+            region.cx,
+            region.cy,
+            0.0,
+            region.cx,
+            region.cy,
+            KalmanTracker(region.cx, region.cy, options_.process_noise, options_.measurement_noise),
+            area_of(region)};
     tracks_.push_back(std::move(t));
   }
   select_hands();

@@ -89,7 +89,9 @@ TEST(SkinColour, LocusParserSurvivesHostileInput) {
       }
     }
     auto r = SkinLocus::from_json_text(s, "fuzz");
-    if (r) EXPECT_TRUE(std::isfinite(r->upper()(0.4)));
+    if (r) {
+      EXPECT_TRUE(std::isfinite(r->upper()(0.4)));
+    }
     auto m = SkinModel::from_json_text(s, "fuzz");
     (void)m.ok();
   }
@@ -294,8 +296,8 @@ TEST(SkinPixels, RatesSplitAndOperatingPoint) {
   EXPECT_EQ(a[0].r, c[0].r);
   const PixelRates r = rate_pixels(px, [](const LabelledPixel& p) { return p.r >= 50; });
   EXPECT_EQ(r.skin, 25u);
-  EXPECT_EQ(r.true_positives, 13u);   // 52, 56, ..., 96
-  EXPECT_EQ(r.false_positives, 37u);  // 50 - 13
+  EXPECT_EQ(r.true_positives, 12u);   // 52, 56, ..., 96
+  EXPECT_EQ(r.false_positives, 38u);  // 50 - 12
   // 10 negative scores 1..10, at most 10 % false positives: only the 10 passes.
   std::vector<double> neg{1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
   const double th = threshold_at_false_positive_rate(neg, 0.1);

@@ -76,6 +76,7 @@ TEST(Tracking, TwoFiltersOnOneRegionGetImaginaryCentres) {
     auto other = disc_region(66, 50, 6);
     merged.pixels.insert(merged.pixels.end(), other.pixels.begin(), other.pixels.end());
     merged.cx = 60;
+    merged.area = static_cast<double>(merged.pixels.size());
     (void)tracker.step({merged});
   }
   ASSERT_EQ(tracker.tracks().size(), 2u);
@@ -116,15 +117,19 @@ TEST(Tracking, HandsAreTheMovingTracksNotTheFace) {
 TEST(Tracking, HandsKeepTheirIdentityThroughEveryMerge) {
   // Generated sequences: the hands merge at every Connect, are occluded now and then, and the
   // face moves. The hands' tracks must never change, and while both hands are visible the left
-  // track stays nearer the true left hand. (While a hand is occluded next to the other one its
-  // filter shares the other hand's region, and drifts towards it until the hand reappears.)
+  // track stays nearer the true left hand. (While a hand is occluded its filter only predicts;
+  // a region too small for two filters is not taken as a merge.)
   int merges = 0;
-  for (int p = 1; p <= 4; ++p) {
-    const auto person = werkbank::sim::SimPerson::random(p, 3);
-    const auto seq = werkbank::sim::generate_construction_sequence(person, 3);
+  // Persons 1-4 (seed 3) and the demo's person 201 (seed 9, Screw R).
+  const std::vector<std::pair<int, std::uint64_t>> cases{{1, 3}, {2, 3}, {3, 3}, {4, 3}, {201, 9}};
+  for (const auto& [p, seed] : cases) {
+    const auto person = werkbank::sim::SimPerson::random(p, seed);
+    const auto seq =
+        werkbank::sim::generate_construction_sequence(person, seed, p == 201 ? "Screw R" : "");
     werkbank::sim::RegionOptions ro;
     ro.occlusion_rate = 0.01;
-    const auto frames = werkbank::sim::render_regions(seq, ro, static_cast<std::uint64_t>(p));
+    const auto frames =
+        werkbank::sim::render_regions(seq, ro, p == 201 ? seed : static_cast<std::uint64_t>(p));
     HandTracker tracker;
     int left_id = -1, right_id = -1;
     bool in_merge = false;
@@ -156,5 +161,5 @@ TEST(Tracking, HandsKeepTheirIdentityThroughEveryMerge) {
     }
     EXPECT_GE(left_id, 0);
   }
-  EXPECT_GE(merges, 8);  // two Connects per sequence
+  EXPECT_GE(merges, 10);  // two Connects per sequence
 }

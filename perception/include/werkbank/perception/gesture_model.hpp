@@ -30,7 +30,7 @@ struct RecogniserParameters {
   double end_fraction = 0.9;      // Eq. 5.10: φ > 0.9 φ_max
   double threshold_factor = 0.2;  // Eq. 5.11: D_rec = 0.2 R / S
   int max_violations = 3;         // re-initialise after 3 consecutive α/ρ bound violations
-  double sigma_min = 0.2;         // clamp of a trained σ_j (lost; chosen)
+  double sigma_min = 0.8;         // clamp of a trained σ_j (lost; chosen)
   double sigma_max = 20.0;
   std::uint64_t seed = 1;  // the RNG seed: same input, same output
 
@@ -78,6 +78,9 @@ struct GestureModelSet {
   bool from_labels = false;    // "children": "labels": one parent of one child per label
   std::string connect_parent;  // parent whose recognition triggers Put/Screw ("" none)
   ConnectClassifierModel connect;
+  // Rejection distance of the Put/Screw references = factor x the largest distance of a
+  // training example to its nearest reference (p. 107: "an empirically determined threshold").
+  double connect_reject_factor = 3.0;
 
   int feature_count() const { return static_cast<int>(features.size()); }
   int child_index(const std::string& child_name) const;

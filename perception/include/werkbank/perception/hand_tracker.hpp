@@ -34,6 +34,10 @@ struct TrackerOptions {
   int max_misses = 5;              // frames without a region before a filter ends
   double process_noise = 0.5;      // σ of the jerk driving the constant-acceleration model
   double measurement_noise = 1.0;  // σ of a measured centre, pixels
+  // A region is taken as merged only when its area is at least this fraction of the sum of
+  // its filters' last own areas; else it goes to the nearest filter alone and the others
+  // count a miss (a hand occluded next to the other must not drag its filter onto it).
+  double merge_area_fraction = 0.75;
   Status validate() const;
 };
 
@@ -66,6 +70,7 @@ struct Track {
   double max_distance = 0;  // from the start point
   double x = 0, y = 0;      // filtered position
   KalmanTracker filter;
+  double area = 0;  // area of its last region of its own (not merged)
 };
 
 struct HandState {

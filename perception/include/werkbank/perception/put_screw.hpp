@@ -27,7 +27,7 @@ struct ConnectExample {
 
 // References = mean feature vector per label; scale = standard deviation of each feature over
 // all examples (the distance is Euclidean on features divided by it); the rejection distance
-// is `reject_factor` times the largest distance of a training example to its own reference.
+// is `reject_factor` times the largest distance of a training example to its nearest reference.
 ConnectClassifierModel train_connect_classifier(const std::vector<ConnectExample>& examples,
                                                 double reject_factor = 1.5);
 

@@ -1,0 +1,58 @@
+// Generated construction sequences (thesis p. 105) and their skin regions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "werkbank/sim/activity_generator.hpp"
+
+using namespace werkbank::sim;
+
+TEST(ActivityGenerator, TheThesisTestSequence) {
+  const auto person = SimPerson::random(3, 1);
+  const auto seq = generate_construction_sequence(person, 5, "Screw LR");
+  ASSERT_EQ(seq.activities.size(), 6u);  // 3 Pick, 2 Connect, 1 Place
+  EXPECT_EQ(seq.segments.size(), 12u);   // 12 child models
+  EXPECT_EQ(seq.activities[0].parent, kPickPlaceR);
+  EXPECT_EQ(seq.activities[1].parent, kPickPlaceL);
+  EXPECT_EQ(seq.activities[2].connect_type, "Put");
+  EXPECT_EQ(seq.activities[4].connect_type, "Screw LR");
+  EXPECT_EQ(seq.activities[5].parent, kPickPlaceR);
+  EXPECT_EQ(seq.segments[0].child, "Hand down R");
+  EXPECT_EQ(seq.segments[5].child, "Move away");
+  for (size_t i = 1; i < seq.segments.size(); ++i)
+    EXPECT_LE(seq.segments[i - 1].end, seq.segments[i].start);
+  EXPECT_EQ(seq.left.size(), seq.right.size());
+  // Hand down moves the hand towards the table (image y grows).
+  const auto& d = seq.segments[0];
+  EXPECT_GT(seq.right[d.end - 1][1] - seq.right[d.start][1], 30);
+  // At the Connect the hands come close.
+  const auto& a = seq.segments[4];
+  EXPECT_LT(std::hypot(seq.left[a.end - 1][0] - seq.right[a.end - 1][0],
+                       seq.left[a.end - 1][1] - seq.right[a.end - 1][1]),
+            25);
+}
+
+TEST(ActivityGenerator, IsReproducibleAndVaries) {
+  const auto p = SimPerson::random(4, 2);
+  EXPECT_EQ(SimPerson::random(4, 2).speed, p.speed);
+  EXPECT_NE(SimPerson::random(5, 2).speed, p.speed);
+  const auto a = generate_construction_sequence(p, 1), b = generate_construction_sequence(p, 1);
+  EXPECT_EQ(a.left, b.left);
+  const auto c = generate_construction_sequence(p, 2);
+  EXPECT_NE(a.left, c.left);
+}
+
+TEST(ActivityGenerator, RegionsMergeAtTheConnect) {
+  const auto seq = generate_construction_sequence(SimPerson::random(1, 1), 1, "Screw L");
+  RegionOptions o;
+  o.occlusion_rate = 0;
+  const auto frames = render_regions(seq, o, 1);
+  ASSERT_EQ(static_cast<int>(frames.size()), seq.frames());
+  EXPECT_EQ(frames[0].size(), 3u);    // two hands and the face
+  const int f = seq.segments[4].end;  // end of the Approach
+  ASSERT_EQ(frames[f].size(), 2u);
+  int both = 0;
+  for (const auto& r : frames[f]) both += (r.sources & 3) == 3;
+  EXPECT_EQ(both, 1);
+  EXPECT_TRUE(frames[f][1].is_face || frames[f][0].is_face);
+}
