@@ -1073,7 +1073,7 @@ Reply Dialog::handle(const Utterance& u, const std::optional<std::string>& bound
       std::string words = np_words(np);
       const std::size_t n = r.matches.size();
       // "red cubes on the table" -> say it as asked, in the plural
-      std::string noun = np.noun.empty() ? "thing" : np.noun;
+      std::string noun = !np.noun.empty() ? np.noun : !np.name.empty() ? np.name : "thing";
       std::string adjectives;
       if (!np.colour.empty()) adjectives += np.colour + " ";
       if (np.holes > 0) adjectives += std::to_string(np.holes) + "-hole ";

@@ -153,15 +153,22 @@ class Parser {
  public:
   Parser(std::string_view text, const Lexicon& lexicon, const KnownNames& names)
       : lexicon_(lexicon) {
+    std::set<std::string> name_words;
+    for (const auto& n : names) {
+      auto words = phrase_words(n);
+      if (!words.empty()) names_.push_back({words, n});
+      name_words.insert(words.begin(), words.end());
+    }
     for (auto& t : split(text)) {
       // Plurals: "bolts" -> "bolt" when only the singular is a known word.
       bool plural = false;
       std::string w = t.word;
-      if (!is_quoted(w) && !lexicon.knows(w) && w.size() > 3 && w.back() == 's') {
+      if (!is_quoted(w) && !lexicon.knows(w) && !name_words.count(w) && w.size() > 3 &&
+          w.back() == 's') {
         std::string singular = w.substr(0, w.size() - 1);
         if (w.size() > 4 && w.compare(w.size() - 3, 3, "ies") == 0)
           singular = w.substr(0, w.size() - 3) + "y";
-        if (lexicon.knows(singular)) {
+        if (lexicon.knows(singular) || name_words.count(singular)) {
           w = singular;
           plural = true;
         }
@@ -170,10 +177,6 @@ class Parser {
       originals_.push_back(t.original);
       hyphen_.push_back(t.hyphen);
       plural_.push_back(plural);
-    }
-    for (const auto& n : names) {
-      auto words = phrase_words(n);
-      if (!words.empty()) names_.push_back({words, n});
     }
     std::sort(names_.begin(), names_.end(),
               [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
