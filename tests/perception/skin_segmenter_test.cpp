@@ -150,7 +150,7 @@ TEST(SkinRegions, FeaturesOfADiscAndABar) {
 TEST(SkinRegions, UpdateRegionHasTwiceTheAreaP87) {
   const std::vector<cv::Point> square{{100, 100}, {140, 100}, {140, 140}, {100, 140}};
   const auto big = stretch_polygon(square, {120, 120}, 2.0);
-  EXPECT_NEAR(cv::contourArea(big), 2.0 * 1600.0, 60.0);
+  EXPECT_NEAR(cv::contourArea(big), 2.0 * 1600.0, 100.0);  // corners rounded to pixels
   const auto e = face_ellipse(cv::Rect(0, 0, 100, 120), 0.5);
   EXPECT_NEAR(cv::contourArea(e), std::numbers::pi * 50 * 60, 100.0);
 }
@@ -162,17 +162,19 @@ TEST(SkinRegions, MedianRemovesIsolatedPixelsP85) {
   cv::Mat img(100, 100, CV_8UC3, kBackground);
   img(cv::Rect(30, 30, 30, 30)) = kSkin;
   for (int k = 0; k < 40; ++k) img.at<cv::Vec3b>((k * 37) % 100, (k * 53) % 20) = {120, 150, 205};
+  img = noisy(img, 8);
   ASSERT_TRUE(seg.initialise_patch(img, cv::Rect(35, 35, 20, 20)));
   const SkinFrame f = seg.process(img, 0.0);
   ASSERT_EQ(f.regions.size(), 1u);
-  EXPECT_EQ(f.regions[0].area, 900);
+  EXPECT_NEAR(f.regions[0].area, 900, 20);
   EXPECT_EQ(cv::countNonZero(f.mask(cv::Rect(0, 0, 20, 100))), 0);
 }
 
-// A hand that moves to the right and changes colour a little every frame.
+// A hand that moves to the right and changes colour a little every frame (towards bluer
+// light, r from 0.432 to 0.347 in 40 frames: inside the thesis's locus all the way).
 cv::Mat hand_frame(int k, double colour_drift) {
   cv::Mat img(120, 160, CV_8UC3, kBackground);
-  const cv::Scalar c(kSkin[0] - colour_drift * k, kSkin[1], kSkin[2] + 0.3 * colour_drift * k);
+  const cv::Scalar c(kSkin[0] + colour_drift * k, kSkin[1], kSkin[2] - colour_drift * k);
   cv::ellipse(img, {40 + 2 * k, 60}, {18, 24}, 0, 0, 360, c, -1);
   // A wooden table edge that stays (skin-like colour, never moves).
   img(cv::Rect(0, 105, 160, 15)) = cv::Scalar(60, 110, 170);
@@ -184,12 +186,12 @@ TEST(SkinAdaptation, MovingRegionKeepsTheModelOnTheHand) {
   SkinSegmenter adaptive = make(o);
   o.adapt = false;
   SkinSegmenter fixed = make(o);
-  const cv::Mat first = hand_frame(0, 1.5);
+  const cv::Mat first = hand_frame(0, 1.0);
   ASSERT_TRUE(adaptive.initialise_patch(first, cv::Rect(32, 50, 16, 20)));
   ASSERT_TRUE(fixed.initialise_patch(first, cv::Rect(32, 50, 16, 20)));
   int last_adaptive = 0, last_fixed = 0, updates = 0;
   for (int k = 0; k < 40; ++k) {
-    const cv::Mat f = hand_frame(k, 1.5);
+    const cv::Mat f = hand_frame(k, 1.0);
     const SkinFrame a = adaptive.process(f, k / 25.0);
     const SkinFrame s = fixed.process(f, k / 25.0);
     updates += a.training_pixels > 0 ? 1 : 0;
@@ -249,7 +251,7 @@ TEST(SkinInitialisation, WavingHandsP83) {
   SkinSegmenter seg = make(o);
   std::vector<cv::Mat> frames;
   for (int k = 0; k < 10; ++k) {
-    cv::Mat img(120, 160, CV_8UC3, cv::Scalar(90, 90, 90));
+    cv::Mat img(120, 160, CV_8UC3, kBackground);
     cv::circle(img, {40 + 8 * k, 60}, 15, kSkin, -1);
     frames.push_back(noisy(img, 50 + k));
   }
