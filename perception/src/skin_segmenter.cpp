@@ -173,12 +173,13 @@ void ChromaticityLut::build(const SkinModel& model, int min_intensity, const Ski
       d2 = 2.0 * std::log(ratio);
     }
     const double er = std::sqrt(d2 * c.gaussian.var_rr), eg = std::sqrt(d2 * c.gaussian.var_gg);
-    const int r0 = std::max(0, static_cast<int>(std::floor((c.gaussian.mean_r - er) * 255.0)));
-    const int r1 =
-        std::min(bins - 1, static_cast<int>(std::ceil((c.gaussian.mean_r + er) * 255.0)));
-    const int g0 = std::max(0, static_cast<int>(std::floor((c.gaussian.mean_g - eg) * 255.0)));
-    const int g1 =
-        std::min(bins - 1, static_cast<int>(std::ceil((c.gaussian.mean_g + eg) * 255.0)));
+    if (!std::isfinite(er) || !std::isfinite(eg)) continue;
+    // Clamp in double before converting: a loaded model may have any finite variance.
+    auto bin = [](double v) { return static_cast<int>(std::clamp(v * 255.0, 0.0, 255.0)); };
+    const int r0 = bin(std::floor((c.gaussian.mean_r - er) * 255.0) / 255.0);
+    const int r1 = bin(std::ceil((c.gaussian.mean_r + er) * 255.0) / 255.0);
+    const int g0 = bin(std::floor((c.gaussian.mean_g - eg) * 255.0) / 255.0);
+    const int g1 = bin(std::ceil((c.gaussian.mean_g + eg) * 255.0) / 255.0);
     for (int ri = r0; ri <= r1; ++ri) {
       for (int gi = g0; gi <= g1 && ri + gi <= 255; ++gi) {
         const int k = ri * bins + gi;
