@@ -2,6 +2,7 @@
 // assemblies (thesis p. 42, 133-136); and the demo's scripted conversation.
 #include <unistd.h>
 
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "werkbank/db/database.hpp"
 #include "werkbank/dialog/dialog.hpp"
 #include "werkbank/dialog/scene.hpp"
+#include "werkbank/dialog/verification.hpp"
 
 namespace werkbank::app {
 namespace {
@@ -133,6 +135,7 @@ int demo_dialog(DemoContext& context) {
       R"({"event":"screw","hand":"left"})",
       R"({"event":"place","hand":"left","x":250,"y":320})",
       "this is the demo propeller",
+      "where is the demo propeller?",
       "take the sprocket",
       "does this match the demo propeller?",
   };
@@ -151,11 +154,54 @@ int demo_dialog(DemoContext& context) {
     out << "  person:   " << line << "\n  werkbank: " << reply.text << "   ["
         << to_string(reply.act) << "]\n";
   }
-  // Plan verification against the assembly just named.
-  out << "\nPlan verification (werkbank plan verify data/plans/demo-propeller.plan --against "
-         "\"demo propeller\"):\n";
-  auto verify = conversation.respond("does this match the demo propeller?");
-  (void)verify;
+  // Plan verification against the assembly just named (werkbank plan verify).
+  out << "\nPlan verification against the stored demo propeller:\n";
+  for (const char* file : {"plans/demo-propeller.plan", "plans/demo-propeller-with-ring.plan",
+                           "plans/demo-propeller-impossible.plan"}) {
+    std::ifstream in(data_file(file));
+    std::stringstream text;
+    text << in.rdbuf();
+    auto verification = dialog::verify_plan_against(text.str(), file, "demo propeller", names);
+    if (!verification) {
+      out << "  " << file << ": " << verification.error().message << "\n";
+      return 1;
+    }
+    out << "  werkbank plan verify data/" << file << " --against \"demo propeller\"  ->  "
+        << verification->report() << "   (exit " << (verification->match ? 0 : 1) << ")\n";
+  }
+  // Guided rebuild from the stored structure, with feedback on each observed action.
+  out << "\nGuided rebuild:\n";
+  const char* rebuild[] = {
+      "let's build the demo propeller",
+      R"({"event":"pick","hand":"left","id":"p2"})",
+      R"({"event":"place","hand":"left","x":220,"y":310})",
+      R"({"event":"new","id":"p8","part":"red-round-bolt","x":100,"y":420})",
+      R"({"event":"new","id":"p9","part":"wood-bar3","x":200,"y":420})",
+      R"({"event":"new","id":"p10","part":"yellow-cube","x":300,"y":420})",
+      R"({"event":"pick","hand":"left","id":"p8"})",
+      "what next?",
+      R"({"event":"pick","hand":"right","id":"p9"})",
+      R"({"event":"put","hand":"left"})",
+      R"({"event":"pick","hand":"right","id":"p10"})",
+      R"({"event":"screw","hand":"left"})",
+      R"({"event":"place","hand":"left","x":400,"y":420})",
+      "how many demo propellers are there?",
+  };
+  for (const char* line : rebuild) {
+    if (line[0] == '{') {
+      out << "  [observed] " << line << "\n";
+      auto observed = conversation.observe(line);
+      if (!observed) {
+        out << "  werkbank: " << observed.error().message << "\n";
+        return 1;
+      }
+      if (observed->has_value()) out << "  werkbank: " << (*observed)->text << "\n";
+      continue;
+    }
+    auto reply = conversation.respond(line);
+    out << "  person:   " << line << "\n  werkbank: " << reply.text << "   ["
+        << to_string(reply.act) << "]\n";
+  }
   return 0;
 }
 

@@ -876,6 +876,10 @@ Result<std::optional<Reply>> Dialog::observe(std::string_view event_line) {
     focus_ = {observed->id};
   pending_.reset();  // the scene changed under the question
   if (!guide_) return std::optional<Reply>();
+  // A part added to the table is no step of the hands, unless the plan asks for it.
+  if (observed->kind == ActionKind::new_part &&
+      guide_->plan.steps[guide_->step].kind != assembly::StepKind::new_part)
+    return std::optional<Reply>();
   Reply reply;
   reply.input = std::string(event_line);
   reply.act = Act::guide;
