@@ -51,6 +51,13 @@ std::filesystem::path database_path(const DbOptions& options) {
 
 // Opens the database; `create` for the commands that write. Prints the error.
 std::optional<Database> open_database(const DbOptions& options, bool create) {
+  std::error_code ec;
+  if (!create && options.database.empty() &&
+      !std::filesystem::exists(Database::default_path(), ec)) {
+    std::cerr << "werkbank db: there is no database yet at " << Database::default_path().string()
+              << " (`werkbank db init` or `werkbank db add NOTATION` creates it)\n";
+    return std::nullopt;
+  }
   db::OpenOptions open;
   open.create = create;
   auto opened = Database::open(database_path(options), open);
