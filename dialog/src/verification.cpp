@@ -6,6 +6,7 @@
 
 #include "werkbank/assembly/liaison.hpp"
 #include "werkbank/assembly/notation.hpp"
+#include "werkbank/reasoning/plan_execution.hpp"
 
 namespace werkbank::dialog {
 
@@ -89,16 +90,17 @@ std::vector<std::string> compare_assemblies(const assembly::Assembly& built,
 Verification verify_plan(const assembly::Plan& plan, const assembly::Assembly& expected,
                          const assembly::AssemblyResolver& resolve) {
   Verification v;
-  auto placed = assembly::execute_plan(plan, resolve);
-  if (!placed) {
-    v.differences.push_back("impossible step: " + placed.error().message);
+  // The plan on reasoning's two-hand model, with the action detector's hand assignment.
+  const auto run = reasoning::run_plan(plan, resolve);
+  if (!run.ok()) {
+    v.differences.push_back("impossible step: " + run.failure);
     return v;
   }
-  if (placed->empty()) {
+  if (!run.result) {
     v.differences.push_back("the plan places no assembly on the table");
     return v;
   }
-  const auto& built = placed->back();
+  const auto& built = *run.result;
   v.built = built.notation();
   v.differences = compare_assemblies(built, expected);
   v.match = v.differences.empty();

@@ -35,7 +35,7 @@ struct Verification {
 std::vector<std::string> compare_assemblies(const assembly::Assembly& built,
                                             const assembly::Assembly& expected);
 
-// Runs `plan` on the two-hand model (assembly::execute_plan; `resolve` finds the
+// Runs `plan` on the two-hand model (reasoning::run_plan; `resolve` finds the
 // assemblies a `pick NAME` step names) and compares the last placed assembly with
 // `expected`. An impossible step is a mismatch whose difference names the step and why.
 Verification verify_plan(const assembly::Plan& plan, const assembly::Assembly& expected,
