@@ -30,6 +30,23 @@ void on_run(CLI::App* cmd, Invocation& invocation, std::function<int()> body) {
   cmd->callback([&invocation, body = std::move(body)] { invocation.run = body; });
 }
 
+// The first word on the command line that names no subcommand where one is expected
+// ("werkbank assembly explode" -> "explode"), or "" when there is none.
+std::string unknown_subcommand(const CLI::App& root, int argc, char** argv) {
+  const CLI::App* level = &root;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') return "";
+    const CLI::App* next = nullptr;
+    for (const CLI::App* sub : level->get_subcommands({})) {
+      if (sub->check_name(word)) next = sub;
+    }
+    if (next == nullptr) return level->get_subcommands({}).empty() ? "" : word;
+    level = next;
+  }
+  return "";
+}
+
 }  // namespace werkbank::app
 
 int main(int argc, char** argv) {
@@ -58,8 +75,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "werkbank: " << e.what() << "\n"
-              << "Run 'werkbank --help' for the subcommands and their options.\n";
+    if (const std::string word = unknown_subcommand(app, argc, argv); !word.empty()) {
+      std::cerr << "werkbank: unknown subcommand '" << word << "'\n";
+    } else {
+      std::cerr << "werkbank: " << e.what() << "\n";
+    }
+    std::cerr << "Run 'werkbank --help' for the subcommands and their options.\n";
     return 2;
   }
   if (!invocation.run) {

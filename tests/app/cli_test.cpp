@@ -1,40 +1,17 @@
 // The werkbank command line: help, version, unknown subcommands and flags, the demo.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cstdio>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include "run_werkbank.hpp"
 
 namespace {
 
-struct CommandRun {
-  int exit_code;
-  std::string out;  // stdout and stderr, in that order
-  std::string err;
-};
-
-// Runs the werkbank binary with `args` (a shell-quoted string).
-CommandRun werkbank(const std::string& args) {
-  // ctest runs tests in parallel: one pair of files per test.
-  const std::string name = testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string out_file = testing::TempDir() + "werkbank_cli_" + name + ".out";
-  const std::string err_file = testing::TempDir() + "werkbank_cli_" + name + ".err";
-  const std::string command =
-      std::string(WERKBANK_BINARY) + " " + args + " >" + out_file + " 2>" + err_file;
-  const int status = std::system(command.c_str());
-  auto slurp = [](const std::string& path) {
-    std::string text;
-    if (FILE* f = std::fopen(path.c_str(), "rb")) {
-      std::array<char, 4096> buf{};
-      std::size_t n = 0;
-      while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) text.append(buf.data(), n);
-      std::fclose(f);
-    }
-    return text;
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out_file), slurp(err_file)};
-}
+using werkbank::testing_support::CommandRun;
+using werkbank::testing_support::werkbank;
 
 TEST(Cli, HelpListsSubcommands) {
   const CommandRun r = werkbank("--help");
@@ -61,12 +38,38 @@ TEST(Cli, UnknownFlagIsNamedAndExitsWith2) {
   EXPECT_NE(r.err.find("--frobnicate"), std::string::npos) << r.err;
 }
 
-TEST(Cli, EverySubcommandHasHelp) {
-  for (const char* sub : {"demo", "catalogue"}) {
-    const CommandRun r = werkbank(std::string(sub) + " --help");
-    EXPECT_EQ(r.exit_code, 0) << sub;
-    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;
+// The subcommand names listed under "Subcommands:" in a help text.
+std::vector<std::string> listed_subcommands(const std::string& help) {
+  std::vector<std::string> names;
+  std::istringstream in(help);
+  std::string line;
+  bool in_list = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("Subcommands:", 0) == 0) {
+      in_list = true;
+    } else if (in_list && line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ') {
+      names.push_back(line.substr(2, line.find(' ', 2) - 2));
+    } else if (in_list && !line.empty() && line[0] != ' ') {
+      in_list = false;
+    }
   }
+  return names;
+}
+
+TEST(Cli, EverySubcommandHasHelp) {
+  // Walks the whole command tree from `werkbank --help`, groups included.
+  std::vector<std::string> todo = {""};
+  int checked = 0;
+  while (!todo.empty()) {
+    const std::string path = todo.back();
+    todo.pop_back();
+    const CommandRun r = werkbank(path + " --help");
+    EXPECT_EQ(r.exit_code, 0) << path;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << path << ": " << r.out;
+    for (const auto& sub : listed_subcommands(r.out)) todo.push_back(path + " " + sub);
+    ++checked;
+  }
+  EXPECT_GE(checked, 10) << "the command tree lost its subcommands";
 }
 
 TEST(Cli, CatalogueListsEveryTypeOfTheThesis) {
