@@ -104,6 +104,64 @@ void BM_OpenCvBaseline(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(k), benchmark::Counter::kIsRate);
 }
 
+// The stages one by one on the first frame's data (one thread): 0 classification through the
+// lookup table, 1 cv::medianBlur 5x5 (the former median), 2 the binary box-count median now
+// used, 3 connected components and region features, 4 the model fit and lookup-table rebuild
+// of an update (train_skin_model + ChromaticityLut::build on the face pixels).
+void BM_SkinStage(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const cv::Size size(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const int stage = static_cast<int>(state.range(2));
+  const cv::Mat frame = scene(size, 0);
+  SkinSegmenter seg = make_segmenter(frame, size);
+  ChromaticityLut lut;
+  SkinOptions o;
+  lut.build(seg.model(), o.min_intensity, &seg.locus());
+  cv::Mat mask, smooth;
+  lut.classify(frame, mask);
+  binary_median(mask, smooth, 5);
+  const double s = size.width / 640.0;
+  const cv::Rect face(int(265 * s), int(68 * s), int(110 * s), int(144 * s));
+  cv::Mat region = cv::Mat::zeros(size, CV_8U);
+  cv::fillPoly(region, std::vector<std::vector<cv::Point>>{face_ellipse(face, 0.4)}, 255);
+  const auto pixels = skin_like_pixels(frame, region, seg.locus(), o.min_intensity, 4000);
+  for (auto _ : state) {
+    switch (stage) {
+      case 0:
+        lut.classify(frame, mask);
+        benchmark::DoNotOptimize(mask.data);
+        break;
+      case 1: {
+        cv::Mat out;
+        cv::medianBlur(mask, out, 5);
+        benchmark::DoNotOptimize(out.data);
+        break;
+      }
+      case 2: {
+        cv::Mat out;
+        binary_median(mask, out, 5);
+        benchmark::DoNotOptimize(out.data);
+        break;
+      }
+      case 3: {
+        auto regions = extract_regions(smooth, o.min_region_area);
+        benchmark::DoNotOptimize(regions.data());
+        break;
+      }
+      default: {
+        auto m = train_skin_model(pixels, o.model);
+        lut.build(*m, o.min_intensity, &seg.locus());
+        benchmark::DoNotOptimize(lut.entries_evaluated());
+        break;
+      }
+    }
+  }
+}
+
+BENCHMARK(BM_SkinStage)
+    ->ArgsProduct({{640}, {480}, {0, 1, 2, 3, 4}})
+    ->ArgsProduct({{1280}, {720}, {0, 1, 2, 3, 4}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SkinPipeline)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OpenCvBaseline)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond);
 

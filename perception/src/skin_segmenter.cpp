@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
@@ -238,20 +240,106 @@ std::vector<cv::Point> face_ellipse(const cv::Rect& face, double scale) {
   return out;
 }
 
+void binary_median(const cv::Mat& mask, cv::Mat& out, int k) {
+  CV_Assert(mask.type() == CV_8U && k >= 1 && k % 2 == 1 && k <= 15);
+  CV_Assert(out.empty() || out.data != mask.data);
+  out.create(mask.size(), CV_8U);
+  const int w = mask.cols, h = mask.rows;
+  if (w == 0 || h == 0) return;
+  if (k == 1) {
+    mask.copyTo(out);
+    return;
+  }
+  const int r = k / 2;
+  const int need = (k * k + 1) / 2;  // the median of k*k values of 0/255 is 255 iff >= need
+  // cs[r + x]: count of 255 in column x over rows y-r..y+r (clamped = replicated border);
+  // cs[0..r) and cs[r+w..) replicate the edge columns. Counts <= 15*15 fit in 8 bits.
+  thread_local std::vector<std::uint8_t> cs, acc;
+  cs.assign(static_cast<std::size_t>(w + 2 * r), 0);
+  acc.resize(static_cast<std::size_t>(w));
+  std::uint8_t* c = cs.data() + r;
+  auto row = [&](int y) { return mask.ptr<std::uint8_t>(std::clamp(y, 0, h - 1)); };
+  for (int dy = -r; dy <= r; ++dy) {
+    const std::uint8_t* s = row(dy);
+    for (int x = 0; x < w; ++x) c[x] = static_cast<std::uint8_t>(c[x] + (s[x] >> 7));
+  }
+  for (int y = 0; y < h; ++y) {
+    if (y > 0) {
+      const std::uint8_t* add = row(y + r);
+      const std::uint8_t* sub = row(y - r - 1);
+      for (int x = 0; x < w; ++x)
+        c[x] = static_cast<std::uint8_t>(c[x] + (add[x] >> 7) - (sub[x] >> 7));
+    }
+    for (int i = 0; i < r; ++i) {
+      cs[static_cast<std::size_t>(i)] = c[0];
+      c[w + i] = c[w - 1];
+    }
+    std::uint8_t* a = acc.data();
+    const std::uint8_t* b = cs.data();
+    for (int x = 0; x < w; ++x) a[x] = b[x];
+    for (int j = 1; j < k; ++j) {
+      const std::uint8_t* bj = b + j;
+      for (int x = 0; x < w; ++x) a[x] = static_cast<std::uint8_t>(a[x] + bj[x]);
+    }
+    std::uint8_t* d = out.ptr<std::uint8_t>(y);
+    for (int x = 0; x < w; ++x) d[x] = a[x] >= need ? 255 : 0;
+  }
+}
+
 std::vector<SkinRegion> extract_regions(const cv::Mat& mask, int min_area) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  CV_Assert(mask.type() == CV_8U);
+  // Buffers kept between calls (one set per thread): no per-frame label-image allocation.
+  thread_local cv::Mat labels, sub;
+  // The labels of cv::connectedComponentsWithStats (same algorithm, 8-connectivity), whose
+  // per-pixel statistics are its slow part; the area, bounding box and centre of mass are
+  // summed here over the runs of non-zero pixels instead (exact integer sums, one label
+  // lookup per run).
+  const int n = cv::connectedComponents(mask, labels, 8, CV_32S);
+  struct Stats {
+    long long area = 0, sx = 0, sy = 0;
+    int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1,
+        y1 = -1;
+  };
+  thread_local std::vector<Stats> stats;
+  stats.assign(static_cast<std::size_t>(std::max(n, 1)), Stats{});
+  for (int y = 0; y < mask.rows; ++y) {
+    const std::uint8_t* m = mask.ptr<std::uint8_t>(y);
+    const int* l = labels.ptr<int>(y);
+    const int w = mask.cols;
+    int x = 0;
+    while (x < w) {
+      // Skip zeros eight at a time.
+      while (x + 8 <= w) {
+        std::uint64_t word;
+        std::memcpy(&word, m + x, 8);
+        if (word != 0) break;
+        x += 8;
+      }
+      while (x < w && m[x] == 0) ++x;
+      if (x >= w) break;
+      const int a = x;
+      while (x < w && m[x] != 0) ++x;
+      Stats& st = stats[static_cast<std::size_t>(l[a])];
+      const long long len = x - a;
+      st.area += len;
+      st.sx += (static_cast<long long>(a) + x - 1) * len / 2;
+      st.sy += static_cast<long long>(y) * len;
+      st.x0 = std::min(st.x0, a);
+      st.x1 = std::max(st.x1, x - 1);
+      st.y0 = std::min(st.y0, y);
+      st.y1 = std::max(st.y1, y);
+    }
+  }
   std::vector<SkinRegion> out;
-  cv::Mat sub;
   for (int i = 1; i < n; ++i) {
-    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-    if (area < min_area) continue;
+    const Stats& st = stats[static_cast<std::size_t>(i)];
+    const int area = static_cast<int>(st.area);
+    if (area < min_area || area == 0) continue;
     SkinRegion r;
     r.area = area;
-    r.box = cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                     stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-    r.x = centroids.at<double>(i, 0);
-    r.y = centroids.at<double>(i, 1);
+    r.box = cv::Rect(st.x0, st.y0, st.x1 - st.x0 + 1, st.y1 - st.y0 + 1);
+    r.x = static_cast<double>(st.sx) / static_cast<double>(area);
+    r.y = static_cast<double>(st.sy) / static_cast<double>(area);
     cv::compare(labels(r.box), i, sub, cv::CMP_EQ);
     const cv::Moments m = cv::moments(sub, true);
     if (m.m00 > 0) {
@@ -538,10 +626,7 @@ SkinFrame SkinSegmenter::process(const cv::Mat& bgr, double t, const std::vector
   }
   // A fresh label image per frame: the caller keeps it.
   cv::Mat smooth;
-  if (options_.median_size > 1)
-    cv::medianBlur(mask_, smooth, options_.median_size);  // p. 85: 5x5 median
-  else
-    smooth = mask_.clone();
+  binary_median(mask_, smooth, options_.median_size);  // p. 85: 5x5 median (mask is 0/255)
   out.regions = extract_regions(smooth, options_.min_region_area);
 
   // Faces: given by the caller, found by our detector every face_interval frames, or the

@@ -106,6 +106,12 @@ std::vector<cv::Point> stretch_polygon(const std::vector<cv::Point>& polygon, cv
 // The face ellipse (p. 83) for a detected face box, as a polygon.
 std::vector<cv::Point> face_ellipse(const cv::Rect& face, double scale);
 
+// The k x k median (p. 85; k odd, 1..15) of a binary CV_8U mask (every pixel 0 or 255) with
+// replicated borders, equal to cv::medianBlur(mask, out, k): for 0/255 values the median is
+// 255 exactly when at least (k*k+1)/2 of the k*k pixels are 255, so a box count (column
+// sums, then row sums) replaces the sort. `out` must not share data with `mask`.
+void binary_median(const cv::Mat& mask, cv::Mat& out, int k);
+
 // Median (p. 85), connected components and region features of a binary mask.
 std::vector<SkinRegion> extract_regions(const cv::Mat& mask, int min_area);
 
