@@ -35,7 +35,13 @@ set_property(GLOBAL PROPERTY WERKBANK_MODULES "")
 
 function(werkbank_project_options target)
   target_compile_features(${target} PUBLIC cxx_std_20)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(NOT WERKBANK_SANITIZE)
+    # The normal build holds the warnings to errors. With -fsanitize, g++ 12 reports false
+    # -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function), so the sanitizer
+    # build shows warnings but does not stop on them.
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   if(WERKBANK_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined
                                              -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -16,7 +16,8 @@ done
 jobs=$(nproc 2>/dev/null || echo 2)
 if [ "$mode" = sanitize ]; then
   dir=build-asan
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWERKBANK_SANITIZE=ON \
+  # -O1 without debug info: quick to compile, assertions on, the usual level for ASan.
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 -DWERKBANK_SANITIZE=ON \
     -DWERKBANK_BUILD_BENCHMARKS=OFF >/dev/null
 else
   dir=build
