@@ -12,7 +12,9 @@ endif()
 
 option(WERKBANK_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(WERKBANK_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(WERKBANK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The benchmarks are configured but built only by their own target
+# (`cmake --build build --target benchmarks`), so the test build stays fast.
+option(WERKBANK_BUILD_BENCHMARKS "Configure the Google Benchmark programs (target benchmarks)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WerkbankModules)
@@ -29,12 +31,15 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio objdete
 set(WERKBANK_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # The modules, bottom-up (DESIGN.md). Allowed dependencies: cmake/WerkbankModules.cmake.
+add_subdirectory(core)
 add_subdirectory(assembly)
 add_subdirectory(reasoning)
 add_subdirectory(perception)
 add_subdirectory(db)
 add_subdirectory(dialog)
 add_subdirectory(sim)
+add_subdirectory(pipeline)
+add_subdirectory(eval)
 add_subdirectory(app)
 
 if(WERKBANK_BUILD_TESTS)

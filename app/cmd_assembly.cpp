@@ -8,13 +8,13 @@
 #include <sstream>
 
 #include "registry.hpp"
-#include "werkbank/assembly/data_directory.hpp"
 #include "werkbank/assembly/description.hpp"
 #include "werkbank/assembly/fusion.hpp"
 #include "werkbank/assembly/liaison.hpp"
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/assembly/plan.hpp"
 #include "werkbank/assembly/recognition.hpp"
+#include "werkbank/core/data_files.hpp"
 
 namespace werkbank::app {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "registry.hpp"
 #include "werkbank/assembly/catalogue.hpp"
-#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/core/data_files.hpp"
 
 namespace werkbank::app {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "registry.hpp"
-#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/core/data_files.hpp"
 #include "werkbank/db/database.hpp"
 #include "werkbank/dialog/dialog.hpp"
 #include "werkbank/dialog/scene.hpp"

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "registry.hpp"
-#include "werkbank/assembly/data_directory.hpp"
 #include "werkbank/assembly/plan.hpp"
+#include "werkbank/core/data_files.hpp"
 #include "werkbank/reasoning/evaluation.hpp"
 #include "werkbank/reasoning/observation.hpp"
 

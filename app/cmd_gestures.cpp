@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "registry.hpp"
-#include "werkbank/assembly/data_directory.hpp"
-#include "werkbank/perception/activity_recognizer.hpp"
+#include "werkbank/core/data_files.hpp"
+#include "werkbank/eval/activity_evaluation.hpp"
 #include "werkbank/perception/gesture_evaluation.hpp"
 #include "werkbank/perception/hand_tracker.hpp"
 #include "werkbank/sim/activity_generator.hpp"
@@ -26,6 +26,7 @@ CLI::App* eval_group(CLI::App& root) {
 }
 
 using namespace werkbank::perception;
+using namespace werkbank::eval;
 
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;

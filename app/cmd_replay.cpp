@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "registry.hpp"
-#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/core/data_files.hpp"
 #include "werkbank/reasoning/observation.hpp"
 #include "werkbank/reasoning/session.hpp"
 

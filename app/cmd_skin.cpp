@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "registry.hpp"
-#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/core/data_files.hpp"
 #include "werkbank/perception/skin_evaluation.hpp"
 #include "werkbank/perception/skin_segmenter.hpp"
 

@@ -8,12 +8,13 @@
 #include <numbers>
 #include <random>
 
-#include "werkbank/assembly/data_directory.hpp"
-#include "werkbank/perception/activity_recognizer.hpp"
+#include "werkbank/core/data_files.hpp"
+#include "werkbank/eval/activity_evaluation.hpp"
 #include "werkbank/perception/trajectory_io.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 
 using namespace werkbank::perception;
+using namespace werkbank::eval;
 
 namespace {
 

@@ -13,22 +13,31 @@ include_guard(GLOBAL)
 
 # Which werkbank modules each module may link (DESIGN.md, "Modules and the direction of
 # dependencies"): only modules below it in the picture.
-set(WERKBANK_ALLOWED_assembly "")
-set(WERKBANK_ALLOWED_reasoning assembly)
-set(WERKBANK_ALLOWED_sim assembly)
-set(WERKBANK_ALLOWED_perception reasoning assembly sim)
-set(WERKBANK_ALLOWED_db reasoning assembly)
-set(WERKBANK_ALLOWED_dialog db reasoning assembly)
-set(WERKBANK_ALLOWED_app dialog db perception sim reasoning assembly)
+set(WERKBANK_ALLOWED_core "")
+set(WERKBANK_ALLOWED_assembly core)
+set(WERKBANK_ALLOWED_reasoning assembly core)
+# Generators may speak the symbolic layer's types (observation streams, ground-truth events);
+# they never include perception (generators draw, recognisers look; eval/ brings them together).
+set(WERKBANK_ALLOWED_sim reasoning assembly core)
+# The integrated recogniser reads reasoning's scene state as context (Ch. 6); never sim.
+set(WERKBANK_ALLOWED_perception reasoning assembly core)
+set(WERKBANK_ALLOWED_db reasoning assembly core)
+set(WERKBANK_ALLOWED_dialog db reasoning assembly core)
+set(WERKBANK_ALLOWED_pipeline dialog db perception sim reasoning assembly core)
+set(WERKBANK_ALLOWED_eval pipeline dialog db perception sim reasoning assembly core)
+set(WERKBANK_ALLOWED_app eval pipeline dialog db perception sim reasoning assembly core)
 
 # Which third-party families each module may link. Families: opencv, sqlite, eigen, boost,
-# json, cli11. CONVENTIONS.md: third-party types stay at the edges.
+# json, cli11, httplib. CONVENTIONS.md: third-party types stay at the edges.
+set(WERKBANK_THIRD_PARTY_core "")
 set(WERKBANK_THIRD_PARTY_assembly boost json)
 set(WERKBANK_THIRD_PARTY_reasoning json)
 set(WERKBANK_THIRD_PARTY_sim opencv eigen json)
 set(WERKBANK_THIRD_PARTY_perception opencv eigen json)
 set(WERKBANK_THIRD_PARTY_db sqlite json)
 set(WERKBANK_THIRD_PARTY_dialog json)
+set(WERKBANK_THIRD_PARTY_pipeline opencv json)
+set(WERKBANK_THIRD_PARTY_eval opencv eigen json)
 set(WERKBANK_THIRD_PARTY_app opencv eigen sqlite boost json cli11)
 
 set_property(GLOBAL PROPERTY WERKBANK_MODULES "")
@@ -155,7 +164,11 @@ function(werkbank_check_dependencies)
       if(lib MATCHES "^werkbank_(.+)$")
         set(dep ${CMAKE_MATCH_1})
         if(NOT dep IN_LIST WERKBANK_ALLOWED_${m})
-          list(APPEND errors "${m} links werkbank_${dep}, but ${m} may use only: ${WERKBANK_ALLOWED_${m}}")
+          set(allowed_text "no other werkbank module")
+          if(WERKBANK_ALLOWED_${m})
+            list(JOIN WERKBANK_ALLOWED_${m} ", " allowed_text)
+          endif()
+          list(APPEND errors "${m} links werkbank_${dep}, but ${m} may use only: ${allowed_text}")
         endif()
       else()
         _werkbank_family("${lib}" family)

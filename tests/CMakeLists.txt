@@ -25,15 +25,21 @@ endfunction()
 
 werkbank_module_tests(assembly nlohmann_json::nlohmann_json)
 werkbank_module_tests(reasoning nlohmann_json::nlohmann_json)
-werkbank_module_tests(perception nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+werkbank_module_tests(core)
+# The perception tests feed the recognisers with sim/'s generated persons (tests may bring
+# generators and recognisers together; the modules may not).
+werkbank_module_tests(perception werkbank::sim nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 werkbank_module_tests(db nlohmann_json::nlohmann_json SQLite::SQLite3)
 werkbank_module_tests(dialog nlohmann_json::nlohmann_json)
 werkbank_module_tests(sim nlohmann_json::nlohmann_json)
+werkbank_module_tests(pipeline nlohmann_json::nlohmann_json)
+werkbank_module_tests(eval nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 werkbank_module_tests(app nlohmann_json::nlohmann_json)
 
 # The dependency rules of DESIGN.md are enforced at configure time; these configure a
 # small project with a forbidden link and expect the check to stop it.
-foreach(case upward opencv_in_assembly sqlite_in_assembly opencv_in_reasoning allowed)
+foreach(case upward perception_to_sim sim_to_perception core_to_assembly
+             opencv_in_assembly sqlite_in_assembly opencv_in_reasoning allowed)
   add_test(NAME dependency_check.${case}
            COMMAND ${CMAKE_COMMAND}
              -DCASE=${case}

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 #include "werkbank/db/database.hpp"
 
 namespace werkbank::db::detail {

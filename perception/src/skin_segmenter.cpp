@@ -11,7 +11,7 @@
 #include <opencv2/objdetect.hpp>
 #include <sstream>
 
-#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/core/data_files.hpp"
 
 namespace werkbank::perception {
 

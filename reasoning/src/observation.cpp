@@ -6,6 +6,7 @@
 #include <istream>
 
 #include "json_util.hpp"
+#include "werkbank/core/json_lines.hpp"
 
 namespace werkbank::reasoning {
 
@@ -63,7 +64,30 @@ Result<Observation> parse_observation_line(std::string_view line) {
   Observation o;
   o.t = *t;
   const std::string stream = detail::string_field(j, "stream");
-  if (stream == "table") {
+  if (detail::string_field(j, "event") == "activity") {
+    o.stream = StreamKind::activity;
+    auto& a = o.activity;
+    a.model = detail::string_field(j, "parent");
+    if (a.model.empty())
+      return Result<Observation>::failure("an activity line needs a \"parent\" (the model)");
+    if (j.contains("p_end")) {
+      auto p = number_field(j, "p_end", "the activity");
+      if (!p) return p.error();
+      if (*p < 0 || *p > 1)
+        return Result<Observation>::failure("the activity has \"p_end\" " + std::to_string(*p) +
+                                            ", expected a number in [0,1]");
+      a.p_end = *p;
+    }
+    if (j.contains("hand")) {
+      const auto name = detail::string_field(j, "hand");
+      a.hand = hand_from_string(name);
+      if (!a.hand)
+        return Result<Observation>::failure("the activity has hand \"" + name +
+                                            "\", expected \"left\" or \"right\"");
+    }
+    a.action = detail::string_field(j, "action");
+    a.connect = detail::string_field(j, "connect");
+  } else if (stream == "table") {
     o.stream = StreamKind::table;
     o.table.t = o.t;
     auto it = j.find("objects");
@@ -104,18 +128,17 @@ Result<Observation> parse_observation_line(std::string_view line) {
 
 ObservationStream read_observations(std::istream& in, std::string_view source) {
   ObservationStream out;
+  core::JsonLinesReader reader(in, std::string(source));
   std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+  while (reader.next(line)) {
     auto parsed = parse_observation_line(line);
     if (!parsed) {
-      out.problems.push_back({number, std::string(source) + ":" + std::to_string(number) + ": " +
-                                          parsed.error().message + " - skipped"});
+      reader.report(parsed.error().message);
+      const auto& p = reader.problems().list().back();
+      out.problems.push_back({p.line, p.message()});
       continue;
     }
-    parsed.value().line = number;
+    parsed.value().line = reader.line_number();
     out.observations.push_back(std::move(parsed).value());
   }
   return out;
@@ -143,6 +166,14 @@ std::string to_json_line(const TableFrame& frame) {
     if (o.confidence != 1.0) oj["conf"] = o.confidence;
     j["objects"].push_back(oj);
   }
+  return j.dump();
+}
+
+std::string to_json_line(double t, const ActivityObservation& activity) {
+  json j{{"t", t}, {"event", "activity"}, {"parent", activity.model}, {"p_end", activity.p_end}};
+  if (activity.hand) j["hand"] = std::string(to_string(*activity.hand));
+  if (!activity.action.empty()) j["action"] = activity.action;
+  if (!activity.connect.empty()) j["connect"] = activity.connect;
   return j.dump();
 }
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/core/data_files.hpp"
 
 namespace werkbank::assembly {
 namespace {

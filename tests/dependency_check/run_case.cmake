@@ -4,7 +4,10 @@ execute_process(
   COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK} -DCASE=${CASE} -DMODULES=${MODULES}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(expected_allowed "")
-set(expected_upward "reasoning links werkbank_perception, but reasoning may use only: assembly")
+set(expected_upward "reasoning links werkbank_perception, but reasoning may use only: assembly, core")
+set(expected_perception_to_sim "perception links werkbank_sim, but perception may use only: reasoning, assembly, core")
+set(expected_sim_to_perception "sim links werkbank_perception, but sim may use only: reasoning, assembly, core")
+set(expected_core_to_assembly "core links werkbank_assembly, but core may use only: no other werkbank module")
 set(expected_opencv_in_assembly "assembly links opencv_core \\(opencv\\)")
 set(expected_sqlite_in_assembly "assembly links SQLite::SQLite3 \\(sqlite\\)")
 set(expected_opencv_in_reasoning "reasoning links opencv_core \\(opencv\\)")

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/core/data_files.hpp"
 #include "werkbank/perception/condensation.hpp"
 #include "werkbank/perception/gesture_model.hpp"
 

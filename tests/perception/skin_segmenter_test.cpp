@@ -9,7 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/core/data_files.hpp"
 #include "werkbank/perception/skin_evaluation.hpp"
 #include "werkbank/perception/skin_segmenter.hpp"
 

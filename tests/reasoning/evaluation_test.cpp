@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/core/data_files.hpp"
 #include "werkbank/reasoning/observation.hpp"
 #include "werkbank/reasoning/plan_execution.hpp"
 

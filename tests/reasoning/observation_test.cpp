@@ -37,6 +37,33 @@ TEST(ObservationStream, ReadsTheStreamsOfDesignMd) {
   EXPECT_EQ(stream.observations[3].line, 4);
 }
 
+TEST(ObservationStream, ReadsAndWritesRecognisedActivities) {
+  ActivityObservation a;
+  a.model = "Pick/Place R";
+  a.p_end = 0.25;
+  a.hand = Hand::right;
+  a.action = "pick_or_place";
+  const std::string line = to_json_line(2.64, a);
+  EXPECT_EQ(line, R"({"action":"pick_or_place","event":"activity","hand":"right","p_end":0.25,)"
+                  R"("parent":"Pick/Place R","t":2.64})");
+  auto parsed = parse_observation_line(line);
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  EXPECT_EQ(parsed->stream, StreamKind::activity);
+  EXPECT_DOUBLE_EQ(parsed->t, 2.64);
+  EXPECT_EQ(parsed->activity.model, "Pick/Place R");
+  EXPECT_EQ(parsed->activity.hand, Hand::right);
+  EXPECT_DOUBLE_EQ(parsed->activity.p_end, 0.25);
+  auto connect = parse_observation_line(
+      R"({"t":7.1,"event":"activity","parent":"Connect","p_end":0.2,"connect":"Put"})");
+  ASSERT_TRUE(connect) << connect.error().message;
+  EXPECT_FALSE(connect->activity.hand.has_value());
+  EXPECT_EQ(connect->activity.connect, "Put");
+  auto bad = parse_observation_line(R"({"t":1,"event":"activity","parent":"X","p_end":1.5})");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, "the activity has \"p_end\" 1.500000, expected a number in [0,1]");
+  EXPECT_FALSE(parse_observation_line(R"({"t":1,"event":"activity"})"));
+}
+
 TEST(ObservationStream, ReportsMalformedLinesWithTheirNumberAndKeepsTheRest) {
   std::istringstream in(
       "{\"t\":1,\"stream\":\"table\",\"objects\":[]}\n"

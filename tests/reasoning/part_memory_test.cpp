@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/core/data_files.hpp"
 
 namespace werkbank::reasoning {
 namespace {

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "werkbank/assembly/part.hpp"
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 
 namespace werkbank::assembly {
 

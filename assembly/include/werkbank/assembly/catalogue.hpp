@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 
 namespace werkbank::assembly {
 

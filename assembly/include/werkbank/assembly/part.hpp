@@ -12,7 +12,7 @@
 #include <string_view>
 
 #include "werkbank/assembly/catalogue.hpp"
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 
 namespace werkbank::assembly {
 

@@ -39,7 +39,7 @@
 #include <string_view>
 #include <vector>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 
 namespace werkbank::db {
 

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "werkbank/assembly/catalogue.hpp"
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 
 namespace werkbank::dialog {
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 
 namespace werkbank::db {
 class Database;

@@ -21,7 +21,7 @@
 #include <string>
 #include <string_view>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 #include "werkbank/reasoning/scene_state.hpp"
 
 namespace werkbank::dialog {

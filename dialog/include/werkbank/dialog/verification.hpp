@@ -14,7 +14,7 @@
 
 #include "werkbank/assembly/assembly.hpp"
 #include "werkbank/assembly/plan.hpp"
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 #include "werkbank/dialog/names.hpp"
 
 namespace werkbank::dialog {

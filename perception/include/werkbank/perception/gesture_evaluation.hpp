@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 #include "werkbank/perception/gesture_model.hpp"
 #include "werkbank/perception/trajectory_io.hpp"
 

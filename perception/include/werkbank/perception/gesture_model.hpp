@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 
 namespace werkbank::perception {
 

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 
 namespace werkbank::perception {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 #include "werkbank/perception/skin_colour.hpp"
 
 namespace werkbank::perception {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 #include "werkbank/perception/gesture_model.hpp"
 
 namespace werkbank::perception {

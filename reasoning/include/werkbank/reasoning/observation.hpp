@@ -1,8 +1,9 @@
 #pragma once
 // Reading observation streams (DESIGN.md, "Observation and event streams"): JSON Lines with
 // a time `t` in seconds and a `stream` — "table" (the recognised objects of one table image),
-// "hands" (hand positions), "text" (an utterance). Event lines ({"event":…}) and unknown
-// streams are kept as `other` so a reader can say what it skipped. A line that is not JSON,
+// "hands" (hand positions), "text" (an utterance), and recognised activities
+// ({"event":"activity",…}). Other event lines ({"event":…}) and unknown streams are kept as
+// `other` so a reader can say what it skipped. A line that is not JSON,
 // is not an object or lacks a numeric `t` is reported with its line number and skipped;
 // nothing else in the stream is lost.
 //
@@ -12,11 +13,12 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 #include "werkbank/reasoning/events.hpp"
 
 namespace werkbank::reasoning {
@@ -26,7 +28,21 @@ struct HandObservation {
   TablePosition position;
 };
 
-enum class StreamKind { table, hands, text, other };
+// A recognised activity (the `activities` stream, written by perception's recognisers; the
+// domain description says which hand acts and which symbolic action the model means):
+//   {"t":2.64,"event":"activity","parent":"Pick/Place R","p_end":0.137,"hand":"right",
+//    "action":"pick_or_place"}
+//   {"t":7.10,"event":"activity","parent":"Connect","p_end":0.21,"action":"connect",
+//    "connect":"Put"}
+struct ActivityObservation {
+  std::string model;         // the recognised parent model ("Pick/Place R", "Connect")
+  double p_end = 0;          // its end probability (Eq. 5.10), in [0,1]
+  std::optional<Hand> hand;  // the acting hand, when the domain names one
+  std::string action;        // the domain's symbolic action ("pick_or_place", "connect"), or ""
+  std::string connect;       // a Connect's post-processed type ("Put", "Screw L", …), or ""
+};
+
+enum class StreamKind { table, hands, text, activity, other };
 
 struct Observation {
   double t = 0;
@@ -35,6 +51,7 @@ struct Observation {
   TableFrame table;                    // stream == table
   std::vector<HandObservation> hands;  // stream == hands
   std::string text;                    // stream == text
+  ActivityObservation activity;        // stream == activity
 };
 
 // Parses one line. The error says what is wrong without the line number ("object 2 has no
@@ -61,5 +78,7 @@ Result<ObservationStream> load_observations(const std::filesystem::path& path);
 std::string to_json_line(const TableFrame& frame);
 // {"t":…,"stream":"hands","hands":[{"hand":"left","x":…,"y":…},…]}
 std::string to_json_line(double t, const std::vector<HandObservation>& hands);
+// {"t":…,"event":"activity","parent":…,"p_end":…[,"hand":…][,"action":…][,"connect":…]}
+std::string to_json_line(double t, const ActivityObservation& activity);
 
 }  // namespace werkbank::reasoning

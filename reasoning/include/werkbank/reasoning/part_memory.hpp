@@ -26,7 +26,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "werkbank/assembly/result.hpp"
+#include "werkbank/core/result.hpp"
 #include "werkbank/reasoning/events.hpp"
 
 namespace werkbank::reasoning {

@@ -5,12 +5,13 @@
 #include <filesystem>
 #include <iostream>
 
-#include "werkbank/assembly/data_directory.hpp"
-#include "werkbank/perception/activity_recognizer.hpp"
+#include "werkbank/core/data_files.hpp"
+#include "werkbank/eval/activity_evaluation.hpp"
 #include "werkbank/perception/gesture_evaluation.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 
 using namespace werkbank::perception;
+using namespace werkbank::eval;
 
 TEST(ActivityRecognition, GeneratedSequenceIsRecognised) {
   auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/construction.json"));

@@ -1,4 +1,4 @@
-#include "werkbank/assembly/data_directory.hpp"
+#include "werkbank/core/data_files.hpp"
 
 #include <cstdlib>
 

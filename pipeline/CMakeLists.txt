@@ -1,0 +1,6 @@
+# The Workbench: sources, the stages in the order of the data flow (DESIGN.md), the one
+# scene state, snapshots and subscriptions for the dialog, reports and the web view.
+werkbank_module(pipeline
+  PUBLIC werkbank::dialog werkbank::db werkbank::perception werkbank::sim werkbank::reasoning
+         werkbank::assembly werkbank::core
+  PRIVATE nlohmann_json::nlohmann_json)
