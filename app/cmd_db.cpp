@@ -26,6 +26,7 @@
 #include "werkbank/assembly/plan.hpp"
 #include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
+#include "werkbank/reasoning/plan_execution.hpp"
 
 namespace werkbank::app {
 namespace {
@@ -211,24 +212,22 @@ Result<std::string> read_text(const std::string& file) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// The plan must build the assembly it is stored with: run it with two hands (names
-// resolved from the database) and compare the last placed assembly by structure.
+// The plan must build the assembly it is stored with: run it on the two-hand model
+// (reasoning::run_plan, as `werkbank plan verify` and the dialog's guide do; names resolved
+// from the database) and compare the last placed assembly by structure.
 Status check_plan(Database& database, const std::string& text, const std::string& file,
                   const std::string& notation) {
   auto plan = assembly::parse_plan(text, file);
   if (!plan) return plan.error();
   db::DatabaseAssemblyStore store(database);
-  auto placed = assembly::execute_plan(*plan, [&](const std::string& name) {
-    auto a = store.assembly_by_name(name);
-    return a ? std::optional<assembly::Assembly>(a.value()) : std::nullopt;
-  });
-  if (!placed) return Error{file + ": " + placed.error().message};
-  if (placed->empty()) return Error{file + ": the plan places no assembly on the table"};
+  const auto run = reasoning::run_plan(*plan, &store);
+  if (!run.ok()) return Error{file + ": " + run.failure};
+  if (!run.result) return Error{file + ": the plan places no assembly on the table"};
   auto wanted = assembly::parse_structure(notation);
   if (!wanted) return wanted.error();
-  const auto built = assembly::LiaisonGraph::from_assembly(placed->back());
+  const auto built = assembly::LiaisonGraph::from_assembly(*run.result);
   if (!assembly::isomorphic(built, wanted.value()))
-    return Error{file + ": the plan builds " + placed->back().notation() + ", not " + notation};
+    return Error{file + ": the plan builds " + run.result->notation() + ", not " + notation};
   return ok_status();
 }
 

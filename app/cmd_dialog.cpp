@@ -11,10 +11,11 @@
 
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
-#include "werkbank/dialog/dialog.hpp"
-#include "werkbank/dialog/scene.hpp"
+#include "werkbank/dialog/conversation.hpp"
 #include "werkbank/dialog/verification.hpp"
+#include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::app {
 namespace {
@@ -37,7 +38,7 @@ void print(const dialog::Reply& reply, bool json, std::ostream& out) {
 int run_dialog(const DialogOptions& options) {
   reasoning::SceneState scene;
   if (!options.scene.empty()) {
-    auto loaded = dialog::load_scene(options.scene);
+    auto loaded = reasoning::load_scene(options.scene);
     if (!loaded) {
       std::cerr << "werkbank dialog: " << loaded.error().message << "\n";
       return 1;
@@ -51,30 +52,16 @@ int run_dialog(const DialogOptions& options) {
     std::cerr << "werkbank dialog: " << database.error().message << "\n";
     return 1;
   }
-  dialog::DatabaseNames names(database.value());
-  dialog::Dialog conversation(std::move(scene), &names);
+  db::DatabaseAssemblyStore store(database.value());
+  // The scene is the action detector's (reasoning/); the dialog reads its snapshots.
+  dialog::Conversation conversation(scene, &store);
   const bool terminal = isatty(STDIN_FILENO) == 1;
   std::string line;
   while (true) {
     if (terminal) std::cout << "> " << std::flush;
     if (!std::getline(std::cin, line)) break;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::size_t first = line.find_first_not_of(" \t");
-    if (first == std::string::npos) continue;
-    if (line[first] == '{') {
-      auto observed = conversation.observe(line);
-      if (!observed) {
-        dialog::Reply reply;
-        reply.input = line;
-        reply.act = dialog::Act::reject;
-        reply.text = observed.error().message;
-        print(reply, options.json, std::cout);
-      } else if (observed->has_value()) {
-        print(**observed, options.json, std::cout);
-      }
-      continue;
-    }
-    print(conversation.respond(line), options.json, std::cout);
+    if (auto reply = conversation.line(line)) print(*reply, options.json, std::cout);
   }
   if (terminal) std::cout << "\n";
   return 0;
@@ -97,6 +84,28 @@ void setup(CLI::App& root, Invocation& invocation) {
   on_run(cmd, invocation, [options] { return run_dialog(*options); });
 }
 
+// Plays a script of utterances and event lines; false (after printing why) when an event is
+// refused, which a demo script must never have.
+template <std::size_t N>
+bool play(dialog::Conversation& conversation, const char* const (&script)[N], std::ostream& out) {
+  for (const char* line : script) {
+    if (line[0] == '{') {
+      out << "  [observed] " << line << "\n";
+      auto observed = conversation.observe(line);
+      if (!observed) {
+        out << "  werkbank: " << observed.error().message << "\n";
+        return false;
+      }
+      if (observed->has_value()) out << "  werkbank: " << (*observed)->text << "\n";
+      continue;
+    }
+    auto reply = conversation.respond(line);
+    out << "  person:   " << line << "\n  werkbank: " << reply.text << "   ["
+        << to_string(reply.act) << "]\n";
+  }
+  return true;
+}
+
 // The demo: a short conversation over a small session, with the demo's database.
 int demo_dialog(DemoContext& context) {
   auto& out = context.out;
@@ -106,17 +115,17 @@ int demo_dialog(DemoContext& context) {
     out << "cannot open the database: " << database.error().message << "\n";
     return 1;
   }
-  auto scene = dialog::load_scene(data_file("dialog/demo_scene.json"));
+  auto scene = reasoning::load_scene(data_file("dialog/demo_scene.json"));
   if (!scene) {
     out << scene.error().message << "\n";
     return 1;
   }
-  dialog::DatabaseNames names(database.value());
-  dialog::Dialog conversation(*scene, &names);
+  db::DatabaseAssemblyStore store(database.value());
+  dialog::Conversation conversation(*scene, &store);
   out << "Scene " << data_file("dialog/demo_scene.json").string() << ", database " << path.string()
       << ".\n"
       << "Lines starting with '{' are actions the cameras observed.\n\n";
-  const char* script[] = {
+  const char* const script[] = {
       "what is on the table?",
       "what is in my hands?",
       "take the bolt",
@@ -129,8 +138,6 @@ int demo_dialog(DemoContext& context) {
       R"({"event":"put","hand":"left"})",
       "is it complete?",
       "what can I put on it?",
-      R"({"event":"place","hand":"left","x":250,"y":320})",
-      R"({"event":"pick","hand":"left","id":"a1"})",
       R"({"event":"pick","hand":"right","id":"p5"})",
       R"({"event":"screw","hand":"left"})",
       R"({"event":"place","hand":"left","x":250,"y":320})",
@@ -139,21 +146,7 @@ int demo_dialog(DemoContext& context) {
       "take the sprocket",
       "does this match the demo propeller?",
   };
-  for (const char* line : script) {
-    if (line[0] == '{') {
-      out << "  [observed] " << line << "\n";
-      auto observed = conversation.observe(line);
-      if (!observed) {
-        out << "  werkbank: " << observed.error().message << "\n";
-        return 1;
-      }
-      if (observed->has_value()) out << "  werkbank: " << (*observed)->text << "\n";
-      continue;
-    }
-    auto reply = conversation.respond(line);
-    out << "  person:   " << line << "\n  werkbank: " << reply.text << "   ["
-        << to_string(reply.act) << "]\n";
-  }
+  if (!play(conversation, script, out)) return 1;
   // Plan verification against the assembly just named (werkbank plan verify).
   out << "\nPlan verification against the stored demo propeller:\n";
   for (const char* file : {"plans/demo-propeller.plan", "plans/demo-propeller-with-ring.plan",
@@ -161,7 +154,7 @@ int demo_dialog(DemoContext& context) {
     std::ifstream in(data_file(file));
     std::stringstream text;
     text << in.rdbuf();
-    auto verification = dialog::verify_plan_against(text.str(), file, "demo propeller", names);
+    auto verification = dialog::verify_plan_against(text.str(), file, "demo propeller", store);
     if (!verification) {
       out << "  " << file << ": " << verification.error().message << "\n";
       return 1;
@@ -171,7 +164,7 @@ int demo_dialog(DemoContext& context) {
   }
   // Guided rebuild from the stored structure, with feedback on each observed action.
   out << "\nGuided rebuild:\n";
-  const char* rebuild[] = {
+  const char* const rebuild[] = {
       "let's build the demo propeller",
       R"({"event":"pick","hand":"left","id":"p2"})",
       R"({"event":"place","hand":"left","x":220,"y":310})",
@@ -187,21 +180,7 @@ int demo_dialog(DemoContext& context) {
       R"({"event":"place","hand":"left","x":400,"y":420})",
       "how many demo propellers are there?",
   };
-  for (const char* line : rebuild) {
-    if (line[0] == '{') {
-      out << "  [observed] " << line << "\n";
-      auto observed = conversation.observe(line);
-      if (!observed) {
-        out << "  werkbank: " << observed.error().message << "\n";
-        return 1;
-      }
-      if (observed->has_value()) out << "  werkbank: " << (*observed)->text << "\n";
-      continue;
-    }
-    auto reply = conversation.respond(line);
-    out << "  person:   " << line << "\n  werkbank: " << reply.text << "   ["
-        << to_string(reply.act) << "]\n";
-  }
+  if (!play(conversation, rebuild, out)) return 1;
   return 0;
 }
 

@@ -1,13 +1,14 @@
 // `werkbank plan verify PLAN --against NAME [--db DB]`: does a construction plan build the
-// stored assembly? Runs the plan with two hands and compares liaison graphs exactly.
+// stored assembly? Runs the plan on reasoning's two-hand model (as `werkbank db add --plan`
+// and the dialog's guide do) and compares liaison graphs exactly.
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "registry.hpp"
+#include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
-#include "werkbank/dialog/names.hpp"
 #include "werkbank/dialog/verification.hpp"
 
 namespace werkbank::app {
@@ -35,8 +36,8 @@ int run_verify(const VerifyOptions& options) {
     std::cerr << "werkbank plan verify: " << database.error().message << "\n";
     return 2;
   }
-  dialog::DatabaseNames names(database.value());
-  auto verification = dialog::verify_plan_against(text.str(), options.plan, options.against, names);
+  db::DatabaseAssemblyStore store(database.value());
+  auto verification = dialog::verify_plan_against(text.str(), options.plan, options.against, store);
   if (!verification) {
     std::cerr << "werkbank plan verify: " << verification.error().message << "\n";
     return 2;

@@ -1,6 +1,5 @@
 #include "werkbank/assembly/plan.hpp"
 
-#include <map>
 #include <sstream>
 
 namespace werkbank::assembly {
@@ -156,75 +155,6 @@ Result<Plan> generate_plan(const Assembly& assembly) {
   if (assembly.is_complete()) w.step(StepKind::place, "");
   w.plan.comments.insert(w.plan.comments.begin(), "builds " + assembly.notation());
   return w.plan;
-}
-
-Result<std::vector<Assembly>> execute_plan(const Plan& plan, const AssemblyResolver& resolve) {
-  std::optional<Assembly> hands[2];
-  std::map<std::string, Assembly> placed_by_name;
-  std::vector<Assembly> placed;
-  auto fail = [](const PlanStep& s, const std::string& why) {
-    return Result<std::vector<Assembly>>::failure(
-        (s.line_number > 0 ? "line " + std::to_string(s.line_number) + ": " : std::string()) +
-        std::string(to_string(s.kind)) + (s.argument.empty() ? "" : " " + s.argument) + ": " + why);
-  };
-  for (const PlanStep& s : plan.steps) {
-    switch (s.kind) {
-      case StepKind::new_part:
-        break;
-      case StepKind::pick: {
-        int hand = !hands[0] ? 0 : (!hands[1] ? 1 : -1);
-        if (hand < 0) return fail(s, "both hands are full");
-        if (auto it = placed_by_name.find(s.argument); it != placed_by_name.end()) {
-          hands[hand] = it->second;
-          placed_by_name.erase(it);
-          break;
-        }
-        if (resolve) {
-          if (auto a = resolve(s.argument)) {
-            hands[hand] = *a;
-            break;
-          }
-        }
-        auto part = parse_part(s.argument);
-        if (!part) {
-          return fail(s, "no placed assembly has that name, and it is not a part (" +
-                             part.error().message + ")");
-        }
-        auto a = Assembly::of(*part);
-        if (!a) return fail(s, a.error().message);
-        hands[hand] = *a;
-        break;
-      }
-      case StepKind::put:
-      case StepKind::screw: {
-        if (!hands[0] || !hands[1]) return fail(s, "needs something in both hands");
-        auto join = s.kind == StepKind::put ? put : screw;
-        auto a = join(*hands[0], *hands[1]);
-        int bolt_hand = 0;
-        if (!a) {
-          auto b = join(*hands[1], *hands[0]);
-          if (!b) return fail(s, a.error().message);
-          a = std::move(b);
-          bolt_hand = 1;
-        }
-        hands[bolt_hand] = std::move(a).value();
-        hands[1 - bolt_hand].reset();
-        break;
-      }
-      case StepKind::place: {
-        int hand = -1;
-        for (int h : {0, 1}) {
-          if (hands[h] && hand < 0) hand = h;
-        }
-        if (hand < 0) return fail(s, "both hands are empty");
-        if (!s.argument.empty()) placed_by_name.emplace(s.argument, *hands[hand]);
-        placed.push_back(*hands[hand]);
-        hands[hand].reset();
-        break;
-      }
-    }
-  }
-  return placed;
 }
 
 }  // namespace werkbank::assembly

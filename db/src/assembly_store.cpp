@@ -41,4 +41,33 @@ Result<std::vector<std::string>> DatabaseAssemblyStore::names_by_key(std::string
   return names;
 }
 
+Result<std::vector<std::string>> DatabaseAssemblyStore::names() const {
+  auto listed = database_->list_assemblies();
+  if (!listed) return listed.error();
+  std::vector<std::string> all;
+  for (const auto& a : *listed) all.insert(all.end(), a.names.begin(), a.names.end());
+  return all;
+}
+
+Status DatabaseAssemblyStore::give_name(const assembly::Assembly& assembly, std::string_view name) {
+  return database_->in_transaction([&]() -> Status {
+    auto added = database_->add_assembly({.notation = assembly.notation(),
+                                          .source = Source::process,
+                                          .recorded_at = {},
+                                          .store_subassemblies = true});
+    if (!added) return added.error();
+    return database_->name_assembly(added->id, name);
+  });
+}
+
+Result<std::vector<std::string>> DatabaseAssemblyStore::plans_of(std::string_view name) const {
+  auto record = named(*database_, name);
+  if (!record) return record.error();
+  auto plans = database_->plans_of(record->id);
+  if (!plans) return plans.error();
+  std::vector<std::string> texts;
+  for (const auto& p : *plans) texts.push_back(p.steps);
+  return texts;
+}
+
 }  // namespace werkbank::db

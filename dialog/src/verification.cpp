@@ -88,10 +88,10 @@ std::vector<std::string> compare_assemblies(const assembly::Assembly& built,
 }
 
 Verification verify_plan(const assembly::Plan& plan, const assembly::Assembly& expected,
-                         const assembly::AssemblyResolver& resolve) {
+                         const assembly::AssemblyStore* store) {
   Verification v;
   // The plan on reasoning's two-hand model, with the action detector's hand assignment.
-  const auto run = reasoning::run_plan(plan, resolve);
+  const auto run = reasoning::run_plan(plan, store);
   if (!run.ok()) {
     v.differences.push_back("impossible step: " + run.failure);
     return v;
@@ -108,24 +108,17 @@ Verification verify_plan(const assembly::Plan& plan, const assembly::Assembly& e
 }
 
 Result<Verification> verify_plan_against(std::string_view plan_text, std::string_view source,
-                                         const std::string& name, AssemblyNames& names) {
+                                         const std::string& name,
+                                         const assembly::AssemblyStore& store) {
   auto plan = assembly::parse_plan(plan_text, source);
   if (!plan) return Result<Verification>::failure(plan.error().message);
-  auto stored = names.notation_of(name);
-  if (!stored)
-    return Result<Verification>::failure("no stored assembly is called \"" + name + "\"");
-  auto expected = assembly::parse_assembly(*stored);
-  if (!expected)
-    return Result<Verification>::failure("the stored " + name +
-                                         " does not parse: " + expected.error().message);
-  auto resolve = [&names](const std::string& n) -> std::optional<assembly::Assembly> {
-    auto notation = names.notation_of(n);
-    if (!notation) return std::nullopt;
-    auto parsed = assembly::parse_assembly(*notation);
-    if (!parsed) return std::nullopt;
-    return std::move(parsed).value();
-  };
-  return verify_plan(*plan, *expected, resolve);
+  auto expected = store.assembly_by_name(name);
+  if (!expected) {
+    if (!store.graph_by_name(name))
+      return Result<Verification>::failure("no stored assembly is called \"" + name + "\"");
+    return Result<Verification>::failure(expected.error().message);
+  }
+  return verify_plan(*plan, *expected, &store);
 }
 
 }  // namespace werkbank::dialog

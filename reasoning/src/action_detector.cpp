@@ -3,6 +3,7 @@
 #include "werkbank/reasoning/action_detector.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -68,11 +69,10 @@ std::string ActionDetector::new_assembly_id() {
 }
 
 std::string ActionDetector::result_id(const Connection& connection) {
-  // An assembly keeps its id while parts are added to it (Fig. 2.13: the partial assembly
-  // of row 3 becomes the placed "assembly2" of row 4); a bolt alone starts a new one.
-  const auto& bolt = hands_.hand(connection.bolt_hand);
-  if (bolt && !bolt->id.empty() && bolt->id.front() == 'a') return bolt->id;
-  return new_assembly_id();
+  // An assembly keeps its id while parts are added to it (two_hand_model.hpp); a bolt
+  // alone starts a new one.
+  std::string id = hands_.result_id(connection, "");
+  return id.empty() ? new_assembly_id() : id;
 }
 
 void ActionDetector::observe_hands(double t, const std::vector<HandObservation>& hands) {
@@ -408,6 +408,140 @@ void ActionDetector::sync_table() {
     return id_number(a.id) < id_number(b.id);
   });
   scene_.hands = hands_.states();
+}
+
+}  // namespace werkbank::reasoning
+
+namespace werkbank::reasoning {
+
+bool ActionDetector::id_in_use(const std::string& id) const {
+  if (items_.count(id)) return true;
+  for (Hand h : {Hand::left, Hand::right})
+    if (const auto& held = hands_.hand(h); held && held->id == id) return true;
+  return false;
+}
+
+void ActionDetector::reserve_id(const std::string& id) {
+  if (id.size() < 2 || !std::isdigit(static_cast<unsigned char>(id[1]))) return;
+  const int n = id_number(id);
+  if (id.front() == 'p') next_part_ = std::max(next_part_, n + 1);
+  if (id.front() == 'a') next_assembly_ = std::max(next_assembly_, n + 1);
+}
+
+void ActionDetector::start_from(const SceneState& scene) {
+  items_.clear();
+  track_item_.clear();
+  consumed_tracks_.clear();
+  fusions_.clear();
+  hands_ = TwoHandModel();
+  next_part_ = 1;
+  next_assembly_ = 1;
+  for (const auto& t : scene.table) {
+    Item item;
+    item.item = t;
+    if (auto a = assembly::parse_assembly(t.notation)) item.structure = std::move(a).value();
+    items_[t.id] = std::move(item);
+    reserve_id(t.id);
+  }
+  for (Hand h : {Hand::left, Hand::right}) {
+    const auto& c = scene.hand(h);
+    if (c.empty()) continue;
+    auto a = assembly::parse_assembly(c.notation);
+    hands_.take(h, a ? Held::of(std::move(a).value(), c.id) : Held::unknown(c.notation, c.id));
+    reserve_id(c.id);
+  }
+  scene_ = scene;
+  sync_table();
+}
+
+Result<ActionEvent> ActionDetector::apply_observed(const ObservedAction& action) {
+  using R = Result<ActionEvent>;
+  std::vector<ActionEvent> out;
+  const double t = std::max(scene_.t, action.t);
+  switch (action.kind) {
+    case ActionKind::pick: {
+      auto found = items_.find(action.id);
+      if (found == items_.end())
+        return R::failure("no table item has the id \"" + action.id + "\"");
+      auto hand = hands_.picking_hand(action.hand);
+      if (!hand) return R::failure(hand.error().message);
+      const Item item = found->second;
+      items_.erase(found);
+      for (int track : item.tracks) {
+        track_item_.erase(track);
+        consumed_tracks_.insert(track);
+      }
+      const std::string label =
+          item.structure ? assembly::print_notation(*item.structure) : item.item.notation;
+      hands_.take(*hand, item.structure ? Held::of(*item.structure, item.item.id)
+                                        : Held::unknown(label, item.item.id));
+      emit(out, t, ActionKind::pick, *hand, item.item.id, label,
+           "observed: the " + std::string(to_string(*hand)) + " hand picked " + label +
+               " from the table (Fig. 2.12 Pick)");
+      break;
+    }
+    case ActionKind::put:
+    case ActionKind::screw: {
+      const bool put = action.kind == ActionKind::put;
+      auto c = hands_.connect(put ? ConnectMode::put_only : ConnectMode::screw_only, action.hand);
+      if (!c) return R::failure(c.error().message);
+      std::string id = action.id;
+      if (!id.empty() && id_in_use(id) && id != hands_.hand(Hand::left)->id &&
+          id != hands_.hand(Hand::right)->id)
+        return R::failure("the id \"" + id + "\" is in use");
+      if (id.empty()) id = result_id(*c);
+      reserve_id(id);
+      hands_.apply(*c, id);
+      auto& e = emit(out, t, c->kind, c->bolt_hand, id, c->bolt_label,
+                     "observed: " + c->other_label + (put ? " put onto " : " screwed onto ") +
+                         c->bolt_label + " (Fig. 2.12 " + (put ? "Put" : "Screw") + ")");
+      e.object = c->other_label;
+      e.result = assembly::print_notation(c->result);
+      break;
+    }
+    case ActionKind::place: {
+      auto hand = hands_.placing_hand(action.hand);
+      if (!hand) return R::failure(hand.error().message);
+      Held placed = hands_.release(*hand);
+      Item item;
+      item.item.id = placed.id;
+      item.item.notation = placed.label;
+      item.item.is_assembly = placed.structure && !placed.structure->is_part();
+      item.item.position = action.position;
+      item.item.since = t;
+      item.structure = placed.structure;
+      items_[placed.id] = item;
+      emit(out, t, ActionKind::place, *hand, placed.id, placed.label,
+           "observed: the " + std::string(to_string(*hand)) + " hand placed " + placed.label +
+               " on the table (Fig. 2.12 Place)");
+      break;
+    }
+    case ActionKind::new_part: {
+      if (action.id.empty()) return R::failure("a new part needs an id");
+      if (id_in_use(action.id)) return R::failure("the id \"" + action.id + "\" is in use");
+      auto structure = assembly::parse_assembly(action.notation);
+      if (!structure) return R::failure(structure.error().message);
+      Item item;
+      item.item.id = action.id;
+      item.item.notation = action.notation;
+      item.item.is_assembly = action.is_assembly;
+      item.item.position = action.position;
+      item.item.since = t;
+      item.structure = std::move(structure).value();
+      items_[action.id] = item;
+      reserve_id(action.id);
+      emit(out, t, ActionKind::new_part, std::nullopt, action.id, action.notation,
+           "observed: " + action.notation + " added to the table (Fig. 2.12 New)");
+      break;
+    }
+    default:
+      return R::failure("an observed action is pick, put, screw, place or new, not " +
+                        std::string(to_string(action.kind)));
+  }
+  scene_.t = t;
+  sync_table();
+  scene_.history.push_back(out.front());
+  return out.front();
 }
 
 }  // namespace werkbank::reasoning

@@ -9,13 +9,19 @@ namespace werkbank::reasoning {
 
 namespace {
 
-std::string describe_hands(const TwoHandModel& hands) { return describe(hands.states()); }
+// An assembly the plan placed under a name: on the table until a `pick NAME` takes it.
+struct Placed {
+  assembly::Assembly structure;
+  std::string id;
+  int placed_at = 0;  // line or step number
+  int picked_at = 0;  // 0 while it is on the table
+};
 
 }  // namespace
 
-PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyResolver& resolve) {
+PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyStore* store) {
   PlanRun run;
-  std::map<std::string, assembly::Assembly> named;
+  std::map<std::string, Placed> named;
   int next_id = 1;
   auto fresh_id = [&next_id](char prefix) {
     std::string id(1, prefix);
@@ -24,25 +30,36 @@ PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyResolver& r
   };
   for (size_t i = 0; i < plan.steps.size(); ++i) {
     const auto& step = plan.steps[i];
-    const std::string where = step.line_number > 0 ? "line " + std::to_string(step.line_number)
-                                                   : "step " + std::to_string(i + 1);
+    const int number = step.line_number > 0 ? step.line_number : static_cast<int>(i) + 1;
+    const std::string unit = step.line_number > 0 ? "line " : "step ";
     auto fail = [&](const std::string& why) {
       run.failed_step = static_cast<int>(i);
-      run.failure = where + ": " + std::string(assembly::to_string(step.kind)) +
+      run.failure = unit + std::to_string(number) + ": " +
+                    std::string(assembly::to_string(step.kind)) +
                     (step.argument.empty() ? "" : " " + step.argument) + ": " + why;
     };
     ActionEvent e;
     e.t = static_cast<double>(i);
     switch (step.kind) {
       case assembly::StepKind::pick: {
-        auto hand = run.hands.first_empty();
+        auto hand = run.hands.picking_hand();
         if (!hand) {
-          fail("both hands are full (" + describe_hands(run.hands) + ")");
+          fail(hand.error().message);
           break;
         }
         std::optional<assembly::Assembly> taken;
+        std::string id;
         if (auto it = named.find(step.argument); it != named.end()) {
-          taken = it->second;
+          // Fig. 2.12 Pick: "X on table" before, in the hand after.
+          if (it->second.picked_at > 0) {
+            fail("the " + step.argument + " placed at " + unit +
+                 std::to_string(it->second.placed_at) + " was picked up at " + unit +
+                 std::to_string(it->second.picked_at) + " and is no longer on the table");
+            break;
+          }
+          it->second.picked_at = number;
+          taken = it->second.structure;
+          id = it->second.id;
         } else if (auto pattern = assembly::parse_part_pattern(step.argument)) {
           assembly::Part part{pattern->colour, pattern->type, pattern->id};
           auto a = assembly::Assembly::of(part);
@@ -51,19 +68,19 @@ PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyResolver& r
             break;
           }
           taken = a.value();
-        } else if (resolve) {
-          taken = resolve(step.argument);
+        } else if (store) {
+          taken = store->find(step.argument);
         }
         if (!taken) {
           fail("\"" + step.argument + "\" is neither a part nor a known assembly name");
           break;
         }
-        const char prefix = taken->is_part() ? 'p' : 'a';
-        run.hands.take(*hand, Held::of(*taken, fresh_id(prefix)));
+        if (id.empty()) id = fresh_id(taken->is_part() ? 'p' : 'a');
+        run.hands.take(*hand, Held::of(*taken, id));
         e.kind = ActionKind::pick;
         e.hand = *hand;
         e.subject = assembly::print_notation(*taken);
-        e.id = run.hands.hand(*hand)->id;
+        e.id = id;
         e.reason = "the " + std::string(to_string(*hand)) + " hand was empty";
         break;
       }
@@ -75,8 +92,8 @@ PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyResolver& r
           fail(c.error().message);
           break;
         }
-        const auto& bolt = run.hands.hand(c->bolt_hand);
-        std::string id = bolt->id.front() == 'a' ? bolt->id : fresh_id('a');
+        std::string id = run.hands.result_id(*c, "");
+        if (id.empty()) id = fresh_id('a');
         e.kind = c->kind;
         e.hand = c->bolt_hand;
         e.subject = c->bolt_label;
@@ -88,16 +105,9 @@ PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyResolver& r
         break;
       }
       case assembly::StepKind::place: {
-        std::optional<Hand> hand;
-        for (Hand h : {Hand::left, Hand::right}) {
-          const auto& held = run.hands.hand(h);
-          if (held && held->structure && held->structure->is_complete()) {
-            hand = h;
-            break;
-          }
-        }
+        auto hand = run.hands.placing_hand();
         if (!hand) {
-          fail("no hand holds a complete assembly (" + describe_hands(run.hands) + ")");
+          fail(hand.error().message);
           break;
         }
         Held placed = run.hands.release(*hand);
@@ -105,10 +115,11 @@ PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyResolver& r
         e.hand = *hand;
         e.id = placed.id;
         e.subject = placed.label;
-        e.reason = "the " + std::string(to_string(*hand)) + " hand held a complete assembly";
+        e.reason = "the " + std::string(to_string(*hand)) + " hand placed it";
         run.placed.push_back(*placed.structure);
         run.result = *placed.structure;
-        if (!step.argument.empty()) named.insert_or_assign(step.argument, *placed.structure);
+        if (!step.argument.empty())
+          named.insert_or_assign(step.argument, Placed{*placed.structure, placed.id, number, 0});
         break;
       }
       case assembly::StepKind::new_part: {

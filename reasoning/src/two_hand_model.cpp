@@ -47,9 +47,56 @@ Held TwoHandModel::release(Hand h) {
   return held;
 }
 
-Result<Connection> TwoHandModel::connect(ConnectMode mode) const {
+Result<Hand> TwoHandModel::picking_hand(std::optional<Hand> named) const {
+  if (named) {
+    if (const auto& held = hand(*named))
+      return Result<Hand>::failure("the " + std::string(to_string(*named)) +
+                                   " hand already holds " + held->label);
+    return *named;
+  }
+  if (auto empty = first_empty()) return *empty;
+  return Result<Hand>::failure("both hands are full (" + describe(states()) + ")");
+}
+
+Result<Hand> TwoHandModel::placing_hand(std::optional<Hand> named) const {
+  auto complete = [this](Hand h) {
+    const auto& held = hand(h);
+    return held && held->structure && held->structure->is_complete();
+  };
+  std::optional<Hand> chosen = named;
+  if (chosen) {
+    if (is_empty(*chosen))
+      return Result<Hand>::failure("the " + std::string(to_string(*chosen)) + " hand is empty");
+  } else if (both_empty()) {
+    return Result<Hand>::failure("both hands are empty");
+  } else if (!both_full()) {
+    chosen = is_empty(Hand::left) ? Hand::right : Hand::left;
+  } else if (complete(Hand::left) != complete(Hand::right)) {
+    chosen = complete(Hand::left) ? Hand::left : Hand::right;
+  } else {
+    return Result<Hand>::failure("both hands are full (" + describe(states()) +
+                                 "): say which hand places");
+  }
+  const Held& held = *hand(*chosen);
+  // p. 44, footnote 3: what is placed is a part or a complete assembly.
+  if (held.structure && held.structure->is_partial())
+    return Result<Hand>::failure("the " + std::string(to_string(*chosen)) +
+                                 " hand holds the partial assembly " + held.label +
+                                 ", which is not tightened with a nut part: only a part or a "
+                                 "complete assembly is placed (p. 44, footnote 3)");
+  return *chosen;
+}
+
+std::string TwoHandModel::result_id(const Connection& connection, std::string fresh) const {
+  const auto& bolt = hand(connection.bolt_hand);
+  if (bolt && !bolt->id.empty() && bolt->id.front() == 'a') return bolt->id;
+  return fresh;
+}
+
+Result<Connection> TwoHandModel::connect(ConnectMode mode, std::optional<Hand> bolt_hand) const {
   if (!both_full())
-    return Result<Connection>::failure("Put and Screw need a part or assembly in each hand");
+    return Result<Connection>::failure("Put and Screw need a part or assembly in each hand (" +
+                                       describe(states()) + ")");
   const Held& l = *hands_[0];
   const Held& r = *hands_[1];
   const std::string holding = "the hands hold " + l.label + " and " + r.label;
@@ -58,6 +105,7 @@ Result<Connection> TwoHandModel::connect(ConnectMode mode) const {
                                        " is not a part the catalogue knows");
   std::string reasons;
   auto attempt = [&](ActionKind kind, Hand bolt) -> std::optional<Connection> {
+    if (bolt_hand && bolt != *bolt_hand) return std::nullopt;
     const Held& b = *hands_[static_cast<int>(bolt)];
     const Held& o = *hands_[static_cast<int>(other(bolt))];
     auto made = kind == ActionKind::put ? assembly::put(*b.structure, *o.structure)

@@ -92,7 +92,6 @@ TEST(AssemblyFuzz, ParsersNeverCrashAndRoundTripWhatTheyAccept) {
       auto again = parse_plan(print_plan(*plan));
       ASSERT_TRUE(again.ok()) << text;
       EXPECT_EQ(again->steps, plan->steps);
-      (void)execute_plan(*plan);
     }
     if (auto cluster = parse_cluster(text, "fuzz")) (void)recognise(*cluster);
   }

@@ -1,9 +1,9 @@
-// Construction plans: parse/print, generation (Fig. 7.6) and execution with two hands.
+// Construction plans: parse/print and generation (Fig. 7.6); running them with two hands is
+// reasoning's (tests/reasoning/plan_execution_test.cpp).
 #include "werkbank/assembly/plan.hpp"
 
 #include <gtest/gtest.h>
 
-#include "werkbank/assembly/liaison.hpp"
 #include "werkbank/assembly/notation.hpp"
 
 namespace werkbank::assembly {
@@ -24,13 +24,6 @@ TEST(Plan, Fig76IsBuiltSubassembliesFirst) {
             "pick bolt#3\npick cube#2\nscrew\nplace ASSEMBLY 1\n"
             "pick bolt#2\npick bar3\nput\npick ASSEMBLY 1\nscrew\nplace ASSEMBLY 2\n"
             "pick bolt#1\npick ASSEMBLY 2\nput\npick cube#1\nscrew\nplace\n");
-  auto placed = execute_plan(*plan);
-  ASSERT_TRUE(placed.ok()) << placed.error().message;
-  ASSERT_EQ(placed->size(), 3u);
-  EXPECT_EQ(placed->back(), *a);
-  // The hand-state structure of Fig. 7.6 has the liaison graph of Fig. 2.5.
-  auto fig25 = parse_assembly("(bolt#2 misc:(bolt#1 bar3 cube#1) nut:(bolt#3 cube#2))");
-  EXPECT_EQ(LiaisonGraph::from_assembly(placed->back()), LiaisonGraph::from_assembly(*fig25));
 }
 
 TEST(Plan, PrintParseRoundTrip) {
@@ -53,15 +46,8 @@ class PlanErrors : public testing::TestWithParam<PlanError> {};
 
 TEST_P(PlanErrors, NameFileLineAndReason) {
   auto plan = parse_plan(GetParam().text, "plan.txt");
-  std::string message;
-  if (!plan) {
-    message = plan.error().message;
-  } else {
-    auto r = execute_plan(*plan);
-    ASSERT_FALSE(r.ok());
-    message = r.error().message;
-  }
-  EXPECT_EQ(message, GetParam().message);
+  ASSERT_FALSE(plan.ok());
+  EXPECT_EQ(plan.error().message, GetParam().message);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -76,16 +62,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "plan.txt:1: new needs a part: unknown part type \"sprocket\" (types: bolt, "
                   "round-bolt, hexagon-bolt, bar3, bar5, bar7, felly, socket, ring, cube, "
                   "rhomb-nut)"},
-        PlanError{"# only a comment\n", "plan.txt: the plan has no steps"},
-        PlanError{"pick bolt\npick cube\npick bar3\n", "line 3: pick bar3: both hands are full"},
-        PlanError{"pick bolt\nput\n", "line 2: put: needs something in both hands"},
-        PlanError{"pick bolt\npick cube\nput\n",
-                  "line 3: put: a cube is a nut part; it cannot be put onto a bolt like a bar "
-                  "(screw it on)"},
-        PlanError{"pick airplane\n",
-                  "line 1: pick airplane: no placed assembly has that name, and it is not a part "
-                  "(unknown part type \"airplane\" (types: bolt, round-bolt, hexagon-bolt, bar3, "
-                  "bar5, bar7, felly, socket, ring, cube, rhomb-nut))"}));
+        PlanError{"# only a comment\n", "plan.txt: the plan has no steps"}));
 
 }  // namespace
 }  // namespace werkbank::assembly

@@ -8,10 +8,11 @@
 #include <random>
 #include <string>
 
+#include "werkbank/assembly/notation.hpp"
+#include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
-#include "werkbank/dialog/dialog.hpp"
-#include "werkbank/dialog/names.hpp"
-#include "werkbank/dialog/scene.hpp"
+#include "werkbank/dialog/conversation.hpp"
+#include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::dialog {
 namespace {
@@ -103,10 +104,10 @@ TEST(DialogFuzz, RandomAndHostileLinesNeitherCrashNorCorruptTheDatabase) {
   std::filesystem::remove(path);
   auto database = db::Database::open(path);
   ASSERT_TRUE(database) << database.error().message;
-  DatabaseNames names(database.value());
-  auto scene = parse_scene(kScene, "fuzz");
+  db::DatabaseAssemblyStore names(database.value());
+  auto scene = reasoning::parse_scene(kScene, "fuzz");
   ASSERT_TRUE(scene);
-  Dialog dialog(*scene, &names);
+  Conversation dialog(*scene, &names);
   std::mt19937 rng(20031);  // seeded: the same lines every run
   int replies = 0, events = 0;
   for (int i = 0; i < 1500; ++i) {
@@ -131,7 +132,7 @@ TEST(DialogFuzz, RandomAndHostileLinesNeitherCrashNorCorruptTheDatabase) {
   auto all = database.value().list_assemblies();
   ASSERT_TRUE(all) << all.error().message;
   for (const auto& a : *all) {
-    EXPECT_FALSE(structure_key(a.notation).empty()) << a.notation;
+    EXPECT_TRUE(assembly::parse_assembly(a.notation).ok()) << a.notation;
     for (const auto& n : a.names) {
       auto found = database.value().find_by_name(n);
       ASSERT_TRUE(found && found->has_value()) << n;
@@ -143,18 +144,19 @@ TEST(DialogFuzz, RandomAndHostileLinesNeitherCrashNorCorruptTheDatabase) {
 TEST(DialogFuzz, HostileNamesRoundTripAsText) {
   auto database = db::Database::open_in_memory();
   ASSERT_TRUE(database);
-  DatabaseNames names(database.value());
-  auto scene = parse_scene(kScene, "fuzz");
+  db::DatabaseAssemblyStore names(database.value());
+  auto scene = reasoning::parse_scene(kScene, "fuzz");
   ASSERT_TRUE(scene);
-  Dialog dialog(*scene, &names);
+  Conversation dialog(*scene, &names);
   const Reply r = dialog.respond("call it \"Robert'); DROP TABLE assemblies;--\"");
   EXPECT_EQ(to_string(r.act), "naming") << r.text;
-  EXPECT_EQ(names.name_of("(blue-round-bolt green-cube)"), "Robert'); DROP TABLE assemblies;--");
+  EXPECT_EQ(names.name_of(*assembly::parse_assembly("(blue-round-bolt green-cube)")),
+            "Robert'); DROP TABLE assemblies;--");
   EXPECT_EQ(to_string(dialog.respond("where is Robert'); DROP TABLE assemblies;--").act), "answer");
 }
 
 TEST(DialogFuzz, OverlongLinesAreRefusedWhole) {
-  Dialog dialog;
+  Conversation dialog;
   const Reply r = dialog.respond(std::string(100000, 'a'));
   EXPECT_EQ(to_string(r.act), "unknown");
   EXPECT_NE(r.text.find("too long"), std::string::npos);

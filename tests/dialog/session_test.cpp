@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <string>
 
+#include "werkbank/assembly/liaison.hpp"
 #include "werkbank/assembly/notation.hpp"
+#include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
-#include "werkbank/dialog/dialog.hpp"
-#include "werkbank/dialog/names.hpp"
+#include "werkbank/dialog/conversation.hpp"
 #include "werkbank/dialog/verification.hpp"
+#include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::dialog {
 namespace {
@@ -23,6 +25,13 @@ constexpr const char* kTable = R"json({
     {"id":"p4","part":"yellow-cube","x":520,"y":150},
     {"id":"p5","part":"purple-ring","x":80,"y":120}],
   "hands":{"left":null,"right":null}})json";
+
+// The canonical key of a notation's liaison graph ("" when it does not parse).
+std::string structure_key(const std::string& notation) {
+  auto parsed = assembly::parse_assembly(notation);
+  if (!parsed) return "";
+  return assembly::LiaisonGraph::from_assembly(*parsed).canonical_key();
+}
 
 struct Turn {
   std::string line;
@@ -38,7 +47,7 @@ std::filesystem::path temp_database(const std::string& name) {
   return path;
 }
 
-void run(Dialog& dialog, const std::vector<Turn>& turns) {
+void run(Conversation& dialog, const std::vector<Turn>& turns) {
   for (const auto& turn : turns) {
     SCOPED_TRACE(turn.line);
     if (turn.line[0] == '{') {
@@ -63,10 +72,10 @@ TEST(DialogSession, BuildAskNameVerifyAndRebuild) {
   const auto path = temp_database("dialog_session");
   auto database = db::Database::open(path);
   ASSERT_TRUE(database) << database.error().message;
-  DatabaseNames names(database.value());
-  auto scene = parse_scene(kTable, "session");
+  db::DatabaseAssemblyStore names(database.value());
+  auto scene = reasoning::parse_scene(kTable, "session");
   ASSERT_TRUE(scene) << scene.error().message;
-  Dialog dialog(*scene, &names);
+  Conversation dialog(*scene, &names);
   run(dialog,
       {
           {"what is in my hands?", "answer", "Both your hands are empty."},
@@ -175,11 +184,16 @@ TEST(DialogSession, PlanVerificationFindsADifferentOrderOnABolt) {
 
 TEST(DialogSession, TheThreeDescriptionsOfFig25AreOneNamedAssembly) {
   // A freshly built copy in another description is "the propeller" too (canonical key).
-  MemoryNames names;
-  ASSERT_TRUE(names.give_name("(bolt#2 misc:(bolt#1 bar3 cube#1) nut:(bolt#3 cube#2))", "wing"));
-  EXPECT_EQ(names.name_of("(bolt#3 nut:(bolt#2 misc:(bolt#1 bar3 cube#1) cube#2))"), "wing");
-  EXPECT_EQ(names.name_of("(bolt#1 misc:(bolt#2 bar3 nut:(bolt#3 cube#2)) cube#1)"), "wing");
-  EXPECT_EQ(names.name_of("(bolt#1 bar3 cube#1)"), std::nullopt);
+  assembly::InMemoryAssemblyStore names;
+  ASSERT_TRUE(names.give_name(
+      *assembly::parse_assembly("(bolt#2 misc:(bolt#1 bar3 cube#1) nut:(bolt#3 cube#2))"), "wing"));
+  EXPECT_EQ(names.name_of(*assembly::parse_assembly(
+                "(bolt#3 nut:(bolt#2 misc:(bolt#1 bar3 cube#1) cube#2))")),
+            "wing");
+  EXPECT_EQ(names.name_of(*assembly::parse_assembly(
+                "(bolt#1 misc:(bolt#2 bar3 nut:(bolt#3 cube#2)) cube#1)")),
+            "wing");
+  EXPECT_EQ(names.name_of(*assembly::parse_assembly("(bolt#1 bar3 cube#1)")), std::nullopt);
 }
 
 }  // namespace

@@ -6,9 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "werkbank/dialog/dialog.hpp"
-#include "werkbank/dialog/names.hpp"
-#include "werkbank/dialog/scene.hpp"
+#include "werkbank/assembly/notation.hpp"
+#include "werkbank/db/assembly_store.hpp"
+#include "werkbank/dialog/conversation.hpp"
+#include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::dialog {
 namespace {
@@ -296,15 +297,17 @@ std::string describe(const std::vector<std::string>& ids) {
 
 TEST_P(UtteranceTable, ActReferentsAndAction) {
   const Case& c = kCases[GetParam()];
-  auto scene = parse_scene(kScene, "test scene");
+  auto scene = reasoning::parse_scene(kScene, "test scene");
   ASSERT_TRUE(scene) << scene.error().message;
-  MemoryNames names;
-  ASSERT_TRUE(names.give_name("(blue-round-bolt#1 wood-bar5#2 red-cube#3)", "propeller"));
+  assembly::InMemoryAssemblyStore names;
+  ASSERT_TRUE(names.give_name(
+      *assembly::parse_assembly("(blue-round-bolt#1 wood-bar5#2 red-cube#3)"), "propeller"));
   ASSERT_TRUE(names.add_plan("propeller",
                              "pick blue-round-bolt\npick wood-bar5\nput\npick red-cube\nscrew\n"
                              "place\n"));
-  ASSERT_TRUE(names.give_name("(yellow-round-bolt wood-bar7 orange-rhomb-nut)", "wing"));
-  Dialog dialog(*scene, &names);
+  ASSERT_TRUE(names.give_name(
+      *assembly::parse_assembly("(yellow-round-bolt wood-bar7 orange-rhomb-nut)"), "wing"));
+  Conversation dialog(*scene, &names);
   for (const auto& line : c.before) {
     if (!line.empty() && line[0] == '{') {
       auto observed = dialog.observe(line);

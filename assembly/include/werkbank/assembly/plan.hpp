@@ -4,14 +4,15 @@
 //   pick PART     a part (pattern) or a stored/placed assembly (name) into an empty hand
 //   put           the misc part in one hand onto the bolt part in the other
 //   screw         the nut part in one hand onto the bolt part in the other
-//   place [NAME]  a complete assembly onto the table (optionally naming it, so a later
-//                 `pick NAME` takes it up again)
+//   place [NAME]  a part or a complete assembly onto the table (optionally naming it, so
+//                 a later `pick NAME` takes it up again)
 //   new PART      a part added to the table
 //
 // Lines starting with '#' are comments. generate_plan builds an assembly with two hands:
-// every subassembly is built first and put back on the table, as in Fig. 7.6.
+// every subassembly is built first and put back on the table, as in Fig. 7.6. Running a plan
+// is reasoning's (reasoning::run_plan on the two-hand model), the one interpreter of the
+// steps, so that every command agrees about what a plan builds.
 
-#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,12 +46,5 @@ std::string print_plan(const Plan& plan);
 // A plan that builds `assembly` with two hands: subassemblies first (each placed on the
 // table under the name "ASSEMBLY n", n in building order), then the assembly itself.
 Result<Plan> generate_plan(const Assembly& assembly);
-
-// Runs a plan with two hands; `pick` of a name takes a placed (or resolved) assembly, of a
-// part pattern a new part with that pattern's colour, type and identity. Returns the
-// assemblies placed, in order. Errors name the step's line and the reason.
-using AssemblyResolver = std::function<std::optional<Assembly>(const std::string& name)>;
-Result<std::vector<Assembly>> execute_plan(const Plan& plan,
-                                           const AssemblyResolver& resolve = nullptr);
 
 }  // namespace werkbank::assembly

@@ -1,6 +1,7 @@
 #pragma once
 // assembly/'s AssemblyStore on the database: where fusion (thesis p. 139-140, step 1) finds
-// the liaison graphs of subassemblies built and fused before.
+// the liaison graphs of subassemblies built and fused before, where the dialog finds and
+// gives names and plans, where `pick NAME` of a plan finds a stored assembly.
 //
 //   auto db = werkbank::db::Database::open(path);
 //   werkbank::db::DatabaseAssemblyStore store(*db);
@@ -23,6 +24,12 @@ class DatabaseAssemblyStore : public assembly::AssemblyStore {
   Result<assembly::Assembly> assembly_by_name(std::string_view name) const override;
   // Every name of every stored assembly whose canonical key is `key`.
   Result<std::vector<std::string>> names_by_key(std::string_view key) const override;
+  // Every name of every stored assembly, in the order of list_assemblies().
+  Result<std::vector<std::string>> names() const override;
+  // Stores the assembly (source "process", with its subassemblies) and names it.
+  Status give_name(const assembly::Assembly& assembly, std::string_view name) override;
+  // The steps of every plan of the assembly named `name`, oldest first.
+  Result<std::vector<std::string>> plans_of(std::string_view name) const override;
 
  private:
   Database* database_;

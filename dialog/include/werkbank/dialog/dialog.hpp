@@ -1,16 +1,18 @@
 #pragma once
 // The text dialog (thesis p. 42, 133-136): the person types instructions, questions and
-// names; werkbank answers from the scene (table parts, hand contents) and the assembly
-// database, asks when a reference is ambiguous, and guides the person through a stored
-// plan, giving feedback on every observed action. It never changes the scene by itself:
-// only observed events (observe()) do.
+// names; werkbank answers from the scene (table parts, hand contents) and the store of named
+// assemblies, asks when a reference is ambiguous, and guides the person through a stored
+// plan, giving feedback on every observed action. It keeps no scene of its own: whoever owns
+// the scene (the pipeline's Workbench, or a Conversation over an ActionDetector) passes its
+// snapshot to respond(), and every action event with the scene after it to observe().
 //
-//   MemoryNames names;
-//   Dialog dialog(scene, &names);
-//   dialog.respond("take the bolt");    // clarify: "Which bolt: the red one or the blue one?"
-//   dialog.respond("the red one");      // instruction: take p1
-//   dialog.observe(R"({"event":"pick","hand":"left","id":"p1"})");
-//   dialog.respond("what is in my left hand?");   // answer: "Your left hand holds …"
+//   assembly::InMemoryAssemblyStore store;
+//   Dialog dialog(&store);
+//   dialog.respond("take the bolt", scene);   // clarify: "Which bolt: the red one or …?"
+//   dialog.respond("the red one", scene);     // instruction: take p1
+//   auto event = detector.apply_observed(…);  // the person picks p1 (reasoning/)
+//   dialog.observe(*event, detector.scene()); // feedback when guiding, else nothing
+//   dialog.respond("what is in my left hand?", detector.scene());  // "Your left hand holds …"
 //
 // Every reply says what kind of act it is, which scene ids it refers to, and for an
 // instruction the action it means (verb, object id, target id); `reason` says why werkbank
@@ -24,9 +26,8 @@
 #include <vector>
 
 #include "werkbank/assembly/plan.hpp"
+#include "werkbank/assembly/store.hpp"
 #include "werkbank/dialog/lexicon.hpp"
-#include "werkbank/dialog/names.hpp"
-#include "werkbank/dialog/scene.hpp"
 #include "werkbank/dialog/utterance.hpp"
 #include "werkbank/reasoning/scene_state.hpp"
 
@@ -57,45 +58,77 @@ std::string to_json(const Reply& reply);
 
 class Dialog {
  public:
-  // `names` may be null: then names cannot be stored or looked up. It must outlive the
+  // `store` may be null: then names cannot be stored or looked up. It must outlive the
   // dialog. `lexicon` defaults to Lexicon::standard().
-  explicit Dialog(reasoning::SceneState scene = {}, AssemblyNames* names = nullptr,
-                  const Lexicon* lexicon = nullptr);
+  explicit Dialog(assembly::AssemblyStore* store = nullptr, const Lexicon* lexicon = nullptr);
 
-  // Answers one utterance.
-  Reply respond(std::string_view utterance);
-  // Applies one observed event line (scene.hpp). During guided instruction the result is
-  // the feedback on it; otherwise an empty optional. A bad event is an error and changes
-  // nothing.
-  Result<std::optional<Reply>> observe(std::string_view event_line);
+  // Answers one utterance about `scene` (the owner's snapshot).
+  Reply respond(std::string_view utterance, const reasoning::SceneState& scene);
+  // Takes note of one action event (reasoning's, with the hands after it) and the scene
+  // after it: "this" and "it" follow what was picked, joined or placed, and an open
+  // question is dropped. During guided instruction the result is the feedback on it;
+  // otherwise (and for a New the plan does not ask for) an empty optional.
+  std::optional<Reply> observe(const reasoning::ActionEvent& event,
+                               const reasoning::SceneState& after);
 
-  const reasoning::SceneState& scene() const { return scene_; }
   bool guiding() const { return guide_ != nullptr; }
 
  private:
-  struct Thing;
-  struct Pending;
-  struct Guide;
-  struct Resolution;
+  struct Thing;       // a table item or hand content the person can refer to
+  struct Pending;     // an open clarification question
+  struct Guide;       // guided instruction along a plan
+  struct Resolution;  // what a noun phrase refers to
+  struct Turn;        // one utterance being answered
+  struct Observed;    // an action event as guidance compares it with a plan step
 
+  // dialog.cpp: the turn, the things of the scene, the focus.
   Reply handle(const Utterance& u, const std::optional<std::string>& bound_object,
                const std::optional<std::string>& bound_target, Reply reply);
   std::vector<Thing> things() const;
+  void mention(const std::vector<std::string>& ids);
+  std::optional<std::string> name_of(const Thing& t) const;
+  std::optional<assembly::Assembly> stored(const std::string& name) const;
+
+  // reference_resolution.cpp
   Resolution resolve(const NounPhrase& np, const std::vector<Thing>& all, bool for_naming,
                      int depth = 0) const;
-  std::string describe(const Thing& t, bool with_place = false) const;
-  std::string describe_step(std::size_t index) const;
-  std::string step_text(std::size_t index) const;
-  void mention(const std::vector<std::string>& ids);
-  Reply instruction(const Utterance& u, const Thing& object, const Thing* target, Reply reply);
+  std::optional<Reply> resolve_slot(const Turn& turn, const NounPhrase& np,
+                                    const std::optional<std::string>& bound, bool object_slot,
+                                    bool for_naming, const Thing*& out);
   Reply clarify(const NounPhrase& np, const std::vector<Thing>& candidates, Reply reply);
   Reply no_match(const NounPhrase& np, const std::string& extra, Reply reply);
-  Reply start_guide(const std::string& name, Reply reply);
-  std::optional<std::string> name_of(const Thing& t) const;
-  std::string guide_feedback(const ObservedAction& observed);
 
-  reasoning::SceneState scene_;
-  AssemblyNames* names_;
+  // wording.cpp
+  std::string describe(const Thing& t, bool with_place = false) const;
+
+  // acts.cpp: one function per act of the person.
+  std::string holding(Hand h) const;  // what the hand holds, described
+  Reply small_talk(const Turn& turn);
+  Reply instruct(const Turn& turn);
+  Reply instruction(const Utterance& u, const Thing& object, const Thing* target, Reply reply);
+  Reply instruct_join(const Utterance& u, const Thing& x, const Thing* y, Reply reply);
+  Reply answer_hands(const Turn& turn);
+  Reply answer_table(const Turn& turn);
+  Reply answer_count(const Turn& turn);
+  Reply answer_about(const Turn& turn);
+  Reply answer_about_stored(const Turn& turn, const assembly::Assembly& stored);
+  Reply answer_where(const Turn& turn, const Thing& x, Reply reply);
+  Reply answer_fits(const Turn& turn, const Thing& x, Reply reply);
+  Reply answer_next(const Turn& turn);
+  Reply answer_match(const Turn& turn);
+  Reply name_assembly(const Turn& turn);
+  Reply answer_fragment(const Turn& turn);
+
+  // guidance.cpp
+  Reply start_guide(const std::string& name, Reply reply);
+  std::string describe_step(std::size_t index) const;
+  std::string step_text(std::size_t index) const;
+  std::string guide_feedback(const Observed& observed);
+
+  const reasoning::SceneState& scene() const { return *scene_; }
+
+  const reasoning::SceneState* scene_ = nullptr;  // the snapshot of the current call
+  assembly::AssemblyStore* store_;
   const Lexicon& lexicon_;
   std::vector<std::string> focus_;       // the referents of the last utterance
   std::optional<NounPhrase> last_np_;    // its description, for "the other one"

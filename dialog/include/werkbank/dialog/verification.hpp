@@ -5,7 +5,7 @@
 // and say `match` or list the differences — missing parts, extra parts, a different order
 // on a bolt, or the first step that cannot be done and why.
 //
-//   auto v = verify_plan(*parse_plan(text), *parse_assembly(stored), resolver);
+//   auto v = verify_plan(*parse_plan(text), *parse_assembly(stored), &store);
 //   v->match;          // false
 //   v->differences;    // {"missing: purple-ring", "extra: orange-rhomb-nut"}
 
@@ -14,8 +14,8 @@
 
 #include "werkbank/assembly/assembly.hpp"
 #include "werkbank/assembly/plan.hpp"
+#include "werkbank/assembly/store.hpp"
 #include "werkbank/core/result.hpp"
-#include "werkbank/dialog/names.hpp"
 
 namespace werkbank::dialog {
 
@@ -35,17 +35,19 @@ struct Verification {
 std::vector<std::string> compare_assemblies(const assembly::Assembly& built,
                                             const assembly::Assembly& expected);
 
-// Runs `plan` on the two-hand model (reasoning::run_plan; `resolve` finds the
-// assemblies a `pick NAME` step names) and compares the last placed assembly with
-// `expected`. An impossible step is a mismatch whose difference names the step and why.
+// Runs `plan` on the two-hand model (reasoning::run_plan, the one interpreter of plans;
+// `store`, when given, finds the assemblies a `pick NAME` step names) and compares the last
+// placed assembly with `expected`. An impossible step is a mismatch whose difference names
+// the step and why.
 Verification verify_plan(const assembly::Plan& plan, const assembly::Assembly& expected,
-                         const assembly::AssemblyResolver& resolve = nullptr);
+                         const assembly::AssemblyStore* store = nullptr);
 
 // Parses `plan_text` (named `source` in messages), finds the stored assembly called `name`
-// and verifies the plan against it; `pick NAME` steps are resolved through `names` too.
-// Errors (not mismatches): the plan does not parse, no assembly has that name, the stored
-// notation does not parse.
+// and verifies the plan against it; `pick NAME` steps are resolved through `store` too.
+// Errors (not mismatches): the plan does not parse, no assembly has that name, it is stored
+// without a structural description.
 Result<Verification> verify_plan_against(std::string_view plan_text, std::string_view source,
-                                         const std::string& name, AssemblyNames& names);
+                                         const std::string& name,
+                                         const assembly::AssemblyStore& store);
 
 }  // namespace werkbank::dialog

@@ -20,6 +20,10 @@
 //       an error event says so and the parts are added as New.
 // Every event carries its reason ("Put inferred: both hands full and wood-bar5 disappeared").
 //
+// Observed explicit actions (scene_io.hpp: a dialog's event lines, what a person reports)
+// are not inferred but applied through the same two-hand model (apply_observed); a
+// detector can start from a given scene (start_from) instead of an empty table.
+//
 //   ActionDetector detector;
 //   for (const auto& change : memory.process(frame))
 //     for (const auto& event : detector.apply(change)) std::cout << describe(event) << "\n";
@@ -33,6 +37,7 @@
 
 #include "werkbank/assembly/assembly.hpp"
 #include "werkbank/reasoning/observation.hpp"
+#include "werkbank/reasoning/scene_io.hpp"
 #include "werkbank/reasoning/scene_state.hpp"
 #include "werkbank/reasoning/two_hand_model.hpp"
 
@@ -76,6 +81,18 @@ class ActionDetector {
   void observe_hands(double t, const std::vector<HandObservation>& hands);
   // Advances the scene's time without a change.
   void set_time(double t) { scene_.t = t; }
+  // Starts from `scene` (a scene file, scene_io.hpp): its table items and hand contents,
+  // with the structures their notations give (unknown contents when they do not parse),
+  // and its history. Whatever the detector held before is dropped; new ids continue after
+  // the largest "p<n>" and "a<n>" in the scene.
+  void start_from(const SceneState& scene);
+  // Applies one observed explicit action through the two-hand model (two_hand_model.hpp):
+  // Pick of a table item, Put/Screw of the hands' contents, Place onto the table, New.
+  // Returns the event (hands after it; appended to the history), or an error that changes
+  // nothing: "no table item has the id \"p9\"", "both hands are full (…)", "the hands hold
+  // red-round-bolt and yellow-cube, which cannot be connected (…)", "the left hand holds the
+  // partial assembly […], which is not tightened …", "the id \"p1\" is in use".
+  Result<ActionEvent> apply_observed(const ObservedAction& action);
 
   const SceneState& scene() const { return scene_; }
   const TwoHandModel& hands() const { return hands_; }
@@ -111,6 +128,8 @@ class ActionDetector {
   std::string new_part_id();
   std::string new_assembly_id();
   std::string result_id(const Connection& connection);
+  bool id_in_use(const std::string& id) const;
+  void reserve_id(const std::string& id);
   void sync_table();
 
   ActionDetectorOptions options_;

@@ -1,13 +1,17 @@
 #pragma once
-// Running a construction plan (DESIGN.md, "Construction plans") on the two-hand model,
-// step by step with the same hand assignment as the action detector (two_hand_model.hpp):
-// the result is the assembly the plan builds, or the first step that cannot be done and
-// why. The dialog uses it to verify plans against stored assemblies; the session generator
-// uses it to make random valid plans and their ground-truth actions.
+// Running a construction plan (DESIGN.md, "Construction plans") on the two-hand model, step
+// by step with the two-hand semantics of two_hand_model.hpp — the one interpreter of pick,
+// put, screw and place, so `werkbank db add --plan`, `werkbank plan verify`, the dialog's
+// guide and the session generator can never disagree about a plan. The result is the
+// assembly the plan builds, or the first step that cannot be done and why.
+//
+// `pick NAME` takes, in this order: the assembly the plan placed earlier as `place NAME`
+// (off the table: a second `pick NAME` without a new `place NAME` is impossible), a part of
+// that pattern (its colour, type and identity), the assembly stored under NAME in `store`.
 //
 //   auto plan = assembly::parse_plan("pick red-round-bolt\npick bar3\nput\n…", "plan.txt");
-//   auto run = run_plan(plan.value());
-//   if (!run.ok()) std::cerr << run.failure << "\n";   // "plan.txt line 4: screw: …"
+//   auto run = run_plan(plan.value(), &store);
+//   if (!run.ok()) std::cerr << run.failure << "\n";   // "line 4: screw: …"
 //   else std::cout << assembly::print_notation(*run.result) << "\n";
 
 #include <optional>
@@ -15,6 +19,7 @@
 #include <vector>
 
 #include "werkbank/assembly/plan.hpp"
+#include "werkbank/assembly/store.hpp"
 #include "werkbank/reasoning/two_hand_model.hpp"
 
 namespace werkbank::reasoning {
@@ -30,9 +35,7 @@ struct PlanRun {
   bool ok() const { return failed_step < 0; }
 };
 
-// `resolve` finds stored assemblies by name for `pick NAME` (names placed earlier in the
-// plan with `place NAME` are found first). Parts picked by pattern get the pattern's
-// colour, type and identity.
-PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyResolver& resolve = nullptr);
+// `store` (may be null) finds stored assemblies for `pick NAME`.
+PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyStore* store = nullptr);
 
 }  // namespace werkbank::reasoning

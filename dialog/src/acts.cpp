@@ -1,0 +1,578 @@
+// The acts of the person, one function each: instructions (take, put, screw, place,
+// connect), questions about the hands, the table, counts, places, parts, completeness, what
+// fits, the next step and a match with a stored assembly, naming, bare descriptions.
+#include <algorithm>
+#include <cmath>
+
+#include "dialog_internal.hpp"
+#include "werkbank/assembly/catalogue.hpp"
+#include "werkbank/dialog/verification.hpp"
+
+namespace werkbank::dialog {
+
+using namespace wording;
+
+std::string Dialog::holding(Hand h) const {
+  const auto& c = scene().hand(h);
+  for (const auto& t : things())
+    if (t.id == c.id) return describe(t);
+  return c.notation;
+}
+
+// Greetings, thanks, and what the parser could not read.
+Reply Dialog::small_talk(const Turn& turn) {
+  Reply reply = turn.reply;
+  switch (turn.u.intent) {
+    case Intent::empty:
+      reply.act = Act::unknown;
+      reply.text = "Say something, for example 'what is on the table?'.";
+      break;
+    case Intent::greeting:
+      reply.act = Act::answer;
+      reply.text = "Hello. Tell me what to build, or ask me what is on the table.";
+      break;
+    case Intent::thanks:
+      reply.act = Act::answer;
+      reply.text = "You're welcome.";
+      break;
+    case Intent::unknown_word:
+      reply.act = Act::unknown;
+      reply.text = "I don't know the word '" + turn.u.word + "'.";
+      if (!turn.u.suggestion.empty()) reply.text += " Did you mean '" + turn.u.suggestion + "'?";
+      reply.reason = turn.u.suggestion.empty() ? "no known word is close"
+                                               : "closest known word: " + turn.u.suggestion;
+      break;
+    case Intent::not_understood:
+      reply.act = Act::unknown;
+      reply.text =
+          "I did not understand that. You can say, for example, 'take the red bolt', "
+          "'what is in my left hand?' or 'this is the airplane'.";
+      reply.reason = "could not parse from '" + turn.u.word + "'";
+      break;
+    default:
+      break;
+  }
+  return reply;
+}
+
+// take, put, screw, place, connect: resolve the object (and target), then instruct.
+Reply Dialog::instruct(const Turn& turn) {
+  Reply reply = turn.reply;
+  const Thing* x = nullptr;
+  const Thing* y = nullptr;
+  if (auto r = resolve_slot(turn, *turn.u.object, turn.bound_object, true, false, x)) return *r;
+  if (turn.u.target) {
+    if (auto r = resolve_slot(turn, *turn.u.target, turn.bound_target, false, false, y)) {
+      if (r->act == Act::clarify && pending_) pending_->bound_object = x->id;
+      return *r;
+    }
+  }
+  Reply r = instruction(turn.u, *x, y, reply);
+  mention(r.referents);
+  return r;
+}
+
+// Take and Place; the joins go to instruct_join.
+Reply Dialog::instruction(const Utterance& u, const Thing& x, const Thing* y, Reply reply) {
+  const auto& left = scene().hand(Hand::left);
+  const auto& right = scene().hand(Hand::right);
+  auto holds = [&](Hand h) { return holding(h); };
+  reply.act = Act::reject;
+  switch (u.intent) {
+    case Intent::take: {
+      reply.referents = {x.id};
+      if (x.hand) {
+        reply.text = "You are already holding " + describe(x) + " in " + hand_text(*x.hand) + ".";
+        return reply;
+      }
+      std::optional<Hand> hand = u.hand;
+      if (hand && !scene().hand(*hand).empty()) {
+        reply.text = capitalise(hand_text(*hand)) + " is full: it holds " + holds(*hand) + ".";
+        return reply;
+      }
+      if (!hand) {
+        if (left.empty())
+          hand = Hand::left;
+        else if (right.empty())
+          hand = Hand::right;
+      }
+      if (!hand) {
+        reply.text = "Both your hands are full: you hold " + holds(Hand::left) + " and " +
+                     holds(Hand::right) + ".";
+        return reply;
+      }
+      reply.act = Act::instruction;
+      reply.text = "Take " + describe(x) + " with " + hand_text(*hand) + ".";
+      reply.action = Action{"take", x.id, ""};
+      reply.reason = "on the table; " + hand_text(*hand) + " is empty";
+      return reply;
+    }
+    case Intent::place: {
+      reply.referents = {x.id};
+      if (!x.hand) {
+        reply.text = capitalise(describe(x)) + " is already on the table.";
+        return reply;
+      }
+      reply.act = Act::instruction;
+      reply.text = "Place " + describe(x) + " on the table.";
+      reply.action = Action{"place", x.id, ""};
+      return reply;
+    }
+    default:
+      break;
+  }
+  return instruct_join(u, x, y, reply);
+}
+
+// Put, Screw, Connect: whichever the grammar allows (Put first, p. 44), and whether the
+// hands are free for it.
+Reply Dialog::instruct_join(const Utterance& u, const Thing& x, const Thing* y, Reply reply) {
+  const auto& left = scene().hand(Hand::left);
+  const auto& right = scene().hand(Hand::right);
+  auto holds = [&](Hand h) { return holding(h); };
+  const std::string verb = u.intent == Intent::screw ? "screw" : "put";
+  if (!y) {
+    reply.referents = {x.id};
+    reply.text = u.intent == Intent::screw
+                     ? "What should I screw " + describe(x) + " onto? Say, for example, 'screw " +
+                           np_words(*u.object) + " onto the red bolt'."
+                     : "Where should " + describe(x) + " go? Say, for example, 'put " +
+                           np_words(*u.object) + " on the red bolt'.";
+    return reply;
+  }
+  reply.referents = {x.id, y->id};
+  if (x.id == y->id) {
+    reply.text = "I cannot " + verb + " " + describe(x) + " on itself.";
+    return reply;
+  }
+  if (!x.structure || !y->structure) {
+    reply.text = "I don't know how to connect " + describe(x) + " and " + describe(*y) + ".";
+    return reply;
+  }
+  const auto xp = x.structure->free_ports(), yp = y->structure->free_ports();
+  auto kind_words = [&](const Thing& t) {
+    if (const auto* p = t.part()) return with_article(part_words(p->colour, p->type));
+    return std::string("an assembly");
+  };
+  std::string action_verb;
+  const Thing* moved = &x;
+  const Thing* onto = y;
+  Result<Assembly> made = Result<Assembly>::failure("");
+  if (u.intent == Intent::put) {
+    made = assembly::put(*y->structure, *x.structure);
+    action_verb = "put";
+    if (!made) {
+      if (!xp.can_be_misc() && xp.can_be_nut())
+        reply.text = capitalise(kind_words(x)) + " is screwed onto a bolt; it cannot be put on " +
+                     kind_words(*y) + ".";
+      else if (!yp.can_be_bolt())
+        reply.text = capitalise(describe(*y)) + " cannot take parts: only a bolt can. Put " +
+                     describe(x) + " onto a bolt.";
+      else
+        reply.text = "That does not fit: " + made.error().message + ".";
+      reply.reason = made.error().message;
+      return reply;
+    }
+  } else if (u.intent == Intent::screw) {
+    const Thing& bolt = u.into ? x : *y;
+    const Thing& nut = u.into ? *y : x;
+    made = assembly::screw(*bolt.structure, *nut.structure);
+    action_verb = "screw";
+    if (!made) {
+      const auto np = nut.structure->free_ports();
+      if (!np.can_be_nut() && np.can_be_misc())
+        reply.text = capitalise(kind_words(nut)) +
+                     " has no thread; it is put onto a bolt, not screwed. Say 'put " +
+                     (u.into ? np_words(*u.target) : np_words(*u.object)) + " on " +
+                     describe(bolt) + "'.";
+      else if (!bolt.structure->free_ports().can_be_bolt())
+        reply.text = capitalise(describe(bolt)) + " has no bolt with thread left to screw " +
+                     describe(nut) + " onto.";
+      else
+        reply.text = "That does not fit: " + made.error().message + ".";
+      reply.reason = made.error().message;
+      return reply;
+    }
+  } else {  // connect: whichever the grammar allows; Put first (p. 44)
+    std::string reasons;
+    struct Try {
+      bool screw;
+      const Thing* bolt;
+      const Thing* other;
+    };
+    for (const Try& t :
+         {Try{false, y, &x}, Try{false, &x, y}, Try{true, y, &x}, Try{true, &x, y}}) {
+      auto attempt = t.screw ? assembly::screw(*t.bolt->structure, *t.other->structure)
+                             : assembly::put(*t.bolt->structure, *t.other->structure);
+      if (attempt) {
+        made = std::move(attempt);
+        action_verb = t.screw ? "screw" : "put";
+        moved = t.other;
+        onto = t.bolt;
+        break;
+      }
+      reasons += (reasons.empty() ? "" : "; ") + attempt.error().message;
+    }
+    if (!made) {
+      reply.text = capitalise(describe(x)) + " and " + describe(*y) + " cannot be connected.";
+      reply.reason = reasons;
+      return reply;
+    }
+  }
+  // The hands: both things must end up in the two hands.
+  if (!x.hand && !y->hand) {
+    if (!left.empty() && !right.empty()) {
+      reply.text = "Both your hands are full: you hold " + holds(Hand::left) + " and " +
+                   holds(Hand::right) + ".";
+      return reply;
+    }
+    if (!left.empty() || !right.empty()) {
+      const Hand full = left.empty() ? Hand::right : Hand::left;
+      reply.text = capitalise(hand_text(full)) + " is full: it holds " + holds(full) +
+                   "; you need both hands to " + action_verb + " " + describe(*moved) +
+                   (action_verb == "put" ? " on " : " onto ") + describe(*onto) + ".";
+      return reply;
+    }
+  } else if (!x.hand || !y->hand) {
+    const Hand held = x.hand ? *x.hand : *y->hand;
+    const Hand free = reasoning::other(held);
+    if (!scene().hand(free).empty()) {
+      reply.text =
+          capitalise(hand_text(free)) + " is full: it holds " + holds(free) + ". Place it first.";
+      return reply;
+    }
+  }
+  reply.act = Act::instruction;
+  reply.text = capitalise(action_verb) + " " + describe(*moved) +
+               (action_verb == "put" ? " on " : " onto ") + describe(*onto) + ".";
+  if (u.intent == Intent::screw && u.into) {
+    reply.text = "Screw " + describe(x) + " into " + describe(*y) + ".";
+  }
+  reply.action = Action{action_verb, moved->id, onto->id};
+  if (u.intent == Intent::screw) reply.action = Action{"screw", x.id, y->id};
+  reply.referents = {reply.action->object, reply.action->target};
+  reply.reason = "that makes " + made->notation();
+  return reply;
+}
+// "What is in my left hand?"
+Reply Dialog::answer_hands(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  auto holds = [&](Hand h) -> std::string {
+    const auto& c = scene().hand(h);
+    if (c.empty()) return "";
+    if (const Thing* t = turn.find(c.id)) return describe(*t);
+    return c.notation;
+  };
+  std::vector<Hand> asked =
+      turn.u.hand ? std::vector<Hand>{*turn.u.hand} : std::vector<Hand>{Hand::left, Hand::right};
+  std::vector<std::string> parts;
+  for (Hand h : asked) {
+    const std::string what = holds(h);
+    if (!what.empty()) reply.referents.push_back(scene().hand(h).id);
+    parts.push_back("your " + std::string(to_string(h)) + " hand " +
+                    (what.empty() ? "is empty" : "holds " + what));
+  }
+  if (asked.size() == 2 && reply.referents.empty())
+    reply.text = "Both your hands are empty.";
+  else
+    reply.text = capitalise(join(parts, "and")) + ".";
+  mention(reply.referents);
+  return reply;
+}
+
+// "What is on the table?"
+Reply Dialog::answer_table(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  std::vector<std::string> items;
+  for (const auto& t : turn.all) {
+    if (t.hand) continue;
+    std::string words = describe(t);
+    if (words.rfind("the ", 0) == 0 && t.part()) words = with_article(words.substr(4));
+    items.push_back(words + " at " + coordinates(t.x, t.y));
+    reply.referents.push_back(t.id);
+  }
+  reply.text = items.empty() ? "The table is empty." : "On the table: " + join(items, "and") + ".";
+  return reply;
+}
+
+// "How many red cubes are there?"
+Reply Dialog::answer_count(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  NounPhrase np = *turn.u.object;
+  np.extreme = Extreme::none;  // counting: every match
+  auto r = resolve(np, turn.all, false);
+  if (!r.problem.empty()) {
+    reply.act = Act::reject;
+    reply.text = r.problem;
+    return reply;
+  }
+  std::size_t table = 0, hands = 0;
+  for (const auto& t : r.matches) {
+    (t.hand ? hands : table)++;
+    reply.referents.push_back(t.id);
+  }
+  std::string words = np_words(np);
+  const std::size_t n = r.matches.size();
+  // "red cubes on the table" -> say it as asked, in the plural
+  std::string noun = !np.noun.empty() ? np.noun : !np.name.empty() ? np.name : "thing";
+  std::string adjectives;
+  if (!np.colour.empty()) adjectives += np.colour + " ";
+  if (np.holes > 0) adjectives += std::to_string(np.holes) + "-hole ";
+  if (!np.head.empty()) adjectives += np.head + " ";
+  const std::string what = adjectives + (n == 1 ? noun : plural_of(noun));
+  if (n == 0) {
+    reply.text = "There are no " + adjectives + plural_of(noun) +
+                 (np.on_table ? " on the table"
+                  : np.held   ? " in your hands"
+                              : "") +
+                 ".";
+  } else if (n == 1) {
+    reply.text = "There is one " + what + (table ? " on the table" : " in your hands") + ".";
+  } else {
+    reply.text = "There are " + number_word(n) + " " + what;
+    if (table && hands)
+      reply.text +=
+          ": " + number_word(table) + " on the table and " + number_word(hands) + " in your hands";
+    else
+      reply.text += table ? " on the table" : " in your hands";
+    reply.text += ".";
+  }
+  return reply;
+}
+
+// Where is it, what is it made of, is it complete, what fits on it.
+Reply Dialog::answer_about(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  // A named assembly that is not here can still be described from the store.
+  if (!turn.u.object->name.empty() && store_ && turn.u.intent != Intent::ask_fits) {
+    auto r = resolve(*turn.u.object, turn.all, false);
+    if (r.matches.empty()) {
+      auto named = stored(turn.u.object->name);
+      if (!named) return no_match(*turn.u.object, "", reply);
+      return answer_about_stored(turn, *named);
+    }
+  }
+  const Thing* x = nullptr;
+  if (auto r = resolve_slot(turn, *turn.u.object, turn.bound_object, true, false, x)) return *r;
+  reply.referents = {x->id};
+  const std::string it = capitalise(describe(*x));
+  if (turn.u.intent == Intent::ask_where) {
+    return answer_where(turn, *x, reply);
+  } else if (turn.u.intent == Intent::ask_made_of) {
+    if (!x->structure) {
+      reply.text = "I don't know what " + describe(*x) + " is made of.";
+    } else if (const auto* p = x->part()) {
+      reply.text =
+          it + " is a single part" + (p->colour == "wood" ? ", made of wood" : std::string()) + ".";
+    } else {
+      std::vector<std::string> parts;
+      for (const auto& p : x->structure->parts())
+        parts.push_back(with_article(part_words(p.colour, p.type)));
+      reply.text =
+          it + " is made of " + number_word(parts.size()) + " parts: " + join(parts, "and") + ".";
+    }
+  } else if (turn.u.intent == Intent::ask_complete) {
+    if (!x->structure || x->part()) {
+      reply.text = it + " is a single part, not an assembly.";
+    } else if (x->structure->is_complete()) {
+      reply.text = "Yes, " + describe(*x) + " is complete.";
+    } else {
+      reply.text = "No, " + describe(*x) +
+                   " is not complete yet: it needs a nut part (a cube or a rhomb nut) "
+                   "screwed on.";
+    }
+  } else {
+    return answer_fits(turn, *x, reply);
+  }
+  mention(reply.referents);
+  return reply;
+}
+
+// A named assembly that is neither on the table nor in a hand, described from the store.
+Reply Dialog::answer_about_stored(const Turn& turn, const Assembly& stored) {
+  Reply reply = turn.reply;
+  if (turn.u.intent == Intent::ask_where) {
+    reply.text = "The " + turn.u.object->name + " is not on the table or in your hands.";
+    return reply;
+  }
+  const auto& s = stored;
+  if (turn.u.intent == Intent::ask_complete) {
+    reply.text = std::string(s.is_complete() ? "Yes, the stored " : "No, the stored ") +
+                 turn.u.object->name + " is " + (s.is_complete() ? "" : "not ") +
+                 "a complete assembly.";
+    return reply;
+  }
+  std::vector<std::string> parts;
+  for (const auto& p : s.parts()) parts.push_back(with_article(part_words(p.colour, p.type)));
+  reply.text = "The " + turn.u.object->name + " is made of " + number_word(parts.size()) +
+               " parts: " + join(parts, "and") + ".";
+  return reply;
+}
+
+Reply Dialog::answer_where(const Turn& turn, const Thing& x, Reply reply) {
+  if (x.hand) {
+    reply.text =
+        capitalise(describe(x)) + " is in your " + std::string(to_string(*x.hand)) + " hand.";
+  } else {
+    reply.text = capitalise(describe(x)) + " is on the table at " + coordinates(x.x, x.y);
+    const Thing* nearest = nullptr;
+    double best = 1e300;
+    for (const auto& t : turn.all) {
+      if (t.hand || t.id == x.id) continue;
+      const double d = std::hypot(t.x - x.x, t.y - x.y);
+      if (d < best) {
+        best = d;
+        nearest = &t;
+      }
+    }
+    if (nearest) {
+      const double dx = x.x - nearest->x, dy = x.y - nearest->y;
+      const char* relation = std::abs(dx) >= std::abs(dy) ? (dx < 0 ? "left of" : "right of")
+                                                          : (dy < 0 ? "in front of" : "behind");
+      reply.text += ", " + std::string(relation) + " " + describe(*nearest);
+    }
+    reply.text += ".";
+  }
+  mention(reply.referents);
+  return reply;
+}
+
+Reply Dialog::answer_fits(const Turn& turn, const Thing& x, Reply reply) {
+  if (!x.structure || !x.structure->free_ports().can_be_bolt()) {
+    reply.text = "Nothing: " + describe(x) +
+                 (x.structure && x.structure->free_ports().can_be_misc()
+                      ? " takes no parts; it goes onto a bolt."
+                      : " has no bolt with thread left.");
+    return reply;
+  }
+  std::vector<std::string> puts, screws;
+  for (const auto& t : turn.all) {
+    if (t.id == x.id || !t.structure) continue;
+    if (assembly::put(*x.structure, *t.structure)) {
+      puts.push_back(describe(t));
+      reply.referents.push_back(t.id);
+    } else if (assembly::screw(*x.structure, *t.structure)) {
+      screws.push_back(describe(t));
+      reply.referents.push_back(t.id);
+    }
+  }
+  if (puts.empty() && screws.empty()) {
+    reply.text = "Nothing that is here fits on " + describe(x) + ".";
+  } else {
+    reply.text = "You can ";
+    if (!puts.empty()) reply.text += "put " + join(puts, "or") + " on " + describe(x);
+    if (!puts.empty() && !screws.empty()) reply.text += ", and ";
+    if (!screws.empty())
+      reply.text += "screw " + join(screws, "or") + " onto " + (puts.empty() ? describe(x) : "it");
+    reply.text += ".";
+  }
+  mention({x.id});
+  return reply;
+}
+
+// "What next?"
+Reply Dialog::answer_next(const Turn& turn) {
+  Reply reply = turn.reply;
+  if (guide_) {
+    reply.act = Act::guide;
+    reply.text = describe_step(guide_->step);
+  } else {
+    reply.act = Act::answer;
+    reply.text =
+        "We are not building anything. Say, for example, 'let's build the "
+        "airplane'.";
+  }
+  return reply;
+}
+
+// "Does this match the propeller?"
+Reply Dialog::answer_match(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  if (!store_) {
+    reply.act = Act::reject;
+    reply.text = "I have no assembly database to compare with.";
+    return reply;
+  }
+  auto want = stored(turn.u.name);
+  if (!want) {
+    reply.act = Act::reject;
+    reply.text = "I don't know an assembly called '" + turn.u.name + "'.";
+    return reply;
+  }
+  const Thing* x = nullptr;
+  if (auto r = resolve_slot(turn, *turn.u.object, turn.bound_object, true, true, x)) return *r;
+  reply.referents = {x->id};
+  if (!x->structure) {
+    reply.text = "I cannot compare " + describe(*x) + " with the " + turn.u.name + ".";
+    return reply;
+  }
+  auto differences = compare_assemblies(*x->structure, *want);
+  const std::string subject = describe(*x) == "the " + turn.u.name ? "it" : describe(*x);
+  reply.text = differences.empty() ? "Yes, " + subject + " matches the " + turn.u.name + "."
+                                   : "No, it does not match the " + turn.u.name + ": " +
+                                         join(differences, "and") + ".";
+  reply.reason = differences.empty() ? "isomorphic liaison graphs" : "liaison graphs differ";
+  mention(reply.referents);
+  return reply;
+}
+
+// "This is the airplane."
+Reply Dialog::name_assembly(const Turn& turn) {
+  Reply reply = turn.reply;
+  const Thing* x = nullptr;
+  if (auto r = resolve_slot(turn, *turn.u.object, turn.bound_object, true, true, x)) return *r;
+  reply.referents = {x->id};
+  reply.act = Act::reject;
+  if (!x->is_assembly()) {
+    reply.text = "Only assemblies get names; " + describe(*x) + " is a single part.";
+    return reply;
+  }
+  if (!store_) {
+    reply.text = "I have no assembly database to store the name in.";
+    return reply;
+  }
+  const std::string before = describe(*x);
+  if (auto stored = store_->give_name(*x->structure, turn.u.name); !stored) {
+    reply.text = "I could not store that name: " + stored.error().message + ".";
+    return reply;
+  }
+  reply.act = Act::naming;
+  reply.text = "OK: " + before + " is the " + turn.u.name + ".";
+  if (before == "the " + turn.u.name) reply.text = "OK: that is the " + turn.u.name + ".";
+  reply.reason = "stored with the structure " + x->notation;
+  mention(reply.referents);
+  return reply;
+}
+
+// A bare description: "the red bolt".
+Reply Dialog::answer_fragment(const Turn& turn) {
+  Reply reply = turn.reply;
+  const Thing* x = nullptr;
+  if (auto r = resolve_slot(turn, *turn.u.object, turn.bound_object, true, false, x)) {
+    pending_.reset();  // a bare description asks nothing to be done
+    if (r->act == Act::clarify) {
+      r->act = Act::answer;
+      r->text = "I see " + number_word(r->candidates.size()) + " of them: " + [&] {
+        std::vector<std::string> items;
+        for (const auto& id : r->candidates)
+          if (const Thing* t = turn.find(id)) items.push_back(describe(*t, true));
+        return join(items, "and");
+      }() + ".";
+      r->referents = r->candidates;
+      r->candidates.clear();
+    }
+    return *r;
+  }
+  reply.act = Act::answer;
+  reply.referents = {x->id};
+  reply.text = "That is " + describe(*x, true) + ".";
+  mention(reply.referents);
+  return reply;
+}
+
+}  // namespace werkbank::dialog

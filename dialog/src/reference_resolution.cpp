@@ -1,0 +1,352 @@
+// Reference resolution: what a noun phrase refers to among the table items and the hand
+// contents (thesis p. 42, 135: "the red bolt" may be on the table or already in a hand),
+// and the replies when it refers to nothing or to several things (a clarification question
+// that asks by the shortest distinguishing description).
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <set>
+
+#include "dialog_internal.hpp"
+#include "werkbank/assembly/catalogue.hpp"
+
+namespace werkbank::dialog {
+
+using namespace wording;
+
+Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing>& all,
+                                   bool for_naming, int depth) const {
+  Resolution r;
+  auto by_id = [&](const std::string& id) -> const Thing* {
+    for (const auto& t : all)
+      if (t.id == id) return &t;
+    return nullptr;
+  };
+  auto most_recent = [&](bool assemblies_only) -> const Thing* {
+    const Thing* best = nullptr;
+    long best_time = -1;
+    for (const auto& t : all) {
+      if (assemblies_only && !t.is_assembly()) continue;
+      auto it = recency_.find(t.id);
+      const long when = it == recency_.end() ? -1 : it->second;
+      if (when > best_time) {
+        best_time = when;
+        best = &t;
+      }
+    }
+    return best_time >= 0 ? best : nullptr;
+  };
+  auto only_assembly = [&]() -> const Thing* {
+    const Thing* only = nullptr;
+    int count = 0;
+    for (const auto& a : all)
+      if (a.is_assembly()) {
+        only = &a;
+        ++count;
+      }
+    return count == 1 ? only : nullptr;
+  };
+  if (np.pronoun == Pronoun::it || np.pronoun == Pronoun::this_one) {
+    const Thing* t = nullptr;
+    if (for_naming) t = most_recent(true);
+    // Nothing was placed, taken or mentioned yet: the only assembly there is.
+    if (!t && for_naming) t = only_assembly();
+    if (!t && !focus_.empty()) t = by_id(focus_.front());
+    if (!t) t = most_recent(false);
+    // Nothing was placed, taken or mentioned yet: "this" is the only assembly there is.
+    if (!t && np.pronoun == Pronoun::this_one) t = only_assembly();
+    if (!t) {
+      r.problem = "I don't know yet what '" + np.text + "' refers to.";
+      return r;
+    }
+    r.matches.push_back(*t);
+    return r;
+  }
+  std::vector<Thing> c = all;
+  auto keep = [&](auto predicate) {
+    c.erase(std::remove_if(c.begin(), c.end(), [&](const Thing& t) { return !predicate(t); }),
+            c.end());
+  };
+  NounPhrase description = np;
+  if (np.pronoun == Pronoun::other) {
+    keep([&](const Thing& t) {
+      return std::find(focus_.begin(), focus_.end(), t.id) == focus_.end();
+    });
+    if (last_np_ && np.types.empty() && np.colour.empty() && np.holes == 0 && np.head.empty() &&
+        !np.assembly_only) {
+      // "the other one" after "the yellow cube": another cube, whatever its colour.
+      description.types = last_np_->types;
+      description.assembly_only = last_np_->assembly_only;
+      description.part_only = last_np_->part_only;
+    }
+  }
+  if (!np.name.empty()) {
+    // By structure: the canonical key of the stored assembly (any of its names).
+    std::string key;
+    if (auto named = stored(np.name)) key = structure_key(*named);
+    keep([&](const Thing& t) {
+      if (!t.is_assembly()) return false;
+      if (!key.empty()) return structure_key(*t.structure) == key;
+      auto name = name_of(t);
+      return name && folded_equal(*name, np.name);
+    });
+  }
+  // A part attribute: the part itself, or (when no single part matches) the bolt of a
+  // partial assembly that can still take parts ("the red bolt" after a ring went on it).
+  auto part_matches = [&](const assembly::Part& p) {
+    if (!description.types.empty()) {
+      const bool any_bolt =
+          p.type == "bolt" &&
+          std::any_of(description.types.begin(), description.types.end(),
+                      [](const std::string& t) { return t.find("bolt") != std::string::npos; });
+      if (!any_bolt && std::find(description.types.begin(), description.types.end(), p.type) ==
+                           description.types.end())
+        return false;
+    }
+    if (!description.colour.empty() && p.colour != description.colour) return false;
+    const auto* type = assembly::type_of(p);
+    if (description.holes > 0 && (!type || type->holes != description.holes)) return false;
+    if (!description.head.empty() && (!type || type->head != description.head)) return false;
+    return true;
+  };
+  const bool part_attributes = !description.types.empty() || !description.colour.empty() ||
+                               description.holes > 0 || !description.head.empty();
+  if (part_attributes) {
+    auto direct = c;
+    direct.erase(
+        std::remove_if(direct.begin(), direct.end(),
+                       [&](const Thing& t) { return !t.part() || !part_matches(*t.part()); }),
+        direct.end());
+    if (direct.empty()) {
+      keep([&](const Thing& t) {
+        return t.is_assembly() && t.structure->free_ports().can_be_bolt() &&
+               !t.structure->parts().empty() &&
+               assembly::function_of(t.structure->parts().front()) ==
+                   assembly::PartFunction::bolt &&
+               part_matches(t.structure->parts().front()) &&
+               std::all_of(
+                   description.types.begin(), description.types.end(),
+                   [](const std::string& type) { return type.find("bolt") != std::string::npos; });
+      });
+    } else {
+      c = std::move(direct);
+    }
+  } else if (description.part_only && np.name.empty()) {
+    keep([](const Thing& t) { return t.part() != nullptr; });
+  }
+  if (description.assembly_only) keep([](const Thing& t) { return t.is_assembly(); });
+  if (np.hand) keep([&](const Thing& t) { return t.hand == np.hand; });
+  if (np.held) keep([](const Thing& t) { return t.hand.has_value(); });
+  if (np.on_table) keep([](const Thing& t) { return !t.hand.has_value(); });
+  if (np.relation != Relation::none && np.landmark) {
+    if (depth > 4) {
+      r.problem = "That description is nested too deeply for me.";
+      return r;
+    }
+    auto landmark = resolve(*np.landmark, all, false, depth + 1);
+    if (!landmark.problem.empty()) return landmark;
+    if (landmark.matches.empty()) {
+      r.problem = "There is no " + np_words(*np.landmark) + " on the table or in your hands.";
+      return r;
+    }
+    const double near = lexicon_.options().near_distance;
+    keep([&](const Thing& t) {
+      if (t.hand) return false;
+      for (const auto& l : landmark.matches) {
+        if (l.hand || l.id == t.id) continue;
+        switch (np.relation) {
+          case Relation::left_of:
+            if (t.x < l.x) return true;
+            break;
+          case Relation::right_of:
+            if (t.x > l.x) return true;
+            break;
+          case Relation::in_front_of:
+            if (t.y < l.y) return true;
+            break;
+          case Relation::behind:
+            if (t.y > l.y) return true;
+            break;
+          case Relation::next_to:
+            if (std::hypot(t.x - l.x, t.y - l.y) <= near) return true;
+            break;
+          case Relation::none:
+            break;
+        }
+      }
+      return false;
+    });
+  }
+  if (np.extreme != Extreme::none && c.size() > 1) {
+    // Superlatives are about table positions; hands count only when nothing is on the table.
+    std::vector<Thing> on_table;
+    for (const auto& t : c)
+      if (!t.hand) on_table.push_back(t);
+    if (!on_table.empty()) c = on_table;
+    auto key = [&](const Thing& t) {
+      switch (np.extreme) {
+        case Extreme::leftmost:
+          return t.x;
+        case Extreme::rightmost:
+          return -t.x;
+        case Extreme::nearest:
+          return t.y;
+        case Extreme::farthest:
+          return -t.y;
+        default:
+          return t.x;
+      }
+    };
+    if (np.extreme == Extreme::middle) {
+      std::sort(c.begin(), c.end(), [&](const Thing& a, const Thing& b) { return a.x < b.x; });
+      if (c.size() % 2 == 1)
+        c = {c[c.size() / 2]};
+      else
+        c = {c[c.size() / 2 - 1], c[c.size() / 2]};
+    } else {
+      double best = key(c.front());
+      for (const auto& t : c) best = std::min(best, key(t));
+      keep([&](const Thing& t) { return key(t) <= best; });
+    }
+  }
+  r.matches = std::move(c);
+  return r;
+}
+
+// Resolves one slot of an utterance: a thing (out), or a reply (no match, a problem, or a
+// question, which becomes the open question).
+std::optional<Reply> Dialog::resolve_slot(const Turn& turn, const NounPhrase& np,
+                                          const std::optional<std::string>& bound, bool object_slot,
+                                          bool for_naming, const Thing*& out) {
+  if (bound) {
+    out = turn.find(*bound);
+    if (out) return std::nullopt;
+  }
+  auto r = resolve(np, turn.all, for_naming);
+  if (!r.problem.empty()) {
+    Reply failed = turn.reply;
+    failed.act = Act::reject;
+    failed.text = r.problem;
+    return failed;
+  }
+  if (r.matches.empty()) return no_match(np, "", turn.reply);
+  if (r.matches.size() > 1) {
+    Reply question = clarify(np, r.matches, turn.reply);
+    auto pending = std::make_shared<Pending>();
+    pending->utterance = turn.u;
+    pending->object_slot = object_slot;
+    pending->bound_object = object_slot ? std::nullopt : turn.bound_object;
+    pending->candidates = question.candidates;
+    pending->np = np;
+    pending->question = question.text;
+    pending_ = pending;
+    last_np_ = np;
+    return question;
+  }
+  out = turn.find(r.matches.front().id);
+  last_np_ = np;
+  return std::nullopt;
+}
+
+Reply Dialog::no_match(const NounPhrase& np, const std::string& extra, Reply reply) {
+  reply.act = Act::reject;
+  std::string where = " on the table or in your hands";
+  if (np.hand)
+    where = " in your " + std::string(to_string(*np.hand)) + " hand";
+  else if (np.held)
+    where = " in your hands";
+  else if (np.on_table)
+    where = " on the table";
+  if (!np.name.empty()) {
+    const bool known = stored(np.name).has_value();
+    reply.text = known ? "The " + np.name + " is not" + where + "."
+                       : "I don't know an assembly called '" + np.name + "'.";
+  } else {
+    std::string words = np_words(np);
+    // "the one in my left hand": say what was asked for, without repeating the place.
+    reply.text = "There is no " + words + (np.hand || np.held || np.on_table ? "" : where) + ".";
+    if (np.hand || np.held || np.on_table) reply.text = "There is no " + words + ".";
+    if (np.pronoun == Pronoun::other) reply.text = "There is no other one.";
+  }
+  reply.text += extra;
+  reply.reason = "no scene item matches '" + np.text + "'";
+  return reply;
+}
+
+Reply Dialog::clarify(const NounPhrase& np, const std::vector<Thing>& candidates, Reply reply) {
+  reply.act = Act::clarify;
+  for (const auto& t : candidates) reply.candidates.push_back(t.id);
+  // For each candidate the shortest description that fits it and no other candidate:
+  // colour, type, colour and type, place, colour and place, position on the table.
+  auto colour = [](const Thing& t) { return t.part() ? t.part()->colour : std::string(); };
+  auto type = [](const Thing& t) { return t.part() ? type_words(t.part()->type) : std::string(); };
+  auto place = [](const Thing& t) {
+    return t.hand ? "in your " + std::string(to_string(*t.hand)) + " hand"
+                  : std::string("on the table");
+  };
+  std::vector<const Thing*> on_table;
+  for (const auto& t : candidates)
+    if (!t.hand) on_table.push_back(&t);
+  std::sort(on_table.begin(), on_table.end(),
+            [](const Thing* a, const Thing* b) { return a->x < b->x; });
+  auto position = [&](const Thing& t) -> std::string {
+    if (t.hand || on_table.size() < 2) return "";
+    const auto at = std::find(on_table.begin(), on_table.end(), &t) - on_table.begin();
+    if (at == 0 && on_table[0]->x < on_table[1]->x) return "left";
+    const auto last = static_cast<std::ptrdiff_t>(on_table.size()) - 1;
+    if (at == last && on_table[last]->x > on_table[last - 1]->x) return "right";
+    if (on_table.size() == 3 && at == 1 && on_table[0]->x < on_table[1]->x &&
+        on_table[1]->x < on_table[2]->x)
+      return "middle";
+    return "";
+  };
+  using Describe = std::function<std::string(const Thing&)>;
+  const std::vector<std::pair<std::string, Describe>> ways{
+      {"colour",
+       [&](const Thing& t) { return colour(t).empty() ? "" : "the " + colour(t) + " one"; }},
+      {"type", [&](const Thing& t) { return type(t).empty() ? "" : "the " + type(t); }},
+      {"colour and type",
+       [&](const Thing& t) {
+         return t.part() ? "the " + part_words(t.part()->colour, t.part()->type) : "";
+       }},
+      {"place", [&](const Thing& t) { return "the one " + place(t); }},
+      {"colour and place",
+       [&](const Thing& t) {
+         return colour(t).empty() ? "" : "the " + colour(t) + " one " + place(t);
+       }},
+      {"position",
+       [&](const Thing& t) { return position(t).empty() ? "" : "the " + position(t) + " one"; }},
+  };
+  std::vector<std::string> options;
+  std::set<std::string> used_ways;
+  for (const auto& t : candidates) {
+    std::string chosen;
+    for (const auto& [way, describe_by] : ways) {
+      const std::string mine = describe_by(t);
+      if (mine.empty()) continue;
+      const bool unique = std::none_of(candidates.begin(), candidates.end(), [&](const Thing& o) {
+        return o.id != t.id && describe_by(o) == mine;
+      });
+      if (unique) {
+        chosen = mine;
+        used_ways.insert(way);
+        break;
+      }
+    }
+    if (chosen.empty()) {
+      chosen = "the one at " + coordinates(t.x, t.y);
+      used_ways.insert("coordinates");
+    }
+    options.push_back(chosen);
+  }
+  std::string how;
+  for (const auto& w : used_ways) how += (how.empty() ? "" : ", ") + w;
+  std::string noun = np.noun.empty() || np.noun == "one" ? "one" : np.noun;
+  if (!np.name.empty()) noun = np.name;
+  reply.text = "Which " + noun + ": " + join(options, "or") + "?";
+  reply.reason =
+      std::to_string(candidates.size()) + " things match '" + np.text + "'; asking by " + how;
+  return reply;
+}
+
+}  // namespace werkbank::dialog
