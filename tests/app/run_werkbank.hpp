@@ -30,7 +30,9 @@ inline std::string slurp(const std::string& path) {
 // Runs `werkbank ARGS` (ARGS is shell-quoted by the caller) and captures stdout and stderr.
 inline CommandRun werkbank(const std::string& args) {
   // ctest runs tests in parallel: one pair of files per test.
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  for (char& c : name)
+    if (c == '/') c = '_';  // parameterised tests: "Test/case"
   const std::string out_file = ::testing::TempDir() + "werkbank_cli_" + name + ".out";
   const std::string err_file = ::testing::TempDir() + "werkbank_cli_" + name + ".err";
   const std::string command =

@@ -6,6 +6,7 @@
 
 #include "db_test_support.hpp"
 #include "werkbank/assembly/fusion.hpp"
+#include "werkbank/assembly/notation.hpp"
 #include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
 
@@ -129,6 +130,28 @@ TEST(DatabaseFusion, Fig74StoresTheFusedAssemblyAndRetrievesSubassembliesForTheN
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[1], "bolt#b - rhomb-nut - bar5#x - cube#b");
   EXPECT_EQ(lines[3], "bolt#d - ring - bar5#x - cube#d");
+}
+
+TEST(DatabaseAssemblyStore, NamesStructuresAndPlansThroughTheOneStoreInterface) {
+  TempFolder tmp;
+  Database db = open(tmp / "werkbank.db");
+  DatabaseAssemblyStore store(db);
+  const auto propeller = assembly::parse_assembly("(red-round-bolt wood-bar3 yellow-cube)");
+  ASSERT_TRUE(propeller.ok());
+  ASSERT_TRUE(store.give_name(*propeller, "propeller"));
+  ASSERT_TRUE(store.give_name(*propeller, "Rotor"));  // a second name, one assembly
+  EXPECT_EQ(store.names().value(), (std::vector<std::string>{"propeller", "Rotor"}));
+  EXPECT_EQ(store.name_of(*assembly::parse_assembly("(red-round-bolt wood-bar3 yellow-cube)")),
+            "propeller");
+  EXPECT_EQ(store.find("ROTOR")->notation(), "(red-round-bolt wood-bar3 yellow-cube)");
+  EXPECT_FALSE(
+      store.give_name(*assembly::parse_assembly("(red-round-bolt yellow-cube)"), "propeller"));
+  EXPECT_EQ(store.plans_of("propeller").value(), std::vector<std::string>{});
+  auto record = db.find_by_name("propeller");
+  ASSERT_TRUE(record.ok() && record->has_value());
+  ASSERT_TRUE(db.add_plan((*record)->id, "p.plan", "pick red-round-bolt\n").ok());
+  EXPECT_EQ(store.plans_of("rotor").value(), std::vector<std::string>{"pick red-round-bolt\n"});
+  EXPECT_FALSE(store.plans_of("airplane").ok());
 }
 
 }  // namespace

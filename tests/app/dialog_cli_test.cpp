@@ -1,0 +1,94 @@
+// `werkbank dialog --scene S --db D --json` as a user types it: utterance lines and event
+// lines on stdin, one JSON reply per line; the scene is reasoning's (an ActionDetector), so
+// observed events obey the two-hand semantics and a refused event changes nothing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run_werkbank.hpp"
+
+namespace {
+
+using werkbank::testing_support::CommandRun;
+using werkbank::testing_support::werkbank;
+
+std::vector<nlohmann::json> dialog(const std::string& name, const std::string& input) {
+  const std::string dir = testing::TempDir();
+  const std::string db = dir + "dialog_cli_" + name + ".db";
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+  std::ofstream(dir + "dialog_cli_" + name + ".in") << input;
+  const CommandRun r = werkbank("dialog --json --scene " + std::string(WERKBANK_SOURCE_DIR) +
+                                "/data/dialog/demo_scene.json --db " + db + " < " + dir +
+                                "dialog_cli_" + name + ".in");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::vector<nlohmann::json> replies;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) replies.push_back(nlohmann::json::parse(line));
+  return replies;
+}
+
+TEST(DialogCli, UtterancesAndEventLinesOnStdin) {
+  const auto r = dialog("session",
+                        "take the bolt\n"
+                        "the red one\n"
+                        "{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p1\"}\n"
+                        "\n"
+                        "{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p4\"}\n"
+                        "{\"event\":\"pick\",\"id\":\"p4\"}\n"
+                        "{\"event\":\"put\"}\n"
+                        "{\"event\":\"place\",\"x\":10,\"y\":10}\n"
+                        "what is in my hands?\n"
+                        "{\"event\":\"jump\"}\n");
+  ASSERT_EQ(r.size(), 6u);  // the first pick and the blank line say nothing
+  EXPECT_EQ(r[0]["act"], "clarify");
+  EXPECT_EQ(r[0]["candidates"], nlohmann::json::array({"p1", "p2", "p3"}));
+  EXPECT_EQ(r[1]["act"], "instruction");
+  EXPECT_EQ(r[1]["action"]["verb"], "take");
+  EXPECT_EQ(r[1]["action"]["object"], "p1");
+  // An event outside guidance says nothing; a refused one says why and changes nothing.
+  EXPECT_EQ(r[2]["act"], "reject");
+  EXPECT_EQ(r[2]["input"], "{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p4\"}");
+  EXPECT_EQ(r[2]["reply"], "event pick: the left hand already holds red-round-bolt");
+  // A partial assembly is not placed (thesis p. 44, footnote 3).
+  EXPECT_EQ(r[3]["act"], "reject");
+  EXPECT_EQ(r[3]["reply"],
+            "event place: the left hand holds the partial assembly [red-round-bolt wood-bar3], "
+            "which is not tightened with a nut part: only a part or a complete assembly is "
+            "placed (p. 44, footnote 3)");
+  EXPECT_EQ(r[4]["reply"],
+            "Your left hand holds the partial assembly [red-round-bolt wood-bar3] and your "
+            "right hand is empty.");
+  EXPECT_EQ(r[4]["referents"], nlohmann::json::array({"a1"}));
+  EXPECT_EQ(r[5]["reply"], "event jump: unknown event (events: pick, place, put, screw, new)");
+}
+
+TEST(DialogCli, GuidedRebuildGivesFeedbackOnEachObservedAction) {
+  const auto r = dialog("guide",
+                        "{\"event\":\"pick\",\"id\":\"p1\"}\n"
+                        "{\"event\":\"pick\",\"id\":\"p4\"}\n"
+                        "{\"event\":\"put\"}\n"
+                        "{\"event\":\"pick\",\"id\":\"p5\"}\n"
+                        "{\"event\":\"screw\"}\n"
+                        "{\"event\":\"place\",\"x\":250,\"y\":320}\n"
+                        "this is the propeller\n"
+                        "let's build the propeller\n"
+                        "{\"event\":\"new\",\"id\":\"p8\",\"part\":\"red-round-bolt\"}\n"
+                        "{\"event\":\"pick\",\"hand\":\"right\",\"id\":\"p8\"}\n"
+                        "{\"event\":\"place\"}\n");
+  ASSERT_EQ(r.size(), 4u);
+  EXPECT_EQ(r[0]["act"], "naming");
+  EXPECT_EQ(r[0]["referents"], nlohmann::json::array({"a1"}));  // Fig. 2.13: a1 throughout
+  EXPECT_EQ(r[1]["reply"],
+            "Let's build the propeller (6 steps). Step 1 of 6: pick up a red round bolt.");
+  EXPECT_EQ(r[2]["act"], "guide");
+  EXPECT_EQ(r[2]["input"], "{\"event\":\"pick\",\"hand\":\"right\",\"id\":\"p8\"}");
+  EXPECT_EQ(r[2]["reply"], "Good. Step 2 of 6: pick up a three-hole bar.");
+  EXPECT_EQ(r[3]["reply"], "That was place, but step 2 asks you to pick up a three-hole bar.");
+}
+
+}  // namespace
