@@ -8,21 +8,18 @@ namespace werkbank::assembly {
 
 namespace {
 
-// Names compare regardless of (ASCII) case and surrounding white space; db/ folds Unicode.
-std::string fold(std::string_view name) {
-  const auto b = name.find_first_not_of(" \t\r\n");
-  if (b == std::string_view::npos) return {};
-  const auto e = name.find_last_not_of(" \t\r\n");
-  std::string out(name.substr(b, e - b + 1));
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 std::string trimmed(std::string_view name) {
   const auto b = name.find_first_not_of(" \t\r\n");
   if (b == std::string_view::npos) return {};
   const auto e = name.find_last_not_of(" \t\r\n");
   return std::string(name.substr(b, e - b + 1));
+}
+
+// Names compare regardless of (ASCII) case and surrounding white space; db/ folds Unicode.
+std::string fold(std::string_view name) {
+  std::string out = trimmed(name);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
 }
 
 std::string no_such(std::string_view name) {
@@ -48,40 +45,44 @@ std::optional<Assembly> AssemblyStore::find(std::string_view name) const {
   return std::move(found).value();
 }
 
-const InMemoryAssemblyStore::Entry* InMemoryAssemblyStore::entry(std::string_view name) const {
+std::size_t InMemoryAssemblyStore::index_of(std::string_view name) const {
   const std::string folded = fold(name);
-  for (const auto& e : entries_)
-    if (fold(e.name) == folded) return &e;
-  return nullptr;
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    if (fold(entries_[i].name) == folded) return i;
+  return entries_.size();
+}
+
+const InMemoryAssemblyStore::Entry* InMemoryAssemblyStore::entry(std::string_view name) const {
+  const std::size_t i = index_of(name);
+  return i < entries_.size() ? &entries_[i] : nullptr;
+}
+
+void InMemoryAssemblyStore::put(Entry e) {
+  const std::size_t i = index_of(e.name);
+  if (i < entries_.size())
+    entries_[i] = std::move(e);
+  else
+    entries_.push_back(std::move(e));
 }
 
 void InMemoryAssemblyStore::add(std::string name, const Assembly& assembly) {
   auto graph = LiaisonGraph::from_assembly(assembly);
   std::string key = graph.canonical_key();
-  Entry e{std::move(name), std::move(graph), std::move(key), assembly, {}};
-  if (auto* old = const_cast<Entry*>(entry(e.name))) {
-    *old = std::move(e);
-    return;
-  }
-  entries_.push_back(std::move(e));
+  put(Entry{std::move(name), std::move(graph), std::move(key), assembly, {}});
 }
 
 void InMemoryAssemblyStore::add(std::string name, LiaisonGraph graph) {
   std::string key = graph.canonical_key();
-  Entry e{std::move(name), std::move(graph), std::move(key), std::nullopt, {}};
-  if (auto* old = const_cast<Entry*>(entry(e.name))) {
-    *old = std::move(e);
-    return;
-  }
-  entries_.push_back(std::move(e));
+  put(Entry{std::move(name), std::move(graph), std::move(key), std::nullopt, {}});
 }
 
 Status InMemoryAssemblyStore::add_plan(std::string_view name, std::string plan_text) {
-  auto* e = const_cast<Entry*>(entry(name));
+  const auto* e = entry(name);
   if (!e) return Status::failure(no_such(name));
   // Every name of the structure shares its plans (one assembly, several names).
+  const std::string key = e->key;
   for (auto& other : entries_)
-    if (other.key == e->key) other.plans.push_back(plan_text);
+    if (other.key == key) other.plans.push_back(plan_text);
   return ok_status();
 }
 

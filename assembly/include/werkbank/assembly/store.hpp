@@ -76,7 +76,9 @@ class InMemoryAssemblyStore : public AssemblyStore {
     std::optional<Assembly> assembly;
     std::vector<std::string> plans;
   };
+  std::size_t index_of(std::string_view name) const;  // entries_.size() when absent
   const Entry* entry(std::string_view name) const;
+  void put(Entry entry);        // adds, or replaces the entry of the same name
   std::vector<Entry> entries_;  // in the order given
 };
 
