@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "assembly_internal.hpp"
+
 namespace werkbank::assembly {
 
 std::string_view to_string(StepKind kind) {
@@ -22,12 +24,7 @@ std::string_view to_string(StepKind kind) {
 
 namespace {
 
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(b, e - b + 1));
-}
+using internal::trim;
 
 std::string where(std::string_view source, int line) {
   return (source.empty() ? "line " + std::to_string(line)

@@ -4,20 +4,17 @@
 #include <algorithm>
 #include <cctype>
 
+#include "assembly_internal.hpp"
+
 namespace werkbank::assembly {
 
 namespace {
 
-std::string trimmed(std::string_view name) {
-  const auto b = name.find_first_not_of(" \t\r\n");
-  if (b == std::string_view::npos) return {};
-  const auto e = name.find_last_not_of(" \t\r\n");
-  return std::string(name.substr(b, e - b + 1));
-}
+using internal::trim;
 
 // Names compare regardless of (ASCII) case and surrounding white space; db/ folds Unicode.
 std::string fold(std::string_view name) {
-  std::string out = trimmed(name);
+  std::string out = trim(name);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
 }
@@ -113,7 +110,7 @@ Result<std::vector<std::string>> InMemoryAssemblyStore::names_by_key(std::string
 }
 
 Status InMemoryAssemblyStore::give_name(const Assembly& assembly, std::string_view name) {
-  const std::string given = trimmed(name);
+  const std::string given = trim(name);
   if (given.empty()) return Status::failure("a name must not be empty");
   auto graph = LiaisonGraph::from_assembly(assembly);
   const std::string key = graph.canonical_key();
