@@ -1,20 +1,15 @@
 // `werkbank eval symbolic`: precision and recall of the symbolic action detection on
-// generated sessions, per noise level, with and without the part memory's filtering.
-#include <fstream>
+// generated sessions, per noise level, with and without the part memory's filtering. Flags
+// only: the evaluation is eval/symbolic_evaluation.hpp, the sessions sim/session_generator.hpp.
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "registry.hpp"
-#include "werkbank/assembly/plan.hpp"
-#include "werkbank/core/data_files.hpp"
-#include "werkbank/reasoning/evaluation.hpp"
-#include "werkbank/reasoning/observation.hpp"
+#include "werkbank/eval/symbolic_evaluation.hpp"
+#include "werkbank/pipeline/workbench.hpp"
 
 namespace werkbank::app {
 namespace {
-
-using namespace werkbank::reasoning;
 
 // The `eval` group: found when another command file made it already, else created, so
 // every evaluation lives under one `werkbank eval`.
@@ -26,67 +21,46 @@ CLI::App* eval_group(CLI::App& root) {
   return eval;
 }
 
-struct EvalOptions {
-  int sessions = 1000;
-  unsigned seed = 1;
-  std::vector<double> levels{0, 0.5, 1, 2, 4};
+struct EvalFlags {
+  eval::SymbolicEvaluationOptions evaluation;
   std::string options_file;
   std::string write_session;
 };
 
-int run_eval(const EvalOptions& options) {
-  auto memory = PartMemoryOptions::load_file(options.options_file.empty()
-                                                 ? data_file("reasoning/part-memory.json")
-                                                 : std::filesystem::path(options.options_file));
+int run_eval(EvalFlags flags) {
+  auto memory = pipeline::load_part_memory_options(flags.options_file);
   if (!memory) {
     std::cerr << "werkbank eval symbolic: " << memory.error().message << "\n";
     return 1;
   }
-  if (options.sessions < 1) {
-    std::cerr << "werkbank eval symbolic: --sessions must be >= 1, got " << options.sessions
-              << "\n";
+  flags.evaluation.memory = memory.value();
+  if (!flags.write_session.empty()) {
+    auto written = eval::write_generated_session(flags.evaluation.seed, flags.evaluation.generator,
+                                                 flags.write_session, std::cout);
+    if (!written) std::cerr << "werkbank eval symbolic: " << written.error().message << "\n";
+    return written ? 0 : 1;
+  }
+  if (auto run = eval::run_symbolic_evaluation(flags.evaluation, std::cout); !run) {
+    std::cerr << "werkbank eval symbolic: " << run.error().message << "\n";
     return 2;
   }
-  GeneratorOptions generator;
-  if (!options.write_session.empty()) {
-    std::mt19937 rng(options.seed);
-    auto session = generate_session(rng, generator);
-    std::ofstream out(options.write_session);
-    if (!out) {
-      std::cerr << "werkbank eval symbolic: cannot write " << options.write_session << "\n";
-      return 1;
-    }
-    for (const auto& frame : session.frames) out << to_json_line(frame) << "\n";
-    std::cout << "# session of seed " << options.seed << " written to " << options.write_session
-              << "; its plan:\n"
-              << assembly::print_plan(session.plan);
-    return 0;
-  }
-  std::cout << "Symbolic action detection on " << options.sessions
-            << " generated sessions per noise level (seed " << options.seed
-            << "); level 1 is the default noise:\n"
-               "occlusions 0.05/part/s of 0.1-0.4 s, label flips 5 %, spurious detections 10 % "
-               "of images\n(1-3 images), dropped images 5 %, position jitter 2 mm; rates scale "
-               "with the level.\nexact: detected action sequence equals the plan.\n\n";
-  auto rows =
-      evaluate_symbolic(options.levels, options.sessions, options.seed, generator, memory.value());
-  std::cout << format_evaluation(rows);
   return 0;
 }
 
 void setup(CLI::App& root, Invocation& invocation) {
   auto* cmd = eval_group(root)->add_subcommand(
       "symbolic", "Precision/recall of the symbolic action detection on generated sessions");
-  auto options = std::make_shared<EvalOptions>();
-  cmd->add_option("--sessions", options->sessions, "Sessions per noise level (default 1000)");
-  cmd->add_option("--seed", options->seed, "Seed of the first session (default 1)");
-  cmd->add_option("--levels", options->levels,
+  auto flags = std::make_shared<EvalFlags>();
+  auto& e = flags->evaluation;
+  cmd->add_option("--sessions", e.sessions, "Sessions per noise level (default 1000)");
+  cmd->add_option("--seed", e.seed, "Seed of the first session (default 1)");
+  cmd->add_option("--levels", e.levels,
                   "Noise levels: multiples of the default noise (default 0 0.5 1 2 4)");
-  cmd->add_option("--options", options->options_file,
+  cmd->add_option("--options", flags->options_file,
                   "Part memory options (default: data/reasoning/part-memory.json)");
-  cmd->add_option("--write-session", options->write_session,
+  cmd->add_option("--write-session", flags->write_session,
                   "Write the observation stream of the session of --seed to FILE instead");
-  on_run(cmd, invocation, [options] { return run_eval(*options); });
+  on_run(cmd, invocation, [flags] { return run_eval(*flags); });
 }
 
 const CommandRegistration registration{30, &setup};

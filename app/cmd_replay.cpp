@@ -1,6 +1,7 @@
-// `werkbank replay OBS.jsonl [--json]`: the symbolic layer (part memory, two-hand model,
-// action rules) on a recorded observation stream, and the demo section that replays the
-// bundled session data/sessions/demo-session.jsonl.
+// `werkbank replay OBS.jsonl|- [--json] [--db FILE] [--record DIR]`: a configuration of the
+// Workbench (pipeline/workbench.hpp) with one observation source — the symbolic layer (part
+// memory, two-hand model, action rules), fusion of placed assemblies — and the demo section
+// that replays the bundled session data/sessions/demo-session.jsonl.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -8,17 +9,20 @@
 
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/reasoning/observation.hpp"
-#include "werkbank/reasoning/session.hpp"
+#include "werkbank/pipeline/workbench.hpp"
 
 namespace werkbank::app {
 namespace {
 
 using namespace werkbank::reasoning;
+using pipeline::Workbench;
+using pipeline::WorkbenchEvent;
 
 struct ReplayOptions {
   std::string file;
   std::string options_file;
+  std::string database;
+  std::string record;
   bool json = false;
   bool unfiltered = false;
   bool changes = false;
@@ -30,56 +34,110 @@ std::string seconds(double t) {
   return out.str();
 }
 
-// Replays `stream`, printing either text (reasons and hand states) or JSON lines.
-void replay(const ObservationStream& stream, SymbolicSession& session, bool json, bool show_changes,
-            std::ostream& out) {
-  for (const auto& observation : stream.observations) {
-    for (const auto& step : session.process(observation)) {
-      if (json) {
-        for (const auto& e : step.events) out << to_json_line(e) << "\n";
-        continue;
-      }
-      if (show_changes || !step.events.empty())
-        out << "t=" << seconds(step.change.t) << "  " << to_string(step.change.kind) << ": "
-            << step.change.reason << "\n";
-      for (const auto& e : step.events) {
-        out << "    " << describe(e) << "\n";
-        if (e.kind != ActionKind::fusion) out << "      hands: " << describe(e.hands) << "\n";
-      }
+// Prints the Workbench's events as they happen: text (scene changes with the actions they
+// caused, reasons and hand states) or JSON lines (the action events). Stored assemblies are
+// printed only when a database is attached (`show_stored`).
+class ReplayPrinter {
+ public:
+  ReplayPrinter(std::ostream& out, bool json, bool show_changes, bool show_stored)
+      : out_(out), json_(json), show_changes_(show_changes), show_stored_(show_stored) {}
+
+  void operator()(const WorkbenchEvent& e) {
+    switch (e.kind) {
+      case WorkbenchEvent::Kind::change:
+        pending_ = e.change;
+        if (show_changes_) flush_change();
+        return;
+      case WorkbenchEvent::Kind::action:
+        if (json_) {
+          out_ << to_json_line(e.action) << "\n";
+          return;
+        }
+        flush_change();
+        out_ << "    " << describe(e.action) << "\n";
+        if (e.action.kind != ActionKind::fusion)
+          out_ << "      hands: " << describe(e.action.hands) << "\n";
+        return;
+      case WorkbenchEvent::Kind::activity:
+        if (json_) {
+          out_ << to_json_line(e) << "\n";
+          return;
+        }
+        out_ << "t=" << seconds(e.t) << "  activity: " << e.activity.model << " (p_end "
+             << e.activity.p_end << ")\n";
+        return;
+      case WorkbenchEvent::Kind::stored:
+        if (!show_stored_) return;
+        if (json_) {
+          out_ << to_json_line(e) << "\n";
+          return;
+        }
+        out_ << "    Stored " << e.stored.scene_id << " as assembly #" << e.stored.database_id
+             << (e.stored.inserted ? " (new)" : " (known)") << ": " << e.stored.canonical_key
+             << "\n";
+        return;
+      case WorkbenchEvent::Kind::reply:
+        return;
     }
   }
-  if (json) {
-    out << "{\"scene\":" << to_json(session.scene()) << "}\n";
-    return;
+
+ private:
+  void flush_change() {
+    if (!pending_) return;
+    out_ << "t=" << seconds(pending_->t) << "  " << to_string(pending_->kind) << ": "
+         << pending_->reason << "\n";
+    pending_.reset();
   }
-  out << "\nat t=" << seconds(session.scene().t) << ", after " << stream.observations.size()
+
+  std::ostream& out_;
+  bool json_, show_changes_, show_stored_;
+  std::optional<SceneChange> pending_;
+};
+
+// Runs `workbench` with a printer subscribed and prints the scene at the end.
+int replay(Workbench& workbench, bool json, bool show_changes, bool show_stored,
+           std::ostream& out) {
+  workbench.subscribe(ReplayPrinter(out, json, show_changes, show_stored));
+  if (auto s = workbench.run(); !s) {
+    std::cerr << "werkbank replay: " << s.error().message << "\n";
+    return 1;
+  }
+  const auto snapshot = workbench.snapshot();
+  if (json) {
+    out << "{\"scene\":" << to_json(snapshot.scene) << "}\n";
+    return 0;
+  }
+  out << "\nat t=" << seconds(snapshot.scene.t) << ", after " << snapshot.observations
       << " observations:\n"
-      << describe(session.scene());
+      << describe(snapshot.scene);
+  return 0;
 }
 
 int run_replay(const ReplayOptions& options) {
-  PartMemoryOptions memory;
-  if (options.unfiltered) {
-    memory = PartMemoryOptions::unfiltered();
-  } else {
-    auto loaded = PartMemoryOptions::load_file(options.options_file.empty()
-                                                   ? data_file("reasoning/part-memory.json")
-                                                   : std::filesystem::path(options.options_file));
-    if (!loaded) {
-      std::cerr << "werkbank replay: " << loaded.error().message << "\n";
-      return 1;
-    }
-    memory = loaded.value();
-  }
-  auto stream = load_observations(options.file);
-  if (!stream) {
-    std::cerr << "werkbank replay: " << stream.error().message << "\n";
+  auto memory = pipeline::load_part_memory_options(options.options_file, options.unfiltered);
+  if (!memory) {
+    std::cerr << "werkbank replay: " << memory.error().message << "\n";
     return 1;
   }
-  for (const auto& p : stream->problems) std::cerr << "werkbank replay: " << p.message << "\n";
-  SymbolicSession session(memory);
-  replay(stream.value(), session, options.json, options.changes, std::cout);
-  return 0;
+  auto source = pipeline::JsonLinesSource::open(options.file);
+  if (!source) {
+    std::cerr << "werkbank replay: cannot open observation stream " << options.file << "\n";
+    return 1;
+  }
+  pipeline::WorkbenchOptions wo;
+  wo.memory = memory.value();
+  wo.database = options.database;
+  wo.record = options.record;
+  wo.session_title = "replay " + options.file;
+  auto workbench = Workbench::create(wo);
+  if (!workbench) {
+    std::cerr << "werkbank replay: " << workbench.error().message << "\n";
+    return 1;
+  }
+  auto& bench = workbench.value();
+  bench.on_problem([](const std::string& p) { std::cerr << "werkbank replay: " << p << "\n"; });
+  bench.add_source(std::move(source).value());
+  return replay(bench, options.json, options.changes, !options.database.empty(), std::cout);
 }
 
 void setup(CLI::App& root, Invocation& invocation) {
@@ -87,7 +145,9 @@ void setup(CLI::App& root, Invocation& invocation) {
       "replay",
       "Replay an observation stream (JSON Lines): inferred actions with reasons, hand states");
   auto options = std::make_shared<ReplayOptions>();
-  cmd->add_option("file", options->file, "Observation stream (JSON Lines, DESIGN.md)")->required();
+  cmd->add_option("file", options->file,
+                  "Observation stream (JSON Lines, DESIGN.md), or - for stdin")
+      ->required();
   cmd->add_flag("--json", options->json,
                 "Print the event stream as JSON Lines, then {\"scene\":…} with table and hands");
   cmd->add_option("--options", options->options_file,
@@ -96,38 +156,50 @@ void setup(CLI::App& root, Invocation& invocation) {
                 "No part-memory filtering (N_rec 1, T_skip 0): every flicker is a change");
   cmd->add_flag("--changes", options->changes,
                 "Also print the part memory's scene changes that caused no action");
+  cmd->add_option("--db", options->database,
+                  "Store fused placed assemblies and the session's event log in this database");
+  cmd->add_option("--record", options->record,
+                  "Record every stream into DIR (observations.jsonl, events.jsonl)");
   on_run(cmd, invocation, [options] { return run_replay(*options); });
 }
 
 int demo_replay(DemoContext& context) {
   const auto file = data_file("sessions/demo-session.jsonl");
-  auto stream = load_observations(file);
-  if (!stream) {
-    context.out << stream.error().message << "\n";
+  auto source = pipeline::JsonLinesSource::open(file.string());
+  auto memory = pipeline::load_part_memory_options("");
+  if (!source || !memory) {
+    context.out << (source ? memory.error().message : source.error().message) << "\n";
     return 1;
   }
-  context.out << "A recorded construction session (" << file.filename().string() << ", "
-              << stream->observations.size()
+  pipeline::WorkbenchOptions wo;
+  wo.memory = memory.value();
+  auto workbench = Workbench::create(wo);
+  if (!workbench) {
+    context.out << workbench.error().message << "\n";
+    return 1;
+  }
+  auto& bench = workbench.value();
+  bench.on_problem([&context](const std::string& p) { context.out << "  " << p << "\n"; });
+  bench.add_source(std::move(source).value());
+  // The introduction names the number of table images, so count them first.
+  int images = 0;
+  if (auto counted = pipeline::JsonLinesSource::open(file.string())) {
+    while (auto packet = counted.value()->next()) ++images;
+  }
+  context.out << "A recorded construction session (" << file.filename().string() << ", " << images
               << " table images,\n10 per second, with occlusions, label flips, spurious "
                  "detections and dropped images)\nreplayed through the part memory and the "
                  "action rules of Fig. 2.12: each inferred action\nwith its reason and the hand "
                  "states after it (hand 1 = left, hand 2 = right):\n\n";
-  for (const auto& p : stream->problems) context.out << "  " << p.message << "\n";
-  auto memory = PartMemoryOptions::load_file(data_file("reasoning/part-memory.json"));
-  if (!memory) {
-    context.out << memory.error().message << "\n";
-    return 1;
-  }
-  SymbolicSession session(memory.value());
-  replay(stream.value(), session, false, false, context.out);
-  const auto& stats = session.memory().statistics();
+  if (int code = replay(bench, false, false, false, context.out); code != 0) return code;
+  const auto& stats = bench.session().memory().statistics();
   context.out << "\nThe part memory bridged " << stats.bridged_gaps
               << " short occlusions, replaced " << stats.replaced_labels
               << " flipped labels and dropped " << stats.dropped_candidates
               << " spurious detections.\n";
-  for (const auto& item : session.scene().table)
+  for (const auto& item : bench.scene().table)
     if (item.is_assembly) context.facts["reasoning.assembly"] = item.notation;
-  context.facts["reasoning.scene"] = to_json(session.scene());
+  context.facts["reasoning.scene"] = to_json(bench.scene());
   return 0;
 }
 

@@ -158,7 +158,24 @@ void ActionDetector::on_disappeared(const SceneChange& change, std::vector<Actio
   if (hands_.both_full()) {
     // p. 44: both hands full and another part disappears — the two contents must have been
     // connected, so that one hand was free to take it.
+    // A recognised Connect's type (Put / Screw …) chooses the connection when it can be made.
+    std::string by_activity;
     auto connection = hands_.connect(ConnectMode::put_or_screw);
+    if (connect_hint_ && change.t <= connect_hint_->until) {
+      const auto& type = connect_hint_->activity.connect;
+      const bool put = type.rfind("Put", 0) == 0, screw = type.rfind("Screw", 0) == 0;
+      if (put || screw) {
+        auto hinted = hands_.connect(put ? ConnectMode::put_only : ConnectMode::screw_only);
+        if (hinted) {
+          connection = hinted;
+          std::ostringstream says;
+          says << " (" << type << " as the recognised activity " << connect_hint_->activity.model
+               << " at t=" << connect_hint_->t << " says)";
+          by_activity = says.str();
+        }
+      }
+      connect_hint_.reset();
+    }
     if (!connection) {
       emit(out, change.t, ActionKind::error, std::nullopt, item_id, label,
            why + " while both hands were full, but " + connection.error().message +
@@ -172,14 +189,18 @@ void ActionDetector::on_disappeared(const SceneChange& change, std::vector<Actio
     auto& e =
         emit(out, change.t, c.kind, c.bolt_hand, assembly_id, c.bolt_label,
              name + " inferred: both hands full and " + label + " disappeared; " + c.other_label +
-                 (c.kind == ActionKind::put ? " put onto " : " screwed onto ") + c.bolt_label);
+                 (c.kind == ActionKind::put ? " put onto " : " screwed onto ") + c.bolt_label +
+                 by_activity);
     e.object = c.other_label;
     e.result = assembly::print_notation(c.result);
   }
-  const Hand hand = choose_picking_hand(item.item.position);
+  Hand hand = choose_picking_hand(item.item.position);
+  if (auto hinted = hinted_hand(change.t); hinted && hands_.is_empty(*hinted)) hand = *hinted;
+  const std::string by_activity = use_hand_hint(hand);
   hands_.take(hand, held);
   emit(out, change.t, ActionKind::pick, hand, item_id, label,
-       why + " and the " + std::string(to_string(hand)) + " hand was empty: Pick (Fig. 2.12)");
+       why + " and the " + std::string(to_string(hand)) + " hand was empty: Pick (Fig. 2.12)" +
+           by_activity);
 }
 
 void ActionDetector::add_part(double t, const StableObject& object, std::vector<ActionEvent>& out,
@@ -230,8 +251,9 @@ void ActionDetector::on_new_part(const SceneChange& change, const StableObject& 
   const std::string label = object.object.label();
   if (absorb_late_part(change, object)) return;
   // Footnote 4 of p. 47: a new part while a hand holds a similar one (same type and
-  // colour) was placed by that hand.
-  for (Hand h : {Hand::left, Hand::right}) {
+  // colour) was placed by that hand; a recognised activity's hand is asked first.
+  const Hand first = hinted_hand(change.t).value_or(Hand::left);
+  for (Hand h : {first, other(first)}) {
     const auto& held = hands_.hand(h);
     if (!held || !held->structure || !held->structure->is_part() ||
         held->structure->part().kind() != label)
@@ -246,9 +268,10 @@ void ActionDetector::on_new_part(const SceneChange& change, const StableObject& 
     item.structure = placed.structure;
     track_item_[object.track] = placed.id;
     items_[placed.id] = item;
+    const std::string by_activity = use_hand_hint(h);
     emit(out, change.t, ActionKind::place, h, placed.id, placed.label,
          label + " new (" + change.reason + ") while the " + std::string(to_string(h)) +
-             " hand held a similar part: Place (p. 47, footnote 4)");
+             " hand held a similar part: Place (p. 47, footnote 4)" + by_activity);
     return;
   }
   add_part(change.t, object, out,
@@ -275,7 +298,9 @@ void ActionDetector::on_new_group(const SceneChange& change, std::vector<ActionE
   }
 
   std::vector<Candidate> candidates;
-  for (Hand h : {Hand::left, Hand::right}) {
+  // Candidates of a recognised activity's hand first: it wins a tie.
+  const Hand first = hinted_hand(change.t).value_or(Hand::left);
+  for (Hand h : {first, other(first)}) {
     const auto& held = hands_.hand(h);
     if (held && held->structure && held->structure->is_complete())
       candidates.push_back({ActionKind::place, h, std::nullopt, *held->structure});
@@ -348,8 +373,9 @@ void ActionDetector::on_new_group(const SceneChange& change, std::vector<ActionE
       track_item_[o.track] = placed.id;
     }
     items_[placed.id] = item;
+    const std::string by_activity = use_hand_hint(hand);
     emit(out, change.t, ActionKind::place, hand, placed.id, placed.label,
-         what + ": Place, " + share);
+         what + ": Place, " + share + by_activity);
     fusions_.push_back(
         {change.t, placed.id, chosen.structure, visual, recognised, chosen.fraction});
     auto& f = emit(out, change.t, ActionKind::fusion, std::nullopt, placed.id, placed.label,
@@ -398,6 +424,29 @@ void ActionDetector::on_new_group(const SceneChange& change, std::vector<ActionE
     items_[id] = std::move(item);
     emit(out, change.t, ActionKind::new_part, std::nullopt, id, notation, why + ": New");
   }
+}
+
+void ActionDetector::take_activity(double t, const ActivityObservation& activity, double window) {
+  scene_.t = std::max(scene_.t, t);
+  if (activity.hand) hand_hint_ = ActivityHint{t, t + window, activity};
+  if (!activity.connect.empty()) connect_hint_ = ActivityHint{t, t + window, activity};
+}
+
+std::optional<Hand> ActionDetector::hinted_hand(double t) const {
+  if (!hand_hint_ || t > hand_hint_->until) return std::nullopt;
+  return hand_hint_->activity.hand;
+}
+
+std::string ActionDetector::use_hand_hint(Hand chosen) {
+  // The hint is for the next Pick or Place only, whether or not it chose its hand.
+  if (!hand_hint_) return "";
+  const ActivityHint hint = *hand_hint_;
+  hand_hint_.reset();
+  if (scene_.t > hint.until || hint.activity.hand != chosen) return "";
+  std::ostringstream out;
+  out << "; the " << to_string(chosen) << " hand as the recognised activity " << hint.activity.model
+      << " (p_end " << hint.activity.p_end << ", t=" << hint.t << ") says";
+  return out.str();
 }
 
 void ActionDetector::sync_table() {

@@ -185,4 +185,23 @@ std::string to_json_line(double t, const std::vector<HandObservation>& hands) {
   return j.dump();
 }
 
+std::string to_json_line(const Observation& observation) {
+  switch (observation.stream) {
+    case StreamKind::table: {
+      TableFrame frame = observation.table;
+      frame.t = observation.t;
+      return to_json_line(frame);
+    }
+    case StreamKind::hands:
+      return to_json_line(observation.t, observation.hands);
+    case StreamKind::activity:
+      return to_json_line(observation.t, observation.activity);
+    case StreamKind::text:
+      return json{{"t", observation.t}, {"stream", "text"}, {"text", observation.text}}.dump();
+    case StreamKind::other:
+      break;
+  }
+  return json{{"t", observation.t}, {"stream", "other"}}.dump();
+}
+
 }  // namespace werkbank::reasoning

@@ -1,10 +1,15 @@
 // SymbolicSession (session.hpp).
 #include "werkbank/reasoning/session.hpp"
 
+#include <cassert>
+
 namespace werkbank::reasoning {
 
-SymbolicSession::SymbolicSession(PartMemoryOptions memory, ActionDetectorOptions detector)
-    : memory_(memory), detector_(detector) {}
+SymbolicSession::SymbolicSession(PartMemoryOptions memory, ActionDetectorOptions detector,
+                                 double activity_window)
+    : memory_(memory), detector_(detector), activity_window_(activity_window) {
+  assert(activity_window_ >= 0);
+}
 
 std::vector<SessionStep> SymbolicSession::process(const TableFrame& frame) {
   std::vector<SessionStep> steps;
@@ -20,6 +25,10 @@ std::vector<SessionStep> SymbolicSession::process(const Observation& observation
       return process(observation.table);
     case StreamKind::hands:
       detector_.observe_hands(observation.t, observation.hands);
+      return {};
+    case StreamKind::activity:
+      detector_.take_activity(observation.t, observation.activity, activity_window_);
+      activities_.push_back({observation.t, observation.activity});
       return {};
     default:
       return {};

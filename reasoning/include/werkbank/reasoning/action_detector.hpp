@@ -81,6 +81,12 @@ class ActionDetector {
   const TwoHandModel& hands() const { return hands_; }
   // Placed assemblies handed on for fusion, in order.
   const std::vector<FusionHandOff>& fusion_hand_offs() const { return fusions_; }
+  // A recognised activity (perception's activities stream) taken as a hint for the next
+  // action within `window` seconds: an activity naming a hand chooses the hand of the next
+  // Pick or Place (when that hand can do it); one with a Connect type ("Put", "Screw L")
+  // chooses Put or Screw when both hands are full and a part disappears. The event's reason
+  // names the activity. Data-driven: only `hand` and `connect` are read, never model names.
+  void take_activity(double t, const ActivityObservation& activity, double window);
 
  private:
   struct Item {
@@ -124,6 +130,14 @@ class ActionDetector {
   int next_assembly_ = 1;
   std::optional<TablePosition> hand_position_[2];
   double hand_position_t_[2] = {0, 0};
+  // Recognised activities waiting for the action they name (take_activity).
+  struct ActivityHint {
+    double t = 0, until = 0;
+    ActivityObservation activity;
+  };
+  std::optional<ActivityHint> hand_hint_, connect_hint_;
+  std::optional<Hand> hinted_hand(double t) const;
+  std::string use_hand_hint(Hand chosen);
 };
 
 }  // namespace werkbank::reasoning

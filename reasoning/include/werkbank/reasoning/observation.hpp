@@ -80,5 +80,8 @@ std::string to_json_line(const TableFrame& frame);
 std::string to_json_line(double t, const std::vector<HandObservation>& hands);
 // {"t":…,"event":"activity","parent":…,"p_end":…[,"hand":…][,"action":…][,"connect":…]}
 std::string to_json_line(double t, const ActivityObservation& activity);
+// Any observation in the form parse_observation_line reads back (table, hands, activity;
+// text as {"t":…,"stream":"text","text":…}; an `other` line as {"t":…,"stream":"other"}).
+std::string to_json_line(const Observation& observation);
 
 }  // namespace werkbank::reasoning

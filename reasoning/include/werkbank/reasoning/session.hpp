@@ -1,12 +1,20 @@
 #pragma once
 // SymbolicSession: the whole symbolic layer of Fig. 2.10 on one observation stream — part
 // memory, then the action detector — with a log of what happened, for replay, the demo,
-// the evaluation and tests.
+// the evaluation, the pipeline's Workbench and tests.
+//
+// Inputs: observations (observation.hpp). Table frames go through the part memory and the
+// detector; hand positions to the detector; recognised activities (perception's activities
+// stream) to the detector as hints for the next Pick/Place/Connect within
+// `activity_window` seconds (ActionDetector::take_activity), and into activities(); text
+// and other lines only advance the time. Outputs: the scene changes with the action events
+// they caused, and the scene.
 //
 //   SymbolicSession session(PartMemoryOptions::load_file(…).value());
 //   for (const auto& o : stream.observations)
 //     for (const auto& step : session.process(o)) print(step);
-//   session.scene();   // table, hands, history
+//   session.scene();        // table, hands, history
+//   session.activities();   // the recognised activities taken, in order
 
 #include <vector>
 
@@ -21,22 +29,34 @@ struct SessionStep {
   std::vector<ActionEvent> events;
 };
 
+// A recognised activity as the session took it.
+struct TakenActivity {
+  double t = 0;
+  ActivityObservation activity;
+};
+
 class SymbolicSession {
  public:
-  explicit SymbolicSession(PartMemoryOptions memory = {}, ActionDetectorOptions detector = {});
+  // activity_window: seconds after a recognised activity in which it chooses the hand (or
+  // the connection) of the next action; >= 0. The default covers T_skip (0.8 s) plus the
+  // part memory's confirmation of a disappearance.
+  explicit SymbolicSession(PartMemoryOptions memory = {}, ActionDetectorOptions detector = {},
+                           double activity_window = 2.0);
 
-  // Table frames go through the part memory and the detector, hand positions to the
-  // detector; text and other lines only advance the time.
+  // One observation of any stream (see above); returns the scene changes it caused.
   std::vector<SessionStep> process(const Observation& observation);
   std::vector<SessionStep> process(const TableFrame& frame);
 
   const SceneState& scene() const { return detector_.scene(); }
   const PartMemory& memory() const { return memory_; }
   const ActionDetector& detector() const { return detector_; }
+  const std::vector<TakenActivity>& activities() const { return activities_; }
 
  private:
   PartMemory memory_;
   ActionDetector detector_;
+  double activity_window_;
+  std::vector<TakenActivity> activities_;
 };
 
 }  // namespace werkbank::reasoning

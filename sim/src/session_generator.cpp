@@ -1,5 +1,5 @@
 // Generated construction sessions with noise (session_generator.hpp).
-#include "werkbank/reasoning/session_generator.hpp"
+#include "werkbank/sim/session_generator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,9 @@
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/reasoning/plan_execution.hpp"
 
-namespace werkbank::reasoning {
+namespace werkbank::sim {
+
+using namespace werkbank::reasoning;
 
 namespace {
 
@@ -270,4 +272,4 @@ GeneratedSession generate_session(std::mt19937& rng, const GeneratorOptions& opt
   return session;
 }
 
-}  // namespace werkbank::reasoning
+}  // namespace werkbank::sim

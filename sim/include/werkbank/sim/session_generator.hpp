@@ -1,7 +1,9 @@
 #pragma once
 // Observation streams of construction sessions with known ground truth: a random valid plan
-// (run on the two-hand model, plan_execution.hpp), the table images it produces, and noise
-// injected at chosen rates. Used by `werkbank eval symbolic`, the tests and the benchmark.
+// (run on the two-hand model, reasoning/plan_execution.hpp), the table images it produces, and
+// noise injected at chosen rates. Used by `werkbank eval symbolic` (eval/symbolic_evaluation.hpp),
+// the tests and the benchmark. A generator draws: it lives in sim/ (sim may speak reasoning's
+// types).
 //
 // A session: the parts the plan needs lie on a grid (120 mm apart), the plan's steps start
 // at `start` and take `step_duration` seconds each; a Pick removes the part from the table at
@@ -13,7 +15,7 @@
 //
 //   std::mt19937 rng(7);
 //   auto s = generate_session(rng, GeneratorOptions{});
-//   for (const auto& frame : s.frames) session.process(frame);
+//   for (const auto& frame : s.frames) session.process(frame);   // a reasoning::SymbolicSession
 
 #include <random>
 #include <string>
@@ -22,7 +24,7 @@
 #include "werkbank/assembly/plan.hpp"
 #include "werkbank/reasoning/events.hpp"
 
-namespace werkbank::reasoning {
+namespace werkbank::sim {
 
 // The noise of the table camera's recognition results. Defaults: the "default noise" of
 // the README's evaluation (level 1).
@@ -58,22 +60,22 @@ struct GeneratorOptions {
 
 // One action of the ground truth, comparable with detected events.
 struct TruthAction {
-  ActionKind kind = ActionKind::pick;
+  reasoning::ActionKind kind = reasoning::ActionKind::pick;
   std::string subject;  // colour-type of a part for pick/new, "assembly" for a picked assembly
 };
 
 struct GeneratedSession {
   assembly::Plan plan;
-  std::vector<TruthAction> truth;  // what the plan does, step by step
-  std::vector<TableFrame> frames;  // the noisy table stream
-  double start = 0;                // actions before this time are the initial scene
+  std::vector<TruthAction> truth;             // what the plan does, step by step
+  std::vector<reasoning::TableFrame> frames;  // the noisy table stream
+  double start = 0;                           // actions before this time are the initial scene
 };
 
 GeneratedSession generate_session(std::mt19937& rng, const GeneratorOptions& options);
 
 // The comparable form of a detected event (fusion and error events have none: kind error
 // is compared as itself so that an error counts as a wrong detection).
-TruthAction comparable(const ActionEvent& event);
+TruthAction comparable(const reasoning::ActionEvent& event);
 bool operator==(const TruthAction& a, const TruthAction& b);
 
-}  // namespace werkbank::reasoning
+}  // namespace werkbank::sim

@@ -1,39 +1,21 @@
-// The session generator and the evaluation of the symbolic action detection.
-#include "werkbank/reasoning/evaluation.hpp"
+// The evaluation of the symbolic action detection on sim/'s generated sessions.
+#include "werkbank/eval/symbolic_evaluation.hpp"
 
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/reasoning/observation.hpp"
-#include "werkbank/reasoning/plan_execution.hpp"
 
-namespace werkbank::reasoning {
+namespace werkbank::eval {
+
+using reasoning::PartMemoryOptions;
+using sim::GeneratorOptions;
 namespace {
 
 PartMemoryOptions bundled() {
   auto loaded = PartMemoryOptions::load_file(data_file("reasoning/part-memory.json"));
   EXPECT_TRUE(loaded.ok());
   return loaded.ok() ? loaded.value() : PartMemoryOptions{};
-}
-
-TEST(SessionGenerator, MakesValidPlansWhoseTruthIsTheirRun) {
-  for (unsigned seed = 1; seed <= 50; ++seed) {
-    std::mt19937 rng(seed);
-    auto s = generate_session(rng, GeneratorOptions{});
-    auto run = run_plan(s.plan);
-    ASSERT_TRUE(run.ok()) << run.failure;
-    ASSERT_EQ(s.truth.size(), s.plan.steps.size());
-    EXPECT_EQ(s.plan.steps.back().kind, assembly::StepKind::place);
-    EXPECT_FALSE(s.frames.empty());
-  }
-}
-
-TEST(SessionGenerator, IsDeterministicForASeed) {
-  std::mt19937 a(9), b(9);
-  auto x = generate_session(a, GeneratorOptions{});
-  auto y = generate_session(b, GeneratorOptions{});
-  ASSERT_EQ(x.frames.size(), y.frames.size());
-  EXPECT_EQ(to_json_line(x.frames.back()), to_json_line(y.frames.back()));
 }
 
 TEST(SymbolicDetection, WithoutNoiseEverySessionIsExact) {
@@ -52,6 +34,25 @@ TEST(SymbolicDetection, FilteringBeatsNoFilteringUnderDefaultNoise) {
   EXPECT_LT(rows[0].unfiltered.precision(), 0.5);
 }
 
+TEST(SymbolicDetection, RunPrintsTheHeaderAndTheTableAndRefusesBadOptions) {
+  SymbolicEvaluationOptions options;
+  options.sessions = 3;
+  options.levels = {0};
+  options.memory = bundled();
+  std::ostringstream out;
+  ASSERT_TRUE(run_symbolic_evaluation(options, out).ok());
+  EXPECT_NE(out.str().find("Symbolic action detection on 3 generated sessions per noise level "
+                           "(seed 1)"),
+            std::string::npos);
+  EXPECT_NE(out.str().find("| 0 | 3 | 100.0 % / 1.000 / 1.000 | 100.0 % / 1.000 / 1.000 |"),
+            std::string::npos)
+      << out.str();
+  options.sessions = 0;
+  auto refused = run_symbolic_evaluation(options, out);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().message, "--sessions must be >= 1, got 0");
+}
+
 // The "Done when" of issue 4: under the default noise (session_generator.hpp) the detected
 // action sequence equals the plan in >= 99 % of 1000 random sessions with the part memory,
 // and not without its filtering. Seed 1 is the README's table.
@@ -64,4 +65,4 @@ TEST(SymbolicEvaluation, AtLeast99PercentOf1000SessionsExactUnderDefaultNoise) {
 }
 
 }  // namespace
-}  // namespace werkbank::reasoning
+}  // namespace werkbank::eval

@@ -1,0 +1,112 @@
+#pragma once
+// The person camera's stages (DESIGN.md data flow, thesis Ch. 4-5):
+//
+//   image ─[SkinStage]─> regions ─[TrackingStage]─> hands ─[ActivityStage]─> activities
+//   (BGR frame)          (skin regions, p. 85)      (two hands, p. 97-100)   (observations of
+//                                                                             stream activity)
+//
+// Each wraps one perception component (SkinSegmenter::process, HandTracker::step,
+// ActivityRecogniser::step) behind the uniform Stage interface; only person_camera.cpp
+// includes perception/. Activities become reasoning's `activity` observations with the
+// meaning the domain gives each model (which hand acts, which symbolic action; data file
+// data/pipeline/activity-meanings.json), so the symbolic layer never reads a model name.
+//
+//   auto skin = SkinStage::create({}).value();          // data/skin/options.json, global model
+//   auto tracking = TrackingStage();
+//   auto activity = ActivityStage::create({}).value();  // a trained two-hand model set
+//   for (auto& regions : skin.process(image, t))
+//     for (auto& hands : tracking.process(regions, t))
+//       for (auto& a : activity.process(hands, t)) session.process(a);
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <opencv2/core/mat.hpp>
+#include <optional>
+#include <string>
+
+#include "werkbank/core/result.hpp"
+#include "werkbank/pipeline/stage.hpp"
+#include "werkbank/reasoning/events.hpp"
+
+namespace werkbank::pipeline {
+
+// One person-camera frame (BGR, 8 bit) at time t.
+struct Image {
+  double t = 0;
+  cv::Mat bgr;
+};
+
+struct PersonCameraOptions {
+  // Skin segmentation options; "" = data/skin/options.json.
+  std::filesystem::path skin_options;
+  // The global skin model the segmenter starts from (thesis p. 84, initialisation 4);
+  // "" = data/skin/global-model.json.
+  std::filesystem::path skin_model;
+  // Association gate (pixels) and frames without a region before a track ends (hand_tracker.hpp).
+  double tracker_gate = 30.0;
+  int tracker_max_misses = 5;
+  // A trained two-hand model set (Eq. 5.2 features); "" = data/gestures/construction.json,
+  // which must then have been trained (`werkbank gestures train`).
+  std::filesystem::path gesture_models;
+  // What each recognised model means symbolically; "" = data/pipeline/activity-meanings.json.
+  std::filesystem::path activity_meanings;
+};
+
+// The symbolic meaning of a recognised model (the domain's, not the code's).
+struct ActivityMeaning {
+  std::optional<reasoning::Hand> hand;  // the acting hand, when the model names one
+  std::string action;                   // "pick_or_place", "connect", …
+};
+// {"models":{"Pick/Place L":{"hand":"left","action":"pick_or_place"},…}}
+Result<std::map<std::string, ActivityMeaning>> load_activity_meanings(
+    const std::filesystem::path& file);
+
+class SkinStage : public Stage<Image, RegionsFrame> {
+ public:
+  static Result<SkinStage> create(const PersonCameraOptions& options);
+  SkinStage(SkinStage&&) noexcept;
+  SkinStage& operator=(SkinStage&&) noexcept;
+  ~SkinStage() override;
+  StageContract contract() const override;
+  std::vector<RegionsFrame> process(const Image& image, double t) override;
+
+ private:
+  struct Impl;
+  explicit SkinStage(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+class TrackingStage : public Stage<RegionsFrame, ImageHands> {
+ public:
+  explicit TrackingStage(const PersonCameraOptions& options = {});
+  TrackingStage(TrackingStage&&) noexcept;
+  TrackingStage& operator=(TrackingStage&&) noexcept;
+  ~TrackingStage() override;
+  StageContract contract() const override;
+  std::vector<ImageHands> process(const RegionsFrame& regions, double t) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+class ActivityStage : public Stage<ImageHands, reasoning::Observation> {
+ public:
+  // Fails when the model set cannot be read, is not a two-hand set or is not trained.
+  static Result<ActivityStage> create(const PersonCameraOptions& options);
+  ActivityStage(ActivityStage&&) noexcept;
+  ActivityStage& operator=(ActivityStage&&) noexcept;
+  ~ActivityStage() override;
+  StageContract contract() const override;
+  // Parent recognitions only (a Pick/Place or a Connect, with its Put/Screw type); frames
+  // before both hands are known give nothing.
+  std::vector<reasoning::Observation> process(const ImageHands& hands, double t) override;
+
+ private:
+  struct Impl;
+  explicit ActivityStage(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace werkbank::pipeline

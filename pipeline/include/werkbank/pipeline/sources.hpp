@@ -1,0 +1,116 @@
+#pragma once
+// Sources: where the Workbench's data come from. A source delivers packets of one stream in
+// time order; the Workbench enters each packet into the chain at its stream's boundary (an
+// image at skin segmentation, a regions frame at tracking, hands at activity recognition, an
+// observation at the symbolic layer), so a recorded stream replays from where it was taken.
+//
+//   kind                        what                                   stream
+//   VideoSource::open(spec)     a video file, an image folder (sorted  image (person camera)
+//                               by name) or a camera index ("0")
+//   JsonLinesSource::open(p, s) a JSON Lines file, or "-" for stdin    s: regions, hands or
+//                                                                      observations (table
+//                                                                      camera, text, activities)
+//   GeneratorSource(name, s, f) packets from a function (sim/'s         any
+//                               generators, tests)
+//
+// A malformed line is not fatal: the source reports "FILE:LINE: reason - skipped" through
+// take_problems() and goes on with the next line.
+//
+//   auto source = JsonLinesSource::open("data/sessions/demo-session.jsonl").value();
+//   while (auto packet = source->next()) workbench.push(*packet);
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "werkbank/core/result.hpp"
+#include "werkbank/pipeline/person_camera.hpp"
+#include "werkbank/pipeline/streams.hpp"
+#include "werkbank/reasoning/observation.hpp"
+
+namespace werkbank::sim {
+struct GeneratorOptions;
+}
+
+namespace werkbank::pipeline {
+
+// One datum of one stream.
+using Packet = std::variant<Image, RegionsFrame, ImageHands, reasoning::Observation>;
+double time_of(const Packet& packet);
+StreamType stream_of(const Packet& packet);
+
+class Source {
+ public:
+  virtual ~Source() = default;
+  // Names the source in messages: "demo-session.jsonl", "camera 0", "generated session 7".
+  virtual std::string name() const = 0;
+  virtual StreamType stream() const = 0;
+  // The next packet, or nullopt at the end.
+  virtual std::optional<Packet> next() = 0;
+  // Problems found since the last call ("FILE:LINE: reason - skipped"), in order.
+  virtual std::vector<std::string> take_problems() { return {}; }
+};
+
+class JsonLinesSource : public Source {
+ public:
+  // `path` is a file or "-" (standard input); `stream` what its lines are.
+  static Result<std::unique_ptr<JsonLinesSource>> open(
+      const std::string& path, StreamType stream = StreamType::observations);
+  ~JsonLinesSource() override;
+  std::string name() const override;
+  StreamType stream() const override { return stream_; }
+  std::optional<Packet> next() override;
+  std::vector<std::string> take_problems() override;
+
+ private:
+  struct Impl;
+  JsonLinesSource(std::unique_ptr<Impl> impl, StreamType stream);
+  std::unique_ptr<Impl> impl_;
+  StreamType stream_;
+};
+
+class VideoSource : public Source {
+ public:
+  // A camera index ("0"), an image folder, an image file or a video file OpenCV reads.
+  // Frame times: the video's frame rate, else 25 Hz (the thesis's camera).
+  static Result<std::unique_ptr<VideoSource>> open(const std::string& spec);
+  ~VideoSource() override;
+  std::string name() const override;
+  StreamType stream() const override { return StreamType::image; }
+  std::optional<Packet> next() override;
+  std::vector<std::string> take_problems() override;
+
+ private:
+  struct Impl;
+  explicit VideoSource(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+class GeneratorSource : public Source {
+ public:
+  using Generate = std::function<std::optional<Packet>()>;
+  GeneratorSource(std::string name, StreamType stream, Generate generate)
+      : name_(std::move(name)), stream_(stream), generate_(std::move(generate)) {}
+  // Delivers `packets` in order.
+  static std::unique_ptr<GeneratorSource> of(std::string name, StreamType stream,
+                                             std::vector<Packet> packets);
+  // The table stream of sim/'s generated construction session of `seed`
+  // (sim/session_generator.hpp).
+  static std::unique_ptr<GeneratorSource> generated_session(unsigned seed,
+                                                            const sim::GeneratorOptions& options);
+  std::string name() const override { return name_; }
+  StreamType stream() const override { return stream_; }
+  std::optional<Packet> next() override { return generate_(); }
+
+ private:
+  std::string name_;
+  StreamType stream_;
+  Generate generate_;
+};
+
+}  // namespace werkbank::pipeline

@@ -1,0 +1,103 @@
+#pragma once
+// The typed streams between the Workbench's stages (DESIGN.md, "Data flow"), each with its
+// JSON Lines form, so that any stage can be recorded, replayed from its boundary and tested
+// without the stages before it (CONVENTIONS.md 11).
+//
+//   stream        value                      JSON Lines form (one object per line)
+//   image         Image (person camera)      not written; `frames.jsonl` notes t and size
+//   regions       RegionsFrame               {"t":…,"stream":"regions","regions":[{"cx":…,"cy":…,
+//                                             "area":…,"bbox":[x,y,w,h],"face":false}]}
+//   hands         ImageHands (image pixels)  {"t":…,"stream":"hands","hands":[{"hand":"left",
+//                                             "x":…,"y":…}]}
+//   observations  reasoning::Observation     table / hands (table units) / text / activity
+//                                             lines (reasoning/observation.hpp to_json_line)
+//   events        WorkbenchEvent             action events of reasoning/events.hpp, activity
+//                                             lines, {"event":"stored",…}, {"event":"reply",…},
+//                                             {"event":"change",…}
+//
+// Readers take what the writers write; a malformed line is the caller's to report
+// (core::JsonLinesReader: "FILE:LINE: reason - skipped").
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "werkbank/core/result.hpp"
+#include "werkbank/reasoning/events.hpp"
+#include "werkbank/reasoning/observation.hpp"
+
+namespace werkbank::pipeline {
+
+enum class StreamType { image, regions, hands, observations, events };
+std::string_view to_string(StreamType stream);  // "image", "regions", …
+std::optional<StreamType> stream_type_from_string(std::string_view word);
+
+// One skin region of the person camera (thesis p. 85), in image pixels.
+struct Region {
+  double cx = 0, cy = 0;                    // centre of mass
+  double area = 0;                          // pixels
+  int x = 0, y = 0, width = 0, height = 0;  // bounding box
+  bool face = false;                        // overlaps a detected face
+  bool operator==(const Region&) const = default;
+};
+
+struct RegionsFrame {
+  double t = 0;
+  std::vector<Region> regions;
+  bool operator==(const RegionsFrame&) const = default;
+};
+
+// The two hands in the person camera's image (pixels, x right, y towards the table); a hand
+// the tracker has not selected yet is missing.
+struct ImageHands {
+  double t = 0;
+  std::optional<std::array<double, 2>> left, right;
+  bool operator==(const ImageHands&) const = default;
+};
+
+std::string to_json_line(const RegionsFrame& frame);
+Result<RegionsFrame> parse_regions_line(std::string_view line);
+std::string to_json_line(const ImageHands& hands);
+Result<ImageHands> parse_image_hands_line(std::string_view line);
+
+// A placed assembly after fusion (thesis §7.2) and storage in the assembly database.
+struct StoredAssembly {
+  double t = 0;
+  std::string scene_id;                    // the scene's id of the placed assembly ("a1")
+  long long database_id = 0;               // db::AssemblyId; 0 when no database is attached
+  bool inserted = false;                   // false: the database had this structure already
+  std::string notation;                    // the process notation when fusion confirmed it, else ""
+  std::vector<std::string> liaison_lines;  // the fused liaison graph, one line per bolt
+  std::string canonical_key;               // its canonical key (assembly/liaison.hpp)
+  std::vector<std::string> report;         // fusion's steps, in words
+};
+
+// What the Workbench tells its subscribers, in the order it happened.
+struct WorkbenchEvent {
+  enum class Kind {
+    change,    // a scene change of the part memory (reasoning::SceneChange); not logged
+    action,    // an inferred action (reasoning::ActionEvent), fusion hand-offs included
+    activity,  // a recognised activity taken by the symbolic layer
+    stored,    // a placed assembly fused and stored
+    reply,     // the text responder's answer to a text observation
+  };
+  Kind kind = Kind::action;
+  double t = 0;
+  reasoning::SceneChange change;            // kind == change
+  reasoning::ActionEvent action;            // kind == action
+  reasoning::ActivityObservation activity;  // kind == activity
+  StoredAssembly stored;                    // kind == stored
+  std::string text, reply;                  // kind == reply: the utterance and the answer
+};
+std::string_view to_string(WorkbenchEvent::Kind kind);  // "action", "activity", …
+
+// One JSON object, no newline: a change {"t":…,"event":"change","change":"new","reason":…},
+// an action reasoning's event line, an activity the
+// observation line, a stored assembly {"t":…,"event":"stored","id":"a1","db_id":…,
+// "notation":…,"liaison":[…],"canonical_key":…}, a reply {"t":…,"event":"reply","text":…,
+// "reply":…}.
+std::string to_json_line(const WorkbenchEvent& event);
+
+}  // namespace werkbank::pipeline

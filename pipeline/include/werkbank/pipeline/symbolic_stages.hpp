@@ -1,0 +1,71 @@
+#pragma once
+// The symbolic stages of the Workbench (DESIGN.md data flow, thesis Fig. 2.10 and §7.2):
+//
+//   observations ─[SymbolicStage]─> events (scene changes, actions, activities)
+//                        │ fusion hand-offs of placed assemblies (p. 138)
+//                        v
+//                  [FusionStage] ─> stored assemblies (fused liaison graph in the database)
+//
+// SymbolicStage owns the one reasoning::SymbolicSession (part memory + action detector) and
+// so the one SceneState. FusionStage fuses the process structure built by the hands with
+// what the table camera saw (assembly::fuse), finds earlier subassemblies through the
+// database (db::DatabaseAssemblyStore) and stores the result (db::Database, source fused).
+//
+//   SymbolicStage symbolic(memory, {}, 2.0);
+//   FusionStage fusion(&database);
+//   for (const auto& e : symbolic.process(observation, observation.t)) publish(e);
+//   for (const auto& h : symbolic.take_fusion_hand_offs())
+//     for (const auto& stored : fusion.process(h, h.t)) publish(stored);
+
+#include <string>
+#include <vector>
+
+#include "werkbank/assembly/fusion.hpp"
+#include "werkbank/pipeline/stage.hpp"
+#include "werkbank/reasoning/session.hpp"
+
+namespace werkbank::db {
+class Database;
+}
+
+namespace werkbank::pipeline {
+
+class SymbolicStage : public Stage<reasoning::Observation, WorkbenchEvent> {
+ public:
+  explicit SymbolicStage(reasoning::PartMemoryOptions memory = {},
+                         reasoning::ActionDetectorOptions detector = {},
+                         double activity_window = 2.0);
+  StageContract contract() const override;
+  // A scene change event before the action events it caused; an activity event for every
+  // recognised activity taken.
+  std::vector<WorkbenchEvent> process(const reasoning::Observation& observation, double t) override;
+  // The placed assemblies handed on since the last call, in order.
+  std::vector<reasoning::FusionHandOff> take_fusion_hand_offs();
+  const reasoning::SymbolicSession& session() const { return session_; }
+
+ private:
+  reasoning::SymbolicSession session_;
+  size_t handed_on_ = 0;
+};
+
+class FusionStage : public Stage<reasoning::FusionHandOff, StoredAssembly> {
+ public:
+  // `database` may be null: then the result is fused but not stored (database_id 0).
+  explicit FusionStage(db::Database* database, assembly::FusionOptions options = {});
+  StageContract contract() const override;
+  // The fused and stored assembly; nothing when fusion or storage failed (take_problems).
+  std::vector<StoredAssembly> process(const reasoning::FusionHandOff& hand_off, double t) override;
+  std::vector<std::string> take_problems() { return std::exchange(problems_, {}); }
+
+ private:
+  db::Database* database_;
+  assembly::FusionOptions options_;
+  std::vector<std::string> problems_;
+};
+
+// The process structure of an assembly built by the hands, as fusion reads it: line 0
+// `name: bolt - misc… - nut`, a nested subassembly as `name.k` with a line of its own.
+assembly::ProcessStructure process_structure(const assembly::Assembly& built,
+                                             const std::string& name);
+
+}  // namespace werkbank::pipeline

@@ -1,0 +1,121 @@
+#pragma once
+// Workbench: the whole system as one object (issue 11). It owns its sources, runs the stages
+// of DESIGN.md's data flow in order, owns the one scene state, fuses and stores placed
+// assemblies, writes the session and its event log to the database, records every stream
+// and tells its subscribers every event, so a dialog, a report or a web page reads the same
+// scene.
+//
+//   person camera ─> [skin] ─regions─> [tracking] ─hands─> [activities] ─┐
+//   table camera (table observations) ─────────────────────────────────┼─> [symbolic layer]
+//   text (text observations) ───────────────────────────────────────────┘        │ events
+//                                                      [fusion] <─ placed assemblies ┘
+//                                                         └─> assembly database + session log
+//
+// A packet enters at its stream's boundary (an image at skin segmentation, a regions frame
+// at tracking, …), so a recorded stream replays from where it was recorded. Sources are
+// read together in time order (the earliest next packet first; ties in the order added).
+//
+//   WorkbenchOptions options;
+//   options.memory = load_part_memory_options("").value();
+//   options.database = "werkbank.db";            // fuse, store and log the session
+//   options.record = "session-1";               // one JSON Lines file per stream
+//   auto workbench = Workbench::create(options).value();
+//   workbench.add_source(JsonLinesSource::open("-").value());
+//   workbench.subscribe([](const WorkbenchEvent& e) { std::cout << to_json_line(e) << "\n"; });
+//   workbench.run();
+//   workbench.snapshot().scene;                  // table, hands, history
+//
+// A Workbench is movable, not copyable; callbacks run on the thread that calls run()/push().
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "werkbank/assembly/fusion.hpp"
+#include "werkbank/core/result.hpp"
+#include "werkbank/pipeline/person_camera.hpp"
+#include "werkbank/pipeline/sources.hpp"
+#include "werkbank/pipeline/streams.hpp"
+#include "werkbank/reasoning/session.hpp"
+
+namespace werkbank::pipeline {
+
+struct WorkbenchOptions {
+  reasoning::PartMemoryOptions memory;
+  reasoning::ActionDetectorOptions detector;
+  // Seconds in which a recognised activity chooses the hand / connection of the next action.
+  double activity_window = 2.0;
+  assembly::FusionOptions fusion;
+  // The assembly database: placed assemblies are stored in it and the session is logged.
+  // "" = none (assemblies are still fused; nothing is stored).
+  std::filesystem::path database;
+  std::string session_title = "workbench session";
+  std::string session_started_at;  // ISO 8601 UTC; "" = now (tests inject a time)
+  // A folder for one JSON Lines file per stream (regions.jsonl, hands.jsonl,
+  // observations.jsonl, events.jsonl); "" = no recording.
+  std::filesystem::path record;
+  // Created only when a person-camera packet arrives.
+  PersonCameraOptions person_camera;
+  Status validate() const;
+};
+
+// What a reader of the scene gets at one moment.
+struct Snapshot {
+  reasoning::SceneState scene;                       // table, hands, history
+  std::vector<reasoning::TakenActivity> activities;  // recognised activities taken
+  std::vector<StoredAssembly> stored;                // placed assemblies fused and stored
+  int observations = 0;                              // observations the symbolic layer took
+};
+
+// The part memory options of data/reasoning/part-memory.json, of `file` when given, or no
+// filtering at all (PartMemoryOptions::unfiltered) when `unfiltered`.
+Result<reasoning::PartMemoryOptions> load_part_memory_options(const std::filesystem::path& file,
+                                                              bool unfiltered = false);
+
+class Workbench {
+ public:
+  using Callback = std::function<void(const WorkbenchEvent&)>;
+  // Answers a text observation from the scene (a dialog): the reply is published.
+  using TextResponder =
+      std::function<std::string(std::string_view text, const reasoning::SceneState& scene)>;
+
+  // Opens the database (and begins the session) and the recording folder.
+  static Result<Workbench> create(WorkbenchOptions options);
+  Workbench(Workbench&&) noexcept;
+  Workbench& operator=(Workbench&&) noexcept;
+  ~Workbench();
+
+  void add_source(std::unique_ptr<Source> source);
+  // Reads every source to its end, in time order. Fails only when a stage cannot be built
+  // (e.g. untrained gesture models for a person camera) or the recording cannot be written;
+  // malformed lines are problems, not failures.
+  Status run();
+  // One packet by hand, at its stream's boundary.
+  Status push(const Packet& packet);
+
+  // Every published event, once and in order; returns an id for unsubscribe.
+  int subscribe(Callback callback);
+  void unsubscribe(int id);
+  void set_text_responder(TextResponder responder);
+  // Problems ("FILE:LINE: reason - skipped", failed fusions) go here as they happen; by
+  // default they are only collected in problems().
+  void on_problem(std::function<void(const std::string&)> report);
+
+  Snapshot snapshot() const;
+  const reasoning::SceneState& scene() const;
+  const reasoning::SymbolicSession& session() const;
+  const std::vector<std::string>& problems() const;
+  // The database's id of this session's log; nullopt without a database.
+  std::optional<long long> session_id() const;
+
+ private:
+  struct Impl;
+  explicit Workbench(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace werkbank::pipeline

@@ -1,0 +1,246 @@
+// The Workbench (workbench.hpp): sources in time order, the stages in data-flow order, the
+// one scene, fusion and storage, the session log, recording and subscriptions.
+#include "werkbank/pipeline/workbench.hpp"
+
+#include <fstream>
+#include <map>
+
+#include "werkbank/core/data_files.hpp"
+#include "werkbank/db/database.hpp"
+#include "werkbank/pipeline/symbolic_stages.hpp"
+
+namespace werkbank::pipeline {
+
+Status WorkbenchOptions::validate() const {
+  if (auto s = memory.validate(); !s) return s;
+  if (auto s = detector.validate(); !s) return s;
+  if (auto s = fusion.validate(); !s) return s;
+  if (!(activity_window >= 0))
+    return Status::failure("workbench.activity_window must be >= 0, got " +
+                           std::to_string(activity_window));
+  return ok_status();
+}
+
+Result<reasoning::PartMemoryOptions> load_part_memory_options(const std::filesystem::path& file,
+                                                              bool unfiltered) {
+  if (unfiltered) return reasoning::PartMemoryOptions::unfiltered();
+  return reasoning::PartMemoryOptions::load_file(
+      file.empty() ? data_file("reasoning/part-memory.json") : file);
+}
+
+struct Workbench::Impl {
+  WorkbenchOptions options;
+  std::optional<db::Database> database;
+  std::optional<db::SessionId> session;
+  SymbolicStage symbolic;
+  std::optional<FusionStage> fusion;
+  // Person-camera stages, built when the first packet that needs them arrives.
+  std::optional<SkinStage> skin;
+  std::optional<TrackingStage> tracking;
+  std::optional<ActivityStage> activity;
+  std::vector<std::unique_ptr<Source>> sources;
+  std::map<int, Callback> subscribers;
+  int next_subscriber = 1;
+  TextResponder responder;
+  std::function<void(const std::string&)> report;
+  std::vector<std::string> problems;
+  std::vector<StoredAssembly> stored;
+  int observations = 0;
+  std::map<StreamType, std::ofstream> recordings;
+
+  explicit Impl(WorkbenchOptions o)
+      : options(std::move(o)),
+        symbolic(options.memory, options.detector, options.activity_window) {}
+
+  void problem(std::string message) {
+    if (report) report(message);
+    problems.push_back(std::move(message));
+  }
+
+  Status record(StreamType stream, const std::string& line) {
+    if (options.record.empty()) return ok_status();
+    auto it = recordings.find(stream);
+    if (it == recordings.end()) {
+      const auto file = options.record / (std::string(to_string(stream)) + ".jsonl");
+      std::ofstream out(file);
+      if (!out) return Status::failure("cannot write the recording " + file.string());
+      it = recordings.emplace(stream, std::move(out)).first;
+    }
+    it->second << line << '\n';
+    return ok_status();
+  }
+
+  Status publish(const WorkbenchEvent& event) {
+    const std::string line = to_json_line(event);
+    if (auto s = record(StreamType::events, line); !s) return s;
+    if (database && session && event.kind != WorkbenchEvent::Kind::change)
+      if (auto s = database->append_event(*session, event.t, line); !s)
+        problem("cannot log the event at t=" + std::to_string(event.t) + ": " + s.error().message);
+    // Subscribers may unsubscribe while being told: walk a copy of the ids.
+    std::vector<int> ids;
+    for (const auto& [id, callback] : subscribers) ids.push_back(id);
+    for (int id : ids)
+      if (auto it = subscribers.find(id); it != subscribers.end()) it->second(event);
+    return ok_status();
+  }
+
+  Status observe(const reasoning::Observation& observation) {
+    ++observations;
+    if (auto s = record(StreamType::observations, reasoning::to_json_line(observation)); !s)
+      return s;
+    for (const auto& e : symbolic.process(observation, observation.t))
+      if (auto s = publish(e); !s) return s;
+    for (const auto& hand_off : symbolic.take_fusion_hand_offs()) {
+      for (auto& s : fusion->process(hand_off, hand_off.t)) {
+        WorkbenchEvent e;
+        e.kind = WorkbenchEvent::Kind::stored;
+        e.t = s.t;
+        e.stored = s;
+        stored.push_back(std::move(s));
+        if (auto p = publish(e); !p) return p;
+      }
+      for (auto& p : fusion->take_problems()) problem(std::move(p));
+    }
+    if (observation.stream == reasoning::StreamKind::text && responder) {
+      WorkbenchEvent e;
+      e.kind = WorkbenchEvent::Kind::reply;
+      e.t = observation.t;
+      e.text = observation.text;
+      e.reply = responder(observation.text, symbolic.session().scene());
+      if (auto p = publish(e); !p) return p;
+    }
+    return ok_status();
+  }
+
+  Status hands(const ImageHands& hands) {
+    if (auto s = record(StreamType::hands, to_json_line(hands)); !s) return s;
+    if (!activity) {
+      auto created = ActivityStage::create(options.person_camera);
+      if (!created) return Status::failure("activity recognition: " + created.error().message);
+      activity.emplace(std::move(created).value());
+    }
+    for (const auto& o : activity->process(hands, hands.t))
+      if (auto s = observe(o); !s) return s;
+    return ok_status();
+  }
+
+  Status regions(const RegionsFrame& frame) {
+    if (auto s = record(StreamType::regions, to_json_line(frame)); !s) return s;
+    if (!tracking) tracking.emplace(options.person_camera);
+    for (const auto& h : tracking->process(frame, frame.t))
+      if (auto s = hands(h); !s) return s;
+    return ok_status();
+  }
+
+  Status image(const Image& image) {
+    if (!skin) {
+      auto created = SkinStage::create(options.person_camera);
+      if (!created) return Status::failure("skin segmentation: " + created.error().message);
+      skin.emplace(std::move(created).value());
+    }
+    for (const auto& r : skin->process(image, image.t))
+      if (auto s = regions(r); !s) return s;
+    return ok_status();
+  }
+};
+
+Workbench::Workbench(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Workbench::Workbench(Workbench&&) noexcept = default;
+Workbench& Workbench::operator=(Workbench&&) noexcept = default;
+Workbench::~Workbench() = default;
+
+Result<Workbench> Workbench::create(WorkbenchOptions options) {
+  if (auto s = options.validate(); !s) return s.error();
+  auto impl = std::make_unique<Impl>(std::move(options));
+  auto& o = impl->options;
+  if (!o.record.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(o.record, error);
+    if (error)
+      return Result<Workbench>::failure("cannot create the recording folder " + o.record.string() +
+                                        ": " + error.message());
+  }
+  if (!o.database.empty()) {
+    auto opened = db::Database::open(o.database);
+    if (!opened) return opened.error();
+    impl->database.emplace(std::move(opened).value());
+    auto session = impl->database->begin_session(o.session_title, o.session_started_at);
+    if (!session) return session.error();
+    impl->session = session.value();
+  }
+  impl->fusion.emplace(impl->database ? &*impl->database : nullptr, o.fusion);
+  return Workbench(std::move(impl));
+}
+
+void Workbench::add_source(std::unique_ptr<Source> source) {
+  impl_->sources.push_back(std::move(source));
+}
+
+Status Workbench::push(const Packet& packet) {
+  switch (packet.index()) {
+    case 0:
+      return impl_->image(std::get<Image>(packet));
+    case 1:
+      return impl_->regions(std::get<RegionsFrame>(packet));
+    case 2:
+      return impl_->hands(std::get<ImageHands>(packet));
+    default:
+      return impl_->observe(std::get<reasoning::Observation>(packet));
+  }
+}
+
+Status Workbench::run() {
+  auto& sources = impl_->sources;
+  std::vector<std::optional<Packet>> pending(sources.size());
+  auto refill = [&](size_t i) {
+    pending[i] = sources[i]->next();
+    for (auto& p : sources[i]->take_problems()) impl_->problem(std::move(p));
+  };
+  for (size_t i = 0; i < sources.size(); ++i) refill(i);
+  for (;;) {
+    std::optional<size_t> earliest;
+    for (size_t i = 0; i < pending.size(); ++i)
+      if (pending[i] && (!earliest || time_of(*pending[i]) < time_of(*pending[*earliest])))
+        earliest = i;
+    if (!earliest) break;
+    const Packet packet = std::move(*pending[*earliest]);
+    if (auto s = push(packet); !s) return s;
+    refill(*earliest);
+  }
+  for (auto& [stream, file] : impl_->recordings) file.flush();
+  return ok_status();
+}
+
+int Workbench::subscribe(Callback callback) {
+  const int id = impl_->next_subscriber++;
+  impl_->subscribers[id] = std::move(callback);
+  return id;
+}
+
+void Workbench::unsubscribe(int id) { impl_->subscribers.erase(id); }
+
+void Workbench::set_text_responder(TextResponder responder) {
+  impl_->responder = std::move(responder);
+}
+
+void Workbench::on_problem(std::function<void(const std::string&)> report) {
+  impl_->report = std::move(report);
+}
+
+Snapshot Workbench::snapshot() const {
+  return {impl_->symbolic.session().scene(), impl_->symbolic.session().activities(), impl_->stored,
+          impl_->observations};
+}
+
+const reasoning::SceneState& Workbench::scene() const { return impl_->symbolic.session().scene(); }
+
+const reasoning::SymbolicSession& Workbench::session() const { return impl_->symbolic.session(); }
+
+const std::vector<std::string>& Workbench::problems() const { return impl_->problems; }
+
+std::optional<long long> Workbench::session_id() const {
+  if (!impl_->session) return std::nullopt;
+  return *impl_->session;
+}
+
+}  // namespace werkbank::pipeline
