@@ -1,0 +1,202 @@
+// The Workbench's streams, stages and sources one by one: JSON Lines forms, contracts, the
+// person camera's tracking on sim/'s rendered regions, a regions stream entering at its
+// boundary, generated sessions as a source.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "werkbank/core/data_files.hpp"
+#include "werkbank/pipeline/person_camera.hpp"
+#include "werkbank/pipeline/sources.hpp"
+#include "werkbank/pipeline/symbolic_stages.hpp"
+#include "werkbank/pipeline/workbench.hpp"
+#include "werkbank/sim/activity_generator.hpp"
+#include "werkbank/sim/session_generator.hpp"
+
+namespace werkbank::pipeline {
+namespace {
+
+TEST(Streams, RegionsAndHandsLinesRoundTrip) {
+  RegionsFrame frame{
+      0.04, {{64.9, 62.1, 240, 56, 54, 17, 17, false}, {120, 30, 400, 110, 20, 20, 22, true}}};
+  const auto line = to_json_line(frame);
+  EXPECT_EQ(line,
+            R"({"regions":[{"area":240.0,"bbox":[56,54,17,17],"cx":64.9,"cy":62.1,"face":false},)"
+            R"({"area":400.0,"bbox":[110,20,20,22],"cx":120.0,"cy":30.0,"face":true}],)"
+            R"("stream":"regions","t":0.04})");
+  auto parsed = parse_regions_line(line);
+  ASSERT_TRUE(parsed.ok()) << parsed.error().message;
+  EXPECT_EQ(parsed.value(), frame);
+  auto bad = parse_regions_line(R"({"t":1,"regions":[{"cx":1}]})");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "region 1 needs numeric \"cx\" and \"cy\"");
+
+  ImageHands hands{0.04, std::array<double, 2>{64.9, 62.1}, std::nullopt};
+  EXPECT_EQ(to_json_line(hands),
+            R"({"hands":[{"hand":"left","x":64.9,"y":62.1}],"stream":"hands","t":0.04})");
+  auto back = parse_image_hands_line(to_json_line(hands));
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back.value(), hands);
+  EXPECT_EQ(parse_image_hands_line(R"({"t":1,"stream":"text","text":"x"})").error().message,
+            "not a hands line (expected \"stream\":\"hands\")");
+  EXPECT_EQ(stream_type_from_string("regions"), StreamType::regions);
+  EXPECT_EQ(to_string(StreamType::observations), "observations");
+  EXPECT_FALSE(stream_type_from_string("pixels").has_value());
+}
+
+TEST(Streams, WorkbenchEventLines) {
+  WorkbenchEvent stored;
+  stored.kind = WorkbenchEvent::Kind::stored;
+  stored.t = 9.4;
+  stored.stored.scene_id = "a1";
+  stored.stored.database_id = 3;
+  stored.stored.inserted = true;
+  stored.stored.notation = "(red-round-bolt#1 yellow-cube#2)";
+  stored.stored.liaison_lines = {"red-round-bolt#1 - yellow-cube#2"};
+  stored.stored.canonical_key = "red-round-bolt - yellow-cube";
+  EXPECT_EQ(to_json_line(stored),
+            R"({"canonical_key":"red-round-bolt - yellow-cube","db_id":3,"event":"stored",)"
+            R"("id":"a1","inserted":true,"liaison":["red-round-bolt#1 - yellow-cube#2"],)"
+            R"j("notation":"(red-round-bolt#1 yellow-cube#2)","t":9.4})j");
+  WorkbenchEvent reply;
+  reply.kind = WorkbenchEvent::Kind::reply;
+  reply.t = 2;
+  reply.text = "hello";
+  reply.reply = "hi";
+  EXPECT_EQ(to_json_line(reply), R"({"event":"reply","reply":"hi","t":2.0,"text":"hello"})");
+}
+
+TEST(Stages, DeclareTheirStreams) {
+  TrackingStage tracking;
+  EXPECT_EQ(tracking.contract().name, "hand tracking");
+  EXPECT_EQ(tracking.contract().input, StreamType::regions);
+  EXPECT_EQ(tracking.contract().output, StreamType::hands);
+  SymbolicStage symbolic;
+  EXPECT_EQ(symbolic.contract().input, StreamType::observations);
+  EXPECT_EQ(symbolic.contract().output, StreamType::events);
+  auto skin = SkinStage::create({});
+  ASSERT_TRUE(skin.ok()) << skin.error().message;
+  EXPECT_EQ(skin.value().contract().input, StreamType::image);
+  EXPECT_EQ(skin.value().contract().output, StreamType::regions);
+}
+
+TEST(Stages, TrackingFindsBothHandsOfARenderedPerson) {
+  const auto person = sim::SimPerson::random(3, 1);
+  const auto sequence = sim::generate_construction_sequence(person, 1);
+  const auto rendered = sim::render_regions(sequence, {}, 3);
+  TrackingStage tracking;
+  ImageHands last;
+  int both = 0;
+  for (int f = 0; f < sequence.frames(); ++f) {
+    RegionsFrame frame;
+    frame.t = f / sequence.frame_rate;
+    for (const auto& r : rendered[static_cast<size_t>(f)])
+      frame.regions.push_back({r.cx, r.cy, static_cast<double>(r.pixels.size()), r.x, r.y, r.width,
+                               r.height, r.is_face && r.sources == 4});
+    auto out = tracking.process(frame, frame.t);
+    ASSERT_EQ(out.size(), 1u);
+    last = out[0];
+    both += last.left && last.right;
+  }
+  EXPECT_GT(both, sequence.frames() / 2);
+  ASSERT_TRUE(last.left && last.right);
+  // Image x grows to the right: the left hand is the one at smaller x when first selected.
+  const auto& truth = sequence.left.back();
+  EXPECT_NEAR((*last.left)[0], truth[0], 15.0);
+  EXPECT_NEAR((*last.left)[1], truth[1], 15.0);
+}
+
+TEST(Stages, ActivityRecognitionNeedsTrainedModels) {
+  auto created = ActivityStage::create({});
+  ASSERT_FALSE(created.ok());
+  EXPECT_NE(created.error().message.find("construction.json is not trained: train it first"),
+            std::string::npos)
+      << created.error().message;
+  // A hands packet at the Workbench's boundary needs that stage: the failure says so.
+  auto workbench = Workbench::create({}).value();
+  auto pushed = workbench.push(ImageHands{0, std::array<double, 2>{1, 2}, std::nullopt});
+  ASSERT_FALSE(pushed.ok());
+  EXPECT_EQ(pushed.error().message.rfind("activity recognition: ", 0), 0u);
+}
+
+TEST(Stages, ActivityMeaningsAreData) {
+  auto meanings = load_activity_meanings(data_file("pipeline/activity-meanings.json"));
+  ASSERT_TRUE(meanings.ok()) << meanings.error().message;
+  ASSERT_EQ(meanings->size(), 3u);
+  EXPECT_EQ(meanings->at("Pick/Place R").hand, reasoning::Hand::right);
+  EXPECT_EQ(meanings->at("Pick/Place L").action, "pick_or_place");
+  EXPECT_FALSE(meanings->at("Connect").hand.has_value());
+  EXPECT_FALSE(load_activity_meanings("/nonexistent/meanings.json").ok());
+}
+
+TEST(Sources, ARecordedRegionsStreamEntersAtTheTrackingStage) {
+  const auto file = testing::TempDir() + "werkbank_pipeline_regions.jsonl";
+  {
+    std::ofstream out(file);
+    out << to_json_line(RegionsFrame{0.0, {{50, 60, 200, 40, 50, 20, 20, false}}}) << "\n"
+        << "{\"t\":0.04,\"regions\":[{\"cx\":\"x\"}]}\n"
+        << to_json_line(RegionsFrame{0.08, {{51, 61, 200, 41, 51, 20, 20, false}}}) << "\n";
+  }
+  auto source = JsonLinesSource::open(file, StreamType::regions);
+  ASSERT_TRUE(source.ok());
+  EXPECT_EQ(source.value()->stream(), StreamType::regions);
+  std::vector<double> times;
+  while (auto packet = source.value()->next()) {
+    EXPECT_EQ(stream_of(*packet), StreamType::regions);
+    times.push_back(time_of(*packet));
+  }
+  EXPECT_EQ(times, (std::vector<double>{0.0, 0.08}));
+  EXPECT_EQ(
+      source.value()->take_problems(),
+      std::vector<std::string>{file + ":2: region 1 needs numeric \"cx\" and \"cy\" - skipped"});
+  EXPECT_TRUE(source.value()->take_problems().empty());
+  EXPECT_FALSE(JsonLinesSource::open(file, StreamType::image).ok());
+  EXPECT_EQ(VideoSource::open("/nonexistent/clip.avi").error().message,
+            "/nonexistent/clip.avi: no such file, folder or camera index");
+}
+
+TEST(Sources, AGeneratedSessionIsASourceLikeAFile) {
+  sim::GeneratorOptions options;
+  options.noise = options.noise.scaled(0);
+  auto source = GeneratorSource::generated_session(6, options);
+  EXPECT_EQ(source->name(), "generated session 6");
+  WorkbenchOptions wo;
+  wo.memory = load_part_memory_options("").value();
+  auto workbench = Workbench::create(wo).value();
+  workbench.add_source(std::move(source));
+  ASSERT_TRUE(workbench.run().ok());
+  // Without noise the detected actions are the plan's (sim/session_generator.hpp's truth).
+  std::mt19937 rng(6);
+  const auto truth = sim::generate_session(rng, options).truth;
+  std::vector<sim::TruthAction> detected;
+  for (const auto& e : workbench.scene().history)
+    if (e.t >= options.start && e.kind != reasoning::ActionKind::fusion)
+      detected.push_back(sim::comparable(e));
+  EXPECT_EQ(detected, truth);
+  EXPECT_FALSE(workbench.snapshot().stored.empty());
+}
+
+TEST(Sources, SeveralSourcesAreReadInTimeOrder) {
+  auto at = [](double t, std::string text) {
+    reasoning::Observation o;
+    o.t = t;
+    o.stream = reasoning::StreamKind::text;
+    o.text = std::move(text);
+    return Packet(o);
+  };
+  auto workbench = Workbench::create({}).value();
+  workbench.add_source(
+      GeneratorSource::of("a", StreamType::observations, {at(0, "a0"), at(2, "a2")}));
+  workbench.add_source(
+      GeneratorSource::of("b", StreamType::observations, {at(1, "b1"), at(2, "b2")}));
+  std::vector<std::string> heard;
+  workbench.set_text_responder([&](std::string_view text, const reasoning::SceneState&) {
+    heard.emplace_back(text);
+    return std::string();
+  });
+  ASSERT_TRUE(workbench.run().ok());
+  EXPECT_EQ(heard, (std::vector<std::string>{"a0", "b1", "a2", "b2"}));
+}
+
+}  // namespace
+}  // namespace werkbank::pipeline
