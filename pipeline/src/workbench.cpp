@@ -38,6 +38,7 @@ struct Workbench::Impl {
   std::optional<SkinStage> skin;
   std::optional<TrackingStage> tracking;
   std::optional<ActivityStage> activity;
+  bool activity_off = false;  // its models could not be loaded: reported once
   std::vector<std::unique_ptr<Source>> sources;
   std::map<int, Callback> subscribers;
   int next_subscriber = 1;
@@ -114,11 +115,17 @@ struct Workbench::Impl {
 
   Status hands(const ImageHands& hands) {
     if (auto s = record(StreamType::hands, to_json_line(hands)); !s) return s;
-    if (!activity) {
+    if (!activity && !activity_off) {
       auto created = ActivityStage::create(options.person_camera);
-      if (!created) return Status::failure("activity recognition: " + created.error().message);
-      activity.emplace(std::move(created).value());
+      if (created) {
+        activity.emplace(std::move(created).value());
+      } else {
+        // The hands are still recorded and published; the symbolic layer gets no activities.
+        activity_off = true;
+        problem("activity recognition is off: " + created.error().message);
+      }
     }
+    if (!activity) return ok_status();
     for (const auto& o : activity->process(hands, hands.t))
       if (auto s = observe(o); !s) return s;
     return ok_status();
@@ -133,6 +140,13 @@ struct Workbench::Impl {
   }
 
   Status image(const Image& image) {
+    // Pixels are not recorded; the image stream's file notes each frame's time and size.
+    if (auto s = record(StreamType::image,
+                        "{\"t\":" + std::to_string(image.t) +
+                            ",\"stream\":\"image\",\"width\":" + std::to_string(image.bgr.cols) +
+                            ",\"height\":" + std::to_string(image.bgr.rows) + "}");
+        !s)
+      return s;
     if (!skin) {
       auto created = SkinStage::create(options.person_camera);
       if (!created) return Status::failure("skin segmentation: " + created.error().message);
@@ -177,16 +191,24 @@ void Workbench::add_source(std::unique_ptr<Source> source) {
 }
 
 Status Workbench::push(const Packet& packet) {
+  Status done = ok_status();
   switch (packet.index()) {
     case 0:
-      return impl_->image(std::get<Image>(packet));
+      done = impl_->image(std::get<Image>(packet));
+      break;
     case 1:
-      return impl_->regions(std::get<RegionsFrame>(packet));
+      done = impl_->regions(std::get<RegionsFrame>(packet));
+      break;
     case 2:
-      return impl_->hands(std::get<ImageHands>(packet));
+      done = impl_->hands(std::get<ImageHands>(packet));
+      break;
     default:
-      return impl_->observe(std::get<reasoning::Observation>(packet));
+      done = impl_->observe(std::get<reasoning::Observation>(packet));
+      break;
   }
+  // A recording is complete after every packet (a live run may be stopped at any time).
+  for (auto& [stream, file] : impl_->recordings) file.flush();
+  return done;
 }
 
 Status Workbench::run() {
@@ -207,7 +229,6 @@ Status Workbench::run() {
     if (auto s = push(packet); !s) return s;
     refill(*earliest);
   }
-  for (auto& [stream, file] : impl_->recordings) file.flush();
   return ok_status();
 }
 

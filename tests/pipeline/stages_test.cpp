@@ -16,6 +16,30 @@
 namespace werkbank::pipeline {
 namespace {
 
+namespace fs = std::filesystem;
+
+// A fresh folder under the test temp dir, removed at the end.
+class TempDirectory {
+ public:
+  explicit TempDirectory(const std::string& name)
+      : path_(fs::path(testing::TempDir()) / ("werkbank_pipeline_stages_" + name)) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDirectory() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::vector<std::string> lines_of(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
 TEST(Streams, RegionsAndHandsLinesRoundTrip) {
   RegionsFrame frame{
       0.04, {{64.9, 62.1, 240, 56, 54, 17, 17, false}, {120, 30, 400, 110, 20, 20, 22, true}}};
@@ -112,11 +136,18 @@ TEST(Stages, ActivityRecognitionNeedsTrainedModels) {
   EXPECT_NE(created.error().message.find("construction.json is not trained: train it first"),
             std::string::npos)
       << created.error().message;
-  // A hands packet at the Workbench's boundary needs that stage: the failure says so.
-  auto workbench = Workbench::create({}).value();
-  auto pushed = workbench.push(ImageHands{0, std::array<double, 2>{1, 2}, std::nullopt});
-  ASSERT_FALSE(pushed.ok());
-  EXPECT_EQ(pushed.error().message.rfind("activity recognition: ", 0), 0u);
+  // At the Workbench's boundary the person camera then stops at the hands stream: said
+  // once, the hands still recorded.
+  TempDirectory tmp("activity_off");
+  WorkbenchOptions options;
+  options.record = tmp.path();
+  auto workbench = Workbench::create(options).value();
+  for (int f = 0; f < 3; ++f)
+    ASSERT_TRUE(
+        workbench.push(ImageHands{f * 0.04, std::array<double, 2>{1, 2}, std::nullopt}).ok());
+  ASSERT_EQ(workbench.problems().size(), 1u);
+  EXPECT_EQ(workbench.problems()[0].rfind("activity recognition is off: ", 0), 0u);
+  EXPECT_EQ(lines_of(tmp.path() / "hands.jsonl").size(), 3u);
 }
 
 TEST(Stages, ActivityMeaningsAreData) {
@@ -127,6 +158,33 @@ TEST(Stages, ActivityMeaningsAreData) {
   EXPECT_EQ(meanings->at("Pick/Place L").action, "pick_or_place");
   EXPECT_FALSE(meanings->at("Connect").hand.has_value());
   EXPECT_FALSE(load_activity_meanings("/nonexistent/meanings.json").ok());
+}
+
+TEST(Stages, ThePersonCameraChainFromImagesIsRecordedStreamByStream) {
+  // Two skin-coloured discs on a dark background: regions, then hands.
+  TempDirectory tmp("images");
+  WorkbenchOptions options;
+  options.record = tmp.path();
+  auto workbench = Workbench::create(options).value();
+  for (int f = 0; f < 5; ++f) {
+    Image image;
+    image.t = f * 0.04;
+    image.bgr = cv::Mat(144, 192, CV_8UC3, cv::Scalar(40, 40, 40));
+    for (int cx : {50 + f, 140 - f})
+      for (int y = 60; y < 80; ++y)
+        for (int x = cx - 9; x <= cx + 9; ++x) image.bgr.at<cv::Vec3b>(y, x) = {120, 150, 210};
+    ASSERT_TRUE(workbench.push(image).ok());
+  }
+  const auto images = lines_of(tmp.path() / "image.jsonl");
+  ASSERT_EQ(images.size(), 5u);
+  EXPECT_EQ(images[0], R"({"t":0.000000,"stream":"image","width":192,"height":144})");
+  const auto regions = lines_of(tmp.path() / "regions.jsonl");
+  ASSERT_EQ(regions.size(), 5u);
+  auto last = parse_regions_line(regions.back());
+  ASSERT_TRUE(last.ok()) << last.error().message;
+  EXPECT_DOUBLE_EQ(last->t, 0.16);
+  EXPECT_EQ(last->regions.size(), 2u) << regions.back();
+  EXPECT_EQ(lines_of(tmp.path() / "hands.jsonl").size(), 5u);
 }
 
 TEST(Sources, ARecordedRegionsStreamEntersAtTheTrackingStage) {

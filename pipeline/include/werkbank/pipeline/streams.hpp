@@ -4,7 +4,8 @@
 // without the stages before it (CONVENTIONS.md 11).
 //
 //   stream        value                      JSON Lines form (one object per line)
-//   image         Image (person camera)      not written; `frames.jsonl` notes t and size
+//   image         Image (person camera)      pixels not written; a recording's image.jsonl
+//                                             notes {"t":…,"stream":"image","width":…,"height":…}
 //   regions       RegionsFrame               {"t":…,"stream":"regions","regions":[{"cx":…,"cy":…,
 //                                             "area":…,"bbox":[x,y,w,h],"face":false}]}
 //   hands         ImageHands (image pixels)  {"t":…,"stream":"hands","hands":[{"hand":"left",

@@ -55,8 +55,9 @@ struct WorkbenchOptions {
   std::filesystem::path database;
   std::string session_title = "workbench session";
   std::string session_started_at;  // ISO 8601 UTC; "" = now (tests inject a time)
-  // A folder for one JSON Lines file per stream (regions.jsonl, hands.jsonl,
-  // observations.jsonl, events.jsonl); "" = no recording.
+  // A folder for one JSON Lines file per stream that carried data (image.jsonl — times and
+  // sizes only —, regions.jsonl, hands.jsonl, observations.jsonl, events.jsonl); each
+  // replays from its boundary through a JsonLinesSource of that stream. "" = no recording.
   std::filesystem::path record;
   // Created only when a person-camera packet arrives.
   PersonCameraOptions person_camera;
@@ -91,8 +92,9 @@ class Workbench {
 
   void add_source(std::unique_ptr<Source> source);
   // Reads every source to its end, in time order. Fails only when a stage cannot be built
-  // (e.g. untrained gesture models for a person camera) or the recording cannot be written;
-  // malformed lines are problems, not failures.
+  // (skin segmentation without its options) or the recording cannot be written; malformed
+  // lines, failed fusions and activity recognition without trained models (the person
+  // camera then stops at the hands stream) are problems, not failures.
   Status run();
   // One packet by hand, at its stream's boundary.
   Status push(const Packet& packet);
