@@ -248,6 +248,8 @@ void Workbench::on_problem(std::function<void(const std::string&)> report) {
   impl_->report = std::move(report);
 }
 
+void Workbench::report_problem(std::string message) { impl_->problem(std::move(message)); }
+
 Snapshot Workbench::snapshot() const {
   return {impl_->symbolic.session().scene(), impl_->symbolic.session().activities(), impl_->stored,
           impl_->observations};

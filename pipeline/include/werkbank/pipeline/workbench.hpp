@@ -106,6 +106,8 @@ class Workbench {
   // Problems ("FILE:LINE: reason - skipped", failed fusions) go here as they happen; by
   // default they are only collected in problems().
   void on_problem(std::function<void(const std::string&)> report);
+  // Adds a problem (a subscriber's, say) as if a stage had found it.
+  void report_problem(std::string message);
 
   Snapshot snapshot() const;
   const reasoning::SceneState& scene() const;
