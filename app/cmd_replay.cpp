@@ -1,7 +1,9 @@
-// `werkbank replay OBS.jsonl|- [--json] [--db FILE] [--record DIR]`: a configuration of the
-// Workbench (pipeline/workbench.hpp) with one observation source — the symbolic layer (part
-// memory, two-hand model, action rules), fusion of placed assemblies — and the demo section
-// that replays the bundled session data/sessions/demo-session.jsonl.
+// The commands that are configurations of the Workbench (pipeline/workbench.hpp):
+//   `werkbank replay OBS.jsonl|- [--json] [--db FILE] [--record DIR]`: one observation
+//     source through the symbolic layer (part memory, two-hand model, action rules) and the
+//     fusion of placed assemblies; the demo section replays data/sessions/demo-session.jsonl.
+//   `werkbank run [--person SPEC] [--observations FILE…] [--generate SEED] …`: the whole
+//     pipeline on the sources given, every event as a JSON line, then the scene.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -10,6 +12,7 @@
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/pipeline/workbench.hpp"
+#include "werkbank/sim/session_generator.hpp"
 
 namespace werkbank::app {
 namespace {
@@ -18,14 +21,54 @@ using namespace werkbank::reasoning;
 using pipeline::Workbench;
 using pipeline::WorkbenchEvent;
 
-struct ReplayOptions {
-  std::string file;
+// The flags every Workbench command has.
+struct WorkbenchFlags {
   std::string options_file;
   std::string database;
   std::string record;
-  bool json = false;
   bool unfiltered = false;
   bool changes = false;
+};
+
+void add_workbench_flags(CLI::App* cmd, WorkbenchFlags& flags, const std::string& recorded) {
+  cmd->add_option("--options", flags.options_file,
+                  "Part memory options (default: data/reasoning/part-memory.json)");
+  cmd->add_flag("--unfiltered", flags.unfiltered,
+                "No part-memory filtering (N_rec 1, T_skip 0): every flicker is a change");
+  cmd->add_flag("--changes", flags.changes,
+                "Also print the part memory's scene changes that caused no action");
+  cmd->add_option("--db", flags.database,
+                  "Store fused placed assemblies and the session's event log in this database");
+  cmd->add_option("--record", flags.record, "Record every stream into DIR (" + recorded + ")");
+}
+
+// The Workbench of the flags, reporting problems on stderr as `werkbank COMMAND: …`; an
+// error has been printed when it returns nullopt.
+std::optional<Workbench> open_workbench(const WorkbenchFlags& flags, const std::string& command,
+                                        pipeline::WorkbenchOptions options) {
+  auto memory = pipeline::load_part_memory_options(flags.options_file, flags.unfiltered);
+  if (!memory) {
+    std::cerr << "werkbank " << command << ": " << memory.error().message << "\n";
+    return std::nullopt;
+  }
+  options.memory = memory.value();
+  options.database = flags.database;
+  options.record = flags.record;
+  auto workbench = Workbench::create(options);
+  if (!workbench) {
+    std::cerr << "werkbank " << command << ": " << workbench.error().message << "\n";
+    return std::nullopt;
+  }
+  workbench.value().on_problem([command](const std::string& p) {
+    std::cerr << "werkbank " << command << ": " << p << "\n";
+  });
+  return std::move(workbench).value();
+}
+
+struct ReplayOptions {
+  std::string file;
+  WorkbenchFlags workbench;
+  bool json = false;
 };
 
 std::string seconds(double t) {
@@ -114,33 +157,21 @@ int replay(Workbench& workbench, bool json, bool show_changes, bool show_stored,
 }
 
 int run_replay(const ReplayOptions& options) {
-  auto memory = pipeline::load_part_memory_options(options.options_file, options.unfiltered);
-  if (!memory) {
-    std::cerr << "werkbank replay: " << memory.error().message << "\n";
-    return 1;
-  }
   auto source = pipeline::JsonLinesSource::open(options.file);
   if (!source) {
     std::cerr << "werkbank replay: cannot open observation stream " << options.file << "\n";
     return 1;
   }
   pipeline::WorkbenchOptions wo;
-  wo.memory = memory.value();
-  wo.database = options.database;
-  wo.record = options.record;
   wo.session_title = "replay " + options.file;
-  auto workbench = Workbench::create(wo);
-  if (!workbench) {
-    std::cerr << "werkbank replay: " << workbench.error().message << "\n";
-    return 1;
-  }
-  auto& bench = workbench.value();
-  bench.on_problem([](const std::string& p) { std::cerr << "werkbank replay: " << p << "\n"; });
-  bench.add_source(std::move(source).value());
-  return replay(bench, options.json, options.changes, !options.database.empty(), std::cout);
+  auto bench = open_workbench(options.workbench, "replay", wo);
+  if (!bench) return 1;
+  bench->add_source(std::move(source).value());
+  return replay(*bench, options.json, options.workbench.changes,
+                !options.workbench.database.empty(), std::cout);
 }
 
-void setup(CLI::App& root, Invocation& invocation) {
+void setup_replay(CLI::App& root, Invocation& invocation) {
   auto* cmd = root.add_subcommand(
       "replay",
       "Replay an observation stream (JSON Lines): inferred actions with reasons, hand states");
@@ -150,17 +181,94 @@ void setup(CLI::App& root, Invocation& invocation) {
       ->required();
   cmd->add_flag("--json", options->json,
                 "Print the event stream as JSON Lines, then {\"scene\":…} with table and hands");
-  cmd->add_option("--options", options->options_file,
-                  "Part memory options (default: data/reasoning/part-memory.json)");
-  cmd->add_flag("--unfiltered", options->unfiltered,
-                "No part-memory filtering (N_rec 1, T_skip 0): every flicker is a change");
-  cmd->add_flag("--changes", options->changes,
-                "Also print the part memory's scene changes that caused no action");
-  cmd->add_option("--db", options->database,
-                  "Store fused placed assemblies and the session's event log in this database");
-  cmd->add_option("--record", options->record,
-                  "Record every stream into DIR (observations.jsonl, events.jsonl)");
+  add_workbench_flags(cmd, options->workbench, "observations.jsonl, events.jsonl");
   on_run(cmd, invocation, [options] { return run_replay(*options); });
+}
+
+struct RunOptions {
+  std::string person;
+  std::string person_stream = "image";
+  std::vector<std::string> observations;
+  int generate = -1;
+  std::string models;
+  WorkbenchFlags workbench;
+};
+
+// The person camera's source: a video/folder/camera, or a recorded regions/hands stream.
+Result<std::unique_ptr<pipeline::Source>> person_source(const RunOptions& o) {
+  using Opened = Result<std::unique_ptr<pipeline::Source>>;
+  const auto stream = pipeline::stream_type_from_string(o.person_stream);
+  if (stream == pipeline::StreamType::image) {
+    auto video = pipeline::VideoSource::open(o.person);
+    if (!video) return video.error();
+    return std::unique_ptr<pipeline::Source>(std::move(video).value());
+  }
+  if (stream != pipeline::StreamType::regions && stream != pipeline::StreamType::hands)
+    return Opened::failure("--person-stream must be image, regions or hands, got " +
+                           o.person_stream);
+  auto lines = pipeline::JsonLinesSource::open(o.person, *stream);
+  if (!lines) return lines.error();
+  return std::unique_ptr<pipeline::Source>(std::move(lines).value());
+}
+
+int run_workbench(const RunOptions& o) {
+  pipeline::WorkbenchOptions wo;
+  wo.person_camera.gesture_models = o.models;
+  wo.session_title = "werkbank run";
+  auto bench = open_workbench(o.workbench, "run", wo);
+  if (!bench) return 1;
+  if (!o.person.empty()) {
+    auto source = person_source(o);
+    if (!source) {
+      std::cerr << "werkbank run: " << source.error().message << "\n";
+      return 2;
+    }
+    bench->add_source(std::move(source).value());
+  }
+  for (const auto& file : o.observations) {
+    auto lines = pipeline::JsonLinesSource::open(file);
+    if (!lines) {
+      std::cerr << "werkbank run: " << lines.error().message << "\n";
+      return 1;
+    }
+    bench->add_source(std::move(lines).value());
+  }
+  if (o.generate >= 0)
+    bench->add_source(pipeline::GeneratorSource::generated_session(
+        static_cast<unsigned>(o.generate), sim::GeneratorOptions{}));
+  bench->subscribe([&o](const WorkbenchEvent& e) {
+    if (e.kind != WorkbenchEvent::Kind::change || o.workbench.changes)
+      std::cout << pipeline::to_json_line(e) << "\n";
+  });
+  if (auto s = bench->run(); !s) {
+    std::cerr << "werkbank run: " << s.error().message << "\n";
+    return 1;
+  }
+  std::cout << "{\"scene\":" << to_json(bench->scene()) << "}\n";
+  return 0;
+}
+
+void setup_run(CLI::App& root, Invocation& invocation) {
+  auto* cmd = root.add_subcommand(
+      "run", "The whole pipeline on its sources: every event as JSON Lines, then the scene");
+  auto o = std::make_shared<RunOptions>();
+  cmd->add_option("--person", o->person,
+                  "Person camera: a video, an image folder, a camera index, or (with "
+                  "--person-stream) a recorded regions/hands stream, - for stdin");
+  cmd->add_option("--person-stream", o->person_stream,
+                  "What --person delivers: image (default), regions or hands");
+  cmd->add_option("--observations", o->observations,
+                  "Observation streams (table camera, text, activities; JSON Lines, - for stdin)");
+  cmd->add_option("--generate", o->generate, "Add sim/'s generated session of this seed");
+  cmd->add_option("--models", o->models,
+                  "Trained two-hand gesture models (default data/gestures/construction.json)");
+  add_workbench_flags(cmd, o->workbench, "image, regions, hands, observations, events");
+  on_run(cmd, invocation, [o] { return run_workbench(*o); });
+}
+
+void setup(CLI::App& root, Invocation& invocation) {
+  setup_replay(root, invocation);
+  setup_run(root, invocation);
 }
 
 int demo_replay(DemoContext& context) {
