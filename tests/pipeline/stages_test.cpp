@@ -184,7 +184,20 @@ TEST(Stages, ThePersonCameraChainFromImagesIsRecordedStreamByStream) {
   ASSERT_TRUE(last.ok()) << last.error().message;
   EXPECT_DOUBLE_EQ(last->t, 0.16);
   EXPECT_EQ(last->regions.size(), 2u) << regions.back();
-  EXPECT_EQ(lines_of(tmp.path() / "hands.jsonl").size(), 5u);
+  const auto hands = lines_of(tmp.path() / "hands.jsonl");
+  EXPECT_EQ(hands.size(), 5u);
+
+  // The recorded regions replay from their boundary (tracking) to the same hands.
+  TempDirectory again("images_again");
+  WorkbenchOptions replay_options;
+  replay_options.record = again.path();
+  auto replay = Workbench::create(replay_options).value();
+  replay.add_source(
+      JsonLinesSource::open((tmp.path() / "regions.jsonl").string(), StreamType::regions).value());
+  ASSERT_TRUE(replay.run().ok());
+  EXPECT_EQ(lines_of(again.path() / "hands.jsonl"), hands);
+  EXPECT_EQ(lines_of(again.path() / "regions.jsonl"), regions);
+  EXPECT_FALSE(fs::exists(again.path() / "image.jsonl"));
 }
 
 TEST(Sources, ARecordedRegionsStreamEntersAtTheTrackingStage) {
