@@ -62,6 +62,8 @@ struct ActivityMeaning {
 Result<std::map<std::string, ActivityMeaning>> load_activity_meanings(
     const std::filesystem::path& file);
 
+// The three stages have the same movable pimpl shape on purpose (`duplicates` pairs them):
+// it keeps perception's types out of this header, so only person_camera.cpp includes them.
 class SkinStage : public Stage<Image, RegionsFrame> {
  public:
   static Result<SkinStage> create(const PersonCameraOptions& options);
