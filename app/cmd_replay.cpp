@@ -1,6 +1,9 @@
-// `werkbank replay OBS.jsonl [--json]`: the symbolic layer (part memory, two-hand model,
-// action rules) on a recorded observation stream, and the demo section that replays the
-// bundled session data/sessions/demo-session.jsonl.
+// The commands that are configurations of the Workbench (pipeline/workbench.hpp):
+//   `werkbank replay OBS.jsonl|- [--json] [--db FILE] [--record DIR]`: one observation
+//     source through the symbolic layer (part memory, two-hand model, action rules) and the
+//     fusion of placed assemblies; the demo section replays data/sessions/demo-session.jsonl.
+//   `werkbank run [--person SPEC] [--observations FILE…] [--generate SEED] …`: the whole
+//     pipeline on the sources given, every event as a JSON line, then the scene.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -8,20 +11,64 @@
 
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/reasoning/observation.hpp"
-#include "werkbank/reasoning/session.hpp"
+#include "werkbank/pipeline/workbench.hpp"
+#include "werkbank/sim/session_generator.hpp"
 
 namespace werkbank::app {
 namespace {
 
 using namespace werkbank::reasoning;
+using pipeline::Workbench;
+using pipeline::WorkbenchEvent;
+
+// The flags every Workbench command has.
+struct WorkbenchFlags {
+  std::string options_file;
+  std::string database;
+  std::string record;
+  bool unfiltered = false;
+  bool changes = false;
+};
+
+void add_workbench_flags(CLI::App* cmd, WorkbenchFlags& flags, const std::string& recorded) {
+  cmd->add_option("--options", flags.options_file,
+                  "Part memory options (default: data/reasoning/part-memory.json)");
+  cmd->add_flag("--unfiltered", flags.unfiltered,
+                "No part-memory filtering (N_rec 1, T_skip 0): every flicker is a change");
+  cmd->add_flag("--changes", flags.changes,
+                "Also print the part memory's scene changes that caused no action");
+  cmd->add_option("--db", flags.database,
+                  "Store fused placed assemblies and the session's event log in this database");
+  cmd->add_option("--record", flags.record, "Record every stream into DIR (" + recorded + ")");
+}
+
+// The Workbench of the flags, reporting problems on stderr as `werkbank COMMAND: …`; an
+// error has been printed when it returns nullopt.
+std::optional<Workbench> open_workbench(const WorkbenchFlags& flags, const std::string& command,
+                                        pipeline::WorkbenchOptions options) {
+  auto memory = pipeline::load_part_memory_options(flags.options_file, flags.unfiltered);
+  if (!memory) {
+    std::cerr << "werkbank " << command << ": " << memory.error().message << "\n";
+    return std::nullopt;
+  }
+  options.memory = memory.value();
+  options.database = flags.database;
+  options.record = flags.record;
+  auto workbench = Workbench::create(options);
+  if (!workbench) {
+    std::cerr << "werkbank " << command << ": " << workbench.error().message << "\n";
+    return std::nullopt;
+  }
+  workbench.value().on_problem([command](const std::string& p) {
+    std::cerr << "werkbank " << command << ": " << p << "\n";
+  });
+  return std::move(workbench).value();
+}
 
 struct ReplayOptions {
   std::string file;
-  std::string options_file;
+  WorkbenchFlags workbench;
   bool json = false;
-  bool unfiltered = false;
-  bool changes = false;
 };
 
 std::string seconds(double t) {
@@ -30,104 +77,237 @@ std::string seconds(double t) {
   return out.str();
 }
 
-// Replays `stream`, printing either text (reasons and hand states) or JSON lines.
-void replay(const ObservationStream& stream, SymbolicSession& session, bool json, bool show_changes,
-            std::ostream& out) {
-  for (const auto& observation : stream.observations) {
-    for (const auto& step : session.process(observation)) {
-      if (json) {
-        for (const auto& e : step.events) out << to_json_line(e) << "\n";
-        continue;
-      }
-      if (show_changes || !step.events.empty())
-        out << "t=" << seconds(step.change.t) << "  " << to_string(step.change.kind) << ": "
-            << step.change.reason << "\n";
-      for (const auto& e : step.events) {
-        out << "    " << describe(e) << "\n";
-        if (e.kind != ActionKind::fusion) out << "      hands: " << describe(e.hands) << "\n";
-      }
-    }
-  }
-  if (json) {
-    out << "{\"scene\":" << to_json(session.scene()) << "}\n";
-    return;
-  }
-  out << "\nat t=" << seconds(session.scene().t) << ", after " << stream.observations.size()
-      << " observations:\n"
-      << describe(session.scene());
-}
+// Prints the Workbench's events as they happen: text (scene changes with the actions they
+// caused, reasons and hand states) or JSON lines (the action events). Stored assemblies are
+// printed only when a database is attached (`show_stored`).
+class ReplayPrinter {
+ public:
+  ReplayPrinter(std::ostream& out, bool json, bool show_changes, bool show_stored)
+      : out_(out), json_(json), show_changes_(show_changes), show_stored_(show_stored) {}
 
-int run_replay(const ReplayOptions& options) {
-  PartMemoryOptions memory;
-  if (options.unfiltered) {
-    memory = PartMemoryOptions::unfiltered();
-  } else {
-    auto loaded = PartMemoryOptions::load_file(options.options_file.empty()
-                                                   ? data_file("reasoning/part-memory.json")
-                                                   : std::filesystem::path(options.options_file));
-    if (!loaded) {
-      std::cerr << "werkbank replay: " << loaded.error().message << "\n";
-      return 1;
+  void operator()(const WorkbenchEvent& e) {
+    switch (e.kind) {
+      case WorkbenchEvent::Kind::change:
+        pending_ = e.change;
+        if (show_changes_) flush_change();
+        return;
+      case WorkbenchEvent::Kind::action:
+        if (json_) {
+          out_ << to_json_line(e.action) << "\n";
+          return;
+        }
+        flush_change();
+        out_ << "    " << describe(e.action) << "\n";
+        if (e.action.kind != ActionKind::fusion)
+          out_ << "      hands: " << describe(e.action.hands) << "\n";
+        return;
+      case WorkbenchEvent::Kind::activity:
+        if (json_) {
+          out_ << to_json_line(e) << "\n";
+          return;
+        }
+        out_ << "t=" << seconds(e.t) << "  activity: " << e.activity.model << " (p_end "
+             << e.activity.p_end << ")\n";
+        return;
+      case WorkbenchEvent::Kind::stored:
+        if (!show_stored_) return;
+        if (json_) {
+          out_ << to_json_line(e) << "\n";
+          return;
+        }
+        out_ << "    Stored " << e.stored.scene_id << " as assembly #" << e.stored.database_id
+             << (e.stored.inserted ? " (new)" : " (known)") << ": " << e.stored.canonical_key
+             << "\n";
+        return;
+      case WorkbenchEvent::Kind::reply:
+        return;
     }
-    memory = loaded.value();
   }
-  auto stream = load_observations(options.file);
-  if (!stream) {
-    std::cerr << "werkbank replay: " << stream.error().message << "\n";
+
+ private:
+  void flush_change() {
+    if (!pending_) return;
+    out_ << "t=" << seconds(pending_->t) << "  " << to_string(pending_->kind) << ": "
+         << pending_->reason << "\n";
+    pending_.reset();
+  }
+
+  std::ostream& out_;
+  bool json_, show_changes_, show_stored_;
+  std::optional<SceneChange> pending_;
+};
+
+// Runs `workbench` with a printer subscribed and prints the scene at the end.
+int replay(Workbench& workbench, bool json, bool show_changes, bool show_stored,
+           std::ostream& out) {
+  workbench.subscribe(ReplayPrinter(out, json, show_changes, show_stored));
+  if (auto s = workbench.run(); !s) {
+    std::cerr << "werkbank replay: " << s.error().message << "\n";
     return 1;
   }
-  for (const auto& p : stream->problems) std::cerr << "werkbank replay: " << p.message << "\n";
-  SymbolicSession session(memory);
-  replay(stream.value(), session, options.json, options.changes, std::cout);
+  const auto snapshot = workbench.snapshot();
+  if (json) {
+    out << "{\"scene\":" << to_json(snapshot.scene) << "}\n";
+    return 0;
+  }
+  out << "\nat t=" << seconds(snapshot.scene.t) << ", after " << snapshot.observations
+      << " observations:\n"
+      << describe(snapshot.scene);
   return 0;
 }
 
-void setup(CLI::App& root, Invocation& invocation) {
+int run_replay(const ReplayOptions& options) {
+  auto source = pipeline::JsonLinesSource::open(options.file);
+  if (!source) {
+    std::cerr << "werkbank replay: cannot open observation stream " << options.file << "\n";
+    return 1;
+  }
+  pipeline::WorkbenchOptions wo;
+  wo.session_title = "replay " + options.file;
+  auto bench = open_workbench(options.workbench, "replay", wo);
+  if (!bench) return 1;
+  bench->add_source(std::move(source).value());
+  return replay(*bench, options.json, options.workbench.changes,
+                !options.workbench.database.empty(), std::cout);
+}
+
+void setup_replay(CLI::App& root, Invocation& invocation) {
   auto* cmd = root.add_subcommand(
       "replay",
       "Replay an observation stream (JSON Lines): inferred actions with reasons, hand states");
   auto options = std::make_shared<ReplayOptions>();
-  cmd->add_option("file", options->file, "Observation stream (JSON Lines, DESIGN.md)")->required();
+  cmd->add_option("file", options->file,
+                  "Observation stream (JSON Lines, DESIGN.md), or - for stdin")
+      ->required();
   cmd->add_flag("--json", options->json,
                 "Print the event stream as JSON Lines, then {\"scene\":…} with table and hands");
-  cmd->add_option("--options", options->options_file,
-                  "Part memory options (default: data/reasoning/part-memory.json)");
-  cmd->add_flag("--unfiltered", options->unfiltered,
-                "No part-memory filtering (N_rec 1, T_skip 0): every flicker is a change");
-  cmd->add_flag("--changes", options->changes,
-                "Also print the part memory's scene changes that caused no action");
+  add_workbench_flags(cmd, options->workbench, "observations.jsonl, events.jsonl");
   on_run(cmd, invocation, [options] { return run_replay(*options); });
+}
+
+struct RunOptions {
+  std::string person;
+  std::string person_stream = "image";
+  std::vector<std::string> observations;
+  int generate = -1;
+  std::string models;
+  WorkbenchFlags workbench;
+};
+
+// The person camera's source: a video/folder/camera, or a recorded regions/hands stream.
+Result<std::unique_ptr<pipeline::Source>> person_source(const RunOptions& o) {
+  using Opened = Result<std::unique_ptr<pipeline::Source>>;
+  const auto stream = pipeline::stream_type_from_string(o.person_stream);
+  if (stream == pipeline::StreamType::image) {
+    auto video = pipeline::VideoSource::open(o.person);
+    if (!video) return video.error();
+    return std::unique_ptr<pipeline::Source>(std::move(video).value());
+  }
+  if (stream != pipeline::StreamType::regions && stream != pipeline::StreamType::hands)
+    return Opened::failure("--person-stream must be image, regions or hands, got " +
+                           o.person_stream);
+  auto lines = pipeline::JsonLinesSource::open(o.person, *stream);
+  if (!lines) return lines.error();
+  return std::unique_ptr<pipeline::Source>(std::move(lines).value());
+}
+
+int run_workbench(const RunOptions& o) {
+  pipeline::WorkbenchOptions wo;
+  wo.person_camera.gesture_models = o.models;
+  wo.session_title = "werkbank run";
+  auto bench = open_workbench(o.workbench, "run", wo);
+  if (!bench) return 1;
+  if (!o.person.empty()) {
+    auto source = person_source(o);
+    if (!source) {
+      std::cerr << "werkbank run: " << source.error().message << "\n";
+      return 2;
+    }
+    bench->add_source(std::move(source).value());
+  }
+  for (const auto& file : o.observations) {
+    auto lines = pipeline::JsonLinesSource::open(file);
+    if (!lines) {
+      std::cerr << "werkbank run: " << lines.error().message << "\n";
+      return 1;
+    }
+    bench->add_source(std::move(lines).value());
+  }
+  if (o.generate >= 0)
+    bench->add_source(pipeline::GeneratorSource::generated_session(
+        static_cast<unsigned>(o.generate), sim::GeneratorOptions{}));
+  bench->subscribe([&o](const WorkbenchEvent& e) {
+    if (e.kind != WorkbenchEvent::Kind::change || o.workbench.changes)
+      std::cout << pipeline::to_json_line(e) << "\n";
+  });
+  if (auto s = bench->run(); !s) {
+    std::cerr << "werkbank run: " << s.error().message << "\n";
+    return 1;
+  }
+  std::cout << "{\"scene\":" << to_json(bench->scene()) << "}\n";
+  return 0;
+}
+
+void setup_run(CLI::App& root, Invocation& invocation) {
+  auto* cmd = root.add_subcommand(
+      "run", "The whole pipeline on its sources: every event as JSON Lines, then the scene");
+  auto o = std::make_shared<RunOptions>();
+  cmd->add_option("--person", o->person,
+                  "Person camera: a video, an image folder, a camera index, or (with "
+                  "--person-stream) a recorded regions/hands stream, - for stdin");
+  cmd->add_option("--person-stream", o->person_stream,
+                  "What --person delivers: image (default), regions or hands");
+  cmd->add_option("--observations", o->observations,
+                  "Observation streams (table camera, text, activities; JSON Lines, - for stdin)");
+  cmd->add_option("--generate", o->generate, "Add sim/'s generated session of this seed");
+  cmd->add_option("--models", o->models,
+                  "Trained two-hand gesture models (default data/gestures/construction.json)");
+  add_workbench_flags(cmd, o->workbench, "image, regions, hands, observations, events");
+  on_run(cmd, invocation, [o] { return run_workbench(*o); });
+}
+
+void setup(CLI::App& root, Invocation& invocation) {
+  setup_replay(root, invocation);
+  setup_run(root, invocation);
 }
 
 int demo_replay(DemoContext& context) {
   const auto file = data_file("sessions/demo-session.jsonl");
-  auto stream = load_observations(file);
-  if (!stream) {
-    context.out << stream.error().message << "\n";
+  auto source = pipeline::JsonLinesSource::open(file.string());
+  auto memory = pipeline::load_part_memory_options("");
+  if (!source || !memory) {
+    context.out << (source ? memory.error().message : source.error().message) << "\n";
     return 1;
   }
-  context.out << "A recorded construction session (" << file.filename().string() << ", "
-              << stream->observations.size()
+  pipeline::WorkbenchOptions wo;
+  wo.memory = memory.value();
+  auto workbench = Workbench::create(wo);
+  if (!workbench) {
+    context.out << workbench.error().message << "\n";
+    return 1;
+  }
+  auto& bench = workbench.value();
+  bench.on_problem([&context](const std::string& p) { context.out << "  " << p << "\n"; });
+  bench.add_source(std::move(source).value());
+  // The introduction names the number of table images, so count them first.
+  int images = 0;
+  if (auto counted = pipeline::JsonLinesSource::open(file.string())) {
+    while (auto packet = counted.value()->next()) ++images;
+  }
+  context.out << "A recorded construction session (" << file.filename().string() << ", " << images
               << " table images,\n10 per second, with occlusions, label flips, spurious "
                  "detections and dropped images)\nreplayed through the part memory and the "
                  "action rules of Fig. 2.12: each inferred action\nwith its reason and the hand "
                  "states after it (hand 1 = left, hand 2 = right):\n\n";
-  for (const auto& p : stream->problems) context.out << "  " << p.message << "\n";
-  auto memory = PartMemoryOptions::load_file(data_file("reasoning/part-memory.json"));
-  if (!memory) {
-    context.out << memory.error().message << "\n";
-    return 1;
-  }
-  SymbolicSession session(memory.value());
-  replay(stream.value(), session, false, false, context.out);
-  const auto& stats = session.memory().statistics();
+  if (int code = replay(bench, false, false, false, context.out); code != 0) return code;
+  const auto& stats = bench.session().memory().statistics();
   context.out << "\nThe part memory bridged " << stats.bridged_gaps
               << " short occlusions, replaced " << stats.replaced_labels
               << " flipped labels and dropped " << stats.dropped_candidates
               << " spurious detections.\n";
-  for (const auto& item : session.scene().table)
+  for (const auto& item : bench.scene().table)
     if (item.is_assembly) context.facts["reasoning.assembly"] = item.notation;
-  context.facts["reasoning.scene"] = to_json(session.scene());
+  context.facts["reasoning.scene"] = to_json(bench.scene());
   return 0;
 }
 
