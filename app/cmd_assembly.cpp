@@ -109,7 +109,7 @@ nlohmann::json cluster_json(const Cluster& c) {
   return nlohmann::json{{"parts", parts}};
 }
 
-int run_recognize(const std::string& file, const std::string& layout,
+int run_recognise(const std::string& file, const std::string& layout,
                   const std::string& options_file) {
   RecognitionOptions options;
   if (!options_file.empty()) {
@@ -125,7 +125,7 @@ int run_recognize(const std::string& file, const std::string& layout,
     std::cout << cluster_json(*c).dump() << "\n";
     return 0;
   }
-  if (file.empty()) return fail("werkbank assembly recognize: give CLUSTER.json or --layout");
+  if (file.empty()) return fail("werkbank assembly recognise: give CLUSTER.json or --layout");
   auto text = read_file(file, "cluster");
   if (!text) return 1;
   auto cluster = parse_cluster(*text, file);
@@ -210,15 +210,16 @@ void setup(CLI::App& root, Invocation& invocation) {
   auto file = std::make_shared<std::string>();
   auto layout = std::make_shared<std::string>();
   auto options_file = std::make_shared<std::string>();
-  auto* recognize = cmd->add_subcommand(
-      "recognize", "Recognise the assembly structure of a cluster of parts (thesis §2.2.3)");
-  recognize->add_option("CLUSTER", *file, "Cluster JSON: {\"parts\":[{type,colour,x,y,axis}]}");
-  recognize->add_option("--layout", *layout,
+  auto* recognise = cmd->add_subcommand(
+      "recognise", "Recognise the assembly structure of a cluster of parts (thesis §2.2.3)");
+  recognise->alias("recognize");
+  recognise->add_option("CLUSTER", *file, "Cluster JSON: {\"parts\":[{type,colour,x,y,axis}]}");
+  recognise->add_option("--layout", *layout,
                         "Instead: print the cluster JSON laid out from this assembly");
-  recognize->add_option("--options", *options_file,
+  recognise->add_option("--options", *options_file,
                         "Recognition options JSON (hole_pitch, axis_tolerance, bolt_reach)");
-  on_run(recognize, invocation,
-         [file, layout, options_file] { return run_recognize(*file, *layout, *options_file); });
+  on_run(recognise, invocation,
+         [file, layout, options_file] { return run_recognise(*file, *layout, *options_file); });
 
   auto* plan = cmd->add_subcommand(
       "plan", "Print a two-hand construction plan for TEXT (subassemblies first, Fig. 7.6)");

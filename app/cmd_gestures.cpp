@@ -1,18 +1,21 @@
-// `werkbank gestures import|train|eval|recognize` and `werkbank eval activities`: trajectory
+// `werkbank gestures import|train|eval|recognise` and `werkbank eval activities`: trajectory
 // recognition with the Condensation recogniser (thesis Ch. 5.3-5.4) and the $1 baseline.
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/core/json_lines.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
-#include "werkbank/perception/gesture_evaluation.hpp"
+#include "werkbank/eval/gesture_evaluation.hpp"
+#include "werkbank/eval/person_camera.hpp"
+#include "werkbank/perception/domain.hpp"
+#include "werkbank/perception/gesture_training.hpp"
 #include "werkbank/perception/hand_tracker.hpp"
+#include "werkbank/reasoning/observation.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 
 namespace werkbank::app {
@@ -58,21 +61,26 @@ int run_import(const std::string& kind, const std::string& dir, const std::strin
   return 0;
 }
 
-Result<GestureModelSet> load_spec(const std::string& spec) {
-  return GestureModelSet::load_file(spec.empty() ? data_file("gestures/construction.json")
+Result<GestureModelSet> load_spec(const std::string& spec, const Domain& domain) {
+  return GestureModelSet::load_file(spec.empty() ? domain.models_file
                                                  : std::filesystem::path(spec));
 }
 
 int run_train(const std::string& examples, const std::string& spec_file, const std::string& out,
-              bool generated) {
-  auto spec = load_spec(spec_file);
+              bool generated, const std::string& domain_name) {
+  auto domain = load_domain(domain_name);
+  if (!domain) {
+    std::cerr << "werkbank gestures train: " << domain.error().message << "\n";
+    return 1;
+  }
+  auto spec = load_spec(spec_file, *domain);
   if (!spec) {
     std::cerr << "werkbank gestures train: " << spec.error().message << "\n";
     return 1;
   }
   Result<GestureModelSet> models = Result<GestureModelSet>::failure("no examples");
   if (generated) {
-    models = train_construction_models(*spec, {});
+    models = train_construction_models(*spec, *domain, {});
   } else {
     auto ex = read_examples(examples);
     if (!ex) {
@@ -96,174 +104,107 @@ int run_train(const std::string& examples, const std::string& spec_file, const s
   return 0;
 }
 
-struct EvalOptions {
-  std::string models, train, test, spec;
-  std::string train_subjects, test_subjects, train_split, test_split;
-  int samples = 0;
-};
-
-std::vector<TrajectoryExample> filter(std::vector<TrajectoryExample> all,
-                                      const std::string& subjects, const std::string& split) {
-  const auto s = split_list(subjects);
-  const std::set<std::string> wanted(s.begin(), s.end());
-  std::vector<TrajectoryExample> out;
-  for (auto& e : all) {
-    if (!wanted.empty() && !wanted.count(e.subject)) continue;
-    if (!split.empty() && (!e.extra.count("split") || e.extra.at("split") != split)) continue;
-    out.push_back(std::move(e));
-  }
-  return out;
-}
-
-int run_eval(const EvalOptions& o) {
-  auto test_all = read_examples(o.test);
-  if (!test_all) {
-    std::cerr << "werkbank gestures eval: " << test_all.error().message << "\n";
+int run_eval(const IsolatedGestureOptions& o) {
+  auto report = evaluate_isolated_gestures(o);
+  if (!report) {
+    std::cerr << "werkbank gestures eval: " << report.error().message << "\n";
     return 1;
   }
-  const auto test = filter(*test_all, o.test_subjects, o.test_split);
-  std::vector<TrajectoryExample> train;
-  Result<GestureModelSet> models = Result<GestureModelSet>::failure("give --models or --train");
-  if (!o.models.empty()) {
-    models = GestureModelSet::load_file(o.models);
-  } else if (!o.train.empty()) {
-    auto train_all = read_examples(o.train);
-    if (!train_all) {
-      std::cerr << "werkbank gestures eval: " << train_all.error().message << "\n";
-      return 1;
-    }
-    train = filter(*train_all, o.train_subjects, o.train_split);
-    auto spec = GestureModelSet::load_file(o.spec.empty() ? data_file("gestures/one_hand.json")
-                                                          : std::filesystem::path(o.spec));
-    if (!spec) {
-      std::cerr << "werkbank gestures eval: " << spec.error().message << "\n";
-      return 1;
-    }
-    models = train_from_examples(*spec, train);
-  }
-  if (!models) {
-    std::cerr << "werkbank gestures eval: " << models.error().message << "\n";
-    return 1;
-  }
-  if (o.samples > 0) models.value().parameters.samples = o.samples;
-  std::cout << "train " << train.size() << " examples, test " << test.size() << " examples, "
-            << models->parents.size() << " models, N = " << models->parameters.samples << "\n";
-  std::optional<ClassificationResult> dollar;
-  if (!train.empty()) {
-    dollar = evaluate_dollar(train, test);
-    std::cout << "\n$1 recogniser (Wobbrock et al. 2007, baseline):\n" << dollar->format();
-  }
-  const auto ours = evaluate_condensation(*models, test);
-  std::cout << "\nCondensation recogniser:\n" << ours.format();
-  if (dollar)
-    std::cout << "\nside by side: condensation " << std::fixed << std::setprecision(3)
-              << ours.accuracy() << "  $1 " << dollar->accuracy()
-              << "\naccuracy: " << ours.accuracy() << "\n";
+  std::cout << format_isolated_report(*report);
   return 0;
 }
 
-// Reads a `hands` observation stream (DESIGN.md) and recognises activities continuously.
-int run_recognize(const std::string& models_file, const std::string& input) {
-  auto models = GestureModelSet::load_file(models_file);
+struct RecogniseArgs {
+  std::string models, domain = "construction", input, out;
+};
+
+// Reads a `hands` stream (DESIGN.md) and writes it on with the recognised activities: every
+// valid line passes through (so a later stage still sees the hands), each parent recognition
+// follows as an `activities` line with the domain's hand, action and Connect type.
+int run_recognise(const RecogniseArgs& a) {
+  const char* who = "werkbank gestures recognise: ";
+  auto domain = load_domain(a.domain);
+  if (!domain) {
+    std::cerr << who << domain.error().message << "\n";
+    return 1;
+  }
+  auto models = GestureModelSet::load_file(a.models.empty() ? domain->models_file
+                                                            : std::filesystem::path(a.models));
   if (!models) {
-    std::cerr << "werkbank gestures recognize: " << models.error().message << "\n";
+    std::cerr << who << models.error().message << "\n";
     return 1;
   }
-  if (models->feature_count() != 5) {
-    std::cerr << "werkbank gestures recognize: " << models_file
-              << " is not a two-hand model (Eq. 5.2 needs 5 features)\n";
+  if (models->feature_count() != 5 || !models->trained()) {
+    std::cerr << who << (a.models.empty() ? domain->models_file.string() : a.models)
+              << " is not a trained two-hand model (Eq. 5.2 needs 5 features; train it with "
+                 "`werkbank gestures train --generated --out FILE`)\n";
     return 1;
   }
-  std::ifstream in(input);
-  if (!in) {
-    std::cerr << "werkbank gestures recognize: cannot read " << input << "\n";
+  if (auto s = domain->check(*models); !s) {
+    std::cerr << who << s.error().message << "\n";
     return 1;
   }
-  ActivityRecogniser rec(*models);
+  auto in = core::Input::open(a.input);
+  auto out = core::Output::open(a.out);
+  if (!in || !out) {
+    std::cerr << who << (!in ? in.error().message : out.error().message) << "\n";
+    return 1;
+  }
+  std::ostream& o = out.value().stream();
+  ActivityRecogniser recogniser(*models, *domain);
+  core::JsonLinesReader reader(in.value().stream(), in.value().name());
   std::string line;
-  int n = 0;
   std::optional<std::array<double, 2>> left, right;
-  while (std::getline(in, line)) {
-    ++n;
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(line);
-    } catch (const std::exception&) {
-      std::cerr << input << ":" << n << ": not JSON, skipped\n";
+  while (reader.next(line)) {
+    auto parsed = reasoning::parse_observation_line(line);
+    if (!parsed) {
+      reader.report(parsed.error().message);
+      std::cerr << reader.problems().list().back().message() << "\n";
       continue;
     }
-    if (!j.is_object() || !j.contains("t") || !j["t"].is_number()) {
-      std::cerr << input << ":" << n << ": no \"t\", skipped\n";
-      continue;
-    }
-    if (j.value("stream", "") != "hands" || !j.contains("hands") || !j["hands"].is_array())
-      continue;
-    for (const auto& h : j["hands"]) {
-      if (!h.is_object() || !h.contains("x") || !h.contains("y") || !h["x"].is_number() ||
-          !h["y"].is_number())
-        continue;
-      const std::array<double, 2> p{h["x"].get<double>(), h["y"].get<double>()};
-      if (h.value("hand", "") == "left") left = p;
-      if (h.value("hand", "") == "right") right = p;
+    o << line << "\n";
+    if (parsed->stream != reasoning::StreamKind::hands) continue;
+    for (const auto& h : parsed->hands) {
+      const std::array<double, 2> p{h.position.x, h.position.y};
+      (h.hand == reasoning::Hand::left ? left : right) = p;
     }
     if (!left || !right) continue;
-    for (const auto& e : rec.step(*left, *right, j["t"].get<double>())) {
-      const auto& r = e.recognition;
-      nlohmann::json o{{"t", r.t},
-                       {"event", "activity"},
-                       {"model", r.name},
-                       {"level", r.is_parent ? "parent" : "child"},
-                       {"end_probability", r.end_probability},
-                       {"alpha", r.alpha},
-                       {"rho", r.rho},
-                       {"phi", r.phi}};
-      if (e.connect_start_frame >= 0) {
-        o["connect"] = e.connect_type.empty() ? "rejected" : e.connect_type;
-        o["connect_distance"] = e.connect_distance;
-      }
-      std::cout << o.dump() << "\n";
-    }
+    for (const auto& e : recogniser.step(*left, *right, parsed->t))
+      if (e.recognition.is_parent)
+        o << reasoning::to_json_line(e.recognition.t, e.activity) << "\n";
   }
+  o.flush();
   return 0;
 }
 
-struct ActivityEvalOptions {
-  int persons = 6, sequences = 6, train_persons = 5, train_sequences = 12, samples = 0;
-  std::string spec;
+struct ActivityEvalArgs {
+  ActivityTableOptions table;
+  std::string spec, domain = "construction";
 };
 
-int run_eval_activities(const ActivityEvalOptions& o) {
-  auto spec = load_spec(o.spec);
+int run_eval_activities(const ActivityEvalArgs& a) {
+  auto domain = load_domain(a.domain);
+  if (!domain) {
+    std::cerr << "werkbank eval activities: " << domain.error().message << "\n";
+    return 1;
+  }
+  auto spec = load_spec(a.spec, *domain);
   if (!spec) {
     std::cerr << "werkbank eval activities: " << spec.error().message << "\n";
     return 1;
   }
-  ActivityTrainingOptions train;
-  train.persons = o.train_persons;
-  train.sequences_per_person = o.train_sequences;
-  auto models = train_construction_models(*spec, train);
-  if (!models) {
-    std::cerr << "werkbank eval activities: " << models.error().message << "\n";
+  auto table = activity_table(*spec, *domain, a.table);
+  if (!table) {
+    std::cerr << "werkbank eval activities: " << table.error().message << "\n";
     return 1;
   }
-  if (o.samples > 0) models.value().parameters.samples = o.samples;
-  ActivityEvaluationOptions eval;
-  eval.persons = o.persons;
-  eval.sequences_per_person = o.sequences;
-  std::cout << "trained on " << train.persons << " generated persons x "
-            << train.sequences_per_person << " sequences; N = " << models->parameters.samples
-            << ", w = " << models->parameters.window
-            << ", D_rec = " << models->recognition_threshold() << "\n";
-  const auto report = evaluate_activities(*models, eval);
-  std::cout << format_report(report);
-  std::cout << "parent models recognised: " << std::fixed << std::setprecision(3)
-            << report.parent_rate() << "\n";
+  std::cout << format_activity_table(*table);
   return 0;
 }
 
 void setup(CLI::App& root, Invocation& invocation) {
   auto* g =
-      root.add_subcommand("gestures", "Trajectory recognition: import, train, eval, recognize");
+      root.add_subcommand("gestures", "Trajectory recognition: import, train, eval, recognise");
   g->require_subcommand(1);
 
   auto* imp = g->add_subcommand("import", "Convert a shared trajectory set to werkbank's file");
@@ -280,74 +221,81 @@ void setup(CLI::App& root, Invocation& invocation) {
   auto spec = std::make_shared<std::string>();
   auto models_out = std::make_shared<std::string>();
   auto generated = std::make_shared<bool>(false);
+  auto train_domain = std::make_shared<std::string>("construction");
   tr->add_option("EXAMPLES", *examples, "Trajectory file (JSON Lines)");
-  tr->add_option("--spec", *spec, "Model spec (default data/gestures/construction.json)");
+  tr->add_option("--spec", *spec, "Model spec (default: the domain's models file)");
+  tr->add_option("--domain", *train_domain,
+                 "Domain name (data/domains/NAME) or folder/file (default construction)");
   tr->add_option("--out", *models_out, "Model file to write")->required();
   tr->add_flag("--generated", *generated,
                "Train the construction models on generated persons instead of EXAMPLES");
-  on_run(tr, invocation, [examples, spec, models_out, generated] {
+  on_run(tr, invocation, [examples, spec, models_out, generated, train_domain] {
     if (examples->empty() && !*generated) {
       std::cerr << "werkbank gestures train: give EXAMPLES or --generated\n";
       return 2;
     }
-    return run_train(*examples, *spec, *models_out, *generated);
+    return run_train(*examples, *spec, *models_out, *generated, *train_domain);
   });
 
   auto* ev = g->add_subcommand("eval", "Accuracy on test examples, next to the $1 recogniser");
-  auto eo = std::make_shared<EvalOptions>();
+  auto eo = std::make_shared<IsolatedGestureOptions>();
+  auto subjects = std::make_shared<std::array<std::string, 2>>();
   ev->add_option("--models", eo->models, "Trained model file");
   ev->add_option("--train", eo->train, "Train on these examples (with --spec)");
   ev->add_option("--test", eo->test, "Test examples")->required();
   ev->add_option("--spec", eo->spec, "Spec for --train (default data/gestures/one_hand.json)");
-  ev->add_option("--train-subjects", eo->train_subjects, "Only these subjects (a,b,…) of --train");
-  ev->add_option("--test-subjects", eo->test_subjects, "Only these subjects of --test");
+  ev->add_option("--train-subjects", (*subjects)[0], "Only these subjects (a,b,…) of --train");
+  ev->add_option("--test-subjects", (*subjects)[1], "Only these subjects of --test");
   ev->add_option("--train-split", eo->train_split, "Only examples with this \"split\" value");
   ev->add_option("--test-split", eo->test_split, "Only examples with this \"split\" value");
   ev->add_option("--samples", eo->samples, "Override N");
-  on_run(ev, invocation, [eo] { return run_eval(*eo); });
+  on_run(ev, invocation, [eo, subjects] {
+    eo->train_subjects = split_list((*subjects)[0]);
+    eo->test_subjects = split_list((*subjects)[1]);
+    return run_eval(*eo);
+  });
 
-  auto* rc = g->add_subcommand("recognize", "Continuous recognition of a hands stream");
-  auto rmodels = std::make_shared<std::string>();
-  auto input = std::make_shared<std::string>();
-  rc->add_option("--models", *rmodels, "Trained two-hand model file")->required();
-  rc->add_option("OBS", *input, "Observation stream (JSON Lines with stream \"hands\")")
-      ->required();
-  on_run(rc, invocation, [rmodels, input] { return run_recognize(*rmodels, *input); });
+  auto* rc = g->add_subcommand("recognise", "Continuous recognition of a hands stream");
+  rc->alias("recognize");
+  auto ra = std::make_shared<RecogniseArgs>();
+  rc->add_option("--models", ra->models,
+                 "Trained two-hand model file (default: the domain's models file)");
+  rc->add_option("--domain", ra->domain,
+                 "Domain name (data/domains/NAME) or folder/file (default construction)");
+  rc->add_option("--out", ra->out, "Write the stream here (default: standard output)");
+  rc->add_option("OBS", ra->input, "Hands stream (JSON Lines; - for standard input)")->required();
+  on_run(rc, invocation, [ra] { return run_recognise(*ra); });
 
   auto* act = eval_group(root)->add_subcommand(
       "activities", "Table 5.1 on generated persons: child/parent models and Put/Screw");
-  auto ao = std::make_shared<ActivityEvalOptions>();
-  act->add_option("--persons", ao->persons, "Test persons (never used in training)");
-  act->add_option("--sequences", ao->sequences, "Sequences per test person");
-  act->add_option("--train-persons", ao->train_persons, "Training persons");
-  act->add_option("--train-sequences", ao->train_sequences, "Sequences per training person");
-  act->add_option("--samples", ao->samples, "Override N");
-  act->add_option("--spec", ao->spec, "Model spec (default data/gestures/construction.json)");
+  auto ao = std::make_shared<ActivityEvalArgs>();
+  act->add_option("--persons", ao->table.evaluation.persons,
+                  "Test persons (never used in training)");
+  act->add_option("--sequences", ao->table.evaluation.sequences_per_person,
+                  "Sequences per test person");
+  act->add_option("--train-persons", ao->table.train.persons, "Training persons");
+  act->add_option("--train-sequences", ao->table.train.sequences_per_person,
+                  "Sequences per training person");
+  act->add_option("--samples", ao->table.samples, "Override N");
+  act->add_option("--spec", ao->spec, "Model spec (default: the domain's models file)");
+  act->add_option("--domain", ao->domain,
+                  "Domain name (data/domains/NAME) or folder/file (default construction)");
   on_run(act, invocation, [ao] { return run_eval_activities(*ao); });
-}
-
-TrackerRegion to_tracker(const sim::SimRegion& s) {
-  TrackerRegion t;
-  t.cx = s.cx;
-  t.cy = s.cy;
-  t.area = static_cast<double>(s.pixels.size());
-  t.x = s.x;
-  t.y = s.y;
-  t.width = s.width;
-  t.height = s.height;
-  t.is_face = s.is_face && s.sources == 4;
-  t.pixels = s.pixels;
-  return t;
 }
 
 int demo_gestures(DemoContext& context) {
   auto& out = context.out;
-  auto spec = load_spec("");
+  auto domain = load_domain("construction");
+  if (!domain) {
+    out << domain.error().message << "\n";
+    return 1;
+  }
+  auto spec = load_spec("", *domain);
   if (!spec) {
     out << spec.error().message << "\n";
     return 1;
   }
-  auto models = train_construction_models(*spec, {});
+  auto models = train_construction_models(*spec, *domain, {});
   if (!models) {
     out << models.error().message << "\n";
     return 1;
@@ -359,13 +307,11 @@ int demo_gestures(DemoContext& context) {
   const auto seq = sim::generate_construction_sequence(person, 9, "Screw R");
   const auto regions = sim::render_regions(seq, {}, 9);
   HandTracker tracker;
-  ActivityRecogniser rec(*models);
+  ActivityRecogniser rec(*models, *domain);
   std::vector<ActivityEvent> events;
   out << "   t/s   left hand (x, y)   right hand (x, y)\n";
   for (int f = 0; f < seq.frames(); ++f) {
-    std::vector<TrackerRegion> rs;
-    for (const auto& r : regions[f]) rs.push_back(to_tracker(r));
-    const auto h = tracker.step(rs);
+    const auto h = tracker.step(eval::tracker_regions(regions[f]));
     if (!h.left.valid || !h.right.valid) continue;
     if (f % 25 == 0)
       out << std::fixed << std::setprecision(1) << std::setw(6) << f / 25.0 << "   ("

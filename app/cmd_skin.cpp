@@ -1,4 +1,5 @@
 // `werkbank skin run|eval|pixels|fit|locus`: adaptive skin colour segmentation (thesis Ch. 4).
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -6,15 +7,15 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/skin_evaluation.hpp"
+#include "werkbank/eval/skin_evaluation.hpp"
+#include "werkbank/perception/frame_source.hpp"
+#include "werkbank/perception/regions_io.hpp"
 #include "werkbank/perception/skin_segmenter.hpp"
 
 namespace werkbank::app {
@@ -22,85 +23,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace werkbank::perception;
+using eval::kPixelSplitSeed;
+using eval::LabelledPixel;
+using eval::PixelRates;
 
-constexpr std::uint64_t kSplitSeed = 7;  // the fixed train/test split of the pixel commands
-constexpr double kTrainShare = 0.5;
-
-bool is_image_file(const fs::path& p) {
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-  return e == ".jpg" || e == ".jpeg" || e == ".png" || e == ".bmp" || e == ".ppm" || e == ".tif" ||
-         e == ".tiff";
-}
-
-// Frames from an image, an image folder (sorted by name), a video file or a camera index.
-class FrameSource {
- public:
-  static Result<FrameSource> open(const std::string& input) {
-    FrameSource s;
-    const bool digits =
-        !input.empty() &&
-        std::all_of(input.begin(), input.end(), [](unsigned char c) { return std::isdigit(c); });
-    if (digits && !fs::exists(input)) {
-      s.capture_ = std::make_unique<cv::VideoCapture>(std::stoi(input));
-      if (!s.capture_->isOpened()) return Error{"cannot open camera " + input};
-      s.camera_ = true;
-      return s;
-    }
-    if (fs::is_directory(input)) {
-      for (const auto& e : fs::directory_iterator(input))
-        if (e.is_regular_file() && is_image_file(e.path())) s.files_.push_back(e.path());
-      std::sort(s.files_.begin(), s.files_.end());
-      if (s.files_.empty()) return Error{input + ": no image files (.jpg, .png, ...) in folder"};
-      return s;
-    }
-    if (!fs::exists(input)) return Error{input + ": no such file, folder or camera index"};
-    if (is_image_file(input)) {
-      s.files_.push_back(input);
-      return s;
-    }
-    s.capture_ = std::make_unique<cv::VideoCapture>(input);
-    if (!s.capture_->isOpened())
-      return Error{input + ": not an image and not a video OpenCV reads"};
-    s.fps_ = s.capture_->get(cv::CAP_PROP_FPS);
-    if (!(s.fps_ > 0)) s.fps_ = 25.0;
-    s.total_ = static_cast<int>(s.capture_->get(cv::CAP_PROP_FRAME_COUNT));
-    return s;
-  }
-  // The next frame, its time and name; false at the end.
-  bool next(cv::Mat& frame, double& t, std::string& name) {
-    if (capture_) {
-      if (!capture_->read(frame) || frame.empty()) return false;
-      t = camera_ ? index_ / 25.0 : index_ / fps_;
-      name = "frame" + std::to_string(index_);
-      ++index_;
-      return true;
-    }
-    while (index_ < static_cast<int>(files_.size())) {
-      const fs::path p = files_[index_];
-      frame = cv::imread(p.string(), cv::IMREAD_COLOR);
-      t = index_ / 25.0;
-      name = p.stem().string();
-      ++index_;
-      if (!frame.empty()) return true;
-      std::cerr << "werkbank skin: cannot read image " << p << ", skipped\n";
-    }
-    return false;
-  }
-  int total() const { return capture_ ? (camera_ ? -1 : total_) : static_cast<int>(files_.size()); }
-  double fps() const { return capture_ && !camera_ ? fps_ : 25.0; }
-
- private:
-  std::vector<fs::path> files_;
-  std::unique_ptr<cv::VideoCapture> capture_;
-  bool camera_ = false;
-  double fps_ = 25.0;
-  int total_ = -1;
-  int index_ = 0;
-};
-
+// A progress bar on stderr, only when stderr is a terminal (not in pipes and logs).
 void progress(int done, int total) {
-  if (total <= 0) return;
+  if (total <= 0 || !isatty(STDERR_FILENO)) return;
   const int width = 30;
   const int filled = std::min(width, done * width / std::max(1, total));
   std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done
@@ -114,21 +43,6 @@ Result<SkinOptions> load_options(const std::string& file) {
 
 Result<SkinModel> load_model(const std::string& file) {
   return SkinModel::load_file(file.empty() ? data_file("skin/global-model.json") : fs::path(file));
-}
-
-nlohmann::json region_json(const SkinRegion& r) {
-  nlohmann::json poly = nlohmann::json::array();
-  for (const auto& p : r.polygon) poly.push_back({p.x, p.y});
-  auto round3 = [](double v) { return std::round(v * 1000.0) / 1000.0; };
-  return {{"x", round3(r.x)},
-          {"y", round3(r.y)},
-          {"area", r.area},
-          {"box", {r.box.x, r.box.y, r.box.width, r.box.height}},
-          {"compactness", round3(r.compactness)},
-          {"eccentricity", round3(r.eccentricity)},
-          {"moving", r.moving},
-          {"face", r.face},
-          {"polygon", poly}};
 }
 
 cv::Mat overlay(const cv::Mat& bgr, const SkinFrame& f) {
@@ -153,7 +67,28 @@ struct RunArgs {
   std::string input, init = "face", model, out, options;
   int max_frames = 0;
   double wave_seconds = 3.0;
+  bool jsonl = false;  // the regions stream (DESIGN.md) instead of one readable line per frame
 };
+
+// One frame's regions: the regions stream's line, or a readable summary.
+void write_frame(const RegionsFrame& f, bool jsonl) {
+  if (jsonl) {
+    std::cout << to_json_line(f) << "\n";
+    return;
+  }
+  std::cout << f.frame << " t=" << std::fixed << std::setprecision(2) << f.t << ": ";
+  if (!f.note.empty()) {
+    std::cout << f.note << "\n";
+    return;
+  }
+  std::cout << f.regions.size() << " regions";
+  for (const auto& r : f.regions)
+    std::cout << " (" << std::setprecision(1) << r.cx << ", " << r.cy << " area "
+              << static_cast<int>(r.area) << (r.is_face ? " face" : "") << ")";
+  if (f.training_pixels > 0) std::cout << ", model updated from " << f.training_pixels << " px";
+  std::cout << "\n";
+  std::cout.unsetf(std::ios::fixed);
+}
 
 Status initialise(SkinSegmenter& seg, const std::string& init, const std::string& model_file,
                   const cv::Mat& first, const FaceDetector* detector) {
@@ -238,12 +173,11 @@ int run_skin(const RunArgs& a) {
       } else if (auto s = initialise(*seg, a.init, a.model, frame, detector.get()); !s) {
         // A face may appear later in a video; a single image has no later frame.
         if (a.init == "face" && source->total() != 1) {
-          nlohmann::json note;
-          note["t"] = t;
-          note["frame"] = name;
-          note["regions"] = nlohmann::json::array();
-          note["note"] = s.error().message;
-          std::cout << note.dump() << "\n";
+          RegionsFrame note;
+          note.t = t;
+          note.frame = name;
+          note.note = s.error().message;
+          write_frame(note, a.jsonl);
           ++done;
           if (source->total() > 0) progress(done, total);
           continue;
@@ -253,13 +187,7 @@ int run_skin(const RunArgs& a) {
       }
     }
     const SkinFrame f = seg->process(frame, t);
-    nlohmann::json line;
-    line["t"] = t;
-    line["frame"] = name;
-    line["regions"] = nlohmann::json::array();
-    for (const auto& r : f.regions) line["regions"].push_back(region_json(r));
-    line["training_pixels"] = f.training_pixels;
-    std::cout << line.dump() << "\n";
+    write_frame(regions_frame(f, name), a.jsonl);
     if (!a.out.empty()) {
       cv::imwrite((fs::path(a.out) / (name + "-overlay.png")).string(), overlay(frame, f));
       cv::imwrite((fs::path(a.out) / (name + "-label.png")).string(), f.mask);
@@ -283,24 +211,6 @@ struct EvalArgs {
   int max_images = 0;
 };
 
-cv::Mat load_mask(const fs::path& masks, const std::string& stem, cv::Size size) {
-  for (const char* ext : {".png", ".jpg", ".jpeg", ".bmp"}) {
-    const fs::path p = masks / (stem + ext);
-    if (!fs::exists(p)) continue;
-    cv::Mat m = cv::imread(p.string(), cv::IMREAD_GRAYSCALE);
-    if (m.empty()) continue;
-    if (m.size() != size) cv::resize(m, m, size, 0, 0, cv::INTER_NEAREST);
-    return m;
-  }
-  return {};
-}
-
-// Segments one photo (adaptive: face-initialised; static: the global model).
-struct PhotoResult {
-  MaskScore score;
-  std::string note;
-};
-
 int run_eval(const EvalArgs& a) {
   auto options = load_options(a.options);
   if (!options) {
@@ -316,130 +226,33 @@ int run_eval(const EvalArgs& a) {
     std::cerr << "werkbank skin eval: " << global.error().message << "\n";
     return 1;
   }
-  std::unique_ptr<FaceDetector> detector;
-  if (a.init == "face") {
-    auto d = FaceDetector::create();
-    if (!d) {
-      std::cerr << "werkbank skin eval: " << d.error().message << "\n";
-      return 1;
-    }
-    detector = std::make_unique<FaceDetector>(std::move(d).value());
-  }
-  std::vector<fs::path> files;
-  if (!fs::is_directory(a.images)) {
-    std::cerr << "werkbank skin eval: " << a.images << " is not a folder\n";
+  eval::PhotoEvaluationOptions o;
+  o.images = a.images;
+  o.masks = a.masks;
+  o.init = a.init;
+  o.ramp = a.ramp;
+  o.max_images = a.max_images;
+  o.options = *options;
+  o.global = *global;
+  std::cout << eval::format_photo_header(a.init, a.ramp) << std::flush;
+  auto report = eval::evaluate_photos(o, [&](const eval::PhotoRow& row, int done, int total) {
+    std::cout << eval::format_photo_row(row, a.ramp) << std::flush;
+    progress(done, total);
+  });
+  if (!report) {
+    std::cerr << "werkbank skin eval: " << report.error().message << "\n";
     return 1;
   }
-  for (const auto& e : fs::directory_iterator(a.images))
-    if (e.is_regular_file() && is_image_file(e.path())) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  if (a.max_images > 0 && static_cast<int>(files.size()) > a.max_images) files.resize(a.max_images);
-  if (files.empty()) {
-    std::cerr << "werkbank skin eval: no images in " << a.images << "\n";
-    return 1;
-  }
-  double sum_p = 0, sum_r = 0, sum_f = 0, sum_first = 0, sum_last = 0, sum_min = 0;
-  int n = 0, fallbacks = 0;
-  std::cout << std::fixed << std::setprecision(3);
-  if (a.ramp > 0)
-    std::cout << "image  F1(frame 0)  F1(last frame)  min F1  (" << a.init << ", " << a.ramp
-              << "-frame lighting ramp)\n";
-  else
-    std::cout << "image  precision  recall  F1  (" << a.init << ")\n";
-  int done = 0;
-  for (const auto& file : files) {
-    ++done;
-    const cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
-    const cv::Mat truth =
-        image.empty() ? cv::Mat() : load_mask(a.masks, file.stem().string(), image.size());
-    if (image.empty() || truth.empty()) {
-      std::cerr << "\nwerkbank skin eval: " << file.filename().string()
-                << (image.empty() ? ": unreadable image" : ": no mask in " + a.masks)
-                << ", skipped\n";
-      continue;
-    }
-    SkinOptions o = *options;
-    if (a.init == "global") o.adapt = false;
-    auto created = SkinSegmenter::create(o);
-    if (!created) {
-      std::cerr << "werkbank skin eval: " << created.error().message << "\n";
-      return 1;
-    }
-    SkinSegmenter* seg = &created.value();
-    std::string note;
-    if (a.init == "face") {
-      if (auto s = seg->initialise_face(image, *detector); !s) {
-        seg->initialise_model(*global);  // no face: the global model, said so
-        note = "  (no face found: global model)";
-        ++fallbacks;
-      }
-    } else {
-      seg->initialise_model(*global);
-    }
-    if (a.ramp <= 0) {
-      const SkinFrame f = seg->process(image, 0.0);
-      const MaskScore s = score_mask(f.mask, truth);
-      std::cout << file.filename().string() << "  " << s.precision() << "  " << s.recall() << "  "
-                << s.f1() << note << "\n";
-      sum_p += s.precision();
-      sum_r += s.recall();
-      sum_f += s.f1();
-    } else {
-      double first = 0, last = 0, lowest = 1;
-      for (int k = 0; k < a.ramp; ++k) {
-        const double s = a.ramp > 1 ? static_cast<double>(k) / (a.ramp - 1) : 0.0;
-        const SkinFrame f = seg->process(lighting_ramp_frame(image, s), k / 25.0);
-        const double f1 = score_mask(f.mask, truth).f1();
-        if (k == 0) first = f1;
-        last = f1;
-        lowest = std::min(lowest, f1);
-      }
-      std::cout << file.filename().string() << "  " << first << "  " << last << "  " << lowest
-                << note << "\n";
-      sum_first += first;
-      sum_last += last;
-      sum_min += lowest;
-      sum_f += last;
-    }
-    ++n;
-    std::cout.flush();
-    progress(done, static_cast<int>(files.size()));
-  }
-  if (n == 0) {
-    std::cerr << "werkbank skin eval: no image had a mask\n";
-    return 1;
-  }
-  if (a.ramp > 0) {
-    std::cout << "images: " << n << ", without a face: " << fallbacks << "\n";
-    std::cout << "mean F1 frame 0: " << sum_first / n << "\n";
-    std::cout << "mean min F1: " << sum_min / n << "\n";
-    std::cout << "mean F1: " << sum_last / n << "  (last frame)\n";
-    return 0;
-  }
-  std::cout << "images: " << n << ", without a face: " << fallbacks << "\n";
-  std::cout << "mean precision: " << sum_p / n << "\n";
-  std::cout << "mean recall: " << sum_r / n << "\n";
-  std::cout << "mean F1: " << sum_f / n << "\n";
+  for (const auto& s : report->skipped) std::cerr << "werkbank skin eval: " << s << ", skipped\n";
+  std::cout << eval::format_photo_summary(*report);
   return 0;
 }
 
 // ------------------------------------------------------------------------------------
 // skin pixels, fit, locus
 
-Result<std::pair<std::vector<LabelledPixel>, std::vector<LabelledPixel>>> load_split(
-    const std::string& file) {
-  auto pixels = load_uci_pixels(file);
-  if (!pixels) return pixels.error();
-  if (pixels->empty()) return Error{file + ": no pixels"};
-  return split_pixels(*pixels, kTrainShare, kSplitSeed);
-}
-
-std::vector<Chromaticity> skin_chromaticities(const std::vector<LabelledPixel>& pixels) {
-  std::vector<Chromaticity> out;
-  for (const auto& p : pixels)
-    if (p.skin) out.push_back(p.chroma());
-  return out;
-}
+auto load_split(const std::string& file) { return eval::load_pixel_split(file); }
+using eval::skin_chromaticities;
 
 ModelTrainOptions train_options(const SkinOptions& o, const std::string& kind, int components) {
   ModelTrainOptions t = o.model;
@@ -454,96 +267,33 @@ struct PixelsArgs {
 };
 
 int run_pixels(const PixelsArgs& a) {
-  auto split = load_split(a.file);
-  if (!split) {
-    std::cerr << "werkbank skin pixels: " << split.error().message << "\n";
-    return 1;
-  }
   auto options = load_options(a.options);
   if (!options) {
     std::cerr << "werkbank skin pixels: " << options.error().message << "\n";
     return 1;
   }
-  const auto& [train, test] = *split;
   auto fitted =
       SkinLocus::load_file(a.locus.empty() ? data_file("skin/locus-uci.json") : fs::path(a.locus));
   if (!fitted) {
     std::cerr << "werkbank skin pixels: " << fitted.error().message << "\n";
     return 1;
   }
-  const auto skin = skin_chromaticities(train);
-  std::cout << "pixels: " << train.size() + test.size() << " (" << a.file << "), train half "
-            << train.size() << ", test half " << test.size() << " (seed " << kSplitSeed << ")\n";
-  std::cout << std::left << std::setw(38) << "model (test half)" << std::right << std::setw(9)
-            << "TPR" << std::setw(9) << "FPR" << std::setw(16) << "TPR@FPR<=1%"
-            << "\n";
-  std::cout << std::fixed << std::setprecision(4);
-  auto row = [&](const std::string& name, const std::function<bool(const LabelledPixel&)>& says,
-                 const std::function<double(const LabelledPixel&)>& score) {
-    const PixelRates r = rate_pixels(test, says);
-    std::cout << std::left << std::setw(38) << name << std::right << std::setw(9)
-              << r.true_positive_rate() << std::setw(9) << r.false_positive_rate();
-    if (score) {
-      // The operating point at <= 1 % false positives, threshold chosen on the train half.
-      std::vector<double> neg;
-      for (const auto& p : train)
-        if (!p.skin) neg.push_back(score(p));
-      const double th = threshold_at_false_positive_rate(neg, 0.01);
-      const PixelRates at =
-          rate_pixels(test, [&](const LabelledPixel& p) { return score(p) >= th; });
-      std::cout << std::setw(9) << at.true_positive_rate() << " @" << at.false_positive_rate();
-    } else {
-      std::cout << std::setw(16) << "-";
-    }
-    std::cout << "\n";
-    nlohmann::json j{
-        {"model", name}, {"tpr", r.true_positive_rate()}, {"fpr", r.false_positive_rate()}};
-    std::clog << j.dump() << "\n";
-  };
-  const SkinLocus thesis = SkinLocus::thesis();
-  row(
-      "locus of the thesis (Eq. 4.3-4.9)",
-      [&](const LabelledPixel& p) { return thesis.contains(p.chroma()); }, nullptr);
-  row(
-      "fitted locus (" +
-          fs::path(a.locus.empty() ? "locus-uci.json" : a.locus).filename().string() + ")",
-      [&](const LabelledPixel& p) { return fitted->contains(p.chroma()); }, nullptr);
-  for (const char* kind : {"unimodal", "mixture"}) {
-    auto m = train_skin_model(skin, train_options(*options, kind, 0));
-    if (!m) {
-      std::cerr << "werkbank skin pixels: " << m.error().message << "\n";
-      return 1;
-    }
-    const SkinModel model = *m;
-    const std::string name =
-        std::string(kind == std::string("unimodal") ? "Gaussian" : "mixture M=") +
-        (kind == std::string("unimodal") ? "" : std::to_string(model.components.size()));
-    auto score = [model](const LabelledPixel& p) {
-      const auto c = p.chroma();
-      return model.probability(c.r, c.g);
-    };
-    row(
-        name + ", S_class (Eq. 4.12)",
-        [&](const LabelledPixel& p) { return score(p) >= model.s_class; }, score);
-    row(
-        name + " and fitted locus",
-        [&](const LabelledPixel& p) {
-          return score(p) >= model.s_class && fitted->contains(p.chroma());
-        },
-        nullptr);
-  }
-  if (auto g = load_model(a.model); g) {
-    const SkinModel model = *g;
-    auto score = [model](const LabelledPixel& p) {
-      const auto c = p.chroma();
-      return model.probability(c.r, c.g);
-    };
-    row(
-        "global model file, S_class",
-        [&](const LabelledPixel& p) { return score(p) >= model.s_class; }, score);
-  } else {
+  eval::PixelTableOptions o;
+  o.file = a.file;
+  o.fitted = *fitted;
+  o.fitted_name = fs::path(a.locus.empty() ? "locus-uci.json" : a.locus).filename().string();
+  o.options = *options;
+  if (auto g = load_model(a.model); g)
+    o.global = *g;
+  else
     std::cerr << "werkbank skin pixels: " << g.error().message << " (row skipped)\n";
+  auto table = eval::evaluate_pixel_models(o);
+  if (!table) {
+    std::cerr << "werkbank skin pixels: " << table.error().message << "\n";
+    return 1;
   }
+  std::cout << eval::format_pixel_table(*table);
+  std::clog << eval::pixel_table_json_lines(*table);
   return 0;
 }
 
@@ -576,7 +326,8 @@ int run_fit(const FitArgs& a) {
         << " components, online k-means p. 89, Eq. 4.14/4.15, S_class at "
         << options->model.classification_fraction * 100
         << " % (Eq. 4.12)) fitted by 'werkbank skin fit " << fs::path(a.file).filename().string()
-        << "' on the " << skin.size() << " skin pixels of the training half (seed " << kSplitSeed
+        << "' on the " << skin.size() << " skin pixels of the training half (seed "
+        << kPixelSplitSeed
         << ") of the UCI Skin Segmentation data set (Bhatt & Dhall, UCI ML Repository, CC BY 4.0): "
            "numbers only, no pixels.";
   model.about = about.str();
@@ -617,7 +368,7 @@ int run_locus(const LocusArgs& a) {
           << fs::path(a.fit).filename().string() << " --fraction " << a.fraction
           << "' (thesis p. 78-80): two quadratics enclosing " << std::fixed << std::setprecision(4)
           << fit->enclosed << " of the " << skin.size()
-          << " skin pixels of the training half (seed " << kSplitSeed
+          << " skin pixels of the training half (seed " << kPixelSplitSeed
           << ") of the UCI Skin Segmentation data set (CC BY 4.0); white box of Eq. 4.8.";
     SkinLocus locus(fit->locus.upper(), fit->locus.lower(), fit->locus.white(), about.str());
     std::cout << "enclosed: " << fit->enclosed << " of " << skin.size() << " skin pixels (tail "
@@ -648,13 +399,13 @@ int run_locus(const LocusArgs& a) {
   for (double r : locus->crossings()) std::cout << " " << r;
   std::cout << "\n";
   if (!a.test.empty()) {
-    auto pixels = load_uci_pixels(a.test);
+    auto pixels = eval::load_uci_pixels(a.test);
     if (!pixels) {
       std::cerr << "werkbank skin locus: " << pixels.error().message << "\n";
       return 1;
     }
-    const PixelRates r =
-        rate_pixels(*pixels, [&](const LabelledPixel& p) { return locus->contains(p.chroma()); });
+    const PixelRates r = eval::rate_pixels(
+        *pixels, [&](const LabelledPixel& p) { return locus->contains(p.chroma()); });
     std::cout << "skin inside: " << r.true_positive_rate()
               << ", non-skin inside: " << r.false_positive_rate() << " (" << pixels->size()
               << " pixels)\n";
@@ -677,6 +428,8 @@ void setup(CLI::App& root, Invocation& invocation) {
   run->add_option("--options", ra->options, "Options file (default data/skin/options.json)");
   run->add_option("--max-frames", ra->max_frames, "Stop after N frames");
   run->add_option("--wave-seconds", ra->wave_seconds, "Length of the waving-hands initialisation");
+  run->add_flag("--jsonl", ra->jsonl,
+                "Write the regions stream (JSON Lines, DESIGN.md) for `werkbank track -`");
   on_run(run, invocation, [ra] { return run_skin(*ra); });
 
   auto* eval = skin->add_subcommand("eval", "Precision, recall, F1 against ground-truth masks");

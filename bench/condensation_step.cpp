@@ -21,7 +21,7 @@ namespace {
 const GestureModelSet& models() {
   static const GestureModelSet m = [] {
     auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/construction.json"));
-    auto t = train_construction_models(spec.value(), {});
+    auto t = train_construction_models(spec.value(), load_domain("construction").value(), {});
     return t.value();
   }();
   return m;

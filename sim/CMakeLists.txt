@@ -1,3 +1,4 @@
 # Scene simulator: rendered table/person camera sequences with ground truth.
-werkbank_module(sim PUBLIC werkbank::assembly opencv_core opencv_imgproc
-                    PRIVATE nlohmann_json::nlohmann_json)
+werkbank_module(sim PUBLIC werkbank::assembly werkbank::core opencv_core opencv_imgproc
+                    PRIVATE opencv_imgcodecs
+                            nlohmann_json::nlohmann_json)

@@ -43,7 +43,7 @@ std::vector<ConnectExample> connect_examples(const sim::ActivitySequence& s) {
   return out;
 }
 
-Result<GestureModelSet> train_construction_models(const GestureModelSet& spec,
+Result<GestureModelSet> train_construction_models(const GestureModelSet& spec, const Domain& domain,
                                                   const ActivityTrainingOptions& o) {
   std::vector<FeatureExample> examples;
   std::vector<ConnectExample> connects;
@@ -60,8 +60,8 @@ Result<GestureModelSet> train_construction_models(const GestureModelSet& spec,
   auto trained = train_models(spec, examples);
   if (!trained) return trained;
   GestureModelSet out = std::move(trained).value();
-  if (!out.connect_parent.empty())
-    out.connect = train_connect_classifier(connects, out.connect_reject_factor);
+  if (domain.put_screw && !domain.put_screw_parent().empty())
+    out.connect = train_connect_classifier(connects, domain.put_screw->reject_factor);
   return out;
 }
 
@@ -74,13 +74,13 @@ double ActivityReport::parent_rate() const {
   return t ? static_cast<double>(r) / t : 0.0;
 }
 
-ActivityReport evaluate_activities(const GestureModelSet& models,
+ActivityReport evaluate_activities(const GestureModelSet& models, const Domain& domain,
                                    const ActivityEvaluationOptions& o) {
   ActivityReport report;
   report.persons = o.persons;
   for (const auto& c : models.children) report.children.push_back({c.name, 0, 0});
   for (const auto& p : models.parents) report.parents.push_back({p.name, 0, 0});
-  ActivityRecogniser recogniser(models);
+  ActivityRecogniser recogniser(models, domain);
   for (int p = o.first_person; p < o.first_person + o.persons; ++p) {
     const auto person = sim::SimPerson::random(p, o.seed);
     for (int k = 0; k < o.sequences_per_person; ++k) {
@@ -174,6 +174,31 @@ std::string format_report(const ActivityReport& r) {
     for (const auto& c : r.connect_confusions) out << " [" << c << "]";
   }
   out << "\n";
+  return out.str();
+}
+
+Result<ActivityTable> activity_table(const GestureModelSet& spec, const Domain& domain,
+                                     const ActivityTableOptions& o) {
+  auto models = train_construction_models(spec, domain, o.train);
+  if (!models) return models.error();
+  if (o.samples > 0) models.value().parameters.samples = o.samples;
+  ActivityTable t;
+  t.train = o.train;
+  t.samples = models->parameters.samples;
+  t.window = models->parameters.window;
+  t.threshold = models->recognition_threshold();
+  t.report = evaluate_activities(*models, domain, o.evaluation);
+  return t;
+}
+
+std::string format_activity_table(const ActivityTable& t) {
+  std::ostringstream out;
+  out << "trained on " << t.train.persons << " generated persons x " << t.train.sequences_per_person
+      << " sequences; N = " << t.samples << ", w = " << t.window << ", D_rec = " << t.threshold
+      << "\n";
+  out << format_report(t.report);
+  out << "parent models recognised: " << std::fixed << std::setprecision(3)
+      << t.report.parent_rate() << "\n";
   return out.str();
 }
 

@@ -113,11 +113,7 @@ Status GestureModelSet::validate() const {
           return Status::failure(name + ": parent '" + p.name + "': a_ij must be in [0, 1]");
     }
   }
-  if (!connect_parent.empty() && parent_index(connect_parent) < 0)
-    return Status::failure(name + ": connect_parent '" + connect_parent + "' is not a parent");
   if (!(frame_rate > 0)) return Status::failure(name + ": frame_rate must be > 0");
-  if (!(connect_reject_factor > 0))
-    return Status::failure(name + ": connect_reject_factor must be > 0");
   return ok_status();
 }
 
@@ -129,8 +125,6 @@ Result<GestureModelSet> GestureModelSet::parse(const std::string& text, const st
     set.features = j.at("features").get<std::vector<std::string>>();
     read_if(j, "frame_rate", set.frame_rate);
     read_if(j, "resample", set.resample);
-    read_if(j, "connect_parent", set.connect_parent);
-    read_if(j, "connect_reject_factor", set.connect_reject_factor);
     if (j.contains("parameters")) {
       const json& p = j.at("parameters");
       auto& r = set.parameters;
@@ -265,8 +259,6 @@ std::string GestureModelSet::to_json() const {
     ps.push_back({{"name", p.name}, {"children", names}, {"transitions", p.transitions}});
   }
   j["parents"] = ps;
-  if (!connect_parent.empty()) j["connect_parent"] = connect_parent;
-  j["connect_reject_factor"] = connect_reject_factor;
   if (!connect.empty()) {
     json refs = json::array();
     for (const auto& ref : connect.references)

@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "werkbank/perception/dollar_recognizer.hpp"
+#include "werkbank/perception/dollar_recogniser.hpp"
 
 namespace werkbank::perception {
 namespace fs = std::filesystem;
@@ -172,7 +172,7 @@ std::vector<std::vector<double>> one_hand_features(const std::vector<std::array<
                                                    int resample) {
   std::vector<std::array<double, 2>> q = p;
   if (resample > 1 && p.size() >= 2) {
-    q = DollarRecognizer::resample(p, resample);
+    q = DollarRecogniser::resample(p, resample);
     double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
     for (const auto& a : q) {
       minx = std::min(minx, a[0]);

@@ -7,19 +7,30 @@
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
-#include "werkbank/perception/gesture_evaluation.hpp"
+#include "werkbank/eval/gesture_evaluation.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 
 using namespace werkbank::perception;
 using namespace werkbank::eval;
 
-TEST(ActivityRecognition, GeneratedSequenceIsRecognised) {
+namespace {
+const Domain& construction() {
+  static const Domain d = load_domain("construction").value();
+  return d;
+}
+// Models trained on 3 generated persons x 4 sequences (quicker than the README's 5 x 12).
+Result<GestureModelSet> small_models() {
   auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/construction.json"));
-  ASSERT_TRUE(spec) << spec.error().message;
+  if (!spec) return spec.error();
   ActivityTrainingOptions train;
   train.persons = 3;
   train.sequences_per_person = 4;
-  auto models = train_construction_models(*spec, train);
+  return train_construction_models(*spec, construction(), train);
+}
+}  // namespace
+
+TEST(ActivityRecognition, GeneratedSequenceIsRecognised) {
+  auto models = small_models();
   ASSERT_TRUE(models) << models.error().message;
   EXPECT_EQ(models->children[0].examples, 3 * 4 * 2);  // two Pick/Place L per sequence
   EXPECT_EQ(models->connect.references.size(), 4u);
@@ -27,7 +38,7 @@ TEST(ActivityRecognition, GeneratedSequenceIsRecognised) {
   ActivityEvaluationOptions eval;
   eval.persons = 1;
   eval.sequences_per_person = 1;
-  const auto report = evaluate_activities(*models, eval);
+  const auto report = evaluate_activities(*models, construction(), eval);
   EXPECT_EQ(report.sequences, 1);
   int total = 0;
   for (const auto& p : report.parents) total += p.total;
@@ -35,12 +46,50 @@ TEST(ActivityRecognition, GeneratedSequenceIsRecognised) {
   EXPECT_GE(report.parent_rate(), 4.0 / 6) << format_report(report);
 }
 
+// The domain gives every parent recognition its hand and action, and its Put/Screw type; a
+// domain without the post-processor leaves Connects unrefined (the engine knows no baufix).
+TEST(ActivityRecognition, TheDomainSaysWhatARecognitionMeans) {
+  auto models = small_models();
+  ASSERT_TRUE(models) << models.error().message;
+  const auto seq = werkbank::sim::generate_construction_sequence(
+      werkbank::sim::SimPerson::random(150, 4), 4, "Screw R");
+  auto run = [&](const Domain& domain) {
+    ActivityRecogniser recogniser(*models, domain);
+    std::vector<werkbank::reasoning::ActivityObservation> out;
+    for (int f = 0; f < seq.frames(); ++f)
+      for (const auto& e : recogniser.step(seq.left[f], seq.right[f], f / 25.0))
+        if (e.recognition.is_parent) out.push_back(e.activity);
+    return out;
+  };
+  const auto with = run(construction());
+  ASSERT_EQ(with.size(), 6u);
+  EXPECT_EQ(with[0].model, "Pick/Place R");
+  EXPECT_EQ(with[0].hand, werkbank::reasoning::Hand::right);
+  EXPECT_EQ(with[0].action, "pick_or_place");
+  EXPECT_EQ(with[1].hand, werkbank::reasoning::Hand::left);
+  EXPECT_EQ(with[2].model, "Connect");
+  EXPECT_FALSE(with[2].hand.has_value());
+  EXPECT_EQ(with[2].action, "connect");
+  EXPECT_EQ(with[2].connect, "Put");
+  EXPECT_EQ(with[4].connect, "Screw R");
+  EXPECT_GT(with[0].p_end, models->recognition_threshold());
+  auto bare = Domain::parse(R"({"name":"bare","models":"construction.json","activities":[]})",
+                            "bare.json", werkbank::data_file("gestures"));
+  ASSERT_TRUE(bare) << bare.error().message;
+  const auto without = run(*bare);
+  ASSERT_EQ(without.size(), 6u);
+  EXPECT_EQ(without[2].model, "Connect");
+  EXPECT_EQ(without[2].connect, "");
+  EXPECT_EQ(without[2].action, "");
+  EXPECT_FALSE(without[0].hand.has_value());
+}
+
 TEST(ActivityEvaluation, ThirtySixSequencesOfSixUnseenPersons) {
   auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/construction.json"));
   ASSERT_TRUE(spec) << spec.error().message;
-  auto models = train_construction_models(*spec, {});
+  auto models = train_construction_models(*spec, construction(), {});
   ASSERT_TRUE(models) << models.error().message;
-  const auto report = evaluate_activities(*models, {});
+  const auto report = evaluate_activities(*models, construction(), {});
   std::cout << format_report(report);
   EXPECT_EQ(report.sequences, 36);
   EXPECT_GE(report.parent_rate(), 0.95);

@@ -5,8 +5,7 @@
 #include <numbers>
 #include <random>
 
-#include "werkbank/perception/skin_colour.hpp"
-#include "werkbank/perception/skin_evaluation.hpp"
+#include "werkbank/perception/skin_locus.hpp"
 #include "werkbank/perception/skin_model.hpp"
 
 namespace werkbank::perception {
@@ -259,70 +258,6 @@ TEST(SkinModel, ModelFileRoundTripAndErrors) {
             std::string::npos)
       << bad.error().message;
   EXPECT_FALSE(SkinModel::from_json_text(R"({"kind":"histogram"})", "m"));
-}
-
-TEST(SkinPixels, UciParserAndErrors) {
-  auto p = parse_uci_pixels("74\t85\t123\t1\r\n10 20 30 2\n\n", "uci");
-  ASSERT_TRUE(p) << p.error().message;
-  ASSERT_EQ(p->size(), 2u);
-  EXPECT_EQ((*p)[0].b, 74);
-  EXPECT_EQ((*p)[0].r, 123);
-  EXPECT_TRUE((*p)[0].skin);
-  EXPECT_FALSE((*p)[1].skin);
-  auto bad = parse_uci_pixels("1 2 3 1\n1 2 300 1\n", "uci");
-  ASSERT_FALSE(bad);
-  EXPECT_EQ(bad.error().message, "uci:2: colour values must be in [0,255]");
-  auto label = parse_uci_pixels("1 2 3 3\n", "uci");
-  ASSERT_FALSE(label);
-  EXPECT_EQ(label.error().message, "uci:1: label must be 1 (skin) or 2 (non-skin), got 3");
-  EXPECT_FALSE(parse_uci_pixels("1 2 3\n", "uci"));
-  EXPECT_FALSE(parse_uci_pixels("1 2 3 1 5\n", "uci"));
-  std::mt19937 rng(3);
-  for (int i = 0; i < 3000; ++i) {
-    std::string s;
-    const int n = static_cast<int>(rng() % 40);
-    for (int k = 0; k < n; ++k) s += "0123456789 \t\r\n-+x"[rng() % 18];
-    (void)parse_uci_pixels(s, "fuzz").ok();
-  }
-}
-
-TEST(SkinPixels, RatesSplitAndOperatingPoint) {
-  std::vector<LabelledPixel> px;
-  for (int i = 0; i < 100; ++i) px.push_back({0, 0, static_cast<std::uint8_t>(i), i % 4 == 0});
-  auto [a, b] = split_pixels(px, 0.5, 7);
-  EXPECT_EQ(a.size(), 50u);
-  EXPECT_EQ(b.size(), 50u);
-  auto [c, d] = split_pixels(px, 0.5, 7);
-  EXPECT_EQ(a[0].r, c[0].r);
-  const PixelRates r = rate_pixels(px, [](const LabelledPixel& p) { return p.r >= 50; });
-  EXPECT_EQ(r.skin, 25u);
-  EXPECT_EQ(r.true_positives, 12u);   // 52, 56, ..., 96
-  EXPECT_EQ(r.false_positives, 38u);  // 50 - 12
-  // 10 negative scores 1..10, at most 10 % false positives: only the 10 passes.
-  std::vector<double> neg{1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
-  const double th = threshold_at_false_positive_rate(neg, 0.1);
-  EXPECT_GT(th, 9.0);
-  EXPECT_LE(th, 10.0);
-}
-
-TEST(SkinPixels, MaskScoreAndLightingRamp) {
-  cv::Mat truth = cv::Mat::zeros(10, 10, CV_8U), pred = cv::Mat::zeros(10, 10, CV_8U);
-  truth(cv::Rect(0, 0, 5, 10)).setTo(255);  // 50 skin pixels
-  pred(cv::Rect(0, 0, 10, 4)).setTo(255);   // 40 predicted, 20 of them right
-  const MaskScore s = score_mask(pred, truth);
-  EXPECT_EQ(s.true_positives, 20u);
-  EXPECT_EQ(s.false_positives, 20u);
-  EXPECT_EQ(s.false_negatives, 30u);
-  EXPECT_DOUBLE_EQ(s.precision(), 0.5);
-  EXPECT_DOUBLE_EQ(s.recall(), 0.4);
-  EXPECT_NEAR(s.f1(), 2 * 0.5 * 0.4 / 0.9, 1e-12);
-  cv::Mat grey(1, 1, CV_8UC3, cv::Scalar(100, 100, 100));
-  const cv::Mat end = lighting_ramp_frame(grey, 1.0);
-  const auto px = end.at<cv::Vec3b>(0, 0);
-  EXPECT_EQ(px[0], 28);  // 100 * 0.5 * 0.55 = 27.5
-  EXPECT_EQ(px[1], 41);  // 100 * 0.75 * 0.55 = 41.25
-  EXPECT_EQ(px[2], 55);  // 100 * 0.55
-  EXPECT_EQ(lighting_ramp_frame(grey, 0.0).at<cv::Vec3b>(0, 0)[0], 100);
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ TrackerRegion from_sim(const werkbank::sim::SimRegion& s) {
 }  // namespace
 
 TEST(Tracking, ConstantAccelerationIsPredictedExactly) {
-  KalmanTracker k(0, 0, 0.01, 0.5);
+  KalmanFilter k(0, 0, 0.01, 0.5);
   // x = t²/2 (a = 1), y = 3t (v = 3).
   for (int t = 1; t <= 30; ++t) {
     k.predict();

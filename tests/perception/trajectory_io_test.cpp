@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "werkbank/perception/dollar_recognizer.hpp"
+#include "werkbank/perception/dollar_recogniser.hpp"
 #include "werkbank/perception/put_screw.hpp"
 #include "werkbank/perception/trajectory_io.hpp"
 
@@ -67,17 +67,17 @@ TEST(Dollar, ResamplesAndRecognises) {
     circle.push_back({std::cos(a) * 50, std::sin(a) * 50});
   }
   tri = {{0, 0}, {50, 80}, {100, 0}, {0, 0}};
-  const auto r = DollarRecognizer::resample(tri, 64);
+  const auto r = DollarRecogniser::resample(tri, 64);
   ASSERT_EQ(r.size(), 64u);
-  const double step = DollarRecognizer::path_length(tri) / 63;
+  const double step = DollarRecogniser::path_length(tri) / 63;
   EXPECT_NEAR(std::hypot(r[1][0] - r[0][0], r[1][1] - r[0][1]), step, 1e-9);
-  DollarRecognizer d;
+  DollarRecogniser d;
   d.add_template("circle", circle);
   d.add_template("triangle", tri);
   std::vector<Point2> c2;
   for (const auto& p : circle) c2.push_back({p[0] * 0.5 + 7, p[1] * 0.6 - 3});
-  EXPECT_EQ(d.recognize(c2).first, "circle");
-  EXPECT_EQ(d.recognize({{0, 0}, {45, 85}, {95, 5}, {3, -2}}).first, "triangle");
+  EXPECT_EQ(d.recognise(c2).first, "circle");
+  EXPECT_EQ(d.recognise({{0, 0}, {45, 85}, {95, 5}, {3, -2}}).first, "triangle");
 }
 
 TEST(PutScrew, FourierFeaturesOfASinusoid) {

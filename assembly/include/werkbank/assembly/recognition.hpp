@@ -59,7 +59,7 @@ struct RecognitionResult {
 Result<RecognitionResult> recognise(const Cluster& cluster, const RecognitionOptions& options = {});
 
 // A cluster laid out from a known assembly according to the geometry model (used by the
-// tests, the demo and `werkbank assembly recognize --layout`); fails for assemblies the
+// tests, the demo and `werkbank assembly recognise --layout`); fails for assemblies the
 // layout cannot draw without overlaps.
 Result<Cluster> lay_out(const Assembly& assembly, const RecognitionOptions& options = {});
 

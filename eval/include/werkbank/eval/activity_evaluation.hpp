@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/activity_recognizer.hpp"
+#include "werkbank/perception/activity_recogniser.hpp"
+#include "werkbank/perception/domain.hpp"
 #include "werkbank/perception/gesture_model.hpp"
 #include "werkbank/perception/put_screw.hpp"
 #include "werkbank/sim/activity_generator.hpp"
@@ -16,6 +17,7 @@
 namespace werkbank::eval {
 
 using perception::ConnectExample;
+using perception::Domain;
 using perception::FeatureExample;
 using perception::GestureModelSet;
 
@@ -37,8 +39,9 @@ struct ActivityEvaluationOptions {
 std::vector<FeatureExample> segment_examples(const sim::ActivitySequence& sequence);
 std::vector<ConnectExample> connect_examples(const sim::ActivitySequence& sequence);
 
-// Trains the child models and the Put/Screw references of `spec` on generated persons.
-Result<GestureModelSet> train_construction_models(const GestureModelSet& spec,
+// Trains the child models of `spec` on generated persons, and the Put/Screw references when
+// the domain has a put_screw post-processor (with its reject_factor).
+Result<GestureModelSet> train_construction_models(const GestureModelSet& spec, const Domain& domain,
                                                   const ActivityTrainingOptions& options);
 
 struct ModelCount {
@@ -54,9 +57,26 @@ struct ActivityReport {
   double parent_rate() const;
 };
 
-ActivityReport evaluate_activities(const GestureModelSet& models,
+ActivityReport evaluate_activities(const GestureModelSet& models, const Domain& domain,
                                    const ActivityEvaluationOptions& options);
 // Table 5.1 style text of a report.
 std::string format_report(const ActivityReport& report);
+
+// `werkbank eval activities`: train on generated persons, evaluate on unseen ones.
+struct ActivityTableOptions {
+  ActivityTrainingOptions train;
+  ActivityEvaluationOptions evaluation;
+  int samples = 0;  // override N (0: the spec's)
+};
+struct ActivityTable {
+  ActivityTrainingOptions train;
+  int samples = 0, window = 0;
+  double threshold = 0;  // D_rec (Eq. 5.11)
+  ActivityReport report;
+};
+Result<ActivityTable> activity_table(const GestureModelSet& spec, const Domain& domain,
+                                     const ActivityTableOptions& options);
+// The header line, the report and "parent models recognised: 0.xxx".
+std::string format_activity_table(const ActivityTable& table);
 
 }  // namespace werkbank::eval

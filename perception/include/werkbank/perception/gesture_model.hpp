@@ -75,12 +75,10 @@ struct GestureModelSet {
   RecogniserParameters parameters;
   std::vector<ChildModel> children;
   std::vector<ParentModel> parents;
-  bool from_labels = false;    // "children": "labels": one parent of one child per label
-  std::string connect_parent;  // parent whose recognition triggers Put/Screw ("" none)
+  bool from_labels = false;  // "children": "labels": one parent of one child per label
+  // The trained Put/Screw references (p. 106-107). Which parent triggers them, and their
+  // rejection factor, are the domain's (perception/domain.hpp), not the model file's.
   ConnectClassifierModel connect;
-  // Rejection distance of the Put/Screw references = factor x the largest distance of a
-  // training example to its nearest reference (p. 107: "an empirically determined threshold").
-  double connect_reject_factor = 3.0;
 
   int feature_count() const { return static_cast<int>(features.size()); }
   int child_index(const std::string& child_name) const;

@@ -15,10 +15,13 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
+#include "werkbank/perception/kalman_filter.hpp"
+#include "werkbank/reasoning/observation.hpp"
 
 namespace werkbank::perception {
 
-// The tracker's own input: one segmented region (independent of the skin segmentation's type).
+// The tracker's own input: one segmented region (independent of the skin segmentation's type),
+// one record of the `regions` stream (regions_io.hpp).
 struct TrackerRegion {
   double cx = 0, cy = 0;  // centre of mass
   double area = 0;
@@ -27,6 +30,8 @@ struct TrackerRegion {
   // The region's pixels (x, y), used to split merged regions; when empty the bounding box
   // stands in for them.
   std::vector<std::pair<int, int>> pixels;
+  // The outer contour (x, y), when the segmentation gave one.
+  std::vector<std::pair<int, int>> polygon;
 };
 
 struct TrackerOptions {
@@ -41,24 +46,6 @@ struct TrackerOptions {
   Status validate() const;
 };
 
-// Constant-acceleration Kalman filter of one point: state (x, y, vx, vy, ax, ay), dt = 1 frame.
-class KalmanTracker {
- public:
-  KalmanTracker(double x, double y, double process_noise, double measurement_noise);
-  void predict();
-  void update(double x, double y);
-  std::array<double, 2> position() const { return {state_[0], state_[1]}; }
-  std::array<double, 2> velocity() const { return {state_[2], state_[3]}; }
-  std::array<double, 2> acceleration() const { return {state_[4], state_[5]}; }
-  double position_variance() const { return cov_[0]; }
-
- private:
-  // Each axis is an independent 3-state filter (position, velocity, acceleration).
-  std::array<double, 6> state_{};
-  std::array<double, 18> cov_{};  // two 3x3 covariances, row-major (x axis, then y axis)
-  double q_, r_;
-};
-
 struct Track {
   int id = 0;
   int born = 0;      // frame
@@ -69,7 +56,7 @@ struct Track {
   double start_x = 0, start_y = 0;
   double max_distance = 0;  // from the start point
   double x = 0, y = 0;      // filtered position
-  KalmanTracker filter;
+  KalmanFilter filter;
   double area = 0;  // area of its last region of its own (not merged)
 };
 
@@ -105,5 +92,9 @@ class HandTracker {
   int frame_ = 0;
   int left_id_ = -1, right_id_ = -1;
 };
+
+// The valid hands of a frame as the `hands` stream's records (left first), for
+// reasoning::to_json_line(t, hands).
+std::vector<reasoning::HandObservation> hand_observations(const HandsFrame& hands);
 
 }  // namespace werkbank::perception

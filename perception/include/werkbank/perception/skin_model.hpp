@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/skin_colour.hpp"
+#include "werkbank/perception/chromaticity.hpp"
 
 namespace werkbank::perception {
 

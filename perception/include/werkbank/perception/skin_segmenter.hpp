@@ -23,8 +23,11 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/skin_colour.hpp"
+#include "werkbank/perception/chromaticity_lut.hpp"
+#include "werkbank/perception/face_detector.hpp"
+#include "werkbank/perception/skin_locus.hpp"
 #include "werkbank/perception/skin_model.hpp"
+#include "werkbank/perception/skin_regions.hpp"
 
 namespace werkbank::perception {
 
@@ -54,90 +57,11 @@ struct SkinOptions {
   static Result<SkinOptions> from_json_text(const std::string& text, const std::string& where);
 };
 
-// A connected skin-coloured region and its features (p. 85).
-struct SkinRegion {
-  int area = 0;                    // pixels
-  double x = 0.0, y = 0.0;         // centre of mass
-  cv::Rect box;                    // bounding box
-  std::vector<cv::Point> polygon;  // outer contour, simplified
-  double compactness = 0.0;        // 4 pi area / perimeter^2 (1 for a disc)
-  double eccentricity = 0.0;       // of the second-moment ellipse, 0 = circle .. 1 = line
-  double orientation = 0.0;        // major axis angle (radians, image coordinates)
-  bool moving = false;             // centre of mass moved > motion_threshold since last frame
-  bool face = false;               // overlaps a detected face
-};
-
 struct SkinFrame {
   double t = 0.0;
   std::vector<SkinRegion> regions;
   cv::Mat mask;             // CV_8U, 255 = skin after the median
   int training_pixels = 0;  // pixels the model was updated with this frame (0 = no update)
-};
-
-// A 256 x 256 lookup table over quantised chromaticity (r, g in steps of 1/255): the label
-// (p >= S_class, Eq. 4.12) of every chromaticity bin, and the index computation from B, G, R
-// with a reciprocal table (no division, no exp per pixel).
-class ChromaticityLut {
- public:
-  static constexpr int bins = 256;
-  // locus: when given, bins outside it (Eq. 4.9) are never skin.
-  void build(const SkinModel& model, int min_intensity, const SkinLocus* locus = nullptr);
-  // Classifies a CV_8UC3 BGR image (or ROI) into a CV_8U mask (255 = skin).
-  void classify(const cv::Mat& bgr, cv::Mat& mask) const;
-  std::uint8_t label(int r_bin, int g_bin) const { return labels_[r_bin * bins + g_bin]; }
-  int entries_evaluated() const { return evaluated_; }
-
- private:
-  std::vector<std::uint8_t> labels_ = std::vector<std::uint8_t>(bins * bins, 0);
-  std::vector<std::uint32_t> reciprocal_ = std::vector<std::uint32_t>(766, 0);
-  int evaluated_ = 0;
-};
-
-// An update region: a filled polygon (moving region stretched to twice its area) or a
-// face ellipse.
-struct UpdateRegion {
-  std::vector<cv::Point> polygon;
-  bool face = false;
-};
-
-// Scales `polygon` about `centre` by sqrt(factor): the area grows by `factor` (p. 87).
-std::vector<cv::Point> stretch_polygon(const std::vector<cv::Point>& polygon, cv::Point2d centre,
-                                       double factor);
-// The face ellipse (p. 83) for a detected face box, as a polygon.
-std::vector<cv::Point> face_ellipse(const cv::Rect& face, double scale);
-
-// The k x k median (p. 85; k odd, 1..15) of a binary CV_8U mask (every pixel 0 or 255) with
-// replicated borders, equal to cv::medianBlur(mask, out, k): for 0/255 values the median is
-// 255 exactly when at least (k*k+1)/2 of the k*k pixels are 255, so a box count (column
-// sums, then row sums) replaces the sort. `out` must not share data with `mask`.
-void binary_median(const cv::Mat& mask, cv::Mat& out, int k);
-
-// Median (p. 85), connected components and region features of a binary mask.
-std::vector<SkinRegion> extract_regions(const cv::Mat& mask, int min_area);
-
-// Chromaticities of the pixels of `bgr` under `region_mask` (!= 0) that lie in the locus
-// (Eq. 4.9) and are not darker than min_intensity; thinned evenly to `max_pixels`.
-std::vector<Chromaticity> skin_like_pixels(const cv::Mat& bgr, const cv::Mat& region_mask,
-                                           const SkinLocus& locus, int min_intensity,
-                                           int max_pixels);
-
-// Finds frontal faces with OpenCV's Haar cascade (Debian's opencv-data); the thesis used
-// eigenfaces (p. 82). Movable, not copyable.
-class FaceDetector {
- public:
-  static Result<FaceDetector> create(const std::filesystem::path& cascade = default_cascade());
-  static std::filesystem::path default_cascade();
-  ~FaceDetector();
-  FaceDetector(FaceDetector&&) noexcept;
-  FaceDetector& operator=(FaceDetector&&) noexcept;
-  // Faces in a BGR image, largest first. min_size: smallest face side in pixels; images
-  // larger than max_side are searched downscaled (0 = never).
-  std::vector<cv::Rect> detect(const cv::Mat& bgr, int min_size = 24, int max_side = 640) const;
-
- private:
-  FaceDetector();
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
 };
 
 class SkinSegmenter {

@@ -1,4 +1,5 @@
-#include "werkbank/perception/skin_colour.hpp"
+// The skin locus: thesis locus, files, Eq. 4.7-4.9 and the fit of p. 78-80 (skin_locus.hpp).
+#include "werkbank/perception/skin_locus.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -10,12 +11,6 @@
 namespace werkbank::perception {
 
 using nlohmann::json;
-
-Chromaticity chromaticity(double red, double green, double blue) {
-  const double sum = red + green + blue;
-  if (sum <= 0.0) return {};
-  return {red / sum, green / sum};  // Eq. 4.1
-}
 
 SkinLocus::SkinLocus(QuadraticCurve upper, QuadraticCurve lower, WhiteBox white, std::string about)
     : upper_(upper), lower_(lower), white_(white), about_(std::move(about)) {}

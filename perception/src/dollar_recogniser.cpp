@@ -1,5 +1,5 @@
 // The $1 unistroke recogniser (Wobbrock et al. 2007), following the paper's pseudocode.
-#include "werkbank/perception/dollar_recognizer.hpp"
+#include "werkbank/perception/dollar_recogniser.hpp"
 
 #include <cmath>
 #include <limits>
@@ -61,14 +61,14 @@ double distance_at_best_angle(const std::vector<Point2>& p, const std::vector<Po
 
 }  // namespace
 
-double DollarRecognizer::path_length(const std::vector<Point2>& s) {
+double DollarRecogniser::path_length(const std::vector<Point2>& s) {
   double d = 0;
   for (size_t i = 1; i < s.size(); ++i)
     d += std::hypot(s[i][0] - s[i - 1][0], s[i][1] - s[i - 1][1]);
   return d;
 }
 
-std::vector<Point2> DollarRecognizer::resample(const std::vector<Point2>& stroke, int n) {
+std::vector<Point2> DollarRecogniser::resample(const std::vector<Point2>& stroke, int n) {
   std::vector<Point2> out;
   if (stroke.empty() || n <= 0) return out;
   const double interval = path_length(stroke) / (n - 1);
@@ -94,7 +94,7 @@ std::vector<Point2> DollarRecognizer::resample(const std::vector<Point2>& stroke
   return out;
 }
 
-std::vector<Point2> DollarRecognizer::normalise(const std::vector<Point2>& stroke) {
+std::vector<Point2> DollarRecogniser::normalise(const std::vector<Point2>& stroke) {
   auto p = resample(stroke, kPoints);
   if (p.empty()) return p;
   const Point2 c = centroid(p);
@@ -119,12 +119,12 @@ std::vector<Point2> DollarRecognizer::normalise(const std::vector<Point2>& strok
   return p;
 }
 
-void DollarRecognizer::add_template(const std::string& label, const std::vector<Point2>& stroke) {
+void DollarRecogniser::add_template(const std::string& label, const std::vector<Point2>& stroke) {
   if (stroke.size() < 2) return;
   templates_.push_back({label, normalise(stroke)});
 }
 
-std::pair<std::string, double> DollarRecognizer::recognize(
+std::pair<std::string, double> DollarRecogniser::recognise(
     const std::vector<Point2>& stroke) const {
   if (templates_.empty() || stroke.size() < 2) return {"", 0.0};
   const auto p = normalise(stroke);

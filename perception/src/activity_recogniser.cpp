@@ -1,5 +1,5 @@
 // Continuous activity recognition with Put/Screw post-processing (thesis Ch. 5.3-5.4).
-#include "werkbank/perception/activity_recognizer.hpp"
+#include "werkbank/perception/activity_recogniser.hpp"
 
 #include <cmath>
 
@@ -7,14 +7,16 @@
 
 namespace werkbank::perception {
 
-ActivityRecogniser::ActivityRecogniser(GestureModelSet models) : filter_(std::move(models)) {
+ActivityRecogniser::ActivityRecogniser(GestureModelSet models, Domain domain)
+    : filter_(std::move(models)), domain_(std::move(domain)) {
   const auto& m = filter_.models();
-  connect_parent_ = m.connect_parent.empty() ? -1 : m.parent_index(m.connect_parent);
-  if (connect_parent_ >= 0) {
-    const auto& ch = m.parents[connect_parent_].children;
-    approach_child_ = ch.front();
-    move_away_child_ = ch.back();
+  const std::string trigger = domain_.put_screw_parent();
+  connect_parent_ = trigger.empty() ? -1 : m.parent_index(trigger);
+  if (connect_parent_ >= 0 && domain_.put_screw) {
+    approach_child_ = m.child_index(domain_.put_screw->start_child);
+    move_away_child_ = m.child_index(domain_.put_screw->end_child);
   }
+  if (approach_child_ < 0 || move_away_child_ < 0) connect_parent_ = -1;
 }
 
 void ActivityRecogniser::reset() {
@@ -62,6 +64,16 @@ std::vector<ActivityEvent> ActivityRecogniser::step(const std::array<double, 2>&
       e.connect_distance = d.distance;
       e.connect_start_frame = approach_frame_;
       approach_frame_ = -1;
+    }
+    if (r.is_parent) {
+      e.activity.model = r.name;
+      e.activity.p_end = r.end_probability;
+      if (const auto* meaning = domain_.activity(r.name)) {
+        e.activity.hand = meaning->hand;
+        e.activity.action = meaning->action;
+      }
+      if (e.connect_start_frame >= 0)
+        e.activity.connect = e.connect_type.empty() ? "rejected" : e.connect_type;
     }
     out.push_back(e);
   }

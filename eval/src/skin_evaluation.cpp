@@ -1,4 +1,5 @@
-#include "werkbank/perception/skin_evaluation.hpp"
+// Labelled pixels, rates, operating points and mask scores (skin_evaluation.hpp).
+#include "werkbank/eval/skin_evaluation.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -7,7 +8,7 @@
 #include <random>
 #include <sstream>
 
-namespace werkbank::perception {
+namespace werkbank::eval {
 
 Result<std::vector<LabelledPixel>> parse_uci_pixels(const std::string& text,
                                                     const std::string& where) {
@@ -130,14 +131,4 @@ MaskScore score_mask(const cv::Mat& predicted, const cv::Mat& truth) {
   return s;
 }
 
-cv::Mat lighting_ramp_frame(const cv::Mat& bgr, double s) {
-  CV_Assert(bgr.type() == CV_8UC3);
-  s = std::clamp(s, 0.0, 1.0);
-  const double brightness = 1.0 - 0.45 * s;
-  const cv::Scalar gain((1.0 - 0.5 * s) * brightness, (1.0 - 0.25 * s) * brightness, brightness);
-  cv::Mat out;
-  cv::multiply(bgr, gain, out);  // saturating per channel
-  return out;
-}
-
-}  // namespace werkbank::perception
+}  // namespace werkbank::eval

@@ -1,5 +1,6 @@
 #pragma once
-// Skin colour in r-g chromaticity (thesis Ch. 4.1) and the skin locus (p. 78-81).
+// The skin locus (thesis p. 78-81, Eq. 4.3-4.9): the area of r-g chromaticity space skin
+// occupies under any light of a setup.
 //
 //   auto locus = SkinLocus::load_file(data_file("skin/locus-uci.json"));
 //   Chromaticity c = chromaticity(200, 150, 120);   // R, G, B
@@ -14,18 +15,9 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
+#include "werkbank/perception/chromaticity.hpp"
 
 namespace werkbank::perception {
-
-// A colour in normalised r-g space (Eq. 4.1); b = 1 - r - g is implied.
-struct Chromaticity {
-  double r = 1.0 / 3.0;
-  double g = 1.0 / 3.0;
-};
-
-// Eq. 4.1: r = R/(R+G+B), g = G/(R+G+B). Black (R+G+B = 0) has no chromaticity; it maps to
-// the white point (1/3, 1/3), which the locus excludes (Eq. 4.8).
-Chromaticity chromaticity(double red, double green, double blue);
 
 // F(r) = a r^2 + b r + c (Eq. 4.5, 4.6).
 struct QuadraticCurve {

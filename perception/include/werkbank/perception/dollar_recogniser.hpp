@@ -12,14 +12,14 @@ namespace werkbank::perception {
 
 using Point2 = std::array<double, 2>;
 
-class DollarRecognizer {
+class DollarRecogniser {
  public:
   static constexpr int kPoints = 64;
   static constexpr double kSquare = 250.0;
 
   void add_template(const std::string& label, const std::vector<Point2>& stroke);
   // Best template label and its score 1 - d / (½ √(2·250²)); empty label without templates.
-  std::pair<std::string, double> recognize(const std::vector<Point2>& stroke) const;
+  std::pair<std::string, double> recognise(const std::vector<Point2>& stroke) const;
   size_t size() const { return templates_.size(); }
 
   static std::vector<Point2> resample(const std::vector<Point2>& stroke, int n);

@@ -1,0 +1,38 @@
+#pragma once
+// The skin classification as a lookup table (thesis p. 85-86): the label p >= S_class
+// (Eq. 4.12) of every quantised r-g chromaticity (Eq. 4.1), so a frame is classified without
+// a division or an exp per pixel.
+//
+//   ChromaticityLut lut;
+//   lut.build(model, /*min_intensity=*/30, &locus);
+//   lut.classify(bgr, mask);   // CV_8U, 255 = skin
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "werkbank/perception/skin_locus.hpp"
+#include "werkbank/perception/skin_model.hpp"
+
+namespace werkbank::perception {
+
+// A 256 x 256 lookup table over quantised chromaticity (r, g in steps of 1/255): the label
+// (p >= S_class, Eq. 4.12) of every chromaticity bin, and the index computation from B, G, R
+// with a reciprocal table (no division, no exp per pixel).
+class ChromaticityLut {
+ public:
+  static constexpr int bins = 256;
+  // locus: when given, bins outside it (Eq. 4.9) are never skin.
+  void build(const SkinModel& model, int min_intensity, const SkinLocus* locus = nullptr);
+  // Classifies a CV_8UC3 BGR image (or ROI) into a CV_8U mask (255 = skin).
+  void classify(const cv::Mat& bgr, cv::Mat& mask) const;
+  std::uint8_t label(int r_bin, int g_bin) const { return labels_[r_bin * bins + g_bin]; }
+  int entries_evaluated() const { return evaluated_; }
+
+ private:
+  std::vector<std::uint8_t> labels_ = std::vector<std::uint8_t>(bins * bins, 0);
+  std::vector<std::uint32_t> reciprocal_ = std::vector<std::uint32_t>(766, 0);
+  int evaluated_ = 0;
+};
+
+}  // namespace werkbank::perception

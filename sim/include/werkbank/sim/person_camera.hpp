@@ -1,0 +1,52 @@
+#pragma once
+// A person camera drawn from a generated construction sequence (activity_generator.hpp): the
+// two hands and the face as shaded skin-coloured discs/ellipses on a non-skin background,
+// moving along the sequence's hand and face trajectories, in the thesis's 192 x 144 image at
+// 25 Hz. The input of the whole person-camera chain when no real video is at hand:
+//
+//   werkbank sim person --out /tmp/person && werkbank skin run /tmp/person --init global --jsonl
+//
+//   const auto seq = generate_construction_sequence(SimPerson::random(7, 1), 1);
+//   cv::Mat frame = render_person_frame(seq, 40, {});   // CV_8UC3, BGR
+//
+// Also the lighting ramp made from photos for the skin evaluation (README, "Skin colour
+// segmentation").
+
+#include <cstdint>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "werkbank/core/result.hpp"
+#include "werkbank/sim/activity_generator.hpp"
+
+namespace werkbank::sim {
+
+struct PersonCameraOptions {
+  int width = 192, height = 144;  // must hold the sequence's positions (192 x 144)
+  double hand_radius = 9.0;       // pixels, as render_regions()
+  double face_radius_x = 11.0;    // face ellipse semi-axes, pixels
+  double face_radius_y = 14.0;
+  cv::Scalar skin{110, 140, 200};       // B, G, R at the brightest point
+  cv::Scalar background{150, 125, 95};  // a blue-grey table and wall: outside the skin locus
+  double shading = 0.3;                 // brightness falls by this share toward a disc's rim
+  double noise = 2.0;                   // σ of the per-pixel camera noise, grey levels
+  std::uint64_t seed = 1;               // of the noise
+};
+
+// Frame `f` of the sequence (0 <= f < sequence.frames()), CV_8UC3 BGR.
+cv::Mat render_person_frame(const ActivitySequence& sequence, int f,
+                            const PersonCameraOptions& options);
+
+// Writes every frame as DIR/frameNNNN.png (created when missing); returns the frame count.
+Result<int> write_person_frames(const ActivitySequence& sequence,
+                                const PersonCameraOptions& options,
+                                const std::filesystem::path& dir);
+
+// One frame of a lighting ramp (README, "Skin colour segmentation"): the colour temperature
+// moves from the photo's own towards warm tungsten light and the brightness falls, linearly
+// in s in [0,1]: gains B = 1 - 0.5 s, G = 1 - 0.25 s, R = 1; brightness 1 - 0.45 s.
+cv::Mat lighting_ramp_frame(const cv::Mat& bgr, double s);
+
+}  // namespace werkbank::sim

@@ -1,0 +1,259 @@
+// Measuring skin segmentation (eval/skin_evaluation.hpp): the UCI reader, rates and
+// operating points, mask scores, and the evaluations on real data (../shared/data), which
+// skip with a message when it is absent.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "werkbank/core/data_files.hpp"
+#include "werkbank/eval/skin_evaluation.hpp"
+#include "werkbank/perception/skin_segmenter.hpp"
+#include "werkbank/sim/person_camera.hpp"
+
+namespace werkbank::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace werkbank::perception;
+
+SkinOptions test_options() {
+  auto o = SkinOptions::load_file(data_file("skin/options.json"));
+  EXPECT_TRUE(o) << o.error().message;
+  return o ? *o : SkinOptions{};
+}
+
+TEST(SkinPixels, UciParserAndErrors) {
+  auto p = parse_uci_pixels("74\t85\t123\t1\r\n10 20 30 2\n\n", "uci");
+  ASSERT_TRUE(p) << p.error().message;
+  ASSERT_EQ(p->size(), 2u);
+  EXPECT_EQ((*p)[0].b, 74);
+  EXPECT_EQ((*p)[0].r, 123);
+  EXPECT_TRUE((*p)[0].skin);
+  EXPECT_FALSE((*p)[1].skin);
+  auto bad = parse_uci_pixels("1 2 3 1\n1 2 300 1\n", "uci");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, "uci:2: colour values must be in [0,255]");
+  auto label = parse_uci_pixels("1 2 3 3\n", "uci");
+  ASSERT_FALSE(label);
+  EXPECT_EQ(label.error().message, "uci:1: label must be 1 (skin) or 2 (non-skin), got 3");
+  EXPECT_FALSE(parse_uci_pixels("1 2 3\n", "uci"));
+  EXPECT_FALSE(parse_uci_pixels("1 2 3 1 5\n", "uci"));
+  std::mt19937 rng(3);
+  for (int i = 0; i < 3000; ++i) {
+    std::string s;
+    const int n = static_cast<int>(rng() % 40);
+    for (int k = 0; k < n; ++k) s += "0123456789 \t\r\n-+x"[rng() % 18];
+    (void)parse_uci_pixels(s, "fuzz").ok();
+  }
+}
+
+TEST(SkinPixels, RatesSplitAndOperatingPoint) {
+  std::vector<LabelledPixel> px;
+  for (int i = 0; i < 100; ++i) px.push_back({0, 0, static_cast<std::uint8_t>(i), i % 4 == 0});
+  auto [a, b] = split_pixels(px, 0.5, 7);
+  EXPECT_EQ(a.size(), 50u);
+  EXPECT_EQ(b.size(), 50u);
+  auto [c, d] = split_pixels(px, 0.5, 7);
+  EXPECT_EQ(a[0].r, c[0].r);
+  const PixelRates r = rate_pixels(px, [](const LabelledPixel& p) { return p.r >= 50; });
+  EXPECT_EQ(r.skin, 25u);
+  EXPECT_EQ(r.true_positives, 12u);   // 52, 56, ..., 96
+  EXPECT_EQ(r.false_positives, 38u);  // 50 - 12
+  // 10 negative scores 1..10, at most 10 % false positives: only the 10 passes.
+  std::vector<double> neg{1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  const double th = threshold_at_false_positive_rate(neg, 0.1);
+  EXPECT_GT(th, 9.0);
+  EXPECT_LE(th, 10.0);
+}
+
+TEST(SkinPixels, MaskScore) {
+  cv::Mat truth = cv::Mat::zeros(10, 10, CV_8U), pred = cv::Mat::zeros(10, 10, CV_8U);
+  truth(cv::Rect(0, 0, 5, 10)).setTo(255);  // 50 skin pixels
+  pred(cv::Rect(0, 0, 10, 4)).setTo(255);   // 40 predicted, 20 of them right
+  const MaskScore s = score_mask(pred, truth);
+  EXPECT_EQ(s.true_positives, 20u);
+  EXPECT_EQ(s.false_positives, 20u);
+  EXPECT_EQ(s.false_negatives, 30u);
+  EXPECT_DOUBLE_EQ(s.precision(), 0.5);
+  EXPECT_DOUBLE_EQ(s.recall(), 0.4);
+  EXPECT_NEAR(s.f1(), 2 * 0.5 * 0.4 / 0.9, 1e-12);
+}
+
+// ---------------------------------------------------------------------------------------
+// Real data (../shared/data): evaluations, not run under the sanitizers.
+
+fs::path shared(const std::string& relative) { return shared_data_directory() / relative; }
+
+TEST(SkinEvaluation, UciPixelsSubsample) {
+  const fs::path file = shared("skin/uci/Skin_NonSkin.txt");
+  if (!fs::exists(file)) GTEST_SKIP() << "UCI skin pixels not found at " << file;
+  auto all = load_uci_pixels(file);
+  ASSERT_TRUE(all) << all.error().message;
+  ASSERT_EQ(all->size(), 245057u);
+  std::vector<LabelledPixel> sub;
+  for (std::size_t i = 0; i < all->size(); i += 5) sub.push_back((*all)[i]);
+  auto [train, test] = split_pixels(sub, 0.5, 7);
+  std::vector<Chromaticity> skin;
+  for (const auto& p : train)
+    if (p.skin) skin.push_back(p.chroma());
+  // The thesis's locus keeps only ~69 % of this camera-independent skin (issue 7).
+  const SkinLocus thesis = SkinLocus::thesis();
+  const auto t =
+      rate_pixels(test, [&](const LabelledPixel& p) { return thesis.contains(p.chroma()); });
+  EXPECT_NEAR(t.true_positive_rate(), 0.69, 0.03);
+  auto fit = fit_skin_locus(skin, LocusFitOptions{});
+  ASSERT_TRUE(fit);
+  const auto f =
+      rate_pixels(test, [&](const LabelledPixel& p) { return fit->locus.contains(p.chroma()); });
+  EXPECT_NEAR(f.true_positive_rate(), 0.95, 0.01);
+  auto m = train_skin_model(skin, ModelTrainOptions{});
+  ASSERT_TRUE(m);
+  const auto g = rate_pixels(test, [&](const LabelledPixel& p) {
+    const auto c = p.chroma();
+    return m->probability(c.r, c.g) >= m->s_class;
+  });
+  EXPECT_NEAR(g.true_positive_rate(), 0.985, 0.01);
+  std::cout << "UCI subsample (test): thesis locus TPR " << t.true_positive_rate() << " FPR "
+            << t.false_positive_rate() << "; fitted locus TPR " << f.true_positive_rate() << " FPR "
+            << f.false_positive_rate() << "; mixture TPR " << g.true_positive_rate() << " FPR "
+            << g.false_positive_rate() << "\n";
+}
+
+struct Photo {
+  cv::Mat image, truth;
+};
+
+std::vector<Photo> photos(const std::string& folder, int count, int max_side) {
+  const fs::path images = shared("skin/pratheepan/images/" + folder);
+  const fs::path masks = shared("skin/pratheepan/masks/masks_" + folder);
+  std::vector<fs::path> files;
+  if (fs::is_directory(images))
+    for (const auto& e : fs::directory_iterator(images)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<Photo> out;
+  for (const auto& f : files) {
+    if (static_cast<int>(out.size()) >= count) break;
+    cv::Mat img = cv::imread(f.string());
+    cv::Mat mask =
+        cv::imread((masks / (f.stem().string() + ".png")).string(), cv::IMREAD_GRAYSCALE);
+    if (img.empty() || mask.empty()) continue;
+    const double s = std::min(1.0, static_cast<double>(max_side) / std::max(img.cols, img.rows));
+    cv::resize(img, img, cv::Size(), s, s, cv::INTER_AREA);
+    cv::resize(mask, mask, img.size(), 0, 0, cv::INTER_NEAREST);
+    out.push_back({img, mask});
+  }
+  return out;
+}
+
+TEST(SkinEvaluation, FacePhotosAdaptiveBeatsStatic) {
+  const auto set = photos("face_photo", 10, 400);
+  if (set.empty()) GTEST_SKIP() << "Pratheepan face photos not found under " << shared("skin");
+  auto detector = FaceDetector::create();
+  if (!detector) GTEST_SKIP() << detector.error().message;
+  auto global = SkinModel::load_file(data_file("skin/global-model.json"));
+  ASSERT_TRUE(global) << global.error().message;
+  SkinOptions o = test_options();
+  double adaptive = 0, fixed = 0;
+  int faces = 0;
+  for (const auto& p : set) {
+    auto a = SkinSegmenter::create(o);
+    auto s = SkinSegmenter::create(o);
+    ASSERT_TRUE(a && s);
+    s.value().initialise_model(*global);
+    const double fs = score_mask(s.value().process(p.image, 0).mask, p.truth).f1();
+    if (!a.value().initialise_face(p.image, *detector)) continue;
+    ++faces;
+    adaptive += score_mask(a.value().process(p.image, 0).mask, p.truth).f1();
+    fixed += fs;
+  }
+  ASSERT_GE(faces, 6);
+  std::cout << faces << " face photos: mean F1 adaptive " << adaptive / faces << ", static "
+            << fixed / faces << "\n";
+  EXPECT_GT(adaptive / faces, fixed / faces);
+}
+
+TEST(SkinEvaluation, LightingRampAdaptiveFollowsStaticFalls) {
+  const auto set = photos("face_photo", 3, 200);
+  if (set.empty()) GTEST_SKIP() << "Pratheepan face photos not found under " << shared("skin");
+  auto detector = FaceDetector::create();
+  if (!detector) GTEST_SKIP() << detector.error().message;
+  SkinOptions o = test_options();
+  double drop_adaptive = 0, drop_static = 0;
+  int n = 0;
+  for (const auto& p : set) {
+    auto a = SkinSegmenter::create(o);
+    SkinOptions so = o;
+    so.adapt = false;
+    auto s = SkinSegmenter::create(so);
+    ASSERT_TRUE(a && s);
+    if (!a.value().initialise_face(p.image, *detector)) continue;
+    ASSERT_TRUE(s.value().initialise_face(p.image, *detector));
+    double a0 = 0, s0 = 0, a1 = 0, s1 = 0;
+    for (int k = 0; k < 100; ++k) {  // 100 frames: colour temperature and brightness ramp
+      const cv::Mat f = sim::lighting_ramp_frame(p.image, k / 99.0);
+      const double fa = score_mask(a.value().process(f, k / 25.0).mask, p.truth).f1();
+      const double fs = score_mask(s.value().process(f, k / 25.0).mask, p.truth).f1();
+      if (k == 0) {
+        a0 = fa;
+        s0 = fs;
+      }
+      a1 = fa;
+      s1 = fs;
+    }
+    drop_adaptive += a0 - a1;
+    drop_static += s0 - s1;
+    ++n;
+  }
+  ASSERT_GE(n, 2);
+  std::cout << n << " ramps: F1 drop adaptive " << drop_adaptive / n << ", static (face model "
+            << "frozen) " << drop_static / n << "\n";
+  EXPECT_LT(drop_adaptive / n, drop_static / n);
+  EXPECT_GT(drop_static / n, 0.2);
+}
+
+TEST(SkinTables, PhotoEvaluationSkipsWithoutMasksAndScoresWithThem) {
+  // Two generated photos: one with a mask, one without.
+  const fs::path dir = fs::path(::testing::TempDir()) / "werkbank_photo_eval";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "images");
+  fs::create_directories(dir / "masks");
+  cv::Mat img(60, 80, CV_8UC3, cv::Scalar(160, 110, 70));
+  cv::circle(img, {40, 30}, 12, cv::Scalar(120, 150, 205), -1);
+  cv::Mat mask = cv::Mat::zeros(60, 80, CV_8U);
+  cv::circle(mask, {40, 30}, 12, cv::Scalar(255), -1);
+  cv::imwrite((dir / "images" / "a.png").string(), img);
+  cv::imwrite((dir / "images" / "b.png").string(), img);
+  cv::imwrite((dir / "masks" / "a.png").string(), mask);
+  PhotoEvaluationOptions o;
+  o.images = dir / "images";
+  o.masks = dir / "masks";
+  o.init = "global";
+  o.options = test_options();
+  o.options.locus_file = "skin/locus-uci.json";
+  auto global = SkinModel::load_file(data_file("skin/global-model.json"));
+  ASSERT_TRUE(global) << global.error().message;
+  o.global = *global;
+  int calls = 0;
+  auto report = evaluate_photos(o, [&](const PhotoRow&, int, int total) {
+    ++calls;
+    EXPECT_EQ(total, 2);
+  });
+  ASSERT_TRUE(report) << report.error().message;
+  EXPECT_EQ(calls, 1);
+  ASSERT_EQ(report->rows.size(), 1u);
+  ASSERT_EQ(report->skipped.size(), 1u);
+  EXPECT_EQ(report->skipped[0].rfind("b.png: no mask in ", 0), 0u) << report->skipped[0];
+  EXPECT_GT(report->rows[0].score.f1(), 0.8);
+  const std::string summary = format_photo_summary(*report);
+  EXPECT_EQ(summary.rfind("images: 1, without a face: 0\nmean precision: ", 0), 0u) << summary;
+  o.init = "wave";
+  EXPECT_FALSE(evaluate_photos(o));
+}
+
+}  // namespace
+}  // namespace werkbank::eval
