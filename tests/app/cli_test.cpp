@@ -48,7 +48,8 @@ std::vector<std::string> listed_subcommands(const std::string& help) {
     if (line.rfind("Subcommands:", 0) == 0) {
       in_list = true;
     } else if (in_list && line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ') {
-      names.push_back(line.substr(2, line.find(' ', 2) - 2));
+      // "  recognise, recognize   …": the name, without its aliases.
+      names.push_back(line.substr(2, line.find_first_of(" ,", 2) - 2));
     } else if (in_list && !line.empty() && line[0] != ' ') {
       in_list = false;
     }

@@ -130,7 +130,7 @@ TEST(PersonCameraChain, RealFramesThroughPipes) {
       ++hands;
       with_hand += has(line, R"("hand":"left")") || has(line, R"("hand":"right")") ? 1 : 0;
     }
-  EXPECT_EQ(hands, 50);      // the clip's 50 frames
+  EXPECT_EQ(hands, 49);      // the clip's 49 frames (0001.jpg … 0049.jpg)
   EXPECT_GE(with_hand, 40);  // a hand is selected once its track has lived a few frames
   EXPECT_TRUE(has(r.replay, "after " + std::to_string(r.recognised.size()) + " observations"))
       << r.replay;

@@ -19,7 +19,7 @@ const Domain& construction() {
   return d;
 }
 // Models trained on 3 generated persons x 4 sequences (quicker than the README's 5 x 12).
-Result<GestureModelSet> small_models() {
+werkbank::Result<GestureModelSet> small_models() {
   auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/construction.json"));
   if (!spec) return spec.error();
   ActivityTrainingOptions train;

@@ -34,8 +34,8 @@ TEST(PersonCamera, HandsAndFaceAreShadedSkinOnTheBackground) {
   // At 0.9 of a hand's radius the shading has darkened it by 0.3 x 0.81.
   const auto rim = at({seq.right[0][0] + 0.9 * o.hand_radius, seq.right[0][1]});
   EXPECT_NEAR(rim[2], 200 * (1 - 0.3 * 0.81), 12);
-  // The hands move: the right hand is elsewhere at the end of its first Pick/Place.
-  const int later = seq.activities[0].end - 1;
+  // The hands move: the right hand is down at the table in the middle of its first Pick/Place.
+  const int later = (seq.activities[0].start + seq.activities[0].end) / 2;
   EXPECT_GT(
       std::hypot(seq.right[later][0] - seq.right[0][0], seq.right[later][1] - seq.right[0][1]),
       10.0);
