@@ -36,9 +36,14 @@ std::string to_json_line(const RegionsFrame& f) {
     const auto& r = f.regions[i];
     json o{{"cx", round3(r.cx)},
            {"cy", round3(r.cy)},
-           {"area", r.area},
+           {"area", json()},
            {"bbox", {r.x, r.y, r.width, r.height}},
            {"face", r.is_face}};
+    // Pixel counts are whole numbers: 240, not 240.0 (DESIGN.md's line).
+    if (r.area == std::floor(r.area) && std::abs(r.area) < 1e15)
+      o["area"] = static_cast<long long>(r.area);
+    else
+      o["area"] = r.area;
     if (i < f.shapes.size()) {
       o["compactness"] = round3(f.shapes[i].compactness);
       o["eccentricity"] = round3(f.shapes[i].eccentricity);

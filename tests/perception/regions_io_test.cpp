@@ -45,6 +45,7 @@ TEST(RegionsStream, WritesWhatItReads) {
   const std::string line = to_json_line(f);
   EXPECT_NE(line.find(R"("stream":"regions")"), std::string::npos) << line;
   EXPECT_NE(line.find(R"("bbox":[8,18,5,6])"), std::string::npos) << line;
+  EXPECT_NE(line.find(R"("area":30,)"), std::string::npos) << line;
   auto back = parse_regions_line(line);
   ASSERT_TRUE(back && back->has_value()) << line;
   const auto& g = **back;
