@@ -2,12 +2,9 @@
 // pipeline/ that includes perception/: when perception's headers move, only this one changes.
 #include "werkbank/pipeline/person_camera.hpp"
 
-#include <fstream>
-#include <nlohmann/json.hpp>
-#include <sstream>
-
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/activity_recognizer.hpp"
+#include "werkbank/perception/activity_recogniser.hpp"
+#include "werkbank/perception/domain.hpp"
 #include "werkbank/perception/hand_tracker.hpp"
 #include "werkbank/perception/skin_segmenter.hpp"
 
@@ -20,33 +17,6 @@ std::filesystem::path or_default(const std::filesystem::path& given, std::string
 }
 
 }  // namespace
-
-Result<std::map<std::string, ActivityMeaning>> load_activity_meanings(
-    const std::filesystem::path& file) {
-  using Meanings = std::map<std::string, ActivityMeaning>;
-  std::ifstream in(file);
-  if (!in) return Result<Meanings>::failure("cannot open activity meanings " + file.string());
-  std::stringstream text;
-  text << in.rdbuf();
-  const auto j = nlohmann::json::parse(text.str(), nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("models") || !j["models"].is_object())
-    return Result<Meanings>::failure(
-        file.string() + ": expected {\"models\":{\"MODEL\":{\"hand\":…,\"action\":…}}}");
-  Meanings meanings;
-  for (const auto& [model, m] : j["models"].items()) {
-    ActivityMeaning meaning;
-    if (m.contains("hand")) {
-      const auto name = m.value("hand", std::string());
-      meaning.hand = reasoning::hand_from_string(name);
-      if (!meaning.hand)
-        return Result<Meanings>::failure(file.string() + ": model \"" + model + "\" has hand \"" +
-                                         name + "\", expected \"left\" or \"right\"");
-    }
-    meaning.action = m.value("action", std::string());
-    meanings[model] = meaning;
-  }
-  return meanings;
-}
 
 // --- skin segmentation ------------------------------------------------------------------
 
@@ -134,7 +104,6 @@ std::vector<ImageHands> TrackingStage::process(const RegionsFrame& regions, doub
 
 struct ActivityStage::Impl {
   perception::ActivityRecogniser recogniser;
-  std::map<std::string, ActivityMeaning> meanings;
   std::optional<std::array<double, 2>> left, right;
 };
 
@@ -144,7 +113,9 @@ ActivityStage& ActivityStage::operator=(ActivityStage&&) noexcept = default;
 ActivityStage::~ActivityStage() = default;
 
 Result<ActivityStage> ActivityStage::create(const PersonCameraOptions& options) {
-  const auto file = or_default(options.gesture_models, "gestures/construction.json");
+  auto domain = perception::load_domain(options.domain.empty() ? "construction" : options.domain);
+  if (!domain) return domain.error();
+  const auto file = options.gesture_models.empty() ? domain->models_file : options.gesture_models;
   auto models = perception::GestureModelSet::load_file(file);
   if (!models) return models.error();
   if (models->feature_count() != 5)
@@ -153,11 +124,11 @@ Result<ActivityStage> ActivityStage::create(const PersonCameraOptions& options) 
   if (!models->trained())
     return Result<ActivityStage>::failure(
         file.string() + " is not trained: train it first (`werkbank gestures train`)");
-  auto meanings = load_activity_meanings(
-      or_default(options.activity_meanings, "pipeline/activity-meanings.json"));
-  if (!meanings) return meanings.error();
+  if (auto checked = domain->check(models.value()); !checked) return checked.error();
   return ActivityStage(std::make_unique<Impl>(
-      Impl{perception::ActivityRecogniser(std::move(models).value()), meanings.value(), {}, {}}));
+      Impl{perception::ActivityRecogniser(std::move(models).value(), std::move(domain).value()),
+           {},
+           {}}));
 }
 
 StageContract ActivityStage::contract() const {
@@ -171,16 +142,11 @@ std::vector<reasoning::Observation> ActivityStage::process(const ImageHands& han
   std::vector<reasoning::Observation> out;
   for (const auto& e : impl_->recogniser.step(*impl_->left, *impl_->right, t)) {
     if (!e.recognition.is_parent) continue;
+    // The recogniser fills the domain's meaning (hand, action, a Connect's type).
     reasoning::Observation o;
     o.t = e.recognition.t;
     o.stream = reasoning::StreamKind::activity;
-    o.activity.model = e.recognition.name;
-    o.activity.p_end = e.recognition.end_probability;
-    if (auto it = impl_->meanings.find(e.recognition.name); it != impl_->meanings.end()) {
-      o.activity.hand = it->second.hand;
-      o.activity.action = it->second.action;
-    }
-    if (e.connect_start_frame >= 0 && !e.connect_type.empty()) o.activity.connect = e.connect_type;
+    o.activity = e.activity;
     out.push_back(std::move(o));
   }
   return out;

@@ -1,7 +1,8 @@
 // Recognised activities reach the symbolic layer through the Workbench: models trained on
 // sim/'s generated persons (eval/activity_evaluation.hpp), the hands of an unseen person at
 // the Workbench's hands boundary, the activity stage giving each recognised parent model its
-// meaning from data/pipeline/activity-meanings.json, the symbolic layer listing what it took.
+// meaning from the construction domain (data/domains/construction/domain.json), the symbolic layer
+// listing what it took.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -14,12 +15,14 @@ namespace werkbank::eval {
 namespace {
 
 TEST(WorkbenchActivities, TrainedModelsTurnAPersonsHandsIntoActivitiesWithTheirHands) {
-  auto spec = GestureModelSet::load_file(data_file("gestures/construction.json"));
+  auto domain = perception::load_domain("construction");
+  ASSERT_TRUE(domain) << domain.error().message;
+  auto spec = GestureModelSet::load_file(domain->models_file);
   ASSERT_TRUE(spec) << spec.error().message;
   ActivityTrainingOptions train;
   train.persons = 3;
   train.sequences_per_person = 4;
-  auto models = train_construction_models(*spec, train);
+  auto models = train_construction_models(*spec, *domain, train);
   ASSERT_TRUE(models) << models.error().message;
   models.value().parameters.samples = 1000;
   const std::string file = testing::TempDir() + "werkbank_workbench_activities_models.json";

@@ -21,7 +21,7 @@ TEST(DialogAttachment, TheDialogAnswersFromTheWorkbenchScene) {
   WorkbenchOptions options;
   options.memory = load_part_memory_options("").value();
   auto workbench = Workbench::create(options).value();
-  dialog::Dialog dialog(workbench.scene());
+  dialog::Dialog dialog;
   attach_dialog(workbench, dialog);
   workbench.add_source(
       JsonLinesSource::open(data_file("sessions/demo-session.jsonl").string()).value());

@@ -150,16 +150,6 @@ TEST(Stages, ActivityRecognitionNeedsTrainedModels) {
   EXPECT_EQ(lines_of(tmp.path() / "hands.jsonl").size(), 3u);
 }
 
-TEST(Stages, ActivityMeaningsAreData) {
-  auto meanings = load_activity_meanings(data_file("pipeline/activity-meanings.json"));
-  ASSERT_TRUE(meanings.ok()) << meanings.error().message;
-  ASSERT_EQ(meanings->size(), 3u);
-  EXPECT_EQ(meanings->at("Pick/Place R").hand, reasoning::Hand::right);
-  EXPECT_EQ(meanings->at("Pick/Place L").action, "pick_or_place");
-  EXPECT_FALSE(meanings->at("Connect").hand.has_value());
-  EXPECT_FALSE(load_activity_meanings("/nonexistent/meanings.json").ok());
-}
-
 TEST(Stages, ThePersonCameraChainFromImagesIsRecordedStreamByStream) {
   // Two skin-coloured discs on a dark background: regions, then hands.
   TempDirectory tmp("images");

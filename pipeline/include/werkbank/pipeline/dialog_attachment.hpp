@@ -1,11 +1,13 @@
 #pragma once
 // Attaching a text dialog (dialog/dialog.hpp) to the Workbench, so that the dialog reads the
-// same scene as every other subscriber: every action event the Workbench publishes is
-// observed by the dialog (its scene follows the Workbench's), and every text observation is
-// answered by Dialog::respond, the answer published as a reply event.
+// same scene as every other subscriber: the dialog keeps no scene of its own; every text
+// observation is answered by Dialog::respond on the Workbench's scene at that moment (the
+// answer published as a reply event), and every action event is passed to Dialog::observe
+// for guided instruction.
 //
 //   auto workbench = Workbench::create(options).value();
-//   dialog::Dialog dialog(workbench.scene(), &names);
+//   db::DatabaseAssemblyStore store(database);
+//   dialog::Dialog dialog(&store);
 //   attach_dialog(workbench, dialog);        // dialog must outlive the workbench's run
 //   workbench.add_source(JsonLinesSource::open("-").value());   // table + text lines
 //   workbench.run();

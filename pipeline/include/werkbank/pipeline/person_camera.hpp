@@ -8,8 +8,9 @@
 // Each wraps one perception component (SkinSegmenter::process, HandTracker::step,
 // ActivityRecogniser::step) behind the uniform Stage interface; only person_camera.cpp
 // includes perception/. Activities become reasoning's `activity` observations with the
-// meaning the domain gives each model (which hand acts, which symbolic action; data file
-// data/pipeline/activity-meanings.json), so the symbolic layer never reads a model name.
+// meaning the domain gives each model (which hand acts, which symbolic action, the Connect's
+// Put/Screw type; data/domains/construction/domain.json, perception/domain.hpp), so the
+// symbolic layer never reads a model name.
 //
 //   auto skin = SkinStage::create({}).value();          // data/skin/options.json, global model
 //   auto tracking = TrackingStage();
@@ -19,7 +20,6 @@
 //       for (auto& a : activity.process(hands, t)) session.process(a);
 
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <opencv2/core/mat.hpp>
 #include <optional>
@@ -46,21 +46,13 @@ struct PersonCameraOptions {
   // Association gate (pixels) and frames without a region before a track ends (hand_tracker.hpp).
   double tracker_gate = 30.0;
   int tracker_max_misses = 5;
-  // A trained two-hand model set (Eq. 5.2 features); "" = data/gestures/construction.json,
-  // which must then have been trained (`werkbank gestures train`).
+  // The recognition domain (perception/domain.hpp): a name under data/domains/ or a path;
+  // "" = "construction".
+  std::string domain;
+  // A trained two-hand model set (Eq. 5.2 features); "" = the domain's models file, which
+  // must then have been trained (`werkbank gestures train`).
   std::filesystem::path gesture_models;
-  // What each recognised model means symbolically; "" = data/pipeline/activity-meanings.json.
-  std::filesystem::path activity_meanings;
 };
-
-// The symbolic meaning of a recognised model (the domain's, not the code's).
-struct ActivityMeaning {
-  std::optional<reasoning::Hand> hand;  // the acting hand, when the model names one
-  std::string action;                   // "pick_or_place", "connect", …
-};
-// {"models":{"Pick/Place L":{"hand":"left","action":"pick_or_place"},…}}
-Result<std::map<std::string, ActivityMeaning>> load_activity_meanings(
-    const std::filesystem::path& file);
 
 // The three stages have the same movable pimpl shape on purpose (`duplicates` pairs them):
 // it keeps perception's types out of this header, so only person_camera.cpp includes them.
