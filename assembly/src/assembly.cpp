@@ -6,20 +6,19 @@
 #include <sstream>
 
 #include "assembly_internal.hpp"
+#include "werkbank/core/enum_words.hpp"
 
 namespace werkbank::assembly {
 
-std::string_view to_string(Role role) {
-  switch (role) {
-    case Role::bolt:
-      return "bolt";
-    case Role::misc:
-      return "misc";
-    case Role::nut:
-      return "nut";
-  }
-  return "?";
-}
+namespace {
+constexpr core::EnumWords<Role, 3> kRoleWords{{{
+    {Role::bolt, "bolt"},
+    {Role::misc, "misc"},
+    {Role::nut, "nut"},
+}}};
+}  // namespace
+
+std::string_view to_string(Role role) { return kRoleWords.word(role); }
 
 namespace {
 

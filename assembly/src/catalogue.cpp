@@ -8,20 +8,21 @@
 #include <sstream>
 
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/core/enum_words.hpp"
 
 namespace werkbank::assembly {
 
-std::string_view to_string(PartFunction function) {
-  switch (function) {
-    case PartFunction::bolt:
-      return "bolt";
-    case PartFunction::misc:
-      return "misc";
-    case PartFunction::nut:
-      return "nut";
-  }
-  return "?";
-}
+namespace {
+
+constexpr core::EnumWords<PartFunction, 3> kFunctionWords{{{
+    {PartFunction::bolt, "bolt"},
+    {PartFunction::misc, "misc"},
+    {PartFunction::nut, "nut"},
+}}};
+
+}  // namespace
+
+std::string_view to_string(PartFunction function) { return kFunctionWords.word(function); }
 
 namespace {
 
@@ -149,12 +150,8 @@ Result<Catalogue> Catalogue::parse(std::string_view json_text, std::string_view 
     }
     const std::string function = r.text("function");
     if (!r.failed()) {
-      if (function == "bolt") {
-        type.function = PartFunction::bolt;
-      } else if (function == "misc") {
-        type.function = PartFunction::misc;
-      } else if (function == "nut") {
-        type.function = PartFunction::nut;
+      if (auto f = kFunctionWords.parse(function)) {
+        type.function = *f;
       } else {
         r.fail("function", "must be \"bolt\", \"misc\" or \"nut\", got \"" + function + "\"");
       }

@@ -3,24 +3,21 @@
 #include <sstream>
 
 #include "assembly_internal.hpp"
+#include "werkbank/core/enum_words.hpp"
 
 namespace werkbank::assembly {
 
-std::string_view to_string(StepKind kind) {
-  switch (kind) {
-    case StepKind::pick:
-      return "pick";
-    case StepKind::put:
-      return "put";
-    case StepKind::screw:
-      return "screw";
-    case StepKind::place:
-      return "place";
-    case StepKind::new_part:
-      return "new";
-  }
-  return "?";
-}
+namespace {
+constexpr core::EnumWords<StepKind, 5> kStepWords{{{
+    {StepKind::pick, "pick"},
+    {StepKind::put, "put"},
+    {StepKind::screw, "screw"},
+    {StepKind::place, "place"},
+    {StepKind::new_part, "new"},
+}}};
+}  // namespace
+
+std::string_view to_string(StepKind kind) { return kStepWords.word(kind); }
 
 namespace {
 
@@ -52,19 +49,11 @@ Result<Plan> parse_plan(std::string_view text, std::string_view source) {
     PlanStep step;
     step.line_number = number;
     step.argument = argument;
-    if (word == "pick") {
-      step.kind = StepKind::pick;
-    } else if (word == "put") {
-      step.kind = StepKind::put;
-    } else if (word == "screw") {
-      step.kind = StepKind::screw;
-    } else if (word == "place") {
-      step.kind = StepKind::place;
-    } else if (word == "new") {
-      step.kind = StepKind::new_part;
+    if (auto kind = kStepWords.parse(word)) {
+      step.kind = *kind;
     } else {
       return Result<Plan>::failure(where(source, number) + "unknown step \"" + word +
-                                   "\" (steps: pick, put, screw, place, new)");
+                                   "\" (steps: " + kStepWords.list() + ")");
     }
     if ((step.kind == StepKind::pick || step.kind == StepKind::new_part) && argument.empty()) {
       return Result<Plan>::failure(where(source, number) + word +

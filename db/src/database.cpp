@@ -1,6 +1,7 @@
 // The assembly database: opening, migrations, assemblies, names, subassemblies, plans,
 // sessions. Every statement is parameterised; no text from outside is ever spliced into SQL.
 #include "werkbank/db/database.hpp"
+#include "werkbank/core/enum_words.hpp"
 
 #include <sqlite3.h>
 
@@ -23,42 +24,31 @@ using detail::guarded;
 
 // ---- small helpers --------------------------------------------------------------------
 
-std::string_view to_string(Source source) {
-  switch (source) {
-    case Source::visual:
-      return "visual";
-    case Source::process:
-      return "process";
-    case Source::fused:
-      return "fused";
-    case Source::typed:
-      return "typed";
-  }
-  return "typed";
-}
+namespace {
+constexpr core::EnumWords<Source, 4> kSourceWords{{{
+    {Source::visual, "visual"},
+    {Source::process, "process"},
+    {Source::fused, "fused"},
+    {Source::typed, "typed"},
+}}};
+}  // namespace
 
-std::optional<Source> source_from_string(std::string_view text) {
-  for (Source s : {Source::visual, Source::process, Source::fused, Source::typed})
-    if (to_string(s) == text) return s;
-  return std::nullopt;
-}
+std::string_view to_string(Source source) { return kSourceWords.word(source); }
 
-std::string_view to_string(SubassemblyRole role) {
-  switch (role) {
-    case SubassemblyRole::bolt:
-      return "bolt";
-    case SubassemblyRole::misc:
-      return "misc";
-    case SubassemblyRole::nut:
-      return "nut";
-  }
-  return "misc";
-}
+std::optional<Source> source_from_string(std::string_view text) { return kSourceWords.parse(text); }
+
+namespace {
+constexpr core::EnumWords<SubassemblyRole, 3> kSubassemblyRoleWords{{{
+    {SubassemblyRole::bolt, "bolt"},
+    {SubassemblyRole::misc, "misc"},
+    {SubassemblyRole::nut, "nut"},
+}}};
+}  // namespace
+
+std::string_view to_string(SubassemblyRole role) { return kSubassemblyRoleWords.word(role); }
 
 std::optional<SubassemblyRole> role_from_string(std::string_view text) {
-  for (SubassemblyRole r : {SubassemblyRole::bolt, SubassemblyRole::misc, SubassemblyRole::nut})
-    if (to_string(r) == text) return r;
-  return std::nullopt;
+  return kSubassemblyRoleWords.parse(text);
 }
 
 Status OpenOptions::validate() const {

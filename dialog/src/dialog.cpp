@@ -2,6 +2,7 @@
 // things of the scene it is about. Reference resolution, wording, the acts and guidance
 // live in the files named after them.
 #include "werkbank/dialog/dialog.hpp"
+#include "werkbank/core/enum_words.hpp"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
@@ -13,25 +14,19 @@
 
 namespace werkbank::dialog {
 
-std::string_view to_string(Act act) {
-  switch (act) {
-    case Act::instruction:
-      return "instruction";
-    case Act::answer:
-      return "answer";
-    case Act::naming:
-      return "naming";
-    case Act::clarify:
-      return "clarify";
-    case Act::reject:
-      return "reject";
-    case Act::unknown:
-      return "unknown";
-    case Act::guide:
-      return "guide";
-  }
-  return "?";
-}
+namespace {
+constexpr core::EnumWords<Act, 7> kActWords{{{
+    {Act::instruction, "instruction"},
+    {Act::answer, "answer"},
+    {Act::naming, "naming"},
+    {Act::clarify, "clarify"},
+    {Act::reject, "reject"},
+    {Act::unknown, "unknown"},
+    {Act::guide, "guide"},
+}}};
+}  // namespace
+
+std::string_view to_string(Act act) { return kActWords.word(act); }
 
 std::string to_json(const Reply& reply) {
   nlohmann::ordered_json j;  // keys in the documented order

@@ -3,59 +3,39 @@
 #include <cctype>
 #include <set>
 
+#include "werkbank/core/enum_words.hpp"
 #include "werkbank/dialog/utterance.hpp"
 
 namespace werkbank::dialog {
 
-std::string_view to_string(Intent intent) {
-  switch (intent) {
-    case Intent::take:
-      return "take";
-    case Intent::put:
-      return "put";
-    case Intent::screw:
-      return "screw";
-    case Intent::place:
-      return "place";
-    case Intent::connect:
-      return "connect";
-    case Intent::ask_hand:
-      return "ask_hand";
-    case Intent::ask_table:
-      return "ask_table";
-    case Intent::ask_count:
-      return "ask_count";
-    case Intent::ask_where:
-      return "ask_where";
-    case Intent::ask_made_of:
-      return "ask_made_of";
-    case Intent::ask_complete:
-      return "ask_complete";
-    case Intent::ask_fits:
-      return "ask_fits";
-    case Intent::ask_next:
-      return "ask_next";
-    case Intent::ask_match:
-      return "ask_match";
-    case Intent::name:
-      return "name";
-    case Intent::build:
-      return "build";
-    case Intent::fragment:
-      return "fragment";
-    case Intent::greeting:
-      return "greeting";
-    case Intent::thanks:
-      return "thanks";
-    case Intent::empty:
-      return "empty";
-    case Intent::unknown_word:
-      return "unknown_word";
-    case Intent::not_understood:
-      return "not_understood";
-  }
-  return "?";
-}
+namespace {
+constexpr core::EnumWords<Intent, 22> kIntentWords{{{
+    {Intent::take, "take"},
+    {Intent::put, "put"},
+    {Intent::screw, "screw"},
+    {Intent::place, "place"},
+    {Intent::connect, "connect"},
+    {Intent::ask_hand, "ask_hand"},
+    {Intent::ask_table, "ask_table"},
+    {Intent::ask_count, "ask_count"},
+    {Intent::ask_where, "ask_where"},
+    {Intent::ask_made_of, "ask_made_of"},
+    {Intent::ask_complete, "ask_complete"},
+    {Intent::ask_fits, "ask_fits"},
+    {Intent::ask_next, "ask_next"},
+    {Intent::ask_match, "ask_match"},
+    {Intent::name, "name"},
+    {Intent::build, "build"},
+    {Intent::fragment, "fragment"},
+    {Intent::greeting, "greeting"},
+    {Intent::thanks, "thanks"},
+    {Intent::empty, "empty"},
+    {Intent::unknown_word, "unknown_word"},
+    {Intent::not_understood, "not_understood"},
+}}};
+}  // namespace
+
+std::string_view to_string(Intent intent) { return kIntentWords.word(intent); }
 
 bool NounPhrase::has_attributes() const {
   return !types.empty() || assembly_only || !colour.empty() || holes > 0 || !head.empty() ||

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "json_util.hpp"
+#include "werkbank/core/enum_words.hpp"
 
 namespace werkbank::reasoning {
 
@@ -21,36 +22,20 @@ std::optional<Hand> hand_from_string(std::string_view word) {
   return std::nullopt;
 }
 
-std::string_view to_string(HandKind kind) {
-  switch (kind) {
-    case HandKind::empty:
-      return "empty";
-    case HandKind::part:
-      return "part";
-    case HandKind::partial_assembly:
-      return "partial";
-    case HandKind::complete_assembly:
-      return "complete";
-    case HandKind::unknown:
-      return "unknown";
-  }
-  return "unknown";
-}
-
-std::string_view to_string(SceneChangeKind kind) {
-  switch (kind) {
-    case SceneChangeKind::appeared:
-      return "new";
-    case SceneChangeKind::disappeared:
-      return "disappeared";
-    case SceneChangeKind::cluster_appeared:
-      return "cluster";
-  }
-  return "new";
-}
-
 namespace {
-constexpr std::array<std::pair<ActionKind, std::string_view>, 8> kActionNames{{
+constexpr core::EnumWords<HandKind, 5> kHandKindWords{{{
+    {HandKind::empty, "empty"},
+    {HandKind::part, "part"},
+    {HandKind::partial_assembly, "partial"},
+    {HandKind::complete_assembly, "complete"},
+    {HandKind::unknown, "unknown"},
+}}};
+constexpr core::EnumWords<SceneChangeKind, 3> kChangeWords{{{
+    {SceneChangeKind::appeared, "new"},
+    {SceneChangeKind::disappeared, "disappeared"},
+    {SceneChangeKind::cluster_appeared, "cluster"},
+}}};
+constexpr core::EnumWords<ActionKind, 8> kActionWords{{{
     {ActionKind::new_part, "new"},
     {ActionKind::pick, "pick"},
     {ActionKind::put, "put"},
@@ -59,26 +44,21 @@ constexpr std::array<std::pair<ActionKind, std::string_view>, 8> kActionNames{{
     {ActionKind::place, "place"},
     {ActionKind::fusion, "fusion"},
     {ActionKind::error, "error"},
-}};
+}}};
 
 std::optional<HandKind> hand_kind_from_string(std::string_view word) {
-  for (auto k : {HandKind::empty, HandKind::part, HandKind::partial_assembly,
-                 HandKind::complete_assembly, HandKind::unknown})
-    if (to_string(k) == word) return k;
-  return std::nullopt;
+  return kHandKindWords.parse(word);
 }
 }  // namespace
 
-std::string_view to_string(ActionKind kind) {
-  for (const auto& [k, name] : kActionNames)
-    if (k == kind) return name;
-  return "error";
-}
+std::string_view to_string(HandKind kind) { return kHandKindWords.word(kind); }
+
+std::string_view to_string(SceneChangeKind kind) { return kChangeWords.word(kind); }
+
+std::string_view to_string(ActionKind kind) { return kActionWords.word(kind); }
 
 std::optional<ActionKind> action_kind_from_string(std::string_view word) {
-  for (const auto& [k, name] : kActionNames)
-    if (name == word) return k;
-  return std::nullopt;
+  return kActionWords.parse(word);
 }
 
 namespace detail {

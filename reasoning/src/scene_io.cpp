@@ -1,5 +1,6 @@
 // Scene files and observed event lines (scene_io.hpp).
 #include "werkbank/reasoning/scene_io.hpp"
+#include "werkbank/core/enum_words.hpp"
 
 #include <fstream>
 #include <set>
@@ -130,19 +131,19 @@ Result<ObservedAction> parse_observed_action(std::string_view json_line) {
     return R::failure("event: needs \"event\": pick, place, put, screw or new");
   const std::string kind = j.at("event").get<std::string>();
   const std::string where = "event " + kind;
+  // The actions a person (or a test) may report; their words are the event stream's.
+  static constexpr core::EnumWords<ActionKind, 5> kObservable{{{
+      {ActionKind::pick, "pick"},
+      {ActionKind::place, "place"},
+      {ActionKind::put, "put"},
+      {ActionKind::screw, "screw"},
+      {ActionKind::new_part, "new"},
+  }}};
   ObservedAction action;
-  if (kind == "pick") {
-    action.kind = ActionKind::pick;
-  } else if (kind == "place") {
-    action.kind = ActionKind::place;
-  } else if (kind == "put") {
-    action.kind = ActionKind::put;
-  } else if (kind == "screw") {
-    action.kind = ActionKind::screw;
-  } else if (kind == "new") {
-    action.kind = ActionKind::new_part;
+  if (auto observed = kObservable.parse(kind)) {
+    action.kind = *observed;
   } else {
-    return R::failure(where + ": unknown event (events: pick, place, put, screw, new)");
+    return R::failure(where + ": unknown event (events: " + kObservable.list() + ")");
   }
   if (j.contains("hand")) {
     if (!j.at("hand").is_string() ||
