@@ -1,4 +1,5 @@
 #include "werkbank/assembly/assembly.hpp"
+#include "werkbank/core/text.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -21,12 +22,6 @@ constexpr core::EnumWords<Role, 3> kRoleWords{{{
 std::string_view to_string(Role role) { return kRoleWords.word(role); }
 
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Order in which parts are preferred as function parts: the direct parts of the assembly
 // first, then the parts of each subassembly in the same order (recursively).
@@ -221,10 +216,11 @@ std::optional<Assembly> compose(std::vector<Assembly> components, std::vector<in
                              a.parts_[main.back()].type + ")");
     }
     if (bolt_use.thread_used + t->thickness > bolt_type->thread_length) {
-      return fail(at(i),
-                  to_string(a.parts_[bolt]) + " has no thread left for " + to_string(a.parts_[q]) +
-                      " (thread " + number(bolt_type->thread_length) + ", used " +
-                      number(bolt_use.thread_used) + ", needs " + number(t->thickness) + ")");
+      return fail(at(i), to_string(a.parts_[bolt]) + " has no thread left for " +
+                             to_string(a.parts_[q]) + " (thread " +
+                             core::format_number(bolt_type->thread_length) + ", used " +
+                             core::format_number(bolt_use.thread_used) + ", needs " +
+                             core::format_number(t->thickness) + ")");
     }
     bolt_use.thread_used += t->thickness;
     if (t->consumes_thread) bolt_use.thread_closed = true;

@@ -1,4 +1,5 @@
 #include "werkbank/assembly/liaison.hpp"
+#include "werkbank/core/text.hpp"
 
 #include <algorithm>
 #include <map>
@@ -10,12 +11,6 @@
 namespace werkbank::assembly {
 
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 bool numeric(const std::string& s) {
   return !s.empty() && s.size() < 10 &&
@@ -110,9 +105,9 @@ std::optional<LineFailure> validate(const std::vector<Part>& parts,
       }
     }
     if (used > ht->thread_length) {
-      return LineFailure{l, to_string(head) + " carries " + number(used) +
-                                " units of parts but its thread is " + number(ht->thread_length) +
-                                " long"};
+      return LineFailure{l, to_string(head) + " carries " + core::format_number(used) +
+                                " units of parts but its thread is " +
+                                core::format_number(ht->thread_length) + " long"};
     }
   }
   for (int v = 0; v < n; ++v) {

@@ -1,4 +1,5 @@
 #include "werkbank/assembly/recognition.hpp"
+#include "werkbank/core/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,12 +18,6 @@ namespace werkbank::assembly {
 namespace {
 
 using nlohmann::json;
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 struct Point {
   double x, y;
@@ -48,14 +43,16 @@ std::vector<Point> ports_of(const RecognisedPart& p, const RecognitionOptions& o
 
 Status RecognitionOptions::validate() const {
   if (!(hole_pitch > 0)) {
-    return Status::failure("recognition.hole_pitch must be > 0, got " + number(hole_pitch));
+    return Status::failure("recognition.hole_pitch must be > 0, got " +
+                           core::format_number(hole_pitch));
   }
   if (!(axis_tolerance > 0 && axis_tolerance < hole_pitch / 2)) {
     return Status::failure("recognition.axis_tolerance must be in (0, hole_pitch/2), got " +
-                           number(axis_tolerance));
+                           core::format_number(axis_tolerance));
   }
   if (!(bolt_reach > 0)) {
-    return Status::failure("recognition.bolt_reach must be > 0, got " + number(bolt_reach));
+    return Status::failure("recognition.bolt_reach must be > 0, got " +
+                           core::format_number(bolt_reach));
   }
   return ok_status();
 }

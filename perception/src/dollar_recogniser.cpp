@@ -94,19 +94,23 @@ std::vector<Point2> DollarRecogniser::resample(const std::vector<Point2>& stroke
   return out;
 }
 
-std::vector<Point2> DollarRecogniser::normalise(const std::vector<Point2>& stroke) {
-  auto p = resample(stroke, kPoints);
-  if (p.empty()) return p;
-  const Point2 c = centroid(p);
-  p = rotate_by(p, -std::atan2(c[1] - p[0][1], c[0] - p[0][0]));  // indicative angle to 0
+Point2 DollarRecogniser::extent(const std::vector<Point2>& stroke) {
   double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
-  for (const auto& q : p) {
+  for (const auto& q : stroke) {
     minx = std::min(minx, q[0]);
     maxx = std::max(maxx, q[0]);
     miny = std::min(miny, q[1]);
     maxy = std::max(maxy, q[1]);
   }
-  const double w = std::max(maxx - minx, 1e-9), h = std::max(maxy - miny, 1e-9);
+  return {std::max(maxx - minx, 1e-9), std::max(maxy - miny, 1e-9)};
+}
+
+std::vector<Point2> DollarRecogniser::normalise(const std::vector<Point2>& stroke) {
+  auto p = resample(stroke, kPoints);
+  if (p.empty()) return p;
+  const Point2 c = centroid(p);
+  p = rotate_by(p, -std::atan2(c[1] - p[0][1], c[0] - p[0][0]));  // indicative angle to 0
+  const auto [w, h] = extent(p);
   for (auto& q : p) {
     q[0] *= kSquare / w;
     q[1] *= kSquare / h;

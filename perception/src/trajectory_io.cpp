@@ -173,14 +173,8 @@ std::vector<std::vector<double>> one_hand_features(const std::vector<std::array<
   std::vector<std::array<double, 2>> q = p;
   if (resample > 1 && p.size() >= 2) {
     q = DollarRecogniser::resample(p, resample);
-    double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
-    for (const auto& a : q) {
-      minx = std::min(minx, a[0]);
-      maxx = std::max(maxx, a[0]);
-      miny = std::min(miny, a[1]);
-      maxy = std::max(maxy, a[1]);
-    }
-    const double s = 100.0 / std::max({maxx - minx, maxy - miny, 1e-9});
+    const auto [w, h] = DollarRecogniser::extent(q);
+    const double s = 100.0 / std::max(w, h);
     for (auto& a : q) a = {a[0] * s, a[1] * s};
   }
   std::vector<std::vector<double>> out;

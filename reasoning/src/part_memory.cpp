@@ -1,5 +1,6 @@
 // The part memory of thesis p. 42-44 (part_memory.hpp).
 #include "werkbank/reasoning/part_memory.hpp"
+#include "werkbank/core/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,30 +11,23 @@
 
 namespace werkbank::reasoning {
 
-namespace {
-
-std::string number_text(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
-}  // namespace
-
 Status PartMemoryOptions::validate() const {
   auto fail = [](const std::string& what) { return Status::failure("part_memory." + what); };
   if (n_rec < 1) return fail("n_rec must be >= 1, got " + std::to_string(n_rec));
-  if (!(t_skip >= 0)) return fail("t_skip must be >= 0 seconds, got " + number_text(t_skip));
+  if (!(t_skip >= 0))
+    return fail("t_skip must be >= 0 seconds, got " + core::format_number(t_skip));
   if (!(candidate_timeout >= 0))
-    return fail("candidate_timeout must be >= 0 seconds, got " + number_text(candidate_timeout));
+    return fail("candidate_timeout must be >= 0 seconds, got " +
+                core::format_number(candidate_timeout));
   if (!(position_tolerance > 0))
-    return fail("position_tolerance must be > 0, got " + number_text(position_tolerance));
+    return fail("position_tolerance must be > 0, got " + core::format_number(position_tolerance));
   if (!(position_smoothing > 0 && position_smoothing <= 1))
-    return fail("position_smoothing must be in (0,1], got " + number_text(position_smoothing));
+    return fail("position_smoothing must be in (0,1], got " +
+                core::format_number(position_smoothing));
   if (!(cluster_radius >= 0))
-    return fail("cluster_radius must be >= 0, got " + number_text(cluster_radius));
+    return fail("cluster_radius must be >= 0, got " + core::format_number(cluster_radius));
   if (!(cluster_window >= 0))
-    return fail("cluster_window must be >= 0 seconds, got " + number_text(cluster_window));
+    return fail("cluster_window must be >= 0 seconds, got " + core::format_number(cluster_window));
   return ok_status();
 }
 
@@ -238,8 +232,8 @@ const std::vector<SceneChange>& PartMemory::process(const TableFrame& frame) {
         change.t = t;
         change.kind = SceneChangeKind::disappeared;
         change.objects.push_back({track.id, object_of(track)});
-        change.reason = labels_[track.label] + " missing for " + number_text(missing_for) +
-                        " s > T_skip " + number_text(options_.t_skip) + " s";
+        change.reason = labels_[track.label] + " missing for " + core::format_number(missing_for) +
+                        " s > T_skip " + core::format_number(options_.t_skip) + " s";
         changes_.push_back(std::move(change));
         tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(i));
         continue;

@@ -25,6 +25,8 @@ class DollarRecogniser {
   static std::vector<Point2> resample(const std::vector<Point2>& stroke, int n);
   static std::vector<Point2> normalise(const std::vector<Point2>& stroke);
   static double path_length(const std::vector<Point2>& stroke);
+  // Width and height of the stroke's bounding box, each at least 1e-9.
+  static Point2 extent(const std::vector<Point2>& stroke);
 
  private:
   struct Template {
