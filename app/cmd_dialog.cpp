@@ -13,8 +13,8 @@
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
-#include "werkbank/dialog/conversation.hpp"
 #include "werkbank/dialog/verification.hpp"
+#include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::app {
@@ -35,15 +35,16 @@ void print(const dialog::Reply& reply, bool json, std::ostream& out) {
   out.flush();
 }
 
+// `werkbank dialog` is a configuration of the Workbench: the scene file as its start, the
+// database as the dialog's store of names, standard input as a source of utterances and
+// event lines; the dialog attached reads the Workbench's scene (the only one).
 int run_dialog(const DialogOptions& options) {
-  reasoning::SceneState scene;
-  if (!options.scene.empty()) {
-    auto loaded = reasoning::load_scene(options.scene);
-    if (!loaded) {
-      std::cerr << "werkbank dialog: " << loaded.error().message << "\n";
-      return 1;
-    }
-    scene = std::move(loaded).value();
+  pipeline::WorkbenchOptions bench;
+  bench.scene = options.scene;
+  auto workbench = pipeline::Workbench::create(bench);
+  if (!workbench) {
+    std::cerr << "werkbank dialog: " << workbench.error().message << "\n";
+    return 1;
   }
   const auto path = options.database.empty() ? db::Database::default_path()
                                              : std::filesystem::path(options.database);
@@ -53,15 +54,17 @@ int run_dialog(const DialogOptions& options) {
     return 1;
   }
   db::DatabaseAssemblyStore store(database.value());
-  // The scene is the action detector's (reasoning/); the dialog reads its snapshots.
-  dialog::Conversation conversation(scene, &store);
+  dialog::Dialog dialog(&store);
+  pipeline::attach_dialog(workbench.value(), dialog, [&options](const dialog::Reply& reply) {
+    print(reply, options.json, std::cout);
+  });
   const bool terminal = isatty(STDIN_FILENO) == 1;
-  std::string line;
-  while (true) {
+  workbench.value().add_source(pipeline::dialog_line_source(std::cin, "stdin", [terminal] {
     if (terminal) std::cout << "> " << std::flush;
-    if (!std::getline(std::cin, line)) break;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (auto reply = conversation.line(line)) print(*reply, options.json, std::cout);
+  }));
+  if (auto run = workbench.value().run(); !run) {
+    std::cerr << "werkbank dialog: " << run.error().message << "\n";
+    return 1;
   }
   if (terminal) std::cout << "\n";
   return 0;
@@ -87,7 +90,7 @@ void setup(CLI::App& root, Invocation& invocation) {
 // Plays a script of utterances and event lines; false (after printing why) when an event is
 // refused, which a demo script must never have.
 template <std::size_t N>
-bool play(dialog::Conversation& conversation, const char* const (&script)[N], std::ostream& out) {
+bool play(pipeline::Conversation& conversation, const char* const (&script)[N], std::ostream& out) {
   for (const char* line : script) {
     if (line[0] == '{') {
       out << "  [observed] " << line << "\n";
@@ -121,7 +124,7 @@ int demo_dialog(DemoContext& context) {
     return 1;
   }
   db::DatabaseAssemblyStore store(database.value());
-  dialog::Conversation conversation(*scene, &store);
+  pipeline::Conversation conversation(*scene, &store);
   out << "Scene " << data_file("dialog/demo_scene.json").string() << ", database " << path.string()
       << ".\n"
       << "Lines starting with '{' are actions the cameras observed.\n\n";

@@ -30,11 +30,15 @@ werkbank_module_tests(core)
 # generators and recognisers together; the modules may not).
 werkbank_module_tests(perception werkbank::sim nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 werkbank_module_tests(db nlohmann_json::nlohmann_json SQLite::SQLite3)
-werkbank_module_tests(dialog nlohmann_json::nlohmann_json)
+# The dialog's sessions run on the Workbench's scene (pipeline::Conversation), as
+# `werkbank dialog` does.
+werkbank_module_tests(dialog werkbank::pipeline nlohmann_json::nlohmann_json)
 werkbank_module_tests(sim nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 werkbank_module_tests(pipeline nlohmann_json::nlohmann_json)
 werkbank_module_tests(eval nlohmann_json::nlohmann_json ${OpenCV_LIBS})
-werkbank_module_tests(app nlohmann_json::nlohmann_json)
+# The app's tests also run a Workbench by hand, to compare it with the command that
+# configures it (`werkbank dialog`).
+werkbank_module_tests(app werkbank::pipeline nlohmann_json::nlohmann_json)
 
 # The dependency rules of DESIGN.md are enforced at configure time; these configure a
 # small project with a forbidden link and expect the check to stop it.

@@ -1,20 +1,145 @@
 // The dialog on the Workbench's scene and events (dialog_attachment.hpp).
 #include "werkbank/pipeline/dialog_attachment.hpp"
 
+#include <cassert>
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace werkbank::pipeline {
 
-int attach_dialog(Workbench& workbench, dialog::Dialog& dialog) {
+int attach_dialog(Workbench& workbench, dialog::Dialog& dialog, ReplyCallback on_reply) {
+  auto tell = std::make_shared<ReplyCallback>(std::move(on_reply));
   workbench.set_text_responder(
-      [&dialog](std::string_view text, const reasoning::SceneState& scene) {
-        return dialog.respond(text, scene).text;
+      [&dialog, tell](std::string_view text, const reasoning::SceneState& scene) {
+        const dialog::Reply reply = dialog.respond(text, scene);
+        if (*tell) (*tell)(reply);
+        return reply.text;
       });
-  return workbench.subscribe([&dialog, &workbench](const WorkbenchEvent& e) {
+  workbench.set_refusal_responder([tell](const reasoning::Observation& action,
+                                         std::string_view reason, const reasoning::SceneState&) {
+    dialog::Reply reply;
+    reply.input = action.text;
+    reply.act = dialog::Act::reject;
+    reply.text = std::string(reason);
+    if (*tell) (*tell)(reply);
+    return reply.text;
+  });
+  return workbench.subscribe([&dialog, &workbench, tell](const WorkbenchEvent& e) {
     if (e.kind != WorkbenchEvent::Kind::action || e.action.kind == reasoning::ActionKind::fusion)
       return;
     // The dialog keeps no scene of its own: it follows the guide on the Workbench's scene
-    // after the event (its feedback is the reply of the next text observation's turn).
-    (void)dialog.observe(e.action, workbench.scene());
+    // after the event.
+    auto feedback = dialog.observe(e.action, workbench.scene());
+    if (!feedback) return;
+    const auto* cause = workbench.current_observation();
+    if (cause && cause->stream == reasoning::StreamKind::action) feedback->input = cause->text;
+    if (*tell) (*tell)(*feedback);
+    WorkbenchEvent reply;
+    reply.kind = WorkbenchEvent::Kind::reply;
+    reply.t = e.t;
+    reply.text = feedback->input;
+    reply.reply = feedback->text;
+    // Published after this action's subscribers ran (an event is never told inside another).
+    if (auto s = workbench.publish(reply); !s) workbench.report_problem(s.error().message);
   });
 }
+
+std::optional<reasoning::Observation> dialog_line_observation(std::string_view line, double t,
+                                                              int number) {
+  const auto first = line.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return std::nullopt;
+  reasoning::Observation o;
+  o.t = t;
+  o.line = number;
+  o.stream = line[first] == '{' ? reasoning::StreamKind::action : reasoning::StreamKind::text;
+  o.text = std::string(line);
+  return o;
+}
+
+std::unique_ptr<Source> dialog_line_source(std::istream& in, std::string name,
+                                           std::function<void()> before_read) {
+  auto number = std::make_shared<int>(0);
+  return std::make_unique<GeneratorSource>(
+      std::move(name), StreamType::observations,
+      [&in, number, before_read = std::move(before_read)]() -> std::optional<Packet> {
+        std::string line;
+        for (;;) {
+          if (before_read) before_read();
+          if (!std::getline(in, line)) return std::nullopt;
+          ++*number;
+          if (!line.empty() && line.back() == '\r') line.pop_back();
+          if (auto o = dialog_line_observation(line, 0, *number)) return Packet(std::move(*o));
+        }
+      });
+}
+
+struct Conversation::Impl {
+  Workbench workbench;
+  dialog::Dialog dialog;
+  std::vector<dialog::Reply> replies;  // of the line being pushed
+
+  Impl(Workbench w, assembly::AssemblyStore* store, const dialog::Lexicon* lexicon)
+      : workbench(std::move(w)), dialog(store, lexicon) {}
+
+  // The replies to one observation, and whether the two-hand model refused it.
+  std::pair<std::vector<dialog::Reply>, std::optional<std::string>> push(
+      reasoning::Observation observation) {
+    replies.clear();
+    const size_t problems = workbench.problems().size();
+    [[maybe_unused]] auto pushed = workbench.push(Packet(std::move(observation)));
+    assert(pushed.ok());  // no database, no recording: nothing can fail to be written
+    std::optional<std::string> refused;
+    if (workbench.problems().size() > problems) refused = workbench.problems().back();
+    return {std::exchange(replies, {}), refused};
+  }
+};
+
+Conversation::Conversation(const reasoning::SceneState& scene, assembly::AssemblyStore* store,
+                           const dialog::Lexicon* lexicon) {
+  // Default options (no database, no recording, no scene file) cannot fail.
+  auto workbench = Workbench::create({});
+  assert(workbench.ok());
+  impl_ = std::make_unique<Impl>(std::move(workbench).value(), store, lexicon);
+  impl_->workbench.start_from(scene);
+  attach_dialog(impl_->workbench, impl_->dialog,
+                [impl = impl_.get()](const dialog::Reply& r) { impl->replies.push_back(r); });
+}
+
+Conversation::Conversation(Conversation&&) noexcept = default;
+Conversation& Conversation::operator=(Conversation&&) noexcept = default;
+Conversation::~Conversation() = default;
+
+dialog::Reply Conversation::respond(std::string_view utterance) {
+  reasoning::Observation o;
+  o.stream = reasoning::StreamKind::text;
+  o.text = std::string(utterance);
+  auto [replies, refused] = impl_->push(std::move(o));
+  assert(replies.size() == 1);
+  return replies.front();
+}
+
+Result<std::optional<dialog::Reply>> Conversation::observe(std::string_view event_line) {
+  using R = Result<std::optional<dialog::Reply>>;
+  reasoning::Observation o;
+  o.stream = reasoning::StreamKind::action;
+  o.text = std::string(event_line);
+  auto [replies, refused] = impl_->push(std::move(o));
+  if (refused) return R::failure(*refused);
+  if (replies.empty()) return std::optional<dialog::Reply>();
+  return std::optional<dialog::Reply>(replies.back());
+}
+
+std::optional<dialog::Reply> Conversation::line(std::string_view text) {
+  auto o = dialog_line_observation(text);
+  if (!o) return std::nullopt;
+  auto [replies, refused] = impl_->push(std::move(*o));
+  if (replies.empty()) return std::nullopt;
+  return replies.back();
+}
+
+const reasoning::SceneState& Conversation::scene() const { return impl_->workbench.scene(); }
+const dialog::Dialog& Conversation::dialog() const { return impl_->dialog; }
+Workbench& Conversation::workbench() { return impl_->workbench; }
 
 }  // namespace werkbank::pipeline

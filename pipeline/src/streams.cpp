@@ -142,9 +142,9 @@ std::string to_json_line(const WorkbenchEvent& event) {
       if (!s.notation.empty()) j["notation"] = s.notation;
       return j.dump();
     }
-    case WorkbenchEvent::Kind::reply:
+    case WorkbenchEvent::Kind::reply:  // typed text may be any bytes: invalid UTF-8 replaced
       return json{{"t", event.t}, {"event", "reply"}, {"text", event.text}, {"reply", event.reply}}
-          .dump();
+          .dump(-1, ' ', false, json::error_handler_t::replace);
   }
   return "{}";
 }

@@ -19,6 +19,19 @@ StageContract SymbolicStage::contract() const {
 std::vector<WorkbenchEvent> SymbolicStage::process(const reasoning::Observation& observation,
                                                    double t) {
   std::vector<WorkbenchEvent> out;
+  if (observation.stream == reasoning::StreamKind::action) {
+    auto event = session_.apply_observed(observation);
+    if (!event) {
+      refusals_.push_back({observation, event.error().message});
+      return out;
+    }
+    WorkbenchEvent action;
+    action.kind = WorkbenchEvent::Kind::action;
+    action.t = event->t;
+    action.action = std::move(event).value();
+    out.push_back(std::move(action));
+    return out;
+  }
   const size_t activities = session_.activities().size();
   for (auto& step : session_.process(observation)) {
     WorkbenchEvent change;

@@ -2,12 +2,14 @@
 // one scene, fusion and storage, the session log, recording and subscriptions.
 #include "werkbank/pipeline/workbench.hpp"
 
+#include <deque>
 #include <fstream>
 #include <map>
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/db/database.hpp"
 #include "werkbank/pipeline/symbolic_stages.hpp"
+#include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::pipeline {
 
@@ -43,6 +45,11 @@ struct Workbench::Impl {
   std::map<int, Callback> subscribers;
   int next_subscriber = 1;
   TextResponder responder;
+  RefusalResponder refusal_responder;
+  // Events published while another is being told wait here (Workbench::publish).
+  bool telling = false;
+  std::deque<WorkbenchEvent> queued;
+  const reasoning::Observation* observing = nullptr;
   std::function<void(const std::string&)> report;
   std::vector<std::string> problems;
   std::vector<StoredAssembly> stored;
@@ -72,6 +79,23 @@ struct Workbench::Impl {
   }
 
   Status publish(const WorkbenchEvent& event) {
+    if (telling) {
+      queued.push_back(event);
+      return ok_status();
+    }
+    telling = true;
+    Status done = tell(event);
+    while (done && !queued.empty()) {
+      const WorkbenchEvent next = std::move(queued.front());
+      queued.pop_front();
+      done = tell(next);
+    }
+    queued.clear();
+    telling = false;
+    return done;
+  }
+
+  Status tell(const WorkbenchEvent& event) {
     const std::string line = to_json_line(event);
     if (auto s = record(StreamType::events, line); !s) return s;
     if (database && session && event.kind != WorkbenchEvent::Kind::change)
@@ -86,11 +110,28 @@ struct Workbench::Impl {
   }
 
   Status observe(const reasoning::Observation& observation) {
+    observing = &observation;
+    Status done = observe_now(observation);
+    observing = nullptr;
+    return done;
+  }
+
+  Status observe_now(const reasoning::Observation& observation) {
     ++observations;
     if (auto s = record(StreamType::observations, reasoning::to_json_line(observation)); !s)
       return s;
     for (const auto& e : symbolic.process(observation, observation.t))
       if (auto s = publish(e); !s) return s;
+    for (auto& refusal : symbolic.take_refusals()) {
+      problem(refusal.reason);
+      if (!refusal_responder) continue;
+      WorkbenchEvent e;
+      e.kind = WorkbenchEvent::Kind::reply;
+      e.t = refusal.observation.t;
+      e.text = refusal.observation.text;
+      e.reply = refusal_responder(refusal.observation, refusal.reason, symbolic.session().scene());
+      if (auto p = publish(e); !p) return p;
+    }
     for (const auto& hand_off : symbolic.take_fusion_hand_offs()) {
       for (auto& s : fusion->process(hand_off, hand_off.t)) {
         WorkbenchEvent e;
@@ -183,6 +224,11 @@ Result<Workbench> Workbench::create(WorkbenchOptions options) {
     impl->session = session.value();
   }
   impl->fusion.emplace(impl->database ? &*impl->database : nullptr, o.fusion);
+  if (!o.scene.empty()) {
+    auto scene = reasoning::load_scene(o.scene);
+    if (!scene) return scene.error();
+    impl->symbolic.start_from(*scene);
+  }
   return Workbench(std::move(impl));
 }
 
@@ -243,6 +289,18 @@ void Workbench::unsubscribe(int id) { impl_->subscribers.erase(id); }
 void Workbench::set_text_responder(TextResponder responder) {
   impl_->responder = std::move(responder);
 }
+
+void Workbench::set_refusal_responder(RefusalResponder responder) {
+  impl_->refusal_responder = std::move(responder);
+}
+
+Status Workbench::publish(const WorkbenchEvent& event) { return impl_->publish(event); }
+
+void Workbench::start_from(const reasoning::SceneState& scene) {
+  impl_->symbolic.start_from(scene);
+}
+
+const reasoning::Observation* Workbench::current_observation() const { return impl_->observing; }
 
 void Workbench::on_problem(std::function<void(const std::string&)> report) {
   impl_->report = std::move(report);

@@ -120,6 +120,13 @@ Result<Observation> parse_observation_line(std::string_view line) {
   } else if (stream == "text") {
     o.stream = StreamKind::text;
     o.text = detail::string_field(j, "text");
+  } else if (stream == "action") {
+    o.stream = StreamKind::action;
+    auto it = j.find("line");
+    if (it == j.end() || !it->is_string())
+      return Result<Observation>::failure(
+          "an action line needs the event line as a \"line\" string");
+    o.text = it->get<std::string>();
   } else {
     o.stream = StreamKind::other;
   }
@@ -196,8 +203,13 @@ std::string to_json_line(const Observation& observation) {
       return to_json_line(observation.t, observation.hands);
     case StreamKind::activity:
       return to_json_line(observation.t, observation.activity);
+    // Typed text may be any bytes: invalid UTF-8 is replaced (U+FFFD) rather than thrown on.
     case StreamKind::text:
-      return json{{"t", observation.t}, {"stream", "text"}, {"text", observation.text}}.dump();
+      return json{{"t", observation.t}, {"stream", "text"}, {"text", observation.text}}.dump(
+          -1, ' ', false, json::error_handler_t::replace);
+    case StreamKind::action:
+      return json{{"t", observation.t}, {"stream", "action"}, {"line", observation.text}}.dump(
+          -1, ' ', false, json::error_handler_t::replace);
     case StreamKind::other:
       break;
   }

@@ -3,6 +3,8 @@
 
 #include <cassert>
 
+#include "werkbank/reasoning/scene_io.hpp"
+
 namespace werkbank::reasoning {
 
 SymbolicSession::SymbolicSession(PartMemoryOptions memory, ActionDetectorOptions detector,
@@ -30,9 +32,22 @@ std::vector<SessionStep> SymbolicSession::process(const Observation& observation
       detector_.take_activity(observation.t, observation.activity, activity_window_);
       activities_.push_back({observation.t, observation.activity});
       return {};
-    default:
+    default:  // text, other; actions go through apply_observed
       return {};
   }
+}
+
+Result<ActionEvent> SymbolicSession::apply_observed(const Observation& observation) {
+  assert(observation.stream == StreamKind::action);
+  auto parsed = parse_observed_action(observation.text);
+  if (!parsed) return parsed.error();
+  ObservedAction action = std::move(parsed).value();
+  if (action.t == 0) action.t = observation.t;  // the line gives no time of its own
+  auto event = detector_.apply_observed(action);
+  if (!event)
+    return Result<ActionEvent>::failure("event " + std::string(to_string(action.kind)) + ": " +
+                                        event.error().message);
+  return event;
 }
 
 }  // namespace werkbank::reasoning

@@ -1,6 +1,7 @@
 // `werkbank dialog --scene S --db D --json` as a user types it: utterance lines and event
-// lines on stdin, one JSON reply per line; the scene is reasoning's (an ActionDetector), so
-// observed events obey the two-hand semantics and a refused event changes nothing.
+// lines on stdin, one JSON reply per line; the scene is the Workbench's (the command is a
+// configuration of it), so observed events obey the two-hand semantics and a refused event
+// changes nothing — and a Workbench with the dialog attached by hand replies the same.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,16 +12,24 @@
 #include <vector>
 
 #include "run_werkbank.hpp"
+#include "werkbank/db/assembly_store.hpp"
+#include "werkbank/db/database.hpp"
+#include "werkbank/pipeline/dialog_attachment.hpp"
 
 namespace {
 
 using werkbank::testing_support::CommandRun;
 using werkbank::testing_support::werkbank;
 
+std::string fresh_database(const std::string& name) {
+  const std::string db = testing::TempDir() + "dialog_cli_" + name + ".db";
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+  return db;
+}
+
 std::vector<nlohmann::json> dialog(const std::string& name, const std::string& input) {
   const std::string dir = testing::TempDir();
-  const std::string db = dir + "dialog_cli_" + name + ".db";
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+  const std::string db = fresh_database(name);
   std::ofstream(dir + "dialog_cli_" + name + ".in") << input;
   const CommandRun r = werkbank("dialog --json --scene " + std::string(WERKBANK_SOURCE_DIR) +
                                 "/data/dialog/demo_scene.json --db " + db + " < " + dir +
@@ -89,6 +98,55 @@ TEST(DialogCli, GuidedRebuildGivesFeedbackOnEachObservedAction) {
   EXPECT_EQ(r[2]["input"], "{\"event\":\"pick\",\"hand\":\"right\",\"id\":\"p8\"}");
   EXPECT_EQ(r[2]["reply"], "Good. Step 2 of 6: pick up a three-hole bar.");
   EXPECT_EQ(r[3]["reply"], "That was place, but step 2 asks you to pick up a three-hole bar.");
+}
+
+// Issue 11: the command and a Workbench configured by hand (the scene file, the database as
+// the store, the lines as a source, attach_dialog) give the same replies, refusals and the
+// guide's feedback included.
+TEST(DialogCli, TheCommandRepliesAsAWorkbenchWithTheDialogAttached) {
+  const std::string input =
+      "what is on the table?\n"
+      "take the bolt\n"
+      "the red one\n"
+      "{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p1\"}\n"
+      "{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p4\"}\n"
+      "{\"event\":\"pick\",\"hand\":\"right\",\"id\":\"p4\"}\n"
+      "{\"event\":\"put\",\"hand\":\"left\"}\n"
+      "{\"event\":\"pick\",\"hand\":\"right\",\"id\":\"p5\"}\n"
+      "{\"event\":\"screw\",\"hand\":\"left\"}\n"
+      "{\"event\":\"place\",\"hand\":\"left\",\"x\":250,\"y\":320}\n"
+      "this is the propeller\n"
+      "let's build the propeller\n"
+      "{\"event\":\"new\",\"id\":\"p8\",\"part\":\"red-round-bolt\"}\n"
+      "{\"event\":\"pick\",\"hand\":\"right\",\"id\":\"p8\"}\n"
+      "what next?\n"
+      "{\"event\":\"place\"}\n"
+      "{\"event\":\"jump\"}\n";
+  const auto command = dialog("same", input);
+
+  auto database = werkbank::db::Database::open(fresh_database("same_bench"));
+  ASSERT_TRUE(database) << database.error().message;
+  werkbank::db::DatabaseAssemblyStore store(database.value());
+  werkbank::dialog::Dialog dialog(&store);
+  werkbank::pipeline::WorkbenchOptions options;
+  options.scene = std::string(WERKBANK_SOURCE_DIR) + "/data/dialog/demo_scene.json";
+  auto workbench = werkbank::pipeline::Workbench::create(options);
+  ASSERT_TRUE(workbench) << workbench.error().message;
+  std::vector<nlohmann::json> bench;
+  werkbank::pipeline::attach_dialog(workbench.value(), dialog, [&](const auto& reply) {
+    bench.push_back(nlohmann::json::parse(werkbank::dialog::to_json(reply)));
+  });
+  std::istringstream lines(input);
+  workbench.value().add_source(werkbank::pipeline::dialog_line_source(lines, "lines"));
+  ASSERT_TRUE(workbench.value().run().ok());
+
+  // Utterances, the refused pick, the guide's two feedbacks and the unknown event reply.
+  ASSERT_EQ(command.size(), 10u);
+  EXPECT_EQ(command, bench);
+  EXPECT_EQ(command[3]["act"], "reject");
+  EXPECT_EQ(command[6]["act"], "guide");
+  EXPECT_EQ(command[6]["reply"], "Good. Step 2 of 6: pick up a three-hole bar.");
+  EXPECT_EQ(command[9]["act"], "reject");
 }
 
 }  // namespace

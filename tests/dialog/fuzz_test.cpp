@@ -11,11 +11,14 @@
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
-#include "werkbank/dialog/conversation.hpp"
+#include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::dialog {
 namespace {
+
+// The dialog on the Workbench's scene, line by line (the scene's one owner).
+using pipeline::Conversation;
 
 constexpr const char* kScene = R"json({
   "table":[

@@ -10,12 +10,15 @@
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
-#include "werkbank/dialog/conversation.hpp"
 #include "werkbank/dialog/verification.hpp"
+#include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::dialog {
 namespace {
+
+// The dialog on the Workbench's scene, line by line (the scene's one owner).
+using pipeline::Conversation;
 
 constexpr const char* kTable = R"json({
   "table":[

@@ -8,11 +8,14 @@
 
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/db/assembly_store.hpp"
-#include "werkbank/dialog/conversation.hpp"
+#include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::dialog {
 namespace {
+
+// The dialog on the Workbench's scene, line by line (the scene's one owner).
+using pipeline::Conversation;
 
 // The table, seen from the person: x to the right, y away. The left hand holds a green
 // hexagon bolt; a1 is the stored "propeller" (stored with identities, found by structure).

@@ -3,7 +3,7 @@
 // names; werkbank answers from the scene (table parts, hand contents) and the store of named
 // assemblies, asks when a reference is ambiguous, and guides the person through a stored
 // plan, giving feedback on every observed action. It keeps no scene of its own: whoever owns
-// the scene (the pipeline's Workbench, or a Conversation over an ActionDetector) passes its
+// the scene (the pipeline's Workbench, pipeline/dialog_attachment.hpp) passes its
 // snapshot to respond(), and every action event with the scene after it to observe().
 //
 //   assembly::InMemoryAssemblyStore store;

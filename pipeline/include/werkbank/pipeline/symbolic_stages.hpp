@@ -18,6 +18,7 @@
 //     for (const auto& stored : fusion.process(h, h.t)) publish(stored);
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "werkbank/assembly/fusion.hpp"
@@ -37,8 +38,17 @@ class SymbolicStage : public Stage<reasoning::Observation, WorkbenchEvent> {
                          double activity_window = 2.0);
   StageContract contract() const override;
   // A scene change event before the action events it caused; an activity event for every
-  // recognised activity taken.
+  // recognised activity taken; the action event of an observed explicit action
+  // (StreamKind::action, SymbolicSession::apply_observed), or nothing and a refusal.
   std::vector<WorkbenchEvent> process(const reasoning::Observation& observation, double t) override;
+  // The observed actions refused since the last call, each with its reason ("event pick:
+  // the left hand already holds red-round-bolt"); they changed nothing.
+  struct Refusal {
+    reasoning::Observation observation;
+    std::string reason;
+  };
+  std::vector<Refusal> take_refusals() { return std::exchange(refusals_, {}); }
+  void start_from(const reasoning::SceneState& scene) { session_.start_from(scene); }
   // The placed assemblies handed on since the last call, in order.
   std::vector<reasoning::FusionHandOff> take_fusion_hand_offs();
   const reasoning::SymbolicSession& session() const { return session_; }
@@ -46,6 +56,7 @@ class SymbolicStage : public Stage<reasoning::Observation, WorkbenchEvent> {
  private:
   reasoning::SymbolicSession session_;
   size_t handed_on_ = 0;
+  std::vector<Refusal> refusals_;
 };
 
 class FusionStage : public Stage<reasoning::FusionHandOff, StoredAssembly> {

@@ -6,7 +6,8 @@
 // scene.
 //
 //   person camera ─> [skin] ─regions─> [tracking] ─hands─> [activities] ─┐
-//   table camera (table observations) ─────────────────────────────────┼─> [symbolic layer]
+//   table camera (table observations) ─────────────────────────────────┤
+//   observed actions (event lines a person reports) ────────────────────┼─> [symbolic layer]
 //   text (text observations) ───────────────────────────────────────────┘        │ events
 //                                                      [fusion] <─ placed assemblies ┘
 //                                                         └─> assembly database + session log
@@ -14,6 +15,11 @@
 // A packet enters at its stream's boundary (an image at skin segmentation, a regions frame
 // at tracking, …), so a recorded stream replays from where it was recorded. Sources are
 // read together in time order (the earliest next packet first; ties in the order added).
+// The scene starts empty or from a scene file (options.scene, reasoning/scene_io.hpp).
+// An observed explicit action (an action observation: `{"event":"pick","hand":"left",
+// "id":"p1"}`) is applied through the detector's two-hand model like every inferred one and
+// published as an action event; an impossible one is a problem with its reason (and goes to
+// the refusal responder) and changes nothing.
 //
 //   WorkbenchOptions options;
 //   options.memory = load_part_memory_options("").value();
@@ -59,6 +65,9 @@ struct WorkbenchOptions {
   // sizes only —, regions.jsonl, hands.jsonl, observations.jsonl, events.jsonl); each
   // replays from its boundary through a JsonLinesSource of that stream. "" = no recording.
   std::filesystem::path record;
+  // A scene file to start from (reasoning::load_scene; table, hands, history); "" = an empty
+  // table.
+  std::filesystem::path scene;
   // Created only when a person-camera packet arrives.
   PersonCameraOptions person_camera;
   Status validate() const;
@@ -83,8 +92,14 @@ class Workbench {
   // Answers a text observation from the scene (a dialog): the reply is published.
   using TextResponder =
       std::function<std::string(std::string_view text, const reasoning::SceneState& scene)>;
+  // Answers an observed action the two-hand model refused (`reason` as in problems()); the
+  // reply is published with the event line as its text.
+  using RefusalResponder =
+      std::function<std::string(const reasoning::Observation& action, std::string_view reason,
+                                const reasoning::SceneState& scene)>;
 
-  // Opens the database (and begins the session) and the recording folder.
+  // Opens the database (and begins the session) and the recording folder, and loads the
+  // scene file.
   static Result<Workbench> create(WorkbenchOptions options);
   Workbench(Workbench&&) noexcept;
   Workbench& operator=(Workbench&&) noexcept;
@@ -103,6 +118,16 @@ class Workbench {
   int subscribe(Callback callback);
   void unsubscribe(int id);
   void set_text_responder(TextResponder responder);
+  void set_refusal_responder(RefusalResponder responder);
+  // Publishes an event of a subscriber's (a dialog's feedback reply, say): while another
+  // event is being told it is queued and published right after that event's subscribers
+  // ran, in the order queued; otherwise at once. Recorded and logged like every event.
+  Status publish(const WorkbenchEvent& event);
+  // Starts from `scene` instead of what the Workbench holds (SymbolicSession::start_from).
+  void start_from(const reasoning::SceneState& scene);
+  // The observation being processed while its events are told (so a subscriber knows what
+  // caused an event: the event line of an observed action, say), else null.
+  const reasoning::Observation* current_observation() const;
   // Problems ("FILE:LINE: reason - skipped", failed fusions) go here as they happen; by
   // default they are only collected in problems().
   void on_problem(std::function<void(const std::string&)> report);

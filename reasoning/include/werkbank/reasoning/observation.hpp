@@ -2,7 +2,10 @@
 // Reading observation streams (DESIGN.md, "Observation and event streams"): JSON Lines with
 // a time `t` in seconds and a `stream` — "table" (the recognised objects of one table image),
 // "hands" (hand positions), "text" (an utterance), and recognised activities
-// ({"event":"activity",…}). Other event lines ({"event":…}) and unknown streams are kept as
+// ({"event":"activity",…}), and "action" (an observed explicit action a person reports,
+// {"t":…,"stream":"action","line":"{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p1\"}"}: the
+// event line of scene_io.hpp as written, applied through the two-hand model by
+// SymbolicSession::apply_observed). Other event lines ({"event":…}) and unknown streams are kept as
 // `other` so a reader can say what it skipped. A line that is not JSON,
 // is not an object or lacks a numeric `t` is reported with its line number and skipped;
 // nothing else in the stream is lost.
@@ -42,7 +45,7 @@ struct ActivityObservation {
   std::string connect;       // a Connect's post-processed type ("Put", "Screw L", …), or ""
 };
 
-enum class StreamKind { table, hands, text, activity, other };
+enum class StreamKind { table, hands, text, activity, action, other };
 
 struct Observation {
   double t = 0;
@@ -50,7 +53,7 @@ struct Observation {
   int line = 0;                        // 1-based line number in its file, 0 when not from a file
   TableFrame table;                    // stream == table
   std::vector<HandObservation> hands;  // stream == hands
-  std::string text;                    // stream == text
+  std::string text;                    // stream == text; action: the event line as written
   ActivityObservation activity;        // stream == activity
 };
 
@@ -81,7 +84,8 @@ std::string to_json_line(double t, const std::vector<HandObservation>& hands);
 // {"t":…,"event":"activity","parent":…,"p_end":…[,"hand":…][,"action":…][,"connect":…]}
 std::string to_json_line(double t, const ActivityObservation& activity);
 // Any observation in the form parse_observation_line reads back (table, hands, activity;
-// text as {"t":…,"stream":"text","text":…}; an `other` line as {"t":…,"stream":"other"}).
+// text as {"t":…,"stream":"text","text":…}; an action as {"t":…,"stream":"action","line":…};
+// an `other` line as {"t":…,"stream":"other"}).
 std::string to_json_line(const Observation& observation);
 
 }  // namespace werkbank::reasoning

@@ -6,9 +6,12 @@
 // Inputs: observations (observation.hpp). Table frames go through the part memory and the
 // detector; hand positions to the detector; recognised activities (perception's activities
 // stream) to the detector as hints for the next Pick/Place/Connect within
-// `activity_window` seconds (ActionDetector::take_activity), and into activities(); text
-// and other lines only advance the time. Outputs: the scene changes with the action events
-// they caused, and the scene.
+// `activity_window` seconds (ActionDetector::take_activity), and into activities();
+// observed explicit actions (an event line a person reports, StreamKind::action) through
+// apply_observed — the detector's two-hand model, as every other action; text and other
+// lines only advance the time. The session may start from a given scene (start_from: a
+// scene file, reasoning/scene_io.hpp) instead of an empty table. Outputs: the scene changes with
+// the action events they caused, and the scene.
 //
 //   SymbolicSession session(PartMemoryOptions::load_file(…).value());
 //   for (const auto& o : stream.observations)
@@ -18,6 +21,7 @@
 
 #include <vector>
 
+#include "werkbank/core/result.hpp"
 #include "werkbank/reasoning/action_detector.hpp"
 #include "werkbank/reasoning/part_memory.hpp"
 
@@ -46,6 +50,15 @@ class SymbolicSession {
   // One observation of any stream (see above); returns the scene changes it caused.
   std::vector<SessionStep> process(const Observation& observation);
   std::vector<SessionStep> process(const TableFrame& frame);
+  // An observed explicit action: the event line of an action observation (its `text`,
+  // scene_io.hpp) parsed and applied through ActionDetector::apply_observed, at the
+  // observation's time when the line gives no "t" (or 0). The error says why and changes
+  // nothing: "event pick: the left hand already holds red-round-bolt", "event jump: unknown
+  // event (…)". process() leaves action observations to this (their refusals have a reason).
+  Result<ActionEvent> apply_observed(const Observation& observation);
+  // Starts from `scene` (table, hands, history) instead of an empty table
+  // (ActionDetector::start_from); the part memory is not told.
+  void start_from(const SceneState& scene) { detector_.start_from(scene); }
 
   const SceneState& scene() const { return detector_.scene(); }
   const PartMemory& memory() const { return memory_; }
