@@ -239,6 +239,50 @@ TEST(Workbench, ARecordedSessionReplaysToTheSameScene) {
   EXPECT_NE(live.find(kSecondAssembly), std::string::npos);
 }
 
+// Observed explicit actions (event lines a person reports) on a Workbench that starts from a
+// scene file are recorded as action observations and replay to the same scene.
+TEST(Workbench, ObservedActionsFromASceneFileRecordAndReplay) {
+  TempFolder tmp;
+  const auto file = (tmp / "actions.jsonl").string();
+  {
+    std::ofstream out(file);
+    out << R"({"t":1.0,"stream":"action","line":"{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p1\"}"})"
+        << "\n"
+        << R"({"t":2.0,"stream":"action","line":"{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p4\"}"})"
+        << "\n"
+        << R"({"t":3.0,"stream":"action","line":"{\"event\":\"pick\",\"hand\":\"right\",\"id\":\"p4\"}"})"
+        << "\n"
+        << R"({"t":4.0,"stream":"action","line":"{\"event\":\"put\",\"hand\":\"left\"}"})"
+        << "\n";
+  }
+  auto options = bundled_options();
+  options.scene = data_file("dialog/demo_scene.json");
+  options.record = tmp / "recording";
+  std::string live;
+  {
+    auto workbench = make(options, file);
+    std::vector<std::string> actions;
+    workbench.subscribe([&](const WorkbenchEvent& e) {
+      if (e.kind == WorkbenchEvent::Kind::action)
+        actions.push_back(std::string(reasoning::to_string(e.action.kind)) + "@" +
+                          std::to_string(static_cast<int>(e.t)));
+    });
+    ASSERT_TRUE(workbench.run().ok());
+    // The second pick is impossible (the left hand is full): a problem, nothing changed.
+    EXPECT_EQ(actions, std::vector<std::string>({"pick@1", "pick@3", "put@4"}));
+    EXPECT_EQ(workbench.problems(),
+              std::vector<std::string>({"event pick: the left hand already holds red-round-bolt"}));
+    EXPECT_EQ(workbench.scene().hand(Hand::left).notation, "[red-round-bolt wood-bar3]");
+    EXPECT_TRUE(workbench.scene().hand(Hand::right).empty());
+    EXPECT_EQ(workbench.scene().table.size(), 5u);
+    live = reasoning::to_json(workbench.scene());
+  }
+  options.record.clear();
+  auto replayed = make(options, (tmp / "recording/observations.jsonl").string());
+  ASSERT_TRUE(replayed.run().ok());
+  EXPECT_EQ(reasoning::to_json(replayed.scene()), live);
+}
+
 TEST(Workbench, BadLinesAreReportedWithFileAndLineAndSkipped) {
   TempFolder tmp;
   const auto file = (tmp / "bad.jsonl").string();
