@@ -2,12 +2,12 @@
 // Reading observation streams (DESIGN.md, "Observation and event streams"): JSON Lines with
 // a time `t` in seconds and a `stream` — "table" (the recognised objects of one table image),
 // "hands" (hand positions), "text" (an utterance), and recognised activities
-// ({"event":"activity",…}), and "action" (an observed explicit action a person reports,
-// {"t":…,"stream":"action","line":"{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p1\"}"}: the
-// event line of scene_io.hpp as written, applied through the two-hand model by
-// SymbolicSession::apply_observed). Other event lines ({"event":…}) and unknown streams are kept as
-// `other` so a reader can say what it skipped. A line that is not JSON,
-// is not an object or lacks a numeric `t` is reported with its line number and skipped;
+// ({"event":"activity",…}), and "action" (an observed explicit action a person reports:
+// {"t":…,"stream":"action","line":"{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p1\"}"},
+// the event line of scene_io.hpp as written, applied through the two-hand model by
+// SymbolicSession::apply_observed). Other event lines ({"event":…}) and unknown streams are
+// kept as `other` so a reader can say what it skipped. A line that is not JSON, is not an
+// object or lacks a numeric `t` is reported with its line number and skipped;
 // nothing else in the stream is lost.
 //
 //   auto stream = read_observations(file, "demo-session.jsonl");
