@@ -158,6 +158,7 @@ int run_skin(const RunArgs& a) {
   int done = 0;
   std::vector<cv::Mat> wave;
   while ((a.max_frames <= 0 || done < a.max_frames) && source->next(frame, t, name)) {
+    for (const auto& p : source->take_problems()) std::cerr << "werkbank skin run: " << p << "\n";
     if (!seg->initialised()) {
       if (a.init == "wave") {
         wave.push_back(frame.clone());
@@ -195,6 +196,7 @@ int run_skin(const RunArgs& a) {
     ++done;
     if (source->total() > 0) progress(done, total);
   }
+  for (const auto& p : source->take_problems()) std::cerr << "werkbank skin run: " << p << "\n";
   if (!seg->initialised()) {
     std::cerr << "werkbank skin run: the model was never initialised (" << a.init << ")\n";
     return 1;

@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <utility>
 
 namespace werkbank::perception {
 
@@ -25,6 +25,7 @@ FrameSource& FrameSource::operator=(FrameSource&&) noexcept = default;
 
 Result<FrameSource> FrameSource::open(const std::string& input) {
   FrameSource s;
+  s.input_ = input;
   const bool digits =
       !input.empty() &&
       std::all_of(input.begin(), input.end(), [](unsigned char c) { return std::isdigit(c); });
@@ -69,10 +70,14 @@ bool FrameSource::next(cv::Mat& frame, double& t, std::string& name) {
     name = p.stem().string();
     ++index_;
     if (!frame.empty()) return true;
-    std::cerr << "werkbank: cannot read image " << p << ", skipped\n";
+    problems_.push_back(p.string() + ": cannot read image - skipped");
   }
   return false;
 }
+
+std::vector<std::string> FrameSource::take_problems() { return std::exchange(problems_, {}); }
+
+std::string FrameSource::name() const { return camera_ ? "camera " + input_ : input_; }
 
 int FrameSource::total() const {
   return capture_ ? (camera_ ? -1 : total_) : static_cast<int>(files_.size());

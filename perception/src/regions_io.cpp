@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "werkbank/perception/skin_segmenter.hpp"
+
 namespace werkbank::perception {
 namespace {
 
@@ -153,6 +155,7 @@ RegionsFrame regions_frame(const SkinFrame& frame, const std::string& name) {
     tr.height = r.box.height;
     tr.is_face = r.face;
     for (const auto& p : r.polygon) tr.polygon.emplace_back(p.x, p.y);
+    tr.pixels = polygon_pixels(tr.polygon);  // as parse_regions_line fills them
     f.regions.push_back(std::move(tr));
     f.shapes.push_back({r.compactness, r.eccentricity, r.moving});
   }

@@ -1,11 +1,14 @@
-// The person camera's stages on perception's components (person_camera.hpp). The only file of
-// pipeline/ that includes perception/: when perception's headers move, only this one changes.
+// The person camera's stages on perception's components (person_camera.hpp). The stages'
+// components are included here only; the streams between them are perception's and
+// reasoning's types (streams.hpp), so the Workbench's stages and the commands of the pipe
+// chain (`skin run --jsonl | track - | gestures recognise -`) write and read the same lines.
 #include "werkbank/pipeline/person_camera.hpp"
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/perception/activity_recogniser.hpp"
 #include "werkbank/perception/domain.hpp"
 #include "werkbank/perception/hand_tracker.hpp"
+#include "werkbank/perception/regions_io.hpp"
 #include "werkbank/perception/skin_segmenter.hpp"
 
 namespace werkbank::pipeline {
@@ -48,13 +51,8 @@ StageContract SkinStage::contract() const {
 }
 
 std::vector<RegionsFrame> SkinStage::process(const Image& image, double t) {
-  const auto frame = impl_->segmenter.process(image.bgr, t);
-  RegionsFrame out;
-  out.t = t;
-  for (const auto& r : frame.regions)
-    out.regions.push_back({r.x, r.y, static_cast<double>(r.area), r.box.x, r.box.y, r.box.width,
-                           r.box.height, r.face});
-  return {out};
+  // The regions stream's record, the one `werkbank skin run --jsonl` writes a line of.
+  return {perception::regions_frame(impl_->segmenter.process(image.bgr, t))};
 }
 
 // --- hand tracking ----------------------------------------------------------------------
@@ -79,25 +77,8 @@ StageContract TrackingStage::contract() const {
 }
 
 std::vector<ImageHands> TrackingStage::process(const RegionsFrame& regions, double t) {
-  std::vector<perception::TrackerRegion> in;
-  for (const auto& r : regions.regions) {
-    perception::TrackerRegion tr;
-    tr.cx = r.cx;
-    tr.cy = r.cy;
-    tr.area = r.area;
-    tr.x = r.x;
-    tr.y = r.y;
-    tr.width = r.width;
-    tr.height = r.height;
-    tr.is_face = r.face;
-    in.push_back(tr);
-  }
-  const auto hands = impl_->tracker.step(in);
-  ImageHands out;
-  out.t = t;
-  if (hands.left.valid) out.left = std::array<double, 2>{hands.left.x, hands.left.y};
-  if (hands.right.valid) out.right = std::array<double, 2>{hands.right.x, hands.right.y};
-  return {out};
+  // The hands `werkbank track` writes for the same regions.
+  return {ImageHands{t, perception::hand_observations(impl_->tracker.step(regions.regions))}};
 }
 
 // --- activity recognition ---------------------------------------------------------------
@@ -136,8 +117,9 @@ StageContract ActivityStage::contract() const {
 }
 
 std::vector<reasoning::Observation> ActivityStage::process(const ImageHands& hands, double t) {
-  if (hands.left) impl_->left = hands.left;
-  if (hands.right) impl_->right = hands.right;
+  for (const auto& h : hands.hands)
+    (h.hand == reasoning::Hand::left ? impl_->left : impl_->right) =
+        std::array<double, 2>{h.position.x, h.position.y};
   if (!impl_->left || !impl_->right) return {};
   std::vector<reasoning::Observation> out;
   for (const auto& e : impl_->recogniser.step(*impl_->left, *impl_->right, t)) {

@@ -1,17 +1,12 @@
 // Sources of the Workbench (sources.hpp).
 #include "werkbank/pipeline/sources.hpp"
 
-#include <algorithm>
-#include <cctype>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
-
 #include "werkbank/core/json_lines.hpp"
+#include "werkbank/perception/frame_source.hpp"
+#include "werkbank/perception/regions_io.hpp"
 #include "werkbank/sim/session_generator.hpp"
 
 namespace werkbank::pipeline {
-
-namespace fs = std::filesystem;
 
 double time_of(const Packet& packet) {
   return std::visit([](const auto& p) { return p.t; }, packet);
@@ -63,16 +58,28 @@ std::optional<Packet> JsonLinesSource::next() {
   while (impl_->reader.next(line)) {
     switch (stream_) {
       case StreamType::regions: {
-        auto r = parse_regions_line(line);
-        if (r) return Packet(std::move(r).value());
-        impl_->reader.report(r.error().message);
+        // perception's reader; a valid line of another stream is passed over, as
+        // `werkbank track -` does.
+        auto r = perception::parse_regions_line(line);
+        if (!r) {
+          impl_->reader.report(r.error().message);
+          break;
+        }
+        if (*r) return Packet(std::move(*r).value());
         break;
       }
       case StreamType::hands: {
-        auto h = parse_image_hands_line(line);
-        if (h) return Packet(std::move(h).value());
-        impl_->reader.report(h.error().message);
-        break;
+        // reasoning's reader of the hands line, the one its writer writes.
+        auto o = reasoning::parse_observation_line(line);
+        if (!o) {
+          impl_->reader.report(o.error().message);
+          break;
+        }
+        if (o->stream != reasoning::StreamKind::hands) {
+          impl_->reader.report("not a hands line (expected \"stream\":\"hands\")");
+          break;
+        }
+        return Packet(ImageHands{o->t, std::move(o).value().hands});
       }
       default: {
         auto o = reasoning::parse_observation_line(line);
@@ -97,85 +104,32 @@ std::vector<std::string> JsonLinesSource::take_problems() {
   return out;
 }
 
-// --- video, image folders, cameras ------------------------------------------------------
-
-namespace {
-
-bool is_image_file(const fs::path& p) {
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-  return e == ".jpg" || e == ".jpeg" || e == ".png" || e == ".bmp" || e == ".ppm" || e == ".tif" ||
-         e == ".tiff";
-}
-
-}  // namespace
+// --- video, image folders, cameras: perception's FrameSource ------------------------------
 
 struct VideoSource::Impl {
-  std::string spec;
-  std::vector<fs::path> files;
-  std::unique_ptr<cv::VideoCapture> capture;
-  bool camera = false;
-  double fps = 25.0;
-  int index = 0;
-  std::vector<std::string> problems;
+  perception::FrameSource frames;
 };
 
 VideoSource::VideoSource(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 VideoSource::~VideoSource() = default;
 
 Result<std::unique_ptr<VideoSource>> VideoSource::open(const std::string& spec) {
-  using Opened = Result<std::unique_ptr<VideoSource>>;
-  auto s = std::make_unique<Impl>();
-  s->spec = spec;
-  const bool digits = !spec.empty() && std::all_of(spec.begin(), spec.end(),
-                                                   [](unsigned char c) { return std::isdigit(c); });
-  if (digits && !fs::exists(spec)) {
-    s->capture = std::make_unique<cv::VideoCapture>(std::stoi(spec));
-    if (!s->capture->isOpened()) return Opened::failure("cannot open camera " + spec);
-    s->camera = true;
-  } else if (fs::is_directory(spec)) {
-    for (const auto& e : fs::directory_iterator(spec))
-      if (e.is_regular_file() && is_image_file(e.path())) s->files.push_back(e.path());
-    std::sort(s->files.begin(), s->files.end());
-    if (s->files.empty())
-      return Opened::failure(spec + ": no image files (.jpg, .png, ...) in folder");
-  } else if (!fs::exists(spec)) {
-    return Opened::failure(spec + ": no such file, folder or camera index");
-  } else if (is_image_file(spec)) {
-    s->files.push_back(spec);
-  } else {
-    s->capture = std::make_unique<cv::VideoCapture>(spec);
-    if (!s->capture->isOpened())
-      return Opened::failure(spec + ": not an image and not a video OpenCV reads");
-    s->fps = s->capture->get(cv::CAP_PROP_FPS);
-    if (!(s->fps > 0)) s->fps = 25.0;
-  }
-  return std::unique_ptr<VideoSource>(new VideoSource(std::move(s)));
+  auto frames = perception::FrameSource::open(spec);
+  if (!frames) return frames.error();
+  return std::unique_ptr<VideoSource>(
+      new VideoSource(std::make_unique<Impl>(Impl{std::move(frames).value()})));
 }
 
-std::string VideoSource::name() const {
-  return impl_->camera ? "camera " + impl_->spec : impl_->spec;
-}
+std::string VideoSource::name() const { return impl_->frames.name(); }
 
 std::optional<Packet> VideoSource::next() {
-  auto& s = *impl_;
   Image image;
-  if (s.capture) {
-    if (!s.capture->read(image.bgr) || image.bgr.empty()) return std::nullopt;
-    image.t = s.index++ / s.fps;
-    return Packet(std::move(image));
-  }
-  while (s.index < static_cast<int>(s.files.size())) {
-    const fs::path p = s.files[static_cast<size_t>(s.index)];
-    image.bgr = cv::imread(p.string(), cv::IMREAD_COLOR);
-    image.t = s.index++ / s.fps;
-    if (!image.bgr.empty()) return Packet(std::move(image));
-    s.problems.push_back(p.string() + ": cannot read image - skipped");
-  }
-  return std::nullopt;
+  std::string name;
+  if (!impl_->frames.next(image.bgr, image.t, name)) return std::nullopt;
+  return Packet(std::move(image));
 }
 
-std::vector<std::string> VideoSource::take_problems() { return std::exchange(impl_->problems, {}); }
+std::vector<std::string> VideoSource::take_problems() { return impl_->frames.take_problems(); }
 
 // --- generators -------------------------------------------------------------------------
 

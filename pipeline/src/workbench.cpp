@@ -114,7 +114,8 @@ struct Workbench::Impl {
   }
 
   Status hands(const ImageHands& hands) {
-    if (auto s = record(StreamType::hands, to_json_line(hands)); !s) return s;
+    if (auto s = record(StreamType::hands, reasoning::to_json_line(hands.t, hands.hands)); !s)
+      return s;
     if (!activity && !activity_off) {
       auto created = ActivityStage::create(options.person_camera);
       if (created) {

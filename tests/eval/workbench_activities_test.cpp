@@ -38,12 +38,15 @@ TEST(WorkbenchActivities, TrainedModelsTurnAPersonsHandsIntoActivitiesWithTheirH
     if (e.kind == pipeline::WorkbenchEvent::Kind::activity) activities.push_back(e.activity);
   });
   const auto sequence = sim::generate_construction_sequence(sim::SimPerson::random(101, 2), 7);
-  for (int f = 0; f < sequence.frames(); ++f)
+  for (int f = 0; f < sequence.frames(); ++f) {
+    const auto& left = sequence.left[static_cast<size_t>(f)];
+    const auto& right = sequence.right[static_cast<size_t>(f)];
     ASSERT_TRUE(workbench
                     .push(pipeline::ImageHands{f / sequence.frame_rate,
-                                               sequence.left[static_cast<size_t>(f)],
-                                               sequence.right[static_cast<size_t>(f)]})
+                                               {{reasoning::Hand::left, {left[0], left[1]}},
+                                                {reasoning::Hand::right, {right[0], right[1]}}}})
                     .ok());
+  }
   EXPECT_TRUE(workbench.problems().empty());
   // Every parent model of the sequence, in order, with its Put/Screw type (ground truth).
   ASSERT_EQ(activities.size(), sequence.activities.size());

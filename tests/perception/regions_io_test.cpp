@@ -5,6 +5,7 @@
 
 #include "werkbank/perception/regions_io.hpp"
 #include "werkbank/perception/skin_regions.hpp"
+#include "werkbank/perception/skin_segmenter.hpp"
 
 namespace werkbank::perception {
 namespace {
@@ -114,6 +115,10 @@ TEST(RegionsStream, ASegmentedDiscBecomesOneRegionWithItsContour) {
   ASSERT_TRUE(back && back->has_value());
   const double area = (**back).regions[0].area;
   EXPECT_NEAR(static_cast<double>((**back).regions[0].pixels.size()), area, 0.1 * area);
+  // The record is what its line reads back as: the Workbench's tracker (fed the record) and
+  // `werkbank track -` (fed the line) see the same pixels.
+  EXPECT_EQ(f.regions[0].pixels, (**back).regions[0].pixels);
+  EXPECT_EQ(f.regions[0].polygon, (**back).regions[0].polygon);
 }
 
 }  // namespace

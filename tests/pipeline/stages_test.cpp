@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/perception/regions_io.hpp"
 #include "werkbank/pipeline/person_camera.hpp"
 #include "werkbank/pipeline/sources.hpp"
 #include "werkbank/pipeline/symbolic_stages.hpp"
@@ -40,29 +42,83 @@ std::vector<std::string> lines_of(const fs::path& file) {
   return lines;
 }
 
-TEST(Streams, RegionsAndHandsLinesRoundTrip) {
-  RegionsFrame frame{
-      0.04, {{64.9, 62.1, 240, 56, 54, 17, 17, false}, {120, 30, 400, 110, 20, 20, 22, true}}};
-  const auto line = to_json_line(frame);
-  EXPECT_EQ(line,
-            R"({"regions":[{"area":240.0,"bbox":[56,54,17,17],"cx":64.9,"cy":62.1,"face":false},)"
-            R"({"area":400.0,"bbox":[110,20,20,22],"cx":120.0,"cy":30.0,"face":true}],)"
-            R"("stream":"regions","t":0.04})");
-  auto parsed = parse_regions_line(line);
-  ASSERT_TRUE(parsed.ok()) << parsed.error().message;
-  EXPECT_EQ(parsed.value(), frame);
-  auto bad = parse_regions_line(R"({"t":1,"regions":[{"cx":1}]})");
-  ASSERT_FALSE(bad.ok());
-  EXPECT_EQ(bad.error().message, "region 1 needs numeric \"cx\" and \"cy\"");
+// One region of the regions stream (perception::TrackerRegion), without pixels or contour.
+perception::TrackerRegion region(double cx, double cy, double area, int x, int y, int width,
+                                 int height, bool face = false) {
+  perception::TrackerRegion r;
+  r.cx = cx;
+  r.cy = cy;
+  r.area = area;
+  r.x = x;
+  r.y = y;
+  r.width = width;
+  r.height = height;
+  r.is_face = face;
+  return r;
+}
 
-  ImageHands hands{0.04, std::array<double, 2>{64.9, 62.1}, std::nullopt};
-  EXPECT_EQ(to_json_line(hands),
-            R"({"hands":[{"hand":"left","x":64.9,"y":62.1}],"stream":"hands","t":0.04})");
-  auto back = parse_image_hands_line(to_json_line(hands));
-  ASSERT_TRUE(back.ok());
-  EXPECT_EQ(back.value(), hands);
-  EXPECT_EQ(parse_image_hands_line(R"({"t":1,"stream":"text","text":"x"})").error().message,
-            "not a hands line (expected \"stream\":\"hands\")");
+RegionsFrame regions_at(double t, std::vector<perception::TrackerRegion> regions) {
+  RegionsFrame frame;
+  frame.t = t;
+  frame.regions = std::move(regions);
+  return frame;
+}
+
+// The position of `hand` in a hands packet, or nullopt when the tracker has not selected it.
+std::optional<reasoning::TablePosition> position_of(const ImageHands& hands, reasoning::Hand hand) {
+  for (const auto& h : hands.hands)
+    if (h.hand == hand) return h.position;
+  return std::nullopt;
+}
+
+TEST(Streams, RegionsAndHandsAreRecordedInPerceptionsAndReasoningsLines) {
+  // One format per stream: the Workbench records the regions line `werkbank skin run --jsonl`
+  // writes (perception/regions_io.hpp) and the hands line `werkbank track` writes
+  // (reasoning::to_json_line(t, hands)).
+  TempDirectory tmp("formats");
+  WorkbenchOptions options;
+  options.record = tmp.path();
+  auto workbench = Workbench::create(options).value();
+  const auto frame = regions_at(
+      0.04, {region(64.9, 62.1, 240, 56, 54, 17, 17), region(120, 30, 400, 110, 20, 20, 22, true)});
+  ASSERT_TRUE(workbench.push(frame).ok());
+  const auto regions = lines_of(tmp.path() / "regions.jsonl");
+  ASSERT_EQ(regions.size(), 1u);
+  EXPECT_EQ(regions[0],
+            R"({"regions":[{"area":240,"bbox":[56,54,17,17],"cx":64.9,"cy":62.1,"face":false},)"
+            R"({"area":400,"bbox":[110,20,20,22],"cx":120.0,"cy":30.0,"face":true}],)"
+            R"("stream":"regions","t":0.04})");
+  EXPECT_EQ(regions[0], perception::to_json_line(frame));
+  // One region that is not a face: a track, not yet a hand (two are needed to tell left from
+  // right), so the hands line is empty.
+  EXPECT_EQ(lines_of(tmp.path() / "hands.jsonl"),
+            std::vector<std::string>{R"({"hands":[],"stream":"hands","t":0.04})"});
+
+  // A hands stream is read with reasoning's reader: what its writer wrote comes back.
+  const fs::path file = tmp.path() / "hands-in.jsonl";
+  {
+    std::ofstream out(file);
+    out << reasoning::to_json_line(0.04, {{reasoning::Hand::left, {64.9, 62.1}}}) << "\n"
+        << R"({"t":0.06,"stream":"text","text":"x"})"
+        << "\n"
+        << reasoning::to_json_line(
+               0.08, {{reasoning::Hand::left, {65, 62}}, {reasoning::Hand::right, {130.5, 70}}})
+        << "\n";
+  }
+  auto source = JsonLinesSource::open(file.string(), StreamType::hands).value();
+  std::vector<ImageHands> read;
+  while (auto packet = source->next()) read.push_back(std::get<ImageHands>(*packet));
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_DOUBLE_EQ(read[0].t, 0.04);
+  ASSERT_EQ(read[0].hands.size(), 1u);
+  EXPECT_DOUBLE_EQ(position_of(read[0], reasoning::Hand::left)->x, 64.9);
+  EXPECT_FALSE(position_of(read[0], reasoning::Hand::right));
+  EXPECT_DOUBLE_EQ(position_of(read[1], reasoning::Hand::right)->x, 130.5);
+  EXPECT_DOUBLE_EQ(position_of(read[1], reasoning::Hand::right)->y, 70);
+  EXPECT_EQ(source->take_problems(),
+            std::vector<std::string>{file.string() +
+                                     ":2: not a hands line (expected \"stream\":\"hands\") - "
+                                     "skipped"});
   EXPECT_EQ(stream_type_from_string("regions"), StreamType::regions);
   EXPECT_EQ(to_string(StreamType::observations), "observations");
   EXPECT_FALSE(stream_type_from_string("pixels").has_value());
@@ -115,19 +171,21 @@ TEST(Stages, TrackingFindsBothHandsOfARenderedPerson) {
     RegionsFrame frame;
     frame.t = f / sequence.frame_rate;
     for (const auto& r : rendered[static_cast<size_t>(f)])
-      frame.regions.push_back({r.cx, r.cy, static_cast<double>(r.pixels.size()), r.x, r.y, r.width,
-                               r.height, r.is_face && r.sources == 4});
+      frame.regions.push_back(region(r.cx, r.cy, static_cast<double>(r.pixels.size()), r.x, r.y,
+                                     r.width, r.height, r.is_face && r.sources == 4));
     auto out = tracking.process(frame, frame.t);
     ASSERT_EQ(out.size(), 1u);
     last = out[0];
-    both += last.left && last.right;
+    both += last.hands.size() == 2 ? 1 : 0;
   }
   EXPECT_GT(both, sequence.frames() / 2);
-  ASSERT_TRUE(last.left && last.right);
+  // Left first, as perception::hand_observations gives them.
+  ASSERT_EQ(last.hands.size(), 2u);
+  EXPECT_EQ(last.hands[0].hand, reasoning::Hand::left);
   // Image x grows to the right: the left hand is the one at smaller x when first selected.
   const auto& truth = sequence.left.back();
-  EXPECT_NEAR((*last.left)[0], truth[0], 15.0);
-  EXPECT_NEAR((*last.left)[1], truth[1], 15.0);
+  EXPECT_NEAR(last.hands[0].position.x, truth[0], 15.0);
+  EXPECT_NEAR(last.hands[0].position.y, truth[1], 15.0);
 }
 
 TEST(Stages, ActivityRecognitionNeedsTrainedModels) {
@@ -143,8 +201,7 @@ TEST(Stages, ActivityRecognitionNeedsTrainedModels) {
   options.record = tmp.path();
   auto workbench = Workbench::create(options).value();
   for (int f = 0; f < 3; ++f)
-    ASSERT_TRUE(
-        workbench.push(ImageHands{f * 0.04, std::array<double, 2>{1, 2}, std::nullopt}).ok());
+    ASSERT_TRUE(workbench.push(ImageHands{f * 0.04, {{reasoning::Hand::left, {1, 2}}}}).ok());
   ASSERT_EQ(workbench.problems().size(), 1u);
   EXPECT_EQ(workbench.problems()[0].rfind("activity recognition is off: ", 0), 0u);
   EXPECT_EQ(lines_of(tmp.path() / "hands.jsonl").size(), 3u);
@@ -170,10 +227,12 @@ TEST(Stages, ThePersonCameraChainFromImagesIsRecordedStreamByStream) {
   EXPECT_EQ(images[0], R"({"t":0.000000,"stream":"image","width":192,"height":144})");
   const auto regions = lines_of(tmp.path() / "regions.jsonl");
   ASSERT_EQ(regions.size(), 5u);
-  auto last = parse_regions_line(regions.back());
+  auto last = perception::parse_regions_line(regions.back());
   ASSERT_TRUE(last.ok()) << last.error().message;
-  EXPECT_DOUBLE_EQ(last->t, 0.16);
-  EXPECT_EQ(last->regions.size(), 2u) << regions.back();
+  ASSERT_TRUE(last->has_value()) << regions.back();
+  EXPECT_DOUBLE_EQ((*last)->t, 0.16);
+  EXPECT_EQ((*last)->regions.size(), 2u) << regions.back();
+  EXPECT_FALSE((*last)->regions[0].polygon.empty()) << regions.back();  // the tracker splits by it
   const auto hands = lines_of(tmp.path() / "hands.jsonl");
   EXPECT_EQ(hands.size(), 5u);
 
@@ -194,9 +253,11 @@ TEST(Sources, ARecordedRegionsStreamEntersAtTheTrackingStage) {
   const auto file = testing::TempDir() + "werkbank_pipeline_regions.jsonl";
   {
     std::ofstream out(file);
-    out << to_json_line(RegionsFrame{0.0, {{50, 60, 200, 40, 50, 20, 20, false}}}) << "\n"
+    out << perception::to_json_line(regions_at(0.0, {region(50, 60, 200, 40, 50, 20, 20)})) << "\n"
         << "{\"t\":0.04,\"regions\":[{\"cx\":\"x\"}]}\n"
-        << to_json_line(RegionsFrame{0.08, {{51, 61, 200, 41, 51, 20, 20, false}}}) << "\n";
+        << "{\"t\":0.06,\"stream\":\"hands\",\"hands\":[]}\n"  // another stream: passed over
+        << perception::to_json_line(regions_at(0.08, {region(51, 61, 200, 41, 51, 20, 20)}))
+        << "\n";
   }
   auto source = JsonLinesSource::open(file, StreamType::regions);
   ASSERT_TRUE(source.ok());
@@ -209,11 +270,39 @@ TEST(Sources, ARecordedRegionsStreamEntersAtTheTrackingStage) {
   EXPECT_EQ(times, (std::vector<double>{0.0, 0.08}));
   EXPECT_EQ(
       source.value()->take_problems(),
-      std::vector<std::string>{file + ":2: region 1 needs numeric \"cx\" and \"cy\" - skipped"});
+      std::vector<std::string>{file + ":2: region 1 has no numeric \"cx\" and \"cy\" - skipped"});
   EXPECT_TRUE(source.value()->take_problems().empty());
   EXPECT_FALSE(JsonLinesSource::open(file, StreamType::image).ok());
+}
+
+TEST(Sources, AnImageFolderIsPerceptionsFrameSource) {
+  // perception::FrameSource behind the Workbench's source: its order (by name), its 25 Hz
+  // times, its messages; an unreadable image is skipped and reported.
+  TempDirectory tmp("folder");
+  for (int i : {2, 1}) {
+    cv::Mat image(12, 16, CV_8UC3, cv::Scalar(10 * i, 20, 30));
+    ASSERT_TRUE(cv::imwrite((tmp.path() / ("000" + std::to_string(i) + ".png")).string(), image));
+  }
+  std::ofstream(tmp.path() / "0003.png") << "not an image";
+  auto source = VideoSource::open(tmp.path().string());
+  ASSERT_TRUE(source.ok()) << source.error().message;
+  EXPECT_EQ(source.value()->name(), tmp.path().string());
+  EXPECT_EQ(source.value()->stream(), StreamType::image);
+  std::vector<double> times;
+  std::vector<int> blue;
+  while (auto packet = source.value()->next()) {
+    times.push_back(time_of(*packet));
+    blue.push_back(std::get<Image>(*packet).bgr.at<cv::Vec3b>(0, 0)[0]);
+  }
+  EXPECT_EQ(times, (std::vector<double>{0.0, 0.04}));
+  EXPECT_EQ(blue, (std::vector<int>{10, 20}));  // 0001.png, then 0002.png
+  EXPECT_EQ(source.value()->take_problems(),
+            std::vector<std::string>{(tmp.path() / "0003.png").string() +
+                                     ": cannot read image - skipped"});
   EXPECT_EQ(VideoSource::open("/nonexistent/clip.avi").error().message,
             "/nonexistent/clip.avi: no such file, folder or camera index");
+  EXPECT_EQ(VideoSource::open(tmp.path().string() + "/none").error().message,
+            tmp.path().string() + "/none: no such file, folder or camera index");
 }
 
 TEST(Sources, AGeneratedSessionIsASourceLikeAFile) {

@@ -5,8 +5,11 @@
 //   auto source = FrameSource::open("/tmp/person");   // or "clip.avi", "0", "photo.jpg"
 //   cv::Mat frame; double t; std::string name;
 //   while (source->next(frame, t, name)) segmenter.process(frame, t);
+//   for (const auto& p : source->take_problems()) std::cerr << p << "\n";
 //
 // Times: a video's own frame rate; image folders and cameras at 25 Hz (the thesis's rate).
+// The one implementation of these sources: `werkbank skin run` reads it directly, the
+// Workbench through pipeline::VideoSource (pipeline/sources.hpp).
 
 #include <filesystem>
 #include <memory>
@@ -34,15 +37,21 @@ class FrameSource {
   FrameSource& operator=(FrameSource&&) noexcept;
 
   // The next frame, its time and name (the image's stem, or frameN); false at the end. An
-  // unreadable image in a folder is reported on stderr and skipped.
+  // unreadable image in a folder is skipped and noted for take_problems().
   bool next(cv::Mat& frame, double& t, std::string& name);
+  // What was skipped since the last call ("FILE: cannot read image - skipped"), in order.
+  std::vector<std::string> take_problems();
+  // Names the source in messages: "camera 0", else the input as given.
+  std::string name() const;
   // Frames in all: -1 for a camera (or a video that does not say).
   int total() const;
   double fps() const;
 
  private:
   FrameSource();
+  std::string input_;
   std::vector<std::filesystem::path> files_;
+  std::vector<std::string> problems_;
   std::unique_ptr<cv::VideoCapture> capture_;
   bool camera_ = false;
   double fps_ = 25.0;

@@ -26,9 +26,10 @@
 
 #include "werkbank/core/result.hpp"
 #include "werkbank/perception/hand_tracker.hpp"
-#include "werkbank/perception/skin_segmenter.hpp"
 
 namespace werkbank::perception {
+
+struct SkinFrame;  // skin_segmenter.hpp: only regions_frame() reads one (no OpenCV here)
 
 // Features of a skin region beyond what the tracker reads (p. 85); written when known.
 struct RegionShape {
@@ -54,7 +55,9 @@ std::string to_json_line(const RegionsFrame& frame);
 // from the polygon when the line has a polygon and no pixel list.
 Result<std::optional<RegionsFrame>> parse_regions_line(std::string_view line);
 
-// The regions stream's record of one segmented frame (centres rounded to 1/1000 pixel).
+// The regions stream's record of one segmented frame (centres rounded to 1/1000 pixel): the
+// frame a reader of its line gets back, pixels filled from the polygon, so a stage that takes
+// it directly (the Workbench) and one that reads its line (`werkbank track -`) track alike.
 RegionsFrame regions_frame(const SkinFrame& frame, const std::string& name = "");
 
 // The pixels inside a closed polygon (its border included).

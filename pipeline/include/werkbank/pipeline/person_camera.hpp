@@ -6,11 +6,12 @@
 //                                                                             stream activity)
 //
 // Each wraps one perception component (SkinSegmenter::process, HandTracker::step,
-// ActivityRecogniser::step) behind the uniform Stage interface; only person_camera.cpp
-// includes perception/. Activities become reasoning's `activity` observations with the
-// meaning the domain gives each model (which hand acts, which symbolic action, the Connect's
-// Put/Screw type; data/domains/construction/domain.json, perception/domain.hpp), so the
-// symbolic layer never reads a model name.
+// ActivityRecogniser::step) behind the uniform Stage interface; the components stay in
+// person_camera.cpp, the streams are perception's regions and reasoning's hands (streams.hpp).
+// Activities become reasoning's `activity` observations with the meaning the domain gives each
+// model (which hand acts, which symbolic action, the Connect's Put/Screw type;
+// data/domains/construction/domain.json, perception/domain.hpp), so the symbolic layer never reads
+// a model name.
 //
 //   auto skin = SkinStage::create({}).value();          // data/skin/options.json, global model
 //   auto tracking = TrackingStage();
@@ -55,7 +56,7 @@ struct PersonCameraOptions {
 };
 
 // The three stages have the same movable pimpl shape on purpose (`duplicates` pairs them):
-// it keeps perception's types out of this header, so only person_camera.cpp includes them.
+// it keeps perception's components (and their OpenCV and Eigen types) out of this header.
 class SkinStage : public Stage<Image, RegionsFrame> {
  public:
   static Result<SkinStage> create(const PersonCameraOptions& options);

@@ -6,10 +6,13 @@
 //
 //   kind                        what                                   stream
 //   VideoSource::open(spec)     a video file, an image folder (sorted  image (person camera)
-//                               by name) or a camera index ("0")
+//                               by name), an image or a camera index
+//                               ("0"): perception::FrameSource, the
+//                               source `werkbank skin run` reads
 //   JsonLinesSource::open(p, s) a JSON Lines file, or "-" for stdin    s: regions, hands or
-//                                                                      observations (table
-//                                                                      camera, text, activities)
+//                               (regions: perception's reader, lines   observations (table
+//                               of other streams passed over; hands    camera, text, activities)
+//                               and observations: reasoning's)
 //   GeneratorSource(name, s, f) packets from a function (sim/'s         any
 //                               generators, tests)
 //
@@ -76,8 +79,9 @@ class JsonLinesSource : public Source {
 
 class VideoSource : public Source {
  public:
-  // A camera index ("0"), an image folder, an image file or a video file OpenCV reads.
-  // Frame times: the video's frame rate, else 25 Hz (the thesis's camera).
+  // A camera index ("0"), an image folder, an image file or a video file OpenCV reads
+  // (perception::FrameSource; its messages). Frame times: the video's frame rate, else 25 Hz
+  // (the thesis's camera).
   static Result<std::unique_ptr<VideoSource>> open(const std::string& spec);
   ~VideoSource() override;
   std::string name() const override;

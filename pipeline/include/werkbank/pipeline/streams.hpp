@@ -6,9 +6,13 @@
 //   stream        value                      JSON Lines form (one object per line)
 //   image         Image (person camera)      pixels not written; a recording's image.jsonl
 //                                             notes {"t":…,"stream":"image","width":…,"height":…}
-//   regions       RegionsFrame               {"t":…,"stream":"regions","regions":[{"cx":…,"cy":…,
-//                                             "area":…,"bbox":[x,y,w,h],"face":false}]}
-//   hands         ImageHands (image pixels)  {"t":…,"stream":"hands","hands":[{"hand":"left",
+//   regions       perception::RegionsFrame   perception/regions_io.hpp (to_json_line,
+//                                             parse_regions_line): {"t":…,"stream":"regions",
+//                                             "regions":[{"cx":…,"cy":…,"area":…,"bbox":[x,y,w,h],
+//                                             "face":false,"polygon":[…]}]}
+//   hands         ImageHands (image pixels)  reasoning's hands line (reasoning/observation.hpp
+//                                             to_json_line(t, hands), parse_observation_line):
+//                                             {"t":…,"stream":"hands","hands":[{"hand":"left",
 //                                             "x":…,"y":…}]}
 //   observations  reasoning::Observation     table / hands (table units) / text / activity
 //                                             lines (reasoning/observation.hpp to_json_line)
@@ -16,16 +20,21 @@
 //                                             lines, {"event":"stored",…}, {"event":"reply",…},
 //                                             {"event":"change",…}
 //
+// One format per stream: each module owns the reader and writer of its stream types, so the
+// Workbench records what `werkbank skin run --jsonl`, `werkbank track` and `werkbank gestures
+// recognise` write, and replays what they read. This file writes only the Workbench's own
+// events.
+//
 // Readers take what the writers write; a malformed line is the caller's to report
 // (core::JsonLinesReader: "FILE:LINE: reason - skipped").
 
-#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "werkbank/core/result.hpp"
+#include "werkbank/perception/regions_io.hpp"
 #include "werkbank/reasoning/events.hpp"
 #include "werkbank/reasoning/observation.hpp"
 
@@ -35,33 +44,17 @@ enum class StreamType { image, regions, hands, observations, events };
 std::string_view to_string(StreamType stream);  // "image", "regions", …
 std::optional<StreamType> stream_type_from_string(std::string_view word);
 
-// One skin region of the person camera (thesis p. 85), in image pixels.
-struct Region {
-  double cx = 0, cy = 0;                    // centre of mass
-  double area = 0;                          // pixels
-  int x = 0, y = 0, width = 0, height = 0;  // bounding box
-  bool face = false;                        // overlaps a detected face
-  bool operator==(const Region&) const = default;
-};
+// The regions stream is perception's (thesis p. 85; perception/regions_io.hpp).
+using RegionsFrame = perception::RegionsFrame;
 
-struct RegionsFrame {
-  double t = 0;
-  std::vector<Region> regions;
-  bool operator==(const RegionsFrame&) const = default;
-};
-
-// The two hands in the person camera's image (pixels, x right, y towards the table); a hand
-// the tracker has not selected yet is missing.
+// The hands stream: the two hands in the person camera's image (pixels, x right, y towards
+// the table) at time t, as the tracker gives them (perception::hand_observations: left first,
+// a hand the tracker has not selected yet missing). Written as reasoning's hands line,
+// reasoning::to_json_line(t, hands).
 struct ImageHands {
   double t = 0;
-  std::optional<std::array<double, 2>> left, right;
-  bool operator==(const ImageHands&) const = default;
+  std::vector<reasoning::HandObservation> hands;
 };
-
-std::string to_json_line(const RegionsFrame& frame);
-Result<RegionsFrame> parse_regions_line(std::string_view line);
-std::string to_json_line(const ImageHands& hands);
-Result<ImageHands> parse_image_hands_line(std::string_view line);
 
 // A placed assembly after fusion (thesis §7.2) and storage in the assembly database.
 struct StoredAssembly {
