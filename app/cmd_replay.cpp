@@ -190,7 +190,7 @@ struct RunOptions {
   std::string person_stream = "image";
   std::vector<std::string> observations;
   int generate = -1;
-  std::string models;
+  std::string models, domain, skin_options, skin_model;
   WorkbenchFlags workbench;
 };
 
@@ -214,6 +214,9 @@ Result<std::unique_ptr<pipeline::Source>> person_source(const RunOptions& o) {
 int run_workbench(const RunOptions& o) {
   pipeline::WorkbenchOptions wo;
   wo.person_camera.gesture_models = o.models;
+  wo.person_camera.domain = o.domain;
+  wo.person_camera.skin_options = o.skin_options;
+  wo.person_camera.skin_model = o.skin_model;
   wo.session_title = "werkbank run";
   auto bench = open_workbench(o.workbench, "run", wo);
   if (!bench) return 1;
@@ -261,7 +264,16 @@ void setup_run(CLI::App& root, Invocation& invocation) {
                   "Observation streams (table camera, text, activities; JSON Lines, - for stdin)");
   cmd->add_option("--generate", o->generate, "Add sim/'s generated session of this seed");
   cmd->add_option("--models", o->models,
-                  "Trained two-hand gesture models (default data/gestures/construction.json)");
+                  "Trained two-hand gesture models (default: the domain's models file)");
+  cmd->add_option("--domain", o->domain,
+                  "Recognition domain: a name under data/domains/ or a folder (default "
+                  "construction), as `werkbank gestures recognise --domain`");
+  cmd->add_option("--skin-options", o->skin_options,
+                  "Skin segmentation options (default data/skin/options.json), as `werkbank "
+                  "skin run --options`");
+  cmd->add_option("--skin-model", o->skin_model,
+                  "Skin model the segmentation starts from (default data/skin/global-model.json), "
+                  "as `werkbank skin run --init global --model`");
   add_workbench_flags(cmd, o->workbench, "image, regions, hands, observations, events");
   on_run(cmd, invocation, [o] { return run_workbench(*o); });
 }

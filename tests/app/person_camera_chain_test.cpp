@@ -1,8 +1,10 @@
 // The person-camera chain as a user runs it, through real pipes (issue 11):
 //   werkbank skin run FRAMES --jsonl | werkbank track - | werkbank gestures recognise … - |
-//   werkbank replay
+//   werkbank replay -
 // on a generated person camera (always) and on real frames from ../shared/data (skips when
-// absent).
+// absent); and the same frames through the Workbench in one process (`werkbank run --person
+// FRAMES`), which must find the same hands and the same activities: the two configurations
+// share one format per stream and one implementation per stage.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -38,8 +40,7 @@ struct ChainRun {
   std::string replay, errors;
 };
 
-// Runs the chain on FRAMES; the recognised stream is kept with tee for the checks. Today's
-// `werkbank replay` opens a path, so it reads the pipe as /dev/stdin.
+// Runs the chain on FRAMES; the recognised stream is kept with tee for the checks.
 ChainRun run_chain(const fs::path& dir, const fs::path& frames, const fs::path& models) {
   const std::string w = WERKBANK_BINARY;
   const fs::path recognised = dir / "recognised.jsonl", replay = dir / "replay.txt",
@@ -47,7 +48,7 @@ ChainRun run_chain(const fs::path& dir, const fs::path& frames, const fs::path& 
   const std::string command = w + " skin run '" + frames.string() + "' --init global --jsonl | " +
                               w + " track - | " + w + " gestures recognise --models '" +
                               models.string() + "' - | tee '" + recognised.string() + "' | " + w +
-                              " replay /dev/stdin";
+                              " replay -";
   const std::string shell =
       "/bin/sh -c \"" + command + "\" >'" + replay.string() + "' 2>'" + errors.string() + "'";
   ChainRun r;
@@ -66,8 +67,9 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-TEST(PersonCameraChain, GeneratedPersonThroughPipes) {
-  const fs::path dir = fresh_dir("werkbank_chain_generated");
+// DIR/frames: generated person 7's camera (394 frames); DIR/models.json: models trained on
+// generated persons.
+void generate_person_and_models(const fs::path& dir) {
   const CommandRun frames =
       werkbank("sim person --person 7 --out '" + (dir / "frames").string() + "'");
   ASSERT_EQ(frames.exit_code, 0) << frames.err;
@@ -75,6 +77,11 @@ TEST(PersonCameraChain, GeneratedPersonThroughPipes) {
   const CommandRun trained =
       werkbank("gestures train --generated --out '" + (dir / "models.json").string() + "'");
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
+}
+
+TEST(PersonCameraChain, GeneratedPersonThroughPipes) {
+  const fs::path dir = fresh_dir("werkbank_chain_generated");
+  ASSERT_NO_FATAL_FAILURE(generate_person_and_models(dir));
 
   const ChainRun r = run_chain(dir, dir / "frames", dir / "models.json");
   ASSERT_EQ(r.exit_code, 0) << r.errors;
@@ -106,6 +113,78 @@ TEST(PersonCameraChain, GeneratedPersonThroughPipes) {
   EXPECT_TRUE(has(activities[5], R"("parent":"Pick/Place R")")) << activities[5];
   // The replay read every line: 394 hands lines and 6 activities.
   EXPECT_TRUE(has(r.replay, "after 400 observations")) << r.replay;
+}
+
+// The lines of `lines` that contain `part`, in order.
+std::vector<std::string> with(const std::vector<std::string>& lines, const std::string& part) {
+  std::vector<std::string> out;
+  for (const auto& line : lines)
+    if (has(line, part)) out.push_back(line);
+  return out;
+}
+
+TEST(PersonCameraChain, TheWorkbenchAgreesWithThePipes) {
+  const fs::path dir = fresh_dir("werkbank_chain_workbench");
+  ASSERT_NO_FATAL_FAILURE(generate_person_and_models(dir));
+  const ChainRun pipes = run_chain(dir, dir / "frames", dir / "models.json");
+  ASSERT_EQ(pipes.exit_code, 0) << pipes.errors;
+
+  // The Workbench on the same frames: skin segmentation from the global model (as
+  // `--init global`), tracking, activity recognition, the symbolic layer; every stream recorded.
+  const CommandRun run =
+      werkbank("run --person '" + (dir / "frames").string() + "' --models '" +
+               (dir / "models.json").string() + "' --record '" + (dir / "recorded").string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  const auto events = lines_of(run.out);
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.back().rfind(R"({"scene":)", 0), 0u) << events.back();
+
+  // The same hands, line for line: the Workbench's recorded hands stream is what
+  // `werkbank track -` wrote.
+  const auto recorded_hands = lines_of(slurp((dir / "recorded" / "hands.jsonl").string()));
+  const auto piped_hands = with(pipes.recognised, R"("stream":"hands")");
+  ASSERT_EQ(piped_hands.size(), 394u);
+  EXPECT_EQ(recorded_hands, piped_hands);
+  EXPECT_EQ(lines_of(slurp((dir / "recorded" / "regions.jsonl").string())).size(), 394u);
+  EXPECT_EQ(lines_of(slurp((dir / "recorded" / "image.jsonl").string())).size(), 394u);
+
+  // The same activities, to the letter (time, parent, p_end, hand, action, Connect type).
+  const auto activities = with(events, R"("event":"activity")");
+  EXPECT_EQ(activities, with(pipes.recognised, R"("event":"activity")"));
+  // Person 7's test sequence (`sim person` prints the truth).
+  ASSERT_EQ(activities.size(), 6u) << run.out;
+  const std::vector<std::string> parents = {
+      R"("parent":"Pick/Place R")", R"("parent":"Pick/Place L")", R"("parent":"Connect")",
+      R"("parent":"Pick/Place L")", R"("parent":"Connect")",      R"("parent":"Pick/Place R")"};
+  // Each ends where the recogniser's p_end peaks (seconds at 25 Hz).
+  const std::vector<std::string> ends = {R"("t":2.16})", R"("t":4.44})", R"("t":6.64})",
+                                         R"("t":8.8})",  R"("t":13.0})", R"("t":15.24})"};
+  for (size_t i = 0; i < parents.size(); ++i) {
+    EXPECT_TRUE(has(activities[i], parents[i])) << i << ": " << activities[i];
+    EXPECT_TRUE(has(activities[i], ends[i])) << i << ": " << activities[i];
+  }
+  EXPECT_TRUE(has(activities[2], R"("connect":"Put")")) << activities[2];
+  EXPECT_TRUE(has(activities[4], R"("connect":"Screw L")")) << activities[4];
+  // What the Workbench recorded as observations is what the symbolic layer took: the six
+  // activities (the hands stay in the person camera's stages).
+  EXPECT_EQ(lines_of(slurp((dir / "recorded" / "observations.jsonl").string())), activities);
+
+  // Mixed configurations: the pipe's regions into the Workbench from stdin, and the recorded
+  // hands replayed from their boundary, give the same activities again.
+  const std::string w = WERKBANK_BINARY;
+  const fs::path mixed_out = dir / "mixed.txt";
+  const std::string pipe = w + " skin run '" + (dir / "frames").string() +
+                           "' --init global --jsonl | " + w +
+                           " run --person - --person-stream regions --models '" +
+                           (dir / "models.json").string() + "' >'" + mixed_out.string() + "'";
+  ASSERT_EQ(std::system(pipe.c_str()), 0) << pipe;
+  EXPECT_EQ(with(lines_of(slurp(mixed_out.string())), R"("event":"activity")"), activities);
+  const CommandRun replayed =
+      werkbank("run --person '" + (dir / "recorded" / "hands.jsonl").string() +
+               "' --person-stream hands --models '" + (dir / "models.json").string() + "'");
+  ASSERT_EQ(replayed.exit_code, 0) << replayed.err;
+  EXPECT_EQ(with(lines_of(replayed.out), R"("event":"activity")"), activities);
 }
 
 TEST(PersonCameraChain, RealFramesThroughPipes) {
