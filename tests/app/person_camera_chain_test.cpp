@@ -185,6 +185,12 @@ TEST(PersonCameraChain, TheWorkbenchAgreesWithThePipes) {
                "' --person-stream hands --models '" + (dir / "models.json").string() + "'");
   ASSERT_EQ(replayed.exit_code, 0) << replayed.err;
   EXPECT_EQ(with(lines_of(replayed.out), R"("event":"activity")"), activities);
+  // The skin segmentation's own files, as `werkbank skin run` takes them.
+  const CommandRun no_model =
+      werkbank("run --person '" + (dir / "frames").string() + "' --skin-model /nonexistent.json");
+  EXPECT_EQ(no_model.exit_code, 1);
+  EXPECT_EQ(no_model.err,
+            "werkbank run: skin segmentation: cannot open skin model /nonexistent.json\n");
 }
 
 TEST(PersonCameraChain, RealFramesThroughPipes) {
