@@ -106,8 +106,13 @@ class ReplayPrinter {
           out_ << to_json_line(e) << "\n";
           return;
         }
-        out_ << "t=" << seconds(e.t) << "  activity: " << e.activity.model << " (p_end "
-             << e.activity.p_end << ")\n";
+        // The model, then what the domain says it means: "Connect (connect Put, p_end 0.29)".
+        out_ << "t=" << seconds(e.t) << "  activity: " << e.activity.model << " (";
+        if (e.activity.hand) out_ << to_string(*e.activity.hand) << " hand, ";
+        if (!e.activity.action.empty()) out_ << e.activity.action << ", ";
+        if (!e.activity.connect.empty()) out_ << e.activity.connect << ", ";
+        out_ << "p_end " << std::setprecision(3) << e.activity.p_end << std::setprecision(6)
+             << ")\n";
         return;
       case WorkbenchEvent::Kind::stored:
         if (!show_stored_) return;
