@@ -19,7 +19,8 @@
 
 namespace werkbank::perception {
 
-// F(r) = a r^2 + b r + c (Eq. 4.5, 4.6).
+// F(r) = a r^2 + b r + c (Eq. 4.5, 4.6). A plain struct of numbers with defaults, like the
+// option structs that `duplicates` pairs it with by shape.
 struct QuadraticCurve {
   double a = 0.0;
   double b = 0.0;

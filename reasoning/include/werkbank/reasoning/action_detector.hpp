@@ -43,6 +43,8 @@
 
 namespace werkbank::reasoning {
 
+// One documented default per field (CONVENTIONS.md 3); `duplicates` pairs such option
+// structs across modules by their shape alone.
 struct ActionDetectorOptions {
   // p. 138: share of the recognised new parts that must be in the held assembly for it to
   // be taken as placed. In (0,1].

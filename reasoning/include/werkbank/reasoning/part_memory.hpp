@@ -33,6 +33,8 @@ namespace werkbank::reasoning {
 
 // Defaults are those of data/reasoning/part-memory.json; positions in table units (the
 // bundled streams and the generator use millimetres).
+// One documented default per field (CONVENTIONS.md 3); `duplicates` pairs such option
+// structs across modules by their shape alone.
 struct PartMemoryOptions {
   // N_rec (p. 43): recognitions of a new region accumulated before it is reported; the
   // dominant label among them is its label. >= 1.

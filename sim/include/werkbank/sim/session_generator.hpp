@@ -28,6 +28,8 @@ namespace werkbank::sim {
 
 // The noise of the table camera's recognition results. Defaults: the "default noise" of
 // the README's evaluation (level 1).
+// One documented default per field (CONVENTIONS.md 3); `duplicates` pairs such option
+// structs across modules by their shape alone.
 struct NoiseOptions {
   // Short occlusions (a hand passing, p. 43 case 1): per visible part and second, the rate
   // at which an occlusion starts; each lasts uniformly 0.1 .. occlusion_max seconds.
