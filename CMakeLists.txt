@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(WERKBANK_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(WERKBANK_UNITY_LIBRARIES "Compile each module library as a unity build (sanitizer CI)" OFF)
 option(WERKBANK_BUILD_TESTS "Build the GoogleTest suites" ON)
 # The benchmarks are configured but built only by their own target
 # (`cmake --build build --target benchmarks`), so the test build stays fast.

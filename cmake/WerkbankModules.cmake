@@ -76,6 +76,11 @@ function(werkbank_module name)
                                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(werkbank_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
   werkbank_project_options(werkbank_${name})
+  if(WERKBANK_UNITY_LIBRARIES)
+    # The sanitizer build compiles each module's sources in batches (a unity build): its
+    # cold build is what keeps CI inside its budget. The normal build compiles file by file.
+    set_target_properties(werkbank_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+  endif()
   set_property(GLOBAL APPEND PROPERTY WERKBANK_MODULES ${name})
 endfunction()
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Configures and builds werkbank. Usage: scripts/build.sh [--sanitize]
 #   (default)    Release build in build/
-#   --sanitize   -fsanitize=address,undefined build in build-asan/ (no benchmarks)
+#   --sanitize   -fsanitize=address,undefined build in build-asan/: the modules' test binaries
+#                (not the app's or eval's), the libraries as unity builds
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,8 +18,16 @@ jobs=$(nproc 2>/dev/null || echo 2)
 if [ "$mode" = sanitize ]; then
   dir=build-asan
   # -O1 without debug info: quick to compile, assertions on, the usual level for ASan.
+  # The modules' own test binaries only (app and eval tests run the real binary and whole
+  # evaluations: the normal build runs them); the libraries as unity builds.
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 -DWERKBANK_SANITIZE=ON \
-    -DWERKBANK_BUILD_BENCHMARKS=OFF >/dev/null
+    -DWERKBANK_BUILD_BENCHMARKS=OFF -DWERKBANK_UNITY_LIBRARIES=ON >/dev/null
+  targets=()
+  for m in core assembly reasoning perception sim db dialog pipeline; do
+    targets+=("werkbank_${m}_tests")
+  done
+  cmake --build "$dir" -j "$jobs" --target "${targets[@]}"
+  exit 0
 else
   dir=build
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release >/dev/null

@@ -1,5 +1,7 @@
 # One GoogleTest binary per module: tests/<module>/*.cpp -> werkbank_<module>_tests.
-# Tests labelled "unit" also run in the sanitizer build; label slow evaluations "eval".
+# Every test is labelled "unit" and its module's name; the sanitizer build runs the modules'
+# own tests (not the app's and eval's, which run the real binary and whole evaluations and
+# stay in the normal build), see scripts/test.sh.
 function(werkbank_module_tests module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT sources)
@@ -19,7 +21,7 @@ function(werkbank_module_tests module)
     WERKBANK_BINARY="$<TARGET_FILE:werkbank>")
   werkbank_project_options(werkbank_${module}_tests)
   gtest_discover_tests(werkbank_${module}_tests
-    PROPERTIES LABELS unit
+    PROPERTIES LABELS "unit;${module}"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

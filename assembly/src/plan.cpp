@@ -21,8 +21,6 @@ std::string_view to_string(StepKind kind) { return kStepWords.word(kind); }
 
 namespace {
 
-using internal::trim;
-
 std::string where(std::string_view source, int line) {
   return (source.empty() ? "line " + std::to_string(line)
                          : std::string(source) + ":" + std::to_string(line)) +
@@ -37,15 +35,16 @@ Result<Plan> parse_plan(std::string_view text, std::string_view source) {
   int number = 0;
   for (std::string raw; std::getline(in, raw);) {
     ++number;
-    const std::string line = trim(raw);
+    const std::string line = internal::trim(raw);
     if (line.empty()) continue;
     if (line.front() == '#') {
-      if (plan.steps.empty()) plan.comments.push_back(trim(line.substr(1)));
+      if (plan.steps.empty()) plan.comments.push_back(internal::trim(line.substr(1)));
       continue;
     }
     const auto space = line.find_first_of(" \t");
     const std::string word = line.substr(0, space);
-    const std::string argument = space == std::string::npos ? "" : trim(line.substr(space));
+    const std::string argument =
+        space == std::string::npos ? "" : internal::trim(line.substr(space));
     PlanStep step;
     step.line_number = number;
     step.argument = argument;

@@ -10,11 +10,9 @@ namespace werkbank::assembly {
 
 namespace {
 
-using internal::trim;
-
 // Names compare regardless of (ASCII) case and surrounding white space; db/ folds Unicode.
 std::string fold(std::string_view name) {
-  std::string out = trim(name);
+  std::string out = internal::trim(name);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
 }
@@ -110,7 +108,7 @@ Result<std::vector<std::string>> InMemoryAssemblyStore::names_by_key(std::string
 }
 
 Status InMemoryAssemblyStore::give_name(const Assembly& assembly, std::string_view name) {
-  const std::string given = trim(name);
+  const std::string given = internal::trim(name);
   if (given.empty()) return Status::failure("a name must not be empty");
   auto graph = LiaisonGraph::from_assembly(assembly);
   const std::string key = graph.canonical_key();
