@@ -30,6 +30,10 @@ if [ "$mode" = sanitize ]; then
   exit 0
 else
   dir=build
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  # WERKBANK_UNITY_LIBRARIES=1 in the environment (CI sets it) compiles each module library as
+  # a unity build; the default compiles file by file, as the benchmarks were measured.
+  unity=OFF
+  if [ "${WERKBANK_UNITY_LIBRARIES:-0}" = 1 ]; then unity=ON; fi
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DWERKBANK_UNITY_LIBRARIES="$unity" >/dev/null
 fi
 cmake --build "$dir" -j "$jobs"

@@ -20,6 +20,11 @@ function(werkbank_module_tests module)
     WERKBANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WERKBANK_BINARY="$<TARGET_FILE:werkbank>")
   werkbank_project_options(werkbank_${module}_tests)
+  # The test code itself needs no -O3 (the libraries it tests keep the build's level); -O1
+  # keeps the cold build of CI inside its budget.
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(werkbank_${module}_tests PRIVATE -O1)
+  endif()
   gtest_discover_tests(werkbank_${module}_tests
     PROPERTIES LABELS "unit;${module}"
     DISCOVERY_TIMEOUT 60)
