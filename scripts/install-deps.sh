@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make pkg-config
+  cmake g++ make pkg-config ccache
   libopencv-dev opencv-data
   libeigen3-dev
   libsqlite3-dev libsqlitecpp-dev
