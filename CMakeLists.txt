@@ -28,6 +28,11 @@ find_package(SQLite3 REQUIRED)
 find_package(SQLiteCpp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect)
+find_package(Threads REQUIRED)
+# cpp-httplib (libcpp-httplib-dev) for the web view: Debian builds it as a library whose
+# header needs the library's own definitions (OpenSSL, zlib, Brotli), which pkg-config gives.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
 set(WERKBANK_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
@@ -41,6 +46,7 @@ add_subdirectory(dialog)
 add_subdirectory(sim)
 add_subdirectory(pipeline)
 add_subdirectory(eval)
+add_subdirectory(web)
 add_subdirectory(app)
 
 if(WERKBANK_BUILD_TESTS)

@@ -12,7 +12,7 @@
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/pipeline/workbench.hpp"
-#include "werkbank/sim/session_generator.hpp"
+#include "workbench_flags.hpp"
 
 namespace werkbank::app {
 namespace {
@@ -20,50 +20,6 @@ namespace {
 using namespace werkbank::reasoning;
 using pipeline::Workbench;
 using pipeline::WorkbenchEvent;
-
-// The flags every Workbench command has.
-struct WorkbenchFlags {
-  std::string options_file;
-  std::string database;
-  std::string record;
-  bool unfiltered = false;
-  bool changes = false;
-};
-
-void add_workbench_flags(CLI::App* cmd, WorkbenchFlags& flags, const std::string& recorded) {
-  cmd->add_option("--options", flags.options_file,
-                  "Part memory options (default: data/reasoning/part-memory.json)");
-  cmd->add_flag("--unfiltered", flags.unfiltered,
-                "No part-memory filtering (N_rec 1, T_skip 0): every flicker is a change");
-  cmd->add_flag("--changes", flags.changes,
-                "Also print the part memory's scene changes that caused no action");
-  cmd->add_option("--db", flags.database,
-                  "Store fused placed assemblies and the session's event log in this database");
-  cmd->add_option("--record", flags.record, "Record every stream into DIR (" + recorded + ")");
-}
-
-// The Workbench of the flags, reporting problems on stderr as `werkbank COMMAND: …`; an
-// error has been printed when it returns nullopt.
-std::optional<Workbench> open_workbench(const WorkbenchFlags& flags, const std::string& command,
-                                        pipeline::WorkbenchOptions options) {
-  auto memory = pipeline::load_part_memory_options(flags.options_file, flags.unfiltered);
-  if (!memory) {
-    std::cerr << "werkbank " << command << ": " << memory.error().message << "\n";
-    return std::nullopt;
-  }
-  options.memory = memory.value();
-  options.database = flags.database;
-  options.record = flags.record;
-  auto workbench = Workbench::create(options);
-  if (!workbench) {
-    std::cerr << "werkbank " << command << ": " << workbench.error().message << "\n";
-    return std::nullopt;
-  }
-  workbench.value().on_problem([command](const std::string& p) {
-    std::cerr << "werkbank " << command << ": " << p << "\n";
-  });
-  return std::move(workbench).value();
-}
 
 struct ReplayOptions {
   std::string file;
@@ -191,59 +147,17 @@ void setup_replay(CLI::App& root, Invocation& invocation) {
 }
 
 struct RunOptions {
-  std::string person;
-  std::string person_stream = "image";
-  std::vector<std::string> observations;
-  int generate = -1;
-  std::string models, domain, skin_options, skin_model;
+  SourceFlags sources;
   WorkbenchFlags workbench;
 };
 
-// The person camera's source: a video/folder/camera, or a recorded regions/hands stream.
-Result<std::unique_ptr<pipeline::Source>> person_source(const RunOptions& o) {
-  using Opened = Result<std::unique_ptr<pipeline::Source>>;
-  const auto stream = pipeline::stream_type_from_string(o.person_stream);
-  if (stream == pipeline::StreamType::image) {
-    auto video = pipeline::VideoSource::open(o.person);
-    if (!video) return video.error();
-    return std::unique_ptr<pipeline::Source>(std::move(video).value());
-  }
-  if (stream != pipeline::StreamType::regions && stream != pipeline::StreamType::hands)
-    return Opened::failure("--person-stream must be image, regions or hands, got " +
-                           o.person_stream);
-  auto lines = pipeline::JsonLinesSource::open(o.person, *stream);
-  if (!lines) return lines.error();
-  return std::unique_ptr<pipeline::Source>(std::move(lines).value());
-}
-
 int run_workbench(const RunOptions& o) {
   pipeline::WorkbenchOptions wo;
-  wo.person_camera.gesture_models = o.models;
-  wo.person_camera.domain = o.domain;
-  wo.person_camera.skin_options = o.skin_options;
-  wo.person_camera.skin_model = o.skin_model;
+  apply_person_camera_flags(o.sources, wo);
   wo.session_title = "werkbank run";
   auto bench = open_workbench(o.workbench, "run", wo);
   if (!bench) return 1;
-  if (!o.person.empty()) {
-    auto source = person_source(o);
-    if (!source) {
-      std::cerr << "werkbank run: " << source.error().message << "\n";
-      return 2;
-    }
-    bench->add_source(std::move(source).value());
-  }
-  for (const auto& file : o.observations) {
-    auto lines = pipeline::JsonLinesSource::open(file);
-    if (!lines) {
-      std::cerr << "werkbank run: " << lines.error().message << "\n";
-      return 1;
-    }
-    bench->add_source(std::move(lines).value());
-  }
-  if (o.generate >= 0)
-    bench->add_source(pipeline::GeneratorSource::generated_session(
-        static_cast<unsigned>(o.generate), sim::GeneratorOptions{}));
+  if (int code = add_sources(o.sources, *bench, "run"); code != 0) return code;
   bench->subscribe([&o](const WorkbenchEvent& e) {
     if (e.kind != WorkbenchEvent::Kind::change || o.workbench.changes)
       std::cout << pipeline::to_json_line(e) << "\n";
@@ -260,25 +174,7 @@ void setup_run(CLI::App& root, Invocation& invocation) {
   auto* cmd = root.add_subcommand(
       "run", "The whole pipeline on its sources: every event as JSON Lines, then the scene");
   auto o = std::make_shared<RunOptions>();
-  cmd->add_option("--person", o->person,
-                  "Person camera: a video, an image folder, a camera index, or (with "
-                  "--person-stream) a recorded regions/hands stream, - for stdin");
-  cmd->add_option("--person-stream", o->person_stream,
-                  "What --person delivers: image (default), regions or hands");
-  cmd->add_option("--observations", o->observations,
-                  "Observation streams (table camera, text, activities; JSON Lines, - for stdin)");
-  cmd->add_option("--generate", o->generate, "Add sim/'s generated session of this seed");
-  cmd->add_option("--models", o->models,
-                  "Trained two-hand gesture models (default: the domain's models file)");
-  cmd->add_option("--domain", o->domain,
-                  "Recognition domain: a name under data/domains/ or a folder (default "
-                  "construction), as `werkbank gestures recognise --domain`");
-  cmd->add_option("--skin-options", o->skin_options,
-                  "Skin segmentation options (default data/skin/options.json), as `werkbank "
-                  "skin run --options`");
-  cmd->add_option("--skin-model", o->skin_model,
-                  "Skin model the segmentation starts from (default data/skin/global-model.json), "
-                  "as `werkbank skin run --init global --model`");
+  add_source_flags(cmd, o->sources);
   add_workbench_flags(cmd, o->workbench, "image, regions, hands, observations, events");
   on_run(cmd, invocation, [o] { return run_workbench(*o); });
 }

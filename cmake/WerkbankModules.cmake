@@ -25,7 +25,9 @@ set(WERKBANK_ALLOWED_db reasoning assembly core)
 set(WERKBANK_ALLOWED_dialog db reasoning assembly core)
 set(WERKBANK_ALLOWED_pipeline dialog db perception sim reasoning assembly core)
 set(WERKBANK_ALLOWED_eval pipeline dialog db perception sim reasoning assembly core)
-set(WERKBANK_ALLOWED_app eval pipeline dialog db perception sim reasoning assembly core)
+# The web view serves a Workbench (pipeline) over HTTP; only it links cpp-httplib.
+set(WERKBANK_ALLOWED_web pipeline dialog db perception sim reasoning assembly core)
+set(WERKBANK_ALLOWED_app web eval pipeline dialog db perception sim reasoning assembly core)
 
 # Which third-party families each module may link. Families: opencv, sqlite, eigen, boost,
 # json, cli11, httplib. CONVENTIONS.md: third-party types stay at the edges.
@@ -38,6 +40,7 @@ set(WERKBANK_THIRD_PARTY_db sqlite json)
 set(WERKBANK_THIRD_PARTY_dialog json)
 set(WERKBANK_THIRD_PARTY_pipeline opencv json)
 set(WERKBANK_THIRD_PARTY_eval opencv eigen json)
+set(WERKBANK_THIRD_PARTY_web httplib opencv json)
 set(WERKBANK_THIRD_PARTY_app opencv eigen sqlite boost json cli11)
 
 set_property(GLOBAL PROPERTY WERKBANK_MODULES "")
@@ -100,6 +103,8 @@ function(_werkbank_family lib out)
     set(f json)
   elseif(l MATCHES "cli11")
     set(f cli11)
+  elseif(l MATCHES "httplib")
+    set(f httplib)
   endif()
   set(${out} "${f}" PARENT_SCOPE)
 endfunction()

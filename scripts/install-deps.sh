@@ -14,6 +14,9 @@ packages=(
   libcli11-dev
   googletest libgtest-dev
   libbenchmark-dev
+  libcpp-httplib-dev
+  # Only for the web view's browser test (tests/web/browser_test.py; skipped without them).
+  chromium chromium-driver python3-selenium
 )
 
 missing=()

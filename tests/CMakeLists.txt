@@ -46,6 +46,20 @@ werkbank_module_tests(eval nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # The app's tests also run a Workbench by hand, to compare it with the command that
 # configures it (`werkbank dialog`).
 werkbank_module_tests(app werkbank::pipeline nlohmann_json::nlohmann_json)
+# The web view's API tests talk to a real server with httplib's client and raw sockets.
+werkbank_module_tests(web PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
+# The page in headless Chromium against `werkbank serve --sim` (Debian's chromium,
+# chromium-driver and python3-selenium, which the system's python3 has): exit code 77 =
+# skipped when they are absent. Not "unit": it runs the real binary (the normal build only).
+find_program(WERKBANK_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(WERKBANK_SYSTEM_PYTHON)
+  add_test(NAME web.browser
+           COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser_test.py
+                   --werkbank $<TARGET_FILE:werkbank>
+                   --screenshot ${CMAKE_BINARY_DIR}/web-view.png)
+  set_tests_properties(web.browser PROPERTIES LABELS "web;browser" SKIP_RETURN_CODE 77
+                                              TIMEOUT 90)
+endif()
 
 # The dependency rules of DESIGN.md are enforced at configure time; these configure a
 # small project with a forbidden link and expect the check to stop it.

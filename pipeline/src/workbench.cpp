@@ -55,6 +55,7 @@ struct Workbench::Impl {
   std::vector<StoredAssembly> stored;
   int observations = 0;
   std::map<StreamType, std::ofstream> recordings;
+  StreamTap tap;
 
   explicit Impl(WorkbenchOptions o)
       : options(std::move(o)),
@@ -118,6 +119,7 @@ struct Workbench::Impl {
 
   Status observe_now(const reasoning::Observation& observation) {
     ++observations;
+    if (tap) tap(observation);
     if (auto s = record(StreamType::observations, reasoning::to_json_line(observation)); !s)
       return s;
     for (const auto& e : symbolic.process(observation, observation.t))
@@ -155,6 +157,7 @@ struct Workbench::Impl {
   }
 
   Status hands(const ImageHands& hands) {
+    if (tap) tap(hands);
     if (auto s = record(StreamType::hands, reasoning::to_json_line(hands.t, hands.hands)); !s)
       return s;
     if (!activity && !activity_off) {
@@ -174,6 +177,7 @@ struct Workbench::Impl {
   }
 
   Status regions(const RegionsFrame& frame) {
+    if (tap) tap(frame);
     if (auto s = record(StreamType::regions, to_json_line(frame)); !s) return s;
     if (!tracking) tracking.emplace(options.person_camera);
     for (const auto& h : tracking->process(frame, frame.t))
@@ -182,6 +186,7 @@ struct Workbench::Impl {
   }
 
   Status image(const Image& image) {
+    if (tap) tap(image);
     // Pixels are not recorded; the image stream's file notes each frame's time and size.
     if (auto s = record(StreamType::image,
                         "{\"t\":" + std::to_string(image.t) +
@@ -258,7 +263,7 @@ Status Workbench::push(const Packet& packet) {
   return done;
 }
 
-Status Workbench::run() {
+Status Workbench::run(const BeforePacket& before_packet) {
   auto& sources = impl_->sources;
   std::vector<std::optional<Packet>> pending(sources.size());
   auto refill = [&](size_t i) {
@@ -273,6 +278,8 @@ Status Workbench::run() {
         earliest = i;
     if (!earliest) break;
     const Packet packet = std::move(*pending[*earliest]);
+    if (before_packet)
+      if (auto s = before_packet(time_of(packet)); !s) return s;
     if (auto s = push(packet); !s) return s;
     refill(*earliest);
   }
@@ -286,6 +293,8 @@ int Workbench::subscribe(Callback callback) {
 }
 
 void Workbench::unsubscribe(int id) { impl_->subscribers.erase(id); }
+
+void Workbench::tap_streams(StreamTap tap) { impl_->tap = std::move(tap); }
 
 void Workbench::set_text_responder(TextResponder responder) {
   impl_->responder = std::move(responder);

@@ -106,16 +106,26 @@ class Workbench {
   ~Workbench();
 
   void add_source(std::unique_ptr<Source> source);
+  // Runs before each packet run() pushes, with the packet's time; a failure stops the run and
+  // is what run() returns. A live view paces the sources with it (sleeping until the packet's
+  // time) and pushes packets of its own in between (typed text).
+  using BeforePacket = std::function<Status(double t)>;
   // Reads every source to its end, in time order. Fails only when a stage cannot be built
   // (skin segmentation without its options) or the recording cannot be written; malformed
   // lines, failed fusions and activity recognition without trained models (the person
   // camera then stops at the hands stream) are problems, not failures.
-  Status run();
+  Status run(const BeforePacket& before_packet = {});
   // One packet by hand, at its stream's boundary.
   Status push(const Packet& packet);
 
   // Every published event, once and in order; returns an id for unsubscribe.
   int subscribe(Callback callback);
+  // Every packet as it enters its stage, the ones the stages make included: the person
+  // camera's image, the regions skin segmentation found in it, the hands the tracker selected,
+  // every observation the symbolic layer takes (a web view draws them; they are not events).
+  // One tap; an empty function removes it.
+  using StreamTap = std::function<void(const Packet&)>;
+  void tap_streams(StreamTap tap);
   void unsubscribe(int id);
   void set_text_responder(TextResponder responder);
   void set_refusal_responder(RefusalResponder responder);

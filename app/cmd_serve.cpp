@@ -1,0 +1,161 @@
+// `werkbank serve`: the live web view (web/): the Workbench of `werkbank run` on its sources
+// (or a simulated session) in real time, a page that shows what it sees and believes and
+// talks to its dialog, and the JSON API beside it (web/server.hpp).
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "registry.hpp"
+#include "werkbank/db/assembly_store.hpp"
+#include "werkbank/db/database.hpp"
+#include "werkbank/web/server.hpp"
+#include "werkbank/web/simulated_session.hpp"
+#include "workbench_flags.hpp"
+
+namespace werkbank::app {
+namespace {
+
+struct ServeOptions {
+  std::string host = "127.0.0.1";
+  int port = 8080;
+  bool sim = false;
+  int seed = 1;
+  bool loop = false;
+  double speed = 1.0;
+  std::string page;
+  std::size_t max_body = 16 * 1024;
+  SourceFlags sources;
+  WorkbenchFlags workbench;
+};
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_signal(int) { interrupted = true; }
+
+int run_serve(ServeOptions o) {
+  if (!o.sim && !o.sources.any()) {
+    o.sim = true;
+    std::cerr << "werkbank serve: no source given; serving a simulated session (--sim)\n";
+  }
+  if (o.sim && o.sources.any()) {
+    std::cerr << "werkbank serve: --sim is a source of its own; give it or --person/"
+                 "--observations/--generate, not both\n";
+    return 2;
+  }
+  if (o.loop && !o.sim) {
+    std::cerr << "werkbank serve: --loop repeats simulated sessions; it needs --sim\n";
+    return 2;
+  }
+  web::LiveSessionOptions live_options;
+  live_options.speed = o.speed;
+  live_options.rounds = o.loop ? 0 : 1;
+  if (auto s = live_options.validate(); !s) {
+    std::cerr << "werkbank serve: " << s.error().message << "\n";
+    return 2;
+  }
+  // The dialog's names: the database when there is one, else names of this run only.
+  std::optional<db::Database> database;
+  std::unique_ptr<assembly::AssemblyStore> store;
+  if (!o.workbench.database.empty()) {
+    auto opened = db::Database::open(o.workbench.database);
+    if (!opened) {
+      std::cerr << "werkbank serve: " << opened.error().message << "\n";
+      return 1;
+    }
+    database.emplace(std::move(opened).value());
+    store = std::make_unique<db::DatabaseAssemblyStore>(*database);
+  } else {
+    store = std::make_unique<assembly::InMemoryAssemblyStore>();
+  }
+  // One person at every round (rendered once), a new table session each.
+  auto person = o.sim ? web::simulated_person(static_cast<unsigned>(o.seed)) : nullptr;
+  auto factory = [o, person](int round) -> Result<pipeline::Workbench> {
+    pipeline::WorkbenchOptions wo;
+    apply_person_camera_flags(o.sources, wo);
+    wo.session_title = o.sim ? "werkbank serve --sim, seed " + std::to_string(o.seed + round - 1)
+                             : "werkbank serve";
+    auto bench = open_workbench(o.workbench, "serve", wo);
+    if (!bench) return Result<pipeline::Workbench>::failure("cannot open the Workbench");
+    if (o.sim) {
+      for (auto& s :
+           web::simulated_session_sources(static_cast<unsigned>(o.seed + round - 1), person))
+        bench->add_source(std::move(s));
+    } else if (add_sources(o.sources, *bench, "serve") != 0) {
+      return Result<pipeline::Workbench>::failure("cannot open the sources");
+    }
+    return std::move(*bench);
+  };
+  web::LiveSession live(factory, store.get(), live_options);
+  live.on_problem([](const std::string& p) { std::cerr << "werkbank serve: " << p << "\n"; });
+  web::WebServerOptions server_options;
+  server_options.host = o.host;
+  server_options.port = o.port;
+  server_options.page = o.page;
+  server_options.max_body = o.max_body;
+  auto server = web::WebServer::create(live, server_options);
+  if (!server) {
+    std::cerr << "werkbank serve: " << server.error().message << "\n";
+    return 1;
+  }
+  live.start();
+  std::cout << "werkbank serve: " << server.value().url() << " ("
+            << (o.sim ? "a simulated session, seed " + std::to_string(o.seed) +
+                            (o.loop ? " and on" : "")
+                      : std::string("the sources given"))
+            << ", speed " << o.speed << "); Ctrl-C stops" << std::endl;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::atomic<bool> served{false};
+  std::thread watcher([&server, &served] {
+    while (!interrupted && !served) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    server.value().stop();
+  });
+  const Status s = server.value().serve();
+  served = true;
+  watcher.join();
+  live.stop();
+  if (!s) {
+    std::cerr << "werkbank serve: " << s.error().message << "\n";
+    return 1;
+  }
+  std::cout << "werkbank serve: stopped" << std::endl;
+  return 0;
+}
+
+void setup(CLI::App& root, Invocation& invocation) {
+  auto* cmd = root.add_subcommand(
+      "serve",
+      "A live web page of the workbench: the person camera with skin regions and hand tracks, "
+      "the table, the hands, the assemblies as pictures, the actions, and a text box for the "
+      "dialog; JSON API under /api/ (README, \"The live web view\")");
+  auto o = std::make_shared<ServeOptions>();
+  cmd->add_option("--port", o->port, "TCP port (default 8080; 0 = any free port, printed)")
+      ->check(CLI::Range(0, 65535));
+  cmd->add_option("--host", o->host,
+                  "Address to listen on (default 127.0.0.1, this machine only; 0.0.0.0 = all)");
+  cmd->add_flag("--sim", o->sim,
+                "Serve a simulated session: sim/'s generated table session and a rendered "
+                "person camera (the default when no source is given)");
+  cmd->add_option("--seed", o->seed, "Seed of the simulated session (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--loop", o->loop,
+                "With --sim: one table session after another (seed, seed+1, …), each a new "
+                "scene, with the same simulated person");
+  cmd->add_option("--speed", o->speed,
+                  "Session seconds per wall-clock second (default 1 = real time; 0 = as fast "
+                  "as possible)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--page", o->page, "Folder of the page's files (default data/web)");
+  cmd->add_option("--max-body", o->max_body,
+                  "Largest request body in bytes (default 16384; larger ones get 413)")
+      ->check(CLI::Range(64, 1 << 24));
+  add_source_flags(cmd, o->sources);
+  add_workbench_flags(cmd, o->workbench, "image, regions, hands, observations, events", false);
+  on_run(cmd, invocation, [o] { return run_serve(*o); });
+}
+
+const CommandRegistration registration{32, &setup};
+
+}  // namespace
+}  // namespace werkbank::app

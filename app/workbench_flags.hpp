@@ -1,0 +1,51 @@
+#pragma once
+// The flags of the commands that are configurations of the Workbench (`werkbank replay`,
+// `werkbank run`, `werkbank serve`): the Workbench's own (part memory options, database,
+// recording) and its sources (person camera, observation streams, a generated session).
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "werkbank/pipeline/workbench.hpp"
+
+namespace werkbank::app {
+
+struct WorkbenchFlags {
+  std::string options_file;
+  std::string database;
+  std::string record;
+  bool unfiltered = false;
+  bool changes = false;
+};
+
+// --options, --unfiltered, --db, --record; and --changes when the command prints events.
+void add_workbench_flags(CLI::App* cmd, WorkbenchFlags& flags, const std::string& recorded,
+                         bool prints_events = true);
+
+// The Workbench of the flags, reporting problems on stderr as `werkbank COMMAND: …`; an
+// error has been printed when it returns nullopt.
+std::optional<pipeline::Workbench> open_workbench(const WorkbenchFlags& flags,
+                                                  const std::string& command,
+                                                  pipeline::WorkbenchOptions options);
+
+// The sources of `werkbank run` (and `werkbank serve`).
+struct SourceFlags {
+  std::string person;
+  std::string person_stream = "image";
+  std::vector<std::string> observations;
+  int generate = -1;
+  std::string models, domain, skin_options, skin_model;
+  bool any() const { return !person.empty() || !observations.empty() || generate >= 0; }
+};
+
+void add_source_flags(CLI::App* cmd, SourceFlags& flags);
+// The person-camera options of the flags (models, domain, skin options and model).
+void apply_person_camera_flags(const SourceFlags& flags, pipeline::WorkbenchOptions& options);
+// Adds the sources of the flags to `workbench`; on a failure prints `werkbank COMMAND: …`
+// and returns the exit code (1 a file that cannot be opened, 2 a bad flag value), else 0.
+int add_sources(const SourceFlags& flags, pipeline::Workbench& workbench,
+                const std::string& command);
+
+}  // namespace werkbank::app

@@ -1,0 +1,283 @@
+// The live view: reads /api/scene, /api/assemblies, /api/person and /api/table once, then
+// follows /api/events (Server-Sent Events). Everything shown comes from the server; a reload
+// starts again from the same views. No framework, nothing fetched from elsewhere.
+'use strict';
+
+const werkbank = {
+  messages: 0,           // SSE messages received
+  updatesPerSecond: 0,   // of the last second
+  scene: null,
+  person: null,
+  table: null,
+  lastReply: null,       // the last POST /api/dialog answer (JSON)
+  errors: [],
+};
+window.werkbank = werkbank;
+
+const SVG = 'http://www.w3.org/2000/svg';
+const $ = (id) => document.getElementById(id);
+
+function svgElement(name, attributes, text) {
+  const e = document.createElementNS(SVG, name);
+  for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, v);
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+const colours = { red: '#d62728', yellow: '#f2c500', blue: '#1f5fbf', green: '#2ca02c',
+                  orange: '#ff7f0e', wood: '#c8a165', ivory: '#f3ecd2', purple: '#7b3fa0' };
+function colourOf(label) {
+  const word = (label || '').replace(/^[\[(]+/, '').split('-')[0];
+  return colours[word] || '#999';
+}
+
+// What a hand holds, from the scene's hands object.
+function holding(content) {
+  if (!content) return 'empty';
+  if (content.unknown) return content.id + ': something unknown';
+  const what = content.part || content.assembly || '?';
+  const kind = content.kind ? ' (' + content.kind + ')' : '';
+  return content.id + ': ' + what + kind;
+}
+
+function renderHands(hands) {
+  for (const side of ['left', 'right']) {
+    const text = holding(hands ? hands[side] : null);
+    const box = $('hand-' + side);
+    if (box.textContent !== text) box.textContent = text;
+  }
+}
+
+function describeAction(a) {
+  let s = 't=' + Number(a.t).toFixed(1) + '  ' + a.event;
+  if (a.hand) s += ' (' + a.hand + ')';
+  if (a.part || a.assembly) s += ' ' + (a.part || a.assembly);
+  if (a.object) s += ' + ' + a.object;
+  if (a.result) s += ' → ' + a.result;
+  return s;
+}
+
+function renderActions(history) {
+  const list = $('actions');
+  if (list.childElementCount > history.length) list.textContent = '';
+  for (let i = list.childElementCount; i < history.length; ++i) {
+    const a = history[i];
+    const li = document.createElement('li');
+    li.textContent = describeAction(a);
+    if (a.reason) li.title = a.reason;
+    if (a.event === 'error') li.className = 'error';
+    list.appendChild(li);
+  }
+  list.scrollTop = list.scrollHeight;
+}
+
+function renderTableList(table) {
+  const list = $('table-list');
+  list.textContent = '';
+  for (const item of table) {
+    const li = document.createElement('li');
+    li.textContent = item.id + ': ' + (item.part || item.assembly);
+    list.appendChild(li);
+  }
+  if (!table.length) list.innerHTML = '<li class="empty">nothing</li>';
+}
+
+function renderTranscript(turns) {
+  const list = $('transcript');
+  list.textContent = '';
+  for (const turn of turns) {
+    const you = document.createElement('li');
+    you.className = 'you';
+    you.textContent = '› ' + turn.text;
+    const answer = document.createElement('li');
+    answer.className = 'werkbank';
+    answer.textContent = turn.reply;
+    list.append(you, answer);
+  }
+  list.scrollTop = list.scrollHeight;
+}
+
+// Table coordinates (mm, x right, y away from the person) onto the table view; the extent
+// grows with what has been seen so the picture does not jump.
+const extent = { x0: 0, y0: 0, x1: 400, y1: 300, seen: false };
+function grow(x, y) {
+  if (!extent.seen) Object.assign(extent, { x0: x - 60, y0: y - 60, x1: x + 60, y1: y + 60, seen: true });
+  extent.x0 = Math.min(extent.x0, x - 40); extent.x1 = Math.max(extent.x1, x + 40);
+  extent.y0 = Math.min(extent.y0, y - 40); extent.y1 = Math.max(extent.y1, y + 40);
+}
+
+function renderTableView() {
+  const view = $('table-view');
+  const items = werkbank.scene ? werkbank.scene.scene.table : [];
+  const seen = werkbank.table ? werkbank.table.objects : [];
+  for (const o of items) grow(o.x, o.y);
+  for (const o of seen) grow(o.x, o.y);
+  const w = extent.x1 - extent.x0, h = extent.y1 - extent.y0;
+  const s = Math.min(400 / w, 300 / h);
+  // y away from the person: far at the top of the picture.
+  const px = (x) => (x - extent.x0) * s, py = (y) => 300 - (y - extent.y0) * s;
+  view.textContent = '';
+  for (const o of seen)
+    view.appendChild(svgElement('circle', { cx: px(o.x), cy: py(o.y), r: 9, fill: 'none',
+      stroke: colourOf(o.label), 'stroke-width': 1.5, 'stroke-dasharray': '2,2' }));
+  for (const o of items) {
+    const label = o.part || o.assembly;
+    const g = svgElement('g', { class: 'table-item' });
+    g.appendChild(svgElement('title', {}, o.id + ': ' + label));
+    g.appendChild(svgElement('circle', { cx: px(o.x), cy: py(o.y), r: o.assembly ? 9 : 6,
+      fill: colourOf(label), stroke: '#333' }));
+    g.appendChild(svgElement('text', { x: px(o.x) + 9, y: py(o.y) + 4, 'font-size': 10 }, o.id));
+    view.appendChild(g);
+  }
+}
+
+let assemblyKey = null;
+async function refreshAssemblies(scene) {
+  const key = JSON.stringify([scene.scene.table.filter((o) => o.assembly).map((o) => o.id + o.assembly),
+                              scene.scene.hands, scene.stored.length]);
+  if (key === assemblyKey) return;
+  assemblyKey = key;
+  const answer = await getJson('/api/assemblies');
+  if (!answer) return;
+  const box = $('assemblies');
+  box.textContent = '';
+  for (const a of answer.assemblies) {
+    const card = document.createElement('div');
+    card.className = 'assembly-card';
+    const title = document.createElement('div');
+    title.textContent = a.id + ' (' + a.where + ', ' + (a.complete ? 'complete' : 'partial') + ')';
+    const picture = document.createElement('div');
+    picture.innerHTML = a.svg;  // made by the server (web/assembly_svg.hpp), text escaped
+    const svg = picture.querySelector('svg');
+    if (svg) for (const side of ['width', 'height'])
+      svg.setAttribute(side, 1.6 * Number(svg.getAttribute(side)));
+    const notation = document.createElement('div');
+    notation.className = 'notation';
+    notation.textContent = a.liaison.join('\n');
+    notation.title = a.notation;
+    card.append(title, picture, notation);
+    box.appendChild(card);
+  }
+  if (!answer.assemblies.length) box.innerHTML = '<p class="empty">none yet</p>';
+}
+
+function renderScene(scene) {
+  werkbank.scene = scene;
+  renderHands(scene.scene.hands);
+  renderTableList(scene.scene.table);
+  renderActions(scene.scene.history);
+  renderTranscript(scene.transcript);
+  renderTableView();
+  refreshAssemblies(scene);
+}
+
+// The person camera: the frame (JPEG) under an SVG of the regions and the hand tracks.
+let frameLoading = false, frameWanted = null;
+function loadFrame(n) {
+  if (frameLoading) { frameWanted = n; return; }
+  frameLoading = true;
+  $('person-frame').src = '/api/person.jpg?frame=' + n;
+}
+
+function renderPerson(person) {
+  werkbank.person = person;
+  const overlay = $('person-overlay');
+  overlay.setAttribute('viewBox', '0 0 ' + person.width + ' ' + person.height);
+  overlay.textContent = '';
+  for (const r of person.regions) {
+    const [x, y, w, h] = r.bbox;
+    const colour = r.face ? '#ff0' : '#0f0';
+    if (r.polygon && r.polygon.length > 2)
+      overlay.appendChild(svgElement('polygon', { points: r.polygon.map((p) => p.join(',')).join(' '),
+        fill: 'none', stroke: colour, 'stroke-width': 0.6 }));
+    overlay.appendChild(svgElement('rect', { x, y, width: w, height: h, fill: 'none', stroke: colour,
+      'stroke-width': 0.5, 'stroke-dasharray': r.face ? '2,1' : 'none' }));
+  }
+  const trackColour = { left: '#1f77ff', right: '#ff7f0e' };
+  for (const side of ['left', 'right']) {
+    const track = person.tracks[side];
+    if (track.length > 1)
+      overlay.appendChild(svgElement('polyline', { points: track.map((p) => p.join(',')).join(' '),
+        fill: 'none', stroke: trackColour[side], 'stroke-width': 1 }));
+  }
+  for (const h of person.hands) {
+    overlay.appendChild(svgElement('circle', { cx: h.x, cy: h.y, r: 3, fill: trackColour[h.hand] }));
+    overlay.appendChild(svgElement('text', { x: h.x + 4, y: h.y - 4, 'font-size': 8,
+      fill: trackColour[h.hand] }, h.hand === 'left' ? 'L' : 'R'));
+  }
+  loadFrame(person.frame);
+}
+
+function status(text) { $('status').textContent = text; }
+
+async function getJson(path) {
+  try {
+    const r = await fetch(path, { cache: 'no-store' });
+    if (!r.ok) return null;
+    return await r.json();
+  } catch (e) {
+    return null;
+  }
+}
+
+async function say(text) {
+  $('reply').textContent = '…';
+  try {
+    const r = await fetch('/api/dialog', { method: 'POST', headers: { 'Content-Type': 'application/json' },
+                                           body: JSON.stringify({ text }) });
+    const answer = await r.json();
+    werkbank.lastReply = answer;
+    $('reply').textContent = r.ok ? answer.reply : 'error: ' + answer.error;
+  } catch (e) {
+    $('reply').textContent = 'error: ' + e;
+  }
+}
+
+function connect() {
+  const events = new EventSource('/api/events');
+  let count = 0;
+  const on = (type, render) => events.addEventListener(type, (e) => {
+    ++werkbank.messages; ++count;
+    render(JSON.parse(e.data));
+  });
+  on('scene', renderScene);
+  on('person', renderPerson);
+  on('table', (table) => { werkbank.table = table; renderTableView(); });
+  on('event', () => {});
+  on('reset', () => { extent.seen = false; assemblyKey = null; $('actions').textContent = ''; });
+  events.onopen = () => status('connected');
+  events.onerror = () => status('reconnecting…');
+  setInterval(() => {
+    werkbank.updatesPerSecond = count;
+    count = 0;
+    const s = werkbank.scene;
+    status((events.readyState === 1 ? 'live' : 'reconnecting…') +
+           (s ? ' · round ' + s.round + ' · t=' + Number(s.t).toFixed(1) + ' s' +
+                (s.done ? ' · session over' : '') : '') +
+           ' · ' + werkbank.updatesPerSecond + ' updates/s');
+  }, 1000);
+}
+
+window.addEventListener('error', (e) => werkbank.errors.push(String(e.message)));
+
+async function start() {
+  $('person-frame').addEventListener('load', () => {
+    frameLoading = false;
+    if (frameWanted !== null) { const n = frameWanted; frameWanted = null; loadFrame(n); }
+  });
+  $('person-frame').addEventListener('error', () => { frameLoading = false; });
+  $('say-form').addEventListener('submit', (e) => {
+    e.preventDefault();
+    const text = $('say').value.trim();
+    if (text) say(text);
+  });
+  const scene = await getJson('/api/scene');
+  if (scene) renderScene(scene);
+  const person = await getJson('/api/person');
+  if (person) renderPerson(person);
+  const table = await getJson('/api/table');
+  if (table) { werkbank.table = table; renderTableView(); }
+  connect();
+}
+
+start();

@@ -1,0 +1,200 @@
+#!/usr/bin/env python3
+"""The live web view tested as a person would use it (issue 16).
+
+Starts `werkbank serve --sim --loop` on a free port, opens the page in headless Chromium
+(Debian's chromium + chromium-driver, python3-selenium) and checks that:
+  - the page loads with no script errors;
+  - the hand contents shown change when the simulated person picks a part;
+  - typing "what is in my left hand?" shows the dialog's answer about what the left hand
+    held when it answered;
+  - updates arrive at least 10 times per second;
+  - after a reload the page shows the same scene and the conversation again;
+and saves a screenshot (--screenshot FILE; the README shows docs/web-view.png).
+
+Exit code 77 (ctest: skipped) with a message when Chromium, its driver or selenium is absent.
+Usage: browser_test.py --werkbank BIN [--screenshot FILE [--picture]] [--seed N] [--speed X]
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+import urllib.request
+
+SKIP = 77
+
+
+def skip(message):
+    print("SKIP: " + message)
+    sys.exit(SKIP)
+
+
+def find_browser():
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    driver = shutil.which("chromedriver") or (
+        "/usr/bin/chromedriver" if os.path.exists("/usr/bin/chromedriver") else None)
+    if not chromium or not driver:
+        skip("chromium and chromium-driver are not installed (scripts/install-deps.sh)")
+    try:
+        import selenium  # noqa: F401
+    except ImportError:
+        skip("python3-selenium is not installed for " + sys.executable +
+             " (scripts/install-deps.sh; the test runs /usr/bin/python3)")
+    return chromium, driver
+
+
+def start_server(werkbank, seed, speed):
+    server = subprocess.Popen(
+        [werkbank, "serve", "--sim", "--loop", "--seed", str(seed), "--port", "0", "--speed",
+         str(speed)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    line = server.stdout.readline()
+    match = re.search(r"(http://127\.0\.0\.1:\d+/)", line)
+    if not match:
+        server.kill()
+        raise SystemExit("werkbank serve did not print its address: " + line +
+                         server.stderr.read())
+    return server, match.group(1)
+
+
+def get_json(url):
+    with urllib.request.urlopen(url, timeout=5) as r:
+        return json.loads(r.read())
+
+
+def wait_for(condition, timeout, what):
+    end = time.time() + timeout
+    while time.time() < end:
+        value = condition()
+        if value:
+            return value
+        time.sleep(0.05)
+    raise AssertionError("timed out after %.0f s waiting for %s" % (timeout, what))
+
+
+def words_of(content):
+    """The colour and type words of what a hand holds ({"part": "red-round-bolt"} -> red, bolt)."""
+    token = content.get("part") or content.get("assembly") or ""
+    first = re.sub(r"[\[\]()#0-9]", " ", token).split()[0]  # the first part's colour-type
+    colour = first.split("-")[0]
+    kind = first.split("-")[-1]
+    return colour, kind
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--werkbank", required=True)
+    parser.add_argument("--screenshot", default="")
+    parser.add_argument("--picture", action="store_true",
+                        help="take the screenshot while the left hand holds a partial assembly")
+    parser.add_argument("--seed", type=int, default=3)
+    parser.add_argument("--speed", type=float, default=3)
+    args = parser.parse_args()
+    chromium, driver_path = find_browser()
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+
+    started = time.time()
+    server, url = start_server(args.werkbank, args.seed, args.speed)
+    options = webdriver.ChromeOptions()
+    options.binary_location = chromium
+    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                 "--window-size=1400,1150", "--disable-extensions", "--no-first-run"):
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    browser = webdriver.Chrome(service=Service(driver_path), options=options)
+    try:
+        print("%.1f s: browser started" % (time.time() - started))
+        browser.get(url)
+        wait_for(lambda: "live" in browser.find_element(By.ID, "status").text, 10,
+                 "the page to connect to /api/events")
+
+        # The hand contents shown change when the simulated person picks a part.
+        seen = []
+        def left_hand_changed():
+            text = browser.find_element(By.ID, "hand-left").text
+            if not seen or seen[-1] != text:
+                seen.append(text)
+            return len(seen) >= 2 and any(re.match(r"[pa]\d+: ", s) for s in seen)
+        wait_for(left_hand_changed, 20, "the left hand's contents to change")
+        print("%.1f s: left hand shown:" % (time.time() - started), " -> ".join(seen))
+
+        # Updates are pushed at least 10 times per second while a session runs (one second
+        # that lies wholly inside a round; between two rounds the scene rests for 2 s).
+        rates = []
+        for _ in range(4):
+            if not get_json(url + "api/health")["running"]:
+                time.sleep(0.5)
+                continue
+            before = browser.execute_script("return window.werkbank.messages")
+            time.sleep(1.0)
+            after = browser.execute_script("return window.werkbank.messages")
+            if get_json(url + "api/health")["running"]:
+                rates.append(after - before)
+                break
+        print("updates in one second of a running session:", rates)
+        assert rates and rates[-1] >= 10, "updates per second: %s" % rates
+
+        # Typing the question shows the right answer.
+        box = browser.find_element(By.ID, "say")
+        box.send_keys("what is in my left hand?" + Keys.ENTER)
+        reply = wait_for(lambda: browser.execute_script("return window.werkbank.lastReply"), 10,
+                         "the dialog's reply")
+        shown = wait_for(lambda: (browser.find_element(By.ID, "reply").text or "").strip() != "…"
+                         and browser.find_element(By.ID, "reply").text, 5, "the reply shown")
+        print("reply:", shown, "| hands then:", json.dumps(reply["hands"]))
+        assert shown == reply["reply"], (shown, reply["reply"])
+        left = reply["hands"]["left"]
+        if left:
+            colour, kind = words_of(left)
+            assert colour in shown and kind in shown, (shown, left)
+        else:
+            assert "empty" in shown or "nothing" in shown, shown
+
+        # No script errors.
+        errors = browser.execute_script("return window.werkbank.errors")
+        severe = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+        assert not errors and not severe, (errors, severe)
+
+        # A reload shows the same scene and the conversation again.
+        browser.refresh()
+        wait_for(lambda: "live" in browser.find_element(By.ID, "status").text, 10,
+                 "the reloaded page to connect")
+        wait_for(lambda: "what is in my left hand?" in browser.find_element(By.ID, "transcript").text,
+                 5, "the transcript after the reload")
+        scene = get_json(url + "api/scene")["scene"]
+        expected = "empty" if scene["hands"]["left"] is None else scene["hands"]["left"]["id"]
+        wait_for(lambda: expected in browser.find_element(By.ID, "hand-left").text, 5,
+                 "the reloaded page to show the left hand as /api/scene has it")
+
+        if args.screenshot:
+            if args.picture:
+                # For the README: a moment with a partial assembly in the left hand.
+                wait_for(lambda: "partial" in browser.find_element(By.ID, "hand-left").text, 30,
+                         "a partial assembly in the left hand")
+                time.sleep(0.3)
+            browser.save_screenshot(args.screenshot)
+            print("screenshot:", args.screenshot)
+        severe = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+        assert not severe, severe
+        health = get_json(url + "api/health")
+        print("health:", json.dumps(health))
+    finally:
+        browser.quit()
+        server.terminate()
+        try:
+            code = server.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            raise AssertionError("werkbank serve did not stop on SIGTERM")
+    assert code == 0, "werkbank serve exited with %d: %s" % (code, server.stderr.read())
+    print("ok: browser test passed in %.1f s" % (time.time() - started))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,7 @@
+# The web view (`werkbank serve`): a live Workbench behind an HTTP server (cpp-httplib, only
+# here), the JSON API, Server-Sent Events, and the SVG pictures of assemblies. The page's
+# static files are in data/web/.
+werkbank_module(web
+  PUBLIC werkbank::pipeline werkbank::dialog werkbank::db werkbank::sim werkbank::assembly
+         werkbank::core
+  PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json opencv_imgcodecs Threads::Threads)

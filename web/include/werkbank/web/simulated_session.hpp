@@ -1,0 +1,43 @@
+#pragma once
+// The sources of `werkbank serve --sim`: a simulated session seen by both cameras.
+//   - the table camera: sim/'s generated construction session of `seed`
+//     (sim/session_generator.hpp: a random valid plan, noisy recognition results at 10 Hz);
+//     the table camera's object recogniser is not built yet, so these are the recognition
+//     results the generator simulates, not pixels;
+//   - the person camera: frames rendered from a simulated person performing the thesis's
+//     test sequence (sim/person_camera.hpp, 192 x 144 at 25 Hz), repeated for as long as the
+//     table session lasts. The two are not synchronised yet: the person does the thesis's
+//     sequence, the table shows the generated plan (issue 15 renders both from one script).
+//
+// Rendering a frame costs more than segmenting it, so a person's frames are rendered once and
+// kept (SimulatedPerson): a session repeats the sequence, and `werkbank serve --sim --loop`
+// shows the same person at every round, each round a new table session.
+//
+//   auto person = simulated_person(7);
+//   Workbench bench = Workbench::create(options).value();
+//   for (auto& source : simulated_session_sources(7, person)) bench.add_source(std::move(source));
+
+#include <memory>
+#include <vector>
+
+#include "werkbank/pipeline/sources.hpp"
+#include "werkbank/sim/session_generator.hpp"
+
+namespace werkbank::web {
+
+// sim/'s person `seed` doing the thesis's test sequence, its frames rendered on first use and
+// kept. Shared by the sources made from it (one thread at a time).
+struct SimulatedPerson;
+std::shared_ptr<SimulatedPerson> simulated_person(unsigned seed);
+
+// The table session of `seed` and `person`'s camera for as long as the session lasts
+// (a new person of the same seed when null).
+std::vector<std::unique_ptr<pipeline::Source>> simulated_session_sources(
+    unsigned seed, std::shared_ptr<SimulatedPerson> person = nullptr,
+    const sim::GeneratorOptions& options = {});
+
+// `person`'s frames from t = 0 to `duration` seconds (image stream), the sequence repeated.
+std::unique_ptr<pipeline::Source> simulated_person_camera(std::shared_ptr<SimulatedPerson> person,
+                                                          double duration);
+
+}  // namespace werkbank::web

@@ -1,0 +1,328 @@
+// WebServer (server.hpp): routes, limits and JSON errors around cpp-httplib.
+#include "werkbank/web/server.hpp"
+
+#include <httplib.h>
+
+#include <atomic>
+#include <charconv>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "werkbank/core/data_files.hpp"
+
+namespace werkbank::web {
+namespace {
+
+using nlohmann::json;
+
+// A message may quote what the client sent (a path, a method): bytes that are not UTF-8 are
+// replaced, never a reason to fail.
+std::string error_json(std::string_view message) {
+  return json{{"error", message}}.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+void send_json(httplib::Response& res, const std::string& body, int status = 200) {
+  res.status = status;
+  res.set_content(body, "application/json");
+}
+
+void send_error(httplib::Response& res, int status, std::string_view message) {
+  send_json(res, error_json(message), status);
+}
+
+std::string mime_type(const std::filesystem::path& file) {
+  static const std::map<std::string, std::string> types = {
+      {".html", "text/html; charset=utf-8"},
+      {".js", "text/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},
+      {".svg", "image/svg+xml"},
+      {".png", "image/png"},
+      {".ico", "image/x-icon"},
+      {".json", "application/json"}};
+  const auto it = types.find(file.extension().string());
+  return it == types.end() ? "application/octet-stream" : it->second;
+}
+
+std::string_view trimmed(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r\n");
+  return s.substr(first, last - first + 1);
+}
+
+}  // namespace
+
+Status WebServerOptions::validate() const {
+  if (host.empty()) return Status::failure("web.host must not be empty");
+  if (port < 0 || port > 65535)
+    return Status::failure("web.port must be in [0,65535], got " + std::to_string(port));
+  if (max_body < 64) return Status::failure("web.max_body must be >= 64 bytes");
+  if (max_text < 1 || max_text > max_body)
+    return Status::failure("web.max_text must be in [1, max_body]");
+  if (max_streams < 1) return Status::failure("web.max_streams must be >= 1");
+  if (threads < max_streams + 4)
+    return Status::failure(
+        "web.threads must be >= max_streams + 4 (each event stream holds "
+        "a thread), got " +
+        std::to_string(threads));
+  if (dialog_timeout_ms < 1) return Status::failure("web.dialog_timeout_ms must be >= 1");
+  if (read_timeout_ms < 1) return Status::failure("web.read_timeout_ms must be >= 1");
+  return ok_status();
+}
+
+struct WebServer::Impl {
+  LiveSession& session;
+  WebServerOptions options;
+  httplib::Server server;
+  struct File {
+    std::string content, type;
+  };
+  std::map<std::string, File> files;                     // "/index.html" -> its content
+  std::map<std::string, std::set<std::string>> methods;  // path -> the methods it takes
+  std::atomic<int> streams{0};
+  std::atomic<bool> closing{false};
+  std::atomic<bool> serving{false};
+  int port = 0;
+
+  Impl(LiveSession& s, WebServerOptions o) : session(s), options(std::move(o)) {}
+
+  Status load_page() {
+    const auto folder = options.page.empty() ? data_file("web") : options.page;
+    std::error_code error;
+    if (!std::filesystem::is_directory(folder, error))
+      return Status::failure("the page folder " + folder.string() + " does not exist");
+    for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+      if (!entry.is_regular_file()) continue;
+      std::ifstream in(entry.path(), std::ios::binary);
+      std::ostringstream content;
+      content << in.rdbuf();
+      files["/" + entry.path().filename().string()] = {content.str(), mime_type(entry.path())};
+    }
+    if (!files.count("/index.html"))
+      return Status::failure("the page folder " + folder.string() + " has no index.html");
+    return ok_status();
+  }
+
+  void get(const std::string& path, httplib::Server::Handler handler) {
+    methods[path] = {"GET", "HEAD"};
+    server.Get(path, std::move(handler));
+  }
+
+  void routes() {
+    for (const auto& [path, file] : files) {
+      get(path, [this, path = path](const httplib::Request&, httplib::Response& res) {
+        res.set_content(files.at(path).content, files.at(path).type);
+      });
+    }
+    get("/", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content(files.at("/index.html").content, files.at("/index.html").type);
+    });
+    get("/api/health", [this](const httplib::Request&, httplib::Response& res) {
+      send_json(res, session.health_json());
+    });
+    get("/api/scene", [this](const httplib::Request&, httplib::Response& res) {
+      send_json(res, session.scene_json());
+    });
+    get("/api/assemblies", [this](const httplib::Request&, httplib::Response& res) {
+      send_json(res, session.assemblies_json());
+    });
+    get("/api/person", [this](const httplib::Request&, httplib::Response& res) {
+      const auto view = session.person_json();
+      if (view.empty()) return send_error(res, 404, "no person-camera frame yet");
+      send_json(res, view);
+    });
+    get("/api/person.jpg", [this](const httplib::Request&, httplib::Response& res) {
+      const auto jpeg = session.person_jpeg();
+      if (jpeg.empty()) return send_error(res, 404, "no person-camera frame yet");
+      res.set_content(jpeg, "image/jpeg");
+    });
+    get("/api/table", [this](const httplib::Request&, httplib::Response& res) {
+      const auto view = session.table_json();
+      if (view.empty()) return send_error(res, 404, "no table-camera result yet");
+      send_json(res, view);
+    });
+    get("/api/events",
+        [this](const httplib::Request& req, httplib::Response& res) { events(req, res); });
+    methods["/api/dialog"] = {"POST"};
+    server.Post("/api/dialog",
+                [this](const httplib::Request& req, httplib::Response& res) { dialog(req, res); });
+  }
+
+  void dialog(const httplib::Request& req, httplib::Response& res) {
+    const json body = json::parse(req.body, nullptr, false);
+    if (body.is_discarded())
+      return send_error(res, 400, "the body is not JSON; send {\"text\":\"…\"}");
+    if (!body.is_object() || !body.contains("text") || !body["text"].is_string())
+      return send_error(res, 400, "the body must be a JSON object with a string \"text\"");
+    const std::string text(trimmed(body["text"].get<std::string>()));
+    if (text.empty()) return send_error(res, 400, "\"text\" is empty");
+    if (text.size() > options.max_text)
+      return send_error(res, 400,
+                        "\"text\" is longer than " + std::to_string(options.max_text) + " bytes");
+    auto reply = session.say(text, std::chrono::milliseconds(options.dialog_timeout_ms));
+    if (!reply) return send_error(res, 503, reply.error().message);
+    send_json(res, reply.value());
+  }
+
+  void events(const httplib::Request& req, httplib::Response& res) {
+    long long after = -1;
+    std::string resume;
+    if (req.has_header("Last-Event-ID")) resume = req.get_header_value("Last-Event-ID");
+    if (req.has_param("after")) resume = req.get_param_value("after");
+    if (!resume.empty()) {
+      const auto [end, ec] = std::from_chars(resume.data(), resume.data() + resume.size(), after);
+      if (ec != std::errc() || end != resume.data() + resume.size() || after < 0)
+        return send_error(
+            res, 400,
+            "after / Last-Event-ID must be a message number, got " + resume.substr(0, 40));
+    }
+    if (++streams > options.max_streams) {
+      --streams;
+      return send_error(res, 503,
+                        "too many event streams (" + std::to_string(options.max_streams) + ")");
+    }
+    // A new client gets the scene at once and the messages from now on; a resuming one the
+    // messages after the last it saw.
+    auto last = std::make_shared<long long>(after >= 0 ? after : session.last_message_id());
+    auto first = std::make_shared<bool>(after < 0);
+    res.set_header("Cache-Control", "no-store");
+    res.set_chunked_content_provider(
+        "text/event-stream",
+        [this, last, first](size_t, httplib::DataSink& sink) {
+          if (closing || session.stopping()) {
+            sink.done();
+            return true;
+          }
+          std::string out;
+          if (*first) {
+            *first = false;
+            out = "retry: 1000\nevent: scene\ndata: " + session.scene_json() + "\n\n";
+          }
+          const auto messages = session.messages_after(*last, std::chrono::milliseconds(500));
+          for (const auto& m : messages) {
+            out +=
+                "id: " + std::to_string(m.id) + "\nevent: " + m.type + "\ndata: " + m.data + "\n\n";
+            *last = m.id;
+          }
+          if (out.empty()) out = ": keep-alive\n\n";
+          return sink.write(out.data(), out.size());
+        },
+        [this](bool) { --streams; });
+  }
+
+  void limits() {
+    server.new_task_queue = [n = options.threads] {
+      return new httplib::ThreadPool(static_cast<size_t>(n));
+    };
+    server.set_payload_max_length(options.max_body);
+    server.set_read_timeout(options.read_timeout_ms / 1000,
+                            (options.read_timeout_ms % 1000) * 1000);
+    server.set_write_timeout(5, 0);
+    server.set_keep_alive_timeout(5);
+    server.set_default_headers(
+        {{"Cache-Control", "no-store"}, {"X-Content-Type-Options", "nosniff"}});
+    // A known path with another method is a 405; an unknown path a 404 (error handler).
+    server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      const auto it = methods.find(req.path);
+      if (it == methods.end()) {
+        send_error(res, 404, "no such path: " + req.path.substr(0, 200));
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      if (!it->second.count(req.method)) {
+        std::string allowed;
+        for (const auto& m : it->second) allowed += (allowed.empty() ? "" : ", ") + m;
+        res.set_header("Allow", allowed);
+        send_error(res, 405, req.path + " takes " + allowed + ", not " + req.method.substr(0, 20));
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      return httplib::Server::HandlerResponse::Unhandled;
+    });
+    // httplib's own refusals (a malformed request, a body over the limit, …) say so in JSON.
+    server.set_error_handler(httplib::Server::HandlerWithResponse(
+        [this](const httplib::Request&, httplib::Response& res) {
+          if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+          std::string message = "bad request";
+          switch (res.status) {
+            case 400:
+              message = "malformed request";
+              break;
+            case 404:
+              message = "no such path";
+              break;
+            case 413:
+              message =
+                  "the request body is larger than " + std::to_string(options.max_body) + " bytes";
+              break;
+            case 414:
+              message = "the request line is longer than 8192 bytes";
+              break;
+            default:
+              message = "request refused (HTTP " + std::to_string(res.status) + ")";
+          }
+          res.set_content(error_json(message), "application/json");
+          return httplib::Server::HandlerResponse::Handled;
+        }));
+    server.set_exception_handler(
+        [](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
+          send_error(res, 500, "internal error");
+        });
+  }
+};
+
+Result<WebServer> WebServer::create(LiveSession& session, WebServerOptions options) {
+  if (auto s = options.validate(); !s) return s.error();
+  auto impl = std::make_unique<Impl>(session, std::move(options));
+  if (auto s = impl->load_page(); !s) return s.error();
+  impl->limits();
+  impl->routes();
+  auto& o = impl->options;
+  if (o.port == 0) {
+    impl->port = impl->server.bind_to_any_port(o.host);
+    if (impl->port < 0) return Result<WebServer>::failure("cannot listen on " + o.host);
+  } else {
+    if (!impl->server.bind_to_port(o.host, o.port))
+      return Result<WebServer>::failure("cannot listen on " + o.host + ":" +
+                                        std::to_string(o.port) +
+                                        " (in use, or not an address "
+                                        "of this machine)");
+    impl->port = o.port;
+  }
+  return WebServer(std::move(impl));
+}
+
+WebServer::WebServer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+WebServer::WebServer(WebServer&&) noexcept = default;
+WebServer& WebServer::operator=(WebServer&&) noexcept = default;
+WebServer::~WebServer() {
+  if (impl_) stop();
+}
+
+int WebServer::port() const { return impl_->port; }
+
+std::string WebServer::url() const {
+  return "http://" + impl_->options.host + ":" + std::to_string(impl_->port) + "/";
+}
+
+Status WebServer::serve() {
+  impl_->serving = true;
+  const bool listened = impl_->closing || impl_->server.listen_after_bind();
+  impl_->serving = false;
+  if (!listened && !impl_->closing)
+    return Status::failure("the server stopped listening on " + url());
+  return ok_status();
+}
+
+void WebServer::stop() {
+  impl_->closing = true;
+  if (!impl_->serving) return;  // serve() sees `closing` and returns at once
+  // serve() may not be listening yet: wait until it is, then stop it.
+  for (int i = 0; i < 2000 && impl_->serving && !impl_->server.is_running(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  impl_->server.stop();
+}
+
+}  // namespace werkbank::web

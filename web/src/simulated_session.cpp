@@ -1,0 +1,63 @@
+// The sources of a simulated session (simulated_session.hpp).
+#include "werkbank/web/simulated_session.hpp"
+
+#include <random>
+
+#include "werkbank/sim/activity_generator.hpp"
+#include "werkbank/sim/person_camera.hpp"
+
+namespace werkbank::web {
+
+struct SimulatedPerson {
+  sim::ActivitySequence sequence;
+  sim::PersonCameraOptions camera;
+  std::vector<cv::Mat> frames;  // rendered on first use
+
+  const cv::Mat& frame(int f) {
+    if (frames.empty()) frames.resize(static_cast<std::size_t>(sequence.frames()));
+    auto& frame = frames[static_cast<std::size_t>(f)];
+    if (frame.empty()) frame = sim::render_person_frame(sequence, f, camera);
+    return frame;
+  }
+};
+
+std::shared_ptr<SimulatedPerson> simulated_person(unsigned seed) {
+  auto person = std::make_shared<SimulatedPerson>();
+  person->sequence =
+      sim::generate_construction_sequence(sim::SimPerson::random(static_cast<int>(seed), 1), seed);
+  person->camera.seed = seed;
+  return person;
+}
+
+std::unique_ptr<pipeline::Source> simulated_person_camera(std::shared_ptr<SimulatedPerson> person,
+                                                          double duration) {
+  auto next = std::make_shared<int>(0);
+  const std::string name = "simulated person " + std::to_string(person->camera.seed);
+  return std::make_unique<pipeline::GeneratorSource>(
+      name, pipeline::StreamType::image,
+      [person, next, duration]() -> std::optional<pipeline::Packet> {
+        const int frames = person->sequence.frames();
+        if (frames == 0) return std::nullopt;
+        const double t = *next / person->sequence.frame_rate;
+        if (t > duration) return std::nullopt;
+        // The Workbench's stages only read the frame; sharing the kept pixels is safe.
+        pipeline::Image image{t, person->frame(*next % frames)};
+        ++*next;
+        return pipeline::Packet(std::move(image));
+      });
+}
+
+std::vector<std::unique_ptr<pipeline::Source>> simulated_session_sources(
+    unsigned seed, std::shared_ptr<SimulatedPerson> person, const sim::GeneratorOptions& options) {
+  // The table session's length, for the person camera (the same generator and seed as
+  // GeneratorSource::generated_session).
+  std::mt19937 rng(seed);
+  const auto session = sim::generate_session(rng, options);
+  const double duration = session.frames.empty() ? 0.0 : session.frames.back().t;
+  std::vector<std::unique_ptr<pipeline::Source>> sources;
+  sources.push_back(pipeline::GeneratorSource::generated_session(seed, options));
+  sources.push_back(simulated_person_camera(person ? person : simulated_person(seed), duration));
+  return sources;
+}
+
+}  // namespace werkbank::web
