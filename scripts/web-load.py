@@ -5,6 +5,7 @@ at least 200 requests per second with 10 clients, the pipeline still real time).
 
   python3 scripts/web-load.py --werkbank build/app/werkbank            # starts its own server
   python3 scripts/web-load.py --url http://127.0.0.1:8080/             # or measures a running one
+  python3 scripts/web-load.py --werkbank build/app/werkbank --rate 200 # at the target rate only
 
 Prints the requests per second, the latency percentiles, and from /api/health before and
 after: the packets the Workbench took per second (the simulated session delivers 35 per
@@ -28,10 +29,14 @@ def health(host, port):
     return json.loads(c.getresponse().read())
 
 
-def client(host, port, until, results):
+def client(host, port, until, interval, results):
     c = http.client.HTTPConnection(host, port, timeout=5)
     latencies, failures, size = [], 0, 0
+    due = time.time()
     while time.time() < until:
+        if interval:
+            due += interval
+            time.sleep(max(0.0, due - time.time()))
         start = time.perf_counter()
         try:
             c.request("GET", "/api/scene")
@@ -56,6 +61,8 @@ def main():
     parser.add_argument("--clients", type=int, default=10)
     parser.add_argument("--seconds", type=float, default=10)
     parser.add_argument("--warm-up", type=float, default=2, help="seconds before measuring")
+    parser.add_argument("--rate", type=float, default=0,
+                        help="requests per second of all clients together (0: as fast as they can)")
     args = parser.parse_args()
     server = None
     if args.werkbank:
@@ -79,7 +86,9 @@ def main():
         results, threads = [], []
         until = time.time() + args.seconds
         for _ in range(args.clients):
-            threads.append(threading.Thread(target=client, args=(host, port, until, results)))
+            interval = args.clients / args.rate if args.rate > 0 else 0
+            threads.append(threading.Thread(target=client,
+                                            args=(host, port, until, interval, results)))
             threads[-1].start()
         for t in threads:
             t.join()

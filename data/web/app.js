@@ -57,9 +57,11 @@ function describeAction(a) {
   return s;
 }
 
-function renderActions(history) {
+let actionsRound = null;
+function renderActions(history, round) {
   const list = $('actions');
-  if (list.childElementCount > history.length) list.textContent = '';
+  if (round !== actionsRound || list.childElementCount > history.length) list.textContent = '';
+  actionsRound = round;
   for (let i = list.childElementCount; i < history.length; ++i) {
     const a = history[i];
     const li = document.createElement('li');
@@ -165,7 +167,7 @@ function renderScene(scene) {
   werkbank.scene = scene;
   renderHands(scene.scene.hands);
   renderTableList(scene.scene.table);
-  renderActions(scene.scene.history);
+  renderActions(scene.scene.history, scene.round);
   renderTranscript(scene.transcript);
   renderTableView();
   refreshAssemblies(scene);

@@ -91,7 +91,7 @@ def main():
     parser.add_argument("--picture", action="store_true",
                         help="take the screenshot while the left hand holds a partial assembly")
     parser.add_argument("--seed", type=int, default=3)
-    parser.add_argument("--speed", type=float, default=3)
+    parser.add_argument("--speed", type=float, default=2)
     args = parser.parse_args()
     chromium, driver_path = find_browser()
     from selenium import webdriver
@@ -100,16 +100,22 @@ def main():
     from selenium.webdriver.common.keys import Keys
 
     started = time.time()
-    server, url = start_server(args.werkbank, args.seed, args.speed)
     options = webdriver.ChromeOptions()
     options.binary_location = chromium
     for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
                  "--window-size=1400,1150", "--disable-extensions", "--no-first-run"):
         options.add_argument(flag)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    # The browser first (its start is the slow part), then the session, so the page sees it
+    # from its beginning.
     browser = webdriver.Chrome(service=Service(driver_path), options=options)
+    print("%.1f s: browser started" % (time.time() - started))
     try:
-        print("%.1f s: browser started" % (time.time() - started))
+        server, url = start_server(args.werkbank, args.seed, args.speed)
+    except BaseException:
+        browser.quit()
+        raise
+    try:
         browser.get(url)
         wait_for(lambda: "live" in browser.find_element(By.ID, "status").text, 10,
                  "the page to connect to /api/events")

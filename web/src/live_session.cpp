@@ -73,6 +73,7 @@ Status LiveSessionOptions::validate() const {
     return Status::failure("live.pause_between_rounds must be >= 0");
   if (kept_messages < 1) return Status::failure("live.kept_messages must be >= 1");
   if (track_length < 1) return Status::failure("live.track_length must be >= 1");
+  if (!(person_interval >= 0)) return Status::failure("live.person_interval must be >= 0");
   if (jpeg_quality < 1 || jpeg_quality > 100)
     return Status::failure("live.jpeg_quality must be in [1,100], got " +
                            std::to_string(jpeg_quality));
@@ -119,6 +120,7 @@ struct LiveSession::Impl {
   std::optional<reasoning::TableFrame> last_table;
   std::optional<double> first_t;
   Clock::time_point wall_start;
+  Clock::time_point last_person_view;
   double last_t = 0;
 
   Impl(RoundFactory f, assembly::AssemblyStore* s, LiveSessionOptions o)
@@ -151,7 +153,12 @@ struct LiveSession::Impl {
   // --- what the Workbench tells ---
   void on_event(const pipeline::WorkbenchEvent& e) {
     if (e.kind == pipeline::WorkbenchEvent::Kind::reply) {
-      transcript.push_back({{"t", e.t}, {"text", e.text}, {"reply", e.reply}});
+      int r;
+      {
+        std::lock_guard lock(mutex);
+        r = round;
+      }
+      transcript.push_back({{"round", r}, {"t", e.t}, {"text", e.text}, {"reply", e.reply}});
       while (static_cast<int>(transcript.size()) > options.transcript_length)
         transcript.pop_front();
     }
@@ -192,7 +199,11 @@ struct LiveSession::Impl {
       scene_view = build_scene();
       assemblies_view = build_assemblies();
     }
-    if (person_dirty && last_image) {
+    const auto now = Clock::now();
+    const bool person_due =
+        std::chrono::duration<double>(now - last_person_view).count() >= options.person_interval;
+    if (person_dirty && last_image && person_due) {
+      last_person_view = now;
       std::vector<uchar> buffer;
       if (!last_image->bgr.empty() &&
           cv::imencode(".jpg", last_image->bgr, buffer,
@@ -218,7 +229,8 @@ struct LiveSession::Impl {
       table = table_view;
       post_locked("table", table_view);
     }
-    scene_dirty = person_dirty = table_dirty = false;
+    if (!person_view.empty()) person_dirty = false;
+    scene_dirty = table_dirty = false;
   }
 
   std::string build_scene() {
@@ -424,7 +436,7 @@ struct LiveSession::Impl {
       workbench->subscribe([this](const pipeline::WorkbenchEvent& e) { on_event(e); });
       workbench->tap_streams([this](const pipeline::Packet& p) { on_packet(p); });
       workbench->on_problem([this](const std::string& p) { problem(p); });
-      transcript.clear();
+      // The transcript stays: the conversation is the person's, across rounds.
       tracks[0].clear();
       tracks[1].clear();
       last_image.reset();

@@ -219,6 +219,9 @@ struct WebServer::Impl {
       return new httplib::ThreadPool(static_cast<size_t>(n));
     };
     server.set_payload_max_length(options.max_body);
+    // Headers and body go out in two writes: without TCP_NODELAY, Nagle's algorithm and the
+    // client's delayed ACK hold every keep-alive answer back ~40 ms.
+    server.set_tcp_nodelay(true);
     server.set_read_timeout(options.read_timeout_ms / 1000,
                             (options.read_timeout_ms % 1000) * 1000);
     server.set_write_timeout(5, 0);

@@ -7,7 +7,8 @@
 // Inputs: a factory that makes one round's Workbench with its sources (a simulated session,
 // recorded streams, a camera); typed utterances (say()). Outputs, each one JSON object:
 //   scene       {"round","t","done","scene":{table,hands,history},"activities":[…],
-//                "stored":[…],"observations","transcript":[{"t","text","reply"}…]}
+//                "stored":[…],"observations","transcript":[{"round","t","text","reply"}…]} (the
+//                transcript is kept across rounds)
 //   person      the person camera's last frame: {"t","frame","width","height","regions":[…],
 //                "hands":[…],"tracks":{"left":[[x,y]…],"right":[…]}} and the frame as JPEG
 //   table       the table camera's last recognition result {"t","objects":[…]}
@@ -54,6 +55,9 @@ struct LiveSessionOptions {
   int track_length = 50;       // person-camera hand positions kept per hand
   int transcript_length = 50;  // dialog turns kept in the scene view
   int jpeg_quality = 85;       // of the person-camera frame
+  // Wall-clock seconds between two person-camera views (12.5 per second: a page stays
+  // light; the frames between still go through every stage).
+  double person_interval = 0.08;
   Status validate() const;
 };
 
