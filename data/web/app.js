@@ -90,7 +90,8 @@ function renderTranscript(turns) {
   for (const turn of turns) {
     const you = document.createElement('li');
     you.className = 'you';
-    you.textContent = '› ' + turn.text;
+    const current = werkbank.scene ? werkbank.scene.round : turn.round;
+    you.textContent = '› ' + turn.text + (turn.round !== current ? '  (round ' + turn.round + ')' : '');
     const answer = document.createElement('li');
     answer.className = 'werkbank';
     answer.textContent = turn.reply;
@@ -246,15 +247,23 @@ function connect() {
   on('person', renderPerson);
   on('table', (table) => { werkbank.table = table; renderTableView(); });
   on('event', () => {});
-  on('reset', () => { extent.seen = false; assemblyKey = null; $('actions').textContent = ''; });
+  on('reset', () => {
+    extent.seen = false;
+    assemblyKey = null;
+    werkbank.person = werkbank.table = null;
+    $('actions').textContent = '';
+  });
   events.onopen = () => status('connected');
   events.onerror = () => status('reconnecting…');
   setInterval(() => {
     werkbank.updatesPerSecond = count;
     count = 0;
     const s = werkbank.scene;
+    // The session's time: the latest of the views (the scene changes only on events).
+    const t = Math.max(s ? s.t : 0, werkbank.person ? werkbank.person.t : 0,
+                       werkbank.table ? werkbank.table.t : 0);
     status((events.readyState === 1 ? 'live' : 'reconnecting…') +
-           (s ? ' · round ' + s.round + ' · t=' + Number(s.t).toFixed(1) + ' s' +
+           (s ? ' · round ' + s.round + ' · t=' + t.toFixed(1) + ' s' +
                 (s.done ? ' · session over' : '') : '') +
            ' · ' + werkbank.updatesPerSecond + ' updates/s');
   }, 1000);
