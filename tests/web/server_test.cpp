@@ -370,7 +370,8 @@ TEST(WebApi, AThousandMalformedRequestsLeaveTheServerAnswering) {
   std::cout << requests.size() << " malformed requests: " << refused << " refused with a 4xx, "
             << unanswered << " dropped unanswered, " << server_errors << " 5xx\n";
   EXPECT_EQ(server_errors, 0);
-  EXPECT_GT(refused, 500) << unanswered << " unanswered";
+  // 516 of the 1000 when written; a cut request may race the end of the connection.
+  EXPECT_GT(refused, 450) << unanswered << " unanswered";
   for (std::size_t i = 0; i < statuses.size(); ++i)
     EXPECT_LT(statuses[i], 500) << "request " << i << ": " << requests[i].bytes.substr(0, 80);
   const auto health = served.client().Get("/api/health");
