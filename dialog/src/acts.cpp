@@ -3,9 +3,12 @@
 // fits, the next step and a match with a stored assembly, naming, bare descriptions.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "dialog_internal.hpp"
 #include "werkbank/assembly/catalogue.hpp"
+#include "werkbank/assembly/notation.hpp"
 #include "werkbank/dialog/verification.hpp"
 
 namespace werkbank::dialog {
@@ -60,6 +63,31 @@ Reply Dialog::instruct(const Turn& turn) {
   Reply reply = turn.reply;
   const Thing* x = nullptr;
   const Thing* y = nullptr;
+  if (turn.u.object->pronoun == Pronoun::both && !turn.u.target) {
+    // "connect both", "put them together": the two salient things, joined as the grammar
+    // allows; taking or placing two things is two instructions.
+    auto r = resolve(*turn.u.object, turn.all, false);
+    reply.act = Act::reject;
+    if (!r.problem.empty()) {
+      reply.text = r.problem;
+      return reply;
+    }
+    for (const auto& t : r.matches) reply.referents.push_back(t.id);
+    if (turn.u.intent == Intent::take || turn.u.intent == Intent::place) {
+      reply.text = "One thing at a time: say '" +
+                   std::string(turn.u.intent == Intent::take ? "take " : "place ") +
+                   describe(r.matches[0]) + "' or '" +
+                   (turn.u.intent == Intent::take ? "take " : "place ") + describe(r.matches[1]) +
+                   "'.";
+      return reply;
+    }
+    Utterance joined = turn.u;
+    joined.intent = Intent::connect;
+    Reply done = instruct_join(joined, r.matches[0], &r.matches[1], reply);
+    mention(done.referents, done.act == Act::instruction);
+    if (done.action) instructed_.push_back({now(), *done.action, done.text});
+    return done;
+  }
   if (auto r = resolve_slot(turn, *turn.u.object, turn.bound_object, true, false, x)) return *r;
   if (turn.u.target) {
     if (auto r = resolve_slot(turn, *turn.u.target, turn.bound_target, false, false, y)) {
@@ -68,7 +96,8 @@ Reply Dialog::instruct(const Turn& turn) {
     }
   }
   Reply r = instruction(turn.u, *x, y, reply);
-  mention(r.referents);
+  mention(r.referents, r.act == Act::instruction);
+  if (r.action) instructed_.push_back({now(), *r.action, r.text});
   return r;
 }
 
@@ -103,7 +132,7 @@ Reply Dialog::instruction(const Utterance& u, const Thing& x, const Thing* y, Re
       }
       reply.act = Act::instruction;
       reply.text = "Take " + describe(x) + " with " + hand_text(*hand) + ".";
-      reply.action = Action{"take", x.id, ""};
+      reply.action = Action{"take", x.id, "", std::string(to_string(*hand))};
       reply.reason = "on the table; " + hand_text(*hand) + " is empty";
       return reply;
     }
@@ -115,7 +144,7 @@ Reply Dialog::instruction(const Utterance& u, const Thing& x, const Thing* y, Re
       }
       reply.act = Act::instruction;
       reply.text = "Place " + describe(x) + " on the table.";
-      reply.action = Action{"place", x.id, ""};
+      reply.action = Action{"place", x.id, "", std::string(to_string(*x.hand))};
       return reply;
     }
     default:
@@ -248,8 +277,8 @@ Reply Dialog::instruct_join(const Utterance& u, const Thing& x, const Thing* y, 
   if (u.intent == Intent::screw && u.into) {
     reply.text = "Screw " + describe(x) + " into " + describe(*y) + ".";
   }
-  reply.action = Action{action_verb, moved->id, onto->id};
-  if (u.intent == Intent::screw) reply.action = Action{"screw", x.id, y->id};
+  reply.action = Action{action_verb, moved->id, onto->id, ""};
+  if (u.intent == Intent::screw) reply.action = Action{"screw", x.id, y->id, ""};
   reply.referents = {reply.action->object, reply.action->target};
   reply.reason = "that makes " + made->notation();
   return reply;
@@ -572,6 +601,93 @@ Reply Dialog::answer_fragment(const Turn& turn) {
   reply.referents = {x->id};
   reply.text = "That is " + describe(*x, true) + ".";
   mention(reply.referents);
+  return reply;
+}
+
+// "Help", "what can you do?": what werkbank understands, with examples from the lexicon
+// (its verbs and their synonyms) on the things that are here.
+Reply Dialog::answer_help(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  // An example part: the first part on the table, else a red bolt.
+  std::string part = "red bolt", bolt = "red bolt";
+  for (const auto& t : turn.all)
+    if (!t.hand && t.part()) {
+      part = t.part()->colour == "wood" ? type_words(t.part()->type)
+                                          : t.part()->colour + " " + type_words(t.part()->type);
+      break;
+    }
+  for (const auto& t : turn.all)
+    if (const auto* p = t.part(); p && assembly::function_of(*p) == assembly::PartFunction::bolt) {
+      bolt = p->colour + " bolt";
+      break;
+    }
+  auto synonyms = [&](const std::string& meaning) {
+    auto words = lexicon_.verb_phrases(meaning);
+    if (words.size() > 3) words.resize(3);
+    std::vector<std::string> quoted;
+    for (const auto& w : words) quoted.push_back("'" + w + "'");
+    return join(quoted, "or");
+  };
+  reply.text = "I understand instructions, questions and names. Instructions: 'take the " + part +
+               "' (also " + synonyms("take") + "), 'put the ring on the " + bolt + "', 'screw the cube onto the " +
+               bolt + "', 'place it on the table'. Questions: 'what is in my left hand?', 'what "
+               "is on the table?', 'where is the " +
+               part + "?', 'how many bolts are there?', 'what can I build?', 'when did I take the " +
+               part + "?', 'what did I do last?'. Names: 'this is the airplane'. Building: 'let's "
+               "build the propeller', then 'what next?'. Describe parts by colour, type, size "
+               "('the long bar'), place ('the cube closest to the " +
+               bolt + "', 'the second bolt from the left') or 'it'.";
+  reply.reason = "help";
+  return reply;
+}
+
+// "What can I build?": the stored assemblies whose parts are all here (loose on the table or
+// in a hand), and for the others what is missing.
+Reply Dialog::answer_buildable(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  if (!store_) {
+    reply.act = Act::reject;
+    reply.text = "I have no assembly database, so I know nothing to build.";
+    return reply;
+  }
+  auto names = store_->names();
+  if (!names || names->empty()) {
+    reply.text = "I know no assemblies yet. Build one and tell me its name: 'this is the airplane'.";
+    return reply;
+  }
+  std::map<std::string, int> here;  // loose parts by kind ("red-round-bolt")
+  for (const auto& t : turn.all)
+    if (const auto* p = t.part()) ++here[p->kind()];
+  std::vector<std::string> can, cannot;
+  std::set<std::string> seen;  // one structure may have several names
+  for (const auto& name : *names) {
+    auto a = store_->assembly_by_name(name);
+    if (!a) continue;
+    if (!seen.insert(structure_key(*a)).second) continue;
+    std::map<std::string, int> need;
+    for (const auto& p : a->parts()) ++need[p.kind()];
+    std::vector<std::string> missing;
+    for (const auto& [kind, n] : need) {
+      const int have = here.count(kind) ? here.at(kind) : 0;
+      for (int i = have; i < n; ++i) {
+        auto part = assembly::parse_part(kind);
+        missing.push_back(part ? with_article(part_words(part->colour, part->type)) : kind);
+      }
+    }
+    if (missing.empty())
+      can.push_back("the " + name);
+    else
+      cannot.push_back("the " + name + " (it needs " + join(missing, "and") + " more)");
+  }
+  if (can.empty())
+    reply.text = "With the parts here you can build none of the assemblies I know: " +
+                 join(cannot, "and") + ".";
+  else
+    reply.text = "With the parts here you can build " + join(can, "and") + "." +
+                 (cannot.empty() ? "" : " Not " + join(cannot, "or") + ".");
+  reply.reason = std::to_string(here.size()) + " kinds of loose parts here";
   return reply;
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dialog_internal.hpp"
+#include "werkbank/assembly/catalogue.hpp"
 #include "werkbank/assembly/liaison.hpp"
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/db/database.hpp"
@@ -40,7 +41,9 @@ std::string to_json(const Reply& reply) {
         {"verb", reply.action->verb},
         {"object", reply.action->object},
         {"target", reply.action->target.empty() ? nlohmann::ordered_json(nullptr)
-                                                : nlohmann::ordered_json(reply.action->target)}};
+                                                : nlohmann::ordered_json(reply.action->target)},
+        {"hand", reply.action->hand.empty() ? nlohmann::ordered_json(nullptr)
+                                            : nlohmann::ordered_json(reply.action->hand)}};
   else
     j["action"] = nullptr;
   if (reply.act == Act::clarify) j["candidates"] = reply.candidates;
@@ -94,15 +97,84 @@ std::optional<Assembly> Dialog::stored(const std::string& name) const {
   return store_->find(name);
 }
 
-void Dialog::mention(const std::vector<std::string>& ids) {
+void Dialog::mention(const std::vector<std::string>& ids, bool action) {
   if (ids.empty()) return;
   focus_ = ids;
   for (const auto& id : ids) recency_[id] = ++clock_;
+  if (action) {
+    action_focus_ = {ids.front()};
+    action_when_ = clock_;
+  } else {
+    answer_focus_ = ids;
+    answer_when_ = clock_;
+  }
 }
 
-Reply Dialog::respond(std::string_view utterance, const reasoning::SceneState& scene) {
+std::vector<std::string> Dialog::salient(const std::vector<Thing>& all, std::size_t n) const {
+  auto present = [&](const std::string& id) {
+    return std::any_of(all.begin(), all.end(), [&](const Thing& t) { return t.id == id; });
+  };
+  std::vector<const Thing*> held;
+  for (const auto& t : all)
+    if (t.hand) held.push_back(&t);
+  auto when = [&](const std::string& id) {
+    auto it = recency_.find(id);
+    return it == recency_.end() ? -1L : it->second;
+  };
+  std::sort(held.begin(), held.end(),
+            [&](const Thing* a, const Thing* b) { return when(a->id) > when(b->id); });
+  std::vector<std::string> order;
+  if (n == 2) {
+    if (held.size() == 2) return {held[0]->id, held[1]->id};
+    if (answer_focus_.size() == 2 && present(answer_focus_[0]) && present(answer_focus_[1]))
+      return answer_focus_;
+    if (focus_.size() == 2 && present(focus_[0]) && present(focus_[1])) return focus_;
+    return {};
+  }
+  // 1. the object of the last instruction or observed action, 2. the last answer's one
+  // referent, 3. what the person holds.
+  if (!action_focus_.empty() && present(action_focus_.front()))
+    order.push_back(action_focus_.front());
+  if (answer_focus_.size() == 1 && present(answer_focus_.front()))
+    order.push_back(answer_focus_.front());
+  for (const auto* t : held) order.push_back(t->id);
+  return order;
+}
+
+std::optional<double> Dialog::size_of(const Thing& t, bool length) {
+  if (t.is_assembly()) {
+    if (length) return std::nullopt;
+    return 100.0 * static_cast<double>(t.structure->parts().size());
+  }
+  const auto* p = t.part();
+  if (!p) return std::nullopt;
+  const auto* type = assembly::type_of(*p);
+  if (!type) return std::nullopt;
+  if (type->function == assembly::PartFunction::bolt) return type->thread_length;
+  if (length) {
+    if (type->function != assembly::PartFunction::misc) return std::nullopt;
+    return type->holes;
+  }
+  return (type->holes + type->threads) * 10.0 + type->thickness;
+}
+
+void Dialog::recall(SessionMemory memory) { memory_ = std::move(memory); }
+
+const std::vector<reasoning::ActionEvent>& Dialog::past() const {
+  return memory_ ? memory_->events : scene().history;
+}
+
+double Dialog::now() const {
+  if (memory_) return memory_->now;
+  double t = std::max(utterance_t_, scene().t);
+  if (!scene().history.empty()) t = std::max(t, scene().history.back().t);
+  return t;
+}
+
+Reply Dialog::respond(std::string_view utterance, const reasoning::SceneState& scene, double t) {
   // The scene of this call; every part of the answer reads it through scene().
   scene_ = &scene;
+  utterance_t_ = t;
   struct Forget {
     const reasoning::SceneState*& current;
     ~Forget() { current = nullptr; }
@@ -144,7 +216,8 @@ Reply Dialog::respond(std::string_view utterance, const reasoning::SceneState& s
       // None of them: ask again.
       reply.act = Act::clarify;
       reply.candidates = pending->candidates;
-      reply.text = "None of them is " + u.object->text + ". " + pending->question;
+      reply.text = "None of them is " + wording::from_system_side(u.object->text) + ". " +
+                   pending->question;
       pending_ = pending;
       return reply;
     }
@@ -190,6 +263,18 @@ Reply Dialog::handle(const Utterance& u, const std::optional<std::string>& bound
       return start_guide(u.name, reply);
     case Intent::fragment:
       return answer_fragment(turn);
+    case Intent::help:
+      return answer_help(turn);
+    case Intent::ask_buildable:
+      return answer_buildable(turn);
+    case Intent::ask_last:
+    case Intent::ask_done:
+    case Intent::ask_when:
+    case Intent::ask_held_before:
+    case Intent::ask_how_built:
+    case Intent::ask_used:
+    case Intent::ask_why:
+      return answer_past(turn);
   }
   return reply;
 }

@@ -77,6 +77,7 @@ std::string structure_key(const Assembly& a);
 // Names compare as the database compares them (db::fold_name).
 bool folded_equal(const std::string& a, const std::string& b);
 
+
 // Wording (wording.cpp): how the dialog says things.
 namespace wording {
 // "three-hole bar" for bar3, "round bolt" for round-bolt.
@@ -95,8 +96,14 @@ std::string capitalise(std::string s);
 std::string hand_text(Hand h);
 // "(120, 300)"
 std::string coordinates(double x, double y);
-// The description of a noun phrase for "There is no …": the typed words without article.
+// The description of a noun phrase for "There is no …": the typed words without article,
+// from the system's side (from_system_side).
 std::string np_words(const NounPhrase& np);
+// The person's words as werkbank says them back: my -> your, I / me -> you, am -> are,
+// mine -> yours, word by word ("your" stays: people say "your left hand" for their own).
+std::string from_system_side(const std::string& text);
+// "just now", "12 seconds ago", "3 minutes ago", "2 hours ago", "5 days ago".
+std::string ago(double seconds);
 }  // namespace wording
 
 }  // namespace werkbank::dialog

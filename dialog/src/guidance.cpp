@@ -165,7 +165,11 @@ std::optional<Reply> Dialog::observe(const reasoning::ActionEvent& event,
       event.kind != ActionKind::new_part)
     return std::nullopt;  // errors, Connect and Fusion are no steps of a plan
   recency_[observed.id] = ++clock_;
-  if (observed.kind != ActionKind::new_part) focus_ = {observed.id};
+  if (observed.kind != ActionKind::new_part) {
+    focus_ = {observed.id};
+    action_focus_ = {observed.id};  // salience (dialog.hpp): the thing of the last action
+    action_when_ = clock_;
+  }
   pending_.reset();  // the scene changed under the question
   if (!guide_) return std::nullopt;
   // A part added to the table is no step of the hands, unless the plan asks for it.

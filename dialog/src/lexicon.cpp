@@ -84,6 +84,11 @@ std::optional<PhraseMatch> Lexicon::colour(const std::vector<std::string>& token
   return longest(colours_, tokens, at);
 }
 
+std::vector<std::string> Lexicon::verb_phrases(std::string_view meaning) const {
+  auto it = verb_phrases_.find(meaning);
+  return it == verb_phrases_.end() ? std::vector<std::string>{} : it->second;
+}
+
 std::optional<int> Lexicon::number(std::string_view token) const {
   if (auto it = numbers_.find(token); it != numbers_.end()) return it->second;
   if (token.empty() || token.size() > 3) return std::nullopt;
@@ -174,6 +179,8 @@ Result<Lexicon> Lexicon::parse(std::string_view json_text, std::string_view sour
     };
     if (auto s = add_all(j.at("verbs"), lexicon.verbs_, "verbs"); !s)
       return Result<Lexicon>::failure(s.error().message);
+    for (const auto& [meaning, phrases] : j.at("verbs").items())
+      for (const auto& p : phrases) lexicon.verb_phrases_[meaning].push_back(p.get<std::string>());
     if (auto s = add_all(j.at("nouns"), lexicon.nouns_, "nouns"); !s)
       return Result<Lexicon>::failure(s.error().message);
     if (auto s = add_all(j.at("colours"), lexicon.colours_, "colours"); !s)

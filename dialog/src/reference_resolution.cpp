@@ -51,15 +51,29 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
     if (for_naming) t = most_recent(true);
     // Nothing was placed, taken or mentioned yet: the only assembly there is.
     if (!t && for_naming) t = only_assembly();
-    if (!t && !focus_.empty()) t = by_id(focus_.front());
+    // The salience order (dialog.hpp): the object of the last instruction or observed action,
+    // then the last answer's one referent, then what the person holds.
+    if (!t) {
+      for (const auto& id : salient(all, 1))
+        if ((t = by_id(id))) break;
+    }
     if (!t) t = most_recent(false);
     // Nothing was placed, taken or mentioned yet: "this" is the only assembly there is.
     if (!t && np.pronoun == Pronoun::this_one) t = only_assembly();
     if (!t) {
-      r.problem = "I don't know yet what '" + np.text + "' refers to.";
+      r.problem = "I don't know yet what '" + from_system_side(np.text) + "' refers to.";
       return r;
     }
     r.matches.push_back(*t);
+    return r;
+  }
+  if (np.pronoun == Pronoun::both) {
+    for (const auto& id : salient(all, 2))
+      if (const Thing* t = by_id(id)) r.matches.push_back(*t);
+    if (r.matches.size() != 2) {
+      r.matches.clear();
+      r.problem = "I don't know which two things '" + from_system_side(np.text) + "' means.";
+    }
     return r;
   }
   std::vector<Thing> c = all;
@@ -143,17 +157,54 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
       r.problem = "That description is nested too deeply for me.";
       return r;
     }
-    auto landmark = resolve(*np.landmark, all, false, depth + 1);
-    if (!landmark.problem.empty()) return landmark;
-    if (landmark.matches.empty()) {
-      r.problem = "There is no " + np_words(*np.landmark) + " on the table or in your hands.";
-      return r;
-    }
+    // A landmark is anything on the table or in the hands, not only the candidates (the
+    // answer to a clarification question may name a part outside them).
+    const std::vector<Thing> everything = scene_ ? things() : all;
+    auto landmark_of = [&](const NounPhrase& l, Resolution& out) {
+      out = resolve(l, everything, false, depth + 1);
+      if (!out.problem.empty()) return false;
+      if (out.matches.empty()) {
+        out.problem = "There is no " + np_words(l) + " on the table or in your hands.";
+        return false;
+      }
+      std::erase_if(out.matches, [](const Thing& t) { return t.hand.has_value(); });
+      if (out.matches.empty()) {
+        out.problem = capitalise(np_words(l)) + " is in your hand, not on the table.";
+        return false;
+      }
+      return true;
+    };
+    Resolution landmark, second;
+    if (!landmark_of(*np.landmark, landmark)) return landmark;
+    if (np.landmark2 && !landmark_of(*np.landmark2, second)) return second;
     const double near = lexicon_.options().near_distance;
+    auto is_landmark = [&](const Thing& t) {
+      for (const auto* set : {&landmark.matches, &second.matches})
+        for (const auto& l : *set)
+          if (l.id == t.id) return true;
+      return false;
+    };
+    auto distance = [&](const Thing& t) {
+      double best = 1e300;
+      for (const auto& l : landmark.matches) best = std::min(best, std::hypot(t.x - l.x, t.y - l.y));
+      return best;
+    };
     keep([&](const Thing& t) {
-      if (t.hand) return false;
+      if (t.hand || is_landmark(t)) return false;
+      if (np.relation == Relation::nearest_to || np.relation == Relation::farthest_from)
+        return true;  // chosen by distance below
+      if (np.relation == Relation::between) {
+        for (const auto& a : landmark.matches)
+          for (const auto& b : second.matches) {
+            const double dx = b.x - a.x, dy = b.y - a.y, length2 = dx * dx + dy * dy;
+            if (length2 <= 0) continue;
+            const double s = ((t.x - a.x) * dx + (t.y - a.y) * dy) / length2;
+            const double off = std::abs((t.x - a.x) * dy - (t.y - a.y) * dx) / std::sqrt(length2);
+            if (s > 0 && s < 1 && off <= near) return true;
+          }
+        return false;
+      }
       for (const auto& l : landmark.matches) {
-        if (l.hand || l.id == t.id) continue;
         switch (np.relation) {
           case Relation::left_of:
             if (t.x < l.x) return true;
@@ -170,12 +221,59 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
           case Relation::next_to:
             if (std::hypot(t.x - l.x, t.y - l.y) <= near) return true;
             break;
-          case Relation::none:
+          default:
             break;
         }
       }
       return false;
     });
+    if ((np.relation == Relation::nearest_to || np.relation == Relation::farthest_from) &&
+        !c.empty()) {
+      const bool nearest = np.relation == Relation::nearest_to;
+      double best = distance(c.front());
+      for (const auto& t : c) best = nearest ? std::min(best, distance(t)) : std::max(best, distance(t));
+      keep([&](const Thing& t) { return distance(t) == best; });
+    }
+  }
+  if (np.size != Size::none && c.size() > 1) {
+    // Sizes from the catalogue; things without that size (an assembly has no length) drop
+    // out when others have one. Equal sizes keep every candidate (a question follows).
+    const bool length = np.size == Size::longest || np.size == Size::shortest;
+    const bool most = np.size == Size::longest || np.size == Size::biggest;
+    std::optional<double> best;
+    for (const auto& t : c)
+      if (auto v = size_of(t, length)) best = !best ? *v : most ? std::max(*best, *v) : std::min(*best, *v);
+    if (best) keep([&](const Thing& t) { return size_of(t, length) == best; });
+  }
+  if (np.ordinal > 0) {
+    // "the second bolt from the left": count the candidates on the table from that side.
+    std::vector<Thing> on_table;
+    for (const auto& t : c)
+      if (!t.hand) on_table.push_back(t);
+    const Extreme side = np.extreme == Extreme::none ? Extreme::leftmost : np.extreme;
+    auto key = [&](const Thing& t) {
+      switch (side) {
+        case Extreme::rightmost:
+          return -t.x;
+        case Extreme::nearest:
+          return t.y;
+        case Extreme::farthest:
+          return -t.y;
+        default:
+          return t.x;
+      }
+    };
+    std::stable_sort(on_table.begin(), on_table.end(),
+                     [&](const Thing& a, const Thing& b) { return key(a) < key(b); });
+    const auto n = static_cast<std::size_t>(np.ordinal);
+    if (on_table.size() < n) {
+      r.problem = on_table.empty() ? "There is no " + np_words(np) + "."
+                                   : "There " + std::string(on_table.size() == 1 ? "is" : "are") +
+                                         " only " + number_word(on_table.size()) + " on the table.";
+      return r;
+    }
+    r.matches = {on_table[n - 1]};
+    return r;
   }
   if (np.extreme != Extreme::none && c.size() > 1) {
     // Superlatives are about table positions; hands count only when nothing is on the table.

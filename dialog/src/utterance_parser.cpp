@@ -1,6 +1,7 @@
 // The utterance parser: tokens -> intent + noun phrases (utterance.hpp).
 #include <algorithm>
 #include <cctype>
+#include <map>
 #include <set>
 
 #include "werkbank/core/enum_words.hpp"
@@ -9,7 +10,7 @@
 namespace werkbank::dialog {
 
 namespace {
-constexpr core::EnumWords<Intent, 22> kIntentWords{{{
+constexpr core::EnumWords<Intent, 31> kIntentWords{{{
     {Intent::take, "take"},
     {Intent::put, "put"},
     {Intent::screw, "screw"},
@@ -29,6 +30,15 @@ constexpr core::EnumWords<Intent, 22> kIntentWords{{{
     {Intent::fragment, "fragment"},
     {Intent::greeting, "greeting"},
     {Intent::thanks, "thanks"},
+    {Intent::help, "help"},
+    {Intent::ask_buildable, "ask_buildable"},
+    {Intent::ask_last, "ask_last"},
+    {Intent::ask_done, "ask_done"},
+    {Intent::ask_when, "ask_when"},
+    {Intent::ask_held_before, "ask_held_before"},
+    {Intent::ask_how_built, "ask_how_built"},
+    {Intent::ask_used, "ask_used"},
+    {Intent::ask_why, "ask_why"},
     {Intent::empty, "empty"},
     {Intent::unknown_word, "unknown_word"},
     {Intent::not_understood, "not_understood"},
@@ -39,8 +49,9 @@ std::string_view to_string(Intent intent) { return kIntentWords.word(intent); }
 
 bool NounPhrase::has_attributes() const {
   return !types.empty() || assembly_only || !colour.empty() || holes > 0 || !head.empty() ||
-         hand.has_value() || held || on_table || extreme != Extreme::none ||
-         relation != Relation::none || pronoun != Pronoun::none || !name.empty();
+         hand.has_value() || held || on_table || extreme != Extreme::none || ordinal > 0 ||
+         size != Size::none || relation != Relation::none || pronoun != Pronoun::none ||
+         !name.empty();
 }
 
 namespace {
@@ -265,6 +276,26 @@ class Parser {
   }
 
   // --- noun phrases ---
+  // long / short (length), big / small (the whole part), in any degree.
+  static std::optional<Size> size_word(const std::string& w) {
+    static const std::map<std::string, Size> words{
+        {"long", Size::longest},     {"longer", Size::longest},    {"longest", Size::longest},
+        {"short", Size::shortest},   {"shorter", Size::shortest},  {"shortest", Size::shortest},
+        {"big", Size::biggest},      {"bigger", Size::biggest},    {"biggest", Size::biggest},
+        {"large", Size::biggest},    {"larger", Size::biggest},    {"largest", Size::biggest},
+        {"small", Size::smallest},   {"smaller", Size::smallest},  {"smallest", Size::smallest},
+        {"little", Size::smallest}};
+    auto it = words.find(w);
+    if (it == words.end()) return std::nullopt;
+    return it->second;
+  }
+  static int ordinal_word(const std::string& w) {
+    static const std::map<std::string, int> words{
+        {"first", 1}, {"second", 2}, {"third", 3}, {"fourth", 4}, {"fifth", 5},
+        {"1st", 1},   {"2nd", 2},    {"3rd", 3},   {"4th", 4},    {"5th", 5}};
+    auto it = words.find(w);
+    return it == words.end() ? 0 : it->second;
+  }
   bool starts_modifier(std::size_t k) const {
     const auto& w = peek(k);
     if (w.empty()) return false;
@@ -274,7 +305,10 @@ class Parser {
     static const std::set<std::string> modifiers{"round",    "hex",       "hexagon", "hexagonal",
                                                  "leftmost", "rightmost", "nearest", "closest",
                                                  "farthest", "furthest",  "front",   "back",
-                                                 "left",     "right",     "other",   "one"};
+                                                 "left",     "right",     "other",   "one",
+                                                 "first",    "second",    "third",   "fourth",
+                                                 "fifth"};
+    if (size_word(w)) return true;
     return modifiers.count(w) > 0 || name_at(pos_ + k).has_value();
   }
 
@@ -286,6 +320,13 @@ class Parser {
       p.text = text_of(start, pos_);
       return std::optional<NounPhrase>(std::move(p));
     };
+    if (accept({"both", "of", "them"}) || accept({"both"}) || accept({"the", "two", "of", "them"}) ||
+        accept({"the", "two"})) {
+      accept({"parts"}) || accept({"things"}) || accept({"together"});
+      np.pronoun = Pronoun::both;
+      np.plural = true;
+      return finish(np);
+    }
     if (accept({"it"}) || accept({"them"})) {
       np.pronoun = Pronoun::it;
       return finish(np);
@@ -350,6 +391,18 @@ class Parser {
         modified = true;
         continue;
       }
+      if (auto size = size_word(peek())) {
+        np.size = *size;
+        ++pos_;
+        modified = true;
+        continue;
+      }
+      if (int n = ordinal_word(peek())) {
+        np.ordinal = n;
+        ++pos_;
+        modified = true;
+        continue;
+      }
       if (accept({"round", "headed"}) || accept({"round", "head"}) || accept({"round"})) {
         np.head = "round";
         modified = true;
@@ -398,6 +451,20 @@ class Parser {
     // Post-modifiers.
     while (!at_end()) {
       const std::size_t before = pos_;
+      // "the second bolt from the left" (counting from the left when no side is said).
+      if (np.ordinal > 0 && (accept({"from", "the"}) || accept({"counting", "from", "the"}) ||
+                             accept({"from"}))) {
+        const Extreme side = accept({"left"})    ? Extreme::leftmost
+                             : accept({"right"}) ? Extreme::rightmost
+                             : accept({"front"}) ? Extreme::nearest
+                             : accept({"back"})  ? Extreme::farthest
+                                                 : Extreme::none;
+        if (side != Extreme::none) {
+          np.extreme = side;
+          continue;
+        }
+        pos_ = before;
+      }
       if (accept({"with"})) {
         if (auto n = lexicon_.number(peek()); n && is(1, {"hole", "holes"})) {
           np.holes = *n;
@@ -444,6 +511,34 @@ class Parser {
           accept({"nearest", "to", "you"})) {
         np.extreme = Extreme::nearest;
         continue;
+      }
+      // "the cube closest to the yellow bolt", "the bar farthest from the ring".
+      if (accept({"nearest", "to"}) || accept({"closest", "to"}) || accept({"nearest"}) ||
+          accept({"closest"}) || accept({"farthest", "away", "from"}) ||
+          accept({"furthest", "away", "from"}) || accept({"farthest", "from"}) ||
+          accept({"furthest", "from"})) {
+        const bool far = words_[before] == "farthest" || words_[before] == "furthest";
+        if (auto landmark = noun_phrase(depth + 1)) {
+          np.relation = far ? Relation::farthest_from : Relation::nearest_to;
+          np.landmark = std::make_shared<NounPhrase>(std::move(*landmark));
+          continue;
+        }
+        pos_ = before;
+        break;
+      }
+      // "the bolt between the ring and the yellow cube".
+      if (accept({"between"})) {
+        auto first = noun_phrase(depth + 1);
+        if (first && accept({"and"})) {
+          if (auto second = noun_phrase(depth + 1)) {
+            np.relation = Relation::between;
+            np.landmark = std::make_shared<NounPhrase>(std::move(*first));
+            np.landmark2 = std::make_shared<NounPhrase>(std::move(*second));
+            continue;
+          }
+        }
+        pos_ = before;
+        break;
       }
       if (accept({"that", "i", "am", "holding"}) || accept({"i", "am", "holding"}) ||
           accept({"i", "hold"}) || accept({"i", "have"}) || accept({"that", "i", "hold"}) ||
@@ -550,6 +645,45 @@ class Parser {
       pos_ = words_.size();
       return u;
     }
+    if (accept({"help"}) || accept({"how", "does", "this", "work"}) ||
+        accept({"how", "do", "i", "use", "this"}) || accept({"how", "do", "i", "use", "you"})) {
+      accept({"me"});
+      u.intent = Intent::help;
+      return finish_or_fail(u);
+    }
+    if (accept({"when", "did", "i"}) || accept({"when", "have", "i"}) ||
+        accept({"when", "did", "we"})) {
+      u.intent = Intent::ask_when;
+      if (!past_action(u)) return fail(start);
+      return finish_or_fail(u);
+    }
+    if (accept({"why", "is"}) || accept({"why", "are"}) || accept({"why", "am", "i", "holding"}) ||
+        accept({"why", "do", "i", "have"}) || accept({"why", "do", "i", "hold"})) {
+      u.intent = Intent::ask_why;
+      accept({"there"});
+      u.object = noun_phrase();
+      if (!u.object) return fail(start);
+      return finish_or_fail(u);
+    }
+    if (accept({"how", "did", "i"}) || accept({"how", "did", "we"}) || accept({"how", "have", "i"}) ||
+        accept({"how", "was"}) || accept({"how", "were"})) {
+      u.intent = Intent::ask_how_built;
+      accept({"build"}) || accept({"make"}) || accept({"construct"}) || accept({"assemble"});
+      const std::size_t object_start = pos_;
+      if (auto np = noun_phrase()) {
+        accept({"built"}) || accept({"made"}) || accept({"constructed"}) || accept({"assembled"});
+        skip_trailing_fillers();
+        if (at_end()) {
+          u.object = np;
+          u.name = np->name;
+          return u;
+        }
+      }
+      pos_ = object_start;
+      u.name = rest_as_name();
+      if (u.name.empty()) return fail(start);
+      return u;
+    }
     if (is(0, {"what", "which"})) return what_question();
     if (accept({"next"}) || accept({"next", "step"}) || accept({"and", "now"})) {
       u.intent = Intent::ask_next;
@@ -563,6 +697,13 @@ class Parser {
       while (accept({"are", "there"}) || accept({"is", "there"}) || accept({"there", "are"}) ||
              accept({"do", "i", "have"}) || accept({"do", "you", "see"}) || accept({"are"}) ||
              accept({"lying"}) || accept({"left"})) {
+      }
+      if (accept({"have", "i", "used"}) || accept({"did", "i", "use"}) ||
+          accept({"have", "we", "used"}) || accept({"did", "we", "use"})) {
+        u.intent = Intent::ask_used;
+        accept({"so", "far"}) || accept({"until", "now"}) || accept({"in", "total"}) ||
+            accept({"altogether"});
+        return finish_or_fail(u);
       }
       if (accept({"on", "the", "table"}) || accept({"on", "table"})) u.object->on_table = true;
       if (accept({"in", "my", "hands"}) || accept({"in", "my", "hand"})) u.object->held = true;
@@ -660,6 +801,65 @@ class Parser {
     const std::size_t start = pos_;
     Utterance u;
     ++pos_;  // what / which
+    if (accept({"can", "you", "do"}) || accept({"do", "you", "understand"}) ||
+        accept({"can", "i", "say"}) || accept({"can", "i", "do"}) ||
+        accept({"are", "you", "able", "to", "do"})) {
+      u.intent = Intent::help;
+      return finish_or_fail(u);
+    }
+    if (accept({"can", "i", "build"}) || accept({"could", "i", "build"}) ||
+        accept({"can", "we", "build"}) || accept({"can", "i", "make"}) ||
+        accept({"can", "be", "built"}) || accept({"assemblies", "can", "i", "build"}) ||
+        accept({"assembly", "can", "i", "build"})) {
+      accept({"now"}) || accept({"here"}) || accept({"with", "these", "parts"}) ||
+          accept({"from", "these", "parts"}) || accept({"with", "what", "is", "here"});
+      u.intent = Intent::ask_buildable;
+      return finish_or_fail(u);
+    }
+    if (accept({"did", "i", "do", "last"}) || accept({"did", "i", "just", "do"}) ||
+        accept({"did", "i", "do", "just", "now"}) || accept({"was", "my", "last", "action"}) ||
+        accept({"was", "the", "last", "thing", "i", "did"}) ||
+        accept({"was", "the", "last", "action"}) || accept({"did", "i", "do", "before"}) ||
+        accept({"did", "we", "do", "last"})) {
+      u.intent = Intent::ask_last;
+      return finish_or_fail(u);
+    }
+    if (accept({"have", "i", "done"}) || accept({"did", "i", "do"}) ||
+        accept({"have", "we", "done"})) {
+      accept({"so", "far"}) || accept({"until", "now"}) || accept({"today"});
+      u.intent = Intent::ask_done;
+      return finish_or_fail(u);
+    }
+    {
+      // "what was in my left hand before I screwed?"
+      const std::size_t q = pos_;
+      bool asked = false;
+      if (accept({"was", "in"}) || accept({"did", "i", "have", "in"}) ||
+          accept({"did", "i", "hold", "in"}) || accept({"were", "in"})) {
+        asked = true;
+        if (auto h = accept_hand_phrase())
+          u.hand = h;
+        else if (!(accept({"my", "hands"}) || accept({"the", "hands"}) || accept({"your", "hands"})))
+          asked = false;
+      } else if (accept({"was", "i", "holding"}) || accept({"did", "i", "hold"}) ||
+                 accept({"did", "i", "have"})) {
+        asked = true;
+        if (accept({"in"})) {
+          if (auto h = accept_hand_phrase())
+            u.hand = h;
+          else if (!(accept({"my", "hands"}) || accept({"the", "hands"})))
+            asked = false;
+        }
+      }
+      if (asked && accept({"before"})) {
+        accept({"i"}) || accept({"we"});
+        u.intent = Intent::ask_held_before;
+        if (!past_action(u, true)) return fail(start);
+        return finish_or_fail(u);
+      }
+      pos_ = q;
+      u.hand.reset();
+    }
     // "what next", "what now", "what do I do next", "what is the next step"
     if (contains("next") || accept({"now"}) || accept({"do", "i", "do"}) ||
         accept({"should", "i", "do"}) || accept({"shall", "i", "do"}) ||
@@ -752,6 +952,32 @@ class Parser {
       return finish_or_fail(u);
     }
     return fail(start);
+  }
+
+  // The action of a question about the past: a verb (any tense), its object and target
+  // ("take the red bolt", "put the ring on the bolt", "screwed"); the object is optional
+  // when `object_optional`.
+  bool past_action(Utterance& u, bool object_optional = false) {
+    auto verb = lexicon_.verb(words_, pos_);
+    if (!verb) return false;
+    const bool pick = words_[pos_] == "pick" || words_[pos_] == "picked";
+    pos_ += verb->length;
+    u.verb = verb->meaning;
+    if (pick) accept({"up"});
+    if (at_end()) return object_optional;
+    if (auto object = noun_phrase()) {
+      u.object = object;
+      if (pick) accept({"up"});
+      accept({"down"}) || accept({"back"});
+      if (accept({"on"}) || accept({"onto"}) || accept({"into"}) || accept({"to"}) ||
+          accept({"with"})) {
+        if (accept({"the", "table"}) || accept({"table"})) return true;
+        u.target = noun_phrase();
+        if (!u.target) return false;
+      }
+      return true;
+    }
+    return object_optional;
   }
 
   std::optional<Utterance> naming_statement(std::size_t start) {

@@ -1,5 +1,6 @@
 // How the dialog says things: part words, numbers, lists, and the description of a thing
 // (dialog_internal.hpp).
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -76,7 +77,50 @@ std::string np_words(const NounPhrase& np) {
   std::string text = np.text;
   for (const char* article : {"the ", "a ", "an ", "The ", "A ", "An "})
     if (text.rfind(article, 0) == 0) text = text.substr(std::string(article).size());
-  return text.empty() ? "such thing" : text;
+  return text.empty() ? "such thing" : from_system_side(text);
+}
+
+std::string from_system_side(const std::string& text) {
+  static const std::map<std::string, std::string> swaps{
+      {"my", "your"}, {"i", "you"},     {"me", "you"},  {"am", "are"},  {"mine", "yours"},
+      {"myself", "yourself"}};
+  std::string out, word;
+  auto flush = [&] {
+    if (word.empty()) return;
+    std::string lower;
+    for (char c : word) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    auto it = swaps.find(lower);
+    if (it == swaps.end()) {
+      out += word;
+    } else {
+      std::string swapped = it->second;
+      if (std::isupper(static_cast<unsigned char>(word[0])) && lower != "i" && out.empty())
+        swapped = capitalise(swapped);
+      out += swapped;
+    }
+    word.clear();
+  };
+  for (char c : text) {
+    if (std::isalpha(static_cast<unsigned char>(c))) {
+      word += c;
+    } else {
+      flush();
+      out += c;
+    }
+  }
+  flush();
+  return out;
+}
+
+std::string ago(double seconds) {
+  if (seconds < 1.5) return "just now";
+  auto unit = [](long n, const char* one) {
+    return std::to_string(n) + " " + one + (n == 1 ? "" : "s") + " ago";
+  };
+  if (seconds < 90) return unit(std::lround(seconds), "second");
+  if (seconds < 90 * 60) return unit(std::lround(seconds / 60), "minute");
+  if (seconds < 36 * 3600) return unit(std::lround(seconds / 3600), "hour");
+  return unit(std::lround(seconds / 86400), "day");
 }
 
 }  // namespace wording

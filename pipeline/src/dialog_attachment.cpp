@@ -11,8 +11,10 @@ namespace werkbank::pipeline {
 int attach_dialog(Workbench& workbench, dialog::Dialog& dialog, ReplyCallback on_reply) {
   auto tell = std::make_shared<ReplyCallback>(std::move(on_reply));
   workbench.set_text_responder(
-      [&dialog, tell](std::string_view text, const reasoning::SceneState& scene) {
-        const dialog::Reply reply = dialog.respond(text, scene);
+      [&dialog, &workbench, tell](std::string_view text, const reasoning::SceneState& scene) {
+        // The time of the utterance, for answers about the past ("12 seconds ago").
+        const auto* said = workbench.current_observation();
+        const dialog::Reply reply = dialog.respond(text, scene, said ? said->t : 0);
         if (*tell) (*tell)(reply);
         return reply.text;
       });
@@ -110,8 +112,9 @@ Conversation::Conversation(Conversation&&) noexcept = default;
 Conversation& Conversation::operator=(Conversation&&) noexcept = default;
 Conversation::~Conversation() = default;
 
-dialog::Reply Conversation::respond(std::string_view utterance) {
+dialog::Reply Conversation::respond(std::string_view utterance, double t) {
   reasoning::Observation o;
+  o.t = t;
   o.stream = reasoning::StreamKind::text;
   o.text = std::string(utterance);
   auto [replies, refused] = impl_->push(std::move(o));

@@ -210,7 +210,8 @@ const std::vector<Case> kCases = {
   {{}, "what is the wing made of", "answer", {}, "", "", "", "The wing is made of three parts: a yellow round bolt, a seven-hole bar and a rhomb nut."},
   {{}, "what is the long bar made of", "answer", {"p5"}, "", "", "", "a single part, made of wood"},
   {{}, "what does the propeller consist of", "answer", {"a1"}, "", "", "", "three parts"},
-  {{}, "what is this", "answer", {"a1"}},
+  // Nothing said or done yet: "this" is what the person holds (salience order, dialog.hpp).
+  {{}, "what is this", "answer", {"h1"}, "", "", "", "The green hexagon bolt is a single part."},
   {{}, "is the propeller complete?", "answer", {"a1"}, "", "", "", "Yes, the propeller is complete."},
   {{}, "is the red bolt complete", "answer", {"p1"}, "", "", "", "single part"},
   {{R"({"event":"pick","hand":"right","id":"p4"})", R"({"event":"put","hand":"left"})"}, "is it complete", "answer", {"a2"}, "", "", "", "No, the partial assembly"},

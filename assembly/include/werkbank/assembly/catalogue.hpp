@@ -33,7 +33,7 @@ struct PartType {
   bool consumes_thread = false;      // nuts only: takes all remaining thread (cube)
   std::string head;                  // bolts only: "round" or "hexagon"
   std::vector<std::string> colours;  // the colours this type comes in
-  std::vector<std::string> words;    // English words for it ("3-hole bar", "short bar")
+  std::vector<std::string> words;    // English words for it ("3-hole bar", "three-hole bar")
 };
 
 class Catalogue {

@@ -15,8 +15,23 @@
 //   dialog.respond("what is in my left hand?", detector.scene());  // "Your left hand holds …"
 //
 // Every reply says what kind of act it is, which scene ids it refers to, and for an
-// instruction the action it means (verb, object id, target id); `reason` says why werkbank
-// answered as it did (which parts matched, which rule refused).
+// instruction the action it means (verb, object id, target id, hand); `reason` says why
+// werkbank answered as it did (which parts matched, which rule refused).
+//
+// Pronouns follow one salience order. "it", "this", "that (one)": (1) the object of the last
+// instruction werkbank gave or of the last action observed (the part just taken, the
+// assembly just made or placed), whichever came last; (2) else the one referent of the last
+// answer; (3) else what the person holds (of two held things the one taken last). "both" /
+// "the two": the two held things when both hands are full, else the two referents of the
+// last answer or question. "the other one": a thing like the last description that is not
+// the last referent. Naming ("this is the airplane") prefers the assembly placed, taken or
+// mentioned last.
+//
+// Questions about the past ("what did I do last?", "when did I take the red bolt?", "what
+// was in my left hand before I screwed?", "how did I build the propeller?", "how many parts
+// have I used?", "why is the bolt in my hand?") are answered from the session's action
+// events: the scene's history, or a session recalled from the database's log (recall(),
+// memory.hpp). Times are said relative to now ("12 seconds ago").
 
 #include <map>
 #include <memory>
@@ -40,6 +55,14 @@ struct Action {
   std::string verb;    // take, put, screw, place
   std::string object;  // scene id
   std::string target;  // scene id, or "" (take, place)
+  std::string hand;    // take: the hand that takes; place: the hand that places; "" otherwise
+};
+
+// A recorded session's action events (the database's session log, memory.hpp), for
+// questions about the past.
+struct SessionMemory {
+  std::vector<reasoning::ActionEvent> events;  // in the order they happened
+  double now = 0;  // the moment of asking on the events' clock (seconds from the session start)
 };
 
 struct Reply {
@@ -52,8 +75,9 @@ struct Reply {
   std::string reason;  // why, for reports and logs
 };
 
-// {"input":…,"reply":…,"act":…,"referents":[…],"action":{"verb":…,"object":…,"target":…}}
-// plus "candidates":[…] for clarify; "action" is null when there is none.
+// {"input":…,"reply":…,"act":…,"referents":[…],"action":{"verb":…,"object":…,"target":…,
+// "hand":…}} plus "candidates":[…] for clarify; "action" is null when there is none, its
+// "target" and "hand" are null when empty.
 std::string to_json(const Reply& reply);
 
 class Dialog {
@@ -62,8 +86,12 @@ class Dialog {
   // dialog. `lexicon` defaults to Lexicon::standard().
   explicit Dialog(assembly::AssemblyStore* store = nullptr, const Lexicon* lexicon = nullptr);
 
-  // Answers one utterance about `scene` (the owner's snapshot).
-  Reply respond(std::string_view utterance, const reasoning::SceneState& scene);
+  // Answers one utterance about `scene` (the owner's snapshot). `t` is the time of the
+  // utterance on the scene's clock (0: not known — the latest time the scene knows).
+  Reply respond(std::string_view utterance, const reasoning::SceneState& scene, double t = 0);
+  // Questions about the past are answered from `memory` from now on instead of the scene's
+  // history (a session recalled from the database, `werkbank dialog --session`).
+  void recall(SessionMemory memory);
   // Takes note of one action event (reasoning's, with the hands after it) and the scene
   // after it: "this" and "it" follow what was picked, joined or placed, and an open
   // question is dropped. During guided instruction the result is the feedback on it;
@@ -85,7 +113,9 @@ class Dialog {
   Reply handle(const Utterance& u, const std::optional<std::string>& bound_object,
                const std::optional<std::string>& bound_target, Reply reply);
   std::vector<Thing> things() const;
-  void mention(const std::vector<std::string>& ids);
+  // The referents of a reply become salient: an instruction's object (action = true) or an
+  // answer's referents.
+  void mention(const std::vector<std::string>& ids, bool action = false);
   std::optional<std::string> name_of(const Thing& t) const;
   std::optional<assembly::Assembly> stored(const std::string& name) const;
 
@@ -118,6 +148,22 @@ class Dialog {
   Reply answer_match(const Turn& turn);
   Reply name_assembly(const Turn& turn);
   Reply answer_fragment(const Turn& turn);
+  Reply answer_help(const Turn& turn);
+  Reply answer_buildable(const Turn& turn);
+
+  // A thing's size from the catalogue (data/parts.json), for long / short and big / small:
+  // `length` — a misc part's holes, a bolt's thread length (nothing for nuts and
+  // assemblies); else its bulk — (holes + threads) * 10 + thickness for a misc or nut part,
+  // its thread length for a bolt, 100 per part for an assembly.
+  static std::optional<double> size_of(const Thing& t, bool length);
+  // Salience (dialog.hpp): the ids "it" (n = 1) or "both" (n = 2) may mean, best first.
+  std::vector<std::string> salient(const std::vector<Thing>& all, std::size_t n) const;
+
+  // memory.cpp: questions about the past.
+  Reply answer_past(const Turn& turn);
+  Reply answer_how_built(const Turn& turn, Reply reply);
+  const std::vector<reasoning::ActionEvent>& past() const;
+  double now() const;
 
   // guidance.cpp
   Reply start_guide(const std::string& name, Reply reply);
@@ -130,7 +176,18 @@ class Dialog {
   const reasoning::SceneState* scene_ = nullptr;  // the snapshot of the current call
   assembly::AssemblyStore* store_;
   const Lexicon& lexicon_;
-  std::vector<std::string> focus_;       // the referents of the last utterance
+  std::vector<std::string> focus_;         // the referents of the last utterance
+  std::vector<std::string> action_focus_;  // the object of the last instruction or action
+  std::vector<std::string> answer_focus_;  // the referents of the last answer
+  long action_when_ = -1, answer_when_ = -1;
+  std::optional<SessionMemory> memory_;  // a recalled session
+  double utterance_t_ = 0;                // the time of the utterance being answered
+  struct Instructed {
+    double t = 0;
+    Action action;
+    std::string text;
+  };
+  std::vector<Instructed> instructed_;  // the instructions werkbank gave, in order
   std::optional<NounPhrase> last_np_;    // its description, for "the other one"
   std::map<std::string, long> recency_;  // id -> when it was last placed, taken or mentioned
   long clock_ = 0;

@@ -55,6 +55,9 @@ class Lexicon {
   std::optional<PhraseMatch> verb(const std::vector<std::string>& tokens, std::size_t at) const;
   std::optional<PhraseMatch> noun(const std::vector<std::string>& tokens, std::size_t at) const;
   std::optional<PhraseMatch> colour(const std::vector<std::string>& tokens, std::size_t at) const;
+  // The phrases of a verb meaning in the order of the lexicon file ("take" -> {"take",
+  // "pick up", "pick", …}); empty for an unknown meaning.
+  std::vector<std::string> verb_phrases(std::string_view meaning) const;
   // "three" -> 3, "3" -> 3; nullopt for anything else.
   std::optional<int> number(std::string_view token) const;
 
@@ -81,6 +84,7 @@ class Lexicon {
   DialogOptions options_;
   PhraseTable verbs_, nouns_, colours_;
   std::map<std::string, int, std::less<>> numbers_;
+  std::map<std::string, std::vector<std::string>, std::less<>> verb_phrases_;
   std::set<std::string, std::less<>> words_;
 };
 

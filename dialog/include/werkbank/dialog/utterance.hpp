@@ -25,9 +25,26 @@ namespace werkbank::dialog {
 using reasoning::Hand;  // left / right, as in the two-hand model
 
 // Relations in table coordinates: x to the person's right, y away from the person.
-enum class Relation { none, left_of, right_of, in_front_of, behind, next_to };
+// nearest_to / farthest_from: the candidates closest to (farthest from) the landmark;
+// between: on the segment between the landmark and the second landmark.
+enum class Relation {
+  none,
+  left_of,
+  right_of,
+  in_front_of,
+  behind,
+  next_to,
+  nearest_to,
+  farthest_from,
+  between
+};
 enum class Extreme { none, leftmost, rightmost, nearest, farthest, middle };
-enum class Pronoun { none, it, this_one, other };
+// Sizes from the catalogue (dialog_internal.hpp size_of): long / short compare lengths (a
+// bar's holes, a bolt's thread), big / small the whole part (ports, then thickness).
+enum class Size { none, longest, shortest, biggest, smallest };
+// it, this / that (one), the other one, both (the two things of the documented salience
+// order, Dialog).
+enum class Pronoun { none, it, this_one, other, both };
 
 // A description of one thing (or, for "how many", of a kind of thing).
 struct NounPhrase {
@@ -41,8 +58,11 @@ struct NounPhrase {
   bool held = false;               // "what I am holding", "in my hands"
   bool on_table = false;           // "on the table"
   Extreme extreme = Extreme::none;
+  int ordinal = 0;  // "the second bolt from the left": 2 (with extreme leftmost); 0: not said
+  Size size = Size::none;
   Relation relation = Relation::none;
-  std::shared_ptr<NounPhrase> landmark;  // the thing the relation is to
+  std::shared_ptr<NounPhrase> landmark;   // the thing the relation is to
+  std::shared_ptr<NounPhrase> landmark2;  // between: the second thing
   Pronoun pronoun = Pronoun::none;
   std::string name;  // a named assembly ("the airplane")
   bool plural = false;
@@ -72,6 +92,15 @@ enum class Intent {
   fragment,  // a bare noun phrase: the answer to a clarification question
   greeting,
   thanks,
+  help,            // "help", "what can you do?"
+  ask_buildable,   // "what can I build?"
+  ask_last,        // "what did I do last?"
+  ask_done,        // "what have I done so far?"
+  ask_when,        // "when did I take the red bolt?"
+  ask_held_before, // "what was in my left hand before I screwed?"
+  ask_how_built,   // "how did I build the propeller?"
+  ask_used,        // "how many parts have I used?"
+  ask_why,         // "why is the bolt in my hand?"
   empty,         // nothing but spaces or punctuation
   unknown_word,  // a word the lexicon does not know
   not_understood
@@ -84,7 +113,8 @@ struct Utterance {
   std::optional<NounPhrase> target;  // … on Y
   std::optional<Hand> hand;  // the hand of "take X with my left hand", "what is in my left hand"
   bool into = false;         // "screw X into Y": Y is the nut part
-  std::string name;          // naming, build, match
+  std::string name;          // naming, build, match, ask_how_built
+  std::string verb;          // ask_when, ask_held_before: take, put, screw, place, connect
   std::string word;          // unknown_word: the word; not_understood: what was left
   std::string suggestion;    // unknown_word: the closest known word, or ""
 };

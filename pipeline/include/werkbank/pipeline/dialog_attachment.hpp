@@ -73,8 +73,9 @@ class Conversation {
   Conversation& operator=(Conversation&&) noexcept;
   ~Conversation();
 
-  // Answers an utterance about the current scene.
-  dialog::Reply respond(std::string_view utterance);
+  // Answers an utterance about the current scene; `t` is when it is said (seconds on the
+  // events' clock; 0: the latest time the scene knows).
+  dialog::Reply respond(std::string_view utterance, double t = 0);
   // Applies one event line. A refusal ("event pick: both hands are full (…)") changes
   // nothing. During guided instruction the result is the feedback, otherwise empty.
   Result<std::optional<dialog::Reply>> observe(std::string_view event_line);
