@@ -2,6 +2,8 @@
 // assemblies (thesis p. 42, 133-136); and the demo's scripted conversation.
 #include <unistd.h>
 
+#include <chrono>
+#include <deque>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -13,7 +15,9 @@
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
+#include "werkbank/dialog/memory.hpp"
 #include "werkbank/dialog/verification.hpp"
+#include "werkbank/dialog/virtual_constructor.hpp"
 #include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
 
@@ -24,7 +28,94 @@ struct DialogOptions {
   std::string database;
   std::string scene;
   bool json = false;
+  bool act = false;     // --act: the virtual constructor
+  std::string session;  // --session: a recorded session to answer questions about the past
 };
+
+// --act: every instruction understood is carried out on the scene (dialog/
+// virtual_constructor.hpp) — its event lines are read before the next typed line, applied
+// through the two-hand model like typed ones, and the hands are shown after each.
+struct VirtualConstructor {
+  std::deque<std::string> pending;  // event lines still to apply
+
+  void instructed(const dialog::Reply& reply, const reasoning::SceneState& scene) {
+    if (reply.act != dialog::Act::instruction || !reply.action) return;
+    for (auto& line : dialog::enact(*reply.action, scene)) pending.push_back(std::move(line));
+  }
+  // The typed lines, with the pending event lines first.
+  std::unique_ptr<pipeline::Source> source(std::unique_ptr<pipeline::Source> typed, bool json) {
+    auto shared = std::shared_ptr<pipeline::Source>(std::move(typed));
+    return std::make_unique<pipeline::GeneratorSource>(
+        "stdin", pipeline::StreamType::observations,
+        [this, shared, json]() -> std::optional<pipeline::Packet> {
+          if (pending.empty()) return shared->next();
+          const std::string line = pending.front();
+          pending.pop_front();
+          if (!json) std::cout << "  [act] " << line << "\n";
+          return pipeline::Packet(*pipeline::dialog_line_observation(line));
+        });
+  }
+  // After each action event: what the hands hold (JSON: the event line).
+  void show(pipeline::Workbench& workbench, bool json) {
+    workbench.subscribe([json](const pipeline::WorkbenchEvent& e) {
+      if (e.kind != pipeline::WorkbenchEvent::Kind::action ||
+          e.action.kind == reasoning::ActionKind::fusion)
+        return;
+      if (json)
+        std::cout << reasoning::to_json_line(e.action) << "\n";
+      else
+        std::cout << "  [hands] " << reasoning::describe(e.action.hands) << "\n";
+    });
+  }
+};
+
+// Typed lines carry the seconds since the dialog started (an event line's own "t" is kept),
+// so that answers about the past say "12 seconds ago".
+std::unique_ptr<pipeline::Source> timed(std::unique_ptr<pipeline::Source> typed) {
+  auto shared = std::shared_ptr<pipeline::Source>(std::move(typed));
+  const auto start = std::chrono::steady_clock::now();
+  return std::make_unique<pipeline::GeneratorSource>(
+      "stdin", pipeline::StreamType::observations, [shared, start]() {
+        auto packet = shared->next();
+        if (packet && std::holds_alternative<reasoning::Observation>(*packet))
+          std::get<reasoning::Observation>(*packet).t =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return packet;
+      });
+}
+
+void add_act_options(CLI::App* cmd, DialogOptions& options) {
+  cmd->add_flag("--act", options.act,
+                "Virtual constructor: carry out each instruction understood on the scene "
+                "(as observed pick/put/screw/place events) and show the hands after each");
+}
+
+// --session N|last: questions about the past are answered from that session's log.
+Status recall_option(const DialogOptions& options, db::Database& database,
+                     dialog::Dialog& dialog) {
+  if (options.session.empty()) return ok_status();
+  db::SessionId id = 0;
+  if (options.session == "last") {
+    auto sessions = database.list_sessions();
+    if (!sessions) return sessions.error();
+    if (sessions->empty()) return Status::failure("the database has no recorded session");
+    id = sessions->back().id;
+  } else {
+    try {
+      std::size_t used = 0;
+      id = std::stoll(options.session, &used);
+      if (used != options.session.size()) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      return Status::failure("--session must be a session number or 'last', got '" +
+                             options.session + "'");
+    }
+  }
+  auto recalled = dialog::recall_session(database, id);
+  if (!recalled) return recalled.error();
+  for (const auto& p : recalled->problems) std::cerr << "werkbank dialog: " << p << "\n";
+  dialog.recall(std::move(recalled->memory));
+  return ok_status();
+}
 
 // Prints one reply: the text, or one JSON line.
 void print(const dialog::Reply& reply, bool json, std::ostream& out) {
@@ -55,13 +146,24 @@ int run_dialog(const DialogOptions& options) {
   }
   db::DatabaseAssemblyStore store(database.value());
   dialog::Dialog dialog(&store);
-  pipeline::attach_dialog(workbench.value(), dialog, [&options](const dialog::Reply& reply) {
-    print(reply, options.json, std::cout);
-  });
+  if (auto recalled = recall_option(options, database.value(), dialog); !recalled) {
+    std::cerr << "werkbank dialog: " << recalled.error().message << "\n";
+    return 1;
+  }
+  VirtualConstructor constructor;
+  auto& bench_ref = workbench.value();
+  pipeline::attach_dialog(bench_ref, dialog,
+                          [&options, &constructor, &bench_ref](const dialog::Reply& reply) {
+                            print(reply, options.json, std::cout);
+                            if (options.act) constructor.instructed(reply, bench_ref.scene());
+                          });
+  if (options.act) constructor.show(bench_ref, options.json);
   const bool terminal = isatty(STDIN_FILENO) == 1;
-  workbench.value().add_source(pipeline::dialog_line_source(std::cin, "stdin", [terminal] {
+  auto typed = pipeline::dialog_line_source(std::cin, "stdin", [terminal] {
     if (terminal) std::cout << "> " << std::flush;
-  }));
+  });
+  workbench.value().add_source(
+      timed(options.act ? constructor.source(std::move(typed), options.json) : std::move(typed)));
   if (auto run = workbench.value().run(); !run) {
     std::cerr << "werkbank dialog: " << run.error().message << "\n";
     return 1;
@@ -84,6 +186,11 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "\"hands\":{\"left\":…,\"right\":…}}");
   cmd->add_flag("--json", options->json,
                 "One JSON line per reply: input, reply, act, referents, action (and candidates)");
+  cmd->add_option("--session", options->session,
+                  "Answer questions about the past ('what did I do last?', 'how did I build the "
+                  "propeller?') from this recorded session of the database (a number, as "
+                  "`werkbank db list` shows, or 'last'); default: the scene's own history");
+  add_act_options(cmd, *options);
   on_run(cmd, invocation, [options] { return run_dialog(*options); });
 }
 

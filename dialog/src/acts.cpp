@@ -623,10 +623,9 @@ Reply Dialog::answer_help(const Turn& turn) {
       break;
     }
   auto synonyms = [&](const std::string& meaning) {
-    auto words = lexicon_.verb_phrases(meaning);
-    if (words.size() > 3) words.resize(3);
     std::vector<std::string> quoted;
-    for (const auto& w : words) quoted.push_back("'" + w + "'");
+    for (const auto& w : lexicon_.verb_phrases(meaning))
+      if (w != meaning && quoted.size() < 3) quoted.push_back("'" + w + "'");
     return join(quoted, "or");
   };
   reply.text = "I understand instructions, questions and names. Instructions: 'take the " + part +
@@ -666,15 +665,13 @@ Reply Dialog::answer_buildable(const Turn& turn) {
     auto a = store_->assembly_by_name(name);
     if (!a) continue;
     if (!seen.insert(structure_key(*a)).second) continue;
-    std::map<std::string, int> need;
-    for (const auto& p : a->parts()) ++need[p.kind()];
-    std::vector<std::string> missing;
-    for (const auto& [kind, n] : need) {
-      const int have = here.count(kind) ? here.at(kind) : 0;
-      for (int i = have; i < n; ++i) {
-        auto part = assembly::parse_part(kind);
-        missing.push_back(part ? with_article(part_words(part->colour, part->type)) : kind);
-      }
+    auto left = here;  // what is still free for this assembly
+    std::vector<std::string> missing;  // in the assembly's order: bolt, misc parts, nut
+    for (const auto& p : a->parts()) {
+      if (left[p.kind()] > 0)
+        --left[p.kind()];
+      else
+        missing.push_back(with_article(part_words(p.colour, p.type)));
     }
     if (missing.empty())
       can.push_back("the " + name);

@@ -198,7 +198,7 @@ Reply Dialog::answer_past(const Turn& turn) {
         return reply;
       }
       const auto& e = events[actions.back()];
-      reply.text = capitalise(sentence(e)) + ", " + when(e) + ".";
+      reply.text = capitalise(sentence(e)) + " " + when(e) + ".";
       if (!e.id.empty()) reply.referents = {e.id};
       reply.reason = reasoning::describe(e);
       break;
@@ -461,9 +461,11 @@ Reply Dialog::answer_how_built(const Turn& turn, Reply reply) {
   }
   std::string plan_text;
   for (const auto& p : plan) plan_text += (plan_text.empty() ? "" : "; ") + p;
-  reply.text = "You built " + called + " in " + number_word(steps.size()) + " steps, from " +
-               ago(now() - events[steps.front()].t) + " to " + ago(now() - events[*placed].t) +
-               ": you " + join(words, "and") + ". As a plan: " + plan_text + ".";
+  const std::string from = ago(now() - events[steps.front()].t),
+                    to = ago(now() - events[*placed].t);
+  reply.text = "You built " + called + " in " + number_word(steps.size()) + " steps" +
+               (from == to ? " " + to : ", from " + from + " to " + to) + ": you " +
+               join(words, "and") + ". As a plan: " + plan_text + ".";
   reply.referents = {events[*placed].id};
   reply.reason = "recovered from " + std::to_string(steps.size()) + " of " +
                  std::to_string(events.size()) + " events";

@@ -359,6 +359,10 @@ Reply Dialog::no_match(const NounPhrase& np, const std::string& extra, Reply rep
     const bool known = stored(np.name).has_value();
     reply.text = known ? "The " + np.name + " is not" + where + "."
                        : "I don't know an assembly called '" + np.name + "'.";
+  } else if (np.held && np.noun.empty() && np.colour.empty() && np.holes == 0 && np.head.empty()) {
+    // "what I am holding" when nothing is held.
+    reply.text = np.hand ? capitalise(hand_text(*np.hand)) + " is empty."
+                         : std::string("You are not holding anything.");
   } else {
     std::string words = np_words(np);
     // "the one in my left hand": say what was asked for, without repeating the place.

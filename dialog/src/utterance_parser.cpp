@@ -178,7 +178,8 @@ class Parser {
 
   Utterance parse() {
     Utterance u = classify();
-    if (u.intent == Intent::name || u.intent == Intent::build || u.intent == Intent::ask_match)
+    if (u.intent == Intent::name || u.intent == Intent::build || u.intent == Intent::ask_match ||
+        (u.intent == Intent::ask_how_built && !u.object))
       return u;
     // An unknown word anywhere, outside known names and quotes, is what to report.
     for (std::size_t i = 0; i < words_.size(); ++i) {
@@ -323,6 +324,11 @@ class Parser {
     if (accept({"both", "of", "them"}) || accept({"both"}) || accept({"the", "two", "of", "them"}) ||
         accept({"the", "two"})) {
       accept({"parts"}) || accept({"things"}) || accept({"together"});
+      np.pronoun = Pronoun::both;
+      np.plural = true;
+      return finish(np);
+    }
+    if (accept({"them", "together"}) || accept({"them", "both"})) {
       np.pronoun = Pronoun::both;
       np.plural = true;
       return finish(np);
