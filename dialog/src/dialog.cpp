@@ -47,6 +47,7 @@ std::string to_json(const Reply& reply) {
   else
     j["action"] = nullptr;
   if (reply.act == Act::clarify) j["candidates"] = reply.candidates;
+  if (!reply.mistake.empty()) j["mistake"] = reply.mistake;
   return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 

@@ -40,6 +40,7 @@ struct Dialog::Guide {
   assembly::Plan plan;
   std::size_t step = 0;
   std::map<std::string, std::string> placed;  // name given by a place step -> scene id
+  std::string mistake;                        // the kind of the last feedback's mistake, or ""
 };
 
 struct Dialog::Resolution {

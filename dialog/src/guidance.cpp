@@ -85,18 +85,176 @@ std::string Dialog::describe_step(std::size_t index) const {
          ": " + step_text(index) + ".";
 }
 
+// Whether the observed action is the current step (its kind is).
+bool Dialog::step_done(const Observed& observed) const {
+  const auto& g = *guide_;
+  const auto& step = g.plan.steps[g.step];
+  if (step.kind != assembly::StepKind::pick && step.kind != assembly::StepKind::new_part)
+    return true;
+  if (auto placed = g.placed.find(step.argument); placed != g.placed.end())
+    return placed->second == observed.id;
+  if (auto pattern = assembly::parse_part_pattern(step.argument)) {
+    auto part = assembly::parse_part(observed.notation);
+    return part && pattern->matches(*part);
+  }
+  if (auto named = stored(step.argument)) {
+    auto built = assembly::parse_assembly(observed.notation);
+    return built && structure_key(*named) == structure_key(*built);
+  }
+  return false;
+}
+
+// A mistake in guided building, by kind (dialog.hpp), with what to do about it. The kinds:
+// wrong-colour (the right type), wrong-type, wrong-order (a misc part that goes on this
+// bolt later), missing-part (the nut part while a misc part is still due, or a bolt closed
+// or placed without it), step-skipped (an action of a later step), wrong-target (another
+// assembly than the one the step picks up). "" for anything else.
+std::pair<std::string, std::string> Dialog::explain_mistake(const Observed& observed) const {
+  const auto& g = *guide_;
+  const auto& steps = g.plan.steps;
+  const auto& step = steps[g.step];
+  const std::string step_ref = "step " + std::to_string(g.step + 1);
+  auto part_of = [](const std::string& notation) -> std::optional<assembly::Part> {
+    auto p = assembly::parse_part(notation);
+    if (!p) return std::nullopt;
+    return *p;
+  };
+  auto words = [&](const std::string& notation) {
+    if (auto p = part_of(notation)) return "the " + part_words(p->colour, p->type);
+    auto parsed = assembly::parse_assembly(notation);
+    if (parsed && store_)
+      if (auto name = store_->name_of(*parsed)) return "the " + *name;
+    return std::string("that assembly");
+  };
+  auto pattern_words = [&](const std::string& argument) {
+    auto pattern = assembly::parse_part_pattern(argument);
+    if (!pattern) return argument;
+    return with_article(part_words(pattern->colour, pattern->type));
+  };
+  // The first later pick step whose part the observed part is, and whether only picks and
+  // puts lie between (the same bolt).
+  auto later_pick = [&](const assembly::Part& part) -> std::optional<std::pair<std::size_t, bool>> {
+    bool same_bolt = true;
+    for (std::size_t j = g.step + 1; j < steps.size(); ++j) {
+      const auto& s = steps[j];
+      if (s.kind == assembly::StepKind::screw || s.kind == assembly::StepKind::place)
+        same_bolt = false;
+      if (s.kind != assembly::StepKind::pick) continue;
+      auto pattern = assembly::parse_part_pattern(s.argument);
+      if (pattern && !g.placed.count(s.argument) && pattern->matches(part)) return {{j, same_bolt}};
+      if (s.kind == assembly::StepKind::screw) same_bolt = false;
+    }
+    return std::nullopt;
+  };
+  // The misc parts still due on the current bolt: the picks before its next screw.
+  auto due_misc = [&]() {
+    std::vector<std::string> due;
+    for (std::size_t j = g.step; j < steps.size(); ++j) {
+      const auto& s = steps[j];
+      if (s.kind == assembly::StepKind::screw || s.kind == assembly::StepKind::place) break;
+      if (s.kind != assembly::StepKind::pick) continue;
+      auto pattern = assembly::parse_part_pattern(s.argument);
+      if (!pattern || pattern->type.empty()) continue;
+      assembly::Part probe{pattern->colour, pattern->type, ""};
+      if (assembly::function_of(probe) == assembly::PartFunction::misc)
+        due.push_back(pattern_words(s.argument));
+    }
+    return due;
+  };
+  const bool pick_due = step.kind == assembly::StepKind::pick;
+  const auto due_pattern = pick_due ? assembly::parse_part_pattern(step.argument)
+                                    : Result<assembly::PartPattern>::failure("");
+  const bool due_is_part = pick_due && due_pattern && !g.placed.count(step.argument);
+  const std::string wanted = pick_due ? (due_is_part ? pattern_words(step.argument) : step.argument)
+                                      : std::string();
+  if (observed.kind == ActionKind::pick) {
+    const auto part = part_of(observed.notation);
+    const std::string what = words(observed.notation);
+    if (pick_due && !due_is_part) {
+      return {"wrong-target", "That is " + what + ", but " + step_ref + " asks you to pick up " +
+                                  step.argument + ". Put it back and take " + step.argument +
+                                  "."};
+    }
+    if (part) {
+      if (auto later = later_pick(*part); later && pick_due) {
+        const std::string later_ref = "step " + std::to_string(later->first + 1);
+        const auto function = assembly::function_of(*part);
+        assembly::Part due_probe{due_pattern ? due_pattern->colour : "",
+                                 due_pattern ? due_pattern->type : "", ""};
+        const bool due_misc_part = due_is_part && !due_probe.type.empty() &&
+                                   assembly::function_of(due_probe) ==
+                                       assembly::PartFunction::misc;
+        if (later->second && due_misc_part && function == assembly::PartFunction::misc)
+          return {"wrong-order", capitalise(what) + " goes on after " + wanted + " (" +
+                                     later_ref + "). Put it back and take " + wanted +
+                                     " first."};
+        if (due_misc_part && function == assembly::PartFunction::nut)
+          return {"missing-part", capitalise(what) + " closes the bolt, but " + wanted +
+                                      " is not on it yet (" + step_ref +
+                                      "). Put it back and take " + wanted + " first."};
+        return {"step-skipped", "That is " + later_ref + "; you skipped " + step_ref + " (" +
+                                    step_text(g.step) + "). Put " + what + " back and take " +
+                                    wanted + " first."};
+      }
+      if (!pick_due) {
+        if (later_pick(*part))
+          return {"step-skipped", "You picked up " + what + " too early: " + step_ref +
+                                      " asks you to " + step_text(g.step) +
+                                      ". Put it back and " + step_text(g.step) + " first."};
+        return {"", "You picked up " + what + ", but " + step_ref + " asks you to " +
+                        step_text(g.step) + "."};
+      }
+      if (due_pattern && part->type == due_pattern->type)
+        return {"wrong-colour", "That is " + with_article(part_words(part->colour, part->type)) +
+                                    ": the right part, but " + step_ref + " asks for " + wanted +
+                                    ". Put it back and take " + wanted + "."};
+      return {"wrong-type", "That is " + with_article(part_words(part->colour, part->type)) +
+                                ", but " + step_ref + " asks for " + wanted + ". Put it back and take " +
+                                wanted + "."};
+    }
+    // An assembly where a part is due.
+    return {"wrong-target", "That is " + what + ", but " + step_ref + " asks for " + wanted +
+                                ". Put it back and take " + wanted + "."};
+  }
+  if ((observed.kind == ActionKind::put || observed.kind == ActionKind::screw) && pick_due) {
+    const auto due = due_misc();
+    if (observed.kind == ActionKind::screw && !due.empty())
+      return {"missing-part", "The bolt is closed without " + join(due, "and") +
+                                  ". Unscrew the nut part, put " + join(due, "and") +
+                                  " on the bolt, then screw the nut part back on."};
+    // A misc part put on before the one that is due.
+    auto built = assembly::parse_assembly(observed.notation);
+    if (observed.kind == ActionKind::put && built && !built->parts().empty()) {
+      const auto& last = built->parts().back();
+      if (later_pick(last) && due_is_part)
+        return {"wrong-order", "The " + part_words(last.colour, last.type) +
+                                   " went on too early. Take the " +
+                                   part_words(last.colour, last.type) +
+                                   " off the bolt, then put " + wanted + " on first."};
+    }
+    return {"step-skipped", "That was " + std::string(reasoning::to_string(observed.kind)) +
+                                ", but " + step_ref + " asks you to " + step_text(g.step) +
+                                " first."};
+  }
+  if (observed.kind == ActionKind::place && step.kind != assembly::StepKind::place &&
+      !part_of(observed.notation)) {
+    const auto due = due_misc();
+    if (!due.empty() || step.kind == assembly::StepKind::screw)
+      return {"missing-part", "That is not finished yet: " +
+                                  (due.empty() ? std::string("the nut part is missing")
+                                               : join(due, "and") + " still go" +
+                                                     (due.size() == 1 ? "es" : "") + " on") +
+                                  ". Take it again and " + step_text(g.step) + "."};
+    return {"step-skipped", "You placed it too early: " + step_ref + " asks you to " +
+                                step_text(g.step) + "."};
+  }
+  return {"", "That was " + std::string(reasoning::to_string(observed.kind)) + ", but " +
+                  step_ref + " asks you to " + step_text(g.step) + "."};
+}
+
 std::string Dialog::guide_feedback(const Observed& observed) {
   auto& g = *guide_;
   const auto& step = g.plan.steps[g.step];
-  const std::size_t number = g.step + 1;
-  auto observed_words = [&] {
-    auto parsed = assembly::parse_assembly(observed.notation);
-    if (parsed && parsed->is_part())
-      return with_article(part_words(parsed->part().colour, parsed->part().type));
-    if (parsed && store_)
-      if (auto name = store_->name_of(*parsed)) return "the " + *name;
-    return std::string("an assembly");
-  };
   static const std::map<assembly::StepKind, ActionKind> kinds{
       {assembly::StepKind::pick, ActionKind::pick},
       {assembly::StepKind::put, ActionKind::put},
@@ -104,33 +262,11 @@ std::string Dialog::guide_feedback(const Observed& observed) {
       {assembly::StepKind::place, ActionKind::place},
       {assembly::StepKind::new_part, ActionKind::new_part}};
   const ActionKind expected = kinds.at(step.kind);
-  auto step_ref = "step " + std::to_string(number);
-  if (observed.kind != expected) {
-    if (observed.kind == ActionKind::pick && expected != ActionKind::pick)
-      return "You picked up " + observed_words() + ", but " + step_ref + " asks you to " +
-             step_text(g.step) + ".";
-    return "That was " + std::string(reasoning::to_string(observed.kind)) + ", but " + step_ref +
-           " asks you to " + step_text(g.step) + ".";
-  }
-  if (step.kind == assembly::StepKind::pick || step.kind == assembly::StepKind::new_part) {
-    bool ok = false;
-    if (auto placed = g.placed.find(step.argument); placed != g.placed.end()) {
-      ok = placed->second == observed.id;
-    } else if (auto pattern = assembly::parse_part_pattern(step.argument)) {
-      auto part = assembly::parse_part(observed.notation);
-      ok = part && pattern->matches(*part);
-    } else if (auto named = stored(step.argument)) {
-      auto built = assembly::parse_assembly(observed.notation);
-      ok = built && structure_key(*named) == structure_key(*built);
-    }
-    if (!ok) {
-      std::string wanted = step_text(g.step);
-      const std::string prefix = step.kind == assembly::StepKind::pick ? "pick up " : "add ";
-      if (wanted.rfind(prefix, 0) == 0) wanted = wanted.substr(prefix.size());
-      if (step.kind == assembly::StepKind::new_part && wanted.size() > 13)
-        wanted = wanted.substr(0, wanted.size() - 13);  // " to the table"
-      return "That is " + observed_words() + ", but " + step_ref + " asks for " + wanted + ".";
-    }
+  guide_->mistake.clear();
+  if (observed.kind != expected || !step_done(observed)) {
+    auto m = explain_mistake(observed);
+    guide_->mistake = m.first;
+    return m.second;
   }
   if (step.kind == assembly::StepKind::place && !step.argument.empty())
     g.placed[step.argument] = observed.id;
@@ -182,6 +318,8 @@ std::optional<Reply> Dialog::observe(const reasoning::ActionEvent& event,
   reply.act = Act::guide;
   reply.referents = {observed.id};
   reply.text = guide_feedback(observed);
+  if (guide_) reply.mistake = guide_->mistake;
+  if (!reply.mistake.empty()) reply.reason = "mistake: " + reply.mistake;
   scene_ = nullptr;
   return reply;
 }

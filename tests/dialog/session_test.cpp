@@ -151,7 +151,8 @@ TEST(DialogSession, BuildAskNameVerifyAndRebuild) {
           {"let's build the propeller", "guide",
            "Let's build the propeller (6 steps). Step 1 of 6: pick up a red round bolt."},
           {R"({"event":"pick","hand":"left","id":"p5"})", "guide",
-           "That is a ring, but step 1 asks for a red round bolt."},
+           "That is a ring, but step 1 asks for a red round bolt. Put it back and take a red "
+           "round bolt."},
           {R"({"event":"place","hand":"left","x":80,"y":120})", "guide",
            "That was place, but step 1 asks you to pick up a red round bolt."},
           {R"({"event":"pick","hand":"left","id":"p6"})", "guide",

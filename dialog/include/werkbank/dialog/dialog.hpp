@@ -73,6 +73,9 @@ struct Reply {
   std::vector<std::string> candidates;  // clarify: the ids the question chooses between
   std::optional<Action> action;
   std::string reason;  // why, for reports and logs
+  // Guided building: the kind of mistake the feedback explains — wrong-colour, wrong-type,
+  // wrong-order, missing-part, step-skipped, wrong-target — or "".
+  std::string mistake;
 };
 
 // {"input":…,"reply":…,"act":…,"referents":[…],"action":{"verb":…,"object":…,"target":…,
@@ -170,6 +173,8 @@ class Dialog {
   std::string describe_step(std::size_t index) const;
   std::string step_text(std::size_t index) const;
   std::string guide_feedback(const Observed& observed);
+  bool step_done(const Observed& observed) const;
+  std::pair<std::string, std::string> explain_mistake(const Observed& observed) const;
 
   const reasoning::SceneState& scene() const { return *scene_; }
 
