@@ -369,6 +369,7 @@ Reply Dialog::answer_count(const Turn& turn) {
       reply.text += table ? " on the table" : " in your hands";
     reply.text += ".";
   }
+  mention(reply.referents);
   return reply;
 }
 

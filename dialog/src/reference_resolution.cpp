@@ -169,7 +169,7 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
       }
       std::erase_if(out.matches, [](const Thing& t) { return t.hand.has_value(); });
       if (out.matches.empty()) {
-        out.problem = capitalise(np_words(l)) + " is in your hand, not on the table.";
+        out.problem = "The " + np_words(l) + " is in your hand, not on the table.";
         return false;
       }
       return true;

@@ -421,3 +421,98 @@ TEST(DialogVirtualConstructor, InstructionsChangeTheHandsAndTheTable) {
 
 }  // namespace
 }  // namespace werkbank::dialog
+
+// --- mistakes in guided building, by kind, with what to do ---
+
+namespace werkbank::dialog {
+namespace {
+
+struct Mistake {
+  std::vector<std::string> before;  // event lines done right
+  std::string wrong;                // the wrong event line
+  std::string kind;
+  std::string reply;
+};
+
+TEST(DialogMistakes, EachKindIsExplainedWithWhatToDo) {
+  constexpr const char* kParts = R"json({
+    "table":[
+      {"id":"p1","part":"blue-round-bolt","x":100,"y":300},
+      {"id":"p2","part":"red-round-bolt","x":200,"y":300},
+      {"id":"p3","part":"wood-bar5","x":300,"y":300},
+      {"id":"p4","part":"purple-ring","x":400,"y":300},
+      {"id":"p5","part":"red-cube","x":500,"y":300},
+      {"id":"p6","part":"yellow-cube","x":600,"y":300},
+      {"id":"p7","part":"green-round-bolt","x":700,"y":300},
+      {"id":"a9","assembly":"(green-hexagon-bolt green-cube)","x":800,"y":300}],
+    "hands":{"left":null,"right":null}})json";
+  // A bolt through a bar and a ring into a cube, put aside as "ASSEMBLY 1", then a second
+  // bolt screwed into it.
+  const std::string plan =
+      "pick blue-round-bolt\npick wood-bar5\nput\npick purple-ring\nput\npick red-cube\nscrew\n"
+      "place ASSEMBLY 1\npick green-round-bolt\npick ASSEMBLY 1\nscrew\nplace\n";
+  const std::vector<Mistake> cases = {
+      {{}, R"({"event":"pick","id":"p2"})", "wrong-colour",
+       "That is a red round bolt: the right part, but step 1 asks for a blue round bolt. Put it "
+       "back and take a blue round bolt."},
+      {{}, R"({"event":"pick","id":"p6"})", "wrong-type",
+       "That is a yellow cube, but step 1 asks for a blue round bolt. Put it back and take a "
+       "blue round bolt."},
+      // A part of a later step: the steps between are skipped.
+      {{}, R"({"event":"pick","id":"p3"})", "step-skipped",
+       "That is step 2; you skipped step 1 (pick up a blue round bolt). Put the five-hole bar "
+       "back and take a blue round bolt first."},
+      {{R"({"event":"pick","id":"p1"})"}, R"({"event":"pick","id":"p4"})", "wrong-order",
+       "The ring goes on after a five-hole bar (step 4). Put it back and take a five-hole bar "
+       "first."},
+      {{R"({"event":"pick","id":"p1"})"}, R"({"event":"pick","id":"p5"})", "missing-part",
+       "The red cube closes the bolt, but a five-hole bar is not on it yet (step 2). Put it back "
+       "and take a five-hole bar first."},
+      // The advice ignored (the cube was picked while the ring was due), the bolt closed.
+      {{R"({"event":"pick","id":"p1"})", R"({"event":"pick","id":"p3"})", R"({"event":"put"})",
+        R"({"event":"pick","id":"p5"})"},
+       R"({"event":"screw"})", "missing-part",
+       "The bolt is closed without a ring. Unscrew the nut part, put a ring on the bolt, then "
+       "screw the nut part back on."},
+      {{R"({"event":"pick","id":"p1"})", R"({"event":"pick","id":"p3"})", R"({"event":"put"})",
+        R"({"event":"pick","id":"p4"})", R"({"event":"put"})", R"({"event":"pick","id":"p5"})",
+        R"({"event":"screw"})"},
+       R"({"event":"pick","id":"p7"})", "step-skipped",
+       "You picked up the green round bolt too early: step 8 asks you to place the assembly on "
+       "the table (it is ASSEMBLY 1). Put it back and place the assembly on the table (it is "
+       "ASSEMBLY 1) first."},
+      {{R"({"event":"pick","id":"p1"})", R"({"event":"pick","id":"p3"})", R"({"event":"put"})",
+        R"({"event":"pick","id":"p4"})", R"({"event":"put"})", R"({"event":"pick","id":"p5"})",
+        R"({"event":"screw"})", R"({"event":"place","x":300,"y":600})",
+        R"({"event":"pick","id":"p7"})"},
+       R"({"event":"pick","id":"a9"})", "wrong-target",
+       "That is that assembly, but step 10 asks you to pick up ASSEMBLY 1. Put it back and take "
+       "ASSEMBLY 1."},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.kind + ": " + c.wrong);
+    auto scene = reasoning::parse_scene(kParts, "parts");
+    ASSERT_TRUE(scene.ok());
+    assembly::InMemoryAssemblyStore store;
+    auto built = reasoning::run_plan(*assembly::parse_plan(plan));
+    ASSERT_TRUE(built.ok()) << built.failure;
+    store.add("tower", *built.result);
+    ASSERT_TRUE(store.add_plan("tower", plan));
+    Conversation talk(*scene, &store);
+    ASSERT_EQ(to_string(talk.respond("let's build the tower").act), "guide");
+    for (const auto& line : c.before) {
+      auto observed = talk.observe(line);
+      ASSERT_TRUE(observed.ok()) << line << ": " << observed.error().message;
+      ASSERT_TRUE(observed->has_value());
+    }
+    auto observed = talk.observe(c.wrong);
+    ASSERT_TRUE(observed.ok()) << observed.error().message;
+    ASSERT_TRUE(observed->has_value());
+    EXPECT_EQ((*observed)->mistake, c.kind);
+    EXPECT_EQ((*observed)->text, c.reply);
+    EXPECT_NE(to_json(**observed).find("\"mistake\":\"" + c.kind + "\""), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace werkbank::dialog
