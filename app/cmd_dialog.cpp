@@ -91,8 +91,7 @@ void add_act_options(CLI::App* cmd, DialogOptions& options) {
 }
 
 // --session N|last: questions about the past are answered from that session's log.
-Status recall_option(const DialogOptions& options, db::Database& database,
-                     dialog::Dialog& dialog) {
+Status recall_option(const DialogOptions& options, db::Database& database, dialog::Dialog& dialog) {
   if (options.session.empty()) return ok_status();
   db::SessionId id = 0;
   if (options.session == "last") {

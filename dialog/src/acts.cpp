@@ -615,7 +615,7 @@ Reply Dialog::answer_help(const Turn& turn) {
   for (const auto& t : turn.all)
     if (!t.hand && t.part()) {
       part = t.part()->colour == "wood" ? type_words(t.part()->type)
-                                          : t.part()->colour + " " + type_words(t.part()->type);
+                                        : t.part()->colour + " " + type_words(t.part()->type);
       break;
     }
   for (const auto& t : turn.all)
@@ -629,15 +629,17 @@ Reply Dialog::answer_help(const Turn& turn) {
       if (w != meaning && quoted.size() < 3) quoted.push_back("'" + w + "'");
     return join(quoted, "or");
   };
-  reply.text = "I understand instructions, questions and names. Instructions: 'take the " + part +
-               "' (also " + synonyms("take") + "), 'put the ring on the " + bolt + "', 'screw the cube onto the " +
-               bolt + "', 'place it on the table'. Questions: 'what is in my left hand?', 'what "
-               "is on the table?', 'where is the " +
-               part + "?', 'how many bolts are there?', 'what can I build?', 'when did I take the " +
-               part + "?', 'what did I do last?'. Names: 'this is the airplane'. Building: 'let's "
-               "build the propeller', then 'what next?'. Describe parts by colour, type, size "
-               "('the long bar'), place ('the cube closest to the " +
-               bolt + "', 'the second bolt from the left') or 'it'.";
+  reply.text =
+      "I understand instructions, questions and names. Instructions: 'take the " + part +
+      "' (also " + synonyms("take") + "), 'put the ring on the " + bolt +
+      "', 'screw the cube onto the " + bolt +
+      "', 'place it on the table'. Questions: 'what is in my left hand?', 'what "
+      "is on the table?', 'where is the " +
+      part + "?', 'how many bolts are there?', 'what can I build?', 'when did I take the " + part +
+      "?', 'what did I do last?'. Names: 'this is the airplane'. Building: 'let's "
+      "build the propeller', then 'what next?'. Describe parts by colour, type, size "
+      "('the long bar'), place ('the cube closest to the " +
+      bolt + "', 'the second bolt from the left') or 'it'.";
   reply.reason = "help";
   return reply;
 }
@@ -654,7 +656,8 @@ Reply Dialog::answer_buildable(const Turn& turn) {
   }
   auto names = store_->names();
   if (!names || names->empty()) {
-    reply.text = "I know no assemblies yet. Build one and tell me its name: 'this is the airplane'.";
+    reply.text =
+        "I know no assemblies yet. Build one and tell me its name: 'this is the airplane'.";
     return reply;
   }
   std::map<std::string, int> here;  // loose parts by kind ("red-round-bolt")
@@ -666,7 +669,7 @@ Reply Dialog::answer_buildable(const Turn& turn) {
     auto a = store_->assembly_by_name(name);
     if (!a) continue;
     if (!seen.insert(structure_key(*a)).second) continue;
-    auto left = here;  // what is still free for this assembly
+    auto left = here;                  // what is still free for this assembly
     std::vector<std::string> missing;  // in the assembly's order: bolt, misc parts, nut
     for (const auto& p : a->parts()) {
       if (left[p.kind()] > 0)
@@ -680,8 +683,9 @@ Reply Dialog::answer_buildable(const Turn& turn) {
       cannot.push_back("the " + name + " (it needs " + join(missing, "and") + " more)");
   }
   if (can.empty())
-    reply.text = "With the parts here you can build none of the assemblies I know: " +
-                 join(cannot, "and") + ".";
+    reply.text =
+        "With the parts here you can build none of the assemblies I know: " + join(cannot, "and") +
+        ".";
   else
     reply.text = "With the parts here you can build " + join(can, "and") + "." +
                  (cannot.empty() ? "" : " Not " + join(cannot, "or") + ".");

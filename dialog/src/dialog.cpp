@@ -217,8 +217,8 @@ Reply Dialog::respond(std::string_view utterance, const reasoning::SceneState& s
       // None of them: ask again.
       reply.act = Act::clarify;
       reply.candidates = pending->candidates;
-      reply.text = "None of them is " + wording::from_system_side(u.object->text) + ". " +
-                   pending->question;
+      reply.text =
+          "None of them is " + wording::from_system_side(u.object->text) + ". " + pending->question;
       pending_ = pending;
       return reply;
     }

@@ -78,7 +78,6 @@ std::string structure_key(const Assembly& a);
 // Names compare as the database compares them (db::fold_name).
 bool folded_equal(const std::string& a, const std::string& b);
 
-
 // Wording (wording.cpp): how the dialog says things.
 namespace wording {
 // "three-hole bar" for bar3, "round bolt" for round-bolt.

@@ -165,15 +165,14 @@ std::pair<std::string, std::string> Dialog::explain_mistake(const Observed& obse
   const auto due_pattern = pick_due ? assembly::parse_part_pattern(step.argument)
                                     : Result<assembly::PartPattern>::failure("");
   const bool due_is_part = pick_due && due_pattern && !g.placed.count(step.argument);
-  const std::string wanted = pick_due ? (due_is_part ? pattern_words(step.argument) : step.argument)
-                                      : std::string();
+  const std::string wanted =
+      pick_due ? (due_is_part ? pattern_words(step.argument) : step.argument) : std::string();
   if (observed.kind == ActionKind::pick) {
     const auto part = part_of(observed.notation);
     const std::string what = words(observed.notation);
     if (pick_due && !due_is_part) {
       return {"wrong-target", "That is " + what + ", but " + step_ref + " asks you to pick up " +
-                                  step.argument + ". Put it back and take " + step.argument +
-                                  "."};
+                                  step.argument + ". Put it back and take " + step.argument + "."};
     }
     if (part) {
       if (auto later = later_pick(*part); later && pick_due) {
@@ -182,12 +181,10 @@ std::pair<std::string, std::string> Dialog::explain_mistake(const Observed& obse
         assembly::Part due_probe{due_pattern ? due_pattern->colour : "",
                                  due_pattern ? due_pattern->type : "", ""};
         const bool due_misc_part = due_is_part && !due_probe.type.empty() &&
-                                   assembly::function_of(due_probe) ==
-                                       assembly::PartFunction::misc;
+                                   assembly::function_of(due_probe) == assembly::PartFunction::misc;
         if (later->second && due_misc_part && function == assembly::PartFunction::misc)
-          return {"wrong-order", capitalise(what) + " goes on after " + wanted + " (" +
-                                     later_ref + "). Put it back and take " + wanted +
-                                     " first."};
+          return {"wrong-order", capitalise(what) + " goes on after " + wanted + " (" + later_ref +
+                                     "). Put it back and take " + wanted + " first."};
         if (due_misc_part && function == assembly::PartFunction::nut)
           return {"missing-part", capitalise(what) + " closes the bolt, but " + wanted +
                                       " is not on it yet (" + step_ref +
@@ -199,8 +196,8 @@ std::pair<std::string, std::string> Dialog::explain_mistake(const Observed& obse
       if (!pick_due) {
         if (later_pick(*part))
           return {"step-skipped", "You picked up " + what + " too early: " + step_ref +
-                                      " asks you to " + step_text(g.step) +
-                                      ". Put it back and " + step_text(g.step) + " first."};
+                                      " asks you to " + step_text(g.step) + ". Put it back and " +
+                                      step_text(g.step) + " first."};
         return {"", "You picked up " + what + ", but " + step_ref + " asks you to " +
                         step_text(g.step) + "."};
       }
@@ -209,8 +206,8 @@ std::pair<std::string, std::string> Dialog::explain_mistake(const Observed& obse
                                     ": the right part, but " + step_ref + " asks for " + wanted +
                                     ". Put it back and take " + wanted + "."};
       return {"wrong-type", "That is " + with_article(part_words(part->colour, part->type)) +
-                                ", but " + step_ref + " asks for " + wanted + ". Put it back and take " +
-                                wanted + "."};
+                                ", but " + step_ref + " asks for " + wanted +
+                                ". Put it back and take " + wanted + "."};
     }
     // An assembly where a part is due.
     return {"wrong-target", "That is " + what + ", but " + step_ref + " asks for " + wanted +
@@ -229,8 +226,8 @@ std::pair<std::string, std::string> Dialog::explain_mistake(const Observed& obse
       if (later_pick(last) && due_is_part)
         return {"wrong-order", "The " + part_words(last.colour, last.type) +
                                    " went on too early. Take the " +
-                                   part_words(last.colour, last.type) +
-                                   " off the bolt, then put " + wanted + " on first."};
+                                   part_words(last.colour, last.type) + " off the bolt, then put " +
+                                   wanted + " on first."};
     }
     return {"step-skipped", "That was " + std::string(reasoning::to_string(observed.kind)) +
                                 ", but " + step_ref + " asks you to " + step_text(g.step) +
@@ -245,11 +242,11 @@ std::pair<std::string, std::string> Dialog::explain_mistake(const Observed& obse
                                                : join(due, "and") + " still go" +
                                                      (due.size() == 1 ? "es" : "") + " on") +
                                   ". Take it again and " + step_text(g.step) + "."};
-    return {"step-skipped", "You placed it too early: " + step_ref + " asks you to " +
-                                step_text(g.step) + "."};
+    return {"step-skipped",
+            "You placed it too early: " + step_ref + " asks you to " + step_text(g.step) + "."};
   }
-  return {"", "That was " + std::string(reasoning::to_string(observed.kind)) + ", but " +
-                  step_ref + " asks you to " + step_text(g.step) + "."};
+  return {"", "That was " + std::string(reasoning::to_string(observed.kind)) + ", but " + step_ref +
+                  " asks you to " + step_text(g.step) + "."};
 }
 
 std::string Dialog::guide_feedback(const Observed& observed) {

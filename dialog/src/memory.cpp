@@ -22,8 +22,8 @@ std::optional<double> seconds_since(const std::string& iso_utc) {
   std::tm tm{};
   int year = 0, month = 0, day = 0, hour = 0, minute = 0, second = 0;
   char zone = 0;
-  if (std::sscanf(iso_utc.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d%c", &year, &month, &day, &hour,
-                  &minute, &second, &zone) != 7 ||
+  if (std::sscanf(iso_utc.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d%c", &year, &month, &day, &hour, &minute,
+                  &second, &zone) != 7 ||
       zone != 'Z')
     return std::nullopt;
   tm.tm_year = year - 1900;
@@ -213,8 +213,8 @@ Reply Dialog::answer_past(const Turn& turn) {
       for (std::size_t k = first; k < actions.size(); ++k)
         items.push_back(sentence(events[actions[k]]) + " (" + when(events[actions[k]]) + ")");
       reply.text = "You did " + number_word(actions.size()) + " thing" +
-                   (actions.size() == 1 ? "" : "s") +
-                   (first ? ", the last ten of them: " : ": ") + join(items, "and") + ".";
+                   (actions.size() == 1 ? "" : "s") + (first ? ", the last ten of them: " : ": ") +
+                   join(items, "and") + ".";
       break;
     }
     case Intent::ask_when: {
@@ -228,9 +228,8 @@ Reply Dialog::answer_past(const Turn& turn) {
       std::vector<std::string> items;
       for (auto i : found) {
         items.push_back(sentence(events[i]) + " " + when(events[i]));
-        if (!events[i].id.empty() &&
-            std::find(reply.referents.begin(), reply.referents.end(), events[i].id) ==
-                reply.referents.end())
+        if (!events[i].id.empty() && std::find(reply.referents.begin(), reply.referents.end(),
+                                               events[i].id) == reply.referents.end())
           reply.referents.push_back(events[i].id);
       }
       reply.text = (found.size() == 1 ? "" : capitalise(number_word(found.size())) + " times: ") +
@@ -265,12 +264,13 @@ Reply Dialog::answer_past(const Turn& turn) {
         const auto& previous = events[found.back() - 1].hands;
         for (int h = 0; h < 2; ++h) before[h] = previous[h].empty() ? "" : previous[h].notation;
       }
-      std::vector<Hand> asked = u.hand ? std::vector<Hand>{*u.hand}
-                                       : std::vector<Hand>{Hand::left, Hand::right};
+      std::vector<Hand> asked =
+          u.hand ? std::vector<Hand>{*u.hand} : std::vector<Hand>{Hand::left, Hand::right};
       std::vector<std::string> parts;
       for (Hand h : asked) {
         const auto& held = before[static_cast<int>(h)];
-        parts.push_back(hand_text(h) + " " + (held.empty() ? "was empty" : "held " + words_of(held)));
+        parts.push_back(hand_text(h) + " " +
+                        (held.empty() ? "was empty" : "held " + words_of(held)));
       }
       reply.text = "Before " + sentence(e) + " (" + when(e) + "), " + join(parts, "and") + ".";
       if (!e.id.empty()) reply.referents = {e.id};

@@ -186,7 +186,8 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
     };
     auto distance = [&](const Thing& t) {
       double best = 1e300;
-      for (const auto& l : landmark.matches) best = std::min(best, std::hypot(t.x - l.x, t.y - l.y));
+      for (const auto& l : landmark.matches)
+        best = std::min(best, std::hypot(t.x - l.x, t.y - l.y));
       return best;
     };
     keep([&](const Thing& t) {
@@ -231,7 +232,8 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
         !c.empty()) {
       const bool nearest = np.relation == Relation::nearest_to;
       double best = distance(c.front());
-      for (const auto& t : c) best = nearest ? std::min(best, distance(t)) : std::max(best, distance(t));
+      for (const auto& t : c)
+        best = nearest ? std::min(best, distance(t)) : std::max(best, distance(t));
       keep([&](const Thing& t) { return distance(t) == best; });
     }
   }
@@ -242,7 +244,8 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
     const bool most = np.size == Size::longest || np.size == Size::biggest;
     std::optional<double> best;
     for (const auto& t : c)
-      if (auto v = size_of(t, length)) best = !best ? *v : most ? std::max(*best, *v) : std::min(*best, *v);
+      if (auto v = size_of(t, length))
+        best = !best ? *v : most ? std::max(*best, *v) : std::min(*best, *v);
     if (best) keep([&](const Thing& t) { return size_of(t, length) == best; });
   }
   if (np.ordinal > 0) {

@@ -280,11 +280,11 @@ class Parser {
   // long / short (length), big / small (the whole part), in any degree.
   static std::optional<Size> size_word(const std::string& w) {
     static const std::map<std::string, Size> words{
-        {"long", Size::longest},     {"longer", Size::longest},    {"longest", Size::longest},
-        {"short", Size::shortest},   {"shorter", Size::shortest},  {"shortest", Size::shortest},
-        {"big", Size::biggest},      {"bigger", Size::biggest},    {"biggest", Size::biggest},
-        {"large", Size::biggest},    {"larger", Size::biggest},    {"largest", Size::biggest},
-        {"small", Size::smallest},   {"smaller", Size::smallest},  {"smallest", Size::smallest},
+        {"long", Size::longest},   {"longer", Size::longest},   {"longest", Size::longest},
+        {"short", Size::shortest}, {"shorter", Size::shortest}, {"shortest", Size::shortest},
+        {"big", Size::biggest},    {"bigger", Size::biggest},   {"biggest", Size::biggest},
+        {"large", Size::biggest},  {"larger", Size::biggest},   {"largest", Size::biggest},
+        {"small", Size::smallest}, {"smaller", Size::smallest}, {"smallest", Size::smallest},
         {"little", Size::smallest}};
     auto it = words.find(w);
     if (it == words.end()) return std::nullopt;
@@ -303,12 +303,10 @@ class Parser {
     std::vector<std::string> rest(words_.begin() + static_cast<std::ptrdiff_t>(pos_ + k),
                                   words_.end());
     if (lexicon_.noun(rest, 0) || lexicon_.colour(rest, 0) || lexicon_.number(w)) return true;
-    static const std::set<std::string> modifiers{"round",    "hex",       "hexagon", "hexagonal",
-                                                 "leftmost", "rightmost", "nearest", "closest",
-                                                 "farthest", "furthest",  "front",   "back",
-                                                 "left",     "right",     "other",   "one",
-                                                 "first",    "second",    "third",   "fourth",
-                                                 "fifth"};
+    static const std::set<std::string> modifiers{
+        "round",   "hex",      "hexagon",  "hexagonal", "leftmost", "rightmost", "nearest",
+        "closest", "farthest", "furthest", "front",     "back",     "left",      "right",
+        "other",   "one",      "first",    "second",    "third",    "fourth",    "fifth"};
     if (size_word(w)) return true;
     return modifiers.count(w) > 0 || name_at(pos_ + k).has_value();
   }
@@ -321,8 +319,8 @@ class Parser {
       p.text = text_of(start, pos_);
       return std::optional<NounPhrase>(std::move(p));
     };
-    if (accept({"both", "of", "them"}) || accept({"both"}) || accept({"the", "two", "of", "them"}) ||
-        accept({"the", "two"})) {
+    if (accept({"both", "of", "them"}) || accept({"both"}) ||
+        accept({"the", "two", "of", "them"}) || accept({"the", "two"})) {
       accept({"parts"}) || accept({"things"}) || accept({"together"});
       np.pronoun = Pronoun::both;
       np.plural = true;
@@ -458,8 +456,8 @@ class Parser {
     while (!at_end()) {
       const std::size_t before = pos_;
       // "the second bolt from the left" (counting from the left when no side is said).
-      if (np.ordinal > 0 && (accept({"from", "the"}) || accept({"counting", "from", "the"}) ||
-                             accept({"from"}))) {
+      if (np.ordinal > 0 &&
+          (accept({"from", "the"}) || accept({"counting", "from", "the"}) || accept({"from"}))) {
         const Extreme side = accept({"left"})    ? Extreme::leftmost
                              : accept({"right"}) ? Extreme::rightmost
                              : accept({"front"}) ? Extreme::nearest
@@ -671,8 +669,8 @@ class Parser {
       if (!u.object) return fail(start);
       return finish_or_fail(u);
     }
-    if (accept({"how", "did", "i"}) || accept({"how", "did", "we"}) || accept({"how", "have", "i"}) ||
-        accept({"how", "was"}) || accept({"how", "were"})) {
+    if (accept({"how", "did", "i"}) || accept({"how", "did", "we"}) ||
+        accept({"how", "have", "i"}) || accept({"how", "was"}) || accept({"how", "were"})) {
       u.intent = Intent::ask_how_built;
       accept({"build"}) || accept({"make"}) || accept({"construct"}) || accept({"assemble"});
       const std::size_t object_start = pos_;
@@ -845,7 +843,8 @@ class Parser {
         asked = true;
         if (auto h = accept_hand_phrase())
           u.hand = h;
-        else if (!(accept({"my", "hands"}) || accept({"the", "hands"}) || accept({"your", "hands"})))
+        else if (!(accept({"my", "hands"}) || accept({"the", "hands"}) ||
+                   accept({"your", "hands"})))
           asked = false;
       } else if (accept({"was", "i", "holding"}) || accept({"did", "i", "hold"}) ||
                  accept({"did", "i", "have"})) {

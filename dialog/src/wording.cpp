@@ -81,9 +81,9 @@ std::string np_words(const NounPhrase& np) {
 }
 
 std::string from_system_side(const std::string& text) {
-  static const std::map<std::string, std::string> swaps{
-      {"my", "your"}, {"i", "you"},     {"me", "you"},  {"am", "are"},  {"mine", "yours"},
-      {"myself", "yourself"}};
+  static const std::map<std::string, std::string> swaps{{"my", "your"},    {"i", "you"},
+                                                        {"me", "you"},     {"am", "are"},
+                                                        {"mine", "yours"}, {"myself", "yourself"}};
   std::string out, word;
   auto flush = [&] {
     if (word.empty()) return;

@@ -30,18 +30,16 @@ using assembly::StepKind;
 const std::vector<std::string> kKinds = {"wrong-colour", "wrong-type",   "wrong-order",
                                          "missing-part", "step-skipped", "wrong-target"};
 
-std::string pick_line(const std::string& id) {
-  return R"({"event":"pick","id":")" + id + R"("})";
-}
+std::string pick_line(const std::string& id) { return R"({"event":"pick","id":")" + id + R"("})"; }
 
 // One generated plan with a scene that has its parts (and look-alikes) on the table.
 struct Setup {
   assembly::Plan plan;
   reasoning::SceneState scene;
-  std::map<std::size_t, std::string> part_of_step;   // pick step -> the table part it takes
-  std::map<std::size_t, std::string> twin_of_step;   // pick step -> same type, other colour
-  std::string other_type;                            // a part of a type the plan never uses
-  std::string other_assembly = "a90";                // an assembly the plan never picks
+  std::map<std::size_t, std::string> part_of_step;  // pick step -> the table part it takes
+  std::map<std::size_t, std::string> twin_of_step;  // pick step -> same type, other colour
+  std::string other_type;                           // a part of a type the plan never uses
+  std::string other_assembly = "a90";               // an assembly the plan never picks
   std::map<std::size_t, assembly::PartFunction> function_of_step;
   std::map<std::size_t, std::string> token_of_step;  // "red-round-bolt"
 };
@@ -104,7 +102,8 @@ std::string correct_line(const Setup& s, std::size_t i, const pipeline::Conversa
   const auto& step = s.plan.steps[i];
   switch (step.kind) {
     case StepKind::pick:
-      if (auto it = s.part_of_step.find(i); it != s.part_of_step.end()) return pick_line(it->second);
+      if (auto it = s.part_of_step.find(i); it != s.part_of_step.end())
+        return pick_line(it->second);
       if (auto it = placed.find(step.argument); it != placed.end()) return pick_line(it->second);
       return "";
     case StepKind::put:
@@ -229,7 +228,8 @@ Result<MistakeEvaluation> evaluate_mistakes(const MistakeEvaluationOptions& opti
       reply.reason = advice;  // what the advice must say, for the caller
       return reply;
     };
-    if (auto done = play(std::nullopt); done && done->text.find("you have built") != std::string::npos)
+    if (auto done = play(std::nullopt);
+        done && done->text.find("you have built") != std::string::npos)
       ++result.completed;
     for (const auto& kind : kKinds) {
       auto possible = injections(*setup, kind);
@@ -260,7 +260,8 @@ std::string format_mistakes(const MistakeEvaluation& e) {
   for (const auto& r : e.rows)
     out << "| " << r.kind << " | " << r.injected << " | " << r.detected << " | " << r.right_kind
         << " | " << r.right_advice << " | " << r.precision() << " | " << r.recall() << " |\n";
-  out << "\n" << e.sessions << " generated plans; mistake-free runs completed: " << e.completed
+  out << "\n"
+      << e.sessions << " generated plans; mistake-free runs completed: " << e.completed
       << "; correct steps: " << e.correct_steps << ", flagged as a mistake: " << e.false_alarms
       << "\n";
   return out.str();

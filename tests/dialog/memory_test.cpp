@@ -88,7 +88,8 @@ const std::vector<Question> kQuestions = {
     {"how many parts have I used?",
      "You have used four parts: a red round bolt, a three-hole bar, a yellow cube and a yellow "
      "round bolt."},
-    {"how many bolts did I use", "You have used two bolts: a red round bolt and a yellow round bolt."},
+    {"how many bolts did I use",
+     "You have used two bolts: a red round bolt and a yellow round bolt."},
     {"how many rings have I used so far?", "You have not used any rings yet."},
     {"why is the bolt in my hand?",
      "The yellow round bolt is in your left hand because you took the yellow round bolt with your "
@@ -222,8 +223,9 @@ void run(Conversation& talk, const std::vector<Turn>& turns) {
     const Reply r = talk.respond(turn.line);
     SCOPED_TRACE(to_json(r));
     EXPECT_EQ(to_string(r.act), turn.act);
-    const std::string first =
-        r.action ? r.action->object : r.referents.empty() ? "" : r.referents.front();
+    const std::string first = r.action              ? r.action->object
+                              : r.referents.empty() ? ""
+                                                    : r.referents.front();
     EXPECT_EQ(first, turn.referent);
     if (!turn.contains.empty()) {
       EXPECT_NE(r.text.find(turn.contains), std::string::npos);
@@ -275,17 +277,18 @@ TEST(DialogSalience, TheAnswersReferentWhenNothingWasInstructed) {
 
 TEST(DialogSalience, BothAndTheOtherOne) {
   auto talk = table();
-  run(talk, {
-                {R"({"event":"pick","hand":"left","id":"p2"})", "", ""},
-                {R"({"event":"pick","hand":"right","id":"p3"})", "", ""},
-                // both hands full: "both" is the two held things.
-                {"connect both", "instruction", "p3", "Put the three-hole bar on the yellow round bolt."},
-                {"put them together", "instruction", "p3"},
-                {"take both", "reject", "p2", "One thing at a time"},
-                {"where is the yellow cube?", "answer", "p4"},
-                {"what about the other one", "unknown", ""},
-                {"where is the other cube?", "answer", "p7"},
-            });
+  run(talk,
+      {
+          {R"({"event":"pick","hand":"left","id":"p2"})", "", ""},
+          {R"({"event":"pick","hand":"right","id":"p3"})", "", ""},
+          // both hands full: "both" is the two held things.
+          {"connect both", "instruction", "p3", "Put the three-hole bar on the yellow round bolt."},
+          {"put them together", "instruction", "p3"},
+          {"take both", "reject", "p2", "One thing at a time"},
+          {"where is the yellow cube?", "answer", "p4"},
+          {"what about the other one", "unknown", ""},
+          {"where is the other cube?", "answer", "p7"},
+      });
 }
 
 TEST(DialogSalience, BothWithoutTwoThingsIsAskedBack) {
@@ -297,10 +300,11 @@ TEST(DialogSalience, BothWithoutTwoThingsIsAskedBack) {
 
 TEST(DialogSizes, SizeWordsAnswerAClarificationQuestion) {
   auto talk = table();
-  run(talk, {
-                {"take the bar", "clarify", "", "Which bar: the three-hole bar or the seven-hole bar?"},
-                {"the short one", "instruction", "p3"},
-            });
+  run(talk,
+      {
+          {"take the bar", "clarify", "", "Which bar: the three-hole bar or the seven-hole bar?"},
+          {"the short one", "instruction", "p3"},
+      });
   auto again = table();
   run(again, {
                  {"take the bar", "clarify", ""},
@@ -375,9 +379,10 @@ TEST(DialogNewcomer, RepliesSpeakFromTheSystemsSide) {
   EXPECT_EQ(talk.respond("put the short bar on what I have in my right hand").text,
             "Your right hand is empty.");
   run(talk, {{"take the bolt", "clarify", ""}});
-  EXPECT_EQ(talk.respond("the one in my right hand").text.rfind("None of them is the one in your "
-                                                                "right hand.",
-                                                                0),
+  EXPECT_EQ(talk.respond("the one in my right hand")
+                .text.rfind("None of them is the one in your "
+                            "right hand.",
+                            0),
             0u);
 }
 
@@ -388,8 +393,8 @@ TEST(DialogVirtualConstructor, InstructionsChangeTheHandsAndTheTable) {
   auto act = [&](const std::string& utterance) {
     const Reply r = talk.respond(utterance);
     EXPECT_EQ(to_string(r.act), "instruction") << to_json(r);
-    std::vector<std::string> lines = r.action ? enact(*r.action, talk.scene())
-                                              : std::vector<std::string>{};
+    std::vector<std::string> lines =
+        r.action ? enact(*r.action, talk.scene()) : std::vector<std::string>{};
     for (const auto& line : lines) {
       auto observed = talk.observe(line);
       EXPECT_TRUE(observed.ok()) << line << ": " << observed.error().message;
@@ -409,9 +414,9 @@ TEST(DialogVirtualConstructor, InstructionsChangeTheHandsAndTheTable) {
   EXPECT_EQ(act("screw the yellow cube onto it").size(), 2u);
   EXPECT_EQ(talk.scene().hand(Hand::right).kind, reasoning::HandKind::complete_assembly);
   const std::string made = talk.scene().hand(Hand::right).id;
-  EXPECT_EQ(act("put it down"), (std::vector<std::string>{
-                                    R"({"event":"place","hand":"right","id":")" + made +
-                                    R"(","x":720,"y":320})"}));
+  EXPECT_EQ(act("put it down"),
+            (std::vector<std::string>{R"({"event":"place","hand":"right","id":")" + made +
+                                      R"(","x":720,"y":320})"}));
   ASSERT_NE(talk.scene().find(made), nullptr);
   EXPECT_TRUE(talk.scene().hand(Hand::right).empty());
   EXPECT_EQ(talk.respond("what did I do last?").text.rfind("You placed the assembly", 0), 0u);
@@ -452,32 +457,44 @@ TEST(DialogMistakes, EachKindIsExplainedWithWhatToDo) {
       "pick blue-round-bolt\npick wood-bar5\nput\npick purple-ring\nput\npick red-cube\nscrew\n"
       "place ASSEMBLY 1\npick green-round-bolt\npick ASSEMBLY 1\nscrew\nplace\n";
   const std::vector<Mistake> cases = {
-      {{}, R"({"event":"pick","id":"p2"})", "wrong-colour",
+      {{},
+       R"({"event":"pick","id":"p2"})",
+       "wrong-colour",
        "That is a red round bolt: the right part, but step 1 asks for a blue round bolt. Put it "
        "back and take a blue round bolt."},
-      {{}, R"({"event":"pick","id":"p6"})", "wrong-type",
+      {{},
+       R"({"event":"pick","id":"p6"})",
+       "wrong-type",
        "That is a yellow cube, but step 1 asks for a blue round bolt. Put it back and take a "
        "blue round bolt."},
       // A part of a later step: the steps between are skipped.
-      {{}, R"({"event":"pick","id":"p3"})", "step-skipped",
+      {{},
+       R"({"event":"pick","id":"p3"})",
+       "step-skipped",
        "That is step 2; you skipped step 1 (pick up a blue round bolt). Put the five-hole bar "
        "back and take a blue round bolt first."},
-      {{R"({"event":"pick","id":"p1"})"}, R"({"event":"pick","id":"p4"})", "wrong-order",
+      {{R"({"event":"pick","id":"p1"})"},
+       R"({"event":"pick","id":"p4"})",
+       "wrong-order",
        "The ring goes on after a five-hole bar (step 4). Put it back and take a five-hole bar "
        "first."},
-      {{R"({"event":"pick","id":"p1"})"}, R"({"event":"pick","id":"p5"})", "missing-part",
+      {{R"({"event":"pick","id":"p1"})"},
+       R"({"event":"pick","id":"p5"})",
+       "missing-part",
        "The red cube closes the bolt, but a five-hole bar is not on it yet (step 2). Put it back "
        "and take a five-hole bar first."},
       // The advice ignored (the cube was picked while the ring was due), the bolt closed.
       {{R"({"event":"pick","id":"p1"})", R"({"event":"pick","id":"p3"})", R"({"event":"put"})",
         R"({"event":"pick","id":"p5"})"},
-       R"({"event":"screw"})", "missing-part",
+       R"({"event":"screw"})",
+       "missing-part",
        "The bolt is closed without a ring. Unscrew the nut part, put a ring on the bolt, then "
        "screw the nut part back on."},
       {{R"({"event":"pick","id":"p1"})", R"({"event":"pick","id":"p3"})", R"({"event":"put"})",
         R"({"event":"pick","id":"p4"})", R"({"event":"put"})", R"({"event":"pick","id":"p5"})",
         R"({"event":"screw"})"},
-       R"({"event":"pick","id":"p7"})", "step-skipped",
+       R"({"event":"pick","id":"p7"})",
+       "step-skipped",
        "You picked up the green round bolt too early: step 8 asks you to place the assembly on "
        "the table (it is ASSEMBLY 1). Put it back and place the assembly on the table (it is "
        "ASSEMBLY 1) first."},
@@ -485,7 +502,8 @@ TEST(DialogMistakes, EachKindIsExplainedWithWhatToDo) {
         R"({"event":"pick","id":"p4"})", R"({"event":"put"})", R"({"event":"pick","id":"p5"})",
         R"({"event":"screw"})", R"({"event":"place","x":300,"y":600})",
         R"({"event":"pick","id":"p7"})"},
-       R"({"event":"pick","id":"a9"})", "wrong-target",
+       R"({"event":"pick","id":"a9"})",
+       "wrong-target",
        "That is that assembly, but step 10 asks you to pick up ASSEMBLY 1. Put it back and take "
        "ASSEMBLY 1."},
   };

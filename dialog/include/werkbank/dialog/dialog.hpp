@@ -186,13 +186,13 @@ class Dialog {
   std::vector<std::string> answer_focus_;  // the referents of the last answer
   long action_when_ = -1, answer_when_ = -1;
   std::optional<SessionMemory> memory_;  // a recalled session
-  double utterance_t_ = 0;                // the time of the utterance being answered
+  double utterance_t_ = 0;               // the time of the utterance being answered
   struct Instructed {
     double t = 0;
     Action action;
     std::string text;
   };
-  std::vector<Instructed> instructed_;  // the instructions werkbank gave, in order
+  std::vector<Instructed> instructed_;   // the instructions werkbank gave, in order
   std::optional<NounPhrase> last_np_;    // its description, for "the other one"
   std::map<std::string, long> recency_;  // id -> when it was last placed, taken or mentioned
   long clock_ = 0;

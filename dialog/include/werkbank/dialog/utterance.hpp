@@ -92,17 +92,17 @@ enum class Intent {
   fragment,  // a bare noun phrase: the answer to a clarification question
   greeting,
   thanks,
-  help,            // "help", "what can you do?"
-  ask_buildable,   // "what can I build?"
-  ask_last,        // "what did I do last?"
-  ask_done,        // "what have I done so far?"
-  ask_when,        // "when did I take the red bolt?"
-  ask_held_before, // "what was in my left hand before I screwed?"
-  ask_how_built,   // "how did I build the propeller?"
-  ask_used,        // "how many parts have I used?"
-  ask_why,         // "why is the bolt in my hand?"
-  empty,         // nothing but spaces or punctuation
-  unknown_word,  // a word the lexicon does not know
+  help,             // "help", "what can you do?"
+  ask_buildable,    // "what can I build?"
+  ask_last,         // "what did I do last?"
+  ask_done,         // "what have I done so far?"
+  ask_when,         // "when did I take the red bolt?"
+  ask_held_before,  // "what was in my left hand before I screwed?"
+  ask_how_built,    // "how did I build the propeller?"
+  ask_used,         // "how many parts have I used?"
+  ask_why,          // "why is the bolt in my hand?"
+  empty,            // nothing but spaces or punctuation
+  unknown_word,     // a word the lexicon does not know
   not_understood
 };
 std::string_view to_string(Intent intent);
