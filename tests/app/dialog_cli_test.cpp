@@ -149,4 +149,33 @@ TEST(DialogCli, TheCommandRepliesAsAWorkbenchWithTheDialogAttached) {
   EXPECT_EQ(command[9]["act"], "reject");
 }
 
+// Issue 18: the virtual constructor carries each instruction out (its event lines are applied
+// and printed as action events), and --session refuses what it cannot recall.
+TEST(DialogCli, ActCarriesInstructionsOutAndSessionNeedsARecordedSession) {
+  const std::string dir = testing::TempDir();
+  const std::string db = fresh_database("act");
+  std::ofstream(dir + "dialog_cli_act.in") << "take the red bolt\nwhat is in my left hand?\n";
+  const std::string scene = std::string(WERKBANK_SOURCE_DIR) + "/data/dialog/demo_scene.json";
+  const CommandRun r = werkbank("dialog --json --act --scene " + scene + " --db " + db + " < " +
+                                dir + "dialog_cli_act.in");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<nlohmann::json> lines;
+  std::istringstream out(r.out);
+  for (std::string line; std::getline(out, line);) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 3u) << r.out;
+  EXPECT_EQ(lines[0]["action"]["hand"], "left");
+  EXPECT_EQ(lines[1]["event"], "pick");
+  EXPECT_EQ(lines[1]["id"], "p1");
+  EXPECT_EQ(lines[2]["reply"], "Your left hand holds the red round bolt.");
+  for (const auto& [flag, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--session 7", "no session 7 in the database"},
+           {"--session last", "the database has no recorded session"},
+           {"--session seven", "--session must be a session number or 'last', got 'seven'"}}) {
+    const CommandRun refused = werkbank("dialog " + flag + " --scene " + scene + " --db " + db +
+                                        " < " + dir + "dialog_cli_act.in");
+    EXPECT_EQ(refused.exit_code, 1) << flag;
+    EXPECT_NE(refused.err.find(message), std::string::npos) << refused.err;
+  }
+}
+
 }  // namespace

@@ -30,12 +30,15 @@ constexpr const char* kScene = R"json({
   "hands":{"left":{"id":"h1","part":"blue-hexagon-bolt"},"right":null}})json";
 
 const std::vector<std::string> kWords = {
-    "take",     "put",    "on",     "the",   "red",       "bolt", "bar",     "cube",  "this",
-    "is",       "call",   "it",     "what",  "in",        "my",   "left",    "hand",  "how",
-    "many",     "where",  "let's",  "build", "\"",        "'",    "other",   "one",   "of",
-    "next",     "to",     "screw",  "into",  "place",     "down", "connect", "and",   "three-hole",
-    "leftmost", "behind", "?",      "!",     "propeller", "does", "match",   "with",  "holes",
-    "7",        "named",  "called", "is",    "complete",  "made", "DROP",    "TABLE", ";--"};
+    "take", "put", "on", "the", "red", "bolt", "bar", "cube", "this", "is", "call", "it", "what",
+    "in", "my", "left", "hand", "how", "many", "where", "let's", "build", "\"", "'", "other", "one",
+    "of", "next", "to", "screw", "into", "place", "down", "connect", "and", "three-hole",
+    "leftmost", "behind", "?", "!", "propeller", "does", "match", "with", "holes", "7", "named",
+    "called", "is", "complete", "made", "DROP", "TABLE", ";--",
+    // issue 18: sizes, relations, ordinals, pronouns, the past, help
+    "longest", "short", "big", "closest", "farthest", "from", "between", "second", "both", "them",
+    "together", "when", "did", "why", "before", "took", "screwed", "used", "done", "help", "can",
+    "you", "build", "last"};
 
 std::string long_name() {
   std::string name(3008, 'x');
