@@ -97,11 +97,6 @@ bool verb_names(const std::string& verb, ActionKind k) {
   return false;
 }
 
-std::string participle(const std::string& verb) {
-  if (verb == "take") return "take";
-  return verb;
-}
-
 }  // namespace
 
 Reply Dialog::answer_past(const Turn& turn) {
@@ -221,7 +216,7 @@ Reply Dialog::answer_past(const Turn& turn) {
       auto found = matching(u.object, u.verb, u.target);
       const std::string what = u.object ? "the " + np_words(*u.object) : "that";
       if (found.empty()) {
-        reply.text = "I have not seen you " + participle(u.verb) + " " + what + ".";
+        reply.text = "I have not seen you " + u.verb + " " + what + ".";
         reply.reason = "no " + u.verb + " event matches";
         return reply;
       }
@@ -240,7 +235,7 @@ Reply Dialog::answer_past(const Turn& turn) {
     case Intent::ask_held_before: {
       auto found = matching(u.object, u.verb, u.target);
       if (found.empty()) {
-        reply.text = "I have not seen you " + participle(u.verb) +
+        reply.text = "I have not seen you " + u.verb +
                      (u.object ? " the " + np_words(*u.object) : std::string()) + ".";
         return reply;
       }
