@@ -40,6 +40,7 @@ struct Dialog::Guide {
   assembly::Plan plan;
   std::size_t step = 0;
   std::map<std::string, std::string> placed;  // name given by a place step -> scene id
+  std::string mistake;                        // the kind of the last feedback's mistake, or ""
 };
 
 struct Dialog::Resolution {
@@ -95,8 +96,14 @@ std::string capitalise(std::string s);
 std::string hand_text(Hand h);
 // "(120, 300)"
 std::string coordinates(double x, double y);
-// The description of a noun phrase for "There is no …": the typed words without article.
+// The description of a noun phrase for "There is no …": the typed words without article,
+// from the system's side (from_system_side).
 std::string np_words(const NounPhrase& np);
+// The person's words as werkbank says them back: my -> your, I / me -> you, am -> are,
+// mine -> yours, word by word ("your" stays: people say "your left hand" for their own).
+std::string from_system_side(const std::string& text);
+// "just now", "12 seconds ago", "3 minutes ago", "2 hours ago", "5 days ago".
+std::string ago(double seconds);
 }  // namespace wording
 
 }  // namespace werkbank::dialog
