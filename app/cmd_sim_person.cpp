@@ -10,12 +10,8 @@
 namespace werkbank::app {
 namespace {
 
-// The `sim` group may be shared with other generators: find it or make it.
 CLI::App* sim_group(CLI::App& root) {
-  for (auto* s : root.get_subcommands([](CLI::App* a) { return a->get_name() == "sim"; })) return s;
-  auto* g = root.add_subcommand("sim", "Generated data with ground truth (scene simulator)");
-  g->require_subcommand(1);
-  return g;
+  return subcommand_group(root, "sim", "Generated data with ground truth (scene simulator)");
 }
 
 struct PersonArgs {

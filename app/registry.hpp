@@ -32,6 +32,16 @@ struct Invocation {
   std::function<int()> run;
 };
 
+// A group of subcommands that several app/cmd_*.cpp files add to (`sim person`, `sim table`):
+// the existing one of that name, or a new one that requires a subcommand.
+inline CLI::App* subcommand_group(CLI::App& root, const std::string& name,
+                                  const std::string& description) {
+  for (auto* s : root.get_subcommands([&](CLI::App* a) { return a->get_name() == name; })) return s;
+  auto* g = root.add_subcommand(name, description);
+  g->require_subcommand(1);
+  return g;
+}
+
 // Makes `cmd`, when chosen on the command line, run `body` after parsing.
 void on_run(CLI::App* cmd, Invocation& invocation, std::function<int()> body);
 
