@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config
-  libopencv-dev opencv-data
+  libopencv-dev libopencv-ml-dev opencv-data
   libeigen3-dev
   libsqlite3-dev libsqlitecpp-dev
   libboost-graph-dev

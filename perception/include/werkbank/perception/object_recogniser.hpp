@@ -1,0 +1,107 @@
+#pragma once
+// Object recognition on table images (thesis p. 36-38, §7.3): from a BGR image to the
+// per-frame list of parts the part memory reads (DESIGN.md `table` stream).
+//
+// 1. Colour-based region segmentation (p. 36): the image, scaled to `processing_width`, is
+//    smoothed by mean shift (Comaniciu & Meer; cv::pyrMeanShiftFiltering), each pixel is given
+//    the colour class with the highest posterior of the trained colour model (one histogram
+//    per catalogue colour and one of the table), and regions of one colour class are the
+//    connected pixels of that class.
+// 2. The segmentation hierarchy (p. 38, Fig. 2.8): independent areas (connected non-table
+//    pixels) contain elementary areas (the colour regions); same-coloured areas of one
+//    independent area compete as one object or as several.
+// 3. Voting (p. 38): each area's evidences — the region classifier (shape features into an
+//    OpenCV random forest trained from labelled examples), the expectations of §7.3 — are
+//    summed per type; the most votes wins, a tie goes to the earlier evidence.
+// 4. Geometry rules (p. 38) prune impossible results: a bolt contains no other element; one
+//    hole of a bar holds at most one bolt (object_rules.hpp).
+//
+// The recogniser knows no baufix: colours and types are whatever the training labels name
+// (the LEGO photos' "2x4 red" as well as "round-bolt red"). A model is one file.
+//
+//   auto set = read_labelled_images("train/", "train/").value();
+//   auto recogniser = ObjectRecogniser::train(set, {}).value();
+//   recogniser.save("data/objects/baufix/model.yml.gz");
+//   for (const auto& h : recogniser.recognise(image)) h.type;   // "round-bolt"
+//
+// The baseline of the evaluation (`recognise_baseline`): the same colour classes on the raw
+// pixels, connected components, one object per component, the type the training saw most
+// often with that colour at the nearest mean area — no mean shift, no classifier, no
+// hierarchy, no rules.
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "werkbank/core/result.hpp"
+#include "werkbank/perception/object_labels.hpp"
+#include "werkbank/perception/object_rules.hpp"
+
+namespace werkbank::perception {
+
+struct ObjectRecogniserOptions {
+  // Images wider than this are scaled down before segmentation (pixels).
+  int processing_width = 320;
+  // Mean shift: spatial and colour window radii, pyramid levels (cv::pyrMeanShiftFiltering).
+  double mean_shift_spatial = 5, mean_shift_colour = 12;
+  int mean_shift_levels = 1;
+  // A pixel belongs to a colour class when that class's posterior is at least this.
+  double colour_posterior = 0.5;
+  // Regions smaller than this (pixels at processing resolution) are ignored.
+  int min_area = 25;
+  // Hypotheses whose winning vote is below this are not reported.
+  double min_confidence = 0.4;
+  // The weight of one expectation of §7.3 as an evidence (a classifier gives at most 1).
+  double expectation_weight = 1.0;
+  // Random forest: trees and depth.
+  int forest_trees = 60, forest_depth = 12;
+  Status validate() const;
+};
+
+// §7.3: a part the hand states say an assembly just placed holds.
+struct Expectation {
+  std::string type, colour;
+};
+// The parts of an assembly in the notation of DESIGN.md (one per part, in notation order).
+Result<std::vector<Expectation>> expectations_from_assembly(std::string_view notation);
+
+class ObjectRecogniser {
+ public:
+  using Progress = std::function<void(int done, int total)>;
+  // Trains the colour model and the region classifier from labelled images.
+  static Result<ObjectRecogniser> train(const std::vector<LabelledImage>& images,
+                                        const ObjectRecogniserOptions& options,
+                                        const Progress& progress = {});
+  static Result<ObjectRecogniser> load(const std::filesystem::path& path,
+                                       const ObjectRecogniserOptions& options = {});
+  Status save(const std::filesystem::path& path) const;
+
+  ObjectRecogniser(ObjectRecogniser&&) noexcept;
+  ObjectRecogniser& operator=(ObjectRecogniser&&) noexcept;
+  ~ObjectRecogniser();
+
+  // The objects in `bgr` (box and centre in its pixels). `expectations` (§7.3) enter the
+  // voting when given: pass them when several new objects appeared at once.
+  std::vector<ObjectHypothesis> recognise(const cv::Mat& bgr,
+                                          const std::vector<Expectation>& expectations = {}) const;
+  // Only inside `area` (task-based recognition, §6.7): the same, on the crop.
+  std::vector<ObjectHypothesis> recognise_in(const cv::Mat& bgr, cv::Rect area) const;
+  // The colour-threshold + connected-components baseline (above).
+  std::vector<ObjectHypothesis> recognise_baseline(const cv::Mat& bgr) const;
+  // The colour class of every pixel (index into colours(), -1 table) at processing
+  // resolution, after mean shift: the segmentation of step 1.
+  cv::Mat colour_classes(const cv::Mat& bgr, bool mean_shift = true) const;
+
+  const std::vector<std::string>& colours() const;
+  const std::vector<std::string>& types() const;
+
+ private:
+  struct Impl;
+  explicit ObjectRecogniser(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace werkbank::perception

@@ -1,0 +1,130 @@
+// The table-image object recogniser (object_recogniser.hpp) on scenes of sim/'s table camera.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "werkbank/core/data_files.hpp"
+#include "werkbank/perception/object_recogniser.hpp"
+#include "werkbank/sim/table_camera.hpp"
+
+using namespace werkbank;
+using namespace werkbank::perception;
+
+namespace {
+
+std::filesystem::path temp_dir(const std::string& name) {
+  const char* base = std::getenv("TEST_TMPDIR");
+  auto dir = std::filesystem::path(base ? base : "/tmp") / ("werkbank-objects-" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+double iou(const cv::Rect& a, const cv::Rect& b) {
+  const double i = (a & b).area();
+  return i / (a.area() + b.area() - i);
+}
+
+// Objects matched at IoU >= 0.5 with type and colour right; the parts not <difficult>.
+struct Count {
+  int truth = 0, found = 0, right = 0, detections = 0;
+};
+void count(const sim::TableScene& s, const std::vector<ObjectHypothesis>& hs, Count& c) {
+  std::vector<bool> used(hs.size(), false);
+  c.detections += static_cast<int>(hs.size());
+  for (const auto& p : s.parts) {
+    if (p.visible < 0.25) continue;
+    ++c.truth;
+    for (std::size_t i = 0; i < hs.size(); ++i)
+      if (!used[i] && iou(p.box, hs[i].box) >= 0.5) {
+        used[i] = true;
+        ++c.found;
+        c.right += hs[i].type == p.type && hs[i].colour == p.colour;
+        break;
+      }
+  }
+}
+
+}  // namespace
+
+// The shipped model (data/objects/baufix/model.yml.gz, trained on rendered scenes of seed 1) on
+// four medium scenes of another seed: the README's medium-level target on a small subset.
+TEST(ObjectRecogniser, ShippedModelFindsMediumScenePartsOfAnotherSeed) {
+  auto model = ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"));
+  ASSERT_TRUE(model) << model.error().message;
+  sim::TableCameraOptions o;
+  o.seed = 99;
+  Count c;
+  for (int i = 0; i < 4; ++i) {
+    const auto s = sim::render_table_scene(o, i);
+    count(s, model->recognise(s.image), c);
+  }
+  ASSERT_GT(c.truth, 15);
+  EXPECT_GE(c.found, 0.85 * c.truth) << c.found << " of " << c.truth;
+  EXPECT_GE(c.found, 0.9 * c.detections) << c.found << " of " << c.detections << " detections";
+  EXPECT_GE(c.right, 0.85 * c.found) << c.right << " of " << c.found;
+}
+
+TEST(ObjectRecogniser, TrainsFromVocLabelledImagesAndRoundTripsThroughItsFile) {
+  const auto dir = temp_dir("train");
+  sim::TableCameraOptions o;
+  o.difficulty = sim::TableDifficulty::easy;
+  o.seed = 3;
+  ASSERT_TRUE(sim::write_table_scenes(o, 0, 5, dir));
+  auto set = read_labelled_images(dir, dir);
+  ASSERT_TRUE(set) << set.error().message;
+  ASSERT_EQ(set->size(), 5u);
+  auto model = ObjectRecogniser::train(*set, {});
+  ASSERT_TRUE(model) << model.error().message;
+  // The classes are what the labels name: easy scenes of seed 3 hold these colours.
+  EXPECT_NE(std::find(model->colours().begin(), model->colours().end(), "wood"),
+            model->colours().end());
+  ASSERT_TRUE(model->save(dir / "m.yml.gz"));
+  auto loaded = ObjectRecogniser::load(dir / "m.yml.gz");
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  EXPECT_EQ(loaded->types(), model->types());
+  const auto s = sim::render_table_scene(o, 7);
+  const auto a = model->recognise(s.image), b = loaded->recognise(s.image);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].type, b[i].type);
+    EXPECT_EQ(a[i].box, b[i].box);
+  }
+  // Even five easy images find most parts of a sixth.
+  Count c;
+  count(s, a, c);
+  EXPECT_GE(c.found, c.truth - 1);
+}
+
+TEST(ObjectRecogniser, ABrokenModelFileIsAnError) {
+  const auto dir = temp_dir("broken");
+  std::ofstream(dir / "m.yml") << "%YAML:1.0\nformat: something-else\n";
+  auto m = ObjectRecogniser::load(dir / "m.yml");
+  ASSERT_FALSE(m);
+  EXPECT_NE(m.error().message.find("not a werkbank object model"), std::string::npos);
+  EXPECT_FALSE(ObjectRecogniser::load(dir / "missing.yml"));
+  ObjectRecogniserOptions bad;
+  bad.colour_posterior = 1.5;
+  EXPECT_EQ(bad.validate().error().message,
+            "objects.colour_posterior must be in (0,1], got 1.500000");
+}
+
+// Task-based recognition (§6.7): inside a context area only, in the whole image's coordinates.
+TEST(ObjectRecogniser, RecognisesOnlyInsideAContextArea) {
+  auto model = ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"));
+  ASSERT_TRUE(model) << model.error().message;
+  sim::TableCameraOptions o;
+  o.difficulty = sim::TableDifficulty::easy;
+  o.seed = 11;
+  const auto s = sim::render_table_scene(o, 0);
+  const auto& p = s.parts.front();
+  const cv::Rect area = (p.box + cv::Size(40, 40) - cv::Point(20, 20)) & cv::Rect(0, 0, 640, 480);
+  const auto found = model->recognise_in(s.image, area);
+  ASSERT_FALSE(found.empty());
+  for (const auto& h : found) EXPECT_EQ(h.box & area, h.box);
+  EXPECT_GE(iou(found.front().box, p.box), 0.5);
+}
