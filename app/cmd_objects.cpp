@@ -80,11 +80,6 @@ cv::Scalar draw_colour(const std::string& colour) {
 }
 
 int run_detect(const DetectArgs& a) {
-  auto model = perception::ObjectRecogniser::load(a.model);
-  if (!model) {
-    std::cerr << "werkbank objects detect: " << model.error().message << "\n";
-    return 1;
-  }
   std::vector<perception::Expectation> expected;
   if (!a.expect.empty()) {
     auto e = perception::expectations_from_assembly(a.expect);
@@ -93,6 +88,11 @@ int run_detect(const DetectArgs& a) {
       return 2;
     }
     expected = *e;
+  }
+  auto model = perception::ObjectRecogniser::load(a.model);
+  if (!model) {
+    std::cerr << "werkbank objects detect: " << model.error().message << "\n";
+    return 1;
   }
   auto opened = perception::FrameSource::open(a.input);
   if (!opened) {
