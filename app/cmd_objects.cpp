@@ -109,19 +109,7 @@ int run_detect(const DetectArgs& a) {
   std::string name;
   while (source->next(frame, t, name)) {
     const auto found = model->recognise(frame, expected);
-    reasoning::TableFrame tf;
-    tf.t = t;
-    for (const auto& h : found) {
-      reasoning::TableObject o;
-      o.type = h.type;
-      o.colour = h.colour;
-      // The table camera's calibration: origin the middle of the image's bottom edge (the
-      // person's side), x right, y away from the person, mm (sim/table_camera.hpp).
-      o.position = {(h.centre.x - frame.cols / 2.0) * a.mm_per_pixel,
-                    (frame.rows - h.centre.y) * a.mm_per_pixel};
-      o.confidence = h.confidence;
-      tf.objects.push_back(o);
-    }
+    const auto tf = perception::table_frame(found, t, frame.size(), a.mm_per_pixel);
     out << reasoning::to_json_line(tf) << "\n";
     if (!a.draw.empty()) {
       cv::Mat shown = frame.clone();

@@ -659,4 +659,20 @@ cv::Mat ObjectRecogniser::colour_classes(const cv::Mat& bgr, bool mean_shift) co
   return impl_->classify(impl_->prepare(bgr, impl_->scale_for(bgr), mean_shift));
 }
 
+reasoning::TableFrame table_frame(const std::vector<ObjectHypothesis>& hypotheses, double t,
+                                  cv::Size size, double mm_per_pixel) {
+  reasoning::TableFrame frame;
+  frame.t = t;
+  for (const auto& h : hypotheses) {
+    reasoning::TableObject o;
+    o.type = h.type;
+    o.colour = h.colour;
+    o.position = {(h.centre.x - size.width / 2.0) * mm_per_pixel,
+                  (size.height - h.centre.y) * mm_per_pixel};
+    o.confidence = h.confidence;
+    frame.objects.push_back(o);
+  }
+  return frame;
+}
+
 }  // namespace werkbank::perception

@@ -3,6 +3,7 @@
 // boundary, generated sessions as a source.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
@@ -11,9 +12,11 @@
 #include "werkbank/pipeline/person_camera.hpp"
 #include "werkbank/pipeline/sources.hpp"
 #include "werkbank/pipeline/symbolic_stages.hpp"
+#include "werkbank/pipeline/table_camera.hpp"
 #include "werkbank/pipeline/workbench.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 #include "werkbank/sim/session_generator.hpp"
+#include "werkbank/sim/table_camera.hpp"
 
 namespace werkbank::pipeline {
 namespace {
@@ -350,3 +353,34 @@ TEST(Sources, SeveralSourcesAreReadInTimeOrder) {
 
 }  // namespace
 }  // namespace werkbank::pipeline
+
+// The table camera's stage: a rendered table image becomes one `table` observation whose
+// parts the part memory can read; an expectation of §7.3 holds for the next image only.
+TEST(TableObjectStage, ATableImageBecomesATableObservation) {
+  auto created = werkbank::pipeline::TableObjectStage::create({});
+  ASSERT_TRUE(created) << created.error().message;
+  werkbank::pipeline::TableObjectStage* stage = &created.value();
+  EXPECT_EQ(stage->contract().input, werkbank::pipeline::StreamType::image);
+  EXPECT_EQ(stage->contract().output, werkbank::pipeline::StreamType::observations);
+  werkbank::sim::TableCameraOptions o;
+  o.difficulty = werkbank::sim::TableDifficulty::easy;
+  o.seed = 21;
+  const auto scene = werkbank::sim::render_table_scene(o, 0);
+  const auto out = stage->process({1.5, scene.image}, 1.5);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].stream, werkbank::reasoning::StreamKind::table);
+  EXPECT_DOUBLE_EQ(out[0].table.t, 1.5);
+  ASSERT_EQ(out[0].table.objects.size(), scene.parts.size());
+  // Positions are table coordinates: each part's truth position has a recognised part of its
+  // type and colour within 20 mm (the truth is the part's own origin, e.g. a bolt's head; the
+  // recogniser gives the centroid of what it sees).
+  for (const auto& p : scene.parts) {
+    bool near = false;
+    for (const auto& obj : out[0].table.objects)
+      near |= obj.type == p.type && obj.colour == p.colour &&
+              std::hypot(obj.position.x - p.table_xy[0], obj.position.y - p.table_xy[1]) < 20;
+    EXPECT_TRUE(near) << p.colour << " " << p.type;
+  }
+  EXPECT_FALSE(stage->expect_assembly("(red-round-bolt"));
+  EXPECT_TRUE(stage->expect_assembly("(red-round-bolt#1 blue-cube#2)"));
+}

@@ -39,6 +39,7 @@
 #include "werkbank/core/result.hpp"
 #include "werkbank/perception/object_labels.hpp"
 #include "werkbank/perception/object_rules.hpp"
+#include "werkbank/reasoning/events.hpp"
 
 namespace werkbank::perception {
 
@@ -103,5 +104,11 @@ class ObjectRecogniser {
   explicit ObjectRecogniser(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+// The `table` stream's frame of what was recognised in an image of `image_size`: positions in
+// table coordinates of a top-down camera at `mm_per_pixel` whose image's bottom edge is the
+// person's side (origin its middle, x right, y away from the person; sim/table_camera.hpp).
+reasoning::TableFrame table_frame(const std::vector<ObjectHypothesis>& hypotheses, double t,
+                                  cv::Size image_size, double mm_per_pixel);
 
 }  // namespace werkbank::perception

@@ -1,0 +1,52 @@
+#pragma once
+// The table camera's stage (DESIGN.md data flow, thesis p. 36-38, §7.3):
+//
+//   image ─[TableObjectStage]─> table observation (the per-frame part list the part memory reads)
+//
+// It wraps perception::ObjectRecogniser behind the uniform Stage interface. When an assembly
+// has just been placed (several new objects at once), `expect_assembly` hands the recogniser
+// the parts the hand states say it holds; they enter the voting of the next image only.
+//
+//   auto stage = TableObjectStage::create({}).value();   // data/objects/baufix/model.yml.gz
+//   stage.expect_assembly("(yellow-round-bolt#1 blue-cube#1)");
+//   for (auto& table : stage.process(image, t)) session.process(table);
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "werkbank/core/result.hpp"
+#include "werkbank/pipeline/person_camera.hpp"
+#include "werkbank/pipeline/stage.hpp"
+#include "werkbank/reasoning/observation.hpp"
+
+namespace werkbank::pipeline {
+
+struct TableCameraOptions {
+  // The object model; "" = data/objects/baufix/model.yml.gz.
+  std::filesystem::path model;
+  // Scale of the top-down table camera (table coordinates in mm, sim/table_camera.hpp).
+  double mm_per_pixel = 0.8;
+};
+
+// The movable pimpl shape of the person camera's stages, on purpose (`duplicates` pairs them): it
+// keeps the recogniser and its OpenCV types out of this header.
+class TableObjectStage : public Stage<Image, reasoning::Observation> {
+ public:
+  static Result<TableObjectStage> create(const TableCameraOptions& options);
+  TableObjectStage(TableObjectStage&&) noexcept;
+  TableObjectStage& operator=(TableObjectStage&&) noexcept;
+  ~TableObjectStage() override;
+  StageContract contract() const override;
+  // One `table` observation per image.
+  std::vector<reasoning::Observation> process(const Image& image, double t) override;
+  // §7.3: the parts of an assembly just placed, for the next image. Fails on a broken notation.
+  Status expect_assembly(const std::string& notation);
+
+ private:
+  struct Impl;
+  explicit TableObjectStage(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace werkbank::pipeline
