@@ -1,0 +1,71 @@
+// Table-image object recognition per 640x480 frame (perception/object_recogniser.hpp) against
+// the baseline of running the mean-shift segmentation alone on the whole image at full
+// resolution, in the same run; plus task-based recognition inside one context area (§6.7) and
+// the colour-threshold baseline. One thread (cv::setNumThreads(1)). Targets: <= 40 ms per
+// frame, <= 10 ms task-based.
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "werkbank/core/data_files.hpp"
+#include "werkbank/perception/object_recogniser.hpp"
+#include "werkbank/sim/table_camera.hpp"
+
+namespace {
+
+using namespace werkbank;
+
+const perception::ObjectRecogniser& recogniser() {
+  static const auto r =
+      perception::ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"));
+  if (!r) std::abort();
+  return *r;
+}
+
+// A typical medium-level frame (test seed 2, image 5: nine parts, an assembly).
+const sim::TableScene& frame() {
+  static const auto s = [] {
+    sim::TableCameraOptions o;
+    o.seed = 2;
+    return sim::render_table_scene(o, 5);
+  }();
+  return s;
+}
+
+void BM_Recognise(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const auto& r = recogniser();
+  for (auto _ : state) benchmark::DoNotOptimize(r.recognise(frame().image));
+}
+BENCHMARK(BM_Recognise)->Unit(benchmark::kMillisecond);
+
+void BM_RecogniseInContextArea(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const auto& r = recogniser();
+  const auto& p = frame().parts.front();
+  const cv::Rect area = (p.box + cv::Size(60, 60) - cv::Point(30, 30)) & cv::Rect(0, 0, 640, 480);
+  for (auto _ : state) benchmark::DoNotOptimize(r.recognise_in(frame().image, area));
+}
+BENCHMARK(BM_RecogniseInContextArea)->Unit(benchmark::kMillisecond);
+
+void BM_BaselineMeanShiftWholeImage(benchmark::State& state) {
+  cv::setNumThreads(1);
+  cv::Mat out;
+  for (auto _ : state) {
+    cv::pyrMeanShiftFiltering(frame().image, out, 5, 12, 1);
+    benchmark::DoNotOptimize(out.data);
+  }
+}
+BENCHMARK(BM_BaselineMeanShiftWholeImage)->Unit(benchmark::kMillisecond);
+
+void BM_BaselineColourComponents(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const auto& r = recogniser();
+  for (auto _ : state) benchmark::DoNotOptimize(r.recognise_baseline(frame().image));
+}
+BENCHMARK(BM_BaselineColourComponents)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
