@@ -24,8 +24,8 @@ std::string trim(std::string_view s) {
 }
 
 // The text of the first <tag>…</tag> in `xml` at or after `from`; nullopt when absent.
-std::optional<std::string> element(std::string_view xml, std::string_view tag, std::size_t from = 0,
-                                   std::size_t* end = nullptr) {
+std::optional<std::string> xml_element(std::string_view xml, std::string_view tag,
+                                       std::size_t from = 0, std::size_t* end = nullptr) {
   std::string open = "<", close = "</";
   open.append(tag).append(">");
   close.append(tag).append(">");
@@ -37,7 +37,7 @@ std::optional<std::string> element(std::string_view xml, std::string_view tag, s
   return std::string(xml.substr(b + open.size(), e - b - open.size()));
 }
 
-std::optional<double> number(const std::optional<std::string>& s) {
+std::optional<double> voc_number(const std::optional<std::string>& s) {
   if (!s) return std::nullopt;
   try {
     std::size_t used = 0;
@@ -73,21 +73,23 @@ Result<std::vector<LabelledObject>> parse_voc_xml(std::string_view xml, std::str
   std::vector<LabelledObject> out;
   std::size_t at = 0, end = 0;
   int index = 0;
-  if (!element(xml, "annotation")) return Error{std::string(source) + ": no <annotation>"};
-  while (const auto object = element(xml, "object", at, &end)) {
+  if (!xml_element(xml, "annotation")) return Error{std::string(source) + ": no <annotation>"};
+  while (const auto object = xml_element(xml, "object", at, &end)) {
     at = end;
     ++index;
     const std::string where = std::string(source) + ": object " + std::to_string(index);
-    const auto name = element(*object, "name");
+    const auto name = xml_element(*object, "name");
     if (!name) return Error{where + " has no <name>"};
     const auto cls = parse_object_class(*name, colours);
     if (!cls)
       return Error{where + ": class '" + trim(*name) +
                    "' is neither 'TYPE COLOUR' nor 'COLOUR-TYPE'"};
-    const auto box = element(*object, "bndbox");
+    const auto box = xml_element(*object, "bndbox");
     if (!box) return Error{where + " has no <bndbox>"};
-    const auto x0 = number(element(*box, "xmin")), y0 = number(element(*box, "ymin")),
-               x1 = number(element(*box, "xmax")), y1 = number(element(*box, "ymax"));
+    const auto x0 = voc_number(xml_element(*box, "xmin")),
+               y0 = voc_number(xml_element(*box, "ymin")),
+               x1 = voc_number(xml_element(*box, "xmax")),
+               y1 = voc_number(xml_element(*box, "ymax"));
     if (!x0 || !y0 || !x1 || !y1)
       return Error{where + ": <bndbox> needs numeric xmin, ymin, xmax, ymax"};
     if (*x1 < *x0 || *y1 < *y0) return Error{where + ": <bndbox> has xmax < xmin or ymax < ymin"};
@@ -96,7 +98,7 @@ Result<std::vector<LabelledObject>> parse_voc_xml(std::string_view xml, std::str
     o.colour = cls->colour;
     o.box = cv::Rect(cv::Point(static_cast<int>(*x0), static_cast<int>(*y0)),
                      cv::Point(static_cast<int>(*x1) + 1, static_cast<int>(*y1) + 1));
-    o.difficult = number(element(*object, "difficult")).value_or(0) != 0;
+    o.difficult = voc_number(xml_element(*object, "difficult")).value_or(0) != 0;
     out.push_back(o);
   }
   return out;
