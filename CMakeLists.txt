@@ -27,7 +27,7 @@ find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(SQLiteCpp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect ml)
 find_package(Threads REQUIRED)
 # cpp-httplib (libcpp-httplib-dev) for the web view: Debian builds it as a library whose
 # header needs the library's own definitions (OpenSSL, zlib, Brotli), which pkg-config gives.
