@@ -45,9 +45,14 @@ Sample CondensationRecogniser::initial_sample() {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Sample s;
   // ν uniform over the parents, µ uniform over the children (p. 102). A child belongs to
-  // one or more parents; we draw µ uniformly and then ν uniformly among its parents.
+  // one or more parents; we draw µ uniformly and then ν uniformly among its parents. With
+  // symbolic context µ is uniform over the children whose precondition holds (p. 99).
   const int nc = static_cast<int>(models_.children.size());
-  s.child = std::uniform_int_distribution<int>(0, nc - 1)(rng_);
+  if (context_ && !startable_.empty()) {
+    s.child = startable_[std::uniform_int_distribution<size_t>(0, startable_.size() - 1)(rng_)];
+  } else {
+    s.child = std::uniform_int_distribution<int>(0, nc - 1)(rng_);
+  }
   int count = 0;
   for (const auto& par : models_.parents)
     for (int c : par.children) count += (c == s.child);
@@ -71,6 +76,7 @@ Sample CondensationRecogniser::initial_sample() {
   s.alpha = std::uniform_real_distribution<double>(p.alpha_min, p.alpha_max)(rng_);
   s.rho = std::uniform_real_distribution<double>(p.rho_min, p.rho_max)(rng_);
   s.violations = 0;
+  if (context_) context_->initialise(s);
   return s;
 }
 
@@ -111,9 +117,13 @@ bool CondensationRecogniser::predict(Sample& s) {
       u -= row[j];
     }
     s.phi -= phi_max;
+    const int finished = s.child;
     s.stage = next;
     s.child = parent.children[next];
     s.phi = std::min(s.phi, models_.children[s.child].phi_max());
+    // Eq. 6.16: the finished child's effect on this sample's hand contents; the next child
+    // is kept only when its precondition holds.
+    if (context_ && !context_->transition(s, finished)) return false;
   }
   return true;
 }
@@ -172,6 +182,8 @@ void CondensationRecogniser::update_weights() {
   double best = -INFINITY;
   for (size_t i = 0; i < n; ++i) {
     log_weights_[i] = log_observation_density(samples_[i]);
+    // Eq. 6.4/6.5: π_t ∝ p(z_t | s_t) · p_symb(Θ_t | s_t).
+    if (context_) log_weights_[i] += std::log(context_->factor(samples_[i]));
     best = std::max(best, log_weights_[i]);
   }
   // Eq. 5.8: π_t ∝ p(z_t | s_t), normalised to sum 1.
@@ -240,6 +252,10 @@ std::vector<Recognition> CondensationRecogniser::step(std::span<const double> z,
   const int m = models_.feature_count();
   assert(static_cast<int>(z.size()) == m);
   const size_t n = static_cast<size_t>(p.samples);
+  startable_.clear();
+  if (context_)
+    for (int c = 0; c < static_cast<int>(models_.children.size()); ++c)
+      if (context_->may_start(c)) startable_.push_back(c);
   if (frames_ == 0) {
     samples_.resize(n);
     for (auto& s : samples_) s = initial_sample();

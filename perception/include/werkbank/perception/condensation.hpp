@@ -3,6 +3,12 @@
 // Jepson 1998). Samples s = (ν, µ, α, ρ, φ) match parameterised child models to the last w
 // observations; parent models chain child models; a parent is recognised when the end
 // probability of its last child model (Eq. 5.10) exceeds D_rec (Eq. 5.11).
+//
+// With a SymbolicContext (thesis Ch. 6.2-6.4) the same engine recognises actions: samples
+// carry symbolic data Ψ (Eq. 6.3), new samples start only in child models whose precondition
+// holds (the select step, p. 99), a finished child model applies its effect to the sample's
+// hand contents (Eq. 6.16), and the weight is π ∝ p(z|s) · p_symb (Eq. 6.4/6.5). Without one
+// it is exactly the Ch. 5 recogniser.
 
 #include <cstdint>
 #include <random>
@@ -14,7 +20,16 @@
 
 namespace werkbank::perception {
 
-// Eq. 5.6: s_t = (ν, µ, α, ρ, φ). `stage` is the position of µ within parent ν.
+// Eq. 6.3/6.16: the symbolic sample data Ψ = (ID, HC). The engine only carries it; a
+// SymbolicContext gives it meaning. Ids are the context's interned object ids, 0 = none
+// (Algorithm 1's Ψ_ID = 0: not yet bound).
+struct SymbolicSampleData {
+  int object = 0;    // ID: the context object bound to this sample's model
+  int contents = 0;  // HC: the context's hand-contents code
+  int held = 0;      // the object the hand holds (when HC says it holds one)
+};
+
+// Eq. 5.6: s_t = (ν, µ, α, ρ, φ); Eq. 6.3 adds Ψ. `stage` is the position of µ within ν.
 struct Sample {
   int parent = 0;
   int stage = 0;
@@ -23,6 +38,25 @@ struct Sample {
   double rho = 1.0;
   double phi = 0.0;
   int violations = 0;  // consecutive α/ρ bound violations
+  SymbolicSampleData psi;
+};
+
+// The application-dependent part of integrated action recognition (Eq. 6.10-6.12). The engine
+// calls it from its select, predict and update steps; the construction domain's
+// implementation is perception/action_recogniser.hpp.
+class SymbolicContext {
+ public:
+  virtual ~SymbolicContext() = default;
+  // Select, initialisation (p. 99): whether a new sample may start in `child` in the current
+  // situation (the precondition against the global hand contents).
+  virtual bool may_start(int child) const = 0;
+  // Fills Ψ of a new sample of `s.child` from the current situation.
+  virtual void initialise(Sample& s) const = 0;
+  // Predict, end of child model `finished` (Eq. 6.16): applies its effect to s.psi; returns
+  // whether the precondition of the next child model s.child holds (false: initialise anew).
+  virtual bool transition(Sample& s, int finished) const = 0;
+  // Update: Eq. 6.11 (Ψ_t = f(Θ_t, ν, C(µ), Ψ_{t-1})) and Eq. 6.12 (the returned p_symb).
+  virtual double factor(Sample& s) = 0;
 };
 
 // A recognised model: a parent (or a child) whose end probability rose above D_rec.
@@ -41,6 +75,10 @@ struct Recognition {
 class CondensationRecogniser {
  public:
   explicit CondensationRecogniser(GestureModelSet models);
+
+  // Integrated recognition with symbolic context (nullptr: the context-free Ch. 5 engine).
+  // The context must outlive the recogniser's steps.
+  void set_context(SymbolicContext* context) { context_ = context; }
 
   // Starts over: no observations, RNG reseeded with `seed`.
   void reset(std::uint64_t seed);
@@ -77,6 +115,8 @@ class CondensationRecogniser {
   void end_probabilities(std::vector<Recognition>& out, double t);
 
   GestureModelSet models_;
+  SymbolicContext* context_ = nullptr;
+  std::vector<int> startable_;  // children a new sample may start in (all without context)
   std::mt19937_64 rng_;
   std::vector<Sample> samples_;
   std::vector<Sample> scratch_;

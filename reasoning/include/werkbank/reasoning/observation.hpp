@@ -31,6 +31,18 @@ struct HandObservation {
   TablePosition position;
 };
 
+// One object of the symbolic scene Θ_t (thesis Eq. 6.7/6.13) that the integrated action
+// recogniser reads: what object recognition sees near the person, in person-camera image
+// pixels, with an id that stays the same from frame to frame (the `objects` stream):
+//   {"t":0.04,"stream":"objects","objects":[{"id":"o3","type":"round-bolt","colour":"red",
+//    "x":111.0,"y":100.1}]}
+struct SceneObject {
+  std::string id;
+  std::string type;
+  std::string colour;  // "" when the recogniser gives none
+  TablePosition position;
+};
+
 // A recognised activity (the `activities` stream, written by perception's recognisers; the
 // domain description says which hand acts and which symbolic action the model means):
 //   {"t":2.64,"event":"activity","parent":"Pick/Place R","p_end":0.137,"hand":"right",

@@ -1,0 +1,387 @@
+// Integrated action recognition with object context (action_recogniser.hpp).
+#include "werkbank/perception/action_recogniser.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "werkbank/perception/put_screw.hpp"
+
+namespace werkbank::perception {
+namespace {
+
+constexpr int kOtherHandId = 1;
+
+// The index of the context segment context_at() returns.
+int segment_index(const ActionChildModel& m, int step, int length) {
+  const ContextStep* c = &m.context_at(step, length);
+  for (size_t i = 0; i < m.context.size(); ++i)
+    if (&m.context[i] == c) return static_cast<int>(i);
+  return 0;
+}
+
+std::string hand_letter(Hand h) { return h == Hand::left ? "L" : "R"; }
+
+}  // namespace
+
+HandActionRecogniser::HandActionRecogniser(const ActionDomain& domain, GestureModelSet models,
+                                           Hand hand)
+    : domain_(domain), filter_(std::move(models)), hand_(hand) {
+  assert(filter_.models().children.size() == domain_.children.size());
+  filter_.set_context(this);
+  const size_t nc = domain_.children.size();
+  segment_of_step_.resize(nc);
+  in_area_.resize(nc);
+  for (size_t c = 0; c < nc; ++c) {
+    const int length = filter_.models().children[c].length();
+    for (int k = 0; k < length; ++k)
+      segment_of_step_[c].push_back(segment_index(domain_.children[c], k, length));
+    in_area_[c].resize(std::max<size_t>(1, domain_.children[c].context.size()));
+  }
+  reset();
+}
+
+void HandActionRecogniser::reset() {
+  filter_.reset();
+  rng_.seed(filter_.models().parameters.seed * 7919ULL + static_cast<std::uint64_t>(hand_) + 1);
+  contents_ = {};
+  held_id_ = 0;
+  last_.reset();
+  direction_ = 90.0;
+  ids_.clear();
+  names_ = {"", hand_letter(reasoning::other(hand_))};
+  types_ = {"", "hand"};
+}
+
+int HandActionRecogniser::intern(const std::string& id, const std::string& type) {
+  auto [it, fresh] = ids_.emplace(id, static_cast<int>(names_.size()));
+  if (fresh) {
+    names_.push_back(id);
+    types_.push_back(type);
+  } else {
+    // The object recognition may call an id by another type in another frame (noise); the
+    // latest word is kept for reports.
+    types_[static_cast<size_t>(it->second)] = type;
+  }
+  return it->second;
+}
+
+void HandActionRecogniser::set_contents(HandContents contents) {
+  contents_ = std::move(contents);
+  held_id_ = contents_.state == HandState::holding && !contents_.object.empty()
+                 ? intern(contents_.object, contents_.type)
+                 : 0;
+}
+
+void HandActionRecogniser::prepare_context(std::array<double, 2> hand, std::array<double, 2> other,
+                                           std::span<const SceneObject> objects) {
+  // The hand's direction of motion for relative context areas (Fig. 6.2a); kept while the
+  // hand rests.
+  if (last_) {
+    const double vx = hand[0] - (*last_)[0], vy = hand[1] - (*last_)[1];
+    if (vx * vx + vy * vy > 0.25) direction_ = std::atan2(vy, vx) * 180.0 / std::numbers::pi;
+  }
+  std::vector<int> object_ids(objects.size());
+  for (size_t j = 0; j < objects.size(); ++j)
+    object_ids[j] = intern(objects[j].id, objects[j].type);
+  // Θ_t,contextarea of every context segment (Algorithm 1, line 5): the area depends on the
+  // observed hand only, so it is the same for every sample of a child model at this step.
+  for (size_t c = 0; c < domain_.children.size(); ++c) {
+    const auto& model = domain_.children[c];
+    for (size_t k = 0; k < model.context.size(); ++k) {
+      auto& list = in_area_[c][k];
+      list.clear();
+      const ContextStep& step = model.context[k];
+      if (step.importance == ContextImportance::irrelevant) continue;
+      if (step.type.kind == ContextTypeKind::other_hand) {
+        if (step.area.contains(hand, direction_, other)) list.push_back(kOtherHandId);
+        continue;
+      }
+      for (size_t j = 0; j < objects.size(); ++j) {
+        const auto& o = objects[j];
+        if (step.type.matches_object(o.type) &&
+            step.area.contains(hand, direction_, {o.position.x, o.position.y}))
+          list.push_back(object_ids[j]);
+      }
+    }
+  }
+}
+
+std::vector<Recognition> HandActionRecogniser::step(std::array<double, 2> hand,
+                                                    std::array<double, 2> other,
+                                                    std::span<const SceneObject> objects,
+                                                    double t) {
+  prepare_context(hand, other, objects);
+  const auto previous = last_.value_or(hand);
+  const double z[2] = {hand[0] - previous[0], hand[1] - previous[1]};
+  last_ = hand;
+  return filter_.step(std::span<const double>(z, 2), t);
+}
+
+std::vector<ObjectEvidence> HandActionRecogniser::object_evidence(int child) const {
+  const auto& models = filter_.models();
+  const auto probabilities = object_probabilities(
+      filter_.samples(), filter_.weights(), child,
+      models.children[static_cast<size_t>(child)].phi_max(), models.parameters.end_fraction);
+  std::vector<ObjectEvidence> out;
+  for (const auto& p : probabilities)
+    out.push_back({names_[static_cast<size_t>(p.object)], types_[static_cast<size_t>(p.object)],
+                   p.probability});
+  return out;
+}
+
+bool HandActionRecogniser::may_start(int child) const {
+  return precondition_holds(domain_.children[static_cast<size_t>(child)].precondition,
+                            contents_.state);
+}
+
+void HandActionRecogniser::initialise(Sample& s) const {
+  // A new sample takes the global hand contents (p. 109) and is not yet bound.
+  s.psi.object = 0;
+  s.psi.contents = static_cast<int>(contents_.state);
+  s.psi.held = held_id_;
+}
+
+bool HandActionRecogniser::transition(Sample& s, int finished) const {
+  // Eq. 6.16: the finished child's effect changes only this sample's hand contents; the next
+  // child inherits them.
+  switch (domain_.children[static_cast<size_t>(finished)].effect) {
+    case ActionEffect::holding:
+      s.psi.contents = static_cast<int>(HandState::holding);
+      s.psi.held = s.psi.object;
+      break;
+    case ActionEffect::empty:
+      s.psi.contents = static_cast<int>(HandState::empty);
+      s.psi.held = 0;
+      break;
+    case ActionEffect::unknown:
+      s.psi.contents = static_cast<int>(HandState::unknown);
+      break;
+    case ActionEffect::none:
+      break;
+  }
+  return precondition_holds(domain_.children[static_cast<size_t>(s.child)].precondition,
+                            static_cast<HandState>(s.psi.contents));
+}
+
+double HandActionRecogniser::factor(Sample& s) {
+  const auto c = static_cast<size_t>(s.child);
+  const ActionChildModel& model = domain_.children[c];
+  if (model.context.empty()) return domain_.factors.nocontext;
+  const auto& steps = segment_of_step_[c];
+  const int k = std::clamp(static_cast<int>(s.phi), 0, static_cast<int>(steps.size()) - 1);
+  const int segment = steps[static_cast<size_t>(k)];
+  return context_factor(model.context[static_cast<size_t>(segment)].importance,
+                        in_area_[c][static_cast<size_t>(segment)], s.psi.object, domain_.factors,
+                        rng_);
+}
+
+std::string to_json_line(const RecognisedAction& a) {
+  nlohmann::ordered_json j;
+  j["t"] = std::round(a.t * 1000) / 1000;
+  j["event"] = a.action;
+  if (a.hand) j["hand"] = std::string(reasoning::to_string(*a.hand));
+  if (!a.object.empty()) j["object"] = a.object;
+  if (!a.type.empty()) j["type"] = a.type;
+  if (a.action == "pick" || !a.object.empty()) j["p"] = std::round(a.p * 1000) / 1000;
+  j["p_end"] = std::round(a.p_end * 1000) / 1000;
+  if (!a.connect.empty()) j["connect"] = a.connect;
+  if (a.evidence.size() > 1) {
+    auto& list = j["candidates"] = nlohmann::ordered_json::array();
+    double total = 0;
+    for (const auto& e : a.evidence) total += e.probability;
+    for (const auto& e : a.evidence)
+      list.push_back({{"object", e.object},
+                      {"p", std::round(1000 * e.probability / std::max(total, 1e-300)) / 1000}});
+  }
+  if (!a.reason.empty()) j["reason"] = a.reason;
+  return j.dump();
+}
+
+Result<ActionRecogniser> ActionRecogniser::create(const ActionDomain& domain,
+                                                  const GestureModelSet& trajectories) {
+  if (!trajectories.trained())
+    return Error{"the trajectory models " + trajectories.name +
+                 " are not trained (werkbank actions train)"};
+  if (auto s = domain.factors.validate(); !s) return Error{s.error().message};
+  ActionRecogniser r;
+  for (Hand h : {Hand::left, Hand::right}) {
+    auto models = hand_model_set(domain, trajectories, hand_letter(h));
+    if (!models) return models.error();
+    r.hands_[static_cast<size_t>(h)] =
+        std::make_unique<HandActionRecogniser>(domain, std::move(models).value(), h);
+  }
+  r.connect_model_ = trajectories.connect;
+  r.frame_rate_ = trajectories.frame_rate;
+  r.connect_window_ = domain.connect_window;
+  return r;
+}
+
+void ActionRecogniser::reset() {
+  for (auto& h : hands_) h->reset();
+  for (auto& l : last_) l.clear();
+  placing_ = {};
+  resolved_ = {};
+  connect_time_ = {};
+  connect_p_ = {0, 0};
+  assembly_ = {};
+  approach_frame_ = -1;
+  last_left_.reset();
+  last_right_.reset();
+  vy_left_.clear();
+  vy_right_.clear();
+  frame_ = 0;
+}
+
+void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
+  auto& mine = *hands_[static_cast<size_t>(h)];
+  auto& other = *hands_[static_cast<size_t>(reasoning::other(h))];
+  const ActionChildModel& model = mine.domain().children[static_cast<size_t>(r.index)];
+  const HandContents before = mine.contents();
+  switch (model.effect) {
+    case ActionEffect::holding: {
+      // Eq. 6.17 with the object of Eq. 6.9: GHC = X.
+      HandContents now{HandState::holding, "", ""};
+      for (const auto& e : mine.object_evidence(r.index))
+        if (e.type != "hand") {
+          now.object = e.object;
+          now.type = e.type;
+          break;
+        }
+      mine.set_contents(now);
+      // p. 111: a Pick after a Connect shows that this hand was empty, so the other holds the
+      // connected parts.
+      if (before.state == HandState::unknown && other.contents().state == HandState::unknown) {
+        other.set_contents(assembly_);
+        resolved_[static_cast<size_t>(h)] =
+            "the hand contents were unknown after the connect; this pick shows the " +
+            std::string(reasoning::to_string(reasoning::other(h))) + " hand holds " +
+            assembly_.object;
+      }
+      break;
+    }
+    case ActionEffect::empty:
+      placing_[static_cast<size_t>(h)] = before.state == HandState::unknown ? assembly_ : before;
+      mine.set_contents({});
+      // p. 111: a Place after a Connect shows that this hand held the connected parts.
+      if (before.state == HandState::unknown && other.contents().state == HandState::unknown) {
+        other.set_contents({});
+        resolved_[static_cast<size_t>(h)] =
+            "the hand contents were unknown after the connect; this place shows this hand held "
+            "the connected parts and the " +
+            std::string(reasoning::to_string(reasoning::other(h))) + " hand is empty";
+      }
+      break;
+    case ActionEffect::unknown:
+      // p. 111: after the first child of a ConnectXX both GHCs become unknown; the connected
+      // parts are what both hands held.
+      if (before.state != HandState::unknown && other.contents().state != HandState::unknown) {
+        std::string joined;
+        for (const auto* c : {&hands_[0]->contents(), &hands_[1]->contents()})
+          if (!c->object.empty()) joined += (joined.empty() ? "" : "+") + c->object;
+        assembly_ = {HandState::holding, joined, "assembly"};
+      }
+      if (approach_frame_ < 0) approach_frame_ = frame_;
+      mine.set_contents({HandState::unknown, "", ""});
+      break;
+    case ActionEffect::none:
+      break;
+  }
+}
+
+void ActionRecogniser::on_parent(Hand h, const Recognition& r, double t,
+                                 std::vector<RecognisedAction>& out) {
+  auto& mine = *hands_[static_cast<size_t>(h)];
+  const ActionParentModel& parent = mine.domain().parents[static_cast<size_t>(r.index)];
+  const auto& children = mine.filter().models().parents[static_cast<size_t>(r.index)].children;
+  RecognisedAction a;
+  a.t = t;
+  a.action = parent.action;
+  a.p_end = r.end_probability;
+  if (parent.action == "pick") {
+    a.hand = h;
+    // Eq. 6.9 over the samples that gave P_end: the last child's, which carry the binding of
+    // the first.
+    for (const auto& e : mine.object_evidence(children.back()))
+      if (e.type != "hand") a.evidence.push_back(e);
+    if (mine.contents().state != HandState::holding) {
+      Recognition first = r;
+      first.index = children.front();
+      on_child(h, first, t);
+    }
+    if (!a.evidence.empty()) {
+      double total = 0;
+      for (const auto& e : a.evidence) total += e.probability;
+      a.object = a.evidence.front().object;
+      a.type = a.evidence.front().type;
+      a.p = a.evidence.front().probability / total;
+      mine.set_contents({HandState::holding, a.object, a.type});
+    } else {
+      a.object = mine.contents().object;
+      a.type = mine.contents().type;
+    }
+    if (a.evidence.size() > 3) a.evidence.resize(3);
+  } else if (parent.action == "place") {
+    a.hand = h;
+    if (mine.contents().state != HandState::empty) {
+      Recognition first = r;
+      first.index = children.front();
+      on_child(h, first, t);
+    }
+    a.object = placing_[static_cast<size_t>(h)].object;
+    a.type = placing_[static_cast<size_t>(h)].type;
+    a.p = a.object.empty() ? 0.0 : 1.0;
+  } else if (parent.action == "connect") {
+    const auto o = static_cast<size_t>(reasoning::other(h));
+    const auto me = static_cast<size_t>(h);
+    connect_time_[me] = t;
+    connect_p_[me] = r.end_probability;
+    if (!connect_time_[o] || t - *connect_time_[o] > connect_window_) return;
+    // ConnectLR and ConnectRL at about the same time: one Connect (p. 109).
+    a.p_end = std::min(connect_p_[0], connect_p_[1]);
+    a.object = assembly_.object;
+    a.type = assembly_.object.empty() ? "" : "assembly";
+    a.p = a.object.empty() ? 0.0 : 1.0;
+    if (!connect_model_.empty() && approach_frame_ >= 0) {
+      const std::vector<double> l(vy_left_.begin() + approach_frame_, vy_left_.end());
+      const std::vector<double> rr(vy_right_.begin() + approach_frame_, vy_right_.end());
+      const auto d = classify_connect(connect_model_, connect_features(l, rr, frame_rate_));
+      a.connect = d.label.empty() ? "rejected" : d.label;
+    }
+    connect_time_ = {};
+    approach_frame_ = -1;
+  } else {
+    return;
+  }
+  a.reason = resolved_[static_cast<size_t>(h)];
+  resolved_[static_cast<size_t>(h)].clear();
+  out.push_back(std::move(a));
+}
+
+std::vector<RecognisedAction> ActionRecogniser::step(std::array<double, 2> left,
+                                                     std::array<double, 2> right,
+                                                     std::span<const SceneObject> objects,
+                                                     double t) {
+  vy_left_.push_back(left[1] - last_left_.value_or(left)[1]);
+  vy_right_.push_back(right[1] - last_right_.value_or(right)[1]);
+  last_left_ = left;
+  last_right_ = right;
+  last_[0] = hands_[0]->step(left, right, objects, t);
+  last_[1] = hands_[1]->step(right, left, objects, t);
+  std::vector<RecognisedAction> out;
+  for (Hand h : {Hand::left, Hand::right})
+    for (const auto& r : last_[static_cast<size_t>(h)])
+      if (!r.is_parent) on_child(h, r, t);
+  for (Hand h : {Hand::left, Hand::right})
+    for (const auto& r : last_[static_cast<size_t>(h)])
+      if (r.is_parent) on_parent(h, r, t, out);
+  // A ConnectXX whose partner did not come within the window is no Connect.
+  for (auto& c : connect_time_)
+    if (c && t - *c > connect_window_) c.reset();
+  ++frame_;
+  return out;
+}
+
+}  // namespace werkbank::perception
