@@ -14,11 +14,7 @@ namespace {
 // The `eval` group: found when another command file made it already, else created, so
 // every evaluation lives under one `werkbank eval`.
 CLI::App* eval_group(CLI::App& root) {
-  for (auto* sub : root.get_subcommands([](CLI::App* a) { return a->get_name() == "eval"; }))
-    return sub;
-  auto* eval = root.add_subcommand("eval", "Evaluations with printed tables (see README)");
-  eval->require_subcommand(1);
-  return eval;
+  return subcommand_group(root, "eval", "Evaluations on data with known ground truth");
 }
 
 struct EvalFlags {

@@ -23,9 +23,7 @@ namespace {
 
 // The `eval` group is shared with other topics (`werkbank eval symbolic`): find it or make it.
 CLI::App* eval_group(CLI::App& root) {
-  for (auto* s : root.get_subcommands([](CLI::App* a) { return a->get_name() == "eval"; }))
-    return s;
-  return root.add_subcommand("eval", "Evaluations on data with known ground truth");
+  return subcommand_group(root, "eval", "Evaluations on data with known ground truth");
 }
 
 using namespace werkbank::perception;

@@ -26,6 +26,12 @@ DemoRegistration::DemoRegistration(int order, std::string title, DemoBody body) 
   registered_demos().push_back({order, std::move(title), body});
 }
 
+CLI::App* subcommand_group(CLI::App& root, const std::string& name,
+                           const std::string& description) {
+  for (auto* s : root.get_subcommands([&](CLI::App* a) { return a->get_name() == name; })) return s;
+  return root.add_subcommand(name, description);
+}
+
 void on_run(CLI::App* cmd, Invocation& invocation, std::function<int()> body) {
   cmd->callback([&invocation, body = std::move(body)] { invocation.run = body; });
 }

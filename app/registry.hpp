@@ -35,6 +35,9 @@ struct Invocation {
 // Makes `cmd`, when chosen on the command line, run `body` after parsing.
 void on_run(CLI::App* cmd, Invocation& invocation, std::function<int()> body);
 
+// A subcommand group several cmd_*.cpp share (`eval`): finds it or adds it.
+CLI::App* subcommand_group(CLI::App& root, const std::string& name, const std::string& description);
+
 using CommandSetup = void (*)(CLI::App& root, Invocation& invocation);
 
 struct CommandRegistration {

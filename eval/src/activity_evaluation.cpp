@@ -43,19 +43,26 @@ std::vector<ConnectExample> connect_examples(const sim::ActivitySequence& s) {
   return out;
 }
 
-Result<GestureModelSet> train_construction_models(const GestureModelSet& spec, const Domain& domain,
-                                                  const ActivityTrainingOptions& o) {
-  std::vector<FeatureExample> examples;
-  std::vector<ConnectExample> connects;
+std::vector<sim::ActivitySequence> training_sequences(const ActivityTrainingOptions& o) {
+  std::vector<sim::ActivitySequence> out;
   for (int p = o.first_person; p < o.first_person + o.persons; ++p) {
     const auto person = sim::SimPerson::random(p, o.seed);
     for (int k = 0; k < o.sequences_per_person; ++k) {
       static const char* kinds[] = {"Screw L", "Screw R", "Screw LR"};
-      const auto seq = sim::generate_construction_sequence(
-          person, o.seed * 100 + static_cast<std::uint64_t>(k), kinds[(p + k) % 3]);
-      for (auto& e : segment_examples(seq)) examples.push_back(std::move(e));
-      for (auto& c : connect_examples(seq)) connects.push_back(c);
+      out.push_back(sim::generate_construction_sequence(
+          person, o.seed * 100 + static_cast<std::uint64_t>(k), kinds[(p + k) % 3]));
     }
+  }
+  return out;
+}
+
+Result<GestureModelSet> train_construction_models(const GestureModelSet& spec, const Domain& domain,
+                                                  const ActivityTrainingOptions& o) {
+  std::vector<FeatureExample> examples;
+  std::vector<ConnectExample> connects;
+  for (const auto& seq : training_sequences(o)) {
+    for (auto& e : segment_examples(seq)) examples.push_back(std::move(e));
+    for (auto& c : connect_examples(seq)) connects.push_back(c);
   }
   auto trained = train_models(spec, examples);
   if (!trained) return trained;

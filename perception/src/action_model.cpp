@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "werkbank/core/data_files.hpp"
 #include "werkbank/core/enum_words.hpp"
 
 namespace werkbank::perception {
@@ -252,6 +253,16 @@ Result<ActionDomain> ActionDomain::load(const std::filesystem::path& file) {
   auto d = parse(text.str(), file.string(), file.parent_path());
   if (d) d.value().file = file;
   return d;
+}
+
+Result<ActionDomain> load_action_domain(const std::string& name_or_path) {
+  std::filesystem::path p(name_or_path);
+  if (std::filesystem::is_directory(p)) return ActionDomain::load(p / "actions.json");
+  if (std::filesystem::exists(p)) return ActionDomain::load(p);
+  const auto named = data_file("domains/" + name_or_path + "/actions.json");
+  if (std::filesystem::exists(named)) return ActionDomain::load(named);
+  return Error{"no action domain '" + name_or_path + "': neither a file, a folder nor " +
+               named.string()};
 }
 
 Result<GestureModelSet> hand_model_set(const ActionDomain& domain,

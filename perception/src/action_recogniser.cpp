@@ -13,6 +13,8 @@ namespace werkbank::perception {
 namespace {
 
 constexpr int kOtherHandId = 1;
+constexpr size_t kDirectionFrames = 3;     // the hand's direction: displacement over 3 frames
+constexpr double kDirectionMinimum = 1.5;  // px over those frames; slower: keep the direction
 
 // The index of the context segment context_at() returns.
 int segment_index(const ActionChildModel& m, int step, int length) {
@@ -49,6 +51,7 @@ void HandActionRecogniser::reset() {
   contents_ = {};
   held_id_ = 0;
   last_.reset();
+  recent_.clear();
   direction_ = 90.0;
   ids_.clear();
   names_ = {"", hand_letter(reasoning::other(hand_))};
@@ -79,10 +82,13 @@ void HandActionRecogniser::prepare_context(std::array<double, 2> hand, std::arra
                                            std::span<const SceneObject> objects) {
   // The hand's direction of motion for relative context areas (Fig. 6.2a); kept while the
   // hand rests.
-  if (last_) {
-    const double vx = hand[0] - (*last_)[0], vy = hand[1] - (*last_)[1];
-    if (vx * vx + vy * vy > 0.25) direction_ = std::atan2(vy, vx) * 180.0 / std::numbers::pi;
-  }
+  // The displacement over the last kDirectionFrames frames, so that the jitter of a slow hand
+  // does not turn the area.
+  recent_.push_back(hand);
+  if (recent_.size() > kDirectionFrames + 1) recent_.erase(recent_.begin());
+  const double vx = hand[0] - recent_.front()[0], vy = hand[1] - recent_.front()[1];
+  if (vx * vx + vy * vy > kDirectionMinimum * kDirectionMinimum)
+    direction_ = std::atan2(vy, vx) * 180.0 / std::numbers::pi;
   std::vector<int> object_ids(objects.size());
   for (size_t j = 0; j < objects.size(); ++j)
     object_ids[j] = intern(objects[j].id, objects[j].type);
@@ -190,11 +196,8 @@ std::string to_json_line(const RecognisedAction& a) {
   if (!a.connect.empty()) j["connect"] = a.connect;
   if (a.evidence.size() > 1) {
     auto& list = j["candidates"] = nlohmann::ordered_json::array();
-    double total = 0;
-    for (const auto& e : a.evidence) total += e.probability;
     for (const auto& e : a.evidence)
-      list.push_back({{"object", e.object},
-                      {"p", std::round(1000 * e.probability / std::max(total, 1e-300)) / 1000}});
+      list.push_back({{"object", e.object}, {"p", std::round(1000 * e.probability) / 1000}});
   }
   if (!a.reason.empty()) j["reason"] = a.reason;
   return j.dump();
@@ -224,6 +227,7 @@ void ActionRecogniser::reset() {
   for (auto& l : last_) l.clear();
   placing_ = {};
   resolved_ = {};
+  applied_ = {};
   connect_time_ = {};
   connect_p_ = {0, 0};
   assembly_ = {};
@@ -239,17 +243,35 @@ void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
   auto& mine = *hands_[static_cast<size_t>(h)];
   auto& other = *hands_[static_cast<size_t>(reasoning::other(h))];
   const ActionChildModel& model = mine.domain().children[static_cast<size_t>(r.index)];
+  auto& last = applied_[static_cast<size_t>(h)];
+  // Two child models of one trajectory (Pick down, Place down) may both be recognised in one
+  // reach; the later one replaces the earlier one's effect.
+  if (model.effect != ActionEffect::none && last.child >= 0 && last.child != r.index &&
+      mine.domain().children[static_cast<size_t>(last.child)].trajectory == model.trajectory) {
+    hands_[0]->set_contents(last.contents[0]);
+    hands_[1]->set_contents(last.contents[1]);
+    assembly_ = last.assembly;
+    resolved_[static_cast<size_t>(h)].clear();
+  }
   const HandContents before = mine.contents();
+  if (model.effect != ActionEffect::none) {
+    auto& applied = applied_[static_cast<size_t>(h)];
+    applied.child = r.index;
+    applied.contents = {hands_[0]->contents(), hands_[1]->contents()};
+    applied.assembly = assembly_;
+    applied.evidence.clear();
+  }
   switch (model.effect) {
     case ActionEffect::holding: {
-      // Eq. 6.17 with the object of Eq. 6.9: GHC = X.
+      // Eq. 6.17 with the object of Eq. 6.9 on this child's samples: GHC = X.
       HandContents now{HandState::holding, "", ""};
+      auto& evidence = applied_[static_cast<size_t>(h)].evidence;
       for (const auto& e : mine.object_evidence(r.index))
-        if (e.type != "hand") {
-          now.object = e.object;
-          now.type = e.type;
-          break;
-        }
+        if (e.type != "hand") evidence.push_back(e);
+      if (!evidence.empty()) {
+        now.object = evidence.front().object;
+        now.type = evidence.front().type;
+      }
       mine.set_contents(now);
       // p. 111: a Pick after a Connect shows that this hand was empty, so the other holds the
       // connected parts.
@@ -300,39 +322,48 @@ void ActionRecogniser::on_parent(Hand h, const Recognition& r, double t,
   a.t = t;
   a.action = parent.action;
   a.p_end = r.end_probability;
+  // A parent whose first child's effect was not the one applied last (the other model of the
+  // same trajectory won, e.g. Place after a Pick down was recognised): undo that effect and
+  // apply the first child's.
+  auto apply_first_child = [&] {
+    auto& applied = applied_[static_cast<size_t>(h)];
+    if (applied.child == children.front()) return;
+    if (applied.child >= 0) {
+      hands_[0]->set_contents(applied.contents[0]);
+      hands_[1]->set_contents(applied.contents[1]);
+      assembly_ = applied.assembly;
+    }
+    Recognition first = r;
+    first.index = children.front();
+    resolved_[static_cast<size_t>(h)].clear();
+    on_child(h, first, t);
+  };
   if (parent.action == "pick") {
     a.hand = h;
-    // Eq. 6.9 over the samples that gave P_end: the last child's, which carry the binding of
-    // the first.
-    for (const auto& e : mine.object_evidence(children.back()))
-      if (e.type != "hand") a.evidence.push_back(e);
-    if (mine.contents().state != HandState::holding) {
-      Recognition first = r;
-      first.index = children.front();
-      on_child(h, first, t);
-    }
+    apply_first_child();
+    // Eq. 6.9 at the recognition of the first child, whose context bound the object.
+    a.evidence = applied_[static_cast<size_t>(h)].evidence;
+    if (a.evidence.empty())
+      for (const auto& e : mine.object_evidence(children.back()))
+        if (e.type != "hand") a.evidence.push_back(e);
     if (!a.evidence.empty()) {
       double total = 0;
       for (const auto& e : a.evidence) total += e.probability;
+      for (auto& e : a.evidence) e.probability /= total;  // shares of Σ_j P_O
       a.object = a.evidence.front().object;
       a.type = a.evidence.front().type;
-      a.p = a.evidence.front().probability / total;
+      a.p = a.evidence.front().probability;
       mine.set_contents({HandState::holding, a.object, a.type});
-    } else {
-      a.object = mine.contents().object;
-      a.type = mine.contents().type;
     }
     if (a.evidence.size() > 3) a.evidence.resize(3);
+    applied_[static_cast<size_t>(h)] = {};
   } else if (parent.action == "place") {
     a.hand = h;
-    if (mine.contents().state != HandState::empty) {
-      Recognition first = r;
-      first.index = children.front();
-      on_child(h, first, t);
-    }
+    apply_first_child();
     a.object = placing_[static_cast<size_t>(h)].object;
     a.type = placing_[static_cast<size_t>(h)].type;
     a.p = a.object.empty() ? 0.0 : 1.0;
+    applied_[static_cast<size_t>(h)] = {};
   } else if (parent.action == "connect") {
     const auto o = static_cast<size_t>(reasoning::other(h));
     const auto me = static_cast<size_t>(h);

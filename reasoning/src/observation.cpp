@@ -117,6 +117,28 @@ Result<Observation> parse_observation_line(std::string_view line) {
       if (!y) return y.error();
       o.hands.push_back({*hand, {*x, *y}});
     }
+  } else if (stream == "objects") {
+    o.stream = StreamKind::objects;
+    auto it = j.find("objects");
+    if (it == j.end() || !it->is_array())
+      return Result<Observation>::failure("an objects line needs an \"objects\" array");
+    for (size_t i = 0; i < it->size(); ++i) {
+      const auto& oj = (*it)[i];
+      const std::string where = "object " + std::to_string(i + 1);
+      if (!oj.is_object()) return Result<Observation>::failure(where + " is not a JSON object");
+      SceneObject object;
+      object.id = detail::string_field(oj, "id");
+      object.type = detail::string_field(oj, "type");
+      object.colour = detail::string_field(oj, "colour");
+      if (object.id.empty()) return Result<Observation>::failure(where + " has no \"id\"");
+      if (object.type.empty()) return Result<Observation>::failure(where + " has no \"type\"");
+      auto x = number_field(oj, "x", where);
+      if (!x) return x.error();
+      auto y = number_field(oj, "y", where);
+      if (!y) return y.error();
+      object.position = {*x, *y};
+      o.objects.push_back(std::move(object));
+    }
   } else if (stream == "text") {
     o.stream = StreamKind::text;
     o.text = detail::string_field(j, "text");
@@ -192,6 +214,18 @@ std::string to_json_line(double t, const std::vector<HandObservation>& hands) {
   return j.dump();
 }
 
+std::string to_json_line(double t, const std::vector<SceneObject>& objects) {
+  json j{{"t", t}, {"stream", "objects"}, {"objects", json::array()}};
+  for (const auto& o : objects) {
+    json oj{{"id", o.id}, {"type", o.type}};
+    if (!o.colour.empty()) oj["colour"] = o.colour;
+    oj["x"] = o.position.x;
+    oj["y"] = o.position.y;
+    j["objects"].push_back(oj);
+  }
+  return j.dump();
+}
+
 std::string to_json_line(const Observation& observation) {
   switch (observation.stream) {
     case StreamKind::table: {
@@ -201,6 +235,8 @@ std::string to_json_line(const Observation& observation) {
     }
     case StreamKind::hands:
       return to_json_line(observation.t, observation.hands);
+    case StreamKind::objects:
+      return to_json_line(observation.t, observation.objects);
     case StreamKind::activity:
       return to_json_line(observation.t, observation.activity);
     // Typed text may be any bytes: invalid UTF-8 is replaced (U+FFFD) rather than thrown on.

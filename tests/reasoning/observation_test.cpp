@@ -64,6 +64,41 @@ TEST(ObservationStream, ReadsAndWritesRecognisedActivities) {
   EXPECT_FALSE(parse_observation_line(R"({"t":1,"event":"activity"})"));
 }
 
+TEST(ObservationStream, ReadsAndWritesTheObjectsStream) {
+  // DESIGN.md's objects line: the symbolic scene Θ_t of the integrated recogniser (Eq. 6.13).
+  std::istringstream in(
+      R"({"t":0.04,"stream":"objects","objects":[{"id":"o3","type":"round-bolt","colour":"red","x":111.0,"y":100.1},{"id":"o4","type":"cube","x":90,"y":98}]})"
+      "\n"
+      R"({"t":0.08,"stream":"objects","objects":[{"type":"cube","x":90,"y":98}]})"
+      "\n"
+      R"({"t":0.12,"stream":"objects","objects":[{"id":"o4","type":"cube","x":"far"}]})"
+      "\n");
+  const auto stream = read_observations(in, "scene.jsonl");
+  ASSERT_EQ(stream.observations.size(), 1u);
+  const auto& o = stream.observations[0];
+  EXPECT_EQ(o.stream, StreamKind::objects);
+  ASSERT_EQ(o.objects.size(), 2u);
+  EXPECT_EQ(o.objects[0].id, "o3");
+  EXPECT_EQ(o.objects[0].type, "round-bolt");
+  EXPECT_EQ(o.objects[0].colour, "red");
+  EXPECT_DOUBLE_EQ(o.objects[0].position.y, 100.1);
+  EXPECT_EQ(o.objects[1].colour, "");
+  ASSERT_EQ(stream.problems.size(), 2u);
+  EXPECT_NE(stream.problems[0].message.find("scene.jsonl:2: object 1 has no \"id\""),
+            std::string::npos)
+      << stream.problems[0].message;
+  EXPECT_NE(stream.problems[1].message.find("scene.jsonl:3: object 1 has no numeric \"x\""),
+            std::string::npos)
+      << stream.problems[1].message;
+  // Written back, it reads the same.
+  const auto again = parse_observation_line(to_json_line(o));
+  ASSERT_TRUE(again) << again.error().message;
+  ASSERT_EQ(again->objects.size(), 2u);
+  EXPECT_EQ(again->objects[1].id, "o4");
+  EXPECT_DOUBLE_EQ(again->objects[1].position.x, 90.0);
+  EXPECT_DOUBLE_EQ(again->t, 0.04);
+}
+
 TEST(ObservationStream, ReportsMalformedLinesWithTheirNumberAndKeepsTheRest) {
   std::istringstream in(
       "{\"t\":1,\"stream\":\"table\",\"objects\":[]}\n"

@@ -39,6 +39,9 @@ struct ActivityEvaluationOptions {
 std::vector<FeatureExample> segment_examples(const sim::ActivitySequence& sequence);
 std::vector<ConnectExample> connect_examples(const sim::ActivitySequence& sequence);
 
+// The generated training sequences of `options` (Screw L/R/LR in turn).
+std::vector<sim::ActivitySequence> training_sequences(const ActivityTrainingOptions& options);
+
 // Trains the child models of `spec` on generated persons, and the Put/Screw references when
 // the domain has a put_screw post-processor (with its reject_factor).
 Result<GestureModelSet> train_construction_models(const GestureModelSet& spec, const Domain& domain,

@@ -134,6 +134,9 @@ struct ActionDomain {
                                     const std::filesystem::path& folder);
 };
 
+// The action domain by name (data/domains/NAME/actions.json) or by path (a file or its folder).
+Result<ActionDomain> load_action_domain(const std::string& name_or_path);
+
 // Builds one hand's model set for the Condensation engine: child µ of the domain gets the
 // trajectory model "TRAJECTORY SUFFIX" of `trajectories` (suffix "L" or "R"), parents chain
 // them by Eq. 5.5. The error names the missing trajectory model.

@@ -90,7 +90,8 @@ class HandActionRecogniser final : public SymbolicContext {
   int held_id_ = 0;
   std::mt19937_64 rng_;
   std::optional<std::array<double, 2>> last_;
-  double direction_ = 90.0;  // towards the table until the hand moves
+  std::vector<std::array<double, 2>> recent_;  // the last positions, for the direction
+  double direction_ = 90.0;                    // towards the table until the hand moves
   // Interned ids: 0 none, 1 the other hand; names and types by id.
   std::unordered_map<std::string, int> ids_;
   std::vector<std::string> names_, types_;
@@ -109,7 +110,7 @@ struct RecognisedAction {
   double p = 0;         // pick: P_O(object) / Σ_j P_O(O_j) (Eq. 6.9); place: 1 when known
   double p_end = 0;     // the parent's end probability (Eq. 5.10)
   std::string connect;  // Put, Screw L, … for a connect ("" without trained references)
-  std::vector<ObjectEvidence> evidence;  // a pick's other candidates (Eq. 6.9)
+  std::vector<ObjectEvidence> evidence;  // a pick's candidates, probability = share of Σ_j P_O
   std::string reason;  // why: "GHC unknown after the connect; the pick resolves it" …
 };
 
@@ -144,6 +145,16 @@ class ActionRecogniser {
   std::array<std::vector<Recognition>, 2> last_;
   std::array<HandContents, 2> placing_;  // what the hand held when its place child ended
   std::array<std::string, 2> resolved_;  // the reason recorded when an unknown GHC resolved
+  // Per hand: the child whose effect was applied last, the state before it (both hands, the
+  // connected parts), so a parent that disagrees with its child can undo it, and the
+  // evidence of Eq. 6.9 at that child's recognition.
+  struct Applied {
+    int child = -1;
+    std::array<HandContents, 2> contents;
+    HandContents assembly;
+    std::vector<ObjectEvidence> evidence;
+  };
+  std::array<Applied, 2> applied_;
   std::array<std::optional<double>, 2> connect_time_;  // a ConnectXX waiting for the other
   std::array<double, 2> connect_p_{0, 0};
   HandContents assembly_;  // the connected parts, while both GHCs are unknown

@@ -1,7 +1,8 @@
 #pragma once
 // Reading observation streams (DESIGN.md, "Observation and event streams"): JSON Lines with
 // a time `t` in seconds and a `stream` — "table" (the recognised objects of one table image),
-// "hands" (hand positions), "text" (an utterance), and recognised activities
+// "hands" (hand positions), "objects" (the symbolic scene Θ_t near the person, SceneObject), "text"
+// (an utterance), and recognised activities
 // ({"event":"activity",…}), and "action" (an observed explicit action a person reports:
 // {"t":…,"stream":"action","line":"{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p1\"}"},
 // the event line of scene_io.hpp as written, applied through the two-hand model by
@@ -57,7 +58,7 @@ struct ActivityObservation {
   std::string connect;       // a Connect's post-processed type ("Put", "Screw L", …), or ""
 };
 
-enum class StreamKind { table, hands, text, activity, action, other };
+enum class StreamKind { table, hands, objects, text, activity, action, other };
 
 struct Observation {
   double t = 0;
@@ -65,6 +66,7 @@ struct Observation {
   int line = 0;                        // 1-based line number in its file, 0 when not from a file
   TableFrame table;                    // stream == table
   std::vector<HandObservation> hands;  // stream == hands
+  std::vector<SceneObject> objects;    // stream == objects
   std::string text;                    // stream == text; action: the event line as written
   ActivityObservation activity;        // stream == activity
 };
@@ -93,6 +95,8 @@ Result<ObservationStream> load_observations(const std::filesystem::path& path);
 std::string to_json_line(const TableFrame& frame);
 // {"t":…,"stream":"hands","hands":[{"hand":"left","x":…,"y":…},…]}
 std::string to_json_line(double t, const std::vector<HandObservation>& hands);
+// {"t":…,"stream":"objects","objects":[{"id":…,"type":…,"colour":…,"x":…,"y":…},…]}
+std::string to_json_line(double t, const std::vector<SceneObject>& objects);
 // {"t":…,"event":"activity","parent":…,"p_end":…[,"hand":…][,"action":…][,"connect":…]}
 std::string to_json_line(double t, const ActivityObservation& activity);
 // Any observation in the form parse_observation_line reads back (table, hands, activity;

@@ -1,0 +1,331 @@
+// `werkbank actions recognize|train|generate` and `werkbank eval actions`: integrated action
+// recognition with object context (thesis Ch. 6.2-6.5).
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "registry.hpp"
+#include "werkbank/core/json_lines.hpp"
+#include "werkbank/eval/action_evaluation.hpp"
+#include "werkbank/perception/action_model.hpp"
+#include "werkbank/perception/action_recogniser.hpp"
+#include "werkbank/perception/domain.hpp"
+#include "werkbank/reasoning/observation.hpp"
+#include "werkbank/sim/action_scene.hpp"
+
+namespace werkbank::app {
+namespace {
+
+using namespace werkbank::perception;
+using namespace werkbank::eval;
+
+// The trained one-hand trajectory models: --models FILE, or trained now on generated persons.
+Result<GestureModelSet> trajectories(const ActionDomain& domain, const std::string& models,
+                                     const ActivityTrainingOptions& train, const char* who) {
+  if (!models.empty()) {
+    auto m = GestureModelSet::load_file(models);
+    if (m && !m->trained())
+      return Error{models + " is not trained (werkbank actions train --generated --out FILE)"};
+    return m;
+  }
+  auto spec = GestureModelSet::load_file(domain.trajectories_file);
+  if (!spec) return spec;
+  std::cerr << who << "training " << spec->name << " on " << train.persons
+            << " generated persons x " << train.sequences_per_person
+            << " sequences (give --models to use a trained file)\n";
+  return train_hand_trajectories(*spec, train);
+}
+
+struct RecognizeArgs {
+  std::string domain = "construction", models, out;
+  std::vector<std::string> inputs;
+};
+
+// Reads hands and objects streams (one file or several, `-` for standard input), merged by
+// time, and writes one event line per recognised action.
+int run_recognize(const RecognizeArgs& a) {
+  const char* who = "werkbank actions recognize: ";
+  auto domain = load_action_domain(a.domain);
+  if (!domain) {
+    std::cerr << who << domain.error().message << "\n";
+    return 1;
+  }
+  auto models = trajectories(*domain, a.models, {}, who);
+  if (!models) {
+    std::cerr << who << models.error().message << "\n";
+    return 1;
+  }
+  auto created = ActionRecogniser::create(*domain, *models);
+  if (!created) {
+    std::cerr << who << created.error().message << "\n";
+    return 1;
+  }
+  ActionRecogniser recogniser = std::move(created).value();
+  std::vector<reasoning::Observation> observations;
+  for (const auto& input : a.inputs) {
+    auto in = core::Input::open(input);
+    if (!in) {
+      std::cerr << who << in.error().message << "\n";
+      return 1;
+    }
+    auto stream = reasoning::read_observations(in.value().stream(), in.value().name());
+    for (const auto& p : stream.problems) std::cerr << p.message << "\n";
+    for (auto& o : stream.observations)
+      if (o.stream == reasoning::StreamKind::hands || o.stream == reasoning::StreamKind::objects)
+        observations.push_back(std::move(o));
+  }
+  // In time order; at the same time the objects come first, so a frame's hands see its scene.
+  std::stable_sort(observations.begin(), observations.end(), [](const auto& x, const auto& y) {
+    if (x.t != y.t) return x.t < y.t;
+    return x.stream == reasoning::StreamKind::objects && y.stream != x.stream;
+  });
+  auto out = core::Output::open(a.out);
+  if (!out) {
+    std::cerr << who << out.error().message << "\n";
+    return 1;
+  }
+  std::ostream& o = out.value().stream();
+  std::vector<reasoning::SceneObject> objects;
+  std::optional<std::array<double, 2>> left, right;
+  int actions = 0;
+  for (const auto& obs : observations) {
+    if (obs.stream == reasoning::StreamKind::objects) {
+      objects = obs.objects;
+      continue;
+    }
+    for (const auto& h : obs.hands)
+      (h.hand == Hand::left ? left : right) = std::array<double, 2>{h.position.x, h.position.y};
+    if (!left || !right) continue;
+    for (const auto& e : recogniser.step(*left, *right, objects, obs.t)) {
+      o << to_json_line(e) << "\n";
+      ++actions;
+    }
+  }
+  o.flush();
+  std::cerr << who << actions << " actions from " << observations.size() << " lines\n";
+  return 0;
+}
+
+int run_train(const std::string& domain_name, const ActivityTrainingOptions& train,
+              const std::string& out) {
+  const char* who = "werkbank actions train: ";
+  auto domain = load_action_domain(domain_name);
+  if (!domain) {
+    std::cerr << who << domain.error().message << "\n";
+    return 1;
+  }
+  auto models = trajectories(*domain, "", train, who);
+  if (!models) {
+    std::cerr << who << models.error().message << "\n";
+    return 1;
+  }
+  std::ofstream file(out);
+  if (!file || !(file << models->to_json() << "\n")) {
+    std::cerr << who << "cannot write " << out << "\n";
+    return 1;
+  }
+  std::cerr << who << "trained " << models->children.size() << " trajectory models and "
+            << models->connect.references.size() << " Put/Screw references -> " << out << "\n";
+  return 0;
+}
+
+struct GenerateArgs {
+  int person = 101;
+  std::uint64_t seed = 2;
+  int sequence = 0;
+  std::string out;
+};
+
+// One generated test sequence as hands + objects lines; the truth goes to standard error.
+int run_generate(const GenerateArgs& a) {
+  const auto person = sim::SimPerson::random(a.person, a.seed);
+  const auto seq = sim::generate_construction_sequence(
+      person, a.seed * 100 + static_cast<std::uint64_t>(a.sequence));
+  const auto scene =
+      sim::generate_action_scene(seq, {}, a.seed * 100 + static_cast<std::uint64_t>(a.sequence));
+  auto out = core::Output::open(a.out);
+  if (!out) {
+    std::cerr << "werkbank actions generate: " << out.error().message << "\n";
+    return 1;
+  }
+  std::ostream& o = out.value().stream();
+  for (int f = 0; f < seq.frames(); ++f) {
+    const double t = f / seq.frame_rate;
+    o << reasoning::to_json_line(t, scene.frames[static_cast<size_t>(f)]) << "\n";
+    o << reasoning::to_json_line(t,
+                                 std::vector<reasoning::HandObservation>{
+                                     {Hand::left, {seq.left[f][0], seq.left[f][1]}},
+                                     {Hand::right, {seq.right[f][0], seq.right[f][1]}}})
+      << "\n";
+  }
+  o.flush();
+  for (const auto& t : scene.truth) {
+    std::cerr << "truth: " << t.action;
+    if (t.hand) std::cerr << " " << reasoning::to_string(*t.hand);
+    if (!t.object.empty()) std::cerr << " " << t.object << " (" << t.colour << " " << t.type << ")";
+    std::cerr << "\n";
+  }
+  return 0;
+}
+
+struct EvalArgs {
+  std::string domain = "construction", models;
+  ActivityTrainingOptions train;
+  ActionEvaluationOptions evaluation;
+  bool sweep = false;
+  bool no_activities = false;
+};
+
+int run_eval(EvalArgs a) {
+  const char* who = "werkbank eval actions: ";
+  auto domain = load_action_domain(a.domain);
+  if (!domain) {
+    std::cerr << who << domain.error().message << "\n";
+    return 1;
+  }
+  a.evaluation.compare_activities = !a.no_activities && !a.sweep;
+  // The Ch. 5 recogniser's domain: the same name (or the folder of the actions file).
+  Domain activity_domain;
+  if (a.evaluation.compare_activities) {
+    auto loaded = load_domain(std::filesystem::is_regular_file(a.domain)
+                                  ? std::filesystem::path(a.domain).parent_path().string()
+                                  : a.domain);
+    if (!loaded) {
+      std::cerr << who << loaded.error().message << "\n";
+      return 1;
+    }
+    activity_domain = std::move(loaded).value();
+  }
+  auto models = trajectories(*domain, a.models, a.train, who);
+  if (!models) {
+    std::cerr << who << models.error().message << "\n";
+    return 1;
+  }
+  GestureModelSet activity_models;
+  if (a.evaluation.compare_activities) {
+    auto spec = GestureModelSet::load_file(activity_domain.models_file);
+    if (!spec) {
+      std::cerr << who << spec.error().message << "\n";
+      return 1;
+    }
+    auto trained = train_construction_models(*spec, activity_domain, a.train);
+    if (!trained) {
+      std::cerr << who << trained.error().message << "\n";
+      return 1;
+    }
+    activity_models = std::move(trained).value();
+  }
+  const int samples = a.evaluation.samples > 0 ? a.evaluation.samples : domain->samples;
+  std::cout << "trained on " << a.train.persons << " generated persons x "
+            << a.train.sequences_per_person << " sequences (persons " << a.train.first_person << "-"
+            << a.train.first_person + a.train.persons - 1 << "); tested on persons "
+            << a.evaluation.first_person << "-"
+            << a.evaluation.first_person + a.evaluation.persons - 1 << "\n";
+  if (!a.sweep) {
+    const auto report =
+        evaluate_actions(*domain, *models, activity_models, activity_domain, a.evaluation);
+    std::cout << format_action_report(report, a.evaluation.factors.value_or(domain->factors),
+                                      samples);
+    return 0;
+  }
+  // The F factors (p. 115: their range must be found empirically); F_missing mirrored.
+  std::cout << "F_necessary  F_missing  parents %  Pick/Place %  object %  baseline %  "
+               "distinct bound objects\n";
+  for (double f : {1.00, 1.02, 1.05, 1.10, 1.30, 2.0}) {
+    ContextFactors factors = domain->factors;
+    factors.necessary = f;
+    factors.missing = 2.0 - f > 0.05 ? 2.0 - f : 1.0 / f;
+    a.evaluation.factors = factors;
+    const auto r =
+        evaluate_actions(*domain, *models, activity_models, activity_domain, a.evaluation);
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(2) << std::setw(11) << f << std::setw(11)
+         << factors.missing << std::setprecision(1) << std::setw(11) << 100 * r.parent_rate()
+         << std::setw(14) << 100 * r.pick_place_rate() << std::setw(10)
+         << (r.picks ? 100.0 * r.picks_object / r.picks : 0.0) << std::setw(12)
+         << (r.picks ? 100.0 * r.baseline_object / r.picks : 0.0) << std::setprecision(2)
+         << std::setw(24) << r.mean_distinct_objects << "\n";
+    std::cout << line.str() << std::flush;
+  }
+  return 0;
+}
+
+void add_training_options(CLI::App* cmd, ActivityTrainingOptions& t) {
+  cmd->add_option("--train-persons", t.persons, "Training persons (default 5)");
+  cmd->add_option("--train-sequences", t.sequences_per_person,
+                  "Sequences per training person (default 12)");
+}
+
+void setup(CLI::App& root, Invocation& invocation) {
+  auto* g = root.add_subcommand(
+      "actions",
+      "Action recognition with object context (thesis Ch. 6): recognize, train, generate");
+  g->require_subcommand(1);
+
+  auto* rc = g->add_subcommand(
+      "recognize",
+      "Pick(X)/Place(X)/Connect with the manipulated object from hands + objects streams");
+  rc->alias("recognise");
+  auto ra = std::make_shared<RecognizeArgs>();
+  rc->add_option("--domain", ra->domain,
+                 "Action domain (data/domains/NAME/actions.json) or file (default construction)");
+  rc->add_option("--models", ra->models,
+                 "Trained trajectory models (werkbank actions train); default: train on "
+                 "generated persons first");
+  rc->add_option("--out", ra->out, "Write the event lines here (default: standard output)");
+  rc->add_option("STREAM", ra->inputs,
+                 "hands and objects streams (JSON Lines; one file with both or several; - for "
+                 "standard input)")
+      ->required();
+  on_run(rc, invocation, [ra] { return run_recognize(*ra); });
+
+  auto* tr = g->add_subcommand("train", "Train the one-hand trajectory models and Put/Screw");
+  auto train = std::make_shared<ActivityTrainingOptions>();
+  auto train_domain = std::make_shared<std::string>("construction");
+  auto train_out = std::make_shared<std::string>();
+  auto generated = std::make_shared<bool>(false);
+  tr->add_option("--domain", *train_domain, "Action domain (default construction)");
+  tr->add_option("--out", *train_out, "Model file to write")->required();
+  tr->add_flag("--generated", *generated, "Train on generated persons (the only source so far)")
+      ->required();
+  add_training_options(tr, *train);
+  on_run(tr, invocation,
+         [train, train_domain, train_out] { return run_train(*train_domain, *train, *train_out); });
+
+  auto* gen = g->add_subcommand(
+      "generate", "One generated test sequence as hands + objects lines (truth on stderr)");
+  auto ga = std::make_shared<GenerateArgs>();
+  gen->add_option("--person", ga->person, "Generated person (default 101, a test person)");
+  gen->add_option("--sequence", ga->sequence, "Sequence of that person (default 0)");
+  gen->add_option("--seed", ga->seed, "Seed (default 2, as eval actions)");
+  gen->add_option("--out", ga->out, "Write here (default: standard output)");
+  on_run(gen, invocation, [ga] { return run_generate(*ga); });
+
+  auto* ev = subcommand_group(root, "eval", "Evaluations on data with known ground truth")
+                 ->add_subcommand("actions",
+                                  "Table 6.2 on generated sequences with object context, beside "
+                                  "the Ch. 5 recogniser and a nearest-object baseline");
+  auto ea = std::make_shared<EvalArgs>();
+  ev->add_option("--domain", ea->domain, "Domain name (default construction)");
+  ev->add_option("--models", ea->models, "Trained trajectory models (default: train now)");
+  ev->add_option("--persons", ea->evaluation.persons, "Test persons (default 6, from 101)");
+  ev->add_option("--sequences", ea->evaluation.sequences_per_person,
+                 "Sequences per test person (default 6)");
+  ev->add_option("--first-person", ea->evaluation.first_person,
+                 "First test person (default 101; 201.. is the validation set the domain's "
+                 "context areas were chosen on)");
+  ev->add_option("--samples", ea->evaluation.samples, "Override N per hand");
+  ev->add_flag("--sweep", ea->sweep,
+               "Sweep F_necessary over 1.00 1.02 1.05 1.10 1.30 2.0 (F_missing mirrored)");
+  ev->add_flag("--no-activities", ea->no_activities, "Leave out the Ch. 5 recogniser");
+  add_training_options(ev, ea->train);
+  on_run(ev, invocation, [ea] { return run_eval(*ea); });
+}
+
+const CommandRegistration registration{36, &setup};
+
+}  // namespace
+}  // namespace werkbank::app
