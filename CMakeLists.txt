@@ -12,6 +12,9 @@ endif()
 
 option(WERKBANK_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(WERKBANK_UNITY_LIBRARIES "Compile each module library as a unity build (sanitizer CI)" OFF)
+# Speech in and out (speech/): PocketSphinx and eSpeak NG from Debian. On by default; when
+# the packages are missing the speech module builds without its engines and says so.
+option(WERKBANK_SPEECH "Speech recognition and synthesis when PocketSphinx and eSpeak NG are installed" ON)
 option(WERKBANK_BUILD_TESTS "Build the GoogleTest suites" ON)
 # The benchmarks are configured but built only by their own target
 # (`cmake --build build --target benchmarks`), so the test build stays fast.
@@ -40,6 +43,7 @@ add_subdirectory(db)
 add_subdirectory(dialog)
 add_subdirectory(sim)
 add_subdirectory(pipeline)
+add_subdirectory(speech)
 add_subdirectory(eval)
 add_subdirectory(app)
 

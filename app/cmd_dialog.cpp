@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "dialog_speech.hpp"
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/db/assembly_store.hpp"
@@ -24,6 +25,7 @@ struct DialogOptions {
   std::string database;
   std::string scene;
   bool json = false;
+  SpeechFlags speech;  // --speech-in, --speech-out (dialog_speech.hpp)
 };
 
 // Prints one reply: the text, or one JSON line.
@@ -55,9 +57,23 @@ int run_dialog(const DialogOptions& options) {
   }
   db::DatabaseAssemblyStore store(database.value());
   dialog::Dialog dialog(&store);
-  pipeline::attach_dialog(workbench.value(), dialog, [&options](const dialog::Reply& reply) {
-    print(reply, options.json, std::cout);
+  std::unique_ptr<SpokenDialog> speech;
+  if (options.speech.active()) {
+    auto spoken = SpokenDialog::create(options.speech, store);
+    if (!spoken) {
+      std::cerr << "werkbank dialog: " << spoken.error().message << "\n";
+      return 1;
+    }
+    speech = std::move(spoken).value();
+  }
+  pipeline::attach_dialog(workbench.value(), dialog, [&](const dialog::Reply& reply) {
+    if (speech)
+      speech->reply(reply, options.json, std::cout);
+    else
+      print(reply, options.json, std::cout);
   });
+  if (speech && speech->listens())
+    return speech->listen(workbench.value(), options.json, std::cout);
   const bool terminal = isatty(STDIN_FILENO) == 1;
   workbench.value().add_source(pipeline::dialog_line_source(std::cin, "stdin", [terminal] {
     if (terminal) std::cout << "> " << std::flush;
@@ -84,6 +100,7 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "\"hands\":{\"left\":…,\"right\":…}}");
   cmd->add_flag("--json", options->json,
                 "One JSON line per reply: input, reply, act, referents, action (and candidates)");
+  add_speech_options(cmd, options->speech);
   on_run(cmd, invocation, [options] { return run_dialog(*options); });
 }
 

@@ -14,6 +14,8 @@ packages=(
   libcli11-dev
   googletest libgtest-dev
   libbenchmark-dev
+  # Speech in and out (speech/, optional: without them werkbank builds without speech)
+  libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libespeak-ng-dev
 )
 
 missing=()

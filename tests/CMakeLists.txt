@@ -42,6 +42,9 @@ werkbank_module_tests(db nlohmann_json::nlohmann_json SQLite::SQLite3)
 werkbank_module_tests(dialog werkbank::pipeline nlohmann_json::nlohmann_json)
 werkbank_module_tests(sim nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 werkbank_module_tests(pipeline nlohmann_json::nlohmann_json)
+# The speech tests speak the dialog's utterances to the recogniser and compare the dialog's
+# acts (pipeline::Conversation); the engine tests skip when speech was built without engines.
+werkbank_module_tests(speech werkbank::pipeline nlohmann_json::nlohmann_json)
 werkbank_module_tests(eval nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # The app's tests also run a Workbench by hand, to compare it with the command that
 # configures it (`werkbank dialog`).

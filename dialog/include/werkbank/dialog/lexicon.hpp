@@ -72,8 +72,17 @@ class Lexicon {
   const DialogOptions& options() const { return options_; }
   const assembly::Catalogue& catalogue() const { return *catalogue_; }
 
- private:
+  // What the lexicon knows, for whoever must know the same language (the speech grammar,
+  // speech/grammar.hpp): every phrase as its words with its meaning ({"pick","up"} ->
+  // "take"), every number word with its value, and every single known word.
   using PhraseTable = std::map<std::vector<std::string>, std::string>;
+  const PhraseTable& verb_phrases() const { return verbs_; }
+  const PhraseTable& noun_phrases() const { return nouns_; }
+  const PhraseTable& colour_phrases() const { return colours_; }
+  const std::map<std::string, int, std::less<>>& number_words() const { return numbers_; }
+  const std::set<std::string, std::less<>>& known_words() const { return words_; }
+
+ private:
   static std::optional<PhraseMatch> longest(const PhraseTable& table,
                                             const std::vector<std::string>& tokens, std::size_t at);
 

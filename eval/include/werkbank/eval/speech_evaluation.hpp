@@ -1,0 +1,78 @@
+#pragma once
+// The speech front-end measured (README, Speech): every utterance of the dialog's table
+// (data/dialog/utterances.json) spoken by eSpeak NG in several voices and speeds, mixed with
+// white noise at several SNRs, recognised by PocketSphinx with werkbank's grammar and with
+// its general English model; per condition the word error rate, and the share of utterances
+// whose dialog act and referents are those the typed text gets. The confidence threshold of
+// "Did you say …?" is chosen on the validation voices only, and its effect reported on the
+// others.
+//
+//   auto table = dialog::UtteranceTable::load_file(data_file("dialog/utterances.json"));
+//   auto result = evaluate_speech(*table, {}, [](std::string_view line) { std::cerr << line; });
+//   std::cout << result->table();
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "werkbank/core/result.hpp"
+#include "werkbank/dialog/utterance_table.hpp"
+
+namespace werkbank::eval {
+
+struct SpeechEvaluationOptions {
+  std::vector<std::string> voices = {"en-us", "en-gb-x-rp", "en-gb-scotland"};  // reported
+  std::vector<std::string> validation_voices = {"en-029"};  // choose the threshold only
+  std::vector<int> words_per_minute = {140, 190};
+  std::vector<double> snr_db = {20, 10};
+  std::size_t every = 1;      // every n-th utterance of the table (1: all; the CI test takes a few)
+  bool general_model = true;  // also PocketSphinx's general English model
+  std::uint32_t seed = 1;     // of the noise
+};
+
+struct SpeechCondition {
+  std::string voice;
+  int words_per_minute = 0;
+  double snr_db = 0;
+  std::string language;  // "grammar" or "general"
+  bool validation = false;
+  int utterances = 0, words = 0, word_errors = 0;
+  int same_act = 0;  // act and referents as from the typed text
+  // With the threshold: acted on although wrong, and asked although right.
+  int acted_wrong = 0, asked_right = 0;
+  double audio_seconds = 0, decode_seconds = 0;
+  double word_error_rate() const { return words ? static_cast<double>(word_errors) / words : 0; }
+  double same_act_share() const {
+    return utterances ? static_cast<double>(same_act) / utterances : 0;
+  }
+  double real_time_factor() const {
+    return decode_seconds > 0 ? audio_seconds / decode_seconds : 0;
+  }
+};
+
+// One recognised utterance, for choosing the threshold.
+struct SpokenTurn {
+  double confidence = 0;
+  bool same_act = false;
+};
+
+struct SpeechEvaluation {
+  std::vector<SpeechCondition> conditions;
+  double threshold = 0;  // chosen on the validation voices' grammar turns
+  int skipped = 0;       // utterances with no words to speak ("", "?!")
+  int utterances = 0;    // spoken per condition
+  // The README's table (Markdown) and the summary lines under it.
+  std::string table() const;
+};
+
+// The threshold in {0, 0.05, …, 0.95} with the fewest (acted wrong + asked right) turns.
+double choose_threshold(const std::vector<SpokenTurn>& turns);
+
+using Progress = std::function<void(std::string_view line)>;
+Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
+                                         const SpeechEvaluationOptions& options,
+                                         const Progress& progress = {});
+
+}  // namespace werkbank::eval

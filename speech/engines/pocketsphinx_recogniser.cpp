@@ -1,0 +1,218 @@
+// Recognition with Debian's PocketSphinx 5prealpha (libpocketsphinx-dev, pocketsphinx-en-us).
+// PocketSphinx's types stay in this file.
+#include <pocketsphinx.h>
+#include <sphinxbase/ad.h>
+#include <sphinxbase/err.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "werkbank/core/data_files.hpp"
+
+#include "werkbank/dialog/lexicon.hpp"
+#include "werkbank/speech/grammar.hpp"
+#include "werkbank/speech/recogniser.hpp"
+
+namespace werkbank::speech {
+namespace {
+
+constexpr int kRate = 16000;
+constexpr const char* kGrammarSearch = "werkbank";
+
+std::filesystem::path model_directory(const RecogniserOptions& options) {
+  if (!options.model_directory.empty()) return options.model_directory;
+  return WERKBANK_SPEECH_MODEL_DIR;
+}
+
+}  // namespace
+
+bool speech_engines_available() { return true; }
+std::string speech_engines_missing_message() { return ""; }
+
+struct Recogniser::Impl {
+  ps_decoder_t* decoder = nullptr;
+  cmd_ln_t* config = nullptr;
+  ~Impl() {
+    if (decoder) ps_free(decoder);
+    if (config) cmd_ln_free_r(config);
+  }
+
+  // Feeds one utterance to the active search, in blocks as from a microphone: PocketSphinx's
+  // full-utterance mode (full_utt) loses words of eSpeak NG's loud, silence-free audio.
+  Status decode(const std::vector<std::int16_t>& samples) {
+    if (ps_start_utt(decoder) < 0)
+      return Status::failure("PocketSphinx could not start an utterance");
+    constexpr std::size_t kBlock = 2048;
+    for (std::size_t at = 0; at < samples.size(); at += kBlock)
+      ps_process_raw(decoder, samples.data() + at, std::min(kBlock, samples.size() - at), FALSE,
+                     FALSE);
+    ps_end_utt(decoder);
+    return ok_status();
+  }
+
+  Recognition result(double seconds) {
+    Recognition r;
+    r.audio_seconds = seconds;
+    int32 score = 0;
+    const char* hypothesis = ps_get_hyp(decoder, &score);
+    if (hypothesis) r.text = hypothesis;
+    // The posterior of the words in PocketSphinx's lattice. For the grammar search of this
+    // version it is 1 for nearly every utterance (its lattice holds little beside the best
+    // path); README, Speech, says what that does to "Did you say ...?".
+    if (!r.text.empty()) r.confidence = logmath_exp(ps_get_logmath(decoder), ps_get_prob(decoder));
+    return r;
+  }
+};
+
+struct Microphone::Impl {
+  ad_rec_t* device = nullptr;
+  ~Impl() {
+    if (device) {
+      ad_stop_rec(device);
+      ad_close(device);
+    }
+  }
+};
+
+Recogniser::Recogniser(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Recogniser::Recogniser(Recogniser&&) noexcept = default;
+Recogniser& Recogniser::operator=(Recogniser&&) noexcept = default;
+Recogniser::~Recogniser() = default;
+
+Result<Recogniser> Recogniser::create(const RecogniserOptions& options) {
+  const auto model = model_directory(options);
+  const auto acoustic = model / "en-us";
+  const auto dictionary = model / "cmudict-en-us.dict";
+  const auto general = model / "en-us.lm.bin";
+  for (const auto& p : {acoustic, dictionary})
+    if (!std::filesystem::exists(p))
+      return Result<Recogniser>::failure(p.string() +
+                                         ": the PocketSphinx model is missing (apt-get install "
+                                         "pocketsphinx-en-us)");
+  if (!options.engine_log) err_set_logfp(nullptr);
+  auto impl = std::make_unique<Impl>();
+  const std::string hmm = acoustic.string(), dict = dictionary.string(), lm = general.string();
+  if (options.language == LanguageModel::general) {
+    impl->config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(),
+                               "-lm", lm.c_str(), nullptr);
+  } else {
+    impl->config =
+        cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(), nullptr);
+  }
+  if (!impl->config) return Result<Recogniser>::failure("PocketSphinx refused its configuration");
+  impl->decoder = ps_init(impl->config);
+  if (!impl->decoder)
+    return Result<Recogniser>::failure("PocketSphinx could not load its model from " +
+                                       model.string());
+  Recogniser recogniser(std::move(impl));
+  if (auto added = recogniser.add_words(data_file("speech/words.dict")); !added)
+    return Result<Recogniser>::failure(added.error().message);
+  if (options.language == LanguageModel::grammar) {
+    auto set = options.grammar.empty() ? recogniser.set_names(options.names)
+                                       : recogniser.set_grammar(options.grammar);
+    if (!set) return Result<Recogniser>::failure(set.error().message);
+  }
+  return recogniser;
+}
+
+Status Recogniser::add_words(const std::filesystem::path& dictionary) {
+  std::ifstream in(dictionary);
+  if (!in) return Status::failure(dictionary.string() + ": cannot open the pronunciations");
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream words(line);
+    std::string word, phone, phones;
+    if (!(words >> word) || word[0] == ';') continue;
+    while (words >> phone) phones += (phones.empty() ? "" : " ") + phone;
+    if (phones.empty())
+      return Status::failure(dictionary.string() + ":" + std::to_string(number) + ": '" + word +
+                             "' has no phones");
+    if (knows_word(word)) continue;
+    if (ps_add_word(impl_->decoder, word.c_str(), phones.c_str(), FALSE) < 0)
+      return Status::failure(dictionary.string() + ":" + std::to_string(number) +
+                             ": PocketSphinx refused the phones of '" + word + "'");
+  }
+  return ok_status();
+}
+
+Status Recogniser::set_grammar(std::string_view jsgf) {
+  const std::string text(jsgf);
+  if (ps_set_jsgf_string(impl_->decoder, kGrammarSearch, text.c_str()) < 0)
+    return Status::failure(
+        "PocketSphinx refused the grammar (a syntax error, or a word missing from its "
+        "dictionary; run with the engine log to see which)");
+  if (ps_set_search(impl_->decoder, kGrammarSearch) < 0)
+    return Status::failure("PocketSphinx could not switch to the grammar");
+  return ok_status();
+}
+
+Status Recogniser::set_names(const std::vector<std::string>& names) {
+  auto grammar = Grammar::generate(dialog::Lexicon::standard(), names,
+                                   [this](std::string_view w) { return knows_word(w); });
+  if (!grammar) return Status::failure(grammar.error().message);
+  return set_grammar(grammar->jsgf);
+}
+
+bool Recogniser::knows_word(std::string_view word) const {
+  const std::string w(word);
+  char* pronunciation = ps_lookup_word(impl_->decoder, w.c_str());
+  if (!pronunciation) return false;
+  std::free(pronunciation);
+  return true;
+}
+
+Result<Recognition> Recogniser::recognise(const Audio& audio) {
+  const Audio heard = audio.sample_rate == kRate ? audio : resample(audio, kRate);
+  if (auto decoded = impl_->decode(heard.samples); !decoded)
+    return Result<Recognition>::failure(decoded.error().message);
+  return impl_->result(heard.seconds());
+}
+
+Result<Recognition> Recogniser::listen(Microphone& microphone) {
+  if (ps_start_utt(impl_->decoder) < 0)
+    return Result<Recognition>::failure("PocketSphinx could not start an utterance");
+  std::int16_t buffer[2048];
+  bool speaking = false;
+  std::vector<std::int16_t> samples;
+  for (;;) {
+    const int32 n = ad_read(microphone.impl_->device, buffer, 2048);
+    if (n < 0) {
+      ps_end_utt(impl_->decoder);
+      return Result<Recognition>::failure("the microphone stopped delivering sound");
+    }
+    ps_process_raw(impl_->decoder, buffer, static_cast<std::size_t>(n), FALSE, FALSE);
+    samples.insert(samples.end(), buffer, buffer + n);
+    const bool in_speech = ps_get_in_speech(impl_->decoder) != 0;
+    if (in_speech) speaking = true;
+    if (speaking && !in_speech) break;
+  }
+  ps_end_utt(impl_->decoder);
+  auto result = impl_->result(static_cast<double>(samples.size()) / kRate);
+  return result;
+}
+
+Microphone::Microphone(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Microphone::Microphone(Microphone&&) noexcept = default;
+Microphone& Microphone::operator=(Microphone&&) noexcept = default;
+Microphone::~Microphone() = default;
+
+Result<Microphone> Microphone::open() {
+  auto impl = std::make_unique<Impl>();
+  impl->device = ad_open_dev(nullptr, kRate);
+  if (!impl->device)
+    return Result<Microphone>::failure(
+        "cannot open the microphone (PocketSphinx's audio through PulseAudio, 16 kHz mono); "
+        "is a sound server running?");
+  if (ad_start_rec(impl->device) < 0)
+    return Result<Microphone>::failure("the microphone refused to start recording");
+  return Microphone(std::move(impl));
+}
+
+}  // namespace werkbank::speech
