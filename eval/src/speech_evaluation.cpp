@@ -1,9 +1,9 @@
 // Speaking the dialog's utterances to the recogniser and comparing the dialog's acts.
 #include "werkbank/eval/speech_evaluation.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -50,7 +50,7 @@ double choose_threshold(const std::vector<SpokenTurn>& turns) {
   double best = 0;
   int best_cost = -1;
   for (int step = 0; step < 20; ++step) {
-    const double t = 0.05 * step;
+    const double t = step / 20.0;
     int cost = 0;
     for (const auto& turn : turns) cost += turn.confidence >= t ? !turn.same_act : turn.same_act;
     if (best_cost < 0 || cost < best_cost) {
@@ -131,10 +131,11 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
             }
             const auto noisy =
                 speech::with_noise(clean[k], snr, options.seed + static_cast<std::uint32_t>(k));
-            const auto start = std::chrono::steady_clock::now();
+            // Processor time of this one thread (the machine may be shared): real-time
+            // factor on one core.
+            const std::clock_t start = std::clock();
             auto heard = recogniser.recognise(noisy);
-            row.decode_seconds +=
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            row.decode_seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
             if (!heard) return R::failure(heard.error().message);
             row.audio_seconds += noisy.seconds();
             const auto errors = speech::word_errors(s.words, heard->text);

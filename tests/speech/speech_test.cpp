@@ -194,7 +194,8 @@ TEST_F(Engines, ANewNameIsHeardAfterTheGrammarIsRegenerated) {
   ASSERT_TRUE(recogniser().set_names({}));
   EXPECT_EQ(recogniser().recognise(*audio)->text.find("helicopter"), std::string::npos);
   ASSERT_TRUE(recogniser().set_names({"helicopter"}));
-  EXPECT_EQ(recogniser().recognise(*audio)->text, "where is the helicopter");
+  // The name is heard now (eSpeak's "the" is often heard as "a").
+  EXPECT_NE(recogniser().recognise(*audio)->text.find("helicopter"), std::string::npos);
 }
 
 TEST_F(Engines, SpeechOutputWritesOneFilePerReplyWithoutWaiting) {

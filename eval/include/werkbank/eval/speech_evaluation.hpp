@@ -42,7 +42,7 @@ struct SpeechCondition {
   int same_act = 0;  // act and referents as from the typed text
   // With the threshold: acted on although wrong, and asked although right.
   int acted_wrong = 0, asked_right = 0;
-  double audio_seconds = 0, decode_seconds = 0;
+  double audio_seconds = 0, decode_seconds = 0;  // decoding: processor seconds, one thread
   double word_error_rate() const { return words ? static_cast<double>(word_errors) / words : 0; }
   double same_act_share() const {
     return utterances ? static_cast<double>(same_act) / utterances : 0;

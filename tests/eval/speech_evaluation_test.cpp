@@ -1,0 +1,46 @@
+// The speech evaluation on a small subset (every 25th utterance: 10, one voice, one speed,
+// 20 dB, the grammar only): the full table is `werkbank eval speech` (README, Speech).
+#include <gtest/gtest.h>
+
+#include "werkbank/core/data_files.hpp"
+#include "werkbank/eval/speech_evaluation.hpp"
+#include "werkbank/speech/recogniser.hpp"
+
+namespace werkbank::eval {
+namespace {
+
+TEST(SpeechEvaluation, ChoosesTheThresholdWithTheFewestWrongDecisions) {
+  // Right turns at 0.9 and 0.8, wrong ones at 0.3 and 0.2: any threshold in (0.3, 0.8]
+  // separates them; the first such step is 0.35.
+  EXPECT_DOUBLE_EQ(choose_threshold({{0.9, true}, {0.8, true}, {0.3, false}, {0.2, false}}), 0.35);
+  // All right: acting always (threshold 0) is best.
+  EXPECT_DOUBLE_EQ(choose_threshold({{0.9, true}, {0.1, true}}), 0.0);
+}
+
+TEST(SpeechEvaluation, ASmallSubsetWithTheGrammarAt20Decibels) {
+  if (!speech::speech_engines_available()) GTEST_SKIP() << speech::speech_engines_missing_message();
+  auto table = dialog::UtteranceTable::load_file(data_file("dialog/utterances.json"));
+  ASSERT_TRUE(table) << table.error().message;
+  SpeechEvaluationOptions options;
+  options.voices = {"en-us"};
+  options.validation_voices = {};
+  options.words_per_minute = {160};
+  options.snr_db = {20};
+  options.every = 25;
+  options.general_model = false;
+  auto result = evaluate_speech(*table, options);
+  ASSERT_TRUE(result) << result.error().message;
+  ASSERT_EQ(result->conditions.size(), 1u);
+  const auto& c = result->conditions[0];
+  SCOPED_TRACE(result->table());
+  EXPECT_EQ(c.utterances, 10);
+  // The target (act and referents right for >= 95 % at 20 dB) is not reached: these
+  // are the numbers this subset gives (eSpeak NG, the noise and PocketSphinx are
+  // deterministic), so a change to the grammar, the audio or the dialog shows here.
+  EXPECT_EQ(c.same_act, 7);
+  EXPECT_EQ(c.words, 45);
+  EXPECT_EQ(c.word_errors, 12);
+}
+
+}  // namespace
+}  // namespace werkbank::eval
