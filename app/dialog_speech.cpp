@@ -23,7 +23,7 @@ void add_speech_options(CLI::App* cmd, SpeechFlags& flags) {
                   "data/speech/options.json)");
   cmd->add_option("--speech-confidence", flags.threshold,
                   "Below this confidence werkbank asks \"Did you say …?\" instead of acting "
-                  "(default from data/speech/options.json, chosen by `werkbank eval speech`)")
+                  "(default from data/speech/options.json)")
       ->check(CLI::Range(0.0, 1.0));
 }
 
