@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "dialog_speech.hpp"
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/db/assembly_store.hpp"
@@ -30,6 +31,7 @@ struct DialogOptions {
   bool json = false;
   bool act = false;     // --act: the virtual constructor
   std::string session;  // --session: a recorded session to answer questions about the past
+  SpeechFlags speech;  // --speech-in, --speech-out (dialog_speech.hpp)
 };
 
 // --act: every instruction understood is carried out on the scene (dialog/
@@ -149,14 +151,26 @@ int run_dialog(const DialogOptions& options) {
     std::cerr << "werkbank dialog: " << recalled.error().message << "\n";
     return 1;
   }
+  std::unique_ptr<SpokenDialog> speech;
+  if (options.speech.active()) {
+    auto spoken = SpokenDialog::create(options.speech, store);
+    if (!spoken) {
+      std::cerr << "werkbank dialog: " << spoken.error().message << "\n";
+      return 1;
+    }
+    speech = std::move(spoken).value();
+  }
   VirtualConstructor constructor;
   auto& bench_ref = workbench.value();
-  pipeline::attach_dialog(bench_ref, dialog,
-                          [&options, &constructor, &bench_ref](const dialog::Reply& reply) {
-                            print(reply, options.json, std::cout);
-                            if (options.act) constructor.instructed(reply, bench_ref.scene());
-                          });
+  pipeline::attach_dialog(bench_ref, dialog, [&](const dialog::Reply& reply) {
+    if (speech)
+      speech->reply(reply, options.json, std::cout);
+    else
+      print(reply, options.json, std::cout);
+    if (options.act) constructor.instructed(reply, bench_ref.scene());
+  });
   if (options.act) constructor.show(bench_ref, options.json);
+  if (speech && speech->listens()) return speech->listen(bench_ref, options.json, std::cout);
   const bool terminal = isatty(STDIN_FILENO) == 1;
   auto typed = pipeline::dialog_line_source(std::cin, "stdin", [terminal] {
     if (terminal) std::cout << "> " << std::flush;
@@ -190,6 +204,7 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "propeller?') from this recorded session of the database (a number, as "
                   "`werkbank db list` shows, or 'last'); default: the scene's own history");
   add_act_options(cmd, *options);
+  add_speech_options(cmd, options->speech);
   on_run(cmd, invocation, [options] { return run_dialog(*options); });
 }
 

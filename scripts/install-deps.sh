@@ -17,6 +17,8 @@ packages=(
   libcpp-httplib-dev
   # Only for the web view's browser test (tests/web/browser_test.py; skipped without them).
   chromium chromium-driver python3-selenium
+  # Speech in and out (speech/, optional: without them werkbank builds without speech)
+  libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libespeak-ng-dev
 )
 
 missing=()
