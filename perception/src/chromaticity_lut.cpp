@@ -21,26 +21,31 @@ void ChromaticityLut::build(const SkinModel& model, int min_intensity, const Ski
   if (model.empty()) return;
   // Only bins where some component can reach S_class are evaluated: for the mixture,
   // sum c_i p_i >= S needs c_i p_i >= S/M for some i, i.e. a Mahalanobis distance below
-  // 2 ln(M c_i peak_i / S); for the per-region maximum, p_i >= S.
+  // 2 ln(M c_i peak_i / S); for the per-region maximum, p_i >= S. Any positive S_class is
+  // honoured exactly (a tiny one widens the box up to the whole table); S_class <= 0 makes
+  // every bin skin that the locus and min_intensity allow, since p >= 0 everywhere.
   const double m =
       model.kind == ModelKind::mixture ? static_cast<double>(model.components.size()) : 1.0;
   std::vector<std::uint8_t> visited(labels_.size(), 0);
+  // Clamp in double before converting: a loaded model may have any finite variance.
+  auto bin = [](double v) {
+    return static_cast<int>(std::clamp(std::isnan(v) ? 0.0 : v * 255.0, 0.0, 255.0));
+  };
   for (const auto& c : model.components) {
     const double w = model.kind == ModelKind::mixture ? c.weight : 1.0;
-    double d2 = 60.0;
+    int r0 = 0, r1 = bins - 1, g0 = 0, g1 = bins - 1;
     if (model.s_class > 0.0) {
       const double ratio = m * w * c.gaussian.peak() / model.s_class;
-      if (ratio <= 1.0) continue;
-      d2 = 2.0 * std::log(ratio);
+      if (!(ratio > 1.0)) continue;
+      const double d2 = 2.0 * std::log(ratio);
+      const double er = std::sqrt(d2 * c.gaussian.var_rr), eg = std::sqrt(d2 * c.gaussian.var_gg);
+      if (std::isfinite(er) && std::isfinite(eg)) {
+        r0 = bin(std::floor((c.gaussian.mean_r - er) * 255.0) / 255.0);
+        r1 = bin(std::ceil((c.gaussian.mean_r + er) * 255.0) / 255.0);
+        g0 = bin(std::floor((c.gaussian.mean_g - eg) * 255.0) / 255.0);
+        g1 = bin(std::ceil((c.gaussian.mean_g + eg) * 255.0) / 255.0);
+      }
     }
-    const double er = std::sqrt(d2 * c.gaussian.var_rr), eg = std::sqrt(d2 * c.gaussian.var_gg);
-    if (!std::isfinite(er) || !std::isfinite(eg)) continue;
-    // Clamp in double before converting: a loaded model may have any finite variance.
-    auto bin = [](double v) { return static_cast<int>(std::clamp(v * 255.0, 0.0, 255.0)); };
-    const int r0 = bin(std::floor((c.gaussian.mean_r - er) * 255.0) / 255.0);
-    const int r1 = bin(std::ceil((c.gaussian.mean_r + er) * 255.0) / 255.0);
-    const int g0 = bin(std::floor((c.gaussian.mean_g - eg) * 255.0) / 255.0);
-    const int g1 = bin(std::ceil((c.gaussian.mean_g + eg) * 255.0) / 255.0);
     for (int ri = r0; ri <= r1; ++ri) {
       for (int gi = g0; gi <= g1 && ri + gi <= 255; ++gi) {
         const int k = ri * bins + gi;

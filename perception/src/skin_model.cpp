@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -134,27 +135,20 @@ std::vector<MixtureComponent> fit_mixture(std::span<const Chromaticity> pixels, 
   return out;
 }
 
-double probability_threshold(std::span<const double> probabilities, double fraction, int bins) {
-  if (probabilities.empty() || bins < 1) return 0.0;
-  const double top = *std::max_element(probabilities.begin(), probabilities.end());
-  if (!(top > 0.0)) return 0.0;
-  std::vector<std::size_t> histogram(static_cast<std::size_t>(bins), 0);
-  const double width = top / bins;
-  for (double p : probabilities) {
-    auto k = static_cast<std::size_t>(std::max(0.0, p) / width);
-    histogram[std::min(k, histogram.size() - 1)] += 1;
-  }
-  // Eq. 4.12: add bins from the largest probability down until the sum holds more than
-  // `fraction` of the N_train pixels (for fraction 1: all of them, Eq. 4.13).
-  const double need = fraction * static_cast<double>(probabilities.size());
-  std::size_t sum = 0;
-  for (int k = bins - 1; k >= 0; --k) {
-    sum += histogram[static_cast<std::size_t>(k)];
-    const bool enough =
-        fraction >= 1.0 ? sum >= probabilities.size() : static_cast<double>(sum) > need;
-    if (enough) return k * width;
-  }
-  return 0.0;
+double probability_threshold(std::span<const double> probabilities, double fraction) {
+  if (probabilities.empty() || !(fraction > 0.0)) return 0.0;
+  // Eq. 4.12: the largest S with more than `fraction` of the N_train values at or above it,
+  // i.e. the (floor(fraction N) + 1)-th largest value; fraction 1 gives the smallest value, so
+  // that every training pixel lies at or above S_train (Eq. 4.13). Exact: the values are
+  // partially sorted, not binned (equal bins over [0, max p] put whole tails of a narrow
+  // mixture into the lowest bin and returned 0).
+  const double n = static_cast<double>(probabilities.size());
+  const auto k = static_cast<std::size_t>(
+      std::min(std::floor(fraction * n + 1e-9), n - 1.0));  // 1e-9: 0.985 * 200 is 197
+  std::vector<double> p(probabilities.begin(), probabilities.end());
+  std::nth_element(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(k), p.end(),
+                   std::greater<>());
+  return std::max(0.0, p[k]);
 }
 
 const char* to_string(ModelKind kind) {
@@ -274,8 +268,8 @@ void set_thresholds(SkinModel& model, std::span<const Chromaticity> pixels,
   std::vector<double> p;
   p.reserve(pixels.size());
   for (const auto& x : pixels) p.push_back(model.probability(x.r, x.g));
-  model.s_class = probability_threshold(p, options.classification_fraction, options.histogram_bins);
-  model.s_train = probability_threshold(p, options.training_fraction, options.histogram_bins);
+  model.s_class = probability_threshold(p, options.classification_fraction);
+  model.s_train = probability_threshold(p, options.training_fraction);
 }
 
 Result<SkinModel> train_skin_model(std::span<const Chromaticity> pixels,

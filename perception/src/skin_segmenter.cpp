@@ -32,9 +32,6 @@ Status SkinOptions::validate() const {
   if (!(model.training_fraction > 0.0 && model.training_fraction <= 1.0))
     return fail("training_fraction must be in (0,1], got " +
                 std::to_string(model.training_fraction));
-  if (model.histogram_bins < 10 || model.histogram_bins > 1000000)
-    return fail("histogram_bins must be in [10,1000000], got " +
-                std::to_string(model.histogram_bins));
   if (auto s = model.clamp.validate(); !s) return s;
   if (median_size < 1 || median_size % 2 == 0 || median_size > 15)
     return fail("median_size must be odd and in [1,15], got " + std::to_string(median_size));
@@ -100,7 +97,9 @@ Result<SkinOptions> SkinOptions::from_json_text(const std::string& text, const s
     } else if (k == "training_fraction") {
       s = num(o.model.training_fraction);
     } else if (k == "histogram_bins") {
-      s = integer(o.model.histogram_bins);
+      return Error{where +
+                   ": 'histogram_bins' is no longer an option: S_class and S_train (Eq. 4.12, "
+                   "4.13) are exact quantiles of the training probabilities"};
     } else if (k == "sigma_min") {
       s = num(o.model.clamp.sigma_min);
     } else if (k == "sigma_max") {

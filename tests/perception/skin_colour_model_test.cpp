@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -201,26 +202,72 @@ TEST(SkinModel, OnlineKmeansP89) {
 }
 
 TEST(SkinModel, ClassificationThresholdEq412AndTrainingThresholdEq413) {
-  // 198 pixels with p = 5 and 2 outliers with p = 1; 10 bins of width 0.5 over [0, 5].
+  // 198 pixels with p = 5 and 2 outliers with p = 1 (N = 200, 98.5 % of N = 197).
   std::vector<double> p(198, 5.0);
   p.push_back(1.0);
   p.push_back(1.0);
-  // The top bin already holds 198 > 0.985 * 200 = 197 pixels: S_class = its lower edge 4.5.
-  EXPECT_DOUBLE_EQ(probability_threshold(p, 0.985, 10), 4.5);
-  // S_train: all pixels above it, down to the bin of the outliers (lower edge 1.0).
-  EXPECT_DOUBLE_EQ(probability_threshold(p, 1.0, 10), 1.0);
-  // 197 at the top is not "more than 98.5 %": the sum continues down to the outliers' bin.
+  // 198 > 197 pixels already lie at or above 5: S_class = 5.
+  EXPECT_DOUBLE_EQ(probability_threshold(p, 0.985), 5.0);
+  // S_train: every pixel at or above it, the smallest value.
+  EXPECT_DOUBLE_EQ(probability_threshold(p, 1.0), 1.0);
+  // 197 at the top is not "more than 98.5 %": the sum continues down to the outliers.
   std::vector<double> q(197, 5.0);
   q.insert(q.end(), 3, 1.0);
-  EXPECT_DOUBLE_EQ(probability_threshold(q, 0.985, 10), 1.0);
-  EXPECT_DOUBLE_EQ(probability_threshold({}, 0.985, 10), 0.0);
+  EXPECT_DOUBLE_EQ(probability_threshold(q, 0.985), 1.0);
+  EXPECT_DOUBLE_EQ(probability_threshold({}, 0.985), 0.0);
+  // Distinct values 1..1000: more than 985 of them at or above S -> the 986th largest, 15.
+  std::vector<double> ramp;
+  for (int i = 1000; i >= 1; --i) ramp.push_back(i);
+  EXPECT_DOUBLE_EQ(probability_threshold(ramp, 0.985), 15.0);
+  EXPECT_DOUBLE_EQ(probability_threshold(ramp, 1.0), 1.0);
+}
+
+// A narrow and a broad component far apart. For samples of a Gaussian, exp(-d^2/2) is uniform
+// on (0,1) (d^2 is chi-square with 2 degrees of freedom), so with p ~ c_i peak_i exp(-d^2/2)
+// on component i, P(p >= S) = sum_i c_i - S sum_i 1/peak_i, and the 98.5 % quantile is
+// S = 0.015 / (1/peak_1 + 1/peak_2) = 1.478 for sigma 0.004 and 0.04 (peaks 9947 and 99.5).
+// The former histogram of 1000 equal bins over [0, max p = 4974] put 5 % of the values into
+// its lowest bin and returned S_class = 0.
+TEST(SkinModel, NarrowMixtureHasItsExact985PercentQuantile) {
+  SkinModel m;
+  m.kind = ModelKind::mixture;
+  m.components = {{0.5, {0.30, 0.30, 0.004 * 0.004, 0.0, 0.004 * 0.004}},
+                  {0.5, {0.50, 0.30, 0.04 * 0.04, 0.0, 0.04 * 0.04}}};
+  const double expected =
+      0.015 / (1.0 / m.components[0].gaussian.peak() + 1.0 / m.components[1].gaussian.peak());
+  ASSERT_NEAR(expected, 1.478, 0.001);
+  // Stratified "samples": on each component, exp(-d^2/2) takes the values (j + 0.5) / n, so
+  // their quantiles are those of the distribution up to 1/n, without sampling error.
+  const int n = 20000;
+  std::vector<Chromaticity> x;
+  for (const auto& c : m.components) {
+    for (int j = 0; j < n; ++j) {
+      const double d = std::sqrt(-2.0 * std::log((j + 0.5) / n)), angle = 2.399963 * j;
+      x.push_back({c.gaussian.mean_r + std::sqrt(c.gaussian.var_rr) * d * std::cos(angle),
+                   c.gaussian.mean_g + std::sqrt(c.gaussian.var_gg) * d * std::sin(angle)});
+    }
+  }
+  ModelTrainOptions o;
+  set_thresholds(m, x, o);
+  EXPECT_NEAR(m.s_class, expected, 0.002 * expected);
+  int above = 0;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& c : x) {
+    above += m.probability(c.r, c.g) >= m.s_class ? 1 : 0;
+    lowest = std::min(lowest, m.probability(c.r, c.g));
+  }
+  EXPECT_EQ(above, 39401);  // floor(0.985 N) + 1 of N = 40000: the values are distinct
+  EXPECT_DOUBLE_EQ(m.s_train, lowest);
+  EXPECT_GT(m.s_train, 0.0);
 }
 
 TEST(SkinModel, TrainedModelClassifies985PercentOfItsPixels) {
+  // Skin-like pixels with a narrow cluster (a face under even light) beside a broad one.
   std::mt19937 rng(5);
-  std::normal_distribution<double> r(0.45, 0.02), g(0.31, 0.01);
+  std::normal_distribution<double> r(0.45, 0.02), g(0.31, 0.01), nr(0.40, 0.004), ng(0.33, 0.004);
   std::vector<Chromaticity> x;
-  for (int i = 0; i < 5000; ++i) x.push_back({r(rng), g(rng)});
+  for (int i = 0; i < 5000; ++i)
+    x.push_back(i % 3 == 0 ? Chromaticity{nr(rng), ng(rng)} : Chromaticity{r(rng), g(rng)});
   for (const auto kind : {ModelKind::unimodal, ModelKind::mixture}) {
     ModelTrainOptions o;
     o.kind = kind;
@@ -231,8 +278,8 @@ TEST(SkinModel, TrainedModelClassifies985PercentOfItsPixels) {
       above += m->probability(c.r, c.g) >= m->s_class ? 1 : 0;
       above_train += m->probability(c.r, c.g) >= m->s_train ? 1 : 0;
     }
-    EXPECT_GE(above, 0.985 * 5000) << to_string(kind);
-    EXPECT_LT(above, 0.990 * 5000) << to_string(kind);
+    EXPECT_GT(m->s_class, 0.0) << to_string(kind);
+    EXPECT_EQ(above, 4926) << to_string(kind);  // floor(0.985 * 5000) + 1
     EXPECT_EQ(above_train, 5000) << to_string(kind);
     EXPECT_EQ(m->components.size(), kind == ModelKind::mixture ? 3u : 1u);
   }

@@ -121,6 +121,32 @@ TEST(SkinLut, AgreesWithTheExactModel) {
   EXPECT_EQ(cv::countNonZero(mask), 0);
 }
 
+// Every bin of the table is p >= S_class of its chromaticity, for a large, a small positive
+// and a zero S_class, inside the locus; outside it nothing is skin.
+TEST(SkinLut, EveryBinIsTheModelsLabelForAnyPositiveSClass) {
+  SkinModel m;
+  m.kind = ModelKind::mixture;
+  m.components = {{0.5, {0.43, 0.31, 0.004 * 0.004, 0.0, 0.004 * 0.004}},
+                  {0.5, {0.47, 0.29, 0.04 * 0.04, 0.0, 0.04 * 0.04}}};
+  const SkinLocus locus = SkinLocus::thesis();
+  for (const double s_class : {100.0, 1.5, 1e-6, 0.0}) {
+    m.s_class = s_class;
+    ChromaticityLut lut;
+    lut.build(m, 30, &locus);
+    int wrong = 0, skin = 0;
+    for (int ri = 0; ri < 256; ++ri)
+      for (int gi = 0; ri + gi <= 255; ++gi) {
+        const double r = ri / 255.0, g = gi / 255.0;
+        const bool exact =
+            (ri > 0 || gi > 0) && locus.contains(r, g) && m.probability(r, g) >= m.s_class;
+        skin += exact ? 1 : 0;
+        wrong += exact != (lut.label(ri, gi) != 0) ? 1 : 0;
+      }
+    EXPECT_EQ(wrong, 0) << "S_class " << s_class;
+    EXPECT_GT(skin, 0) << "S_class " << s_class;
+  }
+}
+
 TEST(SkinRegions, FeaturesOfADiscAndABar) {
   cv::Mat mask = cv::Mat::zeros(120, 160, CV_8U);
   cv::circle(mask, {40, 50}, 20, 255, -1);
@@ -215,9 +241,15 @@ TEST(SkinAdaptation, TrainingThresholdKeepsWoodOutEq413) {
   img = noisy(img, 3);
   ASSERT_TRUE(seg.initialise_patch(img, cv::Rect(25, 25, 30, 30)));
   const Gaussian2 before = seg.model().components[0].gaussian;
-  // The face box covers skin and a wooden (skin-locus) patch beside it.
+  // The face box covers skin and a wooden patch beside it whose colour lies inside the skin
+  // locus, so locus filtering keeps it and only S_train (Eq. 4.13) can keep it out.
+  const cv::Scalar wood(97, 117, 190);  // B, G, R: r = 0.470, g = 0.290
+  const Chromaticity w = chromaticity(190, 117, 97);
+  ASSERT_TRUE(SkinLocus::thesis().contains(w.r, w.g));
+  ASSERT_GT(seg.model().s_train, 0.0);
+  EXPECT_LT(seg.model().probability(w.r, w.g), seg.model().s_train);
   cv::Mat next = img.clone();
-  next(cv::Rect(60, 20, 20, 40)) = cv::Scalar(60, 120, 185);  // r = 0.509, g = 0.330: in locus
+  next(cv::Rect(60, 20, 20, 40)) = wood;
   const SkinFrame f = seg.process(next, 0.04, {cv::Rect(20, 10, 60, 60)});
   EXPECT_GT(f.training_pixels, 100);
   const Gaussian2 after = seg.model().components[0].gaussian;

@@ -68,12 +68,11 @@ std::vector<int> online_kmeans(std::span<const Chromaticity> pixels, int cluster
 std::vector<MixtureComponent> fit_mixture(std::span<const Chromaticity> pixels, int components,
                                           const VarianceClamp& clamp);
 
-// Eq. 4.12 / 4.13. Builds a histogram of `probabilities` with `bins` equal bins over
-// [0, max], adds bin counts from the highest bin down until more than `fraction` of all
-// values are counted, and returns the lower edge of the last bin added. fraction = 0.985
-// gives S_class; fraction = 1.0 gives S_train (every training pixel lies above it).
-double probability_threshold(std::span<const double> probabilities, double fraction,
-                             int bins = 1000);
+// Eq. 4.12 / 4.13, exactly: the largest threshold S such that more than `fraction` of the
+// `probabilities` are >= S (the thesis's histogram summed from the top, with one bin per
+// value). fraction = 0.985 gives S_class; fraction = 1.0 gives S_train, the smallest value
+// (every training pixel lies at or above it). 0 for no values.
+double probability_threshold(std::span<const double> probabilities, double fraction);
 
 enum class ModelKind { unimodal, mixture };
 const char* to_string(ModelKind kind);
@@ -102,7 +101,6 @@ struct ModelTrainOptions {
   int mixture_components = 3;              // M (p. 77)
   double classification_fraction = 0.985;  // Eq. 4.12
   double training_fraction = 1.0;          // Eq. 4.13
-  int histogram_bins = 1000;               // for Eq. 4.12 / 4.13
   VarianceClamp clamp;
 };
 
