@@ -100,7 +100,9 @@ Status initialise(SkinSegmenter& seg, const std::string& init, const std::string
   }
   if (init == "face") {
     if (detector == nullptr) return Error{"no face detector"};
-    return seg.initialise_face(first, *detector);
+    auto prior = load_model(model_file);  // faces are kept where the global model sees skin
+    if (!prior) return prior.error();
+    return seg.initialise_face(first, *detector, &*prior);
   }
   if (init.rfind("patch:", 0) == 0) {
     int x, y, w, h;
@@ -208,9 +210,11 @@ int run_skin(const RunArgs& a) {
 // skin eval
 
 struct EvalArgs {
-  std::string images, masks, init = "face", model, options;
+  std::string images, masks, init = "face", model, options, baseline, split = "all";
   int ramp = 0;  // frames of a lighting ramp per image (0 = single photos)
   int max_images = 0;
+  int max_side = 0;
+  bool json = false;
 };
 
 int run_eval(const EvalArgs& a) {
@@ -223,22 +227,39 @@ int run_eval(const EvalArgs& a) {
     std::cerr << "werkbank skin eval: --init must be face or global, got '" << a.init << "'\n";
     return 2;
   }
+  auto split = eval::parse_photo_split(a.split);
+  if (!split) {
+    std::cerr << "werkbank skin eval: " << split.error().message << "\n";
+    return 2;
+  }
   auto global = load_model(a.model);
   if (!global) {
     std::cerr << "werkbank skin eval: " << global.error().message << "\n";
     return 1;
   }
   eval::PhotoEvaluationOptions o;
+  if (a.baseline != "none") {
+    auto baseline = SkinModel::load_file(a.baseline.empty() ? data_file("skin/gaussian-uci.json")
+                                                            : fs::path(a.baseline));
+    if (!baseline) {
+      std::cerr << "werkbank skin eval: " << baseline.error().message << "\n";
+      return 1;
+    }
+    o.baseline = *baseline;
+  }
   o.images = a.images;
   o.masks = a.masks;
   o.init = a.init;
   o.ramp = a.ramp;
   o.max_images = a.max_images;
+  o.max_side = a.max_side;
+  o.split = *split;
   o.options = *options;
   o.global = *global;
-  std::cout << eval::format_photo_header(a.init, a.ramp) << std::flush;
+  std::ostream& table = a.json ? std::clog : std::cout;
+  table << eval::format_photo_header(a.init, a.ramp, o.baseline.has_value()) << std::flush;
   auto report = eval::evaluate_photos(o, [&](const eval::PhotoRow& row, int done, int total) {
-    std::cout << eval::format_photo_row(row, a.ramp) << std::flush;
+    table << eval::format_photo_row(row, a.ramp, o.baseline.has_value()) << std::flush;
     progress(done, total);
   });
   if (!report) {
@@ -246,7 +267,8 @@ int run_eval(const EvalArgs& a) {
     return 1;
   }
   for (const auto& s : report->skipped) std::cerr << "werkbank skin eval: " << s << ", skipped\n";
-  std::cout << eval::format_photo_summary(*report);
+  table << eval::format_photo_summary(*report);
+  if (a.json) std::cout << eval::photo_summary_json(*report, *split);
   return 0;
 }
 
@@ -324,9 +346,12 @@ int run_fit(const FitArgs& a) {
   }
   SkinModel model = *m;
   std::ostringstream about;
-  about << "Global skin model (" << to_string(model.kind) << ", " << model.components.size()
-        << " components, online k-means p. 89, Eq. 4.14/4.15, S_class at "
-        << options->model.classification_fraction * 100
+  about << "Global skin model ("
+        << (model.kind == ModelKind::unimodal
+                ? std::string("a single Gaussian, Eq. 4.14/4.15")
+                : "mixture of " + std::to_string(model.components.size()) +
+                      " components, online k-means p. 89, Eq. 4.14/4.15")
+        << ", S_class at " << options->model.classification_fraction * 100
         << " % (Eq. 4.12)) fitted by 'werkbank skin fit " << fs::path(a.file).filename().string()
         << "' on the " << skin.size() << " skin pixels of the training half (seed "
         << kPixelSplitSeed
@@ -442,7 +467,15 @@ void setup(CLI::App& root, Invocation& invocation) {
   eval->add_option("--model", ea->model, "Global model (default data/skin/global-model.json)");
   eval->add_option("--options", ea->options, "Options file (default data/skin/options.json)");
   eval->add_option("--ramp", ea->ramp, "Frames of a lighting ramp made from every photo (0 = off)");
-  eval->add_option("--max-images", ea->max_images, "Only the first N photos");
+  eval->add_option("--max-images", ea->max_images, "Only the first N photos (of the split)");
+  eval->add_option("--max-side", ea->max_side, "Scale photos down to this longest side (0 = off)");
+  eval->add_option("--split", ea->split,
+                   "all | validation (photos 1, 3, 5, ... in name order: for choosing options) | "
+                   "test (photos 2, 4, 6, ...: for reporting)");
+  eval->add_option("--baseline", ea->baseline,
+                   "Baseline model scored in the same run: static, no locus, the same median "
+                   "(default data/skin/gaussian-uci.json, a single Gaussian; 'none' = off)");
+  eval->add_flag("--json", ea->json, "One JSON summary on stdout (the table goes to stderr)");
   on_run(eval, invocation, [ea] { return run_eval(*ea); });
 
   auto* pixels = skin->add_subcommand("pixels", "Pixel models on a UCI-format file (B G R label)");

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "werkbank/core/enum_words.hpp"
 #include "werkbank/eval/skin_evaluation.hpp"
 #include "werkbank/perception/face_detector.hpp"
 #include "werkbank/perception/frame_source.hpp"
@@ -49,6 +50,25 @@ std::vector<fs::path> image_files(const fs::path& folder) {
   return files;
 }
 
+namespace {
+constexpr core::EnumWords<PhotoSplit, 3> kSplitWords{{{{PhotoSplit::all, "all"},
+                                                       {PhotoSplit::validation, "validation"},
+                                                       {PhotoSplit::test, "test"}}}};
+}  // namespace
+
+Result<PhotoSplit> parse_photo_split(const std::string& word) {
+  if (auto s = kSplitWords.parse(word)) return *s;
+  return Error{"--split must be " + kSplitWords.list(", ") + ", got '" + word + "'"};
+}
+
+std::string_view to_string(PhotoSplit split) { return kSplitWords.word(split); }
+
+void RampScores::add(int frame, double f1) {
+  if (frame == 0) first = f1;
+  last = f1;
+  min = std::min(min, f1);
+}
+
 int PhotoReport::without_face() const {
   int n = 0;
   for (const auto& r : rows) n += r.without_face ? 1 : 0;
@@ -61,14 +81,33 @@ double PhotoReport::mean_recall() const {
   return mean_of(rows, [](const PhotoRow& r) { return r.score.recall(); });
 }
 double PhotoReport::mean_f1() const {
-  if (ramp > 0) return mean_of(rows, [](const PhotoRow& r) { return r.f1_last; });
+  if (ramp > 0) return mean_of(rows, [](const PhotoRow& r) { return r.ramp.last; });
   return mean_of(rows, [](const PhotoRow& r) { return r.score.f1(); });
 }
 double PhotoReport::mean_f1_first() const {
-  return mean_of(rows, [](const PhotoRow& r) { return r.f1_first; });
+  return mean_of(rows, [](const PhotoRow& r) { return r.ramp.first; });
 }
 double PhotoReport::mean_f1_min() const {
-  return mean_of(rows, [](const PhotoRow& r) { return r.f1_min; });
+  return mean_of(rows, [](const PhotoRow& r) { return r.ramp.min; });
+}
+double PhotoReport::mean_fresh_last() const {
+  return mean_of(rows, [](const PhotoRow& r) { return r.fresh_last; });
+}
+double PhotoReport::baseline_precision() const {
+  return mean_of(rows, [](const PhotoRow& r) { return r.baseline.precision(); });
+}
+double PhotoReport::baseline_recall() const {
+  return mean_of(rows, [](const PhotoRow& r) { return r.baseline.recall(); });
+}
+double PhotoReport::baseline_f1() const {
+  if (ramp > 0) return mean_of(rows, [](const PhotoRow& r) { return r.baseline_ramp.last; });
+  return mean_of(rows, [](const PhotoRow& r) { return r.baseline.f1(); });
+}
+double PhotoReport::baseline_f1_first() const {
+  return mean_of(rows, [](const PhotoRow& r) { return r.baseline_ramp.first; });
+}
+double PhotoReport::baseline_f1_min() const {
+  return mean_of(rows, [](const PhotoRow& r) { return r.baseline_ramp.min; });
 }
 
 Result<PhotoReport> evaluate_photos(const PhotoEvaluationOptions& o,
@@ -82,17 +121,32 @@ Result<PhotoReport> evaluate_photos(const PhotoEvaluationOptions& o,
     if (!d) return d.error();
     detector = std::make_unique<FaceDetector>(std::move(d).value());
   }
-  auto files = image_files(o.images);
+  std::vector<fs::path> files;
+  {
+    const auto all = image_files(o.images);
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (o.split == PhotoSplit::all || (i % 2 == 0) == (o.split == PhotoSplit::validation))
+        files.push_back(all[i]);
+  }
   if (o.max_images > 0 && static_cast<int>(files.size()) > o.max_images)
     files.resize(static_cast<size_t>(o.max_images));
   if (files.empty()) return Error{"no images in " + o.images.string()};
+  // The baseline: static, no locus, its own S_class, the same median.
+  SkinOptions baseline_options = o.options;
+  baseline_options.adapt = false;
+  baseline_options.classify_in_locus = false;
   PhotoReport report;
   report.init = o.init;
   report.ramp = o.ramp;
+  report.has_baseline = o.baseline.has_value();
   int done = 0;
   for (const auto& file : files) {
     ++done;
-    const cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
+    cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
+    if (!image.empty() && o.max_side > 0 && std::max(image.cols, image.rows) > o.max_side) {
+      const double f = static_cast<double>(o.max_side) / std::max(image.cols, image.rows);
+      cv::resize(image, image, cv::Size(), f, f, cv::INTER_AREA);
+    }
     const cv::Mat truth =
         image.empty() ? cv::Mat() : load_mask(o.masks, file.stem().string(), image.size());
     if (image.empty() || truth.empty()) {
@@ -106,10 +160,17 @@ Result<PhotoReport> evaluate_photos(const PhotoEvaluationOptions& o,
     auto created = SkinSegmenter::create(so);
     if (!created) return created.error();
     SkinSegmenter* seg = &created.value();
+    std::optional<SkinSegmenter> baseline;
+    if (o.baseline) {
+      auto b = SkinSegmenter::create(baseline_options);
+      if (!b) return b.error();
+      baseline.emplace(std::move(b).value());
+      baseline->initialise_model(*o.baseline);
+    }
     PhotoRow row;
     row.image = file.filename().string();
     if (o.init == "face") {
-      if (auto s = seg->initialise_face(image, *detector); !s) {
+      if (auto s = seg->initialise_face(image, *detector, &o.global); !s) {
         seg->initialise_model(o.global);  // no face: the global model, said so
         row.without_face = true;
       }
@@ -118,14 +179,23 @@ Result<PhotoReport> evaluate_photos(const PhotoEvaluationOptions& o,
     }
     if (o.ramp <= 0) {
       row.score = score_mask(seg->process(image, 0.0).mask, truth);
+      if (baseline) row.baseline = score_mask(baseline->process(image, 0.0).mask, truth);
     } else {
+      cv::Mat frame;
       for (int k = 0; k < o.ramp; ++k) {
         const double s = o.ramp > 1 ? static_cast<double>(k) / (o.ramp - 1) : 0.0;
-        const SkinFrame f = seg->process(sim::lighting_ramp_frame(image, s), k / 25.0);
-        const double f1 = score_mask(f.mask, truth).f1();
-        if (k == 0) row.f1_first = f1;
-        row.f1_last = f1;
-        row.f1_min = std::min(row.f1_min, f1);
+        frame = sim::lighting_ramp_frame(image, s);
+        row.ramp.add(k, score_mask(seg->process(frame, k / 25.0).mask, truth).f1());
+        if (baseline)
+          row.baseline_ramp.add(k, score_mask(baseline->process(frame, k / 25.0).mask, truth).f1());
+      }
+      if (o.init == "face") {
+        // What the last frame allows: a model initialised afresh from the face in it.
+        auto fresh = SkinSegmenter::create(so);
+        if (!fresh) return fresh.error();
+        if (!fresh.value().initialise_face(frame, *detector, &o.global))
+          fresh.value().initialise_model(o.global);
+        row.fresh_last = score_mask(fresh.value().process(frame, 0.0).mask, truth).f1();
       }
     }
     report.rows.push_back(row);
@@ -135,23 +205,32 @@ Result<PhotoReport> evaluate_photos(const PhotoEvaluationOptions& o,
   return report;
 }
 
-std::string format_photo_header(const std::string& init, int ramp) {
+std::string format_photo_header(const std::string& init, int ramp, bool baseline) {
   std::ostringstream out;
   if (ramp > 0)
     out << "image  F1(frame 0)  F1(last frame)  min F1  (" << init << ", " << ramp
-        << "-frame lighting ramp)\n";
+        << "-frame lighting ramp)";
   else
-    out << "image  precision  recall  F1  (" << init << ")\n";
+    out << "image  precision  recall  F1  (" << init << ")";
+  if (baseline) out << "  |  the same for the baseline (single Gaussian + median)";
+  out << "\n";
   return out.str();
 }
 
-std::string format_photo_row(const PhotoRow& r, int ramp) {
+std::string format_photo_row(const PhotoRow& r, int ramp, bool baseline) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(3) << r.image << "  ";
-  if (ramp > 0)
-    out << r.f1_first << "  " << r.f1_last << "  " << r.f1_min;
-  else
-    out << r.score.precision() << "  " << r.score.recall() << "  " << r.score.f1();
+  auto scores = [&](const MaskScore& m, const RampScores& s) {
+    if (ramp > 0)
+      out << s.first << "  " << s.last << "  " << s.min;
+    else
+      out << m.precision() << "  " << m.recall() << "  " << m.f1();
+  };
+  scores(r.score, r.ramp);
+  if (baseline) {
+    out << "  |  ";
+    scores(r.baseline, r.baseline_ramp);
+  }
   if (r.without_face) out << "  (no face found: global model)";
   out << "\n";
   return out.str();
@@ -165,12 +244,47 @@ std::string format_photo_summary(const PhotoReport& r) {
     out << "mean F1 frame 0: " << r.mean_f1_first() << "\n";
     out << "mean min F1: " << r.mean_f1_min() << "\n";
     out << "mean F1: " << r.mean_f1() << "  (last frame)\n";
+    if (r.init == "face")
+      out << "mean F1 of a model initialised afresh from the face in the last frame: "
+          << r.mean_fresh_last() << "\n";
+    if (r.has_baseline)
+      out << "baseline: mean F1 frame 0 " << r.baseline_f1_first() << ", min "
+          << r.baseline_f1_min() << ", last frame " << r.baseline_f1() << "\n";
   } else {
     out << "mean precision: " << r.mean_precision() << "\n";
     out << "mean recall: " << r.mean_recall() << "\n";
     out << "mean F1: " << r.mean_f1() << "\n";
+    if (r.has_baseline)
+      out << "baseline: mean precision " << r.baseline_precision() << ", recall "
+          << r.baseline_recall() << ", F1 " << r.baseline_f1() << "\n";
   }
   return out.str();
+}
+
+std::string photo_summary_json(const PhotoReport& r, PhotoSplit split) {
+  nlohmann::json j{{"images", r.rows.size()},
+                   {"init", r.init},
+                   {"split", to_string(split)},
+                   {"ramp", r.ramp},
+                   {"without_face", r.without_face()}};
+  if (r.ramp > 0) {
+    j["mean"] = {{"f1_first", r.mean_f1_first()},
+                 {"f1_min", r.mean_f1_min()},
+                 {"f1_last", r.mean_f1()},
+                 {"f1_fresh_last", r.mean_fresh_last()}};
+    if (r.has_baseline)
+      j["baseline"] = {{"f1_first", r.baseline_f1_first()},
+                       {"f1_min", r.baseline_f1_min()},
+                       {"f1_last", r.baseline_f1()}};
+  } else {
+    j["mean"] = {
+        {"precision", r.mean_precision()}, {"recall", r.mean_recall()}, {"f1", r.mean_f1()}};
+    if (r.has_baseline)
+      j["baseline"] = {{"precision", r.baseline_precision()},
+                       {"recall", r.baseline_recall()},
+                       {"f1", r.baseline_f1()}};
+  }
+  return j.dump() + "\n";
 }
 
 Result<std::pair<std::vector<LabelledPixel>, std::vector<LabelledPixel>>> load_pixel_split(

@@ -44,6 +44,8 @@ Status SkinOptions::validate() const {
   if (min_training_pixels < 3) return fail("min_training_pixels must be >= 3");
   if (max_training_pixels < min_training_pixels)
     return fail("max_training_pixels must be >= min_training_pixels");
+  if (!(face_skin_share >= 0.0 && face_skin_share <= 1.0))
+    return fail("face_skin_share must be in [0,1], got " + std::to_string(face_skin_share));
   if (!(face_ellipse_scale > 0.0 && face_ellipse_scale <= 1.0))
     return fail("face_ellipse_scale must be in (0,1], got " + std::to_string(face_ellipse_scale));
   if (face_interval < 0) return fail("face_interval must be >= 0");
@@ -120,6 +122,8 @@ Result<SkinOptions> SkinOptions::from_json_text(const std::string& text, const s
       s = integer(o.min_training_pixels);
     } else if (k == "max_training_pixels") {
       s = integer(o.max_training_pixels);
+    } else if (k == "face_skin_share") {
+      s = num(o.face_skin_share);
     } else if (k == "face_ellipse_scale") {
       s = num(o.face_ellipse_scale);
     } else if (k == "face_interval") {
@@ -251,9 +255,37 @@ Status SkinSegmenter::initialise_faces(const cv::Mat& bgr, const std::vector<cv:
   return s;
 }
 
-Status SkinSegmenter::initialise_face(const cv::Mat& bgr, const FaceDetector& detector) {
-  const auto faces = detector.detect(bgr);
+std::vector<cv::Rect> SkinSegmenter::skin_coloured_faces(const cv::Mat& bgr,
+                                                         std::vector<cv::Rect> faces,
+                                                         const SkinModel& prior) const {
+  if (prior.empty() || options_.face_skin_share <= 0.0) return faces;
+  ChromaticityLut lut;
+  lut.build(prior, options_.min_intensity, options_.classify_in_locus ? &locus_ : nullptr);
+  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+  cv::Mat skin, region;
+  std::erase_if(faces, [&](const cv::Rect& face) {
+    const std::vector<cv::Point> ellipse = face_ellipse(face, options_.face_ellipse_scale);
+    const cv::Rect box = cv::boundingRect(ellipse) & frame;
+    if (box.area() == 0) return true;
+    region = cv::Mat::zeros(box.size(), CV_8U);
+    cv::fillPoly(region, std::vector<std::vector<cv::Point>>{ellipse}, 255, cv::LINE_8, 0,
+                 -box.tl());
+    lut.classify(bgr(box), skin);
+    const int inside = cv::countNonZero(region);
+    return inside == 0 || cv::countNonZero(skin & region) < options_.face_skin_share * inside;
+  });
+  return faces;
+}
+
+Status SkinSegmenter::initialise_face(const cv::Mat& bgr, const FaceDetector& detector,
+                                      const SkinModel* prior) {
+  auto faces = detector.detect(bgr);
   if (faces.empty()) return Error{"skin initialisation (face): no face found in the image"};
+  if (prior != nullptr) {
+    faces = skin_coloured_faces(bgr, std::move(faces), *prior);
+    if (faces.empty())
+      return Error{"skin initialisation (face): no detected face is skin-coloured under the prior"};
+  }
   return initialise_faces(bgr, faces);
 }
 

@@ -118,6 +118,9 @@ TEST(SkinEvaluation, UciPixelsSubsample) {
     return m->probability(c.r, c.g) >= m->s_class;
   });
   EXPECT_NEAR(g.true_positive_rate(), 0.985, 0.01);
+  // README: 0.27 % false positives on the whole test half (target <= 1 %); on this fifth of
+  // it within 0.2 points of that.
+  EXPECT_NEAR(g.false_positive_rate(), 0.0027, 0.002);
   std::cout << "UCI subsample (test): thesis locus TPR " << t.true_positive_rate() << " FPR "
             << t.false_positive_rate() << "; fitted locus TPR " << f.true_positive_rate() << " FPR "
             << f.false_positive_rate() << "; mixture TPR " << g.true_positive_rate() << " FPR "
@@ -177,43 +180,33 @@ TEST(SkinEvaluation, FacePhotosAdaptiveBeatsStatic) {
   EXPECT_GT(adaptive / faces, fixed / faces);
 }
 
+// The README's lighting-ramp table on its first three photos at 200 px: the same evaluation
+// (evaluate_photos) with the same static model, the UCI global model.
 TEST(SkinEvaluation, LightingRampAdaptiveFollowsStaticFalls) {
-  const auto set = photos("face_photo", 3, 200);
-  if (set.empty()) GTEST_SKIP() << "Pratheepan face photos not found under " << shared("skin");
-  auto detector = FaceDetector::create();
-  if (!detector) GTEST_SKIP() << detector.error().message;
-  SkinOptions o = test_options();
-  double drop_adaptive = 0, drop_static = 0;
-  int n = 0;
-  for (const auto& p : set) {
-    auto a = SkinSegmenter::create(o);
-    SkinOptions so = o;
-    so.adapt = false;
-    auto s = SkinSegmenter::create(so);
-    ASSERT_TRUE(a && s);
-    if (!a.value().initialise_face(p.image, *detector)) continue;
-    ASSERT_TRUE(s.value().initialise_face(p.image, *detector));
-    double a0 = 0, s0 = 0, a1 = 0, s1 = 0;
-    for (int k = 0; k < 100; ++k) {  // 100 frames: colour temperature and brightness ramp
-      const cv::Mat f = sim::lighting_ramp_frame(p.image, k / 99.0);
-      const double fa = score_mask(a.value().process(f, k / 25.0).mask, p.truth).f1();
-      const double fs = score_mask(s.value().process(f, k / 25.0).mask, p.truth).f1();
-      if (k == 0) {
-        a0 = fa;
-        s0 = fs;
-      }
-      a1 = fa;
-      s1 = fs;
-    }
-    drop_adaptive += a0 - a1;
-    drop_static += s0 - s1;
-    ++n;
-  }
-  ASSERT_GE(n, 2);
-  std::cout << n << " ramps: F1 drop adaptive " << drop_adaptive / n << ", static (face model "
-            << "frozen) " << drop_static / n << "\n";
-  EXPECT_LT(drop_adaptive / n, drop_static / n);
-  EXPECT_GT(drop_static / n, 0.2);
+  const fs::path images = shared("skin/pratheepan/images/face_photo");
+  if (!fs::is_directory(images)) GTEST_SKIP() << "Pratheepan face photos not found at " << images;
+  if (auto d = FaceDetector::create(); !d) GTEST_SKIP() << d.error().message;
+  auto global = SkinModel::load_file(data_file("skin/global-model.json"));
+  ASSERT_TRUE(global) << global.error().message;
+  PhotoEvaluationOptions o;
+  o.images = images;
+  o.masks = shared("skin/pratheepan/masks/masks_face_photo");
+  o.ramp = 100;
+  o.max_images = 3;
+  o.max_side = 200;
+  o.options = test_options();
+  o.global = *global;
+  auto adaptive = evaluate_photos(o);
+  o.init = "global";
+  auto fixed = evaluate_photos(o);
+  ASSERT_TRUE(adaptive && fixed);
+  ASSERT_EQ(adaptive->rows.size(), 3u);
+  const double drop_adaptive = adaptive->mean_f1_first() - adaptive->mean_f1();
+  const double drop_static = fixed->mean_f1_first() - fixed->mean_f1();
+  std::cout << "3 ramps: F1 drop adaptive " << drop_adaptive << ", static (global model) "
+            << drop_static << "\n";
+  EXPECT_LT(drop_adaptive, drop_static);
+  EXPECT_GT(drop_static, 0.2);
 }
 
 TEST(SkinTables, PhotoEvaluationSkipsWithoutMasksAndScoresWithThem) {

@@ -235,6 +235,7 @@ TEST(SkinAdaptation, MovingRegionKeepsTheModelOnTheHand) {
 TEST(SkinAdaptation, TrainingThresholdKeepsWoodOutEq413) {
   SkinOptions o = test_options();
   o.model.kind = ModelKind::unimodal;
+  o.face_ellipse_scale = 0.4;  // the ellipse of the face box below reaches into the wood
   SkinSegmenter seg = make(o);
   cv::Mat img(100, 100, CV_8UC3, kBackground);
   img(cv::Rect(20, 20, 40, 40)) = kSkin;
@@ -255,6 +256,26 @@ TEST(SkinAdaptation, TrainingThresholdKeepsWoodOutEq413) {
   const Gaussian2 after = seg.model().components[0].gaussian;
   EXPECT_NEAR(after.mean_r, before.mean_r, 0.005);
   EXPECT_NEAR(after.mean_g, before.mean_g, 0.005);
+}
+
+// p. 87: faces are looked for in skin-coloured regions. A "face" on the bluish background is
+// not skin under the prior and is dropped; the one on the skin patch is kept; share 0 keeps
+// both.
+TEST(SkinInitialisation, OnlyFacesThatAreSkinUnderThePriorP87) {
+  SkinOptions o = test_options();
+  cv::Mat img(100, 200, CV_8UC3, kBackground);
+  img(cv::Rect(20, 20, 60, 60)) = kSkin;
+  img = noisy(img, 4);
+  SkinModel prior;
+  prior.kind = ModelKind::mixture;
+  prior.components = {{1.0, {0.432, 0.316, 0.0004, 0.0, 0.0004}}};
+  prior.s_class = 10.0;
+  const std::vector<cv::Rect> faces{cv::Rect(20, 20, 60, 60), cv::Rect(120, 20, 60, 60)};
+  const auto kept = make(o).skin_coloured_faces(img, faces, prior);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0], faces[0]);
+  o.face_skin_share = 0.0;
+  EXPECT_EQ(make(o).skin_coloured_faces(img, faces, prior).size(), 2u);
 }
 
 TEST(SkinAdaptation, RegionOfInterestSegmentationP89) {

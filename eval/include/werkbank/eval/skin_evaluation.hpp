@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "werkbank/core/result.hpp"
@@ -71,25 +72,46 @@ inline constexpr double kPixelTrainShare = 0.5;
 // Image files of a folder (.jpg .jpeg .png .bmp .ppm .tif .tiff), sorted by name.
 std::vector<std::filesystem::path> image_files(const std::filesystem::path& folder);
 
+// Which photos of a folder an evaluation uses, by their position in name order: the
+// validation half (positions 0, 2, 4, ...) chooses options, the test half (1, 3, 5, ...) is
+// reported.
+enum class PhotoSplit { all, validation, test };
+Result<PhotoSplit> parse_photo_split(const std::string& word);
+std::string_view to_string(PhotoSplit split);
+
 struct PhotoEvaluationOptions {
   std::filesystem::path images, masks;  // photos; masks of the same base names
   std::string init = "face";            // face (adaptive, face-initialised) or global (static)
   int ramp = 0;                         // frames of a lighting ramp per photo (0 = off)
-  int max_images = 0;                   // only the first N photos (0 = all)
+  int max_images = 0;                   // only the first N photos of the split (0 = all)
+  int max_side = 0;                     // photos (and masks) scaled down to this side (0 = as is)
+  PhotoSplit split = PhotoSplit::all;
   perception::SkinOptions options;
   perception::SkinModel global;  // the static model, and the fallback without a face
+  // The baseline scored in the same run: this model static, its own S_class, the median of
+  // `options`, no locus, no adaptation (a single Gaussian fitted on the UCI training half).
+  std::optional<perception::SkinModel> baseline;
+};
+
+struct RampScores {
+  double first = 0, last = 0, min = 1;  // F1 at frame 0, at the last frame, the lowest
+  void add(int frame, double f1);
 };
 
 struct PhotoRow {
   std::string image;
-  MaskScore score;                               // single photo
-  double f1_first = 0, f1_last = 0, f1_min = 1;  // lighting ramp
-  bool without_face = false;                     // face init found no face: global model
+  MaskScore score;            // single photo
+  RampScores ramp;            // lighting ramp
+  double fresh_last = 0;      // ramp, init face: F1 of a model face-initialised on the last frame
+  bool without_face = false;  // face init found no face: global model
+  MaskScore baseline;         // the baseline, when given
+  RampScores baseline_ramp;
 };
 
 struct PhotoReport {
   std::string init;
   int ramp = 0;
+  bool has_baseline = false;
   std::vector<PhotoRow> rows;
   std::vector<std::string> skipped;  // "NAME: no mask in DIR", "NAME: unreadable image"
   int without_face() const;
@@ -98,6 +120,13 @@ struct PhotoReport {
   double mean_f1() const;  // single photos; with a ramp: of the last frame
   double mean_f1_first() const;
   double mean_f1_min() const;
+  double mean_fresh_last() const;
+  // The same for the baseline.
+  double baseline_precision() const;
+  double baseline_recall() const;
+  double baseline_f1() const;
+  double baseline_f1_first() const;
+  double baseline_f1_min() const;
 };
 
 // Segments every photo (a fresh segmenter each) and scores it against its mask. `on_row` is
@@ -107,10 +136,12 @@ struct PhotoReport {
 Result<PhotoReport> evaluate_photos(
     const PhotoEvaluationOptions& options,
     const std::function<void(const PhotoRow&, int, int)>& on_row = {});
-// The table's header line, one row, and the summary lines (3 decimals).
-std::string format_photo_header(const std::string& init, int ramp);
-std::string format_photo_row(const PhotoRow& row, int ramp);
+// The table's header line, one row, and the summary lines (3 decimals); one JSON object for
+// the summary ({"images", "init", "split", "mean": {...}, "baseline": {...}}).
+std::string format_photo_header(const std::string& init, int ramp, bool baseline = false);
+std::string format_photo_row(const PhotoRow& row, int ramp, bool baseline = false);
 std::string format_photo_summary(const PhotoReport& report);
+std::string photo_summary_json(const PhotoReport& report, PhotoSplit split);
 
 struct PixelTableOptions {
   std::filesystem::path file;    // UCI-format pixel file

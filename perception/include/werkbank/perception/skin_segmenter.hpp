@@ -44,12 +44,14 @@ struct SkinOptions {
   double motion_threshold = 1.5;    // centre-of-mass motion (pixels/frame) of a moving region
   int min_training_pixels = 100;    // fewer pixels after filtering: the model stays as it is
   int max_training_pixels = 4000;   // the training set is thinned evenly to at most this
-  double face_ellipse_scale = 0.4;  // face ellipse semi-axes = scale * detected box size
+  double face_ellipse_scale = 0.2;  // face ellipse semi-axes = scale * detected box size
   int face_interval = 0;            // run the face detector every N frames (0 = never)
   int roi_margin = -1;              // p. 89: ROI segmentation, bounding boxes enlarged by this
                                     // many pixels; -1 = classify the whole frame
   int wave_difference = 25;         // waving-hand init: |I_t - I_{t-1}| summed over B,G,R
   bool classify_in_locus = true;    // a skin pixel must also lie in the locus (Eq. 4.9)
+  double face_skin_share = 0.5;     // a detected face is used when this share of its
+                                    // ellipse is skin under the prior model (0 = every face)
   std::string about;
 
   Status validate() const;
@@ -77,7 +79,15 @@ class SkinSegmenter {
   Status initialise_wave(const std::vector<cv::Mat>& frames);
   // 3. A detected face: the pixels in the face ellipse inside the locus. Also remembers the
   //    face as an update region for the first frame.
-  Status initialise_face(const cv::Mat& bgr, const FaceDetector& detector);
+  // With a prior (the global model), only faces where at least face_skin_share of the face
+  // ellipse is skin under the prior are used: p. 87 looks for faces in skin-coloured regions,
+  // which keeps the detector's false faces on background out of the model.
+  Status initialise_face(const cv::Mat& bgr, const FaceDetector& detector,
+                         const SkinModel* prior = nullptr);
+  // The faces where at least face_skin_share of the face ellipse is skin under `prior` (its
+  // S_class, and the locus when classify_in_locus); all of them when the share is 0.
+  std::vector<cv::Rect> skin_coloured_faces(const cv::Mat& bgr, std::vector<cv::Rect> faces,
+                                            const SkinModel& prior) const;
   Status initialise_face(const cv::Mat& bgr, const cv::Rect& face);
   Status initialise_faces(const cv::Mat& bgr, const std::vector<cv::Rect>& faces);
   // 4. A global model fitted offline on labelled pixels (data/skin/global-model.json).
