@@ -25,6 +25,8 @@ struct EvalFlags {
   eval::SymbolicEvaluationOptions evaluation;
   std::string options_file;
   std::string write_session;
+  int n_rec = 0;  // overrides of the options file (0 / negative = the file's)
+  double t_skip = -1;
 };
 
 int run_eval(EvalFlags flags) {
@@ -34,6 +36,8 @@ int run_eval(EvalFlags flags) {
     return 1;
   }
   flags.evaluation.memory = memory.value();
+  if (flags.n_rec > 0) flags.evaluation.memory.n_rec = flags.n_rec;
+  if (flags.t_skip >= 0) flags.evaluation.memory.t_skip = flags.t_skip;
   if (!flags.write_session.empty()) {
     auto written = eval::write_generated_session(flags.evaluation.seed, flags.evaluation.generator,
                                                  flags.write_session, std::cout);
@@ -56,6 +60,13 @@ void setup(CLI::App& root, Invocation& invocation) {
   cmd->add_option("--seed", e.seed, "Seed of the first session (default 1)");
   cmd->add_option("--levels", e.levels,
                   "Noise levels: multiples of the default noise (default 0 0.5 1 2 4)");
+  cmd->add_option("--blocks", e.blocks,
+                  "Blocks of --sessions sessions (block b starts at seed + b * sessions); more "
+                  "than 1: mean and minimum over the blocks (default 1)");
+  cmd->add_option("--window", e.window,
+                  "Images of the majority-filter baseline (default 5, chosen on seeds 1-3000)");
+  cmd->add_option("--n-rec", flags->n_rec, "N_rec instead of the options file's");
+  cmd->add_option("--t-skip", flags->t_skip, "T_skip (s) instead of the options file's");
   cmd->add_option("--options", flags->options_file,
                   "Part memory options (default: data/reasoning/part-memory.json)");
   cmd->add_option("--write-session", flags->write_session,

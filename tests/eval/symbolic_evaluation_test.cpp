@@ -34,6 +34,33 @@ TEST(SymbolicDetection, FilteringBeatsNoFilteringUnderDefaultNoise) {
   EXPECT_LT(rows[0].unfiltered.precision(), 0.5);
 }
 
+// The baseline filter: a part seen in more than half of the last 5 images, with its most
+// frequent label; a one-image spurious part never passes, a one-image label flip is
+// outvoted, a two-image gap is bridged.
+TEST(SymbolicDetection, MajorityFilterVotesOverTheLastImages) {
+  using reasoning::TableFrame;
+  using reasoning::TableObject;
+  std::vector<TableFrame> frames;
+  for (int k = 0; k < 10; ++k) {
+    TableFrame f;
+    f.t = 0.1 * k;
+    TableObject bolt{"round-bolt", "red", "", {100.0 + 0.5 * k, 50.0}};
+    if (k == 4) bolt.type = "hexagon-bolt";                                  // a label flip
+    if (k != 6 && k != 7) f.objects.push_back(bolt);                         // a two-image gap
+    if (k == 3) f.objects.push_back({"cube", "yellow", "", {300.0, 40.0}});  // spurious
+    frames.push_back(f);
+  }
+  const auto out = majority_filter(frames, 5, 25.0);
+  ASSERT_EQ(out.size(), frames.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    ASSERT_EQ(out[k].objects.size(), 1u) << "image " << k;
+    EXPECT_EQ(out[k].objects[0].type, "round-bolt") << "image " << k;
+    EXPECT_DOUBLE_EQ(out[k].t, frames[k].t);
+  }
+  // The position is the latest detection's (image 5 for the gap at 6 and 7).
+  EXPECT_DOUBLE_EQ(out[7].objects[0].position.x, 102.5);
+}
+
 TEST(SymbolicDetection, RunPrintsTheHeaderAndTheTableAndRefusesBadOptions) {
   SymbolicEvaluationOptions options;
   options.sessions = 3;
@@ -44,7 +71,8 @@ TEST(SymbolicDetection, RunPrintsTheHeaderAndTheTableAndRefusesBadOptions) {
   EXPECT_NE(out.str().find("Symbolic action detection on 3 generated sessions per noise level "
                            "(seed 1)"),
             std::string::npos);
-  EXPECT_NE(out.str().find("| 0 | 3 | 100.0 % / 1.000 / 1.000 | 100.0 % / 1.000 / 1.000 |"),
+  EXPECT_NE(out.str().find("| 0 | 3 | 100.0 % / 1.000 / 1.000 | 100.0 % / 1.000 / 1.000 | "
+                           "100.0 % / 1.000 / 1.000 |"),
             std::string::npos)
       << out.str();
   options.sessions = 0;

@@ -30,26 +30,41 @@ struct EvaluationScore {
 struct EvaluationRow {
   double level = 1;
   EvaluationScore filtered;    // the part memory with the given options
+  EvaluationScore majority;    // the fixed-delay majority filter, then no filtering
   EvaluationScore unfiltered;  // reasoning::PartMemoryOptions::unfiltered()
 };
+
+// The baseline filter: a fixed-delay majority vote over the last `window` table images. An
+// object is in the filtered image when it was detected in more than half of them (objects of
+// one colour within `tolerance` mm of each other are the same object); its label is the most
+// frequent one among its detections, its position the latest. The result is meant for the
+// part memory without filtering (N_rec 1, T_skip 0).
+std::vector<reasoning::TableFrame> majority_filter(const std::vector<reasoning::TableFrame>& frames,
+                                                   int window, double tolerance);
 
 // The detected comparable actions of one generated session (events at t >= start).
 std::vector<sim::TruthAction> detect_actions(const sim::GeneratedSession& session,
                                              const reasoning::PartMemoryOptions& memory);
 
-// `sessions` random sessions per level, seeded with `seed` (the same sessions for both
-// variants and, up to the noise, for every level).
+// `sessions` random sessions per level, seeded with `seed` (the same sessions for every
+// variant and, up to the noise, for every level); the majority filter over `window` images.
 std::vector<EvaluationRow> evaluate_symbolic(const std::vector<double>& levels, int sessions,
                                              unsigned seed, const sim::GeneratorOptions& generator,
-                                             const reasoning::PartMemoryOptions& memory);
+                                             const reasoning::PartMemoryOptions& memory,
+                                             int window = 5);
 
 // The table of the README.
 std::string format_evaluation(const std::vector<EvaluationRow>& rows);
+// The table over blocks of sessions (blocks[b][l]: block b, level l): per level and variant
+// the mean and the minimum over the blocks of the exact share, and the mean precision/recall.
+std::string format_repeated_evaluation(const std::vector<std::vector<EvaluationRow>>& blocks);
 
 // What `werkbank eval symbolic` runs: the header, then the table of evaluate_symbolic().
 struct SymbolicEvaluationOptions {
   int sessions = 1000;  // per noise level, >= 1
   unsigned seed = 1;    // of the first session
+  int blocks = 1;       // blocks of `sessions` sessions; block b starts at seed + b * sessions
+  int window = 5;       // images of the majority-filter baseline
   std::vector<double> levels{0, 0.5, 1, 2, 4};
   sim::GeneratorOptions generator;
   reasoning::PartMemoryOptions memory;
