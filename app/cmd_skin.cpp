@@ -543,14 +543,23 @@ int demo_skin(DemoContext& context) {
     face = cv::Rect(130, 40, 60, 80);
     what = "a generated frame (../shared/data/images/messi5.jpg not found)";
   }
+  std::string init = "initialised from the face at " + std::to_string(face.x) + "," +
+                     std::to_string(face.y) + " " + std::to_string(face.width) + "x" +
+                     std::to_string(face.height) + " (p. 83)";
   if (auto s = seg->initialise_face(image, face); !s) {
-    out << s.error().message << "\n";
-    return 1;
+    // A small face's ellipse (face_ellipse_scale) may hold too few pixels: say so and use
+    // the global model, as `skin eval` does.
+    auto global = load_model("");
+    if (!global) {
+      out << s.error().message << "\n" << global.error().message << "\n";
+      return 1;
+    }
+    seg->initialise_model(*global);
+    init = "the global model (" + s.error().message + ")";
   }
   const SkinFrame f = seg->process(image, 0.0);
-  out << "Skin colour segmentation of " << what << " (" << image.cols << "x" << image.rows
-      << "), initialised from the face at " << face.x << "," << face.y << " " << face.width << "x"
-      << face.height << " (p. 83):\n";
+  out << "Skin colour segmentation of " << what << " (" << image.cols << "x" << image.rows << "), "
+      << init << ":\n";
   out << "model: " << to_string(seg->model().kind) << " with " << seg->model().components.size()
       << " components, S_class = " << std::setprecision(4) << seg->model().s_class << "\n";
   out << "regions (area >= " << options->min_region_area << " px):\n";

@@ -158,8 +158,9 @@ TEST(PersonCameraChain, TheWorkbenchAgreesWithThePipes) {
       R"("parent":"Pick/Place R")", R"("parent":"Pick/Place L")", R"("parent":"Connect")",
       R"("parent":"Pick/Place L")", R"("parent":"Connect")",      R"("parent":"Pick/Place R")"};
   // Each ends where the recogniser's p_end peaks (seconds at 25 Hz).
+  // (The fourth moved from 8.8 to 8.84 s when S_class became an exact quantile, issue 20.)
   const std::vector<std::string> ends = {R"("t":2.16})", R"("t":4.44})", R"("t":6.64})",
-                                         R"("t":8.8})",  R"("t":13.0})", R"("t":15.24})"};
+                                         R"("t":8.84})", R"("t":13.0})", R"("t":15.24})"};
   for (size_t i = 0; i < parents.size(); ++i) {
     EXPECT_TRUE(has(activities[i], parents[i])) << i << ": " << activities[i];
     EXPECT_TRUE(has(activities[i], ends[i])) << i << ": " << activities[i];
