@@ -38,9 +38,9 @@ namespace werkbank::reasoning {
 struct PartMemoryOptions {
   // N_rec (p. 43): recognitions of a new region accumulated before it is reported; the
   // dominant label among them is its label. >= 1.
-  int n_rec = 5;
+  int n_rec = 6;
   // T_skip (p. 43), seconds: a stored object missing longer than this is "disappeared". >= 0.
-  double t_skip = 0.8;
+  double t_skip = 1.2;
   // A candidate (not yet N_rec recognitions) missing longer than this, in seconds, is
   // dropped as a spurious detection. >= 0.
   double candidate_timeout = 0.4;
