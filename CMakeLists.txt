@@ -13,11 +13,24 @@ endif()
 option(WERKBANK_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(WERKBANK_UNITY_LIBRARIES "Compile each module library as a unity build (sanitizer CI)" OFF)
 option(WERKBANK_BUILD_TESTS "Build the GoogleTest suites" ON)
+# libFuzzer targets, one per parser (tests/fuzz/README.md, scripts/fuzz.sh): needs clang
+# (Debian's clang-14 and libclang-rt-14-dev); everything is then compiled with
+# -fsanitize=fuzzer-no-link,address,undefined and only the targets `fuzzers` are meant to be
+# built.
+option(WERKBANK_FUZZ "Build the libFuzzer targets (clang only; target fuzzers)" OFF)
 # The benchmarks are configured but built only by their own target
 # (`cmake --build build --target benchmarks`), so the test build stays fast.
 option(WERKBANK_BUILD_BENCHMARKS "Configure the Google Benchmark programs (target benchmarks)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+if(WERKBANK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WERKBANK_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 include(WerkbankModules)
 
 # Third-party packages, all from Debian (scripts/install-deps.sh).
@@ -43,7 +56,9 @@ add_subdirectory(pipeline)
 add_subdirectory(eval)
 add_subdirectory(app)
 
-if(WERKBANK_BUILD_TESTS)
+if(WERKBANK_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(WERKBANK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)

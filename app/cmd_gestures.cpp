@@ -159,7 +159,7 @@ int run_recognise(const RecogniseArgs& a) {
     auto parsed = reasoning::parse_observation_line(line);
     if (!parsed) {
       reader.report(parsed.error().message);
-      std::cerr << reader.problems().list().back().message() << "\n";
+      for (const auto& p : reader.take_new_problems()) std::cerr << p.message() << "\n";
       continue;
     }
     o << line << "\n";
@@ -174,6 +174,11 @@ int run_recognise(const RecogniseArgs& a) {
         o << reasoning::to_json_line(e.recognition.t, e.activity) << "\n";
   }
   o.flush();
+  for (const auto& p : reader.take_new_problems()) std::cerr << p.message() << "\n";
+  if (auto verdict = reader.verdict(); !verdict) {
+    std::cerr << who << verdict.error().message << "\n";
+    return 1;
+  }
   return 0;
 }
 

@@ -225,13 +225,23 @@ int run_workbench(const RunOptions& o) {
   wo.session_title = "werkbank run";
   auto bench = open_workbench(o.workbench, "run", wo);
   if (!bench) return 1;
+  // A person camera that cannot be opened (a camera index that is not there, a file that is
+  // no video) ends the run when it is the only source; with other sources the run goes on
+  // without it and exits 1 at the end.
+  bool person_failed = false;
   if (!o.person.empty()) {
     auto source = person_source(o);
-    if (!source) {
+    if (!source && o.observations.empty() && o.generate < 0) {
       std::cerr << "werkbank run: " << source.error().message << "\n";
       return 2;
     }
-    bench->add_source(std::move(source).value());
+    if (source) {
+      bench->add_source(std::move(source).value());
+    } else {
+      std::cerr << "werkbank run: " << source.error().message
+                << "; going on without the person camera\n";
+      person_failed = true;
+    }
   }
   for (const auto& file : o.observations) {
     auto lines = pipeline::JsonLinesSource::open(file);
@@ -253,7 +263,7 @@ int run_workbench(const RunOptions& o) {
     return 1;
   }
   std::cout << "{\"scene\":" << to_json(bench->scene()) << "}\n";
-  return 0;
+  return person_failed ? 1 : 0;
 }
 
 void setup_run(CLI::App& root, Invocation& invocation) {

@@ -197,6 +197,10 @@ int run_skin(const RunArgs& a) {
     if (source->total() > 0) progress(done, total);
   }
   for (const auto& p : source->take_problems()) std::cerr << "werkbank skin run: " << p << "\n";
+  if (auto verdict = source->verdict(); !verdict) {
+    std::cerr << "werkbank skin run: " << verdict.error().message << "\n";
+    return 1;
+  }
   if (!seg->initialised()) {
     std::cerr << "werkbank skin run: the model was never initialised (" << a.init << ")\n";
     return 1;

@@ -50,7 +50,8 @@ int run_track(const TrackArgs& a) {
       reader.report(
           parsed.error().message +
           "; expected {\"t\":…,\"stream\":\"regions\",\"regions\":[{\"cx\":…,\"cy\":…}]}");
-      std::cerr << reader.problems().list().back().message() << "\n";
+      for (const auto& p : reader.take_new_problems())
+        std::cerr << "werkbank track: " << p.message() << "\n";
       continue;
     }
     if (!*parsed) continue;  // a line of another stream
@@ -58,6 +59,12 @@ int run_track(const TrackArgs& a) {
     o << reasoning::to_json_line(frame.t, hand_observations(tracker.step(frame.regions))) << "\n";
   }
   o.flush();
+  for (const auto& p : reader.take_new_problems())
+    std::cerr << "werkbank track: " << p.message() << "\n";
+  if (auto verdict = reader.verdict(); !verdict) {
+    std::cerr << "werkbank track: " << verdict.error().message << "\n";
+    return 1;
+  }
   return 0;
 }
 

@@ -1,9 +1,11 @@
 // werkbank: the command line. Subcommands come from app/cmd_*.cpp through registry.hpp.
 #include <algorithm>
+#include <csignal>
 #include <exception>
 #include <iostream>
 
 #include "registry.hpp"
+#include "werkbank/core/text.hpp"
 #include "werkbank_version.hpp"
 
 namespace werkbank::app {
@@ -51,6 +53,9 @@ std::string unknown_subcommand(const CLI::App& root, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace werkbank::app;
+  // Under a file size limit (ulimit -f) a write past it fails (EFBIG) instead of killing the
+  // process, as on a full disk: the command says which file it could not write.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "werkbank - an assembly assistant for the baufix workbench.\n"
       "It follows the hands, knows what they hold, how baufix assemblies are built,\n"
@@ -76,9 +81,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     if (const std::string word = unknown_subcommand(app, argc, argv); !word.empty()) {
-      std::cerr << "werkbank: unknown subcommand '" << word << "'\n";
+      std::cerr << "werkbank: unknown subcommand " << werkbank::core::quote(word) << "\n";
     } else {
-      std::cerr << "werkbank: " << e.what() << "\n";
+      std::cerr << "werkbank: " << werkbank::core::printable(e.what()) << "\n";
     }
     std::cerr << "Run 'werkbank --help' for the subcommands and their options.\n";
     return 2;
@@ -87,10 +92,18 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return 0;
   }
+  int code = 0;
   try {
-    return invocation.run();
+    code = invocation.run();
   } catch (const std::exception& e) {
-    std::cerr << "werkbank: internal error: " << e.what() << "\n";
+    std::cerr << "werkbank: internal error: " << werkbank::core::printable(e.what()) << "\n";
     return 3;
   }
+  // Output that could not be written (a full disk under `> file`) is a failure too.
+  std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "werkbank: cannot write the output (is the disk full?)\n";
+    return 1;
+  }
+  return code;
 }

@@ -45,8 +45,9 @@ set_property(GLOBAL PROPERTY WERKBANK_MODULES "")
 function(werkbank_project_options target)
   target_compile_features(${target} PUBLIC cxx_std_20)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
-  if(NOT WERKBANK_SANITIZE)
-    # The normal build holds the warnings to errors. With -fsanitize, g++ 12 reports false
+  if(NOT WERKBANK_SANITIZE AND NOT WERKBANK_FUZZ)
+    # The normal build holds the warnings to errors (the fuzz build, compiled by clang, shows
+    # its warnings without stopping on them). With -fsanitize, g++ 12 reports false
     # -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function), so the sanitizer
     # build shows warnings but does not stop on them.
     target_compile_options(${target} PRIVATE -Werror)

@@ -14,6 +14,7 @@ packages=(
   libcli11-dev
   googletest libgtest-dev
   libbenchmark-dev
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -46,6 +46,8 @@ werkbank_module_tests(eval nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # The app's tests also run a Workbench by hand, to compare it with the command that
 # configures it (`werkbank dialog`).
 werkbank_module_tests(app werkbank::pipeline nlohmann_json::nlohmann_json)
+# The fuzz targets' seeds and regressions, one test per parser (tests/fuzz/README.md).
+add_subdirectory(fuzz)
 
 # The dependency rules of DESIGN.md are enforced at configure time; these configure a
 # small project with a forbidden link and expect the check to stop it.

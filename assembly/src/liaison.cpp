@@ -207,7 +207,8 @@ Result<LiaisonGraph> LiaisonGraph::parse(std::string_view text, std::string_view
       if (separator_expected) {
         if (tokens[i] != "-") {
           return Result<LiaisonGraph>::failure(where(number) + "expected ' - ' between " +
-                                               tokens[i - 1] + " and " + tokens[i]);
+                                               core::quote(tokens[i - 1]) + " and " +
+                                               core::quote(tokens[i]));
         }
         if (i + 1 == tokens.size()) {
           return Result<LiaisonGraph>::failure(where(number) + "a line cannot end with '-'");

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "assembly_internal.hpp"
+#include "werkbank/core/text.hpp"
 
 namespace werkbank::assembly {
 
@@ -37,8 +38,8 @@ class Parser {
       const std::size_t start = pos_;
       std::string word = read_word();
       if (pos_ < s_.size() && (s_[pos_] == ':' || s_[pos_] == '@')) {
-        fail(start,
-             "a role (" + word + ":) belongs to a nested assembly, not to the whole; leave it out");
+        fail(start, "a role (" + core::quote(word) +
+                        ") belongs to a nested assembly, not to the whole; leave it out");
       } else {
         a = single(word, start);
       }
@@ -146,7 +147,7 @@ class Parser {
         } else if (word == "nut") {
           role = Role::nut;
         } else {
-          fail(e.column, "unknown role \"" + word + "\" (roles: bolt, misc, nut)");
+          fail(e.column, "unknown role " + core::quote(word) + " (roles: bolt, misc, nut)");
           return std::nullopt;
         }
         e.role = role;

@@ -5,6 +5,8 @@
 #include <map>
 #include <mutex>
 
+#include "werkbank/core/text.hpp"
+
 namespace werkbank::assembly {
 
 namespace {
@@ -100,14 +102,14 @@ Result<Part> split_token(std::string_view token, const Catalogue& c, bool patter
   if (auto hash = token.find('#'); hash != std::string_view::npos) {
     std::string_view id = token.substr(hash + 1);
     if (!valid_id(id)) {
-      return Result<Part>::failure("\"" + std::string(token) +
-                                   "\": the identity after '#' must be letters or digits");
+      return Result<Part>::failure(core::quote(token) +
+                                   ": the identity after '#' must be letters or digits");
     }
     part.id = std::string(id);
     name = token.substr(0, hash);
   }
   if (name.empty()) {
-    return Result<Part>::failure("\"" + std::string(token) + "\" names no part type");
+    return Result<Part>::failure(core::quote(token) + " names no part type");
   }
   if (is_type(c, name)) {
     part.type = std::string(name);
@@ -147,19 +149,19 @@ Result<Part> split_token(std::string_view token, const Catalogue& c, bool patter
     }
   }
   if (type_known) {
-    return Result<Part>::failure("unknown colour \"" + known_colour +
-                                 "\" (colours: " + join(c.colours()) + ")");
+    return Result<Part>::failure("unknown colour " + core::quote(known_colour) +
+                                 " (colours: " + join(c.colours()) + ")");
   }
   if (colour_known) {
     std::vector<std::string> types{"bolt"};
     for (const auto& t : c.types()) types.push_back(t.name);
-    return Result<Part>::failure("unknown part type \"" + known_type + "\" (types: " + join(types) +
-                                 ")");
+    return Result<Part>::failure("unknown part type " + core::quote(known_type) +
+                                 " (types: " + join(types) + ")");
   }
   std::vector<std::string> types{"bolt"};
   for (const auto& t : c.types()) types.push_back(t.name);
-  return Result<Part>::failure("unknown part type \"" + std::string(name) +
-                               "\" (types: " + join(types) + ")");
+  return Result<Part>::failure("unknown part type " + core::quote(name) +
+                               " (types: " + join(types) + ")");
 }
 
 }  // namespace

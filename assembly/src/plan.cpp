@@ -4,6 +4,7 @@
 
 #include "assembly_internal.hpp"
 #include "werkbank/core/enum_words.hpp"
+#include "werkbank/core/text.hpp"
 
 namespace werkbank::assembly {
 
@@ -51,8 +52,8 @@ Result<Plan> parse_plan(std::string_view text, std::string_view source) {
     if (auto kind = kStepWords.parse(word)) {
       step.kind = *kind;
     } else {
-      return Result<Plan>::failure(where(source, number) + "unknown step \"" + word +
-                                   "\" (steps: " + kStepWords.list() + ")");
+      return Result<Plan>::failure(where(source, number) + "unknown step " + core::quote(word) +
+                                   " (steps: " + kStepWords.list() + ")");
     }
     if ((step.kind == StepKind::pick || step.kind == StepKind::new_part) && argument.empty()) {
       return Result<Plan>::failure(where(source, number) + word +
@@ -60,8 +61,8 @@ Result<Plan> parse_plan(std::string_view text, std::string_view source) {
     }
     if ((step.kind == StepKind::put || step.kind == StepKind::screw) && !argument.empty()) {
       return Result<Plan>::failure(where(source, number) + word +
-                                   " takes no argument (it joins what the hands hold), got \"" +
-                                   argument + "\"");
+                                   " takes no argument (it joins what the hands hold), got " +
+                                   core::quote(argument));
     }
     if (step.kind == StepKind::new_part) {
       if (auto p = parse_part_pattern(argument); !p) {

@@ -3,10 +3,20 @@
 
 #include <iostream>
 
+#include "werkbank/core/text.hpp"
+
 namespace werkbank::core {
 
 std::string LineProblem::message() const {
-  return source + ":" + std::to_string(line) + ": " + reason + " - skipped";
+  if (line == 0) return source + ": " + printable(reason);
+  return source + ":" + std::to_string(line) + ": " + printable(reason, 400) + " - skipped";
+}
+
+Status LineProblems::verdict(const std::string& source) const {
+  if (lines == 0 || skipped < lines) return ok_status();
+  return Status::failure(source + ": no valid line: " +
+                         (lines == 1 ? std::string("its one line was skipped")
+                                     : "all " + std::to_string(lines) + " lines were skipped"));
 }
 
 JsonLinesReader::JsonLinesReader(std::istream& in, std::string source)
@@ -16,13 +26,39 @@ bool JsonLinesReader::next(std::string& line) {
   while (std::getline(in_, line)) {
     ++line_;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") != std::string::npos) return true;
+    if (line.find_first_not_of(" \t") != std::string::npos) {
+      ++problems_.lines;
+      return true;
+    }
+  }
+  if (unshown_ > 0 && !summarised_) {
+    summarised_ = true;
+    problems_.add(LineProblem{source_, 0,
+                              std::to_string(unshown_) + " more problem" +
+                                  (unshown_ == 1 ? "" : "s") + " not shown; " +
+                                  std::to_string(problems_.skipped) + " of " +
+                                  std::to_string(problems_.lines) + " lines skipped"});
   }
   return false;
 }
 
 void JsonLinesReader::report(std::string reason) {
+  if (last_reported_line_ != line_) {
+    last_reported_line_ = line_;
+    ++problems_.skipped;
+  }
+  if (problems_.size() >= kProblemsShown) {
+    ++unshown_;
+    return;
+  }
   problems_.add(LineProblem{source_, line_, std::move(reason)});
+}
+
+std::vector<LineProblem> JsonLinesReader::take_new_problems() {
+  const auto& all = problems_.list();
+  std::vector<LineProblem> out(all.begin() + static_cast<std::ptrdiff_t>(taken_), all.end());
+  taken_ = all.size();
+  return out;
 }
 
 Result<Input> Input::open(const std::string& path) {

@@ -6,6 +6,7 @@
 
 #include "dialog_internal.hpp"
 #include "werkbank/assembly/catalogue.hpp"
+#include "werkbank/core/text.hpp"
 #include "werkbank/dialog/verification.hpp"
 
 namespace werkbank::dialog {
@@ -37,7 +38,7 @@ Reply Dialog::small_talk(const Turn& turn) {
       break;
     case Intent::unknown_word:
       reply.act = Act::unknown;
-      reply.text = "I don't know the word '" + turn.u.word + "'.";
+      reply.text = "I don't know the word '" + core::printable(turn.u.word, 40) + "'.";
       if (!turn.u.suggestion.empty()) reply.text += " Did you mean '" + turn.u.suggestion + "'?";
       reply.reason = turn.u.suggestion.empty() ? "no known word is close"
                                                : "closest known word: " + turn.u.suggestion;
@@ -501,7 +502,7 @@ Reply Dialog::answer_match(const Turn& turn) {
   auto want = stored(turn.u.name);
   if (!want) {
     reply.act = Act::reject;
-    reply.text = "I don't know an assembly called '" + turn.u.name + "'.";
+    reply.text = "I don't know an assembly called '" + core::printable(turn.u.name, 40) + "'.";
     return reply;
   }
   const Thing* x = nullptr;

@@ -4,6 +4,7 @@
 // owner of the scene reports — events its two-hand model (reasoning/) has applied already.
 #include "dialog_internal.hpp"
 #include "werkbank/assembly/notation.hpp"
+#include "werkbank/core/text.hpp"
 #include "werkbank/dialog/verification.hpp"
 #include "werkbank/reasoning/events.hpp"
 
@@ -19,7 +20,7 @@ Reply Dialog::start_guide(const std::string& name, Reply reply) {
   }
   auto target = store_->assembly_by_name(name);
   if (!target) {
-    reply.text = "I don't know an assembly called '" + name + "'.";
+    reply.text = "I don't know an assembly called '" + core::printable(name, 40) + "'.";
     return reply;
   }
   auto guide = std::make_shared<Guide>();

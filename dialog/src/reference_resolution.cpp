@@ -9,6 +9,7 @@
 
 #include "dialog_internal.hpp"
 #include "werkbank/assembly/catalogue.hpp"
+#include "werkbank/core/text.hpp"
 
 namespace werkbank::dialog {
 
@@ -56,7 +57,7 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
     // Nothing was placed, taken or mentioned yet: "this" is the only assembly there is.
     if (!t && np.pronoun == Pronoun::this_one) t = only_assembly();
     if (!t) {
-      r.problem = "I don't know yet what '" + np.text + "' refers to.";
+      r.problem = "I don't know yet what '" + core::printable(np.text, 40) + "' refers to.";
       return r;
     }
     r.matches.push_back(*t);
@@ -260,7 +261,7 @@ Reply Dialog::no_match(const NounPhrase& np, const std::string& extra, Reply rep
   if (!np.name.empty()) {
     const bool known = stored(np.name).has_value();
     reply.text = known ? "The " + np.name + " is not" + where + "."
-                       : "I don't know an assembly called '" + np.name + "'.";
+                       : "I don't know an assembly called '" + core::printable(np.name, 40) + "'.";
   } else {
     std::string words = np_words(np);
     // "the one in my left hand": say what was asked for, without repeating the place.
@@ -321,7 +322,10 @@ Reply Dialog::clarify(const NounPhrase& np, const std::vector<Thing>& candidates
   std::set<std::string> used_ways;
   for (const auto& t : candidates) {
     std::string chosen;
-    for (const auto& [way, describe_by] : ways) {
+    for (const auto& way_and_description : ways) {
+      // Not a structured binding: the lambda below captures it (clang 14 cannot).
+      const std::string& way = way_and_description.first;
+      const Describe& describe_by = way_and_description.second;
       const std::string mine = describe_by(t);
       if (mine.empty()) continue;
       const bool unique = std::none_of(candidates.begin(), candidates.end(), [&](const Thing& o) {

@@ -30,7 +30,6 @@ StreamType stream_of(const Packet& packet) {
 struct JsonLinesSource::Impl {
   core::Input input;
   core::JsonLinesReader reader;
-  size_t reported = 0;
   explicit Impl(core::Input in) : input(std::move(in)), reader(input.stream(), input.name()) {}
 };
 
@@ -98,11 +97,11 @@ std::optional<Packet> JsonLinesSource::next() {
 
 std::vector<std::string> JsonLinesSource::take_problems() {
   std::vector<std::string> out;
-  const auto& all = impl_->reader.problems().list();
-  for (; impl_->reported < all.size(); ++impl_->reported)
-    out.push_back(all[impl_->reported].message());
+  for (const auto& p : impl_->reader.take_new_problems()) out.push_back(p.message());
   return out;
 }
+
+Status JsonLinesSource::verdict() const { return impl_->reader.verdict(); }
 
 // --- video, image folders, cameras: perception's FrameSource ------------------------------
 
@@ -130,6 +129,8 @@ std::optional<Packet> VideoSource::next() {
 }
 
 std::vector<std::string> VideoSource::take_problems() { return impl_->frames.take_problems(); }
+
+Status VideoSource::verdict() const { return impl_->frames.verdict(); }
 
 // --- generators -------------------------------------------------------------------------
 

@@ -100,7 +100,10 @@ struct Workbench::Impl {
     if (auto s = record(StreamType::events, line); !s) return s;
     if (database && session && event.kind != WorkbenchEvent::Kind::change)
       if (auto s = database->append_event(*session, event.t, line); !s)
-        problem("cannot log the event at t=" + std::to_string(event.t) + ": " + s.error().message);
+        // The database cannot take more (a full disk, a size limit): stop with one message
+        // rather than one per event; what was committed before stays.
+        return Status::failure("cannot log the event at t=" + std::to_string(event.t) +
+                               " in the database: " + s.error().message + "; the run stops here");
     // Subscribers may unsubscribe while being told: walk a copy of the ids.
     std::vector<int> ids;
     for (const auto& [id, callback] : subscribers) ids.push_back(id);
@@ -253,8 +256,17 @@ Status Workbench::push(const Packet& packet) {
       done = impl_->observe(std::get<reasoning::Observation>(packet));
       break;
   }
-  // A recording is complete after every packet (a live run may be stopped at any time).
-  for (auto& [stream, file] : impl_->recordings) file.flush();
+  // A recording is complete after every packet (a live run may be stopped at any time); a
+  // write that failed (a full disk, a file size limit) ends the run with one message, and
+  // what was written before stays a valid recording up to its last complete line.
+  for (auto& [stream, file] : impl_->recordings) {
+    file.flush();
+    if (!file)
+      return Status::failure(
+          "cannot write the recording " +
+          (impl_->options.record / (std::string(to_string(stream)) + ".jsonl")).string() +
+          " (is the disk full?); the run stops here");
+  }
   return done;
 }
 
@@ -276,6 +288,10 @@ Status Workbench::run() {
     if (auto s = push(packet); !s) return s;
     refill(*earliest);
   }
+  // Every source has ended; one that had nothing valid in it fails the run (a new user's
+  // file of random bytes is not an empty session).
+  for (const auto& source : sources)
+    if (auto s = source->verdict(); !s) return s;
   return ok_status();
 }
 

@@ -141,13 +141,13 @@ ObservationStream read_observations(std::istream& in, std::string_view source) {
     auto parsed = parse_observation_line(line);
     if (!parsed) {
       reader.report(parsed.error().message);
-      const auto& p = reader.problems().list().back();
-      out.problems.push_back({p.line, p.message()});
       continue;
     }
     parsed.value().line = reader.line_number();
     out.observations.push_back(std::move(parsed).value());
   }
+  for (const auto& p : reader.problems().list()) out.problems.push_back({p.line, p.message()});
+  out.verdict = reader.verdict();
   return out;
 }
 

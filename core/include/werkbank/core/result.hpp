@@ -14,8 +14,15 @@
 
 namespace werkbank {
 
-// What went wrong, where, and what would be right, in words for the person.
+namespace core {
+std::string printable_message(std::string text);
+}
+
+// What went wrong, where, and what would be right, in words for the person. The message is
+// made printable when the error is made (core/text.hpp): whatever input a message echoes,
+// its raw bytes never reach the terminal.
 struct Error {
+  explicit Error(std::string text) : message(core::printable_message(std::move(text))) {}
   std::string message;
 };
 

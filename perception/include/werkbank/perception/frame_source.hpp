@@ -37,10 +37,15 @@ class FrameSource {
   FrameSource& operator=(FrameSource&&) noexcept;
 
   // The next frame, its time and name (the image's stem, or frameN); false at the end. An
-  // unreadable image in a folder is skipped and noted for take_problems().
+  // unreadable image in a folder, or a frame of a video that does not decode, is skipped
+  // and noted for take_problems(); so is a video that ends before the frames it announced.
+  // OpenCV's own warnings are silenced: the problems say what went wrong.
   bool next(cv::Mat& frame, double& t, std::string& name);
-  // What was skipped since the last call ("FILE: cannot read image - skipped"), in order.
+  // What was skipped since the last call ("FILE: cannot read image - skipped", "clip.avi:
+  // the video ended after 40 of the 100 frames it announces"), in order.
   std::vector<std::string> take_problems();
+  // After the end: a failure "SOURCE: no frame could be read" when not one frame was read.
+  Status verdict() const;
   // Names the source in messages: "camera 0", else the input as given.
   std::string name() const;
   // Frames in all: -1 for a camera (or a video that does not say).
@@ -49,6 +54,8 @@ class FrameSource {
 
  private:
   FrameSource();
+  bool next_captured(cv::Mat& frame, double& t, std::string& name);
+  std::string name_of_source() const;
   std::string input_;
   std::vector<std::filesystem::path> files_;
   std::vector<std::string> problems_;
@@ -57,6 +64,8 @@ class FrameSource {
   double fps_ = 25.0;
   int total_ = -1;
   int index_ = 0;
+  int delivered_ = 0;
+  bool ended_ = false;
 };
 
 }  // namespace werkbank::perception

@@ -17,7 +17,8 @@
 //                               generators, tests)
 //
 // A malformed line is not fatal: the source reports "FILE:LINE: reason - skipped" through
-// take_problems() and goes on with the next line.
+// take_problems() (the first few, then one summary) and goes on with the next line; a
+// stream with lines but no valid one fails its verdict(), and Workbench::run() with it.
 //
 //   auto source = JsonLinesSource::open("data/sessions/demo-session.jsonl").value();
 //   while (auto packet = source->next()) workbench.push(*packet);
@@ -57,6 +58,9 @@ class Source {
   virtual std::optional<Packet> next() = 0;
   // Problems found since the last call ("FILE:LINE: reason - skipped"), in order.
   virtual std::vector<std::string> take_problems() { return {}; }
+  // After the end: a failure when the source delivered nothing it should have (a JSON
+  // Lines stream whose every line was skipped, a video with no readable frame).
+  virtual Status verdict() const { return ok_status(); }
 };
 
 class JsonLinesSource : public Source {
@@ -69,6 +73,7 @@ class JsonLinesSource : public Source {
   StreamType stream() const override { return stream_; }
   std::optional<Packet> next() override;
   std::vector<std::string> take_problems() override;
+  Status verdict() const override;
 
  private:
   struct Impl;
@@ -88,6 +93,7 @@ class VideoSource : public Source {
   StreamType stream() const override { return StreamType::image; }
   std::optional<Packet> next() override;
   std::vector<std::string> take_problems() override;
+  Status verdict() const override;
 
  private:
   struct Impl;

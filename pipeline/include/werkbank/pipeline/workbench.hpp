@@ -109,7 +109,8 @@ class Workbench {
   // Reads every source to its end, in time order. Fails only when a stage cannot be built
   // (skin segmentation without its options) or the recording cannot be written; malformed
   // lines, failed fusions and activity recognition without trained models (the person
-  // camera then stops at the hands stream) are problems, not failures.
+  // camera then stops at the hands stream) are problems, not failures. At the end, a source
+  // with nothing valid in it (Source::verdict) fails the run, after everything else ran.
   Status run();
   // One packet by hand, at its stream's boundary.
   Status push(const Packet& packet);

@@ -68,7 +68,10 @@ struct StreamProblem {
 
 struct ObservationStream {
   std::vector<Observation> observations;  // in file order
-  std::vector<StreamProblem> problems;    // malformed lines, in file order
+  // Malformed lines, in file order: the first core::kProblemsShown, then one summary (line 0).
+  std::vector<StreamProblem> problems;
+  // Fails when the stream had lines and none was valid (core::LineProblems::verdict).
+  Status verdict = ok_status();
 };
 
 // Reads every line of `in`; blank lines are ignored, malformed ones become problems.

@@ -1,0 +1,56 @@
+#pragma once
+// The soak run (`werkbank soak`, README "Soak"): a generated session of a given length of
+// stream time through every stage of the Workbench at once — person-camera frames of sim/'s
+// generated persons (skin segmentation, tracking, activity recognition with trained
+// models), the table stream of generated construction sessions (part memory, action rules,
+// fusion into a database, the session log), and utterances answered by the dialog. Per
+// window of stream time it reports the resident memory and the wall time per person-camera
+// frame, so a leak or a slow-down over an hour shows as a curve.
+//
+//   SoakOptions options;                       // one hour, windows of 60 s
+//   auto report = run_soak(options, [](const SoakWindow& w) { print(w); });
+//   report->memory_growth();                   // RSS at the end / after the first window - 1
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "werkbank/core/result.hpp"
+
+namespace werkbank::eval {
+
+struct SoakOptions {
+  double seconds = 3600;     // stream time in all
+  double window = 60;        // stream time per reported window
+  std::uint64_t seed = 1;    // of the persons, the sessions and the camera noise
+  std::string database;      // the database file; "" = a temporary one, removed at the end
+  std::string models;        // trained gesture models; "" = trained here on generated persons
+  int training_persons = 3;  // when training here (eval/activity_evaluation.hpp)
+  int training_sequences = 4;
+};
+
+struct SoakWindow {
+  double t_end = 0;         // stream time at the end of the window, seconds
+  long frames = 0;          // person-camera frames in the window
+  double ms_per_frame = 0;  // wall time per frame through every stage, milliseconds
+  double rss_mb = 0;        // resident memory at the end of the window
+  long activities = 0, actions = 0, stored = 0, replies = 0;  // in the window
+};
+
+struct SoakReport {
+  std::vector<SoakWindow> windows;
+  double training_seconds = 0;        // wall time of training the models (0 when given)
+  std::vector<std::string> problems;  // the Workbench's, the first few
+  long problem_count = 0;
+  // RSS at the end relative to RSS after the first window, minus 1 (0.03: 3 % more).
+  double memory_growth() const;
+  // CPU time per frame of the last window relative to the first, minus 1.
+  double time_growth() const;
+  long total(long SoakWindow::*count) const;
+};
+
+// Runs the soak; `progress` is told each window as it ends.
+Result<SoakReport> run_soak(const SoakOptions& options,
+                            const std::function<void(const SoakWindow&)>& progress = {});
+
+}  // namespace werkbank::eval
