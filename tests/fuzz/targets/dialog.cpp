@@ -20,7 +20,7 @@ namespace {
 const reasoning::SceneState& scene() {
   // The demo's scene (parts, an assembly, a full hand), as `werkbank dialog --scene` reads it.
   static const reasoning::SceneState s =
-      *reasoning::load_scene(core::data_file("dialog/demo_scene.json"));
+      *reasoning::load_scene(werkbank::data_file("dialog/demo_scene.json"));
   return s;
 }
 
