@@ -97,10 +97,7 @@ Result<FrameSource> FrameSource::open(const std::string& input) {
                    (others > 0
                         ? " (" + std::to_string(others) + " other file" + (others == 1 ? ")" : "s)")
                         : "")};
-    if (others > 0)
-      s.problems_.push_back(input + ": " + std::to_string(others) + " file" +
-                            (others == 1 ? " that is not an image" : "s that are not images") +
-                            " (not .jpg, .png, ...) - ignored");
+    // Other files beside the images (notes, labels) are passed over without a word.
     return s;
   }
   if (!fs::exists(input))

@@ -104,7 +104,7 @@ TEST(NewUser, PlanVerifyQuotesAndCutsABinaryPlan) {
 TEST(NewUser, TheNotationParserQuotesRawBytes) {
   const auto run = werkbank("assembly parse \"$(printf '(\\001\\377-bolt cube)')\"");
   EXPECT_NE(run.exit_code, 0);
-  EXPECT_NE(run.err.find("\"\\x01\\xff-bolt\""), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("unknown colour \"\\x01\\xff\""), std::string::npos) << run.err;
   expect_printable(run.err);
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 namespace werkbank::perception {
@@ -37,8 +38,9 @@ TEST(FrameSource, AVideoThatEndsEarlySaysHowManyFramesItHad) {
     for (int i = 0; i < 20; ++i) writer.write(frame_number(i));
   }
   fs::resize_file(file, fs::file_size(file) * 4 / 10);
-  auto source = FrameSource::open(file.string());
-  ASSERT_TRUE(source) << source.error().message;
+  auto opened = FrameSource::open(file.string());
+  ASSERT_TRUE(opened) << opened.error().message;
+  auto* source = &opened.value();
   EXPECT_EQ(source->total(), 20);
   cv::Mat frame;
   double t = 0;
@@ -69,8 +71,9 @@ TEST(FrameSource, AFolderOfBrokenImagesReadsNoFrameAndSaysSo) {
   const fs::path dir = scratch("broken");
   std::ofstream(dir / "a.png") << "not a png";
   std::ofstream(dir / "b.jpg") << "not a jpeg";
-  auto source = FrameSource::open(dir.string());
-  ASSERT_TRUE(source) << source.error().message;
+  auto opened = FrameSource::open(dir.string());
+  ASSERT_TRUE(opened) << opened.error().message;
+  auto* source = &opened.value();
   cv::Mat frame;
   double t = 0;
   std::string name;
@@ -83,26 +86,25 @@ TEST(FrameSource, AFolderOfBrokenImagesReadsNoFrameAndSaysSo) {
   EXPECT_EQ(verdict.error().message, dir.string() + ": no frame could be read");
 }
 
-// A folder of frames with an unreadable "image" and a stray file: both named, the good
-// frames read.
+// A folder of frames with an unreadable "image" and a stray file: the image is named, the
+// file passed over, the good frames read.
 TEST(FrameSource, AFolderWithABrokenImageGoesOnWithTheOthers) {
   const fs::path dir = scratch("mixed");
   ASSERT_TRUE(cv::imwrite((dir / "frame0000.png").string(), frame_number(0)));
   std::ofstream(dir / "frame0001.png") << "noise, not a png";
   ASSERT_TRUE(cv::imwrite((dir / "frame0002.png").string(), frame_number(2)));
   std::ofstream(dir / "README.txt") << "frames of a generated person\n";
-  auto source = FrameSource::open(dir.string());
-  ASSERT_TRUE(source) << source.error().message;
+  auto opened = FrameSource::open(dir.string());
+  ASSERT_TRUE(opened) << opened.error().message;
+  auto* source = &opened.value();
   cv::Mat frame;
   double t = 0;
   std::string name;
   std::vector<std::string> names;
   while (source->next(frame, t, name)) names.push_back(name);
   EXPECT_EQ(names, (std::vector<std::string>{"frame0000", "frame0002"}));
-  EXPECT_EQ(source->take_problems(),
-            (std::vector<std::string>{
-                dir.string() + ": 1 file that is not an image (not .jpg, .png, ...) - ignored",
-                (dir / "frame0001.png").string() + ": cannot read image - skipped"}));
+  EXPECT_EQ(source->take_problems(), (std::vector<std::string>{(dir / "frame0001.png").string() +
+                                                               ": cannot read image - skipped"}));
   EXPECT_TRUE(source->verdict());
 }
 

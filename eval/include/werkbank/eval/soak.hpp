@@ -30,10 +30,11 @@ struct SoakOptions {
 };
 
 struct SoakWindow {
-  double t_end = 0;         // stream time at the end of the window, seconds
-  long frames = 0;          // person-camera frames in the window
-  double ms_per_frame = 0;  // wall time per frame through every stage, milliseconds
-  double rss_mb = 0;        // resident memory at the end of the window
+  double t_end = 0;             // stream time at the end of the window, seconds
+  long frames = 0;              // person-camera frames in the window
+  double ms_per_frame = 0;      // wall time per frame through every stage, milliseconds
+  double cpu_ms_per_frame = 0;  // the same in CPU time of this thread (a shared machine)
+  double rss_mb = 0;            // resident memory at the end of the window
   long activities = 0, actions = 0, stored = 0, replies = 0;  // in the window
 };
 
