@@ -12,8 +12,6 @@
 #include <opencv2/videoio.hpp>
 #include <utility>
 
-#include "werkbank/core/text.hpp"
-
 namespace werkbank::perception {
 
 namespace fs = std::filesystem;
@@ -100,8 +98,7 @@ Result<FrameSource> FrameSource::open(const std::string& input) {
     // Other files beside the images (notes, labels) are passed over without a word.
     return s;
   }
-  if (!fs::exists(input))
-    return Error{core::quote(input, 200) + ": no such file, folder or camera index"};
+  if (!fs::exists(input)) return Error{input + ": no such file, folder or camera index"};
   if (is_image_file(input)) {
     s.files_.push_back(input);
     return s;
