@@ -16,11 +16,24 @@ option(WERKBANK_UNITY_LIBRARIES "Compile each module library as a unity build (s
 # the packages are missing the speech module builds without its engines and says so.
 option(WERKBANK_SPEECH "Speech recognition and synthesis when PocketSphinx and eSpeak NG are installed" ON)
 option(WERKBANK_BUILD_TESTS "Build the GoogleTest suites" ON)
+# libFuzzer targets, one per parser (tests/fuzz/README.md, scripts/fuzz.sh): needs clang
+# (Debian's clang-14 and libclang-rt-14-dev); everything is then compiled with
+# -fsanitize=fuzzer-no-link,address,undefined and only the targets `fuzzers` are meant to be
+# built.
+option(WERKBANK_FUZZ "Build the libFuzzer targets (clang only; target fuzzers)" OFF)
 # The benchmarks are configured but built only by their own target
 # (`cmake --build build --target benchmarks`), so the test build stays fast.
 option(WERKBANK_BUILD_BENCHMARKS "Configure the Google Benchmark programs (target benchmarks)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+if(WERKBANK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WERKBANK_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 include(WerkbankModules)
 
 # Third-party packages, all from Debian (scripts/install-deps.sh).
@@ -53,7 +66,9 @@ add_subdirectory(eval)
 add_subdirectory(web)
 add_subdirectory(app)
 
-if(WERKBANK_BUILD_TESTS)
+if(WERKBANK_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(WERKBANK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -157,7 +157,8 @@ int run_workbench(const RunOptions& o) {
   wo.session_title = "werkbank run";
   auto bench = open_workbench(o.workbench, "run", wo);
   if (!bench) return 1;
-  if (int code = add_sources(o.sources, *bench, "run"); code != 0) return code;
+  bool person_failed = false;
+  if (int code = add_sources(o.sources, *bench, "run", &person_failed); code != 0) return code;
   bench->subscribe([&o](const WorkbenchEvent& e) {
     if (e.kind != WorkbenchEvent::Kind::change || o.workbench.changes)
       std::cout << pipeline::to_json_line(e) << "\n";
@@ -167,7 +168,7 @@ int run_workbench(const RunOptions& o) {
     return 1;
   }
   std::cout << "{\"scene\":" << to_json(bench->scene()) << "}\n";
-  return 0;
+  return person_failed ? 1 : 0;
 }
 
 void setup_run(CLI::App& root, Invocation& invocation) {

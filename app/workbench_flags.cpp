@@ -93,14 +93,25 @@ Result<std::unique_ptr<pipeline::Source>> person_source(const SourceFlags& o) {
 
 }  // namespace
 
-int add_sources(const SourceFlags& o, pipeline::Workbench& bench, const std::string& command) {
+int add_sources(const SourceFlags& o, pipeline::Workbench& bench, const std::string& command,
+                bool* person_failed) {
+  // A person camera that cannot be opened (a camera index that is not there, a file that is
+  // no video) ends the run when it is the only source; with other sources (and a caller that
+  // asks) the run goes on without it and the caller exits 1 at the end.
   if (!o.person.empty()) {
     auto source = person_source(o);
-    if (!source) {
+    const bool others = !o.observations.empty() || o.generate >= 0;
+    if (!source && (!others || person_failed == nullptr)) {
       std::cerr << "werkbank " << command << ": " << source.error().message << "\n";
       return 2;
     }
-    bench.add_source(std::move(source).value());
+    if (source) {
+      bench.add_source(std::move(source).value());
+    } else {
+      std::cerr << "werkbank " << command << ": " << source.error().message
+                << "; going on without the person camera\n";
+      *person_failed = true;
+    }
   }
   for (const auto& file : o.observations) {
     auto lines = pipeline::JsonLinesSource::open(file);

@@ -45,7 +45,9 @@ void add_source_flags(CLI::App* cmd, SourceFlags& flags);
 void apply_person_camera_flags(const SourceFlags& flags, pipeline::WorkbenchOptions& options);
 // Adds the sources of the flags to `workbench`; on a failure prints `werkbank COMMAND: …`
 // and returns the exit code (1 a file that cannot be opened, 2 a bad flag value), else 0.
+// With `person_failed`, a person camera that cannot be opened beside other sources is
+// skipped with a message and `*person_failed` set (the caller exits 1 at the end).
 int add_sources(const SourceFlags& flags, pipeline::Workbench& workbench,
-                const std::string& command);
+                const std::string& command, bool* person_failed = nullptr);
 
 }  // namespace werkbank::app

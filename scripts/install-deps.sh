@@ -19,6 +19,8 @@ packages=(
   chromium chromium-driver python3-selenium
   # Speech in and out (speech/, optional: without them werkbank builds without speech)
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libespeak-ng-dev
+  # libFuzzer targets (tests/fuzz; scripts/fuzz.sh, WERKBANK_FUZZ)
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -63,6 +63,8 @@ if(WERKBANK_SYSTEM_PYTHON)
   set_tests_properties(web.browser PROPERTIES LABELS "web;browser" SKIP_RETURN_CODE 77
                                               TIMEOUT 90)
 endif()
+# The fuzz targets' seeds and regressions, one test per parser (tests/fuzz/README.md).
+add_subdirectory(fuzz)
 
 # The dependency rules of DESIGN.md are enforced at configure time; these configure a
 # small project with a forbidden link and expect the check to stop it.
