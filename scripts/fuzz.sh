@@ -31,7 +31,10 @@ fi
 dir=build-fuzz
 jobs=$(nproc 2>/dev/null || echo 2)
 launcher=()
-if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+if command -v ccache >/dev/null 2>&1; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+fi
 cmake -S . -B "$dir" -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_BUILD_TYPE=None \
   -DCMAKE_CXX_FLAGS="-O1 -g" -DWERKBANK_FUZZ=ON -DWERKBANK_BUILD_TESTS=OFF \
   -DWERKBANK_BUILD_BENCHMARKS=OFF -DWERKBANK_UNITY_LIBRARIES=ON "${launcher[@]}" >/dev/null

@@ -1,4 +1,4 @@
-// The speech evaluation on a small subset (every 25th utterance: 10, one voice, one speed,
+// The speech evaluation on a small subset (every 40th utterance: 11, one voice, one speed,
 // 20 dB, the grammar only): the full table is `werkbank eval speech` (README, Speech).
 #include <gtest/gtest.h>
 
@@ -26,20 +26,20 @@ TEST(SpeechEvaluation, ASmallSubsetWithTheGrammarAt20Decibels) {
   options.validation_voices = {};
   options.words_per_minute = {160};
   options.snr_db = {20};
-  options.every = 25;
+  options.every = 40;
   options.general_model = false;
   auto result = evaluate_speech(*table, options);
   ASSERT_TRUE(result) << result.error().message;
   ASSERT_EQ(result->conditions.size(), 1u);
   const auto& c = result->conditions[0];
   SCOPED_TRACE(result->table());
-  EXPECT_EQ(c.utterances, 10);
+  EXPECT_EQ(c.utterances, 11);
   // The target (act and referents right for >= 95 % at 20 dB) is not reached: these
   // are the numbers this subset gives (eSpeak NG, the noise and PocketSphinx are
   // deterministic), so a change to the grammar, the audio or the dialog shows here.
-  EXPECT_EQ(c.same_act, 7);
-  EXPECT_EQ(c.words, 45);
-  EXPECT_EQ(c.word_errors, 12);
+  EXPECT_EQ(c.same_act, 6);
+  EXPECT_EQ(c.words, 63);
+  EXPECT_EQ(c.word_errors, 23);
 }
 
 }  // namespace
