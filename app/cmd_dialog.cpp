@@ -31,7 +31,7 @@ struct DialogOptions {
   bool json = false;
   bool act = false;     // --act: the virtual constructor
   std::string session;  // --session: a recorded session to answer questions about the past
-  SpeechFlags speech;  // --speech-in, --speech-out (dialog_speech.hpp)
+  SpeechFlags speech;   // --speech-in, --speech-out (dialog_speech.hpp)
 };
 
 // --act: every instruction understood is carried out on the scene (dialog/

@@ -62,7 +62,8 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
     // Nothing was placed, taken or mentioned yet: "this" is the only assembly there is.
     if (!t && np.pronoun == Pronoun::this_one) t = only_assembly();
     if (!t) {
-      r.problem = "I don't know yet what '" + core::printable(from_system_side(np.text), 40) + "' refers to.";
+      r.problem = "I don't know yet what '" + core::printable(from_system_side(np.text), 40) +
+                  "' refers to.";
       return r;
     }
     r.matches.push_back(*t);

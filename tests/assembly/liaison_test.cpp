@@ -27,7 +27,8 @@ INSTANTIATE_TEST_SUITE_P(
         LiaisonError{"# nothing\n",
                      "visual.txt: no liaison lines (write one line per bolt: bolt - part - … - "
                      "nut)"},
-        LiaisonError{"bolt - bar3 cube", "visual.txt:1: expected ' - ' between bar3 and cube"},
+        LiaisonError{"bolt - bar3 cube",
+                     "visual.txt:1: expected ' - ' between \"bar3\" and \"cube\""},
         LiaisonError{"bolt - bar3 -", "visual.txt:1: a line cannot end with '-'"},
         LiaisonError{"bolt - cube\nbolt - - cube", "visual.txt:2: a part is missing before '-'"},
         LiaisonError{"bolt - sprocket",

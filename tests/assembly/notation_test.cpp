@@ -148,7 +148,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "error at column 7: cube in (bolt bar3 cube) has no free hole to act as a misc "
                   "part"},
         ErrorCase{"misc:(bolt cube)",
-                  "error at column 1: a role (misc:) belongs to a nested assembly, not to the "
+                  "error at column 1: a role (\"misc\") belongs to a nested assembly, not to the "
                   "whole; leave it out"},
         ErrorCase{"", "error at column 1: empty notation; write a part token or ( bolt … nut )"},
         ErrorCase{"(bolt cube) bar3",

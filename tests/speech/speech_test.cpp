@@ -79,7 +79,7 @@ TEST(Grammar, HasTheLexiconsWordsAndTheNames) {
   auto g = Grammar::generate(dialog::Lexicon::standard(), {"propeller", "demo propeller"});
   ASSERT_TRUE(g) << g.error().message;
   EXPECT_NE(g->jsgf.find("public <utterance>"), std::string::npos);
-  EXPECT_NE(g->jsgf.find("<verb_take> = fetch\n    | get"), std::string::npos);
+  EXPECT_NE(g->jsgf.find("<verb_take> = fetch\n    | fetched\n    | get"), std::string::npos);
   EXPECT_NE(g->jsgf.find("<name> = demo propeller\n    | propeller;"), std::string::npos);
   EXPECT_NE(g->jsgf.find("assemblies"), std::string::npos);  // the plural of "assembly"
   for (const char* w : {"hexagon", "washer", "lilac", "seven", "propeller"})
