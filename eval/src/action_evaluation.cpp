@@ -220,7 +220,7 @@ ActionReport evaluate_actions(const ActionDomain& domain_in, const GestureModelS
         if (truth.action != "connect" && ai > 0 && scene.truth[ai - 1].action == "connect") {
           ++report.contents_after_connect;
           const auto& c = contents[static_cast<size_t>(std::min(match->frame, seq.frames() - 1))];
-          if (c[0].state != HandState::unknown && c[1].state != HandState::unknown)
+          if (c[0].state != HoldingState::unknown && c[1].state != HoldingState::unknown)
             ++report.contents_resolved;
         }
       }

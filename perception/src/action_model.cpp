@@ -23,9 +23,9 @@ constexpr core::EnumWords<ContextImportance, 3> kImportanceWords{
       {ContextImportance::optional, "optional"}}}};
 constexpr core::EnumWords<ContextOrientation, 2> kOrientationWords{
     {{{ContextOrientation::relative, "relative"}, {ContextOrientation::absolute, "absolute"}}}};
-constexpr core::EnumWords<HandState, 3> kStateWords{{{{HandState::empty, "empty"},
-                                                      {HandState::holding, "holding"},
-                                                      {HandState::unknown, "unknown"}}}};
+constexpr core::EnumWords<HoldingState, 3> kStateWords{{{{HoldingState::empty, "empty"},
+                                                         {HoldingState::holding, "holding"},
+                                                         {HoldingState::unknown, "unknown"}}}};
 constexpr core::EnumWords<ActionEffect, 4> kEffectWords{{{{ActionEffect::none, "none"},
                                                           {ActionEffect::holding, "holding"},
                                                           {ActionEffect::empty, "empty"},

@@ -73,7 +73,7 @@ int HandActionRecogniser::intern(const std::string& id, const std::string& type)
 
 void HandActionRecogniser::set_contents(HandContents contents) {
   contents_ = std::move(contents);
-  held_id_ = contents_.state == HandState::holding && !contents_.object.empty()
+  held_id_ = contents_.state == HoldingState::holding && !contents_.object.empty()
                  ? intern(contents_.object, contents_.type)
                  : 0;
 }
@@ -155,21 +155,21 @@ bool HandActionRecogniser::transition(Sample& s, int finished) const {
   // child inherits them.
   switch (domain_.children[static_cast<size_t>(finished)].effect) {
     case ActionEffect::holding:
-      s.psi.contents = static_cast<int>(HandState::holding);
+      s.psi.contents = static_cast<int>(HoldingState::holding);
       s.psi.held = s.psi.object;
       break;
     case ActionEffect::empty:
-      s.psi.contents = static_cast<int>(HandState::empty);
+      s.psi.contents = static_cast<int>(HoldingState::empty);
       s.psi.held = 0;
       break;
     case ActionEffect::unknown:
-      s.psi.contents = static_cast<int>(HandState::unknown);
+      s.psi.contents = static_cast<int>(HoldingState::unknown);
       break;
     case ActionEffect::none:
       break;
   }
   return precondition_holds(domain_.children[static_cast<size_t>(s.child)].precondition,
-                            static_cast<HandState>(s.psi.contents));
+                            static_cast<HoldingState>(s.psi.contents));
 }
 
 double HandActionRecogniser::factor(Sample& s) {
@@ -264,7 +264,7 @@ void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
   switch (model.effect) {
     case ActionEffect::holding: {
       // Eq. 6.17 with the object of Eq. 6.9 on this child's samples: GHC = X.
-      HandContents now{HandState::holding, "", ""};
+      HandContents now{HoldingState::holding, "", ""};
       auto& evidence = applied_[static_cast<size_t>(h)].evidence;
       for (const auto& e : mine.object_evidence(r.index))
         if (e.type != "hand") evidence.push_back(e);
@@ -275,7 +275,8 @@ void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
       mine.set_contents(now);
       // p. 111: a Pick after a Connect shows that this hand was empty, so the other holds the
       // connected parts.
-      if (before.state == HandState::unknown && other.contents().state == HandState::unknown) {
+      if (before.state == HoldingState::unknown &&
+          other.contents().state == HoldingState::unknown) {
         other.set_contents(assembly_);
         resolved_[static_cast<size_t>(h)] =
             "the hand contents were unknown after the connect; this pick shows the " +
@@ -285,10 +286,11 @@ void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
       break;
     }
     case ActionEffect::empty:
-      placing_[static_cast<size_t>(h)] = before.state == HandState::unknown ? assembly_ : before;
+      placing_[static_cast<size_t>(h)] = before.state == HoldingState::unknown ? assembly_ : before;
       mine.set_contents({});
       // p. 111: a Place after a Connect shows that this hand held the connected parts.
-      if (before.state == HandState::unknown && other.contents().state == HandState::unknown) {
+      if (before.state == HoldingState::unknown &&
+          other.contents().state == HoldingState::unknown) {
         other.set_contents({});
         resolved_[static_cast<size_t>(h)] =
             "the hand contents were unknown after the connect; this place shows this hand held "
@@ -299,14 +301,15 @@ void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
     case ActionEffect::unknown:
       // p. 111: after the first child of a ConnectXX both GHCs become unknown; the connected
       // parts are what both hands held.
-      if (before.state != HandState::unknown && other.contents().state != HandState::unknown) {
+      if (before.state != HoldingState::unknown &&
+          other.contents().state != HoldingState::unknown) {
         std::string joined;
         for (const auto* c : {&hands_[0]->contents(), &hands_[1]->contents()})
           if (!c->object.empty()) joined += (joined.empty() ? "" : "+") + c->object;
-        assembly_ = {HandState::holding, joined, "assembly"};
+        assembly_ = {HoldingState::holding, joined, "assembly"};
       }
       if (approach_frame_ < 0) approach_frame_ = frame_;
-      mine.set_contents({HandState::unknown, "", ""});
+      mine.set_contents({HoldingState::unknown, "", ""});
       break;
     case ActionEffect::none:
       break;
@@ -353,7 +356,7 @@ void ActionRecogniser::on_parent(Hand h, const Recognition& r, double t,
       a.object = a.evidence.front().object;
       a.type = a.evidence.front().type;
       a.p = a.evidence.front().probability;
-      mine.set_contents({HandState::holding, a.object, a.type});
+      mine.set_contents({HoldingState::holding, a.object, a.type});
     }
     if (a.evidence.size() > 3) a.evidence.resize(3);
     applied_[static_cast<size_t>(h)] = {};

@@ -88,25 +88,25 @@ TEST(ActionRecognition, UnknownHandContentsAfterConnectAreResolvedByTheNextPickO
         connected = true;
         // p. 111: after the ConnectXX both GHCs are unknown; the connected parts are what the
         // two hands held, named left first.
-        EXPECT_EQ(now[0].state, HandState::unknown);
-        EXPECT_EQ(now[1].state, HandState::unknown);
+        EXPECT_EQ(now[0].state, HoldingState::unknown);
+        EXPECT_EQ(now[1].state, HoldingState::unknown);
         ASSERT_GE(after.size(), 2u);
         EXPECT_EQ(a.object, after.back()[0].object + "+" + after.back()[1].object);
       } else if (connected && (a.action == "pick" || a.action == "place")) {
         // The next Pick or Place resolves both: a Pick shows that the other hand holds the
         // connected parts, a Place that this hand held them and the other is empty.
         const auto me = static_cast<size_t>(*a.hand), other = 1 - me;
-        EXPECT_NE(now[0].state, HandState::unknown);
-        EXPECT_NE(now[1].state, HandState::unknown);
+        EXPECT_NE(now[0].state, HoldingState::unknown);
+        EXPECT_NE(now[1].state, HoldingState::unknown);
         if (a.action == "pick") {
-          EXPECT_EQ(now[me].state, HandState::holding);
+          EXPECT_EQ(now[me].state, HoldingState::holding);
           EXPECT_EQ(now[me].object, a.object);
-          EXPECT_EQ(now[other].state, HandState::holding);
+          EXPECT_EQ(now[other].state, HoldingState::holding);
           EXPECT_EQ(now[other].type, "assembly");
           EXPECT_NE(a.reason.find("hand holds"), std::string::npos) << a.reason;
         } else {
-          EXPECT_EQ(now[me].state, HandState::empty);
-          EXPECT_EQ(now[other].state, HandState::empty);
+          EXPECT_EQ(now[me].state, HoldingState::empty);
+          EXPECT_EQ(now[other].state, HoldingState::empty);
           EXPECT_EQ(a.type, "assembly");
           EXPECT_NE(a.reason.find("this hand held the connected parts"), std::string::npos)
               << a.reason;

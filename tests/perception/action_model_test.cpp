@@ -61,17 +61,17 @@ TEST(ActionModel, ConstructionDomainIsPage110) {
   ASSERT_EQ(d->children.size(), 6u);
   struct Row {
     const char* trajectory;
-    HandState precondition;
+    HoldingState precondition;
     ActionEffect effect;
     bool context;
   };
   // M(1)..M(6) of p. 110.
-  const Row rows[6] = {{"Hand down", HandState::empty, ActionEffect::holding, true},
-                       {"Hand up", HandState::holding, ActionEffect::none, false},
-                       {"Hand down", HandState::holding, ActionEffect::empty, false},
-                       {"Hand up", HandState::empty, ActionEffect::none, false},
-                       {"Approach", HandState::holding, ActionEffect::unknown, true},
-                       {"Move away", HandState::unknown, ActionEffect::none, true}};
+  const Row rows[6] = {{"Hand down", HoldingState::empty, ActionEffect::holding, true},
+                       {"Hand up", HoldingState::holding, ActionEffect::none, false},
+                       {"Hand down", HoldingState::holding, ActionEffect::empty, false},
+                       {"Hand up", HoldingState::empty, ActionEffect::none, false},
+                       {"Approach", HoldingState::holding, ActionEffect::unknown, true},
+                       {"Move away", HoldingState::unknown, ActionEffect::none, true}};
   for (int i = 0; i < 6; ++i) {
     const auto& m = d->children[i];
     EXPECT_EQ(m.trajectory, rows[i].trajectory) << "M(" << i + 1 << ")";

@@ -79,20 +79,20 @@ struct ContextStep {
 };
 
 // Hand contents (HC, GHC): like a state of the two-hand model (p. 109), ∅ / X / unknown.
-enum class HandState { empty = 0, holding = 1, unknown = 2 };
+enum class HoldingState { empty = 0, holding = 1, unknown = 2 };
 // The precondition P on the hand contents and the effect E (Eq. 6.2, p. 110).
 enum class ActionEffect { none, holding, empty, unknown };
 // p. 111: after a ConnectXX the contents are unknown and allow both Pick and Place, so an
 // unknown HC satisfies every precondition.
-inline bool precondition_holds(HandState precondition, HandState contents) {
-  return contents == HandState::unknown || precondition == contents;
+inline bool precondition_holds(HoldingState precondition, HoldingState contents) {
+  return contents == HoldingState::unknown || precondition == contents;
 }
 
 // M^(µ) = (Precondition, X_T, C_T, Effect) (Eq. 6.2).
 struct ActionChildModel {
   std::string name;
   std::string trajectory;  // X_T: the trajectory model (without the hand suffix)
-  HandState precondition = HandState::empty;
+  HoldingState precondition = HoldingState::empty;
   ActionEffect effect = ActionEffect::none;
   std::vector<ContextStep> context;  // C_T as segments in order; empty: all irrelevant
 

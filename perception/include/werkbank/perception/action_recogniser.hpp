@@ -35,7 +35,7 @@ using reasoning::SceneObject;
 
 // HC / GHC: ∅, X (with the object's id and type) or unknown (p. 109-111).
 struct HandContents {
-  HandState state = HandState::empty;
+  HoldingState state = HoldingState::empty;
   std::string object;  // the id held ("o3"; "o1+o2" for an assembly of connected parts)
   std::string type;    // its type ("round-bolt"; "assembly")
 };
