@@ -13,7 +13,9 @@ bool vote(ObjectHypothesis& h, const std::vector<std::string>& forbidden) {
   // Types in the order of their first evidence, with their summed weight.
   std::vector<std::pair<std::string, double>> sums;
   double total = 0;
-  for (const auto& [type, w] : h.evidences) {
+  for (const auto& evidence : h.evidences) {
+    const std::string& type = evidence.first;  // not a structured binding: clang-14's lambdas
+    const double w = evidence.second;          // cannot capture one
     if (std::find(forbidden.begin(), forbidden.end(), type) != forbidden.end()) continue;
     auto it =
         std::find_if(sums.begin(), sums.end(), [&](const auto& s) { return s.first == type; });
