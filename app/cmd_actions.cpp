@@ -304,10 +304,10 @@ void setup(CLI::App& root, Invocation& invocation) {
   gen->add_option("--out", ga->out, "Write here (default: standard output)");
   on_run(gen, invocation, [ga] { return run_generate(*ga); });
 
-  auto* ev = subcommand_group(root, "eval", "Evaluations on data with known ground truth")
-                 ->add_subcommand("actions",
-                                  "Table 6.2 on generated sequences with object context, beside "
-                                  "the Ch. 5 recogniser and a nearest-object baseline");
+  auto* ev = eval_group(root)->add_subcommand(
+      "actions",
+      "Table 6.2 on generated sequences with object context, beside "
+      "the Ch. 5 recogniser and a nearest-object baseline");
   auto ea = std::make_shared<EvalArgs>();
   ev->add_option("--domain", ea->domain, "Domain name (default construction)");
   ev->add_option("--models", ea->models, "Trained trajectory models (default: train now)");

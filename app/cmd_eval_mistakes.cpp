@@ -10,15 +10,6 @@
 namespace werkbank::app {
 namespace {
 
-// The `eval` group: found when another command file made it already, else created.
-CLI::App* eval_group(CLI::App& root) {
-  for (auto* sub : root.get_subcommands([](CLI::App* a) { return a->get_name() == "eval"; }))
-    return sub;
-  auto* eval = root.add_subcommand("eval", "Evaluations with printed tables (see README)");
-  eval->require_subcommand(1);
-  return eval;
-}
-
 int run_mistakes(const eval::MistakeEvaluationOptions& options) {
   std::cout << "Mistakes explained in guided building: " << options.sessions
             << " generated plans from seed " << options.seed

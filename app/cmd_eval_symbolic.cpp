@@ -11,12 +11,6 @@
 namespace werkbank::app {
 namespace {
 
-// The `eval` group: found when another command file made it already, else created, so
-// every evaluation lives under one `werkbank eval`.
-CLI::App* eval_group(CLI::App& root) {
-  return subcommand_group(root, "eval", "Evaluations on data with known ground truth");
-}
-
 struct EvalFlags {
   eval::SymbolicEvaluationOptions evaluation;
   std::string options_file;

@@ -21,11 +21,6 @@
 namespace werkbank::app {
 namespace {
 
-// The `eval` group is shared with other topics (`werkbank eval symbolic`): find it or make it.
-CLI::App* eval_group(CLI::App& root) {
-  return subcommand_group(root, "eval", "Evaluations on data with known ground truth");
-}
-
 using namespace werkbank::perception;
 using namespace werkbank::eval;
 

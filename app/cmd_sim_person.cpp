@@ -10,10 +10,6 @@
 namespace werkbank::app {
 namespace {
 
-CLI::App* sim_group(CLI::App& root) {
-  return subcommand_group(root, "sim", "Generated data with ground truth (scene simulator)");
-}
-
 struct PersonArgs {
   std::string out, screw;
   int person = 7;

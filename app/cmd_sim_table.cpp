@@ -9,10 +9,6 @@
 namespace werkbank::app {
 namespace {
 
-CLI::App* sim_group(CLI::App& root) {
-  return subcommand_group(root, "sim", "Generated data with ground truth (scene simulator)");
-}
-
 struct TableArgs {
   std::string out, level = "medium";
   int count = 10, first = 0;

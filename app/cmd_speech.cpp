@@ -179,14 +179,6 @@ int run_eval_speech(EvalSpeechFlags flags) {
   return 0;
 }
 
-CLI::App* eval_group(CLI::App& root) {
-  for (auto* sub : root.get_subcommands([](CLI::App* a) { return a->get_name() == "eval"; }))
-    return sub;
-  auto* eval = root.add_subcommand("eval", "Evaluations with printed tables (see README)");
-  eval->require_subcommand(1);
-  return eval;
-}
-
 void setup(CLI::App& root, Invocation& invocation) {
   auto* group = root.add_subcommand(
       "speech", "Speech in and out for the dialog: the grammar, recognising WAV files, speaking");

@@ -42,6 +42,14 @@ inline CLI::App* subcommand_group(CLI::App& root, const std::string& name,
   return g;
 }
 
+// The two shared groups, one description each: `werkbank eval …` and `werkbank sim …`.
+inline CLI::App* eval_group(CLI::App& root) {
+  return subcommand_group(root, "eval", "Evaluations on data with known ground truth");
+}
+inline CLI::App* sim_group(CLI::App& root) {
+  return subcommand_group(root, "sim", "Generated data with ground truth (scene simulator)");
+}
+
 // Makes `cmd`, when chosen on the command line, run `body` after parsing.
 void on_run(CLI::App* cmd, Invocation& invocation, std::function<int()> body);
 

@@ -17,6 +17,26 @@ using namespace wording;
 
 Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing>& all,
                                    bool for_naming, int depth) const {
+  // The candidates that lie on the table (not in a hand).
+  const auto lying_on_table = [](const std::vector<Thing>& candidates) {
+    std::vector<Thing> out;
+    for (const auto& t : candidates)
+      if (!t.hand) out.push_back(t);
+    return out;
+  };
+  // Smaller is further towards `side` (left, right, near, far); left for any other value.
+  const auto extreme_key = [](const Thing& t, Extreme side) {
+    switch (side) {
+      case Extreme::rightmost:
+        return -t.x;
+      case Extreme::nearest:
+        return t.y;
+      case Extreme::farthest:
+        return -t.y;
+      default:
+        return t.x;
+    }
+  };
   Resolution r;
   auto by_id = [&](const std::string& id) -> const Thing* {
     for (const auto& t : all)
@@ -252,24 +272,11 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
   }
   if (np.ordinal > 0) {
     // "the second bolt from the left": count the candidates on the table from that side.
-    std::vector<Thing> on_table;
-    for (const auto& t : c)
-      if (!t.hand) on_table.push_back(t);
+    std::vector<Thing> on_table = lying_on_table(c);
     const Extreme side = np.extreme == Extreme::none ? Extreme::leftmost : np.extreme;
-    auto key = [&](const Thing& t) {
-      switch (side) {
-        case Extreme::rightmost:
-          return -t.x;
-        case Extreme::nearest:
-          return t.y;
-        case Extreme::farthest:
-          return -t.y;
-        default:
-          return t.x;
-      }
-    };
-    std::stable_sort(on_table.begin(), on_table.end(),
-                     [&](const Thing& a, const Thing& b) { return key(a) < key(b); });
+    std::stable_sort(on_table.begin(), on_table.end(), [&](const Thing& a, const Thing& b) {
+      return extreme_key(a, side) < extreme_key(b, side);
+    });
     const auto n = static_cast<std::size_t>(np.ordinal);
     if (on_table.size() < n) {
       r.problem = on_table.empty() ? "There is no " + np_words(np) + "."
@@ -282,24 +289,8 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
   }
   if (np.extreme != Extreme::none && c.size() > 1) {
     // Superlatives are about table positions; hands count only when nothing is on the table.
-    std::vector<Thing> on_table;
-    for (const auto& t : c)
-      if (!t.hand) on_table.push_back(t);
-    if (!on_table.empty()) c = on_table;
-    auto key = [&](const Thing& t) {
-      switch (np.extreme) {
-        case Extreme::leftmost:
-          return t.x;
-        case Extreme::rightmost:
-          return -t.x;
-        case Extreme::nearest:
-          return t.y;
-        case Extreme::farthest:
-          return -t.y;
-        default:
-          return t.x;
-      }
-    };
+    if (auto on_table = lying_on_table(c); !on_table.empty()) c = std::move(on_table);
+    auto key = [&](const Thing& t) { return extreme_key(t, np.extreme); };
     if (np.extreme == Extreme::middle) {
       std::sort(c.begin(), c.end(), [&](const Thing& a, const Thing& b) { return a.x < b.x; });
       if (c.size() % 2 == 1)

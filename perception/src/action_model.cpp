@@ -3,13 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <sstream>
 
-#include "werkbank/core/data_files.hpp"
+#include "domain_files.hpp"
 #include "werkbank/core/enum_words.hpp"
 
 namespace werkbank::perception {
@@ -246,23 +244,13 @@ Result<ActionDomain> ActionDomain::parse(const std::string& text, const std::str
 }
 
 Result<ActionDomain> ActionDomain::load(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) return Error{"cannot read action domain file " + file.string()};
-  std::stringstream text;
-  text << in.rdbuf();
-  auto d = parse(text.str(), file.string(), file.parent_path());
-  if (d) d.value().file = file;
-  return d;
+  return internal::load_domain_file<ActionDomain>(file, "action domain");
 }
 
 Result<ActionDomain> load_action_domain(const std::string& name_or_path) {
-  std::filesystem::path p(name_or_path);
-  if (std::filesystem::is_directory(p)) return ActionDomain::load(p / "actions.json");
-  if (std::filesystem::exists(p)) return ActionDomain::load(p);
-  const auto named = data_file("domains/" + name_or_path + "/actions.json");
-  if (std::filesystem::exists(named)) return ActionDomain::load(named);
-  return Error{"no action domain '" + name_or_path + "': neither a file, a folder nor " +
-               named.string()};
+  auto file = internal::find_domain_file(name_or_path, "actions.json", "action domain");
+  if (!file) return file.error();
+  return ActionDomain::load(file.value());
 }
 
 Result<GestureModelSet> hand_model_set(const ActionDomain& domain,

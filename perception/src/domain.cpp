@@ -1,11 +1,9 @@
 // Loading and checking a recognition domain (domain.hpp).
 #include "werkbank/perception/domain.hpp"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "werkbank/core/data_files.hpp"
+#include "domain_files.hpp"
 
 namespace werkbank::perception {
 namespace {
@@ -146,22 +144,13 @@ Result<Domain> Domain::parse(const std::string& text, const std::string& where,
 }
 
 Result<Domain> Domain::load(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) return Error{"cannot read domain file " + file.string()};
-  std::stringstream text;
-  text << in.rdbuf();
-  auto d = parse(text.str(), file.string(), file.parent_path());
-  if (d) d.value().file = file;
-  return d;
+  return internal::load_domain_file<Domain>(file, "domain");
 }
 
 Result<Domain> load_domain(const std::string& name_or_path) {
-  std::filesystem::path p(name_or_path);
-  if (std::filesystem::is_directory(p)) return Domain::load(p / "domain.json");
-  if (std::filesystem::exists(p)) return Domain::load(p);
-  const auto named = data_file("domains/" + name_or_path + "/domain.json");
-  if (std::filesystem::exists(named)) return Domain::load(named);
-  return Error{"no domain '" + name_or_path + "': neither a file, a folder nor " + named.string()};
+  auto file = internal::find_domain_file(name_or_path, "domain.json", "domain");
+  if (!file) return file.error();
+  return Domain::load(file.value());
 }
 
 }  // namespace werkbank::perception
