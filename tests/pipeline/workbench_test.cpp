@@ -79,11 +79,12 @@ TEST(Workbench, DemoSessionGivesTheActionsOfFigure212InOrder) {
   });
   ASSERT_TRUE(workbench.run().ok());
   const std::vector<std::string> expected{
-      "0.40 new p1",        "0.40 new p2",        "0.40 new p3",        "0.40 new p4",
-      "0.40 new p5",        "2.20 pick left p1",  "3.70 pick right p2", "6.80 put left a1",
-      "6.80 pick right p3", "9.40 screw left a1", "9.40 place left a1", "9.40 fusion a1",
-      "11.2 pick left p4",  "12.8 pick right p5", "15.7 put left a2",   "15.7 pick right a1",
-      "18.4 screw left a2", "18.4 place left a2", "18.4 fusion a2"};
+      // N_rec 6 and T_skip 1.2 s (data/reasoning/part-memory.json) at 10 images per second.
+      "0.50 new p1",        "0.50 new p2",        "0.50 new p3",        "0.50 new p4",
+      "0.50 new p5",        "2.60 pick left p1",  "4.20 pick right p2", "7.20 put left a1",
+      "7.20 pick right p3", "9.50 screw left a1", "9.50 place left a1", "9.50 fusion a1",
+      "11.6 pick left p4",  "13.2 pick right p5", "16.1 put left a2",   "16.1 pick right a1",
+      "18.5 screw left a2", "18.5 place left a2", "18.5 fusion a2"};
   EXPECT_EQ(actions, expected);
   EXPECT_TRUE(workbench.problems().empty());
 }
@@ -217,7 +218,7 @@ TEST(Workbench, TheSessionAndItsEventLogAreWrittenToTheDatabase) {
     EXPECT_EQ((*events)[i].sequence, static_cast<int>(i));
     EXPECT_EQ((*events)[i].json, published[i]) << i;
   }
-  EXPECT_DOUBLE_EQ(events->front().t, 0.4);
+  EXPECT_DOUBLE_EQ(events->front().t, 0.5);
   EXPECT_NE(events->back().json.find("\"event\":\"stored\""), std::string::npos);
 }
 

@@ -119,8 +119,8 @@ TEST(PartMemory, UnfilteredReportsEveryFlickerAndFlip) {
 TEST(PartMemoryOptions, LoadsTheBundledFileAndNamesViolations) {
   auto loaded = PartMemoryOptions::load_file(data_file("reasoning/part-memory.json"));
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  EXPECT_EQ(loaded->n_rec, 5);
-  EXPECT_DOUBLE_EQ(loaded->t_skip, 0.8);
+  EXPECT_EQ(loaded->n_rec, 6);
+  EXPECT_DOUBLE_EQ(loaded->t_skip, 1.2);
   auto bad = PartMemoryOptions::parse(R"({"n_rec":0})", "x.json");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().message, "x.json: part_memory.n_rec must be >= 1, got 0");

@@ -42,7 +42,7 @@ struct TakenActivity {
 class SymbolicSession {
  public:
   // activity_window: seconds after a recognised activity in which it chooses the hand (or
-  // the connection) of the next action; >= 0. The default covers T_skip (0.8 s) plus the
+  // the connection) of the next action; >= 0. The default covers T_skip (1.2 s) plus the
   // part memory's confirmation of a disappearance.
   explicit SymbolicSession(PartMemoryOptions memory = {}, ActionDetectorOptions detector = {},
                            double activity_window = 2.0);
