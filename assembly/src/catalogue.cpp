@@ -124,7 +124,7 @@ Result<Catalogue> Catalogue::parse(std::string_view json_text, std::string_view 
   json doc;
   try {
     doc = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range ("1e999")
     return Result<Catalogue>::failure(std::string(source) + ": not valid JSON (" + e.what() + ")");
   }
   const std::string src(source);

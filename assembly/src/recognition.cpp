@@ -79,7 +79,7 @@ Result<Cluster> parse_cluster(std::string_view json_text, std::string_view sourc
   json doc;
   try {
     doc = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range ("1e999")
     return Result<Cluster>::failure(src + ": not valid JSON (" + e.what() + ")");
   }
   if (!doc.is_object() || !doc.contains("parts") || !doc["parts"].is_array()) {

@@ -142,7 +142,7 @@ Result<Lexicon> Lexicon::parse(std::string_view json_text, std::string_view sour
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range ("1e999")
     return Result<Lexicon>::failure(where + ": not valid JSON: " + e.what());
   }
   if (!j.is_object() || j.value("format", "") != "werkbank-lexicon/1")

@@ -54,7 +54,7 @@ Result<SceneState> parse_scene(std::string_view json_text, std::string_view sour
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range ("1e999")
     return Result<SceneState>::failure(where + ": not valid JSON: " + e.what());
   }
   if (!j.is_object()) return Result<SceneState>::failure(where + ": a scene must be an object");
@@ -124,7 +124,7 @@ Result<ObservedAction> parse_observed_action(std::string_view json_line) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(json_line);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range ("1e999")
     return R::failure(std::string("event: not valid JSON: ") + e.what());
   }
   if (!j.is_object() || !j.contains("event") || !j.at("event").is_string())
