@@ -4,7 +4,13 @@
 # then fuzzing from its seeds (tests/fuzz/corpus/TARGET/). Prints per target the executions,
 # the coverage reached (libFuzzer's cov: edges, ft: features) and the corpus size.
 #
-# Usage: scripts/fuzz.sh [--seconds N] [TARGET...]   (default 10 s each, every target)
+# Usage: scripts/fuzz.sh [--seconds N | --runs N] [TARGET...]   (default 10 s each, every target)
+#   --runs N: a reproducible run, as .ci/run uses it: N inputs per target with libFuzzer's
+#   -seed=1, starting from the repository's seeds only (a fresh corpus under build-fuzz/ci/,
+#   so an earlier local run changes nothing), capped at 60 s per target on a slow machine;
+#   dialog and db_import, whose every input is a whole session or database (~10 ms), get a
+#   tenth of N.
+#   The same commit gives the same inputs here and in CI: a green local run is a green CI.
 #   A finding (crash, leak, timeout, sanitizer report, broken FUZZ_CHECK) is saved as
 #   build-fuzz/findings/TARGET/crash-… and the script exits 1; copy the file into
 #   tests/fuzz/regressions/TARGET/ and fix the parser: it is then a test of every build.
@@ -14,11 +20,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 seconds=10
+runs=0
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    --runs) runs="$2"; shift 2 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) targets+=("$1"); shift ;;
   esac
 done
@@ -47,7 +55,8 @@ fi
 # One target: regressions once, then fuzzing; its log in build-fuzz/logs/TARGET.log.
 fuzz_one() {
   local name=$1 binary="$dir/tests/fuzz/fuzz_$1"
-  local corpus="$dir/corpus/$name" findings="$dir/findings/$name" log="$dir/logs/$name.log"
+  local corpus="$corpus_root/$name" findings="$dir/findings/$name" log="$dir/logs/$name.log"
+  if [ "$runs" -gt 0 ]; then rm -rf "$corpus"; fi
   mkdir -p "$corpus" "$findings" "$dir/logs"
   : >"$log"
   local regressions=(tests/fuzz/regressions/"$name"/*)
@@ -58,10 +67,19 @@ fuzz_one() {
     fi
   fi
   # -max_len: the parsers read files of a few kB; longer inputs only slow the search.
-  "$binary" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+  local bound=(-max_total_time="$seconds")
+  if [ "$runs" -gt 0 ]; then
+    local n=$runs
+    case "$name" in dialog | db_import) n=$((runs / 10)) ;; esac
+    bound=(-runs="$n" -seed=1 -max_total_time=60)
+  fi
+  "$binary" "${bound[@]}" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" "tests/fuzz/corpus/$name" \
     >>"$log" 2>&1
 }
+
+corpus_root="$dir/corpus"
+if [ "$runs" -gt 0 ]; then corpus_root="$dir/ci/corpus"; fi
 
 status=0
 running=()
@@ -85,7 +103,7 @@ for name in "${names[@]}"; do
   done_line=$(grep -E '^#[0-9]+.*(DONE|cov:)' "$log" | tail -1 || true)
   cov=$(sed -n 's/.*cov: \([0-9]*\).*/\1/p' <<<"$done_line")
   ft=$(sed -n 's/.*ft: \([0-9]*\).*/\1/p' <<<"$done_line")
-  files=$(find "$dir/corpus/$name" -type f | wc -l)
+  files=$(find "$corpus_root/$name" -type f | wc -l)
   result=ok
   if grep -qE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:|FUZZ_CHECK|regressions failed' "$log"; then
     result="FOUND: see $log and $dir/findings/$name/"
@@ -95,5 +113,9 @@ for name in "${names[@]}"; do
     "$result"
   total=$((total + ${execs:-0}))
 done
-echo "fuzz: ${#names[@]} targets, $seconds s each, $total executions in all"
+if [ "$runs" -gt 0 ]; then
+  echo "fuzz: ${#names[@]} targets, $runs inputs each (a tenth for dialog, db_import; -seed=1), $total executions in all"
+else
+  echo "fuzz: ${#names[@]} targets, $seconds s each, $total executions in all"
+fi
 exit $status

@@ -27,6 +27,8 @@ namespace werkbank::reasoning {
 struct TablePosition {
   double x = 0;
   double y = 0;
+
+  bool operator==(const TablePosition&) const = default;
 };
 
 // One recognised object in one table image: a part (`type` + `colour`, e.g. "bar3", "wood")
