@@ -10,6 +10,7 @@ const werkbank = {
   person: null,
   table: null,
   lastReply: null,       // the last POST /api/dialog answer (JSON)
+  live: false,           // the event stream is open
   errors: [],
 };
 window.werkbank = werkbank;
@@ -84,14 +85,26 @@ function renderTableList(table) {
   if (!table.length) list.innerHTML = '<li class="empty">nothing</li>';
 }
 
+// The conversation: the turns of the round being shown, each with its session time. The turns
+// of earlier rounds (another scene) are only counted, so an old answer never reads as one
+// about the hands shown now; /api/scene keeps them all.
 function renderTranscript(turns) {
   const list = $('transcript');
   list.textContent = '';
+  const current = werkbank.scene ? werkbank.scene.round : null;
+  const earlier = turns.filter((turn) => current !== null && turn.round !== current);
+  if (earlier.length) {
+    const note = document.createElement('li');
+    note.className = 'earlier';
+    note.textContent = earlier.length + (earlier.length === 1 ? ' turn' : ' turns') +
+                       ' in earlier rounds (another scene)';
+    list.appendChild(note);
+  }
   for (const turn of turns) {
+    if (earlier.includes(turn)) continue;
     const you = document.createElement('li');
     you.className = 'you';
-    const current = werkbank.scene ? werkbank.scene.round : turn.round;
-    you.textContent = '› ' + turn.text + (turn.round !== current ? '  (round ' + turn.round + ')' : '');
+    you.textContent = '› ' + turn.text + '  (t=' + Number(turn.t).toFixed(1) + ' s)';
     const answer = document.createElement('li');
     answer.className = 'werkbank';
     answer.textContent = turn.reply;
@@ -230,7 +243,8 @@ async function say(text) {
                                            body: JSON.stringify({ text }) });
     const answer = await r.json();
     werkbank.lastReply = answer;
-    $('reply').textContent = r.ok ? answer.reply : 'error: ' + answer.error;
+    $('reply').textContent = r.ok ? answer.reply + '  (t=' + Number(answer.t).toFixed(1) + ' s)'
+                                  : 'error: ' + answer.error;
   } catch (e) {
     $('reply').textContent = 'error: ' + e;
   }
@@ -242,6 +256,7 @@ function connect() {
   const on = (type, render) => events.addEventListener(type, (e) => {
     ++werkbank.messages; ++count;
     render(JSON.parse(e.data));
+    showStatus();
   });
   on('scene', renderScene);
   on('person', renderPerson);
@@ -252,21 +267,28 @@ function connect() {
     assemblyKey = null;
     werkbank.person = werkbank.table = null;
     $('actions').textContent = '';
+    // The last answer was about the previous round's scene.
+    $('reply').textContent = '';
   });
-  events.onopen = () => status('connected');
-  events.onerror = () => status('reconnecting…');
+  events.onopen = () => { werkbank.live = true; showStatus(); };
+  events.onerror = () => { werkbank.live = false; showStatus(); };
   setInterval(() => {
     werkbank.updatesPerSecond = count;
     count = 0;
-    const s = werkbank.scene;
-    // The session's time: the latest of the views (the scene changes only on events).
-    const t = Math.max(s ? s.t : 0, werkbank.person ? werkbank.person.t : 0,
-                       werkbank.table ? werkbank.table.t : 0);
-    status((events.readyState === 1 ? 'live' : 'reconnecting…') +
-           (s ? ' · round ' + s.round + ' · t=' + t.toFixed(1) + ' s' +
-                (s.done ? ' · session over' : '') : '') +
-           ' · ' + werkbank.updatesPerSecond + ' updates/s');
+    showStatus();
   }, 1000);
+}
+
+// The status line: the session's time is the latest of the views (the scene changes only on
+// events), shown with every message so it never lags behind the panels.
+function showStatus() {
+  const s = werkbank.scene;
+  const t = Math.max(s ? s.t : 0, werkbank.person ? werkbank.person.t : 0,
+                     werkbank.table ? werkbank.table.t : 0);
+  status((werkbank.live ? 'live' : 'reconnecting…') +
+         (s ? ' · round ' + s.round + ' · t=' + t.toFixed(1) + ' s' +
+              (s.done ? ' · session over' : '') : '') +
+         ' · ' + werkbank.updatesPerSecond + ' updates/s');
 }
 
 window.addEventListener('error', (e) => werkbank.errors.push(String(e.message)));

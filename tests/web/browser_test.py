@@ -84,6 +84,39 @@ def words_of(content):
     return colour, kind
 
 
+def take_consistent_picture(browser, path, attempts=8):
+    """For the README: a moment with a partial assembly in the left hand, the question asked
+    about it and answered, all of one round. The screenshot is kept only when the hands shown
+    are still the ones the answer was about (the session runs on while it is taken)."""
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    for attempt in range(attempts):
+        wait_for(lambda: "partial" in browser.find_element(By.ID, "hand-left").text, 60,
+                 "a partial assembly in the left hand")
+        browser.execute_script("window.werkbank.lastReply = null")
+        round_before = browser.execute_script("return window.werkbank.scene.round")
+        box = browser.find_element(By.ID, "say")
+        box.clear()
+        box.send_keys("what is in my left hand?" + Keys.ENTER)
+        reply = wait_for(lambda: browser.execute_script("return window.werkbank.lastReply"), 10,
+                         "the dialog's reply")
+        wait_for(lambda: browser.find_element(By.ID, "reply").text.startswith(reply["reply"]), 5,
+                 "the reply shown")
+        browser.save_screenshot(path)
+        left = reply["hands"]["left"]
+        shown = browser.find_element(By.ID, "hand-left").text
+        same_round = browser.execute_script("return window.werkbank.scene.round") == round_before
+        expected = "%s: %s (partial)" % (left["id"], left.get("assembly")) if left else None
+        if left and left.get("kind") == "partial" and shown == expected and same_round:
+            print("picture: round %d, left hand %s, reply %r (attempt %d)" %
+                  (round_before, shown, reply["reply"], attempt + 1))
+            return
+        print("picture attempt %d: the page moved on (%r, expected %r, same round: %s)" %
+              (attempt + 1, shown, expected, same_round))
+        time.sleep(0.5)
+    raise AssertionError("no consistent moment for the picture in %d attempts" % attempts)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--werkbank", required=True)
@@ -154,7 +187,7 @@ def main():
         shown = wait_for(lambda: (browser.find_element(By.ID, "reply").text or "").strip() != "…"
                          and browser.find_element(By.ID, "reply").text, 5, "the reply shown")
         print("reply:", shown, "| hands then:", json.dumps(reply["hands"]))
-        assert shown == reply["reply"], (shown, reply["reply"])
+        assert shown.startswith(reply["reply"]), (shown, reply["reply"])
         left = reply["hands"]["left"]
         if left:
             colour, kind = words_of(left)
@@ -171,8 +204,13 @@ def main():
         browser.refresh()
         wait_for(lambda: "live" in browser.find_element(By.ID, "status").text, 10,
                  "the reloaded page to connect")
-        wait_for(lambda: "what is in my left hand?" in browser.find_element(By.ID, "transcript").text,
-                 5, "the transcript after the reload")
+        # The turn is shown in full while its round lasts, and counted once another began.
+        def transcript_shows_turn():
+            text = browser.find_element(By.ID, "transcript").text
+            if get_json(url + "api/scene")["round"] == reply["round"]:
+                return "what is in my left hand?" in text
+            return "1 turn in earlier rounds" in text
+        wait_for(transcript_shows_turn, 5, "the transcript after the reload")
         scene = get_json(url + "api/scene")["scene"]
         expected = "empty" if scene["hands"]["left"] is None else scene["hands"]["left"]["id"]
         wait_for(lambda: expected in browser.find_element(By.ID, "hand-left").text, 5,
@@ -180,11 +218,9 @@ def main():
 
         if args.screenshot:
             if args.picture:
-                # For the README: a moment with a partial assembly in the left hand.
-                wait_for(lambda: "partial" in browser.find_element(By.ID, "hand-left").text, 30,
-                         "a partial assembly in the left hand")
-                time.sleep(0.3)
-            browser.save_screenshot(args.screenshot)
+                take_consistent_picture(browser, args.screenshot)
+            else:
+                browser.save_screenshot(args.screenshot)
             print("screenshot:", args.screenshot)
         severe = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
         assert not severe, severe

@@ -357,6 +357,7 @@ struct LiveSession::Impl {
       }
       json reply = json::parse(dialog::to_json(replies.front()));
       reply["t"] = last_t;
+      reply["round"] = round;  // written by this thread only
       reply["hands"] = hands_json(workbench->scene().hands);
       u.reply.set_value(reply.dump());
     }

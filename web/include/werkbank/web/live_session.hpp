@@ -94,7 +94,7 @@ class LiveSession {
   std::string assemblies_json() const;
   std::string health_json() const;
 
-  // The dialog's reply (dialog::to_json, plus "t" and the "hands" it answered about) to an
+  // The dialog's reply (dialog::to_json, plus "t", "round" and the "hands" it answered about) to an
   // utterance on the live scene; fails when no Workbench is running or the session's thread
   // did not answer within `timeout`.
   Result<std::string> say(std::string text, std::chrono::milliseconds timeout);
