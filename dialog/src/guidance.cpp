@@ -322,4 +322,11 @@ std::optional<Reply> Dialog::observe(const reasoning::ActionEvent& event,
   return reply;
 }
 
+std::optional<GuideState> Dialog::guide_state() const {
+  if (!guide_) return std::nullopt;
+  GuideState state{guide_->name, guide_->plan.steps, {}, guide_->step, guide_->mistake};
+  for (std::size_t i = 0; i < state.steps.size(); ++i) state.said.push_back(step_text(i));
+  return state;
+}
+
 }  // namespace werkbank::dialog

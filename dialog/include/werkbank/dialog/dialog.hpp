@@ -83,6 +83,15 @@ struct Reply {
 // "target" and "hand" are null when empty.
 std::string to_json(const Reply& reply);
 
+// The plan being guided, as a view shows it (Dialog::guide_state()).
+struct GuideState {
+  std::string name;                       // the assembly being built ("propeller")
+  std::vector<assembly::PlanStep> steps;  // the plan
+  std::vector<std::string> said;          // each step as the guide says it ("pick up a …")
+  std::size_t current = 0;                // the index of the step due
+  std::string mistake;                    // the kind of the last feedback's mistake, or ""
+};
+
 class Dialog {
  public:
   // `store` may be null: then names cannot be stored or looked up. It must outlive the
@@ -103,6 +112,9 @@ class Dialog {
                                const reasoning::SceneState& after);
 
   bool guiding() const { return guide_ != nullptr; }
+  // The plan and its current step while guiding(); nullopt otherwise (also once the last
+  // step was done).
+  std::optional<GuideState> guide_state() const;
 
  private:
   struct Thing;       // a table item or hand content the person can refer to
