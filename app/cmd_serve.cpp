@@ -23,6 +23,7 @@ struct ServeOptions {
   bool sim = false;
   int seed = 1;
   bool loop = false;
+  bool guided = false;
   double speed = 1.0;
   std::string page;
   std::size_t max_body = 16 * 1024;
@@ -47,6 +48,11 @@ int run_serve(ServeOptions o) {
     std::cerr << "werkbank serve: --loop repeats simulated sessions; it needs --sim\n";
     return 2;
   }
+  if (o.guided && (!o.sim || !o.workbench.database.empty())) {
+    std::cerr << "werkbank serve: --guided guides the person along each simulated session's "
+                 "plan, kept in memory; it needs --sim and no --db\n";
+    return 2;
+  }
   web::LiveSessionOptions live_options;
   live_options.speed = o.speed;
   live_options.rounds = o.loop ? 0 : 1;
@@ -57,6 +63,7 @@ int run_serve(ServeOptions o) {
   // The dialog's names: the database when there is one, else names of this run only.
   std::optional<db::Database> database;
   std::unique_ptr<assembly::AssemblyStore> store;
+  assembly::InMemoryAssemblyStore* plans = nullptr;  // --guided: the rounds' plans
   if (!o.workbench.database.empty()) {
     auto opened = db::Database::open(o.workbench.database);
     if (!opened) {
@@ -66,7 +73,9 @@ int run_serve(ServeOptions o) {
     database.emplace(std::move(opened).value());
     store = std::make_unique<db::DatabaseAssemblyStore>(*database);
   } else {
-    store = std::make_unique<assembly::InMemoryAssemblyStore>();
+    auto in_memory = std::make_unique<assembly::InMemoryAssemblyStore>();
+    plans = in_memory.get();
+    store = std::move(in_memory);
   }
   // One person at every round (rendered once), a new table session each.
   auto person = o.sim ? web::simulated_person(static_cast<unsigned>(o.seed)) : nullptr;
@@ -87,6 +96,22 @@ int run_serve(ServeOptions o) {
     return std::move(*bench);
   };
   web::LiveSession live(factory, store.get(), live_options);
+  // --guided: round r's assembly is "model r" with the session's plan; the person asks to be
+  // guided through it as its first step is due. (The session's thread calls this and is the
+  // only one that uses the store.)
+  if (o.guided)
+    live.opening([seed = o.seed, plans](int round) -> std::optional<web::Opening> {
+      const auto seed_of_round = static_cast<unsigned>(seed + round - 1);
+      auto plan = web::simulated_plan(seed_of_round);
+      if (!plan) {
+        std::cerr << "werkbank serve: round " << round << ": " << plan.error().message << "\n";
+        return std::nullopt;
+      }
+      const std::string name = "model " + std::to_string(round);
+      plans->add(name, plan->result);
+      if (!plans->add_plan(name, assembly::print_plan(plan->plan))) return std::nullopt;
+      return web::Opening{plan->first_step, "let's build the " + name};
+    });
   live.on_problem([](const std::string& p) { std::cerr << "werkbank serve: " << p << "\n"; });
   web::WebServerOptions server_options;
   server_options.host = o.host;
@@ -142,6 +167,10 @@ void setup(CLI::App& root, Invocation& invocation) {
   cmd->add_flag("--loop", o->loop,
                 "With --sim: one table session after another (seed, seed+1, …), each a new "
                 "scene, with the same simulated person");
+  cmd->add_flag("--guided", o->guided,
+                "With --sim: guided mode; each round's plan is stored as \"model N\" and the "
+                "person asks \"let's build the model N\" as its first step is due, so the "
+                "page shows the plan with the current step");
   cmd->add_option("--speed", o->speed,
                   "Session seconds per wall-clock second (default 1 = real time; 0 = as fast "
                   "as possible)")

@@ -85,6 +85,17 @@ function renderTableList(table) {
   if (!table.length) list.innerHTML = '<li class="empty">nothing</li>';
 }
 
+// The action event of a line the Workbench's dialog saw ('{"event":"pick",…}'), else null.
+function eventLine(text) {
+  if (!text.startsWith('{')) return null;
+  try {
+    const e = JSON.parse(text);
+    return e && typeof e.event === 'string' ? e : null;
+  } catch (err) {
+    return null;
+  }
+}
+
 // The conversation: the turns of the round being shown, each with its session time. The turns
 // of earlier rounds (another scene) are only counted, so an old answer never reads as one
 // about the hands shown now; /api/scene keeps them all.
@@ -102,9 +113,12 @@ function renderTranscript(turns) {
   }
   for (const turn of turns) {
     if (earlier.includes(turn)) continue;
+    // A turn is an utterance, or an observed action (its event line) the guide answered.
+    const action = eventLine(turn.text);
     const you = document.createElement('li');
-    you.className = 'you';
-    you.textContent = '› ' + turn.text + '  (t=' + Number(turn.t).toFixed(1) + ' s)';
+    you.className = action ? 'seen' : 'you';
+    you.textContent = action ? '· seen: ' + describeAction(action)
+                             : '› ' + turn.text + '  (t=' + Number(turn.t).toFixed(1) + ' s)';
     const answer = document.createElement('li');
     answer.className = 'werkbank';
     answer.textContent = turn.reply;
@@ -177,12 +191,36 @@ async function refreshAssemblies(scene) {
   if (!answer.assemblies.length) box.innerHTML = '<p class="empty">none yet</p>';
 }
 
+// Guided building: the plan, the steps done ticked, the step due marked, the last mistake.
+function renderGuide(guide) {
+  const name = $('guide-name'), list = $('guide-steps');
+  list.textContent = '';
+  $('guide-panel').classList.toggle('guiding', !!guide);
+  if (!guide) {
+    name.textContent = 'no plan is being guided';
+    return;
+  }
+  name.textContent = 'Building the ' + guide.name + ': step ' + (guide.current + 1) + ' of ' +
+                     guide.steps.length + (guide.mistake ? ' · last action: ' + guide.mistake : '');
+  guide.steps.forEach((step, i) => {
+    const li = document.createElement('li');
+    li.className = i < guide.current ? 'done' : i === guide.current ? 'current' : 'todo';
+    li.textContent = (i < guide.current ? '✓ ' : i === guide.current ? '▶ ' : '') + step.said;
+    li.title = step.step + (step.argument ? ' ' + step.argument : '');
+    list.appendChild(li);
+  });
+  const current = list.querySelector('.current');
+  // Scroll the list only (not the page) to keep the step due in sight.
+  if (current) list.scrollTop = Math.max(0, current.offsetTop - list.offsetTop - 40);
+}
+
 function renderScene(scene) {
   werkbank.scene = scene;
   renderHands(scene.scene.hands);
   renderTableList(scene.scene.table);
   renderActions(scene.scene.history, scene.round);
   renderTranscript(scene.transcript);
+  renderGuide(scene.guide);
   renderTableView();
   refreshAssemblies(scene);
 }

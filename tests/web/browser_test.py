@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """The live web view tested as a person would use it (issue 16).
 
-Starts `werkbank serve --sim --loop` on a free port, opens the page in headless Chromium
+Starts `werkbank serve --sim --loop --guided` on a free port, opens the page in headless Chromium
 (Debian's chromium + chromium-driver, python3-selenium) and checks that:
   - the page loads with no script errors;
   - the hand contents shown change when the simulated person picks a part;
+  - the construction plan being guided is shown with the step due marked;
   - typing "what is in my left hand?" shows the dialog's answer about what the left hand
     held when it answered;
   - updates arrive at least 10 times per second;
@@ -48,7 +49,7 @@ def find_browser():
 
 def start_server(werkbank, seed, speed):
     server = subprocess.Popen(
-        [werkbank, "serve", "--sim", "--loop", "--seed", str(seed), "--port", "0", "--speed",
+        [werkbank, "serve", "--sim", "--loop", "--guided", "--seed", str(seed), "--port", "0", "--speed",
          str(speed)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     line = server.stdout.readline()
@@ -136,7 +137,7 @@ def main():
     options = webdriver.ChromeOptions()
     options.binary_location = chromium
     for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                 "--window-size=1400,1150", "--disable-extensions", "--no-first-run"):
+                 "--window-size=1400,1350", "--disable-extensions", "--no-first-run"):
         options.add_argument(flag)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     # The browser first (its start is the slow part), then the session, so the page sees it
@@ -162,6 +163,24 @@ def main():
             return len(seen) >= 2 and any(re.match(r"[pa]\d+: ", s) for s in seen)
         wait_for(left_hand_changed, 20, "the left hand's contents to change")
         print("%.1f s: left hand shown:" % (time.time() - started), " -> ".join(seen))
+
+        # Guided mode: the plan shown with its steps, those done ticked and the step due
+        # marked, as /api/guide has it, once the person has done a step of it.
+        def guide_shown():
+            guide = get_json(url + "api/guide")
+            if not guide or guide["current"] < 1:
+                return False
+            steps = browser.find_elements(By.CSS_SELECTOR, "#guide-steps li")
+            due = browser.find_elements(By.CSS_SELECTOR, "#guide-steps li.current")
+            done = browser.find_elements(By.CSS_SELECTOR, "#guide-steps li.done")
+            return (len(steps) == len(guide["steps"]) and len(due) == 1 and
+                    len(done) == guide["current"] and
+                    due[0].text == "\u25b6 " + guide["steps"][guide["current"]]["said"] and
+                    guide["name"] in browser.find_element(By.ID, "guide-name").text) and guide
+        guide = wait_for(guide_shown, 30, "the guided plan with the step due")
+        print("%.1f s: guided: the %s, step %d of %d due: %s" %
+              (time.time() - started, guide["name"], guide["current"] + 1, len(guide["steps"]),
+               guide["steps"][guide["current"]]["said"]))
 
         # Updates are pushed at least 10 times per second while a session runs (one second
         # that lies wholly inside a round; between two rounds the scene rests for 2 s).

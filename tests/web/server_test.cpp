@@ -17,6 +17,7 @@
 #include <random>
 #include <thread>
 
+#include "werkbank/assembly/notation.hpp"
 #include "werkbank/assembly/store.hpp"
 
 namespace werkbank::web {
@@ -53,8 +54,11 @@ std::vector<pipeline::Packet> picking_session() {
 // a free port of 127.0.0.1 until the test ends.
 class Served {
  public:
+  // `prepare` sees the session and its store before the session starts (a plan to guide
+  // along, an opening utterance).
+  using Prepare = std::function<void(LiveSession&, assembly::InMemoryAssemblyStore&)>;
   explicit Served(std::vector<pipeline::Packet> packets, fs::path scene_file = {},
-                  WebServerOptions options = {})
+                  WebServerOptions options = {}, Prepare prepare = {})
       : live_(
             [packets, scene_file](int) -> Result<pipeline::Workbench> {
               pipeline::WorkbenchOptions o;
@@ -71,6 +75,7 @@ class Served {
     auto server = WebServer::create(live_, options);
     EXPECT_TRUE(server.ok()) << (server.ok() ? "" : server.error().message);
     server_.emplace(std::move(server).value());
+    if (prepare) prepare(live_, store_);
     live_.start();
     thread_ = std::thread([this] { (void)server_->serve(); });
     client_ = std::make_unique<httplib::Client>("127.0.0.1", server_->port());
@@ -157,6 +162,46 @@ TEST(WebApi, TheDialogAnswersOnTheLiveSceneAndTheTranscriptKeepsIt) {
   ASSERT_EQ(view["transcript"].size(), 1u);
   EXPECT_EQ(view["transcript"][0]["text"], "what is in my left hand?");
   EXPECT_EQ(view["transcript"][0]["reply"], text);
+}
+
+TEST(WebApi, GuidedModeShowsThePlanWithTheStepDue) {
+  // The propeller's plan; the person asks to be guided at t = 0.1, then picks the bolt.
+  Served served(
+      picking_session(), {}, {}, [](LiveSession& live, assembly::InMemoryAssemblyStore& store) {
+        store.add("propeller",
+                  assembly::parse_assembly("(red-round-bolt wood-bar3 yellow-cube)").value());
+        ASSERT_TRUE(store.add_plan("propeller",
+                                   "pick red-round-bolt\npick wood-bar3\nput\n"
+                                   "pick yellow-cube\nscrew\nplace\n"));
+        live.opening([](int round) -> std::optional<Opening> {
+          if (round != 1) return std::nullopt;
+          return Opening{0.1, "let's build the propeller"};
+        });
+      });
+  const auto guide = body_of(served.client().Get("/api/guide"));
+  ASSERT_TRUE(guide.is_object()) << guide.dump();
+  EXPECT_EQ(guide["name"], "propeller");
+  ASSERT_EQ(guide["steps"].size(), 6u);
+  EXPECT_EQ(guide["steps"][0]["step"], "pick");
+  EXPECT_EQ(guide["steps"][0]["argument"], "red-round-bolt");
+  EXPECT_EQ(guide["steps"][1]["said"], "pick up a three-hole bar");
+  EXPECT_EQ(guide["current"], 1);  // the bolt was picked: step 2 is due
+  EXPECT_EQ(guide["mistake"], "");
+  const auto scene = body_of(served.client().Get("/api/scene"));
+  EXPECT_EQ(scene["guide"], guide);
+  // The opening and the guide's feedback on the pick are in the transcript.
+  ASSERT_EQ(scene["transcript"].size(), 2u) << scene["transcript"].dump();
+  EXPECT_EQ(scene["transcript"][0]["text"], "let's build the propeller");
+  EXPECT_EQ(scene["transcript"][0]["t"], 0.1);
+  EXPECT_EQ(scene["transcript"][1]["reply"], "Good. Step 2 of 6: pick up a three-hole bar.");
+}
+
+TEST(WebApi, WithoutAPlanTheGuideIsNull) {
+  Served served(picking_session());
+  const auto r = served.client().Get("/api/guide");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->body, "null");
 }
 
 TEST(WebApi, AssembliesOfTheSceneComeWithTheirPictures) {

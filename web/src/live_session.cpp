@@ -10,8 +10,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <thread>
+#include <utility>
 
 #include "werkbank/assembly/notation.hpp"
+#include "werkbank/assembly/plan.hpp"
 #include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
 #include "werkbank/web/assembly_svg.hpp"
@@ -63,6 +65,19 @@ json assembly_json(const std::string& id, const std::string& where, const std::s
           {"svg", assembly_svg(a)}};
 }
 
+json guide_view_json(const std::optional<dialog::GuideState>& guide) {
+  if (!guide) return nullptr;
+  json steps = json::array();
+  for (std::size_t i = 0; i < guide->steps.size(); ++i)
+    steps.push_back({{"step", assembly::to_string(guide->steps[i].kind)},
+                     {"argument", guide->steps[i].argument},
+                     {"said", guide->said[i]}});
+  return {{"name", guide->name},
+          {"current", guide->current},
+          {"mistake", guide->mistake},
+          {"steps", steps}};
+}
+
 }  // namespace
 
 Status LiveSessionOptions::validate() const {
@@ -93,7 +108,7 @@ struct LiveSession::Impl {
   bool stop_requested = false;
   std::deque<LiveMessage> messages;
   long long next_id = 1;
-  std::string scene, person, jpeg, table, assemblies;
+  std::string scene, person, jpeg, table, assemblies, guide = "null";
   struct Utterance {
     std::string text;
     std::promise<Result<std::string>> reply;
@@ -142,6 +157,8 @@ struct LiveSession::Impl {
   }
 
   std::function<void(const std::string&)> report;
+  std::function<std::optional<Opening>(int round)> make_opening;
+  std::optional<Opening> opening;  // of this round, until said
 
   void problem(std::string message) {
     if (report) report(message);
@@ -194,9 +211,10 @@ struct LiveSession::Impl {
   // --- the views, rebuilt on the session's thread ---
   void flush() {
     if (!workbench) return;
-    std::string scene_view, assemblies_view, person_view, jpeg_bytes, table_view;
+    std::string scene_view, assemblies_view, guide_view, person_view, jpeg_bytes, table_view;
     if (scene_dirty) {
-      scene_view = build_scene();
+      guide_view = guide_view_json(dialog ? dialog->guide_state() : std::nullopt).dump();
+      scene_view = build_scene(guide_view);
       assemblies_view = build_assemblies();
     }
     const auto now = Clock::now();
@@ -217,6 +235,7 @@ struct LiveSession::Impl {
     if (!scene_view.empty()) {
       scene = scene_view;
       assemblies = assemblies_view;
+      guide = guide_view;
       post_locked("scene", scene_view);
     }
     if (!person_view.empty()) {
@@ -233,7 +252,7 @@ struct LiveSession::Impl {
     scene_dirty = table_dirty = false;
   }
 
-  std::string build_scene() {
+  std::string build_scene(const std::string& guide_view) {
     const auto snapshot = workbench->snapshot();
     json activities = json::array();
     for (const auto& a : snapshot.activities)
@@ -260,7 +279,8 @@ struct LiveSession::Impl {
                  {"activities", activities},
                  {"stored", stored},
                  {"observations", snapshot.observations},
-                 {"transcript", json(transcript)}};
+                 {"transcript", json(transcript)},
+                 {"guide", json::parse(guide_view)}};
     return view.dump();
   }
 
@@ -331,36 +351,30 @@ struct LiveSession::Impl {
   }
 
   // --- utterances ---
+  // The dialog's reply to `text`, said now (a text observation at the current time).
+  Result<std::string> answer(const std::string& text, double at) {
+    if (!workbench) return Result<std::string>::failure("no session is running");
+    replies.clear();
+    reasoning::Observation o;
+    o.t = at;
+    o.stream = reasoning::StreamKind::text;
+    o.text = text;
+    if (auto s = workbench->push(o); !s) return s.error();
+    if (replies.empty()) return Result<std::string>::failure("the dialog gave no reply");
+    json reply = json::parse(dialog::to_json(replies.front()));
+    reply["t"] = at;
+    reply["round"] = round;  // written by this thread only
+    reply["hands"] = hands_json(workbench->scene().hands);
+    return reply.dump();
+  }
+
   void answer_waiting() {
     std::deque<Utterance> waiting;
     {
       std::lock_guard lock(mutex);
       waiting.swap(inbox);
     }
-    for (auto& u : waiting) {
-      if (!workbench) {
-        u.reply.set_value(Result<std::string>::failure("no session is running"));
-        continue;
-      }
-      replies.clear();
-      reasoning::Observation o;
-      o.t = last_t;
-      o.stream = reasoning::StreamKind::text;
-      o.text = u.text;
-      if (auto s = workbench->push(o); !s) {
-        u.reply.set_value(s.error());
-        continue;
-      }
-      if (replies.empty()) {
-        u.reply.set_value(Result<std::string>::failure("the dialog gave no reply"));
-        continue;
-      }
-      json reply = json::parse(dialog::to_json(replies.front()));
-      reply["t"] = last_t;
-      reply["round"] = round;  // written by this thread only
-      reply["hands"] = hands_json(workbench->scene().hands);
-      u.reply.set_value(reply.dump());
-    }
+    for (auto& u : waiting) u.reply.set_value(answer(u.text, last_t));
     flush();
   }
 
@@ -393,6 +407,14 @@ struct LiveSession::Impl {
       if (lag > kLate) ++late_packets;
     } else if (stopping()) {
       return Status::failure("stopped");
+    }
+    if (opening && packet_t >= opening->t) {
+      const Opening said = *std::exchange(opening, std::nullopt);
+      last_t = std::max(last_t, said.t);
+      if (auto reply = answer(said.text, last_t); !reply)
+        problem("round " + std::to_string(round) + ": the opening \"" + said.text +
+                "\": " + reply.error().message);
+      flush();
     }
     {
       std::lock_guard lock(mutex);
@@ -444,6 +466,7 @@ struct LiveSession::Impl {
       last_table.reset();
       first_t.reset();
       last_t = 0;
+      opening = make_opening ? make_opening(r) : std::nullopt;
       scene_dirty = true;
       {
         std::lock_guard lock(mutex);
@@ -494,6 +517,10 @@ void LiveSession::on_problem(std::function<void(const std::string&)> report) {
   impl_->report = std::move(report);
 }
 
+void LiveSession::opening(std::function<std::optional<Opening>(int round)> opening) {
+  impl_->make_opening = std::move(opening);
+}
+
 void LiveSession::start() {
   if (impl_->thread.joinable()) return;
   impl_->thread = std::thread([this] { impl_->run_rounds(); });
@@ -532,6 +559,11 @@ std::string LiveSession::table_json() const {
 std::string LiveSession::assemblies_json() const {
   std::lock_guard lock(impl_->mutex);
   return impl_->assemblies;
+}
+
+std::string LiveSession::guide_json() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->guide;
 }
 
 std::string LiveSession::health_json() const {

@@ -130,6 +130,9 @@ struct WebServer::Impl {
     get("/api/assemblies", [this](const httplib::Request&, httplib::Response& res) {
       send_json(res, session.assemblies_json());
     });
+    get("/api/guide", [this](const httplib::Request&, httplib::Response& res) {
+      send_json(res, session.guide_json());
+    });
     get("/api/person", [this](const httplib::Request&, httplib::Response& res) {
       const auto view = session.person_json();
       if (view.empty()) return send_error(res, 404, "no person-camera frame yet");

@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "werkbank/reasoning/plan_execution.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 #include "werkbank/sim/person_camera.hpp"
 
@@ -58,6 +59,17 @@ std::vector<std::unique_ptr<pipeline::Source>> simulated_session_sources(
   sources.push_back(pipeline::GeneratorSource::generated_session(seed, options));
   sources.push_back(simulated_person_camera(person ? person : simulated_person(seed), duration));
   return sources;
+}
+
+Result<SimulatedPlan> simulated_plan(unsigned seed, const sim::GeneratorOptions& options) {
+  std::mt19937 rng(seed);
+  auto session = sim::generate_session(rng, options);
+  auto run = reasoning::run_plan(session.plan);
+  if (!run.ok() || !run.result)
+    return Result<SimulatedPlan>::failure("the plan of the simulated session " +
+                                          std::to_string(seed) + " does not build an assembly" +
+                                          (run.ok() ? "" : ": " + run.failure));
+  return SimulatedPlan{std::move(session.plan), *run.result, session.start};
 }
 
 }  // namespace werkbank::web

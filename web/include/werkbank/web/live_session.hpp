@@ -7,8 +7,10 @@
 // Inputs: a factory that makes one round's Workbench with its sources (a simulated session,
 // recorded streams, a camera); typed utterances (say()). Outputs, each one JSON object:
 //   scene       {"round","t","done","scene":{table,hands,history},"activities":[…],
-//                "stored":[…],"observations","transcript":[{"round","t","text","reply"}…]} (the
-//                transcript is kept across rounds)
+//                "stored":[…],"observations","transcript":[{"round","t","text","reply"}…],
+//                "guide":…} (the transcript is kept across rounds; "guide" as below)
+//   guide       the plan the dialog guides along (dialog::Dialog::guide_state()):
+//                {"name","current","mistake","steps":[{"step","argument","said"}…]}, or null
 //   person      the person camera's last frame: {"t","frame","width","height","regions":[…],
 //                "hands":[…],"tracks":{"left":[[x,y]…],"right":[…]}} and the frame as JPEG
 //   table       the table camera's last recognition result {"t","objects":[…]}
@@ -34,6 +36,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,6 +71,14 @@ struct LiveMessage {
   std::string data;  // one JSON object
 };
 
+// An utterance the person says in a round when the session reaches `t`, before the first
+// packet at or after it (`werkbank serve --sim --guided`: "let's build the model 3" as the
+// plan's first step is due).
+struct Opening {
+  double t = 0;
+  std::string text;
+};
+
 class LiveSession {
  public:
   // Makes the Workbench of round 1, 2, … with its sources added; a failure ends the rounds
@@ -83,6 +94,9 @@ class LiveSession {
   // Problems of the Workbench and of the rounds (malformed lines, a round that cannot start)
   // also go here as they happen, on the session's thread; set before start().
   void on_problem(std::function<void(const std::string&)> report);
+  // The opening utterance of round 1, 2, … (none when nullopt); set before start(). Its reply
+  // goes into the transcript like a typed one.
+  void opening(std::function<std::optional<Opening>(int round)> opening);
   void start();
   // Stops the rounds, ends waiting say() and messages_after() calls, joins the thread.
   void stop();
@@ -92,6 +106,7 @@ class LiveSession {
   std::string person_jpeg() const;  // JPEG bytes; "" before the first frame
   std::string table_json() const;   // "" before the first table recognition result
   std::string assemblies_json() const;
+  std::string guide_json() const;  // "null" when the dialog guides no plan
   std::string health_json() const;
 
   // The dialog's reply (dialog::to_json, plus "t", "round" and the "hands" it answered about) to an

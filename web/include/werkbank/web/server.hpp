@@ -8,6 +8,7 @@
 //   GET  /api/scene         the scene view (live_session.hpp): table, hands, history,
 //                           activities, stored assemblies, the dialog's transcript
 //   GET  /api/assemblies    every assembly of the scene with its SVG picture and liaison lines
+//   GET  /api/guide         the plan the dialog guides along with the step due, or null
 //   GET  /api/person        the person camera's last frame: regions, hands, hand tracks
 //   GET  /api/person.jpg    that frame as JPEG
 //   GET  /api/table         the table camera's last recognition result

@@ -20,6 +20,8 @@
 #include <memory>
 #include <vector>
 
+#include "werkbank/assembly/plan.hpp"
+#include "werkbank/core/result.hpp"
 #include "werkbank/pipeline/sources.hpp"
 #include "werkbank/sim/session_generator.hpp"
 
@@ -35,6 +37,16 @@ std::shared_ptr<SimulatedPerson> simulated_person(unsigned seed);
 std::vector<std::unique_ptr<pipeline::Source>> simulated_session_sources(
     unsigned seed, std::shared_ptr<SimulatedPerson> person = nullptr,
     const sim::GeneratorOptions& options = {});
+
+// What the table session of `seed` builds, to be guided along (`werkbank serve --sim
+// --guided`): the generator's plan, the assembly it places last and the time its first step
+// is due (the initial scene lies on the table before).
+struct SimulatedPlan {
+  assembly::Plan plan;
+  assembly::Assembly result;
+  double first_step = 0;
+};
+Result<SimulatedPlan> simulated_plan(unsigned seed, const sim::GeneratorOptions& options = {});
 
 // `person`'s frames from t = 0 to `duration` seconds (image stream), the sequence repeated.
 std::unique_ptr<pipeline::Source> simulated_person_camera(std::shared_ptr<SimulatedPerson> person,
