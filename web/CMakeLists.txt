@@ -2,6 +2,6 @@
 # here), the JSON API, Server-Sent Events, and the SVG pictures of assemblies. The page's
 # static files are in data/web/.
 werkbank_module(web
-  PUBLIC werkbank::pipeline werkbank::dialog werkbank::db werkbank::sim werkbank::assembly
+  PUBLIC werkbank::pipeline werkbank::perception werkbank::dialog werkbank::db werkbank::sim werkbank::assembly
          werkbank::core
   PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json opencv_imgcodecs Threads::Threads)

@@ -248,6 +248,27 @@ function renderPerson(person) {
       'stroke-width': 0.5, 'stroke-dasharray': r.face ? '2,1' : 'none' }));
   }
   const trackColour = { left: '#1f77ff', right: '#ff7f0e' };
+  // The action models' context areas around each hand (server: web/context_areas.hpp; the
+  // angles are absolute image angles already).
+  for (const a of person.context_areas || []) {
+    const attributes = { class: 'context-area ' + a.importance, fill: trackColour[a.hand],
+      'fill-opacity': a.importance === 'necessary' ? 0.18 : 0.08, stroke: trackColour[a.hand],
+      'stroke-width': 0.5, 'stroke-dasharray': a.importance === 'necessary' ? 'none' : '2,1' };
+    let shape;
+    if (a.to - a.from >= 360) {
+      shape = svgElement('circle', Object.assign({ cx: a.x, cy: a.y, r: a.radius }, attributes));
+    } else {
+      const at = (deg) => [a.x + a.radius * Math.cos(deg * Math.PI / 180),
+                           a.y + a.radius * Math.sin(deg * Math.PI / 180)];
+      const [x0, y0] = at(a.from), [x1, y1] = at(a.to);
+      const large = a.to - a.from > 180 ? 1 : 0;
+      shape = svgElement('path', Object.assign({ d: 'M' + a.x + ',' + a.y + ' L' + x0 + ',' + y0 +
+        ' A' + a.radius + ',' + a.radius + ' 0 ' + large + ' 1 ' + x1 + ',' + y1 + ' Z' }, attributes));
+    }
+    shape.appendChild(svgElement('title', {}, a.hand + ' hand: ' + a.model + ', ' + a.importance +
+                                              ' context (' + a.type + ')'));
+    overlay.appendChild(shape);
+  }
   for (const side of ['left', 'right']) {
     const track = person.tracks[side];
     if (track.length > 1)

@@ -6,6 +6,7 @@ Starts `werkbank serve --sim --loop --guided` on a free port, opens the page in 
   - the page loads with no script errors;
   - the hand contents shown change when the simulated person picks a part;
   - the construction plan being guided is shown with the step due marked;
+  - the action models' context areas are drawn around the hands;
   - typing "what is in my left hand?" shows the dialog's answer about what the left hand
     held when it answered;
   - updates arrive at least 10 times per second;
@@ -181,6 +182,20 @@ def main():
         print("%.1f s: guided: the %s, step %d of %d due: %s" %
               (time.time() - started, guide["name"], guide["current"] + 1, len(guide["steps"]),
                guide["steps"][guide["current"]]["said"]))
+
+        # The action models' context areas are drawn around the hands: one shape per area of
+        # the person-camera view, each named after a model of the construction domain.
+        def areas_drawn():
+            return browser.execute_script(
+                "const p = window.werkbank.person; if (!p || !p.context_areas.length) return null;"
+                "const shapes = document.querySelectorAll('#person-overlay .context-area');"
+                "return [p.context_areas.length, shapes.length,"
+                "        Array.from(shapes, (e) => e.textContent)];")
+        areas = wait_for(lambda: (lambda a: a and a[0] == a[1] and a)(areas_drawn()), 10,
+                         "the context areas drawn")
+        models = ("Pick down", "Approach", "Move away")
+        assert all(any(m in title for m in models) for title in areas[2]), areas
+        print("context areas drawn:", areas[1], "|", "; ".join(sorted(set(areas[2]))))
 
         # Updates are pushed at least 10 times per second while a session runs (one second
         # that lies wholly inside a round; between two rounds the scene rests for 2 s).

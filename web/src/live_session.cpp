@@ -17,6 +17,7 @@
 #include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
 #include "werkbank/web/assembly_svg.hpp"
+#include "werkbank/web/context_areas.hpp"
 
 namespace werkbank::web {
 namespace {
@@ -138,8 +139,18 @@ struct LiveSession::Impl {
   Clock::time_point last_person_view;
   double last_t = 0;
 
+  std::optional<perception::ActionDomain> actions;  // for the context areas
+  std::string actions_problem;                      // why there are none, reported at start
+
   Impl(RoundFactory f, assembly::AssemblyStore* s, LiveSessionOptions o)
-      : factory(std::move(f)), store(s), options(std::move(o)) {}
+      : factory(std::move(f)), store(s), options(std::move(o)) {
+    if (options.action_domain.empty()) return;
+    auto domain = perception::load_action_domain(options.action_domain);
+    if (domain)
+      actions = std::move(domain).value();
+    else
+      actions_problem = "no context areas: " + domain.error().message;
+  }
 
   bool stopping() const {
     std::lock_guard lock(mutex);
@@ -326,13 +337,34 @@ struct LiveSession::Impl {
       std::lock_guard lock(mutex);
       frame = frames + 1;
     }
+    json areas = json::array();
+    if (actions && workbench)
+      for (const auto& h : last_hands) {
+        const auto& track = tracks[static_cast<int>(h.hand)];
+        // Towards the table (+y) until the hand has moved.
+        const double direction =
+            motion_direction(std::vector<std::array<double, 2>>(track.begin(), track.end()), 90);
+        for (const auto& a :
+             context_areas_around(*actions, h.hand, {h.position.x, h.position.y}, direction,
+                                  holding_state(workbench->scene().hand(h.hand))))
+          areas.push_back({{"hand", to_string(a.hand)},
+                           {"model", a.model},
+                           {"importance", a.importance},
+                           {"type", a.type},
+                           {"x", a.centre[0]},
+                           {"y", a.centre[1]},
+                           {"radius", a.radius},
+                           {"from", a.from},
+                           {"to", a.to}});
+      }
     return json{{"t", last_image->t},
                 {"frame", frame},
                 {"width", last_image->bgr.cols},
                 {"height", last_image->bgr.rows},
                 {"regions", last_regions ? regions_json(*last_regions) : json::array()},
                 {"hands", hands},
-                {"tracks", tracks_view}}
+                {"tracks", tracks_view},
+                {"context_areas", areas}}
         .dump();
   }
 
@@ -442,6 +474,7 @@ struct LiveSession::Impl {
   }
 
   void run_rounds() {
+    if (!actions_problem.empty()) problem(actions_problem);
     for (int r = 1; options.rounds == 0 || r <= options.rounds; ++r) {
       if (stopping()) break;
       // The old Workbench goes first: the dialog is attached to it.

@@ -12,7 +12,9 @@
 //   guide       the plan the dialog guides along (dialog::Dialog::guide_state()):
 //                {"name","current","mistake","steps":[{"step","argument","said"}…]}, or null
 //   person      the person camera's last frame: {"t","frame","width","height","regions":[…],
-//                "hands":[…],"tracks":{"left":[[x,y]…],"right":[…]}} and the frame as JPEG
+//                "hands":[…],"tracks":{"left":[[x,y]…],"right":[…]},"context_areas":[{"hand",
+//                "model","importance","type","x","y","radius","from","to"}…]} and the frame
+//                as JPEG
 //   table       the table camera's last recognition result {"t","objects":[…]}
 //   assemblies  every assembly of the scene (table and hands) with its SVG picture and
 //                liaison lines, and the ones fused and stored
@@ -61,6 +63,9 @@ struct LiveSessionOptions {
   // Wall-clock seconds between two person-camera views (12.5 per second: a page stays
   // light; the frames between still go through every stage).
   double person_interval = 0.08;
+  // The action domain (data/domains/NAME/actions.json, or a path) whose context areas are
+  // drawn around the hands (web/context_areas.hpp); "" = none.
+  std::string action_domain = "construction";
   Status validate() const;
 };
 
