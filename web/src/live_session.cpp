@@ -12,11 +12,11 @@
 #include <thread>
 #include <utility>
 
+#include "werkbank/assembly/assembly_svg.hpp"
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/assembly/plan.hpp"
 #include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
-#include "werkbank/web/assembly_svg.hpp"
 #include "werkbank/web/context_areas.hpp"
 
 namespace werkbank::web {
@@ -63,7 +63,7 @@ json assembly_json(const std::string& id, const std::string& where, const std::s
           {"complete", a.is_complete()},
           {"parts", a.size()},
           {"liaison", lines},
-          {"svg", assembly_svg(a)}};
+          {"svg", assembly::assembly_svg(a)}};
 }
 
 json guide_view_json(const std::optional<dialog::GuideState>& guide) {

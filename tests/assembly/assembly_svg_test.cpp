@@ -1,12 +1,12 @@
-// The SVG pictures of assemblies (web/assembly_svg.hpp): one row per bolt, every part of a
+// The SVG pictures of assemblies (assembly/assembly_svg.hpp): one row per bolt, every part of a
 // row drawn with its name as <title>, shared parts numbered and joined, errors of the notation.
-#include "werkbank/web/assembly_svg.hpp"
+#include "werkbank/assembly/assembly_svg.hpp"
 
 #include <gtest/gtest.h>
 
 #include "werkbank/assembly/notation.hpp"
 
-namespace werkbank::web {
+namespace werkbank::assembly {
 namespace {
 
 int count(const std::string& text, const std::string& what) {
@@ -28,7 +28,7 @@ TEST(AssemblySvg, ASinglePartIsOneShapeNamedByItsTitle) {
 
 TEST(AssemblySvg, OneRowPerBoltWithItsPartsInOrder) {
   // Fig. 2.5's assembly: three bolts; the bar3 is on two of them, cube#2 on two.
-  const auto a = assembly::parse_assembly(
+  const auto a = parse_assembly(
       "(blue-round-bolt#2 misc:(red-round-bolt#1 wood-bar3#4 yellow-cube#1) "
       "nut:(green-round-bolt#3 yellow-cube#2))");
   ASSERT_TRUE(a.ok()) << a.error().message;
@@ -72,4 +72,4 @@ TEST(AssemblySvg, CatalogueColoursAndGreyForOthers) {
 }
 
 }  // namespace
-}  // namespace werkbank::web
+}  // namespace werkbank::assembly

@@ -1,5 +1,5 @@
 // Assemblies as SVG pictures (assembly_svg.hpp).
-#include "werkbank/web/assembly_svg.hpp"
+#include "werkbank/assembly/assembly_svg.hpp"
 
 #include <algorithm>
 #include <map>
@@ -9,10 +9,8 @@
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/core/text.hpp"
 
-namespace werkbank::web {
+namespace werkbank::assembly {
 namespace {
-
-using assembly::Part;
 
 // How a part type looks beside a horizontal bolt: its width along the bolt and its height
 // across it (pixels at scale 1).
@@ -74,7 +72,7 @@ std::string_view colour_css(std::string_view colour) {
   return it == colours.end() ? std::string_view("#999999") : it->second;
 }
 
-std::string assembly_svg(const assembly::Assembly& a, const AssemblySvgOptions& options) {
+std::string assembly_svg(const Assembly& a, const AssemblySvgOptions& options) {
   const auto& parts = a.parts();
   // Rows: the liaison lines, or the single part on its own.
   std::vector<std::vector<int>> rows = a.lines();
@@ -168,9 +166,9 @@ std::string assembly_svg(const assembly::Assembly& a, const AssemblySvgOptions& 
 }
 
 Result<std::string> assembly_svg(std::string_view notation, const AssemblySvgOptions& options) {
-  auto parsed = assembly::parse_assembly(notation);
+  auto parsed = parse_assembly(notation);
   if (!parsed) return parsed.error();
   return assembly_svg(parsed.value(), options);
 }
 
-}  // namespace werkbank::web
+}  // namespace werkbank::assembly

@@ -4,7 +4,8 @@
 // part on several bolts (a bar with two bolts through it, a cube taking two) appears on each
 // of their rows with the same number, joined by a dashed line. Every shape has a <title>
 // naming its part ("red-round-bolt#1"), so a browser shows it on hover. Self-contained text:
-// the web view shows it inline and a report (issue 15) can embed it in an HTML file.
+// the web view shows it inline and a report (eval/, issue 15) can embed it in an HTML file.
+// Pure text from the structure: it lives here so that every module above can draw with it.
 //
 //   auto svg = assembly_svg("(red-round-bolt#1 wood-bar3#2 yellow-cube#3)");
 //   // "<svg xmlns=… class="assembly" …><g><title>red-round-bolt#1</title><circle …/>…</svg>"
@@ -19,7 +20,7 @@
 #include "werkbank/assembly/assembly.hpp"
 #include "werkbank/core/result.hpp"
 
-namespace werkbank::web {
+namespace werkbank::assembly {
 
 struct AssemblySvgOptions {
   double scale = 1.0;   // 1: a bolt row is 44 px high, a cube 22 px wide
@@ -27,8 +28,7 @@ struct AssemblySvgOptions {
 };
 
 // The drawing of `assembly` (a part, a partial or a complete assembly).
-std::string assembly_svg(const assembly::Assembly& assembly,
-                         const AssemblySvgOptions& options = {});
+std::string assembly_svg(const Assembly& assembly, const AssemblySvgOptions& options = {});
 // The drawing of an assembly in the notation of DESIGN.md; the parser's error otherwise.
 Result<std::string> assembly_svg(std::string_view notation, const AssemblySvgOptions& options = {});
 
@@ -36,4 +36,4 @@ Result<std::string> assembly_svg(std::string_view notation, const AssemblySvgOpt
 // word the catalogue does not have.
 std::string_view colour_css(std::string_view colour);
 
-}  // namespace werkbank::web
+}  // namespace werkbank::assembly
