@@ -56,6 +56,7 @@ int run_serve(ServeOptions o) {
   web::LiveSessionOptions live_options;
   live_options.speed = o.speed;
   live_options.rounds = o.loop ? 0 : 1;
+  live_options.render_table = o.sim;
   if (auto s = live_options.validate(); !s) {
     std::cerr << "werkbank serve: " << s.error().message << "\n";
     return 2;

@@ -136,7 +136,41 @@ function grow(x, y) {
   extent.y0 = Math.min(extent.y0, y - 40); extent.y1 = Math.max(extent.y1, y + 40);
 }
 
+// With --sim the table as the simulated table camera draws the scene's contents: the image
+// under the parts' boxes and labels, and the recognition results as dashed rings.
+let tableFrame = null;
+function renderTableCamera(table) {
+  const image = table && table.image;
+  $('table-camera').hidden = !image;
+  $('table-camera-note').hidden = !image;
+  $('table-view').style.display = image ? 'none' : '';
+  $('table-note').hidden = !!image;
+  if (!image) return false;
+  if (image.frame !== tableFrame) {
+    tableFrame = image.frame;
+    $('table-frame').src = '/api/table.jpg?frame=' + image.frame;
+  }
+  const overlay = $('table-overlay');
+  overlay.setAttribute('viewBox', '0 0 ' + image.width + ' ' + image.height);
+  overlay.textContent = '';
+  for (const o of table.objects)
+    overlay.appendChild(svgElement('circle', { cx: o.u, cy: o.v, r: 14, fill: 'none',
+      stroke: '#fff', 'stroke-width': 2, 'stroke-dasharray': '4,3' }));
+  for (const p of image.parts) {
+    const [x, y, w, h] = p.box;
+    const g = svgElement('g', { class: 'table-part' });
+    g.appendChild(svgElement('title', {}, p.id + ': ' + p.label));
+    g.appendChild(svgElement('rect', { x: x - 2, y: y - 2, width: w + 4, height: h + 4, fill: 'none',
+      stroke: '#0f0', 'stroke-width': 2 }));
+    g.appendChild(svgElement('text', { x: x, y: y - 5, 'font-size': 16, fill: '#fff',
+      stroke: '#000', 'stroke-width': 0.5 }, p.id + ' ' + p.label));
+    overlay.appendChild(g);
+  }
+  return true;
+}
+
 function renderTableView() {
+  if (renderTableCamera(werkbank.table)) return;
   const view = $('table-view');
   const items = werkbank.scene ? werkbank.scene.scene.table : [];
   const seen = werkbank.table ? werkbank.table.objects : [];
@@ -325,6 +359,7 @@ function connect() {
     extent.seen = false;
     assemblyKey = null;
     werkbank.person = werkbank.table = null;
+    tableFrame = null;
     $('actions').textContent = '';
     // The last answer was about the previous round's scene.
     $('reply').textContent = '';

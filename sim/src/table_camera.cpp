@@ -205,6 +205,24 @@ class SceneBuilder {
     scene_.calibration.image_to_table = {s, 0, -o.width / 2.0 * s, 0, -s, o.height * s, 0, 0, 1};
   }
 
+  TableScene build_from(const std::vector<TablePartPlacement>& parts,
+                        std::array<double, 2> origin) {
+    const double s = o_.mm_per_pixel;
+    scene_.calibration.image_to_table = {
+        s, 0, -o_.width / 2.0 * s + origin[0], 0, -s, o_.height * s + origin[1], 0, 0, 1};
+    draw_table();
+    for (const auto& p : parts) {
+      const auto* type = catalogue_.find_type(p.type);
+      if (!type) continue;
+      const Pose pose{(p.table_xy[0] - origin[0]) / s + o_.width / 2.0,
+                      o_.height - (p.table_xy[1] - origin[1]) / s, p.angle};
+      draw_part(*type, p.colour, part_shape(*type), pose, -1);
+    }
+    finish_truth();
+    apply_camera();
+    return std::move(scene_);
+  }
+
   TableScene build() {
     draw_table();
     const int n = uniform_int(level_.min_parts, level_.max_parts);
@@ -514,6 +532,12 @@ std::array<double, 2> TableCalibration::to_table(double u, double v) const {
 
 TableScene render_table_scene(const TableCameraOptions& options, int index) {
   return SceneBuilder(options, index).build();
+}
+
+TableScene render_table_parts(const TableCameraOptions& options,
+                              const std::vector<TablePartPlacement>& parts,
+                              std::array<double, 2> origin) {
+  return SceneBuilder(options, 0).build_from(parts, origin);
 }
 
 std::string table_scene_voc_xml(const TableScene& scene, const std::string& image_name) {

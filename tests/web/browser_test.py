@@ -7,6 +7,7 @@ Starts `werkbank serve --sim --loop --guided` on a free port, opens the page in 
   - the hand contents shown change when the simulated person picks a part;
   - the construction plan being guided is shown with the step due marked;
   - the action models' context areas are drawn around the hands;
+  - the table camera's image is shown with a labelled box per part;
   - typing "what is in my left hand?" shows the dialog's answer about what the left hand
     held when it answered;
   - updates arrive at least 10 times per second;
@@ -24,6 +25,7 @@ import shutil
 import subprocess
 import sys
 import time
+import urllib.error
 import urllib.request
 
 SKIP = 77
@@ -151,6 +153,14 @@ def main():
         browser.quit()
         raise
     try:
+        # The page asks for the person and table views at load; before the session's first
+        # ones they are a 404, which Chromium logs as an error: load it once they exist.
+        def views_exist():
+            try:
+                return get_json(url + "api/person") and get_json(url + "api/table")
+            except urllib.error.HTTPError:
+                return False
+        wait_for(views_exist, 20, "the session's first person and table views")
         browser.get(url)
         wait_for(lambda: "live" in browser.find_element(By.ID, "status").text, 10,
                  "the page to connect to /api/events")
@@ -196,6 +206,21 @@ def main():
         models = ("Pick down", "Approach", "Move away")
         assert all(any(m in title for m in models) for title in areas[2]), areas
         print("context areas drawn:", areas[1], "|", "; ".join(sorted(set(areas[2]))))
+
+        # The table camera's image (the scene's table drawn by sim/'s table camera) with one
+        # labelled box per part of /api/table's image.
+        def table_drawn():
+            return browser.execute_script(
+                "const t = window.werkbank.table; if (!t || !t.image || !t.image.parts.length)"
+                "  return null;"
+                "const img = document.getElementById('table-frame');"
+                "const parts = document.querySelectorAll('#table-overlay .table-part');"
+                "return [!document.getElementById('table-camera').hidden, img.naturalWidth,"
+                "        t.image.parts.length, parts.length,"
+                "        Array.from(parts, (e) => e.textContent)];")
+        table = wait_for(lambda: (lambda d: d and d[0] and d[1] == 640 and d[2] == d[3] and d)(
+            table_drawn()), 10, "the table camera's image with the parts' boxes")
+        print("table camera: %d parts boxed: %s" % (table[3], "; ".join(table[4])))
 
         # Updates are pushed at least 10 times per second while a session runs (one second
         # that lies wholly inside a round; between two rounds the scene rests for 2 s).

@@ -13,10 +13,13 @@
 #include <utility>
 
 #include "werkbank/assembly/assembly_svg.hpp"
+#include "werkbank/assembly/catalogue.hpp"
 #include "werkbank/assembly/notation.hpp"
+#include "werkbank/assembly/part.hpp"
 #include "werkbank/assembly/plan.hpp"
 #include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
+#include "werkbank/sim/table_camera.hpp"
 #include "werkbank/web/context_areas.hpp"
 
 namespace werkbank::web {
@@ -109,7 +112,7 @@ struct LiveSession::Impl {
   bool stop_requested = false;
   std::deque<LiveMessage> messages;
   long long next_id = 1;
-  std::string scene, person, jpeg, table, assemblies, guide = "null";
+  std::string scene, person, jpeg, table, table_image_jpeg, assemblies, guide = "null";
   struct Utterance {
     std::string text;
     std::promise<Result<std::string>> reply;
@@ -134,6 +137,11 @@ struct LiveSession::Impl {
   std::vector<reasoning::HandObservation> last_hands;
   std::deque<std::array<double, 2>> tracks[2];
   std::optional<reasoning::TableFrame> last_table;
+  // render_table: the table contents drawn last (their key), the boxes of their parts.
+  std::string drawn_table_key;
+  json table_image;
+  std::string new_table_jpeg;
+  long long table_frames = 0;
   std::optional<double> first_t;
   Clock::time_point wall_start;
   Clock::time_point last_person_view;
@@ -240,7 +248,8 @@ struct LiveSession::Impl {
         jpeg_bytes.assign(buffer.begin(), buffer.end());
       person_view = build_person();
     }
-    if (table_dirty && last_table) table_view = build_table();
+    if (scene_dirty && options.render_table) render_table();
+    if (table_dirty && (last_table || !table_image.is_null())) table_view = build_table();
     std::lock_guard lock(mutex);
     t = last_t;
     if (!scene_view.empty()) {
@@ -255,6 +264,8 @@ struct LiveSession::Impl {
       if (!jpeg_bytes.empty()) jpeg = std::move(jpeg_bytes);
       post_locked("person", person_view);
     }
+    if (!new_table_jpeg.empty()) table_image_jpeg = std::move(new_table_jpeg);
+    new_table_jpeg.clear();
     if (!table_view.empty()) {
       table = table_view;
       post_locked("table", table_view);
@@ -368,18 +379,82 @@ struct LiveSession::Impl {
         .dump();
   }
 
+  // Image pixels of a table position in the rendered image.
+  std::array<double, 2> table_pixel(double x, double y) const {
+    const double s = options.table_mm_per_pixel;
+    const sim::TableCameraOptions camera;
+    return {(x - options.table_origin[0]) / s + camera.width / 2.0,
+            camera.height - (y - options.table_origin[1]) / s};
+  }
+
+  // The scene's table contents drawn by sim/'s table camera, when they changed: parts where
+  // the part memory has them, an assembly's parts in a row 30 mm apart from its position (as
+  // the generated session lays them out).
+  void render_table() {
+    const auto& items = workbench->scene().table;
+    std::string key;
+    for (const auto& item : items)
+      key += item.id + item.notation + std::to_string(item.position.x) + "," +
+             std::to_string(item.position.y) + ";";
+    if (key == drawn_table_key && !table_image.is_null()) return;
+    drawn_table_key = key;
+    std::vector<sim::TablePartPlacement> placements;
+    std::vector<std::pair<std::string, std::string>> owners;  // scene id, label per placement
+    for (const auto& item : items) {
+      std::vector<assembly::Part> parts;
+      if (item.is_assembly) {
+        if (auto a = assembly::parse_assembly(item.notation)) parts = a->parts();
+      } else if (auto p = assembly::parse_part(item.notation)) {
+        parts.push_back(*p);
+      }
+      double x = item.position.x;
+      for (const auto& p : parts) {
+        if (!assembly::Catalogue::standard().find_type(p.type)) continue;
+        placements.push_back({p.type, p.colour, {x, item.position.y}, 0.0});
+        owners.emplace_back(item.id, p.kind());
+        x += 30;
+      }
+    }
+    sim::TableCameraOptions camera;
+    camera.mm_per_pixel = options.table_mm_per_pixel;
+    const auto drawn = sim::render_table_parts(camera, placements, options.table_origin);
+    json parts = json::array();
+    for (std::size_t i = 0; i < drawn.parts.size() && i < owners.size(); ++i) {
+      const auto& box = drawn.parts[i].box;
+      if (box.area() == 0) continue;  // outside the image
+      parts.push_back({{"id", owners[i].first},
+                       {"label", owners[i].second},
+                       {"box", {box.x, box.y, box.width, box.height}}});
+    }
+    std::vector<uchar> buffer;
+    if (cv::imencode(".jpg", drawn.image, buffer, {cv::IMWRITE_JPEG_QUALITY, options.jpeg_quality}))
+      new_table_jpeg.assign(buffer.begin(), buffer.end());
+    table_image = {{"frame", ++table_frames},
+                   {"width", drawn.image.cols},
+                   {"height", drawn.image.rows},
+                   {"parts", parts}};
+    table_dirty = true;
+  }
+
   std::string build_table() {
     json objects = json::array();
-    for (const auto& o : last_table->objects) {
+    static const reasoning::TableFrame none;
+    for (const auto& o : (last_table ? *last_table : none).objects) {
       json item = {
           {"label", o.label()}, {"x", o.position.x}, {"y", o.position.y}, {"conf", o.confidence}};
+      if (!table_image.is_null()) {
+        const auto [u, v] = table_pixel(o.position.x, o.position.y);
+        item["u"] = u, item["v"] = v;
+      }
       if (o.is_assembly())
         item["assembly"] = o.assembly;
       else
         item["type"] = o.type, item["colour"] = o.colour;
       objects.push_back(item);
     }
-    return json{{"t", last_table->t}, {"objects", objects}}.dump();
+    json view = {{"t", last_table ? last_table->t : last_t}, {"objects", objects}};
+    if (!table_image.is_null()) view["image"] = table_image;
+    return view.dump();
   }
 
   // --- utterances ---
@@ -497,6 +572,8 @@ struct LiveSession::Impl {
       tracks[1].clear();
       last_image.reset();
       last_table.reset();
+      table_image = nullptr;
+      drawn_table_key.clear();
       first_t.reset();
       last_t = 0;
       opening = make_opening ? make_opening(r) : std::nullopt;
@@ -508,6 +585,7 @@ struct LiveSession::Impl {
         person.clear();
         jpeg.clear();
         table.clear();
+        table_image_jpeg.clear();
         post_locked("reset", json{{"round", r}}.dump());
       }
       flush();
@@ -588,6 +666,10 @@ std::string LiveSession::person_jpeg() const {
 std::string LiveSession::table_json() const {
   std::lock_guard lock(impl_->mutex);
   return impl_->table;
+}
+std::string LiveSession::table_jpeg() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->table_image_jpeg;
 }
 std::string LiveSession::assemblies_json() const {
   std::lock_guard lock(impl_->mutex);

@@ -148,6 +148,11 @@ struct WebServer::Impl {
       if (view.empty()) return send_error(res, 404, "no table-camera result yet");
       send_json(res, view);
     });
+    get("/api/table.jpg", [this](const httplib::Request&, httplib::Response& res) {
+      const auto jpeg = session.table_jpeg();
+      if (jpeg.empty()) return send_error(res, 404, "no table image (only with --sim)");
+      res.set_content(jpeg, "image/jpeg");
+    });
     get("/api/events",
         [this](const httplib::Request& req, httplib::Response& res) { events(req, res); });
     methods["/api/dialog"] = {"POST"};
@@ -203,7 +208,11 @@ struct WebServer::Impl {
           std::string out;
           if (*first) {
             *first = false;
-            out = "retry: 1000\nevent: scene\ndata: " + session.scene_json() + "\n\n";
+            // The scene now, unless the session has not built one yet (a page that loaded
+            // before the first packet gets it as the first message).
+            const auto scene = session.scene_json();
+            out =
+                "retry: 1000\n" + (scene.empty() ? "\n" : "event: scene\ndata: " + scene + "\n\n");
           }
           const auto messages = session.messages_after(*last, std::chrono::milliseconds(500));
           for (const auto& m : messages) {

@@ -81,6 +81,22 @@ struct TableScene {
 // Scene `index` of the options' level.
 TableScene render_table_scene(const TableCameraOptions& options, int index);
 
+// One part to draw where a scene says it lies (render_table_parts).
+struct TablePartPlacement {
+  std::string type, colour;              // catalogue words; an unknown type is not drawn
+  std::array<double, 2> table_xy{0, 0};  // its centre, table coordinates (mm)
+  double angle = 0;                      // in the image, radians
+};
+
+// The table camera's image of exactly `parts` (no random parts, assemblies or hand; the
+// level's cloth, light and noise), seeing the table from `origin`: the table point at the
+// middle of the image's bottom edge. The truth's ids follow `parts` (1, 2, …; a part outside
+// the image has an empty box). For a scene known elsewhere, e.g. `werkbank serve --sim`'s
+// table session.
+TableScene render_table_parts(const TableCameraOptions& options,
+                              const std::vector<TablePartPlacement>& parts,
+                              std::array<double, 2> origin = {0, 0});
+
 // Writes `count` scenes as DIR/NNNN.png, DIR/NNNN.xml (Pascal VOC: one <object> per part with
 // <name>TYPE COLOUR</name>, the visible box, <difficult>1</difficult> when less than a quarter
 // of it is visible) and DIR/NNNN.json (the truth: parts with polygons, assemblies,

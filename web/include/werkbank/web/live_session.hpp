@@ -15,7 +15,10 @@
 //                "hands":[…],"tracks":{"left":[[x,y]…],"right":[…]},"context_areas":[{"hand",
 //                "model","importance","type","x","y","radius","from","to"}…]} and the frame
 //                as JPEG
-//   table       the table camera's last recognition result {"t","objects":[…]}
+//   table       the table camera's last recognition result {"t","objects":[…]}; with
+//                render_table also "image":{"frame","width","height","parts":[{"id","label",
+//                "box":[x,y,w,h]}]} (the scene's table contents drawn by sim/'s table camera)
+//                and each object's image position "u","v"; the image as JPEG
 //   assemblies  every assembly of the scene (table and hands) with its SVG picture and
 //                liaison lines, and the ones fused and stored
 //   health      {"status":"ok","round","running","done","packets","lag_ms","max_lag_ms",
@@ -35,6 +38,7 @@
 //   live.scene_json();
 //   live.stop();
 
+#include <array>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -66,6 +70,11 @@ struct LiveSessionOptions {
   // The action domain (data/domains/NAME/actions.json, or a path) whose context areas are
   // drawn around the hands (web/context_areas.hpp); "" = none.
   std::string action_domain = "construction";
+  // Draw the scene's table contents as sim/'s table camera sees them (`--sim`: there is no
+  // table camera, only its recognition results) and serve that image with the parts' boxes.
+  bool render_table = false;
+  double table_mm_per_pixel = 1.5;                  // of the 640 x 480 image: 960 x 720 mm
+  std::array<double, 2> table_origin{350.0, 60.0};  // table mm at the image's bottom middle
   Status validate() const;
 };
 
@@ -110,6 +119,7 @@ class LiveSession {
   std::string person_json() const;  // "" before the first person-camera frame
   std::string person_jpeg() const;  // JPEG bytes; "" before the first frame
   std::string table_json() const;   // "" before the first table recognition result
+  std::string table_jpeg() const;   // the rendered table image (render_table); "" otherwise
   std::string assemblies_json() const;
   std::string guide_json() const;  // "null" when the dialog guides no plan
   std::string health_json() const;

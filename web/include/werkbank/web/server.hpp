@@ -11,7 +11,9 @@
 //   GET  /api/guide         the plan the dialog guides along with the step due, or null
 //   GET  /api/person        the person camera's last frame: regions, hands, hand tracks
 //   GET  /api/person.jpg    that frame as JPEG
-//   GET  /api/table         the table camera's last recognition result
+//   GET  /api/table         the table camera's last recognition result (and, with --sim, the
+//                           boxes of the parts in the rendered table image)
+//   GET  /api/table.jpg     that rendered image
 //   GET  /api/events        Server-Sent Events: scene, person, table, event, reset messages,
 //                           numbered; Last-Event-ID (or ?after=N) resumes after N
 //   POST /api/dialog        {"text":"what is in my left hand?"} -> the dialog's JSON reply
