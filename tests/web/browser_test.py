@@ -225,7 +225,7 @@ def main():
         # Updates are pushed at least 10 times per second while a session runs (one second
         # that lies wholly inside a round; between two rounds the scene rests for 2 s).
         rates = []
-        for _ in range(4):
+        for _ in range(20):  # the pause between two rounds lasts 2 s
             if not get_json(url + "api/health")["running"]:
                 time.sleep(0.5)
                 continue
@@ -270,9 +270,12 @@ def main():
                 return "what is in my left hand?" in text
             return "1 turn in earlier rounds" in text
         wait_for(transcript_shows_turn, 5, "the transcript after the reload")
-        scene = get_json(url + "api/scene")["scene"]
-        expected = "empty" if scene["hands"]["left"] is None else scene["hands"]["left"]["id"]
-        wait_for(lambda: expected in browser.find_element(By.ID, "hand-left").text, 5,
+        # The session runs on: compare with /api/scene as it is at each look.
+        def left_hand_as_scene():
+            left = get_json(url + "api/scene")["scene"]["hands"]["left"]
+            expected = "empty" if left is None else left["id"]
+            return expected in browser.find_element(By.ID, "hand-left").text
+        wait_for(left_hand_as_scene, 5,
                  "the reloaded page to show the left hand as /api/scene has it")
 
         if args.screenshot:
