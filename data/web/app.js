@@ -10,6 +10,7 @@ const werkbank = {
   person: null,
   table: null,
   lastReply: null,       // the last POST /api/dialog answer (JSON)
+  live: false,           // the event stream is open
   errors: [],
 };
 window.werkbank = werkbank;
@@ -84,14 +85,40 @@ function renderTableList(table) {
   if (!table.length) list.innerHTML = '<li class="empty">nothing</li>';
 }
 
+// The action event of a line the Workbench's dialog saw ('{"event":"pick",…}'), else null.
+function eventLine(text) {
+  if (!text.startsWith('{')) return null;
+  try {
+    const e = JSON.parse(text);
+    return e && typeof e.event === 'string' ? e : null;
+  } catch (err) {
+    return null;
+  }
+}
+
+// The conversation: the turns of the round being shown, each with its session time. The turns
+// of earlier rounds (another scene) are only counted, so an old answer never reads as one
+// about the hands shown now; /api/scene keeps them all.
 function renderTranscript(turns) {
   const list = $('transcript');
   list.textContent = '';
+  const current = werkbank.scene ? werkbank.scene.round : null;
+  const earlier = turns.filter((turn) => current !== null && turn.round !== current);
+  if (earlier.length) {
+    const note = document.createElement('li');
+    note.className = 'earlier';
+    note.textContent = earlier.length + (earlier.length === 1 ? ' turn' : ' turns') +
+                       ' in earlier rounds (another scene)';
+    list.appendChild(note);
+  }
   for (const turn of turns) {
+    if (earlier.includes(turn)) continue;
+    // A turn is an utterance, or an observed action (its event line) the guide answered.
+    const action = eventLine(turn.text);
     const you = document.createElement('li');
-    you.className = 'you';
-    const current = werkbank.scene ? werkbank.scene.round : turn.round;
-    you.textContent = '› ' + turn.text + (turn.round !== current ? '  (round ' + turn.round + ')' : '');
+    you.className = action ? 'seen' : 'you';
+    you.textContent = action ? '· seen: ' + describeAction(action)
+                             : '› ' + turn.text + '  (t=' + Number(turn.t).toFixed(1) + ' s)';
     const answer = document.createElement('li');
     answer.className = 'werkbank';
     answer.textContent = turn.reply;
@@ -109,7 +136,41 @@ function grow(x, y) {
   extent.y0 = Math.min(extent.y0, y - 40); extent.y1 = Math.max(extent.y1, y + 40);
 }
 
+// With --sim the table as the simulated table camera draws the scene's contents: the image
+// under the parts' boxes and labels, and the recognition results as dashed rings.
+let tableFrame = null;
+function renderTableCamera(table) {
+  const image = table && table.image;
+  $('table-camera').hidden = !image;
+  $('table-camera-note').hidden = !image;
+  $('table-view').style.display = image ? 'none' : '';
+  $('table-note').hidden = !!image;
+  if (!image) return false;
+  if (image.frame !== tableFrame) {
+    tableFrame = image.frame;
+    $('table-frame').src = '/api/table.jpg?frame=' + image.frame;
+  }
+  const overlay = $('table-overlay');
+  overlay.setAttribute('viewBox', '0 0 ' + image.width + ' ' + image.height);
+  overlay.textContent = '';
+  for (const o of table.objects)
+    overlay.appendChild(svgElement('circle', { cx: o.u, cy: o.v, r: 14, fill: 'none',
+      stroke: '#fff', 'stroke-width': 2, 'stroke-dasharray': '4,3' }));
+  for (const p of image.parts) {
+    const [x, y, w, h] = p.box;
+    const g = svgElement('g', { class: 'table-part' });
+    g.appendChild(svgElement('title', {}, p.id + ': ' + p.label));
+    g.appendChild(svgElement('rect', { x: x - 2, y: y - 2, width: w + 4, height: h + 4, fill: 'none',
+      stroke: '#0f0', 'stroke-width': 2 }));
+    g.appendChild(svgElement('text', { x: x, y: y - 5, 'font-size': 16, fill: '#fff',
+      stroke: '#000', 'stroke-width': 0.5 }, p.id + ' ' + p.label));
+    overlay.appendChild(g);
+  }
+  return true;
+}
+
 function renderTableView() {
+  if (renderTableCamera(werkbank.table)) return;
   const view = $('table-view');
   const items = werkbank.scene ? werkbank.scene.scene.table : [];
   const seen = werkbank.table ? werkbank.table.objects : [];
@@ -164,12 +225,36 @@ async function refreshAssemblies(scene) {
   if (!answer.assemblies.length) box.innerHTML = '<p class="empty">none yet</p>';
 }
 
+// Guided building: the plan, the steps done ticked, the step due marked, the last mistake.
+function renderGuide(guide) {
+  const name = $('guide-name'), list = $('guide-steps');
+  list.textContent = '';
+  $('guide-panel').classList.toggle('guiding', !!guide);
+  if (!guide) {
+    name.textContent = 'no plan is being guided';
+    return;
+  }
+  name.textContent = 'Building the ' + guide.name + ': step ' + (guide.current + 1) + ' of ' +
+                     guide.steps.length + (guide.mistake ? ' · last action: ' + guide.mistake : '');
+  guide.steps.forEach((step, i) => {
+    const li = document.createElement('li');
+    li.className = i < guide.current ? 'done' : i === guide.current ? 'current' : 'todo';
+    li.textContent = (i < guide.current ? '✓ ' : i === guide.current ? '▶ ' : '') + step.said;
+    li.title = step.step + (step.argument ? ' ' + step.argument : '');
+    list.appendChild(li);
+  });
+  const current = list.querySelector('.current');
+  // Scroll the list only (not the page) to keep the step due in sight.
+  if (current) list.scrollTop = Math.max(0, current.offsetTop - list.offsetTop - 40);
+}
+
 function renderScene(scene) {
   werkbank.scene = scene;
   renderHands(scene.scene.hands);
   renderTableList(scene.scene.table);
   renderActions(scene.scene.history, scene.round);
   renderTranscript(scene.transcript);
+  renderGuide(scene.guide);
   renderTableView();
   refreshAssemblies(scene);
 }
@@ -197,6 +282,27 @@ function renderPerson(person) {
       'stroke-width': 0.5, 'stroke-dasharray': r.face ? '2,1' : 'none' }));
   }
   const trackColour = { left: '#1f77ff', right: '#ff7f0e' };
+  // The action models' context areas around each hand (server: web/context_areas.hpp; the
+  // angles are absolute image angles already).
+  for (const a of person.context_areas || []) {
+    const attributes = { class: 'context-area ' + a.importance, fill: trackColour[a.hand],
+      'fill-opacity': a.importance === 'necessary' ? 0.18 : 0.08, stroke: trackColour[a.hand],
+      'stroke-width': 0.5, 'stroke-dasharray': a.importance === 'necessary' ? 'none' : '2,1' };
+    let shape;
+    if (a.to - a.from >= 360) {
+      shape = svgElement('circle', Object.assign({ cx: a.x, cy: a.y, r: a.radius }, attributes));
+    } else {
+      const at = (deg) => [a.x + a.radius * Math.cos(deg * Math.PI / 180),
+                           a.y + a.radius * Math.sin(deg * Math.PI / 180)];
+      const [x0, y0] = at(a.from), [x1, y1] = at(a.to);
+      const large = a.to - a.from > 180 ? 1 : 0;
+      shape = svgElement('path', Object.assign({ d: 'M' + a.x + ',' + a.y + ' L' + x0 + ',' + y0 +
+        ' A' + a.radius + ',' + a.radius + ' 0 ' + large + ' 1 ' + x1 + ',' + y1 + ' Z' }, attributes));
+    }
+    shape.appendChild(svgElement('title', {}, a.hand + ' hand: ' + a.model + ', ' + a.importance +
+                                              ' context (' + a.type + ')'));
+    overlay.appendChild(shape);
+  }
   for (const side of ['left', 'right']) {
     const track = person.tracks[side];
     if (track.length > 1)
@@ -230,7 +336,8 @@ async function say(text) {
                                            body: JSON.stringify({ text }) });
     const answer = await r.json();
     werkbank.lastReply = answer;
-    $('reply').textContent = r.ok ? answer.reply : 'error: ' + answer.error;
+    $('reply').textContent = r.ok ? answer.reply + '  (t=' + Number(answer.t).toFixed(1) + ' s)'
+                                  : 'error: ' + answer.error;
   } catch (e) {
     $('reply').textContent = 'error: ' + e;
   }
@@ -242,6 +349,7 @@ function connect() {
   const on = (type, render) => events.addEventListener(type, (e) => {
     ++werkbank.messages; ++count;
     render(JSON.parse(e.data));
+    showStatus();
   });
   on('scene', renderScene);
   on('person', renderPerson);
@@ -251,22 +359,30 @@ function connect() {
     extent.seen = false;
     assemblyKey = null;
     werkbank.person = werkbank.table = null;
+    tableFrame = null;
     $('actions').textContent = '';
+    // The last answer was about the previous round's scene.
+    $('reply').textContent = '';
   });
-  events.onopen = () => status('connected');
-  events.onerror = () => status('reconnecting…');
+  events.onopen = () => { werkbank.live = true; showStatus(); };
+  events.onerror = () => { werkbank.live = false; showStatus(); };
   setInterval(() => {
     werkbank.updatesPerSecond = count;
     count = 0;
-    const s = werkbank.scene;
-    // The session's time: the latest of the views (the scene changes only on events).
-    const t = Math.max(s ? s.t : 0, werkbank.person ? werkbank.person.t : 0,
-                       werkbank.table ? werkbank.table.t : 0);
-    status((events.readyState === 1 ? 'live' : 'reconnecting…') +
-           (s ? ' · round ' + s.round + ' · t=' + t.toFixed(1) + ' s' +
-                (s.done ? ' · session over' : '') : '') +
-           ' · ' + werkbank.updatesPerSecond + ' updates/s');
+    showStatus();
   }, 1000);
+}
+
+// The status line: the session's time is the latest of the views (the scene changes only on
+// events), shown with every message so it never lags behind the panels.
+function showStatus() {
+  const s = werkbank.scene;
+  const t = Math.max(s ? s.t : 0, werkbank.person ? werkbank.person.t : 0,
+                     werkbank.table ? werkbank.table.t : 0);
+  status((werkbank.live ? 'live' : 'reconnecting…') +
+         (s ? ' · round ' + s.round + ' · t=' + t.toFixed(1) + ' s' +
+              (s.done ? ' · session over' : '') : '') +
+         ' · ' + werkbank.updatesPerSecond + ' updates/s');
 }
 
 window.addEventListener('error', (e) => werkbank.errors.push(String(e.message)));

@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """The live web view tested as a person would use it (issue 16).
 
-Starts `werkbank serve --sim --loop` on a free port, opens the page in headless Chromium
+Starts `werkbank serve --sim --loop --guided` on a free port, opens the page in headless Chromium
 (Debian's chromium + chromium-driver, python3-selenium) and checks that:
   - the page loads with no script errors;
   - the hand contents shown change when the simulated person picks a part;
+  - the construction plan being guided is shown with the step due marked;
+  - the action models' context areas are drawn around the hands;
+  - the table camera's image is shown with a labelled box per part;
   - typing "what is in my left hand?" shows the dialog's answer about what the left hand
     held when it answered;
   - updates arrive at least 10 times per second;
@@ -22,6 +25,7 @@ import shutil
 import subprocess
 import sys
 import time
+import urllib.error
 import urllib.request
 
 SKIP = 77
@@ -48,7 +52,7 @@ def find_browser():
 
 def start_server(werkbank, seed, speed):
     server = subprocess.Popen(
-        [werkbank, "serve", "--sim", "--loop", "--seed", str(seed), "--port", "0", "--speed",
+        [werkbank, "serve", "--sim", "--loop", "--guided", "--seed", str(seed), "--port", "0", "--speed",
          str(speed)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     line = server.stdout.readline()
@@ -84,6 +88,39 @@ def words_of(content):
     return colour, kind
 
 
+def take_consistent_picture(browser, path, attempts=8):
+    """For the README: a moment with a partial assembly in the left hand, the question asked
+    about it and answered, all of one round. The screenshot is kept only when the hands shown
+    are still the ones the answer was about (the session runs on while it is taken)."""
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    for attempt in range(attempts):
+        wait_for(lambda: "partial" in browser.find_element(By.ID, "hand-left").text, 60,
+                 "a partial assembly in the left hand")
+        browser.execute_script("window.werkbank.lastReply = null")
+        round_before = browser.execute_script("return window.werkbank.scene.round")
+        box = browser.find_element(By.ID, "say")
+        box.clear()
+        box.send_keys("what is in my left hand?" + Keys.ENTER)
+        reply = wait_for(lambda: browser.execute_script("return window.werkbank.lastReply"), 10,
+                         "the dialog's reply")
+        wait_for(lambda: browser.find_element(By.ID, "reply").text.startswith(reply["reply"]), 5,
+                 "the reply shown")
+        browser.save_screenshot(path)
+        left = reply["hands"]["left"]
+        shown = browser.find_element(By.ID, "hand-left").text
+        same_round = browser.execute_script("return window.werkbank.scene.round") == round_before
+        expected = "%s: %s (partial)" % (left["id"], left.get("assembly")) if left else None
+        if left and left.get("kind") == "partial" and shown == expected and same_round:
+            print("picture: round %d, left hand %s, reply %r (attempt %d)" %
+                  (round_before, shown, reply["reply"], attempt + 1))
+            return
+        print("picture attempt %d: the page moved on (%r, expected %r, same round: %s)" %
+              (attempt + 1, shown, expected, same_round))
+        time.sleep(0.5)
+    raise AssertionError("no consistent moment for the picture in %d attempts" % attempts)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--werkbank", required=True)
@@ -103,7 +140,7 @@ def main():
     options = webdriver.ChromeOptions()
     options.binary_location = chromium
     for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                 "--window-size=1400,1150", "--disable-extensions", "--no-first-run"):
+                 "--window-size=1400,1350", "--disable-extensions", "--no-first-run"):
         options.add_argument(flag)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     # The browser first (its start is the slow part), then the session, so the page sees it
@@ -116,6 +153,14 @@ def main():
         browser.quit()
         raise
     try:
+        # The page asks for the person and table views at load; before the session's first
+        # ones they are a 404, which Chromium logs as an error: load it once they exist.
+        def views_exist():
+            try:
+                return get_json(url + "api/person") and get_json(url + "api/table")
+            except urllib.error.HTTPError:
+                return False
+        wait_for(views_exist, 20, "the session's first person and table views")
         browser.get(url)
         wait_for(lambda: "live" in browser.find_element(By.ID, "status").text, 10,
                  "the page to connect to /api/events")
@@ -130,10 +175,57 @@ def main():
         wait_for(left_hand_changed, 20, "the left hand's contents to change")
         print("%.1f s: left hand shown:" % (time.time() - started), " -> ".join(seen))
 
+        # Guided mode: the plan shown with its steps, those done ticked and the step due
+        # marked, as /api/guide has it, once the person has done a step of it.
+        def guide_shown():
+            guide = get_json(url + "api/guide")
+            if not guide or guide["current"] < 1:
+                return False
+            steps = browser.find_elements(By.CSS_SELECTOR, "#guide-steps li")
+            due = browser.find_elements(By.CSS_SELECTOR, "#guide-steps li.current")
+            done = browser.find_elements(By.CSS_SELECTOR, "#guide-steps li.done")
+            return (len(steps) == len(guide["steps"]) and len(due) == 1 and
+                    len(done) == guide["current"] and
+                    due[0].text == "\u25b6 " + guide["steps"][guide["current"]]["said"] and
+                    guide["name"] in browser.find_element(By.ID, "guide-name").text) and guide
+        guide = wait_for(guide_shown, 30, "the guided plan with the step due")
+        print("%.1f s: guided: the %s, step %d of %d due: %s" %
+              (time.time() - started, guide["name"], guide["current"] + 1, len(guide["steps"]),
+               guide["steps"][guide["current"]]["said"]))
+
+        # The action models' context areas are drawn around the hands: one shape per area of
+        # the person-camera view, each named after a model of the construction domain.
+        def areas_drawn():
+            return browser.execute_script(
+                "const p = window.werkbank.person; if (!p || !p.context_areas.length) return null;"
+                "const shapes = document.querySelectorAll('#person-overlay .context-area');"
+                "return [p.context_areas.length, shapes.length,"
+                "        Array.from(shapes, (e) => e.textContent)];")
+        areas = wait_for(lambda: (lambda a: a and a[0] == a[1] and a)(areas_drawn()), 10,
+                         "the context areas drawn")
+        models = ("Pick down", "Approach", "Move away")
+        assert all(any(m in title for m in models) for title in areas[2]), areas
+        print("context areas drawn:", areas[1], "|", "; ".join(sorted(set(areas[2]))))
+
+        # The table camera's image (the scene's table drawn by sim/'s table camera) with one
+        # labelled box per part of /api/table's image.
+        def table_drawn():
+            return browser.execute_script(
+                "const t = window.werkbank.table; if (!t || !t.image || !t.image.parts.length)"
+                "  return null;"
+                "const img = document.getElementById('table-frame');"
+                "const parts = document.querySelectorAll('#table-overlay .table-part');"
+                "return [!document.getElementById('table-camera').hidden, img.naturalWidth,"
+                "        t.image.parts.length, parts.length,"
+                "        Array.from(parts, (e) => e.textContent)];")
+        table = wait_for(lambda: (lambda d: d and d[0] and d[1] == 640 and d[2] == d[3] and d)(
+            table_drawn()), 10, "the table camera's image with the parts' boxes")
+        print("table camera: %d parts boxed: %s" % (table[3], "; ".join(table[4])))
+
         # Updates are pushed at least 10 times per second while a session runs (one second
         # that lies wholly inside a round; between two rounds the scene rests for 2 s).
         rates = []
-        for _ in range(4):
+        for _ in range(20):  # the pause between two rounds lasts 2 s
             if not get_json(url + "api/health")["running"]:
                 time.sleep(0.5)
                 continue
@@ -154,7 +246,7 @@ def main():
         shown = wait_for(lambda: (browser.find_element(By.ID, "reply").text or "").strip() != "…"
                          and browser.find_element(By.ID, "reply").text, 5, "the reply shown")
         print("reply:", shown, "| hands then:", json.dumps(reply["hands"]))
-        assert shown == reply["reply"], (shown, reply["reply"])
+        assert shown.startswith(reply["reply"]), (shown, reply["reply"])
         left = reply["hands"]["left"]
         if left:
             colour, kind = words_of(left)
@@ -171,20 +263,26 @@ def main():
         browser.refresh()
         wait_for(lambda: "live" in browser.find_element(By.ID, "status").text, 10,
                  "the reloaded page to connect")
-        wait_for(lambda: "what is in my left hand?" in browser.find_element(By.ID, "transcript").text,
-                 5, "the transcript after the reload")
-        scene = get_json(url + "api/scene")["scene"]
-        expected = "empty" if scene["hands"]["left"] is None else scene["hands"]["left"]["id"]
-        wait_for(lambda: expected in browser.find_element(By.ID, "hand-left").text, 5,
+        # The turn is shown in full while its round lasts, and counted once another began.
+        def transcript_shows_turn():
+            text = browser.find_element(By.ID, "transcript").text
+            if get_json(url + "api/scene")["round"] == reply["round"]:
+                return "what is in my left hand?" in text
+            return "1 turn in earlier rounds" in text
+        wait_for(transcript_shows_turn, 5, "the transcript after the reload")
+        # The session runs on: compare with /api/scene as it is at each look.
+        def left_hand_as_scene():
+            left = get_json(url + "api/scene")["scene"]["hands"]["left"]
+            expected = "empty" if left is None else left["id"]
+            return expected in browser.find_element(By.ID, "hand-left").text
+        wait_for(left_hand_as_scene, 5,
                  "the reloaded page to show the left hand as /api/scene has it")
 
         if args.screenshot:
             if args.picture:
-                # For the README: a moment with a partial assembly in the left hand.
-                wait_for(lambda: "partial" in browser.find_element(By.ID, "hand-left").text, 30,
-                         "a partial assembly in the left hand")
-                time.sleep(0.3)
-            browser.save_screenshot(args.screenshot)
+                take_consistent_picture(browser, args.screenshot)
+            else:
+                browser.save_screenshot(args.screenshot)
             print("screenshot:", args.screenshot)
         severe = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
         assert not severe, severe

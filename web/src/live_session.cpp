@@ -10,11 +10,17 @@
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <thread>
+#include <utility>
 
+#include "werkbank/assembly/assembly_svg.hpp"
+#include "werkbank/assembly/catalogue.hpp"
 #include "werkbank/assembly/notation.hpp"
+#include "werkbank/assembly/part.hpp"
+#include "werkbank/assembly/plan.hpp"
 #include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
-#include "werkbank/web/assembly_svg.hpp"
+#include "werkbank/sim/table_camera.hpp"
+#include "werkbank/web/context_areas.hpp"
 
 namespace werkbank::web {
 namespace {
@@ -60,7 +66,20 @@ json assembly_json(const std::string& id, const std::string& where, const std::s
           {"complete", a.is_complete()},
           {"parts", a.size()},
           {"liaison", lines},
-          {"svg", assembly_svg(a)}};
+          {"svg", assembly::assembly_svg(a)}};
+}
+
+json guide_view_json(const std::optional<dialog::GuideState>& guide) {
+  if (!guide) return nullptr;
+  json steps = json::array();
+  for (std::size_t i = 0; i < guide->steps.size(); ++i)
+    steps.push_back({{"step", assembly::to_string(guide->steps[i].kind)},
+                     {"argument", guide->steps[i].argument},
+                     {"said", guide->said[i]}});
+  return {{"name", guide->name},
+          {"current", guide->current},
+          {"mistake", guide->mistake},
+          {"steps", steps}};
 }
 
 }  // namespace
@@ -93,7 +112,7 @@ struct LiveSession::Impl {
   bool stop_requested = false;
   std::deque<LiveMessage> messages;
   long long next_id = 1;
-  std::string scene, person, jpeg, table, assemblies;
+  std::string scene, person, jpeg, table, table_image_jpeg, assemblies, guide = "null";
   struct Utterance {
     std::string text;
     std::promise<Result<std::string>> reply;
@@ -118,13 +137,28 @@ struct LiveSession::Impl {
   std::vector<reasoning::HandObservation> last_hands;
   std::deque<std::array<double, 2>> tracks[2];
   std::optional<reasoning::TableFrame> last_table;
+  // render_table: the table contents drawn last (their key), the boxes of their parts.
+  std::string drawn_table_key;
+  json table_image;
+  std::string new_table_jpeg;
+  long long table_frames = 0;
   std::optional<double> first_t;
   Clock::time_point wall_start;
   Clock::time_point last_person_view;
   double last_t = 0;
 
+  std::optional<perception::ActionDomain> actions;  // for the context areas
+  std::string actions_problem;                      // why there are none, reported at start
+
   Impl(RoundFactory f, assembly::AssemblyStore* s, LiveSessionOptions o)
-      : factory(std::move(f)), store(s), options(std::move(o)) {}
+      : factory(std::move(f)), store(s), options(std::move(o)) {
+    if (options.action_domain.empty()) return;
+    auto domain = perception::load_action_domain(options.action_domain);
+    if (domain)
+      actions = std::move(domain).value();
+    else
+      actions_problem = "no context areas: " + domain.error().message;
+  }
 
   bool stopping() const {
     std::lock_guard lock(mutex);
@@ -142,6 +176,8 @@ struct LiveSession::Impl {
   }
 
   std::function<void(const std::string&)> report;
+  std::function<std::optional<Opening>(int round)> make_opening;
+  std::optional<Opening> opening;  // of this round, until said
 
   void problem(std::string message) {
     if (report) report(message);
@@ -194,9 +230,10 @@ struct LiveSession::Impl {
   // --- the views, rebuilt on the session's thread ---
   void flush() {
     if (!workbench) return;
-    std::string scene_view, assemblies_view, person_view, jpeg_bytes, table_view;
+    std::string scene_view, assemblies_view, guide_view, person_view, jpeg_bytes, table_view;
     if (scene_dirty) {
-      scene_view = build_scene();
+      guide_view = guide_view_json(dialog ? dialog->guide_state() : std::nullopt).dump();
+      scene_view = build_scene(guide_view);
       assemblies_view = build_assemblies();
     }
     const auto now = Clock::now();
@@ -211,12 +248,14 @@ struct LiveSession::Impl {
         jpeg_bytes.assign(buffer.begin(), buffer.end());
       person_view = build_person();
     }
-    if (table_dirty && last_table) table_view = build_table();
+    if (scene_dirty && options.render_table) render_table();
+    if (table_dirty && (last_table || !table_image.is_null())) table_view = build_table();
     std::lock_guard lock(mutex);
     t = last_t;
     if (!scene_view.empty()) {
       scene = scene_view;
       assemblies = assemblies_view;
+      guide = guide_view;
       post_locked("scene", scene_view);
     }
     if (!person_view.empty()) {
@@ -225,6 +264,8 @@ struct LiveSession::Impl {
       if (!jpeg_bytes.empty()) jpeg = std::move(jpeg_bytes);
       post_locked("person", person_view);
     }
+    if (!new_table_jpeg.empty()) table_image_jpeg = std::move(new_table_jpeg);
+    new_table_jpeg.clear();
     if (!table_view.empty()) {
       table = table_view;
       post_locked("table", table_view);
@@ -233,7 +274,7 @@ struct LiveSession::Impl {
     scene_dirty = table_dirty = false;
   }
 
-  std::string build_scene() {
+  std::string build_scene(const std::string& guide_view) {
     const auto snapshot = workbench->snapshot();
     json activities = json::array();
     for (const auto& a : snapshot.activities)
@@ -260,7 +301,8 @@ struct LiveSession::Impl {
                  {"activities", activities},
                  {"stored", stored},
                  {"observations", snapshot.observations},
-                 {"transcript", json(transcript)}};
+                 {"transcript", json(transcript)},
+                 {"guide", json::parse(guide_view)}};
     return view.dump();
   }
 
@@ -306,60 +348,140 @@ struct LiveSession::Impl {
       std::lock_guard lock(mutex);
       frame = frames + 1;
     }
+    json areas = json::array();
+    if (actions && workbench)
+      for (const auto& h : last_hands) {
+        const auto& track = tracks[static_cast<int>(h.hand)];
+        // Towards the table (+y) until the hand has moved.
+        const double direction =
+            motion_direction(std::vector<std::array<double, 2>>(track.begin(), track.end()), 90);
+        for (const auto& a :
+             context_areas_around(*actions, h.hand, {h.position.x, h.position.y}, direction,
+                                  holding_state(workbench->scene().hand(h.hand))))
+          areas.push_back({{"hand", to_string(a.hand)},
+                           {"model", a.model},
+                           {"importance", a.importance},
+                           {"type", a.type},
+                           {"x", a.centre[0]},
+                           {"y", a.centre[1]},
+                           {"radius", a.radius},
+                           {"from", a.from},
+                           {"to", a.to}});
+      }
     return json{{"t", last_image->t},
                 {"frame", frame},
                 {"width", last_image->bgr.cols},
                 {"height", last_image->bgr.rows},
                 {"regions", last_regions ? regions_json(*last_regions) : json::array()},
                 {"hands", hands},
-                {"tracks", tracks_view}}
+                {"tracks", tracks_view},
+                {"context_areas", areas}}
         .dump();
+  }
+
+  // Image pixels of a table position in the rendered image.
+  std::array<double, 2> table_pixel(double x, double y) const {
+    const double s = options.table_mm_per_pixel;
+    const sim::TableCameraOptions camera;
+    return {(x - options.table_origin[0]) / s + camera.width / 2.0,
+            camera.height - (y - options.table_origin[1]) / s};
+  }
+
+  // The scene's table contents drawn by sim/'s table camera, when they changed: parts where
+  // the part memory has them, an assembly's parts in a row 30 mm apart from its position (as
+  // the generated session lays them out).
+  void render_table() {
+    const auto& items = workbench->scene().table;
+    std::string key;
+    for (const auto& item : items)
+      key += item.id + item.notation + std::to_string(item.position.x) + "," +
+             std::to_string(item.position.y) + ";";
+    if (key == drawn_table_key && !table_image.is_null()) return;
+    drawn_table_key = key;
+    std::vector<sim::TablePartPlacement> placements;
+    std::vector<std::pair<std::string, std::string>> owners;  // scene id, label per placement
+    for (const auto& item : items) {
+      std::vector<assembly::Part> parts;
+      if (item.is_assembly) {
+        if (auto a = assembly::parse_assembly(item.notation)) parts = a->parts();
+      } else if (auto p = assembly::parse_part(item.notation)) {
+        parts.push_back(*p);
+      }
+      double x = item.position.x;
+      for (const auto& p : parts) {
+        if (!assembly::Catalogue::standard().find_type(p.type)) continue;
+        placements.push_back({p.type, p.colour, {x, item.position.y}, 0.0});
+        owners.emplace_back(item.id, p.kind());
+        x += 30;
+      }
+    }
+    sim::TableCameraOptions camera;
+    camera.mm_per_pixel = options.table_mm_per_pixel;
+    const auto drawn = sim::render_table_parts(camera, placements, options.table_origin);
+    json parts = json::array();
+    for (std::size_t i = 0; i < drawn.parts.size() && i < owners.size(); ++i) {
+      const auto& box = drawn.parts[i].box;
+      if (box.area() == 0) continue;  // outside the image
+      parts.push_back({{"id", owners[i].first},
+                       {"label", owners[i].second},
+                       {"box", {box.x, box.y, box.width, box.height}}});
+    }
+    std::vector<uchar> buffer;
+    if (cv::imencode(".jpg", drawn.image, buffer, {cv::IMWRITE_JPEG_QUALITY, options.jpeg_quality}))
+      new_table_jpeg.assign(buffer.begin(), buffer.end());
+    table_image = {{"frame", ++table_frames},
+                   {"width", drawn.image.cols},
+                   {"height", drawn.image.rows},
+                   {"parts", parts}};
+    table_dirty = true;
   }
 
   std::string build_table() {
     json objects = json::array();
-    for (const auto& o : last_table->objects) {
+    static const reasoning::TableFrame none;
+    for (const auto& o : (last_table ? *last_table : none).objects) {
       json item = {
           {"label", o.label()}, {"x", o.position.x}, {"y", o.position.y}, {"conf", o.confidence}};
+      if (!table_image.is_null()) {
+        const auto [u, v] = table_pixel(o.position.x, o.position.y);
+        item["u"] = u, item["v"] = v;
+      }
       if (o.is_assembly())
         item["assembly"] = o.assembly;
       else
         item["type"] = o.type, item["colour"] = o.colour;
       objects.push_back(item);
     }
-    return json{{"t", last_table->t}, {"objects", objects}}.dump();
+    json view = {{"t", last_table ? last_table->t : last_t}, {"objects", objects}};
+    if (!table_image.is_null()) view["image"] = table_image;
+    return view.dump();
   }
 
   // --- utterances ---
+  // The dialog's reply to `text`, said now (a text observation at the current time).
+  Result<std::string> answer(const std::string& text, double at) {
+    if (!workbench) return Result<std::string>::failure("no session is running");
+    replies.clear();
+    reasoning::Observation o;
+    o.t = at;
+    o.stream = reasoning::StreamKind::text;
+    o.text = text;
+    if (auto s = workbench->push(o); !s) return s.error();
+    if (replies.empty()) return Result<std::string>::failure("the dialog gave no reply");
+    json reply = json::parse(dialog::to_json(replies.front()));
+    reply["t"] = at;
+    reply["round"] = round;  // written by this thread only
+    reply["hands"] = hands_json(workbench->scene().hands);
+    return reply.dump();
+  }
+
   void answer_waiting() {
     std::deque<Utterance> waiting;
     {
       std::lock_guard lock(mutex);
       waiting.swap(inbox);
     }
-    for (auto& u : waiting) {
-      if (!workbench) {
-        u.reply.set_value(Result<std::string>::failure("no session is running"));
-        continue;
-      }
-      replies.clear();
-      reasoning::Observation o;
-      o.t = last_t;
-      o.stream = reasoning::StreamKind::text;
-      o.text = u.text;
-      if (auto s = workbench->push(o); !s) {
-        u.reply.set_value(s.error());
-        continue;
-      }
-      if (replies.empty()) {
-        u.reply.set_value(Result<std::string>::failure("the dialog gave no reply"));
-        continue;
-      }
-      json reply = json::parse(dialog::to_json(replies.front()));
-      reply["t"] = last_t;
-      reply["hands"] = hands_json(workbench->scene().hands);
-      u.reply.set_value(reply.dump());
-    }
+    for (auto& u : waiting) u.reply.set_value(answer(u.text, last_t));
     flush();
   }
 
@@ -393,6 +515,14 @@ struct LiveSession::Impl {
     } else if (stopping()) {
       return Status::failure("stopped");
     }
+    if (opening && packet_t >= opening->t) {
+      const Opening said = *std::exchange(opening, std::nullopt);
+      last_t = std::max(last_t, said.t);
+      if (auto reply = answer(said.text, last_t); !reply)
+        problem("round " + std::to_string(round) + ": the opening \"" + said.text +
+                "\": " + reply.error().message);
+      flush();
+    }
     {
       std::lock_guard lock(mutex);
       ++packets;
@@ -419,6 +549,7 @@ struct LiveSession::Impl {
   }
 
   void run_rounds() {
+    if (!actions_problem.empty()) problem(actions_problem);
     for (int r = 1; options.rounds == 0 || r <= options.rounds; ++r) {
       if (stopping()) break;
       // The old Workbench goes first: the dialog is attached to it.
@@ -441,8 +572,11 @@ struct LiveSession::Impl {
       tracks[1].clear();
       last_image.reset();
       last_table.reset();
+      table_image = nullptr;
+      drawn_table_key.clear();
       first_t.reset();
       last_t = 0;
+      opening = make_opening ? make_opening(r) : std::nullopt;
       scene_dirty = true;
       {
         std::lock_guard lock(mutex);
@@ -451,6 +585,7 @@ struct LiveSession::Impl {
         person.clear();
         jpeg.clear();
         table.clear();
+        table_image_jpeg.clear();
         post_locked("reset", json{{"round", r}}.dump());
       }
       flush();
@@ -493,6 +628,10 @@ void LiveSession::on_problem(std::function<void(const std::string&)> report) {
   impl_->report = std::move(report);
 }
 
+void LiveSession::opening(std::function<std::optional<Opening>(int round)> opening) {
+  impl_->make_opening = std::move(opening);
+}
+
 void LiveSession::start() {
   if (impl_->thread.joinable()) return;
   impl_->thread = std::thread([this] { impl_->run_rounds(); });
@@ -528,9 +667,18 @@ std::string LiveSession::table_json() const {
   std::lock_guard lock(impl_->mutex);
   return impl_->table;
 }
+std::string LiveSession::table_jpeg() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->table_image_jpeg;
+}
 std::string LiveSession::assemblies_json() const {
   std::lock_guard lock(impl_->mutex);
   return impl_->assemblies;
+}
+
+std::string LiveSession::guide_json() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->guide;
 }
 
 std::string LiveSession::health_json() const {

@@ -7,11 +7,18 @@
 // Inputs: a factory that makes one round's Workbench with its sources (a simulated session,
 // recorded streams, a camera); typed utterances (say()). Outputs, each one JSON object:
 //   scene       {"round","t","done","scene":{table,hands,history},"activities":[…],
-//                "stored":[…],"observations","transcript":[{"round","t","text","reply"}…]} (the
-//                transcript is kept across rounds)
+//                "stored":[…],"observations","transcript":[{"round","t","text","reply"}…],
+//                "guide":…} (the transcript is kept across rounds; "guide" as below)
+//   guide       the plan the dialog guides along (dialog::Dialog::guide_state()):
+//                {"name","current","mistake","steps":[{"step","argument","said"}…]}, or null
 //   person      the person camera's last frame: {"t","frame","width","height","regions":[…],
-//                "hands":[…],"tracks":{"left":[[x,y]…],"right":[…]}} and the frame as JPEG
-//   table       the table camera's last recognition result {"t","objects":[…]}
+//                "hands":[…],"tracks":{"left":[[x,y]…],"right":[…]},"context_areas":[{"hand",
+//                "model","importance","type","x","y","radius","from","to"}…]} and the frame
+//                as JPEG
+//   table       the table camera's last recognition result {"t","objects":[…]}; with
+//                render_table also "image":{"frame","width","height","parts":[{"id","label",
+//                "box":[x,y,w,h]}]} (the scene's table contents drawn by sim/'s table camera)
+//                and each object's image position "u","v"; the image as JPEG
 //   assemblies  every assembly of the scene (table and hands) with its SVG picture and
 //                liaison lines, and the ones fused and stored
 //   health      {"status":"ok","round","running","done","packets","lag_ms","max_lag_ms",
@@ -31,9 +38,11 @@
 //   live.scene_json();
 //   live.stop();
 
+#include <array>
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +67,14 @@ struct LiveSessionOptions {
   // Wall-clock seconds between two person-camera views (12.5 per second: a page stays
   // light; the frames between still go through every stage).
   double person_interval = 0.08;
+  // The action domain (data/domains/NAME/actions.json, or a path) whose context areas are
+  // drawn around the hands (web/context_areas.hpp); "" = none.
+  std::string action_domain = "construction";
+  // Draw the scene's table contents as sim/'s table camera sees them (`--sim`: there is no
+  // table camera, only its recognition results) and serve that image with the parts' boxes.
+  bool render_table = false;
+  double table_mm_per_pixel = 1.5;                  // of the 640 x 480 image: 960 x 720 mm
+  std::array<double, 2> table_origin{350.0, 60.0};  // table mm at the image's bottom middle
   Status validate() const;
 };
 
@@ -66,6 +83,14 @@ struct LiveMessage {
   long long id = 0;  // 1, 2, … in the order posted
   std::string type;  // "scene", "person", "table", "event", "reset"
   std::string data;  // one JSON object
+};
+
+// An utterance the person says in a round when the session reaches `t`, before the first
+// packet at or after it (`werkbank serve --sim --guided`: "let's build the model 3" as the
+// plan's first step is due).
+struct Opening {
+  double t = 0;
+  std::string text;
 };
 
 class LiveSession {
@@ -83,6 +108,9 @@ class LiveSession {
   // Problems of the Workbench and of the rounds (malformed lines, a round that cannot start)
   // also go here as they happen, on the session's thread; set before start().
   void on_problem(std::function<void(const std::string&)> report);
+  // The opening utterance of round 1, 2, … (none when nullopt); set before start(). Its reply
+  // goes into the transcript like a typed one.
+  void opening(std::function<std::optional<Opening>(int round)> opening);
   void start();
   // Stops the rounds, ends waiting say() and messages_after() calls, joins the thread.
   void stop();
@@ -91,10 +119,12 @@ class LiveSession {
   std::string person_json() const;  // "" before the first person-camera frame
   std::string person_jpeg() const;  // JPEG bytes; "" before the first frame
   std::string table_json() const;   // "" before the first table recognition result
+  std::string table_jpeg() const;   // the rendered table image (render_table); "" otherwise
   std::string assemblies_json() const;
+  std::string guide_json() const;  // "null" when the dialog guides no plan
   std::string health_json() const;
 
-  // The dialog's reply (dialog::to_json, plus "t" and the "hands" it answered about) to an
+  // The dialog's reply (dialog::to_json, plus "t", "round" and the "hands" it answered about) to an
   // utterance on the live scene; fails when no Workbench is running or the session's thread
   // did not answer within `timeout`.
   Result<std::string> say(std::string text, std::chrono::milliseconds timeout);
