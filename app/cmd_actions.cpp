@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -139,13 +140,30 @@ struct GenerateArgs {
   std::string out;
 };
 
+// A generated test sequence and its symbolic scene, seeded as `werkbank eval actions` seeds
+// its test sequences.
+struct GeneratedActions {
+  sim::ActivitySequence sequence;
+  sim::ActionScene scene;
+};
+GeneratedActions generate_actions(const GenerateArgs& a) {
+  const auto person = sim::SimPerson::random(a.person, a.seed);
+  const auto seed = a.seed * 100 + static_cast<std::uint64_t>(a.sequence);
+  auto seq = sim::generate_construction_sequence(person, seed);
+  auto scene = sim::generate_action_scene(seq, {}, seed);
+  return {std::move(seq), std::move(scene)};
+}
+
+std::string truth_text(const sim::ActionTruth& t) {
+  std::string s = t.action;
+  if (t.hand) (s += " ") += reasoning::to_string(*t.hand);
+  if (!t.object.empty()) s += " " + t.object + " (" + t.colour + " " + t.type + ")";
+  return s;
+}
+
 // One generated test sequence as hands + objects lines; the truth goes to standard error.
 int run_generate(const GenerateArgs& a) {
-  const auto person = sim::SimPerson::random(a.person, a.seed);
-  const auto seq = sim::generate_construction_sequence(
-      person, a.seed * 100 + static_cast<std::uint64_t>(a.sequence));
-  const auto scene =
-      sim::generate_action_scene(seq, {}, a.seed * 100 + static_cast<std::uint64_t>(a.sequence));
+  const auto [seq, scene] = generate_actions(a);
   auto out = core::Output::open(a.out);
   if (!out) {
     std::cerr << "werkbank actions generate: " << out.error().message << "\n";
@@ -162,12 +180,7 @@ int run_generate(const GenerateArgs& a) {
       << "\n";
   }
   o.flush();
-  for (const auto& t : scene.truth) {
-    std::cerr << "truth: " << t.action;
-    if (t.hand) std::cerr << " " << reasoning::to_string(*t.hand);
-    if (!t.object.empty()) std::cerr << " " << t.object << " (" << t.colour << " " << t.type << ")";
-    std::cerr << "\n";
-  }
+  for (const auto& t : scene.truth) std::cerr << "truth: " << truth_text(t) << "\n";
   return 0;
 }
 
@@ -253,6 +266,96 @@ int run_eval(EvalArgs a) {
   return 0;
 }
 
+std::string hand_contents_text(const HandContents& c) {
+  switch (c.state) {
+    case HoldingState::empty:
+      return "empty";
+    case HoldingState::unknown:
+      return "unknown";
+    case HoldingState::holding:
+      return c.object;
+  }
+  return "?";
+}
+
+// The demo: a validation person's generated sequence through both hands' recognisers, the
+// events with the object probabilities of Eq. 6.9 and the hand contents after each, then the
+// truth. Person 202's sequence 1 is the first sequence of the validation persons 201-203 whose
+// truth picks a red bolt (chosen on the truth, not on what the recogniser makes of it).
+int demo_actions(DemoContext& context) {
+  auto& out = context.out;
+  auto domain = load_action_domain("construction");
+  if (!domain) {
+    out << domain.error().message << "\n";
+    return 1;
+  }
+  const ActivityTrainingOptions train;
+  auto spec = GestureModelSet::load_file(domain->trajectories_file);
+  if (!spec) {
+    out << spec.error().message << "\n";
+    return 1;
+  }
+  auto models = train_hand_trajectories(*spec, train);
+  if (!models) {
+    out << models.error().message << "\n";
+    return 1;
+  }
+  auto created = ActionRecogniser::create(*domain, *models);
+  if (!created) {
+    out << created.error().message << "\n";
+    return 1;
+  }
+  ActionRecogniser recogniser = std::move(created).value();
+  const GenerateArgs which{202, 2, 1, ""};
+  const auto [seq, scene] = generate_actions(which);
+  std::map<std::string, std::string> colour;
+  for (const auto& p : scene.parts) colour[p.id] = p.colour;
+  const auto named = [&](const std::string& id, const std::string& type) {
+    const auto c = colour.find(id);
+    return id + " " + (c == colour.end() || c->second.empty() ? "" : c->second + " ") + type;
+  };
+  out << "One-hand trajectory models trained on " << train.persons << " generated persons x "
+      << train.sequences_per_person
+      << " sequences; one recogniser per hand with N = " << domain->samples
+      << " samples and F_necessary/optional/missing = " << domain->factors.necessary << "/"
+      << domain->factors.optional << "/" << domain->factors.missing << " (Algorithm 1, p. 125).\n"
+      << "Validation person " << which.person << ", sequence " << which.sequence << ": "
+      << scene.parts.size()
+      << " parts on the table, 2-4 of the picked type within reach; per frame 10 % missed, 5 % "
+         "wrong type, +-2 px.\n\n"
+      << "Recognised (P_O of Eq. 6.9: the summed weights of the samples bound to the object "
+         "with phi > 0.9 phi_max, as shares):\n";
+  for (int f = 0; f < seq.frames(); ++f) {
+    const double t = f / seq.frame_rate;
+    for (const auto& e :
+         recogniser.step(seq.left[f], seq.right[f], scene.frames[static_cast<size_t>(f)], t)) {
+      std::ostringstream line;
+      line << "  t = " << std::fixed << std::setprecision(2) << std::setw(5) << e.t << " s  "
+           << std::left << std::setw(8) << e.action << std::setw(6)
+           << (e.hand ? reasoning::to_string(*e.hand) : "") << std::setw(22)
+           << (e.action == "pick" ? named(e.object, e.type) : e.object) << std::right;
+      if (e.action == "pick") {
+        line << "P_O:";
+        for (const auto& c : e.evidence)
+          line << " " << c.object << " " << std::setprecision(2) << c.probability;
+      }
+      if (!e.connect.empty()) line << e.connect;
+      std::string first = line.str();
+      first.erase(first.find_last_not_of(' ') + 1);
+      line.str(first);
+      line.seekp(0, std::ios::end);
+      line << "\n      hands now: left " << hand_contents_text(recogniser.contents(Hand::left))
+           << ", right " << hand_contents_text(recogniser.contents(Hand::right));
+      if (!e.reason.empty()) line << "  (" << e.reason << ")";
+      out << line.str() << "\n";
+    }
+  }
+  out << "\nTruth: ";
+  for (const auto& t : scene.truth) out << truth_text(t) << "; ";
+  out << "\n(Table 6.2 over 36 sequences: werkbank eval actions --domain construction.)\n";
+  return 0;
+}
+
 void add_training_options(CLI::App* cmd, ActivityTrainingOptions& t) {
   cmd->add_option("--train-persons", t.persons, "Training persons (default 5)");
   cmd->add_option("--train-sequences", t.sequences_per_person,
@@ -326,6 +429,8 @@ void setup(CLI::App& root, Invocation& invocation) {
 }
 
 const CommandRegistration registration{36, &setup};
+const DemoRegistration demo{
+    75, "Action recognition with object context (Pick(X), Place(X), Connect)", &demo_actions};
 
 }  // namespace
 }  // namespace werkbank::app

@@ -35,3 +35,29 @@ TEST(ActionsCli, GeneratedSequenceGivesPickEventsWithObjects) {
       << r.out;
   EXPECT_NE(r.out.find("\"event\":\"connect\""), std::string::npos) << r.out;
 }
+
+// The demo section runs the recogniser on validation person 202's sequence 1 (seeded): the red
+// round bolt o3 is picked by the right hand with the largest P_O, the bar o7 by the left, the
+// Connect makes both hands unknown, and the next place resolves them.
+TEST(ActionsCli, DemoShowsRecognisedPickPlaceConnectWithObjectProbabilities) {
+  const auto r = run("demo --only \"object context\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("t =  1.84 s  pick    right o3 red round-bolt     P_O: o3 0.50 o8 0.29 "
+                       "o14 0.12\n      hands now: left empty, right o3"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("t =  4.16 s  pick    left  o7 wood bar5          P_O: o7 0.29"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("t =  6.48 s  connect       o7+o3                 Put\n      hands now: "
+                       "left unknown, right unknown"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("t =  8.84 s  place   left  o7+o3\n      hands now: left empty, right "
+                       "empty  (the hand contents were unknown after the connect"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("Truth: pick right o3 (red round-bolt); pick left o7 (wood bar5); connect;"),
+            std::string::npos)
+      << r.out;
+}
