@@ -203,6 +203,32 @@ std::string to_json_line(const RecognisedAction& a) {
   return j.dump();
 }
 
+std::optional<reasoning::RecognisedHandAction> to_hand_action(const RecognisedAction& a,
+                                                              std::span<const SceneObject> seen) {
+  reasoning::RecognisedHandAction r;
+  r.t = a.t;
+  r.hand = a.hand;
+  r.object = a.object;
+  r.p = a.p;
+  r.p_end = a.p_end;
+  if (a.action == "connect") {
+    if (a.connect.rfind("Put", 0) == 0)
+      r.kind = reasoning::ActionKind::put;
+    else if (a.connect.rfind("Screw", 0) == 0)
+      r.kind = reasoning::ActionKind::screw;
+    else
+      return std::nullopt;
+    return r;
+  }
+  r.kind = a.action == "pick" ? reasoning::ActionKind::pick : reasoning::ActionKind::place;
+  if (r.kind == reasoning::ActionKind::pick) {
+    r.label = a.type;
+    for (const auto& o : seen)
+      if (o.id == a.object && !o.colour.empty()) r.label = o.colour + "-" + a.type;
+  }
+  return r;
+}
+
 Result<ActionRecogniser> ActionRecogniser::create(const ActionDomain& domain,
                                                   const GestureModelSet& trajectories) {
   if (!trajectories.trained())

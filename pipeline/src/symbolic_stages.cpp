@@ -16,20 +16,35 @@ StageContract SymbolicStage::contract() const {
   return {"symbolic layer", StreamType::observations, StreamType::events};
 }
 
+namespace {
+std::vector<WorkbenchEvent> action_events(std::vector<reasoning::ActionEvent> events) {
+  std::vector<WorkbenchEvent> out;
+  for (auto& e : events) {
+    WorkbenchEvent action;
+    action.kind = WorkbenchEvent::Kind::action;
+    action.t = e.t;
+    action.action = std::move(e);
+    out.push_back(std::move(action));
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<WorkbenchEvent> SymbolicStage::take_recognised(
+    const reasoning::RecognisedHandAction& action) {
+  return action_events(session_.take_recognised(action));
+}
+
 std::vector<WorkbenchEvent> SymbolicStage::process(const reasoning::Observation& observation,
                                                    double t) {
-  std::vector<WorkbenchEvent> out;
+  std::vector<WorkbenchEvent> out = action_events(session_.advance(t));
   if (observation.stream == reasoning::StreamKind::action) {
     auto event = session_.apply_observed(observation);
     if (!event) {
       refusals_.push_back({observation, event.error().message});
       return out;
     }
-    WorkbenchEvent action;
-    action.kind = WorkbenchEvent::Kind::action;
-    action.t = event->t;
-    action.action = std::move(event).value();
-    out.push_back(std::move(action));
+    for (auto& a : action_events({std::move(event).value()})) out.push_back(std::move(a));
     return out;
   }
   const size_t activities = session_.activities().size();
@@ -39,13 +54,7 @@ std::vector<WorkbenchEvent> SymbolicStage::process(const reasoning::Observation&
     change.t = step.change.t;
     change.change = std::move(step.change);
     out.push_back(std::move(change));
-    for (auto& e : step.events) {
-      WorkbenchEvent action;
-      action.kind = WorkbenchEvent::Kind::action;
-      action.t = e.t;
-      action.action = std::move(e);
-      out.push_back(std::move(action));
-    }
+    for (auto& a : action_events(std::move(step.events))) out.push_back(std::move(a));
   }
   for (size_t i = activities; i < session_.activities().size(); ++i) {
     WorkbenchEvent activity;

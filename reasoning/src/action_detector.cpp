@@ -449,6 +449,154 @@ std::string ActionDetector::use_hand_hint(Hand chosen) {
   return out.str();
 }
 
+namespace {
+bool same_action(ActionKind inferred, ActionKind recognised) {
+  const auto connect = [](ActionKind k) { return k == ActionKind::put || k == ActionKind::screw; };
+  return inferred == recognised || (connect(inferred) && connect(recognised));
+}
+
+// "Pick(red-round-bolt)", "Put".
+std::string recognised_name(const RecognisedHandAction& a) {
+  std::string name(to_string(a.kind));
+  name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
+  return a.label.empty() ? name : name + "(" + a.label + ")";
+}
+}  // namespace
+
+std::string ActionDetector::recognised_text(const RecognisedHandAction& a) const {
+  std::ostringstream out;
+  out << recognised_name(a);
+  if (a.hand) out << " by the " << to_string(*a.hand) << " hand";
+  out << " recognised at t=" << a.t << " (p_end " << a.p_end;
+  if (!a.object.empty()) out << ", object " << a.object;
+  if (a.kind == ActionKind::pick && !a.object.empty())
+    out << " with P_O share " << a.p << ", Eq. 6.9";
+  out << ")";
+  return out.str();
+}
+
+std::vector<ActionEvent> ActionDetector::take_recognised(const RecognisedHandAction& action,
+                                                         double window) {
+  std::vector<ActionEvent> out = settle_recognised(action.t);
+  scene_.t = std::max(scene_.t, action.t);
+  const std::string what = recognised_text(action);
+  // The table camera was first: a change it caused within the window confirms the action.
+  for (size_t i = scene_.history.size(); i-- > recognised_checked_;) {
+    const ActionEvent inferred = scene_.history[i];
+    if (inferred.t < action.t - window) break;
+    if (!same_action(inferred.kind, action.kind)) continue;
+    recognised_checked_ = scene_.history.size();
+    if (action.kind == ActionKind::pick && action.hand && inferred.hand &&
+        *inferred.hand != *action.hand && hands_.is_empty(*action.hand) &&
+        !hands_.is_empty(*inferred.hand) && hands_.hand(*inferred.hand)->id == inferred.id) {
+      hands_.take(*action.hand, hands_.release(*inferred.hand));
+      emit(out, action.t, ActionKind::pick, action.hand, inferred.id, inferred.subject,
+           inferred.subject + " is in the " + std::string(to_string(*action.hand)) +
+               " hand, not the " + std::string(to_string(*inferred.hand)) + ": " + what +
+               " (the table camera decides what was picked, action recognition which hand)");
+      sync_table();
+      for (const auto& e : out) scene_.history.push_back(e);
+      recognised_checked_ = scene_.history.size();
+    }
+    return out;
+  }
+  ActivityObservation hint;
+  hint.model = recognised_name(action) + " (action recognition)";
+  hint.p_end = action.p_end;
+  hint.hand = action.hand;
+  if (action.kind == ActionKind::put) hint.connect = "Put";
+  if (action.kind == ActionKind::screw) hint.connect = "Screw";
+  take_activity(action.t, hint, window);
+  pending_.push_back({action, action.t + window, scene_.history.size()});
+  return out;
+}
+
+std::vector<ActionEvent> ActionDetector::settle_recognised(double t) {
+  std::vector<ActionEvent> out;
+  std::vector<PendingRecognised> waiting;
+  for (const auto& p : pending_) {
+    if (t <= p.until) {
+      waiting.push_back(p);
+      continue;
+    }
+    bool confirmed = false;
+    for (size_t i = p.history_at; i < scene_.history.size() && !confirmed; ++i)
+      confirmed =
+          scene_.history[i].t <= p.until && same_action(scene_.history[i].kind, p.action.kind);
+    if (!confirmed) apply_recognised_alone(p, out);
+  }
+  pending_ = std::move(waiting);
+  if (!out.empty()) {
+    sync_table();
+    for (const auto& e : out) scene_.history.push_back(e);
+    recognised_checked_ = scene_.history.size();
+  }
+  return out;
+}
+
+void ActionDetector::apply_recognised_alone(const PendingRecognised& p,
+                                            std::vector<ActionEvent>& out) {
+  const RecognisedHandAction& a = p.action;
+  std::ostringstream window;
+  window << p.until - a.t;
+  const std::string what = recognised_text(a);
+  const std::string unseen = "; the table camera saw no part " +
+                             std::string(a.kind == ActionKind::place ? "appear" : "disappear") +
+                             " within " + window.str() + " s";
+  const auto refuse = [&](const std::string& why) {
+    emit(out, p.until, ActionKind::error, a.hand, a.object, a.label,
+         what + unseen + ", but " + why + ": the hand states stay as they are (p. 47)");
+  };
+  if (a.kind == ActionKind::pick && a.hand) {
+    if (!hands_.is_empty(*a.hand))
+      return refuse("the " + std::string(to_string(*a.hand)) + " hand holds " +
+                    hands_.hand(*a.hand)->label);
+    std::optional<Held> held;
+    if (auto part = assembly::parse_part(a.label))
+      if (auto structure = assembly::Assembly::of(part.value()))
+        held = Held::of(structure.value(), a.object);
+    hands_.take(*a.hand, held ? *held : Held::unknown(a.label.empty() ? "?" : a.label, a.object));
+    emit(out, p.until, ActionKind::pick, a.hand, a.object, a.label,
+         what + unseen + ": action recognition alone updates the hand states (p. 135)");
+    return;
+  }
+  if (a.kind == ActionKind::place && a.hand) {
+    // After a Put/Screw the result is in the bolt's hand by Fig. 2.12's convention; which
+    // hand really holds it, action recognition sees (p. 111).
+    Hand from = *a.hand;
+    std::string moved;
+    const auto& other_held = hands_.hand(other(from));
+    if (hands_.is_empty(from) && other_held && other_held->structure &&
+        !other_held->structure->is_part()) {
+      moved = "; the assembly was in the " + std::string(to_string(other(from))) +
+              " hand by the connection's convention (the bolt's hand, Fig. 2.12), action "
+              "recognition saw the " +
+              std::string(to_string(from)) + " hand place it";
+      from = other(from);
+    }
+    if (hands_.is_empty(from))
+      return refuse("the " + std::string(to_string(from)) + " hand is empty");
+    const Held placed = hands_.release(from);
+    emit(out, p.until, ActionKind::place, a.hand, placed.id, placed.label,
+         what + unseen + ": the hand is empty; the part is on the table once the camera sees it" +
+             moved);
+    return;
+  }
+  if (a.kind == ActionKind::put || a.kind == ActionKind::screw) {
+    auto c =
+        hands_.connect(a.kind == ActionKind::put ? ConnectMode::put_only : ConnectMode::screw_only);
+    if (!c) return refuse(c.error().message);
+    const std::string id = result_id(c.value());
+    hands_.apply(c.value(), id);
+    auto& e = emit(out, p.until, c->kind, c->bolt_hand, id, c->bolt_label,
+                   what + unseen + ": action recognition alone connects the two hands' contents");
+    e.object = c->other_label;
+    e.result = assembly::print_notation(c->result);
+    return;
+  }
+  refuse("it names no hand");
+}
+
 void ActionDetector::sync_table() {
   scene_.table.clear();
   for (const auto& [id, item] : items_) scene_.table.push_back(item.item);

@@ -4,6 +4,7 @@
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/action_evaluation.hpp"
+#include "werkbank/pipeline/symbolic_stages.hpp"
 
 using namespace werkbank;
 using namespace werkbank::perception;
@@ -125,4 +126,73 @@ TEST(ActionRecognition, UnknownHandContentsAfterConnectAreResolvedByTheNextPickO
   EXPECT_EQ(actions[0].hand, Hand::right);
   EXPECT_EQ(actions[1].action, "pick");
   EXPECT_EQ(actions[1].hand, Hand::left);
+}
+
+// p. 134-135: with no table camera, the recognised actions alone update the symbolic layer's
+// hand states (pipeline::SymbolicStage, the rule of ActionDetector::take_recognised), so the
+// hands' contents are known by colour and type from the person camera's objects.
+TEST(ActionRecognition, RecognisedActionsFeedTheSymbolicStagesHandStates) {
+  const auto& t = trained();
+  auto created = ActionRecogniser::create(t.domain, t.trajectories);
+  ASSERT_TRUE(created) << created.error().message;
+  auto recogniser = std::make_unique<ActionRecogniser>(std::move(created).value());
+  // The demo's sequence: validation person 202, sequence 1 (seed 2).
+  const auto seq = sim::generate_construction_sequence(sim::SimPerson::random(202, 2), 201);
+  const auto scene = sim::generate_action_scene(seq, {}, 201);
+  pipeline::SymbolicStage stage(reasoning::PartMemoryOptions::unfiltered());
+  std::vector<reasoning::ActionEvent> events;
+  const auto keep = [&](const std::vector<pipeline::WorkbenchEvent>& out) {
+    for (const auto& e : out) events.push_back(e.action);
+  };
+  std::vector<std::string> recognised;
+  std::vector<reasoning::SceneObject> seen;  // every object as last seen
+  for (int f = 0; f < seq.frames(); ++f) {
+    for (const auto& o : scene.frames[f]) {
+      auto same =
+          std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.id == o.id; });
+      if (same == seen.end())
+        seen.push_back(o);
+      else
+        *same = o;
+    }
+    reasoning::Observation frame;
+    frame.t = f / 25.0;
+    keep(stage.process(frame, frame.t));
+    for (const auto& a : recogniser->step(seq.left[f], seq.right[f], scene.frames[f], frame.t)) {
+      recognised.push_back(to_json_line(a));
+      if (auto h = to_hand_action(a, seen)) keep(stage.take_recognised(*h));
+    }
+  }
+  reasoning::Observation end;
+  end.t = 100;
+  keep(stage.process(end, end.t));
+  std::string all;
+  for (const auto& e : events) all += reasoning::describe(e) + "\n";
+  for (const auto& r : recognised) all += r + "\n";
+  ASSERT_GE(events.size(), 3u) << all;
+  EXPECT_EQ(events[0].kind, reasoning::ActionKind::pick) << all;
+  EXPECT_EQ(events[0].hand, Hand::right) << all;
+  EXPECT_EQ(events[0].subject, "red-round-bolt") << all;
+  EXPECT_EQ(events[1].kind, reasoning::ActionKind::pick) << all;
+  EXPECT_EQ(events[1].hand, Hand::left) << all;
+  EXPECT_EQ(events[1].subject, "wood-bar5") << all;
+  EXPECT_EQ(events[2].kind, reasoning::ActionKind::put) << all;
+  EXPECT_EQ(reasoning::describe(events[2].hands), "left: empty | right: [red-round-bolt wood-bar5]")
+      << all;
+  // The recogniser sees the left hand place the assembly that Fig. 2.12's convention had put
+  // into the bolt's (right) hand: the recognised hand decides.
+  ASSERT_EQ(events.size(), 5u) << all;
+  EXPECT_EQ(events[3].kind, reasoning::ActionKind::place) << all;
+  EXPECT_EQ(events[3].hand, Hand::left) << all;
+  EXPECT_EQ(events[3].subject, "[red-round-bolt wood-bar5]") << all;
+  EXPECT_NE(events[3].reason.find("action recognition saw the left hand place it"),
+            std::string::npos)
+      << all;
+  EXPECT_EQ(reasoning::describe(events[3].hands), "left: empty | right: empty") << all;
+  // The last reach is taken for a Pick of a socket (the truth: the left hand picks a rhomb-nut;
+  // Table 6.2's errors carry over), a label the catalogue does not parse: an unknown content.
+  const auto& right = stage.session().scene().hands[1];
+  EXPECT_EQ(right.kind, reasoning::HandKind::unknown) << all;
+  EXPECT_EQ(right.notation, "wood-socket") << all;
+  EXPECT_EQ(right.id, "o13") << all;
 }

@@ -25,6 +25,7 @@
 #include "werkbank/core/result.hpp"
 #include "werkbank/perception/action_model.hpp"
 #include "werkbank/perception/condensation.hpp"
+#include "werkbank/reasoning/action_detector.hpp"
 #include "werkbank/reasoning/events.hpp"
 #include "werkbank/reasoning/observation.hpp"
 
@@ -116,6 +117,14 @@ struct RecognisedAction {
 
 // {"t":…,"event":"pick","hand":"left","object":"o3","type":"round-bolt","p":0.83,"p_end":…}
 std::string to_json_line(const RecognisedAction& action);
+
+// The symbolic layer's form of a recognised action (reasoning::ActionDetector::
+// take_recognised): a pick's label is the colour and type of its object as last seen in
+// `seen` (the objects seen so far: at its recognition the hand hides the part; the type alone
+// when no colour is known), a connect is a Put or a Screw by its post-processed type; nullopt
+// for a connect without one.
+std::optional<reasoning::RecognisedHandAction> to_hand_action(const RecognisedAction& action,
+                                                              std::span<const SceneObject> objects);
 
 class ActionRecogniser {
  public:

@@ -48,6 +48,11 @@ class SymbolicStage : public Stage<reasoning::Observation, WorkbenchEvent> {
     std::string reason;
   };
   std::vector<Refusal> take_refusals() { return std::exchange(refusals_, {}); }
+  // A recognised action of the integrated recogniser (perception::to_hand_action of an
+  // ActionRecogniser's event): the action events it caused, by the rule of
+  // reasoning::ActionDetector::take_recognised. process() first applies the recognised
+  // actions whose window has ended unconfirmed (their action events come first).
+  std::vector<WorkbenchEvent> take_recognised(const reasoning::RecognisedHandAction& action);
   void start_from(const reasoning::SceneState& scene) { session_.start_from(scene); }
   // The placed assemblies handed on since the last call, in order.
   std::vector<reasoning::FusionHandOff> take_fusion_hand_offs();

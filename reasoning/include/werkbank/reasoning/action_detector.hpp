@@ -72,6 +72,18 @@ struct FusionHandOff {
   double matched_fraction = 0;                // share of them found in `process`
 };
 
+// An action the integrated recogniser of the person camera recognised (thesis Ch. 6,
+// perception's ActionRecogniser): Pick(X) / Place(X) by one hand, or Put / Screw.
+struct RecognisedHandAction {
+  double t = 0;
+  ActionKind kind = ActionKind::pick;  // pick, place, put or screw
+  std::optional<Hand> hand;            // pick and place
+  std::string object;                  // the person camera's object id ("o3"), or ""
+  std::string label;                   // what it is, colour-type ("red-round-bolt"), or ""
+  double p = 0;                        // a pick's share of Σ_j P_O (Eq. 6.9)
+  double p_end = 0;                    // the parent's end probability (Eq. 5.10)
+};
+
 class ActionDetector {
  public:
   explicit ActionDetector(ActionDetectorOptions options = {});
@@ -106,6 +118,24 @@ class ActionDetector {
   // chooses Put or Screw when both hands are full and a part disappears. The event's reason
   // names the activity. Data-driven: only `hand` and `connect` are read, never model names.
   void take_activity(double t, const ActivityObservation& activity, double window);
+  // A recognised action of the integrated recogniser (thesis Ch. 6, p. 134-135), and the one
+  // rule where it and this detector disagree: the table camera decides *what* happened on the
+  // table (which part, whether a part disappeared or appeared), action recognition decides
+  // *which hand* whenever that hand can do the action, and the two-hand model decides what a
+  // hand can do. So
+  //   - a table change within `window` s after it is inferred as always, with the recognised
+  //     hand (as take_activity's hint; the reason says so);
+  //   - a Pick the detector inferred within `window` s before it into the other hand moves to
+  //     the recognised hand when that one is empty (the detector had only guessed the hand);
+  //     the returned pick event says why;
+  //   - one that no table change confirms within `window` s is applied on its own to the hand
+  //     states (the table camera may not see the part in the hand, p. 135): Pick puts the
+  //     recognised part (label, the person camera's id) into the hand, Place empties it, Put
+  //     / Screw connects the two contents; what the two-hand model refuses is an error event
+  //     and changes nothing. settle_recognised(t) does this for those whose window ended.
+  // Returns the events it caused (also in scene().history).
+  std::vector<ActionEvent> take_recognised(const RecognisedHandAction& action, double window);
+  std::vector<ActionEvent> settle_recognised(double t);
 
  private:
   struct Item {
@@ -157,6 +187,16 @@ class ActionDetector {
     ActivityObservation activity;
   };
   std::optional<ActivityHint> hand_hint_, connect_hint_;
+  // Recognised actions waiting for a table change to confirm them (take_recognised).
+  struct PendingRecognised {
+    RecognisedHandAction action;
+    double until = 0;
+    size_t history_at = 0;  // scene_.history's size when it came
+  };
+  std::vector<PendingRecognised> pending_;
+  size_t recognised_checked_ = 0;  // history events before this were matched already
+  void apply_recognised_alone(const PendingRecognised& p, std::vector<ActionEvent>& out);
+  std::string recognised_text(const RecognisedHandAction& a) const;
   std::optional<Hand> hinted_hand(double t) const;
   std::string use_hand_hint(Hand chosen);
 };

@@ -60,6 +60,13 @@ class SymbolicSession {
   // (ActionDetector::start_from); the part memory is not told.
   void start_from(const SceneState& scene) { detector_.start_from(scene); }
 
+  // A recognised action of the integrated recogniser (ActionDetector::take_recognised, with
+  // `activity_window` as its window); advance(t) applies those no table change confirmed
+  // before t (ActionDetector::settle_recognised). Both return the events caused.
+  std::vector<ActionEvent> take_recognised(const RecognisedHandAction& action) {
+    return detector_.take_recognised(action, activity_window_);
+  }
+  std::vector<ActionEvent> advance(double t) { return detector_.settle_recognised(t); }
   const SceneState& scene() const { return detector_.scene(); }
   const PartMemory& memory() const { return memory_; }
   const ActionDetector& detector() const { return detector_; }
