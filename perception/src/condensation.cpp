@@ -33,6 +33,7 @@ void CondensationRecogniser::reset(std::uint64_t seed) {
   samples_.clear();
   weights_.clear();
   history_.assign(static_cast<size_t>(models_.parameters.window) * models_.features.size(), 0.0);
+  window_rows_.clear();
   frames_ = 0;
   parent_end_.assign(models_.parents.size(), 0.0);
   child_end_.assign(models_.children.size(), 0.0);
@@ -137,6 +138,41 @@ double CondensationRecogniser::interpolate(const ChildModel& child, double p, in
   return (1 - f) * child.mean[a][j] + f * child.mean[a + 1][j];
 }
 
+namespace {
+// Σ_u Σ_j (z_(t-u),j - α m_(φ-ρu),j)² / (2 σ_j²) of Eq. 5.9 over the window terms with
+// φ - ρu >= 0, and their number. M > 0 is the feature count known at compile time (the
+// construction domain's 5 two-hand and 2 one-hand features: the inner loop unrolled), M = 0
+// any count m; the additions run in the same order either way (the same result to the bit).
+template <int M>
+double window_sum(const Sample& s, const ChildModel& child, const double* inv,
+                  const std::vector<const double*>& rows, int n_avail, int m, int& used) {
+  if constexpr (M > 0) m = M;
+  const int last = child.length() - 1;
+  double sum = 0;
+  used = 0;
+  for (int u = 0; u < n_avail; ++u) {
+    const double pos = s.phi - s.rho * u;
+    if (pos < 0) break;
+    const double* z = rows[static_cast<size_t>(u)];
+    int a = static_cast<int>(pos);
+    double f = pos - a;
+    if (a >= last) {
+      a = last;
+      f = 0;
+    }
+    const double* m0 = child.mean[static_cast<size_t>(a)].data();
+    const double* m1 = child.mean[static_cast<size_t>(std::min(a + 1, last))].data();
+    for (int j = 0; j < m; ++j) {
+      const double model = (1 - f) * m0[j] + f * m1[j];
+      const double d = z[j] - s.alpha * model;
+      sum += d * d * inv[j];
+    }
+    ++used;
+  }
+  return sum;
+}
+}  // namespace
+
 double CondensationRecogniser::log_observation_density(const Sample& s) const {
   // Eq. 5.9: p(z_t,j | s) = 1/(√(2π) σ_j) exp(-Σ_{u=0}^{w-1} (z_(t-u),j - α m_(φ-ρu),j)²
   //                                            / (2 σ_j² (w-1)))
@@ -147,30 +183,11 @@ double CondensationRecogniser::log_observation_density(const Sample& s) const {
   const int w = models_.parameters.window;
   const ChildModel& child = models_.children[s.child];
   const double* inv = &inv_two_var_[static_cast<size_t>(s.child) * m];
-  const int n_avail = std::min(w, frames_);
-  const int last = child.length() - 1;
-  double sum = 0;
+  const int n_avail = std::min({w, frames_, static_cast<int>(window_rows_.size())});
   int used = 0;
-  for (int u = 0; u < n_avail; ++u) {
-    const double pos = s.phi - s.rho * u;
-    if (pos < 0) break;
-    const int slot = ((frames_ - 1 - u) % w + w) % w;
-    const double* z = &history_[static_cast<size_t>(slot) * m];
-    int a = static_cast<int>(pos);
-    double f = pos - a;
-    if (a >= last) {
-      a = last;
-      f = 0;
-    }
-    const double* m0 = child.mean[a].data();
-    const double* m1 = child.mean[std::min(a + 1, last)].data();
-    for (int j = 0; j < m; ++j) {
-      const double model = (1 - f) * m0[j] + f * m1[j];
-      const double d = z[j] - s.alpha * model;
-      sum += d * d * inv[j];
-    }
-    ++used;
-  }
+  const double sum = m == 5   ? window_sum<5>(s, child, inv, window_rows_, n_avail, m, used)
+                     : m == 2 ? window_sum<2>(s, child, inv, window_rows_, n_avail, m, used)
+                              : window_sum<0>(s, child, inv, window_rows_, n_avail, m, used);
   const double denom = std::max(used - 1, 1);
   return log_norm_[s.child] - sum / denom;
 }
@@ -283,6 +300,10 @@ std::vector<Recognition> CondensationRecogniser::step(std::span<const double> z,
   const int slot = frames_ % p.window;
   std::copy(z.begin(), z.end(), history_.begin() + static_cast<std::ptrdiff_t>(slot) * m);
   ++frames_;
+  // The window's observations, newest first (z_t, z_(t-1), …), for every sample's Eq. 5.9.
+  window_rows_.clear();
+  for (int u = 0; u < std::min(p.window, frames_); ++u)
+    window_rows_.push_back(&history_[static_cast<size_t>((frames_ - 1 - u) % p.window) * m]);
   // Update: π_t ∝ p(z_t | s_t) (Eq. 5.8, 5.9).
   update_weights();
   std::vector<Recognition> out;

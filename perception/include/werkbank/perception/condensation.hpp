@@ -122,7 +122,8 @@ class CondensationRecogniser {
   std::vector<Sample> scratch_;
   std::vector<double> weights_;
   std::vector<double> log_weights_;
-  std::vector<double> history_;  // ring buffer, window x m
+  std::vector<double> history_;             // ring buffer, window x m
+  std::vector<const double*> window_rows_;  // the window's rows of history_, newest first
   int frames_ = 0;
   double threshold_ = 0.0;
   std::vector<double> log_norm_;     // per child: Σ_j -log(√(2π) σ_j)
