@@ -6,6 +6,10 @@
 #include <cstring>
 #include <limits>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 namespace werkbank::perception {
 
 void ChromaticityLut::build(const SkinModel& model, int min_intensity, const SkinLocus* locus) {
@@ -62,22 +66,77 @@ void ChromaticityLut::build(const SkinModel& model, int min_intensity, const Ski
   labels_[0] = 0;  // too dark / black
 }
 
+namespace {
+
+// r_bin = (R * q + 2^15) >> 16, g_bin likewise, q = reciprocal[B + G + R] (see build()).
+void classify_row_scalar(const std::uint8_t* s, std::uint8_t* d, int n, const std::uint8_t* lut,
+                         const std::uint32_t* rec) {
+  for (int x = 0; x < n; ++x, s += 3) {
+    const std::uint32_t b = s[0], g = s[1], r = s[2];
+    const std::uint32_t q = rec[b + g + r];
+    const std::uint32_t rb = (r * q + 32768u) >> 16;  // Eq. 4.1, quantised
+    const std::uint32_t gb = (g * q + 32768u) >> 16;
+    d[x] = lut[(rb << 8) | gb];
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// The same arithmetic on eight pixels at once (AVX2: the reciprocal and the label are
+// gathered), bit for bit the scalar row's result; chosen at run time when the CPU has AVX2.
+// The label gather reads 4 bytes at the label's index: the table has 3 bytes of padding.
+__attribute__((target("avx2"))) void classify_row_avx2(const std::uint8_t* s, std::uint8_t* d,
+                                                       int n, const std::uint8_t* lut,
+                                                       const std::uint32_t* rec) {
+  // Pixels 0-3 from bytes 0-11 of the first load, pixels 4-7 from bytes 4-15 of the second
+  // (loaded at byte 8), each B, G, R spread into the low three bytes of a 32-bit lane.
+  const __m256i spread = _mm256_setr_epi8(0, 1, 2, -1, 3, 4, 5, -1, 6, 7, 8, -1, 9, 10, 11, -1,  //
+                                          4, 5, 6, -1, 7, 8, 9, -1, 10, 11, 12, -1, 13, 14, 15, -1);
+  const __m256i byte = _mm256_set1_epi32(0xff), half = _mm256_set1_epi32(32768);
+  // Byte 0 of each lane to the lane's bytes 0-3 (per 128-bit half).
+  const __m256i gather_bytes =
+      _mm256_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,  //
+                       0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1);
+  int x = 0;
+  for (; x + 8 <= n; x += 8, s += 24) {
+    const __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s));
+    const __m128i hi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + 8));
+    const __m256i v = _mm256_shuffle_epi8(_mm256_set_m128i(hi, lo), spread);
+    const __m256i b = _mm256_and_si256(v, byte);
+    const __m256i g = _mm256_and_si256(_mm256_srli_epi32(v, 8), byte);
+    const __m256i r = _mm256_srli_epi32(v, 16);
+    const __m256i sum = _mm256_add_epi32(_mm256_add_epi32(b, g), r);
+    const __m256i q = _mm256_i32gather_epi32(reinterpret_cast<const int*>(rec), sum, 4);
+    const __m256i rb = _mm256_srli_epi32(_mm256_add_epi32(_mm256_mullo_epi32(r, q), half), 16);
+    const __m256i gb = _mm256_srli_epi32(_mm256_add_epi32(_mm256_mullo_epi32(g, q), half), 16);
+    const __m256i index = _mm256_or_si256(_mm256_slli_epi32(rb, 8), gb);
+    const __m256i labels = _mm256_shuffle_epi8(
+        _mm256_i32gather_epi32(reinterpret_cast<const int*>(lut), index, 1), gather_bytes);
+    const std::uint32_t first = static_cast<std::uint32_t>(_mm256_extract_epi32(labels, 0));
+    const std::uint32_t second = static_cast<std::uint32_t>(_mm256_extract_epi32(labels, 4));
+    std::memcpy(d + x, &first, 4);
+    std::memcpy(d + x + 4, &second, 4);
+  }
+  classify_row_scalar(s, d + x, n - x, lut, rec);
+}
+
+bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+#endif
+
+}  // namespace
+
 void ChromaticityLut::classify(const cv::Mat& bgr, cv::Mat& mask) const {
   CV_Assert(bgr.type() == CV_8UC3);
   mask.create(bgr.size(), CV_8U);
-  const std::uint8_t* lut = labels_.data();
-  const std::uint32_t* rec = reciprocal_.data();
-  for (int y = 0; y < bgr.rows; ++y) {
-    const std::uint8_t* s = bgr.ptr<std::uint8_t>(y);
-    std::uint8_t* d = mask.ptr<std::uint8_t>(y);
-    for (int x = 0; x < bgr.cols; ++x, s += 3) {
-      const std::uint32_t b = s[0], g = s[1], r = s[2];
-      const std::uint32_t q = rec[b + g + r];
-      const std::uint32_t rb = (r * q + 32768u) >> 16;  // Eq. 4.1, quantised
-      const std::uint32_t gb = (g * q + 32768u) >> 16;
-      d[x] = lut[(rb << 8) | gb];
-    }
-  }
+  auto row = &classify_row_scalar;
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (cpu_has_avx2()) row = &classify_row_avx2;
+#endif
+  for (int y = 0; y < bgr.rows; ++y)
+    row(bgr.ptr<std::uint8_t>(y), mask.ptr<std::uint8_t>(y), bgr.cols, labels_.data(),
+        reciprocal_.data());
 }
 
 }  // namespace werkbank::perception

@@ -86,12 +86,18 @@ TEST(SkinOptionsFile, ValidateNamesTheViolatedConstraint) {
   }
 }
 
-TEST(SkinLut, AgreesWithTheExactModel) {
+// Two narrow components near the skin cluster, S_class 100.
+SkinModel narrow_mixture() {
   SkinModel m;
   m.kind = ModelKind::mixture;
   m.components = {{0.6, {0.44, 0.31, 0.0003, 0.00005, 0.0001}},
                   {0.4, {0.40, 0.32, 0.0002, 0.0, 0.0001}}};
   m.s_class = 100.0;
+  return m;
+}
+
+TEST(SkinLut, AgreesWithTheExactModel) {
+  const SkinModel m = narrow_mixture();
   ChromaticityLut lut;
   lut.build(m, 30);
   EXPECT_GT(lut.entries_evaluated(), 0);
@@ -119,6 +125,34 @@ TEST(SkinLut, AgreesWithTheExactModel) {
   cv::Mat dark(2, 2, CV_8UC3, cv::Scalar(5, 7, 12));  // R+G+B = 24 < 30: non-skin
   lut.classify(dark, mask);
   EXPECT_EQ(cv::countNonZero(mask), 0);
+}
+
+// classify() (eight pixels at once with AVX2 when the CPU has it) gives, for every pixel,
+// exactly the label of the bin the documented integer formula computes: r_bin = (R q +
+// 2^15) >> 16 with q = round(255 * 2^16 / (R+G+B)), 0 below min_intensity. Every B, G, R
+// combination occurs once, in rows of odd width and through an ROI of a wider image.
+TEST(SkinLut, ClassifiesEveryColourAsTheIntegerFormulaSays) {
+  ChromaticityLut lut;
+  lut.build(narrow_mixture(), 30);
+  const int width = 4099, count = 256 * 256 * 256, rows = (count + width - 1) / width;
+  cv::Mat wide(rows, width + 6, CV_8UC3, cv::Scalar::all(0));
+  cv::Mat img = wide(cv::Rect(3, 0, width, rows));
+  for (int k = 0; k < count; ++k)
+    img.ptr<cv::Vec3b>(k / width)[k % width] = cv::Vec3b(k & 255, (k >> 8) & 255, k >> 16);
+  cv::Mat mask;
+  lut.classify(img, mask);
+  std::vector<std::uint32_t> reciprocal(766);
+  for (int sum = 30; sum < 766; ++sum)
+    reciprocal[sum] = static_cast<std::uint32_t>(std::lround(255.0 * 65536.0 / sum));
+  long wrong = 0, skin = 0;
+  for (int k = 0; k < count; ++k) {
+    const std::uint32_t b = k & 255, g = (k >> 8) & 255, r = k >> 16, q = reciprocal[b + g + r];
+    const std::uint8_t expected = lut.label((r * q + 32768u) >> 16, (g * q + 32768u) >> 16);
+    skin += expected != 0;
+    wrong += mask.ptr<std::uint8_t>(k / width)[k % width] != expected;
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(skin, 10000);
 }
 
 // Every bin of the table is p >= S_class of its chromaticity, for a large, a small positive

@@ -18,7 +18,8 @@ namespace werkbank::perception {
 
 // A 256 x 256 lookup table over quantised chromaticity (r, g in steps of 1/255): the label
 // (p >= S_class, Eq. 4.12) of every chromaticity bin, and the index computation from B, G, R
-// with a reciprocal table (no division, no exp per pixel).
+// with a reciprocal table (no division, no exp per pixel); eight pixels at once with AVX2
+// when the CPU has it (the same integers, bit for bit).
 class ChromaticityLut {
  public:
   static constexpr int bins = 256;
@@ -30,7 +31,8 @@ class ChromaticityLut {
   int entries_evaluated() const { return evaluated_; }
 
  private:
-  std::vector<std::uint8_t> labels_ = std::vector<std::uint8_t>(bins * bins, 0);
+  // bins * bins labels and 3 bytes of padding (classify() may read 4 bytes at a label).
+  std::vector<std::uint8_t> labels_ = std::vector<std::uint8_t>(bins * bins + 3, 0);
   std::vector<std::uint32_t> reciprocal_ = std::vector<std::uint32_t>(766, 0);
   int evaluated_ = 0;
 };
