@@ -73,10 +73,14 @@ class PersonStream {
 };
 
 // The table camera without end: generated construction sessions, one after the other.
+// Between two, the person clears the table and puts the finished assemblies away, out of
+// both cameras' view (starts_session(): the caller empties table and hands).
 class TableStream {
  public:
   explicit TableStream(std::uint64_t seed) : rng_(static_cast<unsigned>(seed)) { next_session(); }
   double t() const { return offset_ + session_.frames[index_].t; }
+  // The next frame is the first of a session after the first one.
+  bool starts_session() const { return index_ == 0 && offset_ > 0; }
   reasoning::Observation take() {
     reasoning::Observation o;
     o.stream = reasoning::StreamKind::table;
@@ -236,6 +240,16 @@ Result<SoakReport> run_soak(const SoakOptions& options,
       frame_seconds += std::chrono::duration<double>(Clock::now() - started).count();
       ++window.frames;
     } else if (t == table.t()) {
+      // A generated session starts on an empty table with empty hands: what the last one
+      // built is taken away (without this the hand that took it holds it forever, every
+      // later session's parts are added to it and nothing is placed again). The history and
+      // the ids go on.
+      if (table.starts_session()) {
+        reasoning::SceneState cleared = bench.scene();
+        cleared.table.clear();
+        cleared.hands = {};
+        bench.start_from(cleared);
+      }
       pushed = bench.push(table.take());
     } else {
       pushed = bench.push(text.take());

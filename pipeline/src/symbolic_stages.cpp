@@ -32,7 +32,7 @@ std::vector<WorkbenchEvent> SymbolicStage::process(const reasoning::Observation&
     out.push_back(std::move(action));
     return out;
   }
-  const size_t activities = session_.activities().size();
+  const size_t activities = session_.activities_taken();
   for (auto& step : session_.process(observation)) {
     WorkbenchEvent change;
     change.kind = WorkbenchEvent::Kind::change;
@@ -47,20 +47,16 @@ std::vector<WorkbenchEvent> SymbolicStage::process(const reasoning::Observation&
       out.push_back(std::move(action));
     }
   }
-  for (size_t i = activities; i < session_.activities().size(); ++i) {
+  // The activities taken now: the last ones activities() holds.
+  const auto& taken = session_.activities();
+  const size_t now = session_.activities_taken() - activities;
+  for (size_t i = taken.size() - now; i < taken.size(); ++i) {
     WorkbenchEvent activity;
     activity.kind = WorkbenchEvent::Kind::activity;
     activity.t = t;
-    activity.activity = session_.activities()[i].activity;
+    activity.activity = taken[i].activity;
     out.push_back(std::move(activity));
   }
-  return out;
-}
-
-std::vector<reasoning::FusionHandOff> SymbolicStage::take_fusion_hand_offs() {
-  const auto& all = session_.detector().fusion_hand_offs();
-  std::vector<reasoning::FusionHandOff> out(all.begin() + static_cast<long>(handed_on_), all.end());
-  handed_on_ = all.size();
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "bounded.hpp"
 #include "werkbank/assembly/notation.hpp"
 
 namespace werkbank::reasoning {
@@ -46,6 +47,9 @@ Status ActionDetectorOptions::validate() const {
                            std::to_string(placed_fraction));
   if (!(late_part_window >= 0) || !(late_part_radius >= 0))
     return Status::failure("action_detector.late_part_window and late_part_radius must be >= 0");
+  if (history_limit < 1)
+    return Status::failure("action_detector.history_limit must be >= 1, got " +
+                           std::to_string(history_limit));
   if (!(hand_position_max_age >= 0))
     return Status::failure("action_detector.hand_position_max_age must be >= 0, got " +
                            std::to_string(hand_position_max_age));
@@ -116,7 +120,17 @@ std::vector<ActionEvent> ActionDetector::apply(const SceneChange& change) {
       break;
   }
   sync_table();
-  for (const auto& e : out) scene_.history.push_back(e);
+  for (const auto& e : out) remember(e);
+  return out;
+}
+
+void ActionDetector::remember(const ActionEvent& event) {
+  detail::push_bounded(scene_.history, event, options_.history_limit);
+}
+
+std::vector<FusionHandOff> ActionDetector::take_fusion_hand_offs() {
+  std::vector<FusionHandOff> out;
+  out.swap(fusions_);
   return out;
 }
 
@@ -499,6 +513,7 @@ void ActionDetector::start_from(const SceneState& scene) {
     hands_.take(h, a ? Held::of(std::move(a).value(), c.id) : Held::unknown(c.notation, c.id));
     reserve_id(c.id);
   }
+  for (const auto& e : scene.history) reserve_id(e.id);
   scene_ = scene;
   sync_table();
 }
@@ -589,7 +604,7 @@ Result<ActionEvent> ActionDetector::apply_observed(const ObservedAction& action)
   }
   scene_.t = t;
   sync_table();
-  scene_.history.push_back(out.front());
+  remember(out.front());
   return out.front();
 }
 

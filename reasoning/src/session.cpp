@@ -3,13 +3,17 @@
 
 #include <cassert>
 
+#include "bounded.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::reasoning {
 
 SymbolicSession::SymbolicSession(PartMemoryOptions memory, ActionDetectorOptions detector,
                                  double activity_window)
-    : memory_(memory), detector_(detector), activity_window_(activity_window) {
+    : memory_(memory),
+      detector_(detector),
+      activity_window_(activity_window),
+      history_limit_(detector.history_limit) {
   assert(activity_window_ >= 0);
 }
 
@@ -30,7 +34,9 @@ std::vector<SessionStep> SymbolicSession::process(const Observation& observation
       return {};
     case StreamKind::activity:
       detector_.take_activity(observation.t, observation.activity, activity_window_);
-      activities_.push_back({observation.t, observation.activity});
+      detail::push_bounded(activities_, TakenActivity{observation.t, observation.activity},
+                           history_limit_);
+      ++activities_taken_;
       return {};
     default:  // text, other; actions go through apply_observed
       return {};

@@ -229,5 +229,34 @@ TEST(ObservedActions, EventLinesAreCheckedWhenRead) {
       "s.json: table[1]: the id \"p1\" is used twice");
 }
 
+// A detector that runs all day keeps only the last history_limit events in its scene (the
+// rest is in the database's session log); a scene started from that history continues its
+// ids after the largest in it, though table and hands are empty.
+TEST(ObservedActions, TheHistoryKeepsTheLastEventsAndIdsGoOnAfterIt) {
+  ActionDetectorOptions options;
+  options.history_limit = 3;
+  ActionDetector d(options);
+  for (const char* id : {"p1", "p2", "p3", "p4", "p5"})
+    (apply)(d, std::string(R"({"event":"new","id":")") + id +  // not std::apply
+                   R"(","part":"red-cube","x":1,"y":2})");
+  ASSERT_EQ(d.scene().history.size(), 3u);
+  EXPECT_EQ(d.scene().history.front().id, "p3");
+  EXPECT_EQ(d.scene().history.back().id, "p5");
+  EXPECT_EQ(d.scene().table.size(), 5u);  // only the history is bounded
+  SceneState cleared = d.scene();
+  cleared.table.clear();
+  d.start_from(cleared);
+  TableObject cube;
+  cube.colour = "red";
+  cube.type = "cube";
+  const auto added = d.apply({9, SceneChangeKind::appeared, {{1, cube}}, "seen"});
+  ASSERT_EQ(added.size(), 1u);
+  EXPECT_EQ(added[0].id, "p6");  // not p1: p5 is in the history
+  EXPECT_EQ(d.scene().history.size(), 3u);
+  ActionDetectorOptions none;
+  none.history_limit = 0;
+  EXPECT_EQ(none.validate().error().message, "action_detector.history_limit must be >= 1, got 0");
+}
+
 }  // namespace
 }  // namespace werkbank::reasoning

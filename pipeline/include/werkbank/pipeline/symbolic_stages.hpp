@@ -50,12 +50,13 @@ class SymbolicStage : public Stage<reasoning::Observation, WorkbenchEvent> {
   std::vector<Refusal> take_refusals() { return std::exchange(refusals_, {}); }
   void start_from(const reasoning::SceneState& scene) { session_.start_from(scene); }
   // The placed assemblies handed on since the last call, in order.
-  std::vector<reasoning::FusionHandOff> take_fusion_hand_offs();
+  std::vector<reasoning::FusionHandOff> take_fusion_hand_offs() {
+    return session_.take_fusion_hand_offs();
+  }
   const reasoning::SymbolicSession& session() const { return session_; }
 
  private:
   reasoning::SymbolicSession session_;
-  size_t handed_on_ = 0;
   std::vector<Refusal> refusals_;
 };
 

@@ -58,6 +58,12 @@ struct ActionDetectorOptions {
   // units) of the assembly, and the assembly has a part of its kind not yet seen. >= 0.
   double late_part_window = 1.5;
   double late_part_radius = 150;
+  // The most recent action events kept in scene().history; older ones are dropped, so a
+  // workbench that runs all day holds a bounded scene (the Workbench logs every event in
+  // its database session, where `werkbank dialog --session` recalls all of them). 2000
+  // events are about 30 minutes of the soak's dense generated sessions and several hours
+  // of the thesis's sessions (a few dozen actions each). >= 1.
+  std::size_t history_limit = 2000;
   Status validate() const;
 };
 
@@ -98,8 +104,10 @@ class ActionDetector {
 
   const SceneState& scene() const { return scene_; }
   const TwoHandModel& hands() const { return hands_; }
-  // Placed assemblies handed on for fusion, in order.
+  // Placed assemblies handed on for fusion and not yet taken, in order.
   const std::vector<FusionHandOff>& fusion_hand_offs() const { return fusions_; }
+  // Returns those and forgets them (a long session holds none it has handed on).
+  std::vector<FusionHandOff> take_fusion_hand_offs();
   // A recognised activity (perception's activities stream) taken as a hint for the next
   // action within `window` seconds: an activity naming a hand chooses the hand of the next
   // Pick or Place (when that hand can do it); one with a Connect type ("Put", "Screw L")
@@ -139,6 +147,8 @@ class ActionDetector {
   bool id_in_use(const std::string& id) const;
   void reserve_id(const std::string& id);
   void sync_table();
+  // Appends to scene().history, dropping the oldest beyond history_limit.
+  void remember(const ActionEvent& event);
 
   ActionDetectorOptions options_;
   TwoHandModel hands_;

@@ -63,13 +63,21 @@ class SymbolicSession {
   const SceneState& scene() const { return detector_.scene(); }
   const PartMemory& memory() const { return memory_; }
   const ActionDetector& detector() const { return detector_; }
+  // The most recent activities taken (at most the detector's history_limit), in order.
   const std::vector<TakenActivity>& activities() const { return activities_; }
+  // How many activities were taken in all (also those activities() no longer holds).
+  std::size_t activities_taken() const { return activities_taken_; }
+  // The placed assemblies handed on for fusion since the last call
+  // (ActionDetector::take_fusion_hand_offs).
+  std::vector<FusionHandOff> take_fusion_hand_offs() { return detector_.take_fusion_hand_offs(); }
 
  private:
   PartMemory memory_;
   ActionDetector detector_;
   double activity_window_;
+  std::size_t history_limit_;
   std::vector<TakenActivity> activities_;
+  std::size_t activities_taken_ = 0;
 };
 
 }  // namespace werkbank::reasoning
