@@ -55,12 +55,13 @@ class SymbolicStage : public Stage<reasoning::Observation, WorkbenchEvent> {
   std::vector<WorkbenchEvent> take_recognised(const reasoning::RecognisedHandAction& action);
   void start_from(const reasoning::SceneState& scene) { session_.start_from(scene); }
   // The placed assemblies handed on since the last call, in order.
-  std::vector<reasoning::FusionHandOff> take_fusion_hand_offs();
+  std::vector<reasoning::FusionHandOff> take_fusion_hand_offs() {
+    return session_.take_fusion_hand_offs();
+  }
   const reasoning::SymbolicSession& session() const { return session_; }
 
  private:
   reasoning::SymbolicSession session_;
-  size_t handed_on_ = 0;
   std::vector<Refusal> refusals_;
 };
 
