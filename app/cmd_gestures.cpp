@@ -271,6 +271,13 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "Test persons (never used in training)");
   act->add_option("--sequences", ao->table.evaluation.sequences_per_person,
                   "Sequences per test person");
+  act->add_option("--seed", ao->table.evaluation.seed,
+                  "Seed of the test persons and their sequences (default 2; the README's "
+                  "validation set is --first-person 301 --seed 77)");
+  act->add_option("--first-person", ao->table.evaluation.first_person,
+                  "Id of the first test person (default 101)");
+  act->add_flag("!--no-outside", ao->table.outside,
+                "Skip the persons outside the training range (ids from 501)");
   act->add_option("--train-persons", ao->table.train.persons, "Training persons");
   act->add_option("--train-sequences", ao->table.train.sequences_per_person,
                   "Sequences per training person");

@@ -89,10 +89,11 @@ ActivityReport evaluate_activities(const GestureModelSet& models, const Domain& 
   for (const auto& p : models.parents) report.parents.push_back({p.name, 0, 0});
   ActivityRecogniser recogniser(models, domain);
   for (int p = o.first_person; p < o.first_person + o.persons; ++p) {
-    const auto person = sim::SimPerson::random(p, o.seed);
+    const auto person = o.outside_range ? sim::SimPerson::outside_range(p, o.seed)
+                                        : sim::SimPerson::random(p, o.seed);
     for (int k = 0; k < o.sequences_per_person; ++k) {
-      const auto seq =
-          sim::generate_construction_sequence(person, o.seed * 100 + static_cast<std::uint64_t>(k));
+      const auto seq = sim::generate_construction_sequence(
+          person, o.seed * 100 + static_cast<std::uint64_t>(k), "", o.script);
       ++report.sequences;
       recogniser.reset();
       std::vector<ActivityEvent> events;
@@ -195,6 +196,14 @@ Result<ActivityTable> activity_table(const GestureModelSet& spec, const Domain& 
   t.window = models->parameters.window;
   t.threshold = models->recognition_threshold();
   t.report = evaluate_activities(*models, domain, o.evaluation);
+  if (o.outside) {
+    auto outside = o.evaluation;
+    outside.first_person = o.outside_first_person;
+    outside.outside_range = true;
+    t.outside = evaluate_activities(*models, domain, outside);
+    outside.script = sim::Script::screw_first;
+    t.outside_reordered = evaluate_activities(*models, domain, outside);
+  }
   return t;
 }
 
@@ -204,7 +213,18 @@ std::string format_activity_table(const ActivityTable& t) {
       << " sequences; N = " << t.samples << ", w = " << t.window << ", D_rec = " << t.threshold
       << "\n";
   out << format_report(t.report);
-  out << "parent models recognised: " << std::fixed << std::setprecision(3)
+  auto more = [&](const std::optional<ActivityReport>& r, const char* what) {
+    if (!r) return;
+    out << "\n--- persons outside the training range (speed 0.6-0.8 or 1.25-1.5, amplitude "
+           "0.7-0.85 or 1.15-1.3, pauses 0.3-0.6 or 1.5-2.5, jitter 0.6-1 px), "
+        << what << ":\n"
+        << format_report(*r) << "outside-range parent models recognised: " << std::fixed
+        << std::setprecision(3) << r->parent_rate() << "\n";
+  };
+  more(t.outside, "the thesis's script");
+  more(t.outside_reordered,
+       "another script order (pick bolt R, pick cube L, screw, pick bar L, Put, place R)");
+  out << "\nparent models recognised: " << std::fixed << std::setprecision(3)
       << t.report.parent_rate() << "\n";
   return out.str();
 }

@@ -112,8 +112,24 @@ SimPerson SimPerson::random(int id, std::uint64_t seed) {
   return p;
 }
 
+SimPerson SimPerson::outside_range(int id, std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 1000033ULL + static_cast<std::uint64_t>(id));
+  auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  auto below_or_above = [&](double a, double b, double c, double d) {
+    return u(0, 1) < 0.5 ? u(a, b) : u(c, d);
+  };
+  SimPerson p;
+  p.id = id;
+  p.speed = below_or_above(0.6, 0.8, 1.25, 1.5);
+  p.amplitude = below_or_above(0.7, 0.85, 1.15, 1.3);
+  p.skew = u(0.0, 1.0);
+  p.jitter = u(0.6, 1.0);
+  p.pause = below_or_above(0.3, 0.6, 1.5, 2.5);
+  return p;
+}
+
 ActivitySequence generate_construction_sequence(const SimPerson& person, std::uint64_t seed,
-                                                const std::string& screw_type) {
+                                                const std::string& screw_type, Script script) {
   Builder b(person, seed * 7919ULL + static_cast<std::uint64_t>(person.id));
   std::string screw = screw_type;
   if (screw.empty()) {
@@ -123,14 +139,22 @@ ActivitySequence generate_construction_sequence(const SimPerson& person, std::ui
   b.pause();
   b.pick_place(false);  // pick the bolt (right)
   b.pause();
-  b.pick_place(true);  // pick the bar (left)
-  b.pause();
-  b.connect("Put");  // put the bar onto the bolt
-  b.pause();
+  if (script == Script::thesis) {
+    b.pick_place(true);  // pick the bar (left)
+    b.pause();
+    b.connect("Put");  // put the bar onto the bolt
+    b.pause();
+  }
   b.pick_place(true);  // pick the cube (left)
   b.pause();
   b.connect(screw);  // screw the cube onto the bolt
   b.pause();
+  if (script == Script::screw_first) {
+    b.pick_place(true);  // pick the bar (left)
+    b.pause();
+    b.connect("Put");  // put the bar onto the bolt-and-cube
+    b.pause();
+  }
   b.pick_place(false);  // place the assembly (right)
   b.pause();
   ActivitySequence& s = b.seq;

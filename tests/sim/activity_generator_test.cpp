@@ -42,6 +42,41 @@ TEST(ActivityGenerator, IsReproducibleAndVaries) {
   EXPECT_NE(a.left, c.left);
 }
 
+// Persons outside the training range lie outside it in speed, amplitude and pauses; both sides
+// of each range occur among 40 of them.
+TEST(ActivityGenerator, PersonsOutsideTheTrainingRange) {
+  int slow = 0, fast = 0, small = 0, large = 0, short_pauses = 0, long_pauses = 0;
+  for (int id = 1; id <= 40; ++id) {
+    const auto p = SimPerson::outside_range(id, 2);
+    EXPECT_TRUE((p.speed >= 0.6 && p.speed < 0.8) || (p.speed > 1.25 && p.speed <= 1.5)) << id;
+    EXPECT_TRUE((p.amplitude >= 0.7 && p.amplitude < 0.85) ||
+                (p.amplitude > 1.15 && p.amplitude <= 1.3))
+        << id;
+    EXPECT_TRUE((p.pause >= 0.3 && p.pause < 0.6) || (p.pause > 1.5 && p.pause <= 2.5)) << id;
+    EXPECT_GE(p.jitter, 0.6);
+    slow += p.speed < 0.8;
+    fast += p.speed > 1.25;
+    small += p.amplitude < 0.85;
+    large += p.amplitude > 1.15;
+    short_pauses += p.pause < 0.6;
+    long_pauses += p.pause > 1.5;
+  }
+  for (int n : {slow, fast, small, large, short_pauses, long_pauses}) EXPECT_GE(n, 10);
+}
+
+TEST(ActivityGenerator, TheOtherScriptOrderScrewsFirst) {
+  const auto seq =
+      generate_construction_sequence(SimPerson::random(3, 1), 5, "Screw R", Script::screw_first);
+  ASSERT_EQ(seq.activities.size(), 6u);
+  EXPECT_EQ(seq.activities[0].parent, kPickPlaceR);
+  EXPECT_EQ(seq.activities[1].parent, kPickPlaceL);
+  EXPECT_EQ(seq.activities[2].connect_type, "Screw R");
+  EXPECT_EQ(seq.activities[3].parent, kPickPlaceL);
+  EXPECT_EQ(seq.activities[4].connect_type, "Put");
+  EXPECT_EQ(seq.activities[5].parent, kPickPlaceR);
+  EXPECT_EQ(seq.segments.size(), 12u);
+}
+
 TEST(ActivityGenerator, RegionsMergeAtTheConnect) {
   const auto seq = generate_construction_sequence(SimPerson::random(1, 1), 1, "Screw L");
   RegionOptions o;

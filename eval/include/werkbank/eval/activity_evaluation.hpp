@@ -4,6 +4,7 @@
 // the evaluation of the continuous recogniser on persons never used in training.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,9 @@ struct ActivityEvaluationOptions {
   int persons = 6;
   int sequences_per_person = 6;
   std::uint64_t seed = 2;
-  int late_frames = 12;  // how long after the end of an activity its recognition may come
+  int late_frames = 12;        // how long after the end of an activity its recognition may come
+  bool outside_range = false;  // persons by SimPerson::outside_range instead of ::random
+  sim::Script script = sim::Script::thesis;
 };
 
 // The labelled child segments and Connect examples of generated training sequences.
@@ -66,20 +69,27 @@ ActivityReport evaluate_activities(const GestureModelSet& models, const Domain& 
 std::string format_report(const ActivityReport& report);
 
 // `werkbank eval activities`: train on generated persons, evaluate on unseen ones.
+// Besides the test persons of `evaluation` (the training population and script), the same
+// number of persons outside the training range (ids from `outside_first_person`), once with
+// the thesis's script and once in the other order; reported separately.
 struct ActivityTableOptions {
   ActivityTrainingOptions train;
   ActivityEvaluationOptions evaluation;
   int samples = 0;  // override N (0: the spec's)
+  bool outside = true;
+  int outside_first_person = 501;
 };
 struct ActivityTable {
   ActivityTrainingOptions train;
   int samples = 0, window = 0;
   double threshold = 0;  // D_rec (Eq. 5.11)
   ActivityReport report;
+  std::optional<ActivityReport> outside, outside_reordered;
 };
 Result<ActivityTable> activity_table(const GestureModelSet& spec, const Domain& domain,
                                      const ActivityTableOptions& options);
-// The header line, the report and "parent models recognised: 0.xxx".
+// The header line, the report, the outside-range reports and "parent models recognised:
+// 0.xxx" (of the in-range test persons).
 std::string format_activity_table(const ActivityTable& table);
 
 }  // namespace werkbank::eval

@@ -23,8 +23,19 @@ struct SimPerson {
   double skew = 0.5;       // 0..1: how much hand down/up leans toward the table centre
   double jitter = 0.5;     // σ of the measured hand position, pixels
   double pause = 1.0;      // scale of the pauses between activities
-  // A person drawn from the population, reproducibly from (id, seed).
+  // A person drawn from the population, reproducibly from (id, seed): speed 0.8-1.25,
+  // amplitude 0.85-1.15, jitter 0.2-0.6 px, pause scale 0.6-1.5 (the training range).
   static SimPerson random(int id, std::uint64_t seed);
+  // A person outside that range in speed, amplitude and pauses (each below or above it, at
+  // random): speed 0.6-0.8 or 1.25-1.5, amplitude 0.7-0.85 or 1.15-1.3, pause scale 0.3-0.6
+  // or 1.5-2.5, jitter 0.6-1.0 px.
+  static SimPerson outside_range(int id, std::uint64_t seed);
+};
+
+// The order of the six activities.
+enum class Script {
+  thesis,       // pick bolt R, pick bar L, Put, pick cube L, screw, place R (p. 105)
+  screw_first,  // pick bolt R, pick cube L, screw, pick bar L, Put, place R
 };
 
 struct ActivitySegment {  // one child model instance, frames [start, end)
@@ -53,9 +64,11 @@ inline constexpr const char* kPickPlaceL = "Pick/Place L";
 inline constexpr const char* kPickPlaceR = "Pick/Place R";
 inline constexpr const char* kConnect = "Connect";
 
-// The thesis's test sequence. `screw_type` "" draws Screw L/R/LR at random.
+// The thesis's test sequence (or another order of it). `screw_type` "" draws Screw L/R/LR at
+// random.
 ActivitySequence generate_construction_sequence(const SimPerson& person, std::uint64_t seed,
-                                                const std::string& screw_type = "");
+                                                const std::string& screw_type = "",
+                                                Script script = Script::thesis);
 
 struct SimRegion {
   double cx = 0, cy = 0;
