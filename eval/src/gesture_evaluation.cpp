@@ -1,4 +1,4 @@
-// Isolated-gesture evaluation: Condensation vs. the $1 baseline (gesture_evaluation.hpp).
+// Isolated-gesture evaluation: Condensation vs. the $1 and 1-NN baselines (gesture_evaluation.hpp).
 #include "werkbank/eval/gesture_evaluation.hpp"
 
 #include <algorithm>
@@ -71,13 +71,26 @@ ClassificationResult evaluate_condensation(const GestureModelSet& models,
   return result;
 }
 
+namespace {
+template <class Recogniser>
+ClassificationResult evaluate_templates(const std::vector<TrajectoryExample>& train,
+                                        const std::vector<TrajectoryExample>& test) {
+  Recogniser r;
+  for (const auto& e : train) r.add_template(e.label, e.right);
+  ClassificationResult result;
+  for (const auto& e : test) result.add(e.label, r.recognise(e.right).first);
+  return result;
+}
+}  // namespace
+
 ClassificationResult evaluate_dollar(const std::vector<TrajectoryExample>& train,
                                      const std::vector<TrajectoryExample>& test) {
-  DollarRecogniser d;
-  for (const auto& e : train) d.add_template(e.label, e.right);
-  ClassificationResult result;
-  for (const auto& e : test) result.add(e.label, d.recognise(e.right).first);
-  return result;
+  return evaluate_templates<DollarRecogniser>(train, test);
+}
+
+ClassificationResult evaluate_nearest_neighbour(const std::vector<TrajectoryExample>& train,
+                                                const std::vector<TrajectoryExample>& test) {
+  return evaluate_templates<NearestNeighbourRecogniser>(train, test);
 }
 
 std::vector<TrajectoryExample> select_examples(std::vector<TrajectoryExample> all,
@@ -117,7 +130,10 @@ Result<IsolatedGestureReport> evaluate_isolated_gestures(const IsolatedGestureOp
   report.test = test.size();
   report.models = models->parents.size();
   report.samples = models->parameters.samples;
-  if (!train.empty()) report.dollar = evaluate_dollar(train, test);
+  if (!train.empty()) {
+    report.dollar = evaluate_dollar(train, test);
+    report.nearest = evaluate_nearest_neighbour(train, test);
+  }
   report.condensation = evaluate_condensation(*models, test);
   return report;
 }
@@ -127,11 +143,14 @@ std::string format_isolated_report(const IsolatedGestureReport& r) {
   out << "train " << r.train << " examples, test " << r.test << " examples, " << r.models
       << " models, N = " << r.samples << "\n";
   if (r.dollar) out << "\n$1 recogniser (Wobbrock et al. 2007, baseline):\n" << r.dollar->format();
+  if (r.nearest)
+    out << "\n1-nearest neighbour (resampled, scale-normalised, not rotated; baseline):\n"
+        << r.nearest->format();
   out << "\nCondensation recogniser:\n" << r.condensation.format();
-  if (r.dollar)
+  if (r.dollar && r.nearest)
     out << "\nside by side: condensation " << std::fixed << std::setprecision(3)
-        << r.condensation.accuracy() << "  $1 " << r.dollar->accuracy()
-        << "\naccuracy: " << r.condensation.accuracy() << "\n";
+        << r.condensation.accuracy() << "  $1 " << r.dollar->accuracy() << "  1-NN "
+        << r.nearest->accuracy() << "\naccuracy: " << r.condensation.accuracy() << "\n";
   return out.str();
 }
 

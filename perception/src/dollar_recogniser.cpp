@@ -1,6 +1,7 @@
 // The $1 unistroke recogniser (Wobbrock et al. 2007), following the paper's pseudocode.
 #include "werkbank/perception/dollar_recogniser.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -143,6 +144,39 @@ std::pair<std::string, double> DollarRecogniser::recognise(
   }
   const double half_diagonal = 0.5 * std::sqrt(2.0 * kSquare * kSquare);
   return {found->label, 1.0 - best / half_diagonal};
+}
+
+std::vector<Point2> NearestNeighbourRecogniser::normalise(const std::vector<Point2>& stroke) {
+  auto p = DollarRecogniser::resample(stroke, kPoints);
+  if (p.empty()) return p;
+  const Point2 c = centroid(p);
+  const auto [w, h] = DollarRecogniser::extent(p);
+  const double s = 1.0 / std::max(w, h);
+  for (auto& q : p) q = {(q[0] - c[0]) * s, (q[1] - c[1]) * s};
+  return p;
+}
+
+void NearestNeighbourRecogniser::add_template(const std::string& label,
+                                              const std::vector<Point2>& stroke) {
+  if (stroke.size() < 2) return;
+  labels_.push_back(label);
+  points_.push_back(normalise(stroke));
+}
+
+std::pair<std::string, double> NearestNeighbourRecogniser::recognise(
+    const std::vector<Point2>& stroke) const {
+  if (labels_.empty() || stroke.size() < 2) return {"", 0.0};
+  const auto p = normalise(stroke);
+  double best = std::numeric_limits<double>::infinity();
+  size_t found = 0;
+  for (size_t i = 0; i < points_.size(); ++i) {
+    const double d = path_distance(p, points_[i]);
+    if (d < best) {
+      best = d;
+      found = i;
+    }
+  }
+  return {labels_[found], best};
 }
 
 }  // namespace werkbank::perception

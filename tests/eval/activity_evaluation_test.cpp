@@ -1,5 +1,6 @@
 // Evaluations: generated construction sequences (Table 5.1, Put/Screw) and the shared real
-// trajectory sets against the $1 baseline. Skip with a message when shared data is absent.
+// trajectory sets against the $1 and 1-NN baselines. Skip with a message when shared data is
+// absent.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -92,7 +93,9 @@ TEST(ActivityEvaluation, ThirtySixSequencesOfSixUnseenPersons) {
   const auto report = evaluate_activities(*models, construction(), {});
   std::cout << format_report(report);
   EXPECT_EQ(report.sequences, 36);
-  EXPECT_GE(report.parent_rate(), 0.95);
+  EXPECT_GE(report.parent_rate(), 0.95);  // the README's target
+  // The README's measured 99.5 % (215 of 216), with a margin of 4 parent models.
+  EXPECT_GE(report.parent_rate(), 211.0 / 216);
   EXPECT_EQ(report.connect_correct, report.connects_recognised);
 }
 
@@ -115,8 +118,9 @@ TEST(TrajectoryEvaluation, DollarLogsAgainstTheDollarRecogniser) {
   auto all = import_dollar1(dir);
   ASSERT_TRUE(all) << all.error().message;
   EXPECT_EQ(all->size(), 5280u);
-  // A reduced run (every 10th test example, one template set): the full run is
-  // `werkbank gestures eval` (README).
+  // A reduced run of the README's (every 3rd training example, every 10th test example:
+  // 240 tests); the README's full run gives Condensation 0.984, $1 0.976, 1-NN 0.989.
+  // Margin 0.03 for the smaller sample (one test example is 0.004).
   const auto train = subset(*all, {"s02", "s03", "s04", "s05", "s06"}, 3);
   const auto test = subset(*all, {"s07", "s08", "s09", "s10", "s11"}, 10);
   auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/one_hand.json"));
@@ -126,11 +130,18 @@ TEST(TrajectoryEvaluation, DollarLogsAgainstTheDollarRecogniser) {
   EXPECT_EQ(models->parents.size(), 16u);
   const auto ours = evaluate_condensation(*models, test);
   const auto dollar = evaluate_dollar(train, test);
-  std::cout << "condensation " << ours.accuracy() << "  $1 " << dollar.accuracy() << "\n";
-  EXPECT_GT(dollar.accuracy(), 0.9);
-  EXPECT_GT(ours.accuracy(), 0.5);  // far above chance (1/16); the README has the full numbers
+  const auto nearest = evaluate_nearest_neighbour(train, test);
+  std::cout << "condensation " << ours.accuracy() << "  $1 " << dollar.accuracy() << "  1-NN "
+            << nearest.accuracy() << "\n";
+  EXPECT_EQ(ours.total, 240);
+  EXPECT_GT(ours.accuracy(), 0.984 - 0.03);
+  EXPECT_GT(dollar.accuracy(), 0.976 - 0.03);
+  EXPECT_GT(nearest.accuracy(), 0.989 - 0.03);
 }
 
+// The README's run itself (the authors' split, 208 test examples; deterministic): its
+// numbers with a margin of 0.02 (4 test examples), and its target, Condensation above both
+// baselines.
 TEST(TrajectoryEvaluation, MidairAuthorsSplitAgainstTheDollarRecogniser) {
   const auto dir = werkbank::shared_data_directory() / "trajectories" / "midair";
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "shared data missing: " << dir;
@@ -142,13 +153,19 @@ TEST(TrajectoryEvaluation, MidairAuthorsSplitAgainstTheDollarRecogniser) {
     if (e.extra.at("split") == "test") test.push_back(e);
   }
   EXPECT_EQ(train.size(), 5u * 26u);
+  EXPECT_EQ(test.size(), 208u);
   auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/one_hand.json"));
   ASSERT_TRUE(spec) << spec.error().message;
   auto models = train_from_examples(*spec, train);
   ASSERT_TRUE(models) << models.error().message;
   const auto ours = evaluate_condensation(*models, test);
   const auto dollar = evaluate_dollar(train, test);
-  std::cout << "condensation " << ours.accuracy() << "  $1 " << dollar.accuracy() << "\n";
-  EXPECT_GT(dollar.accuracy(), 0.3);
-  EXPECT_GT(ours.accuracy(), 0.3);  // chance is 1/26
+  const auto nearest = evaluate_nearest_neighbour(train, test);
+  std::cout << "condensation " << ours.accuracy() << "  $1 " << dollar.accuracy() << "  1-NN "
+            << nearest.accuracy() << "\n";
+  EXPECT_GT(ours.accuracy(), 0.875 - 0.02);
+  EXPECT_GT(dollar.accuracy(), 0.726 - 0.02);
+  EXPECT_GT(nearest.accuracy(), 0.841 - 0.02);
+  EXPECT_GT(ours.accuracy(), dollar.accuracy());
+  EXPECT_GT(ours.accuracy(), nearest.accuracy());
 }

@@ -80,6 +80,25 @@ TEST(Dollar, ResamplesAndRecognises) {
   EXPECT_EQ(d.recognise({{0, 0}, {45, 85}, {95, 5}, {3, -2}}).first, "triangle");
 }
 
+// The 1-NN baseline is scale- and translation-invariant but, unlike $1, not rotation-invariant:
+// a line from left to right and one from bottom to top are different gestures to it.
+TEST(NearestNeighbour, ScaleInvariantButNotRotated) {
+  const std::vector<Point2> right{{0, 0}, {100, 0}}, up{{0, 0}, {0, 100}};
+  const auto n = NearestNeighbourRecogniser::normalise({{10, 10}, {30, 10}});
+  ASSERT_EQ(n.size(), 64u);
+  EXPECT_NEAR(n.front()[0], -0.5, 1e-9);  // centroid at the origin, longer side 1
+  EXPECT_NEAR(n.back()[0], 0.5, 1e-9);
+  EXPECT_NEAR(n.front()[1], 0, 1e-9);
+  NearestNeighbourRecogniser nn;
+  nn.add_template("right", right);
+  nn.add_template("up", up);
+  const auto r = nn.recognise({{5, 5}, {8, 5.1}});  // a short, shifted stroke to the right
+  EXPECT_EQ(r.first, "right");
+  EXPECT_LT(r.second, 0.01);
+  EXPECT_EQ(nn.recognise({{0, 0}, {0.2, 50}}).first, "up");
+  EXPECT_EQ(nn.recognise({{0, 0}, {-100, 0}}).first, "up");  // reversed: nearer "up" (0.35 vs 0.5)
+}
+
 TEST(PutScrew, FourierFeaturesOfASinusoid) {
   // x_t = sin(2π 4 t / 32): |X_4| = 16, every other |X_k| = 0 (k = 0..16).
   std::vector<double> x(32), still(32, 0.0);

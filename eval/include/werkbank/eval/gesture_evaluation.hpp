@@ -1,6 +1,7 @@
 #pragma once
 // Training and evaluating isolated (segmented) gestures from trajectory files: the
-// Condensation recogniser next to the $1 baseline, with per-label accuracy and confusions.
+// Condensation recogniser next to the $1 and 1-nearest-neighbour baselines, with per-label
+// accuracy and confusions.
 
 #include <filesystem>
 #include <optional>
@@ -33,10 +34,13 @@ ClassificationResult evaluate_condensation(const GestureModelSet& models,
                                            int tail = 3);
 ClassificationResult evaluate_dollar(const std::vector<TrajectoryExample>& train,
                                      const std::vector<TrajectoryExample>& test);
+// The plain 1-nearest-neighbour baseline (resampled, scale-normalised, not rotated).
+ClassificationResult evaluate_nearest_neighbour(const std::vector<TrajectoryExample>& train,
+                                                const std::vector<TrajectoryExample>& test);
 
 // `werkbank gestures eval`: isolated gestures of a trajectory file, the Condensation
-// recogniser (trained on `train` with `spec`, or loaded from `models`) next to the $1 baseline
-// trained on the same examples.
+// recogniser (trained on `train` with `spec`, or loaded from `models`) next to the $1 and
+// 1-NN baselines trained on the same examples.
 struct IsolatedGestureOptions {
   std::filesystem::path models;  // a trained model file, or
   std::filesystem::path train;   // training examples, with
@@ -51,7 +55,8 @@ struct IsolatedGestureReport {
   std::size_t train = 0, test = 0;
   std::size_t models = 0;
   int samples = 0;
-  std::optional<ClassificationResult> dollar;  // with training examples only
+  std::optional<ClassificationResult> dollar;   // with training examples only
+  std::optional<ClassificationResult> nearest;  // 1-NN, with training examples only
   ClassificationResult condensation;
 };
 

@@ -36,4 +36,24 @@ class DollarRecogniser {
   std::vector<Template> templates_;
 };
 
+// The plain 1-nearest-neighbour baseline: every stroke resampled to 64 points along its path,
+// translated to its centroid and scaled uniformly so that the larger side of its bounding box
+// is 1 (aspect ratio kept), *not* rotated; the label of the training stroke with the smallest
+// mean point-to-point distance.
+class NearestNeighbourRecogniser {
+ public:
+  static constexpr int kPoints = 64;
+
+  void add_template(const std::string& label, const std::vector<Point2>& stroke);
+  // Best template label and its mean point distance; empty label without templates.
+  std::pair<std::string, double> recognise(const std::vector<Point2>& stroke) const;
+  size_t size() const { return labels_.size(); }
+
+  static std::vector<Point2> normalise(const std::vector<Point2>& stroke);
+
+ private:
+  std::vector<std::string> labels_;
+  std::vector<std::vector<Point2>> points_;
+};
+
 }  // namespace werkbank::perception

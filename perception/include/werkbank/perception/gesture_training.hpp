@@ -15,7 +15,8 @@
 namespace werkbank::perception {
 
 // Feature frames of an example for `spec`: Eq. 5.2 for two-hand specs (5 features), else
-// (vx, vy) of the (resampled) right-hand stroke.
+// (vx, vy) of the (resampled) right-hand stroke, or (x, y, vx, vy) when the spec lists
+// "x", "y", "vx", "vy" (x, y relative to the centroid, in the same 100-unit box).
 std::vector<std::vector<double>> example_features(const GestureModelSet& spec,
                                                   const TrajectoryExample& example);
 
