@@ -293,10 +293,12 @@ std::optional<Cluster> draw(const LiaisonGraph& g, const RecognitionOptions& opt
                             const std::function<int(int)>& choose, std::string& why) {
   const int n = static_cast<int>(g.size());
   const auto& lines = g.lines();
-  // Parts sit at `spacing` intervals along a bolt; the longest line just fits the reach.
+  // Parts sit at `spacing` intervals along a bolt; the longest line just fits a drawn bolt of
+  // 3.5 hole pitches (a fixed length of the drawing, not the recogniser's bolt_reach).
+  constexpr double kDrawnBolt = 3.5;
   std::size_t longest = 1;
   for (const auto& l : lines) longest = std::max(longest, l.size() - 1);
-  const double spacing = options.bolt_reach / (static_cast<double>(longest) + 0.5);
+  const double spacing = kDrawnBolt * options.hole_pitch / (static_cast<double>(longest) + 0.5);
   Cluster c;
   c.parts.resize(n);
   std::vector<bool> placed(n, false);
@@ -402,24 +404,6 @@ std::optional<Cluster> draw(const LiaisonGraph& g, const RecognitionOptions& opt
     if (!placed[v]) {
       why = "the assembly is not connected";
       return std::nullopt;
-    }
-  }
-  // Refuse drawings where a part lies on the axis of a bolt it is not on.
-  for (const auto& line : lines) {
-    const RecognisedPart& b = c.parts[line[0]];
-    for (int v = 0; v < n; ++v) {
-      if (type_of(g.parts()[v])->function == PartFunction::bolt) continue;
-      if (std::find(line.begin(), line.end(), v) != line.end()) continue;
-      for (const Point& q : ports_of(c.parts[v], options)) {
-        const double dx = q.x - b.x, dy = q.y - b.y;
-        const double along = dx * b.axis_x + dy * b.axis_y;
-        const double off = std::abs(-dx * b.axis_y + dy * b.axis_x);
-        if (off <= 2 * options.axis_tolerance && along > -options.hole_pitch &&
-            along <= options.bolt_reach + options.hole_pitch) {
-          why = "every drawing tried puts a part on the axis of a bolt it is not on";
-          return std::nullopt;
-        }
-      }
     }
   }
   for (auto& r : c.parts) r.part.id.clear();  // recognition does not know identities

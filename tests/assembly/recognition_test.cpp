@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 
 #include "random_assemblies.hpp"
 #include "werkbank/assembly/fusion.hpp"
@@ -85,26 +87,101 @@ namespace werkbank::assembly {
 namespace {
 
 // How often recognition recovers the right liaison graph from clusters laid out from random
-// assemblies: intact, with one small part occluded (and then fused with the process, §7.2),
-// and with one label wrong. The numbers are quoted in README.md.
-TEST(AssemblyRecognitionEvaluation, RecoveryRates) {
-  testing_support::RandomAssemblies random(77);
-  int drawn = 0, intact_ok = 0;
-  int occluded = 0, occluded_as_seen = 0, occluded_fused = 0;
+// assemblies: intact, with position noise, with a loose part lying beside a bolt axis, with
+// one small part occluded and with one label wrong. Every drawing lay_out makes counts (also
+// those where a part comes to lie near a foreign bolt axis). Fusion with the process the plan
+// gives is measured in tests/pipeline (FusionOfRecognisedClusters). The numbers are quoted in
+// README.md; the assertions are those numbers with a margin of 2 % of the clusters.
+struct RecoveryCounts {
+  int near_axis = 0, near_axis_misses = 0;  // drawings with a part near a foreign bolt axis
+  int drawn = 0, undrawable = 0, intact = 0, noisy_small = 0, noisy_large = 0, clutter = 0;
+  int occluded = 0, occluded_as_seen = 0;
   int relabelled = 0, relabelled_exact = 0, relabelled_structure = 0;
-  int undrawable = 0;
+};
+
+// Moves every part by N(0, sigma) in x and y and turns its axis by N(0, degrees).
+Cluster with_noise(Cluster c, double sigma, double degrees, std::mt19937& rng) {
+  std::normal_distribution<double> pos(0, sigma), turn(0, degrees * 3.14159265358979 / 180);
+  for (auto& p : c.parts) {
+    p.x += pos(rng);
+    p.y += pos(rng);
+    const double a = turn(rng), cs = std::cos(a), sn = std::sin(a);
+    const double ax = p.axis_x * cs - p.axis_y * sn, ay = p.axis_x * sn + p.axis_y * cs;
+    p.axis_x = ax;
+    p.axis_y = ay;
+  }
+  return c;
+}
+
+// A loose cube beside a random bolt: 0.5-3 hole pitches along its axis, 0.35-0.7 hole pitches
+// (1.2-2.3 x axis_tolerance) to one side of it.
+Cluster with_clutter(Cluster c, std::mt19937& rng) {
+  std::vector<const RecognisedPart*> bolts;
+  for (const auto& p : c.parts)
+    if (function_of(p.part) == PartFunction::bolt) bolts.push_back(&p);
+  const RecognisedPart b = *bolts[rng() % bolts.size()];
+  std::uniform_real_distribution<double> along(0.5, 3.0), off(0.35, 0.7);
+  const double s = along(rng), o = (rng() % 2 ? 1 : -1) * off(rng);
+  RecognisedPart loose;
+  loose.part = Part{"red", "cube", ""};
+  loose.x = b.x + s * b.axis_x - o * b.axis_y;
+  loose.y = b.y + s * b.axis_y + o * b.axis_x;
+  c.parts.push_back(loose);
+  return c;
+}
+
+// Whether a drawing puts a port of some part within 2 x axis_tolerance of the axis of a bolt
+// it is not on (the drawings lay_out used to refuse). lay_out keeps graph order.
+bool part_near_foreign_axis(const Cluster& c, const LiaisonGraph& g) {
+  const RecognitionOptions o;
+  for (const auto& line : g.lines()) {
+    const RecognisedPart& b = c.parts[line[0]];
+    for (int v = 0; v < static_cast<int>(c.parts.size()); ++v) {
+      if (function_of(c.parts[v].part) == PartFunction::bolt) continue;
+      if (std::find(line.begin(), line.end(), v) != line.end()) continue;
+      const RecognisedPart& p = c.parts[v];
+      const PartType* t = type_of(p.part);
+      const bool several = t->function == PartFunction::misc && t->holes > 1;
+      const int holes = several ? t->holes : 1;
+      for (int h = 0; h < holes; ++h) {
+        const double s = several ? h - (holes - 1) / 2.0 : 0.0;  // as recognise() sees ports
+        const double dx = p.x + s * o.hole_pitch * p.axis_x - b.x;
+        const double dy = p.y + s * o.hole_pitch * p.axis_y - b.y;
+        const double along = dx * b.axis_x + dy * b.axis_y;
+        const double off = std::abs(-dx * b.axis_y + dy * b.axis_x);
+        if (off <= 2 * o.axis_tolerance && along > -o.hole_pitch &&
+            along <= o.bolt_reach + o.hole_pitch)
+          return true;
+      }
+    }
+  }
+  return false;
+}
+
+RecoveryCounts recovery_counts() {
+  testing_support::RandomAssemblies random(77);
+  std::mt19937 noise(5);
+  RecoveryCounts n;
   for (int i = 0; i < 300; ++i) {
     const Assembly truth = random.complete(4 + i % 12);
     auto cluster = lay_out(truth);
     if (!cluster) {
-      ++undrawable;
+      ++n.undrawable;
       continue;
     }
-    ++drawn;
+    ++n.drawn;
     const LiaisonGraph expected = LiaisonGraph::from_assembly(truth);
-    auto r = recognise(*cluster);
-    ASSERT_TRUE(r.ok());
-    intact_ok += isomorphic(r->graph, expected) && r->unexplained.empty();
+    auto right = [&](const Cluster& c, std::size_t extra = 0) {
+      auto r = recognise(c);
+      return r.ok() && isomorphic(r->graph, expected) && r->unexplained.size() == extra;
+    };
+    const bool intact = right(*cluster);
+    n.intact += intact;
+    n.near_axis += part_near_foreign_axis(*cluster, expected);
+    n.near_axis_misses += !intact && part_near_foreign_axis(*cluster, expected);
+    n.noisy_small += right(with_noise(*cluster, 0.05, 2, noise));
+    n.noisy_large += right(with_noise(*cluster, 0.1, 4, noise));
+    n.clutter += right(with_clutter(*cluster, noise), 1);
 
     // One small part occluded.
     std::vector<std::size_t> small;
@@ -112,12 +189,11 @@ TEST(AssemblyRecognitionEvaluation, RecoveryRates) {
       if (is_small(cluster->parts[k].part)) small.push_back(k);
     }
     if (!small.empty()) {
-      ++occluded;
+      ++n.occluded;
       Cluster seen = *cluster;
       const std::size_t gone = small[random.rng()() % small.size()];
       seen.parts.erase(seen.parts.begin() + static_cast<long>(gone));
       auto o = recognise(seen);
-      ASSERT_TRUE(o.ok());
       // What the camera saw: the truth without that part.
       std::vector<Part> parts = expected.parts();
       auto lines = expected.lines();
@@ -128,23 +204,7 @@ TEST(AssemblyRecognitionEvaluation, RecoveryRates) {
         for (int& x : l) x -= x > v ? 1 : 0;
       }
       auto without = LiaisonGraph::make(parts, lines);
-      const bool seen_ok = without && isomorphic(o->graph, *without);
-      occluded_as_seen += seen_ok;
-      if (!seen_ok && std::getenv("WERKBANK_DEBUG_RECOGNITION")) {
-        std::printf("MISS %s\n  without %s\n  got %s\n", truth.notation().c_str(),
-                    without ? without->print("; ").c_str() : without.error().message.c_str(),
-                    o->graph.print("; ").c_str());
-      }
-      // The process (every line of the truth) completes it.
-      std::string process_text;
-      for (const auto& l : expected.line_texts()) {
-        std::string e = l;
-        process_text += "built: " + e + "\n";
-      }
-      auto process = parse_process(process_text);
-      ASSERT_TRUE(process.ok());
-      auto fused = fuse(o->graph, *process);
-      occluded_fused += fused && isomorphic(fused->fused, expected);
+      n.occluded_as_seen += o.ok() && without && isomorphic(o->graph, *without);
     }
 
     // One label wrong: a non-bolt part recognised as another type of the same function.
@@ -154,7 +214,7 @@ TEST(AssemblyRecognitionEvaluation, RecoveryRates) {
       if (function_of(wrong.parts[k].part) != PartFunction::bolt) candidates.push_back(k);
     }
     if (!candidates.empty()) {
-      ++relabelled;
+      ++n.relabelled;
       const std::size_t k = candidates[random.rng()() % candidates.size()];
       Part& p = wrong.parts[k].part;
       if (function_of(p) == PartFunction::nut) {
@@ -163,8 +223,8 @@ TEST(AssemblyRecognitionEvaluation, RecoveryRates) {
         p = p.type == "ring" ? Part{"ivory", "socket", ""} : Part{"purple", "ring", ""};
       }
       auto w = recognise(wrong);
-      ASSERT_TRUE(w.ok());
-      relabelled_exact += isomorphic(w->graph, expected);
+      if (!w.ok()) continue;
+      n.relabelled_exact += isomorphic(w->graph, expected);
       // The structure with the wrong label, as drawn.
       std::size_t index = 0;
       auto mislabelled = relabel(truth, [&](const Part& q) {
@@ -172,22 +232,38 @@ TEST(AssemblyRecognitionEvaluation, RecoveryRates) {
         x.id.clear();
         return index++ == k ? p : x;
       });
-      relabelled_structure +=
+      n.relabelled_structure +=
           mislabelled && isomorphic(w->graph, LiaisonGraph::from_assembly(*mislabelled));
     }
   }
+  return n;
+}
+
+TEST(AssemblyRecognitionEvaluation, RecoveryRates) {
+  const RecoveryCounts n = recovery_counts();
   std::printf(
-      "  random assemblies drawn: %d (not drawable without overlaps: %d)\n"
-      "  intact clusters, right liaison graph:                 %d/%d\n"
+      "  random assemblies drawn: %d (not drawable: %d)\n"
+      "  intact clusters, right liaison graph:                  %d/%d\n"
+      "  drawings with a part near a foreign bolt axis: %d (of the intact misses: %d)\n"
+      "  position noise 0.05 pitch, axes 2 deg:                 %d/%d\n"
+      "  position noise 0.1 pitch, axes 4 deg:                  %d/%d\n"
+      "  a loose cube beside a bolt axis, left unexplained:     %d/%d\n"
       "  one small part occluded, graph = truth minus the part: %d/%d\n"
-      "  ... after fusion with the process (§7.2), = truth:     %d/%d\n"
       "  one label wrong, graph = truth:                        %d/%d\n"
       "  one label wrong, graph = truth with the wrong label:   %d/%d\n",
-      drawn, undrawable, intact_ok, drawn, occluded_as_seen, occluded, occluded_fused, occluded,
-      relabelled_exact, relabelled, relabelled_structure, relabelled);
-  EXPECT_GT(drawn, 150);
-  EXPECT_GE(intact_ok, drawn * 9 / 10);
-  EXPECT_GE(occluded_fused, occluded * 8 / 10);
+      n.drawn, n.undrawable, n.intact, n.drawn, n.near_axis, n.near_axis_misses, n.noisy_small,
+      n.drawn, n.noisy_large, n.drawn, n.clutter, n.drawn, n.occluded_as_seen, n.occluded,
+      n.relabelled_exact, n.relabelled, n.relabelled_structure, n.relabelled);
+  EXPECT_EQ(n.drawn, 300);
+  // README.md: 269, 258, 184, 263 of 300; 132 of 149; 0 and 183 of 300 (margin: 2 %).
+  EXPECT_GE(n.intact, 269 - 6);
+  EXPECT_GE(n.noisy_small, 258 - 6);
+  EXPECT_GE(n.noisy_large, 184 - 6);
+  EXPECT_GE(n.clutter, 263 - 6);
+  EXPECT_EQ(n.occluded, 149);
+  EXPECT_GE(n.occluded_as_seen, 132 - 3);
+  EXPECT_EQ(n.relabelled_exact, 0);  // a wrong label is never corrected
+  EXPECT_GE(n.relabelled_structure, 183 - 6);
 }
 
 }  // namespace

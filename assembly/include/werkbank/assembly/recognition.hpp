@@ -60,7 +60,9 @@ Result<RecognitionResult> recognise(const Cluster& cluster, const RecognitionOpt
 
 // A cluster laid out from a known assembly according to the geometry model (used by the
 // tests, the demo and `werkbank assembly recognise --layout`); fails for assemblies the
-// layout cannot draw without overlaps.
+// layout cannot draw without overlaps. Only the part geometry (hole_pitch) of `options` is
+// used: a drawing where a part comes to lie near the axis of a bolt it is not on is returned
+// as it is (the recogniser may then put it on that bolt).
 Result<Cluster> lay_out(const Assembly& assembly, const RecognitionOptions& options = {});
 
 }  // namespace werkbank::assembly
