@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <map>
+#include <random>
 
 #include "random_assemblies.hpp"
 #include "werkbank/assembly/description.hpp"
@@ -162,20 +163,47 @@ TEST(AssemblyProperties, RemovingOrSwappingOnePartChangesTheCanonicalForm) {
   EXPECT_GT(reordered, kAssemblies / 2);
 }
 
+// 120 random 6-part assemblies and, for each, a copy parsed from its lines in another order
+// (isomorphic by construction): 240 graphs, 28 680 pairs, of which the two tests must agree on
+// every one — at least the 120 original/copy pairs are isomorphic, so "never isomorphic"
+// cannot pass.
 TEST(AssemblyProperties, CanonicalFormAgreesWithBoostOnRandomPairs) {
   RandomAssemblies random(5, /*with_ids=*/false);
   std::vector<LiaisonGraph> graphs;
   for (int i = 0; i < 120; ++i) graphs.push_back(LiaisonGraph::from_assembly(random.complete(6)));
-  int same = 0;
+  std::mt19937 shuffle(3);
+  for (int i = 0; i < 120; ++i) {
+    std::vector<std::string> lines;
+    const std::string text = graphs[i].print("; ");
+    for (std::size_t a = 0, b; a <= text.size(); a = b + 2) {
+      b = std::min(text.find("; ", a), text.size());
+      lines.push_back(text.substr(a, b - a));
+    }
+    std::reverse(lines.begin(), lines.end());
+    std::shuffle(lines.begin(), lines.end(), shuffle);
+    std::string joined;
+    for (const auto& l : lines) joined += (joined.empty() ? "" : "; ") + l;
+    auto copy = LiaisonGraph::parse(joined);
+    ASSERT_TRUE(copy.ok()) << joined;
+    graphs.push_back(*copy);
+  }
+  int same = 0, copies = 0;
   for (std::size_t i = 0; i < graphs.size(); ++i) {
     for (std::size_t j = i + 1; j < graphs.size(); ++j) {
       const bool mine = isomorphic(graphs[i], graphs[j]);
       ASSERT_EQ(mine, isomorphic_by_boost(graphs[i], graphs[j]))
           << graphs[i].print("; ") << " vs " << graphs[j].print("; ");
       same += mine;
+      copies += mine && j == i + 120;
     }
   }
-  std::cout << "  isomorphic pairs among 120 random 6-part assemblies: " << same << "\n";
+  std::cout << "  isomorphic pairs among 240 graphs (120 random 6-part assemblies and their "
+               "copies): "
+            << same << "\n";
+  EXPECT_EQ(copies, 120);
+  // The 4 isomorphic pairs among the originals occur 4 times each (original/copy on both
+  // sides), beside the 120 original/copy pairs.
+  EXPECT_EQ(same, 120 + 4 * 4);
 }
 
 TEST(AssemblyProperties, SymmetricAssemblyHasOneCanonicalForm) {
