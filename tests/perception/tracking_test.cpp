@@ -117,9 +117,10 @@ TEST(Tracking, HandsAreTheMovingTracksNotTheFace) {
 TEST(Tracking, HandsKeepTheirIdentityThroughEveryMerge) {
   // Generated sequences: the hands merge at every Connect, are occluded now and then, and the
   // face moves. The hands' tracks must never change, and while both hands are visible the left
-  // track stays nearer the true left hand. (While a hand is occluded its filter only predicts;
-  // a region too small for two filters is not taken as a merge.)
-  int merges = 0;
+  // track stays nearer the true left hand — in every such frame, none skipped after an
+  // occlusion. (While a hand is occluded its filter only predicts; a region too small for two
+  // filters is not taken as a merge.)
+  int merges = 0, both_visible = 0;
   // Persons 1-4 (seed 3) and the demo's person 201 (seed 9, Screw R).
   const std::vector<std::pair<int, std::uint64_t>> cases{{1, 3}, {2, 3}, {3, 3}, {4, 3}, {201, 9}};
   for (const auto& [p, seed] : cases) {
@@ -133,7 +134,6 @@ TEST(Tracking, HandsKeepTheirIdentityThroughEveryMerge) {
     HandTracker tracker;
     int left_id = -1, right_id = -1;
     bool in_merge = false;
-    int occluded_recently = 0;
     for (int f = 0; f < seq.frames(); ++f) {
       std::vector<TrackerRegion> regions;
       bool merged = false;
@@ -143,7 +143,6 @@ TEST(Tracking, HandsKeepTheirIdentityThroughEveryMerge) {
         merged |= (r.sources & 3) == 3;
         visible |= r.sources & 3;
       }
-      occluded_recently = visible == 3 ? std::max(0, occluded_recently - 1) : 10;
       if (merged && !in_merge) ++merges;
       in_merge = merged;
       const auto h = tracker.step(regions);
@@ -154,12 +153,15 @@ TEST(Tracking, HandsKeepTheirIdentityThroughEveryMerge) {
       }
       ASSERT_EQ(h.left.track, left_id) << "person " << p << " frame " << f;
       ASSERT_EQ(h.right.track, right_id) << "person " << p << " frame " << f;
-      if (occluded_recently > 0) continue;
+      if (visible != 3) continue;
       const double dl = std::hypot(h.left.x - seq.left[f][0], h.left.y - seq.left[f][1]);
       const double dr = std::hypot(h.left.x - seq.right[f][0], h.left.y - seq.right[f][1]);
+      ++both_visible;
       EXPECT_LT(dl, dr + 1e-9) << "person " << p << " frame " << f;
     }
     EXPECT_GE(left_id, 0);
   }
   EXPECT_GE(merges, 10);  // two Connects per sequence
+  // Every frame with both hands visible is checked, also those right after an occlusion.
+  EXPECT_EQ(both_visible, 1970);
 }
