@@ -12,6 +12,10 @@ function(werkbank_module_tests module)
     # The app's tests run the werkbank binary itself.
     add_dependencies(werkbank_app_tests werkbank)
   else()
+    if(module STREQUAL "db")
+      # The database command tests run the werkbank binary too.
+      add_dependencies(werkbank_db_tests werkbank)
+    endif()
     target_link_libraries(werkbank_${module}_tests PRIVATE werkbank::${module})
   endif()
   target_link_libraries(werkbank_${module}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)

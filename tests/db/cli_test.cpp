@@ -33,8 +33,10 @@ std::string quote(const std::string& text) {
 class DatabaseCommand : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The db tests depend on the werkbank target (tests/CMakeLists.txt): a missing binary is
+    // a broken build, not a reason to skip.
     if (!std::filesystem::exists(WERKBANK_BINARY))
-      GTEST_SKIP() << "the werkbank binary " << WERKBANK_BINARY << " is not built";
+      FAIL() << "the werkbank binary " << WERKBANK_BINARY << " is not built";
   }
   CommandRun werkbank(const std::string& args) {
     const auto out = tmp_ / "out.txt";
