@@ -8,6 +8,7 @@
 #include <random>
 
 #include "werkbank/perception/dollar_recogniser.hpp"
+#include "werkbank/perception/gesture_training.hpp"
 #include "werkbank/perception/put_screw.hpp"
 #include "werkbank/perception/trajectory_io.hpp"
 
@@ -78,6 +79,25 @@ TEST(Dollar, ResamplesAndRecognises) {
   for (const auto& p : circle) c2.push_back({p[0] * 0.5 + 7, p[1] * 0.6 - 3});
   EXPECT_EQ(d.recognise(c2).first, "circle");
   EXPECT_EQ(d.recognise({{0, 0}, {45, 85}, {95, 5}, {3, -2}}).first, "triangle");
+}
+
+// A spec listing x, y, vx, vy gets the position relative to the centroid (in the 100-unit box)
+// before the velocities; a (vx, vy) spec only the velocities.
+TEST(GestureFeatures, PositionsBesideVelocities) {
+  GestureModelSet spec;
+  spec.resample = 3;
+  spec.features = {"x", "y", "vx", "vy"};
+  TrajectoryExample e;
+  e.right = {{0, 0}, {0, 50}};  // resampled to (0,0), (0,25), (0,50); scaled by 2
+  const auto f = example_features(spec, e);
+  ASSERT_EQ(f.size(), 2u);
+  const std::vector<std::vector<double>> expected{{0, 0, 0, 50}, {0, 50, 0, 50}};
+  for (size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(f[i].size(), 4u);
+    for (size_t j = 0; j < 4; ++j) EXPECT_NEAR(f[i][j], expected[i][j], 1e-9) << i << " " << j;
+  }
+  spec.features = {"vx", "vy"};
+  EXPECT_EQ(example_features(spec, e)[1].size(), 2u);
 }
 
 // The 1-NN baseline is scale- and translation-invariant but, unlike $1, not rotation-invariant:
