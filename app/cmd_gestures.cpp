@@ -1,10 +1,13 @@
 // `werkbank gestures import|train|eval|recognise` and `werkbank eval activities`: trajectory
-// recognition with the Condensation recogniser (thesis Ch. 5.3-5.4) and the $1 baseline.
+// recognition with the Condensation recogniser (thesis Ch. 5.3-5.4) and the $1 and 1-NN
+// baselines.
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
@@ -97,13 +100,28 @@ int run_train(const std::string& examples, const std::string& spec_file, const s
   return 0;
 }
 
-int run_eval(const IsolatedGestureOptions& o) {
+// One JSON object: the counts and each recogniser's accuracy (correct / total).
+std::string isolated_report_json(const IsolatedGestureReport& r) {
+  auto result = [](const ClassificationResult& c) {
+    return nlohmann::json{{"correct", c.correct}, {"total", c.total}, {"accuracy", c.accuracy()}};
+  };
+  nlohmann::json j{{"train", r.train},
+                   {"test", r.test},
+                   {"models", r.models},
+                   {"samples", r.samples},
+                   {"condensation", result(r.condensation)}};
+  if (r.dollar) j["dollar1"] = result(*r.dollar);
+  if (r.nearest) j["nearest_neighbour"] = result(*r.nearest);
+  return j.dump();
+}
+
+int run_eval(const IsolatedGestureOptions& o, bool json) {
   auto report = evaluate_isolated_gestures(o);
   if (!report) {
     std::cerr << "werkbank gestures eval: " << report.error().message << "\n";
     return 1;
   }
-  std::cout << format_isolated_report(*report);
+  std::cout << (json ? isolated_report_json(*report) + "\n" : format_isolated_report(*report));
   return 0;
 }
 
@@ -247,10 +265,12 @@ void setup(CLI::App& root, Invocation& invocation) {
   ev->add_option("--train-split", eo->train_split, "Only examples with this \"split\" value");
   ev->add_option("--test-split", eo->test_split, "Only examples with this \"split\" value");
   ev->add_option("--samples", eo->samples, "Override N");
-  on_run(ev, invocation, [eo, subjects] {
+  auto eval_json = std::make_shared<bool>(false);
+  ev->add_flag("--json", *eval_json, "One JSON object: counts and the three accuracies");
+  on_run(ev, invocation, [eo, subjects, eval_json] {
     eo->train_subjects = split_list((*subjects)[0]);
     eo->test_subjects = split_list((*subjects)[1]);
-    return run_eval(*eo);
+    return run_eval(*eo, *eval_json);
   });
 
   auto* rc = g->add_subcommand("recognise", "Continuous recognition of a hands stream");

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -106,3 +107,36 @@ TEST(Cli, DemoRuns) {
 }
 
 }  // namespace
+
+// `gestures eval --json`: one object with the Condensation recogniser and both baselines on
+// four strokes of two subjects (lines to the right and upward, ten points each).
+TEST(GesturesCli, EvalJsonHasTheThreeRecognisers) {
+  const std::string file = ::testing::TempDir() + "werkbank_gestures_eval.jsonl";
+  {
+    std::ofstream out(file);
+    for (const std::string subject : {"a", "b"}) {
+      for (const std::string label : {"right", "up"}) {
+        std::string points, times;
+        for (int i = 0; i < 10; ++i) {
+          const int along = 10 * i + (subject == "b" ? i % 2 : 0);
+          points += std::string(i ? "," : "") + "[" + std::to_string(label == "right" ? along : 0) +
+                    "," + std::to_string(label == "up" ? along : 0) + "]";
+          times += std::string(i ? "," : "") + std::to_string(i * 0.04);
+        }
+        out << R"({"hands":{"right":[)" << points << R"(]},"label":")" << label
+            << R"(","subject":")" << subject << R"(","t":[)" << times << "]}\n";
+      }
+    }
+  }
+  const auto r = werkbank::testing_support::werkbank("gestures eval --json --samples 500 --train " +
+                                                     file + " --train-subjects a --test " + file +
+                                                     " --test-subjects b");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(R"("train":2)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"("test":2)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"("nearest_neighbour":{"accuracy":1.0,"correct":2,"total":2})"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find(R"("condensation":{)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"("dollar1":{)"), std::string::npos) << r.out;
+}
