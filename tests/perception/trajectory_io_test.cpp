@@ -8,6 +8,7 @@
 #include <random>
 
 #include "werkbank/perception/dollar_recogniser.hpp"
+#include "werkbank/perception/gesture_training.hpp"
 #include "werkbank/perception/put_screw.hpp"
 #include "werkbank/perception/trajectory_io.hpp"
 
@@ -78,6 +79,44 @@ TEST(Dollar, ResamplesAndRecognises) {
   for (const auto& p : circle) c2.push_back({p[0] * 0.5 + 7, p[1] * 0.6 - 3});
   EXPECT_EQ(d.recognise(c2).first, "circle");
   EXPECT_EQ(d.recognise({{0, 0}, {45, 85}, {95, 5}, {3, -2}}).first, "triangle");
+}
+
+// A spec listing x, y, vx, vy gets the position relative to the centroid (in the 100-unit box)
+// before the velocities; a (vx, vy) spec only the velocities.
+TEST(GestureFeatures, PositionsBesideVelocities) {
+  GestureModelSet spec;
+  spec.resample = 3;
+  spec.features = {"x", "y", "vx", "vy"};
+  TrajectoryExample e;
+  e.right = {{0, 0}, {0, 50}};  // resampled to (0,0), (0,25), (0,50); scaled by 2
+  const auto f = example_features(spec, e);
+  ASSERT_EQ(f.size(), 2u);
+  const std::vector<std::vector<double>> expected{{0, 0, 0, 50}, {0, 50, 0, 50}};
+  for (size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(f[i].size(), 4u);
+    for (size_t j = 0; j < 4; ++j) EXPECT_NEAR(f[i][j], expected[i][j], 1e-9) << i << " " << j;
+  }
+  spec.features = {"vx", "vy"};
+  EXPECT_EQ(example_features(spec, e)[1].size(), 2u);
+}
+
+// The 1-NN baseline is scale- and translation-invariant but, unlike $1, not rotation-invariant:
+// a line from left to right and one from bottom to top are different gestures to it.
+TEST(NearestNeighbour, ScaleInvariantButNotRotated) {
+  const std::vector<Point2> right{{0, 0}, {100, 0}}, up{{0, 0}, {0, 100}};
+  const auto n = NearestNeighbourRecogniser::normalise({{10, 10}, {30, 10}});
+  ASSERT_EQ(n.size(), 64u);
+  EXPECT_NEAR(n.front()[0], -0.5, 1e-9);  // centroid at the origin, longer side 1
+  EXPECT_NEAR(n.back()[0], 0.5, 1e-9);
+  EXPECT_NEAR(n.front()[1], 0, 1e-9);
+  NearestNeighbourRecogniser nn;
+  nn.add_template("right", right);
+  nn.add_template("up", up);
+  const auto r = nn.recognise({{5, 5}, {8, 5.1}});  // a short, shifted stroke to the right
+  EXPECT_EQ(r.first, "right");
+  EXPECT_LT(r.second, 0.01);
+  EXPECT_EQ(nn.recognise({{0, 0}, {0.2, 50}}).first, "up");
+  EXPECT_EQ(nn.recognise({{0, 0}, {-100, 0}}).first, "up");  // reversed: nearer "up" (0.35 vs 0.5)
 }
 
 TEST(PutScrew, FourierFeaturesOfASinusoid) {
