@@ -130,6 +130,7 @@ int run_detect(const DetectArgs& a) {
 struct EvalArgs {
   std::string images, labels, model;
   int cross_validate = 0;
+  perception::ObjectRecogniserOptions options;
   bool json = false, quiet = false;
 };
 
@@ -145,7 +146,7 @@ int run_eval(const EvalArgs& a) {
   eval::ObjectEvaluationRun run;
   std::string how;
   if (a.cross_validate > 0) {
-    auto r = eval::cross_validate_objects(*set, a.cross_validate, {}, progress);
+    auto r = eval::cross_validate_objects(*set, a.cross_validate, a.options, progress);
     if (!r) {
       std::cerr << "werkbank objects eval: " << r.error().message << "\n";
       return 1;
@@ -154,7 +155,8 @@ int run_eval(const EvalArgs& a) {
     how = std::to_string(a.cross_validate) +
           "-fold cross-validation inside the folder (images grouped by capture minute)";
   } else {
-    auto model = perception::ObjectRecogniser::load(a.model.empty() ? default_model() : a.model);
+    auto model =
+        perception::ObjectRecogniser::load(a.model.empty() ? default_model() : a.model, a.options);
     if (!model) {
       std::cerr << "werkbank objects eval: " << model.error().message << "\n";
       return 1;
@@ -231,6 +233,9 @@ void setup(CLI::App& root, Invocation& invocation) {
   ev->add_option("--cross-validate", e->cross_validate,
                  "Train and test inside the folder with K folds instead of --model")
       ->check(CLI::Range(2, 20));
+  ev->add_option("--min-confidence", e->options.min_confidence,
+                 "Report a hypothesis only when its winning vote is at least this (default 0.3)")
+      ->check(CLI::Range(0.0, 1.0));
   ev->add_flag("--json", e->json, "One JSON object instead of the tables");
   ev->add_flag("--quiet", e->quiet, "No progress on stderr");
   on_run(ev, invocation, [e] { return run_eval(*e); });

@@ -53,8 +53,10 @@ struct ObjectRecogniserOptions {
   double colour_posterior = 0.5;
   // Regions smaller than this (pixels at processing resolution) are ignored.
   int min_area = 25;
-  // Hypotheses whose winning vote is below this are not reported.
-  double min_confidence = 0.4;
+  // Hypotheses whose winning vote is below this are not reported. Chosen on the validation
+  // scenes (medium level, seed 4): 0.3 keeps precision and type accuracy and finds more parts
+  // than 0.4; below 0.3 nothing changes (README, "Object recognition on table images").
+  double min_confidence = 0.3;
   // The weight of one expectation of §7.3 as an evidence (a classifier gives at most 1).
   double expectation_weight = 1.0;
   // Random forest: trees and depth.
