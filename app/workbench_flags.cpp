@@ -49,6 +49,11 @@ void add_source_flags(CLI::App* cmd, SourceFlags& o) {
                   "--person-stream) a recorded regions/hands stream, - for stdin");
   cmd->add_option("--person-stream", o.person_stream,
                   "What --person delivers: image (default), regions or hands");
+  cmd->add_option("--table", o.table,
+                  "Table camera: a video, an image folder or an image (as `werkbank sim table` "
+                  "writes); the objects recognised in each frame are the table stream");
+  cmd->add_option("--table-model", o.table_model,
+                  "Object model of the table camera (default data/objects/baufix/model.yml.gz)");
   cmd->add_option("--observations", o.observations,
                   "Observation streams (table camera, text, activities; JSON Lines, - for stdin)");
   cmd->add_option("--generate", o.generate, "Add sim/'s generated session of this seed");
@@ -70,6 +75,7 @@ void apply_person_camera_flags(const SourceFlags& o, pipeline::WorkbenchOptions&
   options.person_camera.domain = o.domain;
   options.person_camera.skin_options = o.skin_options;
   options.person_camera.skin_model = o.skin_model;
+  options.table_camera.model = o.table_model;
 }
 
 namespace {
@@ -100,7 +106,7 @@ int add_sources(const SourceFlags& o, pipeline::Workbench& bench, const std::str
   // asks) the run goes on without it and the caller exits 1 at the end.
   if (!o.person.empty()) {
     auto source = person_source(o);
-    const bool others = !o.observations.empty() || o.generate >= 0;
+    const bool others = !o.table.empty() || !o.observations.empty() || o.generate >= 0;
     if (!source && (!others || person_failed == nullptr)) {
       std::cerr << "werkbank " << command << ": " << source.error().message << "\n";
       return 2;
@@ -112,6 +118,14 @@ int add_sources(const SourceFlags& o, pipeline::Workbench& bench, const std::str
                 << "; going on without the person camera\n";
       *person_failed = true;
     }
+  }
+  if (!o.table.empty()) {
+    auto table = pipeline::VideoSource::open(o.table, pipeline::Camera::table);
+    if (!table) {
+      std::cerr << "werkbank " << command << ": --table: " << table.error().message << "\n";
+      return 1;
+    }
+    bench.add_source(std::move(table).value());
   }
   for (const auto& file : o.observations) {
     auto lines = pipeline::JsonLinesSource::open(file);

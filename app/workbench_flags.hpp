@@ -37,11 +37,15 @@ struct SourceFlags {
   std::vector<std::string> observations;
   int generate = -1;
   std::string models, domain, skin_options, skin_model;
-  bool any() const { return !person.empty() || !observations.empty() || generate >= 0; }
+  // The table camera (images whose recognised objects are the table stream) and its model.
+  std::string table, table_model;
+  bool any() const {
+    return !person.empty() || !table.empty() || !observations.empty() || generate >= 0;
+  }
 };
 
 void add_source_flags(CLI::App* cmd, SourceFlags& flags);
-// The person-camera options of the flags (models, domain, skin options and model).
+// The camera options of the flags (models, domain, skin options and model; the table model).
 void apply_person_camera_flags(const SourceFlags& flags, pipeline::WorkbenchOptions& options);
 // Adds the sources of the flags to `workbench`; on a failure prints `werkbank COMMAND: …`
 // and returns the exit code (1 a file that cannot be opened, 2 a bad flag value), else 0.

@@ -107,22 +107,24 @@ Status JsonLinesSource::verdict() const { return impl_->reader.verdict(); }
 
 struct VideoSource::Impl {
   perception::FrameSource frames;
+  Camera camera;
 };
 
 VideoSource::VideoSource(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 VideoSource::~VideoSource() = default;
 
-Result<std::unique_ptr<VideoSource>> VideoSource::open(const std::string& spec) {
+Result<std::unique_ptr<VideoSource>> VideoSource::open(const std::string& spec, Camera camera) {
   auto frames = perception::FrameSource::open(spec);
   if (!frames) return frames.error();
   return std::unique_ptr<VideoSource>(
-      new VideoSource(std::make_unique<Impl>(Impl{std::move(frames).value()})));
+      new VideoSource(std::make_unique<Impl>(Impl{std::move(frames).value(), camera})));
 }
 
 std::string VideoSource::name() const { return impl_->frames.name(); }
 
 std::optional<Packet> VideoSource::next() {
   Image image;
+  image.camera = impl_->camera;
   std::string name;
   if (!impl_->frames.next(image.bgr, image.t, name)) return std::nullopt;
   return Packet(std::move(image));

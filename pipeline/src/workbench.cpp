@@ -40,7 +40,8 @@ struct Workbench::Impl {
   std::optional<SkinStage> skin;
   std::optional<TrackingStage> tracking;
   std::optional<ActivityStage> activity;
-  bool activity_off = false;  // its models could not be loaded: reported once
+  bool activity_off = false;                      // its models could not be loaded: reported once
+  std::optional<TableObjectStage> table_objects;  // built with the first table-camera image
   std::vector<std::unique_ptr<Source>> sources;
   std::map<int, Callback> subscribers;
   int next_subscriber = 1;
@@ -188,15 +189,20 @@ struct Workbench::Impl {
     return ok_status();
   }
 
+  // Pixels are not recorded; the image stream's file notes each frame's time and size (and
+  // the camera, when it is the table's).
+  Status record_image(const Image& image) {
+    return record(StreamType::image,
+                  "{\"t\":" + std::to_string(image.t) + ",\"stream\":\"image\"" +
+                      (image.camera == Camera::table ? ",\"camera\":\"table\"" : "") +
+                      ",\"width\":" + std::to_string(image.bgr.cols) +
+                      ",\"height\":" + std::to_string(image.bgr.rows) + "}");
+  }
+
   Status image(const Image& image) {
+    if (image.camera == Camera::table) return table_image(image);
     if (tap) tap(image);
-    // Pixels are not recorded; the image stream's file notes each frame's time and size.
-    if (auto s = record(StreamType::image,
-                        "{\"t\":" + std::to_string(image.t) +
-                            ",\"stream\":\"image\",\"width\":" + std::to_string(image.bgr.cols) +
-                            ",\"height\":" + std::to_string(image.bgr.rows) + "}");
-        !s)
-      return s;
+    if (auto s = record_image(image); !s) return s;
     if (!skin) {
       auto created = SkinStage::create(options.person_camera);
       if (!created) return Status::failure("skin segmentation: " + created.error().message);
@@ -204,6 +210,21 @@ struct Workbench::Impl {
     }
     for (const auto& r : skin->process(image, image.t))
       if (auto s = regions(r); !s) return s;
+    return ok_status();
+  }
+
+  // A table-camera image: object recognition (thesis p. 36-38), then its `table` observation
+  // goes to the symbolic layer like a recorded one.
+  Status table_image(const Image& image) {
+    if (tap) tap(image);
+    if (auto s = record_image(image); !s) return s;
+    if (!table_objects) {
+      auto created = TableObjectStage::create(options.table_camera);
+      if (!created) return Status::failure("table object recognition: " + created.error().message);
+      table_objects.emplace(std::move(created).value());
+    }
+    for (const auto& o : table_objects->process(image, image.t))
+      if (auto s = observe(o); !s) return s;
     return ok_status();
   }
 };

@@ -32,10 +32,15 @@
 
 namespace werkbank::pipeline {
 
-// One person-camera frame (BGR, 8 bit) at time t.
+// Which camera took an image: the person camera (skin segmentation, hands, activities) or the
+// top-down table camera (object recognition, the `table` stream; table_camera.hpp).
+enum class Camera { person, table };
+
+// One camera frame (BGR, 8 bit) at time t; the person camera's unless `camera` says otherwise.
 struct Image {
   double t = 0;
   cv::Mat bgr;
+  Camera camera = Camera::person;
 };
 
 struct PersonCameraOptions {

@@ -9,6 +9,9 @@
 //                               by name), an image or a camera index
 //                               ("0"): perception::FrameSource, the
 //                               source `werkbank skin run` reads
+//   VideoSource::open(spec,     the same, of the top-down table        image (table camera)
+//     Camera::table)            camera: `werkbank objects detect`'s
+//                               input
 //   JsonLinesSource::open(p, s) a JSON Lines file, or "-" for stdin    s: regions, hands or
 //                               (regions: perception's reader, lines   observations (table
 //                               of other streams passed over; hands    camera, text, activities)
@@ -86,8 +89,10 @@ class VideoSource : public Source {
  public:
   // A camera index ("0"), an image folder, an image file or a video file OpenCV reads
   // (perception::FrameSource; its messages). Frame times: the video's frame rate, else 25 Hz
-  // (the thesis's camera).
-  static Result<std::unique_ptr<VideoSource>> open(const std::string& spec);
+  // (the thesis's camera). Its images are `camera`'s: a table camera's enter the Workbench at
+  // object recognition (TableObjectStage), a person camera's at skin segmentation.
+  static Result<std::unique_ptr<VideoSource>> open(const std::string& spec,
+                                                   Camera camera = Camera::person);
   ~VideoSource() override;
   std::string name() const override;
   StreamType stream() const override { return StreamType::image; }

@@ -6,13 +6,14 @@
 // scene.
 //
 //   person camera ─> [skin] ─regions─> [tracking] ─hands─> [activities] ─┐
-//   table camera (table observations) ─────────────────────────────────┤
+//   table camera ─> [objects] ─table observations ─────────────────────┤
 //   observed actions (event lines a person reports) ────────────────────┼─> [symbolic layer]
 //   text (text observations) ───────────────────────────────────────────┘        │ events
 //                                                      [fusion] <─ placed assemblies ┘
 //                                                         └─> assembly database + session log
 //
-// A packet enters at its stream's boundary (an image at skin segmentation, a regions frame
+// A packet enters at its stream's boundary (a person-camera image at skin segmentation, a
+// table-camera image at object recognition, a regions frame
 // at tracking, …), so a recorded stream replays from where it was recorded. Sources are
 // read together in time order (the earliest next packet first; ties in the order added).
 // The scene starts empty or from a scene file (options.scene, reasoning/scene_io.hpp).
@@ -46,6 +47,7 @@
 #include "werkbank/pipeline/person_camera.hpp"
 #include "werkbank/pipeline/sources.hpp"
 #include "werkbank/pipeline/streams.hpp"
+#include "werkbank/pipeline/table_camera.hpp"
 #include "werkbank/reasoning/session.hpp"
 
 namespace werkbank::pipeline {
@@ -70,6 +72,10 @@ struct WorkbenchOptions {
   std::filesystem::path scene;
   // Created only when a person-camera packet arrives.
   PersonCameraOptions person_camera;
+  // The table camera's object recognition (TableObjectStage), created when the first
+  // table-camera image (Image::camera == Camera::table) arrives; what it recognises enters the
+  // symbolic layer as that image's `table` observation.
+  TableCameraOptions table_camera;
   Status validate() const;
 };
 
