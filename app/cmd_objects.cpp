@@ -1,5 +1,7 @@
 // `werkbank objects train|detect|eval`: object recognition on table images
 // (perception/object_recogniser.hpp, eval/object_evaluation.hpp).
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -11,6 +13,7 @@
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/object_evaluation.hpp"
+#include "werkbank/eval/placed_assemblies.hpp"
 #include "werkbank/perception/frame_source.hpp"
 #include "werkbank/perception/object_recogniser.hpp"
 #include "werkbank/reasoning/observation.hpp"
@@ -79,6 +82,25 @@ cv::Scalar draw_colour(const std::string& colour) {
   return {255, 255, 255};
 }
 
+// The recogniser's boxes and types over a copy of `frame`, in each detection's colour.
+cv::Mat draw_detections(const cv::Mat& frame,
+                        const std::vector<perception::ObjectHypothesis>& found) {
+  cv::Mat shown = frame.clone();
+  // Photos of several thousand pixels get thicker lines and larger letters.
+  const double scale = std::max(1.0, frame.cols / 640.0);
+  const int thick = static_cast<int>(std::lround(2 * scale));
+  for (const auto& h : found) {
+    const auto label = h.type + (frame.cols > 640 ? " " + h.colour : "");
+    const cv::Point at = h.box.tl() + cv::Point(2, static_cast<int>(-4 * scale));
+    cv::rectangle(shown, h.box, draw_colour(h.colour), thick);
+    cv::putText(shown, label, at, cv::FONT_HERSHEY_SIMPLEX, 0.45 * scale, cv::Scalar(0, 0, 0),
+                thick + 1);
+    cv::putText(shown, label, at, cv::FONT_HERSHEY_SIMPLEX, 0.45 * scale, draw_colour(h.colour),
+                std::max(1, thick / 2));
+  }
+  return shown;
+}
+
 int run_detect(const DetectArgs& a) {
   std::vector<perception::Expectation> expected;
   if (!a.expect.empty()) {
@@ -111,17 +133,9 @@ int run_detect(const DetectArgs& a) {
     const auto found = model->recognise(frame, expected);
     const auto tf = perception::table_frame(found, t, frame.size(), a.mm_per_pixel);
     out << reasoning::to_json_line(tf) << "\n";
-    if (!a.draw.empty()) {
-      cv::Mat shown = frame.clone();
-      for (const auto& h : found) {
-        cv::rectangle(shown, h.box, draw_colour(h.colour), 2);
-        cv::putText(shown, h.type, h.box.tl() + cv::Point(2, -4), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                    cv::Scalar(0, 0, 0), 3);
-        cv::putText(shown, h.type, h.box.tl() + cv::Point(2, -4), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                    draw_colour(h.colour), 1);
-      }
-      cv::imwrite((std::filesystem::path(a.draw) / (name + ".png")).string(), shown);
-    }
+    if (!a.draw.empty())
+      cv::imwrite((std::filesystem::path(a.draw) / (name + ".png")).string(),
+                  draw_detections(frame, found));
   }
   for (const auto& p : source->take_problems()) std::cerr << p << "\n";
   return 0;
@@ -132,9 +146,65 @@ struct EvalArgs {
   int cross_validate = 0;
   perception::ObjectRecogniserOptions options;
   bool json = false, quiet = false;
+  std::string draw;
+  int placements = 0;
+  std::string level = "hard";
+  std::uint64_t seed = 5;
 };
 
+// `--placements N`: placed assemblies with and without the expectations of §7.3.
+int run_placements(const EvalArgs& a) {
+  eval::PlacedAssemblyOptions o;
+  o.placements = a.placements;
+  o.seed = a.seed;
+  const auto level = sim::table_difficulty_from_string(a.level);
+  if (!level) {
+    std::cerr << "werkbank objects eval: --level must be easy, medium or hard, got " << a.level
+              << "\n";
+    return 2;
+  }
+  o.difficulty = *level;
+  auto model =
+      perception::ObjectRecogniser::load(a.model.empty() ? default_model() : a.model, a.options);
+  if (!model) {
+    std::cerr << "werkbank objects eval: " << model.error().message << "\n";
+    return 1;
+  }
+  const auto run =
+      eval::evaluate_placed_assemblies(*model, o, [&](const std::string& w, int d, int n) {
+        if (!a.quiet) progress_line(w, d, n);
+      });
+  if (a.json) {
+    const auto j = [&](const eval::PlacedAssemblyScores& s) {
+      return nlohmann::json{{"parts", s.parts.objects()},
+                            {"found", s.parts.matched()},
+                            {"recall", s.parts.recall()},
+                            {"accuracy", s.parts.accuracy()},
+                            {"assemblies_right", s.assemblies_right}};
+    };
+    std::cout << nlohmann::json{{"placements", run.placements},
+                                {"scenes", run.scenes},
+                                {"without", j(run.without)},
+                                {"with", j(run.with)},
+                                {"wrong", j(run.misled)},
+                                {"turned_right", run.turned_right},
+                                {"turned_wrong", run.turned_wrong}}
+                     .dump()
+              << "\n";
+  } else {
+    std::cout << "level " << a.level << ", seed " << a.seed << ", model "
+              << (a.model.empty() ? default_model() : a.model) << "\n"
+              << eval::format_placed_assemblies(run);
+  }
+  return run.placements > 0 ? 0 : 1;
+}
+
 int run_eval(const EvalArgs& a) {
+  if (a.placements > 0) return run_placements(a);
+  if (a.images.empty()) {
+    std::cerr << "werkbank objects eval: --images is required (or --placements N)\n";
+    return 2;
+  }
   auto set = labelled(a.images, a.labels);
   if (!set) {
     std::cerr << "werkbank objects eval: " << set.error().message << "\n";
@@ -143,10 +213,19 @@ int run_eval(const EvalArgs& a) {
   const auto progress = [&](const std::string& what, int d, int n) {
     if (!a.quiet) progress_line(what, d, n);
   };
+  eval::DetectionSink sink;
+  if (!a.draw.empty()) {
+    std::filesystem::create_directories(a.draw);
+    sink = [&a](const perception::LabelledImage& li, const cv::Mat& bgr,
+                const std::vector<perception::ObjectHypothesis>& found) {
+      cv::imwrite((std::filesystem::path(a.draw) / (li.image.stem().string() + ".jpg")).string(),
+                  draw_detections(bgr, found));
+    };
+  }
   eval::ObjectEvaluationRun run;
   std::string how;
   if (a.cross_validate > 0) {
-    auto r = eval::cross_validate_objects(*set, a.cross_validate, a.options, progress);
+    auto r = eval::cross_validate_objects(*set, a.cross_validate, a.options, progress, sink);
     if (!r) {
       std::cerr << "werkbank objects eval: " << r.error().message << "\n";
       return 1;
@@ -161,7 +240,7 @@ int run_eval(const EvalArgs& a) {
       std::cerr << "werkbank objects eval: " << model.error().message << "\n";
       return 1;
     }
-    run = eval::evaluate_objects(*model, *set, progress);
+    run = eval::evaluate_objects(*model, *set, progress, sink);
     how = "model " + (a.model.empty() ? default_model() : a.model);
   }
   if (a.json) {
@@ -227,7 +306,7 @@ void setup(CLI::App& root, Invocation& invocation) {
   auto* ev = group->add_subcommand(
       "eval", "Precision, recall and accuracy against labels, with the baseline");
   auto e = std::make_shared<EvalArgs>();
-  ev->add_option("--images", e->images, "Folder of images")->required();
+  ev->add_option("--images", e->images, "Folder of images (required unless --placements)");
   ev->add_option("--labels", e->labels, "Folder of label files (default: --images)");
   ev->add_option("--model", e->model, "Model file (default data/objects/baufix/model.yml.gz)");
   ev->add_option("--cross-validate", e->cross_validate,
@@ -236,6 +315,15 @@ void setup(CLI::App& root, Invocation& invocation) {
   ev->add_option("--min-confidence", e->options.min_confidence,
                  "Report a hypothesis only when its winning vote is at least this (default 0.3)")
       ->check(CLI::Range(0.0, 1.0));
+  ev->add_option("--draw", e->draw,
+                 "Folder for each evaluated image with its detections drawn (with "
+                 "--cross-validate: by the model that did not see it)");
+  ev->add_option("--placements", e->placements,
+                 "Instead of --images: N rendered placed assemblies with a part partly hidden, "
+                 "recognised with and without the expectations of §7.3")
+      ->check(CLI::Range(1, 100000));
+  ev->add_option("--level", e->level, "With --placements: easy, medium or hard (default hard)");
+  ev->add_option("--seed", e->seed, "With --placements: the scenes' seed (default 5)");
   ev->add_flag("--json", e->json, "One JSON object instead of the tables");
   ev->add_flag("--quiet", e->quiet, "No progress on stderr");
   on_run(ev, invocation, [e] { return run_eval(*e); });

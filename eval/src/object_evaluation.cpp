@@ -160,7 +160,8 @@ std::vector<int> fold_of_images(const std::vector<perception::LabelledImage>& im
 
 ObjectEvaluationRun evaluate_objects(const perception::ObjectRecogniser& recogniser,
                                      const std::vector<perception::LabelledImage>& images,
-                                     const EvaluationProgress& progress) {
+                                     const EvaluationProgress& progress,
+                                     const DetectionSink& sink) {
   ObjectEvaluationRun run;
   using clock = std::chrono::steady_clock;
   double ms_r = 0, ms_b = 0;
@@ -176,6 +177,7 @@ ObjectEvaluationRun evaluate_objects(const perception::ObjectRecogniser& recogni
     ms_b += std::chrono::duration<double, std::milli>(t2 - t1).count();
     run.recogniser.add(images[i].objects, found);
     run.baseline.add(images[i].objects, base);
+    if (sink) sink(images[i], bgr, found);
     ++run.images;
     if (progress) progress("evaluating", static_cast<int>(i) + 1, static_cast<int>(images.size()));
   }
@@ -188,7 +190,8 @@ ObjectEvaluationRun evaluate_objects(const perception::ObjectRecogniser& recogni
 
 Result<ObjectEvaluationRun> cross_validate_objects(
     const std::vector<perception::LabelledImage>& images, int folds,
-    const perception::ObjectRecogniserOptions& options, const EvaluationProgress& progress) {
+    const perception::ObjectRecogniserOptions& options, const EvaluationProgress& progress,
+    const DetectionSink& sink) {
   if (folds < 2)
     return Error{"cross-validation needs at least 2 folds, got " + std::to_string(folds)};
   const auto fold = fold_of_images(images, folds);
@@ -204,9 +207,12 @@ Result<ObjectEvaluationRun> cross_validate_objects(
       if (progress) progress(what + " training", d, n);
     });
     if (!model) return Error{what + ": " + model.error().message};
-    const auto run = evaluate_objects(*model, test, [&](const std::string&, int d, int n) {
-      if (progress) progress(what + " testing", d, n);
-    });
+    const auto run = evaluate_objects(
+        *model, test,
+        [&](const std::string&, int d, int n) {
+          if (progress) progress(what + " testing", d, n);
+        },
+        sink);
     total.recogniser.merge(run.recogniser);
     total.baseline.merge(run.baseline);
     ms_r += run.recogniser_ms * run.images;

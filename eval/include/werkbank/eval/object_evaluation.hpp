@@ -72,14 +72,20 @@ struct ObjectEvaluationRun {
   int images = 0;
 };
 using EvaluationProgress = std::function<void(const std::string& what, int done, int total)>;
+// Told every evaluated image with what the recogniser found in it (`werkbank objects eval
+// --draw`: in a cross-validation, by the model of the folds that did not hold the image).
+using DetectionSink = std::function<void(const perception::LabelledImage& image, const cv::Mat& bgr,
+                                         const std::vector<perception::ObjectHypothesis>& found)>;
 
 // Runs the recogniser and the baseline over the images (the same run).
 ObjectEvaluationRun evaluate_objects(const perception::ObjectRecogniser& recogniser,
                                      const std::vector<perception::LabelledImage>& images,
-                                     const EvaluationProgress& progress = {});
+                                     const EvaluationProgress& progress = {},
+                                     const DetectionSink& sink = {});
 // k-fold cross-validation (fold_of_images): train on k-1 folds, evaluate on the k-th.
 Result<ObjectEvaluationRun> cross_validate_objects(
     const std::vector<perception::LabelledImage>& images, int folds,
-    const perception::ObjectRecogniserOptions& options, const EvaluationProgress& progress = {});
+    const perception::ObjectRecogniserOptions& options, const EvaluationProgress& progress = {},
+    const DetectionSink& sink = {});
 
 }  // namespace werkbank::eval

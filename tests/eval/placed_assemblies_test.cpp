@@ -1,0 +1,51 @@
+// Placed assemblies with and without the expectations of §7.3, CI-sized: three placements of
+// the hard level (the README's table runs 100 through `werkbank objects eval --placements`).
+#include <gtest/gtest.h>
+
+#include "werkbank/core/data_files.hpp"
+#include "werkbank/eval/placed_assemblies.hpp"
+
+namespace werkbank::eval {
+namespace {
+
+TEST(PlacedAssemblies, ExpectationsOfTheRightAssemblyNameItsParts) {
+  auto model = perception::ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"));
+  ASSERT_TRUE(model) << model.error().message;
+  PlacedAssemblyOptions o;
+  o.placements = 3;
+  o.seed = 5;
+  const auto run = evaluate_placed_assemblies(*model, o);
+  EXPECT_EQ(run.placements, 3);
+  EXPECT_EQ(run.scenes, 7);  // four hard scenes had no assembly with a part partly hidden
+  EXPECT_EQ(run.without.parts.objects(), 6);
+  // Without expectations 4 of the 6 parts are found and 3 of those named right: one of the
+  // three assemblies is right. The right expectations name all 4 found parts right (two
+  // assemblies), the previous placement's parts mislead: half of the found parts, none right.
+  EXPECT_EQ(run.without.parts.matched(), 4);
+  EXPECT_DOUBLE_EQ(run.without.parts.accuracy(), 0.75);
+  EXPECT_EQ(run.without.assemblies_right, 1);
+  EXPECT_EQ(run.with.parts.matched(), 4);
+  EXPECT_DOUBLE_EQ(run.with.parts.accuracy(), 1.0);
+  EXPECT_EQ(run.with.assemblies_right, 2);
+  EXPECT_DOUBLE_EQ(run.misled.parts.accuracy(), 0.5);
+  EXPECT_EQ(run.misled.assemblies_right, 0);
+  EXPECT_EQ(run.turned_right, 1);
+  EXPECT_EQ(run.turned_wrong, 0);
+  const auto text = format_placed_assemblies(run);
+  EXPECT_NE(text.find("assemblies right with: "), std::string::npos) << text;
+}
+
+// A level whose scenes never hold an assembly ends after max_scenes with no placement.
+TEST(PlacedAssemblies, TheEasyLevelHasNoPlacements) {
+  auto model = perception::ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"));
+  ASSERT_TRUE(model) << model.error().message;
+  PlacedAssemblyOptions o;
+  o.difficulty = sim::TableDifficulty::easy;
+  o.max_scenes = 4;
+  const auto run = evaluate_placed_assemblies(*model, o);
+  EXPECT_EQ(run.placements, 0);
+  EXPECT_EQ(run.scenes, 4);
+}
+
+}  // namespace
+}  // namespace werkbank::eval
