@@ -2,12 +2,16 @@
 #include "werkbank/perception/object_labels.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 namespace werkbank::perception {
 namespace {
+
+// The largest pixel coordinate a VOC box may have.
+constexpr double kMaxCoordinate = 1e6;
 
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -92,6 +96,12 @@ Result<std::vector<LabelledObject>> parse_voc_xml(std::string_view xml, std::str
                y1 = voc_number(xml_element(*box, "ymax"));
     if (!x0 || !y0 || !x1 || !y1)
       return Error{where + ": <bndbox> needs numeric xmin, ymin, xmax, ymax"};
+    // Pixel coordinates of an image; a larger or non-finite value (nan, 1e300) would not fit
+    // the box's integers (tests/fuzz/regressions/labels/).
+    for (const double v : {*x0, *y0, *x1, *y1})
+      if (!(std::abs(v) <= kMaxCoordinate))
+        return Error{where + ": <bndbox> coordinate " + std::to_string(v) +
+                     " is not a pixel position (|value| <= 1000000)"};
     if (*x1 < *x0 || *y1 < *y0) return Error{where + ": <bndbox> has xmax < xmin or ymax < ymin"};
     LabelledObject o;
     o.type = cls->type;
@@ -121,6 +131,11 @@ Result<std::vector<LabelledObject>> parse_yolo_txt(std::string_view text, std::s
     double cx, cy, w, h;
     if (!(f >> cls >> cx >> cy >> w >> h))
       return Error{where + ": expected 'CLASS CX CY W H', got '" + trim(line) + "'"};
+    // YOLO's numbers are fractions of the image; a negative size made a box of negative width
+    // and a huge or non-finite one overflowed the box's integers (tests/fuzz/regressions/labels/).
+    if (!(cx >= 0 && cx <= 1 && cy >= 0 && cy <= 1 && w >= 0 && w <= 1 && h >= 0 && h <= 1))
+      return Error{where + ": CX CY W H must be fractions of the image in [0, 1], got '" +
+                   trim(line) + "'"};
     if (cls < 0 || cls >= static_cast<int>(class_names.size()))
       return Error{where + ": class " + std::to_string(cls) + " is not in the class list (" +
                    std::to_string(class_names.size()) + " names)"};

@@ -60,8 +60,8 @@ INSTANTIATE_TEST_SUITE_P(Targets, FuzzCorpus, testing::ValuesIn(target_names()),
 TEST(FuzzTargets, EveryParserHasOne) {
   EXPECT_EQ(target_names(),
             (std::vector<std::string>{"catalogue", "cluster", "db_import", "dialog", "events",
-                                      "examples", "liaison", "notation", "observations", "plan",
-                                      "regions", "scene", "skin_files"}));
+                                      "examples", "labels", "liaison", "notation", "observations",
+                                      "plan", "regions", "scene", "skin_files"}));
 }
 
 }  // namespace

@@ -63,3 +63,27 @@ TEST(ObjectLabels, YoloLinesAreNormalisedCentreAndSize) {
   ASSERT_FALSE(unknown);
   EXPECT_EQ(unknown.error().message, "c.txt:1: class 3 is not in the class list (1 names)");
 }
+
+// Seen while writing fuzz_labels (tests/fuzz/regressions/labels/): a negative YOLO size made a box
+// of negative width, and values outside the image (1e300, a VOC xmax of INT_MAX) overflowed the
+// box's integers.
+TEST(ObjectLabels, CoordinatesOutsideTheImageAreErrors) {
+  auto negative = parse_yolo_txt("0 0.5 0.5\n0 0.5 0.5 -0.25 0.125\n", "n.txt", {"cube blue"},
+                                 cv::Size(640, 480));
+  ASSERT_FALSE(negative);
+  EXPECT_EQ(negative.error().message, "n.txt:1: expected 'CLASS CX CY W H', got '0 0.5 0.5'");
+  auto negative_only =
+      parse_yolo_txt("\n0 0.5 0.5 -0.25 0.125\n", "n.txt", {"cube blue"}, cv::Size(640, 480));
+  ASSERT_FALSE(negative_only);
+  EXPECT_EQ(negative_only.error().message,
+            "n.txt:2: CX CY W H must be fractions of the image in [0, 1], got '0 0.5 0.5 -0.25 "
+            "0.125'");
+  auto huge = parse_voc_xml(
+      "<annotation><object><name>2x4 red</name><bndbox><xmin>0</xmin><ymin>0</ymin>"
+      "<xmax>2147483647</xmax><ymax>5</ymax></bndbox></object></annotation>",
+      "h.xml");
+  ASSERT_FALSE(huge);
+  EXPECT_EQ(huge.error().message,
+            "h.xml: object 1: <bndbox> coordinate 2147483647.000000 is not a pixel position "
+            "(|value| <= 1000000)");
+}
