@@ -29,9 +29,10 @@ struct DialogOptions {
   std::string database;
   std::string scene;
   bool json = false;
-  bool act = false;     // --act: the virtual constructor
-  std::string session;  // --session: a recorded session to answer questions about the past
-  SpeechFlags speech;   // --speech-in, --speech-out (dialog_speech.hpp)
+  bool act = false;           // --act: the virtual constructor
+  std::string session;        // --session: a recorded session to answer questions about the past
+  std::string lang = "auto";  // --lang: en, de, auto
+  SpeechFlags speech;         // --speech-in, --speech-out (dialog_speech.hpp)
 };
 
 // --act: every instruction understood is carried out on the scene (dialog/
@@ -147,6 +148,7 @@ int run_dialog(const DialogOptions& options) {
   }
   db::DatabaseAssemblyStore store(database.value());
   dialog::Dialog dialog(&store);
+  dialog.set_language(*dialog::language_choice(options.lang));
   if (auto recalled = recall_option(options, database.value(), dialog); !recalled) {
     std::cerr << "werkbank dialog: " << recalled.error().message << "\n";
     return 1;
@@ -203,6 +205,10 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "Answer questions about the past ('what did I do last?', 'how did I build the "
                   "propeller?') from this recorded session of the database (a number, as "
                   "`werkbank db list` shows, or 'last'); default: the scene's own history");
+  cmd->add_option("--lang", options->lang,
+                  "Language of utterances and replies: en, de (German, data/dialog/"
+                  "lexicon-de.json) or auto (each utterance's own; default)")
+      ->check(CLI::IsMember({"en", "de", "auto"}));
   add_act_options(cmd, *options);
   add_speech_options(cmd, options->speech);
   on_run(cmd, invocation, [options] { return run_dialog(*options); });

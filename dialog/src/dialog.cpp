@@ -175,11 +175,27 @@ double Dialog::now() const {
 Reply Dialog::respond(std::string_view utterance, const reasoning::SceneState& scene, double t) {
   // The scene of this call; every part of the answer reads it through scene().
   scene_ = &scene;
-  utterance_t_ = t;
   struct Forget {
     const reasoning::SceneState*& current;
     ~Forget() { current = nullptr; }
   } forget{scene_};
+  const German& german = German::standard();
+  if (language_choice_ != LanguageChoice::automatic) {
+    language_ = language_choice_ == LanguageChoice::de ? Language::de : Language::en;
+  } else if (utterance.size() <= lexicon_.options().max_input_length) {
+    const int score = german.german_words(utterance, lexicon_);
+    if (score != 0) language_ = score > 0 ? Language::de : Language::en;
+  }
+  if (language_ == Language::en || utterance.size() > lexicon_.options().max_input_length)
+    return respond_english(utterance, t);
+  Reply reply = respond_english(german.to_english(utterance), t);
+  reply.input = std::string(utterance);
+  reply.text = german.reply(reply.text);
+  return reply;
+}
+
+Reply Dialog::respond_english(std::string_view utterance, double t) {
+  utterance_t_ = t;
   Reply reply;
   reply.input = std::string(utterance);
   if (utterance.size() > lexicon_.options().max_input_length) {

@@ -316,6 +316,7 @@ std::optional<Reply> Dialog::observe(const reasoning::ActionEvent& event,
   reply.act = Act::guide;
   reply.referents = {observed.id};
   reply.text = guide_feedback(observed);
+  if (language_ == Language::de) reply.text = German::standard().reply(reply.text);
   if (guide_) reply.mistake = guide_->mistake;
   if (!reply.mistake.empty()) reply.reason = "mistake: " + reply.mistake;
   scene_ = nullptr;

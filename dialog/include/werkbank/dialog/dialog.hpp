@@ -42,6 +42,7 @@
 
 #include "werkbank/assembly/plan.hpp"
 #include "werkbank/assembly/store.hpp"
+#include "werkbank/dialog/german.hpp"
 #include "werkbank/dialog/lexicon.hpp"
 #include "werkbank/dialog/utterance.hpp"
 #include "werkbank/reasoning/scene_state.hpp"
@@ -104,6 +105,13 @@ class Dialog {
 
   bool guiding() const { return guide_ != nullptr; }
 
+  // The language of the utterances and replies (german.hpp): English, German, or each
+  // utterance's own (the default). Feedback on observed actions uses the language of the
+  // last utterance.
+  void set_language(LanguageChoice choice) { language_choice_ = choice; }
+  // The language of the last reply.
+  Language language() const { return language_; }
+
  private:
   struct Thing;       // a table item or hand content the person can refer to
   struct Pending;     // an open clarification question
@@ -113,6 +121,7 @@ class Dialog {
   struct Observed;    // an action event as guidance compares it with a plan step
 
   // dialog.cpp: the turn, the things of the scene, the focus.
+  Reply respond_english(std::string_view utterance, double t);
   Reply handle(const Utterance& u, const std::optional<std::string>& bound_object,
                const std::optional<std::string>& bound_target, Reply reply);
   std::vector<Thing> things() const;
@@ -198,6 +207,8 @@ class Dialog {
   long clock_ = 0;
   std::shared_ptr<Pending> pending_;
   std::shared_ptr<Guide> guide_;
+  LanguageChoice language_choice_ = LanguageChoice::automatic;
+  Language language_ = Language::en;
 };
 
 }  // namespace werkbank::dialog
