@@ -457,6 +457,8 @@ std::string German::adjective_de(const std::string& english) const {
 std::string German::one_noun_phrase(std::string en, const std::string& grammatical_case,
                                     char& gender) const {
   const int c = case_index(grammatical_case);
+  for (const char* article : {"The ", "A ", "An ", "Your "})
+    if (en.rfind(article, 0) == 0) en[0] = static_cast<char>(std::tolower(en[0]));
   auto starts = [&](const std::string& prefix) {
     if (en.rfind(prefix, 0) != 0) return false;
     en = en.substr(prefix.size());
@@ -475,6 +477,24 @@ std::string German::one_noun_phrase(std::string en, const std::string& grammatic
     std::string rest = en.substr(at + 13);
     en.resize(at);
     place = " auf dem Tisch" + (rest.rfind(" at ", 0) == 0 ? " bei " + rest.substr(4) : rest);
+  }
+  // A relation to a landmark: its German preposition and the landmark in the dative.
+  static const std::vector<std::pair<std::string, std::string>> relations{
+      {" next to ", " neben "},
+      {" left of ", " links von "},
+      {" right of ", " rechts von "},
+      {" in front of ", " vor "},
+      {" behind ", " hinter "},
+      {" nearest to ", " am nächsten zu "},
+      {" closest to ", " am nächsten zu "},
+      {" farthest from ", " am weitesten von "},
+      {" between ", " zwischen "}};
+  for (const auto& [from, to] : relations) {
+    const auto at = en.find(from);
+    if (at == std::string::npos) continue;
+    place = to + noun_phrase(en.substr(at + from.size()), "dat") + place;
+    en.resize(at);
+    break;
   }
   char kind = 'n';
   if (starts("the "))
@@ -554,12 +574,14 @@ std::string German::noun_phrase(const std::string& english, const std::string& g
   std::vector<std::string> joins;
   std::string rest = english;
   int depth = 0;
+  bool between = false;
   std::string current;
   for (std::size_t i = 0; i < rest.size(); ++i) {
     const char ch = rest[i];
     if (ch == '(') ++depth;
     if (ch == ')') --depth;
-    if (depth == 0) {
+    if (rest.compare(i, 9, " between ") == 0) between = true;  // "between X and Y" is one
+    if (depth == 0 && !between) {
       std::string joiner;
       if (rest.compare(i, 2, ", ") == 0)
         joiner = ", ";
@@ -569,6 +591,7 @@ std::string German::noun_phrase(const std::string& english, const std::string& g
         joiner = " or ";
       if (!joiner.empty()) {
         items.push_back(current);
+        between = false;
         joins.push_back(joiner == " and " ? " und " : joiner == " or " ? " oder " : ", ");
         current.clear();
         i += joiner.size() - 1;
@@ -668,14 +691,25 @@ std::string German::sentence(const std::string& english) const {
       } else if (how == "suggest") {
         const auto near = closest_word(german_lower(text));
         if (!near.empty()) out += " Meinst du '" + near + "'?";
+      } else if (how == "main" || how == "sub") {
+        std::string clause = text;  // a clause, in the word order of its place
+        if (!clause.empty())
+          clause[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(clause[0])));
+        out += sentence(how + ":" + clause);
       } else if (how == "cap") {
-        std::string s = noun_phrase(text, "nom", &context);
+        std::string lower = text;
+        if (!lower.empty())
+          lower[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lower[0])));
+        std::string s = noun_phrase(lower, "nom", &context);
         if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
         out += s;
       } else {
         out += text;
       }
     }
+    // A German sentence starts with a capital ("du hast …" at the start: "Du hast …").
+    if (!out.empty() && english.find(':') != 3 && english.find(':') != 4)
+      out[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(out[0])));
     return out;
   }
   return english;
@@ -705,6 +739,7 @@ std::string German::reply(const std::string& english) const {
     }
   }
   if (!current.empty()) out += sentence(current);
+  while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
 }
 

@@ -41,6 +41,7 @@ Result<UtteranceTable> UtteranceTable::parse(std::string_view json_text, std::st
       table.names.push_back({n.at("name"), n.at("assembly"), n.value("plan", "")});
     for (const auto& c : j.at("cases")) {
       UtteranceCase u;
+      u.language = c.value("lang", "en");
       u.before = c.value("before", std::vector<std::string>{});
       u.utterance = c.at("utterance");
       u.act = c.at("act");

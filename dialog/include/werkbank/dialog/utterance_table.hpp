@@ -19,6 +19,7 @@
 namespace werkbank::dialog {
 
 struct UtteranceCase {
+  std::string language = "en";      // "lang": en or de
   std::vector<std::string> before;  // utterances, or '{' event lines
   std::string utterance;
   std::string act;
