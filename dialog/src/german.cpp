@@ -473,6 +473,11 @@ std::string German::one_noun_phrase(std::string en, const std::string& grammatic
       place = " in deiner " + adjective_de(hand) + "en Hand";
     }
   }
+  if (auto at = en.rfind(" at (");
+      at != std::string::npos && place.empty() && en.find(" on the table") == std::string::npos) {
+    place = " bei " + en.substr(at + 4);  // "a red cube at (150, 100)"
+    en.resize(at);
+  }
   if (auto at = en.find(" on the table"); at != std::string::npos && place.empty()) {
     std::string rest = en.substr(at + 13);
     en.resize(at);

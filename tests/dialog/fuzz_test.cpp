@@ -38,7 +38,14 @@ const std::vector<std::string> kWords = {
     // issue 18: sizes, relations, ordinals, pronouns, the past, help
     "longest", "short", "big", "closest", "farthest", "from", "between", "second", "both", "them",
     "together", "when", "did", "why", "before", "took", "screwed", "used", "done", "help", "can",
-    "you", "build", "last"};
+    "you", "build", "last",
+    // German (dialog/german.hpp; the dialog picks the language per line): cases, umlauts, ß,
+    // separable particles, clause-final verbs, broken UTF-8
+    "nimm", "die", "der", "den", "dem", "rote", "roten", "Schraube", "Würfel", "WÜRFEL", "Leiste",
+    "Rautenmutter", "auf", "in", "an", "fest", "ab", "schraub", "leg", "steck", "was", "habe",
+    "ich", "linken", "Hand", "wann", "genommen", "geschraubt", "bevor", "das", "ist", "Flugzeug",
+    "am", "nächsten", "zur", "zwischen", "größte", "Maß", "Fuß", "ß", "ÄÖÜ", "\xc3", "\xc3\x28",
+    "lass", "uns", "bauen", "warum", "wie", "viele", "gibt", "es", "„", "“"};
 
 std::string long_name() {
   std::string name(3008, 'x');
@@ -77,7 +84,10 @@ std::string random_line(std::mt19937& rng) {
                                       "this is the \xff\xfe\x00 plane",
                                       "let's build '; DROP TABLE plans",
                                       "does this match the \" OR 1=1 --",
-                                      long_name()}[rng() % 10];
+                                      long_name(),
+                                      "das ist das \"Flugzeug",
+                                      "nenne es Größer Würfel'); DROP TABLE assemblies;--",
+                                      "nimm die W\xc3\xbcr\xc3 Schraube \xff"}[rng() % 13];
       break;
     case 3: {  // a broken or random event
       const std::vector<std::string> events{

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -150,6 +151,49 @@ TEST(GermanReplies, EveryGermanCaseOfTheTableRepliesInGerman) {
   std::string list;
   for (const auto& e : english) list += "\n  " + e;
   EXPECT_TRUE(english.empty()) << english.size() << " German cases replied in English:" << list;
+}
+
+}  // namespace
+}  // namespace werkbank::dialog
+
+namespace werkbank::dialog {
+namespace {
+
+// Whether the dialog's reply to a case is what the case expects (act, referents, action).
+bool case_right(const UtteranceTable& table, const UtteranceCase& c, std::string& got) {
+  auto store = table.store();
+  pipeline::Conversation dialog(table.scene, &store.value());
+  for (const auto& line : c.before) {
+    if (!line.empty() && line[0] == '{')
+      (void)dialog.observe(line);
+    else
+      dialog.respond(line);
+  }
+  const auto r = dialog.respond(c.utterance);
+  got = to_json(r);
+  if (std::string(to_string(r.act)) != c.act || r.referents != c.referents) return false;
+  if (c.verb.empty()) return !r.action.has_value();
+  return r.action && r.action->verb == c.verb && r.action->object == c.object &&
+         r.action->target == c.target;
+}
+
+// The held-out German utterances (data/dialog/utterances-de-heldout.json), written after the
+// lexicon was developed and never used to change it: the README reports the share right
+// (printed here with each miss); the test fails only below half right.
+TEST(GermanHeldOut, ShareRight) {
+  auto table = UtteranceTable::load_file(data_file("dialog/utterances-de-heldout.json"));
+  ASSERT_TRUE(table) << table.error().message;
+  ASSERT_GE(table->cases.size(), 40u);
+  std::size_t right = 0;
+  for (const auto& c : table->cases) {
+    std::string got;
+    if (case_right(*table, c, got))
+      ++right;
+    else
+      std::cout << "  held-out miss: " << c.utterance << " -> " << got << "\n";
+  }
+  std::cout << "held-out German: " << right << " of " << table->cases.size() << " right\n";
+  EXPECT_GE(2 * right, table->cases.size());
 }
 
 }  // namespace
