@@ -473,6 +473,13 @@ std::string German::one_noun_phrase(std::string en, const std::string& grammatic
       place = " in deiner " + adjective_de(hand) + "en Hand";
     }
   }
+  for (const auto& [tail, german] : std::vector<std::pair<std::string, std::string>>{
+           {" in your hands", " in deinen Händen"}, {" in your hand", " in deiner Hand"}})
+    if (place.empty() && en.size() > tail.size() &&
+        en.compare(en.size() - tail.size(), tail.size(), tail) == 0) {
+      en.resize(en.size() - tail.size());
+      place = german;
+    }
   if (auto at = en.rfind(" at (");
       at != std::string::npos && place.empty() && en.find(" on the table") == std::string::npos) {
     place = " bei " + en.substr(at + 4);  // "a red cube at (150, 100)"
@@ -521,7 +528,7 @@ std::string German::one_noun_phrase(std::string en, const std::string& grammatic
   }
   // A notation after "assembly" stays as it is.
   std::string notation;
-  if (auto paren = en.find(" ("); paren != std::string::npos) {
+  if (auto paren = std::min(en.find(" ("), en.find(" [")); paren != std::string::npos) {
     notation = en.substr(paren);
     en.resize(paren);
   }
