@@ -179,3 +179,28 @@ TEST(DialogCli, ActCarriesInstructionsOutAndSessionNeedsARecordedSession) {
 }
 
 }  // namespace
+
+namespace {
+
+// --lang: auto (the default) answers each line in its own language; de reads every line as
+// German; a language werkbank does not speak is refused.
+TEST(DialogCli, LangChoosesTheLanguageOfEachReply) {
+  const auto r = dialog("lang",
+                        "nimm die Schraube\n"
+                        "die rote\n"
+                        "{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p1\"}\n"
+                        "what is in my left hand?\n"
+                        "was habe ich in der linken Hand?\n");
+  ASSERT_EQ(r.size(), 4u);
+  EXPECT_EQ(r[0]["reply"], "Welche Schraube: die rote, die gelbe oder die blaue?");
+  EXPECT_EQ(r[1]["action"]["object"], "p1");
+  EXPECT_EQ(r[1]["reply"], "Nimm die rote Rundkopfschraube mit deiner linken Hand.");
+  EXPECT_EQ(r[2]["reply"], "Your left hand holds the red round bolt.");
+  EXPECT_EQ(r[3]["reply"], "Deine linke Hand hält die rote Rundkopfschraube.");
+  const std::string db = fresh_database("lang_fr");
+  const CommandRun fr = werkbank("dialog --lang fr --db " + db + " < /dev/null");
+  EXPECT_NE(fr.exit_code, 0);
+  EXPECT_NE(fr.err.find("--lang"), std::string::npos) << fr.err;
+}
+
+}  // namespace
