@@ -225,7 +225,7 @@ Result<German> German::parse(std::string_view json_text, std::string_view source
   } catch (const nlohmann::json::exception& e) {
     return Result<German>::failure(where + ": " + e.what());
   }
-  de.vocabulary_.assign(vocabulary.begin(), vocabulary.end());
+  de.vocabulary_.insert(vocabulary.begin(), vocabulary.end());
   return de;
 }
 
@@ -274,20 +274,7 @@ int German::german_words(std::string_view utterance, const Lexicon& english) con
 }
 
 std::string German::closest_word(std::string_view word) const {
-  if (word.size() > 40) return "";
-  std::string best;
-  int best_distance = 3;
-  for (const auto& known : vocabulary_) {
-    if (known.size() < 3) continue;
-    const int gap = std::abs(static_cast<int>(known.size()) - static_cast<int>(word.size()));
-    if (gap >= best_distance) continue;
-    const int d = edit_distance(word, known);
-    if (d < best_distance) {
-      best_distance = d;
-      best = known;
-    }
-  }
-  return best;
+  return dialog::closest_word(word, vocabulary_, 2);
 }
 
 std::vector<German::Token> German::translate(const std::vector<std::string>& words,

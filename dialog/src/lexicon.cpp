@@ -101,22 +101,27 @@ bool Lexicon::knows(std::string_view word) const {
   return words_.count(word) > 0 || number(word).has_value();
 }
 
-std::string Lexicon::closest_word(std::string_view word) const {
+std::string closest_word(std::string_view word, const std::set<std::string, std::less<>>& known,
+                         int max_distance) {
   // Words much longer than any known word cannot be within a small distance.
   if (word.size() > 40) return "";
   std::string best;
-  int best_distance = options_.suggestion_distance + 1;
-  for (const auto& known : words_) {
-    if (known.size() < 3) continue;  // "a", "in": suggesting them helps nobody
-    const int gap = std::abs(static_cast<int>(known.size()) - static_cast<int>(word.size()));
+  int best_distance = max_distance + 1;
+  for (const auto& k : known) {
+    if (k.size() < 3) continue;  // "a", "in": suggesting them helps nobody
+    const int gap = std::abs(static_cast<int>(k.size()) - static_cast<int>(word.size()));
     if (gap >= best_distance) continue;
-    const int d = edit_distance(word, known);
+    const int d = edit_distance(word, k);
     if (d < best_distance) {
       best_distance = d;
-      best = known;
+      best = k;
     }
   }
   return best;
+}
+
+std::string Lexicon::closest_word(std::string_view word) const {
+  return dialog::closest_word(word, words_, options_.suggestion_distance);
 }
 
 std::vector<std::string> Lexicon::types_of(std::string_view noun_meaning) const {

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <map>
 #include <regex>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -104,7 +105,7 @@ class German {
   std::vector<std::string> verb_slots_, clause_final_drop_;
   std::map<std::vector<std::string>, std::string> separable_;  // {verb, particle} -> English
   std::vector<Pattern> patterns_;
-  std::vector<std::string> vocabulary_;  // every known single word, for closest_word
+  std::set<std::string, std::less<>> vocabulary_;  // every known single word, for closest_word
 };
 
 }  // namespace werkbank::dialog

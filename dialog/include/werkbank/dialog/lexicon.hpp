@@ -40,6 +40,10 @@ struct PhraseMatch {
 
 // Levenshtein distance between two words (insertions, deletions, substitutions cost 1).
 int edit_distance(std::string_view a, std::string_view b);
+// The word of `known` (of three letters or more) nearest to `word` within `max_distance`, or
+// ""; ties go to the alphabetically first.
+std::string closest_word(std::string_view word, const std::set<std::string, std::less<>>& known,
+                         int max_distance);
 
 class Lexicon {
  public:
