@@ -89,8 +89,12 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
   };
   SpeechEvaluation result;
   std::vector<Spoken> spoken;
-  for (std::size_t i = 0; i < table.cases.size(); i += std::max<std::size_t>(1, options.every)) {
-    const auto& c = table.cases[i];
+  // The recogniser's grammar is English (speech/grammar.hpp): the German cases are not spoken.
+  std::vector<const dialog::UtteranceCase*> english;
+  for (const auto& c : table.cases)
+    if (c.language == "en") english.push_back(&c);
+  for (std::size_t i = 0; i < english.size(); i += std::max<std::size_t>(1, options.every)) {
+    const auto& c = *english[i];
     Spoken s{&c, speech::spoken_words(c.utterance, lexicon), {}, {}};
     if (s.words.empty()) {
       ++result.skipped;
