@@ -3,8 +3,9 @@
 # Usage: scripts/test.sh [--sanitize]
 #   --sanitize  builds with -fsanitize=address,undefined and runs the modules' unit tests,
 #               except the app's and eval's (they run the real binary and whole evaluations)
-#               and the long evaluations (suites whose name contains "Evaluation"), which
-#               run in the normal build.
+#               the database command tests (they run the werkbank binary too) and the long
+#               evaluations (suites whose name contains "Evaluation"), which run in the
+#               normal build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -13,7 +14,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 if [ "${1:-}" = --sanitize ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  ctest --test-dir build-asan -L unit -LE '^(app|eval)$' -E Evaluation --output-on-failure \
+  ctest --test-dir build-asan -L unit -LE '^(app|eval)$' -E 'Evaluation|^DatabaseCommand\.' \
+    --output-on-failure \
     -j "$jobs"
 else
   ctest --test-dir build --output-on-failure -j "$jobs"

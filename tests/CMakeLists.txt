@@ -12,8 +12,10 @@ function(werkbank_module_tests module)
     # The app's tests run the werkbank binary itself.
     add_dependencies(werkbank_app_tests werkbank)
   else()
-    if(module STREQUAL "db")
-      # The database command tests run the werkbank binary too.
+    if(module STREQUAL "db" AND NOT WERKBANK_SANITIZE)
+      # The database command tests run the werkbank binary too. The sanitizer build makes
+      # only the modules' test binaries, not the app, and skips these tests
+      # (scripts/test.sh): they run in the normal build, where this dependency holds.
       add_dependencies(werkbank_db_tests werkbank)
     endif()
     target_link_libraries(werkbank_${module}_tests PRIVATE werkbank::${module})
