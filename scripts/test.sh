@@ -5,7 +5,7 @@
 #               except the app's and eval's (they run the real binary and whole evaluations)
 #               the database command tests (they run the werkbank binary too) and the long
 #               evaluations (suites whose name contains "Evaluation"), which run in the
-#               normal build.
+#               normal build; the utterance table's cases run in one process.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -14,9 +14,12 @@ jobs=$(nproc 2>/dev/null || echo 2)
 if [ "${1:-}" = --sanitize ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  ctest --test-dir build-asan -L unit -LE '^(app|eval)$' -E 'Evaluation|^DatabaseCommand\.' \
+  ctest --test-dir build-asan -L unit -LE '^(app|eval)$' -E 'Evaluation|^DatabaseCommand\.|^Cases/UtteranceTableCases\.' \
     --output-on-failure \
     -j "$jobs"
+  # The dialog's utterance table (738 cases) in one process: as ctest's one process per case
+  # under ASan it took 10 minutes of the CI's budget, in one process 4 seconds.
+  build-asan/tests/werkbank_dialog_tests --gtest_filter='Cases/UtteranceTableCases.*' --gtest_brief=1
 else
   ctest --test-dir build --output-on-failure -j "$jobs"
 fi
