@@ -12,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -96,7 +97,7 @@ std::map<db::SessionId, int> event_counts(const fs::path& database) {
 // recording appeared (while it records).
 struct Victim {
   pid_t pid = -1;
-  fs::path record;
+  fs::path record, err;
   bool after_first_line = false;
   std::chrono::microseconds delay{0};
   Clock::time_point started, recording_seen;
@@ -104,7 +105,7 @@ struct Victim {
 };
 
 // Kills run in rounds of four processes at once on the same database, until 100 were killed
-// (a process that ends before its moment is not counted).
+// landed (a process that ends before its kill arrives is not counted, and must end cleanly).
 TEST(Faults, KilledAtRandomMomentsTheRecordingAndTheDatabaseStayValid) {
   const auto dir = scratch("kill");
   const fs::path database = dir / "werkbank.db";
@@ -130,8 +131,11 @@ TEST(Faults, KilledAtRandomMomentsTheRecordingAndTheDatabaseStayValid) {
   ASSERT_GT(event_counts(database).size(), 0u);
 
   std::mt19937 rng(19);
-  int kills = 0, killed_running = 0, replayed = 0;
-  for (int round = 0; kills < 100 && round < 40; ++round) {
+  // A kill counts once it landed: a SIGKILL sent in the last moments of a run can arrive after
+  // the process has finished (then it must have finished cleanly), and the round goes on
+  // until a hundred kills have landed.
+  int kills = 0, too_late = 0, replayed = 0;
+  for (int round = 0; kills < 100 && round < 60; ++round) {
     SCOPED_TRACE("round " + std::to_string(round));
     const auto before = event_counts(database);
     std::vector<Victim> victims(static_cast<std::size_t>(std::min(4, 100 - kills)));
@@ -143,8 +147,8 @@ TEST(Faults, KilledAtRandomMomentsTheRecordingAndTheDatabaseStayValid) {
       const long span = (v.after_first_line ? recording : to_first).count();
       v.delay = std::chrono::microseconds(std::uniform_int_distribution<long>(0, span)(rng));
       v.started = Clock::now();
-      v.pid = spawn_werkbank(args(v.record), dir / ("out" + std::to_string(i)),
-                             dir / ("err" + std::to_string(i)));
+      v.err = dir / ("err" + std::to_string(i));
+      v.pid = spawn_werkbank(args(v.record), dir / ("out" + std::to_string(i)), v.err);
       ASSERT_GT(v.pid, 0);
     }
     for (bool all_done = false; !all_done;) {
@@ -163,11 +167,16 @@ TEST(Faults, KilledAtRandomMomentsTheRecordingAndTheDatabaseStayValid) {
         if (due && !v.killed) {
           kill(v.pid, SIGKILL);
           v.killed = true;
-          ++kills;
         }
         if (waitpid(v.pid, &status, v.killed ? 0 : WNOHANG) == v.pid) {
           v.done = true;
-          if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) ++killed_running;
+          if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) {
+            ++kills;
+          } else {
+            EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+                << "a run that was not killed failed: " << slurp(v.err);
+            if (v.killed) ++too_late;
+          }
         }
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -200,9 +209,11 @@ TEST(Faults, KilledAtRandomMomentsTheRecordingAndTheDatabaseStayValid) {
       ++replayed;
     }
   }
-  // A hundred kills, all while the process ran, many of them while it recorded.
+  // A hundred kills landed while the process ran (within 60 rounds of four, so most kills
+  // land), many of them while it recorded.
+  std::cout << kills << " kills landed, " << too_late << " arrived after the run ended, "
+            << replayed << " recordings replayed\n";
   EXPECT_EQ(kills, 100);
-  EXPECT_GE(killed_running, 95);
   EXPECT_GE(replayed, 25);
 }
 
