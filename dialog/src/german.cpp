@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "quoting.hpp"
 #include "werkbank/core/data_files.hpp"
 
 namespace werkbank::dialog {
@@ -52,7 +53,8 @@ bool has_umlaut(std::string_view w) {
 }
 
 // The words of an utterance, lower case and as typed; a quoted span is one token, kept with
-// its quotes; an apostrophe inside a word is dropped ("geht's" -> "gehts").
+// its quotes (quoting.hpp, as the English parser reads it); an apostrophe inside a word is dropped
+// ("geht's" -> "gehts").
 void split_words(std::string_view text, std::vector<std::string>& words,
                  std::vector<std::string>& originals) {
   std::string original;
@@ -66,12 +68,12 @@ void split_words(std::string_view text, std::vector<std::string>& words,
     const auto u = static_cast<unsigned char>(text[i]);
     if (u == '"') {
       flush();
-      const auto end = text.find('"', i + 1);
-      std::string quoted(
-          text.substr(i, end == std::string_view::npos ? std::string_view::npos : end - i + 1));
-      if (end == std::string_view::npos) quoted += '"';
-      words.push_back(quoted);
-      originals.push_back(quoted);
+      std::size_t end = 0;
+      const std::string kept = quoted_span(text, i, end);
+      if (!kept.empty()) {
+        words.push_back("\"" + kept + "\"");
+        originals.push_back(words.back());
+      }
       if (end == std::string_view::npos) break;
       i = end;
     } else if (std::isalnum(u) || u >= 0x80) {

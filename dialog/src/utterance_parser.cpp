@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "quoting.hpp"
 #include "werkbank/core/enum_words.hpp"
 #include "werkbank/dialog/utterance.hpp"
 
@@ -108,15 +109,8 @@ std::vector<Token> split(std::string_view text) {
     const auto u = static_cast<unsigned char>(text[i]);
     if (u == '"') {
       flush();
-      const auto end = text.find('"', i + 1);
-      const std::string_view inside =
-          text.substr(i + 1, end == std::string_view::npos ? std::string_view::npos : end - i - 1);
-      std::string kept;
-      for (char c : inside)
-        if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) kept += c;
-      // Trim the spaces inside the quotes.
-      while (!kept.empty() && kept.front() == ' ') kept.erase(kept.begin());
-      while (!kept.empty() && kept.back() == ' ') kept.pop_back();
+      std::size_t end = 0;
+      const std::string kept = quoted_span(text, i, end);
       if (!kept.empty()) tokens.push_back({"\"" + kept, kept});
       if (end == std::string_view::npos) break;
       i = end;

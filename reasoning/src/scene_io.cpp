@@ -58,6 +58,18 @@ Result<SceneState> parse_scene(std::string_view json_text, std::string_view sour
     return Result<SceneState>::failure(where + ": not valid JSON: " + e.what());
   }
   if (!j.is_object()) return Result<SceneState>::failure(where + ": a scene must be an object");
+  // The last line of `werkbank run` wraps the scene: {"scene":{...}}.
+  if (j.size() == 1 && j.contains("scene") && j.at("scene").is_object()) {
+    nlohmann::json inner = std::move(j.at("scene"));
+    j = std::move(inner);
+  }
+  for (const auto& [key, value] : j.items()) {
+    // "history" and "t" are what to_json(SceneState) writes beside the contents (a scene
+    // starts from the contents only); "about" is a file's comment.
+    if (key != "table" && key != "hands" && key != "history" && key != "t" && key != "about")
+      return Result<SceneState>::failure(where + ": unknown key \"" + key +
+                                         "\" (a scene has \"table\" and \"hands\")");
+  }
   SceneState scene;
   std::set<std::string> ids;
   auto claim = [&](const nlohmann::json& item, const std::string& at) -> Result<std::string> {

@@ -203,4 +203,30 @@ TEST(DialogCli, LangChoosesTheLanguageOfEachReply) {
   EXPECT_NE(fr.err.find("--lang"), std::string::npos) << fr.err;
 }
 
+// The chain a user types: `werkbank run … | tail -1 > scene.json`, then `werkbank dialog --scene
+// scene.json` talks about what the run left on the table.
+TEST(DialogCli, TheSceneARunEndsWithIsTheDialogsScene) {
+  const std::string dir = testing::TempDir();
+  const std::string scene = dir + "dialog_cli_run_scene.json";
+  const CommandRun run = werkbank("run --generate 3");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto last = run.out.find_last_of('\n', run.out.size() - 2);
+  std::ofstream(scene) << run.out.substr(last + 1);
+  std::ofstream(dir + "dialog_cli_run_scene.in") << "what is on the table?\n";
+  const std::string db = fresh_database("run_scene");
+  const CommandRun r = werkbank("dialog --json --scene " + scene + " --db " + db + " < " + dir +
+                                "dialog_cli_run_scene.in");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto reply = nlohmann::json::parse(r.out);
+  EXPECT_EQ(reply["reply"],
+            "On the table: the assembly (yellow-hexagon-bolt#1 red-felly#2 orange-rhomb-nut#3) at "
+            "(151, 760).");
+  std::ofstream(dir + "dialog_cli_bad_scene.json") << R"({"tabel":[]})";
+  const CommandRun bad =
+      werkbank("dialog --scene " + dir + "dialog_cli_bad_scene.json --db " + db + " < /dev/null");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("dialog_cli_bad_scene.json: unknown key \"tabel\""), std::string::npos)
+      << bad.err;
+}
+
 }  // namespace

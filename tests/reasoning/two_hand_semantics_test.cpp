@@ -229,6 +229,27 @@ TEST(ObservedActions, EventLinesAreCheckedWhenRead) {
       "s.json: table[1]: the id \"p1\" is used twice");
 }
 
+// `werkbank dialog --scene` reads the line `werkbank run` ends with: {"scene":{...}} with its
+// history; a key that is no part of a scene is named instead of giving an empty table.
+TEST(ObservedActions, TheSceneLineOfARunIsReadAndUnknownKeysAreNamed) {
+  ActionDetector d;
+  apply(d, R"({"event":"new","id":"p1","part":"red-round-bolt","x":10,"y":20})");
+  apply(d, R"({"event":"new","id":"p2","part":"wood-bar3","x":30,"y":40})");
+  apply(d, R"({"event":"pick","hand":"left","id":"p1"})");
+  const auto line = "{\"scene\":" + to_json(d.scene()) + "}";
+  auto read = parse_scene(line, "run.jsonl");
+  ASSERT_TRUE(read) << read.error().message;
+  ASSERT_EQ(read->table.size(), 1u);
+  EXPECT_EQ(read->table.front().id, "p2");
+  EXPECT_EQ(read->table.front().notation, "wood-bar3");
+  EXPECT_EQ(read->hands[static_cast<int>(Hand::left)].notation, "red-round-bolt");
+  EXPECT_EQ(read->hands[static_cast<int>(Hand::left)].id, "p1");
+  EXPECT_EQ(parse_scene(R"({"tabel":[]})", "s.json").error().message,
+            "s.json: unknown key \"tabel\" (a scene has \"table\" and \"hands\")");
+  EXPECT_EQ(parse_scene(R"({"scene":{"parts":[]}})", "s.json").error().message,
+            "s.json: unknown key \"parts\" (a scene has \"table\" and \"hands\")");
+}
+
 // A detector that runs all day keeps only the last history_limit events in its scene (the
 // rest is in the database's session log); a scene started from that history continues its
 // ids after the largest in it, though table and hands are empty.

@@ -8,6 +8,8 @@
 //   {"table":[{"id":"p1","part":"red-round-bolt","x":120,"y":300},
 //             {"id":"a1","assembly":"(blue-round-bolt green-cube)","x":400,"y":200}],
 //    "hands":{"left":{"id":"h1","part":"blue-hexagon-bolt"},"right":null}}
+// The last line `werkbank run` prints, {"scene":{...}}, is read too ("history" and "t" are
+// ignored), "about" is a comment; any other key is an error.
 //
 // Event lines (one JSON object each; `werkbank dialog` applies lines that start with '{'):
 //   {"event":"pick","hand":"left","id":"p1"}          table item p1 into the left hand
