@@ -109,7 +109,8 @@ bool Dialog::step_done(const Observed& observed) const {
 // wrong-colour (the right type), wrong-type, wrong-order (a misc part that goes on this
 // bolt later), missing-part (the nut part while a misc part is still due, or a bolt closed
 // or placed without it), step-skipped (an action of a later step), wrong-target (another
-// assembly than the one the step picks up). "" for anything else.
+// assembly than the one the step picks up). "" for anything else. A pick or place with the
+// wrong hand is refused by the two-hand model before it is observed: refused() explains it.
 std::pair<std::string, std::string> Dialog::explain_mistake(const Observed& observed) const {
   const auto& g = *guide_;
   const auto& steps = g.plan.steps;
@@ -320,6 +321,37 @@ std::optional<Reply> Dialog::observe(const reasoning::ActionEvent& event,
   if (guide_) reply.mistake = guide_->mistake;
   if (!reply.mistake.empty()) reply.reason = "mistake: " + reply.mistake;
   scene_ = nullptr;
+  return reply;
+}
+
+std::optional<Reply> Dialog::refused(const reasoning::ObservedAction& action,
+                                     std::string_view reason, const reasoning::SceneState& scene) {
+  if (!guide_ || !action.hand) return std::nullopt;
+  const Hand named = *action.hand;
+  const Hand other = named == Hand::left ? Hand::right : Hand::left;
+  const auto& named_holds = scene.hands[static_cast<int>(named)];
+  const auto& other_holds = scene.hands[static_cast<int>(other)];
+  scene_ = &scene;
+  auto words = [&](const std::string& id) {
+    for (const auto& t : things())
+      if (t.id == id) return describe(t);
+    return std::string("it");
+  };
+  std::string text;
+  if (action.kind == ActionKind::pick && !named_holds.empty() && other_holds.empty())
+    text = capitalise(hand_text(named)) + " already holds " + words(named_holds.id) + ": take " +
+           words(action.id) + " with " + hand_text(other) + ".";
+  else if (action.kind == ActionKind::place && named_holds.empty() && !other_holds.empty())
+    text = capitalise(hand_text(named)) + " is empty: place " + words(other_holds.id) + " with " +
+           hand_text(other) + ".";
+  scene_ = nullptr;
+  if (text.empty()) return std::nullopt;
+  guide_->mistake = "wrong-hand";
+  Reply reply;
+  reply.act = Act::reject;
+  reply.text = language_ == Language::de ? German::standard().reply(text) : text;
+  reply.mistake = guide_->mistake;
+  reply.reason = "mistake: wrong-hand (" + std::string(reason) + ")";
   return reply;
 }
 

@@ -28,7 +28,8 @@ namespace {
 using assembly::StepKind;
 
 const std::vector<std::string> kKinds = {"wrong-colour", "wrong-type",   "wrong-order",
-                                         "missing-part", "step-skipped", "wrong-target"};
+                                         "missing-part", "step-skipped", "wrong-target",
+                                         "wrong-hand"};
 
 std::string pick_line(const std::string& id) { return R"({"event":"pick","id":")" + id + R"("})"; }
 
@@ -128,8 +129,10 @@ bool same_bolt(const assembly::Plan& plan, std::size_t i, std::size_t j) {
 
 struct Injection {
   std::size_t step = 0;
-  std::string line;    // the wrong event
-  std::string advice;  // a phrase the feedback must contain ("{due}" = the due part's words)
+  std::string line;      // the wrong event ("{busy}"/"{empty}": the hand that holds / is empty)
+  std::string advice;    // a phrase the feedback must contain ("{due}" = the due part's words,
+                         // "{free}"/"{full}": the other hand)
+  bool refused = false;  // the two-hand model refuses it (the wrong hand): the reject reply
 };
 
 // Where and how a mistake of `kind` can be made in this plan (every possibility).
@@ -161,6 +164,15 @@ std::vector<Injection> injections(const Setup& s, const std::string& kind) {
       out.push_back({i, pick_line(s.part_of_step.at(i + 1)), "place the assembly on the table"});
     if (kind == "wrong-target" && steps[i].kind == StepKind::pick && !is_part_pick(i))
       out.push_back({i, pick_line(s.other_assembly), "take " + steps[i].argument});
+    // The due part taken with the hand that already holds something, or the assembly placed
+    // with the empty hand (injected only when the other hand is free / holds it).
+    if (kind == "wrong-hand" && is_part_pick(i))
+      out.push_back({i,
+                     R"({"event":"pick","hand":"{busy}","id":")" + s.part_of_step.at(i) + R"("})",
+                     "with your {free} hand", true});
+    if (kind == "wrong-hand" && steps[i].kind == StepKind::place)
+      out.push_back({i, R"({"event":"place","hand":"{empty}","x":950,"y":700})",
+                     "with your {full} hand", true});
   }
   return out;
 }
@@ -222,7 +234,27 @@ Result<MistakeEvaluation> evaluate_mistakes(const MistakeEvaluationOptions& opti
         if (from == std::string::npos) return std::nullopt;
         advice.replace(at, 5, next.substr(from + 8, next.size() - from - 9));
       }
-      auto observed = talk.observe(wrong->line);
+      std::string line = wrong->line;
+      if (wrong->refused) {
+        // Exactly one hand holds something: the wrong hand is that one (a pick) or the other.
+        const auto& hands = talk.scene().hands;
+        const bool left = !hands[0].empty(), right = !hands[1].empty();
+        if (left == right) return std::nullopt;
+        const std::string busy = left ? "left" : "right", empty = left ? "right" : "left";
+        auto fill = [](std::string& text, const std::string& key, const std::string& value) {
+          if (auto at = text.find(key); at != std::string::npos)
+            text.replace(at, key.size(), value);
+        };
+        fill(line, "{busy}", busy);
+        fill(line, "{empty}", empty);
+        fill(advice, "{free}", empty);
+        fill(advice, "{full}", busy);
+        auto reply = talk.line(line);
+        if (!reply) return std::nullopt;
+        reply->reason = advice;
+        return reply;
+      }
+      auto observed = talk.observe(line);
       if (!observed) return std::nullopt;  // the two-hand model refused it: not injected
       dialog::Reply reply = observed->has_value() ? **observed : dialog::Reply{};
       reply.reason = advice;  // what the advice must say, for the caller

@@ -18,12 +18,16 @@ int attach_dialog(Workbench& workbench, dialog::Dialog& dialog, ReplyCallback on
         if (*tell) (*tell)(reply);
         return reply.text;
       });
-  workbench.set_refusal_responder([tell](const reasoning::Observation& action,
-                                         std::string_view reason, const reasoning::SceneState&) {
+  workbench.set_refusal_responder([&dialog, tell](const reasoning::Observation& action,
+                                                  std::string_view reason,
+                                                  const reasoning::SceneState& scene) {
     dialog::Reply reply;
-    reply.input = action.text;
     reply.act = dialog::Act::reject;
     reply.text = std::string(reason);
+    // While guiding, a refused action may be a mistake the guide explains (the wrong hand).
+    if (auto observed = reasoning::parse_observed_action(action.text))
+      if (auto explained = dialog.refused(*observed, reason, scene)) reply = std::move(*explained);
+    reply.input = action.text;
     if (*tell) (*tell)(reply);
     return reply.text;
   });

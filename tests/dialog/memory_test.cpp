@@ -532,5 +532,71 @@ TEST(DialogMistakes, EachKindIsExplainedWithWhatToDo) {
   }
 }
 
+// The wrong hand: the two-hand model refuses the action (nothing changes), and the guide says
+// which hand to use instead; the step stays due. Without a guide the refusal's reason is the
+// reply.
+TEST(DialogMistakes, TheWrongHandIsRefusedAndExplained) {
+  auto scene = reasoning::parse_scene(
+      R"({"table":[{"id":"p1","part":"red-round-bolt","x":100,"y":300},
+                   {"id":"p2","part":"wood-bar3","x":200,"y":300},
+                   {"id":"p3","part":"yellow-cube","x":300,"y":300}],
+          "hands":{"left":null,"right":null}})",
+      "parts");
+  ASSERT_TRUE(scene.ok());
+  const std::string plan =
+      "pick red-round-bolt\npick wood-bar3\nput\npick yellow-cube\nscrew\nplace\n";
+  assembly::InMemoryAssemblyStore store;
+  auto built = reasoning::run_plan(*assembly::parse_plan(plan));
+  ASSERT_TRUE(built.ok()) << built.failure;
+  store.add("propeller", *built.result);
+  ASSERT_TRUE(store.add_plan("propeller", plan));
+  Conversation talk(*scene, &store);
+  talk.respond("let's build the propeller");
+  ASSERT_TRUE(talk.observe(R"({"event":"pick","hand":"left","id":"p1"})").ok());
+  const auto held = reasoning::to_json(talk.scene());
+  auto reply = talk.line(R"({"event":"pick","hand":"left","id":"p2"})");
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->mistake, "wrong-hand");
+  EXPECT_EQ(to_string(reply->act), "reject");
+  EXPECT_EQ(reply->text,
+            "Your left hand already holds the red round bolt: take the three-hole bar with your "
+            "right hand.");
+  EXPECT_EQ(reasoning::to_json(talk.scene()), held);
+  ASSERT_TRUE(talk.dialog().guide_state().has_value());
+  EXPECT_EQ(talk.dialog().guide_state()->current, 1u);
+  EXPECT_EQ(talk.dialog().guide_state()->mistake, "wrong-hand");
+  // Done right, the guide goes on (and forgets the mistake).
+  auto good = talk.observe(R"({"event":"pick","hand":"right","id":"p2"})");
+  ASSERT_TRUE(good.ok() && good->has_value());
+  EXPECT_EQ((*good)->mistake, "");
+  for (const char* line :
+       {R"({"event":"put"})", R"({"event":"pick","id":"p3"})", R"({"event":"screw"})"})
+    ASSERT_TRUE(talk.observe(line).ok()) << line;
+  const bool left_holds = !talk.scene().hand(Hand::left).empty();
+  const std::string empty_hand = left_holds ? "right" : "left";
+  const std::string full_hand = left_holds ? "left" : "right";
+  reply = talk.line(R"({"event":"place","hand":")" + empty_hand + R"(","x":500,"y":500})");
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->mistake, "wrong-hand");
+  EXPECT_EQ(reply->text, "Your " + empty_hand + " hand is empty: place the propeller with your " +
+                             full_hand + " hand.");
+  // German feedback after a German utterance.
+  talk.respond("was ist auf dem Tisch?");
+  reply = talk.line(R"({"event":"place","hand":")" + empty_hand + R"(","x":500,"y":500})");
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->text.rfind("Deine " + std::string(empty_hand == "left" ? "linke" : "rechte") +
+                                  " Hand ist leer: leg ",
+                              0),
+            0u)
+      << reply->text;
+  // No guide: the two-hand model's reason.
+  Conversation plain(*scene, &store);
+  ASSERT_TRUE(plain.observe(R"({"event":"pick","hand":"left","id":"p1"})").ok());
+  reply = plain.line(R"({"event":"pick","hand":"left","id":"p2"})");
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->mistake, "");
+  EXPECT_NE(reply->text.find("already holds"), std::string::npos) << reply->text;
+}
+
 }  // namespace
 }  // namespace werkbank::dialog

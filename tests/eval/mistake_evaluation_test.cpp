@@ -16,7 +16,7 @@ TEST(MistakeEvaluation, EveryKindIsDetectedWithTheRightAdviceOnASmallSubset) {
   EXPECT_EQ(e->sessions, 30);
   EXPECT_EQ(e->completed, 30);
   EXPECT_EQ(e->false_alarms, 0);
-  ASSERT_EQ(e->rows.size(), 6u);
+  ASSERT_EQ(e->rows.size(), 7u);
   for (const auto& row : e->rows) {
     SCOPED_TRACE(row.kind);
     EXPECT_GT(row.injected, 0);
@@ -25,6 +25,7 @@ TEST(MistakeEvaluation, EveryKindIsDetectedWithTheRightAdviceOnASmallSubset) {
     EXPECT_EQ(row.right_advice, row.right_kind);
   }
   EXPECT_NE(format_mistakes(*e).find("| wrong-colour | "), std::string::npos);
+  EXPECT_NE(format_mistakes(*e).find("| wrong-hand | "), std::string::npos);
 }
 
 TEST(MistakeEvaluation, RefusesNoSessions) {

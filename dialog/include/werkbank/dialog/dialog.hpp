@@ -45,6 +45,7 @@
 #include "werkbank/dialog/german.hpp"
 #include "werkbank/dialog/lexicon.hpp"
 #include "werkbank/dialog/utterance.hpp"
+#include "werkbank/reasoning/scene_io.hpp"
 #include "werkbank/reasoning/scene_state.hpp"
 
 namespace werkbank::dialog {
@@ -75,7 +76,7 @@ struct Reply {
   std::optional<Action> action;
   std::string reason;  // why, for reports and logs
   // Guided building: the kind of mistake the feedback explains — wrong-colour, wrong-type,
-  // wrong-order, missing-part, step-skipped, wrong-target — or "".
+  // wrong-order, missing-part, step-skipped, wrong-target, wrong-hand — or "".
   std::string mistake;
 };
 
@@ -111,6 +112,14 @@ class Dialog {
   // otherwise (and for a New the plan does not ask for) an empty optional.
   std::optional<Reply> observe(const reasoning::ActionEvent& event,
                                const reasoning::SceneState& after);
+
+  // An observed action the two-hand model refused for `reason`, with the scene it left as
+  // it was. While guiding, a pick or place with a hand that cannot do it while the other
+  // hand can is a wrong-hand mistake, explained with what to do ("Your left hand already
+  // holds the red round bolt: take the three-hole bar with your right hand."); otherwise an
+  // empty optional (the refusal's reason is the reply).
+  std::optional<Reply> refused(const reasoning::ObservedAction& action, std::string_view reason,
+                               const reasoning::SceneState& scene);
 
   bool guiding() const { return guide_ != nullptr; }
   // The plan and its current step while guiding(); nullopt otherwise (also once the last

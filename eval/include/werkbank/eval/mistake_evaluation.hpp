@@ -7,7 +7,9 @@
 // it can happen — a part of the right type in another colour, a part of another type, a misc
 // part that belongs later on the same bolt, the nut part while a misc part is still due (the
 // bolt would miss a part), picking the next part instead of putting an assembly aside (a
-// step skipped), another assembly than the one the step picks up (wrong target). Per kind:
+// step skipped), another assembly than the one the step picks up (wrong target), the due part
+// taken with the hand that holds something or the assembly placed with the empty hand (wrong
+// hand: the two-hand model refuses it, the guide explains the refusal). Per kind:
 // injected, detected (the feedback names a mistake), the right kind, the right advice (it
 // names what to take or do instead), and precision and recall of the kind over all feedback
 // (a correct step flagged as a mistake counts against precision) — as Assembly101 and
