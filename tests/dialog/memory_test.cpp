@@ -529,6 +529,16 @@ TEST(DialogMistakes, EachKindIsExplainedWithWhatToDo) {
     EXPECT_EQ((*observed)->mistake, c.kind);
     EXPECT_EQ((*observed)->text, c.reply);
     EXPECT_NE(to_json(**observed).find("\"mistake\":\"" + c.kind + "\""), std::string::npos);
+    // The same in German: the guide started in German explains in German.
+    Conversation german(*scene, &store);
+    ASSERT_EQ(to_string(german.respond("bauen wir den tower").act), "guide");
+    for (const auto& line : c.before) ASSERT_TRUE(german.observe(line).ok()) << line;
+    auto explained = german.observe(c.wrong);
+    ASSERT_TRUE(explained.ok() && explained->has_value());
+    EXPECT_EQ((*explained)->mistake, c.kind);
+    for (const char* word : {" the ", "The ", "Put ", " put ", "Take ", " take ", " step ", " but ",
+                             " you ", " it ", " and ", " that "})
+      EXPECT_EQ((*explained)->text.find(word), std::string::npos) << (*explained)->text;
   }
 }
 
