@@ -178,6 +178,18 @@ HandsFrame HandTracker::step(const std::vector<TrackerRegion>& regions) {
   return out;
 }
 
+namespace {
+double hand_score(const Track& t) { return t.lifetime * (1 + t.max_distance); }
+}  // namespace
+
+const Track* HandTracker::best_track() const {
+  const Track* best = nullptr;
+  for (const auto& t : tracks_)
+    if (!t.face && t.misses == 0 && (best == nullptr || hand_score(t) > hand_score(*best)))
+      best = &t;
+  return best;
+}
+
 void HandTracker::select_hands() {
   // p. 100: the two tracks with the longest lifetime and the largest distance from their start
   // point (score = lifetime x (1 + max distance)), never a face. A selected hand keeps its
@@ -195,7 +207,7 @@ void HandTracker::select_hands() {
     if (!t.face && t.id != left_id_ && t.id != right_id_ && t.misses == 0 && t.lifetime >= 3)
       candidates.push_back(&t);
   std::sort(candidates.begin(), candidates.end(), [](const Track* a, const Track* b) {
-    const double sa = a->lifetime * (1 + a->max_distance), sb = b->lifetime * (1 + b->max_distance);
+    const double sa = hand_score(*a), sb = hand_score(*b);
     return sa != sb ? sa > sb : a->id < b->id;
   });
   if (left_id_ < 0 && right_id_ < 0 && candidates.size() >= 2) {

@@ -196,9 +196,14 @@ Status SkinSegmenter::initialise_patch(const cv::Mat& bgr, const cv::Rect& patch
   if (p.area() == 0) return Error{"skin initialisation (patch): the patch lies outside the image"};
   cv::Mat region = cv::Mat::zeros(bgr.size(), CV_8U);
   region(p).setTo(255);
-  return train_from(skin_like_pixels(bgr, region, locus_, options_.min_intensity,
+  return initialise_mask(bgr, region, "a fixed patch");
+}
+
+Status SkinSegmenter::initialise_mask(const cv::Mat& bgr, const cv::Mat& region_mask,
+                                      const char* how) {
+  return train_from(skin_like_pixels(bgr, region_mask, locus_, options_.min_intensity,
                                      options_.max_training_pixels * 4),
-                    "a fixed patch");
+                    how);
 }
 
 Status SkinSegmenter::initialise_wave(const std::vector<cv::Mat>& frames) {

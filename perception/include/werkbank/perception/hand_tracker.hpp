@@ -76,6 +76,11 @@ class HandTracker {
   // One frame of regions; returns the two hands after it.
   HandsFrame step(const std::vector<TrackerRegion>& regions);
   const std::vector<Track>& tracks() const { return tracks_; }
+  // One hand (a person with one hand in view): of the tracks that took a region this frame
+  // (misses == 0) and are not faces, the one with the highest p. 100 score, lifetime x (1 +
+  // largest distance from its start point), without the two-hand selection's wait for a
+  // second track and its keeping of a side; nullptr when there is none.
+  const Track* best_track() const;
   int frame() const { return frame_; }
 
   // Fig. 5.2: splits `pixels` by the perpendicular bisector of a and b; returns the centres

@@ -92,6 +92,9 @@ class SkinSegmenter {
   Status initialise_faces(const cv::Mat& bgr, const std::vector<cv::Rect>& faces);
   // 4. A global model fitted offline on labelled pixels (data/skin/global-model.json).
   void initialise_model(const SkinModel& model);
+  // 5. The pixels under `region_mask` (!= 0) inside the locus, e.g. the first moving skin
+  //    region (moving_skin.hpp); `how` names the source in the model's `about`.
+  Status initialise_mask(const cv::Mat& bgr, const cv::Mat& region_mask, const char* how);
 
   // Segments one frame at time t and (when adapt) updates the model for the next frame.
   // `faces`: face boxes found in this frame by the caller (optional); with face_interval > 0
