@@ -19,7 +19,7 @@ struct HandFlags {
   std::string clips = "test";
   std::vector<std::string> names;
   std::string motion = "restrict";
-  std::string adapt = "on";
+  std::string adapt = "off";
   bool json = false;
   bool quiet = false;
   eval::HandEvaluationOptions options;
@@ -78,9 +78,9 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "test (the other eight, default) or all");
   cmd->add_option("--clip", f->names, "Only these clips (by name; repeatable)");
   cmd->add_option("--init", c.init,
-                  "The chain's skin model: moving (from the first moving skin region, default) "
-                  "or global");
-  cmd->add_option("--adapt", f->adapt, "The chain's model update every frame: on (default), off");
+                  "The chain's skin model: global (default) or moving (from the first moving "
+                  "skin region)");
+  cmd->add_option("--adapt", f->adapt, "The chain's model update every frame: on, off (default)");
   cmd->add_option("--motion", f->motion,
                   "Moving skin: restrict (skin AND frame difference, default), filter (skin "
                   "regions with moving pixels) or none");
@@ -96,7 +96,10 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "When more than this share of the frame moves, keep all skin regions "
                   "(default 1 = never)");
   cmd->add_option("--hold", c.hold,
-                  "Frames the last hand is kept when no track took a region (default 0)");
+                  "Frames the last hand is kept when no track took a region (default 5)");
+  cmd->add_option("--selection", c.selection,
+                  "Which track is the hand: area (the track of the largest region, default) or "
+                  "travel (lifetime x distance from its start, p. 100)");
   cmd->add_option("--gate", c.gate, "The chain tracker's gate, pixels (default 30)");
   cmd->add_option("--max-misses", c.max_misses,
                   "The chain tracker: frames without a region before a track ends (default 5)");

@@ -193,6 +193,8 @@ Status HandChainOptions::validate() const {
   if (gate <= 0) return Error{"the tracker gate must be > 0 pixels"};
   if (max_misses < 0) return Error{"the tracker's max misses must be >= 0"};
   if (hold < 0) return Error{"hold must be >= 0 frames"};
+  if (selection != "travel" && selection != "area")
+    return Error{"hand selection " + selection + " is not one of travel, area"};
   return motion.validate();
 }
 
@@ -209,12 +211,21 @@ Centre largest(const std::vector<perception::SkinRegion>& regions) {
 
 // The one hand of a single-hand clip: the tracker's best track this frame (best_track(), the
 // p. 100 score); with `hold`, the last one for up to that many frames without a track.
+const perception::Track* largest_track(const perception::HandTracker& tracker) {
+  const perception::Track* best = nullptr;
+  for (const auto& t : tracker.tracks())
+    if (!t.face && t.misses == 0 && !t.merged && (best == nullptr || t.area > best->area))
+      best = &t;
+  return best;
+}
+
 struct Selection {
+  bool by_area = false;
   int hold = 0;
   Centre last;
   int since = 0;
   Centre step(const perception::HandTracker& tracker) {
-    if (const auto* t = tracker.best_track()) {
+    if (const auto* t = by_area ? largest_track(tracker) : tracker.best_track()) {
       last = std::array<double, 2>{t->x, t->y};
       since = 0;
       return last;
@@ -302,8 +313,8 @@ Result<HandReport> evaluate_hands(const std::vector<HandClip>& clips,
              perception::HandTracker(),
              perception::HandTracker(tracker_options(options.chain)),
              options.chain.init == "moving",
-             Selection{},
-             Selection{options.chain.hold, {}, 0}};
+             Selection{options.chain.selection == "area", 0, {}, 0},
+             Selection{options.chain.selection == "area", options.chain.hold, {}, 0}};
     c.global.initialise_model(*model);
     c.chain.initialise_model(*model);
 
@@ -398,7 +409,8 @@ std::string describe(const HandChainOptions& o) {
   if (o.motion.mode == perception::MotionMode::filter)
     out << ", moving share " << o.motion.min_moving_share;
   if (o.motion.max_frame_share < 1.0) out << ", camera motion above " << o.motion.max_frame_share;
-  out << "), gate " << o.gate << " px, max misses " << o.max_misses << ", hold " << o.hold;
+  out << "), gate " << o.gate << " px, max misses " << o.max_misses << ", hold " << o.hold
+      << ", selection " << o.selection;
   return out.str();
 }
 
@@ -463,6 +475,7 @@ std::string hand_report_json(const HandReport& report) {
                 {"motion_min_moving_share", o.motion.min_moving_share},
                 {"motion_max_frame_share", o.motion.max_frame_share},
                 {"hold", o.hold},
+                {"selection", o.selection},
                 {"gate", o.gate},
                 {"max_misses", o.max_misses}}},
               {"clips", clips},

@@ -72,17 +72,22 @@ struct HitScore {
 };
 
 // The chain being evaluated (the baselines are fixed: the global model's segmentation).
+// The defaults are the choice on the validation clips (README, "Real frames: something-else").
 struct HandChainOptions {
   // Skin model: "global" = data/skin/global-model.json; "moving" = the global model until the
   // first frame with a moving skin region, then a model initialised from that region's pixels.
-  std::string init = "moving";
-  bool adapt = true;  // the segmenter's model update (p. 87-89) after initialisation
+  std::string init = "global";
+  bool adapt = false;  // the segmenter's model update (p. 87-89) after initialisation
   perception::MotionOptions motion;
   double gate = 30.0;  // tracker gate, pixels
   int max_misses = 5;  // tracker: frames without a region before a track ends
   // Frames the last selected centre is kept when no track took a region (a hand that stops
   // moving leaves no moving skin); 0 = none.
-  int hold = 0;
+  int hold = 5;
+  // Which track is the hand: "travel" = HandTracker::best_track() (lifetime x (1 + distance
+  // from its start), p. 100), "area" = the track that took the largest region this frame (the
+  // largest region, Kalman-filtered and gated). The global-model tracker baseline uses the same.
+  std::string selection = "area";
   Status validate() const;
 };
 
