@@ -114,6 +114,29 @@ TEST(Tracking, HandsAreTheMovingTracksNotTheFace) {
   EXPECT_GT(h.right.y, 65);
 }
 
+TEST(Tracking, TheBestTrackIsTheOneMovingHandNotTheFaceOrTheStaticObject) {
+  HandTracker tracker;
+  EXPECT_EQ(tracker.best_track(), nullptr);
+  for (int f = 0; f < 30; ++f) {
+    // A large static skin-coloured object from the start, a face, and one hand from frame 5.
+    std::vector<TrackerRegion> regions{disc_region(30, 120, 15), disc_region(96, 18, 10, true)};
+    if (f >= 5) regions.push_back(disc_region(100 + 2.0 * (f - 5), 80, 7));
+    tracker.step(regions);
+    const Track* best = tracker.best_track();
+    ASSERT_NE(best, nullptr);
+    EXPECT_FALSE(best->face);
+    // The static object until the hand has lived and moved; then the hand.
+    if (f >= 10) {
+      EXPECT_NEAR(best->x, 100 + 2.0 * (f - 5), 2) << f;
+    }
+    if (f < 5) {
+      EXPECT_NEAR(best->x, 30, 0.5) << f;
+    }
+  }
+  tracker.step({});  // nothing seen this frame: no best track
+  EXPECT_EQ(tracker.best_track(), nullptr);
+}
+
 TEST(Tracking, HandsKeepTheirIdentityThroughEveryMerge) {
   // Generated sequences: the hands merge at every Connect, are occluded now and then, and the
   // face moves. The hands' tracks must never change, and while both hands are visible the left
