@@ -184,25 +184,38 @@ void BM_PersonActivity(benchmark::State& state) {
 BENCHMARK(BM_PersonActivity)->Unit(benchmark::kMillisecond);
 
 // The whole person camera: skin (the stage's, or the naive baseline) -> tracking -> activities.
+struct PersonChain {
+  explicit PersonChain(const Setup& s)
+      : skin(pipeline::SkinStage::create(s.person_options).value()),
+        tracking(s.person_options),
+        activity(pipeline::ActivityStage::create(s.person_options).value()) {}
+  std::vector<reasoning::Observation> step(const cv::Mat& frame, double t, bool naive_skin) {
+    std::vector<pipeline::RegionsFrame> regions;
+    if (naive_skin)
+      regions.push_back(naive.process(frame, t));
+    else
+      regions = skin.process({t, frame}, t);
+    std::vector<reasoning::Observation> out;
+    for (const auto& r : regions)
+      for (const auto& h : tracking.process(r, t))
+        for (auto& a : activity.process(h, t)) out.push_back(std::move(a));
+    return out;
+  }
+  pipeline::SkinStage skin;
+  NaiveSkin naive;
+  pipeline::TrackingStage tracking;
+  pipeline::ActivityStage activity;
+};
+
 template <bool kNaive>
 void person_camera(benchmark::State& state) {
   cv::setNumThreads(1);
   const auto& s = setup();
-  auto skin = pipeline::SkinStage::create(s.person_options).value();
-  NaiveSkin naive;
-  pipeline::TrackingStage tracking(s.person_options);
-  auto activity = pipeline::ActivityStage::create(s.person_options).value();
+  PersonChain chain(s);
   std::size_t f = 0;
   for (auto _ : state) {
     const double t = static_cast<double>(f) * kPeriod;
-    const cv::Mat& frame = s.person[f % s.person.size()];
-    std::vector<pipeline::RegionsFrame> regions;
-    if constexpr (kNaive)
-      regions.push_back(naive.process(frame, t));
-    else
-      regions = skin.process({t, frame}, t);
-    for (const auto& r : regions)
-      for (const auto& h : tracking.process(r, t)) benchmark::DoNotOptimize(activity.process(h, t));
+    benchmark::DoNotOptimize(chain.step(s.person[f % s.person.size()], t, kNaive));
     ++f;
   }
   real_time(state);
@@ -244,17 +257,23 @@ void BM_TableSymbolic(benchmark::State& state) {
 }
 BENCHMARK(BM_TableSymbolic)->Unit(benchmark::kMicrosecond);
 
+// The whole table camera: the object recogniser -> part memory and the symbolic stages.
+struct TableChain {
+  pipeline::TableObjectStage objects = pipeline::TableObjectStage::create({}).value();
+  reasoning::SymbolicSession session;
+  void step(const cv::Mat& frame, double t) {
+    for (const auto& o : objects.process({t, frame, pipeline::Camera::table}, t))
+      benchmark::DoNotOptimize(session.process(o));
+  }
+};
+
 void BM_TableCamera(benchmark::State& state) {
   cv::setNumThreads(1);
   const auto& s = setup();
-  auto objects = pipeline::TableObjectStage::create({}).value();
-  reasoning::SymbolicSession session;
+  TableChain chain;
   std::size_t k = 0;
   for (auto _ : state) {
-    const double t = static_cast<double>(k) * kPeriod;
-    for (const auto& o :
-         objects.process({t, s.table[k % s.table.size()], pipeline::Camera::table}, t))
-      benchmark::DoNotOptimize(session.process(o));
+    chain.step(s.table[k % s.table.size()], static_cast<double>(k) * kPeriod);
     ++k;
   }
   real_time(state);
@@ -266,20 +285,14 @@ BENCHMARK(BM_TableCamera)->Unit(benchmark::kMillisecond);
 void BM_BothCameras(benchmark::State& state) {
   cv::setNumThreads(1);
   const auto& s = setup();
-  auto skin = pipeline::SkinStage::create(s.person_options).value();
-  pipeline::TrackingStage tracking(s.person_options);
-  auto activity = pipeline::ActivityStage::create(s.person_options).value();
-  auto objects = pipeline::TableObjectStage::create({}).value();
-  reasoning::SymbolicSession session;
+  PersonChain person(s);
+  TableChain table;
   std::size_t f = 0;
   for (auto _ : state) {
     const double t = static_cast<double>(f) * kPeriod;
-    for (const auto& r : skin.process({t, s.person[f % s.person.size()]}, t))
-      for (const auto& h : tracking.process(r, t))
-        for (const auto& a : activity.process(h, t)) benchmark::DoNotOptimize(session.process(a));
-    for (const auto& o :
-         objects.process({t, s.table[f % s.table.size()], pipeline::Camera::table}, t))
-      benchmark::DoNotOptimize(session.process(o));
+    for (const auto& a : person.step(s.person[f % s.person.size()], t, false))
+      benchmark::DoNotOptimize(table.session.process(a));
+    table.step(s.table[f % s.table.size()], t);
     ++f;
   }
   real_time(state);
