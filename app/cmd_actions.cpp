@@ -1,12 +1,15 @@
 // `werkbank actions recognize|train|generate` and `werkbank eval actions`: integrated action
 // recognition with object context (thesis Ch. 6.2-6.5).
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "registry.hpp"
 #include "werkbank/core/json_lines.hpp"
@@ -40,8 +43,40 @@ Result<GestureModelSet> trajectories(const ActionDomain& domain, const std::stri
   return train_hand_trajectories(*spec, train);
 }
 
+// One line per frame and hand (--trace): the GHC and, per child model, its samples, their
+// weight share and its end probability (Eq. 5.10), for looking into single sequences.
+void write_trace(std::ostream& out, const ActionRecogniser& recogniser, double t) {
+  static constexpr const char* kStates[] = {"empty", "holding", "unknown"};
+  for (Hand h : {Hand::left, Hand::right}) {
+    const auto& hand = recogniser.hand(h);
+    const auto& filter = hand.filter();
+    const auto& children = filter.models().children;
+    std::vector<int> count(children.size(), 0), bound(children.size(), 0);
+    std::vector<double> share(children.size(), 0.0);
+    for (size_t i = 0; i < filter.samples().size(); ++i) {
+      const auto c = static_cast<size_t>(filter.samples()[i].child);
+      ++count[c];
+      share[c] += filter.weights()[i];
+      bound[c] += filter.samples()[i].psi.object != 0;
+    }
+    nlohmann::ordered_json j;
+    j["t"] = std::round(t * 1000) / 1000;
+    j["hand"] = std::string(reasoning::to_string(h));
+    j["ghc"] = kStates[static_cast<int>(hand.contents().state)];
+    j["direction"] = std::round(hand.direction());
+    auto& list = j["children"] = nlohmann::ordered_json::array();
+    for (size_t c = 0; c < children.size(); ++c)
+      list.push_back({{"name", children[c].name},
+                      {"n", count[c]},
+                      {"bound", bound[c]},
+                      {"w", std::round(share[c] * 1000) / 1000},
+                      {"end", std::round(filter.child_end_probabilities()[c] * 1000) / 1000}});
+    out << j.dump() << "\n";
+  }
+}
+
 struct RecognizeArgs {
-  std::string domain = "construction", models, out;
+  std::string domain = "construction", models, out, trace;
   std::vector<std::string> inputs;
 };
 
@@ -92,6 +127,14 @@ int run_recognize(const RecognizeArgs& a) {
   std::vector<reasoning::SceneObject> objects;
   std::optional<std::array<double, 2>> left, right;
   int actions = 0;
+  std::ofstream trace;
+  if (!a.trace.empty()) {
+    trace.open(a.trace);
+    if (!trace) {
+      std::cerr << who << "cannot write " << a.trace << "\n";
+      return 1;
+    }
+  }
   for (const auto& obs : observations) {
     if (obs.stream == reasoning::StreamKind::objects) {
       objects = obs.objects;
@@ -104,6 +147,7 @@ int run_recognize(const RecognizeArgs& a) {
       o << to_json_line(e) << "\n";
       ++actions;
     }
+    if (trace) write_trace(trace, recogniser, obs.t);
   }
   o.flush();
   std::cerr << who << actions << " actions from " << observations.size() << " lines\n";
@@ -379,6 +423,9 @@ void setup(CLI::App& root, Invocation& invocation) {
                  "Trained trajectory models (werkbank actions train); default: train on "
                  "generated persons first");
   rc->add_option("--out", ra->out, "Write the event lines here (default: standard output)");
+  rc->add_option("--trace", ra->trace,
+                 "Write one JSON line per frame and hand: GHC, and per child model its samples, "
+                 "bound samples, weight share and end probability");
   rc->add_option("STREAM", ra->inputs,
                  "hands and objects streams (JSON Lines; one file with both or several; - for "
                  "standard input)")

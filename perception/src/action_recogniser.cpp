@@ -431,9 +431,18 @@ std::vector<RecognisedAction> ActionRecogniser::step(std::array<double, 2> left,
   last_[0] = hands_[0]->step(left, right, objects, t);
   last_[1] = hands_[1]->step(right, left, objects, t);
   std::vector<RecognisedAction> out;
-  for (Hand h : {Hand::left, Hand::right})
+  for (Hand h : {Hand::left, Hand::right}) {
+    // Child models recognised in the same step: the more probable one last, so that of two
+    // models of one trajectory (Pick down, Place down) it is the one whose effect stays (the
+    // rule of on_child), not the one later in the domain file.
+    std::vector<const Recognition*> children;
     for (const auto& r : last_[static_cast<size_t>(h)])
-      if (!r.is_parent) on_child(h, r, t);
+      if (!r.is_parent) children.push_back(&r);
+    std::stable_sort(children.begin(), children.end(), [](const auto* a, const auto* b) {
+      return a->end_probability < b->end_probability;
+    });
+    for (const auto* r : children) on_child(h, *r, t);
+  }
   for (Hand h : {Hand::left, Hand::right})
     for (const auto& r : last_[static_cast<size_t>(h)])
       if (r.is_parent) on_parent(h, r, t, out);
