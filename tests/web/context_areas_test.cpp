@@ -30,14 +30,14 @@ void expect_area(const DrawnContextArea& area, const std::string& model,
 }
 
 TEST(ContextAreas, AnEmptyHandMovingDownShowsPickDownsAreas) {
-  // Empty: Pick down (necessary, relative -35..35, r 55; optional, the whole circle, r 12) and
+  // Empty: Pick down (necessary, relative -35..35, r 55; necessary, the whole circle, r 8) and
   // Place up (no context).
   const auto areas =
       context_areas_around(construction(), Hand::left, {100, 80}, 90.0, HoldingState::empty);
   ASSERT_EQ(areas.size(), 2u);
   // -35 + 90 .. 35 + 90: turned with the motion; the absolute whole circle is not.
   expect_area(areas[0], "Pick down", "necessary", "X", 55, 125, 55);
-  expect_area(areas[1], "Pick down", "optional", "X", -180, 180, 12);
+  expect_area(areas[1], "Pick down", "necessary", "X", -180, 180, 8);
   EXPECT_EQ(areas[0].centre, (std::array<double, 2>{100, 80}));
 }
 
