@@ -56,6 +56,15 @@ void add_source_flags(CLI::App* cmd, SourceFlags& o) {
                   "Object model of the table camera (default data/objects/baufix/model.yml.gz)");
   cmd->add_option("--observations", o.observations,
                   "Observation streams (table camera, text, activities; JSON Lines, - for stdin)");
+  cmd->add_option("--objects", o.objects,
+                  "Objects streams for action recognition: the scene near the person in "
+                  "person-camera pixels ({\"stream\":\"objects\",…} lines, - for stdin)");
+  cmd->add_option("--action-models", o.action_models,
+                  "Trained one-hand trajectory models (`werkbank actions train`): recognise "
+                  "Pick(X)/Place(X)/Connect with object context on the hands and objects");
+  cmd->add_option("--action-domain", o.action_domain,
+                  "Action domain: a name under data/domains/ or an actions.json (default "
+                  "construction)");
   cmd->add_option("--generate", o.generate, "Add sim/'s generated session of this seed");
   cmd->add_option("--models", o.models,
                   "Trained two-hand gesture models (default: the domain's models file)");
@@ -76,6 +85,8 @@ void apply_person_camera_flags(const SourceFlags& o, pipeline::WorkbenchOptions&
   options.person_camera.skin_options = o.skin_options;
   options.person_camera.skin_model = o.skin_model;
   options.table_camera.model = o.table_model;
+  options.actions.models = o.action_models;
+  options.actions.domain = o.action_domain;
 }
 
 namespace {
@@ -106,7 +117,8 @@ int add_sources(const SourceFlags& o, pipeline::Workbench& bench, const std::str
   // asks) the run goes on without it and the caller exits 1 at the end.
   if (!o.person.empty()) {
     auto source = person_source(o);
-    const bool others = !o.table.empty() || !o.observations.empty() || o.generate >= 0;
+    const bool others =
+        !o.table.empty() || !o.observations.empty() || !o.objects.empty() || o.generate >= 0;
     if (!source && (!others || person_failed == nullptr)) {
       std::cerr << "werkbank " << command << ": " << source.error().message << "\n";
       return 2;
@@ -127,7 +139,9 @@ int add_sources(const SourceFlags& o, pipeline::Workbench& bench, const std::str
     }
     bench.add_source(std::move(table).value());
   }
-  for (const auto& file : o.observations) {
+  std::vector<std::string> files = o.observations;
+  files.insert(files.end(), o.objects.begin(), o.objects.end());
+  for (const auto& file : files) {
     auto lines = pipeline::JsonLinesSource::open(file);
     if (!lines) {
       std::cerr << "werkbank " << command << ": " << lines.error().message << "\n";

@@ -39,8 +39,13 @@ struct SourceFlags {
   std::string models, domain, skin_options, skin_model;
   // The table camera (images whose recognised objects are the table stream) and its model.
   std::string table, table_model;
+  // Action recognition with object context: its trained models and domain, and the objects
+  // streams (the scene Θ_t in person-camera pixels).
+  std::string action_models, action_domain;
+  std::vector<std::string> objects;
   bool any() const {
-    return !person.empty() || !table.empty() || !observations.empty() || generate >= 0;
+    return !person.empty() || !table.empty() || !observations.empty() || !objects.empty() ||
+           generate >= 0;
   }
 };
 

@@ -4,7 +4,10 @@
 // chain (`skin run --jsonl | track - | gestures recognise -`) write and read the same lines.
 #include "werkbank/pipeline/person_camera.hpp"
 
+#include <map>
 #include "werkbank/core/data_files.hpp"
+
+#include "werkbank/perception/action_recogniser.hpp"
 #include "werkbank/perception/activity_recogniser.hpp"
 #include "werkbank/perception/domain.hpp"
 #include "werkbank/perception/hand_tracker.hpp"
@@ -133,5 +136,68 @@ std::vector<reasoning::Observation> ActivityStage::process(const ImageHands& han
   }
   return out;
 }
+
+// --- action recognition with object context ----------------------------------------------
+
+struct ActionStage::Impl {
+  perception::ActionRecogniser recogniser;
+  std::vector<reasoning::SceneObject> objects;         // Θ_t: the last objects line
+  std::map<std::string, reasoning::SceneObject> seen;  // every object by id, as last seen
+  std::optional<std::array<double, 2>> left, right;
+  std::vector<std::string> lines;
+};
+
+ActionStage::ActionStage(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ActionStage::ActionStage(ActionStage&&) noexcept = default;
+ActionStage& ActionStage::operator=(ActionStage&&) noexcept = default;
+ActionStage::~ActionStage() = default;
+
+Result<ActionStage> ActionStage::create(const ActionRecognitionOptions& options) {
+  auto loaded =
+      perception::load_action_domain(options.domain.empty() ? "construction" : options.domain);
+  if (!loaded) return loaded.error();
+  perception::ActionDomain domain = std::move(loaded).value();
+  if (options.samples > 0) domain.samples = options.samples;
+  const auto file = options.models.empty() ? domain.trajectories_file : options.models;
+  auto models = perception::GestureModelSet::load_file(file);
+  if (!models) return models.error();
+  if (!models->trained())
+    return Result<ActionStage>::failure(
+        file.string() + " is not trained: train it first (`werkbank actions train`)");
+  auto recogniser = perception::ActionRecogniser::create(domain, *models);
+  if (!recogniser)
+    return Result<ActionStage>::failure(file.string() + ": " + recogniser.error().message);
+  return ActionStage(
+      std::make_unique<Impl>(Impl{std::move(recogniser).value(), {}, {}, {}, {}, {}}));
+}
+
+StageContract ActionStage::contract() const {
+  return {"action recognition with object context", StreamType::hands, StreamType::observations};
+}
+
+void ActionStage::see(const std::vector<reasoning::SceneObject>& objects) {
+  impl_->objects = objects;
+  for (const auto& o : objects) impl_->seen[o.id] = o;
+}
+
+std::vector<reasoning::RecognisedHandAction> ActionStage::process(const ImageHands& hands,
+                                                                  double t) {
+  impl_->lines.clear();
+  for (const auto& h : hands.hands)
+    (h.hand == reasoning::Hand::left ? impl_->left : impl_->right) =
+        std::array<double, 2>{h.position.x, h.position.y};
+  if (!impl_->left || !impl_->right) return {};
+  std::vector<reasoning::SceneObject> seen;
+  std::vector<reasoning::RecognisedHandAction> out;
+  for (const auto& a : impl_->recogniser.step(*impl_->left, *impl_->right, impl_->objects, t)) {
+    impl_->lines.push_back(perception::to_json_line(a));
+    if (seen.empty())
+      for (const auto& [id, o] : impl_->seen) seen.push_back(o);
+    if (auto r = perception::to_hand_action(a, seen)) out.push_back(std::move(*r));
+  }
+  return out;
+}
+
+const std::vector<std::string>& ActionStage::last_lines() const { return impl_->lines; }
 
 }  // namespace werkbank::pipeline

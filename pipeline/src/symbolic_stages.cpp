@@ -35,6 +35,10 @@ std::vector<WorkbenchEvent> SymbolicStage::take_recognised(
   return action_events(session_.take_recognised(action));
 }
 
+std::vector<WorkbenchEvent> SymbolicStage::advance(double t) {
+  return action_events(session_.advance(t));
+}
+
 std::vector<WorkbenchEvent> SymbolicStage::process(const reasoning::Observation& observation,
                                                    double t) {
   std::vector<WorkbenchEvent> out = action_events(session_.advance(t));

@@ -4,6 +4,7 @@
 
 #include <deque>
 #include <fstream>
+#include <limits>
 #include <map>
 
 #include "werkbank/core/data_files.hpp"
@@ -42,6 +43,7 @@ struct Workbench::Impl {
   std::optional<ActivityStage> activity;
   bool activity_off = false;                      // its models could not be loaded: reported once
   std::optional<TableObjectStage> table_objects;  // built with the first table-camera image
+  std::optional<ActionStage> actions;             // options.actions enabled: built by create()
   std::vector<std::unique_ptr<Source>> sources;
   std::map<int, Callback> subscribers;
   int next_subscriber = 1;
@@ -138,6 +140,24 @@ struct Workbench::Impl {
       e.reply = refusal_responder(refusal.observation, refusal.reason, symbolic.session().scene());
       if (auto p = publish(e); !p) return p;
     }
+    if (observation.stream == reasoning::StreamKind::objects && actions)
+      actions->see(observation.objects);
+    if (auto s = fuse_placed(); !s) return s;
+    if (observation.stream == reasoning::StreamKind::hands && actions)
+      if (auto s = recognise_actions({observation.t, observation.hands}); !s) return s;
+    if (observation.stream == reasoning::StreamKind::text && responder) {
+      WorkbenchEvent e;
+      e.kind = WorkbenchEvent::Kind::reply;
+      e.t = observation.t;
+      e.text = observation.text;
+      e.reply = responder(observation.text, symbolic.session().scene());
+      if (auto p = publish(e); !p) return p;
+    }
+    return ok_status();
+  }
+
+  // The placed assemblies the symbolic layer handed on: fused, stored, published.
+  Status fuse_placed() {
     for (const auto& hand_off : symbolic.take_fusion_hand_offs()) {
       for (auto& s : fusion->process(hand_off, hand_off.t)) {
         WorkbenchEvent e;
@@ -149,13 +169,24 @@ struct Workbench::Impl {
       }
       for (auto& p : fusion->take_problems()) problem(std::move(p));
     }
-    if (observation.stream == reasoning::StreamKind::text && responder) {
-      WorkbenchEvent e;
-      e.kind = WorkbenchEvent::Kind::reply;
-      e.t = observation.t;
-      e.text = observation.text;
-      e.reply = responder(observation.text, symbolic.session().scene());
-      if (auto p = publish(e); !p) return p;
+    return ok_status();
+  }
+
+  // The recognised actions no table change confirmed before t change the hands on their own.
+  Status settle(double t) {
+    for (const auto& e : symbolic.advance(t))
+      if (auto s = publish(e); !s) return s;
+    return fuse_placed();
+  }
+
+  // Both hands' integrated recognisers on one frame of hands; what they recognise enters the
+  // symbolic layer (its action events published, a placed assembly fused).
+  Status recognise_actions(const ImageHands& hands) {
+    if (auto s = settle(hands.t); !s) return s;
+    for (const auto& a : actions->process(hands, hands.t)) {
+      for (const auto& e : symbolic.take_recognised(a))
+        if (auto s = publish(e); !s) return s;
+      if (auto s = fuse_placed(); !s) return s;
     }
     return ok_status();
   }
@@ -174,9 +205,10 @@ struct Workbench::Impl {
         problem("activity recognition is off: " + created.error().message);
       }
     }
-    if (!activity) return ok_status();
-    for (const auto& o : activity->process(hands, hands.t))
-      if (auto s = observe(o); !s) return s;
+    if (activity)
+      for (const auto& o : activity->process(hands, hands.t))
+        if (auto s = observe(o); !s) return s;
+    if (actions) return recognise_actions(hands);
     return ok_status();
   }
 
@@ -254,6 +286,12 @@ Result<Workbench> Workbench::create(WorkbenchOptions options) {
     impl->session = session.value();
   }
   impl->fusion.emplace(impl->database ? &*impl->database : nullptr, o.fusion);
+  if (o.actions.enabled()) {
+    auto actions = ActionStage::create(o.actions);
+    if (!actions)
+      return Result<Workbench>::failure("action recognition: " + actions.error().message);
+    impl->actions.emplace(std::move(actions).value());
+  }
   if (!o.scene.empty()) {
     auto scene = reasoning::load_scene(o.scene);
     if (!scene) return scene.error();
@@ -316,6 +354,9 @@ Status Workbench::run(const BeforePacket& before_packet) {
     if (auto s = push(packet); !s) return s;
     refill(*earliest);
   }
+  // Recognised actions still waiting for a table change: none will come any more.
+  if (impl_->actions)
+    if (auto s = impl_->settle(std::numeric_limits<double>::infinity()); !s) return s;
   // Every source has ended; one that had nothing valid in it fails the run (a new user's
   // file of random bytes is not an empty session).
   for (const auto& source : sources)

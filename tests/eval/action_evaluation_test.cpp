@@ -2,9 +2,12 @@
 // Ch. 6.5): the actions, the picked objects, and the global hand contents around Connects.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/action_evaluation.hpp"
 #include "werkbank/pipeline/symbolic_stages.hpp"
+#include "werkbank/pipeline/workbench.hpp"
 
 using namespace werkbank;
 using namespace werkbank::perception;
@@ -32,6 +35,30 @@ const Trained& trained() {
     return out;
   }();
   return t;
+}
+
+// The demo's sequence (validation person 202, sequence 1) as the symbolic layer takes what
+// the recogniser saw, with no table camera: every action of its truth, in order, each part
+// by its colour and type, the assembly in the hand that placed it.
+void expect_demo_sequence(const std::vector<reasoning::ActionEvent>& events,
+                          const std::string& all) {
+  ASSERT_EQ(events.size(), 6u) << all;
+  const reasoning::ActionKind kinds[] = {
+      reasoning::ActionKind::pick, reasoning::ActionKind::pick,  reasoning::ActionKind::put,
+      reasoning::ActionKind::pick, reasoning::ActionKind::screw, reasoning::ActionKind::place};
+  for (size_t i = 0; i < 6; ++i) EXPECT_EQ(events[i].kind, kinds[i]) << i << "\n" << all;
+  EXPECT_EQ(events[0].hand, Hand::right) << all;
+  EXPECT_EQ(events[0].subject, "red-round-bolt") << all;
+  EXPECT_EQ(events[1].hand, Hand::left) << all;
+  EXPECT_EQ(events[1].subject, "wood-bar5") << all;
+  EXPECT_EQ(reasoning::describe(events[2].hands), "left: empty | right: [red-round-bolt wood-bar5]")
+      << all;
+  EXPECT_EQ(events[3].hand, Hand::left) << all;
+  EXPECT_EQ(events[3].subject, "orange-rhomb-nut") << all;
+  EXPECT_EQ(reasoning::describe(events[4].hands),
+            "left: empty | right: (red-round-bolt wood-bar5 orange-rhomb-nut)")
+      << all;
+  EXPECT_EQ(events[5].hand, Hand::right) << all;
 }
 
 }  // namespace
@@ -170,29 +197,66 @@ TEST(ActionRecognition, RecognisedActionsFeedTheSymbolicStagesHandStates) {
   for (const auto& e : events) all += reasoning::describe(e) + "\n";
   for (const auto& r : recognised) all += r + "\n";
   ASSERT_GE(events.size(), 3u) << all;
-  EXPECT_EQ(events[0].kind, reasoning::ActionKind::pick) << all;
-  EXPECT_EQ(events[0].hand, Hand::right) << all;
-  EXPECT_EQ(events[0].subject, "red-round-bolt") << all;
-  EXPECT_EQ(events[1].kind, reasoning::ActionKind::pick) << all;
-  EXPECT_EQ(events[1].hand, Hand::left) << all;
-  EXPECT_EQ(events[1].subject, "wood-bar5") << all;
-  EXPECT_EQ(events[2].kind, reasoning::ActionKind::put) << all;
-  EXPECT_EQ(reasoning::describe(events[2].hands), "left: empty | right: [red-round-bolt wood-bar5]")
-      << all;
-  // The recogniser sees the left hand place the assembly that Fig. 2.12's convention had put
-  // into the bolt's (right) hand: the recognised hand decides.
-  ASSERT_EQ(events.size(), 5u) << all;
-  EXPECT_EQ(events[3].kind, reasoning::ActionKind::place) << all;
-  EXPECT_EQ(events[3].hand, Hand::left) << all;
-  EXPECT_EQ(events[3].subject, "[red-round-bolt wood-bar5]") << all;
-  EXPECT_NE(events[3].reason.find("action recognition saw the left hand place it"),
+  expect_demo_sequence(events, all);
+  EXPECT_EQ(reasoning::describe(stage.session().scene().hands), "left: empty | right: empty");
+}
+
+// The recogniser as a Workbench stage: trained models in WorkbenchOptions::actions, the
+// hands and an objects stream as sources; what it recognises feeds the two-hand model
+// (SymbolicStage::take_recognised) with no table camera at all.
+TEST(ActionRecognition, WorkbenchRunsTheRecogniserOnHandsAndObjectsStreams) {
+  const auto& t = trained();
+  const std::string models = testing::TempDir() + "werkbank_workbench_action_models.json";
+  {
+    std::ofstream out(models);
+    out << t.trajectories.to_json() << "\n";
+  }
+  pipeline::WorkbenchOptions options;
+  options.memory = reasoning::PartMemoryOptions::unfiltered();
+  options.actions.models = models;
+  options.actions.samples = t.domain.samples;
+  auto created = pipeline::Workbench::create(options);
+  ASSERT_TRUE(created) << created.error().message;
+  auto bench = std::make_unique<pipeline::Workbench>(std::move(created).value());
+  // The demo's sequence (validation person 202, sequence 1), as the two streams a person
+  // camera and its object recognition would deliver.
+  const auto seq = sim::generate_construction_sequence(sim::SimPerson::random(202, 2), 201);
+  const auto scene = sim::generate_action_scene(seq, {}, 201);
+  std::vector<pipeline::Packet> hands, objects;
+  for (int f = 0; f < seq.frames(); ++f) {
+    reasoning::Observation o;
+    o.t = f / 25.0;
+    o.stream = reasoning::StreamKind::objects;
+    o.objects = scene.frames[static_cast<size_t>(f)];
+    objects.push_back(std::move(o));
+    hands.push_back(pipeline::ImageHands{f / 25.0,
+                                         {{Hand::left, {seq.left[f][0], seq.left[f][1]}},
+                                          {Hand::right, {seq.right[f][0], seq.right[f][1]}}}});
+  }
+  // The objects first: a frame's hands are seen in that frame's scene (ties go in the order
+  // the sources were added).
+  bench->add_source(
+      pipeline::GeneratorSource::of("objects", pipeline::StreamType::observations, objects));
+  bench->add_source(pipeline::GeneratorSource::of("hands", pipeline::StreamType::hands, hands));
+  std::vector<reasoning::ActionEvent> events;
+  bench->subscribe([&](const pipeline::WorkbenchEvent& e) {
+    if (e.kind == pipeline::WorkbenchEvent::Kind::action) events.push_back(e.action);
+  });
+  ASSERT_TRUE(bench->run());
+  std::string all;
+  for (const auto& e : events) all += reasoning::describe(e) + " / " + e.reason + "\n";
+  expect_demo_sequence(events, all);
+  EXPECT_NE(events[0].reason.find("action recognition alone updates the hand states"),
             std::string::npos)
       << all;
-  EXPECT_EQ(reasoning::describe(events[3].hands), "left: empty | right: empty") << all;
-  // The last reach is taken for a Pick of a socket (the truth: the left hand picks a rhomb-nut;
-  // Table 6.2's errors carry over), a label the catalogue does not parse: an unknown content.
-  const auto& right = stage.session().scene().hands[1];
-  EXPECT_EQ(right.kind, reasoning::HandKind::unknown) << all;
-  EXPECT_EQ(right.notation, "wood-socket") << all;
-  EXPECT_EQ(right.id, "o13") << all;
+  EXPECT_EQ(reasoning::describe(bench->scene().hands), "left: empty | right: empty");
+}
+
+TEST(ActionRecognition, WorkbenchRefusesUntrainedActionModels) {
+  pipeline::WorkbenchOptions options;
+  options.actions.models = data_file("gestures/construction_hands.json");
+  auto bench = pipeline::Workbench::create(options);
+  ASSERT_FALSE(bench);
+  EXPECT_NE(bench.error().message.find("construction_hands.json is not trained"), std::string::npos)
+      << bench.error().message;
 }

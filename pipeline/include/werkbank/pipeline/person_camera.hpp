@@ -3,7 +3,10 @@
 //
 //   image ─[SkinStage]─> regions ─[TrackingStage]─> hands ─[ActivityStage]─> activities
 //   (BGR frame)          (skin regions, p. 85)      (two hands, p. 97-100)   (observations of
-//                                                                             stream activity)
+//                                                     │                       stream activity)
+//                                   objects (Θ_t) ─> [ActionStage] ─> recognised actions
+//                                                                     (Pick(X)/Place(X)/Connect,
+//                                                                      thesis Ch. 6)
 //
 // Each wraps one perception component (SkinSegmenter::process, HandTracker::step,
 // ActivityRecogniser::step) behind the uniform Stage interface; the components stay in
@@ -28,7 +31,9 @@
 
 #include "werkbank/core/result.hpp"
 #include "werkbank/pipeline/stage.hpp"
+#include "werkbank/reasoning/action_detector.hpp"
 #include "werkbank/reasoning/events.hpp"
+#include "werkbank/reasoning/observation.hpp"
 
 namespace werkbank::pipeline {
 
@@ -106,6 +111,46 @@ class ActivityStage : public Stage<ImageHands, reasoning::Observation> {
  private:
   struct Impl;
   explicit ActivityStage(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// Action recognition with object context (thesis Ch. 6; perception/action_recogniser.hpp).
+struct ActionRecognitionOptions {
+  // The trained one-hand trajectory models (`werkbank actions train`); "" = no action
+  // recognition.
+  std::filesystem::path models;
+  // The action domain: a name under data/domains/ (NAME/actions.json) or a file;
+  // "" = "construction".
+  std::string domain;
+  int samples = 0;  // N per hand; 0 = the domain's (3000, p. 125)
+  bool enabled() const { return !models.empty(); }
+};
+
+// The integrated recogniser of both hands on the hands stream and the scene Θ_t of the
+// `objects` stream (person-camera pixels, Eq. 6.13): each recognised Pick(X) / Place(X) /
+// Connect (Put or Screw) in the symbolic layer's form (perception::to_hand_action), for
+// SymbolicStage::take_recognised. A pick's label is its object's colour and type as last
+// seen in the objects stream.
+class ActionStage : public Stage<ImageHands, reasoning::RecognisedHandAction> {
+ public:
+  // Fails when the domain or the models cannot be read or the models are not trained.
+  static Result<ActionStage> create(const ActionRecognitionOptions& options);
+  ActionStage(ActionStage&&) noexcept;
+  ActionStage& operator=(ActionStage&&) noexcept;
+  ~ActionStage() override;
+  StageContract contract() const override;
+  // The scene the next hands are seen in: an `objects` observation's objects.
+  void see(const std::vector<reasoning::SceneObject>& objects);
+  // Frames before both hands are known give nothing; a Connect that is neither Put nor Screw
+  // (no trained references) gives nothing either.
+  std::vector<reasoning::RecognisedHandAction> process(const ImageHands& hands, double t) override;
+  // The recogniser's event lines of the last process() call (perception::to_json_line:
+  // object, P_O shares, reason).
+  const std::vector<std::string>& last_lines() const;
+
+ private:
+  struct Impl;
+  explicit ActionStage(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -53,6 +53,9 @@ class SymbolicStage : public Stage<reasoning::Observation, WorkbenchEvent> {
   // reasoning::ActionDetector::take_recognised. process() first applies the recognised
   // actions whose window has ended unconfirmed (their action events come first).
   std::vector<WorkbenchEvent> take_recognised(const reasoning::RecognisedHandAction& action);
+  // Applies the recognised actions whose window ended unconfirmed before t (as process()
+  // does first): their action events.
+  std::vector<WorkbenchEvent> advance(double t);
   void start_from(const reasoning::SceneState& scene) { session_.start_from(scene); }
   // The placed assemblies handed on since the last call, in order.
   std::vector<reasoning::FusionHandOff> take_fusion_hand_offs() {

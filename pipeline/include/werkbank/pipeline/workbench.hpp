@@ -6,6 +6,7 @@
 // scene.
 //
 //   person camera ─> [skin] ─regions─> [tracking] ─hands─> [activities] ─┐
+//                          objects (Θ_t) ─> [actions with object context] ┤ recognised actions
 //   table camera ─> [objects] ─table observations ─────────────────────┤
 //   observed actions (event lines a person reports) ────────────────────┼─> [symbolic layer]
 //   text (text observations) ───────────────────────────────────────────┘        │ events
@@ -76,6 +77,13 @@ struct WorkbenchOptions {
   // table-camera image (Image::camera == Camera::table) arrives; what it recognises enters the
   // symbolic layer as that image's `table` observation.
   TableCameraOptions table_camera;
+  // Action recognition with object context (thesis Ch. 6): with trained models
+  // (actions.models), both hands' integrated recognisers run on the hands (the tracker's, a
+  // hands stream, or `hands` observations) in the scene of the `objects` observations, and
+  // each recognised Pick(X)/Place(X)/Put/Screw enters the symbolic layer
+  // (SymbolicStage::take_recognised: the table camera decides what happened on the table,
+  // action recognition which hand). Create() fails when the models cannot be used.
+  ActionRecognitionOptions actions;
   Status validate() const;
 };
 
