@@ -37,26 +37,28 @@ TEST(ActionsCli, GeneratedSequenceGivesPickEventsWithObjects) {
 }
 
 // The demo section runs the recogniser on validation person 202's sequence 1 (seeded): the red
-// round bolt o3 is picked by the right hand with the largest P_O, the bar o7 by the left, the
-// Connect makes both hands unknown, and the next place resolves them.
+// round bolt o3 is picked by the right hand with the largest P_O, the bar o7 by the left, each
+// Connect makes both hands unknown, and the next pick (the nut) or place resolves them.
 TEST(ActionsCli, DemoShowsRecognisedPickPlaceConnectWithObjectProbabilities) {
   const auto r = run("demo --only \"object context\"");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("t =  1.84 s  pick    right o3 red round-bolt     P_O: o3 0.50 o8 0.29 "
-                       "o14 0.12\n      hands now: left empty, right o3"),
-            std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("t =  4.16 s  pick    left  o7 wood bar5          P_O: o7 0.29"),
-            std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("t =  6.48 s  connect       o7+o3                 Put\n      hands now: "
-                       "left unknown, right unknown"),
-            std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("t =  8.84 s  place   left  o7+o3\n      hands now: left empty, right "
-                       "empty  (the hand contents were unknown after the connect"),
-            std::string::npos)
-      << r.out;
+  // Every action of the truth, each pick with its object (P_O shares of Eq. 6.9), the hand
+  // contents unknown after each Connect until the next Pick / Place resolves them.
+  const char* const lines[] = {
+      "t =  1.84 s  pick    right o3 red round-bolt     P_O: o3 1.00\n"
+      "      hands now: left empty, right o3",
+      "t =  4.16 s  pick    left  o7 wood bar5          P_O: o7 1.00 o5 0.00\n",
+      "t =  6.52 s  connect       o7+o3                 Put\n"
+      "      hands now: left unknown, right unknown",
+      "t =  8.84 s  pick    left  o1 orange rhomb-nut   P_O: o1 0.99 o2 0.01 o5 0.00\n"
+      "      hands now: left o1, right o7+o3  (the hand contents were unknown after the connect; "
+      "this pick shows the right hand holds o7+o3)",
+      "t = 12.88 s  connect       o1+o7+o3              Screw L\n",
+      "t = 15.04 s  place   right o1+o7+o3\n"
+      "      hands now: left empty, right empty  (the hand contents were unknown after the "
+      "connect; this place shows this hand held the connected parts"};
+  for (const char* line : lines)
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
   EXPECT_NE(r.out.find("Truth: pick right o3 (red round-bolt); pick left o7 (wood bar5); connect;"),
             std::string::npos)
       << r.out;
