@@ -65,7 +65,9 @@ struct Builder {
     const int s0 = static_cast<int>(left.size());
     move(is_left ? &table : nullptr, is_left ? nullptr : &table, frames_for(uniform(0.75, 0.9)));
     a.segments.push_back(segment("Hand down " + side, parent, s0));
-    hold(static_cast<int>(std::lround(uniform(3, 6) * person.pause)));  // grasp
+    const int grasp = static_cast<int>(std::lround(uniform(3, 6) * person.pause));
+    a.contact = static_cast<int>(left.size()) + grasp / 2;
+    hold(grasp);
     const int s1 = static_cast<int>(left.size());
     move(is_left ? &rest : nullptr, is_left ? nullptr : &rest, frames_for(uniform(0.75, 0.9)));
     a.segments.push_back(segment("Hand up " + side, parent, s1));
@@ -90,6 +92,7 @@ struct Builder {
            uniform(2.5, 4.0) * person.amplitude);
     }
     const int s1 = static_cast<int>(left.size());
+    a.contact = s1;
     move(&rest_l, &rest_r, frames_for(uniform(0.8, 0.95)));
     a.segments.push_back(segment("Move away", kConnect, s1));
     a.end = static_cast<int>(left.size());
@@ -128,35 +131,19 @@ SimPerson SimPerson::outside_range(int id, std::uint64_t seed) {
   return p;
 }
 
-ActivitySequence generate_construction_sequence(const SimPerson& person, std::uint64_t seed,
-                                                const std::string& screw_type, Script script) {
-  Builder b(person, seed * 7919ULL + static_cast<std::uint64_t>(person.id));
-  std::string screw = screw_type;
-  if (screw.empty()) {
-    static const char* kinds[] = {"Screw L", "Screw R", "Screw LR"};
-    screw = kinds[std::uniform_int_distribution<int>(0, 2)(b.rng)];
-  }
+namespace {
+
+// Performs `script` (a pause first and after each activity) and measures the hands.
+ActivitySequence perform(Builder& b, const SimPerson& person,
+                         const std::vector<ScriptedActivity>& script) {
   b.pause();
-  b.pick_place(false);  // pick the bolt (right)
-  b.pause();
-  if (script == Script::thesis) {
-    b.pick_place(true);  // pick the bar (left)
-    b.pause();
-    b.connect("Put");  // put the bar onto the bolt
+  for (const auto& activity : script) {
+    if (activity.connect)
+      b.connect(activity.connect_type);
+    else
+      b.pick_place(activity.left);
     b.pause();
   }
-  b.pick_place(true);  // pick the cube (left)
-  b.pause();
-  b.connect(screw);  // screw the cube onto the bolt
-  b.pause();
-  if (script == Script::screw_first) {
-    b.pick_place(true);  // pick the bar (left)
-    b.pause();
-    b.connect("Put");  // put the bar onto the bolt-and-cube
-    b.pause();
-  }
-  b.pick_place(false);  // place the assembly (right)
-  b.pause();
   ActivitySequence& s = b.seq;
   s.person = person.id;
   std::normal_distribution<double> jitter(0.0, person.jitter);
@@ -168,6 +155,38 @@ ActivitySequence generate_construction_sequence(const SimPerson& person, std::ui
     s.face.push_back({96 + 3 * std::sin(i / 40.0), 18 + 2 * std::sin(i / 27.0)});
   }
   return s;
+}
+
+std::uint64_t builder_seed(const SimPerson& person, std::uint64_t seed) {
+  return seed * 7919ULL + static_cast<std::uint64_t>(person.id);
+}
+
+}  // namespace
+
+ActivitySequence generate_construction_sequence(const SimPerson& person, std::uint64_t seed,
+                                                const std::string& screw_type, Script script) {
+  Builder b(person, builder_seed(person, seed));
+  std::string screw = screw_type;
+  if (screw.empty()) {
+    static const char* kinds[] = {"Screw L", "Screw R", "Screw LR"};
+    screw = kinds[std::uniform_int_distribution<int>(0, 2)(b.rng)];
+  }
+  const ScriptedActivity bolt{false, false, ""}, left_part{false, true, ""},
+      put{true, false, "Put"}, screw_on{true, false, screw};
+  std::vector<ScriptedActivity> steps{bolt};  // pick the bolt (right)
+  if (script == Script::thesis) {
+    steps.insert(steps.end(), {left_part, put});  // pick the bar (left), put it onto the bolt
+  }
+  steps.insert(steps.end(), {left_part, screw_on});  // pick the cube (left), screw it on
+  if (script == Script::screw_first) steps.insert(steps.end(), {left_part, put});
+  steps.push_back(bolt);  // place the assembly (right)
+  return perform(b, person, steps);
+}
+
+ActivitySequence generate_scripted_sequence(const SimPerson& person, std::uint64_t seed,
+                                            const std::vector<ScriptedActivity>& script) {
+  Builder b(person, builder_seed(person, seed));
+  return perform(b, person, script);
 }
 
 std::vector<std::vector<SimRegion>> render_regions(const ActivitySequence& seq,

@@ -534,6 +534,8 @@ TableScene render_table_scene(const TableCameraOptions& options, int index) {
   return SceneBuilder(options, index).build();
 }
 
+cv::Vec3d part_colour_bgr(std::string_view colour) { return colour_bgr(colour); }
+
 TableScene render_table_parts(const TableCameraOptions& options,
                               const std::vector<TablePartPlacement>& parts,
                               std::array<double, 2> origin) {

@@ -48,6 +48,9 @@ struct ActivityInstance {  // one parent model instance
   int start = 0, end = 0;
   std::string connect_type;   // Put, Screw L, Screw R, Screw LR for a Connect
   std::vector<int> segments;  // indices into ActivitySequence::segments
+  // The frame where the activity acts on the objects: the hand's grasp at the table (a
+  // Pick/Place: the middle of its hold at the bottom), the end of the joining (a Connect).
+  int contact = 0;
 };
 
 struct ActivitySequence {
@@ -69,6 +72,20 @@ inline constexpr const char* kConnect = "Connect";
 ActivitySequence generate_construction_sequence(const SimPerson& person, std::uint64_t seed,
                                                 const std::string& screw_type = "",
                                                 Script script = Script::thesis);
+
+// One activity of a scripted sequence: a Pick/Place of one hand, or a Connect of both (its
+// type Put, Screw L, Screw R or Screw LR).
+struct ScriptedActivity {
+  bool connect = false;
+  bool left = false;         // the Pick/Place's hand
+  std::string connect_type;  // the Connect's type
+};
+
+// The person performs `script` in order, with a pause before and after each activity (the
+// thesis's test sequence is one such script). For construction plans of any length: a
+// session (two_camera_session.hpp) maps each plan step to one scripted activity.
+ActivitySequence generate_scripted_sequence(const SimPerson& person, std::uint64_t seed,
+                                            const std::vector<ScriptedActivity>& script);
 
 struct SimRegion {
   double cx = 0, cy = 0;

@@ -12,16 +12,44 @@
 // Also the lighting ramp made from photos for the skin evaluation (README, "Skin colour
 // segmentation").
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "werkbank/core/result.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 
 namespace werkbank::sim {
+
+// What a real person camera sees besides the skin of hands and face (issue 15): forearms
+// (skin from the wrist to the sleeve), a textured and shaded skin, a face with hair, eyes and
+// mouth, clothing, a cluttered shelf behind the person, a wooden table with grain in front,
+// the parts held in the hands drawn over them, and a slow lighting drift. Off by default:
+// `werkbank sim person` and the chain tests keep the plain discs.
+struct PersonSceneLook {
+  bool enabled = false;
+  cv::Scalar wood{165, 170, 175};    // table colour, B, G, R (a pale grey ash)
+  double wood_grain = 0.08;          // relative brightness change of the grain stripes
+  cv::Scalar wall{175, 180, 170};    // the room behind the person
+  int clutter = 10;                  // objects on the shelf behind the person
+  cv::Scalar clothing{140, 80, 40};  // shirt and sleeves
+  double sleeve = 0.7;               // share of the forearm (from the elbow) under the sleeve
+  double forearm_width = 8;          // pixels at 192 x 144
+  double skin_texture = 0.06;        // relative brightness change of the skin pattern
+  double lighting_drift = 0.06;      // amplitude of the brightness drift (period 20 s)
+  std::uint64_t seed = 1;            // of the clutter, the clothing colour and the drift phase
+
+  // The look of a level (the table camera's words, table_camera.hpp):
+  //   easy:   a blue-grey table, little clutter, long sleeves, drift 3 %;
+  //   medium: a grey-blue stained table, clutter, three-quarter sleeves, drift 6 %;
+  //   hard:   a skin-coloured beech table, much clutter (some skin-coloured), short sleeves,
+  //           drift 12 %.
+  static PersonSceneLook at(std::string_view level, std::uint64_t seed);
+};
 
 struct PersonCameraOptions {
   int width = 192, height = 144;  // must hold the sequence's positions (192 x 144)
@@ -33,11 +61,17 @@ struct PersonCameraOptions {
   double shading = 0.3;                 // brightness falls by this share toward a disc's rim
   double noise = 2.0;                   // σ of the per-pixel camera noise, grey levels
   std::uint64_t seed = 1;               // of the noise
+  PersonSceneLook look;                 // off: the plain discs
 };
 
+// What each hand holds in a frame, as the catalogue colours of its parts (left, right): drawn
+// over the hand as small parts when the look is enabled.
+using HeldColours = std::array<std::vector<std::string>, 2>;
+
 // Frame `f` of the sequence (0 <= f < sequence.frames()), CV_8UC3 BGR.
+// With the look enabled the image may be larger than 192 x 144 (640 x 480): positions scale.
 cv::Mat render_person_frame(const ActivitySequence& sequence, int f,
-                            const PersonCameraOptions& options);
+                            const PersonCameraOptions& options, const HeldColours& held = {});
 
 // Writes every frame as DIR/frameNNNN.png (created when missing); returns the frame count.
 Result<int> write_person_frames(const ActivitySequence& sequence,

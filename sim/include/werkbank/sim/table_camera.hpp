@@ -38,6 +38,10 @@ enum class TableDifficulty { easy, medium, hard };
 std::string_view to_string(TableDifficulty difficulty);
 std::optional<TableDifficulty> table_difficulty_from_string(std::string_view word);
 
+// BGR of a catalogue colour word ("red", "wood", …) under the reference light; grey for an
+// unknown word. The table camera's colours, also the person camera's held parts.
+cv::Vec3d part_colour_bgr(std::string_view colour);
+
 // Image pixels (u right, v down) to table coordinates in mm (DESIGN.md: x to the person's
 // right, y away from the person; the person sits at the image's bottom edge, the origin is
 // the middle of that edge). A 3 x 3 homography, row-major.

@@ -1,0 +1,100 @@
+// `werkbank eval session`: generated two-camera sessions end to end through every stage
+// (eval/session_evaluation.hpp): actions, the final assembly, hand contents, the dialog's
+// hand answers and the time per stage. Flags, the training of the activity models when none
+// are given, and progress on stderr.
+#include <unistd.h>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "registry.hpp"
+#include "werkbank/eval/activity_evaluation.hpp"
+#include "werkbank/eval/session_evaluation.hpp"
+
+namespace werkbank::app {
+namespace {
+
+struct SessionEvalArgs {
+  eval::SessionEvaluationOptions options;
+  std::string level = "medium", models;
+  bool json = false;
+};
+
+// Trains the construction models on generated persons 1-5 (as `werkbank gestures train
+// --generated`) into a temporary file.
+Result<std::filesystem::path> trained_models() {
+  auto domain = perception::load_domain("construction");
+  if (!domain) return domain.error();
+  auto spec = perception::GestureModelSet::load_file(domain->models_file);
+  if (!spec) return spec.error();
+  auto models = eval::train_construction_models(*spec, *domain, {});
+  if (!models) return models.error();
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("werkbank-eval-session-models-" + std::to_string(::getpid()) + ".json");
+  std::ofstream out(path);
+  out << models->to_json() << "\n";
+  if (!out) return Error{"cannot write " + path.string()};
+  return path;
+}
+
+int run_session_eval(SessionEvalArgs& a) {
+  const auto level = sim::table_difficulty_from_string(a.level);
+  if (!level) {
+    std::cerr << "werkbank eval session: --level must be easy, medium or hard, got '" << a.level
+              << "'\n";
+    return 2;
+  }
+  a.options.level = *level;
+  std::filesystem::path temporary;
+  if (a.models.empty()) {
+    std::cerr << "training the activity models on generated persons 1-5 …\n";
+    auto trained = trained_models();
+    if (!trained) {
+      std::cerr << "werkbank eval session: " << trained.error().message << "\n";
+      return 1;
+    }
+    temporary = *trained;
+    a.options.gesture_models = temporary;
+  } else {
+    a.options.gesture_models = a.models;
+  }
+  a.options.progress = [](int done, int total) {
+    std::cerr << "\rsession " << done << " of " << total << std::flush;
+    if (done == total) std::cerr << "\n";
+  };
+  auto report = eval::evaluate_sessions(a.options);
+  if (!temporary.empty()) std::filesystem::remove(temporary);
+  if (!report) {
+    std::cerr << "werkbank eval session: " << report.error().message << "\n";
+    return 1;
+  }
+  std::cout << (a.json ? eval::session_report_json(*report) + "\n"
+                       : eval::format_session_report(*report));
+  return 0;
+}
+
+void setup(CLI::App& root, Invocation& invocation) {
+  auto* cmd = eval_group(root)->add_subcommand(
+      "session",
+      "Generated two-camera sessions end to end: actions, final assembly, hand contents, "
+      "dialog, time per stage");
+  auto a = std::make_shared<SessionEvalArgs>();
+  cmd->add_option("--sessions", a->options.sessions, "Generated sessions (default 50)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--level", a->level,
+                  "Difficulty of both cameras: easy, medium or hard "
+                  "(default medium)");
+  cmd->add_option("--persons", a->options.persons,
+                  "Generated persons, in turn (default 301-306: never used in training, 1-5, "
+                  "or for a choice, 201-203)");
+  cmd->add_option("--seed", a->options.seed, "Seed of the plans, movements and scenes (default 1)");
+  cmd->add_option("--models", a->models,
+                  "Trained activity models (default: trained on generated persons 1-5 first)");
+  cmd->add_flag("--json", a->json, "One JSON object with the measures and every session");
+  on_run(cmd, invocation, [a] { return run_session_eval(*a); });
+}
+
+const CommandRegistration registration{33, &setup};
+
+}  // namespace
+}  // namespace werkbank::app

@@ -1,0 +1,88 @@
+#pragma once
+// The whole system end to end on generated two-camera sessions (issue 15, `werkbank eval
+// session`): each session is a random valid plan (sim::generate_session) performed by a
+// generated person and rendered by both cameras (sim/two_camera_session.hpp); its frames go
+// through every stage of the Workbench (skin → tracking → activities; objects; symbolic
+// layer; fusion) with a dialog attached, and the results are compared with the truth:
+//   - actions: precision and recall of the detected action events against the true ones
+//     (same kind and, for pick/new, the same part kind, within `match_window` seconds);
+//   - the final assembly: the last assembly stored (fused) has the liaison graph of the last
+//     one placed (assembly::isomorphic);
+//   - hand contents: at every full second both hands hold what the truth says (the same
+//     part kinds);
+//   - the dialog: "what is in my left hand?" / "… right hand?" asked every 2 s, right when
+//     the answer says empty exactly when the hand is empty and otherwise refers to a thing
+//     of the true part kinds;
+//   - per-stage time (wall clock, from the Workbench's stream tap).
+//
+//   SessionEvaluationOptions o;  o.sessions = 5;  o.level = sim::TableDifficulty::medium;
+//   auto report = evaluate_sessions(o).value();
+//   std::cout << format_session_report(report);
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "werkbank/core/result.hpp"
+#include "werkbank/sim/table_camera.hpp"
+
+namespace werkbank::eval {
+
+struct SessionEvaluationOptions {
+  int sessions = 50;
+  sim::TableDifficulty level = sim::TableDifficulty::medium;
+  // Generated persons, in turn (sim::SimPerson::random(id, seed)); 301-306 were never used
+  // in training (1-5) or for a choice (validation 201-203).
+  std::vector<int> persons{301, 302, 303, 304, 305, 306};
+  std::uint64_t seed = 1;  // of the plans, the persons' movements and the scenes
+  // One plan for every session (assembly/plan.hpp's text); "" = a generated plan each.
+  std::string plan;
+  // Trained two-hand models (`werkbank gestures train --generated`); "" = the Workbench's
+  // default (the domain's models file, which must be trained).
+  std::filesystem::path gesture_models;
+  double match_window = 2.0;     // seconds between a detected and a true event
+  double initial_scene = 0.5;    // detections before this time are the initial table
+  double question_period = 2.0;  // seconds between the dialog's hand questions
+  // Called after each session (done, total).
+  std::function<void(int, int)> progress;
+};
+
+struct StageTime {
+  std::string stage;  // "render person", "render table", "skin", "tracking", "activities",
+                      // "objects", "symbolic"
+  double seconds = 0;
+  long long packets = 0;
+};
+
+struct SessionOutcome {
+  int person = 0;
+  int truth_events = 0, detected_events = 0, matched_events = 0;
+  bool assembly_right = false;
+  int seconds = 0, seconds_right = 0;
+  int questions = 0, answers_right = 0;
+  std::string true_assembly, stored_assembly;  // notation / liaison key
+};
+
+struct SessionEvaluationReport {
+  std::string level;
+  std::vector<int> persons;
+  std::vector<SessionOutcome> sessions;
+  std::vector<StageTime> stages;
+  double session_seconds = 0;  // simulated time of all sessions
+  int frames = 0;              // frames of each camera
+  double precision() const;
+  double recall() const;
+  double assemblies_right() const;
+  double hand_contents_right() const;
+  double dialog_right() const;
+};
+
+Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions& options);
+
+// The report as the thesis's tables: the results, then the per-stage time.
+std::string format_session_report(const SessionEvaluationReport& report);
+std::string session_report_json(const SessionEvaluationReport& report);
+
+}  // namespace werkbank::eval

@@ -1,0 +1,356 @@
+// Generated two-camera sessions through the whole Workbench (session_evaluation.hpp).
+#include "werkbank/eval/session_evaluation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <sstream>
+
+#include "werkbank/assembly/liaison.hpp"
+#include "werkbank/assembly/notation.hpp"
+#include "werkbank/assembly/part.hpp"
+#include "werkbank/dialog/dialog.hpp"
+#include "werkbank/pipeline/dialog_attachment.hpp"
+#include "werkbank/pipeline/workbench.hpp"
+#include "werkbank/sim/session_generator.hpp"
+#include "werkbank/sim/two_camera_session.hpp"
+
+namespace werkbank::eval {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using reasoning::ActionKind;
+using reasoning::HandContent;
+
+double share(long long a, long long b) { return b == 0 ? 0.0 : static_cast<double>(a) / b; }
+
+// The sorted part kinds ("red-round-bolt", …) of what a hand holds; empty for an empty hand.
+std::vector<std::string> kinds_held(const HandContent& hand) {
+  std::vector<std::string> out;
+  if (hand.empty()) return out;
+  std::string token;
+  auto flush = [&] {
+    if (auto part = assembly::parse_part(token)) out.push_back(part->colour + "-" + part->type);
+    token.clear();
+  };
+  for (char c : hand.notation + " ") {
+    if (c == '(' || c == ')' || c == '[' || c == ']' || c == ' ')
+      flush();
+    else
+      token += c;
+  }
+  if (out.empty()) out.push_back("?");  // held, but nothing nameable
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool is_action(ActionKind kind) { return kind != ActionKind::fusion; }
+
+// Greedy matching in time order: each true event takes the earliest unmatched detection of
+// the same comparable kind within the window.
+int match_events(const std::vector<reasoning::ActionEvent>& truth,
+                 const std::vector<reasoning::ActionEvent>& detected, double window) {
+  std::vector<bool> used(detected.size(), false);
+  int matched = 0;
+  for (const auto& t : truth) {
+    const auto want = sim::comparable(t);
+    for (size_t i = 0; i < detected.size(); ++i) {
+      if (used[i] || std::abs(detected[i].t - t.t) > window) continue;
+      if (!(sim::comparable(detected[i]) == want)) continue;
+      used[i] = true;
+      ++matched;
+      break;
+    }
+  }
+  return matched;
+}
+
+bool same_structure(const std::string& truth_notation, const std::vector<std::string>& lines) {
+  auto truth = assembly::parse_assembly(truth_notation);
+  if (!truth) return false;
+  std::string text;
+  for (const auto& l : lines) text += l + "\n";
+  auto stored = assembly::LiaisonGraph::parse(text);
+  if (!stored) return false;
+  return assembly::isomorphic(assembly::LiaisonGraph::from_assembly(*truth), *stored);
+}
+
+// Wall-clock time per stage from the Workbench's stream tap: the time from one packet's
+// entry to the next (or to the end of the push) belongs to the stage the packet entered.
+class StageClock {
+ public:
+  void tap(const pipeline::Packet& packet) {
+    const auto now = Clock::now();
+    close(now);
+    current_ = stage_of(packet);
+    since_ = now;
+  }
+  void end_push() { close(Clock::now()); }
+  void add(const std::string& stage, double seconds) {
+    auto& s = stages_[stage];
+    s.seconds += seconds;
+    ++s.packets;
+  }
+  std::map<std::string, StageTime>& stages() { return stages_; }
+
+ private:
+  static std::string stage_of(const pipeline::Packet& packet) {
+    if (const auto* image = std::get_if<pipeline::Image>(&packet))
+      return image->camera == pipeline::Camera::table ? "objects" : "skin";
+    if (std::holds_alternative<pipeline::RegionsFrame>(packet)) return "tracking";
+    if (std::holds_alternative<pipeline::ImageHands>(packet)) return "activities";
+    return "symbolic + dialog";
+  }
+  void close(Clock::time_point now) {
+    if (current_.empty()) return;
+    add(current_, std::chrono::duration<double>(now - since_).count());
+    current_.clear();
+  }
+  std::string current_;
+  Clock::time_point since_;
+  std::map<std::string, StageTime> stages_;
+};
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+double SessionEvaluationReport::precision() const {
+  long long d = 0, m = 0;
+  for (const auto& s : sessions) d += s.detected_events, m += s.matched_events;
+  return share(m, d);
+}
+double SessionEvaluationReport::recall() const {
+  long long t = 0, m = 0;
+  for (const auto& s : sessions) t += s.truth_events, m += s.matched_events;
+  return share(m, t);
+}
+double SessionEvaluationReport::assemblies_right() const {
+  long long r = 0;
+  for (const auto& s : sessions) r += s.assembly_right;
+  return share(r, static_cast<long long>(sessions.size()));
+}
+double SessionEvaluationReport::hand_contents_right() const {
+  long long n = 0, r = 0;
+  for (const auto& s : sessions) n += s.seconds, r += s.seconds_right;
+  return share(r, n);
+}
+double SessionEvaluationReport::dialog_right() const {
+  long long n = 0, r = 0;
+  for (const auto& s : sessions) n += s.questions, r += s.answers_right;
+  return share(r, n);
+}
+
+Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions& o) {
+  if (o.persons.empty()) return Error{"no persons to evaluate"};
+  SessionEvaluationReport report;
+  report.level = std::string(sim::to_string(o.level));
+  report.persons = o.persons;
+  StageClock clock;
+  std::mt19937 plan_rng(static_cast<unsigned>(o.seed));
+  sim::GeneratorOptions plans;  // the plans of `werkbank eval symbolic`'s sessions
+  std::optional<assembly::Plan> fixed;
+  if (!o.plan.empty()) {
+    auto parsed = assembly::parse_plan(o.plan, "plan");
+    if (!parsed) return parsed.error();
+    fixed = *parsed;
+  }
+  for (int k = 0; k < o.sessions; ++k) {
+    const auto generated = sim::generate_session(plan_rng, plans);
+    const int person_id = o.persons[static_cast<size_t>(k) % o.persons.size()];
+    const std::uint64_t seed = o.seed * 1000 + static_cast<std::uint64_t>(k);
+    sim::TwoCameraSessionOptions so;
+    so.level = o.level;
+    auto scripted = sim::script_two_camera_session(
+        fixed ? *fixed : generated.plan, sim::SimPerson::random(person_id, o.seed), seed, so);
+    if (!scripted) return Error{"session " + std::to_string(k) + ": " + scripted.error().message};
+    const auto& session = *scripted;
+
+    pipeline::WorkbenchOptions wo;
+    auto memory = pipeline::load_part_memory_options("");
+    if (!memory) return memory.error();
+    wo.memory = *memory;
+    wo.person_camera.gesture_models = o.gesture_models;
+    wo.session_started_at = "2026-01-01T00:00:00Z";
+    auto created = pipeline::Workbench::create(wo);
+    if (!created) return created.error();
+    auto& bench = created.value();
+    dialog::Dialog talk;
+    SessionOutcome outcome;
+    outcome.person = person_id;
+    std::vector<reasoning::ActionEvent> detected;
+    std::vector<std::string> stored_lines;
+    std::vector<HandContent> asked_truth;  // the true content of the hand asked, in order
+    std::vector<reasoning::Hand> asked_hand;
+    size_t answered = 0;
+    bench.subscribe([&](const pipeline::WorkbenchEvent& e) {
+      if (e.kind == pipeline::WorkbenchEvent::Kind::action && is_action(e.action.kind) &&
+          e.t > o.initial_scene)
+        detected.push_back(e.action);
+      if (e.kind == pipeline::WorkbenchEvent::Kind::stored) stored_lines = e.stored.liaison_lines;
+    });
+    pipeline::attach_dialog(bench, talk, [&](const dialog::Reply& reply) {
+      if (answered >= asked_truth.size()) return;
+      const auto& truth = asked_truth[answered];
+      const auto hand = asked_hand[answered++];
+      bool right = false;
+      if (truth.empty()) {
+        right = reply.text.find("is empty") != std::string::npos;
+      } else if (!reply.referents.empty()) {
+        const auto& held = bench.scene().hand(hand);
+        right = held.id == reply.referents.front() && kinds_held(held) == kinds_held(truth);
+      }
+      outcome.answers_right += right;
+    });
+    bench.tap_streams([&clock](const pipeline::Packet& p) { clock.tap(p); });
+
+    double next_question = o.question_period;
+    int next_second = 1;
+    const int frames = session.frame_count();
+    const std::vector<sim::TablePartPlacement>* drawn = nullptr;
+    cv::Mat table_image;
+    for (int f = 0; f < frames; ++f) {
+      const auto& truth = session.frames[static_cast<size_t>(f)];
+      const double t = truth.t;
+      auto start = Clock::now();
+      pipeline::Image person{t, sim::render_session_person_frame(session, f),
+                             pipeline::Camera::person};
+      clock.add("render person", seconds_since(start));
+      start = Clock::now();
+      // The table image changes only with the table (its noise is the scene's).
+      if (drawn == nullptr || drawn->size() != truth.table.size() ||
+          !std::equal(truth.table.begin(), truth.table.end(), drawn->begin(),
+                      [](const auto& a, const auto& b) { return a.table_xy == b.table_xy; })) {
+        table_image = sim::render_session_table_frame(session, f);
+        drawn = &truth.table;
+      }
+      clock.add("render table", seconds_since(start));
+      if (auto s = bench.push(person); !s) return s.error();
+      clock.end_push();
+      if (auto s = bench.push(pipeline::Image{t, table_image, pipeline::Camera::table}); !s)
+        return s.error();
+      clock.end_push();
+      if (t + 1e-9 >= next_second) {
+        ++outcome.seconds;
+        const auto& scene = bench.scene();
+        outcome.seconds_right +=
+            kinds_held(scene.hand(reasoning::Hand::left)) == kinds_held(truth.hands[0]) &&
+            kinds_held(scene.hand(reasoning::Hand::right)) == kinds_held(truth.hands[1]);
+        ++next_second;
+      }
+      if (t + 1e-9 >= next_question) {
+        for (auto hand : {reasoning::Hand::left, reasoning::Hand::right}) {
+          asked_truth.push_back(truth.hands[static_cast<size_t>(hand)]);
+          asked_hand.push_back(hand);
+          ++outcome.questions;
+          reasoning::Observation q;
+          q.t = t;
+          q.stream = reasoning::StreamKind::text;
+          q.text =
+              std::string("what is in my ") + std::string(reasoning::to_string(hand)) + " hand?";
+          if (auto s = bench.push(q); !s) return s.error();
+          clock.end_push();
+        }
+        next_question += o.question_period;
+      }
+    }
+    outcome.truth_events = static_cast<int>(session.events.size());
+    outcome.detected_events = static_cast<int>(detected.size());
+    outcome.matched_events = match_events(session.events, detected, o.match_window);
+    if (!session.placed.empty()) {
+      outcome.true_assembly = session.placed.back();
+      outcome.assembly_right = same_structure(session.placed.back(), stored_lines);
+    }
+    for (const auto& l : stored_lines) outcome.stored_assembly += l + "; ";
+    report.frames += frames;
+    report.session_seconds += frames / session.sequence.frame_rate;
+    report.sessions.push_back(outcome);
+    if (o.progress) o.progress(k + 1, o.sessions);
+  }
+  for (const char* name : {"render person", "render table", "skin", "tracking", "activities",
+                           "objects", "symbolic + dialog"}) {
+    StageTime s = clock.stages()[name];
+    s.stage = name;
+    report.stages.push_back(s);
+  }
+  return report;
+}
+
+std::string format_session_report(const SessionEvaluationReport& r) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(3);
+  out << "End to end on generated two-camera sessions: level " << r.level << ", "
+      << r.sessions.size() << " sessions (" << std::setprecision(0) << r.session_seconds << " s, "
+      << r.frames << " frames per camera) of persons";
+  for (int p : r.persons) out << " " << p;
+  long long truth = 0, detected = 0, matched = 0, seconds = 0, questions = 0;
+  for (const auto& s : r.sessions) {
+    truth += s.truth_events;
+    detected += s.detected_events;
+    matched += s.matched_events;
+    seconds += s.seconds;
+    questions += s.questions;
+  }
+  out << "\n\n" << std::setprecision(3);
+  out << "  measure                                   value   count\n";
+  out << "  action precision                          " << r.precision() << "   " << matched
+      << " of " << detected << " detected\n";
+  out << "  action recall                             " << r.recall() << "   " << matched << " of "
+      << truth << " true\n";
+  out << "  final assembly exactly right              " << r.assemblies_right() << "   of "
+      << r.sessions.size() << " sessions\n";
+  out << "  hand contents right (per second)          " << r.hand_contents_right() << "   of "
+      << seconds << " s\n";
+  out << "  dialog: \"what is in my left/right hand?\"  " << r.dialog_right() << "   of "
+      << questions << " questions\n\n";
+  out << "  stage               seconds   per frame (ms)   share of real time\n";
+  for (const auto& s : r.stages) {
+    const double per_frame = r.frames == 0 ? 0 : 1000.0 * s.seconds / r.frames;
+    out << "  " << std::left << std::setw(18) << s.stage << std::right << std::setw(9)
+        << std::setprecision(1) << s.seconds << std::setw(15) << std::setprecision(2) << per_frame
+        << std::setw(17) << std::setprecision(2)
+        << (r.session_seconds > 0 ? s.seconds / r.session_seconds : 0) << "\n";
+  }
+  return out.str();
+}
+
+std::string session_report_json(const SessionEvaluationReport& r) {
+  nlohmann::json j;
+  j["level"] = r.level;
+  j["persons"] = r.persons;
+  j["sessions"] = r.sessions.size();
+  j["frames"] = r.frames;
+  j["seconds"] = r.session_seconds;
+  j["action_precision"] = r.precision();
+  j["action_recall"] = r.recall();
+  j["assembly_right"] = r.assemblies_right();
+  j["hand_contents_right"] = r.hand_contents_right();
+  j["dialog_right"] = r.dialog_right();
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& s : r.stages)
+    stages.push_back({{"stage", s.stage}, {"seconds", s.seconds}, {"packets", s.packets}});
+  j["stages"] = stages;
+  nlohmann::json per = nlohmann::json::array();
+  for (const auto& s : r.sessions)
+    per.push_back({{"person", s.person},
+                   {"truth_events", s.truth_events},
+                   {"detected_events", s.detected_events},
+                   {"matched_events", s.matched_events},
+                   {"assembly_right", s.assembly_right},
+                   {"true_assembly", s.true_assembly},
+                   {"stored_assembly", s.stored_assembly},
+                   {"seconds", s.seconds},
+                   {"seconds_right", s.seconds_right},
+                   {"questions", s.questions},
+                   {"answers_right", s.answers_right}});
+  j["per_session"] = per;
+  return j.dump();
+}
+
+}  // namespace werkbank::eval

@@ -1,0 +1,92 @@
+#pragma once
+// One scripted construction session seen by both cameras at once (issue 15): a plan (as
+// `data/plans/*.plan` or a generated one, session_generator.hpp), a simulated person
+// (activity_generator.hpp) and a seed give, at 25 Hz,
+//   - the person camera's frames: the person performing one activity per plan step (a
+//     Pick/Place for pick and place, a Connect for put and screw) with hands and forearms,
+//     face, clothing, a cluttered room, a wooden table and the parts held in the hands
+//     (person_camera.hpp, PersonSceneLook);
+//   - the table camera's frames: the parts on the table (table_camera.hpp), a part vanishing
+//     when a hand grasps it and a placed assembly's parts appearing where it is put down;
+//   - the truth per frame: hand positions, hand contents, table contents, and the true action
+//     events (reasoning's event lines, the plan run on the two-hand model, timed at the frame
+//     where the hand touches the table or the joining ends).
+//
+//   auto plan = assembly::parse_plan(text, "demo-propeller.plan").value();
+//   auto session = script_two_camera_session(plan, SimPerson::random(301, 1), 7, {}).value();
+//   cv::Mat person = render_session_person_frame(session, 40);   // 192 x 144 BGR
+//   cv::Mat table = render_session_table_frame(session, 40);     // 640 x 480 BGR
+//   write_two_camera_session(session, "/tmp/session");  // person/, table/, truth*.jsonl
+//
+// `werkbank sim session --plan P --seed S --out DIR` writes one; `werkbank eval session`
+// runs many through the pipeline.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "werkbank/assembly/plan.hpp"
+#include "werkbank/core/result.hpp"
+#include "werkbank/reasoning/events.hpp"
+#include "werkbank/sim/activity_generator.hpp"
+#include "werkbank/sim/person_camera.hpp"
+#include "werkbank/sim/table_camera.hpp"
+
+namespace werkbank::sim {
+
+struct TwoCameraSessionOptions {
+  // Of both cameras: the table camera's level (TableDifficulty) and the person camera's look
+  // at the same level (PersonSceneLook::at).
+  TableDifficulty level = TableDifficulty::medium;
+  int person_width = 192, person_height = 144;  // 192 x 144 (the thesis's) or 640 x 480
+};
+
+// What is true in one frame (both cameras' frame f, t = f / 25 s).
+struct SessionFrameTruth {
+  double t = 0;
+  std::array<double, 2> left{0, 0}, right{0, 0};  // hand centres, person-camera pixels
+  reasoning::HandStates hands;                    // what each hand holds
+  std::vector<TablePartPlacement> table;          // what lies on the table
+};
+
+struct TwoCameraSession {
+  assembly::Plan plan;
+  SimPerson person;
+  std::uint64_t seed = 0;
+  TwoCameraSessionOptions options;
+  ActivitySequence sequence;                   // the person's hands and activities
+  std::vector<reasoning::ActionEvent> events;  // the true events, in time order
+  std::vector<SessionFrameTruth> frames;
+  std::vector<std::string> placed;  // the notation of every assembly placed, in order
+  int frame_count() const { return static_cast<int>(frames.size()); }
+};
+
+// Fails when the plan cannot be run ("line 4: screw: …") or needs more parts than the
+// table holds (at most 10 picked parts).
+Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
+                                                   const SimPerson& person, std::uint64_t seed,
+                                                   const TwoCameraSessionOptions& options);
+
+// Frame f (0 <= f < frame_count()) of each camera, CV_8UC3 BGR.
+cv::Mat render_session_person_frame(const TwoCameraSession& session, int f);
+cv::Mat render_session_table_frame(const TwoCameraSession& session, int f);
+
+// One line per frame of DIR/truth.jsonl: {"frame":f,"t":…,"left":[x,y],"right":[x,y],
+// "hands":{"left":"…","right":"…"},"table":["red-round-bolt",…]} (hands: the held notation,
+// "" when empty).
+std::string session_frame_truth_line(const SessionFrameTruth& frame, int f);
+
+struct WrittenSession {
+  int frames = 0;
+  std::filesystem::path person, table, truth, events;
+};
+// Writes DIR/person/frameNNNN.png, DIR/table/frameNNNN.png, DIR/truth.jsonl,
+// DIR/truth-events.jsonl (the events as `werkbank run --record` writes its events.jsonl) and
+// DIR/plan.plan.
+Result<WrittenSession> write_two_camera_session(const TwoCameraSession& session,
+                                                const std::filesystem::path& dir);
+
+}  // namespace werkbank::sim

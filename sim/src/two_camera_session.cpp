@@ -1,0 +1,273 @@
+// A construction session seen by the person and the table camera (two_camera_session.hpp).
+#include "werkbank/sim/two_camera_session.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+
+#include "werkbank/assembly/part.hpp"
+#include "werkbank/reasoning/plan_execution.hpp"
+
+namespace werkbank::sim {
+namespace {
+
+using assembly::StepKind;
+using reasoning::ActionEvent;
+using reasoning::Hand;
+
+constexpr int kGridColumns = 5;
+constexpr int kGridSlots = 10;
+
+// A thing on the table during frames [appears, disappears).
+struct TableThing {
+  TablePartPlacement placement;
+  int appears = 0, disappears = -1;  // -1: to the end
+  int group = -1;                    // the placed assembly it belongs to, -1 a loose part
+};
+
+// The parts of a part token or an assembly notation ("(red-round-bolt#1 wood-bar3#2 …)").
+std::vector<assembly::Part> parts_of(const std::string& notation) {
+  std::vector<assembly::Part> out;
+  std::string token;
+  auto flush = [&] {
+    if (token.empty()) return;
+    if (auto part = assembly::parse_part(token)) out.push_back(*part);
+    token.clear();
+  };
+  for (char c : notation) {
+    if (c == '(' || c == ')' || c == '[' || c == ']' || c == ' ' || c == ',')
+      flush();
+    else
+      token += c;
+  }
+  flush();
+  return out;
+}
+
+// The colours of the parts of a part token or an assembly notation.
+std::vector<std::string> colours_of(const std::string& notation) {
+  std::vector<std::string> out;
+  for (const auto& p : parts_of(notation)) out.push_back(p.colour);
+  return out;
+}
+
+std::string level_word(TableDifficulty level) { return std::string(to_string(level)); }
+
+}  // namespace
+
+Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
+                                                   const SimPerson& person, std::uint64_t seed,
+                                                   const TwoCameraSessionOptions& options) {
+  auto run = reasoning::run_plan(plan);
+  if (!run.ok()) return Error{"the plan cannot be run: " + run.failure};
+  std::mt19937_64 rng(seed * 2862933555777941757ULL + 3037000493ULL);
+  auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(rng);
+  };
+
+  TwoCameraSession session;
+  session.plan = plan;
+  session.person = person;
+  session.seed = seed;
+  session.options = options;
+
+  // One scripted activity per step (none for `new`).
+  std::vector<ScriptedActivity> script;
+  std::vector<int> activity_of(plan.steps.size(), -1);
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    const ActionEvent& e = run.steps[i];
+    switch (plan.steps[i].kind) {
+      case StepKind::pick:
+      case StepKind::place:
+        script.push_back({false, e.hand == Hand::left, ""});
+        break;
+      case StepKind::put:
+        script.push_back({true, false, "Put"});
+        break;
+      case StepKind::screw: {
+        static const char* kinds[] = {"Screw L", "Screw R", "Screw LR"};
+        script.push_back({true, false, kinds[rng() % 3]});
+        break;
+      }
+      case StepKind::new_part:
+        continue;
+    }
+    activity_of[i] = static_cast<int>(script.size()) - 1;
+  }
+  session.sequence = generate_scripted_sequence(person, seed, script);
+  const ActivitySequence& seq = session.sequence;
+  const int frames = seq.frames();
+
+  // The table: every part a pick takes from the table lies on a grid (far side first), in
+  // the order picked; `new` parts appear in the next free slot when their step comes.
+  std::vector<TableThing> things;
+  int slot = 0;
+  auto grid_place = [&](const assembly::Part& part) {
+    TablePartPlacement p;
+    p.type = part.type;
+    p.colour = part.colour;
+    p.table_xy = {-200.0 + 100.0 * (slot % kGridColumns), 300.0 - 125.0 * (slot / kGridColumns)};
+    p.angle = std::numbers::pi / 2 + uniform(-0.25, 0.25);
+    ++slot;
+    return p;
+  };
+  std::map<std::string, int> placed_group;  // place NAME -> group
+  int groups = 0;
+  int last_frame = 0;
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    ActionEvent e = run.steps[i];
+    const auto& step = plan.steps[i];
+    int frame = last_frame + 3;
+    if (activity_of[i] >= 0) frame = seq.activities[static_cast<size_t>(activity_of[i])].contact;
+    if (step.kind == StepKind::put || step.kind == StepKind::screw)
+      frame = seq.activities[static_cast<size_t>(activity_of[i])].end - 1;
+    frame = std::clamp(frame, 0, frames - 1);
+    last_frame = frame;
+    e.t = frame / seq.frame_rate;
+    if (step.kind == StepKind::pick) {
+      if (auto g = placed_group.find(step.argument); g != placed_group.end()) {
+        for (auto& th : things)
+          if (th.group == g->second && th.disappears < 0) th.disappears = frame;
+      } else if (auto part = assembly::parse_part(e.subject)) {
+        if (slot >= kGridSlots) return Error{"the plan picks more than 10 parts"};
+        things.push_back({grid_place(*part), 0, frame, -1});
+      }
+    } else if (step.kind == StepKind::new_part) {
+      if (auto part = assembly::parse_part(e.subject)) {
+        if (slot >= kGridSlots) return Error{"the plan needs more than 10 parts"};
+        things.push_back({grid_place(*part), frame, -1, -1});
+      }
+    } else if (step.kind == StepKind::place) {
+      // The assembly's parts in a row near the person, 45 mm apart, right of what lies there.
+      double x = -215;
+      for (const auto& th : things)
+        if (th.group >= 0 && th.disappears < 0) x = std::max(x, th.placement.table_xy[0] + 60);
+      const int group = groups++;
+      if (!step.argument.empty()) placed_group[step.argument] = group;
+      for (const auto& part : parts_of(e.subject)) {
+        TablePartPlacement p;
+        p.type = part.type;
+        p.colour = part.colour;
+        p.table_xy = {x, 75};
+        p.angle = std::numbers::pi / 2 + uniform(-0.15, 0.15);
+        things.push_back({p, frame, -1, group});
+        x += 45;
+      }
+      session.placed.push_back(e.subject);
+    }
+    session.events.push_back(e);
+  }
+
+  // The truth per frame.
+  reasoning::HandStates hands;
+  size_t next_event = 0;
+  for (int f = 0; f < frames; ++f) {
+    while (next_event < session.events.size() &&
+           session.events[next_event].t <= f / seq.frame_rate + 1e-9)
+      hands = session.events[next_event++].hands;
+    SessionFrameTruth truth;
+    truth.t = f / seq.frame_rate;
+    truth.left = seq.left[static_cast<size_t>(f)];
+    truth.right = seq.right[static_cast<size_t>(f)];
+    const double scale = options.person_width / 192.0;
+    for (auto* p : {&truth.left, &truth.right}) {
+      (*p)[0] *= scale;
+      (*p)[1] *= scale;
+    }
+    truth.hands = hands;
+    for (const auto& th : things)
+      if (f >= th.appears && (th.disappears < 0 || f < th.disappears))
+        truth.table.push_back(th.placement);
+    session.frames.push_back(std::move(truth));
+  }
+  return session;
+}
+
+cv::Mat render_session_person_frame(const TwoCameraSession& session, int f) {
+  PersonCameraOptions o;
+  o.width = session.options.person_width;
+  o.height = session.options.person_height;
+  o.seed = session.seed;
+  o.look = PersonSceneLook::at(level_word(session.options.level), session.seed + 7);
+  const auto& hands = session.frames[static_cast<size_t>(f)].hands;
+  const HeldColours held{colours_of(hands[0].notation), colours_of(hands[1].notation)};
+  return render_person_frame(session.sequence, f, o, held);
+}
+
+cv::Mat render_session_table_frame(const TwoCameraSession& session, int f) {
+  TableCameraOptions o;
+  o.difficulty = session.options.level;
+  o.seed = session.seed;
+  return render_table_parts(o, session.frames[static_cast<size_t>(f)].table).image;
+}
+
+std::string session_frame_truth_line(const SessionFrameTruth& frame, int f) {
+  auto round = [](double v) { return std::round(v * 100) / 100; };
+  nlohmann::json j;
+  j["frame"] = f;
+  j["t"] = round(frame.t);
+  j["left"] = {round(frame.left[0]), round(frame.left[1])};
+  j["right"] = {round(frame.right[0]), round(frame.right[1])};
+  j["hands"] = {{"left", frame.hands[0].notation}, {"right", frame.hands[1].notation}};
+  nlohmann::json table = nlohmann::json::array();
+  for (const auto& p : frame.table)
+    table.push_back({{"part", p.colour + "-" + p.type},
+                     {"x", round(p.table_xy[0])},
+                     {"y", round(p.table_xy[1])}});
+  j["table"] = table;
+  return j.dump();
+}
+
+Result<WrittenSession> write_two_camera_session(const TwoCameraSession& session,
+                                                const std::filesystem::path& dir) {
+  WrittenSession w;
+  w.person = dir / "person";
+  w.table = dir / "table";
+  w.truth = dir / "truth.jsonl";
+  w.events = dir / "truth-events.jsonl";
+  for (const auto& d : {w.person, w.table}) {
+    std::error_code ec;
+    std::filesystem::create_directories(d, ec);
+    if (ec) return Error{"cannot create " + d.string() + ": " + ec.message()};
+  }
+  std::ofstream truth(w.truth), events(w.events), plan(dir / "plan.plan");
+  if (!truth || !events || !plan) return Error{"cannot write into " + dir.string()};
+  plan << assembly::print_plan(session.plan);
+  for (const auto& e : session.events) events << reasoning::to_json_line(e) << "\n";
+  std::vector<std::uint8_t> table_png;  // the table image changes only with the table
+  const std::vector<TablePartPlacement>* drawn = nullptr;
+  for (int f = 0; f < session.frame_count(); ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame%04d.png", f);
+    const auto person_path = w.person / name;
+    if (!cv::imwrite(person_path.string(), render_session_person_frame(session, f)))
+      return Error{"cannot write " + person_path.string()};
+    const auto& table = session.frames[static_cast<size_t>(f)].table;
+    const bool same =
+        drawn != nullptr && drawn->size() == table.size() &&
+        std::equal(table.begin(), table.end(), drawn->begin(),
+                   [](const TablePartPlacement& a, const TablePartPlacement& b) {
+                     return a.type == b.type && a.colour == b.colour && a.table_xy == b.table_xy;
+                   });
+    if (!same) {
+      cv::imencode(".png", render_session_table_frame(session, f), table_png);
+      drawn = &table;
+    }
+    const auto table_path = w.table / name;
+    std::ofstream png(table_path, std::ios::binary);
+    png.write(reinterpret_cast<const char*>(table_png.data()),
+              static_cast<std::streamsize>(table_png.size()));
+    if (!png) return Error{"cannot write " + table_path.string()};
+    truth << session_frame_truth_line(session.frames[static_cast<size_t>(f)], f) << "\n";
+  }
+  if (!truth || !events) return Error{"cannot write into " + dir.string()};
+  w.frames = session.frame_count();
+  return w;
+}
+
+}  // namespace werkbank::sim

@@ -1,0 +1,107 @@
+// One scripted session seen by both cameras (two_camera_session.hpp): the truth per frame is
+// consistent with the true events, both cameras have one frame per truth frame, and the files
+// are what `werkbank run` and the report read.
+#include "werkbank/sim/two_camera_session.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "werkbank/reasoning/events.hpp"
+
+namespace werkbank::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+assembly::Plan propeller() {
+  return assembly::parse_plan(
+             "pick red-round-bolt\npick wood-bar3\nput\npick yellow-cube\nscrew\nplace\n",
+             "propeller.plan")
+      .value();
+}
+
+TwoCameraSession tiny(TableDifficulty level = TableDifficulty::easy) {
+  TwoCameraSessionOptions o;
+  o.level = level;
+  return script_two_camera_session(propeller(), SimPerson::random(301, 1), 1, o).value();
+}
+
+TEST(TwoCameraSession, TruthFollowsTheEvents) {
+  const auto s = tiny();
+  ASSERT_EQ(s.events.size(), 6u);
+  const char* kinds[] = {"pick", "pick", "put", "pick", "screw", "place"};
+  for (size_t i = 0; i < s.events.size(); ++i) {
+    EXPECT_EQ(reasoning::to_string(s.events[i].kind), kinds[i]) << i;
+    if (i > 0) EXPECT_GT(s.events[i].t, s.events[i - 1].t) << i;
+  }
+  ASSERT_EQ(s.frame_count(), s.sequence.frames());
+  // Before the first pick: both hands empty, the three parts on the table.
+  EXPECT_TRUE(s.frames[0].hands[0].empty() && s.frames[0].hands[1].empty());
+  EXPECT_EQ(s.frames[0].table.size(), 3u);
+  // In every frame the hands hold what the last event before it left them holding, and the
+  // table holds the parts not picked plus the placed assembly's.
+  size_t e = 0;
+  reasoning::HandStates hands;
+  for (int f = 0; f < s.frame_count(); ++f) {
+    const auto& truth = s.frames[static_cast<size_t>(f)];
+    while (e < s.events.size() && s.events[e].t <= truth.t + 1e-9) hands = s.events[e++].hands;
+    ASSERT_EQ(truth.hands, hands) << "frame " << f;
+  }
+  const auto& last = s.frames.back();
+  EXPECT_TRUE(last.hands[0].empty() && last.hands[1].empty());
+  ASSERT_EQ(last.table.size(), 3u);  // the propeller's three parts, placed in a row
+  EXPECT_EQ(last.table[0].table_xy[1], 75);
+  ASSERT_EQ(s.placed.size(), 1u);
+  EXPECT_EQ(s.placed[0], "(red-round-bolt wood-bar3 yellow-cube)");
+  // The held bolt's colour in the person camera: red under the left hand at a frame it holds
+  // it (the held part is drawn beside the hand, towards the other hand).
+  const int holding = static_cast<int>(s.events[0].t * 25) + 5;
+  const auto& h = s.frames[static_cast<size_t>(holding)];
+  ASSERT_EQ(h.hands[0].notation, "red-round-bolt");
+  const cv::Mat img = render_session_person_frame(s, holding);
+  ASSERT_EQ(img.cols, 192);
+  const cv::Vec3b px =
+      img.at<cv::Vec3b>(static_cast<int>(h.left[1] + 2), static_cast<int>(h.left[0] + 9 * 0.6));
+  EXPECT_GT(px[2], 120);  // red
+  EXPECT_LT(px[0], 90);
+}
+
+TEST(TwoCameraSession, WritesBothCamerasAndTheTruth) {
+  const auto s = tiny();
+  const fs::path dir = fs::path(::testing::TempDir()) / "two-camera-session";
+  fs::remove_all(dir);
+  const auto w = write_two_camera_session(s, dir).value();
+  EXPECT_EQ(w.frames, s.frame_count());
+  auto count = [](const fs::path& d) {
+    return std::distance(fs::directory_iterator(d), fs::directory_iterator{});
+  };
+  EXPECT_EQ(count(dir / "person"), s.frame_count());
+  EXPECT_EQ(count(dir / "table"), s.frame_count());
+  std::ifstream events(dir / "truth-events.jsonl");
+  std::string line;
+  int n = 0;
+  while (std::getline(events, line)) {
+    auto e = reasoning::parse_action_event(line);
+    ASSERT_TRUE(e.ok()) << line;
+    EXPECT_EQ(e->kind, s.events[static_cast<size_t>(n)].kind);
+    EXPECT_DOUBLE_EQ(e->t, s.events[static_cast<size_t>(n)].t);
+    ++n;
+  }
+  EXPECT_EQ(n, 6);
+  std::ifstream truth(dir / "truth.jsonl");
+  int lines = 0;
+  while (std::getline(truth, line)) ++lines;
+  EXPECT_EQ(lines, s.frame_count());
+}
+
+TEST(TwoCameraSession, RefusesAPlanThatCannotBeRun) {
+  auto plan = assembly::parse_plan("put\n", "bad.plan").value();
+  auto s = script_two_camera_session(plan, SimPerson::random(301, 1), 1, {});
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("the plan cannot be run"), std::string::npos)
+      << s.error().message;
+}
+
+}  // namespace
+}  // namespace werkbank::sim
