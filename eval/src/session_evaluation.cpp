@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -46,6 +47,17 @@ std::vector<std::string> kinds_held(const HandContent& hand) {
   if (out.empty()) out.push_back("?");  // held, but nothing nameable
   std::sort(out.begin(), out.end());
   return out;
+}
+
+std::string timeline(const std::vector<reasoning::ActionEvent>& events) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2);
+  for (const auto& e : events) {
+    const auto c = sim::comparable(e);
+    out << (out.tellp() > 0 ? ", " : "") << reasoning::to_string(e.kind)
+        << (c.subject.empty() ? "" : " " + c.subject) << " " << e.t << " s";
+  }
+  return out.str();
 }
 
 bool is_action(ActionKind kind) { return kind != ActionKind::fusion; }
@@ -141,6 +153,11 @@ double SessionEvaluationReport::hand_contents_right() const {
   for (const auto& s : sessions) n += s.seconds, r += s.seconds_right;
   return share(r, n);
 }
+double SessionEvaluationReport::hands_found() const {
+  long long n = 0, r = 0;
+  for (const auto& s : sessions) n += s.hand_frames, r += s.hands_found;
+  return share(r, n);
+}
 double SessionEvaluationReport::dialog_right() const {
   long long n = 0, r = 0;
   for (const auto& s : sessions) n += s.questions, r += s.answers_right;
@@ -208,7 +225,17 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       }
       outcome.answers_right += right;
     });
-    bench.tap_streams([&clock](const pipeline::Packet& p) { clock.tap(p); });
+    const sim::SessionFrameTruth* current = nullptr;  // the frame being pushed
+    bench.tap_streams([&](const pipeline::Packet& p) {
+      clock.tap(p);
+      const auto* hands = std::get_if<pipeline::ImageHands>(&p);
+      if (hands == nullptr || current == nullptr) return;
+      for (const auto& h : hands->hands) {
+        const auto& want = h.hand == reasoning::Hand::left ? current->left : current->right;
+        outcome.hands_found +=
+            std::hypot(h.position.x - want[0], h.position.y - want[1]) <= o.hand_radius;
+      }
+    });
 
     double next_question = o.question_period;
     int next_second = 1;
@@ -218,6 +245,8 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     for (int f = 0; f < frames; ++f) {
       const auto& truth = session.frames[static_cast<size_t>(f)];
       const double t = truth.t;
+      current = &truth;
+      outcome.hand_frames += 2;
       auto start = Clock::now();
       pipeline::Image person{t, sim::render_session_person_frame(session, f),
                              pipeline::Camera::person};
@@ -263,6 +292,8 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     outcome.truth_events = static_cast<int>(session.events.size());
     outcome.detected_events = static_cast<int>(detected.size());
     outcome.matched_events = match_events(session.events, detected, o.match_window);
+    outcome.truth_timeline = timeline(session.events);
+    outcome.detected_timeline = timeline(detected);
     if (!session.placed.empty()) {
       outcome.true_assembly = session.placed.back();
       outcome.assembly_right = same_structure(session.placed.back(), stored_lines);
@@ -308,7 +339,9 @@ std::string format_session_report(const SessionEvaluationReport& r) {
   out << "  hand contents right (per second)          " << r.hand_contents_right() << "   of "
       << seconds << " s\n";
   out << "  dialog: \"what is in my left/right hand?\"  " << r.dialog_right() << "   of "
-      << questions << " questions\n\n";
+      << questions << " questions\n";
+  out << "  (person camera: tracked hands on the hand)  " << r.hands_found() << "   of "
+      << 2 * r.frames << " hand-frames\n\n";
   out << "  stage               seconds   per frame (ms)   share of real time\n";
   for (const auto& s : r.stages) {
     const double per_frame = r.frames == 0 ? 0 : 1000.0 * s.seconds / r.frames;
@@ -332,6 +365,7 @@ std::string session_report_json(const SessionEvaluationReport& r) {
   j["assembly_right"] = r.assemblies_right();
   j["hand_contents_right"] = r.hand_contents_right();
   j["dialog_right"] = r.dialog_right();
+  j["hands_found"] = r.hands_found();
   nlohmann::json stages = nlohmann::json::array();
   for (const auto& s : r.stages)
     stages.push_back({{"stage", s.stage}, {"seconds", s.seconds}, {"packets", s.packets}});
@@ -348,7 +382,10 @@ std::string session_report_json(const SessionEvaluationReport& r) {
                    {"seconds", s.seconds},
                    {"seconds_right", s.seconds_right},
                    {"questions", s.questions},
-                   {"answers_right", s.answers_right}});
+                   {"answers_right", s.answers_right},
+                   {"hands_found", s.hands_found},
+                   {"truth", s.truth_timeline},
+                   {"detected", s.detected_timeline}});
   j["per_session"] = per;
   return j.dump();
 }

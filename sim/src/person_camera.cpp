@@ -14,9 +14,18 @@
 namespace werkbank::sim {
 namespace {
 
-// Paints a shaded ellipse: full skin colour at the centre, (1 - shading) at the rim.
-void paint_ellipse(cv::Mat& img, std::array<double, 2> c, double rx, double ry,
-                   const PersonCameraOptions& o) {
+// A smooth skin pattern in [-1, 1] (pores and veins at camera resolution), fixed to the image.
+double skin_pattern(int x, int y) {
+  return 0.5 * std::sin(0.9 * x + 1.7 * std::sin(0.31 * y)) * std::sin(1.3 * y + 0.4 * x) +
+         0.5 * std::sin(0.23 * x - 0.37 * y);
+}
+
+using Point = std::array<double, 2>;
+
+// Paints a shaded skin ellipse: full skin colour at the centre, (1 - shading) at the rim; with
+// `top_light` the upper half falls off less (0.6 of it), and `texture` scales the skin pattern.
+void paint_skin_ellipse(cv::Mat& img, Point c, double rx, double ry, const cv::Scalar& skin,
+                        double shading, bool top_light = false, double texture = 0) {
   const int x0 = std::max(0, static_cast<int>(std::floor(c[0] - rx)));
   const int x1 = std::min(img.cols - 1, static_cast<int>(std::ceil(c[0] + rx)));
   const int y0 = std::max(0, static_cast<int>(std::floor(c[1] - ry)));
@@ -26,19 +35,13 @@ void paint_ellipse(cv::Mat& img, std::array<double, 2> c, double rx, double ry,
       const double dx = (x - c[0]) / rx, dy = (y - c[1]) / ry;
       const double d2 = dx * dx + dy * dy;
       if (d2 > 1.0) continue;
-      const double light = 1.0 - o.shading * d2;
+      const double fall = top_light && dy <= 0 ? 0.6 : 1.0;
+      const double light =
+          (1.0 - shading * d2 * fall) * (1.0 + (texture > 0 ? texture * skin_pattern(x, y) : 0));
       auto& px = img.at<cv::Vec3b>(y, x);
-      for (int k = 0; k < 3; ++k) px[k] = cv::saturate_cast<std::uint8_t>(o.skin[k] * light);
+      for (int k = 0; k < 3; ++k) px[k] = cv::saturate_cast<std::uint8_t>(skin[k] * light);
     }
 }
-
-// A smooth skin pattern in [-1, 1] (pores and veins at camera resolution), fixed to the image.
-double skin_pattern(int x, int y) {
-  return 0.5 * std::sin(0.9 * x + 1.7 * std::sin(0.31 * y)) * std::sin(1.3 * y + 0.4 * x) +
-         0.5 * std::sin(0.23 * x - 0.37 * y);
-}
-
-using Point = std::array<double, 2>;
 
 // The session's person camera (PersonSceneLook): background, person, hands, held parts, drift.
 class SceneRenderer {
@@ -138,23 +141,9 @@ class SceneRenderer {
     cv::line(img, pt(elbow), pt(sleeve_end), look_.clothing * 0.85, width + 2);
   }
 
-  // A shaded, textured skin ellipse (the hands, the face, the forearms' skin).
+  // A shaded, textured skin ellipse (the hands, the face, the forearms' skin), lit from above.
   void skin_ellipse(cv::Mat& img, Point c, double rx, double ry) const {
-    const int x0 = std::max(0, static_cast<int>(std::floor(c[0] - rx)));
-    const int x1 = std::min(img.cols - 1, static_cast<int>(std::ceil(c[0] + rx)));
-    const int y0 = std::max(0, static_cast<int>(std::floor(c[1] - ry)));
-    const int y1 = std::min(img.rows - 1, static_cast<int>(std::ceil(c[1] + ry)));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const double dx = (x - c[0]) / rx, dy = (y - c[1]) / ry;
-        const double d2 = dx * dx + dy * dy;
-        if (d2 > 1.0) continue;
-        // Light from above: the upper half brighter (shading), the pattern fixed to the image.
-        const double light = (1.0 - o_.shading * d2 * (0.6 + 0.4 * (dy > 0))) *
-                             (1.0 + look_.skin_texture * skin_pattern(x, y));
-        auto& px = img.at<cv::Vec3b>(y, x);
-        for (int k = 0; k < 3; ++k) px[k] = cv::saturate_cast<std::uint8_t>(o_.skin[k] * light);
-      }
+    paint_skin_ellipse(img, c, rx, ry, o_.skin, o_.shading, true, look_.skin_texture);
   }
 
   // The parts a hand holds: small blocks of their colours between the fingers, towards the
@@ -241,9 +230,9 @@ cv::Mat render_person_frame(const ActivitySequence& seq, int f, const PersonCame
       for (int k = 0; k < 3; ++k) px[k] = cv::saturate_cast<std::uint8_t>(o.background[k] * shade);
     }
   }
-  paint_ellipse(img, seq.face[f], o.face_radius_x, o.face_radius_y, o);
-  paint_ellipse(img, seq.left[f], o.hand_radius, o.hand_radius, o);
-  paint_ellipse(img, seq.right[f], o.hand_radius, o.hand_radius, o);
+  paint_skin_ellipse(img, seq.face[f], o.face_radius_x, o.face_radius_y, o.skin, o.shading);
+  paint_skin_ellipse(img, seq.left[f], o.hand_radius, o.hand_radius, o.skin, o.shading);
+  paint_skin_ellipse(img, seq.right[f], o.hand_radius, o.hand_radius, o.skin, o.shading);
   if (o.noise > 0) {
     std::mt19937_64 rng(o.seed * 1000003ULL + static_cast<std::uint64_t>(f));
     std::normal_distribution<double> n(0.0, o.noise);

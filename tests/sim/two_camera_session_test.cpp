@@ -21,11 +21,12 @@ assembly::Plan propeller() {
       .value();
 }
 
-TwoCameraSession tiny(TableDifficulty level = TableDifficulty::easy) {
+TwoCameraSession scripted(const assembly::Plan& plan) {
   TwoCameraSessionOptions o;
-  o.level = level;
-  return script_two_camera_session(propeller(), SimPerson::random(301, 1), 1, o).value();
+  o.level = TableDifficulty::easy;
+  return script_two_camera_session(plan, SimPerson::random(301, 1), 1, o).value();
 }
+TwoCameraSession tiny() { return scripted(propeller()); }
 
 TEST(TwoCameraSession, TruthFollowsTheEvents) {
   const auto s = tiny();
@@ -33,7 +34,9 @@ TEST(TwoCameraSession, TruthFollowsTheEvents) {
   const char* kinds[] = {"pick", "pick", "put", "pick", "screw", "place"};
   for (size_t i = 0; i < s.events.size(); ++i) {
     EXPECT_EQ(reasoning::to_string(s.events[i].kind), kinds[i]) << i;
-    if (i > 0) EXPECT_GT(s.events[i].t, s.events[i - 1].t) << i;
+    if (i > 0) {
+      EXPECT_GT(s.events[i].t, s.events[i - 1].t) << i;
+    }
   }
   ASSERT_EQ(s.frame_count(), s.sequence.frames());
   // Before the first pick: both hands empty, the three parts on the table.
@@ -68,7 +71,8 @@ TEST(TwoCameraSession, TruthFollowsTheEvents) {
 }
 
 TEST(TwoCameraSession, WritesBothCamerasAndTheTruth) {
-  const auto s = tiny();
+  // Two steps (about 100 frames), so that writing the PNGs stays fast.
+  const auto s = scripted(assembly::parse_plan("pick red-round-bolt\nplace\n").value());
   const fs::path dir = fs::path(::testing::TempDir()) / "two-camera-session";
   fs::remove_all(dir);
   const auto w = write_two_camera_session(s, dir).value();
@@ -88,7 +92,7 @@ TEST(TwoCameraSession, WritesBothCamerasAndTheTruth) {
     EXPECT_DOUBLE_EQ(e->t, s.events[static_cast<size_t>(n)].t);
     ++n;
   }
-  EXPECT_EQ(n, 6);
+  EXPECT_EQ(n, 2);
   std::ifstream truth(dir / "truth.jsonl");
   int lines = 0;
   while (std::getline(truth, line)) ++lines;

@@ -45,6 +45,7 @@ struct SessionEvaluationOptions {
   double match_window = 2.0;     // seconds between a detected and a true event
   double initial_scene = 0.5;    // detections before this time are the initial table
   double question_period = 2.0;  // seconds between the dialog's hand questions
+  double hand_radius = 9.0;      // pixels (192 x 144): a tracked hand within it is found
   // Called after each session (done, total).
   std::function<void(int, int)> progress;
 };
@@ -62,7 +63,12 @@ struct SessionOutcome {
   bool assembly_right = false;
   int seconds = 0, seconds_right = 0;
   int questions = 0, answers_right = 0;
+  // Diagnosis of the person camera: frames (per hand) where the tracker's hand lies within
+  // `hand_radius` pixels of the true hand centre.
+  int hand_frames = 0, hands_found = 0;
   std::string true_assembly, stored_assembly;  // notation / liaison key
+  // "pick 1.32 s, put 7.96 s, …": the true and the detected events, for a reader of --json.
+  std::string truth_timeline, detected_timeline;
 };
 
 struct SessionEvaluationReport {
@@ -77,6 +83,7 @@ struct SessionEvaluationReport {
   double assemblies_right() const;
   double hand_contents_right() const;
   double dialog_right() const;
+  double hands_found() const;
 };
 
 Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions& options);
