@@ -195,9 +195,7 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     wo.memory = *memory;
     wo.person_camera.gesture_models = o.gesture_models;
     wo.session_started_at = "2026-01-01T00:00:00Z";
-    auto created = pipeline::Workbench::create(wo);
-    if (!created) return created.error();
-    auto& bench = created.value();
+    // Declared before the Workbench, so that they outlive it (its callbacks use them).
     dialog::Dialog talk;
     SessionOutcome outcome;
     outcome.person = person_id;
@@ -206,6 +204,10 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     std::vector<HandContent> asked_truth;  // the true content of the hand asked, in order
     std::vector<reasoning::Hand> asked_hand;
     size_t answered = 0;
+    const sim::SessionFrameTruth* current = nullptr;  // the frame being pushed
+    auto created = pipeline::Workbench::create(wo);
+    if (!created) return created.error();
+    auto& bench = created.value();
     bench.subscribe([&](const pipeline::WorkbenchEvent& e) {
       if (e.kind == pipeline::WorkbenchEvent::Kind::action && is_action(e.action.kind) &&
           e.t > o.initial_scene)
@@ -225,7 +227,6 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       }
       outcome.answers_right += right;
     });
-    const sim::SessionFrameTruth* current = nullptr;  // the frame being pushed
     bench.tap_streams([&](const pipeline::Packet& p) {
       clock.tap(p);
       const auto* hands = std::get_if<pipeline::ImageHands>(&p);
