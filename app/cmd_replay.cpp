@@ -12,6 +12,7 @@
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/pipeline/workbench.hpp"
+#include "werkbank/web/simulated_session.hpp"
 #include "workbench_flags.hpp"
 
 namespace werkbank::app {
@@ -149,16 +150,26 @@ void setup_replay(CLI::App& root, Invocation& invocation) {
 struct RunOptions {
   SourceFlags sources;
   WorkbenchFlags workbench;
+  bool sim = false;  // `werkbank serve --sim`'s session, as fast as the stages go
+  int seed = 1;
 };
 
 int run_workbench(const RunOptions& o) {
   pipeline::WorkbenchOptions wo;
   apply_person_camera_flags(o.sources, wo);
   wo.session_title = "werkbank run";
+  if (o.sim && o.sources.any()) {
+    std::cerr << "werkbank run: --sim is a source of its own; give it or --person/"
+                 "--observations/--generate/--table/--replay\n";
+    return 2;
+  }
   auto bench = open_workbench(o.workbench, "run", wo);
   if (!bench) return 1;
   bool person_failed = false;
   if (int code = add_sources(o.sources, *bench, "run", &person_failed); code != 0) return code;
+  if (o.sim)
+    for (auto& source : web::simulated_session_sources(static_cast<unsigned>(o.seed)))
+      bench->add_source(std::move(source));
   bench->subscribe([&o](const WorkbenchEvent& e) {
     if (e.kind != WorkbenchEvent::Kind::change || o.workbench.changes)
       std::cout << pipeline::to_json_line(e) << "\n";
@@ -176,7 +187,12 @@ void setup_run(CLI::App& root, Invocation& invocation) {
       "run", "The whole pipeline on its sources: every event as JSON Lines, then the scene");
   auto o = std::make_shared<RunOptions>();
   add_source_flags(cmd, o->sources);
-  add_workbench_flags(cmd, o->workbench, "image, regions, hands, observations, events");
+  cmd->add_flag("--sim", o->sim,
+                "A simulated session (as `werkbank serve --sim`): sim/'s generated table session "
+                "and a rendered person camera, as fast as the stages go");
+  cmd->add_option("--seed", o->seed, "Seed of the --sim session (default 1)");
+  add_workbench_flags(cmd, o->workbench,
+                      "image, regions, hands, observations, events, probabilities, timings");
   on_run(cmd, invocation, [o] { return run_workbench(*o); });
 }
 

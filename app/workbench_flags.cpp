@@ -57,6 +57,12 @@ void add_source_flags(CLI::App* cmd, SourceFlags& o) {
   cmd->add_option("--observations", o.observations,
                   "Observation streams (table camera, text, activities; JSON Lines, - for stdin)");
   cmd->add_option("--generate", o.generate, "Add sim/'s generated session of this seed");
+  cmd->add_option("--replay", o.replay,
+                  "A recording of `--record DIR`, replayed from the stage --from names");
+  cmd->add_option("--from", o.from,
+                  "With --replay: the stream the replay starts from: regions (tracking on), "
+                  "hands (activity recognition on) or observations (the symbolic layer on; "
+                  "default)");
   cmd->add_option("--models", o.models,
                   "Trained two-hand gesture models (default: the domain's models file)");
   cmd->add_option("--domain", o.domain,
@@ -134,6 +140,20 @@ int add_sources(const SourceFlags& o, pipeline::Workbench& bench, const std::str
       return 1;
     }
     bench.add_source(std::move(lines).value());
+  }
+  if (!o.replay.empty()) {
+    const auto from = pipeline::stream_type_from_string(o.from);
+    if (!from) {
+      std::cerr << "werkbank " << command << ": --from must be regions, hands or observations, got "
+                << o.from << "\n";
+      return 2;
+    }
+    auto recorded = pipeline::recorded_sources(o.replay, *from);
+    if (!recorded) {
+      std::cerr << "werkbank " << command << ": --replay: " << recorded.error().message << "\n";
+      return *from == pipeline::StreamType::image || *from == pipeline::StreamType::events ? 2 : 1;
+    }
+    for (auto& source : recorded.value()) bench.add_source(std::move(source));
   }
   if (o.generate >= 0)
     bench.add_source(pipeline::GeneratorSource::generated_session(static_cast<unsigned>(o.generate),

@@ -39,8 +39,11 @@ struct SourceFlags {
   std::string models, domain, skin_options, skin_model;
   // The table camera (images whose recognised objects are the table stream) and its model.
   std::string table, table_model;
+  // A recording (`--record DIR`) replayed from one stage's stream (pipeline::recorded_sources).
+  std::string replay, from = "observations";
   bool any() const {
-    return !person.empty() || !table.empty() || !observations.empty() || generate >= 0;
+    return !person.empty() || !table.empty() || !observations.empty() || generate >= 0 ||
+           !replay.empty();
   }
 };
 

@@ -68,6 +68,15 @@ if(WERKBANK_SYSTEM_PYTHON)
                    --screenshot ${CMAKE_BINARY_DIR}/web-view.png)
   set_tests_properties(web.browser PROPERTIES LABELS "web;browser" SKIP_RETURN_CODE 77
                                               TIMEOUT 90)
+  # `werkbank report`'s page of a recorded run (tests/web/report_browser_test.py), the same
+  # browser setup; its screenshot is docs/report.png's command (README, "Reports").
+  add_test(NAME web.report_browser
+           COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/report_browser_test.py
+                   --werkbank $<TARGET_FILE:werkbank>
+                   --work ${CMAKE_BINARY_DIR}/report-browser
+                   --screenshot ${CMAKE_BINARY_DIR}/report.png)
+  set_tests_properties(web.report_browser PROPERTIES LABELS "web;browser" SKIP_RETURN_CODE 77
+                                                     TIMEOUT 120)
 endif()
 # The fuzz targets' seeds and regressions, one test per parser (tests/fuzz/README.md).
 add_subdirectory(fuzz)

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -72,6 +73,16 @@ Result<FrameSource> FrameSource::open(const std::string& input) {
       !input.empty() &&
       std::all_of(input.begin(), input.end(), [](unsigned char c) { return std::isdigit(c); });
   if (digits && !fs::exists(input)) {
+    // The seam for tests and demos without a device: WERKBANK_CAMERA_<N> backs camera N with
+    // a video or an image folder (frame_source.hpp). Read here only.
+    const std::string variable = "WERKBANK_CAMERA_" + input;
+    if (const char* backing = std::getenv(variable.c_str()); backing && *backing) {
+      auto fake = open(backing);
+      const std::string name = "camera " + input + " (" + variable + "=" + backing + ")";
+      if (!fake) return Error{name + ": " + fake.error().message};
+      fake.value().camera_name_ = name;
+      return fake;
+    }
     // V4L2 directly: OpenCV's default order would try GStreamer first and print its warnings.
     s.capture_ = std::make_unique<cv::VideoCapture>(std::stoi(input), cv::CAP_V4L2);
     if (!s.capture_->isOpened())
@@ -173,7 +184,10 @@ std::vector<std::string> FrameSource::take_problems() { return std::exchange(pro
 
 std::string FrameSource::name() const { return name_of_source(); }
 
-std::string FrameSource::name_of_source() const { return camera_ ? "camera " + input_ : input_; }
+std::string FrameSource::name_of_source() const {
+  if (!camera_name_.empty()) return camera_name_;
+  return camera_ ? "camera " + input_ : input_;
+}
 
 int FrameSource::total() const {
   return capture_ ? (camera_ ? -1 : total_) : static_cast<int>(files_.size());

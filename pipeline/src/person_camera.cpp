@@ -86,6 +86,7 @@ std::vector<ImageHands> TrackingStage::process(const RegionsFrame& regions, doub
 struct ActivityStage::Impl {
   perception::ActivityRecogniser recogniser;
   std::optional<std::array<double, 2>> left, right;
+  bool stepped = false;  // the recogniser has seen a frame
 };
 
 ActivityStage::ActivityStage(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -109,7 +110,8 @@ Result<ActivityStage> ActivityStage::create(const PersonCameraOptions& options) 
   return ActivityStage(std::make_unique<Impl>(
       Impl{perception::ActivityRecogniser(std::move(models).value(), std::move(domain).value()),
            {},
-           {}}));
+           {},
+           false}));
 }
 
 StageContract ActivityStage::contract() const {
@@ -121,6 +123,7 @@ std::vector<reasoning::Observation> ActivityStage::process(const ImageHands& han
     (h.hand == reasoning::Hand::left ? impl_->left : impl_->right) =
         std::array<double, 2>{h.position.x, h.position.y};
   if (!impl_->left || !impl_->right) return {};
+  impl_->stepped = true;
   std::vector<reasoning::Observation> out;
   for (const auto& e : impl_->recogniser.step(*impl_->left, *impl_->right, t)) {
     if (!e.recognition.is_parent) continue;
@@ -131,6 +134,16 @@ std::vector<reasoning::Observation> ActivityStage::process(const ImageHands& han
     o.activity = e.activity;
     out.push_back(std::move(o));
   }
+  return out;
+}
+
+std::vector<ActivityStage::EndProbability> ActivityStage::end_probabilities() const {
+  std::vector<EndProbability> out;
+  if (!impl_->stepped) return out;
+  const auto& filter = impl_->recogniser.condensation();
+  const auto& p = filter.parent_end_probabilities();
+  for (size_t v = 0; v < p.size() && v < filter.models().parents.size(); ++v)
+    out.push_back({filter.models().parents[v].name, p[v]});
   return out;
 }
 

@@ -163,4 +163,70 @@ std::unique_ptr<GeneratorSource> GeneratorSource::generated_session(
             std::move(packets));
 }
 
+// --- a recording, from one stage ---------------------------------------------------------
+
+namespace {
+
+// The packets of `inner` that `keep` accepts.
+class FilteredSource : public Source {
+ public:
+  FilteredSource(std::unique_ptr<Source> inner, std::function<bool(const Packet&)> keep)
+      : inner_(std::move(inner)), keep_(std::move(keep)) {}
+  std::string name() const override { return inner_->name(); }
+  StreamType stream() const override { return inner_->stream(); }
+  std::optional<Packet> next() override {
+    while (auto packet = inner_->next())
+      if (keep_(*packet)) return packet;
+    return std::nullopt;
+  }
+  std::vector<std::string> take_problems() override { return inner_->take_problems(); }
+  Status verdict() const override { return inner_->verdict(); }
+
+ private:
+  std::unique_ptr<Source> inner_;
+  std::function<bool(const Packet&)> keep_;
+};
+
+}  // namespace
+
+Result<std::vector<std::unique_ptr<Source>>> recorded_sources(const std::filesystem::path& dir,
+                                                              StreamType from) {
+  using Sources = Result<std::vector<std::unique_ptr<Source>>>;
+  if (from == StreamType::image || from == StreamType::events)
+    return Sources::failure("a recording replays from regions, hands or observations, not " +
+                            std::string(to_string(from)) +
+                            (from == StreamType::image
+                                 ? " (image.jsonl holds frame times and sizes, not pixels)"
+                                 : ""));
+  if (!std::filesystem::is_directory(dir))
+    return Sources::failure(dir.string() + " is not a recording folder (werkbank run --record)");
+  const auto file = [&](StreamType s) { return dir / (std::string(to_string(s)) + ".jsonl"); };
+  std::vector<std::unique_ptr<Source>> sources;
+  if (from != StreamType::observations) {
+    if (!std::filesystem::exists(file(from)))
+      return Sources::failure(file(from).string() + " is missing: the recorded run had no " +
+                              std::string(to_string(from)) + " stream (no person camera)");
+    auto stage = JsonLinesSource::open(file(from).string(), from);
+    if (!stage) return stage.error();
+    sources.push_back(std::move(stage).value());
+  }
+  const auto observations = file(StreamType::observations);
+  if (std::filesystem::exists(observations)) {
+    auto lines = JsonLinesSource::open(observations.string());
+    if (!lines) return lines.error();
+    if (from == StreamType::observations) {
+      sources.push_back(std::move(lines).value());
+    } else {
+      // The activities are the person camera's: the replayed stages make them again.
+      sources.push_back(
+          std::make_unique<FilteredSource>(std::move(lines).value(), [](const Packet& p) {
+            return std::get<reasoning::Observation>(p).stream != reasoning::StreamKind::activity;
+          }));
+    }
+  } else if (from == StreamType::observations) {
+    return Sources::failure(observations.string() + " is missing: nothing to replay");
+  }
+  return sources;
+}
+
 }  // namespace werkbank::pipeline

@@ -2,9 +2,12 @@
 // one scene, fusion and storage, the session log, recording and subscriptions.
 #include "werkbank/pipeline/workbench.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <deque>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/db/database.hpp"
@@ -55,8 +58,25 @@ struct Workbench::Impl {
   std::vector<std::string> problems;
   std::vector<StoredAssembly> stored;
   int observations = 0;
-  std::map<StreamType, std::ofstream> recordings;
+  std::map<std::string, std::ofstream> recordings;  // by file stem ("regions", …)
   StreamTap tap;
+  std::vector<StageTiming> timings;  // in the order the stages first ran
+  int person_frames = 0;
+
+  // Runs `process` (one stage's call) and adds its wall time to the stage's timing.
+  template <typename F>
+  auto timed(std::string_view stage, F&& process) {
+    const auto start = std::chrono::steady_clock::now();
+    auto out = process();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    auto it = std::find_if(timings.begin(), timings.end(),
+                           [&](const StageTiming& s) { return s.stage == stage; });
+    if (it == timings.end()) it = timings.insert(timings.end(), StageTiming{std::string(stage)});
+    it->seconds += seconds;
+    ++it->calls;
+    return out;
+  }
 
   explicit Impl(WorkbenchOptions o)
       : options(std::move(o)),
@@ -68,15 +88,72 @@ struct Workbench::Impl {
   }
 
   Status record(StreamType stream, const std::string& line) {
+    return record(std::string(to_string(stream)), line);
+  }
+
+  Status record(const std::string& stem, const std::string& line) {
     if (options.record.empty()) return ok_status();
-    auto it = recordings.find(stream);
+    auto it = recordings.find(stem);
     if (it == recordings.end()) {
-      const auto file = options.record / (std::string(to_string(stream)) + ".jsonl");
+      const auto file = options.record / (stem + ".jsonl");
       std::ofstream out(file);
       if (!out) return Status::failure("cannot write the recording " + file.string());
-      it = recordings.emplace(stream, std::move(out)).first;
+      it = recordings.emplace(stem, std::move(out)).first;
     }
     it->second << line << '\n';
+    return ok_status();
+  }
+
+  // The recording's probabilities.jsonl: every parent model's p_end in this frame.
+  Status record_end_probabilities(double t) {
+    if (options.record.empty()) return ok_status();
+    const auto probabilities = activity->end_probabilities();
+    if (probabilities.empty()) return ok_status();
+    nlohmann::json p = nlohmann::json::object();
+    for (const auto& e : probabilities) p[e.model] = e.p_end;
+    return record("probabilities",
+                  nlohmann::json{{"t", t}, {"stream", "probabilities"}, {"p_end", p}}.dump());
+  }
+
+  // The recording's person-frame.ppm: one person-camera frame (the first, then the 50th,
+  // 2 s in, when the hands are usually in view), for a report to draw the tracks over. A
+  // binary PPM by hand: pipeline/ writes no image files through OpenCV.
+  Status record_frame(const Image& image) {
+    if (options.record.empty() || image.bgr.type() != CV_8UC3) return ok_status();
+    const int frame = person_frames++;
+    if (frame != 0 && frame != 50) return ok_status();
+    const auto file = options.record / "person-frame.ppm";
+    std::ofstream out(file, std::ios::binary);
+    out << "P6\n" << image.bgr.cols << " " << image.bgr.rows << "\n255\n";
+    for (int y = 0; y < image.bgr.rows; ++y) {
+      const auto* row = image.bgr.ptr<unsigned char>(y);
+      for (int x = 0; x < image.bgr.cols; ++x) {
+        const char rgb[3] = {static_cast<char>(row[3 * x + 2]), static_cast<char>(row[3 * x + 1]),
+                             static_cast<char>(row[3 * x])};
+        out.write(rgb, 3);
+      }
+    }
+    if (!out) return Status::failure("cannot write the recording " + file.string());
+    return ok_status();
+  }
+
+  // The recording's timings.json (seconds and calls per stage) and scene.json (the scene at
+  // the end, reasoning/scene_io.hpp's format), written at the end of run().
+  Status record_end() const {
+    if (options.record.empty()) return ok_status();
+    {
+      const auto file = options.record / "scene.json";
+      std::ofstream out(file);
+      out << to_json(symbolic.session().scene()) << '\n';
+      if (!out) return Status::failure("cannot write the recording " + file.string());
+    }
+    nlohmann::json stages = nlohmann::json::array();
+    for (const auto& s : timings)
+      stages.push_back({{"stage", s.stage}, {"seconds", s.seconds}, {"calls", s.calls}});
+    const auto file = options.record / "timings.json";
+    std::ofstream out(file);
+    out << nlohmann::json{{"stages", stages}}.dump(1) << '\n';
+    if (!out) return Status::failure("cannot write the recording " + file.string());
     return ok_status();
   }
 
@@ -126,7 +203,9 @@ struct Workbench::Impl {
     if (tap) tap(observation);
     if (auto s = record(StreamType::observations, reasoning::to_json_line(observation)); !s)
       return s;
-    for (const auto& e : symbolic.process(observation, observation.t))
+    const auto events =
+        timed("symbolic layer", [&] { return symbolic.process(observation, observation.t); });
+    for (const auto& e : events)
       if (auto s = publish(e); !s) return s;
     for (auto& refusal : symbolic.take_refusals()) {
       problem(refusal.reason);
@@ -139,7 +218,8 @@ struct Workbench::Impl {
       if (auto p = publish(e); !p) return p;
     }
     for (const auto& hand_off : symbolic.take_fusion_hand_offs()) {
-      for (auto& s : fusion->process(hand_off, hand_off.t)) {
+      auto fused = timed("assembly fusion", [&] { return fusion->process(hand_off, hand_off.t); });
+      for (auto& s : fused) {
         WorkbenchEvent e;
         e.kind = WorkbenchEvent::Kind::stored;
         e.t = s.t;
@@ -175,7 +255,10 @@ struct Workbench::Impl {
       }
     }
     if (!activity) return ok_status();
-    for (const auto& o : activity->process(hands, hands.t))
+    const auto found =
+        timed("activity recognition", [&] { return activity->process(hands, hands.t); });
+    if (auto s = record_end_probabilities(hands.t); !s) return s;
+    for (const auto& o : found)
       if (auto s = observe(o); !s) return s;
     return ok_status();
   }
@@ -184,7 +267,8 @@ struct Workbench::Impl {
     if (tap) tap(frame);
     if (auto s = record(StreamType::regions, to_json_line(frame)); !s) return s;
     if (!tracking) tracking.emplace(options.person_camera);
-    for (const auto& h : tracking->process(frame, frame.t))
+    const auto found = timed("hand tracking", [&] { return tracking->process(frame, frame.t); });
+    for (const auto& h : found)
       if (auto s = hands(h); !s) return s;
     return ok_status();
   }
@@ -203,12 +287,14 @@ struct Workbench::Impl {
     if (image.camera == Camera::table) return table_image(image);
     if (tap) tap(image);
     if (auto s = record_image(image); !s) return s;
+    if (auto s = record_frame(image); !s) return s;
     if (!skin) {
       auto created = SkinStage::create(options.person_camera);
       if (!created) return Status::failure("skin segmentation: " + created.error().message);
       skin.emplace(std::move(created).value());
     }
-    for (const auto& r : skin->process(image, image.t))
+    const auto found = timed("skin segmentation", [&] { return skin->process(image, image.t); });
+    for (const auto& r : found)
       if (auto s = regions(r); !s) return s;
     return ok_status();
   }
@@ -223,7 +309,9 @@ struct Workbench::Impl {
       if (!created) return Status::failure("table object recognition: " + created.error().message);
       table_objects.emplace(std::move(created).value());
     }
-    for (const auto& o : table_objects->process(image, image.t))
+    const auto found =
+        timed("table object recognition", [&] { return table_objects->process(image, image.t); });
+    for (const auto& o : found)
       if (auto s = observe(o); !s) return s;
     return ok_status();
   }
@@ -288,10 +376,9 @@ Status Workbench::push(const Packet& packet) {
   for (auto& [stream, file] : impl_->recordings) {
     file.flush();
     if (!file)
-      return Status::failure(
-          "cannot write the recording " +
-          (impl_->options.record / (std::string(to_string(stream)) + ".jsonl")).string() +
-          " (is the disk full?); the run stops here");
+      return Status::failure("cannot write the recording " +
+                             (impl_->options.record / (stream + ".jsonl")).string() +
+                             " (is the disk full?); the run stops here");
   }
   return done;
 }
@@ -318,6 +405,7 @@ Status Workbench::run(const BeforePacket& before_packet) {
   }
   // Every source has ended; one that had nothing valid in it fails the run (a new user's
   // file of random bytes is not an empty session).
+  if (auto s = impl_->record_end(); !s) return s;
   for (const auto& source : sources)
     if (auto s = source->verdict(); !s) return s;
   return ok_status();
@@ -365,6 +453,8 @@ const reasoning::SceneState& Workbench::scene() const { return impl_->symbolic.s
 const reasoning::SymbolicSession& Workbench::session() const { return impl_->symbolic.session(); }
 
 const std::vector<std::string>& Workbench::problems() const { return impl_->problems; }
+
+const std::vector<StageTiming>& Workbench::stage_timings() const { return impl_->timings; }
 
 std::optional<long long> Workbench::session_id() const {
   if (!impl_->session) return std::nullopt;

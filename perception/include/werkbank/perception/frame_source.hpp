@@ -8,6 +8,10 @@
 //   for (const auto& p : source->take_problems()) std::cerr << p << "\n";
 //
 // Times: a video's own frame rate; image folders and cameras at 25 Hz (the thesis's rate).
+// A file-backed fake camera (tests, demos, a machine without a device): when the environment
+// variable WERKBANK_CAMERA_<N> names a video or an image folder, camera index N reads it
+// instead of /dev/video (`WERKBANK_CAMERA_0=/tmp/person werkbank run --person 0`); its
+// messages name the camera and the variable. Without the variable an index opens the device.
 // The one implementation of these sources: `werkbank skin run` reads it directly, the
 // Workbench through pipeline::VideoSource (pipeline/sources.hpp).
 
@@ -61,6 +65,7 @@ class FrameSource {
   std::vector<std::string> problems_;
   std::unique_ptr<cv::VideoCapture> capture_;
   bool camera_ = false;
+  std::string camera_name_;  // a fake camera's name: "camera 0 (WERKBANK_CAMERA_0=DIR)"
   double fps_ = 25.0;
   int total_ = -1;
   int index_ = 0;

@@ -102,6 +102,14 @@ class ActivityStage : public Stage<ImageHands, reasoning::Observation> {
   // Parent recognitions only (a Pick/Place or a Connect, with its Put/Screw type); frames
   // before both hands are known give nothing.
   std::vector<reasoning::Observation> process(const ImageHands& hands, double t) override;
+  // After process(): each parent model's end probability p_end in that frame (thesis Fig. 5.6;
+  // the Condensation filter's weight of samples at the model's last child's end), in the
+  // model set's order; empty before both hands were known.
+  struct EndProbability {
+    std::string model;
+    double p_end = 0;
+  };
+  std::vector<EndProbability> end_probabilities() const;
 
  private:
   struct Impl;

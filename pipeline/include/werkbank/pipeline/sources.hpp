@@ -128,4 +128,15 @@ class GeneratorSource : public Source {
   Generate generate_;
 };
 
+// The sources that replay the recording `dir` (WorkbenchOptions::record) from the stage that
+// reads `from` (`werkbank run --replay DIR --from STAGE`): regions (tracking on), hands
+// (activity recognition on) or observations (the symbolic layer on). The person camera's
+// stream of that stage comes first, then the observations the person camera did not make
+// (the table, text and actions; with `from` = observations, all of them, activities included,
+// in the order recorded), so a packet's ties fall as in the recorded run: the same later
+// streams and the same events. The image stream cannot be replayed (its pixels are not
+// recorded); a missing file is an error naming it.
+Result<std::vector<std::unique_ptr<Source>>> recorded_sources(const std::filesystem::path& dir,
+                                                              StreamType from);
+
 }  // namespace werkbank::pipeline

@@ -65,7 +65,12 @@ struct WorkbenchOptions {
   std::string session_started_at;  // ISO 8601 UTC; "" = now (tests inject a time)
   // A folder for one JSON Lines file per stream that carried data (image.jsonl — times and
   // sizes only —, regions.jsonl, hands.jsonl, observations.jsonl, events.jsonl); each
-  // replays from its boundary through a JsonLinesSource of that stream. "" = no recording.
+  // replays from its boundary through a JsonLinesSource of that stream. Beside them, not
+  // streams: probabilities.jsonl (per person-camera frame, each parent model's end
+  // probability, {"t":…,"stream":"probabilities","p_end":{"Connect":0.02,…}}),
+  // person-frame.ppm (one person-camera frame, the 50th or the first) and, at the end of
+  // run(), timings.json ({"stages":[{"stage","seconds","calls"}]}) and scene.json (the scene,
+  // reasoning/scene_io.hpp). "" = no recording.
   std::filesystem::path record;
   // A scene file to start from (reasoning::load_scene; table, hands, history); "" = an empty
   // table.
@@ -77,6 +82,14 @@ struct WorkbenchOptions {
   // symbolic layer as that image's `table` observation.
   TableCameraOptions table_camera;
   Status validate() const;
+};
+
+// The wall time one stage took over a run: the sum of its process() calls (the stages after
+// it not included) and how many there were.
+struct StageTiming {
+  std::string stage;  // the stage's contract name: "skin segmentation", "symbolic layer", …
+  double seconds = 0;
+  int calls = 0;
 };
 
 // What a reader of the scene gets at one moment.
@@ -155,6 +168,8 @@ class Workbench {
   const reasoning::SceneState& scene() const;
   const reasoning::SymbolicSession& session() const;
   const std::vector<std::string>& problems() const;
+  // Every stage that ran, in the order it first ran (also the recording's timings.json).
+  const std::vector<StageTiming>& stage_timings() const;
   // The database's id of this session's log; nullopt without a database.
   std::optional<long long> session_id() const;
 

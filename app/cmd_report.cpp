@@ -1,0 +1,83 @@
+// `werkbank report RUN_DIR --out report.html [--truth EVENTS.jsonl] [--json]`: a recorded run
+// (`werkbank run --record RUN_DIR`) as one self-contained HTML page (web/report.hpp).
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "registry.hpp"
+#include "werkbank/web/report.hpp"
+
+namespace werkbank::app {
+namespace {
+
+struct ReportOptions {
+  std::string run_dir, out = "report.html", truth, title;
+  bool json = false;
+};
+
+int run_report(const ReportOptions& o) {
+  web::ReportOptions options;
+  options.run_dir = o.run_dir;
+  options.truth = o.truth;
+  options.title = o.title;
+  auto report = web::make_report(options);
+  if (!report) {
+    std::cerr << "werkbank report: " << report.error().message << "\n";
+    return 1;
+  }
+  for (const auto& p : report->problems) std::cerr << "werkbank report: " << p << "\n";
+  if (o.out == "-") {
+    std::cout << report->html;
+  } else {
+    std::ofstream out(o.out, std::ios::binary);
+    out << report->html;
+    if (!out) {
+      std::cerr << "werkbank report: cannot write " << o.out << "\n";
+      return 1;
+    }
+  }
+  if (o.json) {
+    nlohmann::json j{{"out", o.out},
+                     {"actions", report->actions},
+                     {"assemblies", report->assemblies},
+                     {"hand_frames", report->hand_frames},
+                     {"problems", report->problems.size()}};
+    if (report->truth_actions >= 0) {
+      j["truth_actions"] = report->truth_actions;
+      j["matched"] = report->matched;
+    }
+    (o.out == "-" ? std::cerr : std::cout) << j.dump() << "\n";
+  } else if (o.out != "-") {
+    std::cout << "wrote " << o.out << ": " << report->actions << " actions";
+    if (report->truth_actions >= 0)
+      std::cout << " (" << report->matched << " of " << report->truth_actions
+                << " true actions found)";
+    std::cout << ", " << report->assemblies << " assemblies, " << report->hand_frames
+              << " hand frames\n";
+  }
+  return 0;
+}
+
+void setup(CLI::App& root, Invocation& invocation) {
+  auto* cmd = root.add_subcommand(
+      "report",
+      "A recorded run (werkbank run --record DIR) as one HTML page with pictures: actions "
+      "against the truth, hands, table, assemblies, trajectories, end probabilities, dialog, "
+      "stage timings");
+  auto o = std::make_shared<ReportOptions>();
+  cmd->add_option("run_dir", o->run_dir, "The recording folder of `werkbank run --record`")
+      ->required();
+  cmd->add_option("--out", o->out, "The HTML file to write (default report.html; - for stdout)");
+  cmd->add_option("--truth", o->truth,
+                  "True action events (the events stream's format; default "
+                  "RUN_DIR/truth-events.jsonl when it exists)");
+  cmd->add_option("--title", o->title, "The page's title (default: werkbank run RUN_DIR)");
+  cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
+  on_run(cmd, invocation, [o] { return run_report(*o); });
+}
+
+const CommandRegistration registration{31, &setup};
+
+}  // namespace
+}  // namespace werkbank::app
