@@ -32,7 +32,16 @@ bool is_bolt(const Part& p) {
   return p.type == "round-bolt" || p.type == "hexagon-bolt" || p.type == "bolt";
 }
 
-std::string escape(std::string_view text) {
+std::string n(double v) { return core::format_number(v); }
+
+constexpr double kRow = 70;    // height of one bolt row
+constexpr double kMargin = 8;  // around the drawing
+constexpr double kGap = 3;     // between parts on a bolt
+constexpr double kHead = 12;   // a bolt head's width
+
+}  // namespace
+
+std::string xml_escape(std::string_view text) {
   std::string out;
   for (char c : text) {
     switch (c) {
@@ -54,15 +63,6 @@ std::string escape(std::string_view text) {
   }
   return out;
 }
-
-std::string n(double v) { return core::format_number(v); }
-
-constexpr double kRow = 70;    // height of one bolt row
-constexpr double kMargin = 8;  // around the drawing
-constexpr double kGap = 3;     // between parts on a bolt
-constexpr double kHead = 12;   // a bolt head's width
-
-}  // namespace
 
 std::string_view colour_css(std::string_view colour) {
   static const std::map<std::string_view, std::string_view> colours = {
@@ -104,8 +104,8 @@ std::string assembly_svg(const Assembly& a, const AssemblySvgOptions& options) {
       const Part& part = parts[row[i]];
       const std::string fill(colour_css(part.colour));
       const Look look = look_of(part.type);
-      body << "<g class=\"part\" data-part=\"" << escape(to_string(part)) << "\"><title>"
-           << escape(to_string(part)) << "</title>";
+      body << "<g class=\"part\" data-part=\"" << xml_escape(to_string(part)) << "\"><title>"
+           << xml_escape(to_string(part)) << "</title>";
       const std::string style = "fill=\"" + fill + "\" stroke=\"#333\" stroke-width=\"1\"";
       double centre = x + look.along / 2;
       if (i == 0 && row_has_bolt) {
@@ -160,8 +160,8 @@ std::string assembly_svg(const Assembly& a, const AssemblySvgOptions& options) {
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"assembly\" width=\""
       << n(width * options.scale) << "\" height=\"" << n(height * options.scale)
-      << "\" viewBox=\"0 0 " << n(width) << " " << n(height) << "\"><title>" << escape(a.notation())
-      << "</title>" << body.str() << "</svg>";
+      << "\" viewBox=\"0 0 " << n(width) << " " << n(height) << "\"><title>"
+      << xml_escape(a.notation()) << "</title>" << body.str() << "</svg>";
   return svg.str();
 }
 

@@ -8,6 +8,12 @@
 //     error stays the one of a machine without a camera.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -47,17 +53,30 @@ class RecordedRun : public ::testing::Test {
   static fs::path models() { return dir() / "models.json"; }
   static fs::path original() { return dir() / "original"; }
 
+  // ctest runs each test in a process of its own, two at a time: the first makes the
+  // recording under a lock, the others wait and reuse it while it is newer than the binary.
   static void SetUpTestSuite() {
-    if (fs::exists(original() / "timings.json")) return;
-    fs::remove_all(dir());
     fs::create_directories(dir());
-    const std::string w = WERKBANK_BINARY;
-    const std::string prepare = w + " sim person --person 7 --out " + q(frames()) +
-                                " >/dev/null && " + w + " gestures train --generated --out " +
-                                q(models()) + " >/dev/null && " + w + " run --person " +
-                                q(frames()) + " --generate 3 --models " + q(models()) +
-                                " --record " + q(original()) + " >" + q(dir() / "original.out");
-    ASSERT_EQ(std::system(prepare.c_str()), 0) << prepare;
+    const int lock = ::open((dir() / "lock").c_str(), O_CREAT | O_RDWR, 0644);
+    ASSERT_GE(lock, 0);
+    ::flock(lock, LOCK_EX);
+    const fs::path done = original() / "timings.json";
+    const bool fresh = fs::exists(done) && fs::exists(dir() / "original.out") &&
+                       fs::last_write_time(done) > fs::last_write_time(WERKBANK_BINARY);
+    int made = 0;
+    std::string prepare;
+    if (!fresh) {
+      for (const auto& p : {frames(), models(), original()}) fs::remove_all(p);
+      const std::string w = WERKBANK_BINARY;
+      prepare = w + " sim person --person 7 --out " + q(frames()) + " >/dev/null && " + w +
+                " gestures train --generated --out " + q(models()) + " >/dev/null && " + w +
+                " run --person " + q(frames()) + " --generate 3 --models " + q(models()) +
+                " --record " + q(original()) + " >" + q(dir() / "original.out");
+      made = std::system(prepare.c_str());
+    }
+    ::flock(lock, LOCK_UN);
+    ::close(lock);
+    ASSERT_EQ(made, 0) << prepare;
   }
 
   static std::string events(const fs::path& run) { return slurp((run / "events.jsonl").string()); }
@@ -94,12 +113,14 @@ TEST_F(RecordedRun, AReplayFromEachStageGivesTheSameEvents) {
     EXPECT_EQ(events(replay), recorded) << "from " << from;
     EXPECT_EQ(r.out, slurp((dir() / "original.out").string())) << "from " << from;
     // The streams after the stage are made again, the same.
-    if (std::string(from) == "regions")
+    if (std::string(from) == "regions") {
       EXPECT_EQ(slurp((replay / "hands.jsonl").string()),
                 slurp((original() / "hands.jsonl").string()));
-    if (std::string(from) != "observations")
+    }
+    if (std::string(from) != "observations") {
       EXPECT_EQ(slurp((replay / "probabilities.jsonl").string()),
                 slurp((original() / "probabilities.jsonl").string()));
+    }
     EXPECT_EQ(slurp((replay / "observations.jsonl").string()),
               slurp((original() / "observations.jsonl").string()))
         << "from " << from;
@@ -140,9 +161,9 @@ TEST_F(RecordedRun, TheReportDrawsTheRunAgainstItsTruth) {
     if (!pick && !place) continue;
     (pick ? picks : places)++;
     if (pick && !moved) {
-      const auto at = line.find("\"t\":") + 4;
-      const double t = std::stod(line.substr(at));
-      line = "{\"t\":" + std::to_string(t + 5.0) + line.substr(line.find(',', at));
+      auto event = nlohmann::json::parse(line);
+      event["t"] = event["t"].get<double>() + 5.0;
+      line = event.dump();
       moved = true;
     }
     truth << line << "\n";

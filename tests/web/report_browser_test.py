@@ -1,12 +1,11 @@
 #!/usr/bin/env python3
 """`werkbank report`'s page in headless Chromium (issue 15).
 
-Records a run as a new user would (a generated person camera, gesture models trained on
-generated persons, a generated table session):
-  werkbank sim person --person 7 --out F
+Records a run with the README's command (gesture models trained on generated persons, then
+`werkbank serve --sim`'s simulated session through every stage, recorded, then reported):
   werkbank gestures train --generated --out M
-  werkbank run --person F --models M --generate 3 --record R
-  werkbank report R --out R/report.html
+  werkbank run --sim --models M --record R
+  werkbank report R --out report.html
 (or takes a recording given with --run), opens the report in headless Chromium (Debian's
 chromium + chromium-driver, python3-selenium), takes a screenshot and checks that:
   - the page has no script errors (the browser's log has no SEVERE entry);
@@ -29,26 +28,9 @@ import tempfile
 import time
 import zlib
 
-SKIP = 77
-
-
-def skip(message):
-    print("SKIP: " + message)
-    sys.exit(SKIP)
-
-
-def find_browser():
-    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    driver = shutil.which("chromedriver") or (
-        "/usr/bin/chromedriver" if os.path.exists("/usr/bin/chromedriver") else None)
-    if not chromium or not driver:
-        skip("chromium and chromium-driver are not installed (scripts/install-deps.sh)")
-    try:
-        import selenium  # noqa: F401
-    except ImportError:
-        skip("python3-selenium is not installed for " + sys.executable +
-             " (scripts/install-deps.sh; the test runs /usr/bin/python3)")
-    return chromium, driver
+# The live view's test has the browser setup (and its skip with exit code 77).
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from browser_test import find_browser  # noqa: E402
 
 
 def run(command):
@@ -60,12 +42,10 @@ def run(command):
 
 
 def record_run(werkbank, work):
-    frames, models, recording = (os.path.join(work, n) for n in ("frames", "models.json", "run"))
-    run([werkbank, "sim", "person", "--person", "7", "--out", frames])
+    models, recording = (os.path.join(work, n) for n in ("models.json", "run"))
     run([werkbank, "gestures", "train", "--generated", "--out", models])
     shutil.rmtree(recording, ignore_errors=True)
-    run([werkbank, "run", "--person", frames, "--models", models, "--generate", "3", "--record",
-         recording])
+    run([werkbank, "run", "--sim", "--models", models, "--record", recording])
     return recording
 
 

@@ -215,28 +215,7 @@ Recording read_recording(const fs::path& dir, std::vector<std::string>& problems
 
 // --- text -------------------------------------------------------------------------------
 
-std::string escape(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string escape(std::string_view text) { return assembly::xml_escape(text); }
 
 std::string fixed(double v, int digits = 2) {
   std::ostringstream out;
@@ -403,15 +382,13 @@ std::string timeline(const Recording& r, const std::vector<ActionEvent>* truth,
   // Legend.
   s << "<g font-size='11'><circle cx='120' cy='12' r='4.5' fill='#1f77b4'/><text x='130' "
        "y='16'>recognised"
-    << (truth ? " (found in the truth)" : "") << "</text>" <
-      / text >
-      ";
-          if (truth) s
-          << "<circle cx='320' cy='12' r='4.5' fill='#fff' stroke='#1f77b4' stroke-width='2'/>"
-             "<text x='330' y='16'>recognised, not in the truth</text><path d='M520,7 L525,16 "
-             "L515,16 Z' fill='#333'/><text x='532' y='16'>true, found</text>"
-             "<path d='M640,7 L645,16 L635,16 Z' fill='#fff' stroke='#333'/><text x='652' "
-             "y='16'>true, missed</text>";
+    << (truth ? " (found in the truth)" : "") << "</text>";
+  if (truth)
+    s << "<circle cx='320' cy='12' r='4.5' fill='#fff' stroke='#1f77b4' stroke-width='2'/>"
+         "<text x='330' y='16'>recognised, not in the truth</text><path d='M520,7 L525,16 "
+         "L515,16 Z' fill='#333'/><text x='532' y='16'>true, found</text>"
+         "<path d='M640,7 L645,16 L635,16 Z' fill='#fff' stroke='#333'/><text x='652' "
+         "y='16'>true, missed</text>";
   s << "</g></svg>";
   return s.str();
 }

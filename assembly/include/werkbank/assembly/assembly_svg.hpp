@@ -32,6 +32,9 @@ std::string assembly_svg(const Assembly& assembly, const AssemblySvgOptions& opt
 // The drawing of an assembly in the notation of DESIGN.md; the parser's error otherwise.
 Result<std::string> assembly_svg(std::string_view notation, const AssemblySvgOptions& options = {});
 
+// `text` with & < > " as XML entities, for SVG and HTML text and attributes.
+std::string xml_escape(std::string_view text);
+
 // The CSS colour the pictures give a catalogue colour word ("wood" -> "#c8a165"); grey for a
 // word the catalogue does not have.
 std::string_view colour_css(std::string_view colour);
