@@ -8,11 +8,13 @@
 
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include "werkbank/assembly/liaison.hpp"
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/db/database.hpp"
+#include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::pipeline {
 namespace {
@@ -238,6 +240,63 @@ TEST(Workbench, ARecordedSessionReplaysToTheSameScene) {
   ASSERT_TRUE(replayed.run().ok());
   EXPECT_EQ(reasoning::to_json(replayed.scene()), live);
   EXPECT_NE(live.find(kSecondAssembly), std::string::npos);
+}
+
+// The recording keeps the stage timings and the final scene beside the streams, and
+// recorded_sources replays it from the observations to the same events.
+TEST(Workbench, ARecordingKeepsTimingsAndTheSceneAndReplaysFromItsObservations) {
+  TempFolder tmp;
+  auto options = bundled_options();
+  options.record = tmp / "recording";
+  int observations = 0;
+  std::string live, live_kept;
+  {
+    auto workbench = make(options, demo_file());
+    ASSERT_TRUE(workbench.run().ok());
+    observations = workbench.snapshot().observations;
+    live = reasoning::to_json(workbench.scene());
+    // The scene file keeps the table and the hands (reasoning/scene_io.hpp), not the history.
+    auto kept = workbench.scene();
+    kept.history.clear();
+    kept.t = 0;
+    for (auto& item : kept.table) item.since = 0;
+    live_kept = reasoning::to_json(kept);
+    const auto& timings = workbench.stage_timings();
+    ASSERT_FALSE(timings.empty());
+    EXPECT_EQ(timings.front().stage, "symbolic layer");
+    EXPECT_EQ(timings.front().calls, observations);
+  }
+  const auto scene = reasoning::load_scene(tmp / "recording/scene.json");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(reasoning::to_json(*scene), live_kept);
+  EXPECT_NE(live_kept.find("\"id\":\"a2\""), std::string::npos) << live_kept;
+  std::ifstream timings_file(tmp / "recording/timings.json");
+  std::stringstream timings;
+  timings << timings_file.rdbuf();
+  EXPECT_NE(timings.str().find("\"calls\": " + std::to_string(observations)), std::string::npos)
+      << timings.str();
+  // No person camera: nothing to replay from hands, and image is never replayable.
+  auto hands = recorded_sources(tmp / "recording", StreamType::hands);
+  ASSERT_FALSE(hands.ok());
+  EXPECT_NE(hands.error().message.find("hands.jsonl is missing"), std::string::npos);
+  EXPECT_FALSE(recorded_sources(tmp / "recording", StreamType::image).ok());
+  auto sources = recorded_sources(tmp / "recording", StreamType::observations);
+  ASSERT_TRUE(sources.ok()) << sources.error().message;
+  ASSERT_EQ(sources->size(), 1u);
+  auto replay_options = bundled_options();
+  replay_options.record = tmp / "replayed";
+  {
+    auto replayed = Workbench::create(replay_options).value();
+    for (auto& s : sources.value()) replayed.add_source(std::move(s));
+    ASSERT_TRUE(replayed.run().ok());
+    EXPECT_EQ(reasoning::to_json(replayed.scene()), live);
+  }
+  std::ifstream a(tmp / "recording/events.jsonl"), b(tmp / "replayed/events.jsonl");
+  std::stringstream sa, sb;
+  sa << a.rdbuf();
+  sb << b.rdbuf();
+  EXPECT_GT(sa.str().size(), 100u);
+  EXPECT_EQ(sa.str(), sb.str());
 }
 
 // Observed explicit actions (event lines a person reports) on a Workbench that starts from a
