@@ -50,6 +50,19 @@ def find_browser():
     return chromium, driver
 
 
+def start_browser(chromium, driver_path, window_size):
+    """Headless Chromium through its driver, with the browser's log kept (script errors)."""
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+    options = webdriver.ChromeOptions()
+    options.binary_location = chromium
+    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                 "--window-size=" + window_size, "--disable-extensions", "--no-first-run"):
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    return webdriver.Chrome(service=Service(driver_path), options=options)
+
+
 def start_server(werkbank, seed, speed):
     server = subprocess.Popen(
         [werkbank, "serve", "--sim", "--loop", "--guided", "--seed", str(seed), "--port", "0", "--speed",
@@ -131,21 +144,13 @@ def main():
     parser.add_argument("--speed", type=float, default=2)
     args = parser.parse_args()
     chromium, driver_path = find_browser()
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.common.by import By
     from selenium.webdriver.common.keys import Keys
 
     started = time.time()
-    options = webdriver.ChromeOptions()
-    options.binary_location = chromium
-    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                 "--window-size=1400,1350", "--disable-extensions", "--no-first-run"):
-        options.add_argument(flag)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     # The browser first (its start is the slow part), then the session, so the page sees it
     # from its beginning.
-    browser = webdriver.Chrome(service=Service(driver_path), options=options)
+    browser = start_browser(chromium, driver_path, "1400,1350")
     print("%.1f s: browser started" % (time.time() - started))
     try:
         server, url = start_server(args.werkbank, args.seed, args.speed)

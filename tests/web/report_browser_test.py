@@ -30,7 +30,7 @@ import zlib
 
 # The live view's test has the browser setup (and its skip with exit code 77).
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from browser_test import find_browser  # noqa: E402
+from browser_test import find_browser, start_browser  # noqa: E402
 
 
 def run(command):
@@ -113,8 +113,6 @@ def main():
     parser.add_argument("--work", default="", help="folder for the recording (default: a temp)")
     args = parser.parse_args()
     chromium, driver_path = find_browser()
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.common.by import By
 
     started = time.time()
@@ -125,13 +123,7 @@ def main():
     print(run([args.werkbank, "report", recording, "--out", page]).strip())
     print("%.1f s: report written" % (time.time() - started))
 
-    options = webdriver.ChromeOptions()
-    options.binary_location = chromium
-    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                 "--window-size=1100,1500", "--disable-extensions", "--no-first-run"):
-        options.add_argument(flag)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    browser = webdriver.Chrome(service=Service(driver_path), options=options)
+    browser = start_browser(chromium, driver_path, "1100,1500")
     try:
         browser.get("file://" + os.path.abspath(page))
         failures, passed = [], []
