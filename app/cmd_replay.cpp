@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "registry.hpp"
+#include "werkbank/assembly/store.hpp"
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/pipeline/workbench.hpp"
 #include "werkbank/web/simulated_session.hpp"
 #include "workbench_flags.hpp"
@@ -152,17 +154,13 @@ struct RunOptions {
   WorkbenchFlags workbench;
   bool sim = false;  // `werkbank serve --sim`'s session, as fast as the stages go
   int seed = 1;
+  bool dialog = false;  // answer the text observations on the live scene
 };
 
 int run_workbench(const RunOptions& o) {
   pipeline::WorkbenchOptions wo;
   apply_person_camera_flags(o.sources, wo);
   wo.session_title = "werkbank run";
-  if (o.sim && o.sources.any()) {
-    std::cerr << "werkbank run: --sim is a source of its own; give it or --person/"
-                 "--observations/--generate/--table/--replay\n";
-    return 2;
-  }
   auto bench = open_workbench(o.workbench, "run", wo);
   if (!bench) return 1;
   bool person_failed = false;
@@ -170,6 +168,11 @@ int run_workbench(const RunOptions& o) {
   if (o.sim)
     for (auto& source : web::simulated_session_sources(static_cast<unsigned>(o.seed)))
       bench->add_source(std::move(source));
+  // The dialog reads the Workbench's scene when a text observation arrives; names given
+  // in the run are kept in memory for the run.
+  assembly::InMemoryAssemblyStore names;
+  dialog::Dialog dialog(&names);
+  if (o.dialog) pipeline::attach_dialog(*bench, dialog);
   bench->subscribe([&o](const WorkbenchEvent& e) {
     if (e.kind != WorkbenchEvent::Kind::change || o.workbench.changes)
       std::cout << pipeline::to_json_line(e) << "\n";
@@ -188,9 +191,12 @@ void setup_run(CLI::App& root, Invocation& invocation) {
   auto o = std::make_shared<RunOptions>();
   add_source_flags(cmd, o->sources);
   cmd->add_flag("--sim", o->sim,
-                "A simulated session (as `werkbank serve --sim`): sim/'s generated table session "
-                "and a rendered person camera, as fast as the stages go");
+                "Add a simulated session (as `werkbank serve --sim`): sim/'s generated table "
+                "session and a rendered person camera, as fast as the stages go");
   cmd->add_option("--seed", o->seed, "Seed of the --sim session (default 1)");
+  cmd->add_flag("--dialog", o->dialog,
+                "Answer the text observations (--observations lines {\"t\":…,\"stream\":"
+                "\"text\",\"text\":…}) with the dialog on the scene at their time: reply events");
   add_workbench_flags(cmd, o->workbench,
                       "image, regions, hands, observations, events, probabilities, timings");
   on_run(cmd, invocation, [o] { return run_workbench(*o); });

@@ -210,6 +210,36 @@ TEST_F(RecordedRun, TheReportNamesAFolderThatIsNoRecording) {
   EXPECT_TRUE(has(r.out, "\"actions\":1")) << r.out;
 }
 
+// `run --dialog` answers each text observation on the scene at its time; the report shows the
+// transcript.
+TEST_F(RecordedRun, ARunWithTheDialogAnswersTheQuestionsAndTheReportShowsThem) {
+  const fs::path asked = dir() / "asked";
+  fs::remove_all(asked);
+  const std::string questions =
+      std::string(WERKBANK_SOURCE_DIR) + "/data/sessions/hand-questions.jsonl";
+  CommandRun r = werkbank("run --generate 3 --dialog --observations " + q(questions) +
+                          " --record " + q(asked));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string recorded = events(asked);
+  EXPECT_EQ(count_lines(recorded, "\"event\":\"reply\""), 10) << recorded;
+  EXPECT_TRUE(has(recorded,
+                  "\"reply\":\"Your left hand is empty.\",\"t\":2.0,"
+                  "\"text\":\"what is in my left hand?\""))
+      << recorded;
+  r = werkbank("report " + q(asked) + " --out " + q(asked / "report.html"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string page = slurp((asked / "report.html").string());
+  size_t rows = 0;
+  for (auto at = page.find("<tr class='turn'>"); at != std::string::npos;
+       at = page.find("<tr class='turn'>", at + 1))
+    ++rows;
+  EXPECT_EQ(rows, 10u);
+  // Without --dialog the same run has no replies.
+  r = werkbank("run --generate 3 --observations " + q(questions));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_lines(r.out, "\"event\":\"reply\""), 0);
+}
+
 TEST_F(RecordedRun, CameraZeroReadsAFileBackedFakeCamera) {
   const fs::path fake = dir() / "fake-camera";
   fs::remove_all(fake);

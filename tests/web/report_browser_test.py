@@ -4,7 +4,8 @@
 Records a run with the README's command (gesture models trained on generated persons, then
 `werkbank serve --sim`'s simulated session through every stage, recorded, then reported):
   werkbank gestures train --generated --out M
-  werkbank run --sim --models M --record R
+  werkbank run --sim --models M --dialog --observations data/sessions/hand-questions.jsonl \
+    --record R
   werkbank report R --out report.html
 (or takes a recording given with --run), opens the report in headless Chromium (Debian's
 chromium + chromium-driver, python3-selenium), takes a screenshot and checks that:
@@ -41,11 +42,16 @@ def run(command):
     return done.stdout
 
 
+QUESTIONS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data",
+                         "sessions", "hand-questions.jsonl")
+
+
 def record_run(werkbank, work):
     models, recording = (os.path.join(work, n) for n in ("models.json", "run"))
     run([werkbank, "gestures", "train", "--generated", "--out", models])
     shutil.rmtree(recording, ignore_errors=True)
-    run([werkbank, "run", "--sim", "--models", models, "--record", recording])
+    run([werkbank, "run", "--sim", "--models", models, "--dialog", "--observations", QUESTIONS,
+         "--record", recording])
     return recording
 
 
@@ -148,6 +154,9 @@ def main():
         lines = browser.find_elements(
             By.CSS_SELECTOR, "svg[aria-label='end probabilities over time'] polyline")
         check(len(lines) == 3, "%d end-probability curves (3 parent models)" % len(lines))
+        if not args.run:
+            turns = browser.find_elements(By.CSS_SELECTOR, "table.transcript tr.turn")
+            check(len(turns) == 10, "%d dialog turns shown (the 10 questions asked)" % len(turns))
         # Every picture is rendered with a size (an SVG error would leave it 0 x 0).
         sizes = [s.size for s in svgs]
         check(all(s["width"] > 0 and s["height"] > 0 for s in sizes), "every SVG has a size")

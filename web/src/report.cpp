@@ -640,10 +640,10 @@ std::string probabilities_chart(const Recording& r, const TimeAxis& axis) {
 std::string transcript(const Recording& r) {
   if (r.replies.empty()) return "<p class='none'>The run had no dialog (no text observations).</p>";
   std::ostringstream s;
-  s << "<table><tr><th>t (s)</th><th>the person</th><th>werkbank</th></tr>";
+  s << "<table class='transcript'><tr><th>t (s)</th><th>the person</th><th>werkbank</th></tr>";
   for (const auto& reply : r.replies)
-    s << "<tr><td>" << fixed(reply.t) << "</td><td>" << escape(reply.text) << "</td><td>"
-      << escape(reply.reply) << "</td></tr>";
+    s << "<tr class='turn'><td>" << fixed(reply.t) << "</td><td>" << escape(reply.text)
+      << "</td><td>" << escape(reply.reply) << "</td></tr>";
   s << "</table>";
   return s.str();
 }
