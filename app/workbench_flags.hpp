@@ -43,9 +43,11 @@ struct SourceFlags {
   // streams (the scene Θ_t in person-camera pixels).
   std::string action_models, action_domain;
   std::vector<std::string> objects;
+  // A recording (`--record DIR`) replayed from one stage's stream (pipeline::recorded_sources).
+  std::string replay, from = "observations";
   bool any() const {
     return !person.empty() || !table.empty() || !observations.empty() || !objects.empty() ||
-           generate >= 0;
+           generate >= 0 || !replay.empty();
   }
 };
 
