@@ -93,6 +93,9 @@ struct Parser {
         !string(j, "trajectory", field, m.trajectory, true))
       return false;
     if (!word(j, "precondition", field, kStateWords, m.precondition)) return false;
+    if (!string(j, "holds", field, m.holds, false)) return false;
+    if (!m.holds.empty() && m.precondition != HoldingState::holding)
+      return fail(field + ".holds needs precondition holding");
     if (!word(j, "effect", field, kEffectWords, m.effect)) return false;
     if (j.contains("context") && j.contains("steps"))
       return fail(field + " has both context and steps; give one");
@@ -155,6 +158,14 @@ bool ActionChildModel::has_context() const {
   return false;
 }
 
+std::string ActionChildModel::context_object_type() const {
+  for (const auto& c : context)
+    if (c.importance != ContextImportance::irrelevant &&
+        c.type.kind == ContextTypeKind::object_type)
+      return c.type.type;
+  return "";
+}
+
 Status ContextFactors::validate() const {
   const std::pair<const char*, double> all[] = {{"necessary", necessary},
                                                 {"optional", optional},
@@ -195,6 +206,24 @@ Result<ActionDomain> ActionDomain::parse(const std::string& text, const std::str
     return Error{p.error};
   if (samples < 10) return Error{where + ": samples must be >= 10"};
   d.samples = static_cast<int>(samples);
+  if (!p.string(j, "generator", "domain", d.generator, false)) return Error{p.error};
+  if (d.generator != "construction" && d.generator != "office")
+    return Error{where + ": domain.generator must be construction or office, got '" + d.generator +
+                 "'"};
+  if (j.contains("hands")) {
+    const json& h = j.at("hands");
+    if (!h.is_array() || h.empty())
+      return Error{where + ": hands must be a non-empty array of \"left\" / \"right\""};
+    d.hands = {false, false};
+    for (const auto& w : h) {
+      if (w == "left")
+        d.hands[0] = true;
+      else if (w == "right")
+        d.hands[1] = true;
+      else
+        return Error{where + ": hands must list \"left\" and/or \"right\", got " + w.dump()};
+    }
+  }
   if (j.contains("factors")) {
     const json& f = j.at("factors");
     if (!f.is_object()) return Error{where + ": factors must be an object"};
@@ -235,9 +264,41 @@ Result<ActionDomain> ActionDomain::parse(const std::string& text, const std::str
                      "', which is not a child model"};
       m.children.push_back(c.get<std::string>());
     }
-    if (!m.action.empty() && m.action != "pick" && m.action != "place" && m.action != "connect")
-      return Error{where + ": " + field + ".action must be pick, place or connect, got '" +
+    if (!m.action.empty() && m.action != "pick" && m.action != "place" && m.action != "connect" &&
+        m.action != "touch")
+      return Error{where + ": " + field + ".action must be pick, place, connect or touch, got '" +
                    m.action + "'"};
+    if (pj.contains("transitions")) {
+      const json& tj = pj.at("transitions");
+      if (!tj.is_array()) return Error{where + ": " + field + ".transitions must be an array"};
+      const size_t k = m.children.size();
+      m.transitions.assign(k, std::vector<double>(k, 0.0));
+      auto position = [&](const json& e, const char* key) -> int {
+        if (!e.contains(key) || !e.at(key).is_string()) return -1;
+        for (size_t c = 0; c < k; ++c)
+          if (m.children[c] == e.at(key).get<std::string>()) return static_cast<int>(c);
+        return -1;
+      };
+      for (size_t t = 0; t < tj.size(); ++t) {
+        const json& e = tj[t];
+        const std::string tf = field + ".transitions[" + std::to_string(t) + "]";
+        if (!e.is_object()) return Error{where + ": " + tf + " must be an object"};
+        const int from = position(e, "from"), to = position(e, "to");
+        if (from < 0 || to < 0)
+          return Error{where + ": " + tf + ": from and to must name children of this parent"};
+        double a = -1;
+        if (!p.number(e, "p", tf, a)) return Error{p.error};
+        if (!(a > 0 && a <= 1)) return Error{where + ": " + tf + ".p must lie in (0, 1]"};
+        m.transitions[static_cast<size_t>(from)][static_cast<size_t>(to)] = a;
+      }
+      for (size_t r = 0; r < k; ++r) {
+        double total = 0;
+        for (double a : m.transitions[r]) total += a;
+        if (total > 1.0 + 1e-9)
+          return Error{where + ": " + field + ".transitions out of '" + m.children[r] +
+                       "' sum to " + std::to_string(total) + " > 1"};
+      }
+    }
     d.parents.push_back(std::move(m));
   }
   return d;
@@ -277,10 +338,13 @@ Result<GestureModelSet> hand_model_set(const ActionDomain& domain,
     ParentModel m;
     m.name = p.name;
     for (const auto& c : p.children) m.children.push_back(domain.child_index(c));
-    // Eq. 5.5: a_ij = 1 if j = i + 1, else 0.
+    // The parent's a_ij, or Eq. 5.5: a_ij = 1 if j = i + 1, else 0.
     const size_t k = m.children.size();
-    m.transitions.assign(k, std::vector<double>(k, 0.0));
-    for (size_t i = 0; i + 1 < k; ++i) m.transitions[i][i + 1] = 1.0;
+    m.transitions = p.transitions;
+    if (m.transitions.empty()) {
+      m.transitions.assign(k, std::vector<double>(k, 0.0));
+      for (size_t i = 0; i + 1 < k; ++i) m.transitions[i][i + 1] = 1.0;
+    }
     set.parents.push_back(std::move(m));
   }
   if (auto s = set.validate(); !s) return Error{s.error().message};

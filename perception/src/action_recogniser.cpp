@@ -139,8 +139,8 @@ std::vector<ObjectEvidence> HandActionRecogniser::object_evidence(int child) con
 }
 
 bool HandActionRecogniser::may_start(int child) const {
-  return precondition_holds(domain_.children[static_cast<size_t>(child)].precondition,
-                            contents_.state);
+  const ActionChildModel& m = domain_.children[static_cast<size_t>(child)];
+  return precondition_holds(m.precondition, m.holds, contents_.state, contents_.type);
 }
 
 void HandActionRecogniser::initialise(Sample& s) const {
@@ -168,6 +168,9 @@ bool HandActionRecogniser::transition(Sample& s, int finished) const {
     case ActionEffect::none:
       break;
   }
+  // Within a parent the next child's precondition is checked on the hand state only, not on
+  // the type held: the office parents branch into the other place's lift (pick up phone:
+  // reach left, then lift left or lift middle, p. 114), whose `holds` names another type.
   return precondition_holds(domain_.children[static_cast<size_t>(s.child)].precondition,
                             static_cast<HoldingState>(s.psi.contents));
 }
@@ -188,6 +191,7 @@ std::string to_json_line(const RecognisedAction& a) {
   nlohmann::ordered_json j;
   j["t"] = std::round(a.t * 1000) / 1000;
   j["event"] = a.action;
+  if (!a.name.empty() && a.name != a.action) j["action"] = a.name;
   if (a.hand) j["hand"] = std::string(reasoning::to_string(*a.hand));
   if (!a.object.empty()) j["object"] = a.object;
   if (!a.type.empty()) j["type"] = a.type;
@@ -237,6 +241,7 @@ Result<ActionRecogniser> ActionRecogniser::create(const ActionDomain& domain,
   if (auto s = domain.factors.validate(); !s) return Error{s.error().message};
   ActionRecogniser r;
   for (Hand h : {Hand::left, Hand::right}) {
+    if (!domain.hands[static_cast<size_t>(h)]) continue;
     auto models = hand_model_set(domain, trajectories, hand_letter(h));
     if (!models) return models.error();
     r.hands_[static_cast<size_t>(h)] =
@@ -249,7 +254,8 @@ Result<ActionRecogniser> ActionRecogniser::create(const ActionDomain& domain,
 }
 
 void ActionRecogniser::reset() {
-  for (auto& h : hands_) h->reset();
+  for (auto& h : hands_)
+    if (h) h->reset();
   for (auto& l : last_) l.clear();
   placing_ = {};
   resolved_ = {};
@@ -265,17 +271,30 @@ void ActionRecogniser::reset() {
   frame_ = 0;
 }
 
+const HandContents& ActionRecogniser::contents(Hand h) const {
+  static const HandContents kNoHand;
+  const auto& r = hands_[static_cast<size_t>(h)];
+  return r ? r->contents() : kNoHand;
+}
+
+void ActionRecogniser::restore(const std::array<HandContents, 2>& contents) {
+  for (size_t i = 0; i < 2; ++i)
+    if (hands_[i]) hands_[i]->set_contents(contents[i]);
+}
+
 void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
   auto& mine = *hands_[static_cast<size_t>(h)];
-  auto& other = *hands_[static_cast<size_t>(reasoning::other(h))];
+  // A one-handed domain (office, p. 113): the other hand stays empty.
+  HandActionRecogniser* other_hand = hands_[static_cast<size_t>(reasoning::other(h))].get();
+  HandContents no_hand;
+  const HandContents& other_contents = other_hand ? other_hand->contents() : no_hand;
   const ActionChildModel& model = mine.domain().children[static_cast<size_t>(r.index)];
   auto& last = applied_[static_cast<size_t>(h)];
   // Two child models of one trajectory (Pick down, Place down) may both be recognised in one
   // reach; the later one replaces the earlier one's effect.
   if (model.effect != ActionEffect::none && last.child >= 0 && last.child != r.index &&
       mine.domain().children[static_cast<size_t>(last.child)].trajectory == model.trajectory) {
-    hands_[0]->set_contents(last.contents[0]);
-    hands_[1]->set_contents(last.contents[1]);
+    restore(last.contents);
     assembly_ = last.assembly;
     resolved_[static_cast<size_t>(h)].clear();
   }
@@ -283,7 +302,7 @@ void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
   if (model.effect != ActionEffect::none) {
     auto& applied = applied_[static_cast<size_t>(h)];
     applied.child = r.index;
-    applied.contents = {hands_[0]->contents(), hands_[1]->contents()};
+    applied.contents = {contents(Hand::left), contents(Hand::right)};
     applied.assembly = assembly_;
     applied.evidence.clear();
   }
@@ -297,13 +316,15 @@ void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
       if (!evidence.empty()) {
         now.object = evidence.front().object;
         now.type = evidence.front().type;
+      } else {
+        now.type = model.context_object_type();  // GHS = phone without a bound phone
       }
       mine.set_contents(now);
       // p. 111: a Pick after a Connect shows that this hand was empty, so the other holds the
       // connected parts.
-      if (before.state == HoldingState::unknown &&
-          other.contents().state == HoldingState::unknown) {
-        other.set_contents(assembly_);
+      if (other_hand && before.state == HoldingState::unknown &&
+          other_contents.state == HoldingState::unknown) {
+        other_hand->set_contents(assembly_);
         resolved_[static_cast<size_t>(h)] =
             "the hand contents were unknown after the connect; this pick shows the " +
             std::string(reasoning::to_string(reasoning::other(h))) + " hand holds " +
@@ -315,9 +336,9 @@ void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
       placing_[static_cast<size_t>(h)] = before.state == HoldingState::unknown ? assembly_ : before;
       mine.set_contents({});
       // p. 111: a Place after a Connect shows that this hand held the connected parts.
-      if (before.state == HoldingState::unknown &&
-          other.contents().state == HoldingState::unknown) {
-        other.set_contents({});
+      if (other_hand && before.state == HoldingState::unknown &&
+          other_contents.state == HoldingState::unknown) {
+        other_hand->set_contents({});
         resolved_[static_cast<size_t>(h)] =
             "the hand contents were unknown after the connect; this place shows this hand held "
             "the connected parts and the " +
@@ -327,11 +348,10 @@ void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
     case ActionEffect::unknown:
       // p. 111: after the first child of a ConnectXX both GHCs become unknown; the connected
       // parts are what both hands held.
-      if (before.state != HoldingState::unknown &&
-          other.contents().state != HoldingState::unknown) {
+      if (before.state != HoldingState::unknown && other_contents.state != HoldingState::unknown) {
         std::string joined;
-        for (const auto* c : {&hands_[0]->contents(), &hands_[1]->contents()})
-          if (!c->object.empty()) joined += (joined.empty() ? "" : "+") + c->object;
+        for (const auto& c : {contents(Hand::left), contents(Hand::right)})
+          if (!c.object.empty()) joined += (joined.empty() ? "" : "+") + c.object;
         assembly_ = {HoldingState::holding, joined, "assembly"};
       }
       if (approach_frame_ < 0) approach_frame_ = frame_;
@@ -350,6 +370,7 @@ void ActionRecogniser::on_parent(Hand h, const Recognition& r, double t,
   RecognisedAction a;
   a.t = t;
   a.action = parent.action;
+  a.name = parent.name;
   a.p_end = r.end_probability;
   // A parent whose first child's effect was not the one applied last (the other model of the
   // same trajectory won, e.g. Place after a Pick down was recognised): undo that effect and
@@ -358,8 +379,7 @@ void ActionRecogniser::on_parent(Hand h, const Recognition& r, double t,
     auto& applied = applied_[static_cast<size_t>(h)];
     if (applied.child == children.front()) return;
     if (applied.child >= 0) {
-      hands_[0]->set_contents(applied.contents[0]);
-      hands_[1]->set_contents(applied.contents[1]);
+      restore(applied.contents);
       assembly_ = applied.assembly;
     }
     Recognition first = r;
@@ -392,6 +412,26 @@ void ActionRecogniser::on_parent(Hand h, const Recognition& r, double t,
     a.object = placing_[static_cast<size_t>(h)].object;
     a.type = placing_[static_cast<size_t>(h)].type;
     a.p = a.object.empty() ? 0.0 : 1.0;
+    applied_[static_cast<size_t>(h)] = {};
+  } else if (parent.action == "touch") {
+    // An action on an object the hand does not take (type on keyboard): Eq. 6.9 on the first
+    // child with a context; the hand contents stay.
+    a.hand = h;
+    for (int c : children)
+      if (mine.domain().children[static_cast<size_t>(c)].has_context()) {
+        for (const auto& e : mine.object_evidence(c))
+          if (e.type != "hand") a.evidence.push_back(e);
+        break;
+      }
+    double total = 0;
+    for (const auto& e : a.evidence) total += e.probability;
+    for (auto& e : a.evidence) e.probability /= total;
+    if (!a.evidence.empty()) {
+      a.object = a.evidence.front().object;
+      a.type = a.evidence.front().type;
+      a.p = a.evidence.front().probability;
+    }
+    if (a.evidence.size() > 3) a.evidence.resize(3);
     applied_[static_cast<size_t>(h)] = {};
   } else if (parent.action == "connect") {
     const auto o = static_cast<size_t>(reasoning::other(h));
@@ -428,8 +468,8 @@ std::vector<RecognisedAction> ActionRecogniser::step(std::array<double, 2> left,
   vy_right_.push_back(right[1] - last_right_.value_or(right)[1]);
   last_left_ = left;
   last_right_ = right;
-  last_[0] = hands_[0]->step(left, right, objects, t);
-  last_[1] = hands_[1]->step(right, left, objects, t);
+  if (hands_[0]) last_[0] = hands_[0]->step(left, right, objects, t);
+  if (hands_[1]) last_[1] = hands_[1]->step(right, left, objects, t);
   std::vector<RecognisedAction> out;
   for (Hand h : {Hand::left, Hand::right})
     for (const auto& r : last_[static_cast<size_t>(h)])

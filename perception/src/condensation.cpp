@@ -24,6 +24,18 @@ CondensationRecogniser::CondensationRecogniser(GestureModelSet models)
     }
   child_is_last_.assign(nc, false);
   for (const auto& p : models_.parents) child_is_last_[p.children.back()] = true;
+  // A stage with no transition out ends its parent (the last child under Eq. 5.5; both ends
+  // of a branching parent, p. 114).
+  terminal_.clear();
+  for (const auto& p : models_.parents) {
+    std::vector<bool> t;
+    for (const auto& row : p.transitions) {
+      double total = 0;
+      for (double a : row) total += a;
+      t.push_back(total <= 0);
+    }
+    terminal_.push_back(std::move(t));
+  }
   threshold_ = models_.recognition_threshold();
   reset(models_.parameters.seed);
 }
@@ -218,6 +230,10 @@ void CondensationRecogniser::end_probabilities(std::vector<Recognition>& out, do
   std::fill(child_end_.begin(), child_end_.end(), 0.0);
   const size_t nc = models_.children.size();
   std::vector<double> sa(nc, 0.0), sr(nc, 0.0), sp(nc, 0.0);
+  // A parent's end probability: Eq. 5.10 over its own samples in a terminal stage (for a
+  // chain whose last child is in no other parent this is P_end of that child).
+  const size_t np = models_.parents.size();
+  std::vector<double> pe_sum(np, 0.0), pa(np, 0.0), pr(np, 0.0), pp(np, 0.0);
   for (size_t i = 0; i < samples_.size(); ++i) {
     const Sample& s = samples_[i];
     if (s.phi > frac * models_.children[s.child].phi_max()) {
@@ -225,6 +241,12 @@ void CondensationRecogniser::end_probabilities(std::vector<Recognition>& out, do
       sa[s.child] += weights_[i] * s.alpha;
       sr[s.child] += weights_[i] * s.rho;
       sp[s.child] += weights_[i] * s.phi;
+      if (terminal_[s.parent][s.stage]) {
+        pe_sum[s.parent] += weights_[i];
+        pa[s.parent] += weights_[i] * s.alpha;
+        pr[s.parent] += weights_[i] * s.rho;
+        pp[s.parent] += weights_[i] * s.phi;
+      }
     }
   }
   auto report = [&](bool is_parent, int index, int child, const std::string& name, double pe) {
@@ -251,13 +273,16 @@ void CondensationRecogniser::end_probabilities(std::vector<Recognition>& out, do
       child_above_[c] = false;
     }
   }
-  for (size_t v = 0; v < models_.parents.size(); ++v) {
+  for (size_t v = 0; v < np; ++v) {
     const int last = models_.parents[v].children.back();
-    const double pe = child_end_[last];
+    const double pe = pe_sum[v];
     parent_end_[v] = pe;
     if (!parent_above_[v] && pe > threshold_) {
       parent_above_[v] = true;
       report(true, static_cast<int>(v), last, models_.parents[v].name, pe);
+      out.back().alpha = pa[v] / pe;
+      out.back().rho = pr[v] / pe;
+      out.back().phi = pp[v] / pe;
     } else if (parent_above_[v] && pe < 0.5 * threshold_) {
       parent_above_[v] = false;
     }

@@ -87,12 +87,22 @@ enum class ActionEffect { none, holding, empty, unknown };
 inline bool precondition_holds(HoldingState precondition, HoldingState contents) {
   return contents == HoldingState::unknown || precondition == contents;
 }
+// The office domain's hand state (Eq. 6.21, p. 113): the precondition may name the type the
+// hand must hold (M(2) = (P: GHS = phone, lift left)); `held_type` "" (a held object of no
+// known type) satisfies any.
+inline bool precondition_holds(HoldingState precondition, const std::string& holds,
+                               HoldingState contents, const std::string& held_type) {
+  if (!precondition_holds(precondition, contents)) return false;
+  return contents != HoldingState::holding || holds.empty() || held_type.empty() ||
+         holds == held_type;
+}
 
 // M^(µ) = (Precondition, X_T, C_T, Effect) (Eq. 6.2).
 struct ActionChildModel {
   std::string name;
   std::string trajectory;  // X_T: the trajectory model (without the hand suffix)
   HoldingState precondition = HoldingState::empty;
+  std::string holds;  // with precondition holding: the type held ("" any; "holds" in the file)
   ActionEffect effect = ActionEffect::none;
   std::vector<ContextStep> context;  // C_T as segments in order; empty: all irrelevant
 
@@ -100,13 +110,22 @@ struct ActionChildModel {
   // whose `until` is at least (step + 0.5) / length.
   const ContextStep& context_at(int step, int length) const;
   bool has_context() const;
+  // The first object type its context expects ("" when none names one): the type of the
+  // object an effect "holding" takes when no sample was bound to one.
+  std::string context_object_type() const;
 };
 
-// R^(ν) (Eq. 5.3) and the symbolic action it means: pick, place or connect.
+// R^(ν) (Eq. 5.3) and the symbolic action it means: pick, place, connect, or touch (an action
+// on an object the hand does not take, e.g. type on keyboard: the object of Eq. 6.9 is
+// reported, the hand contents stay).
 struct ActionParentModel {
   std::string name;
   std::vector<std::string> children;
   std::string action;
+  // a_ij (Eq. 5.4) between the positions of `children`; empty: Eq. 5.5 (a_i,i+1 = 1). In the
+  // file: "transitions":[{"from":"reach left","to":"lift left","p":0.5}, …]. A child with no
+  // transition out ends the parent (the office parents branch into two ends, p. 114).
+  std::vector<std::vector<double>> transitions;
 };
 
 // The context factors of Algorithm 1; the thesis's values (p. 111) are the defaults.
@@ -127,6 +146,10 @@ struct ActionDomain {
   ContextFactors factors;
   std::vector<ActionChildModel> children;
   std::vector<ActionParentModel> parents;
+  // Which hands have a recogniser ("hands":["right"]: the office domain, p. 113); index 0 left.
+  std::array<bool, 2> hands{true, true};
+  // Which generated world `werkbank eval actions` tests it on: "construction" or "office".
+  std::string generator = "construction";
 
   int child_index(const std::string& name) const;
   static Result<ActionDomain> load(const std::filesystem::path& file);

@@ -104,7 +104,8 @@ class HandActionRecogniser final : public SymbolicContext {
 // A recognised action (the event lines of `werkbank actions recognize`).
 struct RecognisedAction {
   double t = 0;
-  std::string action;  // pick, place, connect
+  std::string action;  // pick, place, connect, touch
+  std::string name;    // the parent model ("take cup"); JSON "action" when it differs
   std::optional<Hand> hand;
   std::string object;  // the id manipulated (pick: Eq. 6.9's best; place: what the hand held)
   std::string type;
@@ -135,8 +136,12 @@ class ActionRecogniser {
   void reset();
   std::vector<RecognisedAction> step(std::array<double, 2> left, std::array<double, 2> right,
                                      std::span<const SceneObject> objects, double t);
+  // Whether the domain has a recogniser for `h` (the office domain: the right hand only).
+  bool has_hand(Hand h) const { return hands_[static_cast<size_t>(h)] != nullptr; }
+  // The recogniser of `h`; has_hand(h) must hold.
   const HandActionRecogniser& hand(Hand h) const { return *hands_[static_cast<size_t>(h)]; }
-  const HandContents& contents(Hand h) const { return hand(h).contents(); }
+  // The GHC of `h` (empty for a hand the domain has no recogniser for).
+  const HandContents& contents(Hand h) const;
   // Child recognitions of the last step, per hand (for evaluations and reports).
   const std::vector<Recognition>& last_recognitions(Hand h) const {
     return last_[static_cast<size_t>(h)];
@@ -145,6 +150,7 @@ class ActionRecogniser {
  private:
   ActionRecogniser() = default;
   void on_child(Hand h, const Recognition& r, double t);
+  void restore(const std::array<HandContents, 2>& contents);
   void on_parent(Hand h, const Recognition& r, double t, std::vector<RecognisedAction>& out);
 
   std::array<std::unique_ptr<HandActionRecogniser>, 2> hands_;

@@ -131,6 +131,7 @@ class CondensationRecogniser {
   std::vector<double> parent_end_, child_end_;
   std::vector<bool> parent_above_, child_above_;
   std::vector<bool> child_is_last_;
+  std::vector<std::vector<bool>> terminal_;  // per parent and stage: no transition out
 };
 
 // Runs the recogniser over a whole isolated example and returns the parent with the highest
