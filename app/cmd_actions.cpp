@@ -11,9 +11,12 @@
 #include "registry.hpp"
 #include "werkbank/core/json_lines.hpp"
 #include "werkbank/eval/action_evaluation.hpp"
+#include "werkbank/eval/area_evaluation.hpp"
+#include "werkbank/eval/office_evaluation.hpp"
 #include "werkbank/perception/action_model.hpp"
 #include "werkbank/perception/action_recogniser.hpp"
 #include "werkbank/perception/domain.hpp"
+#include "werkbank/perception/unified_areas.hpp"
 #include "werkbank/reasoning/observation.hpp"
 #include "werkbank/sim/action_scene.hpp"
 
@@ -34,10 +37,104 @@ Result<GestureModelSet> trajectories(const ActionDomain& domain, const std::stri
   }
   auto spec = GestureModelSet::load_file(domain.trajectories_file);
   if (!spec) return spec;
+  if (domain.generator == "office") {
+    const OfficeTrainingOptions office;
+    std::cerr << who << "training " << spec->name << " on " << office.persons
+              << " generated office persons x " << office.repetitions
+              << " repetitions of each action (give --models to use a trained file)\n";
+    return train_office_trajectories(*spec, office);
+  }
   std::cerr << who << "training " << spec->name << " on " << train.persons
             << " generated persons x " << train.sequences_per_person
             << " sequences (give --models to use a trained file)\n";
   return train_hand_trajectories(*spec, train);
+}
+
+// Hands and objects streams (one file or several, `-` for standard input), in time order; at
+// the same time the objects come first, so a frame's hands see its scene.
+Result<std::vector<reasoning::Observation>> read_streams(const std::vector<std::string>& inputs) {
+  std::vector<reasoning::Observation> observations;
+  for (const auto& input : inputs) {
+    auto in = core::Input::open(input);
+    if (!in) return in.error();
+    auto stream = reasoning::read_observations(in.value().stream(), in.value().name());
+    for (const auto& p : stream.problems) std::cerr << p.message << "\n";
+    for (auto& o : stream.observations)
+      if (o.stream == reasoning::StreamKind::hands || o.stream == reasoning::StreamKind::objects)
+        observations.push_back(std::move(o));
+  }
+  std::stable_sort(observations.begin(), observations.end(), [](const auto& x, const auto& y) {
+    if (x.t != y.t) return x.t < y.t;
+    return x.stream == reasoning::StreamKind::objects && y.stream != x.stream;
+  });
+  return observations;
+}
+
+struct Frame {
+  double t;
+  std::array<double, 2> left, right;
+  const std::vector<reasoning::SceneObject>& objects;
+};
+// Calls `each` for every hands line once both hands were seen (a one-handed domain, office:
+// only its hand), with the latest objects.
+template <typename Each>
+void for_each_frame(const ActionDomain& domain,
+                    const std::vector<reasoning::Observation>& observations, Each each) {
+  std::vector<reasoning::SceneObject> objects;
+  std::optional<std::array<double, 2>> left, right;
+  for (const auto& obs : observations) {
+    if (obs.stream == reasoning::StreamKind::objects) {
+      objects = obs.objects;
+      continue;
+    }
+    for (const auto& h : obs.hands)
+      (h.hand == Hand::left ? left : right) = std::array<double, 2>{h.position.x, h.position.y};
+    if (!domain.hands[0] && right && !left) left = right;
+    if (!domain.hands[1] && left && !right) right = left;
+    if (!left || !right) continue;
+    each(Frame{obs.t, *left, *right, objects});
+  }
+}
+
+// What `actions recognize` and `actions areas` start from: the domain, its recogniser and the
+// streams; nullopt after an error message on standard error.
+struct StreamRun {
+  ActionDomain domain;
+  std::optional<ActionRecogniser> recogniser;
+  std::vector<reasoning::Observation> observations;
+  std::optional<core::Output> out;
+};
+std::optional<StreamRun> open_run(const std::string& domain_name, const std::string& models_file,
+                                  const std::vector<std::string>& inputs,
+                                  const std::string& out_file, const char* who) {
+  auto domain = load_action_domain(domain_name);
+  if (!domain) {
+    std::cerr << who << domain.error().message << "\n";
+    return std::nullopt;
+  }
+  auto models = trajectories(*domain, models_file, {}, who);
+  if (!models) {
+    std::cerr << who << models.error().message << "\n";
+    return std::nullopt;
+  }
+  auto created = ActionRecogniser::create(*domain, *models);
+  if (!created) {
+    std::cerr << who << created.error().message << "\n";
+    return std::nullopt;
+  }
+  auto read = read_streams(inputs);
+  if (!read) {
+    std::cerr << who << read.error().message << "\n";
+    return std::nullopt;
+  }
+  auto out = core::Output::open(out_file);
+  if (!out) {
+    std::cerr << who << out.error().message << "\n";
+    return std::nullopt;
+  }
+  StreamRun run{std::move(domain).value(), std::move(created).value(), std::move(read).value(),
+                std::move(out).value()};
+  return run;
 }
 
 struct RecognizeArgs {
@@ -49,64 +146,80 @@ struct RecognizeArgs {
 // time, and writes one event line per recognised action.
 int run_recognize(const RecognizeArgs& a) {
   const char* who = "werkbank actions recognize: ";
-  auto domain = load_action_domain(a.domain);
-  if (!domain) {
-    std::cerr << who << domain.error().message << "\n";
-    return 1;
-  }
-  auto models = trajectories(*domain, a.models, {}, who);
-  if (!models) {
-    std::cerr << who << models.error().message << "\n";
-    return 1;
-  }
-  auto created = ActionRecogniser::create(*domain, *models);
-  if (!created) {
-    std::cerr << who << created.error().message << "\n";
-    return 1;
-  }
-  ActionRecogniser recogniser = std::move(created).value();
-  std::vector<reasoning::Observation> observations;
-  for (const auto& input : a.inputs) {
-    auto in = core::Input::open(input);
-    if (!in) {
-      std::cerr << who << in.error().message << "\n";
-      return 1;
-    }
-    auto stream = reasoning::read_observations(in.value().stream(), in.value().name());
-    for (const auto& p : stream.problems) std::cerr << p.message << "\n";
-    for (auto& o : stream.observations)
-      if (o.stream == reasoning::StreamKind::hands || o.stream == reasoning::StreamKind::objects)
-        observations.push_back(std::move(o));
-  }
-  // In time order; at the same time the objects come first, so a frame's hands see its scene.
-  std::stable_sort(observations.begin(), observations.end(), [](const auto& x, const auto& y) {
-    if (x.t != y.t) return x.t < y.t;
-    return x.stream == reasoning::StreamKind::objects && y.stream != x.stream;
-  });
-  auto out = core::Output::open(a.out);
-  if (!out) {
-    std::cerr << who << out.error().message << "\n";
-    return 1;
-  }
-  std::ostream& o = out.value().stream();
-  std::vector<reasoning::SceneObject> objects;
-  std::optional<std::array<double, 2>> left, right;
+  auto run = open_run(a.domain, a.models, a.inputs, a.out, who);
+  if (!run) return 1;
+  const ActionDomain* domain = &run->domain;
+  ActionRecogniser& recogniser = *run->recogniser;
+  const auto& observations = run->observations;
+  std::ostream& o = run->out->stream();
   int actions = 0;
-  for (const auto& obs : observations) {
-    if (obs.stream == reasoning::StreamKind::objects) {
-      objects = obs.objects;
-      continue;
-    }
-    for (const auto& h : obs.hands)
-      (h.hand == Hand::left ? left : right) = std::array<double, 2>{h.position.x, h.position.y};
-    if (!left || !right) continue;
-    for (const auto& e : recogniser.step(*left, *right, objects, obs.t)) {
+  for_each_frame(*domain, observations, [&](const Frame& f) {
+    for (const auto& e : recogniser.step(f.left, f.right, f.objects, f.t)) {
       o << to_json_line(e) << "\n";
       ++actions;
     }
-  }
+  });
   o.flush();
   std::cerr << who << actions << " actions from " << observations.size() << " lines\n";
+  return 0;
+}
+
+struct AreasArgs {
+  std::string domain = "office", models, out, svg;
+  double min_weight = -1;  // < 0: the domain's
+  double at = -1;          // the picture's time (s); < 0: the frame with the heaviest areas
+  std::vector<std::string> inputs;
+};
+
+// The unified context areas per frame (p. 117) as an `areas` stream, and as a picture.
+int run_areas(const AreasArgs& a) {
+  const char* who = "werkbank actions areas: ";
+  auto run = open_run(a.domain, a.models, a.inputs, a.out, who);
+  if (!run) return 1;
+  const ActionDomain* domain = &run->domain;
+  ActionRecogniser& recogniser = *run->recogniser;
+  const auto& read = run->observations;
+  auto& out = *run->out;
+  std::vector<const HandActionRecogniser*> hands;
+  for (Hand h : {Hand::left, Hand::right})
+    if (recogniser.has_hand(h)) hands.push_back(&recogniser.hand(h));
+  const double min_weight = a.min_weight >= 0 ? a.min_weight : domain->area_min_weight;
+  struct Picture {
+    double t = -1, weight = -1;
+    UnifiedAreas areas;
+    std::vector<reasoning::SceneObject> objects;
+    std::vector<std::array<double, 2>> hands;
+  } picture;
+  int frames = 0;
+  for_each_frame(*domain, read, [&](const Frame& f) {
+    recogniser.step(f.left, f.right, f.objects, f.t);
+    const auto areas = unify_context_areas(hands, domain->classifiers, min_weight);
+    out.stream() << to_json_line(f.t, areas) << "\n";
+    ++frames;
+    double weight = 0;
+    for (const auto& u : areas.objects) weight += u.weight;
+    const bool take = a.at >= 0 ? picture.t < 0 && f.t >= a.at - 1e-9 : weight > picture.weight;
+    if (take) {
+      std::vector<std::array<double, 2>> at;
+      for (const auto* h : hands) at.push_back(h->position());
+      picture = {f.t, weight, areas, f.objects, at};
+    }
+  });
+  out.stream().flush();
+  if (!a.svg.empty() && picture.t >= 0) {
+    std::ostringstream title;
+    title << domain->name << ", t = " << std::fixed << std::setprecision(2) << picture.t
+          << " s: unified context areas (min weight " << min_weight << ")";
+    std::ofstream file(a.svg);
+    if (!file || !(file << areas_svg(picture.areas, picture.objects, picture.hands, 192, 144,
+                                     title.str()))) {
+      std::cerr << who << "cannot write " << a.svg << "\n";
+      return 1;
+    }
+  }
+  std::cerr << who << frames << " frames";
+  if (!a.svg.empty()) std::cerr << "; picture of t = " << picture.t << " s -> " << a.svg;
+  std::cerr << "\n";
   return 0;
 }
 
@@ -134,6 +247,7 @@ int run_train(const std::string& domain_name, const ActivityTrainingOptions& tra
 }
 
 struct GenerateArgs {
+  std::string domain = "construction";
   int person = 101;
   std::uint64_t seed = 2;
   int sequence = 0;
@@ -147,6 +261,10 @@ struct GeneratedActions {
   sim::ActionScene scene;
 };
 GeneratedActions generate_actions(const GenerateArgs& a) {
+  if (a.domain == "office") {
+    auto office = office_sequence(a.person, a.sequence, a.seed, 10);
+    return {std::move(office.motion), std::move(office.scene)};
+  }
   const auto person = sim::SimPerson::random(a.person, a.seed);
   const auto seed = a.seed * 100 + static_cast<std::uint64_t>(a.sequence);
   auto seq = sim::generate_construction_sequence(person, seed);
@@ -156,6 +274,11 @@ GeneratedActions generate_actions(const GenerateArgs& a) {
 
 std::string truth_text(const sim::ActionTruth& t) {
   std::string s = t.action;
+  if (t.action == "touch" || t.colour.empty()) {
+    if (t.hand) (s += " ") += reasoning::to_string(*t.hand);
+    if (!t.object.empty()) s += " " + t.object + " (" + t.type + ")";
+    return s;
+  }
   if (t.hand) (s += " ") += reasoning::to_string(*t.hand);
   if (!t.object.empty()) s += " " + t.object + " (" + t.colour + " " + t.type + ")";
   return s;
@@ -180,7 +303,12 @@ int run_generate(const GenerateArgs& a) {
       << "\n";
   }
   o.flush();
-  for (const auto& t : scene.truth) std::cerr << "truth: " << truth_text(t) << "\n";
+  for (const auto& t : scene.truth) {
+    std::cerr << "truth: ";
+    if (a.domain == "office")
+      std::cerr << seq.activities[static_cast<size_t>(t.activity)].parent << ": ";
+    std::cerr << truth_text(t) << "\n";
+  }
   return 0;
 }
 
@@ -190,7 +318,56 @@ struct EvalArgs {
   ActionEvaluationOptions evaluation;
   bool sweep = false;
   bool no_activities = false;
+  int repetitions = 0;  // office: of each action per person (0: 10)
 };
+
+// Table 6.3: the office domain on generated test persons (the same recogniser as baufix).
+int run_eval_office(const ActionDomain& domain, const EvalArgs& a) {
+  const char* who = "werkbank eval actions: ";
+  auto models = trajectories(domain, a.models, a.train, who);
+  if (!models) {
+    std::cerr << who << models.error().message << "\n";
+    return 1;
+  }
+  OfficeEvaluationOptions o;
+  o.first_person = a.evaluation.first_person;
+  o.persons = a.evaluation.persons;
+  o.samples = a.evaluation.samples;
+  if (a.repetitions > 0) o.repetitions = a.repetitions;
+  const OfficeTrainingOptions train;
+  std::cout << "trained on " << train.persons << " generated office persons (persons "
+            << train.first_person << "-" << train.first_person + train.persons - 1 << ") x "
+            << train.repetitions << " repetitions; tested on persons " << o.first_person << "-"
+            << o.first_person + o.persons - 1 << "\n";
+  const auto report = evaluate_office(domain, *models, o);
+  std::cout << format_office_report(report, o.samples > 0 ? o.samples : domain.samples);
+  return 0;
+}
+
+struct EvalAreasArgs {
+  std::string domain = "office", models;
+  AreaEvaluationOptions options;
+};
+
+int run_eval_areas(const EvalAreasArgs& a) {
+  const char* who = "werkbank eval areas: ";
+  auto domain = load_action_domain(a.domain);
+  if (!domain) {
+    std::cerr << who << domain.error().message << "\n";
+    return 1;
+  }
+  auto models = trajectories(*domain, a.models, {}, who);
+  if (!models) {
+    std::cerr << who << models.error().message << "\n";
+    return 1;
+  }
+  const auto& o = a.options;
+  std::cout << "Unified context areas (" << domain->name << ", " << o.width << " x " << o.height
+            << " px), persons " << o.first_person << "-" << o.first_person + o.persons - 1
+            << "; the domain's area_min_weight is " << domain->area_min_weight << "\n"
+            << format_area_rows(evaluate_areas(*domain, *models, o));
+  return 0;
+}
 
 int run_eval(EvalArgs a) {
   const char* who = "werkbank eval actions: ";
@@ -199,6 +376,7 @@ int run_eval(EvalArgs a) {
     std::cerr << who << domain.error().message << "\n";
     return 1;
   }
+  if (domain->generator == "office") return run_eval_office(*domain, a);
   a.evaluation.compare_activities = !a.no_activities && !a.sweep;
   // The Ch. 5 recogniser's domain: the same name (or the folder of the actions file).
   Domain activity_domain;
@@ -306,7 +484,7 @@ int demo_actions(DemoContext& context) {
     return 1;
   }
   ActionRecogniser recogniser = std::move(created).value();
-  const GenerateArgs which{202, 2, 1, ""};
+  const GenerateArgs which{"construction", 202, 2, 1, ""};
   const auto [seq, scene] = generate_actions(which);
   std::map<std::string, std::string> colour;
   for (const auto& p : scene.parts) colour[p.id] = p.colour;
@@ -356,6 +534,92 @@ int demo_actions(DemoContext& context) {
   return 0;
 }
 
+// The office demo: validation person 201 does each office action once (chosen before the
+// run, not by its result); the right hand's recogniser prints each recognised action with its
+// object and the unified context areas of that frame, then the truth, and draws the frame
+// whose areas weigh most as an SVG picture next to the demo database.
+int demo_office(DemoContext& context) {
+  auto& out = context.out;
+  auto domain = load_action_domain("office");
+  if (!domain) {
+    out << domain.error().message << "\n";
+    return 1;
+  }
+  auto spec = GestureModelSet::load_file(domain->trajectories_file);
+  if (!spec) {
+    out << spec.error().message << "\n";
+    return 1;
+  }
+  const OfficeTrainingOptions train;
+  auto models = train_office_trajectories(*spec, train);
+  if (!models) {
+    out << models.error().message << "\n";
+    return 1;
+  }
+  auto created = ActionRecogniser::create(*domain, *models);
+  if (!created) {
+    out << created.error().message << "\n";
+    return 1;
+  }
+  ActionRecogniser recogniser = std::move(created).value();
+  const auto seq = office_sequence(201, 0, 2, 1);
+  out << "Right-hand trajectory models trained on " << train.persons
+      << " generated office persons x " << train.repetitions
+      << " repetitions; N = " << domain->samples
+      << ". Validation person 201 does each of the 7 actions once (" << seq.motion.frames()
+      << " frames); unified areas without pieces lighter than " << domain->area_min_weight
+      << ".\n\n";
+  const std::vector<const HandActionRecogniser*> hands{&recogniser.hand(Hand::right)};
+  struct Best {
+    double t = -1, weight = -1;
+    UnifiedAreas areas;
+    std::vector<reasoning::SceneObject> objects;
+    std::array<double, 2> hand{0, 0};
+  } best;
+  for (int f = 0; f < seq.motion.frames(); ++f) {
+    const double t = f / seq.motion.frame_rate;
+    const auto& objects = seq.scene.frames[static_cast<size_t>(f)];
+    const auto events = recogniser.step(seq.motion.left[static_cast<size_t>(f)],
+                                        seq.motion.right[static_cast<size_t>(f)], objects, t);
+    const auto areas = unify_context_areas(hands, domain->classifiers, domain->area_min_weight);
+    double weight = 0;
+    for (const auto& a : areas.objects) weight += a.weight;
+    if (weight > best.weight) best = {t, weight, areas, objects, hands[0]->position()};
+    for (const auto& e : events) {
+      std::ostringstream line;
+      line << "  t = " << std::fixed << std::setprecision(2) << std::setw(5) << e.t << " s  "
+           << std::left << std::setw(17) << e.name << std::setw(6) << e.action << std::right
+           << (e.object.empty() ? "-" : e.object + " " + e.type) << "  p = " << e.p;
+      out << line.str() << "\n";
+    }
+    if (f % 100 == 50) {
+      std::ostringstream line;
+      line << "  t = " << std::fixed << std::setprecision(2) << std::setw(5) << t
+           << " s  unified areas:";
+      for (const auto& a : areas.objects)
+        line << " " << a.name << " " << a.weight << " (" << a.pieces.size() << ")";
+      line << std::setprecision(1) << ", " << 100 * image_share(areas.objects, 192, 144)
+           << " % of the image";
+      out << line.str() << "\n";
+    }
+  }
+  out << "\nTruth:";
+  for (size_t a = 0; a < seq.scene.truth.size(); ++a)
+    out << (a ? "; " : " ") << seq.motion.activities[a].parent << " " << seq.scene.truth[a].object;
+  out << "\n";
+  const auto picture = context.database.parent_path() / "office-areas.svg";
+  std::ostringstream title;
+  title << "office, t = " << std::fixed << std::setprecision(2) << best.t
+        << " s: unified context areas";
+  std::ofstream file(picture);
+  if (file << areas_svg(best.areas, best.objects, std::span(&best.hand, 1), 192, 144, title.str()))
+    out << "Picture of the areas at t = " << std::fixed << std::setprecision(2) << best.t
+        << " s: " << picture.filename().string() << " (beside the demo database)\n";
+  out << "(Table 6.3 over 6 test persons: werkbank eval actions --domain office; the areas: "
+         "werkbank eval areas --domain office.)\n";
+  return 0;
+}
+
 void add_training_options(CLI::App* cmd, ActivityTrainingOptions& t) {
   cmd->add_option("--train-persons", t.persons, "Training persons (default 5)");
   cmd->add_option("--train-sequences", t.sequences_per_person,
@@ -385,6 +649,22 @@ void setup(CLI::App& root, Invocation& invocation) {
       ->required();
   on_run(rc, invocation, [ra] { return run_recognize(*ra); });
 
+  auto* ar = g->add_subcommand(
+      "areas",
+      "Unified context areas per frame (thesis 6.7) as an areas stream and as an SVG picture");
+  auto aa = std::make_shared<AreasArgs>();
+  ar->add_option("--domain", aa->domain, "Action domain (default office)");
+  ar->add_option("--models", aa->models, "Trained trajectory models (default: train now)");
+  ar->add_option("--min-weight", aa->min_weight,
+                 "Leave out pieces lighter than this (default: the domain's area_min_weight)");
+  ar->add_option("--out", aa->out, "Write the areas lines here (default: standard output)");
+  ar->add_option("--svg", aa->svg, "Also draw one frame's areas over its objects (SVG)");
+  ar->add_option("--at", aa->at,
+                 "The picture's time in s (default: the frame whose areas weigh most)");
+  ar->add_option("STREAM", aa->inputs, "hands and objects streams (JSON Lines; - for stdin)")
+      ->required();
+  on_run(ar, invocation, [aa] { return run_areas(*aa); });
+
   auto* tr = g->add_subcommand("train", "Train the one-hand trajectory models and Put/Screw");
   auto train = std::make_shared<ActivityTrainingOptions>();
   auto train_domain = std::make_shared<std::string>("construction");
@@ -401,6 +681,7 @@ void setup(CLI::App& root, Invocation& invocation) {
   auto* gen = g->add_subcommand(
       "generate", "One generated test sequence as hands + objects lines (truth on stderr)");
   auto ga = std::make_shared<GenerateArgs>();
+  gen->add_option("--domain", ga->domain, "construction or office (default construction)");
   gen->add_option("--person", ga->person, "Generated person (default 101, a test person)");
   gen->add_option("--sequence", ga->sequence, "Sequence of that person (default 0)");
   gen->add_option("--seed", ga->seed, "Seed (default 2, as eval actions)");
@@ -424,13 +705,37 @@ void setup(CLI::App& root, Invocation& invocation) {
   ev->add_flag("--sweep", ea->sweep,
                "Sweep F_necessary over 1.00 1.02 1.05 1.10 1.30 2.0 (F_missing mirrored)");
   ev->add_flag("--no-activities", ea->no_activities, "Leave out the Ch. 5 recogniser");
+  ev->add_option("--repetitions", ea->repetitions,
+                 "Office: repetitions of each action per test person (default 10)");
   add_training_options(ev, ea->train);
   on_run(ev, invocation, [ea] { return run_eval(*ea); });
+
+  auto* ea2 = eval_group(root)->add_subcommand(
+      "areas",
+      "Unified context areas (thesis 6.7): image share per frame and recall of the "
+      "manipulated objects, per min_weight");
+  auto ua = std::make_shared<EvalAreasArgs>();
+  ea2->add_option("--domain", ua->domain, "office or construction (default office)");
+  ea2->add_option("--models", ua->models, "Trained trajectory models (default: train now)");
+  ea2->add_option("--first-person", ua->options.first_person,
+                  "First person (default 101, test; 201.. validation)");
+  ea2->add_option("--persons", ua->options.persons, "Persons (default 6)");
+  ea2->add_option("--sequences", ua->options.sequences_per_person,
+                  "Construction: sequences per person (default 2)");
+  ea2->add_option("--repetitions", ua->options.repetitions,
+                  "Office: repetitions of each action (default 10)");
+  ea2->add_option("--samples", ua->options.samples, "Override N per hand");
+  ea2->add_option("--min-weight", ua->options.min_weights,
+                  "min_weight values (default 0 0.001 0.003 0.01 0.03 0.1)");
+  on_run(ea2, invocation, [ua] { return run_eval_areas(*ua); });
 }
 
 const CommandRegistration registration{36, &setup};
 const DemoRegistration demo{
     75, "Action recognition with object context (Pick(X), Place(X), Connect)", &demo_actions};
+const DemoRegistration office_demo{
+    76, "Recognising office actions with object context and unified context areas (thesis 6.6-6.7)",
+    &demo_office};
 
 }  // namespace
 }  // namespace werkbank::app

@@ -207,6 +207,9 @@ Result<ActionDomain> ActionDomain::parse(const std::string& text, const std::str
   if (samples < 10) return Error{where + ": samples must be >= 10"};
   d.samples = static_cast<int>(samples);
   if (!p.string(j, "generator", "domain", d.generator, false)) return Error{p.error};
+  if (!p.number(j, "area_min_weight", "domain", d.area_min_weight)) return Error{p.error};
+  if (!(d.area_min_weight >= 0 && d.area_min_weight < 1))
+    return Error{where + ": area_min_weight must lie in [0, 1)"};
   if (d.generator != "construction" && d.generator != "office")
     return Error{where + ": domain.generator must be construction or office, got '" + d.generator +
                  "'"};
@@ -233,6 +236,24 @@ Result<ActionDomain> ActionDomain::parse(const std::string& text, const std::str
         !p.number(f, "nocontext", "factors", d.factors.nocontext))
       return Error{p.error};
     if (auto s = d.factors.validate(); !s) return Error{where + ": " + s.error().message};
+  }
+  if (j.contains("classifiers")) {
+    const json& cj = j.at("classifiers");
+    if (!cj.is_array()) return Error{where + ": classifiers must be an array"};
+    for (size_t i = 0; i < cj.size(); ++i) {
+      const std::string field = "classifiers[" + std::to_string(i) + "]";
+      AreaClassifier c;
+      if (!cj[i].is_object() || !p.string(cj[i], "name", field, c.name, true))
+        return Error{p.error.empty() ? where + ": " + field + " must be an object" : p.error};
+      const json* types = cj[i].contains("types") ? &cj[i].at("types") : nullptr;
+      if (!types || !types->is_array() || types->empty())
+        return Error{where + ": " + field + ".types must be a non-empty array of object types"};
+      for (const auto& t : *types) {
+        if (!t.is_string()) return Error{where + ": " + field + ".types must hold strings"};
+        c.types.push_back(t.get<std::string>());
+      }
+      d.classifiers.push_back(std::move(c));
+    }
   }
   if (!j.contains("children") || !j.at("children").is_array() || j.at("children").empty())
     return Error{where + ": children must be a non-empty array of action child models"};

@@ -175,13 +175,18 @@ bool HandActionRecogniser::transition(Sample& s, int finished) const {
                             static_cast<HoldingState>(s.psi.contents));
 }
 
+int HandActionRecogniser::context_segment(const Sample& s) const {
+  const auto& steps = segment_of_step_[static_cast<size_t>(s.child)];
+  if (steps.empty()) return 0;
+  const int k = std::clamp(static_cast<int>(s.phi), 0, static_cast<int>(steps.size()) - 1);
+  return steps[static_cast<size_t>(k)];
+}
+
 double HandActionRecogniser::factor(Sample& s) {
   const auto c = static_cast<size_t>(s.child);
   const ActionChildModel& model = domain_.children[c];
   if (model.context.empty()) return domain_.factors.nocontext;
-  const auto& steps = segment_of_step_[c];
-  const int k = std::clamp(static_cast<int>(s.phi), 0, static_cast<int>(steps.size()) - 1);
-  const int segment = steps[static_cast<size_t>(k)];
+  const int segment = context_segment(s);
   return context_factor(model.context[static_cast<size_t>(segment)].importance,
                         in_area_[c][static_cast<size_t>(segment)], s.psi.object, domain_.factors,
                         rng_);
@@ -260,6 +265,7 @@ void ActionRecogniser::reset() {
   placing_ = {};
   resolved_ = {};
   applied_ = {};
+  touched_ = {};
   connect_time_ = {};
   connect_p_ = {0, 0};
   assembly_ = {};
@@ -299,6 +305,14 @@ void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
     resolved_[static_cast<size_t>(h)].clear();
   }
   const HandContents before = mine.contents();
+  // A child with a context and no effect (reach front: the keyboard): Eq. 6.9 at its
+  // recognition, for its parent's touch.
+  if (model.effect == ActionEffect::none && model.has_context()) {
+    auto& touched = touched_[static_cast<size_t>(h)];
+    touched.clear();
+    for (const auto& e : mine.object_evidence(r.index))
+      if (e.type != "hand") touched.push_back(e);
+  }
   if (model.effect != ActionEffect::none) {
     auto& applied = applied_[static_cast<size_t>(h)];
     applied.child = r.index;
@@ -387,6 +401,25 @@ void ActionRecogniser::on_parent(Hand h, const Recognition& r, double t,
     resolved_[static_cast<size_t>(h)].clear();
     on_child(h, first, t);
   };
+  // A parent recognised from samples that started in a later child, with no child of it
+  // recognised and its first child's precondition not holding (a place with an empty hand):
+  // the hand did not do it.
+  // (Neither rule applies to a connect, whose two hands are matched below.)
+  const bool one_hand = parent.action != "connect";
+  if (one_hand && applied_[static_cast<size_t>(h)].child < 0 && !children.empty()) {
+    const ActionChildModel& first = mine.domain().children[static_cast<size_t>(children.front())];
+    if (!precondition_holds(first.precondition, first.holds, mine.contents().state,
+                            mine.contents().type))
+      return;
+  }
+  // A branching parent that ends in the child of another action (pick up phone ends in lift
+  // middle as take cup does, p. 114) while this hand's recognised child is that other action's
+  // first child of another trajectory (reach middle, not reach left): not this action.
+  if (const int got = applied_[static_cast<size_t>(h)].child;
+      one_hand && got >= 0 && got != children.front() &&
+      mine.domain().children[static_cast<size_t>(got)].trajectory !=
+          mine.domain().children[static_cast<size_t>(children.front())].trajectory)
+    return;
   if (parent.action == "pick") {
     a.hand = h;
     apply_first_child();
@@ -417,8 +450,10 @@ void ActionRecogniser::on_parent(Hand h, const Recognition& r, double t,
     // An action on an object the hand does not take (type on keyboard): Eq. 6.9 on the first
     // child with a context; the hand contents stay.
     a.hand = h;
+    a.evidence = std::move(touched_[static_cast<size_t>(h)]);
+    touched_[static_cast<size_t>(h)].clear();
     for (int c : children)
-      if (mine.domain().children[static_cast<size_t>(c)].has_context()) {
+      if (a.evidence.empty() && mine.domain().children[static_cast<size_t>(c)].has_context()) {
         for (const auto& e : mine.object_evidence(c))
           if (e.type != "hand") a.evidence.push_back(e);
         break;

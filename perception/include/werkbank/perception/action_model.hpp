@@ -137,6 +137,13 @@ struct ContextFactors {
   Status validate() const;  // every factor > 0
 };
 
+// An object classifier of task-based object recognition (p. 117) and the types it knows
+// (unified_areas.hpp).
+struct AreaClassifier {
+  std::string name;
+  std::vector<std::string> types;
+};
+
 struct ActionDomain {
   std::string name;
   std::filesystem::path file;
@@ -148,6 +155,12 @@ struct ActionDomain {
   std::vector<ActionParentModel> parents;
   // Which hands have a recogniser ("hands":["right"]: the office domain, p. 113); index 0 left.
   std::array<bool, 2> hands{true, true};
+  // The object classifiers for the unified context areas ("classifiers":[{"name":"desk",
+  // "types":["cup","book"]}, …]); none listed: one classifier "all" that knows every type.
+  std::vector<AreaClassifier> classifiers;
+  // Pieces of the unified context areas lighter than this are left out ("area_min_weight";
+  // chosen on validation persons, README "Unified context areas").
+  double area_min_weight = 0.01;
   // Which generated world `werkbank eval actions` tests it on: "construction" or "office".
   std::string generator = "construction";
 

@@ -72,6 +72,11 @@ class HandActionRecogniser final : public SymbolicContext {
   const ActionDomain& domain() const { return domain_; }
   // The direction of motion (degrees) the relative context areas used at the last step.
   double direction() const { return direction_; }
+  // The hand's position at the last step ({0, 0} before the first).
+  std::array<double, 2> position() const { return last_.value_or(std::array<double, 2>{0, 0}); }
+  // The context segment of `s`'s model step (an index into its child's context; 0 when the
+  // child has none).
+  int context_segment(const Sample& s) const;
 
   // SymbolicContext
   bool may_start(int child) const override;
@@ -170,7 +175,8 @@ class ActionRecogniser {
     std::vector<ObjectEvidence> evidence;
   };
   std::array<Applied, 2> applied_;
-  std::array<std::optional<double>, 2> connect_time_;  // a ConnectXX waiting for the other
+  std::array<std::vector<ObjectEvidence>, 2> touched_;  // Eq. 6.9 at a no-effect context child
+  std::array<std::optional<double>, 2> connect_time_;   // a ConnectXX waiting for the other
   std::array<double, 2> connect_p_{0, 0};
   HandContents assembly_;  // the connected parts, while both GHCs are unknown
   int approach_frame_ = -1;
