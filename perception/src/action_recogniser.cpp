@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cctype>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -196,7 +197,10 @@ std::string to_json_line(const RecognisedAction& a) {
   nlohmann::ordered_json j;
   j["t"] = std::round(a.t * 1000) / 1000;
   j["event"] = a.action;
-  if (!a.name.empty() && a.name != a.action) j["action"] = a.name;
+  // The parent's name where it says more than the event (office: "take cup"; not "Pick").
+  if (!a.name.empty() && !std::equal(a.name.begin(), a.name.end(), a.action.begin(), a.action.end(),
+                                     [](char x, char y) { return std::tolower(x) == y; }))
+    j["action"] = a.name;
   if (a.hand) j["hand"] = std::string(reasoning::to_string(*a.hand));
   if (!a.object.empty()) j["object"] = a.object;
   if (!a.type.empty()) j["type"] = a.type;
@@ -288,7 +292,7 @@ void ActionRecogniser::restore(const std::array<HandContents, 2>& contents) {
     if (hands_[i]) hands_[i]->set_contents(contents[i]);
 }
 
-void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
+void ActionRecogniser::on_child(Hand h, const Recognition& r, double t) {
   auto& mine = *hands_[static_cast<size_t>(h)];
   // A one-handed domain (office, p. 113): the other hand stays empty.
   HandActionRecogniser* other_hand = hands_[static_cast<size_t>(reasoning::other(h))].get();
@@ -316,6 +320,7 @@ void ActionRecogniser::on_child(Hand h, const Recognition& r, double) {
   if (model.effect != ActionEffect::none) {
     auto& applied = applied_[static_cast<size_t>(h)];
     applied.child = r.index;
+    applied.t = t;
     applied.contents = {contents(Hand::left), contents(Hand::right)};
     applied.assembly = assembly_;
     applied.evidence.clear();
@@ -415,9 +420,15 @@ void ActionRecogniser::on_parent(Hand h, const Recognition& r, double t,
   // A branching parent that ends in the child of another action (pick up phone ends in lift
   // middle as take cup does, p. 114) while this hand's recognised child is that other action's
   // first child of another trajectory (reach middle, not reach left): not this action.
-  if (const int got = applied_[static_cast<size_t>(h)].child;
-      one_hand && got >= 0 && got != children.front() &&
-      mine.domain().children[static_cast<size_t>(got)].trajectory !=
+  // Only a child recognised within the longest this parent can take (its children's lengths
+  // at the slowest ρ) counts; an older one belongs to an action that was never recognised.
+  const auto& engine = mine.filter().models();
+  double longest = 0;
+  for (int c : children) longest += engine.children[static_cast<size_t>(c)].length();
+  longest /= engine.parameters.rho_min * engine.frame_rate;
+  if (const auto& got = applied_[static_cast<size_t>(h)];
+      one_hand && got.child >= 0 && got.child != children.front() && t - got.t <= longest &&
+      mine.domain().children[static_cast<size_t>(got.child)].trajectory !=
           mine.domain().children[static_cast<size_t>(children.front())].trajectory)
     return;
   if (parent.action == "pick") {

@@ -61,3 +61,44 @@ TEST(ActionsCli, DemoShowsRecognisedPickPlaceConnectWithObjectProbabilities) {
             std::string::npos)
       << r.out;
 }
+
+// The office domain (thesis 6.6-6.7) through the same commands: a generated person's stream
+// gives the office actions with their objects, the areas command writes an areas stream and a
+// picture, and the demo section shows person 201's seven actions, all of them right.
+TEST(ActionsCli, OfficeStreamsGiveActionsAndUnifiedAreas) {
+  const std::string dir = ::testing::TempDir();
+  const auto t =
+      run("actions train --domain office --generated --out " + dir + "office_models.json");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto g = run("actions generate --domain office --person 201 --out " + dir + "office.jsonl");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  EXPECT_NE(g.err.find("truth: take cup: pick right o1 (cup)"), std::string::npos) << g.err;
+  const auto r = run("actions recognize --domain office --models " + dir + "office_models.json " +
+                     dir + "office.jsonl");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("{\"t\":2.76,\"event\":\"pick\",\"action\":\"take cup\",\"hand\":\"right\","
+                       "\"object\":\"o1\",\"type\":\"cup\""),
+            std::string::npos)
+      << r.out;
+  const auto a =
+      run("actions areas --domain office --models " + dir + "office_models.json --at 2 " +
+          "--svg " + dir + "office.svg --out " + dir + "areas.jsonl " + dir + "office.jsonl");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_NE(a.err.find("picture of t = 2 s"), std::string::npos) << a.err;
+  std::ifstream svg(dir + "office.svg");
+  const std::string picture((std::istreambuf_iterator<char>(svg)), {});
+  EXPECT_NE(picture.find("<polygon fill="), std::string::npos);
+  EXPECT_NE(picture.find(">cup "), std::string::npos);  // the cup's area or the cup
+}
+
+TEST(ActionsCli, OfficeDemoShowsTheSevenActionsAndThePicture) {
+  const auto r = run("demo --only office");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* line :
+       {"s  take cup         pick  o1 cup  p = 1.00", "s  stop drinking    place o1 cup",
+        "s  pick up phone    pick  o5 phone", "s  hang up phone    place o5 phone",
+        "s  pick book        pick  o2 book", "s  stop reading     place o2 book",
+        "s  type on keyboard touch o4 keyboard"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+  EXPECT_NE(r.out.find("Picture of the areas at t = "), std::string::npos) << r.out;
+}

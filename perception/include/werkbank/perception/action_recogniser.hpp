@@ -170,6 +170,7 @@ class ActionRecogniser {
   // evidence of Eq. 6.9 at that child's recognition.
   struct Applied {
     int child = -1;
+    double t = 0;  // when it was recognised
     std::array<HandContents, 2> contents;
     HandContents assembly;
     std::vector<ObjectEvidence> evidence;
