@@ -248,6 +248,7 @@ int run_train(const std::string& domain_name, const ActivityTrainingOptions& tra
 
 struct GenerateArgs {
   std::string domain = "construction";
+  int repetitions = 10;  // office: of each action
   int person = 101;
   std::uint64_t seed = 2;
   int sequence = 0;
@@ -262,7 +263,7 @@ struct GeneratedActions {
 };
 GeneratedActions generate_actions(const GenerateArgs& a) {
   if (a.domain == "office") {
-    auto office = office_sequence(a.person, a.sequence, a.seed, 10);
+    auto office = office_sequence(a.person, a.sequence, a.seed, a.repetitions);
     return {std::move(office.motion), std::move(office.scene)};
   }
   const auto person = sim::SimPerson::random(a.person, a.seed);
@@ -484,7 +485,7 @@ int demo_actions(DemoContext& context) {
     return 1;
   }
   ActionRecogniser recogniser = std::move(created).value();
-  const GenerateArgs which{"construction", 202, 2, 1, ""};
+  const GenerateArgs which{"construction", 10, 202, 2, 1, ""};
   const auto [seq, scene] = generate_actions(which);
   std::map<std::string, std::string> colour;
   for (const auto& p : scene.parts) colour[p.id] = p.colour;
@@ -682,6 +683,8 @@ void setup(CLI::App& root, Invocation& invocation) {
       "generate", "One generated test sequence as hands + objects lines (truth on stderr)");
   auto ga = std::make_shared<GenerateArgs>();
   gen->add_option("--domain", ga->domain, "construction or office (default construction)");
+  gen->add_option("--repetitions", ga->repetitions,
+                  "Office: repetitions of each action (default 10, as eval actions)");
   gen->add_option("--person", ga->person, "Generated person (default 101, a test person)");
   gen->add_option("--sequence", ga->sequence, "Sequence of that person (default 0)");
   gen->add_option("--seed", ga->seed, "Seed (default 2, as eval actions)");

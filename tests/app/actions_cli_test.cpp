@@ -70,13 +70,14 @@ TEST(ActionsCli, OfficeStreamsGiveActionsAndUnifiedAreas) {
   const auto t =
       run("actions train --domain office --generated --out " + dir + "office_models.json");
   ASSERT_EQ(t.exit_code, 0) << t.err;
-  const auto g = run("actions generate --domain office --person 201 --out " + dir + "office.jsonl");
+  const auto g = run("actions generate --domain office --person 201 --repetitions 1 --out " + dir +
+                     "office.jsonl");
   ASSERT_EQ(g.exit_code, 0) << g.err;
   EXPECT_NE(g.err.find("truth: take cup: pick right o1 (cup)"), std::string::npos) << g.err;
   const auto r = run("actions recognize --domain office --models " + dir + "office_models.json " +
                      dir + "office.jsonl");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("{\"t\":2.76,\"event\":\"pick\",\"action\":\"take cup\",\"hand\":\"right\","
+  EXPECT_NE(r.out.find("{\"t\":3.0,\"event\":\"pick\",\"action\":\"take cup\",\"hand\":\"right\","
                        "\"object\":\"o1\",\"type\":\"cup\""),
             std::string::npos)
       << r.out;
