@@ -608,14 +608,17 @@ int demo_office(DemoContext& context) {
   for (size_t a = 0; a < seq.scene.truth.size(); ++a)
     out << (a ? "; " : " ") << seq.motion.activities[a].parent << " " << seq.scene.truth[a].object;
   out << "\n";
-  const auto picture = context.database.parent_path() / "office-areas.svg";
+  // Beside the demo database; without one (an in-memory demo) in the temporary directory.
+  const auto picture = (context.database.empty() ? std::filesystem::temp_directory_path()
+                                                 : context.database.parent_path()) /
+                       "office-areas.svg";
   std::ostringstream title;
   title << "office, t = " << std::fixed << std::setprecision(2) << best.t
         << " s: unified context areas";
   std::ofstream file(picture);
   if (file << areas_svg(best.areas, best.objects, std::span(&best.hand, 1), 192, 144, title.str()))
     out << "Picture of the areas at t = " << std::fixed << std::setprecision(2) << best.t
-        << " s: " << picture.filename().string() << " (beside the demo database)\n";
+        << " s: " << picture.string() << "\n";
   out << "(Table 6.3 over 6 test persons: werkbank eval actions --domain office; the areas: "
          "werkbank eval areas --domain office.)\n";
   return 0;
