@@ -72,6 +72,11 @@ class HandActionRecogniser final : public SymbolicContext {
   const ActionDomain& domain() const { return domain_; }
   // The direction of motion (degrees) the relative context areas used at the last step.
   double direction() const { return direction_; }
+  // The hand's position at the last step ({0, 0} before the first).
+  std::array<double, 2> position() const { return last_.value_or(std::array<double, 2>{0, 0}); }
+  // The context segment of `s`'s model step (an index into its child's context; 0 when the
+  // child has none).
+  int context_segment(const Sample& s) const;
 
   // SymbolicContext
   bool may_start(int child) const override;
@@ -104,7 +109,8 @@ class HandActionRecogniser final : public SymbolicContext {
 // A recognised action (the event lines of `werkbank actions recognize`).
 struct RecognisedAction {
   double t = 0;
-  std::string action;  // pick, place, connect
+  std::string action;  // pick, place, connect, touch
+  std::string name;    // the parent model ("take cup"); JSON "action" when it differs
   std::optional<Hand> hand;
   std::string object;  // the id manipulated (pick: Eq. 6.9's best; place: what the hand held)
   std::string type;
@@ -135,8 +141,12 @@ class ActionRecogniser {
   void reset();
   std::vector<RecognisedAction> step(std::array<double, 2> left, std::array<double, 2> right,
                                      std::span<const SceneObject> objects, double t);
+  // Whether the domain has a recogniser for `h` (the office domain: the right hand only).
+  bool has_hand(Hand h) const { return hands_[static_cast<size_t>(h)] != nullptr; }
+  // The recogniser of `h`; has_hand(h) must hold.
   const HandActionRecogniser& hand(Hand h) const { return *hands_[static_cast<size_t>(h)]; }
-  const HandContents& contents(Hand h) const { return hand(h).contents(); }
+  // The GHC of `h` (empty for a hand the domain has no recogniser for).
+  const HandContents& contents(Hand h) const;
   // Child recognitions of the last step, per hand (for evaluations and reports).
   const std::vector<Recognition>& last_recognitions(Hand h) const {
     return last_[static_cast<size_t>(h)];
@@ -145,6 +155,7 @@ class ActionRecogniser {
  private:
   ActionRecogniser() = default;
   void on_child(Hand h, const Recognition& r, double t);
+  void restore(const std::array<HandContents, 2>& contents);
   void on_parent(Hand h, const Recognition& r, double t, std::vector<RecognisedAction>& out);
 
   std::array<std::unique_ptr<HandActionRecogniser>, 2> hands_;
@@ -159,12 +170,14 @@ class ActionRecogniser {
   // evidence of Eq. 6.9 at that child's recognition.
   struct Applied {
     int child = -1;
+    double t = 0;  // when it was recognised
     std::array<HandContents, 2> contents;
     HandContents assembly;
     std::vector<ObjectEvidence> evidence;
   };
   std::array<Applied, 2> applied_;
-  std::array<std::optional<double>, 2> connect_time_;  // a ConnectXX waiting for the other
+  std::array<std::vector<ObjectEvidence>, 2> touched_;  // Eq. 6.9 at a no-effect context child
+  std::array<std::optional<double>, 2> connect_time_;   // a ConnectXX waiting for the other
   std::array<double, 2> connect_p_{0, 0};
   HandContents assembly_;  // the connected parts, while both GHCs are unknown
   int approach_frame_ = -1;
