@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -152,6 +153,8 @@ int say(const SpeechCommandFlags& flags) {
 struct EvalSpeechFlags {
   eval::SpeechEvaluationOptions options;
   std::string table;
+  std::string turns;
+  std::string language = "both";
   bool quick = false;
 };
 
@@ -169,11 +172,40 @@ int run_eval_speech(EvalSpeechFlags flags) {
     flags.options.snr_db = {20};
     flags.options.every = 10;
   }
+  auto& validation = flags.options.validation_voices;
+  validation.erase(std::remove(validation.begin(), validation.end(), "none"), validation.end());
+  flags.options.grammar_model = flags.language != "general";
+  flags.options.general_model = flags.language != "grammar";
   auto result = eval::evaluate_speech(*table, flags.options,
                                       [](std::string_view line) { std::cerr << line; });
   if (!result) {
     std::cerr << "werkbank eval speech: " << result.error().message << "\n";
     return 1;
+  }
+  if (!flags.turns.empty()) {
+    std::ofstream out(flags.turns);
+    if (!out) {
+      std::cerr << "werkbank eval speech: " << flags.turns << ": cannot write the turns\n";
+      return 1;
+    }
+    for (const auto& t : result->turns) {
+      const auto& c = result->conditions[t.condition];
+      const nlohmann::json line = {{"voice", c.voice},
+                                   {"validation", c.validation},
+                                   {"wpm", c.words_per_minute},
+                                   {"snr", c.snr_db},
+                                   {"language", c.language},
+                                   {"utterance", t.utterance},
+                                   {"said", t.said},
+                                   {"heard", t.heard},
+                                   {"confidence", t.confidence},
+                                   {"words", t.words},
+                                   {"word_errors", t.word_errors},
+                                   {"same_act", t.same_act},
+                                   {"loop_heard", t.loop_heard},
+                                   {"loop_margin", t.loop_margin}};
+      out << line.dump() << "\n";
+    }
   }
   std::cout << result->table();
   return 0;
@@ -217,11 +249,20 @@ void setup(CLI::App& root, Invocation& invocation) {
   eval->add_option("--table", e->table, "Utterance table (default data/dialog/utterances.json)");
   eval->add_option("--voices", e->options.voices, "Reported eSpeak NG voices");
   eval->add_option("--validation-voices", e->options.validation_voices,
-                   "Voices that choose the confidence threshold (never reported as results)");
+                   "Voices that choose the confidence threshold (never reported as results); "
+                   "'none' for none");
   eval->add_option("--wpm", e->options.words_per_minute, "Speeds (words per minute)");
   eval->add_option("--snr", e->options.snr_db, "Signal-to-noise ratios (dB) of the white noise");
+  eval->add_option("--threshold", e->options.threshold,
+                   "Apply this confidence threshold instead of choosing one on the validation "
+                   "voices");
   eval->add_option("--every", e->options.every, "Take every n-th utterance (default: all)");
-  eval->add_flag("!--no-general", e->options.general_model, "Leave out the general English model");
+  eval->add_option("--language", e->language,
+                   "Which language models: grammar, general or both (default both)")
+      ->check(CLI::IsMember({"grammar", "general", "both"}));
+  eval->add_option("--turns", e->turns,
+                   "Write every recognised utterance (said, heard, confidence, right) as JSON "
+                   "lines to this file");
   eval->add_flag("--quick", e->quick,
                  "A small subset: en-us, 160 wpm, 20 dB, every 10th utterance");
   on_run(eval, invocation, [e] { return run_eval_speech(*e); });

@@ -68,10 +68,12 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
   if (!speech::speech_engines_available())
     return R::failure(speech::speech_engines_missing_message());
   const auto& lexicon = dialog::Lexicon::standard();
-  auto created = speech::Recogniser::create({});
-  if (!created) return R::failure(created.error().message);
-  auto& grammar_recogniser = created.value();
-  std::optional<speech::Recogniser> general;
+  std::optional<speech::Recogniser> grammar, general;
+  if (options.grammar_model) {
+    auto created = speech::Recogniser::create({});
+    if (!created) return R::failure(created.error().message);
+    grammar.emplace(std::move(created).value());
+  }
   if (options.general_model) {
     speech::RecogniserOptions o;
     o.language = speech::LanguageModel::general;
@@ -82,6 +84,7 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
 
   // The utterances spoken, what the typed text gets, and the names the grammar must hold.
   struct Spoken {
+    std::size_t index;  // among the English cases
     const dialog::UtteranceCase* c;
     std::string words;
     Outcome typed;
@@ -95,7 +98,7 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
     if (c.language == "en") english.push_back(&c);
   for (std::size_t i = 0; i < english.size(); i += std::max<std::size_t>(1, options.every)) {
     const auto& c = *english[i];
-    Spoken s{&c, speech::spoken_words(c.utterance, lexicon), {}, {}};
+    Spoken s{i, &c, speech::spoken_words(c.utterance, lexicon), {}, {}};
     if (s.words.empty()) {
       ++result.skipped;
       continue;
@@ -122,9 +125,10 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
         clean.push_back(speech::resample(*audio, 16000));
       }
       for (double snr : options.snr_db) {
-        for (int lm = 0; lm < (general ? 2 : 1); ++lm) {
+        for (int lm = 0; lm < 2; ++lm) {
+          if (!(lm == 0 ? grammar : general)) continue;
           SpeechCondition row{voice, wpm, snr, lm == 0 ? "grammar" : "general", validation};
-          auto& recogniser = lm == 0 ? grammar_recogniser : *general;
+          auto& recogniser = lm == 0 ? *grammar : *general;
           std::vector<SpokenTurn> turns;
           for (std::size_t k = 0; k < spoken.size(); ++k) {
             const auto& s = spoken[k];
@@ -151,6 +155,13 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
             row.same_act += same;
             ++row.utterances;
             turns.push_back({heard->confidence, same});
+            result.turns.push_back({result.conditions.size(), s.index, s.words, heard->text,
+                                    heard->confidence, errors.words, errors.errors, same,
+                                    heard->loop_text, heard->loop_margin});
+            if (progress && (k + 1) % 100 == 0)
+              progress("eval speech: " + voice + " " + std::to_string(wpm) + " wpm " +
+                       std::to_string(static_cast<int>(snr)) + " dB " + row.language + ": " +
+                       std::to_string(k + 1) + " of " + std::to_string(spoken.size()) + "\n");
           }
           if (lm == 0 && validation)
             validation_turns.insert(validation_turns.end(), turns.begin(), turns.end());
@@ -167,7 +178,9 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
       }
     }
   }
-  result.threshold = validation_turns.empty() ? 0.0 : choose_threshold(validation_turns);
+  result.threshold = options.threshold          ? *options.threshold
+                     : validation_turns.empty() ? 0.0
+                                                : choose_threshold(validation_turns);
   for (std::size_t i = 0; i < result.conditions.size(); ++i) {
     auto& row = result.conditions[i];
     for (const auto& turn : turns_of[i]) {

@@ -23,6 +23,7 @@ namespace {
 
 constexpr int kRate = 16000;
 constexpr const char* kGrammarSearch = "werkbank";
+constexpr const char* kLoopSearch = "word_loop";
 
 std::filesystem::path model_directory(const RecogniserOptions& options) {
   if (!options.model_directory.empty()) return options.model_directory;
@@ -37,6 +38,7 @@ std::string speech_engines_missing_message() { return ""; }
 struct Recogniser::Impl {
   ps_decoder_t* decoder = nullptr;
   cmd_ln_t* config = nullptr;
+  bool word_loop = false;  // the grammar's words in any order, for the confidence
   ~Impl() {
     if (decoder) ps_free(decoder);
     if (config) cmd_ln_free_r(config);
@@ -63,9 +65,38 @@ struct Recogniser::Impl {
     if (hypothesis) r.text = hypothesis;
     // The posterior of the words in PocketSphinx's lattice. For the grammar search of this
     // version it is 1 for nearly every utterance (its lattice holds little beside the best
-    // path); README, Speech, says what that does to "Did you say ...?".
+    // path): the word loop's margin below replaces it where there is a loop.
     if (!r.text.empty()) r.confidence = logmath_exp(ps_get_logmath(decoder), ps_get_prob(decoder));
+    r.score = score;
     return r;
+  }
+
+  // The grammar's best path against the best path through the same words in any order, per
+  // frame: a sentence the grammar forced onto the sound scores well below the free loop.
+  // `heard` is the grammar's result for `samples`, the utterance just decoded.
+  Result<Recognition> with_loop(Recognition heard, const std::vector<std::int16_t>& samples) {
+    if (!word_loop) return heard;
+    const double seconds = heard.audio_seconds;
+    const int frames = ps_get_n_frames(decoder);
+    if (ps_set_search(decoder, kLoopSearch) < 0)
+      return Result<Recognition>::failure("PocketSphinx could not switch to the word loop");
+    auto loop_decoded = decode(samples);
+    const Recognition loop = result(seconds);
+    if (ps_set_search(decoder, kGrammarSearch) < 0)
+      return Result<Recognition>::failure("PocketSphinx could not switch back to the grammar");
+    if (!loop_decoded) return Result<Recognition>::failure(loop_decoded.error().message);
+    heard.loop_text = loop.text;
+    if (heard.text.empty() || frames <= 0) {
+      heard.confidence = 0;
+      return heard;
+    }
+    // Scores are logarithms in PocketSphinx's base; the margin per frame in natural log units.
+    const double margin =
+        std::min(0.0, logmath_log_to_ln(ps_get_logmath(decoder), heard.score - loop.score)) /
+        frames;
+    heard.loop_margin = margin;
+    heard.confidence = std::exp(kMarginScale * margin);
+    return heard;
   }
 };
 
@@ -142,8 +173,17 @@ Status Recogniser::add_words(const std::filesystem::path& dictionary) {
   return ok_status();
 }
 
-Status Recogniser::set_grammar(std::string_view jsgf) {
+Status Recogniser::set_grammar(std::string_view jsgf, const std::vector<std::string>& words) {
   const std::string text(jsgf);
+  impl_->word_loop = false;
+  if (!words.empty()) {
+    std::string loop = "#JSGF V1.0;\ngrammar word_loop;\npublic <loop> = (";
+    for (std::size_t i = 0; i < words.size(); ++i) loop += (i ? " | " : "") + words[i];
+    loop += ")+;\n";
+    if (ps_set_jsgf_string(impl_->decoder, kLoopSearch, loop.c_str()) < 0)
+      return Status::failure("PocketSphinx refused the word loop of the grammar's words");
+    impl_->word_loop = true;
+  }
   if (ps_set_jsgf_string(impl_->decoder, kGrammarSearch, text.c_str()) < 0)
     return Status::failure(
         "PocketSphinx refused the grammar (a syntax error, or a word missing from its "
@@ -157,7 +197,7 @@ Status Recogniser::set_names(const std::vector<std::string>& names) {
   auto grammar = Grammar::generate(dialog::Lexicon::standard(), names,
                                    [this](std::string_view w) { return knows_word(w); });
   if (!grammar) return Status::failure(grammar.error().message);
-  return set_grammar(grammar->jsgf);
+  return set_grammar(grammar->jsgf, grammar->words);
 }
 
 bool Recogniser::knows_word(std::string_view word) const {
@@ -172,7 +212,7 @@ Result<Recognition> Recogniser::recognise(const Audio& audio) {
   const Audio heard = audio.sample_rate == kRate ? audio : resample(audio, kRate);
   if (auto decoded = impl_->decode(heard.samples); !decoded)
     return Result<Recognition>::failure(decoded.error().message);
-  return impl_->result(heard.seconds());
+  return impl_->with_loop(impl_->result(heard.seconds()), heard.samples);
 }
 
 Result<Recognition> Recogniser::listen(Microphone& microphone) {
@@ -194,8 +234,7 @@ Result<Recognition> Recogniser::listen(Microphone& microphone) {
     if (speaking && !in_speech) break;
   }
   ps_end_utt(impl_->decoder);
-  auto result = impl_->result(static_cast<double>(samples.size()) / kRate);
-  return result;
+  return impl_->with_loop(impl_->result(static_cast<double>(samples.size()) / kRate), samples);
 }
 
 Microphone::Microphone(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}

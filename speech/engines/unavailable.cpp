@@ -27,7 +27,7 @@ Result<Recognition> Recogniser::recognise(const Audio&) {
 Result<Recognition> Recogniser::listen(Microphone&) {
   return Result<Recognition>::failure(speech_engines_missing_message());
 }
-Status Recogniser::set_grammar(std::string_view) {
+Status Recogniser::set_grammar(std::string_view, const std::vector<std::string>&) {
   return Status::failure(speech_engines_missing_message());
 }
 Status Recogniser::set_names(const std::vector<std::string>&) {

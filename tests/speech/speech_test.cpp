@@ -15,6 +15,14 @@
 namespace werkbank::speech {
 namespace {
 
+Recognition recognition(std::string text, double confidence, double seconds) {
+  Recognition r;
+  r.text = std::move(text);
+  r.confidence = confidence;
+  r.audio_seconds = seconds;
+  return r;
+}
+
 Audio tone(int rate, double seconds, double frequency, double amplitude) {
   Audio a;
   a.sample_rate = rate;
@@ -115,20 +123,20 @@ TEST(WordErrors, CountSubstitutionsInsertionsAndDeletions) {
 
 TEST(Confirmation, AsksBelowTheThresholdAndActsOnYes) {
   Confirmation confirm(0.5);
-  auto sure = confirm.hear({"take the red bolt", 0.9, 1.0});
+  auto sure = confirm.hear(recognition("take the red bolt", 0.9, 1.0));
   ASSERT_TRUE(sure.utterance);
   EXPECT_EQ(*sure.utterance, "take the red bolt");
-  auto unsure = confirm.hear({"take the bread bolt", 0.2, 1.0});
+  auto unsure = confirm.hear(recognition("take the bread bolt", 0.2, 1.0));
   ASSERT_TRUE(unsure.question);
   EXPECT_FALSE(unsure.utterance);
   EXPECT_EQ(unsure.question->text, "Did you say 'take the bread bolt'?");
   EXPECT_EQ(unsure.question->act, dialog::Act::clarify);
   EXPECT_EQ(unsure.question->reason, "speech confidence 0.2 is below 0.5");
-  auto yes = confirm.hear({"yes", 0.3, 0.4});  // a yes needs no confidence of its own
+  auto yes = confirm.hear(recognition("yes", 0.3, 0.4));  // a yes needs no confidence of its own
   ASSERT_TRUE(yes.utterance);
   EXPECT_EQ(*yes.utterance, "take the bread bolt");
-  confirm.hear({"take the blue bolt", 0.1, 1.0});
-  auto no = confirm.hear({"no", 0.9, 0.4});
+  confirm.hear(recognition("take the blue bolt", 0.1, 1.0));
+  auto no = confirm.hear(recognition("no", 0.9, 0.4));
   ASSERT_TRUE(no.question);
   EXPECT_EQ(no.question->text, "Please say it again.");
   EXPECT_FALSE(confirm.asking());
@@ -138,11 +146,11 @@ TEST(SpeechJson, AddsWhatWasHeard) {
   dialog::Reply reply;
   reply.input = "hello";
   reply.text = "Hello.";
-  EXPECT_EQ(to_json(reply, {"hello", 0.8765, 0.5})
+  EXPECT_EQ(to_json(reply, recognition("hello", 0.8765, 0.5))
                     .find(R"("heard":{"confidence":0.877,"seconds":0.5,"text":"hello"})") !=
                 std::string::npos,
             true)
-      << to_json(reply, {"hello", 0.8765, 0.5});
+      << to_json(reply, recognition("hello", 0.8765, 0.5));
 }
 
 TEST(SpeechOptions, TheShippedFileIsValid) {
@@ -186,6 +194,29 @@ TEST_F(Engines, WhatESpeakSaysTheGrammarHears) {
   EXPECT_EQ(heard->text, "take the red bolt");
   EXPECT_GT(heard->confidence, 0.0);
   EXPECT_LE(heard->confidence, 1.0);
+}
+
+TEST_F(Engines, TheConfidenceComparesTheGrammarWithAFreeLoopOverItsWords) {
+  auto audio = synthesise("take the red bolt", {"en-us", 160});
+  ASSERT_TRUE(audio);
+  ASSERT_TRUE(recogniser().set_names({}));
+  auto heard = recogniser().recognise(*audio);
+  ASSERT_TRUE(heard);
+  // The loop decoded the same audio: its words, and the grammar's margin below it.
+  EXPECT_FALSE(heard->loop_text.empty());
+  EXPECT_LE(heard->loop_margin, 0.0);
+  EXPECT_DOUBLE_EQ(heard->confidence, std::exp(kMarginScale * heard->loop_margin));
+  // A grammar set without its words has no loop: the lattice posterior is the confidence.
+  auto grammar = Grammar::generate(dialog::Lexicon::standard(), {},
+                                   [](std::string_view w) { return recogniser().knows_word(w); });
+  ASSERT_TRUE(grammar);
+  ASSERT_TRUE(recogniser().set_grammar(grammar->jsgf));
+  auto plain = recogniser().recognise(*audio);
+  ASSERT_TRUE(plain);
+  EXPECT_EQ(plain->text, "take the red bolt");
+  EXPECT_TRUE(plain->loop_text.empty());
+  EXPECT_DOUBLE_EQ(plain->loop_margin, 0.0);
+  ASSERT_TRUE(recogniser().set_names({}));
 }
 
 TEST_F(Engines, ANewNameIsHeardAfterTheGrammarIsRegenerated) {

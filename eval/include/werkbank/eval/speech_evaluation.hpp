@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,12 +25,15 @@ namespace werkbank::eval {
 
 struct SpeechEvaluationOptions {
   std::vector<std::string> voices = {"en-us", "en-gb-x-rp", "en-gb-scotland"};  // reported
-  std::vector<std::string> validation_voices = {"en-029"};  // choose the threshold only
+  std::vector<std::string> validation_voices = {"en-us+f3"};  // choose the threshold only
   std::vector<int> words_per_minute = {140, 190};
   std::vector<double> snr_db = {20, 10};
   std::size_t every = 1;      // every n-th utterance of the table (1: all; the CI test takes a few)
-  bool general_model = true;  // also PocketSphinx's general English model
+  bool grammar_model = true;  // werkbank's grammar
+  bool general_model = true;  // PocketSphinx's general English model
   std::uint32_t seed = 1;     // of the noise
+  // The confidence threshold applied; unset: chosen on the validation voices' grammar turns.
+  std::optional<double> threshold;
 };
 
 struct SpeechCondition {
@@ -58,9 +62,22 @@ struct SpokenTurn {
   bool same_act = false;
 };
 
+// One recognised utterance with what was said and heard (`werkbank eval speech --turns`).
+struct SpeechTurn {
+  std::size_t condition = 0;  // index into SpeechEvaluation::conditions
+  std::size_t utterance = 0;  // index among the table's English cases
+  std::string said, heard;    // the words spoken and the words recognised
+  double confidence = 0;
+  int words = 0, word_errors = 0;
+  bool same_act = false;
+  std::string loop_heard;  // the word loop's words (Recognition::loop_text)
+  double loop_margin = 0;
+};
+
 struct SpeechEvaluation {
   std::vector<SpeechCondition> conditions;
-  double threshold = 0;  // chosen on the validation voices' grammar turns
+  std::vector<SpeechTurn> turns;  // every recognised utterance, in order
+  double threshold = 0;  // options.threshold, or chosen on the validation voices' grammar turns
   int skipped = 0;       // utterances with no words to speak ("", "?!")
   int utterances = 0;    // spoken per condition
   // The README's table (Markdown) and the summary lines under it.

@@ -42,10 +42,22 @@ struct RecogniserOptions {
 };
 
 struct Recognition {
-  std::string text;          // the words heard, lower case; "" when nothing was heard
-  double confidence = 0;     // the posterior probability of `text` (PocketSphinx's lattice)
+  std::string text;  // the words heard, lower case; "" when nothing was heard
+  // In [0, 1]. With a grammar set from words (set_names, or set_grammar with words):
+  // exp(kMarginScale * loop_margin). Otherwise the posterior of `text` in PocketSphinx's
+  // lattice (1 for nearly every grammar utterance, README, Speech).
+  double confidence = 0;
   double audio_seconds = 0;  // how long the utterance was
+  // The same audio decoded again with the grammar's words in any order (a word loop): what
+  // it heard, and the grammar path's log score minus the loop's, per 10 ms frame (<= 0).
+  std::string loop_text;
+  double loop_margin = 0;
+  long score = 0;  // PocketSphinx's path score of `text` (its log base)
 };
+
+// How steeply the confidence falls with the word loop's margin (chosen on the validation
+// voice, README, Speech).
+inline constexpr double kMarginScale = 1000.0;
 
 class Microphone;
 
@@ -60,9 +72,10 @@ class Recogniser {
   Result<Recognition> recognise(const Audio& audio);
   // The next utterance from the microphone: reads until speech started and ended again.
   Result<Recognition> listen(Microphone& microphone);
-  // Replaces the grammar (a new name was given). Fails, keeping the old one, when the text
-  // is not a grammar PocketSphinx accepts.
-  Status set_grammar(std::string_view jsgf);
+  // Replaces the grammar (a new name was given). Fails when the text is not a grammar
+  // PocketSphinx accepts. With the grammar's `words`, every utterance is decoded a second
+  // time with a loop over them, for the confidence (Recognition::loop_margin).
+  Status set_grammar(std::string_view jsgf, const std::vector<std::string>& words = {});
   // Regenerates the grammar over the standard lexicon with these names (a new name was given).
   Status set_names(const std::vector<std::string>& names);
   // Adds the pronunciations of a dictionary file ("word PHONE PHONE …" lines, ';' comments)
