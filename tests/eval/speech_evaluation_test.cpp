@@ -40,12 +40,12 @@ TEST(SpeechEvaluation, ASmallSubsetWithTheGrammarAt20Decibels) {
   // The numbers this subset gives (eSpeak NG, the seeded noise and PocketSphinx are
   // deterministic), so a change to the grammar, the audio, the confidence or the dialog shows
   // here. They are below the target (act and referents right for >= 95 % at 20 dB).
-  EXPECT_EQ(c.same_act, 0);
-  EXPECT_EQ(c.words, 0);
-  EXPECT_EQ(c.word_errors, 0);
+  EXPECT_EQ(c.same_act, 8);
+  EXPECT_EQ(c.words, 63);
+  EXPECT_EQ(c.word_errors, 11);
   // With the shipped threshold (chosen on the validation voice): wrong turns acted on, and
   // right ones asked about.
-  EXPECT_EQ(c.acted_wrong, 0);
+  EXPECT_EQ(c.acted_wrong, 2);
   EXPECT_EQ(c.asked_right, 0);
 }
 

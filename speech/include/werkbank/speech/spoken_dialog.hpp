@@ -21,9 +21,8 @@ namespace werkbank::speech {
 
 // The speech front-end's numbers, from data/speech/options.json.
 struct SpeechOptions {
-  // Below this confidence the dialog asks before acting. To be chosen by `werkbank eval
-  // speech` on its validation voices (never on the voices it reports); the shipped 0.5 is a
-  // placeholder (data/speech/options.json says why).
+  // Below this confidence the dialog asks before acting. Chosen on the validation voice only
+  // (never on the voices reported; data/speech/options.json and README, Speech, say how).
   double confidence_threshold = 0.5;
   Voice voice;  // the voice replies are spoken in
   Status validate() const;
