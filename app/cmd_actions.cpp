@@ -58,6 +58,7 @@ Result<GestureModelSet> trajectories(const ActionDomain& domain, const std::stri
 void write_trace(std::ostream& out, const ActionRecogniser& recogniser, double t) {
   static constexpr const char* kStates[] = {"empty", "holding", "unknown"};
   for (Hand h : {Hand::left, Hand::right}) {
+    if (!recogniser.has_hand(h)) continue;  // a one-handed domain (office)
     const auto& hand = recogniser.hand(h);
     const auto& filter = hand.filter();
     const auto& children = filter.models().children;
@@ -201,7 +202,7 @@ int run_recognize(const RecognizeArgs& a) {
       o << to_json_line(e) << "\n";
       ++actions;
     }
-    if (trace) write_trace(trace, recogniser, f.t);
+    if (trace.is_open()) write_trace(trace, recogniser, f.t);
   });
   o.flush();
   std::cerr << who << actions << " actions from " << observations.size() << " lines\n";

@@ -213,7 +213,10 @@ TEST_F(Engines, TheConfidenceComparesTheGrammarWithAFreeLoopOverItsWords) {
   ASSERT_TRUE(recogniser().set_grammar(grammar->jsgf));
   auto plain = recogniser().recognise(*audio);
   ASSERT_TRUE(plain);
-  EXPECT_EQ(plain->text, "take the red bolt");
+  // Not the exact words: PocketSphinx's cepstral mean adapts over the utterances a process has
+  // heard, so this decode hears "take" or "stick" depending on the tests before it (ctest runs
+  // this test alone).
+  EXPECT_NE(plain->text.find("the red bolt"), std::string::npos) << plain->text;
   EXPECT_TRUE(plain->loop_text.empty());
   EXPECT_DOUBLE_EQ(plain->loop_margin, 0.0);
   ASSERT_TRUE(recogniser().set_names({}));
