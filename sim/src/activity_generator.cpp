@@ -6,12 +6,12 @@
 #include <numbers>
 #include <random>
 
+#include "min_jerk.hpp"
+
 namespace werkbank::sim {
 namespace {
 
 using P = std::array<double, 2>;
-
-double min_jerk(double s) { return s * s * s * (10 - 15 * s + 6 * s * s); }
 
 struct Builder {
   const SimPerson& person;

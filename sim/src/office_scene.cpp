@@ -6,14 +6,14 @@
 #include <numbers>
 #include <random>
 
+#include "min_jerk.hpp"
+
 namespace werkbank::sim {
 namespace {
 
 using Point = std::array<double, 2>;
 
-double min_jerk(double s) { return s * s * s * (10 - 15 * s + 6 * s * s); }
-
-const char* const kTypes[] = {"cup", "phone", "keyboard", "mouse", "book"};  // Eq. 6.20
+const char* const kOfficeTypes[] = {"cup", "phone", "keyboard", "mouse", "book"};  // Eq. 6.20
 
 std::string object_id(int n) {
   std::string id = std::to_string(n);
@@ -154,7 +154,7 @@ OfficeSequence generate_office_sequence(const SimPerson& person, std::uint64_t s
     t.action = kind;
     t.hand = reasoning::Hand::right;
     t.object = object_id(ids[static_cast<size_t>(object)]);
-    t.type = kTypes[object];
+    t.type = kOfficeTypes[object];
     g.out.scene.truth.push_back(t);
   };
   for (int b : order) {
@@ -230,7 +230,7 @@ OfficeSequence generate_office_sequence(const SimPerson& person, std::uint64_t s
   for (int k = 0; k < 5; ++k) {
     reasoning::SceneObject obj;
     obj.id = object_id(ids[static_cast<size_t>(k)]);
-    obj.type = kTypes[k];
+    obj.type = kOfficeTypes[k];
     obj.position = {places[k][0], places[k][1]};
     scene.parts.push_back(obj);
   }
@@ -252,7 +252,7 @@ OfficeSequence generate_office_sequence(const SimPerson& person, std::uint64_t s
       if (g.uniform(0, 1) < n.wrong_type) {
         int other = std::uniform_int_distribution<int>(0, 3)(g.rng);
         if (other >= k) ++other;
-        obj.type = kTypes[other];
+        obj.type = kOfficeTypes[other];
       }
       obj.position = {at[0] + g.uniform(-n.position, n.position),
                       at[1] + g.uniform(-n.position, n.position)};
