@@ -11,6 +11,7 @@
 #include <optional>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "werkbank/assembly/assembly_svg.hpp"
 #include "werkbank/assembly/catalogue.hpp"
@@ -481,8 +482,14 @@ struct LiveSession::Impl {
       std::lock_guard lock(mutex);
       waiting.swap(inbox);
     }
-    for (auto& u : waiting) u.reply.set_value(answer(u.text, last_t));
+    // The views are rebuilt before any reply is given back, so a client that reads /api/scene
+    // right after its reply finds the turn in the transcript.
+    std::vector<Result<std::string>> replies;
+    replies.reserve(waiting.size());
+    for (auto& u : waiting) replies.push_back(answer(u.text, last_t));
     flush();
+    for (std::size_t i = 0; i < waiting.size(); ++i)
+      waiting[i].reply.set_value(std::move(replies[i]));
   }
 
   // Before each packet: the views of what the last one did, the utterances waiting, and the
