@@ -2,6 +2,7 @@
 // recognition with object context (thesis Ch. 6.2-6.5).
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -16,6 +17,8 @@
 #include "werkbank/eval/action_evaluation.hpp"
 #include "werkbank/eval/area_evaluation.hpp"
 #include "werkbank/eval/office_evaluation.hpp"
+#include "werkbank/eval/real_actions.hpp"
+#include "werkbank/perception/action_examples.hpp"
 #include "werkbank/perception/action_model.hpp"
 #include "werkbank/perception/action_recogniser.hpp"
 #include "werkbank/perception/domain.hpp"
@@ -28,6 +31,14 @@ namespace {
 
 using namespace werkbank::perception;
 using namespace werkbank::eval;
+
+// Prints `who` and the error of a failed result; true when it failed.
+template <typename T>
+bool failed(const Result<T>& result, const char* who) {
+  if (result) return false;
+  std::cerr << who << result.error().message << "\n";
+  return true;
+}
 
 // The trained one-hand trajectory models: --models FILE, or trained now on generated persons.
 Result<GestureModelSet> trajectories(const ActionDomain& domain, const std::string& models,
@@ -268,26 +279,52 @@ int run_areas(const AreasArgs& a) {
   return 0;
 }
 
-int run_train(const std::string& domain_name, const ActivityTrainingOptions& train,
-              const std::string& out) {
+struct TrainArgs {
+  std::string domain = "construction", out;
+  ActivityTrainingOptions train;
+  bool generated = false;
+  std::vector<std::string> examples;  // labelled example streams
+};
+
+// The trajectory models and Put/Screw from labelled example streams (p. 100).
+Result<GestureModelSet> train_on_examples(const ActionDomain& domain,
+                                          const std::vector<std::string>& files, const char* who) {
+  auto spec = GestureModelSet::load_file(domain.trajectories_file);
+  if (!spec) return spec;
+  std::vector<LabelledStream> streams;
+  size_t children = 0, connects = 0;
+  for (const auto& file : files) {
+    auto in = core::Input::open(file);
+    if (!in) return in.error();
+    auto stream = read_labelled_stream(in.value().stream(), in.value().name(), domain);
+    if (!stream) return stream.error();
+    children += stream->children.size();
+    for (const auto& p : stream->parents) connects += !p.connect.empty();
+    streams.push_back(std::move(stream).value());
+  }
+  std::cerr << who << "training " << spec->name << " on " << children << " child segments and "
+            << connects << " Connects of " << files.size() << " labelled streams\n";
+  return train_from_labelled(*spec, domain, streams);
+}
+
+int run_train(const TrainArgs& a) {
   const char* who = "werkbank actions train: ";
-  auto domain = load_action_domain(domain_name);
-  if (!domain) {
-    std::cerr << who << domain.error().message << "\n";
+  if (a.generated == !a.examples.empty()) {
+    std::cerr << who << "give either --generated or --examples FILE...\n";
     return 1;
   }
-  auto models = trajectories(*domain, "", train, who);
-  if (!models) {
-    std::cerr << who << models.error().message << "\n";
-    return 1;
-  }
-  std::ofstream file(out);
+  auto domain = load_action_domain(a.domain);
+  if (failed(domain, who)) return 1;
+  auto models = a.generated ? trajectories(*domain, "", a.train, who)
+                            : train_on_examples(*domain, a.examples, who);
+  if (failed(models, who)) return 1;
+  std::ofstream file(a.out);
   if (!file || !(file << models->to_json() << "\n")) {
-    std::cerr << who << "cannot write " << out << "\n";
+    std::cerr << who << "cannot write " << a.out << "\n";
     return 1;
   }
   std::cerr << who << "trained " << models->children.size() << " trajectory models and "
-            << models->connect.references.size() << " Put/Screw references -> " << out << "\n";
+            << models->connect.references.size() << " Put/Screw references -> " << a.out << "\n";
   return 0;
 }
 
@@ -298,6 +335,9 @@ struct GenerateArgs {
   std::uint64_t seed = 2;
   int sequence = 0;
   std::string out;
+  bool labelled = false;  // also the label lines (perception/action_examples.hpp)
+  std::string training;   // write the training set of --generated here, one file per sequence
+  ActivityTrainingOptions train;
 };
 
 // A generated test sequence and its symbolic scene, seeded as `werkbank eval actions` seeds
@@ -330,23 +370,61 @@ std::string truth_text(const sim::ActionTruth& t) {
   return s;
 }
 
-// One generated test sequence as hands + objects lines; the truth goes to standard error.
+// The training sequences of `actions train --generated` as labelled streams, DIR/pP-sK.jsonl.
+int write_training_set(const GenerateArgs& a) {
+  const char* who = "werkbank actions generate: ";
+  auto domain = load_action_domain(a.domain);
+  if (failed(domain, who)) return 1;
+  std::error_code ec;
+  std::filesystem::create_directories(a.training, ec);
+  int files = 0;
+  for (const auto& g : generated_training(a.train)) {
+    auto text = labelled_stream_text(g.sequence, g.scene, *domain);
+    if (failed(text, who)) return 1;
+    const auto path = std::filesystem::path(a.training) /
+                      ("p" + std::to_string(g.person) + "-s" + std::to_string(g.index) + ".jsonl");
+    std::ofstream file(path);
+    if (!file || !(file << *text)) {
+      std::cerr << who << "cannot write " << path.string() << "\n";
+      return 1;
+    }
+    ++files;
+  }
+  std::cerr << who << files << " labelled training streams (persons " << a.train.first_person << "-"
+            << a.train.first_person + a.train.persons - 1 << ", seed " << a.train.seed << ") -> "
+            << a.training << "\n";
+  return 0;
+}
+
+// One generated test sequence as hands + objects lines (with --labelled also the label lines);
+// the truth goes to standard error.
 int run_generate(const GenerateArgs& a) {
-  const auto [seq, scene] = generate_actions(a);
-  auto out = core::Output::open(a.out);
-  if (!out) {
-    std::cerr << "werkbank actions generate: " << out.error().message << "\n";
+  const char* who = "werkbank actions generate: ";
+  if ((a.labelled || !a.training.empty()) && a.domain != "construction") {
+    std::cerr << who << "--labelled and --training write construction sequences only\n";
     return 1;
   }
+  if (!a.training.empty()) return write_training_set(a);
+  const auto [seq, scene] = generate_actions(a);
+  auto out = core::Output::open(a.out);
+  if (failed(out, who)) return 1;
   std::ostream& o = out.value().stream();
-  for (int f = 0; f < seq.frames(); ++f) {
-    const double t = f / seq.frame_rate;
-    o << reasoning::to_json_line(t, scene.frames[static_cast<size_t>(f)]) << "\n";
-    o << reasoning::to_json_line(t,
-                                 std::vector<reasoning::HandObservation>{
-                                     {Hand::left, {seq.left[f][0], seq.left[f][1]}},
-                                     {Hand::right, {seq.right[f][0], seq.right[f][1]}}})
-      << "\n";
+  if (a.labelled) {
+    auto domain = load_action_domain(a.domain);
+    if (failed(domain, who)) return 1;
+    auto text = labelled_stream_text(seq, scene, *domain);
+    if (failed(text, who)) return 1;
+    o << *text;
+  } else {
+    for (int f = 0; f < seq.frames(); ++f) {
+      const double t = f / seq.frame_rate;
+      o << reasoning::to_json_line(t, scene.frames[static_cast<size_t>(f)]) << "\n";
+      o << reasoning::to_json_line(t,
+                                   std::vector<reasoning::HandObservation>{
+                                       {Hand::left, {seq.left[f][0], seq.left[f][1]}},
+                                       {Hand::right, {seq.right[f][0], seq.right[f][1]}}})
+        << "\n";
+    }
   }
   o.flush();
   for (const auto& t : scene.truth) {
@@ -364,8 +442,47 @@ struct EvalArgs {
   ActionEvaluationOptions evaluation;
   bool sweep = false;
   bool no_activities = false;
-  int repetitions = 0;  // office: of each action per person (0: 10)
+  int repetitions = 0;         // office: of each action per person (0: 10)
+  std::string something_else;  // the real clips' folder: evaluate on them instead
+  std::string write_streams;   // with something_else: write each clip's streams here
+  bool json = false;
 };
+
+// The recogniser on the real hands and objects of the Something-Else clips (real_actions.hpp).
+int run_eval_real(const ActionDomain& domain, const EvalArgs& a) {
+  const char* who = "werkbank eval actions: ";
+  const std::filesystem::path dir = a.something_else;
+  if (!std::filesystem::exists(dir / "annotations.json")) {
+    std::cerr << who << "skipped: no Something-Else clips in " << dir.string()
+              << " (annotations.json is missing; see ../shared/data/README.md)\n";
+    return 0;
+  }
+  auto clips = load_something_else(dir);
+  if (failed(clips, who)) return 1;
+  auto models = trajectories(domain, a.models, a.train, who);
+  if (failed(models, who)) return 1;
+  RealActionOptions options;
+  options.samples = a.evaluation.samples;
+  options.progress = [who](const std::string& line) { std::cerr << who << line << "\n"; };
+  if (!a.write_streams.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(a.write_streams, ec);
+    for (const auto& clip : *clips) {
+      auto streams = clip_streams(clip, options);
+      if (!streams) continue;
+      const auto path = std::filesystem::path(a.write_streams) / (clip.name + ".jsonl");
+      std::ofstream file(path);
+      if (!file || !(file << to_json_lines(*streams))) {
+        std::cerr << who << "cannot write " << path.string() << "\n";
+        return 1;
+      }
+    }
+  }
+  const auto report = evaluate_real_actions(*clips, domain, *models, options);
+  std::cout << (a.json ? real_action_report_json(report) + "\n"
+                       : format_real_action_report(report));
+  return 0;
+}
 
 // Table 6.3: the office domain on generated test persons (the same recogniser as baufix).
 int run_eval_office(const ActionDomain& domain, const EvalArgs& a) {
@@ -423,6 +540,7 @@ int run_eval(EvalArgs a) {
     return 1;
   }
   if (domain->generator == "office") return run_eval_office(*domain, a);
+  if (!a.something_else.empty()) return run_eval_real(*domain, a);
   a.evaluation.compare_activities = !a.no_activities && !a.sweep;
   // The Ch. 5 recogniser's domain: the same name (or the folder of the actions file).
   Domain activity_domain;
@@ -530,7 +648,9 @@ int demo_actions(DemoContext& context) {
     return 1;
   }
   ActionRecogniser recogniser = std::move(created).value();
-  const GenerateArgs which{"construction", 10, 202, 2, 1, ""};
+  GenerateArgs which;
+  which.person = 202;
+  which.sequence = 1;
   const auto [seq, scene] = generate_actions(which);
   std::map<std::string, std::string> colour;
   for (const auto& p : scene.parts) colour[p.id] = p.colour;
@@ -717,18 +837,20 @@ void setup(CLI::App& root, Invocation& invocation) {
       ->required();
   on_run(ar, invocation, [aa] { return run_areas(*aa); });
 
-  auto* tr = g->add_subcommand("train", "Train the one-hand trajectory models and Put/Screw");
-  auto train = std::make_shared<ActivityTrainingOptions>();
-  auto train_domain = std::make_shared<std::string>("construction");
-  auto train_out = std::make_shared<std::string>();
-  auto generated = std::make_shared<bool>(false);
-  tr->add_option("--domain", *train_domain, "Action domain (default construction)");
-  tr->add_option("--out", *train_out, "Model file to write")->required();
-  tr->add_flag("--generated", *generated, "Train on generated persons (the only source so far)")
-      ->required();
-  add_training_options(tr, *train);
-  on_run(tr, invocation,
-         [train, train_domain, train_out] { return run_train(*train_domain, *train, *train_out); });
+  auto* tr = g->add_subcommand(
+      "train",
+      "Train the one-hand trajectory models and Put/Screw, on generated persons or from "
+      "labelled example streams (p. 100)");
+  auto ta = std::make_shared<TrainArgs>();
+  tr->add_option("--domain", ta->domain, "Action domain (default construction)");
+  tr->add_option("--out", ta->out, "Model file to write")->required();
+  tr->add_flag("--generated", ta->generated, "Train on generated persons");
+  tr->add_option("--examples", ta->examples,
+                 "Train from labelled example streams: hands lines plus label lines "
+                 "{\"t\":S,\"stream\":\"label\",\"end\":E,\"hand\":\"left|right|both\","
+                 "\"child\":C,\"parent\":P} (README; werkbank actions generate --labelled)");
+  add_training_options(tr, ta->train);
+  on_run(tr, invocation, [ta] { return run_train(*ta); });
 
   auto* gen = g->add_subcommand(
       "generate", "One generated test sequence as hands + objects lines (truth on stderr)");
@@ -740,6 +862,13 @@ void setup(CLI::App& root, Invocation& invocation) {
   gen->add_option("--sequence", ga->sequence, "Sequence of that person (default 0)");
   gen->add_option("--seed", ga->seed, "Seed (default 2, as eval actions)");
   gen->add_option("--out", ga->out, "Write here (default: standard output)");
+  gen->add_flag("--labelled", ga->labelled,
+                "Also write label lines: each child and parent model instance with its hand "
+                "(the input of actions train --examples)");
+  gen->add_option("--training", ga->training,
+                  "Instead: write the training set of actions train --generated (persons 1-5 x "
+                  "12 sequences, seed 1) as labelled streams DIR/pP-sK.jsonl");
+  add_training_options(gen, ga->train);
   on_run(gen, invocation, [ga] { return run_generate(*ga); });
 
   auto* ev = eval_group(root)->add_subcommand(
@@ -759,6 +888,14 @@ void setup(CLI::App& root, Invocation& invocation) {
   ev->add_flag("--sweep", ea->sweep,
                "Sweep F_necessary over 1.00 1.02 1.05 1.10 1.30 2.0 (F_missing mirrored)");
   ev->add_flag("--no-activities", ea->no_activities, "Leave out the Ch. 5 recogniser");
+  ev->add_option("--something-else", ea->something_else,
+                 "Instead: the real hands and objects of the Something-Else clips in DIR "
+                 "(../shared/data/person/something-else): which object, beside the nearest-object "
+                 "baseline");
+  ev->add_option("--write-streams", ea->write_streams,
+                 "With --something-else: write each clip's hands + objects streams to "
+                 "DIR/CLIP.jsonl");
+  ev->add_flag("--json", ea->json, "With --something-else: one JSON object");
   ev->add_option("--repetitions", ea->repetitions,
                  "Office: repetitions of each action per test person (default 10)");
   add_training_options(ev, ea->train);

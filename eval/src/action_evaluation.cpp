@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "werkbank/perception/action_examples.hpp"
 #include "werkbank/perception/trajectory_io.hpp"
 
 namespace werkbank::eval {
@@ -51,6 +52,83 @@ Result<GestureModelSet> train_hand_trajectories(const GestureModelSet& spec,
   if (!trained) return trained;
   GestureModelSet out = std::move(trained).value();
   out.connect = train_connect_classifier(connects, reject_factor);
+  return out;
+}
+
+Result<std::string> labelled_stream_text(const sim::ActivitySequence& s,
+                                         const sim::ActionScene& scene,
+                                         const ActionDomain& domain) {
+  // The label lines by the frame they start at.
+  std::vector<std::vector<std::string>> labels(static_cast<size_t>(s.frames()) + 1);
+  const auto time = [&](int frame) { return frame / s.frame_rate; };
+  for (size_t a = 0; a < s.activities.size() && a < scene.truth.size(); ++a) {
+    const auto& act = s.activities[a];
+    const auto& truth = scene.truth[a];
+    const ActionParentModel* parent = nullptr;
+    for (const auto& p : domain.parents)
+      if (p.action == truth.action) {
+        parent = &p;
+        break;
+      }
+    if (!parent)
+      return Error{"the domain " + domain.name + " has no parent model for a " + truth.action};
+    LabelledSegment whole;
+    whole.start = time(act.start);
+    whole.end = time(act.end);
+    whole.hand = truth.hand ? std::string(reasoning::to_string(*truth.hand)) : "both";
+    whole.parent = parent->name;
+    whole.connect = act.connect_type;
+    whole.object = truth.object;
+    labels[static_cast<size_t>(act.start)].push_back(to_label_line(whole));
+    for (int index : act.segments) {
+      const auto& seg = s.segments[static_cast<size_t>(index)];
+      LabelledSegment child = whole;
+      child.connect.clear();
+      child.start = time(seg.start);
+      child.end = time(seg.end);
+      std::string trajectory = seg.child;
+      const char last = trajectory.back();
+      if (trajectory.size() > 2 && trajectory[trajectory.size() - 2] == ' ' &&
+          (last == 'L' || last == 'R')) {
+        child.hand = last == 'L' ? "left" : "right";
+        trajectory.resize(trajectory.size() - 2);
+      } else {
+        child.hand = "both";
+      }
+      for (const auto& name : parent->children) {
+        const int c = domain.child_index(name);
+        if (c >= 0 && domain.children[static_cast<size_t>(c)].trajectory == trajectory)
+          child.child = name;
+      }
+      if (child.child.empty())
+        return Error{"the parent " + parent->name + " of the domain " + domain.name +
+                     " has no child with the trajectory \"" + trajectory + "\""};
+      labels[static_cast<size_t>(seg.start)].push_back(to_label_line(child));
+    }
+  }
+  std::string out;
+  for (int f = 0; f < s.frames(); ++f) {
+    const auto fi = static_cast<size_t>(f);
+    out += reasoning::to_json_line(time(f), scene.frames[fi]) + "\n";
+    for (const auto& l : labels[fi]) out += l + "\n";
+    out += reasoning::to_json_line(time(f),
+                                   std::vector<reasoning::HandObservation>{
+                                       {Hand::left, {s.left[fi][0], s.left[fi][1]}},
+                                       {Hand::right, {s.right[fi][0], s.right[fi][1]}}}) +
+           "\n";
+  }
+  return out;
+}
+
+std::vector<GeneratedTraining> generated_training(const ActivityTrainingOptions& o) {
+  std::vector<GeneratedTraining> out;
+  int index = 0;
+  for (auto& seq : training_sequences(o)) {
+    const int k = index++ % o.sequences_per_person;
+    auto scene = sim::generate_action_scene(seq, {}, o.seed * 100 + static_cast<std::uint64_t>(k));
+    const int person = seq.person;
+    out.push_back({std::move(seq), std::move(scene), person, k});
+  }
   return out;
 }
 

@@ -73,6 +73,7 @@ Result<std::vector<HandClip>> parse_something_else(const std::string& text,
       return Result<std::vector<HandClip>>::failure(at + ": expected an array of frames");
     // The annotated frames by image name ("clip/0001.jpg").
     std::map<std::string, HandBox> boxes;
+    std::map<std::string, std::vector<ClipObject>> objects;
     for (std::size_t i = 0; i < frames.size(); ++i) {
       const json& f = frames[i];
       const std::string fat = at + ", frame " + std::to_string(i + 1);
@@ -81,7 +82,20 @@ Result<std::vector<HandClip>> parse_something_else(const std::string& text,
       if (!f.contains("labels") || !f["labels"].is_array())
         return Result<std::vector<HandClip>>::failure(fat + ": no \"labels\" array");
       for (const auto& label : f["labels"]) {
-        if (!label.is_object() || label.value("category", "") != "hand") continue;
+        if (!label.is_object()) continue;
+        const auto text = [&](const char* key, const std::string& otherwise) {
+          const auto it = label.find(key);
+          return it != label.end() && it->is_string() ? it->get<std::string>() : otherwise;
+        };
+        const auto category = text("category", "");
+        if (category != "hand") {
+          if (category.empty()) continue;
+          auto box = parse_box(label, fat);
+          if (!box) return box.error();
+          const auto id = text("gt_annotation", category);
+          objects[f["name"].get<std::string>()].push_back({id, category, *box});
+          continue;
+        }
         auto box = parse_box(label, fat);
         if (!box) return box.error();
         boxes.emplace(f["name"].get<std::string>(), *box);  // the first hand of a frame
@@ -99,6 +113,8 @@ Result<std::vector<HandClip>> parse_something_else(const std::string& text,
       auto it = boxes.find(name + "/" + frame.filename().string());
       clip.hand.push_back(it == boxes.end() ? std::nullopt : std::optional<HandBox>(it->second));
       if (it != boxes.end()) boxes.erase(it);
+      const auto o = objects.find(name + "/" + frame.filename().string());
+      clip.objects.push_back(o == objects.end() ? std::vector<ClipObject>{} : o->second);
     }
     if (!boxes.empty())
       return Result<std::vector<HandClip>>::failure(at + ": frame " + boxes.begin()->first +

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/action_evaluation.hpp"
+#include "werkbank/perception/action_examples.hpp"
 #include "werkbank/pipeline/symbolic_stages.hpp"
 #include "werkbank/pipeline/workbench.hpp"
 
@@ -259,4 +261,67 @@ TEST(ActionRecognition, WorkbenchRefusesUntrainedActionModels) {
   ASSERT_FALSE(bench);
   EXPECT_NE(bench.error().message.find("construction_hands.json is not trained"), std::string::npos)
       << bench.error().message;
+}
+
+// p. 100, `werkbank actions train --examples`: the training persons written as labelled
+// example streams (hands + objects + label lines) and read back train the same trajectory
+// models and Put/Screw references as training on the generator directly, and the models
+// recognise a held-out sequence the same way.
+TEST(ActionExamples, LabelledStreamsOfTheTrainingPersonsTrainTheSameModelsAsTheGenerator) {
+  const auto& t = trained();
+  eval::ActivityTrainingOptions train;  // as trained(): 3 persons x 4 sequences
+  train.persons = 3;
+  train.sequences_per_person = 4;
+  std::vector<LabelledStream> streams;
+  int connects = 0;
+  for (const auto& g : eval::generated_training(train)) {
+    auto text = eval::labelled_stream_text(g.sequence, g.scene, t.domain);
+    ASSERT_TRUE(text) << text.error().message;
+    std::istringstream in(*text);
+    const std::string name = "p" + std::to_string(g.person) + "-s" + std::to_string(g.index);
+    auto stream = read_labelled_stream(in, name, t.domain);
+    ASSERT_TRUE(stream) << stream.error().message;
+    EXPECT_EQ(stream->t.size(), static_cast<size_t>(g.sequence.frames())) << name;
+    EXPECT_EQ(stream->children.size(), g.sequence.segments.size()) << name;
+    EXPECT_EQ(stream->parents.size(), g.sequence.activities.size()) << name;
+    for (const auto& p : stream->parents) connects += !p.connect.empty();
+    streams.push_back(std::move(stream).value());
+  }
+  ASSERT_EQ(streams.size(), 12u);
+  EXPECT_EQ(streams[0].source, "p1-s0");
+  EXPECT_EQ(connects, 24);  // two Connects per sequence of p. 105
+  // The first sequence's first labels: the right hand's Pick of a bolt.
+  EXPECT_EQ(streams[0].parents[0].parent, "Pick");
+  EXPECT_EQ(streams[0].parents[0].hand, "right");
+  EXPECT_EQ(streams[0].children[0].child, "Pick down");
+  EXPECT_EQ(streams[0].children[1].child, "Pick up");
+
+  auto spec = GestureModelSet::load_file(t.domain.trajectories_file);
+  ASSERT_TRUE(spec) << spec.error().message;
+  auto from_files = train_from_labelled(*spec, t.domain, streams);
+  ASSERT_TRUE(from_files) << from_files.error().message;
+  EXPECT_EQ(from_files->to_json(), t.trajectories.to_json());
+  EXPECT_EQ(from_files->connect.references.size(), 4u);  // Put, Screw L, Screw R, Screw LR
+
+  // A held-out test person's sequence, recognised with both model sets.
+  const auto seq = sim::generate_construction_sequence(sim::SimPerson::random(103, 2), 201);
+  const auto scene = sim::generate_action_scene(seq, {}, 201);
+  const auto recognise = [&](const GestureModelSet& models) {
+    auto recogniser = ActionRecogniser::create(t.domain, models);
+    EXPECT_TRUE(recogniser) << recogniser.error().message;
+    std::string events;
+    for (int f = 0; f < seq.frames(); ++f)
+      for (const auto& a :
+           recogniser.value().step(seq.left[f], seq.right[f], scene.frames[f], f / 25.0))
+        events += a.action + " " + std::string(a.hand ? reasoning::to_string(*a.hand) : "-") + " " +
+                  a.object + "\n";
+    return events;
+  };
+  const std::string generated = recognise(t.trajectories);
+  EXPECT_EQ(recognise(*from_files), generated);
+  // Every action of the truth (pick o7; pick o11; connect; pick o12; connect; place), with the
+  // right hands and parts.
+  EXPECT_EQ(generated,
+            "pick right o7\npick left o11\nconnect - o11+o7\npick left o12\n"
+            "connect - o12+o11+o7\nplace right o12+o11+o7\n");
 }

@@ -68,6 +68,13 @@ TEST(HandEvaluation, ReadsAnnotationsAndNamesWhatIsWrong) {
   ASSERT_TRUE(c.hand[0]);
   EXPECT_DOUBLE_EQ(c.hand[0]->x2, 5);
   EXPECT_FALSE(c.hand[1]);
+  // The other boxes of a frame, with their name; the id is the name without "gt_annotation".
+  ASSERT_EQ(c.objects.size(), 3u);
+  ASSERT_EQ(c.objects[0].size(), 1u);
+  EXPECT_EQ(c.objects[0][0].category, "cup");
+  EXPECT_EQ(c.objects[0][0].id, "cup");
+  EXPECT_DOUBLE_EQ(c.objects[0][0].box.x2, 1);
+  EXPECT_TRUE(c.objects[2].empty());
 
   auto no_box = parse_something_else(
       R"({"c1":[{"name":"c1/0001.jpg","labels":[{"category":"hand"}]}]})", "a.json", videos);
@@ -89,7 +96,7 @@ TEST(HandEvaluation, ReadsAnnotationsAndNamesWhatIsWrong) {
 
 TEST(HandEvaluation, ValidationIsTheFirstFiveClipsInNameOrder) {
   std::vector<HandClip> clips;
-  for (const char* n : {"9", "10", "2", "300", "41", "5", "6"}) clips.push_back({n, {}, {}});
+  for (const char* n : {"9", "10", "2", "300", "41", "5", "6"}) clips.push_back({n, {}, {}, {}});
   std::vector<std::string> v, t;
   for (const auto& c : select_clips(clips, ClipSet::validation)) v.push_back(c.name);
   for (const auto& c : select_clips(clips, ClipSet::test)) t.push_back(c.name);

@@ -31,6 +31,22 @@ Result<GestureModelSet> train_hand_trajectories(const GestureModelSet& spec,
                                                 const ActivityTrainingOptions& options,
                                                 double reject_factor = 3.0);
 
+// The labelled example stream of a generated sequence (perception/action_examples.hpp): per
+// frame its objects and hands lines, and before a frame's hands line a label line for every
+// child and parent instance that starts there, named by `domain`'s models (a Pick/Place L
+// activity whose truth is a pick: parent "Pick", children "Pick down", "Pick up", hand left).
+// An error when a segment has no model in `domain`.
+Result<std::string> labelled_stream_text(const sim::ActivitySequence& sequence,
+                                         const sim::ActionScene& scene, const ActionDomain& domain);
+// The training sequences of train_hand_trajectories with their scenes (seeded as the
+// evaluation seeds a test sequence's), in person order.
+struct GeneratedTraining {
+  sim::ActivitySequence sequence;
+  sim::ActionScene scene;
+  int person = 0, index = 0;  // the sequence's number for its person
+};
+std::vector<GeneratedTraining> generated_training(const ActivityTrainingOptions& options);
+
 struct ActionEvaluationOptions {
   int first_person = 101;  // never used in training
   int persons = 6;

@@ -35,11 +35,18 @@ struct HandBox {
   double cy() const { return (y1 + y2) / 2; }
 };
 
+// An annotated object of a frame: its annotation id ("object 0"), its name and its box.
+struct ClipObject {
+  std::string id, category;
+  HandBox box;
+};
+
 struct HandClip {
   std::string name;
-  std::vector<std::filesystem::path> frames;  // in order
-  std::vector<std::optional<HandBox>> hand;   // one per frame: the annotated hand box, if any
-  int annotated() const;                      // frames with a hand box
+  std::vector<std::filesystem::path> frames;     // in order
+  std::vector<std::optional<HandBox>> hand;      // one per frame: the annotated hand box, if any
+  std::vector<std::vector<ClipObject>> objects;  // one per frame: the other annotated boxes
+  int annotated() const;                         // frames with a hand box
 };
 
 // The clips of DIR (annotations.json and videos/<clip>/NNNN.jpg), in name order. Errors
