@@ -105,3 +105,41 @@ TEST(ActionsCli, OfficeDemoShowsTheSevenActionsAndThePicture) {
     EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
   EXPECT_NE(r.out.find("Picture of the areas at t = "), std::string::npos) << r.out;
 }
+
+// `actions generate --labelled` writes a labelled stream that `actions train --examples` takes;
+// a broken label line stops the training with its file and line; the real-clip evaluation of a
+// missing folder is skipped with a message.
+TEST(ActionsCli, LabelledStreamsTrainAndBadLabelLinesNameFileAndLine) {
+  const std::string file = ::testing::TempDir() + "actions_cli_labelled.jsonl";
+  const auto g = run("actions generate --labelled --person 1 --seed 1 --out " + file);
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const std::string models = ::testing::TempDir() + "actions_cli_labelled_models.json";
+  const auto t = run("actions train --examples " + file + " --out " + models);
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  // p. 105's sequence: 3 Picks + 1 Place of 2 children, 2 Connects of 2; both Connects typed.
+  EXPECT_NE(t.err.find("on 12 child segments and 2 Connects of 1 labelled streams"),
+            std::string::npos)
+      << t.err;
+  EXPECT_NE(t.err.find("trained 8 trajectory models and 2 Put/Screw references"), std::string::npos)
+      << t.err;
+  {
+    std::ofstream append(file, std::ios::app);
+    append << "{\"t\":0.5,\"stream\":\"label\",\"end\":0.9,\"hand\":\"left\",\"child\":\"Grab\","
+              "\"parent\":\"Pick\"}\n";
+  }
+  const auto bad = run("actions train --examples " + file + " --out " + models);
+  EXPECT_EQ(bad.exit_code, 1);
+  // 382 frames of objects and hands lines and 18 label lines; the appended line is line 783.
+  EXPECT_NE(bad.err.find(file + ":783: unknown child model \"Grab\""), std::string::npos)
+      << bad.err;
+  const auto both = run("actions train --generated --examples " + file + " --out " + models);
+  EXPECT_EQ(both.exit_code, 1);
+  EXPECT_NE(both.err.find("give either --generated or --examples FILE..."), std::string::npos)
+      << both.err;
+
+  const auto real = run("eval actions --something-else /nonexistent/something-else");
+  EXPECT_EQ(real.exit_code, 0) << real.err;
+  EXPECT_NE(real.err.find("skipped: no Something-Else clips in /nonexistent/something-else"),
+            std::string::npos)
+      << real.err;
+}
