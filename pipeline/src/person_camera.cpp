@@ -144,10 +144,21 @@ std::vector<reasoning::Observation> ActivityStage::process(const ImageHands& han
 
 struct ActionStage::Impl {
   perception::ActionRecogniser recogniser;
+  std::vector<perception::AreaClassifier> classifiers;  // the domain's, for the unified areas
+  double area_min_weight = 0;
   std::vector<reasoning::SceneObject> objects;         // Θ_t: the last objects line
   std::map<std::string, reasoning::SceneObject> seen;  // every object by id, as last seen
   std::optional<std::array<double, 2>> left, right;
   std::vector<std::string> lines;
+  std::optional<UnifiedAreasFrame> areas;
+
+  void unify_areas(double t) {
+    std::vector<const perception::HandActionRecogniser*> hands;
+    for (auto h : {reasoning::Hand::left, reasoning::Hand::right})
+      if (recogniser.has_hand(h)) hands.push_back(&recogniser.hand(h));
+    areas =
+        UnifiedAreasFrame{t, perception::unify_context_areas(hands, classifiers, area_min_weight)};
+  }
 };
 
 ActionStage::ActionStage(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -170,8 +181,15 @@ Result<ActionStage> ActionStage::create(const ActionRecognitionOptions& options)
   auto recogniser = perception::ActionRecogniser::create(domain, *models);
   if (!recogniser)
     return Result<ActionStage>::failure(file.string() + ": " + recogniser.error().message);
-  return ActionStage(
-      std::make_unique<Impl>(Impl{std::move(recogniser).value(), {}, {}, {}, {}, {}}));
+  return ActionStage(std::make_unique<Impl>(Impl{std::move(recogniser).value(),
+                                                 domain.classifiers,
+                                                 domain.area_min_weight,
+                                                 {},
+                                                 {},
+                                                 {},
+                                                 {},
+                                                 {},
+                                                 {}}));
 }
 
 StageContract ActionStage::contract() const {
@@ -189,10 +207,19 @@ std::vector<reasoning::RecognisedHandAction> ActionStage::process(const ImageHan
   for (const auto& h : hands.hands)
     (h.hand == reasoning::Hand::left ? impl_->left : impl_->right) =
         std::array<double, 2>{h.position.x, h.position.y};
-  if (!impl_->left || !impl_->right) return {};
+  // A hand the domain has no recogniser for (the office's left) need not be seen: the other
+  // hand's position stands in for it.
+  const auto& r = impl_->recogniser;
+  if ((r.has_hand(reasoning::Hand::left) && !impl_->left) ||
+      (r.has_hand(reasoning::Hand::right) && !impl_->right))
+    return {};
+  const auto left = impl_->left.value_or(impl_->right.value_or(std::array<double, 2>{0, 0}));
+  const auto right = impl_->right.value_or(left);
   std::vector<reasoning::SceneObject> seen;
   std::vector<reasoning::RecognisedHandAction> out;
-  for (const auto& a : impl_->recogniser.step(*impl_->left, *impl_->right, impl_->objects, t)) {
+  const auto recognised = impl_->recogniser.step(left, right, impl_->objects, t);
+  impl_->unify_areas(t);
+  for (const auto& a : recognised) {
     impl_->lines.push_back(perception::to_json_line(a));
     if (seen.empty())
       for (const auto& [id, o] : impl_->seen) seen.push_back(o);
@@ -202,6 +229,8 @@ std::vector<reasoning::RecognisedHandAction> ActionStage::process(const ImageHan
 }
 
 const std::vector<std::string>& ActionStage::last_lines() const { return impl_->lines; }
+
+const std::optional<UnifiedAreasFrame>& ActionStage::last_areas() const { return impl_->areas; }
 
 std::vector<ActivityStage::EndProbability> ActivityStage::end_probabilities() const {
   std::vector<EndProbability> out;

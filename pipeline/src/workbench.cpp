@@ -265,6 +265,8 @@ struct Workbench::Impl {
     if (auto s = settle(hands.t); !s) return s;
     const auto recognised =
         timed("action recognition", [&] { return actions->process(hands, hands.t); });
+    if (const auto& areas = actions->last_areas(); areas && areas->t == hands.t)
+      if (auto s = record("areas", perception::to_json_line(areas->t, areas->areas)); !s) return s;
     for (const auto& a : recognised) {
       for (const auto& e : symbolic.take_recognised(a))
         if (auto s = publish(e); !s) return s;
@@ -489,7 +491,8 @@ void Workbench::report_problem(std::string message) { impl_->problem(std::move(m
 
 Snapshot Workbench::snapshot() const {
   return {impl_->symbolic.session().scene(), impl_->symbolic.session().activities(), impl_->stored,
-          impl_->observations};
+          impl_->observations,
+          impl_->actions ? impl_->actions->last_areas() : std::optional<UnifiedAreasFrame>{}};
 }
 
 const reasoning::SceneState& Workbench::scene() const { return impl_->symbolic.session().scene(); }

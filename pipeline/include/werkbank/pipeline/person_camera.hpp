@@ -30,6 +30,7 @@
 #include <string>
 
 #include "werkbank/core/result.hpp"
+#include "werkbank/perception/unified_areas.hpp"
 #include "werkbank/pipeline/stage.hpp"
 #include "werkbank/reasoning/action_detector.hpp"
 #include "werkbank/reasoning/events.hpp"
@@ -134,11 +135,21 @@ struct ActionRecognitionOptions {
   bool enabled() const { return !models.empty(); }
 };
 
+// The unified context areas of one frame (thesis p. 117, perception/unified_areas.hpp): from
+// the action recognisers' samples after that frame, one area per expected object type and one
+// per classifier of the domain, pieces lighter than the domain's area_min_weight left out.
+struct UnifiedAreasFrame {
+  double t = 0;
+  perception::UnifiedAreas areas;
+};
+
 // The integrated recogniser of both hands on the hands stream and the scene Θ_t of the
 // `objects` stream (person-camera pixels, Eq. 6.13): each recognised Pick(X) / Place(X) /
 // Connect (Put or Screw) in the symbolic layer's form (perception::to_hand_action), for
 // SymbolicStage::take_recognised. A pick's label is its object's colour and type as last
-// seen in the objects stream.
+// seen in the objects stream. A one-handed domain (the office: the right hand) needs only
+// that hand. After each frame the stage also has the unified context areas of its samples
+// (last_areas), for a task-based object recogniser that looks only there.
 class ActionStage : public Stage<ImageHands, reasoning::RecognisedHandAction> {
  public:
   // Fails when the domain or the models cannot be read or the models are not trained.
@@ -149,12 +160,15 @@ class ActionStage : public Stage<ImageHands, reasoning::RecognisedHandAction> {
   StageContract contract() const override;
   // The scene the next hands are seen in: an `objects` observation's objects.
   void see(const std::vector<reasoning::SceneObject>& objects);
-  // Frames before both hands are known give nothing; a Connect that is neither Put nor Screw
-  // (no trained references) gives nothing either.
+  // Frames before the domain's hands are known give nothing; a Connect that is neither Put nor
+  // Screw (no trained references) gives nothing either.
   std::vector<reasoning::RecognisedHandAction> process(const ImageHands& hands, double t) override;
   // The recogniser's event lines of the last process() call (perception::to_json_line:
   // object, P_O shares, reason).
   const std::vector<std::string>& last_lines() const;
+  // The unified context areas after the last frame the recognisers stepped on (nullopt before
+  // the first); its `areas` line is perception::to_json_line(frame.t, frame.areas).
+  const std::optional<UnifiedAreasFrame>& last_areas() const;
 
  private:
   struct Impl;

@@ -68,7 +68,9 @@ struct WorkbenchOptions {
   // sizes only —, regions.jsonl, hands.jsonl, observations.jsonl, events.jsonl); each
   // replays from its boundary through a JsonLinesSource of that stream. Beside them, not
   // streams: probabilities.jsonl (per person-camera frame, each parent model's end
-  // probability, {"t":…,"stream":"probabilities","p_end":{"Connect":0.02,…}}),
+  // probability, {"t":…,"stream":"probabilities","p_end":{"Connect":0.02,…}}), areas.jsonl
+  // (with action recognition, per hands frame the unified context areas,
+  // perception::to_json_line: {"t":…,"stream":"areas","objects":[…],"classifiers":[…]}),
   // person-frame.ppm (one person-camera frame, the 50th or the first) and, at the end of
   // run(), timings.json ({"stages":[{"stage","seconds","calls"}]}) and scene.json (the scene,
   // reasoning/scene_io.hpp). "" = no recording.
@@ -106,6 +108,9 @@ struct Snapshot {
   std::vector<reasoning::TakenActivity> activities;  // recognised activities taken
   std::vector<StoredAssembly> stored;                // placed assemblies fused and stored
   int observations = 0;                              // observations the symbolic layer took
+  // With action recognition: the unified context areas of its samples after the last hands
+  // frame (ActionStage::last_areas; where a task-based object recogniser should look).
+  std::optional<UnifiedAreasFrame> areas;
 };
 
 // The part memory options of data/reasoning/part-memory.json, of `file` when given, or no
