@@ -365,7 +365,17 @@ struct EvalArgs {
   bool sweep = false;
   bool no_activities = false;
   int repetitions = 0;  // office: of each action per person (0: 10)
+  bool misses = false;  // office: list the actions not recognised
 };
+
+// The F factors of `eval actions --sweep` (p. 115: their range must be found empirically):
+// F_necessary over these values, F_missing mirrored.
+constexpr double kSweptNecessary[] = {1.00, 1.02, 1.05, 1.10, 1.30, 2.0};
+ContextFactors swept_factors(ContextFactors factors, double necessary) {
+  factors.necessary = necessary;
+  factors.missing = 2.0 - necessary > 0.05 ? 2.0 - necessary : 1.0 / necessary;
+  return factors;
+}
 
 // Table 6.3: the office domain on generated test persons (the same recogniser as baufix).
 int run_eval_office(const ActionDomain& domain, const EvalArgs& a) {
@@ -385,14 +395,30 @@ int run_eval_office(const ActionDomain& domain, const EvalArgs& a) {
             << train.first_person << "-" << train.first_person + train.persons - 1 << ") x "
             << train.repetitions << " repetitions; tested on persons " << o.first_person << "-"
             << o.first_person + o.persons - 1 << "\n";
-  const auto report = evaluate_office(domain, *models, o);
-  std::cout << format_office_report(report, o.samples > 0 ? o.samples : domain.samples);
+  if (!a.sweep) {
+    const auto report = evaluate_office(domain, *models, o);
+    std::cout << format_office_report(report, o.samples > 0 ? o.samples : domain.samples, a.misses);
+    return 0;
+  }
+  std::cout << "F_necessary  F_missing  recognised %  object right  events matching no action\n";
+  for (double f : kSweptNecessary) {
+    ActionDomain swept = domain;
+    swept.factors = swept_factors(domain.factors, f);
+    const auto r = evaluate_office(swept, *models, o);
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(2) << std::setw(11) << f << std::setw(11)
+         << swept.factors.missing << std::setprecision(1) << std::setw(14)
+         << (r.total() ? 100.0 * r.recognised() / r.total() : 0.0) << std::setw(8)
+         << r.object_right() << " of " << r.recognised() << std::setw(27) << r.false_events << "\n";
+    std::cout << line.str() << std::flush;
+  }
   return 0;
 }
 
 struct EvalAreasArgs {
   std::string domain = "office", models;
   AreaEvaluationOptions options;
+  bool misses = false;
 };
 
 int run_eval_areas(const EvalAreasArgs& a) {
@@ -411,7 +437,7 @@ int run_eval_areas(const EvalAreasArgs& a) {
   std::cout << "Unified context areas (" << domain->name << ", " << o.width << " x " << o.height
             << " px), persons " << o.first_person << "-" << o.first_person + o.persons - 1
             << "; the domain's area_min_weight is " << domain->area_min_weight << "\n"
-            << format_area_rows(evaluate_areas(*domain, *models, o));
+            << format_area_rows(evaluate_areas(*domain, *models, o), a.misses);
   return 0;
 }
 
@@ -468,13 +494,10 @@ int run_eval(EvalArgs a) {
                                       samples);
     return 0;
   }
-  // The F factors (p. 115: their range must be found empirically); F_missing mirrored.
   std::cout << "F_necessary  F_missing  parents %  Pick/Place %  object %  baseline %  "
                "distinct bound objects\n";
-  for (double f : {1.00, 1.02, 1.05, 1.10, 1.30, 2.0}) {
-    ContextFactors factors = domain->factors;
-    factors.necessary = f;
-    factors.missing = 2.0 - f > 0.05 ? 2.0 - f : 1.0 / f;
+  for (double f : kSweptNecessary) {
+    const ContextFactors factors = swept_factors(domain->factors, f);
     a.evaluation.factors = factors;
     const auto r =
         evaluate_actions(*domain, *models, activity_models, activity_domain, a.evaluation);
@@ -759,6 +782,8 @@ void setup(CLI::App& root, Invocation& invocation) {
   ev->add_flag("--sweep", ea->sweep,
                "Sweep F_necessary over 1.00 1.02 1.05 1.10 1.30 2.0 (F_missing mirrored)");
   ev->add_flag("--no-activities", ea->no_activities, "Leave out the Ch. 5 recogniser");
+  ev->add_flag("--misses", ea->misses,
+               "Office: list every action not recognised with the events in its frames");
   ev->add_option("--repetitions", ea->repetitions,
                  "Office: repetitions of each action per test person (default 10)");
   add_training_options(ev, ea->train);
@@ -781,6 +806,8 @@ void setup(CLI::App& root, Invocation& invocation) {
   ea2->add_option("--samples", ua->options.samples, "Override N per hand");
   ea2->add_option("--min-weight", ua->options.min_weights,
                   "min_weight values (default 0 0.001 0.003 0.01 0.03 0.1)");
+  ea2->add_flag("--misses", ua->misses,
+                "List every object outside its area: the frame and where the samples' weight was");
   on_run(ea2, invocation, [ua] { return run_eval_areas(*ua); });
 }
 

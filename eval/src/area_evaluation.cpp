@@ -13,6 +13,43 @@ namespace werkbank::eval {
 
 using namespace werkbank::perception;
 
+namespace {
+
+// Which child models (and context segments) hold the samples' weight: the heaviest first.
+std::string describe_miss(int person, double t, const sim::ActionTruth& truth,
+                          std::array<double, 2> at,
+                          const std::vector<const HandActionRecogniser*>& hands) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(2) << "person " << person << " t=" << t << " s "
+    << truth.type << " " << truth.object << std::setprecision(0) << " at (" << at[0] << "," << at[1]
+    << ")";
+  for (const auto* hand : hands) {
+    if (truth.hand && hand->hand() != *truth.hand) continue;
+    const auto position = hand->position();
+    o << ", hand (" << position[0] << "," << position[1] << "):";
+    std::map<std::string, double> weight;
+    const auto& samples = hand->filter().samples();
+    const auto& weights = hand->filter().weights();
+    for (size_t i = 0; i < samples.size() && i < weights.size(); ++i) {
+      const auto& child = hand->domain().children[static_cast<size_t>(samples[i].child)];
+      std::string name = child.name;
+      if (!child.context.empty()) {
+        name += '/';
+        name += std::to_string(hand->context_segment(samples[i]));
+      }
+      weight[name] += weights[i];
+    }
+    std::vector<std::pair<double, std::string>> order;
+    for (const auto& [name, w] : weight) order.push_back({w, name});
+    std::sort(order.rbegin(), order.rend());
+    for (size_t k = 0; k < order.size() && k < 3; ++k)
+      o << " " << order[k].second << " " << std::setprecision(2) << order[k].first;
+  }
+  return o.str();
+}
+
+}  // namespace
+
 std::vector<AreaRow> evaluate_areas(const ActionDomain& domain_in,
                                     const GestureModelSet& trajectories,
                                     const AreaEvaluationOptions& o) {
@@ -64,12 +101,15 @@ std::vector<AreaRow> evaluate_areas(const ActionDomain& domain_in,
             std::array<double, 2> at{0, 0};
             for (const auto& part : scene.parts)
               if (part.id == truth->object) at = {part.position.x, part.position.y};
+            if (truth->position) at = *truth->position;
             ++rows[r].manipulated;
             auto& t = rows[r].by_type[truth->type];
             ++t.first;
             if (areas.contains(truth->type, at)) {
               ++rows[r].inside;
               ++t.second;
+            } else {
+              rows[r].misses.push_back(describe_miss(p, f / seq.frame_rate, *truth, at, hands));
             }
           }
         }
@@ -88,7 +128,7 @@ std::vector<AreaRow> evaluate_areas(const ActionDomain& domain_in,
   return rows;
 }
 
-std::string format_area_rows(const std::vector<AreaRow>& rows) {
+std::string format_area_rows(const std::vector<AreaRow>& rows, bool misses) {
   std::ostringstream o;
   o << "min_weight  frames  image share mean %  95th pct %  reached objects  inside %\n";
   for (const auto& r : rows)
@@ -101,6 +141,8 @@ std::string format_area_rows(const std::vector<AreaRow>& rows) {
     for (const auto& [type, n] : rows.front().by_type)
       o << " " << type << " " << n.second << "/" << n.first;
     o << "\n";
+    if (misses)
+      for (const auto& m : rows.front().misses) o << "  outside: " << m << "\n";
   }
   return o.str();
 }

@@ -103,14 +103,29 @@ OfficeReport evaluate_office(const ActionDomain& domain_in, const GestureModelSe
         if (r.action == act.parent) row = &r;
       if (!row) continue;
       ++row->total;
+      bool found = false;
       for (auto& e : events) {
         if (e.used || e.action.name != act.parent) continue;
         if (e.frame < act.start || e.frame > act.end + o.late_frames) continue;
         e.used = true;
+        found = true;
         ++row->recognised;
         if (e.action.object == truth.object) ++row->object_right;
         break;
       }
+      if (found) continue;
+      const double rate = seq.motion.frame_rate;
+      std::ostringstream miss;
+      miss << std::fixed << std::setprecision(2) << "person " << p << " " << act.parent << " "
+           << act.start / rate << "-" << act.end / rate << " s:";
+      int listed = 0;
+      for (const auto& e : events) {
+        if (e.frame < act.start || e.frame > act.end + o.late_frames) continue;
+        miss << (listed++ ? ";" : "") << " " << e.action.name << " at " << e.frame / rate << " s";
+        if (!e.action.object.empty()) miss << " (object " << e.action.object << ")";
+      }
+      if (!listed) miss << " no event";
+      report.misses.push_back(miss.str());
     }
     for (const auto& e : events)
       if (!e.used) ++report.false_events;
@@ -118,7 +133,7 @@ OfficeReport evaluate_office(const ActionDomain& domain_in, const GestureModelSe
   return report;
 }
 
-std::string format_office_report(const OfficeReport& r, int samples) {
+std::string format_office_report(const OfficeReport& r, int samples, bool misses) {
   std::ostringstream o;
   o << "Table 6.3 (office, right hand, N = " << samples << "): " << r.persons
     << " test persons, each action " << (r.persons ? r.rows[0].total / r.persons : 0) << " times\n";
@@ -133,6 +148,8 @@ std::string format_office_report(const OfficeReport& r, int samples) {
   for (const auto& row : r.rows) line(row.action, row.total, row.recognised, row.object_right);
   line("all", r.total(), r.recognised(), r.object_right());
   o << "events matching no action: " << r.false_events << "\n";
+  if (misses)
+    for (const auto& m : r.misses) o << "  not recognised: " << m << "\n";
   return o.str();
 }
 

@@ -155,6 +155,7 @@ OfficeSequence generate_office_sequence(const SimPerson& person, std::uint64_t s
     t.hand = reasoning::Hand::right;
     t.object = object_id(ids[static_cast<size_t>(object)]);
     t.type = kOfficeTypes[object];
+    if (kind == "pick") t.position = legs[0].first;  // the reach ends at the object
     g.out.scene.truth.push_back(t);
   };
   for (int b : order) {

@@ -32,12 +32,17 @@ struct AreaRow {
   double mean_share = 0, p95_share = 0;  // of the image, 0..1
   int manipulated = 0, inside = 0;       // objects reached, of them inside their type's area
   std::map<std::string, std::pair<int, int>> by_type;  // type: (reached, inside)
+  // Each object outside its type's area: when, where, and which child models the samples'
+  // weight was in at that frame ("person 201 t=12.32 s phone o3 at (40,96), hand (41,95):
+  // lift left 0.62, reach left/2 0.30, …"; /k: the context segment of a child with context).
+  std::vector<std::string> misses;
   double recall() const { return manipulated ? static_cast<double>(inside) / manipulated : 0; }
 };
 
 std::vector<AreaRow> evaluate_areas(const perception::ActionDomain& domain,
                                     const perception::GestureModelSet& trajectories,
                                     const AreaEvaluationOptions& options);
-std::string format_area_rows(const std::vector<AreaRow>& rows);
+// With `misses`: every object outside its area at the first min_weight (AreaRow::misses).
+std::string format_area_rows(const std::vector<AreaRow>& rows, bool misses = false);
 
 }  // namespace werkbank::eval

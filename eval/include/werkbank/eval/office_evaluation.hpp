@@ -51,6 +51,9 @@ struct OfficeReport {
   int persons = 0;
   std::vector<OfficeRow> rows;  // the 7 actions, Table 6.3's order
   int false_events = 0;         // events matching no action
+  // Each action not recognised: its person, name and frames, and the events in its frames
+  // ("person 201 stop drinking 30.20-32.04 s: pick up phone at 30.88 s (object o2)").
+  std::vector<std::string> misses;
   int total() const;
   int recognised() const;
   int object_right() const;
@@ -59,7 +62,7 @@ struct OfficeReport {
 OfficeReport evaluate_office(const perception::ActionDomain& domain,
                              const GestureModelSet& trajectories,
                              const OfficeEvaluationOptions& options);
-// Table 6.3 layout.
-std::string format_office_report(const OfficeReport& report, int samples);
+// Table 6.3 layout; with `misses` the actions not recognised below it.
+std::string format_office_report(const OfficeReport& report, int samples, bool misses = false);
 
 }  // namespace werkbank::eval

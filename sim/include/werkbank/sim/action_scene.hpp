@@ -13,6 +13,7 @@
 //   const auto scene = generate_action_scene(seq, SceneNoise{}, seed);
 //   // scene.frames[f]: the objects of frame f; scene.truth: pick o4 (round-bolt), pick o2, …
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -43,6 +44,9 @@ struct ActionTruth {
   std::string object;                   // the part's id (pick), "" otherwise
   std::string type;
   std::string colour;
+  // Where the object lay when the hand reached it, when it is not its place in `parts` (the
+  // office: a cup put back lies a few px from where it was taken).
+  std::optional<std::array<double, 2>> position;
 };
 
 struct ActionScene {
