@@ -210,6 +210,11 @@ Result<ActionDomain> ActionDomain::parse(const std::string& text, const std::str
   if (!p.number(j, "area_min_weight", "domain", d.area_min_weight)) return Error{p.error};
   if (!(d.area_min_weight >= 0 && d.area_min_weight < 1))
     return Error{where + ": area_min_weight must lie in [0, 1)"};
+  if (j.contains("relative_areas_at_rest")) {
+    if (!j.at("relative_areas_at_rest").is_boolean())
+      return Error{where + ": relative_areas_at_rest must be true or false"};
+    d.relative_areas_at_rest = j.at("relative_areas_at_rest").get<bool>();
+  }
   if (d.generator != "construction" && d.generator != "office")
     return Error{where + ": domain.generator must be construction or office, got '" + d.generator +
                  "'"};

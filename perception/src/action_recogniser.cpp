@@ -54,6 +54,7 @@ void HandActionRecogniser::reset() {
   last_.reset();
   recent_.clear();
   direction_ = 90.0;
+  moving_ = false;
   ids_.clear();
   names_ = {"", hand_letter(reasoning::other(hand_))};
   types_ = {"", "hand"};
@@ -88,8 +89,8 @@ void HandActionRecogniser::prepare_context(std::array<double, 2> hand, std::arra
   recent_.push_back(hand);
   if (recent_.size() > kDirectionFrames + 1) recent_.erase(recent_.begin());
   const double vx = hand[0] - recent_.front()[0], vy = hand[1] - recent_.front()[1];
-  if (vx * vx + vy * vy > kDirectionMinimum * kDirectionMinimum)
-    direction_ = std::atan2(vy, vx) * 180.0 / std::numbers::pi;
+  moving_ = vx * vx + vy * vy > kDirectionMinimum * kDirectionMinimum;
+  if (moving_) direction_ = std::atan2(vy, vx) * 180.0 / std::numbers::pi;
   std::vector<int> object_ids(objects.size());
   for (size_t j = 0; j < objects.size(); ++j)
     object_ids[j] = intern(objects[j].id, objects[j].type);
@@ -102,6 +103,7 @@ void HandActionRecogniser::prepare_context(std::array<double, 2> hand, std::arra
       list.clear();
       const ContextStep& step = model.context[k];
       if (step.importance == ContextImportance::irrelevant) continue;
+      if (step.area.orientation == ContextOrientation::relative && !relative_areas_open()) continue;
       if (step.type.kind == ContextTypeKind::other_hand) {
         if (step.area.contains(hand, direction_, other)) list.push_back(kOtherHandId);
         continue;

@@ -24,6 +24,14 @@ bool knows(const AreaClassifier& c, const std::string& type) {
   return type == "X" || std::find(c.types.begin(), c.types.end(), type) != c.types.end();
 }
 
+// Whether a context step looks for an object in an area at this step (not irrelevant, not the
+// other hand, and not a relative area of a resting hand where the domain closes those).
+bool opens_area(const ContextStep& step, const HandActionRecogniser& hand) {
+  return step.importance != ContextImportance::irrelevant &&
+         step.type.kind != ContextTypeKind::other_hand &&
+         (step.area.orientation != ContextOrientation::relative || hand.relative_areas_open());
+}
+
 // The piece of one context step at the hand's position and direction.
 AreaPiece piece_of(const ContextStep& c, std::array<double, 2> hand, double direction) {
   AreaPiece p;
@@ -132,10 +140,7 @@ UnifiedAreas unify_context_areas(std::span<const HandActionRecogniser* const> ha
     for (size_t c = 0; c < d.children.size(); ++c)
       for (size_t k = 0; k < d.children[c].context.size(); ++k) {
         const ContextStep& step = d.children[c].context[k];
-        if (step.importance == ContextImportance::irrelevant ||
-            step.type.kind == ContextTypeKind::other_hand || bins[c][k] <= 0 ||
-            bins[c][k] < min_weight)
-          continue;
+        if (!opens_area(step, *hand) || bins[c][k] <= 0 || bins[c][k] < min_weight) continue;
         AreaPiece p = piece_of(step, hand->position(), hand->direction());
         p.weight = bins[c][k];
         p.child = static_cast<int>(c);
@@ -192,9 +197,7 @@ std::vector<float> naive_unified_mask(const HandActionRecogniser& hand, const st
     if (model.context.empty()) continue;
     const int k = hand.context_segment(s);
     const ContextStep& step = model.context[static_cast<size_t>(k)];
-    if (step.importance == ContextImportance::irrelevant ||
-        step.type.kind == ContextTypeKind::other_hand || type_name(step.type) != type)
-      continue;
+    if (!opens_area(step, hand) || type_name(step.type) != type) continue;
     const double bin = bins[static_cast<size_t>(s.child)][static_cast<size_t>(k)];
     if (bin <= 0 || bin < min_weight) continue;
     paint(piece_of(step, hand.position(), hand.direction()), static_cast<float>(weights[i]), width,

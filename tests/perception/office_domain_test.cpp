@@ -6,6 +6,7 @@
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/perception/action_model.hpp"
 #include "werkbank/perception/action_recogniser.hpp"
+#include "werkbank/perception/unified_areas.hpp"
 
 using namespace werkbank::perception;
 
@@ -195,4 +196,49 @@ TEST(OfficeDomain, BadTransitionsNameTheField) {
       "x.json", ".");
   ASSERT_FALSE(hands);
   EXPECT_NE(hands.error().message.find("hands must list"), std::string::npos);
+}
+
+// "relative_areas_at_rest": false (the office): a resting hand has no direction of motion, so
+// its relative context areas (reach middle's necessary segment: ±40° around the direction)
+// hold no object and open no unified area; the absolute ones still do. Found on validation
+// persons 201-206, where the direction kept from the last motion (or turned by the jitter of a
+// resting hand) let reach samples bind an object lying elsewhere (README, office).
+TEST(OfficeDomain, ARestingHandsRelativeAreasHoldNoObject) {
+  ActionDomain d = office();
+  EXPECT_FALSE(d.relative_areas_at_rest);
+  const int middle = d.child_index("reach middle");
+  ASSERT_GE(middle, 0);
+  const auto& segment = d.children[static_cast<size_t>(middle)].context[1];
+  ASSERT_EQ(segment.area.orientation, ContextOrientation::relative);
+  SceneObject cup;
+  cup.id = "o1";
+  cup.type = "cup";
+  cup.position = {96, 70};  // 30 px up from the hand
+  const std::vector<SceneObject> scene{cup};
+  for (bool at_rest : {false, true}) {
+    d.relative_areas_at_rest = at_rest;
+    HandActionRecogniser hand(d, hand_model_set(d, flat_trajectories(d), "R").value(), Hand::right);
+    // Moving up (towards the cup) for 4 frames: the direction is -90°, the cup in the area.
+    for (int f = 0; f < 4; ++f) hand.step({96, 110.0 - 3 * f}, {0, 0}, scene, f / 25.0);
+    EXPECT_TRUE(hand.relative_areas_open());
+    // Then resting: the direction is kept, but only where the domain says so.
+    for (int f = 4; f < 10; ++f) hand.step({96, 101}, {0, 0}, scene, f / 25.0);
+    EXPECT_EQ(hand.relative_areas_open(), at_rest);
+    EXPECT_DOUBLE_EQ(hand.direction(), -90.0);
+    // The unified areas follow: reach middle's relative piece only while it is open.
+    const std::vector<const HandActionRecogniser*> hands{&hand};
+    int relative_pieces = 0;
+    for (const auto& a : unify_context_areas(hands, d.classifiers, 0.0).objects)
+      for (const auto& p : a.pieces)
+        if (p.child == middle && p.segment == 1) ++relative_pieces;
+    EXPECT_EQ(relative_pieces, at_rest ? 1 : 0) << at_rest;
+  }
+  auto bad = ActionDomain::parse(
+      R"({"name":"x","trajectories":"t.json","relative_areas_at_rest":"no",
+          "children":[{"name":"a","trajectory":"t"}],"parents":[]})",
+      "x.json", ".");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("x.json: relative_areas_at_rest must be true or false"),
+            std::string::npos)
+      << bad.error().message;
 }

@@ -161,6 +161,11 @@ struct ActionDomain {
   // Pieces of the unified context areas lighter than this are left out ("area_min_weight";
   // chosen on validation persons, README "Unified context areas").
   double area_min_weight = 0.01;
+  // false ("relative_areas_at_rest": false): while the hand rests (moved less than 1.5 px over
+  // the last 3 frames) a relative context area, which points along the direction of motion
+  // (Fig. 6.2a), has no direction and holds no object; true (the default): it keeps the last
+  // direction.
+  bool relative_areas_at_rest = true;
   // Which generated world `werkbank eval actions` tests it on: "construction" or "office".
   std::string generator = "construction";
 

@@ -72,6 +72,9 @@ class HandActionRecogniser final : public SymbolicContext {
   const ActionDomain& domain() const { return domain_; }
   // The direction of motion (degrees) the relative context areas used at the last step.
   double direction() const { return direction_; }
+  // Whether the relative context areas hold objects at the last step: the hand moved, or the
+  // domain keeps the last direction at rest (ActionDomain::relative_areas_at_rest).
+  bool relative_areas_open() const { return moving_ || domain_.relative_areas_at_rest; }
   // The hand's position at the last step ({0, 0} before the first).
   std::array<double, 2> position() const { return last_.value_or(std::array<double, 2>{0, 0}); }
   // The context segment of `s`'s model step (an index into its child's context; 0 when the
@@ -98,6 +101,7 @@ class HandActionRecogniser final : public SymbolicContext {
   std::optional<std::array<double, 2>> last_;
   std::vector<std::array<double, 2>> recent_;  // the last positions, for the direction
   double direction_ = 90.0;                    // towards the table until the hand moves
+  bool moving_ = false;                        // the hand moved over the last frames
   // Interned ids: 0 none, 1 the other hand; names and types by id.
   std::unordered_map<std::string, int> ids_;
   std::vector<std::string> names_, types_;
