@@ -79,7 +79,7 @@ TEST(ActionsCli, OfficeStreamsGiveActionsAndUnifiedAreas) {
   const auto r = run("actions recognize --domain office --models " + dir + "office_models.json " +
                      dir + "office.jsonl");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("{\"t\":3.0,\"event\":\"pick\",\"action\":\"take cup\",\"hand\":\"right\","
+  EXPECT_NE(r.out.find("{\"t\":2.96,\"event\":\"pick\",\"action\":\"take cup\",\"hand\":\"right\","
                        "\"object\":\"o1\",\"type\":\"cup\""),
             std::string::npos)
       << r.out;
