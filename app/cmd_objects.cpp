@@ -42,7 +42,7 @@ Result<std::vector<perception::LabelledImage>> labelled(const std::string& image
 
 struct TrainArgs {
   std::string images, labels, out = default_model();
-  bool quiet = false;
+  bool quiet = false, texture = false;
 };
 
 int run_train(const TrainArgs& a) {
@@ -51,7 +51,9 @@ int run_train(const TrainArgs& a) {
     std::cerr << "werkbank objects train: " << set.error().message << "\n";
     return 1;
   }
-  auto model = perception::ObjectRecogniser::train(*set, {}, [&](int d, int n) {
+  perception::ObjectRecogniserOptions options;
+  options.texture_features = a.texture;
+  auto model = perception::ObjectRecogniser::train(*set, options, [&](int d, int n) {
     if (!a.quiet) progress_line("training", d, n);
   });
   if (!model) {
@@ -144,6 +146,7 @@ int run_detect(const DetectArgs& a) {
 struct EvalArgs {
   std::string images, labels, model;
   int cross_validate = 0;
+  std::string texture = "off";  // with --cross-validate: off, on, or choose (nested)
   perception::ObjectRecogniserOptions options;
   bool json = false, quiet = false;
   std::string draw;
@@ -199,6 +202,12 @@ int run_placements(const EvalArgs& a) {
   return run.placements > 0 ? 0 : 1;
 }
 
+std::string fixed3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", v);
+  return b;
+}
+
 int run_eval(const EvalArgs& a) {
   if (a.placements > 0) return run_placements(a);
   if (a.images.empty()) {
@@ -225,7 +234,13 @@ int run_eval(const EvalArgs& a) {
   eval::ObjectEvaluationRun run;
   std::string how;
   if (a.cross_validate > 0) {
-    auto r = eval::cross_validate_objects(*set, a.cross_validate, a.options, progress, sink);
+    std::vector<perception::ObjectRecogniserOptions> candidates{a.options};
+    candidates.front().texture_features = a.texture == "on";
+    if (a.texture == "choose") {
+      candidates.push_back(a.options);
+      candidates.back().texture_features = true;
+    }
+    auto r = eval::cross_validate_objects(*set, a.cross_validate, candidates, progress, sink);
     if (!r) {
       std::cerr << "werkbank objects eval: " << r.error().message << "\n";
       return 1;
@@ -233,6 +248,13 @@ int run_eval(const EvalArgs& a) {
     run = *r;
     how = std::to_string(a.cross_validate) +
           "-fold cross-validation inside the folder (images grouped by capture minute)";
+    if (candidates.size() > 1) {
+      how += "; texture features per fold by a nested " + std::to_string(eval::kInnerFolds) +
+             "-fold split of its training folds:";
+      for (std::size_t k = 0; k < run.chosen.size(); ++k)
+        how += " " + std::to_string(k + 1) + (run.chosen[k] == 1 ? " on" : " off") + " (" +
+               fixed3(run.inner_accuracy[k][0]) + " vs " + fixed3(run.inner_accuracy[k][1]) + ")";
+    }
   } else {
     auto model =
         perception::ObjectRecogniser::load(a.model.empty() ? default_model() : a.model, a.options);
@@ -287,6 +309,8 @@ void setup(CLI::App& root, Invocation& invocation) {
                     "Folder of label files of the same base names (default: --images)");
   train->add_option("--out", t->out,
                     "Model file to write (default data/objects/baufix/model.yml.gz)");
+  train->add_flag("--texture", t->texture,
+                  "Also the texture features (stud size over part size; off for baufix)");
   train->add_flag("--quiet", t->quiet, "No progress on stderr");
   on_run(train, invocation, [t] { return run_train(*t); });
 
@@ -312,6 +336,10 @@ void setup(CLI::App& root, Invocation& invocation) {
   ev->add_option("--cross-validate", e->cross_validate,
                  "Train and test inside the folder with K folds instead of --model")
       ->check(CLI::Range(2, 20));
+  ev->add_option("--texture", e->texture,
+                 "With --cross-validate: the texture features off, on, or chosen per fold by a "
+                 "nested split of its training folds (choose)")
+      ->check(CLI::IsMember({"off", "on", "choose"}));
   ev->add_option("--min-confidence", e->options.min_confidence,
                  "Report a hypothesis only when its winning vote is at least this (default 0.3)")
       ->check(CLI::Range(0.0, 1.0));

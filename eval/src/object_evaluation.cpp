@@ -188,36 +188,84 @@ ObjectEvaluationRun evaluate_objects(const perception::ObjectRecogniser& recogni
   return run;
 }
 
+namespace {
+
+// Train on `train` with `options`, score `test` into `total` (and the sink).
+Status train_and_score(const std::vector<perception::LabelledImage>& train,
+                       const std::vector<perception::LabelledImage>& test,
+                       const perception::ObjectRecogniserOptions& options, const std::string& what,
+                       const EvaluationProgress& progress, const DetectionSink& sink,
+                       ObjectEvaluationRun& total, double& ms_r, double& ms_b) {
+  auto model = perception::ObjectRecogniser::train(train, options, [&](int d, int n) {
+    if (progress) progress(what + " training", d, n);
+  });
+  if (!model) return Error{what + ": " + model.error().message};
+  const auto run = evaluate_objects(
+      *model, test,
+      [&](const std::string&, int d, int n) {
+        if (progress) progress(what + " testing", d, n);
+      },
+      sink);
+  total.recogniser.merge(run.recogniser);
+  total.baseline.merge(run.baseline);
+  ms_r += run.recogniser_ms * run.images;
+  ms_b += run.baseline_ms * run.images;
+  total.images += run.images;
+  return ok_status();
+}
+
+std::pair<std::vector<perception::LabelledImage>, std::vector<perception::LabelledImage>> split(
+    const std::vector<perception::LabelledImage>& images, const std::vector<int>& fold, int k) {
+  std::pair<std::vector<perception::LabelledImage>, std::vector<perception::LabelledImage>> out;
+  for (std::size_t i = 0; i < images.size(); ++i)
+    (fold[i] == k ? out.second : out.first).push_back(images[i]);
+  return out;
+}
+
+}  // namespace
+
 Result<ObjectEvaluationRun> cross_validate_objects(
     const std::vector<perception::LabelledImage>& images, int folds,
-    const perception::ObjectRecogniserOptions& options, const EvaluationProgress& progress,
-    const DetectionSink& sink) {
+    const std::vector<perception::ObjectRecogniserOptions>& candidates,
+    const EvaluationProgress& progress, const DetectionSink& sink) {
   if (folds < 2)
     return Error{"cross-validation needs at least 2 folds, got " + std::to_string(folds)};
+  if (candidates.empty()) return Error{"cross-validation needs at least one set of options"};
   const auto fold = fold_of_images(images, folds);
   ObjectEvaluationRun total;
   double ms_r = 0, ms_b = 0;
   for (int k = 0; k < folds; ++k) {
-    std::vector<perception::LabelledImage> train, test;
-    for (std::size_t i = 0; i < images.size(); ++i)
-      (fold[i] == k ? test : train).push_back(images[i]);
+    const auto [train, test] = split(images, fold, k);
     if (train.empty() || test.empty()) continue;
     const std::string what = "fold " + std::to_string(k + 1) + "/" + std::to_string(folds);
-    auto model = perception::ObjectRecogniser::train(train, options, [&](int d, int n) {
-      if (progress) progress(what + " training", d, n);
-    });
-    if (!model) return Error{what + ": " + model.error().message};
-    const auto run = evaluate_objects(
-        *model, test,
-        [&](const std::string&, int d, int n) {
-          if (progress) progress(what + " testing", d, n);
-        },
-        sink);
-    total.recogniser.merge(run.recogniser);
-    total.baseline.merge(run.baseline);
-    ms_r += run.recogniser_ms * run.images;
-    ms_b += run.baseline_ms * run.images;
-    total.images += run.images;
+    std::size_t best = 0;
+    if (candidates.size() > 1) {
+      // The nested split: the training folds' images only.
+      const auto inner_fold = fold_of_images(train, kInnerFolds);
+      std::vector<double> accuracy;
+      for (std::size_t c = 0; c < candidates.size(); ++c) {
+        ObjectEvaluationRun inner;
+        double unused_r = 0, unused_b = 0;
+        for (int j = 0; j < kInnerFolds; ++j) {
+          const auto [inner_train, inner_test] = split(train, inner_fold, j);
+          if (inner_train.empty() || inner_test.empty()) continue;
+          const std::string inner_what = what + " candidate " + std::to_string(c + 1) + " inner " +
+                                         std::to_string(j + 1) + "/" + std::to_string(kInnerFolds);
+          if (auto s = train_and_score(inner_train, inner_test, candidates[c], inner_what, progress,
+                                       {}, inner, unused_r, unused_b);
+              !s)
+            return s.error();
+        }
+        accuracy.push_back(inner.recogniser.accuracy());
+        if (accuracy.back() > accuracy[best]) best = c;
+      }
+      total.chosen.push_back(static_cast<int>(best));
+      total.inner_accuracy.push_back(accuracy);
+    }
+    if (auto s =
+            train_and_score(train, test, candidates[best], what, progress, sink, total, ms_r, ms_b);
+        !s)
+      return s.error();
   }
   if (total.images > 0) {
     total.recogniser_ms = ms_r / total.images;

@@ -15,7 +15,7 @@ namespace {
 
 constexpr int kLevels = 32;  // colour quantisation per channel (5 bits)
 constexpr int kBins = kLevels * kLevels * kLevels;
-constexpr int kFeatures = 17;
+constexpr int kFeatures = 23;
 const char* const kNone = "";  // the classifier's "not an object" class
 
 int bin_of(const cv::Vec3b& p) {
@@ -81,11 +81,25 @@ struct Described {
   cv::Rect box;  // of the described mask
 };
 
-// Around the thickest point of a mask (the focus point: the centre of its largest inscribed
-// circle, holes filled), the distance to the rim along 36 rays that end within 1.5 inscribed
-// radii: the magnitude of their 6-fold Fourier component over their mean. A hexagon gives
-// about 0.03-0.07, a circle about 0 (the head of a hexagon bolt against a round one).
-double sixfold_symmetry(const cv::Mat& padded_mask) {
+// The shape of a head around the thickest point of a mask (the focus point: the centre of its
+// largest inscribed circle, holes filled), at the image's own resolution.
+struct HeadShape {
+  // The distance to the rim along 36 rays that end within 1.5 inscribed radii: the magnitude
+  // of their 6-fold Fourier component over their mean. A hexagon gives about 0.03-0.07, a
+  // circle about 0.
+  double sixfold = 0;
+  // The longest of those rays over the shortest: the circumscribed over the inscribed circle
+  // (a hexagon 1/cos 30° = 1.15, a circle 1).
+  double circum_over_inscribed = 0;
+  // The dark mark nearest the focus point within the inscribed circle (a round head's slot, a
+  // hexagon head's hexagonal socket): the square root of its second moments' smaller over
+  // larger eigenvalue (a slot about 0.2, a hexagon about 1), and its area over the inscribed
+  // circle's; 0 without such a mark.
+  double inner_aspect = 0, inner_area = 0;
+};
+
+HeadShape head_shape(const cv::Mat& padded_mask, const cv::Mat& grey) {
+  HeadShape h;
   cv::Mat filled = padded_mask.clone();
   std::vector<std::vector<cv::Point>> outer;
   cv::findContours(padded_mask.clone(), outer, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
@@ -95,8 +109,8 @@ double sixfold_symmetry(const cv::Mat& padded_mask) {
   double r_in = 0;
   cv::Point c;
   cv::minMaxLoc(dist, nullptr, &r_in, nullptr, &c);
-  if (r_in < 3) return 0;
-  double re = 0, im = 0, sum = 0;
+  if (r_in < 3) return h;
+  double re = 0, im = 0, sum = 0, r_min = 1e9, r_max = 0;
   int n = 0;
   for (int k = 0; k < 36; ++k) {
     const double a = k * 3.14159265358979 / 18;
@@ -113,13 +127,83 @@ double sixfold_symmetry(const cv::Mat& padded_mask) {
     re += r * std::cos(6 * a);
     im += r * std::sin(6 * a);
     sum += r;
+    r_min = std::min(r_min, r);
+    r_max = std::max(r_max, r);
     ++n;
   }
-  if (n < 18 || sum <= 0) return 0;
-  return std::hypot(re, im) / sum;
+  if (n >= 18 && sum > 0) {
+    h.sixfold = std::hypot(re, im) / sum;
+    h.circum_over_inscribed = r_max / r_min;
+  }
+  // The dark mark at the head's centre, in the grey image (the renderer and the real parts
+  // draw it darker than the body, so the colour mask need not show it as a hole): the pixels
+  // within 0.85 inscribed radii of the focus point darker than 0.6 times their median, and of
+  // those the connected blob nearest the focus point.
+  if (grey.empty()) return h;
+  const double r_mark = 0.85 * r_in;
+  cv::Mat disk = cv::Mat::zeros(filled.size(), CV_8U);
+  cv::circle(disk, c, static_cast<int>(std::lround(r_mark)), cv::Scalar(255), cv::FILLED);
+  disk &= filled;
+  std::vector<std::uint8_t> values;
+  for (int y = 0; y < disk.rows; ++y)
+    for (int x = 0; x < disk.cols; ++x)
+      if (disk.at<std::uint8_t>(y, x)) values.push_back(grey.at<std::uint8_t>(y, x));
+  if (values.size() < 9) return h;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  const double median = values[values.size() / 2];
+  cv::Mat dark = (grey < 0.6 * median) & disk;
+  cv::Mat labels, stats, centroids;
+  const int n_blobs = cv::connectedComponentsWithStats(dark, labels, stats, centroids, 8, CV_32S);
+  int best = -1;
+  double nearest = r_mark;
+  for (int i = 1; i < n_blobs; ++i) {
+    if (stats.at<int>(i, cv::CC_STAT_AREA) < 3) continue;
+    const double d = std::hypot(centroids.at<double>(i, 0) - c.x, centroids.at<double>(i, 1) - c.y);
+    if (d < nearest) {
+      nearest = d;
+      best = i;
+    }
+  }
+  if (best < 0) return h;
+  const cv::Moments m = cv::moments(labels == best, true);
+  const double mu20 = m.mu20 / m.m00, mu02 = m.mu02 / m.m00, mu11 = m.mu11 / m.m00;
+  const double common = std::sqrt(4 * mu11 * mu11 + (mu20 - mu02) * (mu20 - mu02));
+  const double l_max = (mu20 + mu02 + common) / 2, l_min = (mu20 + mu02 - common) / 2;
+  h.inner_aspect = l_max > 0 ? std::sqrt(std::max(0.0, l_min) / l_max) : 0;
+  h.inner_area = m.m00 / (3.14159265358979 * r_in * r_in);
+  return h;
 }
 
-Described describe(const Area& a, int colour_count) {
+// The studs of a toy brick, or any texture whose size is a share of the part's: the grey
+// patch scaled so the area's short side is 32 pixels, and there the mean scale-normalised
+// Laplacian-of-Gaussian magnitude inside the (eroded) mask at two blob sizes, 0.3 and 0.6 of
+// the short side (the stud of a two-wide brick against that of a one-wide one). Independent
+// of the camera's distance. Returns {small, large, small / (small + large)}.
+std::array<double, 3> texture_scales(const cv::Mat& grey, const cv::Mat& mask, double short_side) {
+  std::array<double, 3> out{0, 0, 0};
+  if (grey.empty() || short_side < 4) return out;
+  const double q = 32.0 / short_side;
+  cv::Mat g, m;
+  cv::resize(grey, g, cv::Size(), q, q, q < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  cv::resize(mask, m, g.size(), 0, 0, cv::INTER_NEAREST);
+  cv::erode(m, m, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
+  if (cv::countNonZero(m) < 16) return out;
+  g.convertTo(g, CV_32F, 1.0 / 255);
+  const double diameters[2] = {0.3 * 32, 0.6 * 32};
+  for (int k = 0; k < 2; ++k) {
+    const double sigma = diameters[k] / (2 * std::sqrt(2.0));
+    cv::Mat blurred, lap;
+    cv::GaussianBlur(g, blurred, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
+    cv::Laplacian(blurred, lap, CV_32F);
+    out[static_cast<std::size_t>(k)] = sigma * sigma * cv::mean(cv::abs(lap), m)[0];
+  }
+  const double sum = out[0] + out[1];
+  out[2] = sum > 0 ? out[0] / sum : 0;
+  return out;
+}
+
+// `full` is the image the area's box refers to (empty: no grey-level features).
+Described describe(const Area& a, int colour_count, const cv::Mat& full, bool texture) {
   Described d;
   cv::Mat padded;
   cv::copyMakeBorder(a.mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
@@ -181,7 +265,21 @@ Described describe(const Area& a, int colour_count) {
   f[13] = static_cast<float>(a.colour) / std::max(1, colour_count);
   f[14] = static_cast<float>(largest_hole_aspect);
   f[15] = static_cast<float>(largest_hole / std::max(1.0, outer_area));
-  f[16] = static_cast<float>(sixfold_symmetry(padded));
+  cv::Mat grey;
+  if (!full.empty() && (a.box & cv::Rect(0, 0, full.cols, full.rows)) == a.box) {
+    cv::cvtColor(full(a.box), grey, cv::COLOR_BGR2GRAY);
+    cv::copyMakeBorder(grey, grey, 1, 1, 1, 1, cv::BORDER_CONSTANT, 255);
+  }
+  const HeadShape head = head_shape(padded, grey);
+  f[16] = static_cast<float>(head.sixfold);
+  f[17] = static_cast<float>(head.circum_over_inscribed);
+  f[18] = static_cast<float>(head.inner_aspect);
+  f[19] = static_cast<float>(head.inner_area);
+  if (texture && !grey.empty()) {
+    const auto t =
+        texture_scales(grey(cv::Rect(1, 1, a.box.width, a.box.height)), a.mask, short_side);
+    for (std::size_t k = 0; k < t.size(); ++k) f[20 + k] = static_cast<float>(t[k]);
+  }
   return d;
 }
 
@@ -313,7 +411,12 @@ struct ObjectRecogniser::Impl {
   }
 
   Described describe_full(const Area& a, const cv::Mat& full, double scale) const {
-    return describe(refine(a, full, scale), static_cast<int>(colours.size()));
+    // refine gives the area in `full`'s pixels, or returns it unchanged (at processing
+    // resolution: then `full` is only its image when that is the image's own).
+    const Area fine = refine(a, full, scale);
+    const bool in_full = scale >= 1 || fine.mask.data != a.mask.data;
+    return describe(fine, static_cast<int>(colours.size()), in_full ? full : cv::Mat(),
+                    options.texture_features);
   }
 
   // The forest's votes for areas, as probabilities per class (types..., none).
@@ -552,7 +655,8 @@ Status ObjectRecogniser::save(const std::filesystem::path& path) const {
     cv::FileStorage fs(path.string(), cv::FileStorage::WRITE);
     if (!fs.isOpened()) return Error{"cannot write " + path.string()};
     fs << "format"
-       << "werkbank-objects/1";
+       << "werkbank-objects/2";
+    fs << "texture_features" << (impl_->options.texture_features ? 1 : 0);
     fs << "colours" << impl_->colours;
     fs << "types" << impl_->types;
     cv::Mat lut8;
@@ -584,8 +688,11 @@ Result<ObjectRecogniser> ObjectRecogniser::load(const std::filesystem::path& pat
   try {
     cv::FileStorage fs(path.string(), cv::FileStorage::READ);
     if (!fs.isOpened()) return Error{"cannot read object model " + path.string()};
-    if (static_cast<std::string>(fs["format"]) != "werkbank-objects/1")
-      return Error{path.string() + ": not a werkbank object model (format werkbank-objects/1)"};
+    if (static_cast<std::string>(fs["format"]) != "werkbank-objects/2")
+      return Error{
+          path.string() +
+          ": not a werkbank object model (format werkbank-objects/2; retrain older models)"};
+    impl->options.texture_features = static_cast<int>(fs["texture_features"]) != 0;
     fs["colours"] >> impl->colours;
     fs["types"] >> impl->types;
     cv::Mat lut8;
@@ -604,6 +711,10 @@ Result<ObjectRecogniser> ObjectRecogniser::load(const std::filesystem::path& pat
     impl->forest = cv::ml::RTrees::create();
     impl->forest->read(fs["forest"]);
     if (!impl->forest->isTrained()) return Error{path.string() + ": the forest is not trained"};
+    if (impl->forest->getVarCount() != kFeatures)
+      return Error{path.string() + ": the forest reads " +
+                   std::to_string(impl->forest->getVarCount()) + " features, this build " +
+                   std::to_string(kFeatures)};
   } catch (const cv::Exception& e) {
     return Error{"cannot read object model " + path.string() + ": " + e.what()};
   }

@@ -344,6 +344,8 @@ struct Workbench::Impl {
       if (!created) return Status::failure("table object recognition: " + created.error().message);
       table_objects.emplace(std::move(created).value());
     }
+    // §7.3: what the hands hold becomes the expectations when several new objects appear.
+    table_objects->expect_from_hands(symbolic.session().scene().hands);
     const auto found =
         timed("table object recognition", [&] { return table_objects->process(image, image.t); });
     for (const auto& o : found)

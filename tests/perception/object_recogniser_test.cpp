@@ -128,3 +128,28 @@ TEST(ObjectRecogniser, RecognisesOnlyInsideAContextArea) {
   for (const auto& h : found) EXPECT_EQ(h.box & area, h.box);
   EXPECT_GE(iou(found.front().box, p.box), 0.5);
 }
+
+// Round against hexagon bolt heads (the head's dark mark at the focus point: a round head's
+// slot is long and thin, a hexagon head's socket is as wide as it is long): ten lying bolts,
+// both heads in each of the five bolt colours, on the medium level's cloth and light.
+TEST(ObjectRecogniser, TellsRoundFromHexagonBoltHeads) {
+  auto model = ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"));
+  ASSERT_TRUE(model) << model.error().message;
+  sim::TableCameraOptions o;
+  o.seed = 7;
+  std::vector<sim::TablePartPlacement> parts;
+  const char* colours[] = {"red", "yellow", "blue", "green", "orange"};
+  for (int c = 0; c < 5; ++c)
+    for (int k = 0; k < 2; ++k)
+      parts.push_back({k == 0 ? "round-bolt" : "hexagon-bolt",
+                       colours[c],
+                       {-200.0 + 100 * c, 90.0 + 160 * k},
+                       0.3 * c});
+  const auto scene = sim::render_table_parts(o, parts);
+  Count c;
+  count(scene, model->recognise(scene.image), c);
+  EXPECT_EQ(c.truth, 10);
+  // One of the ten is not found at IoU >= 0.5; every one found has its head's type right.
+  EXPECT_EQ(c.found, 9);
+  EXPECT_EQ(c.right, 9);
+}

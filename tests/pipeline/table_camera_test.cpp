@@ -7,7 +7,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "werkbank/perception/object_recogniser.hpp"
 #include "werkbank/pipeline/sources.hpp"
+#include "werkbank/pipeline/table_camera.hpp"
 #include "werkbank/pipeline/workbench.hpp"
 #include "werkbank/sim/table_camera.hpp"
 
@@ -23,6 +25,10 @@ std::vector<std::string> table_notations(const reasoning::SceneState& scene) {
   std::sort(out.begin(), out.end());
   return out;
 }
+
+// Hard scene 2 of seed 5: (yellow-hexagon-bolt#3 wood-bar7#2 blue-cube#1), the blue cube
+// under the bar partly hidden.
+constexpr int kHandScene = 2;
 
 sim::TableScene easy_scene() {
   sim::TableCameraOptions o;
@@ -102,6 +108,52 @@ TEST(WorkbenchTableCamera, AMissingModelIsAFailure) {
       << pushed.error().message;
   EXPECT_NE(pushed.error().message.find("/nonexistent/model.yml.gz"), std::string::npos)
       << pushed.error().message;
+}
+
+// Types of a stage's table observation, sorted ("blue-cube", …).
+std::vector<std::string> observed(const std::vector<reasoning::Observation>& out) {
+  std::vector<std::string> types;
+  for (const auto& o : out)
+    for (const auto& object : o.table.objects) types.push_back(object.colour + "-" + object.type);
+  std::sort(types.begin(), types.end());
+  return types;
+}
+
+// §7.3 in the Workbench's table stage: the hands hold an assembly, an image shows several new
+// objects at once, and the held parts enter the voting. A hard scene of seed 5 (the placement
+// evaluation's) whose partly hidden cube is seen as a bolt without the expectation.
+TEST(TableObjectStageHands, HeldPartsAreExpectedWhenSeveralObjectsAppear) {
+  sim::TableCameraOptions o;
+  o.difficulty = sim::TableDifficulty::hard;
+  o.seed = 5;
+  const auto scene = sim::render_table_scene(o, kHandScene);
+  ASSERT_EQ(scene.assemblies.size(), 1u);
+  const std::string notation = scene.assemblies.front().notation;
+  const auto empty_table = sim::render_table_parts(o, {}).image;
+  reasoning::HandStates hands;
+  hands[0] = {reasoning::HandKind::complete_assembly, "a1", notation};
+
+  auto with = TableObjectStage::create({}).value();
+  with.expect_from_hands(hands);
+  EXPECT_TRUE(observed(with.process(Image{0.0, empty_table, Camera::table}, 0.0)).empty());
+  const auto held = observed(with.process(Image{0.04, scene.image, Camera::table}, 0.04));
+  EXPECT_EQ(with.images_with_hand_expectations(), 1);
+  // The same image again shows nothing new: no expectations.
+  EXPECT_EQ(observed(with.process(Image{0.08, scene.image, Camera::table}, 0.08)).size(),
+            held.size());
+  EXPECT_EQ(with.images_with_hand_expectations(), 1);
+
+  auto without = TableObjectStage::create({}).value();
+  without.process(Image{0.0, empty_table, Camera::table}, 0.0);
+  const auto plain = observed(without.process(Image{0.04, scene.image, Camera::table}, 0.04));
+  EXPECT_EQ(without.images_with_hand_expectations(), 0);
+  EXPECT_EQ(notation, "(yellow-hexagon-bolt#3 wood-bar7#2 blue-cube#1)");
+  // Without the hands the hidden cube's vote is a bolt; with them, as in the thesis's
+  // example (Fig. 7.8), a cube.
+  EXPECT_EQ(std::count(plain.begin(), plain.end(), "blue-round-bolt"), 1);
+  EXPECT_EQ(std::count(held.begin(), held.end(), "blue-round-bolt"), 0);
+  EXPECT_EQ(std::count(held.begin(), held.end(), "blue-cube"), 2);
+  EXPECT_EQ(plain.size(), held.size());
 }
 
 }  // namespace

@@ -70,6 +70,10 @@ struct ObjectEvaluationRun {
   ObjectScores recogniser, baseline;
   double recogniser_ms = 0, baseline_ms = 0;  // mean time per image
   int images = 0;
+  // A cross-validation with several candidate options: per outer fold, the candidate chosen
+  // and every candidate's accuracy on the nested split of that fold's training images.
+  std::vector<int> chosen;
+  std::vector<std::vector<double>> inner_accuracy;
 };
 using EvaluationProgress = std::function<void(const std::string& what, int done, int total)>;
 // Told every evaluated image with what the recogniser found in it (`werkbank objects eval
@@ -82,10 +86,15 @@ ObjectEvaluationRun evaluate_objects(const perception::ObjectRecogniser& recogni
                                      const std::vector<perception::LabelledImage>& images,
                                      const EvaluationProgress& progress = {},
                                      const DetectionSink& sink = {});
-// k-fold cross-validation (fold_of_images): train on k-1 folds, evaluate on the k-th.
+// k-fold cross-validation (fold_of_images): train on k-1 folds, evaluate on the k-th. With
+// more than one candidate, each outer fold chooses its candidate by a nested kInnerFolds-fold
+// cross-validation of its own training images only (fold_of_images on them; the most
+// accurate candidate, ties to the earlier one), then trains on all its training images with
+// it: the fold it is scored on takes no part in the choice.
+constexpr int kInnerFolds = 3;
 Result<ObjectEvaluationRun> cross_validate_objects(
     const std::vector<perception::LabelledImage>& images, int folds,
-    const perception::ObjectRecogniserOptions& options, const EvaluationProgress& progress = {},
-    const DetectionSink& sink = {});
+    const std::vector<perception::ObjectRecogniserOptions>& candidates,
+    const EvaluationProgress& progress = {}, const DetectionSink& sink = {});
 
 }  // namespace werkbank::eval

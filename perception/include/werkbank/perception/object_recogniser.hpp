@@ -59,6 +59,10 @@ struct ObjectRecogniserOptions {
   double min_confidence = 0.3;
   // The weight of one expectation of §7.3 as an evidence (a classifier gives at most 1).
   double expectation_weight = 1.0;
+  // The texture features (texture_scales in object_recogniser.cpp: the size of the studs of a
+  // toy brick as a share of the brick's). Off: those features are 0. A model file keeps the
+  // value it was trained with (load overrides this).
+  bool texture_features = false;
   // Random forest: trees and depth.
   int forest_trees = 60, forest_depth = 12;
   Status validate() const;

@@ -10,6 +10,7 @@
 //   auto stage = TableObjectStage::create({}).value();   // data/objects/baufix/model.yml.gz
 //   stage.expect_assembly("(yellow-round-bolt#1 blue-cube#1)");
 //   for (auto& table : stage.process(image, t)) session.process(table);
+//   stage.expect_from_hands(session.scene().hands);   // §7.3 when several parts appear at once
 
 #include <filesystem>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "werkbank/core/result.hpp"
 #include "werkbank/pipeline/person_camera.hpp"
 #include "werkbank/pipeline/stage.hpp"
+#include "werkbank/reasoning/events.hpp"
 #include "werkbank/reasoning/observation.hpp"
 
 namespace werkbank::pipeline {
@@ -42,6 +44,13 @@ class TableObjectStage : public Stage<Image, reasoning::Observation> {
   std::vector<reasoning::Observation> process(const Image& image, double t) override;
   // §7.3: the parts of an assembly just placed, for the next image. Fails on a broken notation.
   Status expect_assembly(const std::string& notation);
+  // §7.3 from the two-hand model: what the hands hold now. When an image shows at least two
+  // objects more than the one before (several new objects at once: an assembly was put
+  // down), it is recognised again with the held parts as expectations, and that result
+  // counts. The Workbench calls this before every table image.
+  void expect_from_hands(const reasoning::HandStates& hands);
+  // How many images were recognised with the hands' expectations.
+  int images_with_hand_expectations() const;
 
  private:
   struct Impl;
