@@ -277,11 +277,17 @@ int run_eval(const EvalArgs& a) {
                             {"colour_accuracy", s.colour_accuracy()},
                             {"ms_per_image", ms}};
     };
-    std::cout << nlohmann::json{{"images", run.images},
-                                {"recogniser", j(run.recogniser, run.recogniser_ms)},
-                                {"baseline", j(run.baseline, run.baseline_ms)}}
-                     .dump()
-              << "\n";
+    nlohmann::json out{{"images", run.images},
+                       {"recogniser", j(run.recogniser, run.recogniser_ms)},
+                       {"baseline", j(run.baseline, run.baseline_ms)}};
+    if (!run.chosen.empty()) {
+      out["texture_per_fold"] = nlohmann::json::array();
+      for (std::size_t k = 0; k < run.chosen.size(); ++k)
+        out["texture_per_fold"].push_back({{"texture", run.chosen[k] == 1},
+                                           {"inner_accuracy_off", run.inner_accuracy[k][0]},
+                                           {"inner_accuracy_on", run.inner_accuracy[k][1]}});
+    }
+    std::cout << out.dump() << "\n";
     return 0;
   }
   char ms[128];
