@@ -8,8 +8,11 @@
 //
 // Counter x_real_time: seconds of audio per processor second of the one decoding thread.
 //   Grammar                 werkbank's grammar and its word-loop confidence (two decodings),
-//                           as `werkbank dialog --speech-in` runs it
-//   GrammarWithoutLoop      the grammar alone (one decoding; confidence: the lattice posterior)
+//                           as `werkbank dialog --speech-in` runs it (RecogniserOptions' beams)
+//   GrammarWithDefaultBeams the same with both decodings at PocketSphinx's default beams (the
+//                           recogniser before its beams were narrowed)
+//   GrammarWithoutLoop      the grammar alone at RecogniserOptions' grammar beams (one decoding;
+//                           confidence: the lattice posterior)
 //   General                 the baseline: PocketSphinx's general English trigram model
 #include <benchmark/benchmark.h>
 
@@ -49,7 +52,7 @@ const std::vector<speech::Audio>& utterances() {
   return audio;
 }
 
-enum class Setup { grammar, grammar_without_loop, general };
+enum class Setup { grammar, grammar_with_default_beams, grammar_without_loop, general };
 
 void recognise(benchmark::State& state, Setup setup) {
   if (!speech::speech_engines_available()) {
@@ -58,6 +61,7 @@ void recognise(benchmark::State& state, Setup setup) {
   }
   speech::RecogniserOptions options;
   if (setup == Setup::general) options.language = speech::LanguageModel::general;
+  if (setup == Setup::grammar_with_default_beams) options.grammar_beams = options.loop_beams = {};
   auto created = speech::Recogniser::create(options);
   if (!created) {
     state.SkipWithError(created.error().message.c_str());
@@ -92,10 +96,14 @@ void recognise(benchmark::State& state, Setup setup) {
 }
 
 void Grammar(benchmark::State& state) { recognise(state, Setup::grammar); }
+void GrammarWithDefaultBeams(benchmark::State& state) {
+  recognise(state, Setup::grammar_with_default_beams);
+}
 void GrammarWithoutLoop(benchmark::State& state) { recognise(state, Setup::grammar_without_loop); }
 void General(benchmark::State& state) { recognise(state, Setup::general); }
 
 BENCHMARK(Grammar)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(GrammarWithDefaultBeams)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(GrammarWithoutLoop)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(General)->Unit(benchmark::kMillisecond)->Iterations(1);
 

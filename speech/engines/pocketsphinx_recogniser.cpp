@@ -2,12 +2,15 @@
 // PocketSphinx's types stay in this file.
 #include <pocketsphinx.h>
 #include <sphinxbase/ad.h>
+#include <sphinxbase/cmn.h>
 #include <sphinxbase/err.h>
+#include <sphinxbase/feat.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -35,10 +38,34 @@ std::filesystem::path model_directory(const RecogniserOptions& options) {
 bool speech_engines_available() { return true; }
 std::string speech_engines_missing_message() { return ""; }
 
+// The live cepstral mean normalisation of PocketSphinx's feature computation, which every
+// utterance updates: saved before the grammar's decoding and restored before the word loop's,
+// so that both decode the same features.
+class CepstralMean {
+ public:
+  explicit CepstralMean(ps_decoder_t* decoder) : cmn_(ps_get_feat(decoder)->cmn_struct) {
+    const auto n = static_cast<std::size_t>(cmn_->veclen);
+    mean_.assign(cmn_->cmn_mean, cmn_->cmn_mean + n);
+    sum_.assign(cmn_->sum, cmn_->sum + n);
+    frames_ = cmn_->nframe;
+  }
+  void restore() const {
+    std::memcpy(cmn_->cmn_mean, mean_.data(), mean_.size() * sizeof(mfcc_t));
+    std::memcpy(cmn_->sum, sum_.data(), sum_.size() * sizeof(mfcc_t));
+    cmn_->nframe = frames_;
+  }
+
+ private:
+  cmn_t* cmn_;
+  std::vector<mfcc_t> mean_, sum_;
+  int32 frames_;
+};
+
 struct Recogniser::Impl {
   ps_decoder_t* decoder = nullptr;
   cmd_ln_t* config = nullptr;
   bool word_loop = false;  // the grammar's words in any order, for the confidence
+  SearchBeams grammar_beams, loop_beams;
   ~Impl() {
     if (decoder) ps_free(decoder);
     if (config) cmd_ln_free_r(config);
@@ -57,31 +84,48 @@ struct Recogniser::Impl {
     return ok_status();
   }
 
-  Recognition result(double seconds) {
+  // `posterior`: also the posterior of the words in PocketSphinx's lattice (it builds the
+  // lattice). For the grammar search of this version it is 1 for nearly every utterance (its
+  // lattice holds little beside the best path): the word loop's margin below replaces it
+  // where there is a loop.
+  Recognition result(double seconds, bool posterior) {
     Recognition r;
     r.audio_seconds = seconds;
     int32 score = 0;
     const char* hypothesis = ps_get_hyp(decoder, &score);
     if (hypothesis) r.text = hypothesis;
-    // The posterior of the words in PocketSphinx's lattice. For the grammar search of this
-    // version it is 1 for nearly every utterance (its lattice holds little beside the best
-    // path): the word loop's margin below replaces it where there is a loop.
-    if (!r.text.empty()) r.confidence = logmath_exp(ps_get_logmath(decoder), ps_get_prob(decoder));
+    if (posterior && !r.text.empty())
+      r.confidence = logmath_exp(ps_get_logmath(decoder), ps_get_prob(decoder));
     r.score = score;
     return r;
+  }
+
+  // Adds a JSGF search with its own beams: PocketSphinx reads a search's beams from the
+  // configuration when the search is made. `lattice`: whether its lattice is ever asked for
+  // (PocketSphinx's bestpath pass builds it after every utterance).
+  Status add_search(const char* name, const std::string& jsgf, const SearchBeams& beams,
+                    bool lattice) {
+    cmd_ln_set_float64_r(config, "-beam", beams.beam);
+    cmd_ln_set_float64_r(config, "-pbeam", beams.phone_beam);
+    cmd_ln_set_float64_r(config, "-wbeam", beams.word_beam);
+    cmd_ln_set_int_r(config, "-bestpath", lattice);
+    return ps_set_jsgf_string(decoder, name, jsgf.c_str()) < 0 ? Status::failure("") : ok_status();
   }
 
   // The grammar's best path against the best path through the same words in any order, per
   // frame: a sentence the grammar forced onto the sound scores well below the free loop.
   // `heard` is the grammar's result for `samples`, the utterance just decoded.
-  Result<Recognition> with_loop(Recognition heard, const std::vector<std::int16_t>& samples) {
+  // `before`: the cepstral mean before the grammar's decoding.
+  Result<Recognition> with_loop(Recognition heard, const std::vector<std::int16_t>& samples,
+                                const CepstralMean& before) {
     if (!word_loop) return heard;
     const double seconds = heard.audio_seconds;
     const int frames = ps_get_n_frames(decoder);
     if (ps_set_search(decoder, kLoopSearch) < 0)
       return Result<Recognition>::failure("PocketSphinx could not switch to the word loop");
+    before.restore();
     auto loop_decoded = decode(samples);
-    const Recognition loop = result(seconds);
+    const Recognition loop = result(seconds, false);
     if (ps_set_search(decoder, kGrammarSearch) < 0)
       return Result<Recognition>::failure("PocketSphinx could not switch back to the grammar");
     if (!loop_decoded) return Result<Recognition>::failure(loop_decoded.error().message);
@@ -127,6 +171,8 @@ Result<Recogniser> Recogniser::create(const RecogniserOptions& options) {
                                          "pocketsphinx-en-us)");
   if (!options.engine_log) err_set_logfp(nullptr);
   auto impl = std::make_unique<Impl>();
+  impl->grammar_beams = options.grammar_beams;
+  impl->loop_beams = options.loop_beams;
   const std::string hmm = acoustic.string(), dict = dictionary.string(), lm = general.string();
   if (options.language == LanguageModel::general) {
     impl->config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(),
@@ -180,11 +226,11 @@ Status Recogniser::set_grammar(std::string_view jsgf, const std::vector<std::str
     std::string loop = "#JSGF V1.0;\ngrammar word_loop;\npublic <loop> = (";
     for (std::size_t i = 0; i < words.size(); ++i) loop += (i ? " | " : "") + words[i];
     loop += ")+;\n";
-    if (ps_set_jsgf_string(impl_->decoder, kLoopSearch, loop.c_str()) < 0)
+    if (!impl_->add_search(kLoopSearch, loop, impl_->loop_beams, false))
       return Status::failure("PocketSphinx refused the word loop of the grammar's words");
     impl_->word_loop = true;
   }
-  if (ps_set_jsgf_string(impl_->decoder, kGrammarSearch, text.c_str()) < 0)
+  if (!impl_->add_search(kGrammarSearch, text, impl_->grammar_beams, true))
     return Status::failure(
         "PocketSphinx refused the grammar (a syntax error, or a word missing from its "
         "dictionary; run with the engine log to see which)");
@@ -210,12 +256,14 @@ bool Recogniser::knows_word(std::string_view word) const {
 
 Result<Recognition> Recogniser::recognise(const Audio& audio) {
   const Audio heard = audio.sample_rate == kRate ? audio : resample(audio, kRate);
+  const CepstralMean before(impl_->decoder);
   if (auto decoded = impl_->decode(heard.samples); !decoded)
     return Result<Recognition>::failure(decoded.error().message);
-  return impl_->with_loop(impl_->result(heard.seconds()), heard.samples);
+  return impl_->with_loop(impl_->result(heard.seconds(), !impl_->word_loop), heard.samples, before);
 }
 
 Result<Recognition> Recogniser::listen(Microphone& microphone) {
+  const CepstralMean before(impl_->decoder);
   if (ps_start_utt(impl_->decoder) < 0)
     return Result<Recognition>::failure("PocketSphinx could not start an utterance");
   std::int16_t buffer[2048];
@@ -234,7 +282,9 @@ Result<Recognition> Recogniser::listen(Microphone& microphone) {
     if (speaking && !in_speech) break;
   }
   ps_end_utt(impl_->decoder);
-  return impl_->with_loop(impl_->result(static_cast<double>(samples.size()) / kRate), samples);
+  return impl_->with_loop(
+      impl_->result(static_cast<double>(samples.size()) / kRate, !impl_->word_loop), samples,
+      before);
 }
 
 Microphone::Microphone(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}

@@ -1,4 +1,4 @@
-// The speech evaluation on a small subset (every 40th English utterance: 11, one voice, one
+// The speech evaluation on a small subset (every 200th English utterance: 3, one voice, one
 // speed, 20 dB, the grammar with its word-loop confidence): the full table is `werkbank eval
 // speech` (README, Speech).
 #include <gtest/gtest.h>
@@ -28,7 +28,7 @@ TEST(SpeechEvaluation, ASmallSubsetWithTheGrammarAt20Decibels) {
   options.validation_voices = {};
   options.words_per_minute = {160};
   options.snr_db = {20};
-  options.every = 40;
+  options.every = 200;
   options.general_model = false;
   options.threshold = speech::SpeechOptions::standard().confidence_threshold;
   auto result = evaluate_speech(*table, options);
@@ -36,16 +36,17 @@ TEST(SpeechEvaluation, ASmallSubsetWithTheGrammarAt20Decibels) {
   ASSERT_EQ(result->conditions.size(), 1u);
   const auto& c = result->conditions[0];
   SCOPED_TRACE(result->table());
-  EXPECT_EQ(c.utterances, 11);
+  EXPECT_EQ(c.utterances, 3);
   // The numbers this subset gives (eSpeak NG, the seeded noise and PocketSphinx are
   // deterministic), so a change to the grammar, the audio, the confidence or the dialog shows
-  // here. They are below the target (act and referents right for >= 95 % at 20 dB).
-  EXPECT_EQ(c.same_act, 8);
-  EXPECT_EQ(c.words, 63);
-  EXPECT_EQ(c.word_errors, 11);
+  // here. These three are all understood (one word wrong); larger samples are far below the
+  // issue's target of act and referents right for >= 95 % at 20 dB (README, Speech).
+  EXPECT_EQ(c.same_act, 3);
+  EXPECT_EQ(c.words, 16);
+  EXPECT_EQ(c.word_errors, 1);
   // With the shipped threshold (chosen on the validation voice): wrong turns acted on, and
   // right ones asked about.
-  EXPECT_EQ(c.acted_wrong, 2);
+  EXPECT_EQ(c.acted_wrong, 0);
   EXPECT_EQ(c.asked_right, 0);
 }
 

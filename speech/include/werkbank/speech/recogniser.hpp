@@ -29,6 +29,15 @@ std::string speech_engines_missing_message();
 
 enum class LanguageModel { grammar, general };
 
+// The pruning of one decoding, as PocketSphinx's beams: the probability below the frame's
+// best at which a path (beam), a phone transition (phone_beam) or a word exit (word_beam) is
+// dropped; larger is narrower and faster. {} is PocketSphinx's default.
+struct SearchBeams {
+  double beam = 1e-48;
+  double phone_beam = 1e-48;
+  double word_beam = 7e-29;
+};
+
 struct RecogniserOptions {
   LanguageModel language = LanguageModel::grammar;
   // The JSGF text for LanguageModel::grammar; "" means Grammar::generate over the standard
@@ -39,6 +48,14 @@ struct RecogniserOptions {
   std::filesystem::path model_directory;
   // PocketSphinx's own log on stderr (off: it logs every utterance).
   bool engine_log = false;
+  // The grammar's decoding: PocketSphinx's defaults (narrower ones are faster but cost the
+  // validation voice words: with 1e-35/1e-35/1e-22, 3 more of its 82 turns went wrong).
+  SearchBeams grammar_beams = {};
+  // The word loop's (the confidence's second decoding, Recognition::loop_margin): narrower,
+  // a fifth of the grammar's cost where the defaults cost as much as the grammar; chosen on
+  // the validation voice, where its margin separates right from wrong turns as well as the
+  // default beams' (README, Speech).
+  SearchBeams loop_beams = {1e-25, 1e-25, 1e-15};
 };
 
 struct Recognition {
