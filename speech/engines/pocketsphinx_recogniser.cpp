@@ -40,7 +40,9 @@ std::string speech_engines_missing_message() { return ""; }
 
 // The live cepstral mean normalisation of PocketSphinx's feature computation, which every
 // utterance updates: saved before the grammar's decoding and restored before the word loop's,
-// so that both decode the same features.
+// so that the loop does not start from a mean that has already heard the utterance. (The
+// front end's noise statistics, not reachable through the API, still carry over: a decoding
+// after a loop scores a few units different from one after none.)
 class CepstralMean {
  public:
   explicit CepstralMean(ps_decoder_t* decoder) : cmn_(ps_get_feat(decoder)->cmn_struct) {

@@ -52,9 +52,9 @@ struct RecogniserOptions {
   // validation voice words: with 1e-35/1e-35/1e-22, 3 more of its 82 turns went wrong).
   SearchBeams grammar_beams = {};
   // The word loop's (the confidence's second decoding, Recognition::loop_margin): narrower,
-  // a fifth of the grammar's cost where the defaults cost as much as the grammar; chosen on
-  // the validation voice, where its margin separates right from wrong turns as well as the
-  // default beams' (README, Speech).
+  // so it costs about a third of the grammar's decoding where PocketSphinx's defaults cost
+  // more than it (bench/speech_recognition.cpp); chosen on the validation voice, where its
+  // margin separates right from wrong turns as well as the defaults' (README, Speech).
   SearchBeams loop_beams = {1e-25, 1e-25, 1e-15};
 };
 
