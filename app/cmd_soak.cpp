@@ -20,19 +20,22 @@ struct SoakFlags {
 };
 
 std::string window_line(const eval::SoakWindow& w, bool json) {
-  char text[256];
+  char text[320];
   if (json)
     std::snprintf(text, sizeof text,
-                  "{\"t\":%.0f,\"frames\":%ld,\"ms_per_frame\":%.3f,\"rss_mb\":%.1f,"
+                  "{\"t\":%.0f,\"frames\":%ld,\"ms_per_frame\":%.3f,\"cpu_ms_per_frame\":%.3f,"
+                  "\"rss_mb\":%.1f,"
+                  "\"rss_anon_mb\":%.1f,\"rss_file_mb\":%.1f,\"heap_mb\":%.2f,"
                   "\"activities\":%ld,\"actions\":%ld,\"stored\":%ld,\"replies\":%ld}",
-                  w.t_end, w.frames, w.ms_per_frame, w.rss_mb, w.activities, w.actions, w.stored,
-                  w.replies);
+                  w.t_end, w.frames, w.ms_per_frame, w.cpu_ms_per_frame, w.rss_mb, w.rss_anon_mb,
+                  w.rss_file_mb, w.heap_mb, w.activities, w.actions, w.stored, w.replies);
   else
-    std::snprintf(text, sizeof text,
-                  "%7.0f s  %6ld frames  %6.2f ms/frame  RSS %7.1f MB  activities %4ld  "
-                  "actions %4ld  stored %3ld  replies %3ld",
-                  w.t_end, w.frames, w.ms_per_frame, w.rss_mb, w.activities, w.actions, w.stored,
-                  w.replies);
+    std::snprintf(
+        text, sizeof text,
+        "%7.0f s  %6ld frames  %6.2f, %5.2f ms/frame  RSS %7.1f MB (anon %5.1f, files %5.1f)  "
+        "heap %6.2f MB  activities %4ld  actions %4ld  stored %3ld  replies %3ld",
+        w.t_end, w.frames, w.ms_per_frame, w.cpu_ms_per_frame, w.rss_mb, w.rss_anon_mb,
+        w.rss_file_mb, w.heap_mb, w.activities, w.actions, w.stored, w.replies);
   return text;
 }
 
@@ -82,6 +85,9 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "Database to fuse and log into (default: a temporary one)");
   cmd->add_option("--models", flags->options.models,
                   "Trained gesture models (default: trained first on 3 generated persons)");
+  cmd->add_option("--history-limit", flags->options.history_limit,
+                  "Action events and activities the scene keeps (default 2000; a small one "
+                  "reaches the cap in a short run)");
   cmd->add_flag("--json", flags->json, "One JSON line per window, then a summary line");
   on_run(cmd, invocation, [flags] { return run_soak(*flags); });
 }

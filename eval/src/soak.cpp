@@ -1,6 +1,7 @@
 // The soak run (soak.hpp).
 #include "werkbank/eval/soak.hpp"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -39,6 +40,22 @@ double resident_mb() {
   long pages = 0, resident = 0;
   statm >> pages >> resident;
   return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1e6;
+}
+
+// One line of /proc/self/status in megabytes ("RssAnon:     1234 kB"), 0 when absent.
+double status_mb(const std::string& key) {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1e3;
+  return 0;
+}
+
+// What the program has allocated and not freed, megabytes (glibc's mallinfo2: the bytes of
+// chunks in use plus those of large blocks mapped on their own).
+double heap_in_use_mb() {
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<double>(info.uordblks + info.hblkhd) / 1e6;
 }
 
 // The person camera without end: generated persons' construction sequences, one after the
@@ -190,6 +207,7 @@ Result<SoakReport> run_soak(const SoakOptions& options,
   workbench_options.database =
       options.database.empty() ? (folder / "soak.db").string() : options.database;
   workbench_options.session_title = "werkbank soak";
+  if (options.history_limit > 0) workbench_options.detector.history_limit = options.history_limit;
   auto workbench = pipeline::Workbench::create(workbench_options);
   if (!workbench) return workbench.error();
   auto& bench = workbench.value();
@@ -223,6 +241,9 @@ Result<SoakReport> run_soak(const SoakOptions& options,
       window.ms_per_frame = window.frames ? 1000.0 * frame_seconds / window.frames : 0;
       window.cpu_ms_per_frame = window.frames ? 1000.0 * frame_cpu_seconds / window.frames : 0;
       window.rss_mb = resident_mb();
+      window.rss_anon_mb = status_mb("RssAnon");
+      window.rss_file_mb = status_mb("RssFile");
+      window.heap_mb = heap_in_use_mb();
       report.windows.push_back(window);
       if (progress) progress(window);
       window = SoakWindow{};

@@ -276,8 +276,7 @@ void ActionRecogniser::reset() {
   approach_frame_ = -1;
   last_left_.reset();
   last_right_.reset();
-  vy_left_.clear();
-  vy_right_.clear();
+  recording_.clear();
   frame_ = 0;
 }
 
@@ -491,8 +490,7 @@ void ActionRecogniser::on_parent(Hand h, const Recognition& r, double t,
     a.type = assembly_.object.empty() ? "" : "assembly";
     a.p = a.object.empty() ? 0.0 : 1.0;
     if (!connect_model_.empty() && approach_frame_ >= 0) {
-      const std::vector<double> l(vy_left_.begin() + approach_frame_, vy_left_.end());
-      const std::vector<double> rr(vy_right_.begin() + approach_frame_, vy_right_.end());
+      const auto [l, rr] = recording_.since(approach_frame_);
       const auto d = classify_connect(connect_model_, connect_features(l, rr, frame_rate_));
       a.connect = d.label.empty() ? "rejected" : d.label;
     }
@@ -510,8 +508,8 @@ std::vector<RecognisedAction> ActionRecogniser::step(std::array<double, 2> left,
                                                      std::array<double, 2> right,
                                                      std::span<const SceneObject> objects,
                                                      double t) {
-  vy_left_.push_back(left[1] - last_left_.value_or(left)[1]);
-  vy_right_.push_back(right[1] - last_right_.value_or(right)[1]);
+  recording_.push(left[1] - last_left_.value_or(left)[1],
+                  right[1] - last_right_.value_or(right)[1]);
   last_left_ = left;
   last_right_ = right;
   if (hands_[0]) last_[0] = hands_[0]->step(left, right, objects, t);
@@ -536,6 +534,7 @@ std::vector<RecognisedAction> ActionRecogniser::step(std::array<double, 2> left,
   for (auto& c : connect_time_)
     if (c && t - *c > connect_window_) c.reset();
   ++frame_;
+  recording_.keep_from(approach_frame_ >= 0 ? approach_frame_ : frame_);
   return out;
 }
 

@@ -23,8 +23,7 @@ void ActivityRecogniser::reset() {
   filter_.reset();
   last_left_.reset();
   last_right_.reset();
-  vy_left_.clear();
-  vy_right_.clear();
+  recording_.clear();
   approach_frame_ = -1;
   frame_ = 0;
 }
@@ -37,8 +36,7 @@ std::vector<ActivityEvent> ActivityRecogniser::step(const std::array<double, 2>&
                        std::hypot(right[0] - left[0], right[1] - left[1])};
   last_left_ = left;
   last_right_ = right;
-  vy_left_.push_back(z[1]);
-  vy_right_.push_back(z[3]);
+  recording_.push(z[1], z[3]);
   const auto recognised = filter_.step(std::span<const double>(z, 5), t);
   std::vector<ActivityEvent> out;
   // p. 106: recording starts when an Approach is detected; if the next recognised child model
@@ -56,8 +54,7 @@ std::vector<ActivityEvent> ActivityRecogniser::step(const std::array<double, 2>&
     e.recognition = r;
     if (r.is_parent && r.index == connect_parent_ && approach_frame_ >= 0 &&
         !filter_.models().connect.empty()) {
-      const std::vector<double> l(vy_left_.begin() + approach_frame_, vy_left_.end());
-      const std::vector<double> rr(vy_right_.begin() + approach_frame_, vy_right_.end());
+      const auto [l, rr] = recording_.since(approach_frame_);
       const auto d = classify_connect(filter_.models().connect,
                                       connect_features(l, rr, filter_.models().frame_rate));
       e.connect_type = d.label;
@@ -78,6 +75,7 @@ std::vector<ActivityEvent> ActivityRecogniser::step(const std::array<double, 2>&
     out.push_back(e);
   }
   ++frame_;
+  recording_.keep_from(approach_frame_ >= 0 ? approach_frame_ : frame_);
   return out;
 }
 

@@ -6,6 +6,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "cpu_features.hpp"
+
+#ifdef WERKBANK_HAVE_AVX2_PATHS
+#include <immintrin.h>
+#endif
+
 namespace werkbank::perception {
 
 CondensationRecogniser::CondensationRecogniser(GestureModelSet models)
@@ -22,6 +28,20 @@ CondensationRecogniser::CondensationRecogniser(GestureModelSet models)
       log_norm_[c] -= std::log(std::sqrt(2.0 * std::numbers::pi) * s);
       inv_two_var_[c * m + j] = 1.0 / (2.0 * s * s);
     }
+  // The child models' mean trajectories in one array, row after row (the AVX2 update reads
+  // four samples' rows from it); only when every row has the m features.
+  flat_means_.clear();
+  mean_row0_.assign(nc, 0);
+  bool rows_complete = true;
+  for (size_t c = 0; c < nc; ++c) {
+    mean_row0_[c] = static_cast<std::int64_t>(flat_means_.size());
+    for (const auto& row : models_.children[c].mean) {
+      rows_complete = rows_complete && row.size() == m;
+      flat_means_.insert(flat_means_.end(), row.begin(), row.end());
+    }
+    rows_complete = rows_complete && !models_.children[c].mean.empty();
+  }
+  if (!rows_complete) flat_means_.clear();
   child_is_last_.assign(nc, false);
   for (const auto& p : models_.parents) child_is_last_[p.children.back()] = true;
   // A stage with no transition out ends its parent (the last child under Eq. 5.5; both ends
@@ -183,6 +203,64 @@ double window_sum(const Sample& s, const ChildModel& child, const double* inv,
   }
   return sum;
 }
+
+#ifdef WERKBANK_HAVE_AVX2_PATHS
+// window_sum for four samples at once, one per lane of AVX2 (M = 5 or 2 features): the same
+// operations in the same order (no fused multiply-add; a lane whose window has ended keeps its
+// sum), so each lane's sum and count are window_sum's to the bit. The four samples' additions
+// run side by side instead of one long chain after the other. `means` holds every child's rows
+// one after the other, `row0` the index of each lane's child's first row.
+template <int M>
+__attribute__((target("avx2"))) void window_sums4(const Sample* const s[4], const double* means,
+                                                  const std::int64_t row0[4], const int last[4],
+                                                  const double* const inv[4],
+                                                  const std::vector<const double*>& rows,
+                                                  int n_avail, double sums[4], int used[4]) {
+  const __m256d phi = _mm256_setr_pd(s[0]->phi, s[1]->phi, s[2]->phi, s[3]->phi);
+  const __m256d rho = _mm256_setr_pd(s[0]->rho, s[1]->rho, s[2]->rho, s[3]->rho);
+  const __m256d alpha = _mm256_setr_pd(s[0]->alpha, s[1]->alpha, s[2]->alpha, s[3]->alpha);
+  const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
+  __m256d inv_j[M];
+  for (int j = 0; j < M; ++j) inv_j[j] = _mm256_setr_pd(inv[0][j], inv[1][j], inv[2][j], inv[3][j]);
+  const __m128i last_row = _mm_setr_epi32(last[0], last[1], last[2], last[3]);
+  const __m128i no_row = _mm_setzero_si128(), one_row = _mm_set1_epi32(1);
+  const __m256i first = _mm256_setr_epi64x(row0[0], row0[1], row0[2], row0[3]);
+  __m256d sum = zero;
+  __m256d active = _mm256_cmp_pd(zero, zero, _CMP_EQ_OQ);  // all lanes
+  for (int k = 0; k < 4; ++k) used[k] = 0;
+  for (int u = 0; u < n_avail; ++u) {
+    const __m256d pos = _mm256_sub_pd(phi, _mm256_mul_pd(rho, _mm256_set1_pd(u)));
+    active = _mm256_and_pd(active, _mm256_cmp_pd(pos, zero, _CMP_NLT_UQ));  // not pos < 0
+    const int live = _mm256_movemask_pd(active);
+    if (live == 0) break;
+    // a = (int) pos, f = pos - a; from the last row on a = last, f = 0. A lane that has
+    // ended reads a valid row (a >= 0) and keeps its sum.
+    __m128i a = _mm256_cvttpd_epi32(pos);
+    __m256d f = _mm256_sub_pd(pos, _mm256_cvtepi32_pd(a));
+    const __m128i at_end = _mm_cmpgt_epi32(a, _mm_sub_epi32(last_row, one_row));
+    f = _mm256_andnot_pd(_mm256_castsi256_pd(_mm256_cvtepi32_epi64(at_end)), f);
+    a = _mm_max_epi32(_mm_min_epi32(a, last_row), no_row);
+    const __m128i a1 = _mm_min_epi32(_mm_add_epi32(a, one_row), last_row);
+    const __m256i i0 =
+        _mm256_add_epi64(first, _mm256_mul_epu32(_mm256_cvtepi32_epi64(a), _mm256_set1_epi64x(M)));
+    const __m256i i1 =
+        _mm256_add_epi64(first, _mm256_mul_epu32(_mm256_cvtepi32_epi64(a1), _mm256_set1_epi64x(M)));
+    const __m256d keep_f = _mm256_sub_pd(one, f);
+    const double* z = rows[static_cast<size_t>(u)];
+    __m256d lane_sum = sum;
+    for (int j = 0; j < M; ++j) {
+      const __m256d m0 = _mm256_i64gather_pd(means + j, i0, 8);
+      const __m256d m1 = _mm256_i64gather_pd(means + j, i1, 8);
+      const __m256d model = _mm256_add_pd(_mm256_mul_pd(keep_f, m0), _mm256_mul_pd(f, m1));
+      const __m256d d = _mm256_sub_pd(_mm256_set1_pd(z[j]), _mm256_mul_pd(alpha, model));
+      lane_sum = _mm256_add_pd(lane_sum, _mm256_mul_pd(_mm256_mul_pd(d, d), inv_j[j]));
+    }
+    sum = _mm256_blendv_pd(sum, lane_sum, active);
+    for (int k = 0; k < 4; ++k) used[k] += (live >> k) & 1;
+  }
+  _mm256_storeu_pd(sums, sum);
+}
+#endif
 }  // namespace
 
 double CondensationRecogniser::log_observation_density(const Sample& s) const {
@@ -204,13 +282,51 @@ double CondensationRecogniser::log_observation_density(const Sample& s) const {
   return log_norm_[s.child] - sum / denom;
 }
 
+void CondensationRecogniser::log_densities_avx2(size_t n, size_t& done) {
+  done = 0;
+#ifdef WERKBANK_HAVE_AVX2_PATHS
+  const int m = models_.feature_count();
+  if (flat_means_.empty() || (m != 5 && m != 2) || !detail::cpu_has_avx2()) return;
+  const int n_avail =
+      std::min({models_.parameters.window, frames_, static_cast<int>(window_rows_.size())});
+  for (; done + 4 <= n; done += 4) {
+    const Sample* s[4];
+    std::int64_t row0[4];
+    int last[4];
+    const double* inv[4];
+    for (size_t k = 0; k < 4; ++k) {
+      s[k] = &samples_[done + k];
+      const auto c = static_cast<size_t>(s[k]->child);
+      row0[k] = mean_row0_[c];
+      last[k] = models_.children[c].length() - 1;
+      inv[k] = &inv_two_var_[c * static_cast<size_t>(m)];
+    }
+    double sums[4];
+    int used[4];
+    if (m == 5)
+      window_sums4<5>(s, flat_means_.data(), row0, last, inv, window_rows_, n_avail, sums, used);
+    else
+      window_sums4<2>(s, flat_means_.data(), row0, last, inv, window_rows_, n_avail, sums, used);
+    for (size_t k = 0; k < 4; ++k) {
+      const double denom = std::max(used[k] - 1, 1);
+      log_weights_[done + k] = log_norm_[static_cast<size_t>(s[k]->child)] - sums[k] / denom;
+    }
+  }
+#else
+  (void)n;
+#endif
+}
+
 void CondensationRecogniser::update_weights() {
   const size_t n = samples_.size();
   log_weights_.resize(n);
   weights_.resize(n);
+  // Eq. 5.9 for four samples at a time where the CPU allows, the rest one by one.
+  size_t vectorised = 0;
+  log_densities_avx2(n, vectorised);
   double best = -INFINITY;
   for (size_t i = 0; i < n; ++i) {
-    log_weights_[i] = log_observation_density(samples_[i]);
+    if (i >= vectorised) log_weights_[i] = log_observation_density(samples_[i]);
     // Eq. 6.4/6.5: π_t ∝ p(z_t | s_t) · p_symb(Θ_t | s_t).
     if (context_) log_weights_[i] += std::log(context_->factor(samples_[i]));
     best = std::max(best, log_weights_[i]);

@@ -77,27 +77,41 @@ void binary_median(const cv::Mat& mask, cv::Mat& out, int k) {
   }
 }
 
+namespace {
+
+// A run of non-zero pixels of one row, x in [a, b), and its union-find parent (a run index).
+struct MaskRun {
+  int y, a, b;
+  int parent;
+};
+
+int root_of(std::vector<MaskRun>& runs, int i) {
+  while (runs[static_cast<std::size_t>(i)].parent != i) {
+    auto& r = runs[static_cast<std::size_t>(i)];
+    r.parent = runs[static_cast<std::size_t>(r.parent)].parent;  // path halving
+    i = r.parent;
+  }
+  return i;
+}
+
+}  // namespace
+
 std::vector<SkinRegion> extract_regions(const cv::Mat& mask, int min_area) {
   CV_Assert(mask.type() == CV_8U);
-  // Buffers kept between calls (one set per thread): no per-frame label-image allocation.
-  thread_local cv::Mat labels, sub;
-  // The labels of cv::connectedComponentsWithStats (same algorithm, 8-connectivity), whose
-  // per-pixel statistics are its slow part; the area, bounding box and centre of mass are
-  // summed here over the runs of non-zero pixels instead (exact integer sums, one label
-  // lookup per run).
-  const int n = cv::connectedComponents(mask, labels, 8, CV_32S);
-  struct Stats {
-    long long area = 0, sx = 0, sy = 0;
-    int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1,
-        y1 = -1;
-  };
-  thread_local std::vector<Stats> stats;
-  stats.assign(static_cast<std::size_t>(std::max(n, 1)), Stats{});
+  // 8-connected components of the runs of non-zero pixels (union-find over the runs of
+  // adjacent rows) instead of a label image: the mask is mostly zero, skipped eight bytes at a
+  // time. The components and their numbering are cv::connectedComponents' (8-connectivity):
+  // its block-based scan (2x2 blocks, row pairs top to bottom, each left to right) numbers a
+  // component by the first block it touches; tested against connectedComponentsWithStats.
+  thread_local std::vector<MaskRun> runs;
+  runs.clear();
+  const int w = mask.cols;
+  int previous_begin = 0, previous_end = 0;  // the runs of the row above
   for (int y = 0; y < mask.rows; ++y) {
     const std::uint8_t* m = mask.ptr<std::uint8_t>(y);
-    const int* l = labels.ptr<int>(y);
-    const int w = mask.cols;
+    const int row_begin = static_cast<int>(runs.size());
     int x = 0;
+    int above = previous_begin;
     while (x < w) {
       // Skip zeros eight at a time.
       while (x + 8 <= w) {
@@ -110,20 +124,65 @@ std::vector<SkinRegion> extract_regions(const cv::Mat& mask, int min_area) {
       if (x >= w) break;
       const int a = x;
       while (x < w && m[x] != 0) ++x;
-      Stats& st = stats[static_cast<std::size_t>(l[a])];
-      const long long len = x - a;
-      st.area += len;
-      st.sx += (static_cast<long long>(a) + x - 1) * len / 2;
-      st.sy += static_cast<long long>(y) * len;
-      st.x0 = std::min(st.x0, a);
-      st.x1 = std::max(st.x1, x - 1);
-      st.y0 = std::min(st.y0, y);
-      st.y1 = std::max(st.y1, y);
+      const int self = static_cast<int>(runs.size());
+      runs.push_back({y, a, x, self});
+      // Runs of the row above touching [a - 1, x]: c <= x and d >= a.
+      while (above < previous_end && runs[static_cast<std::size_t>(above)].b < a) ++above;
+      for (int k = above; k < previous_end && runs[static_cast<std::size_t>(k)].a <= x; ++k) {
+        const int r1 = root_of(runs, k), r2 = root_of(runs, self);
+        if (r1 != r2) runs[static_cast<std::size_t>(std::max(r1, r2))].parent = std::min(r1, r2);
+      }
     }
+    previous_begin = row_begin;
+    previous_end = static_cast<int>(runs.size());
   }
+  struct Stats {
+    long long area = 0, sx = 0, sy = 0;
+    int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1,
+        y1 = -1;
+    long long first_block = std::numeric_limits<long long>::max();  // (y/2, x/2) in scan order
+    int first_run = -1, last_run = -1;                              // its runs, linked through next
+  };
+  thread_local std::vector<Stats> stats;
+  thread_local std::vector<int> component, next;
+  stats.clear();
+  component.assign(runs.size(), -1);
+  next.assign(runs.size(), -1);
+  const long long blocks_per_row = w / 2 + 1;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const int root = root_of(runs, static_cast<int>(i));
+    if (component[static_cast<std::size_t>(root)] < 0) {
+      component[static_cast<std::size_t>(root)] = static_cast<int>(stats.size());
+      stats.emplace_back();
+    }
+    const MaskRun& run = runs[i];
+    Stats& st = stats[static_cast<std::size_t>(component[static_cast<std::size_t>(root)])];
+    const long long len = run.b - run.a;
+    st.area += len;
+    st.sx += (static_cast<long long>(run.a) + run.b - 1) * len / 2;
+    st.sy += static_cast<long long>(run.y) * len;
+    st.x0 = std::min(st.x0, run.a);
+    st.x1 = std::max(st.x1, run.b - 1);
+    st.y0 = std::min(st.y0, run.y);
+    st.y1 = std::max(st.y1, run.y);
+    st.first_block = std::min(st.first_block, (run.y / 2) * blocks_per_row + run.a / 2);
+    if (st.last_run >= 0)
+      next[static_cast<std::size_t>(st.last_run)] = static_cast<int>(i);
+    else
+      st.first_run = static_cast<int>(i);
+    st.last_run = static_cast<int>(i);
+  }
+  thread_local std::vector<int> order;
+  order.resize(stats.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int p, int q) {
+    return stats[static_cast<std::size_t>(p)].first_block <
+           stats[static_cast<std::size_t>(q)].first_block;
+  });
+  thread_local cv::Mat sub;
   std::vector<SkinRegion> out;
-  for (int i = 1; i < n; ++i) {
-    const Stats& st = stats[static_cast<std::size_t>(i)];
+  for (const int index : order) {
+    const Stats& st = stats[static_cast<std::size_t>(index)];
     const int area = static_cast<int>(st.area);
     if (area < min_area || area == 0) continue;
     SkinRegion r;
@@ -131,7 +190,14 @@ std::vector<SkinRegion> extract_regions(const cv::Mat& mask, int min_area) {
     r.box = cv::Rect(st.x0, st.y0, st.x1 - st.x0 + 1, st.y1 - st.y0 + 1);
     r.x = static_cast<double>(st.sx) / static_cast<double>(area);
     r.y = static_cast<double>(st.sy) / static_cast<double>(area);
-    cv::compare(labels(r.box), i, sub, cv::CMP_EQ);
+    // The component's own pixels in its box (what labels(box) == i gave).
+    sub.create(r.box.size(), CV_8U);
+    sub.setTo(0);
+    for (int k = st.first_run; k >= 0; k = next[static_cast<std::size_t>(k)]) {
+      const MaskRun& run = runs[static_cast<std::size_t>(k)];
+      std::memset(sub.ptr<std::uint8_t>(run.y - st.y0) + (run.a - st.x0), 255,
+                  static_cast<std::size_t>(run.b - run.a));
+    }
     const cv::Moments m = cv::moments(sub, true);
     if (m.m00 > 0) {
       const double a = m.mu20 / m.m00, b = m.mu11 / m.m00, c = m.mu02 / m.m00;

@@ -244,6 +244,12 @@ struct Workbench::Impl {
         e.kind = WorkbenchEvent::Kind::stored;
         e.t = s.t;
         e.stored = s;
+        // The last history_limit of them (the database keeps every one): a Workbench that
+        // runs all day holds a bounded list.
+        if (stored.size() >= options.detector.history_limit)
+          stored.erase(stored.begin(),
+                       stored.begin() + static_cast<std::ptrdiff_t>(
+                                            stored.size() - options.detector.history_limit + 1));
         stored.push_back(std::move(s));
         if (auto p = publish(e); !p) return p;
       }

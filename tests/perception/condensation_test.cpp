@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/perception/condensation.hpp"
@@ -253,4 +256,50 @@ TEST(Condensation, ResamplingKeepsTheFreshFraction) {
   const int fresh = 50;
   EXPECT_GT(below, 0);
   EXPECT_LE(below, fresh);
+}
+
+// The update computes Eq. 5.9 four samples at a time when the CPU has AVX2 (5 and 2
+// features; other counts one by one): every weight is, to the bit, the one that
+// log_observation_density gives sample by sample, for windows cut by the model's start and
+// samples at the model's end.
+TEST(Condensation, TheWeightsAreEq59SampleBySampleToTheBit) {
+  for (const int features : {5, 2, 3}) {
+    GestureModelSet m;
+    m.name = "random";
+    for (int j = 0; j < features; ++j) m.features.push_back("f" + std::to_string(j));
+    m.parameters.samples = 403;  // not a multiple of 4
+    m.parameters.window = 10;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> value(-3, 3), sigma(0.5, 2);
+    for (int c = 0; c < 3; ++c) {
+      ChildModel child{"c" + std::to_string(c), {}, {}, 1};
+      for (int t = 0; t < 8 + 5 * c; ++t) {
+        child.mean.emplace_back();
+        for (int j = 0; j < features; ++j) child.mean.back().push_back(value(rng));
+      }
+      for (int j = 0; j < features; ++j) child.sigma.push_back(sigma(rng));
+      m.children.push_back(child);
+    }
+    m.parents.push_back({"p", {0, 1, 2}, {{0, 1, 0}, {0, 0, 1}, {0, 0, 0}}});
+    CondensationRecogniser rec(m);
+    long compared = 0;
+    for (int step = 0; step < 30; ++step) {
+      std::vector<double> z;
+      for (int j = 0; j < features; ++j) z.push_back(value(rng));
+      rec.step(z, step / 25.0);
+      std::vector<double> log_w;
+      double best = -INFINITY;
+      for (const auto& s : rec.samples()) {
+        log_w.push_back(rec.log_observation_density(s));
+        best = std::max(best, log_w.back());
+      }
+      double total = 0;
+      for (auto& w : log_w) total += (w = std::exp(w - best));
+      ASSERT_EQ(rec.weights().size(), log_w.size());
+      for (size_t i = 0; i < log_w.size(); ++i, ++compared)
+        ASSERT_EQ(rec.weights()[i], log_w[i] / total)
+            << features << " features, step " << step << ", sample " << i;
+    }
+    EXPECT_EQ(compared, 30 * 403);
+  }
 }

@@ -145,3 +145,28 @@ TEST(PutScrew, NearestReferenceAndRejection) {
   EXPECT_EQ(classify_connect(m, {10, 10.5, 3}).label, "Screw LR");
   EXPECT_EQ(classify_connect(m, {60, -40, 20}).label, "");  // too far from every reference
 }
+
+// The soak's growth: both recognisers kept every frame's vertical velocities for a Connect
+// that reads only those since its Approach. Now a frame no pending Connect can ask for goes.
+TEST(PutScrew, TheRecordingKeepsOnlyTheFramesSinceThePendingApproach) {
+  ConnectRecording recording;
+  for (int k = 0; k < 10; ++k) {  // no Approach pending: nothing is kept after a frame
+    recording.push(k, -k);
+    recording.keep_from(recording.frames());
+    EXPECT_EQ(recording.kept(), 0u);
+  }
+  const int approach = 10;
+  for (int k = 10; k < 15; ++k) {
+    recording.push(k, -k);
+    recording.keep_from(approach);
+  }
+  EXPECT_EQ(recording.frames(), 15);
+  EXPECT_EQ(recording.kept(), 5u);
+  const auto [left, right] = recording.since(approach);
+  EXPECT_EQ(left, (std::vector<double>{10, 11, 12, 13, 14}));
+  EXPECT_EQ(right, (std::vector<double>{-10, -11, -12, -13, -14}));
+  EXPECT_EQ(recording.since(13).first, (std::vector<double>{13, 14}));
+  recording.keep_from(recording.frames());  // the Connect came: all goes
+  EXPECT_EQ(recording.kept(), 0u);
+  EXPECT_EQ(recording.frames(), 15);
+}

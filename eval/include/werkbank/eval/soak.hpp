@@ -27,6 +27,10 @@ struct SoakOptions {
   std::string models;        // trained gesture models; "" = trained here on generated persons
   int training_persons = 3;  // when training here (eval/activity_evaluation.hpp)
   int training_sequences = 4;
+  // The scene's history and activities kept (ActionDetectorOptions::history_limit); 0 = its
+  // default. A small one reaches the cap within minutes, so a short run shows what grows
+  // besides the history.
+  std::size_t history_limit = 0;
 };
 
 struct SoakWindow {
@@ -35,6 +39,9 @@ struct SoakWindow {
   double ms_per_frame = 0;      // wall time per frame through every stage, milliseconds
   double cpu_ms_per_frame = 0;  // the same in CPU time of this thread (a shared machine)
   double rss_mb = 0;            // resident memory at the end of the window
+  double rss_anon_mb = 0;       // of which anonymous (heap, stacks; /proc/self/status RssAnon)
+  double rss_file_mb = 0;       // of which mapped files (libraries, database pages; RssFile)
+  double heap_mb = 0;           // allocated and not freed (glibc's mallinfo2), megabytes
   long activities = 0, actions = 0, stored = 0, replies = 0;  // in the window
 };
 

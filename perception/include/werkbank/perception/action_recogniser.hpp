@@ -25,6 +25,7 @@
 #include "werkbank/core/result.hpp"
 #include "werkbank/perception/action_model.hpp"
 #include "werkbank/perception/condensation.hpp"
+#include "werkbank/perception/put_screw.hpp"
 #include "werkbank/reasoning/action_detector.hpp"
 #include "werkbank/reasoning/events.hpp"
 #include "werkbank/reasoning/observation.hpp"
@@ -182,7 +183,7 @@ class ActionRecogniser {
   HandContents assembly_;  // the connected parts, while both GHCs are unknown
   int approach_frame_ = -1;
   std::optional<std::array<double, 2>> last_left_, last_right_;
-  std::vector<double> vy_left_, vy_right_;
+  ConnectRecording recording_;  // vertical velocities since the pending Approach
   int frame_ = 0;
 };
 

@@ -53,7 +53,7 @@ class ActivityRecogniser {
   Domain domain_;
   int connect_parent_ = -1, approach_child_ = -1, move_away_child_ = -1;
   std::optional<std::array<double, 2>> last_left_, last_right_;
-  std::vector<double> vy_left_, vy_right_;
+  ConnectRecording recording_;  // vertical velocities since the pending Approach
   int approach_frame_ = -1;
   int frame_ = 0;
 };

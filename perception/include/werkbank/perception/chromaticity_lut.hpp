@@ -19,7 +19,9 @@ namespace werkbank::perception {
 // A 256 x 256 lookup table over quantised chromaticity (r, g in steps of 1/255): the label
 // (p >= S_class, Eq. 4.12) of every chromaticity bin, and the index computation from B, G, R
 // with a reciprocal table (no division, no exp per pixel); eight pixels at once with AVX2
-// when the CPU has it (the same integers, bit for bit).
+// when the CPU has it (the same integers, bit for bit). Skin bins lie in a small box of the
+// table: eight pixels whose chromaticity is at least one bin outside that box (a test in exact
+// integers, R+G+B times the box's bounds) get 0 without a lookup.
 class ChromaticityLut {
  public:
   static constexpr int bins = 256;
@@ -35,6 +37,13 @@ class ChromaticityLut {
   std::vector<std::uint8_t> labels_ = std::vector<std::uint8_t>(bins * bins + 3, 0);
   std::vector<std::uint32_t> reciprocal_ = std::vector<std::uint32_t>(766, 0);
   int evaluated_ = 0;
+  // The box of bins that are skin (r_lo > r_hi: none), and the smallest R+G+B with a label.
+  struct Box {
+    int r_lo = 1, r_hi = 0, g_lo = 1, g_hi = 0;
+    bool empty() const { return r_lo > r_hi; }
+  };
+  Box skin_box_;
+  int min_sum_ = 1;
 };
 
 }  // namespace werkbank::perception

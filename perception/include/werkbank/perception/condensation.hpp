@@ -112,6 +112,9 @@ class CondensationRecogniser {
 
  private:
   void update_weights();
+  // log p(z_t | s) of samples [0, done) into log_weights_, four at a time with AVX2 (the same
+  // values as log_observation_density, bit for bit); done = 0 without AVX2.
+  void log_densities_avx2(size_t n, size_t& done);
   void end_probabilities(std::vector<Recognition>& out, double t);
 
   GestureModelSet models_;
@@ -128,6 +131,8 @@ class CondensationRecogniser {
   double threshold_ = 0.0;
   std::vector<double> log_norm_;     // per child: Σ_j -log(√(2π) σ_j)
   std::vector<double> inv_two_var_;  // per child x m: 1 / (2 σ_j²)
+  std::vector<double> flat_means_;   // every child's mean rows in order (empty: rows not m long)
+  std::vector<std::int64_t> mean_row0_;  // per child: index of its first row in flat_means_
   std::vector<double> parent_end_, child_end_;
   std::vector<bool> parent_above_, child_above_;
   std::vector<bool> child_is_last_;

@@ -104,7 +104,7 @@ struct StageTiming {
 struct Snapshot {
   reasoning::SceneState scene;                       // table, hands, history
   std::vector<reasoning::TakenActivity> activities;  // recognised activities taken
-  std::vector<StoredAssembly> stored;                // placed assemblies fused and stored
+  std::vector<StoredAssembly> stored;                // the last history_limit fused and stored
   int observations = 0;                              // observations the symbolic layer took
 };
 
