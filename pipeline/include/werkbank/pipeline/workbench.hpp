@@ -106,7 +106,7 @@ struct StageTiming {
 struct Snapshot {
   reasoning::SceneState scene;                       // table, hands, history
   std::vector<reasoning::TakenActivity> activities;  // recognised activities taken
-  std::vector<StoredAssembly> stored;                // placed assemblies fused and stored
+  std::vector<StoredAssembly> stored;                // the last history_limit fused and stored
   int observations = 0;                              // observations the symbolic layer took
   // With action recognition: the unified context areas of its samples after the last hands
   // frame (ActionStage::last_areas; where a task-based object recogniser should look).
