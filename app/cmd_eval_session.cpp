@@ -3,6 +3,8 @@
 // hand answers and the time per stage. Flags, the training of the activity models when none
 // are given, and progress on stderr.
 #include <unistd.h>
+
+#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -16,8 +18,8 @@ namespace {
 
 struct SessionEvalArgs {
   eval::SessionEvaluationOptions options;
-  std::string level = "medium", models;
-  bool json = false;
+  std::string level = "medium", models, action_models;
+  bool json = false, every_table_frame = false;
 };
 
 // Trains the construction models on generated persons 1-5 (as `werkbank gestures train
@@ -58,8 +60,14 @@ int run_session_eval(SessionEvalArgs& a) {
   } else {
     a.options.gesture_models = a.models;
   }
-  a.options.progress = [](int done, int total) {
-    std::cerr << "\rsession " << done << " of " << total << std::flush;
+  a.options.action_models = a.action_models;
+  a.options.reuse_identical_table_frames = !a.every_table_frame;
+  const auto started = std::chrono::steady_clock::now();
+  a.options.progress = [started](int done, int total) {
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::cerr << "\rsession " << done << " of " << total << " (" << static_cast<int>(s) << " s, "
+              << static_cast<int>(s / done) << " s per session)" << std::flush;
     if (done == total) std::cerr << "\n";
   };
   auto report = eval::evaluate_sessions(a.options);
@@ -90,6 +98,13 @@ void setup(CLI::App& root, Invocation& invocation) {
   cmd->add_option("--seed", a->options.seed, "Seed of the plans, movements and scenes (default 1)");
   cmd->add_option("--models", a->models,
                   "Trained activity models (default: trained on generated persons 1-5 first)");
+  cmd->add_option("--action-models", a->action_models,
+                  "Trained one-hand trajectory models (werkbank actions train --generated): run "
+                  "the integrated recogniser with object context on the tracked hands in the "
+                  "session's objects stream");
+  cmd->add_flag("--recognise-every-table-frame", a->every_table_frame,
+                "Recognise every table-camera image, also those equal to the one before (the "
+                "results are the same; slower)");
   cmd->add_flag("--json", a->json, "One JSON object with the measures and every session");
   on_run(cmd, invocation, [a] { return run_session_eval(*a); });
 }

@@ -131,6 +131,13 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+nlohmann::json latencies_json(const std::vector<SessionOutcome::HandLatency>& latencies) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& l : latencies)
+    out.push_back({{"kind", reasoning::to_string(l.kind)}, {"seconds", l.seconds}});
+  return out;
+}
+
 }  // namespace
 
 double SessionEvaluationReport::precision() const {
@@ -157,6 +164,24 @@ double SessionEvaluationReport::hands_found() const {
   long long n = 0, r = 0;
   for (const auto& s : sessions) n += s.hand_frames, r += s.hands_found;
   return share(r, n);
+}
+SessionEvaluationReport::LatencySummary SessionEvaluationReport::hand_latency(
+    ActionKind kind) const {
+  const auto group = [](ActionKind k) { return k == ActionKind::screw ? ActionKind::put : k; };
+  LatencySummary out;
+  std::vector<double> reached;
+  for (const auto& s : sessions)
+    for (const auto& l : s.hand_latencies) {
+      if (group(l.kind) != group(kind)) continue;
+      ++out.events;
+      if (l.seconds >= 0) reached.push_back(l.seconds);
+    }
+  out.reached = static_cast<int>(reached.size());
+  if (!reached.empty()) {
+    std::nth_element(reached.begin(), reached.begin() + reached.size() / 2, reached.end());
+    out.median = reached[reached.size() / 2];
+  }
+  return out;
 }
 double SessionEvaluationReport::dialog_right() const {
   long long n = 0, r = 0;
@@ -194,6 +219,9 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     if (!memory) return memory.error();
     wo.memory = *memory;
     wo.person_camera.gesture_models = o.gesture_models;
+    wo.actions.models = o.action_models;
+    std::optional<sim::ActionScene> objects;
+    if (!o.action_models.empty()) objects = sim::session_action_scene(session);
     wo.session_started_at = "2026-01-01T00:00:00Z";
     // Declared before the Workbench, so that they outlive it (its callbacks use them).
     dialog::Dialog talk;
@@ -227,8 +255,13 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       }
       outcome.answers_right += right;
     });
+    // The last table image's recognition (reuse_identical_table_frames).
+    std::optional<reasoning::Observation> last_table;
     bench.tap_streams([&](const pipeline::Packet& p) {
       clock.tap(p);
+      if (const auto* seen = std::get_if<reasoning::Observation>(&p);
+          seen != nullptr && seen->stream == reasoning::StreamKind::table)
+        last_table = *seen;
       const auto* hands = std::get_if<pipeline::ImageHands>(&p);
       if (hands == nullptr || current == nullptr) return;
       for (const auto& h : hands->hands) {
@@ -238,6 +271,15 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       }
     });
 
+    // The true event whose hand state is awaited (hand_latencies), and when it happened.
+    size_t next_truth = 0;
+    long awaited = -1;  // an index into session.events, -1 none
+    auto hands_right = [&](const sim::SessionFrameTruth& truth) {
+      const auto& scene = bench.scene();
+      return kinds_held(scene.hand(reasoning::Hand::left)) == kinds_held(truth.hands[0]) &&
+             kinds_held(scene.hand(reasoning::Hand::right)) == kinds_held(truth.hands[1]);
+    };
+    bool table_changed = true;
     double next_question = o.question_period;
     int next_second = 1;
     const int frames = session.frame_count();
@@ -259,19 +301,52 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
                       [](const auto& a, const auto& b) { return a.table_xy == b.table_xy; })) {
         table_image = sim::render_session_table_frame(session, f);
         drawn = &truth.table;
+        table_changed = true;
       }
       clock.add("render table", seconds_since(start));
+      if (objects) {
+        reasoning::Observation seen;
+        seen.t = t;
+        seen.stream = reasoning::StreamKind::objects;
+        seen.objects = objects->frames[static_cast<size_t>(f)];
+        if (auto s = bench.push(seen); !s) return s.error();
+        clock.end_push();
+      }
       if (auto s = bench.push(person); !s) return s.error();
       clock.end_push();
-      if (auto s = bench.push(pipeline::Image{t, table_image, pipeline::Camera::table}); !s)
-        return s.error();
+      if (o.reuse_identical_table_frames && !table_changed && last_table) {
+        reasoning::Observation again = *last_table;
+        again.t = t;
+        again.table.t = t;
+        if (auto s = bench.push(again); !s) return s.error();
+      } else {
+        last_table.reset();
+        if (auto s = bench.push(pipeline::Image{t, table_image, pipeline::Camera::table}); !s)
+          return s.error();
+      }
       clock.end_push();
+      table_changed = false;
+      // Hand-state latency: a true event starts the wait; the first frame whose hands are
+      // right ends it; the next true event ends it unreached.
+      while (next_truth < session.events.size() && session.events[next_truth].t <= t + 1e-9) {
+        const auto kind = session.events[next_truth].kind;
+        if (kind != ActionKind::new_part && kind != ActionKind::fusion &&
+            kind != ActionKind::error) {
+          if (awaited >= 0)
+            outcome.hand_latencies.push_back(
+                {session.events[static_cast<size_t>(awaited)].kind, -1});
+          awaited = static_cast<long>(next_truth);
+        }
+        ++next_truth;
+      }
+      if (awaited >= 0 && hands_right(truth)) {
+        const auto& e = session.events[static_cast<size_t>(awaited)];
+        outcome.hand_latencies.push_back({e.kind, t - e.t});
+        awaited = -1;
+      }
       if (t + 1e-9 >= next_second) {
         ++outcome.seconds;
-        const auto& scene = bench.scene();
-        outcome.seconds_right +=
-            kinds_held(scene.hand(reasoning::Hand::left)) == kinds_held(truth.hands[0]) &&
-            kinds_held(scene.hand(reasoning::Hand::right)) == kinds_held(truth.hands[1]);
+        outcome.seconds_right += hands_right(truth);
         ++next_second;
       }
       if (t + 1e-9 >= next_question) {
@@ -290,6 +365,8 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
         next_question += o.question_period;
       }
     }
+    if (awaited >= 0)
+      outcome.hand_latencies.push_back({session.events[static_cast<size_t>(awaited)].kind, -1});
     outcome.truth_events = static_cast<int>(session.events.size());
     outcome.detected_events = static_cast<int>(detected.size());
     outcome.matched_events = match_events(session.events, detected, o.match_window);
@@ -342,13 +419,24 @@ std::string format_session_report(const SessionEvaluationReport& r) {
   out << "  dialog: \"what is in my left/right hand?\"  " << r.dialog_right() << "   of "
       << questions << " questions\n";
   out << "  (person camera: tracked hands on the hand)  " << r.hands_found() << "   of "
-      << 2 * r.frames << " hand-frames\n\n";
-  out << "  stage               seconds   per frame (ms)   share of real time\n";
+      << 2 * r.frames << " hand-frames\n";
+  out << "  (hands right after a true event: median seconds, reached before the next event)\n";
+  for (auto kind : {ActionKind::pick, ActionKind::place, ActionKind::put}) {
+    const auto l = r.hand_latency(kind);
+    out << "    " << std::left << std::setw(10)
+        << (kind == ActionKind::put ? "put/screw" : std::string(reasoning::to_string(kind)))
+        << std::right << std::setprecision(2) << std::setw(8) << l.median << " s   " << l.reached
+        << " of " << l.events << "\n";
+  }
+  out << "\n" << std::setprecision(3);
+  // Packets: the images recognised of the table camera (identical ones are reused), frames
+  // of the person camera, observations of the symbolic layer.
+  out << "  stage               seconds   packets   per packet (ms)   share of real time\n";
   for (const auto& s : r.stages) {
-    const double per_frame = r.frames == 0 ? 0 : 1000.0 * s.seconds / r.frames;
+    const double per_packet = s.packets == 0 ? 0 : 1000.0 * s.seconds / s.packets;
     out << "  " << std::left << std::setw(18) << s.stage << std::right << std::setw(9)
-        << std::setprecision(1) << s.seconds << std::setw(15) << std::setprecision(2) << per_frame
-        << std::setw(17) << std::setprecision(2)
+        << std::setprecision(1) << s.seconds << std::setw(10) << s.packets << std::setw(18)
+        << std::setprecision(2) << per_packet << std::setw(17) << std::setprecision(2)
         << (r.session_seconds > 0 ? s.seconds / r.session_seconds : 0) << "\n";
   }
   return out.str();
@@ -367,6 +455,12 @@ std::string session_report_json(const SessionEvaluationReport& r) {
   j["hand_contents_right"] = r.hand_contents_right();
   j["dialog_right"] = r.dialog_right();
   j["hands_found"] = r.hands_found();
+  for (auto kind : {ActionKind::pick, ActionKind::place, ActionKind::put}) {
+    const auto l = r.hand_latency(kind);
+    j["hand_latency"]
+     [kind == ActionKind::put ? "put_screw" : std::string(reasoning::to_string(kind))] = {
+         {"median", l.median}, {"reached", l.reached}, {"events", l.events}};
+  }
   nlohmann::json stages = nlohmann::json::array();
   for (const auto& s : r.stages)
     stages.push_back({{"stage", s.stage}, {"seconds", s.seconds}, {"packets", s.packets}});
@@ -385,6 +479,7 @@ std::string session_report_json(const SessionEvaluationReport& r) {
                    {"questions", s.questions},
                    {"answers_right", s.answers_right},
                    {"hands_found", s.hands_found},
+                   {"hand_latencies", latencies_json(s.hand_latencies)},
                    {"truth", s.truth_timeline},
                    {"detected", s.detected_timeline}});
   j["per_session"] = per;

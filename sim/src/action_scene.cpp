@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 
 namespace werkbank::sim {
@@ -20,11 +21,16 @@ std::string colour_of(const std::string& type, std::mt19937_64& rng) {
   return kColours[std::uniform_int_distribution<int>(0, 4)(rng)];
 }
 
-}  // namespace
+std::mt19937_64 scene_rng(const ActivitySequence& seq, std::uint64_t seed) {
+  return std::mt19937_64(seed * 2654435761ULL + static_cast<std::uint64_t>(seq.person) * 97 + 5);
+}
 
-ActionScene generate_action_scene(const ActivitySequence& seq, const SceneNoise& noise,
-                                  std::uint64_t seed) {
-  std::mt19937_64 rng(seed * 2654435761ULL + static_cast<std::uint64_t>(seq.person) * 97 + 5);
+// The parts of `actions` (one per activity: a pick's part near the hand's end of reach and
+// 1-3 more of its type within reach; clutter of types not in `picked_types`) and what object
+// recognition reports of them per frame.
+ActionScene lay_out_scene(const ActivitySequence& seq, const std::vector<ActionTruth>& actions,
+                          const std::vector<std::string>& picked_types, const SceneNoise& noise,
+                          std::mt19937_64& rng) {
   auto uniform = [&](double a, double b) {
     return std::uniform_real_distribution<double>(a, b)(rng);
   };
@@ -40,51 +46,27 @@ ActionScene generate_action_scene(const ActivitySequence& seq, const SceneNoise&
       if (std::hypot(p.object.position.x - x, p.object.position.y - y) < d) return false;
     return true;
   };
-  // The script of generate_construction_sequence: pick bolt (R), pick bar (L), Put, pick
-  // cube / nut (L), Screw, place the assembly (R). A Pick/Place is a pick into an empty hand,
-  // a place from a full one; after a Connect the bolt hand holds the assembly.
-  const std::string picks[] = {
-      std::uniform_int_distribution<int>(0, 1)(rng) ? "round-bolt" : "hexagon-bolt",
-      std::uniform_int_distribution<int>(0, 1)(rng) ? "bar3" : "bar5",
-      std::uniform_int_distribution<int>(0, 1)(rng) ? "cube" : "rhomb-nut"};
-  int next_pick = 0;
-  std::array<bool, 2> full{false, false};
   std::array<int, 2> cleared{0, 0};  // per hand: the end of its last pick
-  std::optional<reasoning::Hand> bolt_hand;
-  for (size_t a = 0; a < seq.activities.size(); ++a) {
-    const auto& act = seq.activities[a];
-    ActionTruth t;
-    t.activity = static_cast<int>(a);
-    if (act.parent == kConnect) {
-      t.action = "connect";
-      full = {false, false};
-      if (bolt_hand) full[static_cast<size_t>(*bolt_hand)] = true;
+  for (ActionTruth t : actions) {
+    t.object.clear();
+    if (t.action != "pick" || !t.hand) {
       scene.truth.push_back(t);
       continue;
     }
-    const auto hand = act.parent == kPickPlaceL ? reasoning::Hand::left : reasoning::Hand::right;
-    t.hand = hand;
+    const auto& act = seq.activities[static_cast<size_t>(t.activity)];
+    const auto hand = *t.hand;
     const auto h = static_cast<size_t>(hand);
-    if (full[h] || next_pick >= 3) {
-      t.action = "place";
-      full[h] = false;
-      scene.truth.push_back(t);
-      continue;
-    }
-    t.action = "pick";
-    if (!bolt_hand) bolt_hand = hand;
-    full[h] = true;
     const auto& down = seq.segments[static_cast<size_t>(act.segments.front())];
     const auto& up = seq.segments[static_cast<size_t>(act.segments.back())];
     const auto& track = hand == reasoning::Hand::left ? seq.left : seq.right;
     const auto end = track[static_cast<size_t>(std::max(0, down.end - 1))];
-    const std::string type = picks[next_pick++];
+    const std::string type = t.type;
     // The part taken: near the hand's end of reach; then 1-3 more of its type within reach.
     const double angle = uniform(0, 2 * std::numbers::pi), offset = uniform(0, noise.grasp_offset);
     Part target;
     target.object = {"",
                      type,
-                     colour_of(type, rng),
+                     t.colour.empty() ? colour_of(type, rng) : t.colour,
                      {end[0] + offset * std::cos(angle), end[1] + offset * std::sin(angle)}};
     target.gone = up.start;
     // The generated hands reach the same table spot for every pick of one hand, so the parts
@@ -116,7 +98,7 @@ ActionScene generate_action_scene(const ActivitySequence& seq, const SceneNoise&
     const double x = uniform(10, 182), y = uniform(80, 138);
     if (!far_enough(x, y, 16)) continue;
     std::string type = kTypes[std::uniform_int_distribution<int>(0, 9)(rng)];
-    if (std::find(std::begin(picks), std::end(picks), type) != std::end(picks)) continue;
+    if (std::find(picked_types.begin(), picked_types.end(), type) != picked_types.end()) continue;
     parts.push_back({{"", type, colour_of(type, rng), {x, y}}, -1, 0});
     ++k;
   }
@@ -152,6 +134,61 @@ ActionScene generate_action_scene(const ActivitySequence& seq, const SceneNoise&
     }
   }
   return scene;
+}
+
+}  // namespace
+
+ActionScene generate_action_scene(const ActivitySequence& seq, const SceneNoise& noise,
+                                  std::uint64_t seed) {
+  auto rng = scene_rng(seq, seed);
+  // The script of generate_construction_sequence: pick bolt (R), pick bar (L), Put, pick
+  // cube / nut (L), Screw, place the assembly (R). A Pick/Place is a pick into an empty hand,
+  // a place from a full one; after a Connect the bolt hand holds the assembly.
+  const std::vector<std::string> picks = {
+      std::uniform_int_distribution<int>(0, 1)(rng) ? "round-bolt" : "hexagon-bolt",
+      std::uniform_int_distribution<int>(0, 1)(rng) ? "bar3" : "bar5",
+      std::uniform_int_distribution<int>(0, 1)(rng) ? "cube" : "rhomb-nut"};
+  std::vector<ActionTruth> actions;
+  size_t next_pick = 0;
+  std::array<bool, 2> full{false, false};
+  std::optional<reasoning::Hand> bolt_hand;
+  for (size_t a = 0; a < seq.activities.size(); ++a) {
+    const auto& act = seq.activities[a];
+    ActionTruth t;
+    t.activity = static_cast<int>(a);
+    if (act.parent == kConnect) {
+      t.action = "connect";
+      full = {false, false};
+      if (bolt_hand) full[static_cast<size_t>(*bolt_hand)] = true;
+      actions.push_back(t);
+      continue;
+    }
+    const auto hand = act.parent == kPickPlaceL ? reasoning::Hand::left : reasoning::Hand::right;
+    t.hand = hand;
+    const auto h = static_cast<size_t>(hand);
+    if (full[h] || next_pick >= picks.size()) {
+      t.action = "place";
+      full[h] = false;
+      actions.push_back(t);
+      continue;
+    }
+    t.action = "pick";
+    if (!bolt_hand) bolt_hand = hand;
+    full[h] = true;
+    t.type = picks[next_pick++];
+    actions.push_back(t);
+  }
+  return lay_out_scene(seq, actions, picks, noise, rng);
+}
+
+ActionScene generate_scripted_action_scene(const ActivitySequence& seq,
+                                           const std::vector<ActionTruth>& actions,
+                                           const SceneNoise& noise, std::uint64_t seed) {
+  auto rng = scene_rng(seq, seed);
+  std::vector<std::string> picked;
+  for (const auto& a : actions)
+    if (a.action == "pick") picked.push_back(a.type);
+  return lay_out_scene(seq, actions, picked, noise, rng);
 }
 
 }  // namespace werkbank::sim

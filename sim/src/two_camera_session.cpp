@@ -100,6 +100,25 @@ Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
     activity_of[i] = static_cast<int>(script.size()) - 1;
   }
   session.sequence = generate_scripted_sequence(person, seed, script);
+  session.actions.resize(script.size());
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    if (activity_of[i] < 0) continue;
+    const ActionEvent& e = run.steps[i];
+    ActionTruth& a = session.actions[static_cast<size_t>(activity_of[i])];
+    a.activity = activity_of[i];
+    a.hand = e.hand;
+    a.action = plan.steps[i].kind == StepKind::pick    ? "pick"
+               : plan.steps[i].kind == StepKind::place ? "place"
+                                                       : "connect";
+    if (a.action == "connect") a.hand.reset();
+    if (a.action != "pick") continue;
+    if (auto part = assembly::parse_part(e.subject)) {
+      a.type = part->type;
+      a.colour = part->colour;
+    } else {
+      a.type = "assembly";
+    }
+  }
   const ActivitySequence& seq = session.sequence;
   const int frames = seq.frames();
 
@@ -206,6 +225,10 @@ cv::Mat render_session_table_frame(const TwoCameraSession& session, int f) {
   return render_table_parts(o, session.frames[static_cast<size_t>(f)].table).image;
 }
 
+ActionScene session_action_scene(const TwoCameraSession& session, const SceneNoise& noise) {
+  return generate_scripted_action_scene(session.sequence, session.actions, noise, session.seed);
+}
+
 std::string session_frame_truth_line(const SessionFrameTruth& frame, int f) {
   auto round = [](double v) { return std::round(v * 100) / 100; };
   nlohmann::json j;
@@ -230,13 +253,15 @@ Result<WrittenSession> write_two_camera_session(const TwoCameraSession& session,
   w.table = dir / "table";
   w.truth = dir / "truth.jsonl";
   w.events = dir / "truth-events.jsonl";
+  w.objects = dir / "objects.jsonl";
   for (const auto& d : {w.person, w.table}) {
     std::error_code ec;
     std::filesystem::create_directories(d, ec);
     if (ec) return Error{"cannot create " + d.string() + ": " + ec.message()};
   }
-  std::ofstream truth(w.truth), events(w.events), plan(dir / "plan.plan");
-  if (!truth || !events || !plan) return Error{"cannot write into " + dir.string()};
+  std::ofstream truth(w.truth), events(w.events), objects(w.objects), plan(dir / "plan.plan");
+  if (!truth || !events || !objects || !plan) return Error{"cannot write into " + dir.string()};
+  const ActionScene scene = session_action_scene(session);
   plan << assembly::print_plan(session.plan);
   for (const auto& e : session.events) events << reasoning::to_json_line(e) << "\n";
   std::vector<std::uint8_t> table_png;  // the table image changes only with the table
@@ -264,8 +289,11 @@ Result<WrittenSession> write_two_camera_session(const TwoCameraSession& session,
               static_cast<std::streamsize>(table_png.size()));
     if (!png) return Error{"cannot write " + table_path.string()};
     truth << session_frame_truth_line(session.frames[static_cast<size_t>(f)], f) << "\n";
+    objects << reasoning::to_json_line(session.frames[static_cast<size_t>(f)].t,
+                                       scene.frames[static_cast<size_t>(f)])
+            << "\n";
   }
-  if (!truth || !events) return Error{"cannot write into " + dir.string()};
+  if (!truth || !events || !objects) return Error{"cannot write into " + dir.string()};
   w.frames = session.frame_count();
   return w;
 }

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
+#include "werkbank/reasoning/events.hpp"
 #include "werkbank/sim/table_camera.hpp"
 
 namespace werkbank::eval {
@@ -42,6 +43,19 @@ struct SessionEvaluationOptions {
   // Trained two-hand models (`werkbank gestures train --generated`); "" = the Workbench's
   // default (the domain's models file, which must be trained).
   std::filesystem::path gesture_models;
+  // Trained one-hand trajectory models (`werkbank actions train --generated`): when given,
+  // the integrated recogniser with object context (pipeline::ActionStage, thesis Ch. 6) runs
+  // on the tracked hands in the session's `objects` stream (sim::session_action_scene: the
+  // parts near the person in person-camera pixels, generated from the truth with
+  // sim::SceneNoise's default noise), and its Pick(X)/Place(X)/Put/Screw update the hands
+  // (thesis p. 134-135). "" = without it (the Ch. 5 activities only).
+  std::filesystem::path action_models;
+  // The table camera's image changes only when the table does, and object recognition is a
+  // function of the image (TableObjectStage keeps nothing between images), so an image equal
+  // to the one before is not recognised again: its result is pushed again with the new time.
+  // The results are the same as recognising every image (SessionEvaluation test); the
+  // "objects" stage time is then that of the images recognised. false = recognise every one.
+  bool reuse_identical_table_frames = true;
   double match_window = 2.0;     // seconds between a detected and a true event
   double initial_scene = 0.5;    // detections before this time are the initial table
   double question_period = 2.0;  // seconds between the dialog's hand questions
@@ -63,6 +77,14 @@ struct SessionOutcome {
   bool assembly_right = false;
   int seconds = 0, seconds_right = 0;
   int questions = 0, answers_right = 0;
+  // Per true event that changes a hand (pick, place, put, screw): the seconds from the event
+  // until the scene's hands first hold what the truth says (both hands, part kinds); -1 when
+  // they did not before the next true event (or the session's end).
+  struct HandLatency {
+    reasoning::ActionKind kind = reasoning::ActionKind::pick;
+    double seconds = -1;
+  };
+  std::vector<HandLatency> hand_latencies;
   // Diagnosis of the person camera: frames (per hand) where the tracker's hand lies within
   // `hand_radius` pixels of the true hand centre.
   int hand_frames = 0, hands_found = 0;
@@ -84,6 +106,13 @@ struct SessionEvaluationReport {
   double hand_contents_right() const;
   double dialog_right() const;
   double hands_found() const;
+  // Over every session's hand_latencies of `kind` (put and screw together as put): the median
+  // of the latencies reached, how many were reached and how many there were.
+  struct LatencySummary {
+    double median = 0;
+    int reached = 0, events = 0;
+  };
+  LatencySummary hand_latency(reasoning::ActionKind kind) const;
 };
 
 Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions& options);

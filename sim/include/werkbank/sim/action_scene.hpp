@@ -54,4 +54,12 @@ struct ActionScene {
 ActionScene generate_action_scene(const ActivitySequence& sequence, const SceneNoise& noise,
                                   std::uint64_t seed);
 
+// The scene of any scripted sequence (a two-camera session's, two_camera_session.hpp): one
+// action per activity of `sequence`, in order — "pick" (its hand, and the part's `type` and
+// `colour`; colour "" draws one), "place" or "connect" — laid out and reported as above; the
+// truth's `object` says which id each pick took.
+ActionScene generate_scripted_action_scene(const ActivitySequence& sequence,
+                                           const std::vector<ActionTruth>& actions,
+                                           const SceneNoise& noise, std::uint64_t seed);
+
 }  // namespace werkbank::sim

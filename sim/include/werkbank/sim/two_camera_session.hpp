@@ -31,6 +31,7 @@
 #include "werkbank/assembly/plan.hpp"
 #include "werkbank/core/result.hpp"
 #include "werkbank/reasoning/events.hpp"
+#include "werkbank/sim/action_scene.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 #include "werkbank/sim/person_camera.hpp"
 #include "werkbank/sim/table_camera.hpp"
@@ -61,6 +62,9 @@ struct TwoCameraSession {
   std::vector<reasoning::ActionEvent> events;  // the true events, in time order
   std::vector<SessionFrameTruth> frames;
   std::vector<std::string> placed;  // the notation of every assembly placed, in order
+  // Per activity of `sequence`: its action ("pick" with the hand and the part's type and
+  // colour — type "assembly" for a placed assembly picked again —, "place", "connect").
+  std::vector<ActionTruth> actions;
   int frame_count() const { return static_cast<int>(frames.size()); }
 };
 
@@ -74,6 +78,13 @@ Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
 cv::Mat render_session_person_frame(const TwoCameraSession& session, int f);
 cv::Mat render_session_table_frame(const TwoCameraSession& session, int f);
 
+// The scene Θ_t the person camera's integrated action recogniser reads (the `objects` stream,
+// person-camera pixels of 192 x 144; action_scene.hpp): each picked part lies where the hand
+// ends its reach, with 1-3 more of its type within reach and clutter, and is reported with
+// `noise` (missed, wrong type, position jitter) until the hand lifts it. It is generated from
+// the truth, not recognised in the table camera's pixels.
+ActionScene session_action_scene(const TwoCameraSession& session, const SceneNoise& noise = {});
+
 // One line per frame of DIR/truth.jsonl: {"frame":f,"t":…,"left":[x,y],"right":[x,y],
 // "hands":{"left":"…","right":"…"},"table":["red-round-bolt",…]} (hands: the held notation,
 // "" when empty).
@@ -81,11 +92,12 @@ std::string session_frame_truth_line(const SessionFrameTruth& frame, int f);
 
 struct WrittenSession {
   int frames = 0;
-  std::filesystem::path person, table, truth, events;
+  std::filesystem::path person, table, truth, events, objects;
 };
 // Writes DIR/person/frameNNNN.png, DIR/table/frameNNNN.png, DIR/truth.jsonl,
-// DIR/truth-events.jsonl (the events as `werkbank run --record` writes its events.jsonl) and
-// DIR/plan.plan.
+// DIR/truth-events.jsonl (the events as `werkbank run --record` writes its events.jsonl),
+// DIR/objects.jsonl (session_action_scene with the default noise, for `werkbank run
+// --objects … --action-models …`) and DIR/plan.plan.
 Result<WrittenSession> write_two_camera_session(const TwoCameraSession& session,
                                                 const std::filesystem::path& dir);
 
