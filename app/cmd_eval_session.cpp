@@ -102,6 +102,10 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "Trained one-hand trajectory models (werkbank actions train --generated): run "
                   "the integrated recogniser with object context on the tracked hands in the "
                   "session's objects stream");
+  cmd->add_flag("--connect-at-once,!--no-connect-at-once", a->options.connect_at_once,
+                "A recognised Connect (Put/Screw) connects both hands' contents at once, not "
+                "at the table camera's next disappearance (default on: chosen on validation "
+                "persons 201-206)");
   cmd->add_flag("--recognise-every-table-frame", a->every_table_frame,
                 "Recognise every table-camera image, also those equal to the one before (the "
                 "results are the same; slower)");

@@ -65,6 +65,10 @@ void add_source_flags(CLI::App* cmd, SourceFlags& o) {
   cmd->add_option("--action-domain", o.action_domain,
                   "Action domain: a name under data/domains/ or an actions.json (default "
                   "construction)");
+  cmd->add_flag("--connect-at-once", o.connect_at_once,
+                "A recognised Connect (the activity's Put/Screw, or the integrated recogniser's) "
+                "joins both hands' contents at once, not at the table camera's next "
+                "disappearance (README \"End to end on two cameras\")");
   cmd->add_option("--generate", o.generate, "Add sim/'s generated session of this seed");
   cmd->add_option("--replay", o.replay,
                   "A recording of `--record DIR`, replayed from the stage --from names");
@@ -93,6 +97,7 @@ void apply_person_camera_flags(const SourceFlags& o, pipeline::WorkbenchOptions&
   options.table_camera.model = o.table_model;
   options.actions.models = o.action_models;
   options.actions.domain = o.action_domain;
+  options.detector.connect_at_once = o.connect_at_once;
 }
 
 namespace {

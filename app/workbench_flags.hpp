@@ -43,6 +43,8 @@ struct SourceFlags {
   // streams (the scene Θ_t in person-camera pixels).
   std::string action_models, action_domain;
   std::vector<std::string> objects;
+  // reasoning::ActionDetectorOptions::connect_at_once.
+  bool connect_at_once = false;
   // A recording (`--record DIR`) replayed from one stage's stream (pipeline::recorded_sources).
   std::string replay, from = "observations";
   bool any() const {

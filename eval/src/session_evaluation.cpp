@@ -220,6 +220,7 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     wo.memory = *memory;
     wo.person_camera.gesture_models = o.gesture_models;
     wo.actions.models = o.action_models;
+    wo.detector.connect_at_once = o.connect_at_once;
     std::optional<sim::ActionScene> objects;
     if (!o.action_models.empty()) objects = sim::session_action_scene(session);
     wo.session_started_at = "2026-01-01T00:00:00Z";

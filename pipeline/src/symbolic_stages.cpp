@@ -70,6 +70,8 @@ std::vector<WorkbenchEvent> SymbolicStage::process(const reasoning::Observation&
     activity.activity = taken[i].activity;
     out.push_back(std::move(activity));
   }
+  // What the observation settled at once (a Connect with action_detector.connect_at_once).
+  for (auto& a : action_events(session_.advance(t))) out.push_back(std::move(a));
   return out;
 }
 

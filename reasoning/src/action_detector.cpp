@@ -440,8 +440,33 @@ void ActionDetector::on_new_group(const SceneChange& change, std::vector<ActionE
   }
 }
 
+bool ActionDetector::connect_now(double t, const std::string& type, const std::string& why,
+                                 std::vector<ActionEvent>& out) {
+  const bool put = type.rfind("Put", 0) == 0, screw = type.rfind("Screw", 0) == 0;
+  if (!options_.connect_at_once || !(put || screw) || !hands_.both_full()) return false;
+  auto c = hands_.connect(put ? ConnectMode::put_only : ConnectMode::screw_only);
+  if (!c) return false;
+  const std::string id = result_id(c.value());
+  hands_.apply(c.value(), id);
+  auto& e = emit(out, t, c->kind, c->bolt_hand, id, c->bolt_label,
+                 why + ": " + c->other_label + (put ? " put onto " : " screwed onto ") +
+                     c->bolt_label + " at once (both hands were full; p. 134-135)");
+  e.object = c->other_label;
+  e.result = assembly::print_notation(c->result);
+  sync_table();
+  scene_.history.push_back(e);
+  recognised_checked_ = scene_.history.size();
+  connect_hint_.reset();
+  return true;
+}
+
 void ActionDetector::take_activity(double t, const ActivityObservation& activity, double window) {
   scene_.t = std::max(scene_.t, t);
+  if (!activity.connect.empty() &&
+      connect_now(t, activity.connect,
+                  "the recognised activity " + activity.model + " (" + activity.connect + ")",
+                  connected_))
+    return;
   if (activity.hand) hand_hint_ = ActivityHint{t, t + window, activity};
   if (!activity.connect.empty()) connect_hint_ = ActivityHint{t, t + window, activity};
 }
@@ -514,6 +539,9 @@ std::vector<ActionEvent> ActionDetector::take_recognised(const RecognisedHandAct
     }
     return out;
   }
+  if ((action.kind == ActionKind::put || action.kind == ActionKind::screw) &&
+      connect_now(action.t, action.kind == ActionKind::put ? "Put" : "Screw", what, out))
+    return out;
   ActivityObservation hint;
   hint.model = recognised_name(action) + " (action recognition)";
   hint.p_end = action.p_end;
@@ -544,6 +572,11 @@ std::vector<ActionEvent> ActionDetector::settle_recognised(double t) {
     sync_table();
     for (const auto& e : out) scene_.history.push_back(e);
     recognised_checked_ = scene_.history.size();
+  }
+  // The connections take_activity made (already in the history) come first.
+  if (!connected_.empty()) {
+    out.insert(out.begin(), connected_.begin(), connected_.end());
+    connected_.clear();
   }
   return out;
 }

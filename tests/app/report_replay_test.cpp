@@ -150,7 +150,8 @@ TEST_F(RecordedRun, AReplayNamesWhatItCannotReplay) {
 
 TEST_F(RecordedRun, TheReportDrawsTheRunAgainstItsTruth) {
   // The truth: the recorded run's own pick and place events, one pick moved by 5 s (so one
-  // true pick is missed and one recognised pick is spurious).
+  // true pick is missed and one recognised pick is spurious) and, when there is a second,
+  // that one of another part (the timeline matches the part kind too: missed as well).
   std::istringstream in(events(original()));
   std::ofstream truth(dir() / "truth.jsonl");
   std::string line;
@@ -165,6 +166,10 @@ TEST_F(RecordedRun, TheReportDrawsTheRunAgainstItsTruth) {
       event["t"] = event["t"].get<double>() + 5.0;
       line = event.dump();
       moved = true;
+    } else if (pick && picks == 2) {
+      auto event = nlohmann::json::parse(line);
+      event["part"] = "purple-felly#99";
+      line = event.dump();
     }
     truth << line << "\n";
   }
@@ -175,7 +180,8 @@ TEST_F(RecordedRun, TheReportDrawsTheRunAgainstItsTruth) {
                                 q(dir() / "truth.jsonl") + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(has(r.out, "\"truth_actions\":" + std::to_string(picks + places))) << r.out;
-  EXPECT_TRUE(has(r.out, "\"matched\":" + std::to_string(picks + places - 1))) << r.out;
+  const int wrong = picks >= 2 ? 2 : 1;  // moved, and another part
+  EXPECT_TRUE(has(r.out, "\"matched\":" + std::to_string(picks + places - wrong))) << r.out;
   const std::string page = slurp(html.string());
   for (const char* section :
        {"Recognised actions over time", "Hand contents over time", "Table contents over time",

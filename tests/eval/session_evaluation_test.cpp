@@ -11,11 +11,17 @@
 namespace werkbank::eval {
 namespace {
 
-TEST(SessionEvaluation, OneTinySessionGivesConcreteNumbers) {
+std::filesystem::path trained_models() {
+  const auto models = std::filesystem::path(::testing::TempDir()) / "session-eval-models.json";
+  if (std::filesystem::exists(models)) return models;
   auto domain = perception::load_domain("construction").value();
   auto spec = perception::GestureModelSet::load_file(domain.models_file).value();
-  const auto models = std::filesystem::path(::testing::TempDir()) / "session-eval-models.json";
   std::ofstream(models) << train_construction_models(spec, domain, {}).value().to_json() << "\n";
+  return models;
+}
+
+TEST(SessionEvaluation, OneTinySessionGivesConcreteNumbers) {
+  const auto models = trained_models();
 
   SessionEvaluationOptions o;
   o.sessions = 1;
@@ -44,6 +50,58 @@ TEST(SessionEvaluation, OneTinySessionGivesConcreteNumbers) {
             std::string::npos)
       << table;
   EXPECT_NE(table.find("objects"), std::string::npos) << table;
+}
+
+std::string latencies(const SessionOutcome& s) {
+  std::string out;
+  for (const auto& l : s.hand_latencies)
+    out += std::string(reasoning::to_string(l.kind)) + " " + std::to_string(l.seconds) + "; ";
+  return out;
+}
+
+// An identical table image is not recognised again (reuse_identical_table_frames): the same
+// detections as recognising every image. With connect_at_once the Put's hands are right when
+// the Connect is recognised, not only at the next table change.
+TEST(SessionEvaluation, ReusedTableImagesGiveTheSameResultsAndTheHandLatencyIsMeasured) {
+  SessionEvaluationOptions o;
+  o.sessions = 1;
+  o.level = sim::TableDifficulty::easy;
+  o.persons = {301};
+  o.plan = "pick red-round-bolt\npick wood-bar3\nput\n";
+  o.gesture_models = trained_models();
+  const auto reused = evaluate_sessions(o).value();
+  o.reuse_identical_table_frames = false;
+  const auto every = evaluate_sessions(o).value();
+  ASSERT_EQ(reused.sessions.size(), 1u);
+  ASSERT_EQ(every.sessions.size(), 1u);
+  const auto& a = reused.sessions[0];
+  const auto& b = every.sessions[0];
+  EXPECT_EQ(a.detected_timeline, b.detected_timeline);
+  EXPECT_EQ(a.seconds_right, b.seconds_right);
+  EXPECT_EQ(a.answers_right, b.answers_right);
+  EXPECT_EQ(latencies(a), latencies(b));
+  // The chain on this session: the round bolt is read as a hexagon bolt, so the left hand is
+  // never right; the Put leaves no table change behind it (and no Connect is recognised), so
+  // the detector never infers it: no true event's hands are ever reached.
+  EXPECT_EQ(a.truth_timeline, "pick red-round-bolt 1.56 s, pick wood-bar3 3.88 s, put 7.56 s");
+  EXPECT_EQ(a.detected_timeline, "pick red-hexagon-bolt 2.72 s, pick wood-bar3 5.04 s");
+  EXPECT_EQ(latencies(a), "pick -1.000000; pick -1.000000; put -1.000000; ");
+  // Packets of "objects": the table images recognised — the first, and after each pick.
+  long long recognised = 0, all = 0;
+  for (const auto& st : reused.stages)
+    if (st.stage == "objects") recognised = st.packets;
+  for (const auto& st : every.stages)
+    if (st.stage == "objects") all = st.packets;
+  EXPECT_EQ(recognised, 3);
+  EXPECT_EQ(all, every.frames);
+
+  o.reuse_identical_table_frames = true;
+  o.connect_at_once = true;
+  const auto at_once = evaluate_sessions(o).value();
+  // No Connect was recognised here, so connect_at_once changes nothing (the detector's own
+  // test, RecognisedActions.WithConnectAtOnce…, shows what it does).
+  EXPECT_EQ(at_once.sessions[0].detected_timeline, a.detected_timeline);
+  EXPECT_EQ(latencies(at_once.sessions[0]), latencies(a));
 }
 
 }  // namespace

@@ -131,5 +131,50 @@ TEST(RecognisedActions, WhatTheTwoHandModelRefusesIsAnErrorAndChangesNothing) {
   EXPECT_EQ(describe(session.scene().hands), "left: red-round-bolt#1 | right: empty");
 }
 
+// action_detector.connect_at_once: a recognised Connect joins the two hands' contents when it
+// is recognised, not when the table camera next sees a part disappear (p. 44), so the hands
+// are right in between; that disappearance is then a Pick into the freed hand.
+std::vector<ActionEvent> connect_session(bool at_once, std::vector<ActionEvent>* after_cube) {
+  ActionDetectorOptions detector;
+  detector.connect_at_once = at_once;
+  SymbolicSession session(PartMemoryOptions::unfiltered(), detector);
+  run(session,
+      {R"({"t":0,"stream":"table","objects":[)"
+       R"({"type":"round-bolt","colour":"red","x":100,"y":100},)"
+       R"({"type":"bar3","colour":"wood","x":300,"y":100},)"
+       R"({"type":"cube","colour":"yellow","x":500,"y":100}]})",
+       R"({"t":1,"stream":"table","objects":[)"
+       R"({"type":"bar3","colour":"wood","x":300,"y":100},)"
+       R"({"type":"cube","colour":"yellow","x":500,"y":100}]})",
+       R"({"t":2,"stream":"table","objects":[)"
+       R"({"type":"cube","colour":"yellow","x":500,"y":100}]})",
+       R"({"t":3,"event":"activity","parent":"Connect","p_end":0.2,"action":"connect","connect":"Put"})"});
+  auto events = session.advance(3);
+  *after_cube = run(session, {R"({"t":4,"stream":"table","objects":[]})"});
+  return events;
+}
+
+TEST(RecognisedActions, WithConnectAtOnceARecognisedPutJoinsTheHandsWhenItIsRecognised) {
+  std::vector<ActionEvent> later;
+  auto events = connect_session(true, &later);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, ActionKind::put);
+  EXPECT_DOUBLE_EQ(events[0].t, 3.0);
+  EXPECT_EQ(describe(events[0].hands), "left: [red-round-bolt#1 wood-bar3#2] | right: empty");
+  EXPECT_NE(events[0].reason.find("at once (both hands were full; p. 134-135)"), std::string::npos)
+      << events[0].reason;
+  ASSERT_EQ(later.size(), 1u);  // the cube's disappearance: only a Pick, into the freed hand
+  EXPECT_EQ(later[0].kind, ActionKind::pick);
+  EXPECT_EQ(later[0].hand, Hand::right);
+
+  // Without it the Put is inferred only when the cube disappears (p. 44).
+  events = connect_session(false, &later);
+  EXPECT_TRUE(events.empty());
+  ASSERT_EQ(later.size(), 2u);
+  EXPECT_EQ(later[0].kind, ActionKind::put);
+  EXPECT_DOUBLE_EQ(later[0].t, 4.0);
+  EXPECT_EQ(later[1].kind, ActionKind::pick);
+}
+
 }  // namespace
 }  // namespace werkbank::reasoning

@@ -18,6 +18,7 @@
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/reasoning/events.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
+#include "werkbank/sim/session_generator.hpp"
 
 namespace werkbank::web {
 
@@ -302,7 +303,11 @@ std::vector<int> match(const std::vector<ActionEvent>& truth,
     for (size_t j = 0; j < recognised.size(); ++j) {
       const auto& a = truth[i];
       const auto& b = recognised[j];
-      if (used[j] || a.kind != b.kind || std::abs(a.t - b.t) > kMatchSeconds) continue;
+      // The same action and, for a pick or new, the same part kind (colour-type, identity
+      // aside), as `werkbank eval session` compares them.
+      if (used[j] || !(sim::comparable(a) == sim::comparable(b)) ||
+          std::abs(a.t - b.t) > kMatchSeconds)
+        continue;
       if (a.hand && b.hand && *a.hand != *b.hand) continue;
       if (best < 0 || std::abs(b.t - a.t) < std::abs(recognised[best].t - a.t))
         best = static_cast<int>(j);
@@ -747,7 +752,7 @@ Result<ReportResult> make_report(const ReportOptions& options) {
         out.truth_actions > 0 ? static_cast<double>(out.matched) / out.truth_actions : 0;
     h << "<tr><th>against the truth</th><td>" << out.matched << " of " << out.truth_actions
       << " true actions found; precision " << fixed(p, 3) << ", recall " << fixed(rc, 3)
-      << " (same action and hand within " << fixed(kMatchSeconds, 1) << " s; "
+      << " (same action, part kind and hand within " << fixed(kMatchSeconds, 1) << " s; "
       << escape(truth_file.filename().string()) << ")</td></tr>";
   }
   h << "</table>\n";

@@ -56,6 +56,10 @@ struct SessionEvaluationOptions {
   // The results are the same as recognising every image (SessionEvaluation test); the
   // "objects" stage time is then that of the images recognised. false = recognise every one.
   bool reuse_identical_table_frames = true;
+  // reasoning::ActionDetectorOptions::connect_at_once: a recognised Connect (the activity's
+  // Put/Screw, or the integrated recogniser's) connects both hands' contents at once. Chosen
+  // on the validation persons 201-206 at medium (README "End to end on two cameras").
+  bool connect_at_once = true;
   double match_window = 2.0;     // seconds between a detected and a true event
   double initial_scene = 0.5;    // detections before this time are the initial table
   double question_period = 2.0;  // seconds between the dialog's hand questions

@@ -64,6 +64,14 @@ struct ActionDetectorOptions {
   // events are about 30 minutes of the soak's dense generated sessions and several hours
   // of the thesis's sessions (a few dozen actions each). >= 1.
   std::size_t history_limit = 2000;
+  // A recognised Connect of the person camera (an activity with a Put / Screw type, or the
+  // integrated recogniser's Put / Screw) connects the two hands' contents at once when both
+  // hands are full and the two-hand model can make that connection (the hand states follow
+  // the hands, thesis p. 134-135); the part the table camera sees disappear next is then a
+  // Pick into the freed hand. false: it only chooses Put or Screw when the table camera's
+  // next disappearance infers the connection (p. 44), and the hands show it from then on.
+  // Chosen on validation sessions (README "End to end on two cameras").
+  bool connect_at_once = false;
   Status validate() const;
 };
 
@@ -125,6 +133,8 @@ class ActionDetector {
   // Pick or Place (when that hand can do it); one with a Connect type ("Put", "Screw L")
   // chooses Put or Screw when both hands are full and a part disappears. The event's reason
   // names the activity. Data-driven: only `hand` and `connect` are read, never model names.
+  // With options.connect_at_once a Connect's connection is made here; its event comes out of
+  // the next settle_recognised().
   void take_activity(double t, const ActivityObservation& activity, double window);
   // A recognised action of the integrated recogniser (thesis Ch. 6, p. 134-135), and the one
   // rule where it and this detector disagree: the table camera decides *what* happened on the
@@ -206,6 +216,11 @@ class ActionDetector {
   std::vector<PendingRecognised> pending_;
   size_t recognised_checked_ = 0;  // history events before this were matched already
   void apply_recognised_alone(const PendingRecognised& p, std::vector<ActionEvent>& out);
+  // connect_at_once: connects both hands' contents as `type` ("Put…", "Screw…") says, when it
+  // can; the event goes into `out` and the history. Returns whether it connected.
+  bool connect_now(double t, const std::string& type, const std::string& why,
+                   std::vector<ActionEvent>& out);
+  std::vector<ActionEvent> connected_;  // connect_now's events for settle_recognised
   std::string recognised_text(const RecognisedHandAction& a) const;
   std::optional<Hand> hinted_hand(double t) const;
   std::string use_hand_hint(Hand chosen);
