@@ -787,8 +787,11 @@ int demo_office(DemoContext& context) {
            << " s  unified areas:";
       for (const auto& a : areas.objects)
         line << " " << a.name << " " << a.weight << " (" << a.pieces.size() << ")";
-      line << std::setprecision(1) << ", " << 100 * image_share(areas.objects, 192, 144)
-           << " % of the image";
+      if (areas.objects.empty())
+        line << " none (no context area holds the minimum weight)";
+      else
+        line << std::setprecision(1) << ", " << 100 * image_share(areas.objects, 192, 144)
+             << " % of the image";
       out << line.str() << "\n";
     }
   }

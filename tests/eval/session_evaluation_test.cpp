@@ -37,16 +37,17 @@ TEST(SessionEvaluation, OneTinySessionGivesConcreteNumbers) {
   EXPECT_EQ(s.questions, 2 * static_cast<int>(r.session_seconds / 2));
   EXPECT_EQ(r.frames, static_cast<int>(std::lround(r.session_seconds * 25)));
   // What the chain gets on this session (easy level): the pick is found 1.2 s late (the
-  // part memory's T_skip), and the placed round bolt is read as a hexagon bolt, so the place
-  // becomes a `new` — one of two right, one of two found.
+  // part memory's T_skip) and the place 0.2 s late. (With the object model before the bolt
+  // heads' dark mark, the placed round bolt was read as a hexagon bolt and the place became a
+  // `new`: one of two right.)
   EXPECT_EQ(s.truth_timeline, "pick red-round-bolt 1.56 s, place 3.88 s");
-  EXPECT_EQ(s.detected_timeline, "pick red-round-bolt 2.72 s, new red-hexagon-bolt 4.08 s");
-  EXPECT_EQ(s.matched_events, 1);
-  EXPECT_DOUBLE_EQ(r.precision(), 0.5);
-  EXPECT_DOUBLE_EQ(r.recall(), 0.5);
-  EXPECT_FALSE(s.assembly_right);  // nothing was stored
+  EXPECT_EQ(s.detected_timeline, "pick red-round-bolt 2.72 s, place 4.08 s");
+  EXPECT_EQ(s.matched_events, 2);
+  EXPECT_DOUBLE_EQ(r.precision(), 1.0);
+  EXPECT_DOUBLE_EQ(r.recall(), 1.0);
+  EXPECT_FALSE(s.assembly_right);  // a single bolt is no assembly: nothing was stored
   const std::string table = format_session_report(r);
-  EXPECT_NE(table.find("action precision                          0.500   1 of 2 detected"),
+  EXPECT_NE(table.find("action precision                          1.000   2 of 2 detected"),
             std::string::npos)
       << table;
   EXPECT_NE(table.find("objects"), std::string::npos) << table;
@@ -80,12 +81,13 @@ TEST(SessionEvaluation, ReusedTableImagesGiveTheSameResultsAndTheHandLatencyIsMe
   EXPECT_EQ(a.seconds_right, b.seconds_right);
   EXPECT_EQ(a.answers_right, b.answers_right);
   EXPECT_EQ(latencies(a), latencies(b));
-  // The chain on this session: the round bolt is read as a hexagon bolt, so the left hand is
-  // never right; the Put leaves no table change behind it (and no Connect is recognised), so
-  // the detector never infers it: no true event's hands are ever reached.
+  // The chain on this session: both picks are found 1.16 s late (T_skip); the Put leaves no
+  // table change behind it (and no Connect is recognised), so the detector never infers it.
+  // (With the object model before the bolt heads' dark mark the round bolt was read as a
+  // hexagon bolt and no pick's hands were ever right.)
   EXPECT_EQ(a.truth_timeline, "pick red-round-bolt 1.56 s, pick wood-bar3 3.88 s, put 7.56 s");
-  EXPECT_EQ(a.detected_timeline, "pick red-hexagon-bolt 2.72 s, pick wood-bar3 5.04 s");
-  EXPECT_EQ(latencies(a), "pick -1.000000; pick -1.000000; put -1.000000; ");
+  EXPECT_EQ(a.detected_timeline, "pick red-round-bolt 2.72 s, pick wood-bar3 5.04 s");
+  EXPECT_EQ(latencies(a), "pick 1.160000; pick 1.160000; put -1.000000; ");
   // Packets of "objects": the table images recognised — the first, and after each pick.
   long long recognised = 0, all = 0;
   for (const auto& st : reused.stages)
