@@ -42,7 +42,7 @@ Result<std::vector<perception::LabelledImage>> labelled(const std::string& image
 
 struct TrainArgs {
   std::string images, labels, out = default_model();
-  bool quiet = false, texture = false;
+  bool quiet = false, texture = false, appearance = false;
 };
 
 int run_train(const TrainArgs& a) {
@@ -53,6 +53,7 @@ int run_train(const TrainArgs& a) {
   }
   perception::ObjectRecogniserOptions options;
   options.texture_features = a.texture;
+  options.appearance_features = a.appearance;
   auto model = perception::ObjectRecogniser::train(*set, options, [&](int d, int n) {
     if (!a.quiet) progress_line("training", d, n);
   });
@@ -146,7 +147,8 @@ int run_detect(const DetectArgs& a) {
 struct EvalArgs {
   std::string images, labels, model;
   int cross_validate = 0;
-  std::string texture = "off";  // with --cross-validate: off, on, or choose (nested)
+  // With --cross-validate: each feature set off, on, or chosen per fold (nested).
+  std::string texture = "off", appearance = "off";
   perception::ObjectRecogniserOptions options;
   bool json = false, quiet = false;
   std::string draw;
@@ -233,13 +235,24 @@ int run_eval(const EvalArgs& a) {
   }
   eval::ObjectEvaluationRun run;
   std::string how;
+  std::vector<std::string> feature_sets;  // the candidates' names, with --cross-validate
   if (a.cross_validate > 0) {
-    std::vector<perception::ObjectRecogniserOptions> candidates{a.options};
-    candidates.front().texture_features = a.texture == "on";
-    if (a.texture == "choose") {
-      candidates.push_back(a.options);
-      candidates.back().texture_features = true;
-    }
+    // The candidates: every combination of the feature sets asked for ("choose" tries both).
+    std::vector<perception::ObjectRecogniserOptions> candidates;
+    std::vector<std::string> names;
+    for (const bool texture : {false, true})
+      for (const bool appearance : {false, true}) {
+        if ((a.texture == "on" && !texture) || (a.texture == "off" && texture) ||
+            (a.appearance == "on" && !appearance) || (a.appearance == "off" && appearance))
+          continue;
+        candidates.push_back(a.options);
+        candidates.back().texture_features = texture;
+        candidates.back().appearance_features = appearance;
+        names.push_back(texture && appearance ? "texture+appearance"
+                        : texture             ? "texture"
+                        : appearance          ? "appearance"
+                                              : "shape");
+      }
     auto r = eval::cross_validate_objects(*set, a.cross_validate, candidates, progress, sink);
     if (!r) {
       std::cerr << "werkbank objects eval: " << r.error().message << "\n";
@@ -247,14 +260,22 @@ int run_eval(const EvalArgs& a) {
     }
     run = *r;
     how = std::to_string(a.cross_validate) +
-          "-fold cross-validation inside the folder (images grouped by capture minute)";
+          "-fold cross-validation inside the folder (images grouped by capture minute), features " +
+          names.front();
     if (candidates.size() > 1) {
-      how += "; texture features per fold by a nested " + std::to_string(eval::kInnerFolds) +
-             "-fold split of its training folds:";
-      for (std::size_t k = 0; k < run.chosen.size(); ++k)
-        how += " " + std::to_string(k + 1) + (run.chosen[k] == 1 ? " on" : " off") + " (" +
-               fixed3(run.inner_accuracy[k][0]) + " vs " + fixed3(run.inner_accuracy[k][1]) + ")";
+      how = std::to_string(a.cross_validate) +
+            "-fold cross-validation inside the folder (images grouped by capture minute); the "
+            "features chosen per fold by a nested " +
+            std::to_string(eval::kInnerFolds) + "-fold split of its training folds:";
+      for (std::size_t k = 0; k < run.chosen.size(); ++k) {
+        how += "\n  fold " + std::to_string(k + 1) + ": " +
+               names[static_cast<std::size_t>(run.chosen[k])] + " (inner accuracy";
+        for (std::size_t c = 0; c < names.size(); ++c)
+          how += (c ? ", " : " ") + names[c] + " " + fixed3(run.inner_accuracy[k][c]);
+        how += ")";
+      }
     }
+    for (const auto& n : names) feature_sets.push_back(n);
   } else {
     auto model =
         perception::ObjectRecogniser::load(a.model.empty() ? default_model() : a.model, a.options);
@@ -281,11 +302,15 @@ int run_eval(const EvalArgs& a) {
                        {"recogniser", j(run.recogniser, run.recogniser_ms)},
                        {"baseline", j(run.baseline, run.baseline_ms)}};
     if (!run.chosen.empty()) {
-      out["texture_per_fold"] = nlohmann::json::array();
-      for (std::size_t k = 0; k < run.chosen.size(); ++k)
-        out["texture_per_fold"].push_back({{"texture", run.chosen[k] == 1},
-                                           {"inner_accuracy_off", run.inner_accuracy[k][0]},
-                                           {"inner_accuracy_on", run.inner_accuracy[k][1]}});
+      out["features_per_fold"] = nlohmann::json::array();
+      for (std::size_t k = 0; k < run.chosen.size(); ++k) {
+        nlohmann::json inner;
+        for (std::size_t c = 0; c < feature_sets.size(); ++c)
+          inner[feature_sets[c]] = run.inner_accuracy[k][c];
+        out["features_per_fold"].push_back(
+            {{"chosen", feature_sets[static_cast<std::size_t>(run.chosen[k])]},
+             {"inner_accuracy", inner}});
+      }
     }
     std::cout << out.dump() << "\n";
     return 0;
@@ -317,6 +342,9 @@ void setup(CLI::App& root, Invocation& invocation) {
                     "Model file to write (default data/objects/baufix/model.yml.gz)");
   train->add_flag("--texture", t->texture,
                   "Also the texture features (stud size over part size; off for baufix)");
+  train->add_flag("--appearance", t->appearance,
+                  "Also the appearance features (oriented gradients of the part's turned and "
+                  "scaled grey patch; off for baufix)");
   train->add_flag("--quiet", t->quiet, "No progress on stderr");
   on_run(train, invocation, [t] { return run_train(*t); });
 
@@ -345,6 +373,10 @@ void setup(CLI::App& root, Invocation& invocation) {
   ev->add_option("--texture", e->texture,
                  "With --cross-validate: the texture features off, on, or chosen per fold by a "
                  "nested split of its training folds (choose)")
+      ->check(CLI::IsMember({"off", "on", "choose"}));
+  ev->add_option("--appearance", e->appearance,
+                 "With --cross-validate: the appearance features off, on, or chosen per fold "
+                 "(choose; with --texture choose all four combinations compete)")
       ->check(CLI::IsMember({"off", "on", "choose"}));
   ev->add_option("--min-confidence", e->options.min_confidence,
                  "Report a hypothesis only when its winning vote is at least this (default 0.3)")

@@ -6,6 +6,7 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ml.hpp>
+#include <opencv2/objdetect.hpp>
 #include <set>
 
 #include "werkbank/assembly/notation.hpp"
@@ -15,7 +16,12 @@ namespace {
 
 constexpr int kLevels = 32;  // colour quantisation per channel (5 bits)
 constexpr int kBins = kLevels * kLevels * kLevels;
-constexpr int kFeatures = 23;
+constexpr int kFeatures = 23;  // shape, head and texture features
+// The appearance features: a histogram of oriented gradients (Dalal & Triggs) of the grey
+// patch under the area's minimum rectangle, turned so its long side is horizontal and scaled to
+// kPatch (cells of 8, blocks of 2 x 2 cells, 9 unsigned orientations: 5 x 2 blocks x 36).
+const cv::Size kPatch(48, 24);
+constexpr int kAppearanceFeatures = 360;
 const char* const kNone = "";  // the classifier's "not an object" class
 
 int bin_of(const cv::Vec3b& p) {
@@ -74,6 +80,7 @@ Area union_of(const Area& a, const Area& b) {
 // its convex hull.
 struct Described {
   std::array<float, kFeatures> features{};
+  std::vector<float> appearance;  // kAppearanceFeatures values, or empty (not asked for)
   std::vector<cv::Point2d> holes;
   double hole_radius = 0;
   std::vector<cv::Point> hull;
@@ -202,8 +209,41 @@ std::array<double, 3> texture_scales(const cv::Mat& grey, const cv::Mat& mask, d
   return out;
 }
 
+// The appearance of a part whatever its orientation and distance: the grey patch under `rect`
+// (in `full`'s pixels) turned and scaled to kPatch with its long side horizontal, and its
+// histogram of oriented gradients summed with that of the patch turned by 180 degrees (a
+// rectangle's long side has two directions; unsigned orientations keep their bins under the
+// half turn, so the sum is the same for either).
+std::vector<float> appearance(const cv::Mat& full, const cv::RotatedRect& rect) {
+  std::vector<float> out(static_cast<std::size_t>(kAppearanceFeatures), 0.f);
+  if (full.empty() || rect.size.width < 2 || rect.size.height < 2) return out;
+  cv::Point2f p[4];  // bottom left, top left, top right, bottom right (the rect's own frame)
+  rect.points(p);
+  const float w = static_cast<float>(kPatch.width), h = static_cast<float>(kPatch.height);
+  const cv::Point2f to[3] = {{0, 0}, {w, 0}, {0, h}};
+  const cv::Point2f from[3] = {rect.size.width >= rect.size.height ? p[1] : p[0],
+                               rect.size.width >= rect.size.height ? p[2] : p[1],
+                               rect.size.width >= rect.size.height ? p[0] : p[3]};
+  cv::Mat patch, grey;
+  cv::warpAffine(full, patch, cv::getAffineTransform(from, to), kPatch, cv::INTER_LINEAR,
+                 cv::BORDER_REPLICATE);
+  if (patch.channels() == 3)
+    cv::cvtColor(patch, grey, cv::COLOR_BGR2GRAY);
+  else
+    grey = patch;
+  static const cv::HOGDescriptor hog(kPatch, cv::Size(16, 16), cv::Size(8, 8), cv::Size(8, 8), 9);
+  std::vector<float> a, b;
+  hog.compute(grey, a);
+  cv::Mat turned;
+  cv::rotate(grey, turned, cv::ROTATE_180);
+  hog.compute(turned, b);
+  for (std::size_t k = 0; k < out.size() && k < a.size() && k < b.size(); ++k) out[k] = a[k] + b[k];
+  return out;
+}
+
 // `full` is the image the area's box refers to (empty: no grey-level features).
-Described describe(const Area& a, int colour_count, const cv::Mat& full, bool texture) {
+Described describe(const Area& a, int colour_count, const cv::Mat& full, bool texture,
+                   bool appearance_features) {
   Described d;
   cv::Mat padded;
   cv::copyMakeBorder(a.mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
@@ -280,6 +320,7 @@ Described describe(const Area& a, int colour_count, const cv::Mat& full, bool te
         texture_scales(grey(cv::Rect(1, 1, a.box.width, a.box.height)), a.mask, short_side);
     for (std::size_t k = 0; k < t.size(); ++k) f[20 + k] = static_cast<float>(t[k]);
   }
+  if (appearance_features) d.appearance = appearance(full, r);
   return d;
 }
 
@@ -318,6 +359,9 @@ struct ObjectRecogniser::Impl {
   std::vector<std::string> colours, types;  // types: the forest's classes 0..n-1; n = none
   cv::Mat lut_class;                        // 1 x kBins CV_32S: colour class or -1
   cv::Ptr<cv::ml::RTrees> forest;
+  // With the appearance features: a second forest over them alone, a cue of its own; an
+  // area's class probabilities are the mean of the two forests' (voting, p. 38).
+  cv::Ptr<cv::ml::RTrees> appearance_forest;
   // Baseline: per colour, (type, mean area in processing pixels) seen in training.
   std::vector<std::vector<std::pair<int, double>>> baseline_areas;
 
@@ -416,20 +460,15 @@ struct ObjectRecogniser::Impl {
     const Area fine = refine(a, full, scale);
     const bool in_full = scale >= 1 || fine.mask.data != a.mask.data;
     return describe(fine, static_cast<int>(colours.size()), in_full ? full : cv::Mat(),
-                    options.texture_features);
+                    options.texture_features, options.appearance_features);
   }
 
-  // The forest's votes for areas, as probabilities per class (types..., none).
-  std::vector<std::vector<double>> classify_areas(const std::vector<Described>& ds) const {
-    std::vector<std::vector<double>> out;
-    if (ds.empty()) return out;
-    cv::Mat samples(static_cast<int>(ds.size()), kFeatures, CV_32F);
-    for (int i = 0; i < samples.rows; ++i)
-      for (int k = 0; k < kFeatures; ++k)
-        samples.at<float>(i, k) =
-            ds[static_cast<std::size_t>(i)].features[static_cast<std::size_t>(k)];
+  // A forest's votes for `samples` (one row per area), as probabilities per class (types...,
+  // none), added with `weight` to `out`.
+  void add_votes(const cv::ml::RTrees& f, const cv::Mat& samples, double weight,
+                 std::vector<std::vector<double>>& out) const {
     cv::Mat votes;
-    forest->getVotes(samples, votes, 0);
+    f.getVotes(samples, votes, 0);
     const int classes = static_cast<int>(types.size()) + 1;
     for (int i = 0; i < samples.rows; ++i) {
       std::vector<double> p(static_cast<std::size_t>(classes), 0.0);
@@ -440,10 +479,33 @@ struct ObjectRecogniser::Impl {
         if (label >= 0 && label < classes) p[static_cast<std::size_t>(label)] += v;
         total += v;
       }
-      if (total > 0)
-        for (auto& v : p) v /= total;
-      out.push_back(p);
+      auto& o = out[static_cast<std::size_t>(i)];
+      for (std::size_t k = 0; k < p.size() && total > 0; ++k) o[k] += weight * p[k] / total;
     }
+  }
+
+  // The votes for areas, as probabilities per class (types..., none): the shape forest's, or
+  // the mean of the shape and the appearance forest's.
+  std::vector<std::vector<double>> classify_areas(const std::vector<Described>& ds) const {
+    if (ds.empty()) return {};
+    std::vector<std::vector<double>> out(ds.size(), std::vector<double>(types.size() + 1, 0.0));
+    cv::Mat shape(static_cast<int>(ds.size()), kFeatures, CV_32F);
+    for (int i = 0; i < shape.rows; ++i)
+      for (int k = 0; k < kFeatures; ++k)
+        shape.at<float>(i, k) =
+            ds[static_cast<std::size_t>(i)].features[static_cast<std::size_t>(k)];
+    if (!appearance_forest) {
+      add_votes(*forest, shape, 1.0, out);
+      return out;
+    }
+    cv::Mat look(static_cast<int>(ds.size()), kAppearanceFeatures, CV_32F, cv::Scalar(0));
+    for (int i = 0; i < look.rows; ++i) {
+      const auto& a = ds[static_cast<std::size_t>(i)].appearance;
+      for (std::size_t k = 0; k < a.size() && k < static_cast<std::size_t>(look.cols); ++k)
+        look.at<float>(i, static_cast<int>(k)) = a[k];
+    }
+    add_votes(*forest, shape, 0.5, out);
+    add_votes(*appearance_forest, look, 0.5, out);
     return out;
   }
 
@@ -600,7 +662,7 @@ Result<ObjectRecogniser> ObjectRecogniser::train(const std::vector<LabelledImage
   }
   // Pass 2: the regions the segmentation finds (and same-coloured pairs of an independent
   // area), each labelled with the type of the box it matches (IoU >= 0.5, same colour) or none.
-  cv::Mat samples, responses;
+  cv::Mat samples, looks, responses;
   std::map<std::pair<int, int>, std::pair<double, int>> area_sums;  // (colour, type) -> sum, n
   const int none = static_cast<int>(impl->types.size());
   for (std::size_t n = 0; n < images.size(); ++n) {
@@ -626,6 +688,10 @@ Result<ObjectRecogniser> ObjectRecogniser::train(const std::vector<LabelledImage
       }
       samples.push_back(
           cv::Mat(1, kFeatures, CV_32F, const_cast<float*>(d.features.data())).clone());
+      if (options.appearance_features)
+        looks.push_back(
+            cv::Mat(1, kAppearanceFeatures, CV_32F, const_cast<float*>(d.appearance.data()))
+                .clone());
       responses.push_back(label);
       if (label != none) {
         auto& s = area_sums[{a.colour, label}];
@@ -636,13 +702,19 @@ Result<ObjectRecogniser> ObjectRecogniser::train(const std::vector<LabelledImage
     if (progress) progress(total + static_cast<int>(n) + 1, 2 * total);
   }
   if (samples.rows < 2) return Error{"the training images gave fewer than two regions"};
-  impl->forest = cv::ml::RTrees::create();
-  impl->forest->setMaxDepth(options.forest_depth);
-  impl->forest->setMinSampleCount(3);
-  impl->forest->setTermCriteria(
-      cv::TermCriteria(cv::TermCriteria::MAX_ITER, options.forest_trees, 0));
-  impl->forest->setActiveVarCount(4);
-  impl->forest->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses));
+  const auto grow = [&](const cv::Mat& x, int tried) {
+    auto f = cv::ml::RTrees::create();
+    f->setMaxDepth(options.forest_depth);
+    f->setMinSampleCount(3);
+    f->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, options.forest_trees, 0));
+    f->setActiveVarCount(tried);
+    f->train(cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, responses));
+    return f;
+  };
+  impl->forest = grow(samples, 4);
+  // The appearance forest tries the usual square root of its features per split (0: OpenCV's
+  // default).
+  if (options.appearance_features) impl->appearance_forest = grow(looks, 0);
   impl->baseline_areas.assign(impl->colours.size(), {});
   for (const auto& [key, s] : area_sums)
     impl->baseline_areas[static_cast<std::size_t>(key.first)].emplace_back(key.second,
@@ -657,6 +729,7 @@ Status ObjectRecogniser::save(const std::filesystem::path& path) const {
     fs << "format"
        << "werkbank-objects/2";
     fs << "texture_features" << (impl_->options.texture_features ? 1 : 0);
+    fs << "appearance_features" << (impl_->options.appearance_features ? 1 : 0);
     fs << "colours" << impl_->colours;
     fs << "types" << impl_->types;
     cv::Mat lut8;
@@ -673,6 +746,12 @@ Status ObjectRecogniser::save(const std::filesystem::path& path) const {
        << "{";
     impl_->forest->write(fs);
     fs << "}";
+    if (impl_->appearance_forest) {
+      fs << "appearance_forest"
+         << "{";
+      impl_->appearance_forest->write(fs);
+      fs << "}";
+    }
   } catch (const cv::Exception& e) {
     return Error{"cannot write " + path.string() + ": " + e.what()};
   }
@@ -693,6 +772,7 @@ Result<ObjectRecogniser> ObjectRecogniser::load(const std::filesystem::path& pat
           path.string() +
           ": not a werkbank object model (format werkbank-objects/2; retrain older models)"};
     impl->options.texture_features = static_cast<int>(fs["texture_features"]) != 0;
+    impl->options.appearance_features = static_cast<int>(fs["appearance_features"]) != 0;
     fs["colours"] >> impl->colours;
     fs["types"] >> impl->types;
     cv::Mat lut8;
@@ -715,6 +795,15 @@ Result<ObjectRecogniser> ObjectRecogniser::load(const std::filesystem::path& pat
       return Error{path.string() + ": the forest reads " +
                    std::to_string(impl->forest->getVarCount()) + " features, this build " +
                    std::to_string(kFeatures)};
+    if (impl->options.appearance_features) {
+      impl->appearance_forest = cv::ml::RTrees::create();
+      impl->appearance_forest->read(fs["appearance_forest"]);
+      if (!impl->appearance_forest->isTrained() ||
+          impl->appearance_forest->getVarCount() != kAppearanceFeatures)
+        return Error{path.string() + ": appearance_features is 1 but the appearance forest is " +
+                     "missing or does not read " + std::to_string(kAppearanceFeatures) +
+                     " features"};
+    }
   } catch (const cv::Exception& e) {
     return Error{"cannot read object model " + path.string() + ": " + e.what()};
   }

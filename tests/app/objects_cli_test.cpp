@@ -38,6 +38,26 @@ TEST(ObjectsCli, RenderedScenesDetectedAndEvaluatedEndInTheSummaryLines) {
     EXPECT_NE(tail.find(line), std::string::npos) << line;
 }
 
+// The choice of feature sets by a nested split of each fold's training images, as a machine
+// reads it: one entry per outer fold naming the chosen set and every candidate's inner accuracy.
+TEST(ObjectsCli, CrossValidationChoosesTheFeaturesPerFoldInJson) {
+  const std::string dir = fresh_dir("choose");
+  ASSERT_EQ(werkbank("sim table --out " + dir + " --level easy --count 6 --seed 8").exit_code, 0);
+  auto ev = werkbank("objects eval --quiet --json --images " + dir +
+                     " --cross-validate 2 --appearance choose");
+  ASSERT_EQ(ev.exit_code, 0) << ev.err;
+  EXPECT_EQ(ev.out.rfind("{\"baseline\"", 0), 0u) << ev.out;
+  const auto folds = ev.out.find("\"features_per_fold\":[{\"chosen\":\"");
+  ASSERT_NE(folds, std::string::npos) << ev.out;
+  const std::string rest = ev.out.substr(folds);
+  EXPECT_NE(rest.find("\"inner_accuracy\":{\"appearance\":"), std::string::npos) << rest;
+  EXPECT_NE(rest.find("\"shape\":"), std::string::npos) << rest;
+  EXPECT_NE(rest.find("},{\"chosen\":"), std::string::npos) << rest;  // the second fold
+  auto bad = werkbank("objects eval --images " + dir + " --cross-validate 2 --appearance maybe");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--appearance"), std::string::npos) << bad.err;
+}
+
 TEST(ObjectsCli, BadInputIsNamed) {
   auto level = werkbank("sim table --out " + fresh_dir("bad") + " --level brutal");
   EXPECT_EQ(level.exit_code, 2);

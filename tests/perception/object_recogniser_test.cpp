@@ -69,6 +69,10 @@ TEST(ObjectRecogniser, ShippedModelFindsMediumScenePartsOfAnotherSeed) {
   EXPECT_GE(c.right, 0.85 * c.found) << c.right << " of " << c.found;
 }
 
+// Trained from VOC-labelled images, with and without the appearance features (oriented
+// gradients of each part's turned and scaled grey patch, in a second forest): the model file
+// keeps which (loading with default options gives the same recognition) and even five easy
+// images find most parts of a sixth.
 TEST(ObjectRecogniser, TrainsFromVocLabelledImagesAndRoundTripsThroughItsFile) {
   const auto dir = temp_dir("train");
   sim::TableCameraOptions o;
@@ -78,26 +82,31 @@ TEST(ObjectRecogniser, TrainsFromVocLabelledImagesAndRoundTripsThroughItsFile) {
   auto set = read_labelled_images(dir, dir);
   ASSERT_TRUE(set) << set.error().message;
   ASSERT_EQ(set->size(), 5u);
-  auto model = ObjectRecogniser::train(*set, {});
-  ASSERT_TRUE(model) << model.error().message;
-  // The classes are what the labels name: easy scenes of seed 3 hold these colours.
-  EXPECT_NE(std::find(model->colours().begin(), model->colours().end(), "wood"),
-            model->colours().end());
-  ASSERT_TRUE(model->save(dir / "m.yml.gz"));
-  auto loaded = ObjectRecogniser::load(dir / "m.yml.gz");
-  ASSERT_TRUE(loaded) << loaded.error().message;
-  EXPECT_EQ(loaded->types(), model->types());
   const auto s = sim::render_table_scene(o, 7);
-  const auto a = model->recognise(s.image), b = loaded->recognise(s.image);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].type, b[i].type);
-    EXPECT_EQ(a[i].box, b[i].box);
+  for (const bool appearance : {false, true}) {
+    SCOPED_TRACE(appearance ? "with the appearance features" : "shape features only");
+    ObjectRecogniserOptions options;
+    options.appearance_features = appearance;
+    auto model = ObjectRecogniser::train(*set, options);
+    ASSERT_TRUE(model) << model.error().message;
+    // The classes are what the labels name: easy scenes of seed 3 hold these colours.
+    EXPECT_NE(std::find(model->colours().begin(), model->colours().end(), "wood"),
+              model->colours().end());
+    ASSERT_TRUE(model->save(dir / "m.yml.gz"));
+    auto loaded = ObjectRecogniser::load(dir / "m.yml.gz", ObjectRecogniserOptions{});
+    ASSERT_TRUE(loaded) << loaded.error().message;
+    EXPECT_EQ(loaded->types(), model->types());
+    const auto a = model->recognise(s.image), b = loaded->recognise(s.image);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].type, b[i].type);
+      EXPECT_EQ(a[i].box, b[i].box);
+    }
+    Count c;
+    count(s, a, c);
+    EXPECT_GE(c.found, c.truth - 1);
+    EXPECT_GE(c.right, c.found - 1);
   }
-  // Even five easy images find most parts of a sixth.
-  Count c;
-  count(s, a, c);
-  EXPECT_GE(c.found, c.truth - 1);
 }
 
 TEST(ObjectRecogniser, ABrokenModelFileIsAnError) {

@@ -11,7 +11,8 @@
 //    pixels) contain elementary areas (the colour regions); same-coloured areas of one
 //    independent area compete as one object or as several.
 // 3. Voting (p. 38): each area's evidences — the region classifier (shape features into an
-//    OpenCV random forest trained from labelled examples), the expectations of §7.3 — are
+//    OpenCV random forest trained from labelled examples; optionally a second forest on the
+//    area's appearance, averaged with it), the expectations of §7.3 — are
 //    summed per type; the most votes wins, a tie goes to the earlier evidence.
 // 4. Geometry rules (p. 38) prune impossible results: a bolt contains no other element; one
 //    hole of a bar holds at most one bolt (object_rules.hpp).
@@ -63,6 +64,12 @@ struct ObjectRecogniserOptions {
   // toy brick as a share of the brick's). Off: those features are 0. A model file keeps the
   // value it was trained with (load overrides this).
   bool texture_features = false;
+  // The appearance features (a histogram of oriented gradients of the part's grey patch, turned
+  // to its minimum rectangle and scaled to a fixed size: what the part looks like, whatever its
+  // orientation and distance) into a second forest of their own, whose votes are averaged with
+  // the shape forest's. Off: not computed, one forest. A model file keeps the value it was
+  // trained with (load overrides this).
+  bool appearance_features = false;
   // Random forest: trees and depth.
   int forest_trees = 60, forest_depth = 12;
   Status validate() const;
