@@ -9,8 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "registry.hpp"
+#include "werkbank/assembly/assembly_svg.hpp"
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/object_evaluation.hpp"
 #include "werkbank/eval/placed_assemblies.hpp"
@@ -73,7 +75,7 @@ int run_train(const TrainArgs& a) {
 }
 
 struct DetectArgs {
-  std::string input, model = default_model(), out = "-", draw, expect;
+  std::string input, model = default_model(), out = "-", draw, svg, expect;
   double mm_per_pixel = 0.8;
 };
 
@@ -104,6 +106,35 @@ cv::Mat draw_detections(const cv::Mat& frame,
   return shown;
 }
 
+// The same boxes and labels as an SVG drawing of the frame's size without any of its pixels:
+// to show detections beside a photo that may not be copied, or to lay them over it.
+std::string detections_svg(cv::Size size, const std::vector<perception::ObjectHypothesis>& found) {
+  const auto hex = [](const cv::Scalar& bgr) {
+    char out[8];
+    std::snprintf(out, sizeof out, "#%02x%02x%02x", static_cast<int>(bgr[2]),
+                  static_cast<int>(bgr[1]), static_cast<int>(bgr[0]));
+    return std::string(out);
+  };
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size.width << "\" height=\""
+      << size.height << "\" viewBox=\"0 0 " << size.width << " " << size.height << "\">\n"
+      << "  <rect width=\"" << size.width << "\" height=\"" << size.height
+      << "\" fill=\"#f4f4f4\" stroke=\"#999\"/>\n";
+  for (const auto& h : found) {
+    const std::string c = h.colour == "white" || draw_colour(h.colour) == cv::Scalar(255, 255, 255)
+                              ? "#555555"
+                              : hex(draw_colour(h.colour));
+    svg << "  <rect x=\"" << h.box.x << "\" y=\"" << h.box.y << "\" width=\"" << h.box.width
+        << "\" height=\"" << h.box.height << "\" fill=\"none\" stroke=\"" << c
+        << "\" stroke-width=\"2\"/>\n"
+        << "  <text x=\"" << h.box.x + 2 << "\" y=\"" << std::max(10, h.box.y - 3)
+        << "\" font-family=\"sans-serif\" font-size=\"10\" fill=\"" << c << "\">"
+        << assembly::xml_escape(h.type + " " + h.colour) << "</text>\n";
+  }
+  svg << "</svg>\n";
+  return svg.str();
+}
+
 int run_detect(const DetectArgs& a) {
   std::vector<perception::Expectation> expected;
   if (!a.expect.empty()) {
@@ -129,6 +160,7 @@ int run_detect(const DetectArgs& a) {
   if (a.out != "-") file.open(a.out);
   std::ostream& out = a.out == "-" ? std::cout : file;
   if (!a.draw.empty()) std::filesystem::create_directories(a.draw);
+  if (!a.svg.empty()) std::filesystem::create_directories(a.svg);
   cv::Mat frame;
   double t = 0;
   std::string name;
@@ -139,6 +171,9 @@ int run_detect(const DetectArgs& a) {
     if (!a.draw.empty())
       cv::imwrite((std::filesystem::path(a.draw) / (name + ".png")).string(),
                   draw_detections(frame, found));
+    if (!a.svg.empty())
+      std::ofstream(std::filesystem::path(a.svg) / (name + ".svg"))
+          << detections_svg(frame.size(), found);
   }
   for (const auto& p : source->take_problems()) std::cerr << p << "\n";
   return 0;
@@ -355,6 +390,9 @@ void setup(CLI::App& root, Invocation& invocation) {
   detect->add_option("--model", d->model, "Model file (default data/objects/baufix/model.yml.gz)");
   detect->add_option("--out", d->out, "Table stream file (default - = stdout)");
   detect->add_option("--draw", d->draw, "Folder for each image with its boxes and labels drawn");
+  detect->add_option("--svg", d->svg,
+                     "Folder for each image's boxes and labels as an SVG drawing of its size, "
+                     "without its pixels");
   detect->add_option("--expect", d->expect,
                      "An assembly just placed (notation): its parts enter the voting (§7.3)");
   detect->add_option("--mm-per-pixel", d->mm_per_pixel,

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "run_werkbank.hpp"
 
@@ -27,6 +29,16 @@ TEST(ObjectsCli, RenderedScenesDetectedAndEvaluatedEndInTheSummaryLines) {
   EXPECT_EQ(detect.out.rfind("{", 0), 0u);
   EXPECT_NE(detect.out.find("\"stream\":\"table\""), std::string::npos);
   EXPECT_NE(detect.out.find("\"type\":"), std::string::npos);
+  // The boxes as a drawing of the image's size without its pixels.
+  ASSERT_EQ(werkbank("objects detect " + dir + "/0000.png --svg " + dir + "/svg").exit_code, 0);
+  std::ifstream svg(dir + "/svg/0000.svg");
+  const std::string drawing((std::istreambuf_iterator<char>(svg)), {});
+  EXPECT_EQ(
+      drawing.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"480\"", 0),
+      0u)
+      << drawing;
+  EXPECT_NE(drawing.find("fill=\"none\" stroke="), std::string::npos) << drawing;
+  EXPECT_EQ(drawing.find("<image"), std::string::npos);
 
   auto ev = werkbank("objects eval --quiet --images " + dir);
   ASSERT_EQ(ev.exit_code, 0) << ev.err;
