@@ -104,6 +104,8 @@ nlohmann::json cluster_json(const Cluster& c) {
     nlohmann::json j{{"type", p.part.type}, {"x", p.x}, {"y", p.y}};
     if (!p.part.colour.empty()) j["colour"] = p.part.colour;
     j["axis"] = {p.axis_x, p.axis_y};
+    if (p.standing) j["standing"] = true;
+    if (p.layer != 0) j["layer"] = p.layer;
     parts.push_back(j);
   }
   return nlohmann::json{{"parts", parts}};

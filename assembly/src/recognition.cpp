@@ -127,6 +127,16 @@ Result<Cluster> parse_cluster(std::string_view json_text, std::string_view sourc
       if (!e["conf"].is_number()) return Result<Cluster>::failure(where + "conf must be a number");
       r.confidence = e["conf"].get<double>();
     }
+    if (e.contains("standing")) {
+      if (!e["standing"].is_boolean())
+        return Result<Cluster>::failure(where + "standing must be true or false");
+      r.standing = e["standing"].get<bool>();
+    }
+    if (e.contains("layer")) {
+      if (!e["layer"].is_number_integer() || e["layer"].get<long long>() < 0)
+        return Result<Cluster>::failure(where + "layer must be an integer >= 0");
+      r.layer = static_cast<int>(std::min<long long>(e["layer"].get<long long>(), 1 << 20));
+    }
     if (!std::isfinite(r.x) || !std::isfinite(r.y)) {
       return Result<Cluster>::failure(where + "x and y must be finite");
     }
@@ -153,6 +163,14 @@ Result<RecognitionResult> recognise(const Cluster& cluster, const RecognitionOpt
       if (type_of(cluster.parts[p].part)->function == PartFunction::bolt) continue;
       for (std::size_t k = 0; k < ports[p].size(); ++k) {
         const double dx = ports[p][k].x - bolt.x, dy = ports[p][k].y - bolt.y;
+        if (bolt.standing) {
+          // 2.5D: the axis points into the image; the layer orders the parts under the head.
+          const double off = std::hypot(dx, dy);
+          if (off <= options.axis_tolerance) {
+            candidates.push_back({b, p, static_cast<int>(k), 1.0 + cluster.parts[p].layer, off});
+          }
+          continue;
+        }
         const double along = dx * bolt.axis_x + dy * bolt.axis_y;
         const double off = std::abs(-dx * bolt.axis_y + dy * bolt.axis_x);
         if (off <= options.axis_tolerance && along > 0 && along <= options.bolt_reach) {

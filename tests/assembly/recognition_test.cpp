@@ -80,6 +80,31 @@ TEST(Recognition, ClusterJsonErrorsNameThePart) {
   EXPECT_EQ(r->structure->notation(), "(red-round-bolt yellow-cube)");
 }
 
+// 2.5D: a bolt standing in a bar's hole over a cube, all at the same image position; the
+// layers order the bar before the cube whatever the cluster's order, and a part further than
+// axis_tolerance from the head is not under it.
+TEST(Recognition, StandingBoltTakesThePartsUnderItsHeadInLayerOrder) {
+  auto c = parse_cluster(R"({"parts":[{"type":"cube","colour":"blue","x":5,"y":5,"layer":1},
+      {"type":"hexagon-bolt","colour":"red","x":5,"y":5,"standing":true},
+      {"type":"bar3","colour":"wood","x":6,"y":5,"axis":[1,0]},
+      {"type":"ring","colour":"purple","x":5.5,"y":5}]})");
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EXPECT_TRUE(c->parts[1].standing);
+  EXPECT_EQ(c->parts[0].layer, 1);
+  auto r = recognise(*c);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  // The bar's middle hole is 1.0 from the head (tolerance 0.3); its left hole lies under it.
+  // The ring (layer 0, at 0.5) is too far.
+  EXPECT_EQ(r->graph.print(), "red-hexagon-bolt - wood-bar3 - blue-cube");
+  EXPECT_EQ(r->unexplained, std::vector<int>{3});
+  EXPECT_EQ(
+      parse_cluster(R"({"parts":[{"type":"cube","x":1,"y":2,"layer":-1}]})", "c").error().message,
+      "c: parts[0]: layer must be an integer >= 0");
+  EXPECT_EQ(
+      parse_cluster(R"({"parts":[{"type":"cube","x":1,"y":2,"standing":1}]})", "c").error().message,
+      "c: parts[0]: standing must be true or false");
+}
+
 }  // namespace
 }  // namespace werkbank::assembly
 

@@ -13,6 +13,13 @@
 // and a bolt's line ends at its first nut that takes all thread (a cube). The liaison graph
 // of the lines found is then described with the grammar, starting from a bolt as the
 // semantic network does.
+//
+// 2.5D (a camera looking down on the table): a bolt standing upright is seen as its head only,
+// and the parts it passes through lie under the head at the same image position. Such a bolt
+// is marked `standing`: a part is on it when one of its ports lies within axis_tolerance of the
+// head's (x, y), and the parts are ordered along it by their `layer` (0 the top one), which the
+// caller decides from what the image shows (perception/table_assembly.hpp: the grammar's nut
+// ends the bolt, occlusion orders the rest). bolt_reach does not apply to a standing bolt.
 
 #include <optional>
 #include <string>
@@ -29,6 +36,8 @@ struct RecognisedPart {
   double axis_x = 1, axis_y = 0;  // unit direction (bolts: head to tip; bars: along the bar)
   double confidence = 1;
   std::vector<std::pair<double, double>> polygon;  // optional outline; unused when empty
+  bool standing = false;  // a bolt standing upright, seen from above as its head (2.5D)
+  int layer = 0;          // under a standing bolt: 0 the top part, larger further down
 };
 
 struct Cluster {
@@ -36,7 +45,9 @@ struct Cluster {
 };
 
 // JSON: {"parts":[{"type":"round-bolt","colour":"red","x":10,"y":20,"axis":[1,0],
-// "conf":0.9}, …]}. Errors name the source, the part index and the field.
+// "conf":0.9}, {"type":"hexagon-bolt","x":50,"y":60,"standing":true},
+// {"type":"cube","x":50,"y":60,"layer":1}, …]} ("standing" and "layer" are optional). Errors name
+// the source, the part index and the field.
 Result<Cluster> parse_cluster(std::string_view json_text, std::string_view source = "");
 
 struct RecognitionOptions {
