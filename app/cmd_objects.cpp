@@ -151,6 +151,7 @@ struct EvalArgs {
   bool json = false, quiet = false;
   std::string draw;
   int placements = 0;
+  bool details = false;
   std::string level = "hard";
   std::uint64_t seed = 5;
 };
@@ -160,6 +161,7 @@ int run_placements(const EvalArgs& a) {
   eval::PlacedAssemblyOptions o;
   o.placements = a.placements;
   o.seed = a.seed;
+  o.details = a.details;
   const auto level = sim::table_difficulty_from_string(a.level);
   if (!level) {
     std::cerr << "werkbank objects eval: --level must be easy, medium or hard, got " << a.level
@@ -183,21 +185,26 @@ int run_placements(const EvalArgs& a) {
                             {"found", s.parts.matched()},
                             {"recall", s.parts.recall()},
                             {"accuracy", s.parts.accuracy()},
-                            {"assemblies_right", s.assemblies_right}};
+                            {"assemblies_right", s.assemblies_right},
+                            {"graphs_right", s.graphs_right},
+                            {"fused_right", s.fused_right},
+                            {"fused_or_process_right", s.fused_or_process_right},
+                            {"graphs_right_when_parts_right", s.graphs_right_when_parts_right},
+                            {"fusion_failures", s.fusion_failures}};
     };
-    std::cout << nlohmann::json{{"placements", run.placements},
-                                {"scenes", run.scenes},
-                                {"without", j(run.without)},
-                                {"with", j(run.with)},
-                                {"wrong", j(run.misled)},
-                                {"turned_right", run.turned_right},
-                                {"turned_wrong", run.turned_wrong}}
-                     .dump()
-              << "\n";
+    std::cout
+        << nlohmann::json{{"placements", run.placements},     {"scenes", run.scenes},
+                          {"without", j(run.without)},        {"with", j(run.with)},
+                          {"wrong", j(run.misled)},           {"turned_right", run.turned_right},
+                          {"turned_wrong", run.turned_wrong}, {"details", run.details}}
+               .dump()
+        << "\n";
   } else {
     std::cout << "level " << a.level << ", seed " << a.seed << ", model "
               << (a.model.empty() ? default_model() : a.model) << "\n"
               << eval::format_placed_assemblies(run);
+    if (!run.details.empty()) std::cout << "\n";
+    for (const auto& d : run.details) std::cout << d << "\n";
   }
   return run.placements > 0 ? 0 : 1;
 }
@@ -354,8 +361,11 @@ void setup(CLI::App& root, Invocation& invocation) {
                  "--cross-validate: by the model that did not see it)");
   ev->add_option("--placements", e->placements,
                  "Instead of --images: N rendered placed assemblies with a part partly hidden, "
-                 "recognised with and without the expectations of §7.3")
+                 "recognised with and without the expectations of §7.3, the parts and the "
+                 "liaison graph (syntactic recognition, then fusion with the hand states' process)")
       ->check(CLI::Range(1, 100000));
+  ev->add_flag("--details", e->details,
+               "With --placements: one line per placement and mode (the visual and fused graph)");
   ev->add_option("--level", e->level, "With --placements: easy, medium or hard (default hard)");
   ev->add_option("--seed", e->seed, "With --placements: the scenes' seed (default 5)");
   ev->add_flag("--json", e->json, "One JSON object instead of the tables");

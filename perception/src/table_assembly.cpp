@@ -128,6 +128,8 @@ Result<TableAssemblyRecognition> table_assembly_cluster(
                              ") stands: elongation " + core::format_number(s.elongation));
       } else {
         const auto [head, axis] = head_end(h, s);
+        out.report.push_back("object " + std::to_string(i) + " (" + h.type + ") lies: elongation " +
+                             core::format_number(s.elongation));
         r.x = head.x;
         r.y = head.y;
         r.axis_x = axis.x;

@@ -14,6 +14,7 @@ TEST(PlacedAssemblies, ExpectationsOfTheRightAssemblyNameItsParts) {
   PlacedAssemblyOptions o;
   o.placements = 3;
   o.seed = 5;
+  o.details = true;
   const auto run = evaluate_placed_assemblies(*model, o);
   EXPECT_EQ(run.placements, 3);
   EXPECT_EQ(run.scenes, 7);  // four hard scenes had no assembly with a part partly hidden
@@ -33,8 +34,31 @@ TEST(PlacedAssemblies, ExpectationsOfTheRightAssemblyNameItsParts) {
   EXPECT_EQ(run.misled.assemblies_right, 1);
   EXPECT_EQ(run.turned_right, 0);
   EXPECT_EQ(run.turned_wrong, 0);
+  // The liaison graph (2.5D mapping, syntactic recognition, fusion): right exactly where every
+  // part is right — a lying bolt with a cube on it twice. Fusion adds nothing (these
+  // assemblies have no small part to insert); where the camera saw no assembly (scene 1: a
+  // green cube on a green bolt, seen as one cube), the right process stands for it.
+  EXPECT_EQ(run.without.graphs_right, 2);
+  EXPECT_EQ(run.without.fused_right, 2);
+  EXPECT_EQ(run.with.graphs_right, 2);
+  EXPECT_EQ(run.with.fused_right, 2);
+  EXPECT_EQ(run.with.fused_or_process_right, 3);
+  EXPECT_EQ(run.with.graphs_right_when_parts_right, 2);
+  EXPECT_EQ(run.misled.graphs_right, 1);
+  EXPECT_EQ(run.misled.fused_right, 1);
+  EXPECT_EQ(run.misled.fused_or_process_right, 1);
+  EXPECT_EQ(run.with.fusion_failures + run.misled.fusion_failures, 0);
+  ASSERT_EQ(run.details.size(), 9u);
+  EXPECT_EQ(run.details[3],
+            "scene 3 (yellow-hexagon-bolt#1 red-cube#2) without (parts right): visual "
+            "yellow-hexagon-bolt - red-cube [right]");
+  // The previous placement's process cannot make the misnamed bolt right.
+  EXPECT_EQ(run.details[8],
+            "scene 6 (yellow-round-bolt#1 red-cube#2) wrong (parts wrong): visual "
+            "yellow-hexagon-bolt - red-cube [wrong]; fused yellow-hexagon-bolt - red-cube [wrong]");
   const auto text = format_placed_assemblies(run);
   EXPECT_NE(text.find("assemblies right with: "), std::string::npos) << text;
+  EXPECT_NE(text.find("fused graphs right with: 0.667"), std::string::npos) << text;
 }
 
 // A level whose scenes never hold an assembly ends after max_scenes with no placement.

@@ -8,13 +8,25 @@
 // previous placement's parts (a wrong hand state) — and counts, for the
 // assembly's parts only, which were found (IoU >= 0.5 with the visible box) and named right.
 //
+// The liaison graph (thesis §2.2.3, §7.2): the recognised objects of the assembly's region
+// (those with at least `region_share` of their hull's pixels on the assembly's parts — where
+// the assembly lies, as a part memory's cluster would say; their recognised types and colours
+// are what counts) go through the 2.5D mapping and syntactic assembly recognition of
+// perception/table_assembly.hpp: the visual graph. It is fused (assembly::fuse) with the
+// process structure action recognition gives in that mode — none (the visual graph alone), the
+// placed assembly's own (right), the previous placement's (wrong; the first placement has
+// none) — and both are compared with the truth's liaison graph up to part identities
+// (assembly::isomorphic: types, colours and the lines in order).
+//
 //   PlacedAssemblyOptions o;  o.placements = 100;  o.seed = 5;
 //   auto run = evaluate_placed_assemblies(recogniser, o);
 //   run.with.assemblies_right;  // placements whose every part was found with type and colour
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "werkbank/eval/object_evaluation.hpp"
+#include "werkbank/perception/table_assembly.hpp"
 #include "werkbank/sim/table_camera.hpp"
 
 namespace werkbank::eval {
@@ -29,11 +41,26 @@ struct PlacedAssemblyOptions {
   double hidden_below = 0.95;
   // Rendered scenes at most, so that a level without assemblies ends.
   int max_scenes = 5000;
+  // A recognised object is in the assembly's region when at least this share of its hull's
+  // pixels shows one of the assembly's parts (a majority; not chosen on any data).
+  double region_share = 0.5;
+  perception::TableAssemblyOptions table_assembly;  // the 2.5D mapping (the camera's 0.8 mm/px)
+  // Keep one line per placement and mode in PlacedAssemblyRun::details.
+  bool details = false;
 };
 
 struct PlacedAssemblyScores {
   ObjectScores parts;        // over the assemblies' parts only
   int assemblies_right = 0;  // every part found with the right type and colour
+  // The liaison graph right (isomorphic to the truth's): the visual graph of syntactic
+  // assembly recognition, and after fusion with the mode's process structure (without one:
+  // the visual graph).
+  int graphs_right = 0, fused_right = 0;
+  // The Workbench's rule (pipeline::FusionStage): when the visual graph has no bolt with a part
+  // on it, the process structure stands for it; otherwise fused as above.
+  int fused_or_process_right = 0;
+  int graphs_right_when_parts_right = 0;  // of the assemblies_right placements
+  int fusion_failures = 0;                // fuse() returned an error (counted as wrong)
 };
 
 struct PlacedAssemblyRun {
@@ -43,14 +70,19 @@ struct PlacedAssemblyRun {
   int placements = 0, scenes = 0;
   // Placements right with the expectations and wrong without, and the other way round.
   int turned_right = 0, turned_wrong = 0;
+  // With options.details: "scene 3 (red-round-bolt#1 wood-bar3#2 blue-cube#3) without: visual
+  // red-round-bolt - wood-bar3 - blue-cube; fused …" per placement and mode.
+  std::vector<std::string> details;
 };
 
 PlacedAssemblyRun evaluate_placed_assemblies(const perception::ObjectRecogniser& recogniser,
                                              const PlacedAssemblyOptions& options,
                                              const EvaluationProgress& progress = {});
 
-// The table of the run (rows without / with, columns parts, found, named right, assemblies
-// right), then `assemblies right without: 0.xxx` and `assemblies right with: 0.xxx`.
+// The table of the run (rows without / with / wrong, columns parts, found, named right,
+// assemblies right, visual graph right, fused graph right), then `assemblies right without:
+// 0.xxx`, `assemblies right with: 0.xxx`, `fused graphs right without: 0.xxx` and `fused
+// graphs right with: 0.xxx`.
 std::string format_placed_assemblies(const PlacedAssemblyRun& run);
 
 }  // namespace werkbank::eval

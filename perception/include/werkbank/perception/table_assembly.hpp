@@ -52,9 +52,11 @@ struct TableAssemblyOptions {
   // How far along its axis a lying bolt reaches a part's port from its head's outer end: the
   // head's diameter (20 mm), the thread (30 mm) and half a cube (12.5 mm) screwed on its end.
   double bolt_reach_mm = 62.5;
-  // A bolt whose hull is less elongated than this stands (its head is round or hexagonal:
-  // about 1; a lying bolt of 50 mm by 20 mm: about 2).
-  double standing_max_elongation = 1.5;
+  // A bolt whose hull is less elongated than this stands. Chosen on the development scenes
+  // (hard, seed 7, the first 60 placements of `objects eval --placements`; seed 5 is reported):
+  // standing heads gave 1.00-1.22, bolts lying with a cube on their thread's end (only the head
+  // and a third of the thread are seen) 1.30-1.68, with a few outliers either way.
+  double standing_max_elongation = 1.25;
   Status validate() const;
   // The options of assembly::recognise in image pixels.
   assembly::RecognitionOptions recognition() const;
