@@ -98,7 +98,15 @@ bool score(PlacedAssemblyScores& s, const std::vector<perception::LabelledObject
   if (detail)
     *detail = "visual " + (graph.empty() ? std::string("(none)") : graph.print("; ")) +
               (graph_right ? " [right]" : " [wrong]");
-
+  if (detail && !graph_right) {
+    // Why: the region's parts as recognised and the 2.5D mapping's decisions.
+    std::string seen;
+    for (const auto& p : visual->cluster.parts)
+      seen += (seen.empty() ? "" : ", ") + assembly::to_string(p.part);
+    *detail += " (region: " + (seen.empty() ? std::string("nothing") : seen);
+    for (const auto& r : visual->report) *detail += "; " + r;
+    *detail += ")";
+  }
   s.graphs_right += graph_right;
   s.graphs_right_when_parts_right += graph_right && right;
   if (in.process == nullptr) {

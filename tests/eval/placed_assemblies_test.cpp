@@ -55,7 +55,9 @@ TEST(PlacedAssemblies, ExpectationsOfTheRightAssemblyNameItsParts) {
   // The previous placement's process cannot make the misnamed bolt right.
   EXPECT_EQ(run.details[8],
             "scene 6 (yellow-round-bolt#1 red-cube#2) wrong (parts wrong): visual "
-            "yellow-hexagon-bolt - red-cube [wrong]; fused yellow-hexagon-bolt - red-cube [wrong]");
+            "yellow-hexagon-bolt - red-cube [wrong] (region: red-cube, yellow-hexagon-bolt; "
+            "object 1 (hexagon-bolt) lies: elongation 1.52593); fused yellow-hexagon-bolt - "
+            "red-cube [wrong]");
   const auto text = format_placed_assemblies(run);
   EXPECT_NE(text.find("assemblies right with: "), std::string::npos) << text;
   EXPECT_NE(text.find("fused graphs right with: 0.667"), std::string::npos) << text;
