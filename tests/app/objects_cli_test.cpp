@@ -38,6 +38,28 @@ TEST(ObjectsCli, RenderedScenesDetectedAndEvaluatedEndInTheSummaryLines) {
     EXPECT_NE(tail.find(line), std::string::npos) << line;
 }
 
+// The placements evaluation's JSON carries the liaison-graph columns and, asked, the details.
+// The first hard placement of seed 5 is a green hexagon bolt lying with a green cube on it:
+// the camera sees one green cube at best, so only the right process, standing in for the
+// visual structure, gives the right graph.
+TEST(ObjectsCli, PlacementsJsonHasTheLiaisonGraphColumns) {
+  auto run = werkbank("objects eval --placements 1 --level hard --seed 5 --json --quiet --details");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find(R"("with":{"accuracy":0.0,"assemblies_right":0,"found":0,)"
+                         R"("fused_or_process_right":1,"fused_right":0,"fusion_failures":0,)"
+                         R"("graphs_right":0,"graphs_right_when_parts_right":0,"parts":2,)"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find(R"("without":{"accuracy":0.0,"assemblies_right":0,"found":0,)"
+                         R"("fused_or_process_right":0,)"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("with (parts wrong): visual green-cube [wrong] (region: green-cube); "
+                         "fused green-cube [wrong]"),
+            std::string::npos)
+      << run.out;
+}
+
 TEST(ObjectsCli, BadInputIsNamed) {
   auto level = werkbank("sim table --out " + fresh_dir("bad") + " --level brutal");
   EXPECT_EQ(level.exit_code, 2);
