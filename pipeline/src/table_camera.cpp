@@ -1,18 +1,92 @@
 // The table camera's stage (table_camera.hpp).
 #include "werkbank/pipeline/table_camera.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/perception/object_recogniser.hpp"
 
 namespace werkbank::pipeline {
+namespace {
+
+// The table-image pixel of a person-camera pixel: person_to_table, then the inverse of the
+// table camera's calibration (perception::table_frame).
+cv::Point2d table_pixel(const TableCameraOptions& o, std::array<double, 2> p, int w, int h) {
+  const auto& m = o.person_to_table;
+  const double z = m[6] * p[0] + m[7] * p[1] + m[8];
+  const double x = (m[0] * p[0] + m[1] * p[1] + m[2]) / z;
+  const double y = (m[3] * p[0] + m[4] * p[1] + m[5]) / z;
+  return {x / o.mm_per_pixel + w / 2.0, h - y / o.mm_per_pixel};
+}
+
+// Whether `inner` lies wholly inside `outer`.
+bool inside(const cv::Rect& inner, const cv::Rect& outer) { return (inner & outer) == inner; }
+
+// Whether `box` touches an edge of `area` that is not an edge of the image.
+bool cut_by(const cv::Rect& box, const cv::Rect& area, cv::Size image) {
+  return (box.x <= area.x && area.x > 0) || (box.y <= area.y && area.y > 0) ||
+         (box.br().x >= area.br().x && area.br().x < image.width) ||
+         (box.br().y >= area.br().y && area.br().y < image.height);
+}
+
+}  // namespace
+
+std::string_view to_string(TableRecognition recognition) {
+  return recognition == TableRecognition::whole ? "whole" : "task-based";
+}
+
+std::optional<TableRecognition> table_recognition_from_string(std::string_view word) {
+  if (word == "whole") return TableRecognition::whole;
+  if (word == "task-based") return TableRecognition::task_based;
+  return std::nullopt;
+}
+
+Status TableCameraOptions::validate() const {
+  if (!(mm_per_pixel > 0))
+    return Status::failure("table_camera.mm_per_pixel must be > 0, got " +
+                           std::to_string(mm_per_pixel));
+  if (whole_image_every < 0)
+    return Status::failure("table_camera.whole_image_every must be >= 0, got " +
+                           std::to_string(whole_image_every));
+  if (area_margin < 0)
+    return Status::failure("table_camera.area_margin must be >= 0, got " +
+                           std::to_string(area_margin));
+  return ok_status();
+}
 
 struct TableObjectStage::Impl {
   perception::ObjectRecogniser recogniser;
-  double mm_per_pixel;
+  TableCameraOptions options;
   std::vector<perception::Expectation> expected;
   std::vector<perception::Expectation> held;  // what the hands hold (expect_from_hands)
   std::size_t previous = 0;                   // objects recognised in the previous image
   int used_hands = 0;
+  std::optional<perception::UnifiedAreas> areas;        // look_in's, for the next image
+  std::vector<perception::ObjectHypothesis> last;       // the previous image's objects
+  int since_whole = -1;                                 // images since the last whole one
+  Looked looked;
+
+  // §6.7: recognise inside the areas' boxes, keep the previous objects elsewhere (header).
+  std::vector<perception::ObjectHypothesis> task_based(const cv::Mat& bgr) {
+    std::vector<cv::Rect> boxes;
+    for (const auto& b : boxes_of(*areas, options, bgr.cols, bgr.rows))
+      boxes.emplace_back(b[0], b[1], b[2], b[3]);
+    std::vector<perception::ObjectHypothesis> out;
+    for (const auto& h : last)
+      if (std::none_of(boxes.begin(), boxes.end(),
+                       [&](const cv::Rect& b) { return inside(h.box, b); }))
+        out.push_back(h);
+    double pixels = 0;
+    for (const auto& b : boxes) {
+      pixels += b.area();
+      for (auto& h : recogniser.recognise_in(bgr, b))
+        if (!cut_by(h.box, b, bgr.size())) out.push_back(std::move(h));
+    }
+    looked.pixel_share += pixels / std::max(1, bgr.cols * bgr.rows);
+    return out;
+  }
 };
 
 TableObjectStage::TableObjectStage(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -24,8 +98,10 @@ Result<TableObjectStage> TableObjectStage::create(const TableCameraOptions& opti
   auto recogniser = perception::ObjectRecogniser::load(
       options.model.empty() ? data_file("objects/baufix/model.yml.gz") : options.model);
   if (!recogniser) return recogniser.error();
-  return TableObjectStage(std::make_unique<Impl>(
-      Impl{std::move(recogniser.value()), options.mm_per_pixel, {}, {}, 0, 0}));
+  if (auto s = options.validate(); !s) return s.error();
+  auto impl = std::make_unique<Impl>(
+      Impl{std::move(recogniser.value()), options, {}, {}, 0, 0, std::nullopt, {}, -1, {}});
+  return TableObjectStage(std::move(impl));
 }
 
 StageContract TableObjectStage::contract() const {
@@ -36,16 +112,31 @@ std::vector<reasoning::Observation> TableObjectStage::process(const Image& image
   reasoning::Observation o;
   o.t = t;
   o.stream = reasoning::StreamKind::table;
-  auto found = impl_->recogniser.recognise(image.bgr, impl_->expected);
+  Impl& m = *impl_;
+  ++m.looked.images;
+  const bool whole = m.options.recognition == TableRecognition::whole || !m.areas ||
+                     m.since_whole < 0 || !m.expected.empty() ||
+                     (m.options.whole_image_every > 0 && m.since_whole + 1 >= m.options.whole_image_every);
+  std::vector<perception::ObjectHypothesis> found;
+  if (whole) {
+    found = m.recogniser.recognise(image.bgr, m.expected);
+    m.since_whole = 0;
+    ++m.looked.whole_images;
+    m.looked.pixel_share += 1;
+  } else {
+    found = m.task_based(image.bgr);
+    ++m.since_whole;
+  }
   // §7.3: several new objects at once (an assembly was put down) while the hands hold parts:
   // those parts are expectations in the voting of this image.
-  if (impl_->expected.empty() && !impl_->held.empty() && found.size() >= impl_->previous + 2) {
-    found = impl_->recogniser.recognise(image.bgr, impl_->held);
-    ++impl_->used_hands;
+  if (whole && m.expected.empty() && !m.held.empty() && found.size() >= m.previous + 2) {
+    found = m.recogniser.recognise(image.bgr, m.held);
+    ++m.used_hands;
   }
-  impl_->previous = found.size();
-  o.table = perception::table_frame(found, t, image.bgr.size(), impl_->mm_per_pixel);
-  impl_->expected.clear();
+  m.previous = found.size();
+  o.table = perception::table_frame(found, t, image.bgr.size(), m.options.mm_per_pixel);
+  m.expected.clear();
+  m.last = std::move(found);
   return {o};
 }
 
@@ -60,6 +151,47 @@ void TableObjectStage::expect_from_hands(const reasoning::HandStates& hands) {
 }
 
 int TableObjectStage::images_with_hand_expectations() const { return impl_->used_hands; }
+
+void TableObjectStage::look_in(const std::optional<UnifiedAreasFrame>& areas) {
+  if (areas)
+    impl_->areas = areas->areas;
+  else
+    impl_->areas.reset();
+}
+
+const TableObjectStage::Looked& TableObjectStage::looked() const { return impl_->looked; }
+
+std::vector<std::array<int, 4>> TableObjectStage::boxes_of(const perception::UnifiedAreas& areas,
+                                                           const TableCameraOptions& options,
+                                                           int width, int height) {
+  const cv::Rect image(0, 0, width, height);
+  std::vector<cv::Rect> boxes;
+  for (const auto& area : areas.classifiers)
+    for (const auto& piece : area.pieces) {
+      std::vector<cv::Point2f> points;
+      for (const auto& p : piece.polygon())
+        points.push_back(table_pixel(options, p, width, height));
+      cv::Rect box = cv::boundingRect(points);
+      box -= cv::Point(options.area_margin, options.area_margin);
+      box += cv::Size(2 * options.area_margin, 2 * options.area_margin);
+      box &= image;
+      if (box.area() > 0) boxes.push_back(box);
+    }
+  // Overlapping boxes become their union, until none overlap.
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t i = 0; i < boxes.size() && !merged; ++i)
+      for (size_t j = i + 1; j < boxes.size() && !merged; ++j)
+        if ((boxes[i] & boxes[j]).area() > 0) {
+          boxes[i] |= boxes[j];
+          boxes.erase(boxes.begin() + static_cast<long>(j));
+          merged = true;
+        }
+  }
+  std::vector<std::array<int, 4>> out;
+  for (const auto& b : boxes) out.push_back({b.x, b.y, b.width, b.height});
+  return out;
+}
 
 Status TableObjectStage::expect_assembly(const std::string& notation) {
   auto parts = perception::expectations_from_assembly(notation);

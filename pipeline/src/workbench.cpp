@@ -21,6 +21,7 @@ Status WorkbenchOptions::validate() const {
   if (auto s = memory.validate(); !s) return s;
   if (auto s = detector.validate(); !s) return s;
   if (auto s = fusion.validate(); !s) return s;
+  if (auto s = table_camera.validate(); !s) return s;
   if (!(activity_window >= 0))
     return Status::failure("workbench.activity_window must be >= 0, got " +
                            std::to_string(activity_window));
@@ -354,6 +355,8 @@ struct Workbench::Impl {
     }
     // §7.3: what the hands hold becomes the expectations when several new objects appear.
     table_objects->expect_from_hands(symbolic.session().scene().hands);
+    // §6.7: where the actions expect objects (task-based recognition looks only there).
+    table_objects->look_in(actions ? actions->last_areas() : std::optional<UnifiedAreasFrame>{});
     const auto found =
         timed("table object recognition", [&] { return table_objects->process(image, image.t); });
     for (const auto& o : found)
@@ -500,7 +503,8 @@ void Workbench::report_problem(std::string message) { impl_->problem(std::move(m
 Snapshot Workbench::snapshot() const {
   return {impl_->symbolic.session().scene(), impl_->symbolic.session().activities(), impl_->stored,
           impl_->observations,
-          impl_->actions ? impl_->actions->last_areas() : std::optional<UnifiedAreasFrame>{}};
+          impl_->actions ? impl_->actions->last_areas() : std::optional<UnifiedAreasFrame>{},
+          impl_->table_objects ? std::optional(impl_->table_objects->looked()) : std::nullopt};
 }
 
 const reasoning::SceneState& Workbench::scene() const { return impl_->symbolic.session().scene(); }

@@ -156,5 +156,114 @@ TEST(TableObjectStageHands, HeldPartsAreExpectedWhenSeveralObjectsAppear) {
   EXPECT_EQ(plain.size(), held.size());
 }
 
+// Task-based recognition (§6.7). Two easy images of the same table: from the first to the
+// second the blue cube near the person became an orange rhomb nut (inside the area) and the red
+// bolt far left was taken away (outside it).
+struct TwoTables {
+  cv::Mat before, after;
+};
+TwoTables two_tables() {
+  sim::TableCameraOptions o;
+  o.difficulty = sim::TableDifficulty::easy;
+  o.seed = 3;
+  const sim::TablePartPlacement bolt{"round-bolt", "red", {-150, 250}, 0.3};
+  const sim::TablePartPlacement bar{"bar3", "wood", {150, 250}, 1.2};
+  const sim::TablePartPlacement cube{"cube", "blue", {0, 100}, 0.0};
+  const sim::TablePartPlacement nut{"rhomb-nut", "orange", {0, 100}, 0.5};
+  return {sim::render_table_parts(o, {bolt, bar, cube}).image,
+          sim::render_table_parts(o, {bar, nut}).image};
+}
+
+// One unified area: a full circle of radius 10 person-camera pixels around (96, 89.3), which
+// the default person_to_table puts at table (0, 100) mm, the changed part.
+std::optional<UnifiedAreasFrame> area_at_the_change(double t) {
+  perception::AreaPiece piece;
+  piece.centre = {96, 70 + 100 * 74 / 384.0};
+  piece.radius = 10;
+  piece.weight = 0.8;
+  perception::UnifiedArea area;
+  area.name = "baufix";
+  area.pieces = {piece};
+  area.weight = 0.8;
+  UnifiedAreasFrame frame;
+  frame.t = t;
+  frame.areas.classifiers = {area};
+  return frame;
+}
+
+TEST(TableObjectStageTaskBased, AnAreaOverTheChangeIsRecognisedTheRestIsKept) {
+  const auto tables = two_tables();
+  TableCameraOptions o;
+  o.recognition = TableRecognition::task_based;
+  // The area's box in table-image pixels: the piece's box (320 ± 33 px, 355 ± 65 px) and the
+  // 40 px margin.
+  const auto boxes = TableObjectStage::boxes_of(area_at_the_change(0)->areas, o, 640, 480);
+  EXPECT_EQ(boxes, (std::vector<std::array<int, 4>>{{246, 250, 148, 210}}));
+
+  auto stage = TableObjectStage::create(o).value();
+  // The first image is recognised whole, whatever the areas.
+  stage.look_in(area_at_the_change(0.0));
+  const std::vector<std::string> first{"blue-cube", "red-round-bolt", "wood-bar3"};
+  EXPECT_EQ(observed(stage.process(Image{0.0, tables.before, Camera::table}, 0.0)), first);
+  stage.look_in(area_at_the_change(0.04));
+  // Inside the area the nut replaces the cube; outside it the bolt is kept from the previous
+  // frame (no action expected a change there) although it is gone.
+  EXPECT_EQ(observed(stage.process(Image{0.04, tables.after, Camera::table}, 0.04)),
+            (std::vector<std::string>{"orange-rhomb-nut", "red-round-bolt", "wood-bar3"}));
+  // Areas without pieces (no action expects an object): nothing is looked at, all is kept.
+  stage.look_in(UnifiedAreasFrame{0.08, {}});
+  EXPECT_EQ(observed(stage.process(Image{0.08, tables.after, Camera::table}, 0.08)),
+            (std::vector<std::string>{"orange-rhomb-nut", "red-round-bolt", "wood-bar3"}));
+  EXPECT_EQ(stage.looked().images, 3);
+  EXPECT_EQ(stage.looked().whole_images, 1);
+  EXPECT_NEAR(stage.looked().pixel_share, 1 + 148.0 * 210 / (640 * 480), 1e-9);
+  // Without areas the whole image again: the bolt is gone.
+  stage.look_in(std::nullopt);
+  EXPECT_EQ(observed(stage.process(Image{0.12, tables.after, Camera::table}, 0.12)),
+            (std::vector<std::string>{"orange-rhomb-nut", "wood-bar3"}));
+  EXPECT_EQ(stage.looked().whole_images, 2);
+}
+
+// Without areas a task-based stage is the whole-image stage, image by image; and with areas
+// it still looks at the whole image every whole_image_every images.
+TEST(TableObjectStageTaskBased, WithoutAreasItIsTheWholeImageStage) {
+  const auto tables = two_tables();
+  TableCameraOptions task;
+  task.recognition = TableRecognition::task_based;
+  task.whole_image_every = 2;
+  auto whole = TableObjectStage::create({}).value();
+  auto task_based = TableObjectStage::create(task).value();
+  for (int i = 0; i < 3; ++i) {
+    const double t = i * 0.04;
+    const auto& image = i == 0 ? tables.before : tables.after;
+    const auto a = whole.process(Image{t, image, Camera::table}, t);
+    task_based.look_in(std::nullopt);
+    const auto b = task_based.process(Image{t, image, Camera::table}, t);
+    ASSERT_EQ(a.size(), 1u);
+    ASSERT_EQ(b.size(), 1u);
+    EXPECT_EQ(reasoning::to_json_line(a[0]), reasoning::to_json_line(b[0])) << "image " << i;
+  }
+  EXPECT_EQ(task_based.looked().whole_images, 3);
+  // Image 4 with an area is task-based (the bolt is gone already), image 5 whole again.
+  task_based.look_in(area_at_the_change(0.12));
+  task_based.process(Image{0.12, tables.before, Camera::table}, 0.12);
+  EXPECT_EQ(task_based.looked().whole_images, 3);
+  task_based.look_in(area_at_the_change(0.16));
+  EXPECT_EQ(observed(task_based.process(Image{0.16, tables.before, Camera::table}, 0.16)),
+            (std::vector<std::string>{"blue-cube", "red-round-bolt", "wood-bar3"}));
+  EXPECT_EQ(task_based.looked().whole_images, 4);
+}
+
+TEST(TableObjectStageTaskBased, BadOptionsAreRefusedByName) {
+  TableCameraOptions o;
+  o.whole_image_every = -1;
+  const auto created = TableObjectStage::create(o);
+  ASSERT_FALSE(created);
+  EXPECT_EQ(created.error().message, "table_camera.whole_image_every must be >= 0, got -1");
+  EXPECT_EQ(table_recognition_from_string("task-based"), TableRecognition::task_based);
+  EXPECT_EQ(table_recognition_from_string("whole"), TableRecognition::whole);
+  EXPECT_FALSE(table_recognition_from_string("tasks"));
+}
+
 }  // namespace
 }  // namespace werkbank::pipeline

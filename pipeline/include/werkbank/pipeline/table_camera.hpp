@@ -11,10 +11,35 @@
 //   stage.expect_assembly("(yellow-round-bolt#1 blue-cube#1)");
 //   for (auto& table : stage.process(image, t)) session.process(table);
 //   stage.expect_from_hands(session.scene().hands);   // §7.3 when several parts appear at once
-
+//
+// Task-based recognition (thesis §6.7, p. 130-131; `recognition = task_based`): the integrated
+// recogniser's unified context areas (ActionStage::last_areas, person-camera pixels) say where
+// the current actions expect objects. `look_in` hands them to the stage before an image; their
+// classifier-specific areas (p. 117: one recogniser extracts every label at once) are mapped
+// to table-image pixels (person_to_table, then the table camera's calibration), each piece to
+// its bounding box widened by `area_margin`, overlapping boxes merged. Only those boxes are
+// recognised (ObjectRecogniser::recognise_in); what is kept and why:
+//   - an object of the previous frame is kept unless its whole box lies inside a box looked
+//     at: outside the areas no action expects a change, and an object only partly inside was
+//     not seen whole, so the crop cannot say it is gone;
+//   - of the objects found in a box, those touching the box's edge inside the image are
+//     dropped: they are cut by the box (a bar half in it would be read as a short bar); the
+//     next whole image sees them;
+//   - the whole image is recognised on the first image, when there are no areas (no action
+//     recognition, or before its first frame), when §7.3 expectations are pending (an
+//     assembly was placed), and every `whole_image_every` images: the areas cover only what the
+//     actions expect, so a change no action model explains (a part pushed aside, a miss of the
+//     action recogniser) would otherwise stay unseen for ever. Areas with no pieces (no action
+//     expects an object) look at nothing: the previous frame is kept as it is.
+//
+//   TableCameraOptions o;  o.recognition = TableRecognition::task_based;
+//   stage.look_in(workbench.snapshot().areas);   // the Workbench does this before every image
+#include <array>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "werkbank/core/result.hpp"
 #include "werkbank/pipeline/person_camera.hpp"
@@ -24,11 +49,30 @@
 
 namespace werkbank::pipeline {
 
+// Whole image every frame, or task-based (§6.7, above).
+enum class TableRecognition { whole, task_based };
+std::string_view to_string(TableRecognition recognition);
+std::optional<TableRecognition> table_recognition_from_string(std::string_view word);
+
 struct TableCameraOptions {
   // The object model; "" = data/objects/baufix/model.yml.gz.
   std::filesystem::path model;
   // Scale of the top-down table camera (table coordinates in mm, sim/table_camera.hpp).
   double mm_per_pixel = 0.8;
+  TableRecognition recognition = TableRecognition::whole;
+  // Task-based: the whole image every this many images (0 = only on the first image and when
+  // there are no areas). Chosen on validation sessions (README "Task-based vs whole image").
+  int whole_image_every = 25;
+  // Task-based: table-image pixels added around each piece's box (a part whose centre is in an
+  // area reaches this far out of it: half a 5-hole bar at 0.8 mm/px).
+  int area_margin = 40;
+  // Person-camera pixels to table coordinates in mm (3 x 3 homography, row-major), for the
+  // areas. Default: the 192 x 144 person camera's table region (x 0-192, y 70-144, where the
+  // generated sessions' objects lie, sim/action_scene.hpp) onto the table camera's 512 x 384 mm
+  // (x -256..256, y 0..384): x = (u - 96) * 512/192, y = (v - 70) * 384/74.
+  std::array<double, 9> person_to_table{512.0 / 192, 0, -256, 0, 384.0 / 74, -70 * 384.0 / 74,
+                                        0, 0, 1};
+  Status validate() const;
 };
 
 // The movable pimpl shape of the person camera's stages, on purpose (`duplicates` pairs them): it
@@ -51,6 +95,21 @@ class TableObjectStage : public Stage<Image, reasoning::Observation> {
   void expect_from_hands(const reasoning::HandStates& hands);
   // How many images were recognised with the hands' expectations.
   int images_with_hand_expectations() const;
+  // Task-based: the unified context areas for the next image (nullopt: none, the whole image).
+  // The Workbench calls this before every table image. Ignored when recognition is whole.
+  void look_in(const std::optional<UnifiedAreasFrame>& areas);
+  // What the stage looked at so far: images, those recognised whole, and the share of the
+  // image's pixels recognised (1 per whole image, the boxes' share per task-based one).
+  struct Looked {
+    int images = 0, whole_images = 0;
+    double pixel_share = 0;
+  };
+  const Looked& looked() const;
+  // The boxes (table-image pixels: x, y, width, height) `areas` opens in an image of
+  // width x height under `options` (what look_in + process recognise).
+  static std::vector<std::array<int, 4>> boxes_of(const perception::UnifiedAreas& areas,
+                                                  const TableCameraOptions& options, int width,
+                                                  int height);
 
  private:
   struct Impl;

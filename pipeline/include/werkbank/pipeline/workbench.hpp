@@ -111,6 +111,9 @@ struct Snapshot {
   // With action recognition: the unified context areas of its samples after the last hands
   // frame (ActionStage::last_areas; where a task-based object recogniser should look).
   std::optional<UnifiedAreasFrame> areas;
+  // With table-camera images: what object recognition looked at so far (whole images, share
+  // of the pixels; TableObjectStage::looked).
+  std::optional<TableObjectStage::Looked> table_looked;
 };
 
 // The part memory options of data/reasoning/part-memory.json, of `file` when given, or no
