@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "registry.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
@@ -18,7 +19,7 @@ namespace {
 
 struct SessionEvalArgs {
   eval::SessionEvaluationOptions options;
-  std::string level = "medium", models, action_models;
+  std::string level = "medium", models, action_models, table_recognition = "whole";
   bool json = false, every_table_frame = false;
 };
 
@@ -62,6 +63,23 @@ int run_session_eval(SessionEvalArgs& a) {
   }
   a.options.action_models = a.action_models;
   a.options.reuse_identical_table_frames = !a.every_table_frame;
+  std::vector<pipeline::TableRecognition> modes;
+  std::stringstream words(a.table_recognition == "both" ? "whole,task-based,interval"
+                                                        : a.table_recognition);
+  for (std::string word; std::getline(words, word, ',');) {
+    const auto mode = pipeline::table_recognition_from_string(word);
+    if (!mode) {
+      std::cerr << "werkbank eval session: --table-recognition must be whole, task-based, "
+                   "interval, a comma-separated list of them or both, got '"
+                << word << "'\n";
+      return 2;
+    }
+    modes.push_back(*mode);
+  }
+  if (auto s = a.options.table_camera.validate(); !s) {
+    std::cerr << "werkbank eval session: " << s.error().message << "\n";
+    return 2;
+  }
   const auto started = std::chrono::steady_clock::now();
   a.options.progress = [started](int done, int total) {
     const double s =
@@ -70,14 +88,26 @@ int run_session_eval(SessionEvalArgs& a) {
               << static_cast<int>(s / done) << " s per session)" << std::flush;
     if (done == total) std::cerr << "\n";
   };
-  auto report = eval::evaluate_sessions(a.options);
-  if (!temporary.empty()) std::filesystem::remove(temporary);
-  if (!report) {
-    std::cerr << "werkbank eval session: " << report.error().message << "\n";
-    return 1;
+  std::vector<eval::SessionEvaluationReport> reports;
+  for (const auto mode : modes) {
+    a.options.table_camera.recognition = mode;
+    if (modes.size() > 1) std::cerr << "table recognition " << pipeline::to_string(mode) << ":\n";
+    auto report = eval::evaluate_sessions(a.options);
+    if (!report) {
+      if (!temporary.empty()) std::filesystem::remove(temporary);
+      std::cerr << "werkbank eval session: " << report.error().message << "\n";
+      return 1;
+    }
+    reports.push_back(std::move(report).value());
   }
-  std::cout << (a.json ? eval::session_report_json(*report) + "\n"
-                       : eval::format_session_report(*report));
+  if (!temporary.empty()) std::filesystem::remove(temporary);
+  if (reports.size() == 1) {
+    std::cout << (a.json ? eval::session_report_json(reports[0]) + "\n"
+                         : eval::format_session_report(reports[0]));
+  } else {
+    std::cout << (a.json ? eval::table_recognition_comparison_json(reports) + "\n"
+                         : eval::format_table_recognition_comparison(reports));
+  }
   return 0;
 }
 
@@ -109,7 +139,21 @@ void setup(CLI::App& root, Invocation& invocation) {
   cmd->add_flag("--recognise-every-table-frame", a->every_table_frame,
                 "Recognise every table-camera image, also those equal to the one before (the "
                 "results are the same; slower)");
-  cmd->add_flag("--json", a->json, "One JSON object with the measures and every session");
+  cmd->add_option("--table-recognition", a->table_recognition,
+                  "The table stage: whole (every image whole), task-based (thesis §6.7: only "
+                  "inside the integrated recogniser's unified context areas, so with "
+                  "--action-models), interval (task-based's baseline: the whole image every "
+                  "--whole-image-every images, nothing between), a comma-separated list, or "
+                  "both (= whole,task-based,interval: the same sessions each way, compared; "
+                  "default whole)");
+  cmd->add_option("--whole-image-every", a->options.table_camera.whole_image_every,
+                  "Task-based: the whole image every N table images (0 = only the first and "
+                  "those without areas; default 25)");
+  cmd->add_option("--area-margin", a->options.table_camera.area_margin,
+                  "Task-based: table-image pixels around each area piece's box (default 40)");
+  cmd->add_flag("--json", a->json,
+                "One JSON object with the measures and every session (with --table-recognition "
+                "both: {\"table_recognition\":[whole, task-based]})");
   on_run(cmd, invocation, [a] { return run_session_eval(*a); });
 }
 

@@ -159,7 +159,10 @@ struct RunOptions {
 
 int run_workbench(const RunOptions& o) {
   pipeline::WorkbenchOptions wo;
-  apply_person_camera_flags(o.sources, wo);
+  if (auto s = apply_person_camera_flags(o.sources, wo); !s) {
+    std::cerr << "werkbank run: " << s.error().message << "\n";
+    return 2;
+  }
   wo.session_title = "werkbank run";
   auto bench = open_workbench(o.workbench, "run", wo);
   if (!bench) return 1;

@@ -82,7 +82,7 @@ int run_serve(ServeOptions o) {
   auto person = o.sim ? web::simulated_person(static_cast<unsigned>(o.seed)) : nullptr;
   auto factory = [o, person](int round) -> Result<pipeline::Workbench> {
     pipeline::WorkbenchOptions wo;
-    apply_person_camera_flags(o.sources, wo);
+    if (auto s = apply_person_camera_flags(o.sources, wo); !s) return s.error();
     wo.session_title = o.sim ? "werkbank serve --sim, seed " + std::to_string(o.seed + round - 1)
                              : "werkbank serve";
     auto bench = open_workbench(o.workbench, "serve", wo);

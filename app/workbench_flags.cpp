@@ -54,6 +54,13 @@ void add_source_flags(CLI::App* cmd, SourceFlags& o) {
                   "writes); the objects recognised in each frame are the table stream");
   cmd->add_option("--table-model", o.table_model,
                   "Object model of the table camera (default data/objects/baufix/model.yml.gz)");
+  cmd->add_option("--table-recognition", o.table_recognition,
+                  "The table camera's recognition: whole (every image whole, default) or "
+                  "task-based (thesis §6.7: only inside the unified context areas of action "
+                  "recognition, --action-models; the whole image without areas)");
+  cmd->add_option("--whole-image-every", o.whole_image_every,
+                  "Task-based: the whole table image every N images (default 25; 0 = only the "
+                  "first and those without areas)");
   cmd->add_option("--observations", o.observations,
                   "Observation streams (table camera, text, activities; JSON Lines, - for stdin)");
   cmd->add_option("--objects", o.objects,
@@ -89,7 +96,7 @@ void add_source_flags(CLI::App* cmd, SourceFlags& o) {
                   "as `werkbank skin run --init global --model`");
 }
 
-void apply_person_camera_flags(const SourceFlags& o, pipeline::WorkbenchOptions& options) {
+Status apply_person_camera_flags(const SourceFlags& o, pipeline::WorkbenchOptions& options) {
   options.person_camera.gesture_models = o.models;
   options.person_camera.domain = o.domain;
   options.person_camera.skin_options = o.skin_options;
@@ -98,6 +105,13 @@ void apply_person_camera_flags(const SourceFlags& o, pipeline::WorkbenchOptions&
   options.actions.models = o.action_models;
   options.actions.domain = o.action_domain;
   options.detector.connect_at_once = o.connect_at_once;
+  const auto recognition = pipeline::table_recognition_from_string(o.table_recognition);
+  if (!recognition)
+    return Status::failure("--table-recognition must be whole, task-based or interval, got '" +
+                           o.table_recognition + "'");
+  options.table_camera.recognition = *recognition;
+  options.table_camera.whole_image_every = o.whole_image_every;
+  return options.table_camera.validate();
 }
 
 namespace {

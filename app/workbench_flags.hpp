@@ -39,6 +39,10 @@ struct SourceFlags {
   std::string models, domain, skin_options, skin_model;
   // The table camera (images whose recognised objects are the table stream) and its model.
   std::string table, table_model;
+  // The table stage's recognition: "whole" or "task-based" (pipeline::TableRecognition), and
+  // task-based's whole-image interval.
+  std::string table_recognition = "whole";
+  int whole_image_every = 25;
   // Action recognition with object context: its trained models and domain, and the objects
   // streams (the scene Θ_t in person-camera pixels).
   std::string action_models, action_domain;
@@ -55,7 +59,8 @@ struct SourceFlags {
 
 void add_source_flags(CLI::App* cmd, SourceFlags& flags);
 // The camera options of the flags (models, domain, skin options and model; the table model).
-void apply_person_camera_flags(const SourceFlags& flags, pipeline::WorkbenchOptions& options);
+// Fails on a --table-recognition that is neither whole nor task-based.
+Status apply_person_camera_flags(const SourceFlags& flags, pipeline::WorkbenchOptions& options);
 // Adds the sources of the flags to `workbench`; on a failure prints `werkbank COMMAND: …`
 // and returns the exit code (1 a file that cannot be opened, 2 a bad flag value), else 0.
 // With `person_failed`, a person camera that cannot be opened beside other sources is

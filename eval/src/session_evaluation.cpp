@@ -138,7 +138,48 @@ nlohmann::json latencies_json(const std::vector<SessionOutcome::HandLatency>& la
   return out;
 }
 
+// Recognised parts against the true ones of one frame: each true part takes the nearest
+// unmatched recognised one of its type and colour within `within` mm.
+int match_table(const std::vector<reasoning::TableObject>& found,
+                const std::vector<sim::TablePartPlacement>& truth, double within) {
+  std::vector<bool> used(found.size(), false);
+  int matched = 0;
+  for (const auto& t : truth) {
+    int best = -1;
+    double best_d = within;
+    for (size_t i = 0; i < found.size(); ++i) {
+      if (used[i] || found[i].type != t.type || found[i].colour != t.colour) continue;
+      const double d =
+          std::hypot(found[i].position.x - t.table_xy[0], found[i].position.y - t.table_xy[1]);
+      if (d <= best_d) best = static_cast<int>(i), best_d = d;
+    }
+    if (best >= 0) used[static_cast<size_t>(best)] = true, ++matched;
+  }
+  return matched;
+}
+
 }  // namespace
+
+double SessionEvaluationReport::table_precision() const {
+  long long f = 0, m = 0;
+  for (const auto& s : sessions) f += s.table_found, m += s.table_matched;
+  return share(m, f);
+}
+double SessionEvaluationReport::table_recall() const {
+  long long t = 0, m = 0;
+  for (const auto& s : sessions) t += s.table_truth, m += s.table_matched;
+  return share(m, t);
+}
+pipeline::TableObjectStage::Looked SessionEvaluationReport::table_looked() const {
+  pipeline::TableObjectStage::Looked sum;
+  for (const auto& s : sessions) {
+    sum.images += s.table_looked.images;
+    sum.whole_images += s.table_looked.whole_images;
+    sum.pixel_share += s.table_looked.pixel_share;
+    sum.cpu_seconds += s.table_looked.cpu_seconds;
+  }
+  return sum;
+}
 
 double SessionEvaluationReport::precision() const {
   long long d = 0, m = 0;
@@ -194,6 +235,9 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
   SessionEvaluationReport report;
   report.level = std::string(sim::to_string(o.level));
   report.persons = o.persons;
+  report.table_recognition = std::string(pipeline::to_string(o.table_camera.recognition));
+  const bool reuse = o.reuse_identical_table_frames &&
+                     o.table_camera.recognition == pipeline::TableRecognition::whole;
   StageClock clock;
   std::mt19937 plan_rng(static_cast<unsigned>(o.seed));
   sim::GeneratorOptions plans;  // the plans of `werkbank eval symbolic`'s sessions
@@ -221,6 +265,7 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     wo.person_camera.gesture_models = o.gesture_models;
     wo.actions.models = o.action_models;
     wo.detector.connect_at_once = o.connect_at_once;
+    wo.table_camera = o.table_camera;
     std::optional<sim::ActionScene> objects;
     if (!o.action_models.empty()) objects = sim::session_action_scene(session);
     wo.session_started_at = "2026-01-01T00:00:00Z";
@@ -280,6 +325,25 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       return kinds_held(scene.hand(reasoning::Hand::left)) == kinds_held(truth.hands[0]) &&
              kinds_held(scene.hand(reasoning::Hand::right)) == kinds_held(truth.hands[1]);
     };
+    // Where the table changed (a part taken or put down: its table-image pixel, its frame) and
+    // the boxes the areas opened in each frame, for the share of changes inside an area.
+    std::vector<std::pair<int, cv::Point2d>> changes;
+    std::vector<std::vector<std::array<int, 4>>> boxes(static_cast<size_t>(session.frame_count()));
+    auto record_changes = [&](int f, const std::vector<sim::TablePartPlacement>& before,
+                              const std::vector<sim::TablePartPlacement>& after) {
+      auto missing = [&](const std::vector<sim::TablePartPlacement>& from,
+                         const std::vector<sim::TablePartPlacement>& in) {
+        for (const auto& p : from)
+          if (std::none_of(in.begin(), in.end(), [&](const auto& q) {
+                return q.table_xy == p.table_xy && q.type == p.type && q.colour == p.colour;
+              }))
+            changes.push_back({f,
+                               {p.table_xy[0] / o.table_camera.mm_per_pixel + 320,
+                                480 - p.table_xy[1] / o.table_camera.mm_per_pixel}});
+      };
+      missing(before, after);
+      missing(after, before);
+    };
     bool table_changed = true;
     double next_question = o.question_period;
     int next_second = 1;
@@ -300,6 +364,7 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       if (drawn == nullptr || drawn->size() != truth.table.size() ||
           !std::equal(truth.table.begin(), truth.table.end(), drawn->begin(),
                       [](const auto& a, const auto& b) { return a.table_xy == b.table_xy; })) {
+        if (drawn != nullptr) record_changes(f, *drawn, truth.table);
         table_image = sim::render_session_table_frame(session, f);
         drawn = &truth.table;
         table_changed = true;
@@ -315,7 +380,7 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       }
       if (auto s = bench.push(person); !s) return s.error();
       clock.end_push();
-      if (o.reuse_identical_table_frames && !table_changed && last_table) {
+      if (reuse && !table_changed && last_table) {
         reasoning::Observation again = *last_table;
         again.t = t;
         again.table.t = t;
@@ -327,6 +392,16 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       }
       clock.end_push();
       table_changed = false;
+      if (objects)
+        if (const auto areas = bench.snapshot().areas)
+          boxes[static_cast<size_t>(f)] =
+              pipeline::TableObjectStage::boxes_of(areas->areas, o.table_camera, 640, 480);
+      if (last_table) {
+        outcome.table_truth += static_cast<long long>(truth.table.size());
+        outcome.table_found += static_cast<long long>(last_table->table.objects.size());
+        outcome.table_matched +=
+            match_table(last_table->table.objects, truth.table, o.table_match_mm);
+      }
       // Hand-state latency: a true event starts the wait; the first frame whose hands are
       // right ends it; the next true event ends it unreached.
       while (next_truth < session.events.size() && session.events[next_truth].t <= t + 1e-9) {
@@ -378,6 +453,17 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       outcome.assembly_right = same_structure(session.placed.back(), stored_lines);
     }
     for (const auto& l : stored_lines) outcome.stored_assembly += l + "; ";
+    if (const auto looked = bench.snapshot().table_looked) outcome.table_looked = *looked;
+    for (const auto& [f, pixel] : changes) {
+      ++outcome.table_changes;
+      bool inside = false;
+      for (int g = std::max(0, f - o.change_window); g <= std::min(frames - 1, f + o.change_window);
+           ++g)
+        for (const auto& b : boxes[static_cast<size_t>(g)])
+          inside = inside || (pixel.x >= b[0] && pixel.x < b[0] + b[2] && pixel.y >= b[1] &&
+                              pixel.y < b[1] + b[3]);
+      outcome.table_changes_in_areas += inside;
+    }
     report.frames += frames;
     report.session_seconds += frames / session.sequence.frame_rate;
     report.sessions.push_back(outcome);
@@ -419,6 +505,18 @@ std::string format_session_report(const SessionEvaluationReport& r) {
       << seconds << " s\n";
   out << "  dialog: \"what is in my left/right hand?\"  " << r.dialog_right() << "   of "
       << questions << " questions\n";
+  const auto looked = r.table_looked();
+  out << "  table contents precision (per frame)      " << r.table_precision() << "   ("
+      << r.table_recognition << " recognition)\n";
+  out << "  table contents recall (per frame)         " << r.table_recall() << "   "
+      << looked.images << " images recognised, " << looked.whole_images << " whole, "
+      << std::setprecision(2)
+      << (looked.images > 0 ? 1000.0 * looked.cpu_seconds / looked.images : 0.0) << " ms CPU each\n"
+      << std::setprecision(3);
+  long long changes = 0, in_areas = 0;
+  for (const auto& s : r.sessions) changes += s.table_changes, in_areas += s.table_changes_in_areas;
+  out << "  (table changes inside an area's box)        " << share(in_areas, changes) << "   "
+      << in_areas << " of " << changes << "\n";
   out << "  (person camera: tracked hands on the hand)  " << r.hands_found() << "   of "
       << 2 * r.frames << " hand-frames\n";
   out << "  (hands right after a true event: median seconds, reached before the next event)\n";
@@ -443,6 +541,64 @@ std::string format_session_report(const SessionEvaluationReport& r) {
   return out.str();
 }
 
+namespace {
+
+nlohmann::json table_json(const SessionEvaluationReport& r) {
+  const auto looked = r.table_looked();
+  long long changes = 0, in_areas = 0;
+  for (const auto& s : r.sessions) changes += s.table_changes, in_areas += s.table_changes_in_areas;
+  return {
+      {"recognition", r.table_recognition},
+      {"precision", r.table_precision()},
+      {"recall", r.table_recall()},
+      {"images", looked.images},
+      {"whole_images", looked.whole_images},
+      {"pixel_share", looked.images > 0 ? looked.pixel_share / looked.images : 0.0},
+      {"cpu_ms_per_image", looked.images > 0 ? 1000.0 * looked.cpu_seconds / looked.images : 0.0},
+      {"frames", r.frames},
+      {"changes", changes},
+      {"changes_in_areas", in_areas}};
+}
+
+}  // namespace
+
+std::string format_table_recognition_comparison(
+    const std::vector<SessionEvaluationReport>& reports) {
+  std::ostringstream out;
+  out << std::fixed;
+  if (reports.empty()) return "";
+  const auto& first = reports.front();
+  out << "Table recognition, whole image vs task-based (thesis §6.7): level " << first.level << ", "
+      << first.sessions.size() << " sessions (" << first.frames << " table frames) of persons";
+  for (int p : first.persons) out << " " << p;
+  out << "\n\n  recognition   table P   table R   images   whole   pixels looked at   CPU ms per "
+         "image   action P   action R   hands   changes in areas\n";
+  for (const auto& r : reports) {
+    const auto looked = r.table_looked();
+    const double n = std::max(1, looked.images);
+    out << "  " << std::left << std::setw(12) << r.table_recognition << std::right
+        << std::setprecision(3) << std::setw(9) << r.table_precision() << std::setw(10)
+        << r.table_recall() << std::setw(9) << looked.images << std::setw(8) << looked.whole_images
+        << std::setprecision(1) << std::setw(17) << 100.0 * looked.pixel_share / n << " %"
+        << std::setprecision(2) << std::setw(19) << 1000.0 * looked.cpu_seconds / n
+        << std::setprecision(3) << std::setw(11) << r.precision() << std::setw(11) << r.recall()
+        << std::setw(8) << r.hand_contents_right();
+    long long changes = 0, in_areas = 0;
+    for (const auto& s : r.sessions)
+      changes += s.table_changes, in_areas += s.table_changes_in_areas;
+    out << std::setw(10) << in_areas << " of " << changes << "\n";
+  }
+  out << "\n  (images: those recognised; whole-image recognition reuses an image equal to the one "
+         "before, so its CPU per image is its cost per frame of a live camera)\n";
+  return out.str();
+}
+
+std::string table_recognition_comparison_json(const std::vector<SessionEvaluationReport>& reports) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& r : reports) j.push_back(nlohmann::json::parse(session_report_json(r)));
+  return nlohmann::json{{"table_recognition", j}}.dump();
+}
+
 std::string session_report_json(const SessionEvaluationReport& r) {
   nlohmann::json j;
   j["level"] = r.level;
@@ -456,6 +612,7 @@ std::string session_report_json(const SessionEvaluationReport& r) {
   j["hand_contents_right"] = r.hand_contents_right();
   j["dialog_right"] = r.dialog_right();
   j["hands_found"] = r.hands_found();
+  j["table"] = table_json(r);
   for (auto kind : {ActionKind::pick, ActionKind::place, ActionKind::put}) {
     const auto l = r.hand_latency(kind);
     j["hand_latency"]

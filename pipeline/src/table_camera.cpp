@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <opencv2/imgproc.hpp>
 
 #include "werkbank/core/data_files.hpp"
@@ -21,6 +22,12 @@ cv::Point2d table_pixel(const TableCameraOptions& o, std::array<double, 2> p, in
   return {x / o.mm_per_pixel + w / 2.0, h - y / o.mm_per_pixel};
 }
 
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // Whether `inner` lies wholly inside `outer`.
 bool inside(const cv::Rect& inner, const cv::Rect& outer) { return (inner & outer) == inner; }
 
@@ -34,12 +41,21 @@ bool cut_by(const cv::Rect& box, const cv::Rect& area, cv::Size image) {
 }  // namespace
 
 std::string_view to_string(TableRecognition recognition) {
-  return recognition == TableRecognition::whole ? "whole" : "task-based";
+  switch (recognition) {
+    case TableRecognition::whole:
+      return "whole";
+    case TableRecognition::task_based:
+      return "task-based";
+    case TableRecognition::interval:
+      return "interval";
+  }
+  return "whole";
 }
 
 std::optional<TableRecognition> table_recognition_from_string(std::string_view word) {
   if (word == "whole") return TableRecognition::whole;
   if (word == "task-based") return TableRecognition::task_based;
+  if (word == "interval") return TableRecognition::interval;
   return std::nullopt;
 }
 
@@ -63,9 +79,9 @@ struct TableObjectStage::Impl {
   std::vector<perception::Expectation> held;  // what the hands hold (expect_from_hands)
   std::size_t previous = 0;                   // objects recognised in the previous image
   int used_hands = 0;
-  std::optional<perception::UnifiedAreas> areas;        // look_in's, for the next image
-  std::vector<perception::ObjectHypothesis> last;       // the previous image's objects
-  int since_whole = -1;                                 // images since the last whole one
+  std::optional<perception::UnifiedAreas> areas;   // look_in's, for the next image
+  std::vector<perception::ObjectHypothesis> last;  // the previous image's objects
+  int since_whole = -1;                            // images since the last whole one
   Looked looked;
 
   // §6.7: recognise inside the areas' boxes, keep the previous objects elsewhere (header).
@@ -113,10 +129,12 @@ std::vector<reasoning::Observation> TableObjectStage::process(const Image& image
   o.t = t;
   o.stream = reasoning::StreamKind::table;
   Impl& m = *impl_;
+  const double cpu_start = thread_cpu_seconds();
   ++m.looked.images;
-  const bool whole = m.options.recognition == TableRecognition::whole || !m.areas ||
-                     m.since_whole < 0 || !m.expected.empty() ||
-                     (m.options.whole_image_every > 0 && m.since_whole + 1 >= m.options.whole_image_every);
+  const bool whole =
+      m.options.recognition == TableRecognition::whole || !m.areas || m.since_whole < 0 ||
+      !m.expected.empty() ||
+      (m.options.whole_image_every > 0 && m.since_whole + 1 >= m.options.whole_image_every);
   std::vector<perception::ObjectHypothesis> found;
   if (whole) {
     found = m.recogniser.recognise(image.bgr, m.expected);
@@ -137,6 +155,7 @@ std::vector<reasoning::Observation> TableObjectStage::process(const Image& image
   o.table = perception::table_frame(found, t, image.bgr.size(), m.options.mm_per_pixel);
   m.expected.clear();
   m.last = std::move(found);
+  m.looked.cpu_seconds += thread_cpu_seconds() - cpu_start;
   return {o};
 }
 
@@ -153,7 +172,9 @@ void TableObjectStage::expect_from_hands(const reasoning::HandStates& hands) {
 int TableObjectStage::images_with_hand_expectations() const { return impl_->used_hands; }
 
 void TableObjectStage::look_in(const std::optional<UnifiedAreasFrame>& areas) {
-  if (areas)
+  if (impl_->options.recognition == TableRecognition::interval)
+    impl_->areas = perception::UnifiedAreas{};  // never a piece: only the interval's images
+  else if (areas)
     impl_->areas = areas->areas;
   else
     impl_->areas.reset();

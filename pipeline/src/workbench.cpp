@@ -501,7 +501,9 @@ void Workbench::on_problem(std::function<void(const std::string&)> report) {
 void Workbench::report_problem(std::string message) { impl_->problem(std::move(message)); }
 
 Snapshot Workbench::snapshot() const {
-  return {impl_->symbolic.session().scene(), impl_->symbolic.session().activities(), impl_->stored,
+  return {impl_->symbolic.session().scene(),
+          impl_->symbolic.session().activities(),
+          impl_->stored,
           impl_->observations,
           impl_->actions ? impl_->actions->last_areas() : std::optional<UnifiedAreasFrame>{},
           impl_->table_objects ? std::optional(impl_->table_objects->looked()) : std::nullopt};

@@ -46,6 +46,17 @@ TEST(SessionEvaluation, OneTinySessionGivesConcreteNumbers) {
   EXPECT_DOUBLE_EQ(r.precision(), 1.0);
   EXPECT_DOUBLE_EQ(r.recall(), 1.0);
   EXPECT_FALSE(s.assembly_right);  // a single bolt is no assembly: nothing was stored
+  // The table contents: the bolt lies there until the pick's frame 39 and again from the
+  // place's frame 97; three different images (bolt, empty table, placed bolt) were recognised,
+  // whole, and every frame's contents are right.
+  EXPECT_EQ(r.table_recognition, "whole");
+  EXPECT_EQ(s.table_truth, 39 + r.frames - 97);
+  EXPECT_EQ(s.table_matched, s.table_truth);
+  EXPECT_EQ(s.table_found, s.table_truth);
+  EXPECT_EQ(s.table_looked.images, 3);
+  EXPECT_EQ(s.table_looked.whole_images, 3);
+  EXPECT_DOUBLE_EQ(r.table_precision(), 1.0);
+  EXPECT_DOUBLE_EQ(r.table_recall(), 1.0);
   const std::string table = format_session_report(r);
   EXPECT_NE(table.find("action precision                          1.000   2 of 2 detected"),
             std::string::npos)

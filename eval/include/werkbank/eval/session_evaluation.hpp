@@ -13,7 +13,10 @@
 //   - the dialog: "what is in my left hand?" / "… right hand?" asked every 2 s, right when
 //     the answer says empty exactly when the hand is empty and otherwise refers to a thing
 //     of the true part kinds;
-//   - per-stage time (wall clock, from the Workbench's stream tap).
+//   - the table contents: per frame, the table stage's objects against the parts the truth has
+//     on the table (same type and colour within `table_match_mm`), precision and recall;
+//   - per-stage time (wall clock, from the Workbench's stream tap), and the table stage's CPU
+//     time per image it recognised (TableObjectStage::looked).
 //
 //   SessionEvaluationOptions o;  o.sessions = 5;  o.level = sim::TableDifficulty::medium;
 //   auto report = evaluate_sessions(o).value();
@@ -26,6 +29,7 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
+#include "werkbank/pipeline/table_camera.hpp"
 #include "werkbank/reasoning/events.hpp"
 #include "werkbank/sim/table_camera.hpp"
 
@@ -55,7 +59,16 @@ struct SessionEvaluationOptions {
   // to the one before is not recognised again: its result is pushed again with the new time.
   // The results are the same as recognising every image (SessionEvaluation test); the
   // "objects" stage time is then that of the images recognised. false = recognise every one.
+  // Only with whole-image recognition: a task-based stage keeps objects between images.
   bool reuse_identical_table_frames = true;
+  // The table stage: whole image or task-based (§6.7; with action_models only, the areas come
+  // from the integrated recogniser), whole_image_every, area_margin, person_to_table.
+  pipeline::TableCameraOptions table_camera;
+  double table_match_mm = 40;  // a recognised part within this of a true one of its kind
+  // Diagnosis of the areas (with action_models): a table change (a part taken or put down) is
+  // inside an area when its pixel lies in a box the areas open (TableObjectStage::boxes_of) in
+  // a frame within this many frames of it.
+  int change_window = 12;
   // reasoning::ActionDetectorOptions::connect_at_once: a recognised Connect (the activity's
   // Put/Screw, or the integrated recogniser's) connects both hands' contents at once. Chosen
   // on the validation persons 201-206 at medium (README "End to end on two cameras").
@@ -93,6 +106,10 @@ struct SessionOutcome {
   // `hand_radius` pixels of the true hand centre.
   int hand_frames = 0, hands_found = 0;
   std::string true_assembly, stored_assembly;  // notation / liaison key
+  // Table contents, summed over the frames: true parts, recognised parts, matched ones.
+  long long table_truth = 0, table_found = 0, table_matched = 0;
+  pipeline::TableObjectStage::Looked table_looked;
+  int table_changes = 0, table_changes_in_areas = 0;
   // "pick 1.32 s, put 7.96 s, …": the true and the detected events, for a reader of --json.
   std::string truth_timeline, detected_timeline;
 };
@@ -117,6 +134,10 @@ struct SessionEvaluationReport {
     int reached = 0, events = 0;
   };
   LatencySummary hand_latency(reasoning::ActionKind kind) const;
+  std::string table_recognition;  // "whole" or "task-based"
+  double table_precision() const;
+  double table_recall() const;
+  pipeline::TableObjectStage::Looked table_looked() const;  // summed over the sessions
 };
 
 Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions& options);
@@ -124,5 +145,11 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
 // The report as the thesis's tables: the results, then the per-stage time.
 std::string format_session_report(const SessionEvaluationReport& report);
 std::string session_report_json(const SessionEvaluationReport& report);
+// Whole image against task-based (or any reports of one set of sessions): per report its table
+// recognition, the table contents' precision and recall, images recognised (whole ones), the
+// share of pixels looked at, the stage's CPU ms per image, and the action measures.
+std::string format_table_recognition_comparison(
+    const std::vector<SessionEvaluationReport>& reports);
+std::string table_recognition_comparison_json(const std::vector<SessionEvaluationReport>& reports);
 
 }  // namespace werkbank::eval

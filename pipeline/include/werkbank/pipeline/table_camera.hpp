@@ -49,8 +49,10 @@
 
 namespace werkbank::pipeline {
 
-// Whole image every frame, or task-based (§6.7, above).
-enum class TableRecognition { whole, task_based };
+// Whole image every frame, task-based (§6.7, above), or task-based's baseline `interval`: the
+// whole image every whole_image_every images and nothing in between (as task-based with areas
+// that never have a piece), which shows what the areas themselves add.
+enum class TableRecognition { whole, task_based, interval };
 std::string_view to_string(TableRecognition recognition);
 std::optional<TableRecognition> table_recognition_from_string(std::string_view word);
 
@@ -70,8 +72,8 @@ struct TableCameraOptions {
   // areas. Default: the 192 x 144 person camera's table region (x 0-192, y 70-144, where the
   // generated sessions' objects lie, sim/action_scene.hpp) onto the table camera's 512 x 384 mm
   // (x -256..256, y 0..384): x = (u - 96) * 512/192, y = (v - 70) * 384/74.
-  std::array<double, 9> person_to_table{512.0 / 192, 0, -256, 0, 384.0 / 74, -70 * 384.0 / 74,
-                                        0, 0, 1};
+  std::array<double, 9> person_to_table{512.0 / 192,      0, -256, 0, 384.0 / 74,
+                                        -70 * 384.0 / 74, 0, 0,    1};
   Status validate() const;
 };
 
@@ -96,13 +98,15 @@ class TableObjectStage : public Stage<Image, reasoning::Observation> {
   // How many images were recognised with the hands' expectations.
   int images_with_hand_expectations() const;
   // Task-based: the unified context areas for the next image (nullopt: none, the whole image).
-  // The Workbench calls this before every table image. Ignored when recognition is whole.
+  // The Workbench calls this before every table image. Ignored when recognition is whole;
+  // `interval` takes every areas frame as one without pieces.
   void look_in(const std::optional<UnifiedAreasFrame>& areas);
-  // What the stage looked at so far: images, those recognised whole, and the share of the
-  // image's pixels recognised (1 per whole image, the boxes' share per task-based one).
+  // What the stage looked at so far: images, those recognised whole, the share of the image's
+  // pixels recognised (summed: 1 per whole image, the boxes' share per task-based one), and the
+  // CPU seconds of process() (this thread's CPU clock).
   struct Looked {
     int images = 0, whole_images = 0;
-    double pixel_share = 0;
+    double pixel_share = 0, cpu_seconds = 0;
   };
   const Looked& looked() const;
   // The boxes (table-image pixels: x, y, width, height) `areas` opens in an image of
