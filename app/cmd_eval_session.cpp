@@ -148,7 +148,7 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "default whole)");
   cmd->add_option("--whole-image-every", a->options.table_camera.whole_image_every,
                   "Task-based: the whole image every N table images (0 = only the first and "
-                  "those without areas; default 25)");
+                  "those without areas; default 10)");
   cmd->add_option("--area-margin", a->options.table_camera.area_margin,
                   "Task-based: table-image pixels around each area piece's box (default 40)");
   cmd->add_flag("--json", a->json,

@@ -59,7 +59,7 @@ void add_source_flags(CLI::App* cmd, SourceFlags& o) {
                   "task-based (thesis §6.7: only inside the unified context areas of action "
                   "recognition, --action-models; the whole image without areas)");
   cmd->add_option("--whole-image-every", o.whole_image_every,
-                  "Task-based: the whole table image every N images (default 25; 0 = only the "
+                  "Task-based: the whole table image every N images (default 10; 0 = only the "
                   "first and those without areas)");
   cmd->add_option("--observations", o.observations,
                   "Observation streams (table camera, text, activities; JSON Lines, - for stdin)");

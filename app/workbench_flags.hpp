@@ -42,7 +42,7 @@ struct SourceFlags {
   // The table stage's recognition: "whole" or "task-based" (pipeline::TableRecognition), and
   // task-based's whole-image interval.
   std::string table_recognition = "whole";
-  int whole_image_every = 25;
+  int whole_image_every = 10;
   // Action recognition with object context: its trained models and domain, and the objects
   // streams (the scene Θ_t in person-camera pixels).
   std::string action_models, action_domain;

@@ -158,17 +158,27 @@ int match_table(const std::vector<reasoning::TableObject>& found,
   return matched;
 }
 
+// Σ part / Σ whole over the sessions.
+template <typename A, typename B>
+double summed_share(const std::vector<SessionOutcome>& sessions, A SessionOutcome::*part,
+                    B SessionOutcome::*whole) {
+  long long p = 0, w = 0;
+  for (const auto& s : sessions) p += s.*part, w += s.*whole;
+  return share(p, w);
+}
+
 }  // namespace
 
 double SessionEvaluationReport::table_precision() const {
-  long long f = 0, m = 0;
-  for (const auto& s : sessions) f += s.table_found, m += s.table_matched;
-  return share(m, f);
+  return summed_share(sessions, &SessionOutcome::table_matched, &SessionOutcome::table_found);
 }
 double SessionEvaluationReport::table_recall() const {
-  long long t = 0, m = 0;
-  for (const auto& s : sessions) t += s.table_truth, m += s.table_matched;
-  return share(m, t);
+  return summed_share(sessions, &SessionOutcome::table_matched, &SessionOutcome::table_truth);
+}
+std::pair<long long, long long> SessionEvaluationReport::table_changes() const {
+  long long in_areas = 0, all = 0;
+  for (const auto& s : sessions) in_areas += s.table_changes_in_areas, all += s.table_changes;
+  return {in_areas, all};
 }
 pipeline::TableObjectStage::Looked SessionEvaluationReport::table_looked() const {
   pipeline::TableObjectStage::Looked sum;
@@ -182,14 +192,10 @@ pipeline::TableObjectStage::Looked SessionEvaluationReport::table_looked() const
 }
 
 double SessionEvaluationReport::precision() const {
-  long long d = 0, m = 0;
-  for (const auto& s : sessions) d += s.detected_events, m += s.matched_events;
-  return share(m, d);
+  return summed_share(sessions, &SessionOutcome::matched_events, &SessionOutcome::detected_events);
 }
 double SessionEvaluationReport::recall() const {
-  long long t = 0, m = 0;
-  for (const auto& s : sessions) t += s.truth_events, m += s.matched_events;
-  return share(m, t);
+  return summed_share(sessions, &SessionOutcome::matched_events, &SessionOutcome::truth_events);
 }
 double SessionEvaluationReport::assemblies_right() const {
   long long r = 0;
@@ -197,14 +203,10 @@ double SessionEvaluationReport::assemblies_right() const {
   return share(r, static_cast<long long>(sessions.size()));
 }
 double SessionEvaluationReport::hand_contents_right() const {
-  long long n = 0, r = 0;
-  for (const auto& s : sessions) n += s.seconds, r += s.seconds_right;
-  return share(r, n);
+  return summed_share(sessions, &SessionOutcome::seconds_right, &SessionOutcome::seconds);
 }
 double SessionEvaluationReport::hands_found() const {
-  long long n = 0, r = 0;
-  for (const auto& s : sessions) n += s.hand_frames, r += s.hands_found;
-  return share(r, n);
+  return summed_share(sessions, &SessionOutcome::hands_found, &SessionOutcome::hand_frames);
 }
 SessionEvaluationReport::LatencySummary SessionEvaluationReport::hand_latency(
     ActionKind kind) const {
@@ -225,9 +227,7 @@ SessionEvaluationReport::LatencySummary SessionEvaluationReport::hand_latency(
   return out;
 }
 double SessionEvaluationReport::dialog_right() const {
-  long long n = 0, r = 0;
-  for (const auto& s : sessions) n += s.questions, r += s.answers_right;
-  return share(r, n);
+  return summed_share(sessions, &SessionOutcome::answers_right, &SessionOutcome::questions);
 }
 
 Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions& o) {
@@ -513,8 +513,7 @@ std::string format_session_report(const SessionEvaluationReport& r) {
       << std::setprecision(2)
       << (looked.images > 0 ? 1000.0 * looked.cpu_seconds / looked.images : 0.0) << " ms CPU each\n"
       << std::setprecision(3);
-  long long changes = 0, in_areas = 0;
-  for (const auto& s : r.sessions) changes += s.table_changes, in_areas += s.table_changes_in_areas;
+  const auto [in_areas, changes] = r.table_changes();
   out << "  (table changes inside an area's box)        " << share(in_areas, changes) << "   "
       << in_areas << " of " << changes << "\n";
   out << "  (person camera: tracked hands on the hand)  " << r.hands_found() << "   of "
@@ -545,8 +544,7 @@ namespace {
 
 nlohmann::json table_json(const SessionEvaluationReport& r) {
   const auto looked = r.table_looked();
-  long long changes = 0, in_areas = 0;
-  for (const auto& s : r.sessions) changes += s.table_changes, in_areas += s.table_changes_in_areas;
+  const auto [in_areas, changes] = r.table_changes();
   return {
       {"recognition", r.table_recognition},
       {"precision", r.table_precision()},
@@ -583,9 +581,7 @@ std::string format_table_recognition_comparison(
         << std::setprecision(2) << std::setw(19) << 1000.0 * looked.cpu_seconds / n
         << std::setprecision(3) << std::setw(11) << r.precision() << std::setw(11) << r.recall()
         << std::setw(8) << r.hand_contents_right();
-    long long changes = 0, in_areas = 0;
-    for (const auto& s : r.sessions)
-      changes += s.table_changes, in_areas += s.table_changes_in_areas;
+    const auto [in_areas, changes] = r.table_changes();
     out << std::setw(10) << in_areas << " of " << changes << "\n";
   }
   out << "\n  (images: those recognised; whole-image recognition reuses an image equal to the one "

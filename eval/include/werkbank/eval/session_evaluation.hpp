@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "werkbank/core/result.hpp"
@@ -138,6 +139,8 @@ struct SessionEvaluationReport {
   double table_precision() const;
   double table_recall() const;
   pipeline::TableObjectStage::Looked table_looked() const;  // summed over the sessions
+  // The table changes inside an area's box, and all of them (SessionOutcome).
+  std::pair<long long, long long> table_changes() const;
 };
 
 Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions& options);

@@ -63,8 +63,10 @@ struct TableCameraOptions {
   double mm_per_pixel = 0.8;
   TableRecognition recognition = TableRecognition::whole;
   // Task-based: the whole image every this many images (0 = only on the first image and when
-  // there are no areas). Chosen on validation sessions (README "Task-based vs whole image").
-  int whole_image_every = 25;
+  // there are no areas). Chosen on validation sessions (medium, persons 201-206, seed 1): the
+  // largest of 100, 25, 10 whose action precision and recall stay within 0.02 of the whole
+  // image's (README "Task-based vs whole image").
+  int whole_image_every = 10;
   // Task-based: table-image pixels added around each piece's box (a part whose centre is in an
   // area reaches this far out of it: half a 5-hole bar at 0.8 mm/px).
   int area_margin = 40;
