@@ -48,21 +48,6 @@ int run_session_eval(SessionEvalArgs& a) {
     return 2;
   }
   a.options.level = *level;
-  std::filesystem::path temporary;
-  if (a.models.empty()) {
-    std::cerr << "training the activity models on generated persons 1-5 …\n";
-    auto trained = trained_models();
-    if (!trained) {
-      std::cerr << "werkbank eval session: " << trained.error().message << "\n";
-      return 1;
-    }
-    temporary = *trained;
-    a.options.gesture_models = temporary;
-  } else {
-    a.options.gesture_models = a.models;
-  }
-  a.options.action_models = a.action_models;
-  a.options.reuse_identical_table_frames = !a.every_table_frame;
   std::vector<pipeline::TableRecognition> modes;
   std::stringstream words(a.table_recognition == "both" ? "whole,task-based,interval"
                                                         : a.table_recognition);
@@ -80,6 +65,21 @@ int run_session_eval(SessionEvalArgs& a) {
     std::cerr << "werkbank eval session: " << s.error().message << "\n";
     return 2;
   }
+  std::filesystem::path temporary;
+  if (a.models.empty()) {
+    std::cerr << "training the activity models on generated persons 1-5 …\n";
+    auto trained = trained_models();
+    if (!trained) {
+      std::cerr << "werkbank eval session: " << trained.error().message << "\n";
+      return 1;
+    }
+    temporary = *trained;
+    a.options.gesture_models = temporary;
+  } else {
+    a.options.gesture_models = a.models;
+  }
+  a.options.action_models = a.action_models;
+  a.options.reuse_identical_table_frames = !a.every_table_frame;
   const auto started = std::chrono::steady_clock::now();
   a.options.progress = [started](int done, int total) {
     const double s =
