@@ -153,7 +153,7 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "Task-based: table-image pixels around each area piece's box (default 40)");
   cmd->add_flag("--json", a->json,
                 "One JSON object with the measures and every session (with --table-recognition "
-                "both: {\"table_recognition\":[whole, task-based]})");
+                "both: {\"table_recognition\":[one report per recognition, in the order given]})");
   on_run(cmd, invocation, [a] { return run_session_eval(*a); });
 }
 

@@ -633,6 +633,11 @@ std::string session_report_json(const SessionEvaluationReport& r) {
                    {"questions", s.questions},
                    {"answers_right", s.answers_right},
                    {"hands_found", s.hands_found},
+                   {"table_truth", s.table_truth},
+                   {"table_found", s.table_found},
+                   {"table_matched", s.table_matched},
+                   {"table_changes", s.table_changes},
+                   {"table_changes_in_areas", s.table_changes_in_areas},
                    {"hand_latencies", latencies_json(s.hand_latencies)},
                    {"truth", s.truth_timeline},
                    {"detected", s.detected_timeline}});
