@@ -77,7 +77,34 @@ int run_train(const TrainArgs& a) {
 struct DetectArgs {
   std::string input, model = default_model(), out = "-", draw, svg, expect;
   double mm_per_pixel = 0.8;
+  perception::ObjectRecogniserOptions options;
 };
+
+// --judgement off|on and --judgement-weight W into `options` (p. 38, object_judgement.hpp).
+void add_judgement_options(CLI::App* command, perception::ObjectRecogniserOptions& options) {
+  command
+      ->add_option_function<std::string>(
+          "--judgement", [&options](const std::string& v) { options.judgement = v == "on"; },
+          "Judge competing interpretations of close parts with the votes and the catalogue's "
+          "assemblage knowledge, p. 38 (default off)")
+      ->check(CLI::IsMember({"off", "on"}));
+  command
+      ->add_option("--judgement-weight", options.judgement_weight,
+                   "With --judgement on: the assemblage measure's weight against the log vote "
+                   "shares (default 1)")
+      ->check(CLI::Range(0.0, 100.0));
+}
+
+// "judgement off" or "judgement on, weight 0.5": which interpretation step a run used.
+std::string judgement_text(const perception::ObjectRecogniserOptions& options) {
+  if (!options.judgement) return "judgement off";
+  std::ostringstream s;
+  s << "judgement on, weight " << options.judgement_weight;
+  return s.str();
+}
+nlohmann::json judgement_json(const perception::ObjectRecogniserOptions& options) {
+  return {{"on", options.judgement}, {"weight", options.judgement_weight}};
+}
 
 cv::Scalar draw_colour(const std::string& colour) {
   if (colour == "red") return {0, 0, 255};
@@ -145,7 +172,7 @@ int run_detect(const DetectArgs& a) {
     }
     expected = *e;
   }
-  auto model = perception::ObjectRecogniser::load(a.model);
+  auto model = perception::ObjectRecogniser::load(a.model, a.options);
   if (!model) {
     std::cerr << "werkbank objects detect: " << model.error().message << "\n";
     return 1;
@@ -228,12 +255,14 @@ int run_placements(const EvalArgs& a) {
                                 {"with", j(run.with)},
                                 {"wrong", j(run.misled)},
                                 {"turned_right", run.turned_right},
-                                {"turned_wrong", run.turned_wrong}}
+                                {"turned_wrong", run.turned_wrong},
+                                {"judgement", judgement_json(a.options)}}
                      .dump()
               << "\n";
   } else {
     std::cout << "level " << a.level << ", seed " << a.seed << ", model "
-              << (a.model.empty() ? default_model() : a.model) << "\n"
+              << (a.model.empty() ? default_model() : a.model) << ", " << judgement_text(a.options)
+              << "\n"
               << eval::format_placed_assemblies(run);
   }
   return run.placements > 0 ? 0 : 1;
@@ -319,7 +348,8 @@ int run_eval(const EvalArgs& a) {
       return 1;
     }
     run = eval::evaluate_objects(*model, *set, progress, sink);
-    how = "model " + (a.model.empty() ? default_model() : a.model);
+    how =
+        "model " + (a.model.empty() ? default_model() : a.model) + ", " + judgement_text(a.options);
   }
   if (a.json) {
     const auto j = [](const eval::ObjectScores& s, double ms) {
@@ -335,7 +365,8 @@ int run_eval(const EvalArgs& a) {
     };
     nlohmann::json out{{"images", run.images},
                        {"recogniser", j(run.recogniser, run.recogniser_ms)},
-                       {"baseline", j(run.baseline, run.baseline_ms)}};
+                       {"baseline", j(run.baseline, run.baseline_ms)},
+                       {"judgement", judgement_json(a.options)}};
     if (!run.chosen.empty()) {
       out["features_per_fold"] = nlohmann::json::array();
       for (std::size_t k = 0; k < run.chosen.size(); ++k) {
@@ -397,6 +428,7 @@ void setup(CLI::App& root, Invocation& invocation) {
                      "An assembly just placed (notation): its parts enter the voting (§7.3)");
   detect->add_option("--mm-per-pixel", d->mm_per_pixel,
                      "Table camera scale for table coordinates (default 0.8, the simulator's)");
+  add_judgement_options(detect, d->options);
   on_run(detect, invocation, [d] { return run_detect(*d); });
 
   auto* ev = group->add_subcommand(
@@ -419,6 +451,7 @@ void setup(CLI::App& root, Invocation& invocation) {
   ev->add_option("--min-confidence", e->options.min_confidence,
                  "Report a hypothesis only when its winning vote is at least this (default 0.3)")
       ->check(CLI::Range(0.0, 1.0));
+  add_judgement_options(ev, e->options);
   ev->add_option("--draw", e->draw,
                  "Folder for each evaluated image with its detections drawn (with "
                  "--cross-validate: by the model that did not see it)");

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "werkbank/assembly/notation.hpp"
+#include "werkbank/perception/object_judgement.hpp"
 
 namespace werkbank::perception {
 namespace {
@@ -343,6 +344,8 @@ Status ObjectRecogniserOptions::validate() const {
   if (mean_shift_levels < 0) return Error{"objects.mean_shift_levels must be >= 0"};
   if (forest_trees < 1 || forest_depth < 1)
     return Error{"objects.forest_trees and forest_depth must be >= 1"};
+  if (!(judgement_weight >= 0))
+    return Error{"objects.judgement_weight must be >= 0, got " + std::to_string(judgement_weight)};
   return ok_status();
 }
 
@@ -586,6 +589,8 @@ struct ObjectRecogniser::Impl {
     apply_geometry_rules(out);
     out.erase(std::remove_if(out.begin(), out.end(), [](const auto& h) { return h.type == kNone; }),
               out.end());
+    if (options.judgement)  // p. 38: competing interpretations (object_judgement.hpp)
+      judge_interpretations(out, assembly::Catalogue::standard(), {options.judgement_weight});
     return out;
   }
 };

@@ -16,6 +16,8 @@
 //    summed per type; the most votes wins, a tie goes to the earlier evidence.
 // 4. Geometry rules (p. 38) prune impossible results: a bolt contains no other element; one
 //    hole of a bar holds at most one bolt (object_rules.hpp).
+// 5. With `judgement` on, competing interpretations of close hypotheses are judged with the
+//    votes and the catalogue's assemblage knowledge (p. 38, object_judgement.hpp).
 //
 // The recogniser knows no baufix: colours and types are whatever the training labels name
 // (the LEGO photos' "2x4 red" as well as "round-bolt red"). A model is one file.
@@ -72,6 +74,12 @@ struct ObjectRecogniserOptions {
   bool appearance_features = false;
   // Random forest: trees and depth.
   int forest_trees = 60, forest_depth = 12;
+  // The judgement of competing interpretations after the geometry rules (p. 38,
+  // object_judgement.hpp): groups of close hypotheses take the interpretation whose log vote
+  // shares plus judgement_weight times the assemblage measure (how many elements fit an
+  // assembly of the others) are best. Off by default: DEFAULT_CHOICE
+  bool judgement = false;
+  double judgement_weight = 1.0;
   Status validate() const;
 };
 
