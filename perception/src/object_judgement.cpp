@@ -36,18 +36,9 @@ struct Member {
 };
 
 Member candidates_of(const ObjectHypothesis& h, const assembly::Catalogue& catalogue, int count) {
-  std::vector<std::pair<std::string, double>> sums;  // in order of the first evidence
-  double total = 0;
-  for (const auto& evidence : h.evidences) {
-    const std::string& type = evidence.first;
-    auto it =
-        std::find_if(sums.begin(), sums.end(), [&](const auto& s) { return s.first == type; });
-    if (it == sums.end())
-      sums.emplace_back(type, evidence.second);
-    else
-      it->second += evidence.second;
-    total += evidence.second;
-  }
+  VoteSums votes = vote_sums(h);
+  auto& sums = votes.sums;
+  const double total = votes.total;
   // Most votes first; equal votes keep their order of arrival (vote()'s tie rule).
   std::stable_sort(sums.begin(), sums.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });

@@ -9,22 +9,25 @@
 
 namespace werkbank::perception {
 
-bool vote(ObjectHypothesis& h, const std::vector<std::string>& forbidden) {
-  // Types in the order of their first evidence, with their summed weight.
-  std::vector<std::pair<std::string, double>> sums;
-  double total = 0;
+VoteSums vote_sums(const ObjectHypothesis& h, const std::vector<std::string>& forbidden) {
+  VoteSums out;
   for (const auto& evidence : h.evidences) {
     const std::string& type = evidence.first;  // not a structured binding: clang-14's lambdas
     const double w = evidence.second;          // cannot capture one
     if (std::find(forbidden.begin(), forbidden.end(), type) != forbidden.end()) continue;
-    auto it =
-        std::find_if(sums.begin(), sums.end(), [&](const auto& s) { return s.first == type; });
-    if (it == sums.end())
-      sums.emplace_back(type, w);
+    auto it = std::find_if(out.sums.begin(), out.sums.end(),
+                           [&](const auto& s) { return s.first == type; });
+    if (it == out.sums.end())
+      out.sums.emplace_back(type, w);
     else
       it->second += w;
-    total += w;
+    out.total += w;
   }
+  return out;
+}
+
+bool vote(ObjectHypothesis& h, const std::vector<std::string>& forbidden) {
+  const auto [sums, total] = vote_sums(h, forbidden);
   const auto best = std::max_element(sums.begin(), sums.end(), [](const auto& a, const auto& b) {
     return a.second < b.second;  // the first of equal maxima stays: a tie goes to the earlier
   });

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "object_hypotheses.hpp"
 #include "werkbank/assembly/catalogue.hpp"
 
 using namespace werkbank;
@@ -11,19 +12,10 @@ using namespace werkbank::perception;
 
 namespace {
 
+// A hypothesis lying in independent area `independent`.
 ObjectHypothesis part(std::string colour, cv::Point2d centre, double half, int independent,
                       std::vector<std::pair<std::string, double>> evidences) {
-  ObjectHypothesis h;
-  h.colour = std::move(colour);
-  h.centre = centre;
-  h.box = cv::Rect(cv::Point(static_cast<int>(centre.x - half), static_cast<int>(centre.y - half)),
-                   cv::Point(static_cast<int>(centre.x + half), static_cast<int>(centre.y + half)));
-  h.hull = {h.box.tl(), cv::Point(h.box.br().x, h.box.y), h.box.br(),
-            cv::Point(h.box.x, h.box.br().y)};
-  h.independent_area = independent;
-  h.evidences = std::move(evidences);
-  vote(h);
-  return h;
+  return object_test::area(std::move(colour), centre, half, std::move(evidences), independent);
 }
 
 const assembly::Catalogue& catalogue() { return assembly::Catalogue::standard(); }

@@ -1,28 +1,13 @@
 // Voting, the geometry rules of thesis p. 38 and the expectations of §7.3 (object_rules.hpp).
 #include <gtest/gtest.h>
 
+#include "object_hypotheses.hpp"
 #include "werkbank/perception/object_recogniser.hpp"
 #include "werkbank/perception/object_rules.hpp"
 
 using namespace werkbank::perception;
 
-namespace {
-
-ObjectHypothesis area(std::string colour, cv::Point2d centre, double half,
-                      std::vector<std::pair<std::string, double>> evidences) {
-  ObjectHypothesis h;
-  h.colour = std::move(colour);
-  h.centre = centre;
-  h.box = cv::Rect(cv::Point(static_cast<int>(centre.x - half), static_cast<int>(centre.y - half)),
-                   cv::Point(static_cast<int>(centre.x + half), static_cast<int>(centre.y + half)));
-  h.hull = {h.box.tl(), cv::Point(h.box.br().x, h.box.y), h.box.br(),
-            cv::Point(h.box.x, h.box.br().y)};
-  h.evidences = std::move(evidences);
-  vote(h);
-  return h;
-}
-
-}  // namespace
+using werkbank::perception::object_test::area;
 
 TEST(ObjectVoting, TheMostVotesWinAndATieGoesToTheEarlierEvidence) {
   auto h = area("red", {50, 50}, 10, {{"cube", 0.3}, {"round-bolt", 0.5}, {"cube", 0.3}});

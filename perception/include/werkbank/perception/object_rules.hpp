@@ -37,6 +37,15 @@ struct ObjectHypothesis {
   int independent_area = -1;  // which independent area of the hierarchy it lies in
 };
 
+// The evidences summed per type, in the order of each type's first evidence, and the total of
+// all; types in `forbidden` are left out of both.
+struct VoteSums {
+  std::vector<std::pair<std::string, double>> sums;
+  double total = 0;
+};
+VoteSums vote_sums(const ObjectHypothesis& hypothesis,
+                   const std::vector<std::string>& forbidden = {});
+
 // Sums the evidences per type and sets type and confidence; types in `forbidden` cannot win.
 // Returns false when no allowed type has a vote.
 bool vote(ObjectHypothesis& hypothesis, const std::vector<std::string>& forbidden = {});
