@@ -93,17 +93,23 @@ void add_judgement_options(CLI::App* command, perception::ObjectRecogniserOption
                    "With --judgement on: the assemblage measure's weight against the log vote "
                    "shares (default 1)")
       ->check(CLI::Range(0.0, 100.0));
+  command->add_flag("--judgement-hidden-bolts", options.judgement_hidden_bolts,
+                    "With --judgement on: a bar and a cube fit together without a visible bolt "
+                    "(one may be hidden under the bar)");
 }
 
 // "judgement off" or "judgement on, weight 0.5": which interpretation step a run used.
 std::string judgement_text(const perception::ObjectRecogniserOptions& options) {
   if (!options.judgement) return "judgement off";
   std::ostringstream s;
-  s << "judgement on, weight " << options.judgement_weight;
+  s << "judgement on, weight " << options.judgement_weight
+    << (options.judgement_hidden_bolts ? ", hidden bolts" : "");
   return s.str();
 }
 nlohmann::json judgement_json(const perception::ObjectRecogniserOptions& options) {
-  return {{"on", options.judgement}, {"weight", options.judgement_weight}};
+  return {{"on", options.judgement},
+          {"weight", options.judgement_weight},
+          {"hidden_bolts", options.judgement_hidden_bolts}};
 }
 
 cv::Scalar draw_colour(const std::string& colour) {

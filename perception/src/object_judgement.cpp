@@ -134,7 +134,7 @@ std::vector<std::vector<int>> close_groups(const std::vector<ObjectHypothesis>& 
   return groups;
 }
 
-int assemblage_fit(const std::vector<const assembly::PartType*>& types) {
+int assemblage_fit(const std::vector<const assembly::PartType*>& types, bool hidden_bolts) {
   int bolts = 0, threads = 0;
   double thread_length = 0;
   std::vector<double> nut_thickness, misc_thickness;
@@ -156,20 +156,27 @@ int assemblage_fit(const std::vector<const assembly::PartType*>& types) {
         break;
     }
   }
+  const int nuts = static_cast<int>(nut_thickness.size());
+  const int miscs = static_cast<int>(misc_thickness.size());
   // Each bolt needs a free thread; each nut part needs a bolt (the thinnest nuts first).
-  const int nuts_fitting = std::min(static_cast<int>(nut_thickness.size()), bolts);
-  int fit = std::min(bolts, threads) + nuts_fitting;
-  if (bolts == 0) return fit;
+  const int nuts_on_bolts = std::min(nuts, bolts);
+  int fit = std::min(bolts, threads) + nuts_on_bolts;
+  // The other nuts: a bolt may be hidden under a misc part.
+  if (hidden_bolts && miscs > 0) fit += nuts - nuts_on_bolts;
   std::sort(nut_thickness.begin(), nut_thickness.end());
   double capacity = thread_length;
-  for (int k = 0; k < nuts_fitting; ++k) capacity -= nut_thickness[static_cast<std::size_t>(k)];
-  // Misc parts onto the bolts' thread, the thinnest first.
+  for (int k = 0; k < nuts_on_bolts; ++k) capacity -= nut_thickness[static_cast<std::size_t>(k)];
+  // Misc parts onto the bolts' thread, the thinnest first; the others onto a hidden bolt into a
+  // nut part.
   std::sort(misc_thickness.begin(), misc_thickness.end());
+  int misc_on_bolts = 0;
   for (const double t : misc_thickness) {
-    if (t > capacity + 1e-9) break;
+    if (bolts == 0 || t > capacity + 1e-9) break;
     capacity -= t;
-    ++fit;
+    ++misc_on_bolts;
   }
+  fit += misc_on_bolts;
+  if (hidden_bolts && nuts > 0) fit += miscs - misc_on_bolts;
   return fit;
 }
 
@@ -219,7 +226,7 @@ Judgement judge_interpretations(std::vector<ObjectHypothesis>& hs,
       }
       const bool current = std::all_of(pick.begin(), pick.end(), [](auto p) { return p == 0; });
       if (current || keeps_geometry_rules(geometry, types)) {
-        double score = options.weight * assemblage_fit(entries);
+        double score = options.weight * assemblage_fit(entries, options.hidden_bolts);
         for (std::size_t k = 0; k < n; ++k) score += members[k].log_share[pick[k]];
         ++judged.interpretations;
         if (current) judged.current = score;

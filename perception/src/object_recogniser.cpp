@@ -589,8 +589,12 @@ struct ObjectRecogniser::Impl {
     apply_geometry_rules(out);
     out.erase(std::remove_if(out.begin(), out.end(), [](const auto& h) { return h.type == kNone; }),
               out.end());
-    if (options.judgement)  // p. 38: competing interpretations (object_judgement.hpp)
-      judge_interpretations(out, assembly::Catalogue::standard(), {options.judgement_weight});
+    if (options.judgement) {  // p. 38: competing interpretations (object_judgement.hpp)
+      JudgementOptions judging;
+      judging.weight = options.judgement_weight;
+      judging.hidden_bolts = options.judgement_hidden_bolts;
+      judge_interpretations(out, assembly::Catalogue::standard(), judging);
+    }
     return out;
   }
 };

@@ -154,3 +154,35 @@ TEST(ObjectJudgement, NoInterpretationBreaksTheGeometryRules) {
   ASSERT_EQ(j.groups.size(), 1u);
   EXPECT_EQ(j.groups[0].interpretations, 2);
 }
+
+// With hidden bolts, a bar and a cube fit together (a bolt may stand hidden under the bar), so
+// a cube next to a bar is not turned into the bolt the two seem to lack.
+TEST(AssemblageFit, HiddenBoltsLetABarAndACubeFit) {
+  const auto& c = catalogue();
+  const std::vector<const assembly::PartType*> bar_cube = {c.find_type("bar3"),
+                                                           c.find_type("cube")};
+  EXPECT_EQ(assemblage_fit(bar_cube, false), 0);
+  EXPECT_EQ(assemblage_fit(bar_cube, true), 2);
+  const std::vector<const assembly::PartType*> bar_bolt = {c.find_type("bar3"),
+                                                           c.find_type("round-bolt")};
+  EXPECT_EQ(assemblage_fit(bar_bolt, true), 1);  // the bolt still lacks a nut
+  const std::vector<const assembly::PartType*> two_bolts = {c.find_type("round-bolt"),
+                                                            c.find_type("hexagon-bolt")};
+  EXPECT_EQ(assemblage_fit(two_bolts, true), 0);
+  std::vector<ObjectHypothesis> hs = {
+      part("wood", {130, 100}, 20, 1, {{"bar3", 0.9}, {"bar5", 0.1}}),
+      part("green", {160, 100}, 8, 1, {{"cube", 0.6}, {"hexagon-bolt", 0.4}}),
+  };
+  JudgementOptions o;
+  o.weight = 1.0;
+  judge_interpretations(hs, c, o);
+  EXPECT_EQ(hs[1].type, "hexagon-bolt");  // log 0.4 - log 0.6 + 1 > 0
+  hs[1] = part("green", {160, 100}, 8, 1, {{"cube", 0.6}, {"hexagon-bolt", 0.4}});
+  o.hidden_bolts = true;
+  judge_interpretations(hs, c, o);
+  EXPECT_EQ(hs[1].type, "cube");
+  // The thesis's case is unchanged: next to a bolt and a bar the tie still becomes the cube.
+  auto tie = bolt_bar_and_tie();
+  judge_interpretations(tie, c, o);
+  EXPECT_EQ(tie[2].type, "cube");
+}

@@ -51,6 +51,8 @@ struct JudgementOptions {
   int max_interpretations = 729;
   // Boxes this many pixels apart or closer count as touching.
   int touching_gap = 2;
+  // assemblage_fit's hidden bolts (a bar and a cube fit: a bolt may be hidden under the bar).
+  bool hidden_bolts = false;
 };
 
 // One judged group: its members (indices into the hypotheses), their types before and after,
@@ -73,8 +75,10 @@ std::vector<std::vector<int>> close_groups(const std::vector<ObjectHypothesis>& 
                                            int touching_gap = 2);
 
 // How many of `types` fit an assembly made of the others (above). Null entries are not
-// counted and give nothing.
-int assemblage_fit(const std::vector<const assembly::PartType*>& types);
+// counted and give nothing. With `hidden_bolts`, a bolt the camera does not see may join a
+// misc part and a nut part: a nut part without a visible bolt fits when a misc part is there,
+// a misc part without room on a visible bolt fits when a nut part is there.
+int assemblage_fit(const std::vector<const assembly::PartType*>& types, bool hidden_bolts = false);
 
 // Judges the competing interpretations of every group and gives each hypothesis the type (and
 // the confidence, its share of the votes) of the best one. Hypotheses keep their order and

@@ -80,6 +80,8 @@ struct ObjectRecogniserOptions {
   // assembly of the others) are best. Off by default: DEFAULT_CHOICE
   bool judgement = false;
   double judgement_weight = 1.0;
+  // The assemblage measure allows a bolt the camera does not see (object_judgement.hpp).
+  bool judgement_hidden_bolts = false;
   Status validate() const;
 };
 
