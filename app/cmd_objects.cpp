@@ -80,22 +80,28 @@ struct DetectArgs {
   perception::ObjectRecogniserOptions options;
 };
 
-// --judgement off|on and --judgement-weight W into `options` (p. 38, object_judgement.hpp).
-void add_judgement_options(CLI::App* command, perception::ObjectRecogniserOptions& options) {
+// An off|on option that sets `flag`.
+void add_switch(CLI::App* command, const std::string& name, bool& flag, const std::string& help) {
   command
       ->add_option_function<std::string>(
-          "--judgement", [&options](const std::string& v) { options.judgement = v == "on"; },
-          "Judge competing interpretations of close parts with the votes and the catalogue's "
-          "assemblage knowledge, p. 38 (default off)")
+          name, [&flag](const std::string& v) { flag = v == "on"; }, help)
       ->check(CLI::IsMember({"off", "on"}));
+}
+
+// --judgement off|on, --judgement-weight W and --judgement-hidden-bolts off|on into `options`
+// (p. 38, object_judgement.hpp; the defaults were chosen on validation seeds 4 and 7).
+void add_judgement_options(CLI::App* command, perception::ObjectRecogniserOptions& options) {
+  add_switch(command, "--judgement", options.judgement,
+             "Judge competing interpretations of close parts with the votes and the catalogue's "
+             "assemblage knowledge, p. 38 (default on)");
   command
       ->add_option("--judgement-weight", options.judgement_weight,
                    "With --judgement on: the assemblage measure's weight against the log vote "
-                   "shares (default 1)")
+                   "shares (default 0.5)")
       ->check(CLI::Range(0.0, 100.0));
-  command->add_flag("--judgement-hidden-bolts", options.judgement_hidden_bolts,
-                    "With --judgement on: a bar and a cube fit together without a visible bolt "
-                    "(one may be hidden under the bar)");
+  add_switch(command, "--judgement-hidden-bolts", options.judgement_hidden_bolts,
+             "With --judgement on: a bar and a cube fit together without a visible bolt (one "
+             "may be hidden under the bar; default on)");
 }
 
 // "judgement off" or "judgement on, weight 0.5": which interpretation step a run used.

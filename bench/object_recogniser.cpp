@@ -1,7 +1,8 @@
 // Table-image object recognition per 640x480 frame (perception/object_recogniser.hpp) against
 // the baseline of running the mean-shift segmentation alone on the whole image at full
 // resolution, in the same run; plus task-based recognition inside one context area (§6.7) and
-// the colour-threshold baseline. One thread (cv::setNumThreads(1)). Targets: <= 40 ms per
+// the colour-threshold baseline, and the recogniser without the judgement of competing
+// interpretations. One thread (cv::setNumThreads(1)). Targets: <= 40 ms per
 // frame, <= 10 ms task-based.
 #include <benchmark/benchmark.h>
 
@@ -16,11 +17,18 @@ namespace {
 
 using namespace werkbank;
 
-const perception::ObjectRecogniser& recogniser() {
-  static const auto r =
-      perception::ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"));
-  if (!r) std::abort();
-  return *r;
+// The shipped model with the default options, or without the judgement of competing
+// interpretations (p. 38) to show what it costs.
+const perception::ObjectRecogniser& recogniser(bool judgement = true) {
+  static const auto load = [](bool judge) {
+    perception::ObjectRecogniserOptions o;
+    o.judgement = judge;
+    auto r = perception::ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"), o);
+    if (!r) std::abort();
+    return std::move(*r);
+  };
+  static const auto with = load(true), without = load(false);
+  return judgement ? with : without;
 }
 
 // A typical medium-level frame (test seed 2, image 5: nine parts, an assembly).
@@ -39,6 +47,13 @@ void BM_Recognise(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(r.recognise(frame().image));
 }
 BENCHMARK(BM_Recognise)->Unit(benchmark::kMillisecond);
+
+void BM_RecogniseWithoutJudgement(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const auto& r = recogniser(false);
+  for (auto _ : state) benchmark::DoNotOptimize(r.recognise(frame().image));
+}
+BENCHMARK(BM_RecogniseWithoutJudgement)->Unit(benchmark::kMillisecond);
 
 void BM_RecogniseInContextArea(benchmark::State& state) {
   cv::setNumThreads(1);

@@ -175,6 +175,7 @@ TEST(AssemblageFit, HiddenBoltsLetABarAndACubeFit) {
   };
   JudgementOptions o;
   o.weight = 1.0;
+  o.hidden_bolts = false;
   judge_interpretations(hs, c, o);
   EXPECT_EQ(hs[1].type, "hexagon-bolt");  // log 0.4 - log 0.6 + 1 > 0
   hs[1] = part("green", {160, 100}, 8, 1, {{"cube", 0.6}, {"hexagon-bolt", 0.4}});

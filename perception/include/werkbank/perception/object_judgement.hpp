@@ -42,8 +42,9 @@ namespace werkbank::perception {
 
 struct JudgementOptions {
   // The weight of the assemblage measure against the classification evidence (log vote
-  // shares); 0: the evidence and the geometry rules alone.
-  double weight = 1.0;
+  // shares); 0: the evidence and the geometry rules alone. The default is the recogniser's,
+  // chosen on validation data (ObjectRecogniserOptions::judgement_weight).
+  double weight = 0.5;
   // Each member's best-voted types that compete (its current type always among them).
   int candidates = 3;
   // Interpretations judged per group at most: when the members' candidates multiply to more,
@@ -52,7 +53,7 @@ struct JudgementOptions {
   // Boxes this many pixels apart or closer count as touching.
   int touching_gap = 2;
   // assemblage_fit's hidden bolts (a bar and a cube fit: a bolt may be hidden under the bar).
-  bool hidden_bolts = false;
+  bool hidden_bolts = true;
 };
 
 // One judged group: its members (indices into the hypotheses), their types before and after,

@@ -77,11 +77,14 @@ struct ObjectRecogniserOptions {
   // The judgement of competing interpretations after the geometry rules (p. 38,
   // object_judgement.hpp): groups of close hypotheses take the interpretation whose log vote
   // shares plus judgement_weight times the assemblage measure (how many elements fit an
-  // assembly of the others) are best. Off by default: DEFAULT_CHOICE
-  bool judgement = false;
-  double judgement_weight = 1.0;
-  // The assemblage measure allows a bolt the camera does not see (object_judgement.hpp).
-  bool judgement_hidden_bolts = false;
+  // assembly of the others; with judgement_hidden_bolts a misc and a nut part fit without a
+  // visible bolt) are best. Chosen on validation seed 4 (medium, hard) and the placements of
+  // seed 7, by the parts named right summed over them: on, hidden bolts, weight 0.5 (2941
+  // against 2936 off; weight 1 the same, the smaller kept; README, "Object recognition on
+  // table images").
+  bool judgement = true;
+  double judgement_weight = 0.5;
+  bool judgement_hidden_bolts = true;
   Status validate() const;
 };
 
