@@ -48,6 +48,17 @@ TEST(ObjectsCli, RenderedScenesDetectedAndEvaluatedEndInTheSummaryLines) {
   const std::string tail = ev.out.substr(at);
   for (const char* line : {"\nprecision: ", "\nrecall: ", "\naccuracy: "})
     EXPECT_NE(tail.find(line), std::string::npos) << line;
+  // The judgement of competing interpretations (p. 38) is on by default, and the report says
+  // which one ran.
+  EXPECT_NE(ev.out.find(", judgement on, weight 0.5, hidden bolts\n"), std::string::npos) << ev.out;
+  auto off = werkbank("objects eval --quiet --json --judgement off --images " + dir);
+  ASSERT_EQ(off.exit_code, 0) << off.err;
+  EXPECT_NE(off.out.find("\"judgement\":{\"hidden_bolts\":true,\"on\":false,\"weight\":0.5}"),
+            std::string::npos)
+      << off.out;
+  auto bad = werkbank("objects detect " + dir + "/0000.png --judgement maybe");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--judgement"), std::string::npos) << bad.err;
 }
 
 // The choice of feature sets by a nested split of each fold's training images, as a machine

@@ -121,7 +121,9 @@ std::vector<std::string> observed(const std::vector<reasoning::Observation>& out
 
 // §7.3 in the Workbench's table stage: the hands hold an assembly, an image shows several new
 // objects at once, and the held parts enter the voting. A hard scene of seed 5 (the placement
-// evaluation's) whose partly hidden cube is seen as a bolt without the expectation.
+// evaluation's): the assembly's blue cube is 17 % visible and found by neither; a loose blue
+// round bolt lies against an orange rhomb nut, a loose bar3 and a loose bar7 beside the assembly's
+// bar7.
 TEST(TableObjectStageHands, HeldPartsAreExpectedWhenSeveralObjectsAppear) {
   sim::TableCameraOptions o;
   o.difficulty = sim::TableDifficulty::hard;
@@ -148,11 +150,16 @@ TEST(TableObjectStageHands, HeldPartsAreExpectedWhenSeveralObjectsAppear) {
   const auto plain = observed(without.process(Image{0.04, scene.image, Camera::table}, 0.04));
   EXPECT_EQ(without.images_with_hand_expectations(), 0);
   EXPECT_EQ(notation, "(yellow-hexagon-bolt#3 wood-bar7#2 blue-cube#1)");
-  // Without the hands the hidden cube's vote is a bolt; with them, as in the thesis's
-  // example (Fig. 7.8), a cube.
+  // The expected parts enter the voting of every part of their colours: with the hands the
+  // loose bar3 is voted a bar7 (the held bar7), and the loose blue bolt a cube (the held blue
+  // cube, half its votes). The judgement of p. 38 turns the bolt back (a bolt fits the rhomb
+  // nut it lies against, a cube does not); without the judgement it stayed a cube.
+  EXPECT_EQ(std::count(plain.begin(), plain.end(), "wood-bar7"), 2);  // the assembly's, a loose one
+  EXPECT_EQ(std::count(held.begin(), held.end(), "wood-bar7"), 3);
+  EXPECT_EQ(std::count(held.begin(), held.end(), "wood-bar3"), 0);
   EXPECT_EQ(std::count(plain.begin(), plain.end(), "blue-round-bolt"), 1);
-  EXPECT_EQ(std::count(held.begin(), held.end(), "blue-round-bolt"), 0);
-  EXPECT_EQ(std::count(held.begin(), held.end(), "blue-cube"), 2);
+  EXPECT_EQ(std::count(held.begin(), held.end(), "blue-round-bolt"), 1);
+  EXPECT_EQ(std::count(held.begin(), held.end(), "blue-cube"), 1);
   EXPECT_EQ(plain.size(), held.size());
 }
 
