@@ -25,7 +25,7 @@ const perception::ObjectRecogniser& recogniser(bool judgement = true) {
     o.judgement = judge;
     auto r = perception::ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"), o);
     if (!r) std::abort();
-    return std::move(*r);
+    return std::move(r).value();
   };
   static const auto with = load(true), without = load(false);
   return judgement ? with : without;
