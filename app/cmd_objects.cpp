@@ -44,7 +44,7 @@ Result<std::vector<perception::LabelledImage>> labelled(const std::string& image
 
 struct TrainArgs {
   std::string images, labels, out = default_model();
-  bool quiet = false, texture = false, appearance = false;
+  bool quiet = false, texture = false, appearance = false, part_detector = false;
 };
 
 int run_train(const TrainArgs& a) {
@@ -56,6 +56,7 @@ int run_train(const TrainArgs& a) {
   perception::ObjectRecogniserOptions options;
   options.texture_features = a.texture;
   options.appearance_features = a.appearance;
+  options.part_detector = a.part_detector;
   auto model = perception::ObjectRecogniser::train(*set, options, [&](int d, int n) {
     if (!a.quiet) progress_line("training", d, n);
   });
@@ -184,6 +185,7 @@ struct EvalArgs {
   int cross_validate = 0;
   // With --cross-validate: each feature set off, on, or chosen per fold (nested).
   std::string texture = "off", appearance = "off";
+  std::string part_objects = "on";
   perception::ObjectRecogniserOptions options;
   bool json = false, quiet = false;
   std::string draw;
@@ -245,7 +247,9 @@ std::string fixed3(double v) {
   return b;
 }
 
-int run_eval(const EvalArgs& a) {
+int run_eval(const EvalArgs& given) {
+  EvalArgs a = given;
+  a.options.part_objects = a.part_objects == "on";
   if (a.placements > 0) return run_placements(a);
   if (a.images.empty()) {
     std::cerr << "werkbank objects eval: --images is required (or --placements N)\n";
@@ -380,6 +384,9 @@ void setup(CLI::App& root, Invocation& invocation) {
   train->add_flag("--appearance", t->appearance,
                   "Also the appearance features (oriented gradients of the part's turned and "
                   "scaled grey patch; off for baufix)");
+  train->add_flag("--part-detector", t->part_detector,
+                  "Also the detector of object parts around focus points (p. 37): a forest on "
+                  "the patches around the maxima of each colour's distance transform");
   train->add_flag("--quiet", t->quiet, "No progress on stderr");
   on_run(train, invocation, [t] { return run_train(*t); });
 
@@ -419,6 +426,18 @@ void setup(CLI::App& root, Invocation& invocation) {
   ev->add_option("--min-confidence", e->options.min_confidence,
                  "Report a hypothesis only when its winning vote is at least this (default 0.3)")
       ->check(CLI::Range(0.0, 1.0));
+  ev->add_option("--part-weight", e->options.part_weight,
+                 "With a model that has a part detector: the weight of its votes in the area "
+                 "containing a focus point (default 1; 0 none)")
+      ->check(CLI::Range(0.0, 100.0));
+  ev->add_option("--part-min-confidence", e->options.part_min_confidence,
+                 "With a part detector: a focus point outside every reported area becomes an "
+                 "object when its best part type has at least this probability (default 0.6)")
+      ->check(CLI::Range(0.01, 1.0));
+  ev->add_option("--part-objects", e->part_objects,
+                 "With a part detector: whether focus points may become objects of their own "
+                 "(on, the default, or off)")
+      ->check(CLI::IsMember({"off", "on"}));
   ev->add_option("--draw", e->draw,
                  "Folder for each evaluated image with its detections drawn (with "
                  "--cross-validate: by the model that did not see it)");

@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ml.hpp>
 #include <opencv2/objdetect.hpp>
 #include <set>
 
+#include "focus_points.hpp"
 #include "werkbank/assembly/notation.hpp"
 
 namespace werkbank::perception {
@@ -343,6 +345,13 @@ Status ObjectRecogniserOptions::validate() const {
   if (mean_shift_levels < 0) return Error{"objects.mean_shift_levels must be >= 0"};
   if (forest_trees < 1 || forest_depth < 1)
     return Error{"objects.forest_trees and forest_depth must be >= 1"};
+  if (part_weight < 0)
+    return Error{"objects.part_weight must be >= 0, got " + std::to_string(part_weight)};
+  if (!(part_min_confidence > 0 && part_min_confidence <= 1))
+    return Error{"objects.part_min_confidence must be in (0,1], got " +
+                 std::to_string(part_min_confidence)};
+  if (focus_min_radius < 1)
+    return Error{"objects.focus_min_radius must be >= 1, got " + std::to_string(focus_min_radius)};
   return ok_status();
 }
 
@@ -364,6 +373,110 @@ struct ObjectRecogniser::Impl {
   cv::Ptr<cv::ml::RTrees> appearance_forest;
   // Baseline: per colour, (type, mean area in processing pixels) seen in training.
   std::vector<std::vector<std::pair<int, double>>> baseline_areas;
+  // With the part detector (p. 37): a forest over the patches around focus points
+  // (focus_features; classes types..., none) and, per type, the half side of its typical box
+  // (the median of the labelled boxes' longer sides over two, processing pixels).
+  cv::Ptr<cv::ml::RTrees> part_forest;
+  std::vector<int> part_half_sizes;
+
+  // The focus points of one image with the part detector's class probabilities, and whether
+  // each lies in an area whose hypothesis survived (then it has voted there).
+  struct Parts {
+    std::vector<FocusPoint> points;
+    std::vector<std::vector<double>> probs;
+    std::vector<bool> placed;
+  };
+
+  cv::Mat focus_samples(const cv::Mat& classes, const std::vector<FocusPoint>& points) const {
+    cv::Mat x(static_cast<int>(points.size()), kFocusFeatures, CV_32F);
+    for (int i = 0; i < x.rows; ++i) {
+      const auto f = focus_features(classes, points[static_cast<std::size_t>(i)],
+                                    static_cast<int>(colours.size()));
+      std::copy(f.begin(), f.end(), x.ptr<float>(i));
+    }
+    return x;
+  }
+
+  Parts detect_parts(const cv::Mat& classes) const {
+    Parts parts;
+    if (!part_forest || (options.part_weight <= 0 && !options.part_objects)) return parts;
+    parts.points =
+        find_focus_points(classes, static_cast<int>(colours.size()), options.focus_min_radius);
+    if (parts.points.empty()) return parts;
+    parts.probs.assign(parts.points.size(), std::vector<double>(types.size() + 1, 0.0));
+    add_votes(*part_forest, focus_samples(classes, parts.points), 1.0, parts.probs);
+    parts.placed.assign(parts.points.size(), false);
+    return parts;
+  }
+
+  const char* type_name(std::size_t c) const { return c < types.size() ? types[c].c_str() : kNone; }
+
+  // The part hypotheses of the focus points inside `area` (of its colour, on its mask), their
+  // class probabilities averaged and weighted by part_weight, as evidences of `h` (after the
+  // region classifier's: a tie goes to the hybrid recogniser, p. 38). Returns those points.
+  std::vector<std::size_t> add_part_evidences(ObjectHypothesis& h, const Area& area,
+                                              const Parts& parts) const {
+    std::vector<std::size_t> inside;
+    std::vector<double> mean(types.size() + 1, 0.0);
+    for (std::size_t k = 0; k < parts.points.size(); ++k) {
+      const FocusPoint& p = parts.points[k];
+      if (p.colour != area.colour || !area.box.contains(p.at) ||
+          !area.mask.at<std::uint8_t>(p.at - area.box.tl()))
+        continue;
+      inside.push_back(k);
+      for (std::size_t c = 0; c < mean.size(); ++c) mean[c] += parts.probs[k][c];
+    }
+    if (inside.empty() || options.part_weight <= 0) return inside;
+    for (std::size_t c = 0; c < mean.size(); ++c)
+      if (mean[c] > 0)
+        h.evidences.emplace_back(
+            type_name(c), options.part_weight * mean[c] / static_cast<double>(inside.size()));
+    return inside;
+  }
+
+  // Focus points in no area whose hypothesis survived (an area rejected as "none", one too
+  // small for the segmentation, a part under the arm) as objects of their own, most probable
+  // first: the best part type at least part_min_confidence, its box the point's blob of its
+  // colour within the type's typical size, not inside a reported object of its colour.
+  void add_part_objects(std::vector<ObjectHypothesis>& out, const Parts& parts,
+                        const Segmentation& seg, double scale, cv::Size image) const {
+    if (!options.part_objects) return;
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t k = 0; k < parts.points.size(); ++k) {
+      if (parts.placed[k]) continue;
+      const auto& p = parts.probs[k];
+      const double best = *std::max_element(p.begin(), p.end() - 1);
+      if (best >= options.part_min_confidence && best > p.back()) order.emplace_back(best, k);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& [best, k] : order) {
+      const FocusPoint& point = parts.points[k];
+      const auto& p = parts.probs[k];
+      const auto type =
+          static_cast<std::size_t>(std::max_element(p.begin(), p.end() - 1) - p.begin());
+      const std::string& colour = colours[static_cast<std::size_t>(point.colour)];
+      const cv::Point2d at((point.at.x + 0.5) / scale, (point.at.y + 0.5) / scale);
+      const bool covered = std::any_of(out.begin(), out.end(), [&](const ObjectHypothesis& o) {
+        return o.colour == colour && cv::Rect2d(o.box).contains(at);
+      });
+      if (covered) continue;
+      const int half = type < part_half_sizes.size() ? part_half_sizes[type] : kFocusPatchRadius;
+      ObjectHypothesis h;
+      h.colour = colour;
+      h.box = scale_rect(focus_part_box(seg.classes, point, half), 1.0 / scale) &
+              cv::Rect(0, 0, image.width, image.height);
+      if (h.box.area() == 0) continue;
+      h.centre = cv::Point2d(h.box.x + h.box.width / 2.0, h.box.y + h.box.height / 2.0);
+      h.hull = {h.box.tl(), cv::Point(h.box.br().x, h.box.y), h.box.br(),
+                cv::Point(h.box.x, h.box.br().y)};
+      h.independent_area = seg.independent.at<int>(point.at);
+      for (std::size_t c = 0; c < p.size(); ++c)
+        if (p[c] > 0) h.evidences.emplace_back(type_name(c), p[c]);
+      if (!vote(h) || h.type == kNone || h.confidence < options.min_confidence) continue;
+      out.push_back(std::move(h));
+    }
+  }
 
   double scale_for(const cv::Mat& bgr) const {
     return bgr.cols > options.processing_width
@@ -560,6 +673,7 @@ struct ObjectRecogniser::Impl {
         merged = true;
       }
     }
+    Parts parts = detect_parts(seg.classes);
     std::vector<ObjectHypothesis> out;
     for (std::size_t i = 0; i < areas.size(); ++i) {
       if (!alive[i]) continue;
@@ -579,10 +693,13 @@ struct ObjectRecogniser::Impl {
       for (const auto& [p, c] : ranked)
         h.evidences.emplace_back(
             c < static_cast<int>(types.size()) ? types[static_cast<std::size_t>(c)] : kNone, p);
+      const auto voted = add_part_evidences(h, areas[i], parts);
       if (!expectations.empty()) add_expectations(h, expectations, options.expectation_weight);
       if (!vote(h) || h.type == kNone || h.confidence < options.min_confidence) continue;
+      for (const std::size_t k : voted) parts.placed[k] = true;
       out.push_back(std::move(h));
     }
+    add_part_objects(out, parts, seg, scale, bgr.size());
     apply_geometry_rules(out);
     out.erase(std::remove_if(out.begin(), out.end(), [](const auto& h) { return h.type == kNone; }),
               out.end());
@@ -662,12 +779,37 @@ Result<ObjectRecogniser> ObjectRecogniser::train(const std::vector<LabelledImage
   }
   // Pass 2: the regions the segmentation finds (and same-coloured pairs of an independent
   // area), each labelled with the type of the box it matches (IoU >= 0.5, same colour) or none.
-  cv::Mat samples, looks, responses;
+  cv::Mat samples, looks, responses, part_samples, part_responses;
+  std::vector<std::vector<double>> half_sides(impl->types.size());
   std::map<std::pair<int, int>, std::pair<double, int>> area_sums;  // (colour, type) -> sum, n
   const int none = static_cast<int>(impl->types.size());
   for (std::size_t n = 0; n < images.size(); ++n) {
     const cv::Mat full = read_image_as_stored(images[n].image);
     Segmentation seg = impl->segment(filtered[n], true);
+    if (options.part_detector) {
+      // A focus point inside a labelled box of its colour is that part (the smallest such
+      // box: a part lying on another of its colour), else none; hidden ("difficult") parts
+      // count, they are what the detector is for.
+      const auto points = find_focus_points(seg.classes, static_cast<int>(impl->colours.size()),
+                                            options.focus_min_radius);
+      for (const auto& p : points) {
+        int label = none, smallest = std::numeric_limits<int>::max();
+        for (const auto& o : images[n].objects) {
+          const cv::Rect r = scale_rect(o.box, scales[n]);
+          if (o.colour == impl->colours[static_cast<std::size_t>(p.colour)] && r.contains(p.at) &&
+              r.area() < smallest) {
+            smallest = r.area();
+            label = index_of(impl->types, o.type);
+          }
+        }
+        part_responses.push_back(label);
+      }
+      if (!points.empty()) part_samples.push_back(impl->focus_samples(seg.classes, points));
+      for (const auto& o : images[n].objects)
+        if (!o.difficult)
+          half_sides[static_cast<std::size_t>(index_of(impl->types, o.type))].push_back(
+              std::max(o.box.width, o.box.height) * scales[n] / 2);
+    }
     std::vector<Area> candidates = seg.areas;
     for (std::size_t i = 0; i < seg.areas.size(); ++i)
       for (std::size_t j = i + 1; j < seg.areas.size(); ++j)
@@ -702,19 +844,28 @@ Result<ObjectRecogniser> ObjectRecogniser::train(const std::vector<LabelledImage
     if (progress) progress(total + static_cast<int>(n) + 1, 2 * total);
   }
   if (samples.rows < 2) return Error{"the training images gave fewer than two regions"};
-  const auto grow = [&](const cv::Mat& x, int tried) {
+  const auto grow = [&](const cv::Mat& x, const cv::Mat& y, int tried) {
     auto f = cv::ml::RTrees::create();
     f->setMaxDepth(options.forest_depth);
     f->setMinSampleCount(3);
     f->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, options.forest_trees, 0));
     f->setActiveVarCount(tried);
-    f->train(cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, responses));
+    f->train(cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, y));
     return f;
   };
-  impl->forest = grow(samples, 4);
+  impl->forest = grow(samples, responses, 4);
   // The appearance forest tries the usual square root of its features per split (0: OpenCV's
   // default).
-  if (options.appearance_features) impl->appearance_forest = grow(looks, 0);
+  if (options.appearance_features) impl->appearance_forest = grow(looks, responses, 0);
+  if (options.part_detector) {
+    if (part_samples.rows < 2) return Error{"the training images gave fewer than two focus points"};
+    impl->part_forest = grow(part_samples, part_responses, 0);
+    for (auto& h : half_sides) {
+      std::sort(h.begin(), h.end());
+      impl->part_half_sizes.push_back(h.empty() ? kFocusPatchRadius
+                                                : static_cast<int>(std::lround(h[h.size() / 2])));
+    }
+  }
   impl->baseline_areas.assign(impl->colours.size(), {});
   for (const auto& [key, s] : area_sums)
     impl->baseline_areas[static_cast<std::size_t>(key.first)].emplace_back(key.second,
@@ -750,6 +901,13 @@ Status ObjectRecogniser::save(const std::filesystem::path& path) const {
       fs << "appearance_forest"
          << "{";
       impl_->appearance_forest->write(fs);
+      fs << "}";
+    }
+    if (impl_->part_forest) {
+      fs << "part_half_sizes" << impl_->part_half_sizes;
+      fs << "part_detector"
+         << "{";
+      impl_->part_forest->write(fs);
       fs << "}";
     }
   } catch (const cv::Exception& e) {
@@ -803,6 +961,17 @@ Result<ObjectRecogniser> ObjectRecogniser::load(const std::filesystem::path& pat
         return Error{path.string() + ": appearance_features is 1 but the appearance forest is " +
                      "missing or does not read " + std::to_string(kAppearanceFeatures) +
                      " features"};
+    }
+    impl->options.part_detector = !fs["part_detector"].empty();
+    if (impl->options.part_detector) {
+      impl->part_forest = cv::ml::RTrees::create();
+      impl->part_forest->read(fs["part_detector"]);
+      fs["part_half_sizes"] >> impl->part_half_sizes;
+      if (!impl->part_forest->isTrained() || impl->part_forest->getVarCount() != kFocusFeatures ||
+          impl->part_half_sizes.size() != impl->types.size())
+        return Error{path.string() + ": the part detector must read " +
+                     std::to_string(kFocusFeatures) + " features and part_half_sizes give one " +
+                     "size per type"};
     }
   } catch (const cv::Exception& e) {
     return Error{"cannot read object model " + path.string() + ": " + e.what()};

@@ -14,6 +14,10 @@
 //    OpenCV random forest trained from labelled examples; optionally a second forest on the
 //    area's appearance, averaged with it), the expectations of §7.3 — are
 //    summed per type; the most votes wins, a tie goes to the earlier evidence.
+//    With a part detector (options.part_detector): the patches around focus points (maxima of
+//    each colour mask's distance transform) are classified by a third forest; their
+//    hypotheses for object parts vote in the area containing the point, and where no area's
+//    hypothesis survived they may become objects of their own (p. 37, Fig. 2.7(d)).
 // 4. Geometry rules (p. 38) prune impossible results: a bolt contains no other element; one
 //    hole of a bar holds at most one bolt (object_rules.hpp).
 //
@@ -70,6 +74,20 @@ struct ObjectRecogniserOptions {
   // the shape forest's. Off: not computed, one forest. A model file keeps the value it was
   // trained with (load overrides this).
   bool appearance_features = false;
+  // The holistic detector of object parts around focus points (p. 37, focus_points.hpp):
+  // train a third forest on fixed-size patches of the colour classes around the maxima of each
+  // colour mask's distance transform. A model file keeps whether it has one (load overrides
+  // this); without, the two options below do nothing.
+  bool part_detector = false;
+  // The weight of the part detector's class probabilities (averaged over the focus points an
+  // area contains) as evidences in that area's voting; 0: no votes.
+  double part_weight = 1.0;
+  // A focus point in no area whose hypothesis survived becomes an object of its own when its
+  // best part type has at least this probability (and wins its own vote); false: never.
+  bool part_objects = true;
+  double part_min_confidence = 0.6;
+  // Focus points need an inscribed circle of at least this radius (processing pixels).
+  double focus_min_radius = 2.0;
   // Random forest: trees and depth.
   int forest_trees = 60, forest_depth = 12;
   Status validate() const;
