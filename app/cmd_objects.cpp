@@ -432,7 +432,7 @@ void setup(CLI::App& root, Invocation& invocation) {
       ->check(CLI::Range(0.0, 100.0));
   ev->add_option("--part-min-confidence", e->options.part_min_confidence,
                  "With a part detector: a focus point outside every reported area becomes an "
-                 "object when its best part type has at least this probability (default 0.6)")
+                 "object when its best part type has at least this probability (default 0.8)")
       ->check(CLI::Range(0.01, 1.0));
   ev->add_option("--part-objects", e->part_objects,
                  "With a part detector: whether focus points may become objects of their own "

@@ -714,6 +714,7 @@ ObjectRecogniser::~ObjectRecogniser() = default;
 
 const std::vector<std::string>& ObjectRecogniser::colours() const { return impl_->colours; }
 const std::vector<std::string>& ObjectRecogniser::types() const { return impl_->types; }
+bool ObjectRecogniser::has_part_detector() const { return !impl_->part_forest.empty(); }
 
 Result<ObjectRecogniser> ObjectRecogniser::train(const std::vector<LabelledImage>& images,
                                                  const ObjectRecogniserOptions& options,

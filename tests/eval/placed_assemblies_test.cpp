@@ -18,18 +18,20 @@ TEST(PlacedAssemblies, ExpectationsOfTheRightAssemblyNameItsParts) {
   EXPECT_EQ(run.placements, 3);
   EXPECT_EQ(run.scenes, 7);  // four hard scenes had no assembly with a part partly hidden
   EXPECT_EQ(run.without.parts.objects(), 6);
-  // Without expectations 4 of the 6 parts are found and all 4 named right (the model with the
-  // head's dark mark tells the bolts apart): two of the three assemblies are right. The right
-  // expectations change nothing here; the previous placement's parts mislead one of the four
-  // found parts, so one assembly is right. (The thesis's bolt-to-cube turn is the stage test
-  // TableObjectStageHands.* and the README's 100 placements.)
-  EXPECT_EQ(run.without.parts.matched(), 4);
+  // Without expectations 5 of the 6 parts are found (one of them by the part detector around
+  // focus points) and all 5 named right: two of the three assemblies are right. With the right
+  // expectations only 4 are found (the votes change which areas survive, and a focus point in
+  // a surviving area votes there instead of becoming an object), all named right; the previous
+  // placement's parts mislead one of the five found parts, so one assembly is right. (The thesis's
+  // bolt-to-cube turn is ObjectExpectations.ThesisExampleTurnsTheBoltVoteIntoCube and the README's
+  // 100 placements.)
+  EXPECT_EQ(run.without.parts.matched(), 5);
   EXPECT_DOUBLE_EQ(run.without.parts.accuracy(), 1.0);
   EXPECT_EQ(run.without.assemblies_right, 2);
   EXPECT_EQ(run.with.parts.matched(), 4);
   EXPECT_DOUBLE_EQ(run.with.parts.accuracy(), 1.0);
   EXPECT_EQ(run.with.assemblies_right, 2);
-  EXPECT_DOUBLE_EQ(run.misled.parts.accuracy(), 0.75);
+  EXPECT_DOUBLE_EQ(run.misled.parts.accuracy(), 0.8);
   EXPECT_EQ(run.misled.assemblies_right, 1);
   EXPECT_EQ(run.turned_right, 0);
   EXPECT_EQ(run.turned_wrong, 0);

@@ -70,9 +70,9 @@ TEST(ObjectRecogniser, ShippedModelFindsMediumScenePartsOfAnotherSeed) {
 }
 
 // Trained from VOC-labelled images, with and without the appearance features (oriented
-// gradients of each part's turned and scaled grey patch, in a second forest): the model file
-// keeps which (loading with default options gives the same recognition) and even five easy
-// images find most parts of a sixth.
+// gradients of each part's turned and scaled grey patch, in a second forest) or the part
+// detector (a forest on the patches around focus points): the model file keeps which (loading with
+// default options gives the same recognition) and even five easy images find most parts of a sixth.
 TEST(ObjectRecogniser, TrainsFromVocLabelledImagesAndRoundTripsThroughItsFile) {
   const auto dir = temp_dir("train");
   sim::TableCameraOptions o;
@@ -83,10 +83,12 @@ TEST(ObjectRecogniser, TrainsFromVocLabelledImagesAndRoundTripsThroughItsFile) {
   ASSERT_TRUE(set) << set.error().message;
   ASSERT_EQ(set->size(), 5u);
   const auto s = sim::render_table_scene(o, 7);
-  for (const bool appearance : {false, true}) {
-    SCOPED_TRACE(appearance ? "with the appearance features" : "shape features only");
+  for (const char* cue :
+       {"shape features only", "with the appearance features", "with the part detector"}) {
+    SCOPED_TRACE(cue);
     ObjectRecogniserOptions options;
-    options.appearance_features = appearance;
+    options.appearance_features = std::string(cue) == "with the appearance features";
+    options.part_detector = std::string(cue) == "with the part detector";
     auto model = ObjectRecogniser::train(*set, options);
     ASSERT_TRUE(model) << model.error().message;
     // The classes are what the labels name: easy scenes of seed 3 hold these colours.
@@ -96,6 +98,7 @@ TEST(ObjectRecogniser, TrainsFromVocLabelledImagesAndRoundTripsThroughItsFile) {
     auto loaded = ObjectRecogniser::load(dir / "m.yml.gz", ObjectRecogniserOptions{});
     ASSERT_TRUE(loaded) << loaded.error().message;
     EXPECT_EQ(loaded->types(), model->types());
+    EXPECT_EQ(loaded->has_part_detector(), options.part_detector);
     const auto a = model->recognise(s.image), b = loaded->recognise(s.image);
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -161,4 +164,39 @@ TEST(ObjectRecogniser, TellsRoundFromHexagonBoltHeads) {
   // One of the ten is not found at IoU >= 0.5; every one found has its head's type right.
   EXPECT_EQ(c.found, 9);
   EXPECT_EQ(c.right, 9);
+}
+
+// The detector of object parts around focus points (p. 37): a blue cube mostly under a bar5
+// (a strip of 7.5 of its 25 mm visible, 0.28 of it) is too little of a cube for the region
+// classifier, and the shipped model finds only the bar without the part detector; the patch
+// around the strip's focus point is a cube's, and with the detector the cube is found too.
+TEST(ObjectRecogniser, PartDetectorFindsACubeMostlyUnderABar) {
+  auto with = ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"));
+  ASSERT_TRUE(with) << with.error().message;
+  ASSERT_TRUE(with->has_part_detector());
+  ObjectRecogniserOptions off;
+  off.part_weight = 0;
+  off.part_objects = false;
+  auto without = ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"), off);
+  ASSERT_TRUE(without) << without.error().message;
+  sim::TableCameraOptions o;
+  o.seed = 7;
+  const auto scene = sim::render_table_parts(
+      o, {{"cube", "blue", {0, 150}, 0.0}, {"bar5", "wood", {10, 155}, 0.0}});
+  ASSERT_NEAR(scene.parts[0].visible, 0.281, 0.001);
+  Count a, b;
+  count(scene, without->recognise(scene.image), a);
+  const auto found = with->recognise(scene.image);
+  count(scene, found, b);
+  EXPECT_EQ(a.truth, 2);
+  EXPECT_EQ(a.found, 1);
+  EXPECT_EQ(a.right, 1);
+  EXPECT_EQ(b.found, 2);
+  EXPECT_EQ(b.right, 2);
+  EXPECT_EQ(b.detections, 2);
+  const auto cube = std::find_if(found.begin(), found.end(),
+                                 [](const ObjectHypothesis& h) { return h.type == "cube"; });
+  ASSERT_NE(cube, found.end());
+  EXPECT_EQ(cube->colour, "blue");
+  EXPECT_GE(iou(cube->box, scene.parts[0].box), 0.5);
 }

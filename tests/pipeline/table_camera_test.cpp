@@ -121,7 +121,7 @@ std::vector<std::string> observed(const std::vector<reasoning::Observation>& out
 
 // §7.3 in the Workbench's table stage: the hands hold an assembly, an image shows several new
 // objects at once, and the held parts enter the voting. A hard scene of seed 5 (the placement
-// evaluation's) whose partly hidden cube is seen as a bolt without the expectation.
+// evaluation's) with a blue round bolt beside the assembly's blue cube.
 TEST(TableObjectStageHands, HeldPartsAreExpectedWhenSeveralObjectsAppear) {
   sim::TableCameraOptions o;
   o.difficulty = sim::TableDifficulty::hard;
@@ -148,11 +148,14 @@ TEST(TableObjectStageHands, HeldPartsAreExpectedWhenSeveralObjectsAppear) {
   const auto plain = observed(without.process(Image{0.04, scene.image, Camera::table}, 0.04));
   EXPECT_EQ(without.images_with_hand_expectations(), 0);
   EXPECT_EQ(notation, "(yellow-hexagon-bolt#3 wood-bar7#2 blue-cube#1)");
-  // Without the hands the hidden cube's vote is a bolt; with them, as in the thesis's
-  // example (Fig. 7.8), a cube.
+  // The expected blue cube's vote reaches the blue areas. The model without the part detector
+  // turned the scene's fully visible blue round bolt into a cube this way (a wrong turn); with
+  // the part detector's bolt votes in that area (p. 37) it stays a bolt. The cube under the
+  // bar (17 % visible) is found by neither. The thesis's bolt-to-cube turn (Fig. 7.8) is
+  // ObjectExpectations.ThesisExampleTurnsTheBoltVoteIntoCube.
   EXPECT_EQ(std::count(plain.begin(), plain.end(), "blue-round-bolt"), 1);
-  EXPECT_EQ(std::count(held.begin(), held.end(), "blue-round-bolt"), 0);
-  EXPECT_EQ(std::count(held.begin(), held.end(), "blue-cube"), 2);
+  EXPECT_EQ(std::count(held.begin(), held.end(), "blue-round-bolt"), 1);
+  EXPECT_EQ(std::count(held.begin(), held.end(), "blue-cube"), 1);
   EXPECT_EQ(plain.size(), held.size());
 }
 

@@ -84,8 +84,11 @@ struct ObjectRecogniserOptions {
   double part_weight = 1.0;
   // A focus point in no area whose hypothesis survived becomes an object of its own when its
   // best part type has at least this probability (and wins its own vote); false: never.
+  // part_weight and part_min_confidence were chosen on the validation scenes (seed 4, medium
+  // and hard): the most mean recall at precision and type accuracy >= 0.95 on both (README,
+  // "Object recognition on table images").
   bool part_objects = true;
-  double part_min_confidence = 0.6;
+  double part_min_confidence = 0.8;
   // Focus points need an inscribed circle of at least this radius (processing pixels).
   double focus_min_radius = 2.0;
   // Random forest: trees and depth.
@@ -129,6 +132,8 @@ class ObjectRecogniser {
 
   const std::vector<std::string>& colours() const;
   const std::vector<std::string>& types() const;
+  // Whether the model has the detector of object parts around focus points (p. 37).
+  bool has_part_detector() const;
 
  private:
   struct Impl;
