@@ -1,8 +1,8 @@
 // Table-image object recognition per 640x480 frame (perception/object_recogniser.hpp) against
 // the baseline of running the mean-shift segmentation alone on the whole image at full
 // resolution, in the same run; plus task-based recognition inside one context area (§6.7) and
-// the colour-threshold baseline. One thread (cv::setNumThreads(1)). Targets: <= 40 ms per
-// frame, <= 10 ms task-based.
+// the colour-threshold baseline, and the recogniser without its part detector. One thread
+// (cv::setNumThreads(1)). Targets: <= 40 ms per frame, <= 10 ms task-based.
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core.hpp>
@@ -39,6 +39,20 @@ void BM_Recognise(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(r.recognise(frame().image));
 }
 BENCHMARK(BM_Recognise)->Unit(benchmark::kMillisecond);
+
+// The same model with its part detector around focus points (p. 37) switched off: what the
+// focus points, their patches and the third forest cost per frame.
+void BM_RecogniseWithoutPartDetector(benchmark::State& state) {
+  cv::setNumThreads(1);
+  perception::ObjectRecogniserOptions off;
+  off.part_weight = 0;
+  off.part_objects = false;
+  static const auto r =
+      perception::ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"), off);
+  if (!r) std::abort();
+  for (auto _ : state) benchmark::DoNotOptimize(r->recognise(frame().image));
+}
+BENCHMARK(BM_RecogniseWithoutPartDetector)->Unit(benchmark::kMillisecond);
 
 void BM_RecogniseInContextArea(benchmark::State& state) {
   cv::setNumThreads(1);
