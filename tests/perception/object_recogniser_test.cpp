@@ -123,6 +123,10 @@ TEST(ObjectRecogniser, ABrokenModelFileIsAnError) {
   bad.colour_posterior = 1.5;
   EXPECT_EQ(bad.validate().error().message,
             "objects.colour_posterior must be in (0,1], got 1.500000");
+  ObjectRecogniserOptions bad_parts;
+  bad_parts.part_min_confidence = 0;
+  EXPECT_EQ(bad_parts.validate().error().message,
+            "objects.part_min_confidence must be in (0,1], got 0.000000");
 }
 
 // Task-based recognition (§6.7): inside a context area only, in the whole image's coordinates.
