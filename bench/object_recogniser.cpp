@@ -1,9 +1,10 @@
 // Table-image object recognition per 640x480 frame (perception/object_recogniser.hpp) against
 // the baseline of running the mean-shift segmentation alone on the whole image at full
 // resolution, in the same run; plus task-based recognition inside one context area (§6.7) and
-// the colour-threshold baseline, and the recogniser without the judgement of competing
-// interpretations. One thread (cv::setNumThreads(1)). Targets: <= 40 ms per
-// frame, <= 10 ms task-based.
+// the colour-threshold baseline, the recogniser without the judgement of competing
+// interpretations, and the model with the part detector around focus points (p. 37,
+// data/objects/baufix/model-parts.yml.gz). One thread (cv::setNumThreads(1)). Targets: <= 40 ms
+// per frame, <= 10 ms task-based.
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core.hpp>
@@ -54,6 +55,17 @@ void BM_RecogniseWithoutJudgement(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(r.recognise(frame().image));
 }
 BENCHMARK(BM_RecogniseWithoutJudgement)->Unit(benchmark::kMillisecond);
+
+// The model trained with the part detector (objects train --part-detector): what the focus
+// points, their patches and the third forest cost per frame against BM_Recognise.
+void BM_RecogniseWithPartDetector(benchmark::State& state) {
+  cv::setNumThreads(1);
+  static const auto r =
+      perception::ObjectRecogniser::load(data_file("objects/baufix/model-parts.yml.gz"));
+  if (!r) std::abort();
+  for (auto _ : state) benchmark::DoNotOptimize(r->recognise(frame().image));
+}
+BENCHMARK(BM_RecogniseWithPartDetector)->Unit(benchmark::kMillisecond);
 
 void BM_RecogniseInContextArea(benchmark::State& state) {
   cv::setNumThreads(1);
