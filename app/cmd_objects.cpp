@@ -44,7 +44,7 @@ Result<std::vector<perception::LabelledImage>> labelled(const std::string& image
 
 struct TrainArgs {
   std::string images, labels, out = default_model();
-  bool quiet = false, texture = false, appearance = false, part_detector = false;
+  bool quiet = false, texture = false, appearance = false, part_detector = false, contours = false;
 };
 
 int run_train(const TrainArgs& a) {
@@ -57,6 +57,7 @@ int run_train(const TrainArgs& a) {
   options.texture_features = a.texture;
   options.appearance_features = a.appearance;
   options.part_detector = a.part_detector;
+  options.contour_features = a.contours;
   auto model = perception::ObjectRecogniser::train(*set, options, [&](int d, int n) {
     if (!a.quiet) progress_line("training", d, n);
   });
@@ -440,6 +441,9 @@ void setup(CLI::App& root, Invocation& invocation) {
   train->add_flag("--part-detector", t->part_detector,
                   "Also the detector of object parts around focus points (p. 37): a forest on "
                   "the patches around the maxima of each colour's distance transform");
+  train->add_flag("--contours", t->contours,
+                  "Also the contour features (p. 37): Sobel edges as straight segments and "
+                  "elliptical arcs, grouped into closed contours, in a forest of their own");
   train->add_flag("--quiet", t->quiet, "No progress on stderr");
   on_run(train, invocation, [t] { return run_train(*t); });
 

@@ -9,7 +9,9 @@
 #include <opencv2/ml.hpp>
 #include <opencv2/objdetect.hpp>
 #include <set>
+#include <tuple>
 
+#include "contour_elements.hpp"
 #include "focus_points.hpp"
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/perception/object_judgement.hpp"
@@ -84,6 +86,7 @@ Area union_of(const Area& a, const Area& b) {
 struct Described {
   std::array<float, kFeatures> features{};
   std::vector<float> appearance;  // kAppearanceFeatures values, or empty (not asked for)
+  std::vector<float> contour;     // kContourFeatures values, or empty (not asked for)
   std::vector<cv::Point2d> holes;
   double hole_radius = 0;
   std::vector<cv::Point> hull;
@@ -245,8 +248,23 @@ std::vector<float> appearance(const cv::Mat& full, const cv::RotatedRect& rect) 
 }
 
 // `full` is the image the area's box refers to (empty: no grey-level features).
+// The contour features (contour_elements.hpp) of an area given in `full`'s pixels: from the grey
+// image around its box (4 px more on each side), `main_axis_degrees` its long side's direction.
+std::vector<float> contour_cue(const Area& a, const cv::Mat& full, double main_axis_degrees) {
+  std::vector<float> out(static_cast<std::size_t>(kContourFeatures), 0.f);
+  const cv::Rect around =
+      (a.box + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, full.cols, full.rows);
+  if (around.area() == 0) return out;
+  cv::Mat grey, mask = cv::Mat::zeros(around.size(), CV_8U);
+  cv::cvtColor(full(around), grey, cv::COLOR_BGR2GRAY);
+  a.mask.copyTo(mask(cv::Rect(a.box.tl() - around.tl(), a.box.size())));
+  const auto f = contour_features(contour_elements(grey, mask), mask, main_axis_degrees);
+  std::copy(f.begin(), f.end(), out.begin());
+  return out;
+}
+
 Described describe(const Area& a, int colour_count, const cv::Mat& full, bool texture,
-                   bool appearance_features) {
+                   bool appearance_features, bool contour_features) {
   Described d;
   cv::Mat padded;
   cv::copyMakeBorder(a.mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
@@ -324,6 +342,12 @@ Described describe(const Area& a, int colour_count, const cv::Mat& full, bool te
     for (std::size_t k = 0; k < t.size(); ++k) f[20 + k] = static_cast<float>(t[k]);
   }
   if (appearance_features) d.appearance = appearance(full, r);
+  if (contour_features) {
+    if (!grey.empty())
+      d.contour = contour_cue(a, full, r.size.width >= r.size.height ? r.angle : r.angle + 90);
+    else
+      d.contour.assign(static_cast<std::size_t>(kContourFeatures), 0.f);
+  }
   return d;
 }
 
@@ -374,6 +398,9 @@ struct ObjectRecogniser::Impl {
   // With the appearance features: a second forest over them alone, a cue of its own; an
   // area's class probabilities are the mean of the two forests' (voting, p. 38).
   cv::Ptr<cv::ml::RTrees> appearance_forest;
+  // With the contour features (p. 37, contour_elements.hpp): a forest over them alone, another
+  // cue averaged with the others.
+  cv::Ptr<cv::ml::RTrees> contour_forest;
   // Baseline: per colour, (type, mean area in processing pixels) seen in training.
   std::vector<std::vector<std::pair<int, double>>> baseline_areas;
   // With the part detector (p. 37): a forest over the patches around focus points
@@ -576,7 +603,8 @@ struct ObjectRecogniser::Impl {
     const Area fine = refine(a, full, scale);
     const bool in_full = scale >= 1 || fine.mask.data != a.mask.data;
     return describe(fine, static_cast<int>(colours.size()), in_full ? full : cv::Mat(),
-                    options.texture_features, options.appearance_features);
+                    options.texture_features, options.appearance_features,
+                    options.contour_features);
   }
 
   // A forest's votes for `samples` (one row per area), as probabilities per class (types...,
@@ -600,28 +628,41 @@ struct ObjectRecogniser::Impl {
     }
   }
 
-  // The votes for areas, as probabilities per class (types..., none): the shape forest's, or
-  // the mean of the shape and the appearance forest's.
+  // One row per area of the `cols` values that `get` gives (missing values 0).
+  template <typename Get>
+  static cv::Mat feature_rows(const std::vector<Described>& ds, int cols, Get get) {
+    cv::Mat m(static_cast<int>(ds.size()), cols, CV_32F, cv::Scalar(0));
+    for (int i = 0; i < m.rows; ++i) {
+      const auto& v = get(ds[static_cast<std::size_t>(i)]);
+      for (std::size_t k = 0; k < v.size() && k < static_cast<std::size_t>(cols); ++k)
+        m.at<float>(i, static_cast<int>(k)) = v[k];
+    }
+    return m;
+  }
+
+  // The votes for areas, as probabilities per class (types..., none): the mean of the forests'
+  // the model has (the shape forest's, and the appearance and the contour forest's when
+  // trained with them), each a cue of its own.
   std::vector<std::vector<double>> classify_areas(const std::vector<Described>& ds) const {
     if (ds.empty()) return {};
     std::vector<std::vector<double>> out(ds.size(), std::vector<double>(types.size() + 1, 0.0));
-    cv::Mat shape(static_cast<int>(ds.size()), kFeatures, CV_32F);
-    for (int i = 0; i < shape.rows; ++i)
-      for (int k = 0; k < kFeatures; ++k)
-        shape.at<float>(i, k) =
-            ds[static_cast<std::size_t>(i)].features[static_cast<std::size_t>(k)];
-    if (!appearance_forest) {
-      add_votes(*forest, shape, 1.0, out);
-      return out;
-    }
-    cv::Mat look(static_cast<int>(ds.size()), kAppearanceFeatures, CV_32F, cv::Scalar(0));
-    for (int i = 0; i < look.rows; ++i) {
-      const auto& a = ds[static_cast<std::size_t>(i)].appearance;
-      for (std::size_t k = 0; k < a.size() && k < static_cast<std::size_t>(look.cols); ++k)
-        look.at<float>(i, static_cast<int>(k)) = a[k];
-    }
-    add_votes(*forest, shape, 0.5, out);
-    add_votes(*appearance_forest, look, 0.5, out);
+    const double w = 1.0 / (1 + (appearance_forest ? 1 : 0) + (contour_forest ? 1 : 0));
+    add_votes(*forest,
+              feature_rows(
+                  ds, kFeatures, [](const Described& d) -> const auto& { return d.features; }),
+              w, out);
+    if (appearance_forest)
+      add_votes(*appearance_forest,
+                feature_rows(
+                    ds, kAppearanceFeatures,
+                    [](const Described& d) -> const auto& { return d.appearance; }),
+                w, out);
+    if (contour_forest)
+      add_votes(
+          *contour_forest,
+          feature_rows(
+              ds, kContourFeatures, [](const Described& d) -> const auto& { return d.contour; }),
+          w, out);
     return out;
   }
 
@@ -789,7 +830,7 @@ Result<ObjectRecogniser> ObjectRecogniser::train(const std::vector<LabelledImage
   }
   // Pass 2: the regions the segmentation finds (and same-coloured pairs of an independent
   // area), each labelled with the type of the box it matches (IoU >= 0.5, same colour) or none.
-  cv::Mat samples, looks, responses, part_samples, part_responses;
+  cv::Mat samples, looks, contour_rows, responses, part_samples, part_responses;
   std::vector<std::vector<double>> half_sides(impl->types.size());
   std::map<std::pair<int, int>, std::pair<double, int>> area_sums;  // (colour, type) -> sum, n
   const int none = static_cast<int>(impl->types.size());
@@ -844,6 +885,9 @@ Result<ObjectRecogniser> ObjectRecogniser::train(const std::vector<LabelledImage
         looks.push_back(
             cv::Mat(1, kAppearanceFeatures, CV_32F, const_cast<float*>(d.appearance.data()))
                 .clone());
+      if (options.contour_features)
+        contour_rows.push_back(
+            cv::Mat(1, kContourFeatures, CV_32F, const_cast<float*>(d.contour.data())).clone());
       responses.push_back(label);
       if (label != none) {
         auto& s = area_sums[{a.colour, label}];
@@ -867,6 +911,7 @@ Result<ObjectRecogniser> ObjectRecogniser::train(const std::vector<LabelledImage
   // The appearance forest tries the usual square root of its features per split (0: OpenCV's
   // default).
   if (options.appearance_features) impl->appearance_forest = grow(looks, responses, 0);
+  if (options.contour_features) impl->contour_forest = grow(contour_rows, responses, 0);
   if (options.part_detector) {
     if (part_samples.rows < 2) return Error{"the training images gave fewer than two focus points"};
     impl->part_forest = grow(part_samples, part_responses, 0);
@@ -891,6 +936,7 @@ Status ObjectRecogniser::save(const std::filesystem::path& path) const {
        << "werkbank-objects/2";
     fs << "texture_features" << (impl_->options.texture_features ? 1 : 0);
     fs << "appearance_features" << (impl_->options.appearance_features ? 1 : 0);
+    fs << "contour_features" << (impl_->options.contour_features ? 1 : 0);
     fs << "colours" << impl_->colours;
     fs << "types" << impl_->types;
     cv::Mat lut8;
@@ -907,10 +953,11 @@ Status ObjectRecogniser::save(const std::filesystem::path& path) const {
        << "{";
     impl_->forest->write(fs);
     fs << "}";
-    if (impl_->appearance_forest) {
-      fs << "appearance_forest"
-         << "{";
-      impl_->appearance_forest->write(fs);
+    for (const auto& [name, f] : {std::pair{"appearance_forest", impl_->appearance_forest},
+                                  std::pair{"contour_forest", impl_->contour_forest}}) {
+      if (!f) continue;
+      fs << name << "{";
+      f->write(fs);
       fs << "}";
     }
     if (impl_->part_forest) {
@@ -963,14 +1010,19 @@ Result<ObjectRecogniser> ObjectRecogniser::load(const std::filesystem::path& pat
       return Error{path.string() + ": the forest reads " +
                    std::to_string(impl->forest->getVarCount()) + " features, this build " +
                    std::to_string(kFeatures)};
-    if (impl->options.appearance_features) {
-      impl->appearance_forest = cv::ml::RTrees::create();
-      impl->appearance_forest->read(fs["appearance_forest"]);
-      if (!impl->appearance_forest->isTrained() ||
-          impl->appearance_forest->getVarCount() != kAppearanceFeatures)
-        return Error{path.string() + ": appearance_features is 1 but the appearance forest is " +
-                     "missing or does not read " + std::to_string(kAppearanceFeatures) +
-                     " features"};
+    // Models written before the contour cue have no flag: 0.
+    impl->options.contour_features = static_cast<int>(fs["contour_features"]) != 0;
+    for (const auto& [on, flag, what, count, into] :
+         {std::tuple{impl->options.appearance_features, "appearance_features", "appearance",
+                     kAppearanceFeatures, &impl->appearance_forest},
+          std::tuple{impl->options.contour_features, "contour_features", "contour",
+                     kContourFeatures, &impl->contour_forest}}) {
+      if (!on) continue;
+      *into = cv::ml::RTrees::create();
+      (*into)->read(fs[std::string(what) + "_forest"]);
+      if (!(*into)->isTrained() || (*into)->getVarCount() != count)
+        return Error{path.string() + ": " + flag + " is 1 but the " + what + " forest is " +
+                     "missing or does not read " + std::to_string(count) + " features"};
     }
     impl->options.part_detector = !fs["part_detector"].empty();
     if (impl->options.part_detector) {

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "../../perception/src/contour_elements.hpp"
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/perception/object_recogniser.hpp"
 #include "werkbank/sim/table_camera.hpp"
@@ -70,9 +72,11 @@ TEST(ObjectRecogniser, ShippedModelFindsMediumScenePartsOfAnotherSeed) {
 }
 
 // Trained from VOC-labelled images, with and without the appearance features (oriented
-// gradients of each part's turned and scaled grey patch, in a second forest) or the part
-// detector (a forest on the patches around focus points): the model file keeps which (loading with
-// default options gives the same recognition) and even five easy images find most parts of a sixth.
+// gradients of each part's turned and scaled grey patch, in a second forest), the part
+// detector (a forest on the patches around focus points) or the contour features (Sobel edge
+// elements and closed contours, p. 37, in a forest of their own): the model file keeps which
+// (loading with default options gives the same recognition) and even five easy images find most
+// parts of a sixth.
 TEST(ObjectRecogniser, TrainsFromVocLabelledImagesAndRoundTripsThroughItsFile) {
   const auto dir = temp_dir("train");
   sim::TableCameraOptions o;
@@ -83,11 +87,12 @@ TEST(ObjectRecogniser, TrainsFromVocLabelledImagesAndRoundTripsThroughItsFile) {
   ASSERT_TRUE(set) << set.error().message;
   ASSERT_EQ(set->size(), 5u);
   const auto s = sim::render_table_scene(o, 7);
-  for (const char* cue :
-       {"shape features only", "with the appearance features", "with the part detector"}) {
+  for (const char* cue : {"shape features only", "with the appearance features",
+                          "with the part detector", "with the contour features"}) {
     SCOPED_TRACE(cue);
     ObjectRecogniserOptions options;
     options.appearance_features = std::string(cue) == "with the appearance features";
+    options.contour_features = std::string(cue) == "with the contour features";
     options.part_detector = std::string(cue) == "with the part detector";
     auto model = ObjectRecogniser::train(*set, options);
     ASSERT_TRUE(model) << model.error().message;
@@ -110,6 +115,33 @@ TEST(ObjectRecogniser, TrainsFromVocLabelledImagesAndRoundTripsThroughItsFile) {
     EXPECT_GE(c.found, c.truth - 1);
     EXPECT_GE(c.right, c.found - 1);
   }
+}
+
+// The contour elements of p. 37 on a rendered ring (outer radius 10 mm, its hole 4.5 mm):
+// the edges close around the hole, a closed elliptical contour of (4.5/10)^2 = 0.20 of the
+// ring's area, round, at its centre; the ring's outline is supported by edges all round.
+TEST(ObjectRecogniser, ContourElementsSeeTheClosedEllipseOfARingsHole) {
+  sim::TableCameraOptions o;
+  o.difficulty = sim::TableDifficulty::easy;
+  o.seed = 7;
+  const auto scene = sim::render_table_parts(o, {{"ring", "blue", {0, 150}, 0.0}});
+  ASSERT_EQ(scene.parts.size(), 1u);
+  const auto& part = scene.parts[0];
+  const cv::Rect around = (part.box + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, 640, 480);
+  cv::Mat grey, mask = cv::Mat::zeros(around.size(), CV_8U);
+  cv::cvtColor(scene.image(around), grey, cv::COLOR_BGR2GRAY);
+  std::vector<cv::Point> outline;
+  for (const auto& q : part.polygon)
+    outline.emplace_back(cvRound(q.x) - around.x, cvRound(q.y) - around.y);
+  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(255));
+  const auto e = contour_elements(grey, mask);
+  const auto f = contour_features(e, mask, 0);
+  EXPECT_GE(f[0], 0.9);           // the outline has edges all round
+  EXPECT_GE(f[7], 1);             // a closed elliptical contour inside
+  EXPECT_NEAR(f[8], 0.20, 0.06);  // the hole's share of the ring
+  EXPECT_GE(f[9], 0.85);          // round
+  EXPECT_LE(f[10], 0.1);          // at the centre
+  EXPECT_EQ(f[11], 1);            // one small ellipse: the hole
 }
 
 TEST(ObjectRecogniser, ABrokenModelFileIsAnError) {

@@ -76,6 +76,12 @@ struct ObjectRecogniserOptions {
   // the shape forest's. Off: not computed, one forest. A model file keeps the value it was
   // trained with (load overrides this).
   bool appearance_features = false;
+  // The contour features (p. 37, contour_elements.hpp: Sobel edges approximated by straight
+  // segments and elliptical arcs, grouped into closed contours by the proximity of their ends;
+  // 12 values per area: the outline's edge support, segment directions, closed elliptical
+  // contours inside) into a forest of their own, whose votes are averaged with the others'.
+  // Off: not computed. A model file keeps the value it was trained with (load overrides this).
+  bool contour_features = false;
   // The holistic detector of object parts around focus points (p. 37, focus_points.hpp):
   // train a third forest on fixed-size patches of the colour classes around the maxima of each
   // colour mask's distance transform. A model file keeps whether it has one (load overrides
