@@ -1018,9 +1018,10 @@ Result<ObjectRecogniser> ObjectRecogniser::load(const std::filesystem::path& pat
           std::tuple{impl->options.contour_features, "contour_features", "contour",
                      kContourFeatures, &impl->contour_forest}}) {
       if (!on) continue;
+      const cv::FileNode node = fs[std::string(what) + "_forest"];
       *into = cv::ml::RTrees::create();
-      (*into)->read(fs[std::string(what) + "_forest"]);
-      if (!(*into)->isTrained() || (*into)->getVarCount() != count)
+      if (!node.empty()) (*into)->read(node);
+      if (node.empty() || !(*into)->isTrained() || (*into)->getVarCount() != count)
         return Error{path.string() + ": " + flag + " is 1 but the " + what + " forest is " +
                      "missing or does not read " + std::to_string(count) + " features"};
     }

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -109,6 +110,21 @@ TEST(ObjectRecogniser, TrainsFromVocLabelledImagesAndRoundTripsThroughItsFile) {
     for (std::size_t i = 0; i < a.size(); ++i) {
       EXPECT_EQ(a[i].type, b[i].type);
       EXPECT_EQ(a[i].box, b[i].box);
+    }
+    if (options.contour_features) {  // the flag without its forest is an error
+      ASSERT_TRUE(model->save(dir / "c.yml"));
+      std::ifstream in(dir / "c.yml");
+      std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const auto at = text.find("contour_forest:");
+      ASSERT_NE(at, std::string::npos);
+      text.replace(at, 15, "contour_trees:");
+      std::ofstream(dir / "c.yml") << text;
+      auto broken = ObjectRecogniser::load(dir / "c.yml");
+      ASSERT_FALSE(broken);
+      EXPECT_NE(broken.error().message.find("contour_features is 1 but the contour forest is "
+                                            "missing or does not read 12 features"),
+                std::string::npos)
+          << broken.error().message;
     }
     Count c;
     count(s, a, c);
