@@ -15,9 +15,9 @@
 #include "werkbank/eval/activity_evaluation.hpp"
 #include "werkbank/eval/gesture_evaluation.hpp"
 #include "werkbank/eval/person_camera.hpp"
-#include "werkbank/perception/domain.hpp"
-#include "werkbank/perception/gesture_training.hpp"
-#include "werkbank/perception/hand_tracker.hpp"
+#include "werkbank/perception/actions/domain.hpp"
+#include "werkbank/perception/activities/gesture_training.hpp"
+#include "werkbank/perception/tracking/hand_tracker.hpp"
 #include "werkbank/reasoning/observation.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 

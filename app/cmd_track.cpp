@@ -6,8 +6,8 @@
 #include "registry.hpp"
 #include "werkbank/core/json_lines.hpp"
 #include "werkbank/eval/person_camera.hpp"
-#include "werkbank/perception/hand_tracker.hpp"
-#include "werkbank/perception/regions_io.hpp"
+#include "werkbank/perception/tracking/hand_tracker.hpp"
+#include "werkbank/perception/tracking/regions_io.hpp"
 
 namespace werkbank::app {
 namespace {

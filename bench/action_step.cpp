@@ -9,7 +9,7 @@
 #include <random>
 
 #include "werkbank/eval/action_evaluation.hpp"
-#include "werkbank/perception/action_recogniser.hpp"
+#include "werkbank/perception/actions/action_recogniser.hpp"
 #include "werkbank/sim/action_scene.hpp"
 
 using namespace werkbank;

@@ -10,7 +10,7 @@
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
-#include "werkbank/perception/trajectory_io.hpp"
+#include "werkbank/perception/activities/trajectory_io.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 
 using namespace werkbank::perception;

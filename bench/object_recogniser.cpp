@@ -11,7 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/object_recogniser.hpp"
+#include "werkbank/perception/objects/object_recogniser.hpp"
 #include "werkbank/sim/table_camera.hpp"
 
 namespace {

@@ -18,8 +18,8 @@
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
-#include "werkbank/perception/domain.hpp"
-#include "werkbank/perception/skin_model.hpp"
+#include "werkbank/perception/actions/domain.hpp"
+#include "werkbank/perception/skin/skin_model.hpp"
 #include "werkbank/pipeline/person_camera.hpp"
 #include "werkbank/pipeline/table_camera.hpp"
 #include "werkbank/reasoning/session.hpp"

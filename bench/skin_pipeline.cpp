@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "werkbank/perception/skin_segmenter.hpp"
+#include "werkbank/perception/skin/skin_segmenter.hpp"
 
 namespace {
 

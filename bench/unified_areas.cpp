@@ -9,8 +9,8 @@
 #include <memory>
 
 #include "werkbank/eval/office_evaluation.hpp"
-#include "werkbank/perception/action_recogniser.hpp"
-#include "werkbank/perception/unified_areas.hpp"
+#include "werkbank/perception/actions/action_recogniser.hpp"
+#include "werkbank/perception/actions/unified_areas.hpp"
 
 using namespace werkbank;
 using namespace werkbank::perception;

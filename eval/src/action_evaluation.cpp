@@ -6,8 +6,8 @@
 #include <set>
 #include <sstream>
 
-#include "werkbank/perception/action_examples.hpp"
-#include "werkbank/perception/trajectory_io.hpp"
+#include "werkbank/perception/actions/action_examples.hpp"
+#include "werkbank/perception/activities/trajectory_io.hpp"
 
 namespace werkbank::eval {
 

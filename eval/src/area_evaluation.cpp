@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "werkbank/eval/office_evaluation.hpp"
-#include "werkbank/perception/action_recogniser.hpp"
-#include "werkbank/perception/unified_areas.hpp"
+#include "werkbank/perception/actions/action_recogniser.hpp"
+#include "werkbank/perception/actions/unified_areas.hpp"
 
 namespace werkbank::eval {
 

@@ -8,8 +8,8 @@
 
 #include "werkbank/core/data_files.hpp"
 
-#include "werkbank/perception/condensation.hpp"
-#include "werkbank/perception/dollar_recogniser.hpp"
+#include "werkbank/perception/activities/condensation.hpp"
+#include "werkbank/perception/activities/dollar_recogniser.hpp"
 
 namespace werkbank::eval {
 

@@ -4,7 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "werkbank/perception/trajectory_io.hpp"
+#include "werkbank/perception/activities/trajectory_io.hpp"
 
 namespace werkbank::eval {
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "werkbank/perception/action_recogniser.hpp"
+#include "werkbank/perception/actions/action_recogniser.hpp"
 
 namespace werkbank::eval {
 namespace {

@@ -10,8 +10,8 @@
 
 #include "werkbank/core/enum_words.hpp"
 #include "werkbank/eval/skin_evaluation.hpp"
-#include "werkbank/perception/face_detector.hpp"
-#include "werkbank/perception/frame_source.hpp"
+#include "werkbank/perception/skin/face_detector.hpp"
+#include "werkbank/perception/video/frame_source.hpp"
 #include "werkbank/sim/person_camera.hpp"
 
 namespace werkbank::eval {

@@ -14,7 +14,7 @@
 #include "werkbank/db/database.hpp"
 #include "werkbank/dialog/dialog.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
-#include "werkbank/perception/domain.hpp"
+#include "werkbank/perception/actions/domain.hpp"
 #include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/pipeline/workbench.hpp"
 #include "werkbank/sim/activity_generator.hpp"

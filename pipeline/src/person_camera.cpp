@@ -7,12 +7,12 @@
 #include <map>
 #include "werkbank/core/data_files.hpp"
 
-#include "werkbank/perception/action_recogniser.hpp"
-#include "werkbank/perception/activity_recogniser.hpp"
-#include "werkbank/perception/domain.hpp"
-#include "werkbank/perception/hand_tracker.hpp"
-#include "werkbank/perception/regions_io.hpp"
-#include "werkbank/perception/skin_segmenter.hpp"
+#include "werkbank/perception/actions/action_recogniser.hpp"
+#include "werkbank/perception/activities/activity_recogniser.hpp"
+#include "werkbank/perception/actions/domain.hpp"
+#include "werkbank/perception/tracking/hand_tracker.hpp"
+#include "werkbank/perception/tracking/regions_io.hpp"
+#include "werkbank/perception/skin/skin_segmenter.hpp"
 
 namespace werkbank::pipeline {
 

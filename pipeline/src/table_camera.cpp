@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/object_recogniser.hpp"
+#include "werkbank/perception/objects/object_recogniser.hpp"
 
 namespace werkbank::pipeline {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/action_evaluation.hpp"
-#include "werkbank/perception/action_examples.hpp"
+#include "werkbank/perception/actions/action_examples.hpp"
 #include "werkbank/pipeline/symbolic_stages.hpp"
 #include "werkbank/pipeline/workbench.hpp"
 

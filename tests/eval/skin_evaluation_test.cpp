@@ -12,7 +12,7 @@
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/skin_evaluation.hpp"
-#include "werkbank/perception/skin_segmenter.hpp"
+#include "werkbank/perception/skin/skin_segmenter.hpp"
 #include "werkbank/sim/person_camera.hpp"
 
 namespace werkbank::eval {

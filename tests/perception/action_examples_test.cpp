@@ -1,6 +1,6 @@
 // Labelled example streams (action_examples.hpp): what the reader accepts, the examples a
 // stream gives, and a clear file:line error for each kind of bad line.
-#include "werkbank/perception/action_examples.hpp"
+#include "werkbank/perception/actions/action_examples.hpp"
 
 #include <gtest/gtest.h>
 

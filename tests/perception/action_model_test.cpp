@@ -8,8 +8,8 @@
 #include <set>
 
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/action_model.hpp"
-#include "werkbank/perception/condensation.hpp"
+#include "werkbank/perception/actions/action_model.hpp"
+#include "werkbank/perception/activities/condensation.hpp"
 
 using namespace werkbank::perception;
 

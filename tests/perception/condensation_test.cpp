@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/condensation.hpp"
-#include "werkbank/perception/gesture_model.hpp"
+#include "werkbank/perception/activities/condensation.hpp"
+#include "werkbank/perception/activities/gesture_model.hpp"
 
 using namespace werkbank::perception;
 

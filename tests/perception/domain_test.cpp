@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/domain.hpp"
+#include "werkbank/perception/actions/domain.hpp"
 
 namespace werkbank::perception {
 namespace {

@@ -1,6 +1,6 @@
 // Frame sources a user hands werkbank: a video cut short, a file that is no video, a folder
 // with a broken image. Each is named in one problem or error of werkbank's own.
-#include "werkbank/perception/frame_source.hpp"
+#include "werkbank/perception/video/frame_source.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "werkbank/perception/object_rules.hpp"
+#include "werkbank/perception/objects/object_rules.hpp"
 
 namespace werkbank::perception::object_test {
 

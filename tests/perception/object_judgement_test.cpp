@@ -1,6 +1,6 @@
 // The judgement of competing interpretations with assemblage knowledge (thesis p. 38;
 // object_judgement.hpp), on hand-built hypotheses.
-#include "werkbank/perception/object_judgement.hpp"
+#include "werkbank/perception/objects/object_judgement.hpp"
 
 #include <gtest/gtest.h>
 

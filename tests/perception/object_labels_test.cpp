@@ -1,7 +1,7 @@
 // Pascal VOC and YOLO labels of table images (object_labels.hpp).
 #include <gtest/gtest.h>
 
-#include "werkbank/perception/object_labels.hpp"
+#include "werkbank/perception/objects/object_labels.hpp"
 
 using namespace werkbank::perception;
 

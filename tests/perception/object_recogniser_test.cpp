@@ -9,9 +9,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "../../perception/src/contour_elements.hpp"
+#include "../../perception/src/objects/contour_elements.hpp"
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/object_recogniser.hpp"
+#include "werkbank/perception/objects/object_recogniser.hpp"
 #include "werkbank/sim/table_camera.hpp"
 
 using namespace werkbank;

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "object_hypotheses.hpp"
-#include "werkbank/perception/object_recogniser.hpp"
-#include "werkbank/perception/object_rules.hpp"
+#include "werkbank/perception/objects/object_recogniser.hpp"
+#include "werkbank/perception/objects/object_rules.hpp"
 
 using namespace werkbank::perception;
 

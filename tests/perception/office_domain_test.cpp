@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/action_model.hpp"
-#include "werkbank/perception/action_recogniser.hpp"
-#include "werkbank/perception/unified_areas.hpp"
+#include "werkbank/perception/actions/action_model.hpp"
+#include "werkbank/perception/actions/action_recogniser.hpp"
+#include "werkbank/perception/actions/unified_areas.hpp"
 
 using namespace werkbank::perception;
 

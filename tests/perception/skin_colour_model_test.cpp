@@ -6,8 +6,8 @@
 #include <numbers>
 #include <random>
 
-#include "werkbank/perception/skin_locus.hpp"
-#include "werkbank/perception/skin_model.hpp"
+#include "werkbank/perception/skin/skin_locus.hpp"
+#include "werkbank/perception/skin/skin_model.hpp"
 
 namespace werkbank::perception {
 namespace {

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/skin_segmenter.hpp"
+#include "werkbank/perception/skin/skin_segmenter.hpp"
 
 namespace werkbank::perception {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "werkbank/perception/table_assembly.hpp"
+#include "werkbank/perception/objects/table_assembly.hpp"
 
 using namespace werkbank::perception;
 

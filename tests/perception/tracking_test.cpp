@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "werkbank/perception/hand_tracker.hpp"
+#include "werkbank/perception/tracking/hand_tracker.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 
 using namespace werkbank::perception;

@@ -7,10 +7,10 @@
 #include <numbers>
 #include <random>
 
-#include "werkbank/perception/dollar_recogniser.hpp"
-#include "werkbank/perception/gesture_training.hpp"
-#include "werkbank/perception/put_screw.hpp"
-#include "werkbank/perception/trajectory_io.hpp"
+#include "werkbank/perception/activities/dollar_recogniser.hpp"
+#include "werkbank/perception/activities/gesture_training.hpp"
+#include "werkbank/perception/activities/put_screw.hpp"
+#include "werkbank/perception/activities/trajectory_io.hpp"
 
 using namespace werkbank::perception;
 

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <random>
 
-#include "werkbank/perception/action_recogniser.hpp"
-#include "werkbank/perception/unified_areas.hpp"
+#include "werkbank/perception/actions/action_recogniser.hpp"
+#include "werkbank/perception/actions/unified_areas.hpp"
 
 using namespace werkbank::perception;
 

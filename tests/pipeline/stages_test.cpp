@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/regions_io.hpp"
+#include "werkbank/perception/tracking/regions_io.hpp"
 #include "werkbank/pipeline/person_camera.hpp"
 #include "werkbank/pipeline/sources.hpp"
 #include "werkbank/pipeline/symbolic_stages.hpp"

@@ -7,7 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "werkbank/perception/object_recogniser.hpp"
+#include "werkbank/perception/objects/object_recogniser.hpp"
 #include "werkbank/pipeline/sources.hpp"
 #include "werkbank/pipeline/table_camera.hpp"
 #include "werkbank/pipeline/workbench.hpp"

@@ -7,10 +7,10 @@
 
 #include "../fuzz_target.hpp"
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/perception/action_examples.hpp"
-#include "werkbank/perception/domain.hpp"
-#include "werkbank/perception/gesture_model.hpp"
-#include "werkbank/perception/trajectory_io.hpp"
+#include "werkbank/perception/actions/action_examples.hpp"
+#include "werkbank/perception/actions/domain.hpp"
+#include "werkbank/perception/activities/gesture_model.hpp"
+#include "werkbank/perception/activities/trajectory_io.hpp"
 
 using namespace werkbank::perception;
 

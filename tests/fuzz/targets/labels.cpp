@@ -2,7 +2,7 @@
 // read): a Pascal VOC annotation and a YOLO txt file of the same bytes. Whatever they accept
 // has classes of non-empty words and boxes of a non-negative size.
 #include "../fuzz_target.hpp"
-#include "werkbank/perception/object_labels.hpp"
+#include "werkbank/perception/objects/object_labels.hpp"
 
 using namespace werkbank;
 

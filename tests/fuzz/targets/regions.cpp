@@ -4,7 +4,7 @@
 
 #include "../fuzz_target.hpp"
 #include "werkbank/core/json_lines.hpp"
-#include "werkbank/perception/regions_io.hpp"
+#include "werkbank/perception/tracking/regions_io.hpp"
 
 using namespace werkbank;
 

@@ -1,9 +1,9 @@
 // The skin data files (data/skin/: options, models, loci), each read from JSON text: a
 // value or an error naming the file and the field.
 #include "../fuzz_target.hpp"
-#include "werkbank/perception/skin_locus.hpp"
-#include "werkbank/perception/skin_model.hpp"
-#include "werkbank/perception/skin_segmenter.hpp"
+#include "werkbank/perception/skin/skin_locus.hpp"
+#include "werkbank/perception/skin/skin_model.hpp"
+#include "werkbank/perception/skin/skin_segmenter.hpp"
 
 using namespace werkbank::perception;
 

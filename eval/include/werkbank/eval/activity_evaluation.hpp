@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/activity_recogniser.hpp"
-#include "werkbank/perception/domain.hpp"
-#include "werkbank/perception/gesture_model.hpp"
-#include "werkbank/perception/put_screw.hpp"
+#include "werkbank/perception/activities/activity_recogniser.hpp"
+#include "werkbank/perception/actions/domain.hpp"
+#include "werkbank/perception/activities/gesture_model.hpp"
+#include "werkbank/perception/activities/put_screw.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 
 namespace werkbank::eval {

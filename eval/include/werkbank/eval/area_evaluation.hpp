@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "werkbank/perception/action_model.hpp"
-#include "werkbank/perception/gesture_model.hpp"
+#include "werkbank/perception/actions/action_model.hpp"
+#include "werkbank/perception/activities/gesture_model.hpp"
 
 namespace werkbank::eval {
 

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/gesture_model.hpp"
-#include "werkbank/perception/gesture_training.hpp"
-#include "werkbank/perception/trajectory_io.hpp"
+#include "werkbank/perception/activities/gesture_model.hpp"
+#include "werkbank/perception/activities/gesture_training.hpp"
+#include "werkbank/perception/activities/trajectory_io.hpp"
 
 namespace werkbank::eval {
 

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/moving_skin.hpp"
+#include "werkbank/perception/skin/moving_skin.hpp"
 
 namespace werkbank::eval {
 

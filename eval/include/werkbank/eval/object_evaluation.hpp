@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/object_labels.hpp"
-#include "werkbank/perception/object_recogniser.hpp"
+#include "werkbank/perception/objects/object_labels.hpp"
+#include "werkbank/perception/objects/object_recogniser.hpp"
 
 namespace werkbank::eval {
 

@@ -11,8 +11,8 @@
 
 #include "werkbank/core/result.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
-#include "werkbank/perception/action_model.hpp"
-#include "werkbank/perception/action_recogniser.hpp"
+#include "werkbank/perception/actions/action_model.hpp"
+#include "werkbank/perception/actions/action_recogniser.hpp"
 #include "werkbank/sim/office_scene.hpp"
 
 namespace werkbank::eval {

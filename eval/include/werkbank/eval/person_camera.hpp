@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "werkbank/perception/hand_tracker.hpp"
-#include "werkbank/perception/regions_io.hpp"
+#include "werkbank/perception/tracking/hand_tracker.hpp"
+#include "werkbank/perception/tracking/regions_io.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 
 namespace werkbank::eval {

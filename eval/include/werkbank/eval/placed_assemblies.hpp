@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "werkbank/eval/object_evaluation.hpp"
-#include "werkbank/perception/table_assembly.hpp"
+#include "werkbank/perception/objects/table_assembly.hpp"
 #include "werkbank/sim/table_camera.hpp"
 
 namespace werkbank::eval {

@@ -29,8 +29,8 @@
 
 #include "werkbank/core/result.hpp"
 #include "werkbank/eval/hand_evaluation.hpp"
-#include "werkbank/perception/action_model.hpp"
-#include "werkbank/perception/gesture_model.hpp"
+#include "werkbank/perception/actions/action_model.hpp"
+#include "werkbank/perception/activities/gesture_model.hpp"
 #include "werkbank/reasoning/observation.hpp"
 
 namespace werkbank::eval {

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/skin_locus.hpp"
-#include "werkbank/perception/skin_segmenter.hpp"
+#include "werkbank/perception/skin/skin_locus.hpp"
+#include "werkbank/perception/skin/skin_segmenter.hpp"
 
 namespace werkbank::eval {
 

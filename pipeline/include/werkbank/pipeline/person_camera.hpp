@@ -30,7 +30,7 @@
 #include <string>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/unified_areas.hpp"
+#include "werkbank/perception/actions/unified_areas.hpp"
 #include "werkbank/pipeline/stage.hpp"
 #include "werkbank/reasoning/action_detector.hpp"
 #include "werkbank/reasoning/events.hpp"

@@ -34,7 +34,7 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/regions_io.hpp"
+#include "werkbank/perception/tracking/regions_io.hpp"
 #include "werkbank/reasoning/events.hpp"
 #include "werkbank/reasoning/observation.hpp"
 

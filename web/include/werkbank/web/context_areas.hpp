@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "werkbank/perception/action_model.hpp"
+#include "werkbank/perception/actions/action_model.hpp"
 #include "werkbank/reasoning/events.hpp"
 
 namespace werkbank::web {

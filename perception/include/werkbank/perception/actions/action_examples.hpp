@@ -1,0 +1,88 @@
+#pragma once
+// Labelled example streams: training the integrated recogniser's one-hand trajectory models and
+// the Put/Screw references from examples (thesis p. 100), not only from the generator.
+//
+// A labelled stream is JSON Lines: the `hands` stream of DESIGN.md (every hand of the domain on
+// every line, t increasing) plus label lines that mark segments of it. `objects` lines may be in
+// the same file (the recogniser reads them; training ignores them), so a labelled file is also
+// a stream `werkbank actions recognize` takes. A label line is
+//
+//   {"t":1.04,"stream":"label","end":1.60,"hand":"right","child":"Pick down","parent":"Pick",
+//    "object":"o5"}
+//   {"t":1.04,"stream":"label","end":3.20,"hand":"right","parent":"Pick","object":"o5"}
+//   {"t":5.00,"stream":"label","end":7.40,"hand":"both","parent":"Connect","connect":"Put"}
+//
+// - with "child": one child model instance (a child segment), the hands frames with
+//   t <= frame time < end; "child" is a child model of the action domain and "parent" one of
+//   its parents that contains it; "hand" is left, right or both (a child both hands perform,
+//   the construction domain's Approach and Move away: one example per hand). The example
+//   trains the trajectory model of the child (its "trajectory") with the hand's suffix, "Hand
+//   down R" for the right hand's Pick down.
+// - without "child": a parent model instance; a Connect parent's "connect" (Put, Screw L,
+//   Screw R, Screw LR) makes one Put/Screw example from the end of its first child segment to
+//   its own end, as the recogniser classifies a Connect (put_screw.hpp).
+// - "object" (optional): the id of the object the action manipulated, for readers.
+//
+// A malformed line, an unknown model or hand, a child outside its parent, or a segment that
+// holds no hands frame is an error naming the file and line.
+//
+//   auto stream = read_labelled_stream("p1-s0.jsonl", domain);
+//   auto models = train_from_labelled(spec, domain, {*stream});
+
+#include <array>
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "werkbank/core/result.hpp"
+#include "werkbank/perception/actions/action_model.hpp"
+#include "werkbank/perception/activities/gesture_model.hpp"
+#include "werkbank/perception/activities/put_screw.hpp"
+
+namespace werkbank::perception {
+
+// One label line: a child segment (child not empty) or a parent segment.
+struct LabelledSegment {
+  double start = 0, end = 0;  // s: the hands frames with start <= t < end
+  std::string hand;           // left, right or both
+  std::string child;          // a child model of the domain; "" for a parent segment
+  std::string parent;         // a parent model of the domain
+  std::string connect;        // a Connect parent's type (Put, Screw L, Screw R, Screw LR)
+  std::string object;         // the manipulated object's id, when known
+  int line = 0;               // in its file (0: not read from one)
+};
+
+// The label line of `segment` (the format above).
+std::string to_label_line(const LabelledSegment& segment);
+
+struct LabelledStream {
+  std::string source;                              // the file name, for messages
+  std::vector<double> t;                           // per hands frame
+  std::vector<std::array<double, 2>> left, right;  // per hands frame (a missing hand: zeros)
+  std::vector<LabelledSegment> children, parents;
+};
+
+// Reads and checks a labelled stream against `domain`; the first problem is an error
+// "SOURCE:LINE: what is wrong".
+Result<LabelledStream> read_labelled_stream(std::istream& in, const std::string& source,
+                                            const ActionDomain& domain);
+Result<LabelledStream> read_labelled_stream(const std::filesystem::path& path,
+                                            const ActionDomain& domain);
+
+struct ActionExamples {
+  std::vector<FeatureExample> trajectories;  // (vx, vy) per frame, labelled "Hand down R", …
+  std::vector<ConnectExample> connects;
+};
+// The examples of one stream for `spec` (the domain's one-hand trajectory models); an error
+// when a child's trajectory has no model in `spec`.
+Result<ActionExamples> action_examples(const LabelledStream& stream, const ActionDomain& domain,
+                                       const GestureModelSet& spec);
+
+// p. 100: trains `spec` from the child segments of `streams` and, when they hold Connects with
+// a type, the Put/Screw references (reject_factor as train_connect_classifier).
+Result<GestureModelSet> train_from_labelled(const GestureModelSet& spec, const ActionDomain& domain,
+                                            const std::vector<LabelledStream>& streams,
+                                            double reject_factor = 3.0);
+
+}  // namespace werkbank::perception

@@ -1,0 +1,80 @@
+#pragma once
+// Syntactic assembly recognition on table images (thesis p. 39-40, §7.2): the objects the
+// table camera recognised in one assembly's region, mapped to the image geometry of
+// `assembly::recognise` (assembly/recognition.hpp), and recognised as a liaison graph — the
+// visual structure that fusion completes with the process structure.
+//
+// The camera looks down on the table, so the mapping is 2.5D. What each recognised object
+// gives, from its convex hull, its centre and the holes found inside it (nothing else: no
+// truth, no scene description):
+//   - A bolt whose hull is elongated (the square root of the ratio of the hull's second
+//     moments at least `standing_max_elongation`) lies on the table. Its axis is the hull's
+//     main axis; the head is the end where the hull is wider (of the hull's points in the
+//     outer quarter of each end, the one end whose points lie further from the axis), and the
+//     bolt's (x, y) is the hull's extreme point at that end, its axis pointing to the tip.
+//   - A bolt whose hull is round is standing (seen as its head only): `standing`, (x, y) the
+//     hull's centroid.
+//   - A bar: its centre the hull's centroid, shifted along the hull's main axis so that the
+//     holes found inside it lie on the hole grid (their mean offset from the nearest grid
+//     position); its axis the main axis.
+//   - Every other part: one port at the hull's centroid.
+//   - The parts under a standing bolt: every other part whose hull contains the head's centre
+//     (or lies within axis_tolerance of it). The bolt passes through them there, so a bar's
+//     nearest hole is moved under the head (the bar shifted along its axis) and any other
+//     part's port is put at the head. Their order along the bolt (`layer`) comes from the
+//     grammar and the image: a nut part (the cube, the rhomb nut) ends the bolt, so the nut
+//     parts come last; before them the misc parts, the one with the larger seen area first
+//     (the part lower in the stack is covered by the ones above). The renderer
+//     (sim/table_camera.hpp) stacks one bar over one cube, so only the nut rule is exercised
+//     by the evaluation; the area rule is untested beyond the unit test.
+// Lengths are in millimetres on the table and turned into image pixels by the calibration's
+// `mm_per_pixel`. An object whose type is not in the catalogue is left out (reported).
+//
+//   TableAssemblyOptions o;                         // the table camera's 0.8 mm per pixel
+//   auto r = recognise_table_assembly(objects, o);  // objects: one assembly's detections
+//   r->recognition.graph.print();                   // "red-round-bolt - wood-bar3 - blue-cube"
+
+#include <string>
+#include <vector>
+
+#include "werkbank/assembly/recognition.hpp"
+#include "werkbank/core/result.hpp"
+#include "werkbank/perception/objects/object_rules.hpp"
+
+namespace werkbank::perception {
+
+struct TableAssemblyOptions {
+  double mm_per_pixel = 0.8;    // the calibration (sim/table_camera.hpp's default camera)
+  double hole_pitch_mm = 25.0;  // baufix: the distance of two bar holes
+  // How far a port may lie from a lying bolt's axis or a standing bolt's head: 0.3 of the
+  // hole pitch, the default of assembly::RecognitionOptions (not chosen on any data).
+  double axis_tolerance_mm = 7.5;
+  // How far along its axis a lying bolt reaches a part's port from its head's outer end: the
+  // head's diameter (20 mm), the thread (30 mm) and half a cube (12.5 mm) screwed on its end.
+  double bolt_reach_mm = 62.5;
+  // A bolt whose hull is less elongated than this stands. Chosen on the development scenes
+  // (hard, seed 7, the first 60 placements of `objects eval --placements`; seed 5 is reported):
+  // standing heads gave 1.00-1.22, bolts lying with a cube on their thread's end (only the head
+  // and a third of the thread are seen) 1.30-1.68, with a few outliers either way.
+  double standing_max_elongation = 1.25;
+  Status validate() const;
+  // The options of assembly::recognise in image pixels.
+  assembly::RecognitionOptions recognition() const;
+};
+
+struct TableAssemblyRecognition {
+  assembly::Cluster cluster;  // in image pixels; cluster.parts[i] came from objects[from[i]]
+  std::vector<int> from;
+  assembly::RecognitionResult recognition;  // the visual liaison graph and its description
+  std::vector<std::string> report;          // the 2.5D decisions: standing, under, left out
+};
+
+// The cluster of the mapping above (and `from`, `report`), without recognition.
+Result<TableAssemblyRecognition> table_assembly_cluster(
+    const std::vector<ObjectHypothesis>& objects, const TableAssemblyOptions& options = {});
+
+// The mapping, then assembly::recognise on the cluster.
+Result<TableAssemblyRecognition> recognise_table_assembly(
+    const std::vector<ObjectHypothesis>& objects, const TableAssemblyOptions& options = {});
+
+}  // namespace werkbank::perception
