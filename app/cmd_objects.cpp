@@ -16,8 +16,8 @@
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/object_evaluation.hpp"
 #include "werkbank/eval/placed_assemblies.hpp"
-#include "werkbank/perception/video/frame_source.hpp"
 #include "werkbank/perception/objects/object_recogniser.hpp"
+#include "werkbank/perception/video/frame_source.hpp"
 #include "werkbank/reasoning/observation.hpp"
 
 namespace werkbank::app {

@@ -14,9 +14,9 @@
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/skin_evaluation.hpp"
-#include "werkbank/perception/video/frame_source.hpp"
-#include "werkbank/perception/tracking/regions_io.hpp"
 #include "werkbank/perception/skin/skin_segmenter.hpp"
+#include "werkbank/perception/tracking/regions_io.hpp"
+#include "werkbank/perception/video/frame_source.hpp"
 
 namespace werkbank::app {
 namespace {

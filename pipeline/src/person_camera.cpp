@@ -8,11 +8,11 @@
 #include "werkbank/core/data_files.hpp"
 
 #include "werkbank/perception/actions/action_recogniser.hpp"
-#include "werkbank/perception/activities/activity_recogniser.hpp"
 #include "werkbank/perception/actions/domain.hpp"
+#include "werkbank/perception/activities/activity_recogniser.hpp"
+#include "werkbank/perception/skin/skin_segmenter.hpp"
 #include "werkbank/perception/tracking/hand_tracker.hpp"
 #include "werkbank/perception/tracking/regions_io.hpp"
-#include "werkbank/perception/skin/skin_segmenter.hpp"
 
 namespace werkbank::pipeline {
 

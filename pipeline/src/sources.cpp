@@ -2,8 +2,8 @@
 #include "werkbank/pipeline/sources.hpp"
 
 #include "werkbank/core/json_lines.hpp"
-#include "werkbank/perception/video/frame_source.hpp"
 #include "werkbank/perception/tracking/regions_io.hpp"
+#include "werkbank/perception/video/frame_source.hpp"
 #include "werkbank/sim/session_generator.hpp"
 
 namespace werkbank::pipeline {

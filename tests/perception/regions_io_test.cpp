@@ -3,9 +3,9 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "werkbank/perception/tracking/regions_io.hpp"
 #include "werkbank/perception/skin/skin_regions.hpp"
 #include "werkbank/perception/skin/skin_segmenter.hpp"
+#include "werkbank/perception/tracking/regions_io.hpp"
 
 namespace werkbank::perception {
 namespace {
