@@ -52,7 +52,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
 set(WERKBANK_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# The modules, bottom-up (DESIGN.md). Allowed dependencies: cmake/WerkbankModules.cmake.
+# The modules, bottom-up. Allowed dependencies: cmake/WerkbankModules.cmake.
 add_subdirectory(core)
 add_subdirectory(assembly)
 add_subdirectory(reasoning)
@@ -61,6 +61,7 @@ add_subdirectory(db)
 add_subdirectory(dialog)
 add_subdirectory(sim)
 add_subdirectory(pipeline)
+add_subdirectory(scenarios)
 add_subdirectory(speech)
 add_subdirectory(eval)
 add_subdirectory(web)
@@ -79,5 +80,5 @@ if(WERKBANK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# Fails the configure step when a module links something DESIGN.md does not allow.
+# Fails the configure step when a module links something the module rules do not allow.
 werkbank_check_dependencies()

@@ -14,11 +14,11 @@
 #include "werkbank/core/json_lines.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
 #include "werkbank/eval/gesture_evaluation.hpp"
-#include "werkbank/eval/person_camera.hpp"
 #include "werkbank/perception/actions/domain.hpp"
 #include "werkbank/perception/activities/gesture_training.hpp"
 #include "werkbank/perception/tracking/hand_tracker.hpp"
 #include "werkbank/reasoning/observation.hpp"
+#include "werkbank/scenarios/person_camera.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 
 namespace werkbank::app {
@@ -336,7 +336,7 @@ int demo_gestures(DemoContext& context) {
   std::vector<ActivityEvent> events;
   out << "   t/s   left hand (x, y)   right hand (x, y)\n";
   for (int f = 0; f < seq.frames(); ++f) {
-    const auto h = tracker.step(eval::tracker_regions(regions[f]));
+    const auto h = tracker.step(scenarios::tracker_regions(regions[f]));
     if (!h.left.valid || !h.right.valid) continue;
     if (f % 25 == 0)
       out << std::fixed << std::setprecision(1) << std::setw(6) << f / 25.0 << "   ("

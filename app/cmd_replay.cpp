@@ -14,7 +14,7 @@
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/pipeline/workbench.hpp"
-#include "werkbank/web/simulated_session.hpp"
+#include "werkbank/scenarios/simulated_session.hpp"
 #include "workbench_flags.hpp"
 
 namespace werkbank::app {
@@ -141,7 +141,7 @@ void setup_replay(CLI::App& root, Invocation& invocation) {
       "Replay an observation stream (JSON Lines): inferred actions with reasons, hand states");
   auto options = std::make_shared<ReplayOptions>();
   cmd->add_option("file", options->file,
-                  "Observation stream (JSON Lines, DESIGN.md), or - for stdin")
+                  "Observation stream (JSON Lines, docs/streams.md), or - for stdin")
       ->required();
   cmd->add_flag("--json", options->json,
                 "Print the event stream as JSON Lines, then {\"scene\":…} with table and hands");
@@ -169,7 +169,7 @@ int run_workbench(const RunOptions& o) {
   bool person_failed = false;
   if (int code = add_sources(o.sources, *bench, "run", &person_failed); code != 0) return code;
   if (o.sim)
-    for (auto& source : web::simulated_session_sources(static_cast<unsigned>(o.seed)))
+    for (auto& source : scenarios::simulated_session_sources(static_cast<unsigned>(o.seed)))
       bench->add_source(std::move(source));
   // The dialog reads the Workbench's scene when a text observation arrives; names given
   // in the run are kept in memory for the run.

@@ -10,8 +10,8 @@
 #include "registry.hpp"
 #include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
+#include "werkbank/scenarios/simulated_session.hpp"
 #include "werkbank/web/server.hpp"
-#include "werkbank/web/simulated_session.hpp"
 #include "workbench_flags.hpp"
 
 namespace werkbank::app {
@@ -56,7 +56,7 @@ int run_serve(ServeOptions o) {
   web::LiveSessionOptions live_options;
   live_options.speed = o.speed;
   live_options.rounds = o.loop ? 0 : 1;
-  live_options.render_table = o.sim;
+  if (o.sim) live_options.table_painter = scenarios::simulated_table_painter();
   if (auto s = live_options.validate(); !s) {
     std::cerr << "werkbank serve: " << s.error().message << "\n";
     return 2;
@@ -79,7 +79,7 @@ int run_serve(ServeOptions o) {
     store = std::move(in_memory);
   }
   // One person at every round (rendered once), a new table session each.
-  auto person = o.sim ? web::simulated_person(static_cast<unsigned>(o.seed)) : nullptr;
+  auto person = o.sim ? scenarios::simulated_person(static_cast<unsigned>(o.seed)) : nullptr;
   auto factory = [o, person](int round) -> Result<pipeline::Workbench> {
     pipeline::WorkbenchOptions wo;
     if (auto s = apply_person_camera_flags(o.sources, wo); !s) return s.error();
@@ -89,7 +89,7 @@ int run_serve(ServeOptions o) {
     if (!bench) return Result<pipeline::Workbench>::failure("cannot open the Workbench");
     if (o.sim) {
       for (auto& s :
-           web::simulated_session_sources(static_cast<unsigned>(o.seed + round - 1), person))
+           scenarios::simulated_session_sources(static_cast<unsigned>(o.seed + round - 1), person))
         bench->add_source(std::move(s));
     } else if (add_sources(o.sources, *bench, "serve") != 0) {
       return Result<pipeline::Workbench>::failure("cannot open the sources");
@@ -103,7 +103,7 @@ int run_serve(ServeOptions o) {
   if (o.guided)
     live.opening([seed = o.seed, plans](int round) -> std::optional<web::Opening> {
       const auto seed_of_round = static_cast<unsigned>(seed + round - 1);
-      auto plan = web::simulated_plan(seed_of_round);
+      auto plan = scenarios::simulated_plan(seed_of_round);
       if (!plan) {
         std::cerr << "werkbank serve: round " << round << ": " << plan.error().message << "\n";
         return std::nullopt;

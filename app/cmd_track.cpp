@@ -5,9 +5,9 @@
 
 #include "registry.hpp"
 #include "werkbank/core/json_lines.hpp"
-#include "werkbank/eval/person_camera.hpp"
 #include "werkbank/perception/tracking/hand_tracker.hpp"
 #include "werkbank/perception/tracking/regions_io.hpp"
+#include "werkbank/scenarios/person_camera.hpp"
 
 namespace werkbank::app {
 namespace {
@@ -33,7 +33,7 @@ int run_track(const TrackArgs& a) {
   std::ostream& o = out.value().stream();
   HandTracker tracker(a.options);
   if (a.generate > 0) {
-    for (const auto& frame : eval::generated_regions_stream(a.generate))
+    for (const auto& frame : scenarios::generated_regions_stream(a.generate))
       o << reasoning::to_json_line(frame.t, hand_observations(tracker.step(frame.regions))) << "\n";
     return 0;
   }

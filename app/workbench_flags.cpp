@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "werkbank/sim/session_generator.hpp"
+#include "werkbank/scenarios/generated_session.hpp"
 
 namespace werkbank::app {
 
@@ -189,8 +189,7 @@ int add_sources(const SourceFlags& o, pipeline::Workbench& bench, const std::str
     for (auto& source : recorded.value()) bench.add_source(std::move(source));
   }
   if (o.generate >= 0)
-    bench.add_source(pipeline::GeneratorSource::generated_session(static_cast<unsigned>(o.generate),
-                                                                  sim::GeneratorOptions{}));
+    bench.add_source(scenarios::generated_session_source(static_cast<unsigned>(o.generate)));
   return 0;
 }
 

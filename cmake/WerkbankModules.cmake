@@ -1,5 +1,5 @@
 # werkbank's module rules: one library per module folder, and the allowed direction of
-# dependencies from DESIGN.md, checked at configure time.
+# dependencies (docs/architecture.md draws it), checked at configure time.
 #
 #   werkbank_module(NAME [PUBLIC libs...] [PRIVATE libs...])
 #       Builds werkbank_NAME from NAME/src/*.cpp with public headers in NAME/include.
@@ -11,25 +11,31 @@
 
 include_guard(GLOBAL)
 
-# Which werkbank modules each module may link (DESIGN.md, "Modules and the direction of
-# dependencies"): only modules below it in the picture.
+# Which werkbank modules each module may link: only modules below it in the picture.
 set(WERKBANK_ALLOWED_core "")
 set(WERKBANK_ALLOWED_assembly core)
 set(WERKBANK_ALLOWED_reasoning assembly core)
 # Generators may speak the symbolic layer's types (observation streams, ground-truth events);
-# they never include perception (generators draw, recognisers look; eval/ brings them together).
+# they never include perception (generators draw, recognisers look; scenarios/ and eval/ bring
+# them together).
 set(WERKBANK_ALLOWED_sim reasoning assembly core)
 # The integrated recogniser reads reasoning's scene state as context (Ch. 6); never sim.
 set(WERKBANK_ALLOWED_perception reasoning assembly core)
 set(WERKBANK_ALLOWED_db reasoning assembly core)
 set(WERKBANK_ALLOWED_dialog db reasoning assembly core)
-set(WERKBANK_ALLOWED_pipeline dialog db perception sim reasoning assembly core)
-set(WERKBANK_ALLOWED_eval speech pipeline dialog db perception sim reasoning assembly core)
-# The web view serves a Workbench (pipeline) over HTTP; only it links cpp-httplib.
-set(WERKBANK_ALLOWED_web pipeline dialog db perception sim reasoning assembly core)
+# The Workbench runs recognisers, never generators: a generated source is scenarios/'s.
+set(WERKBANK_ALLOWED_pipeline dialog db perception reasoning assembly core)
+# Where generators are run through the recognisers and the Workbench (generated sources, the
+# simulated session of `serve --sim` and `run --sim`, generated regions for the tracker): the
+# only room that sees both sim and pipeline.
+set(WERKBANK_ALLOWED_scenarios pipeline dialog db perception sim reasoning assembly core)
+set(WERKBANK_ALLOWED_eval speech scenarios pipeline dialog db perception sim reasoning assembly core)
+# The web view serves a Workbench (pipeline) over HTTP; only it links cpp-httplib. Never sim:
+# a simulated session comes from app/ (scenarios' sources and pipeline::TablePainter).
+set(WERKBANK_ALLOWED_web pipeline dialog db perception reasoning assembly core)
 # Speech in and out for the dialog: it hears the dialog's language and speaks its replies.
 set(WERKBANK_ALLOWED_speech dialog db reasoning assembly core)
-set(WERKBANK_ALLOWED_app web eval speech pipeline dialog db perception sim reasoning assembly core)
+set(WERKBANK_ALLOWED_app web eval scenarios speech pipeline dialog db perception sim reasoning assembly core)
 
 # Which third-party families each module may link. Families: opencv, sqlite, eigen, boost,
 # json, cli11, httplib, pocketsphinx (with sphinxbase), espeak. CONVENTIONS.md: third-party types stay at the edges.
@@ -42,6 +48,7 @@ set(WERKBANK_THIRD_PARTY_db sqlite json)
 set(WERKBANK_THIRD_PARTY_dialog json)
 set(WERKBANK_THIRD_PARTY_speech pocketsphinx espeak json)
 set(WERKBANK_THIRD_PARTY_pipeline opencv json)
+set(WERKBANK_THIRD_PARTY_scenarios opencv)
 set(WERKBANK_THIRD_PARTY_eval opencv eigen json)
 set(WERKBANK_THIRD_PARTY_web httplib opencv json)
 set(WERKBANK_THIRD_PARTY_app opencv eigen sqlite boost json cli11)
@@ -191,7 +198,7 @@ function(werkbank_check_dependencies)
       else()
         _werkbank_family("${lib}" family)
         if(family AND NOT family IN_LIST WERKBANK_THIRD_PARTY_${m})
-          list(APPEND errors "${m} links ${lib} (${family}), which DESIGN.md keeps out of ${m}")
+          list(APPEND errors "${m} links ${lib} (${family}), which the rules keep out of ${m}")
         endif()
       endif()
     endforeach()
@@ -199,7 +206,7 @@ function(werkbank_check_dependencies)
   if(errors)
     list(REMOVE_DUPLICATES errors)
     list(JOIN errors "\n  " text)
-    message(FATAL_ERROR "werkbank dependency check failed (DESIGN.md):\n  ${text}")
+    message(FATAL_ERROR "werkbank dependency check failed:\n  ${text}")
   endif()
   message(STATUS "werkbank dependency check: ok (${modules})")
 endfunction()

@@ -31,7 +31,7 @@ if [ "$mode" = sanitize ]; then
     -DWERKBANK_BUILD_BENCHMARKS=OFF -DWERKBANK_UNITY_LIBRARIES=ON \
     -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher" >/dev/null
   targets=()
-  for m in core assembly reasoning perception sim db dialog pipeline; do
+  for m in core assembly reasoning perception sim db dialog pipeline scenarios; do
     targets+=("werkbank_${m}_tests")
   done
   cmake --build "$dir" -j "$jobs" --target "${targets[@]}"

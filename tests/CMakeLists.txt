@@ -47,7 +47,9 @@ werkbank_module_tests(db nlohmann_json::nlohmann_json SQLite::SQLite3)
 # `werkbank dialog` does.
 werkbank_module_tests(dialog werkbank::pipeline nlohmann_json::nlohmann_json)
 werkbank_module_tests(sim nlohmann_json::nlohmann_json ${OpenCV_LIBS})
-werkbank_module_tests(pipeline nlohmann_json::nlohmann_json)
+# The pipeline tests render their inputs with sim/ (the module itself never links it).
+werkbank_module_tests(pipeline werkbank::sim nlohmann_json::nlohmann_json)
+werkbank_module_tests(scenarios nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # The speech tests speak the dialog's utterances to the recogniser and compare the dialog's
 # acts (pipeline::Conversation); the engine tests skip when speech was built without engines.
 werkbank_module_tests(speech werkbank::pipeline nlohmann_json::nlohmann_json)
@@ -81,10 +83,10 @@ endif()
 # The fuzz targets' seeds and regressions, one test per parser (tests/fuzz/README.md).
 add_subdirectory(fuzz)
 
-# The dependency rules of DESIGN.md are enforced at configure time; these configure a
-# small project with a forbidden link and expect the check to stop it.
-foreach(case upward perception_to_sim sim_to_perception core_to_assembly
-             opencv_in_assembly sqlite_in_assembly opencv_in_reasoning allowed)
+# The module rules (cmake/WerkbankModules.cmake) are enforced at configure time; these
+# configure a small project with a forbidden link and expect the check to stop it.
+foreach(case upward perception_to_sim sim_to_perception pipeline_to_sim web_to_sim
+             core_to_assembly opencv_in_assembly sqlite_in_assembly opencv_in_reasoning allowed)
   add_test(NAME dependency_check.${case}
            COMMAND ${CMAKE_COMMAND}
              -DCASE=${case}

@@ -2,9 +2,8 @@
 #include "werkbank/pipeline/sources.hpp"
 
 #include "werkbank/core/json_lines.hpp"
-#include "werkbank/perception/video/frame_source.hpp"
 #include "werkbank/perception/tracking/regions_io.hpp"
-#include "werkbank/sim/session_generator.hpp"
+#include "werkbank/perception/video/frame_source.hpp"
 
 namespace werkbank::pipeline {
 
@@ -145,22 +144,6 @@ std::unique_ptr<GeneratorSource> GeneratorSource::of(std::string name, StreamTyp
                                              if (*next >= shared->size()) return std::nullopt;
                                              return (*shared)[(*next)++];
                                            });
-}
-
-std::unique_ptr<GeneratorSource> GeneratorSource::generated_session(
-    unsigned seed, const sim::GeneratorOptions& options) {
-  std::mt19937 rng(seed);
-  const auto session = sim::generate_session(rng, options);
-  std::vector<Packet> packets;
-  for (const auto& frame : session.frames) {
-    reasoning::Observation o;
-    o.t = frame.t;
-    o.stream = reasoning::StreamKind::table;
-    o.table = frame;
-    packets.push_back(std::move(o));
-  }
-  return of("generated session " + std::to_string(seed), StreamType::observations,
-            std::move(packets));
 }
 
 // --- a recording, from one stage ---------------------------------------------------------

@@ -40,11 +40,6 @@ Part random_part(std::mt19937& rng, PartFunction function, const std::string& on
   return Part{pick_one(rng, type->colours), type->name, ""};
 }
 
-std::string kind_of(const std::string& token) {
-  if (!token.empty() && (token.front() == '(' || token.front() == '[')) return "assembly";
-  return token.substr(0, token.find('#'));
-}
-
 }  // namespace
 
 NoiseOptions NoiseOptions::scaled(double level) const {
@@ -55,20 +50,6 @@ NoiseOptions NoiseOptions::scaled(double level) const {
   n.dropped_frame_probability = std::min(0.9, n.dropped_frame_probability * level);
   n.position_sigma *= level;
   return n;
-}
-
-bool operator==(const TruthAction& a, const TruthAction& b) {
-  return a.kind == b.kind && a.subject == b.subject;
-}
-
-TruthAction comparable(const ActionEvent& event) {
-  switch (event.kind) {
-    case ActionKind::new_part:
-    case ActionKind::pick:
-      return {event.kind, kind_of(event.subject)};
-    default:
-      return {event.kind, ""};
-  }
 }
 
 GeneratedSession generate_session(std::mt19937& rng, const GeneratorOptions& options) {

@@ -1,6 +1,6 @@
 // The Workbench's streams, stages and sources one by one: JSON Lines forms, contracts, the
 // person camera's tracking on sim/'s rendered regions, a regions stream entering at its
-// boundary, generated sessions as a source.
+// boundary (generated sessions as a source: tests/scenarios).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,7 +15,6 @@
 #include "werkbank/pipeline/table_camera.hpp"
 #include "werkbank/pipeline/workbench.hpp"
 #include "werkbank/sim/activity_generator.hpp"
-#include "werkbank/sim/session_generator.hpp"
 #include "werkbank/sim/table_camera.hpp"
 
 namespace werkbank::pipeline {
@@ -306,27 +305,6 @@ TEST(Sources, AnImageFolderIsPerceptionsFrameSource) {
             "/nonexistent/clip.avi: no such file, folder or camera index");
   EXPECT_EQ(VideoSource::open(tmp.path().string() + "/none").error().message,
             tmp.path().string() + "/none: no such file, folder or camera index");
-}
-
-TEST(Sources, AGeneratedSessionIsASourceLikeAFile) {
-  sim::GeneratorOptions options;
-  options.noise = options.noise.scaled(0);
-  auto source = GeneratorSource::generated_session(6, options);
-  EXPECT_EQ(source->name(), "generated session 6");
-  WorkbenchOptions wo;
-  wo.memory = load_part_memory_options("").value();
-  auto workbench = Workbench::create(wo).value();
-  workbench.add_source(std::move(source));
-  ASSERT_TRUE(workbench.run().ok());
-  // Without noise the detected actions are the plan's (sim/session_generator.hpp's truth).
-  std::mt19937 rng(6);
-  const auto truth = sim::generate_session(rng, options).truth;
-  std::vector<sim::TruthAction> detected;
-  for (const auto& e : workbench.scene().history)
-    if (e.t >= options.start && e.kind != reasoning::ActionKind::fusion)
-      detected.push_back(sim::comparable(e));
-  EXPECT_EQ(detected, truth);
-  EXPECT_FALSE(workbench.snapshot().stored.empty());
 }
 
 TEST(Sources, SeveralSourcesAreReadInTimeOrder) {

@@ -14,13 +14,10 @@
 #include <vector>
 
 #include "werkbank/assembly/assembly_svg.hpp"
-#include "werkbank/assembly/catalogue.hpp"
 #include "werkbank/assembly/notation.hpp"
-#include "werkbank/assembly/part.hpp"
 #include "werkbank/assembly/plan.hpp"
 #include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
-#include "werkbank/sim/table_camera.hpp"
 #include "werkbank/web/context_areas.hpp"
 
 namespace werkbank::web {
@@ -138,7 +135,7 @@ struct LiveSession::Impl {
   std::vector<reasoning::HandObservation> last_hands;
   std::deque<std::array<double, 2>> tracks[2];
   std::optional<reasoning::TableFrame> last_table;
-  // render_table: the table contents drawn last (their key), the boxes of their parts.
+  // table_painter: the table contents drawn last (their key), the boxes of their parts.
   std::string drawn_table_key;
   json table_image;
   std::string new_table_jpeg;
@@ -249,7 +246,7 @@ struct LiveSession::Impl {
         jpeg_bytes.assign(buffer.begin(), buffer.end());
       person_view = build_person();
     }
-    if (scene_dirty && options.render_table) render_table();
+    if (scene_dirty && options.table_painter) render_table();
     if (table_dirty && (last_table || !table_image.is_null())) table_view = build_table();
     std::lock_guard lock(mutex);
     t = last_t;
@@ -380,17 +377,7 @@ struct LiveSession::Impl {
         .dump();
   }
 
-  // Image pixels of a table position in the rendered image.
-  std::array<double, 2> table_pixel(double x, double y) const {
-    const double s = options.table_mm_per_pixel;
-    const sim::TableCameraOptions camera;
-    return {(x - options.table_origin[0]) / s + camera.width / 2.0,
-            camera.height - (y - options.table_origin[1]) / s};
-  }
-
-  // The scene's table contents drawn by sim/'s table camera, when they changed: parts where
-  // the part memory has them, an assembly's parts in a row 30 mm apart from its position (as
-  // the generated session lays them out).
+  // The scene's table contents painted by options.table_painter, when they changed.
   void render_table() {
     const auto& items = workbench->scene().table;
     std::string key;
@@ -399,33 +386,13 @@ struct LiveSession::Impl {
              std::to_string(item.position.y) + ";";
     if (key == drawn_table_key && !table_image.is_null()) return;
     drawn_table_key = key;
-    std::vector<sim::TablePartPlacement> placements;
-    std::vector<std::pair<std::string, std::string>> owners;  // scene id, label per placement
-    for (const auto& item : items) {
-      std::vector<assembly::Part> parts;
-      if (item.is_assembly) {
-        if (auto a = assembly::parse_assembly(item.notation)) parts = a->parts();
-      } else if (auto p = assembly::parse_part(item.notation)) {
-        parts.push_back(*p);
-      }
-      double x = item.position.x;
-      for (const auto& p : parts) {
-        if (!assembly::Catalogue::standard().find_type(p.type)) continue;
-        placements.push_back({p.type, p.colour, {x, item.position.y}, 0.0});
-        owners.emplace_back(item.id, p.kind());
-        x += 30;
-      }
-    }
-    sim::TableCameraOptions camera;
-    camera.mm_per_pixel = options.table_mm_per_pixel;
-    const auto drawn = sim::render_table_parts(camera, placements, options.table_origin);
+    const auto drawn = options.table_painter->paint(items);
     json parts = json::array();
-    for (std::size_t i = 0; i < drawn.parts.size() && i < owners.size(); ++i) {
-      const auto& box = drawn.parts[i].box;
+    for (const auto& part : drawn.parts) {
+      const auto& box = part.box;
       if (box.area() == 0) continue;  // outside the image
-      parts.push_back({{"id", owners[i].first},
-                       {"label", owners[i].second},
-                       {"box", {box.x, box.y, box.width, box.height}}});
+      parts.push_back(
+          {{"id", part.id}, {"label", part.label}, {"box", {box.x, box.y, box.width, box.height}}});
     }
     std::vector<uchar> buffer;
     if (cv::imencode(".jpg", drawn.image, buffer, {cv::IMWRITE_JPEG_QUALITY, options.jpeg_quality}))
@@ -444,7 +411,7 @@ struct LiveSession::Impl {
       json item = {
           {"label", o.label()}, {"x", o.position.x}, {"y", o.position.y}, {"conf", o.confidence}};
       if (!table_image.is_null()) {
-        const auto [u, v] = table_pixel(o.position.x, o.position.y);
+        const auto [u, v] = options.table_painter->pixel(o.position);
         item["u"] = u, item["v"] = v;
       }
       if (o.is_assembly())

@@ -16,9 +16,9 @@
 #include "werkbank/assembly/assembly_svg.hpp"
 #include "werkbank/assembly/liaison.hpp"
 #include "werkbank/assembly/notation.hpp"
+#include "werkbank/reasoning/action_key.hpp"
 #include "werkbank/reasoning/events.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
-#include "werkbank/sim/session_generator.hpp"
 
 namespace werkbank::web {
 
@@ -305,7 +305,7 @@ std::vector<int> match(const std::vector<ActionEvent>& truth,
       const auto& b = recognised[j];
       // The same action and, for a pick or new, the same part kind (colour-type, identity
       // aside), as `werkbank eval session` compares them.
-      if (used[j] || !(sim::comparable(a) == sim::comparable(b)) ||
+      if (used[j] || reasoning::action_key(a) != reasoning::action_key(b) ||
           std::abs(a.t - b.t) > kMatchSeconds)
         continue;
       if (a.hand && b.hand && *a.hand != *b.hand) continue;

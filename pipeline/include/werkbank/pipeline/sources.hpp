@@ -16,8 +16,8 @@
 //                               (regions: perception's reader, lines   observations (table
 //                               of other streams passed over; hands    camera, text, activities)
 //                               and observations: reasoning's)
-//   GeneratorSource(name, s, f) packets from a function (sim/'s         any
-//                               generators, tests)
+//   GeneratorSource(name, s, f) packets from a function (scenarios/'s   any
+//                               generated sessions, tests)
 //
 // A malformed line is not fatal: the source reports "FILE:LINE: reason - skipped" through
 // take_problems() (the first few, then one summary) and goes on with the next line; a
@@ -39,10 +39,6 @@
 #include "werkbank/pipeline/person_camera.hpp"
 #include "werkbank/pipeline/streams.hpp"
 #include "werkbank/reasoning/observation.hpp"
-
-namespace werkbank::sim {
-struct GeneratorOptions;
-}
 
 namespace werkbank::pipeline {
 
@@ -114,10 +110,6 @@ class GeneratorSource : public Source {
   // Delivers `packets` in order.
   static std::unique_ptr<GeneratorSource> of(std::string name, StreamType stream,
                                              std::vector<Packet> packets);
-  // The table stream of sim/'s generated construction session of `seed`
-  // (sim/session_generator.hpp).
-  static std::unique_ptr<GeneratorSource> generated_session(unsigned seed,
-                                                            const sim::GeneratorOptions& options);
   std::string name() const override { return name_; }
   StreamType stream() const override { return stream_; }
   std::optional<Packet> next() override { return generate_(); }

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "werkbank/assembly/plan.hpp"
+#include "werkbank/reasoning/action_key.hpp"
 #include "werkbank/reasoning/events.hpp"
 
 namespace werkbank::sim {
@@ -60,11 +61,9 @@ struct GeneratorOptions {
   NoiseOptions noise;
 };
 
-// One action of the ground truth, comparable with detected events.
-struct TruthAction {
-  reasoning::ActionKind kind = reasoning::ActionKind::pick;
-  std::string subject;  // colour-type of a part for pick/new, "assembly" for a picked assembly
-};
+// One action of the ground truth, comparable with detected events: its kind and, for a
+// pick or new, the colour-type of the part ("assembly" for a picked assembly).
+using TruthAction = reasoning::ActionKey;
 
 struct GeneratedSession {
   assembly::Plan plan;
@@ -75,9 +74,11 @@ struct GeneratedSession {
 
 GeneratedSession generate_session(std::mt19937& rng, const GeneratorOptions& options);
 
-// The comparable form of a detected event (fusion and error events have none: kind error
-// is compared as itself so that an error counts as a wrong detection).
-TruthAction comparable(const reasoning::ActionEvent& event);
-bool operator==(const TruthAction& a, const TruthAction& b);
+// The comparable form of a detected event (reasoning::action_key; fusion and error events
+// have no subject: kind error is compared as itself so that an error counts as a wrong
+// detection).
+inline TruthAction comparable(const reasoning::ActionEvent& event) {
+  return reasoning::action_key(event);
+}
 
 }  // namespace werkbank::sim

@@ -15,9 +15,9 @@
 //                "hands":[…],"tracks":{"left":[[x,y]…],"right":[…]},"context_areas":[{"hand",
 //                "model","importance","type","x","y","radius","from","to"}…]} and the frame
 //                as JPEG
-//   table       the table camera's last recognition result {"t","objects":[…]}; with
-//                render_table also "image":{"frame","width","height","parts":[{"id","label",
-//                "box":[x,y,w,h]}]} (the scene's table contents drawn by sim/'s table camera)
+//   table       the table camera's last recognition result {"t","objects":[…]}; with a
+//                table_painter also "image":{"frame","width","height","parts":[{"id","label",
+//                "box":[x,y,w,h]}]} (the scene's table contents as the painter draws them)
 //                and each object's image position "u","v"; the image as JPEG
 //   assemblies  every assembly of the scene (table and hands) with its SVG picture and
 //                liaison lines, and the ones fused and stored
@@ -48,6 +48,7 @@
 
 #include "werkbank/assembly/store.hpp"
 #include "werkbank/core/result.hpp"
+#include "werkbank/pipeline/table_painter.hpp"
 #include "werkbank/pipeline/workbench.hpp"
 
 namespace werkbank::web {
@@ -70,11 +71,10 @@ struct LiveSessionOptions {
   // The action domain (data/domains/NAME/actions.json, or a path) whose context areas are
   // drawn around the hands (web/context_areas.hpp); "" = none.
   std::string action_domain = "construction";
-  // Draw the scene's table contents as sim/'s table camera sees them (`--sim`: there is no
-  // table camera, only its recognition results) and serve that image with the parts' boxes.
-  bool render_table = false;
-  double table_mm_per_pixel = 1.5;                  // of the 640 x 480 image: 960 x 720 mm
-  std::array<double, 2> table_origin{350.0, 60.0};  // table mm at the image's bottom middle
+  // Paints the scene's table contents when there is no table camera image, only its
+  // recognition results (`--sim`: scenarios::simulated_table_painter); the view serves that
+  // image with the parts' boxes. None: no table image.
+  std::shared_ptr<const pipeline::TablePainter> table_painter;
   Status validate() const;
 };
 
@@ -119,7 +119,7 @@ class LiveSession {
   std::string person_json() const;  // "" before the first person-camera frame
   std::string person_jpeg() const;  // JPEG bytes; "" before the first frame
   std::string table_json() const;   // "" before the first table recognition result
-  std::string table_jpeg() const;   // the rendered table image (render_table); "" otherwise
+  std::string table_jpeg() const;   // the painted table image (table_painter); "" otherwise
   std::string assemblies_json() const;
   std::string guide_json() const;  // "null" when the dialog guides no plan
   std::string health_json() const;

@@ -12,7 +12,7 @@
 #include "werkbank/perception/tracking/regions_io.hpp"
 #include "werkbank/sim/activity_generator.hpp"
 
-namespace werkbank::eval {
+namespace werkbank::scenarios {
 
 // One generated frame's regions. A region is a face when the face alone forms it (the face
 // detector finds a face that no hand overlaps).
@@ -22,4 +22,4 @@ std::vector<perception::TrackerRegion> tracker_regions(const std::vector<sim::Si
 // skin regions rendered with seed `person`: one regions frame per video frame, t = f / 25 Hz.
 std::vector<perception::RegionsFrame> generated_regions_stream(int person);
 
-}  // namespace werkbank::eval
+}  // namespace werkbank::scenarios

@@ -1,7 +1,7 @@
 // Generated regions for the tracker (person_camera.hpp).
-#include "werkbank/eval/person_camera.hpp"
+#include "werkbank/scenarios/person_camera.hpp"
 
-namespace werkbank::eval {
+namespace werkbank::scenarios {
 
 std::vector<perception::TrackerRegion> tracker_regions(const std::vector<sim::SimRegion>& frame) {
   std::vector<perception::TrackerRegion> out;
@@ -36,4 +36,4 @@ std::vector<perception::RegionsFrame> generated_regions_stream(int person) {
   return out;
 }
 
-}  // namespace werkbank::eval
+}  // namespace werkbank::scenarios
