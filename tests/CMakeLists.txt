@@ -78,6 +78,17 @@ if(WERKBANK_SYSTEM_PYTHON)
   set_tests_properties(web.report_browser PROPERTIES LABELS "web;browser" SKIP_RETURN_CODE 77
                                                      TIMEOUT 120)
 endif()
+# The documents' `sh` examples run against the build's werkbank and compared with the output
+# recorded in tests/examples/golden/ (tests/examples/README.md); the runner's own light test.
+if(WERKBANK_SYSTEM_PYTHON)
+  add_test(NAME examples.documents
+           COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/run_examples.py
+                   --binary $<TARGET_FILE:werkbank> --docs-root ${PROJECT_SOURCE_DIR})
+  add_test(NAME examples.runner
+           COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/runner_test.py)
+  set_tests_properties(examples.documents examples.runner PROPERTIES LABELS app)
+  set_tests_properties(examples.documents PROPERTIES TIMEOUT 900)
+endif()
 # The fuzz targets' seeds and regressions, one test per parser (tests/fuzz/README.md).
 add_subdirectory(fuzz)
 
