@@ -33,10 +33,23 @@ RECORD_HINT = ("python3 tests/examples/run_examples.py --record "
                "--binary PRE_MOVE/build/app/werkbank --repo PRE_MOVE (tests/examples/README.md)")
 
 # Read by the block's bash before the block ($BASH_ENV, so that the block's line numbers are
-# its own): each failing command's exit status and its line go to stderr, so that a failure
+# its own). Each failing command's exit status and its line go to stderr, so that a failure
 # in the middle of a block is part of the output and the commands after it still run (no
-# `set -e`); a pipeline fails when one of its commands does.
-PREAMBLE = """trap 'echo "[examples] exit status $? at line $LINENO" >&2' ERR
+# `set -e`); a pipeline fails when one of its commands does (pipefail), except that a command
+# stopped by SIGPIPE (141) because a later one closed the pipe (`| head -4`) has not failed:
+# whether it gets the signal depends on timing. The same holds for the block's exit status.
+PREAMBLE = r"""__examples_failed() {  # LINE PIPESTATUS...
+  local line=$1 n=$(($# - 1)) i=0 status=0 code
+  shift
+  for code in "$@"; do
+    i=$((i + 1))
+    if [ "$code" != 0 ] && { [ "$code" != 141 ] || [ "$i" = "$n" ]; }; then status=$code; fi
+  done
+  __examples_status=$status
+  if [ "$status" != 0 ]; then echo "[examples] exit status $status at line $line" >&2; fi
+}
+trap '__examples_failed "$LINENO" "${PIPESTATUS[@]}"' ERR
+trap '[ $? = 141 ] && [ "${__examples_status:-}" = 0 ] && exit 0' EXIT
 set -o pipefail
 unset BASH_ENV
 """
@@ -103,8 +116,7 @@ def blocks_of(document, text):
             i += 1
         i += 1
         if info == "sh":
-            number = sum(1 for b in blocks) + 1
-            blocks.append(Block(document, number, start + 1, "\n".join(body) + "\n"))
+            blocks.append(Block(document, len(blocks) + 1, start + 1, "\n".join(body) + "\n"))
     return blocks
 
 
@@ -220,9 +232,10 @@ def run_block(block, binary, repo, timeout):
                 process.wait()
         seconds = time.monotonic() - started
         exit_line = f"timed out after {timeout} s" if timed_out else str(status)
-        rendered = ("--- block\n" + block.text + section("stdout", out_path.read_bytes()) +
-                    section("stderr", err_path.read_bytes()) + f"--- exit {exit_line}\n")
-        return Outcome(normalise(rendered, work, repo), seconds, timed_out)
+        output = (section("stdout", out_path.read_bytes()) +
+                  section("stderr", err_path.read_bytes()) + f"--- exit {exit_line}\n")
+        return Outcome("--- block\n" + block.text + normalise(output, work, repo), seconds,
+                       timed_out)
 
 
 def goldens(directory):

@@ -20,6 +20,8 @@ README = textwrap.dedent("""\
     werkbank hello "$WERKBANK_REPO/data/x"
     werkbank fail
     echo after; pwd
+    werkbank fail | cat
+    seq 1 100000 | head -1
     ```
     ```sh skip
     werkbank never
@@ -115,14 +117,20 @@ class RecordAndCompare(unittest.TestCase):
             werkbank hello "$WERKBANK_REPO/data/x"
             werkbank fail
             echo after; pwd
+            werkbank fail | cat
+            seq 1 100000 | head -1
             --- stdout
             werkbank hello <repo>/data/x
             werkbank fail
             after
             <tmp>
+            werkbank fail
+            1
             --- stderr
             werkbank fail: no
             [examples] exit status 3 at line 2
+            werkbank fail: no
+            [examples] exit status 3 at line 4
             --- exit 0
             """))
         self.assertEqual(len(list(self.golden.glob("*.txt"))), 3)
