@@ -29,8 +29,12 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 DEFAULT_ROOT = HERE.parent.parent
-RECORD_HINT = ("python3 tests/examples/run_examples.py --record "
-               "--binary PRE_MOVE/build/app/werkbank --repo PRE_MOVE (tests/examples/README.md)")
+
+
+def record_hint(only=""):
+    return ("python3 tests/examples/run_examples.py --record --binary BINARY --repo TREE" +
+            (f" --only {only}" if only else "") + " (tests/examples/README.md says which)")
+
 
 # Read by the block's bash before the block ($BASH_ENV, so that the block's line numbers are
 # its own). Each failing command's exit status and its line go to stderr, so that a failure
@@ -214,8 +218,8 @@ def run_block(block, binary, repo, timeout):
         timed_out = False
         with open(out_path, "wb") as out, open(err_path, "wb") as err:
             # bash -c: its messages name the script "block" ("block: line 3: …"), not a path.
-            process = subprocess.Popen(["bash", "-c", block.text, "block"], cwd=work, stdin=subprocess.DEVNULL,
-                                       stdout=out, stderr=err,
+            process = subprocess.Popen(["bash", "-c", block.text, "block"], cwd=work,
+                                       stdin=subprocess.DEVNULL, stdout=out, stderr=err,
                                        env=environment(scratch, repo, work),
                                        start_new_session=True)
             try:
@@ -316,15 +320,19 @@ def compare(blocks, args, golden_dir):
                             f"mark it ```sh skip")
         elif golden is None:
             status = "MISSING"
-            problems.append(f"no golden for {block.title()}; record with {RECORD_HINT} "
-                            f"(it would be {golden_dir.name}/{block.golden_name})")
+            before = [p.name for (stem, _), p in existing.items()
+                      if stem == block.stem and p.name.startswith(f"{stem}-{block.number:02d}-")]
+            changed = f", its text changed since {before[0]} was recorded" if before else ""
+            problems.append(f"no golden for {block.title()}{changed}; record with "
+                            f"{record_hint(f'{block.document}:{block.number}')}")
         elif outcome.rendered != expected:
             status = "DIFFERS"
             problems.append(f"{block.title()} differs from {golden_dir.name}/{golden.name}")
             if first_diff is None:
                 first_diff = "".join(difflib.unified_diff(
                     expected.splitlines(keepends=True), outcome.rendered.splitlines(keepends=True),
-                    f"{golden_dir.name}/{golden.name}", f"{block.document} block {block.number} now"))
+                    f"{golden_dir.name}/{golden.name}",
+                    f"{block.document} block {block.number} now"))
         else:
             status = "ok"
         print(f"  {status:<8} {block.title()}  ({outcome.summary()})")
@@ -332,8 +340,8 @@ def compare(blocks, args, golden_dir):
         keys = {b.key for b in blocks}
         for key, path in existing.items():
             if key not in keys:
-                problems.append(f"{golden_dir.name}/{path.name} belongs to no `sh` block (the block "
-                                f"changed or is gone): record again with {RECORD_HINT}")
+                problems.append(f"{golden_dir.name}/{path.name} belongs to no `sh` block (the "
+                                f"block changed or is gone): record again with {record_hint()}")
     if first_diff:
         print("\nthe first differing block (- golden, + now):\n" + first_diff, end="")
     for problem in problems:
