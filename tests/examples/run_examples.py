@@ -300,7 +300,7 @@ def record(blocks, args, golden_dir):
         print(f"  recorded {block.title()}  ({outcome.summary()}) as {block.golden_name}")
     if not args.only:
         for path in existing.values():
-            print(f"  removed  {path.name} (its block is gone or changed)")
+            print(f"  removed  {path.name} (no block to run has its text)")
             path.unlink()
     return failures
 

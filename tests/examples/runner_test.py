@@ -9,6 +9,7 @@ import textwrap
 import unittest
 from pathlib import Path
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import run_examples  # noqa: E402
 
