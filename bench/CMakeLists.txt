@@ -1,5 +1,5 @@
 # Google Benchmark programs: bench/<name>.cpp -> werkbank_bench_<name>. Each compares its
-# subject with a baseline in the same run (DESIGN.md, "How we know it works").
+# subject with a baseline in the same run.
 # They are built by `cmake --build build --target benchmarks`, not by the default (test) build.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_custom_target(benchmarks)

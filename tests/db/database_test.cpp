@@ -19,7 +19,7 @@ using testing_support::read_bytes;
 using testing_support::TempFolder;
 using testing_support::write_bytes;
 
-// The three structural descriptions of Fig. 2.5 (DESIGN.md): one assembly.
+// The three structural descriptions of Fig. 2.5 (docs/streams.md): one assembly.
 constexpr const char* kFig25a = "(bolt#2 misc:(bolt#1 bar3 cube#1) nut:(bolt#3 cube#2))";
 constexpr const char* kFig25b = "(bolt#3 nut:(bolt#2 misc:(bolt#1 bar3 cube#1) cube#2))";
 constexpr const char* kFig25c = "(bolt#1 misc:(bolt#2 bar3 nut:(bolt#3 cube#2)) cube#1)";

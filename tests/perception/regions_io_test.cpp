@@ -1,11 +1,11 @@
-// The regions stream (perception/regions_io.hpp): DESIGN.md's line, round trips, errors.
+// The regions stream (perception/regions_io.hpp): the line of docs/streams.md, round trips, errors.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 
-#include "werkbank/perception/tracking/regions_io.hpp"
 #include "werkbank/perception/skin/skin_regions.hpp"
 #include "werkbank/perception/skin/skin_segmenter.hpp"
+#include "werkbank/perception/tracking/regions_io.hpp"
 
 namespace werkbank::perception {
 namespace {

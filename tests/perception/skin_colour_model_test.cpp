@@ -29,7 +29,7 @@ TEST(SkinColour, ThesisLocusEq45To47) {
   EXPECT_TRUE(l.in_locus(0.4, 0.30));
   EXPECT_FALSE(l.in_locus(0.4, 0.36));
   EXPECT_FALSE(l.in_locus(0.4, 0.27));
-  // The curves meet at r = 0.280 and 0.552 (DESIGN.md).
+  // The curves meet at r = 0.280 and 0.552 (docs/methods.md).
   const auto x = l.crossings();
   ASSERT_EQ(x.size(), 2u);
   EXPECT_NEAR(x[0], 0.2802, 5e-4);

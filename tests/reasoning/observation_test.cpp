@@ -65,7 +65,8 @@ TEST(ObservationStream, ReadsAndWritesRecognisedActivities) {
 }
 
 TEST(ObservationStream, ReadsAndWritesTheObjectsStream) {
-  // DESIGN.md's objects line: the symbolic scene Θ_t of the integrated recogniser (Eq. 6.13).
+  // The objects line of docs/streams.md: the symbolic scene Θ_t of the integrated recogniser
+  // (Eq. 6.13).
   std::istringstream in(
       R"({"t":0.04,"stream":"objects","objects":[{"id":"o3","type":"round-bolt","colour":"red","x":111.0,"y":100.1},{"id":"o4","type":"cube","x":90,"y":98}]})"
       "\n"

@@ -16,7 +16,7 @@ SkinLocus::SkinLocus(QuadraticCurve upper, QuadraticCurve lower, WhiteBox white,
     : upper_(upper), lower_(lower), white_(white), about_(std::move(about)) {}
 
 SkinLocus SkinLocus::thesis() {
-  // Eq. 4.3, 4.4 with the minus signs DESIGN.md restores.
+  // Eq. 4.3, 4.4 with their minus signs restored (docs/methods.md).
   return SkinLocus({-5.05, 3.71, -0.32}, {-0.65, 0.05, 0.36}, WhiteBox{},
                    "Fritsch 2003, Eq. 4.3/4.4 (Sony EVI-D31 camera)");
 }

@@ -41,7 +41,7 @@ std::string to_json_line(const RegionsFrame& f) {
            {"area", json()},
            {"bbox", {r.x, r.y, r.width, r.height}},
            {"face", r.is_face}};
-    // Pixel counts are whole numbers: 240, not 240.0 (DESIGN.md's line).
+    // Pixel counts are whole numbers: 240, not 240.0 (the line of docs/streams.md).
     if (r.area == std::floor(r.area) && std::abs(r.area) < 1e15)
       o["area"] = static_cast<long long>(r.area);
     else

@@ -1,6 +1,6 @@
-// Observation streams (reasoning/observation.hpp, DESIGN.md "Observation and event
-// streams"): every non-blank line is an observation or a problem, the problems are capped
-// with one summary, and a valid observation prints to a line that reads back the same.
+// Observation streams (reasoning/observation.hpp, docs/streams.md): every non-blank line is
+// an observation or a problem, the problems are capped with one summary, and a valid observation
+// prints to a line that reads back the same.
 #include <sstream>
 
 #include "../fuzz_target.hpp"

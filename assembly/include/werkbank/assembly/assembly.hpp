@@ -100,7 +100,7 @@ class Assembly {
   // has no free port for it (for a single part: 0 when its type has the function).
   int default_function_part(Role role) const;
 
-  // The assembly notation of DESIGN.md (implemented in notation.cpp).
+  // The assembly notation of docs/streams.md (implemented in notation.cpp).
   std::string notation() const;
 
   friend bool operator==(const Assembly& a, const Assembly& b);

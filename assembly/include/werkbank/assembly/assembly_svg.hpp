@@ -29,7 +29,7 @@ struct AssemblySvgOptions {
 
 // The drawing of `assembly` (a part, a partial or a complete assembly).
 std::string assembly_svg(const Assembly& assembly, const AssemblySvgOptions& options = {});
-// The drawing of an assembly in the notation of DESIGN.md; the parser's error otherwise.
+// The drawing of an assembly in the assembly notation; the parser's error otherwise.
 Result<std::string> assembly_svg(std::string_view notation, const AssemblySvgOptions& options = {});
 
 // `text` with & < > " as XML entities, for SVG and HTML text and attributes.

@@ -1,7 +1,7 @@
 #pragma once
 // Liaison graphs (Bourjault; thesis p. 138-139): the parts of an assembly and which bolt
 // passes through / screws into which part, in order from the bolt head. Written as one line
-// per bolt, parts joined by " - " (DESIGN.md, "Liaison graphs"):
+// per bolt, parts joined by " - " (docs/streams.md, "Liaison graphs"):
 //
 //   bolt#1 - rhomb-nut - bar5 - cube#1
 //   bolt#2 - cube#1

@@ -1,5 +1,5 @@
 #pragma once
-// The assembly notation of DESIGN.md ("Assemblies"):
+// The assembly notation (docs/streams.md, "Assemblies"):
 //
 //   assembly := part-token | '(' element+ ')' | '[' element+ ']'
 //   element  := part-token | role [ '@' ref ] ':' assembly

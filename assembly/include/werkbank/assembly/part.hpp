@@ -1,6 +1,6 @@
 #pragma once
 // A baufix part as it occurs in an assembly: colour, type and an optional identity
-// (DESIGN.md, "Parts"). Tokens are `colour-type#id`: `red-round-bolt#1`, `wood-bar3`,
+// (docs/streams.md, "Parts"). Tokens are `colour-type#id`: `red-round-bolt#1`, `wood-bar3`,
 // `cube#2`, `bolt#a`. The colour may be left out (`bar3`); the type `bolt` stands for a bolt
 // whose head is not known (the thesis's own examples, Fig. 2.5, write "bolt 1").
 //

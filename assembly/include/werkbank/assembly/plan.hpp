@@ -1,5 +1,5 @@
 #pragma once
-// Construction plans (DESIGN.md, "Construction plans"): one step per line,
+// Construction plans (docs/streams.md, "Construction plans"): one step per line,
 //
 //   pick PART     a part (pattern) or a stored/placed assembly (name) into an empty hand
 //   put           the misc part in one hand onto the bolt part in the other

@@ -1,5 +1,5 @@
 #pragma once
-// Reading JSON Lines streams (DESIGN.md, "Observation and event streams"): one record per
+// Reading JSON Lines streams (docs/streams.md): one record per
 // line, blank lines ignored, a malformed line reported as `SOURCE:LINE: reason - skipped`
 // and skipped, so nothing else in the stream is lost. The reader knows no JSON library: each
 // module parses its own records (its `*_io.hpp`) and hands the parse function to it.

@@ -3,7 +3,7 @@
 // 137-141, Fig. 7.2 "assembly database (plans + names)").
 //
 // One embedded SQLite file holds
-//   - assemblies: the notation as given, its liaison graph (one line per bolt, DESIGN.md),
+//   - assemblies: the notation as given, its liaison graph (one line per bolt, docs/streams.md),
 //     the canonical key of that graph (assembly/'s canonical form, the key under which an
 //     assembly is found by structure), where the structure came from (visual, process,
 //     fused or typed) and when it was recorded;
@@ -103,7 +103,7 @@ struct AddedAssembly {
   bool inserted = false;
 };
 
-// A construction plan (DESIGN.md "Construction plans": one step per line).
+// A construction plan (docs/streams.md, "Construction plans": one step per line).
 struct PlanRecord {
   PlanId id = 0;
   AssemblyId assembly = 0;  // the assembly the plan builds

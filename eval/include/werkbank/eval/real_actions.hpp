@@ -53,7 +53,7 @@ struct ClipStreams {
 };
 // An error when the clip has no hand box.
 Result<ClipStreams> clip_streams(const HandClip& clip, const RealActionOptions& options);
-// The hands and objects lines of DESIGN.md (what `werkbank actions recognize` reads).
+// The hands and objects lines of docs/streams.md (what `werkbank actions recognize` reads).
 std::string to_json_lines(const ClipStreams& streams);
 
 struct RealActionRow {

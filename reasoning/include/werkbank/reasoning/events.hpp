@@ -5,7 +5,7 @@
 //   (TableFrame per image)   (New / Disappeared / cluster)   (Fig. 2.12 rules)
 //
 // Every value carries its time `t` in seconds and can be written as one JSON line
-// (DESIGN.md, "Observation and event streams"); `to_json_line` / `parse_action_event` are
+// (docs/streams.md, "events"); `to_json_line` / `parse_action_event` are
 // the only JSON the rest of the project needs to know about, so nlohmann types stay inside
 // reasoning/. Positions are table coordinates: x to the person's right, y away from them.
 //
@@ -36,7 +36,7 @@ struct TablePosition {
 struct TableObject {
   std::string type;
   std::string colour;
-  std::string assembly;  // notation of DESIGN.md when the recogniser saw a whole assembly
+  std::string assembly;  // assembly notation when the recogniser saw a whole assembly
   TablePosition position;
   double confidence = 1.0;  // the recogniser's, in [0,1]; 1 when the stream gives none
 

@@ -1,5 +1,5 @@
 #pragma once
-// Reading observation streams (DESIGN.md, "Observation and event streams"): JSON Lines with
+// Reading observation streams (docs/streams.md): JSON Lines with
 // a time `t` in seconds and a `stream` — "table" (the recognised objects of one table image),
 // "hands" (hand positions), "objects" (the symbolic scene Θ_t near the person, SceneObject), "text"
 // (an utterance), and recognised activities

@@ -1,5 +1,5 @@
 #pragma once
-// Running a construction plan (DESIGN.md, "Construction plans") on the two-hand model, step
+// Running a construction plan (docs/streams.md, "Construction plans") on the two-hand model, step
 // by step with the two-hand semantics of two_hand_model.hpp — the one interpreter of pick,
 // put, screw and place, so `werkbank db add --plan`, `werkbank plan verify`, the dialog's
 // guide and the session generator can never disagree about a plan. The result is the

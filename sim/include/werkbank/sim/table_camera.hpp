@@ -42,7 +42,7 @@ std::optional<TableDifficulty> table_difficulty_from_string(std::string_view wor
 // unknown word. The table camera's colours, also the person camera's held parts.
 cv::Vec3d part_colour_bgr(std::string_view colour);
 
-// Image pixels (u right, v down) to table coordinates in mm (DESIGN.md: x to the person's
+// Image pixels (u right, v down) to table coordinates in mm (docs/streams.md: x to the person's
 // right, y away from the person; the person sits at the image's bottom edge, the origin is
 // the middle of that edge). A 3 x 3 homography, row-major.
 struct TableCalibration {
@@ -69,7 +69,7 @@ struct TablePartTruth {
 };
 
 struct TableAssemblyTruth {
-  std::string notation;    // DESIGN.md notation, e.g. "(red-round-bolt#1 wood-bar3#2 blue-cube#3)"
+  std::string notation;    // assembly notation, e.g. "(red-round-bolt#1 wood-bar3#2 blue-cube#3)"
   std::vector<int> parts;  // ids of its parts
 };
 

@@ -2,8 +2,8 @@
 // Labelled example streams: training the integrated recogniser's one-hand trajectory models and
 // the Put/Screw references from examples (thesis p. 100), not only from the generator.
 //
-// A labelled stream is JSON Lines: the `hands` stream of DESIGN.md (every hand of the domain on
-// every line, t increasing) plus label lines that mark segments of it. `objects` lines may be in
+// A labelled stream is JSON Lines: the `hands` stream of docs/streams.md (every hand of the domain
+// on every line, t increasing) plus label lines that mark segments of it. `objects` lines may be in
 // the same file (the recogniser reads them; training ignores them), so a labelled file is also
 // a stream `werkbank actions recognize` takes. A label line is
 //

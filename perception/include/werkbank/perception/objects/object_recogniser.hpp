@@ -1,6 +1,6 @@
 #pragma once
 // Object recognition on table images (thesis p. 36-38, §7.3): from a BGR image to the
-// per-frame list of parts the part memory reads (DESIGN.md `table` stream).
+// per-frame list of parts the part memory reads (the `table` stream, docs/streams.md).
 //
 // 1. Colour-based region segmentation (p. 36): the image, scaled to `processing_width`, is
 //    smoothed by mean shift (Comaniciu & Meer; cv::pyrMeanShiftFiltering), each pixel is given
@@ -119,7 +119,7 @@ struct ObjectRecogniserOptions {
 struct Expectation {
   std::string type, colour;
 };
-// The parts of an assembly in the notation of DESIGN.md (one per part, in notation order).
+// The parts of an assembly in the assembly notation (one per part, in notation order).
 Result<std::vector<Expectation>> expectations_from_assembly(std::string_view notation);
 
 class ObjectRecogniser {

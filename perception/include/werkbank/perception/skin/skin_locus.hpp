@@ -6,9 +6,9 @@
 //   Chromaticity c = chromaticity(200, 150, 120);   // R, G, B
 //   bool skin_like = locus->contains(c.r, c.g);      // Eq. 4.9
 //
-// The thesis's locus (Eq. 4.3/4.4, signs from DESIGN.md) was fitted to its own camera;
-// fit_skin_locus() does what the thesis did to get it: two quadratic curves that enclose
-// a given fraction (95 %) of labelled skin pixels.
+// The thesis's locus (Eq. 4.3/4.4, minus signs restored, docs/methods.md) was fitted to its own
+// camera; fit_skin_locus() does what the thesis did to get it: two quadratic curves that enclose a
+// given fraction (95 %) of labelled skin pixels.
 
 #include <filesystem>
 #include <string>
@@ -43,7 +43,7 @@ class SkinLocus {
   SkinLocus() = default;
   SkinLocus(QuadraticCurve upper, QuadraticCurve lower, WhiteBox white, std::string about = "");
 
-  // The thesis's locus (Eq. 4.3, 4.4 with DESIGN.md's signs), for tests and comparison.
+  // The thesis's locus (Eq. 4.3, 4.4 with the minus signs restored), for tests and comparison.
   static SkinLocus thesis();
 
   // Reads a locus file (data/skin/locus-*.json): {"upper":{"a","b","c"}, "lower":{...},

@@ -1,5 +1,5 @@
 #pragma once
-// The `regions` stream (DESIGN.md, "Person-camera streams"): the skin regions of one
+// The `regions` stream (docs/streams.md): the skin regions of one
 // person-camera frame, as the skin segmentation writes them and the region tracker reads them.
 //
 //   {"t":0.04,"stream":"regions","regions":[{"cx":64.9,"cy":62.1,"area":240,

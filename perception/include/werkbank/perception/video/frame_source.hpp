@@ -1,6 +1,6 @@
 #pragma once
 // Person-camera frames from an image, an image folder (sorted by name), a video file or a
-// camera index — the sources of the skin segmentation (DESIGN.md, perception: "video sources").
+// camera index — the sources of the skin segmentation (the video sources of docs/architecture.md).
 //
 //   auto source = FrameSource::open("/tmp/person");   // or "clip.avi", "0", "photo.jpg"
 //   cv::Mat frame; double t; std::string name;
