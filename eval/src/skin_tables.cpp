@@ -1,5 +1,5 @@
-// The README's skin tables: photos with masks (`werkbank skin eval`) and pixel models on a
-// UCI-format file (`werkbank skin pixels`) (skin_evaluation.hpp).
+// The skin tables of docs/results.md: photos with masks (`werkbank skin eval`) and pixel models on
+// a UCI-format file (`werkbank skin pixels`) (skin_evaluation.hpp).
 #include <algorithm>
 #include <iomanip>
 #include <memory>

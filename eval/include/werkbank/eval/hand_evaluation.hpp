@@ -13,7 +13,7 @@
 //   std::cout << format_hand_report(*report);
 //
 // The clips are split by name (string order): the first five are the validation clips every
-// option was chosen on, the other eight the test clips the README reports.
+// option was chosen on, the other eight the test clips docs/results.md reports.
 
 #include <array>
 #include <filesystem>
@@ -79,7 +79,8 @@ struct HitScore {
 };
 
 // The chain being evaluated (the baselines are fixed: the global model's segmentation).
-// The defaults are the choice on the validation clips (README, "Real frames: something-else").
+// The defaults are the choice on the validation clips (docs/results.md, "Real frames:
+// something-else").
 struct HandChainOptions {
   // Skin model: "global" = data/skin/global-model.json; "moving" = the global model until the
   // first frame with a moving skin region, then a model initialised from that region's pixels.

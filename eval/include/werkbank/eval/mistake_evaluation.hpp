@@ -1,6 +1,6 @@
 #pragma once
 // The evaluation of the dialog's mistake explanations in guided building (`werkbank eval
-// mistakes`, README "Mistakes explained"): generated construction plans (sim/'s session
+// mistakes`, docs/results.md, "The dialog"): generated construction plans (sim/'s session
 // generator, without noise and without `new` steps) are stored as an assembly with its plan;
 // a dialog guides a simulated person through it (pipeline::Conversation, events applied by
 // the two-hand model); in each session one mistake of each kind is injected at a step where
@@ -49,7 +49,7 @@ struct MistakeEvaluationOptions {
 
 Result<MistakeEvaluation> evaluate_mistakes(const MistakeEvaluationOptions& options);
 
-// The table of the README.
+// The table of docs/results.md.
 std::string format_mistakes(const MistakeEvaluation& evaluation);
 
 }  // namespace werkbank::eval

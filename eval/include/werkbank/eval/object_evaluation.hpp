@@ -1,8 +1,8 @@
 #pragma once
-// Measuring table-image object recognition against labelled boxes (README, "Object recognition
-// on table images"): detections are matched to the labelled objects one to one at IoU >= 0.5
-// (largest IoU first, whatever the class); a match to a <difficult> object counts neither way.
-// precision = matched / detections, recall = matched / objects, accuracy = type and colour
+// Measuring table-image object recognition against labelled boxes (docs/results.md, "Object
+// recognition on table images"): detections are matched to the labelled objects one to one at IoU
+// >= 0.5 (largest IoU first, whatever the class); a match to a <difficult> object counts neither
+// way. precision = matched / detections, recall = matched / objects, accuracy = type and colour
 // right among the matched; per class of the truth, and a type confusion matrix.
 //
 //   ObjectScores s;

@@ -39,8 +39,8 @@ namespace werkbank::eval {
 struct SessionEvaluationOptions {
   int sessions = 50;
   sim::TableDifficulty level = sim::TableDifficulty::medium;
-  // Generated persons, in turn (sim::SimPerson::random(id, seed)); 301-306 were never used
-  // in training (1-5) or for a choice (validation 201-203).
+  // Generated persons, in turn (sim::SimPerson::random(id, seed)); the default 301-306 are
+  // none of the training persons (1-5) nor the validation persons (201-206).
   std::vector<int> persons{301, 302, 303, 304, 305, 306};
   std::uint64_t seed = 1;  // of the plans, the persons' movements and the scenes
   // One plan for every session (assembly/plan.hpp's text); "" = a generated plan each.
@@ -71,8 +71,8 @@ struct SessionEvaluationOptions {
   // a frame within this many frames of it.
   int change_window = 12;
   // reasoning::ActionDetectorOptions::connect_at_once: a recognised Connect (the activity's
-  // Put/Screw, or the integrated recogniser's) connects both hands' contents at once. Chosen
-  // on the validation persons 201-206 at medium (README "End to end on two cameras").
+  // Put/Screw, or the integrated recogniser's) connects both hands' contents at once
+  // (default on; its choice: docs/results.md, "End to end on two cameras").
   bool connect_at_once = true;
   double match_window = 2.0;     // seconds between a detected and a true event
   double initial_scene = 0.5;    // detections before this time are the initial table

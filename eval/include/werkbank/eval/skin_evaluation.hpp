@@ -63,8 +63,8 @@ struct MaskScore {
 MaskScore score_mask(const cv::Mat& predicted, const cv::Mat& truth);
 
 // ---------------------------------------------------------------------------------------
-// The README's tables: `werkbank skin eval` (photos with masks, single or as a lighting ramp)
-// and `werkbank skin pixels` (pixel models on a UCI-format file).
+// The tables of docs/results.md: `werkbank skin eval` (photos with masks, single or as a lighting
+// ramp) and `werkbank skin pixels` (pixel models on a UCI-format file).
 
 inline constexpr std::uint64_t kPixelSplitSeed = 7;  // the fixed train/test split (half/half)
 inline constexpr double kPixelTrainShare = 0.5;

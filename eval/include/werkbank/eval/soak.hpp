@@ -1,5 +1,5 @@
 #pragma once
-// The soak run (`werkbank soak`, README "Soak"): a generated session of a given length of
+// The soak run (`werkbank soak`, docs/results.md, "Soak"): a generated session of a given length of
 // stream time through every stage of the Workbench at once — person-camera frames of sim/'s
 // generated persons (skin segmentation, tracking, activity recognition with trained
 // models), the table stream of generated construction sessions (part memory, action rules,

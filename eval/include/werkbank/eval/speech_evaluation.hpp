@@ -1,5 +1,5 @@
 #pragma once
-// The speech front-end measured (README, Speech): every utterance of the dialog's table
+// The speech front-end measured (docs/results.md, "Speech"): every utterance of the dialog's table
 // (data/dialog/utterances.json) spoken by eSpeak NG in several voices and speeds, mixed with
 // white noise at several SNRs, recognised by PocketSphinx with werkbank's grammar and with
 // its general English model; per condition the word error rate, and the share of utterances
@@ -80,7 +80,7 @@ struct SpeechEvaluation {
   double threshold = 0;  // options.threshold, or chosen on the validation voices' grammar turns
   int skipped = 0;       // utterances with no words to speak ("", "?!")
   int utterances = 0;    // spoken per condition
-  // The README's table (Markdown) and the summary lines under it.
+  // The table of docs/results.md (Markdown) and the summary lines under it.
   std::string table() const;
 };
 

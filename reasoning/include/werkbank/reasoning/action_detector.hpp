@@ -70,7 +70,8 @@ struct ActionDetectorOptions {
   // the hands, thesis p. 134-135); the part the table camera sees disappear next is then a
   // Pick into the freed hand. false: it only chooses Put or Screw when the table camera's
   // next disappearance infers the connection (p. 44), and the hands show it from then on.
-  // Chosen on validation sessions (README "End to end on two cameras").
+  // Default false; `werkbank eval session` turns it on (its choice: docs/results.md, "End to
+  // end on two cameras").
   bool connect_at_once = false;
   Status validate() const;
 };

@@ -9,7 +9,7 @@
 //   const auto seq = generate_construction_sequence(SimPerson::random(7, 1), 1);
 //   cv::Mat frame = render_person_frame(seq, 40, {});   // CV_8UC3, BGR
 //
-// Also the lighting ramp made from photos for the skin evaluation (README, "Skin colour
+// Also the lighting ramp made from photos for the skin evaluation (docs/results.md, "Skin colour
 // segmentation").
 
 #include <array>
@@ -78,9 +78,9 @@ Result<int> write_person_frames(const ActivitySequence& sequence,
                                 const PersonCameraOptions& options,
                                 const std::filesystem::path& dir);
 
-// One frame of a lighting ramp (README, "Skin colour segmentation"): the colour temperature
-// moves from the photo's own towards warm tungsten light and the brightness falls, linearly
-// in s in [0,1]: gains B = 1 - 0.5 s, G = 1 - 0.25 s, R = 1; brightness 1 - 0.45 s.
+// One frame of a lighting ramp (docs/results.md, "Skin colour segmentation"): the colour
+// temperature moves from the photo's own towards warm tungsten light and the brightness falls,
+// linearly in s in [0,1]: gains B = 1 - 0.5 s, G = 1 - 0.25 s, R = 1; brightness 1 - 0.45 s.
 cv::Mat lighting_ramp_frame(const cv::Mat& bgr, double s);
 
 }  // namespace werkbank::sim

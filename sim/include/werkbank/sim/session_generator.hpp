@@ -27,7 +27,7 @@
 namespace werkbank::sim {
 
 // The noise of the table camera's recognition results. Defaults: the "default noise" of
-// the README's evaluation (level 1).
+// the evaluation of docs/results.md (level 1).
 // One documented default per field (CONVENTIONS.md 3); `duplicates` pairs such option
 // structs across modules by their shape alone.
 struct NoiseOptions {

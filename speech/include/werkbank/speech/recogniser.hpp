@@ -48,13 +48,12 @@ struct RecogniserOptions {
   std::filesystem::path model_directory;
   // PocketSphinx's own log on stderr (off: it logs every utterance).
   bool engine_log = false;
-  // The grammar's decoding: PocketSphinx's defaults (narrower ones are faster but cost the
-  // validation voice words: with 1e-35/1e-35/1e-22, 3 more of its 82 turns went wrong).
+  // The beams of the grammar's decoding; default: PocketSphinx's own (why not narrower:
+  // docs/results.md, "Speech").
   SearchBeams grammar_beams = {};
-  // The word loop's (the confidence's second decoding, Recognition::loop_margin): narrower,
-  // so it costs about a third of the grammar's decoding where PocketSphinx's defaults cost
-  // more than it (bench/speech_recognition.cpp); chosen on the validation voice, where its
-  // margin separates right from wrong turns as well as the defaults' (README, Speech).
+  // The beams of the word loop's decoding (the confidence's second decoding,
+  // Recognition::loop_margin); narrower than PocketSphinx's defaults, so the loop costs about
+  // a third of the grammar's decoding (their choice: docs/results.md, "Speech").
   SearchBeams loop_beams = {1e-25, 1e-25, 1e-15};
 };
 
@@ -62,7 +61,7 @@ struct Recognition {
   std::string text;  // the words heard, lower case; "" when nothing was heard
   // In [0, 1]. With a grammar set from words (set_names, or set_grammar with words):
   // exp(kMarginScale * loop_margin). Otherwise the posterior of `text` in PocketSphinx's
-  // lattice (1 for nearly every grammar utterance, README, Speech).
+  // lattice (1 for nearly every grammar utterance).
   double confidence = 0;
   double audio_seconds = 0;  // how long the utterance was
   // The same audio decoded again with the grammar's words in any order (a word loop): what
@@ -72,8 +71,8 @@ struct Recognition {
   long score = 0;  // PocketSphinx's path score of `text` (its log base)
 };
 
-// How steeply the confidence falls with the word loop's margin (chosen on the validation
-// voice, README, Speech).
+// How steeply the confidence falls with the word loop's margin, per unit of margin
+// (confidence = exp(kMarginScale * loop_margin); its choice: docs/results.md, "Speech").
 inline constexpr double kMarginScale = 1000.0;
 
 class Microphone;

@@ -21,8 +21,8 @@ namespace werkbank::speech {
 
 // The speech front-end's numbers, from data/speech/options.json.
 struct SpeechOptions {
-  // Below this confidence the dialog asks before acting. Chosen on the validation voice only
-  // (never on the voices reported; data/speech/options.json and README, Speech, say how).
+  // Below this confidence (in [0, 1]) the dialog asks "Did you say …?" before acting; the
+  // shipped value is data/speech/options.json's (its choice: docs/results.md, "Speech").
   double confidence_threshold = 0.5;
   Voice voice;  // the voice replies are spoken in
   Status validate() const;

@@ -158,8 +158,9 @@ struct ActionDomain {
   // The object classifiers for the unified context areas ("classifiers":[{"name":"desk",
   // "types":["cup","book"]}, …]); none listed: one classifier "all" that knows every type.
   std::vector<AreaClassifier> classifiers;
-  // Pieces of the unified context areas lighter than this are left out ("area_min_weight";
-  // chosen on validation persons, README "Unified context areas").
+  // Pieces of the unified context areas whose summed sample weight is below this are left out
+  // ("area_min_weight"; a share of the weights, in [0, 1]; default 0.01, its choice:
+  // docs/results.md, "Office actions and unified context areas").
   double area_min_weight = 0.01;
   // false ("relative_areas_at_rest": false): while the hand rests (moved less than 1.5 px over
   // the last 3 frames) a relative context area, which points along the direction of motion

@@ -18,7 +18,7 @@ namespace werkbank::perception {
 // Recogniser parameters. Defaults are the values of data/gestures/construction.json.
 struct RecogniserParameters {
   int samples = 3500;      // N (thesis p. 105)
-  int window = 10;         // w of Eq. 5.9 (lost in the extraction; chosen, README)
+  int window = 10;         // w of Eq. 5.9, frames (lost in print; docs/methods.md)
   double alpha_min = 0.7;  // α interval (lost; Black & Jepson use a similar range)
   double alpha_max = 1.3;
   double rho_min = 0.7;  // ρ interval (lost)
@@ -30,7 +30,7 @@ struct RecogniserParameters {
   double end_fraction = 0.9;      // Eq. 5.10: φ > 0.9 φ_max
   double threshold_factor = 0.2;  // Eq. 5.11: D_rec = 0.2 R / S
   int max_violations = 3;         // re-initialise after 3 consecutive α/ρ bound violations
-  double sigma_min = 0.8;         // clamp of a trained σ_j (lost; chosen)
+  double sigma_min = 0.8;         // clamp of a trained σ_j (lost in print; docs/methods.md)
   double sigma_max = 20.0;
   std::uint64_t seed = 1;  // the RNG seed: same input, same output
 

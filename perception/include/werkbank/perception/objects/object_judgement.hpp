@@ -42,8 +42,8 @@ namespace werkbank::perception {
 
 struct JudgementOptions {
   // The weight of the assemblage measure against the classification evidence (log vote
-  // shares); 0: the evidence and the geometry rules alone. The default is the recogniser's,
-  // chosen on validation data (ObjectRecogniserOptions::judgement_weight).
+  // shares); >= 0, 0: the evidence and the geometry rules alone. The default is the
+  // recogniser's (ObjectRecogniserOptions::judgement_weight).
   double weight = 0.5;
   // Each member's best-voted types that compete (its current type always among them).
   int candidates = 3;

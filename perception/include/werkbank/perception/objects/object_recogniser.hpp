@@ -60,9 +60,8 @@ struct ObjectRecogniserOptions {
   double colour_posterior = 0.5;
   // Regions smaller than this (pixels at processing resolution) are ignored.
   int min_area = 25;
-  // Hypotheses whose winning vote is below this are not reported. Chosen on the validation
-  // scenes (medium level, seed 4): 0.3 keeps precision and type accuracy and finds more parts
-  // than 0.4; below 0.3 nothing changes (README, "Object recognition on table images").
+  // Hypotheses whose winning vote share is below this are not reported; in [0, 1], default 0.3
+  // (how it was chosen: docs/results.md, "Object recognition on table images").
   double min_confidence = 0.3;
   // The weight of one expectation of §7.3 as an evidence (a classifier gives at most 1).
   double expectation_weight = 1.0;
@@ -88,13 +87,11 @@ struct ObjectRecogniserOptions {
   // this); without, the two options below do nothing.
   bool part_detector = false;
   // The weight of the part detector's class probabilities (averaged over the focus points an
-  // area contains) as evidences in that area's voting; 0: no votes.
+  // area contains) as evidences in that area's voting; >= 0, 0: no votes; default 1.
   double part_weight = 1.0;
   // A focus point in no area whose hypothesis survived becomes an object of its own when its
-  // best part type has at least this probability (and wins its own vote); false: never.
-  // part_weight and part_min_confidence were chosen on the validation scenes (seed 4, medium
-  // and hard): the most mean recall at precision and type accuracy >= 0.95 on both (README,
-  // "Object recognition on table images").
+  // best part type has at least part_min_confidence (in [0, 1], default 0.8) and wins its own
+  // vote; part_objects false: never. The choice of both defaults: docs/results.md.
   bool part_objects = true;
   double part_min_confidence = 0.8;
   // Focus points need an inscribed circle of at least this radius (processing pixels).
@@ -105,10 +102,9 @@ struct ObjectRecogniserOptions {
   // object_judgement.hpp): groups of close hypotheses take the interpretation whose log vote
   // shares plus judgement_weight times the assemblage measure (how many elements fit an
   // assembly of the others; with judgement_hidden_bolts a misc and a nut part fit without a
-  // visible bolt) are best. Chosen on validation seed 4 (medium, hard) and the placements of
-  // seed 7, by the parts named right summed over them: on, hidden bolts, weight 0.5 (2941
-  // against 2936 off; weight 1 the same, the smaller kept; README, "Object recognition on
-  // table images").
+  // visible bolt) are best. judgement_weight >= 0, default 0.5; the judgement and the hidden
+  // bolts are on by default (how they were chosen: docs/results.md, "The judgement's
+  // settings").
   bool judgement = true;
   double judgement_weight = 0.5;
   bool judgement_hidden_bolts = true;

@@ -46,16 +46,14 @@ namespace werkbank::perception {
 struct TableAssemblyOptions {
   double mm_per_pixel = 0.8;    // the calibration (sim/table_camera.hpp's default camera)
   double hole_pitch_mm = 25.0;  // baufix: the distance of two bar holes
-  // How far a port may lie from a lying bolt's axis or a standing bolt's head: 0.3 of the
-  // hole pitch, the default of assembly::RecognitionOptions (not chosen on any data).
+  // How far a port may lie from a lying bolt's axis or a standing bolt's head, mm: 0.3 of the
+  // hole pitch, the default of assembly::RecognitionOptions (set from the geometry).
   double axis_tolerance_mm = 7.5;
   // How far along its axis a lying bolt reaches a part's port from its head's outer end: the
   // head's diameter (20 mm), the thread (30 mm) and half a cube (12.5 mm) screwed on its end.
   double bolt_reach_mm = 62.5;
-  // A bolt whose hull is less elongated than this stands. Chosen on the development scenes
-  // (hard, seed 7, the first 60 placements of `objects eval --placements`; seed 5 is reported):
-  // standing heads gave 1.00-1.22, bolts lying with a cube on their thread's end (only the head
-  // and a third of the thread are seen) 1.30-1.68, with a few outliers either way.
+  // A bolt whose hull's elongation (long over short side, >= 1) is below this stands, seen as
+  // its head; default 1.25 (its choice: docs/results.md, "Placed assemblies").
   double standing_max_elongation = 1.25;
   Status validate() const;
   // The options of assembly::recognise in image pixels.
