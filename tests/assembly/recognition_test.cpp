@@ -116,7 +116,7 @@ namespace {
 // one small part occluded and with one label wrong. Every drawing lay_out makes counts (also
 // those where a part comes to lie near a foreign bolt axis). Fusion with the process the plan
 // gives is measured in tests/pipeline (FusionOfRecognisedClusters). The numbers are quoted in
-// README.md; the assertions are those numbers with a margin of 2 % of the clusters.
+// docs/results.md; the assertions are those numbers with a margin of 2 % of the clusters.
 struct RecoveryCounts {
   int near_axis = 0, near_axis_misses = 0;  // drawings with a part near a foreign bolt axis
   int drawn = 0, undrawable = 0, intact = 0, noisy_small = 0, noisy_large = 0, clutter = 0;

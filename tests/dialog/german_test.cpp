@@ -178,7 +178,7 @@ bool case_right(const UtteranceTable& table, const UtteranceCase& c, std::string
 }
 
 // The held-out German utterances (data/dialog/utterances-de-heldout.json), written after the
-// lexicon was developed and never used to change it: the README reports the share right
+// lexicon was developed and never used to change it: docs/results.md reports the share right
 // (printed here with each miss); the test fails only below half right.
 TEST(GermanHeldOut, ShareRight) {
   auto table = UtteranceTable::load_file(data_file("dialog/utterances-de-heldout.json"));

@@ -14,7 +14,7 @@ chromium + chromium-driver, python3-selenium), takes a screenshot and checks tha
   - every section is there with its picture: the timeline, hands, table, the assemblies'
     pictures and liaison graphs, the trajectories over the recorded frame, the end
     probabilities (one line per parent model), the stage timings.
-Saves the screenshot (--screenshot FILE; the README shows docs/report.png).
+Saves the screenshot (--screenshot FILE; docs/guide.md shows docs/report.png).
 
 Exit code 77 (ctest: skipped) with a message when Chromium, its driver or selenium is absent.
 Usage: report_browser_test.py --werkbank BIN [--run DIR] [--screenshot FILE] [--work DIR]
