@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/perception/skin/skin_segmenter.hpp"
 #include "werkbank/perception/tracking/hand_tracker.hpp"
 #include "werkbank/perception/tracking/regions_io.hpp"
-#include "werkbank/perception/skin/skin_segmenter.hpp"
 
 namespace werkbank::eval {
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/activities/activity_recogniser.hpp"
 #include "werkbank/perception/actions/domain.hpp"
+#include "werkbank/perception/activities/activity_recogniser.hpp"
 #include "werkbank/perception/activities/gesture_model.hpp"
 #include "werkbank/perception/activities/put_screw.hpp"
 #include "werkbank/sim/activity_generator.hpp"

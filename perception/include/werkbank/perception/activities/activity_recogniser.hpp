@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "werkbank/core/result.hpp"
-#include "werkbank/perception/activities/condensation.hpp"
 #include "werkbank/perception/actions/domain.hpp"
+#include "werkbank/perception/activities/condensation.hpp"
 #include "werkbank/perception/activities/gesture_model.hpp"
 #include "werkbank/perception/activities/put_screw.hpp"
 #include "werkbank/reasoning/observation.hpp"
