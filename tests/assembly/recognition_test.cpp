@@ -280,7 +280,7 @@ TEST(AssemblyRecognitionEvaluation, RecoveryRates) {
       n.drawn, n.noisy_large, n.drawn, n.clutter, n.drawn, n.occluded_as_seen, n.occluded,
       n.relabelled_exact, n.relabelled, n.relabelled_structure, n.relabelled);
   EXPECT_EQ(n.drawn, 300);
-  // README.md: 269, 258, 184, 263 of 300; 132 of 149; 0 and 183 of 300 (margin: 2 %).
+  // docs/results.md: 269, 258, 184, 263 of 300; 132 of 149; 0 and 183 of 300 (margin: 2 %).
   EXPECT_GE(n.intact, 269 - 6);
   EXPECT_GE(n.noisy_small, 258 - 6);
   EXPECT_GE(n.noisy_large, 184 - 6);

@@ -19,7 +19,7 @@ const Domain& construction() {
   static const Domain d = load_domain("construction").value();
   return d;
 }
-// Models trained on 3 generated persons x 4 sequences (quicker than the README's 5 x 12).
+// Models trained on 3 generated persons x 4 sequences (quicker than docs/results.md's 5 x 12).
 werkbank::Result<GestureModelSet> small_models() {
   auto spec = GestureModelSet::load_file(werkbank::data_file("gestures/construction.json"));
   if (!spec) return spec.error();
@@ -93,7 +93,7 @@ TEST(ActivityEvaluation, ThirtySixSequencesOfSixUnseenPersons) {
   const auto report = evaluate_activities(*models, construction(), {});
   std::cout << format_report(report);
   EXPECT_EQ(report.sequences, 36);
-  EXPECT_GE(report.parent_rate(), 0.95);  // the README's target
+  EXPECT_GE(report.parent_rate(), 0.95);  // docs/results.md's target
   // The README's measured 99.5 % (215 of 216), with a margin of 4 parent models.
   EXPECT_GE(report.parent_rate(), 211.0 / 216);
   EXPECT_EQ(report.connect_correct, report.connects_recognised);
@@ -118,8 +118,8 @@ TEST(TrajectoryEvaluation, DollarLogsAgainstTheDollarRecogniser) {
   auto all = import_dollar1(dir);
   ASSERT_TRUE(all) << all.error().message;
   EXPECT_EQ(all->size(), 5280u);
-  // A reduced run of the README's (every 3rd training example, every 10th test example:
-  // 240 tests); the README's full run gives Condensation 0.984, $1 0.976, 1-NN 0.989.
+  // A reduced run of docs/results.md's (every 3rd training example, every 10th test example:
+  // 240 tests); docs/results.md's full run gives Condensation 0.984, $1 0.976, 1-NN 0.989.
   // Margin 0.03 for the smaller sample (one test example is 0.004).
   const auto train = subset(*all, {"s02", "s03", "s04", "s05", "s06"}, 3);
   const auto test = subset(*all, {"s07", "s08", "s09", "s10", "s11"}, 10);

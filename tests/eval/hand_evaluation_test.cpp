@@ -157,7 +157,7 @@ TEST(HandEvaluation, OneRealClipGivesItsNumbers) {
   EXPECT_EQ(report->clips[0].frames, 23);
   EXPECT_EQ(report->total[0].frames, 10);
   // The global model's largest skin region misses the hand in 8 of the 10 frames; the chain
-  // selects a hand in 9 and each lies in the box (README, "Real frames: something-else").
+  // selects a hand in 9 and each lies in the box (docs/results.md, "Real frames: something-else").
   EXPECT_EQ(report->total[0].hits, 2);
   EXPECT_EQ(report->total[1].hits, 1);
   EXPECT_EQ(report->total[2].hits, 9);

@@ -1,4 +1,4 @@
-// The mistake evaluation on a small subset (the README's table runs `werkbank eval mistakes`):
+// The mistake evaluation on a small subset (docs/results.md's table runs `werkbank eval mistakes`):
 // every kind is injected, and the stated targets hold — recall and precision >= 0.95 per
 // kind, no correct step flagged, every mistake-free run completed.
 #include <gtest/gtest.h>

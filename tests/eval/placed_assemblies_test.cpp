@@ -1,5 +1,5 @@
 // Placed assemblies with and without the expectations of §7.3, CI-sized: three placements of
-// the hard level (the README's table runs 100 through `werkbank objects eval --placements`).
+// the hard level (docs/results.md's table runs 100 through `werkbank objects eval --placements`).
 #include <gtest/gtest.h>
 
 #include "werkbank/core/data_files.hpp"
@@ -23,7 +23,7 @@ TEST(PlacedAssemblies, ExpectationsOfTheRightAssemblyNameItsParts) {
   // head's dark mark tells the bolts apart): two of the three assemblies are right. The right
   // expectations change nothing here; the previous placement's parts mislead one of the four
   // found parts, so one assembly is right. (The thesis's bolt-to-cube turn is the stage test
-  // TableObjectStageHands.* and the README's 100 placements.)
+  // TableObjectStageHands.* and docs/results.md's 100 placements.)
   EXPECT_EQ(run.without.parts.matched(), 4);
   EXPECT_DOUBLE_EQ(run.without.parts.accuracy(), 1.0);
   EXPECT_EQ(run.without.assemblies_right, 2);

@@ -118,8 +118,8 @@ TEST(SkinEvaluation, UciPixelsSubsample) {
     return m->probability(c.r, c.g) >= m->s_class;
   });
   EXPECT_NEAR(g.true_positive_rate(), 0.985, 0.01);
-  // README: 0.27 % false positives on the whole test half (target <= 1 %); on this fifth of
-  // it within 0.2 points of that.
+  // docs/results.md: 0.27 % false positives on the whole test half (target <= 1 %); on this fifth
+  // of it within 0.2 points of that.
   EXPECT_NEAR(g.false_positive_rate(), 0.0027, 0.002);
   std::cout << "UCI subsample (test): thesis locus TPR " << t.true_positive_rate() << " FPR "
             << t.false_positive_rate() << "; fitted locus TPR " << f.true_positive_rate() << " FPR "

@@ -1,5 +1,5 @@
-// The soak's 60-second version (`werkbank soak --minutes 1 --window 10`; the hour is in the
-// README): every stage gets its stream and produces, and the resident memory at the end is
+// The soak's 60-second version (`werkbank soak --minutes 1 --window 10`; the hour is in
+// docs/results.md): every stage gets its stream and produces, and the resident memory at the end is
 // within 5 % of that after the first window.
 #include "werkbank/eval/soak.hpp"
 

@@ -1,6 +1,6 @@
 // The speech evaluation on a small subset (every 200th English utterance: 3, one voice, one
 // speed, 20 dB, the grammar with its word-loop confidence): the full table is `werkbank eval
-// speech` (README, Speech).
+// speech` (docs/results.md, Speech).
 #include <gtest/gtest.h>
 
 #include "werkbank/core/data_files.hpp"
@@ -40,7 +40,7 @@ TEST(SpeechEvaluation, ASmallSubsetWithTheGrammarAt20Decibels) {
   // The numbers this subset gives (eSpeak NG, the seeded noise and PocketSphinx are
   // deterministic), so a change to the grammar, the audio, the confidence or the dialog shows
   // here. These three are all understood (one word wrong); larger samples are far below the
-  // issue's target of act and referents right for >= 95 % at 20 dB (README, Speech).
+  // issue's target of act and referents right for >= 95 % at 20 dB (docs/results.md, Speech).
   EXPECT_EQ(c.same_act, 3);
   EXPECT_EQ(c.words, 16);
   EXPECT_EQ(c.word_errors, 1);

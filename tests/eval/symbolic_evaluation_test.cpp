@@ -84,7 +84,7 @@ TEST(SymbolicDetection, RunPrintsTheHeaderAndTheTableAndRefusesBadOptions) {
 // The "Done when" of issue 4: under the default noise (session_generator.hpp) the detected
 // action sequence equals the plan in >= 99 % of 1000 random sessions with the part memory,
 // and not without its filtering. Seeds 1-1000 are validation sessions (they chose N_rec and
-// T_skip); the README's table reports seeds from 1000001.
+// T_skip); docs/results.md's table reports seeds from 1000001.
 TEST(SymbolicEvaluation, AtLeast99PercentOf1000SessionsExactUnderDefaultNoise) {
   auto rows = evaluate_symbolic({1}, 1000, 1, GeneratorOptions{}, bundled());
   const auto& r = rows[0];

@@ -55,7 +55,7 @@ void count(const sim::TableScene& s, const std::vector<ObjectHypothesis>& hs, Co
 }  // namespace
 
 // The shipped model (data/objects/baufix/model.yml.gz, trained on rendered scenes of seed 1) on
-// four medium scenes of another seed: the README's medium-level target on a small subset.
+// four medium scenes of another seed: docs/results.md's medium-level target on a small subset.
 TEST(ObjectRecogniser, ShippedModelFindsMediumScenePartsOfAnotherSeed) {
   auto model = ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"));
   ASSERT_TRUE(model) << model.error().message;

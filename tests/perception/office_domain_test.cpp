@@ -202,7 +202,7 @@ TEST(OfficeDomain, BadTransitionsNameTheField) {
 // its relative context areas (reach middle's necessary segment: ±40° around the direction)
 // hold no object and open no unified area; the absolute ones still do. Found on validation
 // persons 201-206, where the direction kept from the last motion (or turned by the jitter of a
-// resting hand) let reach samples bind an object lying elsewhere (README, office).
+// resting hand) let reach samples bind an object lying elsewhere (docs/results.md, office).
 TEST(OfficeDomain, ARestingHandsRelativeAreasHoldNoObject) {
   ActionDomain d = office();
   EXPECT_FALSE(d.relative_areas_at_rest);

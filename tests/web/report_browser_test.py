@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """`werkbank report`'s page in headless Chromium (issue 15).
 
-Records a run with the README's command (gesture models trained on generated persons, then
+Records a run with the command of docs/guide.md (gesture models trained on generated persons, then
 `werkbank serve --sim`'s simulated session through every stage, recorded, then reported):
   werkbank gestures train --generated --out M
   werkbank run --sim --models M --dialog --observations data/sessions/hand-questions.jsonl \
