@@ -69,32 +69,41 @@ def looks_like_path(span):
     return True
 
 
+def prose(text):
+    """The text with every fenced block blanked out (its lines kept, so numbers stay)."""
+    lines, in_code = [], False
+    for line in text.splitlines():
+        fence = line.startswith("```")
+        lines.append("" if in_code or fence else line)
+        if fence:
+            in_code = not in_code
+    return "\n".join(lines)
+
+
 def check(md):
     problems = []
-    text = md.read_text(encoding="utf-8")
-    in_code = False
-    for number, line in enumerate(text.splitlines(), 1):
-        if line.startswith("```"):
-            in_code = not in_code
+    text = prose(md.read_text(encoding="utf-8"))
+    where = lambda offset: f"{md.relative_to(ROOT)}:{text.count(chr(10), 0, offset) + 1}"
+    for m in re.finditer(r"\]\(([^)\s]+)\)", text):
+        target = m.group(1)
+        if re.match(r"^[a-z]+:", target):
             continue
-        if in_code:
+        file, _, fragment = target.partition("#")
+        dest = (md.parent / file).resolve() if file else md
+        if not dest.exists():
+            problems.append(f"{where(m.start())}: link to a missing file: {target}")
+        elif fragment and dest.suffix == ".md" and fragment not in anchors(dest):
+            problems.append(f"{where(m.start())}: no heading #{fragment} in {file or md.name}")
+    # Code spans may run over a line break; a blank line ends a paragraph and any span.
+    for m in re.finditer(r"`([^`]+)`", text):
+        span = " ".join(m.group(1).split()).rstrip(".,;:")
+        if "\n\n" in m.group(1):
             continue
-        for target in re.findall(r"\]\(([^)\s]+)\)", line):
-            if re.match(r"^[a-z]+:", target):
-                continue
-            file, _, fragment = target.partition("#")
-            dest = (md.parent / file).resolve() if file else md
-            if not dest.exists():
-                problems.append(f"{md.relative_to(ROOT)}:{number}: link to a missing file: {target}")
-            elif fragment and dest.suffix == ".md" and fragment not in anchors(dest):
-                problems.append(f"{md.relative_to(ROOT)}:{number}: no heading #{fragment} in {file or md.name}")
-        for span in re.findall(r"`([^`]+)`", line):
-            span = span.rstrip(".,;:")
-            if not looks_like_path(span) or SKIP.search(span) or span.startswith(LATER):
-                continue
-            path = header(span.split("#")[0].split(":")[0])
-            if not (ROOT / path).exists():
-                problems.append(f"{md.relative_to(ROOT)}:{number}: no such path: {span}")
+        if not looks_like_path(span) or SKIP.search(span) or span.startswith(LATER):
+            continue
+        path = header(span.split("#")[0].split(":")[0])
+        if not (ROOT / path).exists():
+            problems.append(f"{where(m.start())}: no such path: {span}")
     return problems
 
 

@@ -81,7 +81,7 @@ endif()
 # The fuzz targets' seeds and regressions, one test per parser (tests/fuzz/README.md).
 add_subdirectory(fuzz)
 
-# The dependency rules (docs/architecture.md) are enforced at configure time; these configure a
+# The dependency rules of DESIGN.md are enforced at configure time; these configure a
 # small project with a forbidden link and expect the check to stop it.
 foreach(case upward perception_to_sim sim_to_perception core_to_assembly
              opencv_in_assembly sqlite_in_assembly opencv_in_reasoning allowed)
