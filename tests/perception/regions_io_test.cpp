@@ -1,4 +1,4 @@
-// The regions stream (perception/regions_io.hpp): DESIGN.md's line, round trips, errors.
+// The regions stream (perception/regions_io.hpp): the line of docs/streams.md, round trips, errors.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
