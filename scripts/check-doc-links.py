@@ -21,8 +21,7 @@ MODULES = {"core", "assembly", "reasoning", "perception", "sim", "db", "dialog",
 TOP = MODULES | {"data", "docs", "tests", "bench", "scripts", "cmake", ".ci"}
 SKIP = re.compile(r"(^|/)(build|build-asan)/|^/|^\.\./|^~|\$|\*|<|>|…|\.\.\.|\{|\}|"
                   r"\b(DIR|FILE|NAME|LEVEL|PHOTO|NNNN|TARGET|STAGE|PLAN|F|M|N|S|X)\b|\|")
-# The scenarios room is new in the same change; its paths are checked after the merge.
-LATER = ("scenarios/",)
+LATER = ()
 
 
 def slug(heading):

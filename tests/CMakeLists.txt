@@ -88,7 +88,11 @@ if(WERKBANK_SYSTEM_PYTHON)
                    --binary $<TARGET_FILE:werkbank> --docs-root ${PROJECT_SOURCE_DIR})
   add_test(NAME examples.runner
            COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/runner_test.py)
-  set_tests_properties(examples.documents examples.runner PROPERTIES LABELS app)
+  # Every relative link and repository path the documents name exists.
+  add_test(NAME examples.document_links
+           COMMAND ${WERKBANK_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-doc-links.py)
+  set_tests_properties(examples.documents examples.runner examples.document_links
+                       PROPERTIES LABELS app)
   set_tests_properties(examples.documents PROPERTIES TIMEOUT 900)
 endif()
 # The fuzz targets' seeds and regressions, one test per parser (tests/fuzz/README.md).
