@@ -16,7 +16,7 @@ namespace werkbank::dialog {
 
 using namespace wording;
 
-std::string Dialog::holding(Hand h) const {
+std::string Dialog::Impl::holding(Hand h) const {
   const auto& c = scene().hand(h);
   for (const auto& t : things())
     if (t.id == c.id) return describe(t);
@@ -24,7 +24,7 @@ std::string Dialog::holding(Hand h) const {
 }
 
 // Greetings, thanks, and what the parser could not read.
-Reply Dialog::small_talk(const Turn& turn) {
+Reply Dialog::Impl::small_talk(const Turn& turn) {
   Reply reply = turn.reply;
   switch (turn.u.intent) {
     case Intent::empty:
@@ -60,35 +60,10 @@ Reply Dialog::small_talk(const Turn& turn) {
 }
 
 // take, put, screw, place, connect: resolve the object (and target), then instruct.
-Reply Dialog::instruct(const Turn& turn) {
-  Reply reply = turn.reply;
+Reply Dialog::Impl::instruct(const Turn& turn) {
+  if (turn.u.object->pronoun == Pronoun::both && !turn.u.target) return instruct_both(turn);
   const Thing* x = nullptr;
   const Thing* y = nullptr;
-  if (turn.u.object->pronoun == Pronoun::both && !turn.u.target) {
-    // "connect both", "put them together": the two salient things, joined as the grammar
-    // allows; taking or placing two things is two instructions.
-    auto r = resolve(*turn.u.object, turn.all, false);
-    reply.act = Act::reject;
-    if (!r.problem.empty()) {
-      reply.text = r.problem;
-      return reply;
-    }
-    for (const auto& t : r.matches) reply.referents.push_back(t.id);
-    if (turn.u.intent == Intent::take || turn.u.intent == Intent::place) {
-      reply.text = "One thing at a time: say '" +
-                   std::string(turn.u.intent == Intent::take ? "take " : "place ") +
-                   describe(r.matches[0]) + "' or '" +
-                   (turn.u.intent == Intent::take ? "take " : "place ") + describe(r.matches[1]) +
-                   "'.";
-      return reply;
-    }
-    Utterance joined = turn.u;
-    joined.intent = Intent::connect;
-    Reply done = instruct_join(joined, r.matches[0], &r.matches[1], reply);
-    mention(done.referents, done.act == Act::instruction);
-    if (done.action) instructed_.push_back({now(), *done.action, done.text});
-    return done;
-  }
   if (auto r = resolve_slot(turn, *turn.u.object, turn.bound_object, true, false, x)) return *r;
   if (turn.u.target) {
     if (auto r = resolve_slot(turn, *turn.u.target, turn.bound_target, false, false, y)) {
@@ -96,71 +71,191 @@ Reply Dialog::instruct(const Turn& turn) {
       return *r;
     }
   }
-  Reply r = instruction(turn.u, *x, y, reply);
+  Reply r = instruction(turn.u, *x, y, turn.reply);
   mention(r.referents, r.act == Act::instruction);
   if (r.action) instructed_.push_back({now(), *r.action, r.text});
   return r;
 }
 
+// "connect both", "put them together": the two salient things, joined as the grammar
+// allows; taking or placing two things is two instructions.
+Reply Dialog::Impl::instruct_both(const Turn& turn) {
+  Reply reply = turn.reply;
+  auto r = resolve(*turn.u.object, turn.all, false);
+  reply.act = Act::reject;
+  if (!r.problem.empty()) {
+    reply.text = r.problem;
+    return reply;
+  }
+  for (const auto& t : r.matches) reply.referents.push_back(t.id);
+  if (turn.u.intent == Intent::take || turn.u.intent == Intent::place) {
+    const std::string verb = turn.u.intent == Intent::take ? "take " : "place ";
+    reply.text = "One thing at a time: say '" + verb + describe(r.matches[0]) + "' or '" + verb +
+                 describe(r.matches[1]) + "'.";
+    return reply;
+  }
+  Utterance joined = turn.u;
+  joined.intent = Intent::connect;
+  Reply done = instruct_join(joined, r.matches[0], &r.matches[1], reply);
+  mention(done.referents, done.act == Act::instruction);
+  if (done.action) instructed_.push_back({now(), *done.action, done.text});
+  return done;
+}
+
 // Take and Place; the joins go to instruct_join.
-Reply Dialog::instruction(const Utterance& u, const Thing& x, const Thing* y, Reply reply) {
+Reply Dialog::Impl::instruction(const Utterance& u, const Thing& x, const Thing* y, Reply reply) {
+  reply.act = Act::reject;
+  if (u.intent == Intent::take) return instruct_take(u, x, reply);
+  if (u.intent != Intent::place) return instruct_join(u, x, y, reply);
+  reply.referents = {x.id};
+  if (!x.hand) {
+    reply.text = capitalise(describe(x)) + " is already on the table.";
+    return reply;
+  }
+  reply.act = Act::instruction;
+  reply.text = "Place " + describe(x) + " on the table.";
+  reply.action = Action{"place", x.id, "", std::string(to_string(*x.hand))};
+  return reply;
+}
+
+// Take: with the hand named, else the first empty one.
+Reply Dialog::Impl::instruct_take(const Utterance& u, const Thing& x, Reply reply) {
+  reply.referents = {x.id};
+  if (x.hand) {
+    reply.text = "You are already holding " + describe(x) + " in " + hand_text(*x.hand) + ".";
+    return reply;
+  }
+  std::optional<Hand> hand = u.hand;
+  if (hand && !scene().hand(*hand).empty()) {
+    reply.text = capitalise(hand_text(*hand)) + " is full: it holds " + holding(*hand) + ".";
+    return reply;
+  }
+  if (!hand) {
+    if (scene().hand(Hand::left).empty())
+      hand = Hand::left;
+    else if (scene().hand(Hand::right).empty())
+      hand = Hand::right;
+  }
+  if (!hand) {
+    reply.text = "Both your hands are full: you hold " + holding(Hand::left) + " and " +
+                 holding(Hand::right) + ".";
+    return reply;
+  }
+  reply.act = Act::instruction;
+  reply.text = "Take " + describe(x) + " with " + hand_text(*hand) + ".";
+  reply.action = Action{"take", x.id, "", std::string(to_string(*hand))};
+  reply.reason = "on the table; " + hand_text(*hand) + " is empty";
+  return reply;
+}
+
+namespace {
+
+// "a red round bolt", or "an assembly".
+std::string kind_words(const Thing& t) {
+  if (const auto* p = t.part()) return with_article(part_words(p->colour, p->type));
+  return std::string("an assembly");
+}
+
+}  // namespace
+
+// Put X on Y, or why not.
+Join Dialog::Impl::join_put(const Thing& x, const Thing& y) const {
+  Join join{std::nullopt, "put", &x, &y, "", ""};
+  auto made = assembly::put(*y.structure, *x.structure);
+  if (made) {
+    join.made = std::move(made).value();
+    return join;
+  }
+  const auto xp = x.structure->free_ports(), yp = y.structure->free_ports();
+  if (!xp.can_be_misc() && xp.can_be_nut())
+    join.refusal = capitalise(kind_words(x)) + " is screwed onto a bolt; it cannot be put on " +
+                   kind_words(y) + ".";
+  else if (!yp.can_be_bolt())
+    join.refusal = capitalise(describe(y)) + " cannot take parts: only a bolt can. Put " +
+                   describe(x) + " onto a bolt.";
+  else
+    join.refusal = "That does not fit: " + made.error().message + ".";
+  join.reason = made.error().message;
+  return join;
+}
+
+// Screw X onto Y (or, "screw X into Y", Y onto X), or why not.
+Join Dialog::Impl::join_screw(const Utterance& u, const Thing& x, const Thing& y) const {
+  Join join{std::nullopt, "screw", &x, &y, "", ""};
+  const Thing& bolt = u.into ? x : y;
+  const Thing& nut = u.into ? y : x;
+  auto made = assembly::screw(*bolt.structure, *nut.structure);
+  if (made) {
+    join.made = std::move(made).value();
+    return join;
+  }
+  const auto np = nut.structure->free_ports();
+  if (!np.can_be_nut() && np.can_be_misc())
+    join.refusal = capitalise(kind_words(nut)) +
+                   " has no thread; it is put onto a bolt, not screwed. Say 'put " +
+                   (u.into ? np_words(*u.target) : np_words(*u.object)) + " on " + describe(bolt) +
+                   "'.";
+  else if (!bolt.structure->free_ports().can_be_bolt())
+    join.refusal = capitalise(describe(bolt)) + " has no bolt with thread left to screw " +
+                   describe(nut) + " onto.";
+  else
+    join.refusal = "That does not fit: " + made.error().message + ".";
+  join.reason = made.error().message;
+  return join;
+}
+
+// Connect: whichever the grammar allows; Put first (p. 44).
+Join Dialog::Impl::join_connect(const Thing& x, const Thing& y) const {
+  struct Try {
+    bool screw;
+    const Thing* bolt;
+    const Thing* other;
+  };
+  Join join;
+  for (const Try& t :
+       {Try{false, &y, &x}, Try{false, &x, &y}, Try{true, &y, &x}, Try{true, &x, &y}}) {
+    auto attempt = t.screw ? assembly::screw(*t.bolt->structure, *t.other->structure)
+                           : assembly::put(*t.bolt->structure, *t.other->structure);
+    if (attempt) {
+      join.made = std::move(attempt).value();
+      join.verb = t.screw ? "screw" : "put";
+      join.moved = t.other;
+      join.onto = t.bolt;
+      return join;
+    }
+    join.reason += (join.reason.empty() ? "" : "; ") + attempt.error().message;
+  }
+  join.refusal = capitalise(describe(x)) + " and " + describe(y) + " cannot be connected.";
+  return join;
+}
+
+// The hands: both things must end up in the two hands.
+std::string Dialog::Impl::hands_refuse_join(const Thing& x, const Thing& y,
+                                            const Join& join) const {
   const auto& left = scene().hand(Hand::left);
   const auto& right = scene().hand(Hand::right);
-  auto holds = [&](Hand h) { return holding(h); };
-  reply.act = Act::reject;
-  switch (u.intent) {
-    case Intent::take: {
-      reply.referents = {x.id};
-      if (x.hand) {
-        reply.text = "You are already holding " + describe(x) + " in " + hand_text(*x.hand) + ".";
-        return reply;
-      }
-      std::optional<Hand> hand = u.hand;
-      if (hand && !scene().hand(*hand).empty()) {
-        reply.text = capitalise(hand_text(*hand)) + " is full: it holds " + holds(*hand) + ".";
-        return reply;
-      }
-      if (!hand) {
-        if (left.empty())
-          hand = Hand::left;
-        else if (right.empty())
-          hand = Hand::right;
-      }
-      if (!hand) {
-        reply.text = "Both your hands are full: you hold " + holds(Hand::left) + " and " +
-                     holds(Hand::right) + ".";
-        return reply;
-      }
-      reply.act = Act::instruction;
-      reply.text = "Take " + describe(x) + " with " + hand_text(*hand) + ".";
-      reply.action = Action{"take", x.id, "", std::string(to_string(*hand))};
-      reply.reason = "on the table; " + hand_text(*hand) + " is empty";
-      return reply;
+  if (!x.hand && !y.hand) {
+    if (!left.empty() && !right.empty())
+      return "Both your hands are full: you hold " + holding(Hand::left) + " and " +
+             holding(Hand::right) + ".";
+    if (!left.empty() || !right.empty()) {
+      const Hand full = left.empty() ? Hand::right : Hand::left;
+      return capitalise(hand_text(full)) + " is full: it holds " + holding(full) +
+             "; you need both hands to " + join.verb + " " + describe(*join.moved) +
+             (join.verb == "put" ? " on " : " onto ") + describe(*join.onto) + ".";
     }
-    case Intent::place: {
-      reply.referents = {x.id};
-      if (!x.hand) {
-        reply.text = capitalise(describe(x)) + " is already on the table.";
-        return reply;
-      }
-      reply.act = Act::instruction;
-      reply.text = "Place " + describe(x) + " on the table.";
-      reply.action = Action{"place", x.id, "", std::string(to_string(*x.hand))};
-      return reply;
-    }
-    default:
-      break;
+  } else if (!x.hand || !y.hand) {
+    const Hand free = reasoning::other(x.hand ? *x.hand : *y.hand);
+    if (!scene().hand(free).empty())
+      return capitalise(hand_text(free)) + " is full: it holds " + holding(free) +
+             ". Place it first.";
   }
-  return instruct_join(u, x, y, reply);
+  return "";
 }
 
 // Put, Screw, Connect: whichever the grammar allows (Put first, p. 44), and whether the
 // hands are free for it.
-Reply Dialog::instruct_join(const Utterance& u, const Thing& x, const Thing* y, Reply reply) {
-  const auto& left = scene().hand(Hand::left);
-  const auto& right = scene().hand(Hand::right);
-  auto holds = [&](Hand h) { return holding(h); };
-  const std::string verb = u.intent == Intent::screw ? "screw" : "put";
+Reply Dialog::Impl::instruct_join(const Utterance& u, const Thing& x, const Thing* y, Reply reply) {
   if (!y) {
     reply.referents = {x.id};
     reply.text = u.intent == Intent::screw
@@ -172,120 +267,41 @@ Reply Dialog::instruct_join(const Utterance& u, const Thing& x, const Thing* y, 
   }
   reply.referents = {x.id, y->id};
   if (x.id == y->id) {
-    reply.text = "I cannot " + verb + " " + describe(x) + " on itself.";
+    reply.text = "I cannot " + std::string(u.intent == Intent::screw ? "screw" : "put") + " " +
+                 describe(x) + " on itself.";
     return reply;
   }
   if (!x.structure || !y->structure) {
     reply.text = "I don't know how to connect " + describe(x) + " and " + describe(*y) + ".";
     return reply;
   }
-  const auto xp = x.structure->free_ports(), yp = y->structure->free_ports();
-  auto kind_words = [&](const Thing& t) {
-    if (const auto* p = t.part()) return with_article(part_words(p->colour, p->type));
-    return std::string("an assembly");
-  };
-  std::string action_verb;
-  const Thing* moved = &x;
-  const Thing* onto = y;
-  Result<Assembly> made = Result<Assembly>::failure("");
-  if (u.intent == Intent::put) {
-    made = assembly::put(*y->structure, *x.structure);
-    action_verb = "put";
-    if (!made) {
-      if (!xp.can_be_misc() && xp.can_be_nut())
-        reply.text = capitalise(kind_words(x)) + " is screwed onto a bolt; it cannot be put on " +
-                     kind_words(*y) + ".";
-      else if (!yp.can_be_bolt())
-        reply.text = capitalise(describe(*y)) + " cannot take parts: only a bolt can. Put " +
-                     describe(x) + " onto a bolt.";
-      else
-        reply.text = "That does not fit: " + made.error().message + ".";
-      reply.reason = made.error().message;
-      return reply;
-    }
-  } else if (u.intent == Intent::screw) {
-    const Thing& bolt = u.into ? x : *y;
-    const Thing& nut = u.into ? *y : x;
-    made = assembly::screw(*bolt.structure, *nut.structure);
-    action_verb = "screw";
-    if (!made) {
-      const auto np = nut.structure->free_ports();
-      if (!np.can_be_nut() && np.can_be_misc())
-        reply.text = capitalise(kind_words(nut)) +
-                     " has no thread; it is put onto a bolt, not screwed. Say 'put " +
-                     (u.into ? np_words(*u.target) : np_words(*u.object)) + " on " +
-                     describe(bolt) + "'.";
-      else if (!bolt.structure->free_ports().can_be_bolt())
-        reply.text = capitalise(describe(bolt)) + " has no bolt with thread left to screw " +
-                     describe(nut) + " onto.";
-      else
-        reply.text = "That does not fit: " + made.error().message + ".";
-      reply.reason = made.error().message;
-      return reply;
-    }
-  } else {  // connect: whichever the grammar allows; Put first (p. 44)
-    std::string reasons;
-    struct Try {
-      bool screw;
-      const Thing* bolt;
-      const Thing* other;
-    };
-    for (const Try& t :
-         {Try{false, y, &x}, Try{false, &x, y}, Try{true, y, &x}, Try{true, &x, y}}) {
-      auto attempt = t.screw ? assembly::screw(*t.bolt->structure, *t.other->structure)
-                             : assembly::put(*t.bolt->structure, *t.other->structure);
-      if (attempt) {
-        made = std::move(attempt);
-        action_verb = t.screw ? "screw" : "put";
-        moved = t.other;
-        onto = t.bolt;
-        break;
-      }
-      reasons += (reasons.empty() ? "" : "; ") + attempt.error().message;
-    }
-    if (!made) {
-      reply.text = capitalise(describe(x)) + " and " + describe(*y) + " cannot be connected.";
-      reply.reason = reasons;
-      return reply;
-    }
+  const Join join = u.intent == Intent::put     ? join_put(x, *y)
+                    : u.intent == Intent::screw ? join_screw(u, x, *y)
+                                                : join_connect(x, *y);
+  if (!join.made) {
+    reply.text = join.refusal;
+    reply.reason = join.reason;
+    return reply;
   }
-  // The hands: both things must end up in the two hands.
-  if (!x.hand && !y->hand) {
-    if (!left.empty() && !right.empty()) {
-      reply.text = "Both your hands are full: you hold " + holds(Hand::left) + " and " +
-                   holds(Hand::right) + ".";
-      return reply;
-    }
-    if (!left.empty() || !right.empty()) {
-      const Hand full = left.empty() ? Hand::right : Hand::left;
-      reply.text = capitalise(hand_text(full)) + " is full: it holds " + holds(full) +
-                   "; you need both hands to " + action_verb + " " + describe(*moved) +
-                   (action_verb == "put" ? " on " : " onto ") + describe(*onto) + ".";
-      return reply;
-    }
-  } else if (!x.hand || !y->hand) {
-    const Hand held = x.hand ? *x.hand : *y->hand;
-    const Hand free = reasoning::other(held);
-    if (!scene().hand(free).empty()) {
-      reply.text =
-          capitalise(hand_text(free)) + " is full: it holds " + holds(free) + ". Place it first.";
-      return reply;
-    }
+  if (auto refusal = hands_refuse_join(x, *y, join); !refusal.empty()) {
+    reply.text = refusal;
+    return reply;
   }
   reply.act = Act::instruction;
-  reply.text = capitalise(action_verb) + " " + describe(*moved) +
-               (action_verb == "put" ? " on " : " onto ") + describe(*onto) + ".";
+  reply.text = capitalise(join.verb) + " " + describe(*join.moved) +
+               (join.verb == "put" ? " on " : " onto ") + describe(*join.onto) + ".";
   if (u.intent == Intent::screw && u.into) {
     reply.text = "Screw " + describe(x) + " into " + describe(*y) + ".";
   }
-  reply.action = Action{action_verb, moved->id, onto->id, ""};
+  reply.action = Action{join.verb, join.moved->id, join.onto->id, ""};
   if (u.intent == Intent::screw) reply.action = Action{"screw", x.id, y->id, ""};
   reply.referents = {reply.action->object, reply.action->target};
-  reply.reason = "that makes " + made->notation();
+  reply.reason = "that makes " + join.made->notation();
   return reply;
 }
+
 // "What is in my left hand?"
-Reply Dialog::answer_hands(const Turn& turn) {
+Reply Dialog::Impl::answer_hands(const Turn& turn) {
   Reply reply = turn.reply;
   reply.act = Act::answer;
   auto holds = [&](Hand h) -> std::string {
@@ -312,7 +328,7 @@ Reply Dialog::answer_hands(const Turn& turn) {
 }
 
 // "What is on the table?"
-Reply Dialog::answer_table(const Turn& turn) {
+Reply Dialog::Impl::answer_table(const Turn& turn) {
   Reply reply = turn.reply;
   reply.act = Act::answer;
   std::vector<std::string> items;
@@ -328,7 +344,7 @@ Reply Dialog::answer_table(const Turn& turn) {
 }
 
 // "How many red cubes are there?"
-Reply Dialog::answer_count(const Turn& turn) {
+Reply Dialog::Impl::answer_count(const Turn& turn) {
   Reply reply = turn.reply;
   reply.act = Act::answer;
   NounPhrase np = *turn.u.object;
@@ -375,7 +391,7 @@ Reply Dialog::answer_count(const Turn& turn) {
 }
 
 // Where is it, what is it made of, is it complete, what fits on it.
-Reply Dialog::answer_about(const Turn& turn) {
+Reply Dialog::Impl::answer_about(const Turn& turn) {
   Reply reply = turn.reply;
   reply.act = Act::answer;
   // A named assembly that is not here can still be described from the store.
@@ -424,7 +440,7 @@ Reply Dialog::answer_about(const Turn& turn) {
 }
 
 // A named assembly that is neither on the table nor in a hand, described from the store.
-Reply Dialog::answer_about_stored(const Turn& turn, const Assembly& stored) {
+Reply Dialog::Impl::answer_about_stored(const Turn& turn, const Assembly& stored) {
   Reply reply = turn.reply;
   if (turn.u.intent == Intent::ask_where) {
     reply.text = "The " + turn.u.object->name + " is not on the table or in your hands.";
@@ -444,7 +460,7 @@ Reply Dialog::answer_about_stored(const Turn& turn, const Assembly& stored) {
   return reply;
 }
 
-Reply Dialog::answer_where(const Turn& turn, const Thing& x, Reply reply) {
+Reply Dialog::Impl::answer_where(const Turn& turn, const Thing& x, Reply reply) {
   if (x.hand) {
     reply.text =
         capitalise(describe(x)) + " is in your " + std::string(to_string(*x.hand)) + " hand.";
@@ -472,7 +488,7 @@ Reply Dialog::answer_where(const Turn& turn, const Thing& x, Reply reply) {
   return reply;
 }
 
-Reply Dialog::answer_fits(const Turn& turn, const Thing& x, Reply reply) {
+Reply Dialog::Impl::answer_fits(const Turn& turn, const Thing& x, Reply reply) {
   if (!x.structure || !x.structure->free_ports().can_be_bolt()) {
     reply.text = "Nothing: " + describe(x) +
                  (x.structure && x.structure->free_ports().can_be_misc()
@@ -506,7 +522,7 @@ Reply Dialog::answer_fits(const Turn& turn, const Thing& x, Reply reply) {
 }
 
 // "What next?"
-Reply Dialog::answer_next(const Turn& turn) {
+Reply Dialog::Impl::answer_next(const Turn& turn) {
   Reply reply = turn.reply;
   if (guide_) {
     reply.act = Act::guide;
@@ -521,7 +537,7 @@ Reply Dialog::answer_next(const Turn& turn) {
 }
 
 // "Does this match the propeller?"
-Reply Dialog::answer_match(const Turn& turn) {
+Reply Dialog::Impl::answer_match(const Turn& turn) {
   Reply reply = turn.reply;
   reply.act = Act::answer;
   if (!store_) {
@@ -553,7 +569,7 @@ Reply Dialog::answer_match(const Turn& turn) {
 }
 
 // "This is the airplane."
-Reply Dialog::name_assembly(const Turn& turn) {
+Reply Dialog::Impl::name_assembly(const Turn& turn) {
   Reply reply = turn.reply;
   const Thing* x = nullptr;
   if (auto r = resolve_slot(turn, *turn.u.object, turn.bound_object, true, true, x)) return *r;
@@ -581,7 +597,7 @@ Reply Dialog::name_assembly(const Turn& turn) {
 }
 
 // A bare description: "the red bolt".
-Reply Dialog::answer_fragment(const Turn& turn) {
+Reply Dialog::Impl::answer_fragment(const Turn& turn) {
   Reply reply = turn.reply;
   const Thing* x = nullptr;
   if (auto r = resolve_slot(turn, *turn.u.object, turn.bound_object, true, false, x)) {
@@ -608,7 +624,7 @@ Reply Dialog::answer_fragment(const Turn& turn) {
 
 // "Help", "what can you do?": what werkbank understands, with examples from the lexicon
 // (its verbs and their synonyms) on the things that are here.
-Reply Dialog::answer_help(const Turn& turn) {
+Reply Dialog::Impl::answer_help(const Turn& turn) {
   Reply reply = turn.reply;
   reply.act = Act::answer;
   // An example part: the first part on the table, else a red bolt.
@@ -647,7 +663,7 @@ Reply Dialog::answer_help(const Turn& turn) {
 
 // "What can I build?": the stored assemblies whose parts are all here (loose on the table or
 // in a hand), and for the others what is missing.
-Reply Dialog::answer_buildable(const Turn& turn) {
+Reply Dialog::Impl::answer_buildable(const Turn& turn) {
   Reply reply = turn.reply;
   reply.act = Act::answer;
   if (!store_) {

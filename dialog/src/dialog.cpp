@@ -59,17 +59,41 @@ bool folded_equal(const std::string& a, const std::string& b) {
   return db::fold_name(a) == db::fold_name(b);
 }
 
-Dialog::Dialog(assembly::AssemblyStore* store, const Lexicon* lexicon)
-    : store_(store), lexicon_(lexicon ? *lexicon : Lexicon::standard()) {}
+Thing thing_of(const std::string& notation) {
+  Thing t;
+  t.notation = notation;
+  if (auto parsed = assembly::parse_assembly(notation)) t.structure = std::move(parsed).value();
+  return t;
+}
 
-std::vector<Dialog::Thing> Dialog::things() const {
+Dialog::Dialog(assembly::AssemblyStore* store, const Lexicon* lexicon)
+    : impl_(std::make_unique<Impl>(store, lexicon ? *lexicon : Lexicon::standard())) {}
+Dialog::~Dialog() = default;
+Dialog::Dialog(Dialog&&) noexcept = default;
+Dialog& Dialog::operator=(Dialog&&) noexcept = default;
+
+Reply Dialog::respond(std::string_view utterance, const reasoning::SceneState& scene, double t) {
+  return impl_->respond(utterance, scene, t);
+}
+void Dialog::recall(SessionMemory memory) { impl_->recall(std::move(memory)); }
+std::optional<Reply> Dialog::observe(const reasoning::ActionEvent& event,
+                                     const reasoning::SceneState& after) {
+  return impl_->observe(event, after);
+}
+std::optional<Reply> Dialog::refused(const reasoning::ObservedAction& action,
+                                     std::string_view reason, const reasoning::SceneState& scene) {
+  return impl_->refused(action, reason, scene);
+}
+bool Dialog::guiding() const { return impl_->guiding(); }
+std::optional<GuideState> Dialog::guide_state() const { return impl_->guide_state(); }
+void Dialog::set_language(LanguageChoice choice) { impl_->set_language(choice); }
+Language Dialog::language() const { return impl_->language(); }
+
+std::vector<Thing> Dialog::Impl::things() const {
   std::vector<Thing> all;
   auto make = [](const std::string& id, const std::string& notation) {
-    Thing t;
+    Thing t = thing_of(notation);
     t.id = id;
-    t.notation = notation;
-    auto parsed = assembly::parse_assembly(notation);
-    if (parsed) t.structure = std::move(parsed).value();
     return t;
   };
   for (const auto& item : scene().table) {
@@ -88,17 +112,17 @@ std::vector<Dialog::Thing> Dialog::things() const {
   return all;
 }
 
-std::optional<std::string> Dialog::name_of(const Thing& t) const {
+std::optional<std::string> Dialog::Impl::name_of(const Thing& t) const {
   if (!store_ || !t.is_assembly()) return std::nullopt;
   return store_->name_of(*t.structure);
 }
 
-std::optional<Assembly> Dialog::stored(const std::string& name) const {
+std::optional<Assembly> Dialog::Impl::stored(const std::string& name) const {
   if (!store_) return std::nullopt;
   return store_->find(name);
 }
 
-void Dialog::mention(const std::vector<std::string>& ids, bool action) {
+void Dialog::Impl::mention(const std::vector<std::string>& ids, bool action) {
   if (ids.empty()) return;
   focus_ = ids;
   for (const auto& id : ids) recency_[id] = ++clock_;
@@ -111,7 +135,7 @@ void Dialog::mention(const std::vector<std::string>& ids, bool action) {
   }
 }
 
-std::vector<std::string> Dialog::salient(const std::vector<Thing>& all, std::size_t n) const {
+std::vector<std::string> Dialog::Impl::salient(const std::vector<Thing>& all, std::size_t n) const {
   auto present = [&](const std::string& id) {
     return std::any_of(all.begin(), all.end(), [&](const Thing& t) { return t.id == id; });
   };
@@ -142,7 +166,7 @@ std::vector<std::string> Dialog::salient(const std::vector<Thing>& all, std::siz
   return order;
 }
 
-std::optional<double> Dialog::size_of(const Thing& t, bool length) {
+std::optional<double> Dialog::Impl::size_of(const Thing& t, bool length) {
   if (t.is_assembly()) {
     if (length) return std::nullopt;
     return 100.0 * static_cast<double>(t.structure->parts().size());
@@ -159,20 +183,19 @@ std::optional<double> Dialog::size_of(const Thing& t, bool length) {
   return (type->holes + type->threads) * 10.0 + type->thickness;
 }
 
-void Dialog::recall(SessionMemory memory) { memory_ = std::move(memory); }
-
-const std::vector<reasoning::ActionEvent>& Dialog::past() const {
+const std::vector<reasoning::ActionEvent>& Dialog::Impl::past() const {
   return memory_ ? memory_->events : scene().history;
 }
 
-double Dialog::now() const {
+double Dialog::Impl::now() const {
   if (memory_) return memory_->now;
   double t = std::max(utterance_t_, scene().t);
   if (!scene().history.empty()) t = std::max(t, scene().history.back().t);
   return t;
 }
 
-Reply Dialog::respond(std::string_view utterance, const reasoning::SceneState& scene, double t) {
+Reply Dialog::Impl::respond(std::string_view utterance, const reasoning::SceneState& scene,
+                            double t) {
   // The scene of this call; every part of the answer reads it through scene().
   scene_ = &scene;
   struct Forget {
@@ -194,7 +217,7 @@ Reply Dialog::respond(std::string_view utterance, const reasoning::SceneState& s
   return reply;
 }
 
-Reply Dialog::respond_english(std::string_view utterance, double t) {
+Reply Dialog::Impl::respond_english(std::string_view utterance, double t) {
   utterance_t_ = t;
   Reply reply;
   reply.input = std::string(utterance);
@@ -209,41 +232,47 @@ Reply Dialog::respond_english(std::string_view utterance, double t) {
   if (store_)
     if (auto names = store_->names()) known = std::move(names).value();
   const Utterance u = parse_utterance(utterance, lexicon_, known);
-  if (pending_) {
-    auto pending = pending_;
-    pending_.reset();
-    if (u.intent == Intent::fragment && u.object) {
-      std::vector<Thing> candidates;
-      for (auto& t : things())
-        if (std::find(pending->candidates.begin(), pending->candidates.end(), t.id) !=
-            pending->candidates.end())
-          candidates.push_back(t);
-      auto r = resolve(*u.object, candidates, false);
-      if (r.problem.empty() && r.matches.size() == 1) {
-        if (pending->object_slot)
-          return handle(pending->utterance, r.matches.front().id, std::nullopt, reply);
-        return handle(pending->utterance, pending->bound_object, r.matches.front().id, reply);
-      }
-      if (r.problem.empty() && r.matches.size() > 1) {
-        auto again = clarify(pending->np, r.matches, reply);
-        pending->candidates = again.candidates;
-        pending_ = pending;
-        return again;
-      }
-      // None of them: ask again.
-      reply.act = Act::clarify;
-      reply.candidates = pending->candidates;
-      reply.text =
-          "None of them is " + wording::from_system_side(u.object->text) + ". " + pending->question;
-      pending_ = pending;
-      return reply;
-    }
-  }
+  if (auto answered = answer_pending(u, reply)) return *answered;
   return handle(u, std::nullopt, std::nullopt, reply);
 }
 
-Reply Dialog::handle(const Utterance& u, const std::optional<std::string>& bound_object,
-                     const std::optional<std::string>& bound_target, Reply reply) {
+// The answer to an open clarification question: a bare description that picks one of its
+// candidates finishes the utterance it was about; several ask again, none asks again. Any
+// other utterance drops the question (nullopt: answer it as it is).
+std::optional<Reply> Dialog::Impl::answer_pending(const Utterance& u, const Reply& reply) {
+  if (!pending_) return std::nullopt;
+  auto pending = pending_;
+  pending_.reset();
+  if (u.intent != Intent::fragment || !u.object) return std::nullopt;
+  std::vector<Thing> candidates;
+  for (auto& t : things())
+    if (std::find(pending->candidates.begin(), pending->candidates.end(), t.id) !=
+        pending->candidates.end())
+      candidates.push_back(t);
+  auto r = resolve(*u.object, candidates, false);
+  if (r.problem.empty() && r.matches.size() == 1) {
+    if (pending->object_slot)
+      return handle(pending->utterance, r.matches.front().id, std::nullopt, reply);
+    return handle(pending->utterance, pending->bound_object, r.matches.front().id, reply);
+  }
+  if (r.problem.empty() && r.matches.size() > 1) {
+    auto again = clarify(pending->np, r.matches, reply);
+    pending->candidates = again.candidates;
+    pending_ = pending;
+    return again;
+  }
+  // None of them: ask again.
+  Reply asked = reply;
+  asked.act = Act::clarify;
+  asked.candidates = pending->candidates;
+  asked.text =
+      "None of them is " + wording::from_system_side(u.object->text) + ". " + pending->question;
+  pending_ = pending;
+  return asked;
+}
+
+Reply Dialog::Impl::handle(const Utterance& u, const std::optional<std::string>& bound_object,
+                           const std::optional<std::string>& bound_target, Reply reply) {
   const auto all = things();
   const Turn turn{u, bound_object, bound_target, all, reply};
   switch (u.intent) {
@@ -285,13 +314,19 @@ Reply Dialog::handle(const Utterance& u, const std::optional<std::string>& bound
     case Intent::ask_buildable:
       return answer_buildable(turn);
     case Intent::ask_last:
+      return answer_last(turn);
     case Intent::ask_done:
+      return answer_done(turn);
     case Intent::ask_when:
+      return answer_when(turn);
     case Intent::ask_held_before:
+      return answer_held_before(turn);
     case Intent::ask_how_built:
+      return answer_how_built(turn);
     case Intent::ask_used:
+      return answer_used(turn);
     case Intent::ask_why:
-      return answer_past(turn);
+      return answer_why(turn);
   }
   return reply;
 }

@@ -12,7 +12,29 @@ namespace werkbank::dialog {
 
 using namespace wording;
 
-Reply Dialog::start_guide(const std::string& name, Reply reply) {
+namespace {
+
+std::optional<assembly::Part> part_of(const std::string& notation) {
+  auto p = assembly::parse_part(notation);
+  if (!p) return std::nullopt;
+  return *p;
+}
+
+// "a red round bolt" for a part pattern, else the argument as it is (a name).
+std::string pattern_words(const std::string& argument) {
+  auto pattern = assembly::parse_part_pattern(argument);
+  if (!pattern) return argument;
+  return with_article(part_words(pattern->colour, pattern->type));
+}
+
+bool is_misc(const std::string& colour, const std::string& type) {
+  assembly::Part probe{colour, type, ""};
+  return !type.empty() && assembly::function_of(probe) == assembly::PartFunction::misc;
+}
+
+}  // namespace
+
+Reply Dialog::Impl::start_guide(const std::string& name, Reply reply) {
   reply.act = Act::reject;
   if (!store_) {
     reply.text = "I have no assembly database, so I know no plans.";
@@ -55,13 +77,8 @@ Reply Dialog::start_guide(const std::string& name, Reply reply) {
   return reply;
 }
 
-std::string Dialog::step_text(std::size_t index) const {
+std::string Dialog::Impl::step_text(std::size_t index) const {
   const auto& step = guide_->plan.steps[index];
-  auto pattern_words = [](const std::string& argument) {
-    auto pattern = assembly::parse_part_pattern(argument);
-    if (!pattern) return argument;
-    return with_article(part_words(pattern->colour, pattern->type));
-  };
   switch (step.kind) {
     case assembly::StepKind::pick:
       if (guide_->placed.count(step.argument) || !assembly::parse_part_pattern(step.argument))
@@ -81,13 +98,13 @@ std::string Dialog::step_text(std::size_t index) const {
   return "?";
 }
 
-std::string Dialog::describe_step(std::size_t index) const {
+std::string Dialog::Impl::describe_step(std::size_t index) const {
   return "Step " + std::to_string(index + 1) + " of " + std::to_string(guide_->plan.steps.size()) +
          ": " + step_text(index) + ".";
 }
 
 // Whether the observed action is the current step (its kind is).
-bool Dialog::step_done(const Observed& observed) const {
+bool Dialog::Impl::step_done(const Observed& observed) const {
   const auto& g = *guide_;
   const auto& step = g.plan.steps[g.step];
   if (step.kind != assembly::StepKind::pick && step.kind != assembly::StepKind::new_part)
@@ -105,153 +122,160 @@ bool Dialog::step_done(const Observed& observed) const {
   return false;
 }
 
+std::string Dialog::Impl::guide_words(const std::string& notation) const {
+  if (auto p = part_of(notation)) return "the " + part_words(p->colour, p->type);
+  auto parsed = assembly::parse_assembly(notation);
+  if (parsed && store_)
+    if (auto name = store_->name_of(*parsed)) return "the " + *name;
+  return std::string("that assembly");
+}
+
+std::optional<std::pair<std::size_t, bool>> Dialog::Impl::later_pick(
+    const assembly::Part& part) const {
+  const auto& g = *guide_;
+  const auto& steps = g.plan.steps;
+  bool same_bolt = true;
+  for (std::size_t j = g.step + 1; j < steps.size(); ++j) {
+    const auto& s = steps[j];
+    if (s.kind == assembly::StepKind::screw || s.kind == assembly::StepKind::place)
+      same_bolt = false;
+    if (s.kind != assembly::StepKind::pick) continue;
+    auto pattern = assembly::parse_part_pattern(s.argument);
+    if (pattern && !g.placed.count(s.argument) && pattern->matches(part)) return {{j, same_bolt}};
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> Dialog::Impl::due_misc() const {
+  const auto& g = *guide_;
+  const auto& steps = g.plan.steps;
+  std::vector<std::string> due;
+  for (std::size_t j = g.step; j < steps.size(); ++j) {
+    const auto& s = steps[j];
+    if (s.kind == assembly::StepKind::screw || s.kind == assembly::StepKind::place) break;
+    if (s.kind != assembly::StepKind::pick) continue;
+    auto pattern = assembly::parse_part_pattern(s.argument);
+    if (!pattern || pattern->type.empty()) continue;
+    if (is_misc(pattern->colour, pattern->type)) due.push_back(pattern_words(s.argument));
+  }
+  return due;
+}
+
 // A mistake in guided building, by kind (dialog.hpp), with what to do about it. The kinds:
 // wrong-colour (the right type), wrong-type, wrong-order (a misc part that goes on this
 // bolt later), missing-part (the nut part while a misc part is still due, or a bolt closed
 // or placed without it), step-skipped (an action of a later step), wrong-target (another
 // assembly than the one the step picks up). "" for anything else. A pick or place with the
 // wrong hand is refused by the two-hand model before it is observed: refused() explains it.
-std::pair<std::string, std::string> Dialog::explain_mistake(const Observed& observed) const {
+std::pair<std::string, std::string> Dialog::Impl::explain_mistake(const Observed& observed) const {
+  const auto& step = guide_->plan.steps[guide_->step];
+  const bool pick_due = step.kind == assembly::StepKind::pick;
+  if (observed.kind == ActionKind::pick) return explain_pick(observed);
+  if ((observed.kind == ActionKind::put || observed.kind == ActionKind::screw) && pick_due)
+    return explain_join(observed);
+  if (observed.kind == ActionKind::place && step.kind != assembly::StepKind::place &&
+      !part_of(observed.notation))
+    return explain_place(observed);
+  return {"", "That was " + std::string(reasoning::to_string(observed.kind)) + ", but step " +
+                  std::to_string(guide_->step + 1) + " asks you to " + step_text(guide_->step) +
+                  "."};
+}
+
+// A pick that is not the step due: the wrong thing, or a part of a later step.
+std::pair<std::string, std::string> Dialog::Impl::explain_pick(const Observed& observed) const {
   const auto& g = *guide_;
-  const auto& steps = g.plan.steps;
-  const auto& step = steps[g.step];
+  const auto& step = g.plan.steps[g.step];
   const std::string step_ref = "step " + std::to_string(g.step + 1);
-  auto part_of = [](const std::string& notation) -> std::optional<assembly::Part> {
-    auto p = assembly::parse_part(notation);
-    if (!p) return std::nullopt;
-    return *p;
-  };
-  auto words = [&](const std::string& notation) {
-    if (auto p = part_of(notation)) return "the " + part_words(p->colour, p->type);
-    auto parsed = assembly::parse_assembly(notation);
-    if (parsed && store_)
-      if (auto name = store_->name_of(*parsed)) return "the " + *name;
-    return std::string("that assembly");
-  };
-  auto pattern_words = [&](const std::string& argument) {
-    auto pattern = assembly::parse_part_pattern(argument);
-    if (!pattern) return argument;
-    return with_article(part_words(pattern->colour, pattern->type));
-  };
-  // The first later pick step whose part the observed part is, and whether only picks and
-  // puts lie between (the same bolt).
-  auto later_pick = [&](const assembly::Part& part) -> std::optional<std::pair<std::size_t, bool>> {
-    bool same_bolt = true;
-    for (std::size_t j = g.step + 1; j < steps.size(); ++j) {
-      const auto& s = steps[j];
-      if (s.kind == assembly::StepKind::screw || s.kind == assembly::StepKind::place)
-        same_bolt = false;
-      if (s.kind != assembly::StepKind::pick) continue;
-      auto pattern = assembly::parse_part_pattern(s.argument);
-      if (pattern && !g.placed.count(s.argument) && pattern->matches(part)) return {{j, same_bolt}};
-      if (s.kind == assembly::StepKind::screw) same_bolt = false;
-    }
-    return std::nullopt;
-  };
-  // The misc parts still due on the current bolt: the picks before its next screw.
-  auto due_misc = [&]() {
-    std::vector<std::string> due;
-    for (std::size_t j = g.step; j < steps.size(); ++j) {
-      const auto& s = steps[j];
-      if (s.kind == assembly::StepKind::screw || s.kind == assembly::StepKind::place) break;
-      if (s.kind != assembly::StepKind::pick) continue;
-      auto pattern = assembly::parse_part_pattern(s.argument);
-      if (!pattern || pattern->type.empty()) continue;
-      assembly::Part probe{pattern->colour, pattern->type, ""};
-      if (assembly::function_of(probe) == assembly::PartFunction::misc)
-        due.push_back(pattern_words(s.argument));
-    }
-    return due;
-  };
   const bool pick_due = step.kind == assembly::StepKind::pick;
   const auto due_pattern = pick_due ? assembly::parse_part_pattern(step.argument)
                                     : Result<assembly::PartPattern>::failure("");
   const bool due_is_part = pick_due && due_pattern && !g.placed.count(step.argument);
   const std::string wanted =
       pick_due ? (due_is_part ? pattern_words(step.argument) : step.argument) : std::string();
-  if (observed.kind == ActionKind::pick) {
-    const auto part = part_of(observed.notation);
-    const std::string what = words(observed.notation);
-    if (pick_due && !due_is_part) {
-      return {"wrong-target", "That is " + what + ", but " + step_ref + " asks you to pick up " +
-                                  step.argument + ". Put it back and take " + step.argument + "."};
-    }
-    if (part) {
-      if (auto later = later_pick(*part); later && pick_due) {
-        const std::string later_ref = "step " + std::to_string(later->first + 1);
-        const auto function = assembly::function_of(*part);
-        assembly::Part due_probe{due_pattern ? due_pattern->colour : "",
-                                 due_pattern ? due_pattern->type : "", ""};
-        const bool due_misc_part = due_is_part && !due_probe.type.empty() &&
-                                   assembly::function_of(due_probe) == assembly::PartFunction::misc;
-        if (later->second && due_misc_part && function == assembly::PartFunction::misc)
-          return {"wrong-order", capitalise(what) + " goes on after " + wanted + " (" + later_ref +
-                                     "). Put it back and take " + wanted + " first."};
-        if (due_misc_part && function == assembly::PartFunction::nut)
-          return {"missing-part", capitalise(what) + " closes the bolt, but " + wanted +
-                                      " is not on it yet (" + step_ref +
-                                      "). Put it back and take " + wanted + " first."};
-        return {"step-skipped", "That is " + later_ref + "; you skipped " + step_ref + " (" +
-                                    step_text(g.step) + "). Put " + what + " back and take " +
-                                    wanted + " first."};
-      }
-      if (!pick_due) {
-        if (later_pick(*part))
-          return {"step-skipped", "You picked up " + what + " too early: " + step_ref +
-                                      " asks you to " + step_text(g.step) + ". Put it back and " +
-                                      step_text(g.step) + " first."};
-        return {"", "You picked up " + what + ", but " + step_ref + " asks you to " +
-                        step_text(g.step) + "."};
-      }
-      if (due_pattern && part->type == due_pattern->type)
-        return {"wrong-colour", "That is " + with_article(part_words(part->colour, part->type)) +
-                                    ": the right part, but " + step_ref + " asks for " + wanted +
-                                    ". Put it back and take " + wanted + "."};
-      return {"wrong-type", "That is " + with_article(part_words(part->colour, part->type)) +
-                                ", but " + step_ref + " asks for " + wanted +
-                                ". Put it back and take " + wanted + "."};
-    }
-    // An assembly where a part is due.
+  const auto part = part_of(observed.notation);
+  const std::string what = guide_words(observed.notation);
+  if (pick_due && !due_is_part)
+    return {"wrong-target", "That is " + what + ", but " + step_ref + " asks you to pick up " +
+                                step.argument + ". Put it back and take " + step.argument + "."};
+  if (!part)  // an assembly where a part is due
     return {"wrong-target", "That is " + what + ", but " + step_ref + " asks for " + wanted +
                                 ". Put it back and take " + wanted + "."};
-  }
-  if ((observed.kind == ActionKind::put || observed.kind == ActionKind::screw) && pick_due) {
-    const auto due = due_misc();
-    if (observed.kind == ActionKind::screw && !due.empty())
-      return {"missing-part", "The bolt is closed without " + join(due, "and") +
-                                  ". Unscrew the nut part, put " + join(due, "and") +
-                                  " on the bolt, then screw the nut part back on."};
-    // A misc part put on before the one that is due.
-    auto built = assembly::parse_assembly(observed.notation);
-    if (observed.kind == ActionKind::put && built && !built->parts().empty()) {
-      const auto& last = built->parts().back();
-      if (later_pick(last) && due_is_part)
-        return {"wrong-order", "The " + part_words(last.colour, last.type) +
-                                   " went on too early. Take the " +
-                                   part_words(last.colour, last.type) + " off the bolt, then put " +
-                                   wanted + " on first."};
-    }
-    return {"step-skipped", "That was " + std::string(reasoning::to_string(observed.kind)) +
-                                ", but " + step_ref + " asks you to " + step_text(g.step) +
+  if (auto later = later_pick(*part); later && pick_due) {
+    const std::string later_ref = "step " + std::to_string(later->first + 1);
+    const auto function = assembly::function_of(*part);
+    const bool due_misc_part = due_is_part && is_misc(due_pattern ? due_pattern->colour : "",
+                                                      due_pattern ? due_pattern->type : "");
+    if (later->second && due_misc_part && function == assembly::PartFunction::misc)
+      return {"wrong-order", capitalise(what) + " goes on after " + wanted + " (" + later_ref +
+                                 "). Put it back and take " + wanted + " first."};
+    if (due_misc_part && function == assembly::PartFunction::nut)
+      return {"missing-part", capitalise(what) + " closes the bolt, but " + wanted +
+                                  " is not on it yet (" + step_ref + "). Put it back and take " +
+                                  wanted + " first."};
+    return {"step-skipped", "That is " + later_ref + "; you skipped " + step_ref + " (" +
+                                step_text(g.step) + "). Put " + what + " back and take " + wanted +
                                 " first."};
   }
-  if (observed.kind == ActionKind::place && step.kind != assembly::StepKind::place &&
-      !part_of(observed.notation)) {
-    const auto due = due_misc();
-    if (!due.empty() || step.kind == assembly::StepKind::screw)
-      return {"missing-part", "That is not finished yet: " +
-                                  (due.empty() ? std::string("the nut part is missing")
-                                               : join(due, "and") + " still go" +
-                                                     (due.size() == 1 ? "es" : "") + " on") +
-                                  ". Take it again and " + step_text(g.step) + "."};
-    return {"step-skipped",
-            "You placed it too early: " + step_ref + " asks you to " + step_text(g.step) + "."};
+  if (!pick_due) {
+    if (later_pick(*part))
+      return {"step-skipped", "You picked up " + what + " too early: " + step_ref +
+                                  " asks you to " + step_text(g.step) + ". Put it back and " +
+                                  step_text(g.step) + " first."};
+    return {"", "You picked up " + what + ", but " + step_ref + " asks you to " +
+                    step_text(g.step) + "."};
   }
-  return {"", "That was " + std::string(reasoning::to_string(observed.kind)) + ", but " + step_ref +
-                  " asks you to " + step_text(g.step) + "."};
+  const std::string said = with_article(part_words(part->colour, part->type));
+  if (due_pattern && part->type == due_pattern->type)
+    return {"wrong-colour", "That is " + said + ": the right part, but " + step_ref + " asks for " +
+                                wanted + ". Put it back and take " + wanted + "."};
+  return {"wrong-type", "That is " + said + ", but " + step_ref + " asks for " + wanted +
+                            ". Put it back and take " + wanted + "."};
 }
 
-std::string Dialog::guide_feedback(const Observed& observed) {
+// A Put or Screw while a pick is due: the bolt closed too early, or a part put on before
+// the one due.
+std::pair<std::string, std::string> Dialog::Impl::explain_join(const Observed& observed) const {
+  const auto& g = *guide_;
+  const auto& step = g.plan.steps[g.step];
+  const std::string step_ref = "step " + std::to_string(g.step + 1);
+  const bool due_is_part =
+      assembly::parse_part_pattern(step.argument) && !g.placed.count(step.argument);
+  const std::string wanted = due_is_part ? pattern_words(step.argument) : step.argument;
+  const auto due = due_misc();
+  if (observed.kind == ActionKind::screw && !due.empty())
+    return {"missing-part", "The bolt is closed without " + join(due, "and") +
+                                ". Unscrew the nut part, put " + join(due, "and") +
+                                " on the bolt, then screw the nut part back on."};
+  auto built = assembly::parse_assembly(observed.notation);
+  if (observed.kind == ActionKind::put && built && !built->parts().empty()) {
+    const auto& last = built->parts().back();
+    if (later_pick(last) && due_is_part)
+      return {"wrong-order", "The " + part_words(last.colour, last.type) +
+                                 " went on too early. Take the " +
+                                 part_words(last.colour, last.type) + " off the bolt, then put " +
+                                 wanted + " on first."};
+  }
+  return {"step-skipped", "That was " + std::string(reasoning::to_string(observed.kind)) +
+                              ", but " + step_ref + " asks you to " + step_text(g.step) +
+                              " first."};
+}
+
+// An assembly placed before its plan is done.
+std::pair<std::string, std::string> Dialog::Impl::explain_place(const Observed&) const {
+  const auto& step = guide_->plan.steps[guide_->step];
+  const std::string step_ref = "step " + std::to_string(guide_->step + 1);
+  const auto due = due_misc();
+  if (!due.empty() || step.kind == assembly::StepKind::screw)
+    return {"missing-part", "That is not finished yet: " +
+                                (due.empty() ? std::string("the nut part is missing")
+                                             : join(due, "and") + " still go" +
+                                                   (due.size() == 1 ? "es" : "") + " on") +
+                                ". Take it again and " + step_text(guide_->step) + "."};
+  return {"step-skipped",
+          "You placed it too early: " + step_ref + " asks you to " + step_text(guide_->step) + "."};
+}
+
+std::string Dialog::Impl::guide_feedback(const Observed& observed) {
   auto& g = *guide_;
   const auto& step = g.plan.steps[g.step];
   static const std::map<assembly::StepKind, ActionKind> kinds{
@@ -287,8 +311,8 @@ std::string Dialog::guide_feedback(const Observed& observed) {
   return "Good. " + describe_step(g.step);
 }
 
-std::optional<Reply> Dialog::observe(const reasoning::ActionEvent& event,
-                                     const reasoning::SceneState& after) {
+std::optional<Reply> Dialog::Impl::observe(const reasoning::ActionEvent& event,
+                                           const reasoning::SceneState& after) {
   Observed observed;
   observed.kind = event.kind;
   observed.id = event.id;
@@ -324,8 +348,9 @@ std::optional<Reply> Dialog::observe(const reasoning::ActionEvent& event,
   return reply;
 }
 
-std::optional<Reply> Dialog::refused(const reasoning::ObservedAction& action,
-                                     std::string_view reason, const reasoning::SceneState& scene) {
+std::optional<Reply> Dialog::Impl::refused(const reasoning::ObservedAction& action,
+                                           std::string_view reason,
+                                           const reasoning::SceneState& scene) {
   if (!guide_ || !action.hand) return std::nullopt;
   const Hand named = *action.hand;
   const Hand other = named == Hand::left ? Hand::right : Hand::left;
@@ -355,7 +380,7 @@ std::optional<Reply> Dialog::refused(const reasoning::ObservedAction& action,
   return reply;
 }
 
-std::optional<GuideState> Dialog::guide_state() const {
+std::optional<GuideState> Dialog::Impl::guide_state() const {
   if (!guide_) return std::nullopt;
   GuideState state{guide_->name, guide_->plan.steps, {}, guide_->step, guide_->mistake};
   for (std::size_t i = 0; i < state.steps.size(); ++i) state.said.push_back(step_text(i));

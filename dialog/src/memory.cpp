@@ -99,281 +99,380 @@ bool verb_names(const std::string& verb, ActionKind k) {
 
 }  // namespace
 
-Reply Dialog::answer_past(const Turn& turn) {
-  Reply reply = turn.reply;
-  reply.act = Act::answer;
+std::string Dialog::Impl::said_in_past(const ActionEvent& e) const {
+  auto words_of = [&](const std::string& notation) { return describe(thing_of(notation)); };
+  const std::string hand = e.hand ? hand_text(*e.hand) : std::string("a hand");
+  switch (e.kind) {
+    case ActionKind::pick:
+      return "you took " + words_of(e.subject) + " with " + hand;
+    case ActionKind::put:
+      return "you put " + words_of(e.object) + " on " + words_of(e.subject);
+    case ActionKind::screw:
+      return "you screwed " + words_of(e.object) + " onto " + words_of(e.subject);
+    case ActionKind::place:
+      return "you placed " + words_of(e.subject) + " on the table";
+    case ActionKind::connect:
+      return "you tightened " + words_of(e.subject);
+    case ActionKind::new_part:
+      return words_of(e.subject) + " appeared on the table";
+    default:
+      return "something happened that I could not explain";
+  }
+}
+
+std::string Dialog::Impl::ago_of(const ActionEvent& e) const { return ago(now() - e.t); }
+
+std::vector<std::size_t> Dialog::Impl::person_actions() const {
   const auto& events = past();
-  const double t_now = now();
-  // What a notation is called: "the red round bolt", "the propeller", "the partial assembly …".
-  auto words_of = [&](const std::string& notation) {
-    Thing t;
-    t.notation = notation;
-    if (auto parsed = assembly::parse_assembly(notation)) t.structure = std::move(parsed).value();
-    return describe(t);
-  };
-  auto hand_of = [](const ActionEvent& e) {
-    return e.hand ? hand_text(*e.hand) : std::string("a hand");
-  };
-  // The event as the person did it, in the past tense: "you took the red round bolt with
-  // your left hand".
-  auto sentence = [&](const ActionEvent& e) -> std::string {
-    switch (e.kind) {
-      case ActionKind::pick:
-        return "you took " + words_of(e.subject) + " with " + hand_of(e);
-      case ActionKind::put:
-        return "you put " + words_of(e.object) + " on " + words_of(e.subject);
-      case ActionKind::screw:
-        return "you screwed " + words_of(e.object) + " onto " + words_of(e.subject);
-      case ActionKind::place:
-        return "you placed " + words_of(e.subject) + " on the table";
-      case ActionKind::connect:
-        return "you tightened " + words_of(e.subject);
-      case ActionKind::new_part:
-        return words_of(e.subject) + " appeared on the table";
-      default:
-        return "something happened that I could not explain";
-    }
-  };
-  auto when = [&](const ActionEvent& e) { return ago(t_now - e.t); };
-  // The ids of the events that `np` names among those the verb allows: by description of
-  // what each event moved (pick, place: X; put, screw: the part given, Y), or — for a
-  // pronoun — by the scene id the pronoun means.
-  auto matching = [&](const std::optional<NounPhrase>& np, const std::string& verb,
-                      const std::optional<NounPhrase>& target) {
-    std::vector<std::size_t> out;
-    std::vector<Thing> moved, onto;
-    std::vector<std::size_t> index;
-    for (std::size_t i = 0; i < events.size(); ++i) {
-      const auto& e = events[i];
-      if (!is_person_action(e.kind) || (!verb.empty() && !verb_names(verb, e.kind))) continue;
-      const bool joined = e.kind == ActionKind::put || e.kind == ActionKind::screw;
-      for (auto* into : {&moved, &onto}) {
-        Thing t;
-        t.id = std::to_string(i);
-        t.notation = into == &moved ? (joined ? e.object : e.subject) : e.subject;
-        if (auto parsed = assembly::parse_assembly(t.notation)) t.structure = *parsed;
-        into->push_back(std::move(t));
-      }
-      index.push_back(i);
-    }
-    auto chosen = [&](const std::optional<NounPhrase>& phrase, const std::vector<Thing>& things) {
-      std::set<std::size_t> keep;
-      if (!phrase) {
-        for (std::size_t k = 0; k < index.size(); ++k) keep.insert(k);
-        return keep;
-      }
-      if (phrase->pronoun != Pronoun::none) {
-        auto r = resolve(*phrase, turn.all, false);
-        for (const auto& m : r.matches)
-          for (std::size_t k = 0; k < index.size(); ++k)
-            if (events[index[k]].id == m.id) keep.insert(k);
-        return keep;
-      }
-      auto r = resolve(*phrase, things, false);
-      for (const auto& m : r.matches) keep.insert(std::stoul(m.id));
-      std::set<std::size_t> positions;
-      for (std::size_t k = 0; k < index.size(); ++k)
-        if (keep.count(index[k])) positions.insert(k);
-      return positions;
-    };
-    const auto a = chosen(np, moved), b = chosen(target, onto);
-    for (std::size_t k = 0; k < index.size(); ++k)
-      if (a.count(k) && b.count(k)) out.push_back(index[k]);
-    return out;
-  };
-  const auto& u = turn.u;
   std::vector<std::size_t> actions;
   for (std::size_t i = 0; i < events.size(); ++i)
     if (is_person_action(events[i].kind)) actions.push_back(i);
+  return actions;
+}
 
-  switch (u.intent) {
-    case Intent::ask_last: {
-      if (actions.empty()) {
-        reply.text = "I have not seen you do anything yet.";
-        return reply;
-      }
-      const auto& e = events[actions.back()];
-      reply.text = capitalise(sentence(e)) + " " + when(e) + ".";
-      if (!e.id.empty()) reply.referents = {e.id};
-      reply.reason = reasoning::describe(e);
-      break;
-    }
-    case Intent::ask_done: {
-      if (actions.empty()) {
-        reply.text = "I have not seen you do anything yet.";
-        return reply;
-      }
-      std::vector<std::string> items;
-      const std::size_t first = actions.size() > 10 ? actions.size() - 10 : 0;
-      for (std::size_t k = first; k < actions.size(); ++k)
-        items.push_back(sentence(events[actions[k]]) + " (" + when(events[actions[k]]) + ")");
-      reply.text = "You did " + number_word(actions.size()) + " thing" +
-                   (actions.size() == 1 ? "" : "s") + (first ? ", the last ten of them: " : ": ") +
-                   join(items, "and") + ".";
-      break;
-    }
-    case Intent::ask_when: {
-      auto found = matching(u.object, u.verb, u.target);
-      const std::string what = u.object ? "the " + np_words(*u.object) : "that";
-      if (found.empty()) {
-        reply.text = "I have not seen you " + u.verb + " " + what + ".";
-        reply.reason = "no " + u.verb + " event matches";
-        return reply;
-      }
-      std::vector<std::string> items;
-      for (auto i : found) {
-        items.push_back(sentence(events[i]) + " " + when(events[i]));
-        if (!events[i].id.empty() && std::find(reply.referents.begin(), reply.referents.end(),
-                                               events[i].id) == reply.referents.end())
-          reply.referents.push_back(events[i].id);
-      }
-      reply.text = (found.size() == 1 ? "" : capitalise(number_word(found.size())) + " times: ") +
-                   join(items, "and") + ".";
-      reply.text = capitalise(reply.text);
-      break;
-    }
-    case Intent::ask_held_before: {
-      auto found = matching(u.object, u.verb, u.target);
-      if (found.empty()) {
-        reply.text = "I have not seen you " + u.verb +
-                     (u.object ? " the " + np_words(*u.object) : std::string()) + ".";
-        return reply;
-      }
-      const auto& e = events[found.back()];
-      // The hands before the event, from the event itself: the acting hand held X (put,
-      // screw: the other hand held Y); the other hand is as after it.
-      std::array<std::string, 2> before;
-      for (Hand h : {Hand::left, Hand::right})
-        if (!e.hands[static_cast<int>(h)].empty())
-          before[static_cast<int>(h)] = e.hands[static_cast<int>(h)].notation;
-      if (e.hand) {
-        const int acting = static_cast<int>(*e.hand), other = 1 - acting;
-        if (e.kind == ActionKind::pick) before[acting].clear();
-        if (e.kind == ActionKind::place || e.kind == ActionKind::connect)
-          before[acting] = e.subject;
-        if (e.kind == ActionKind::put || e.kind == ActionKind::screw) {
-          before[acting] = e.subject;
-          before[other] = e.object;
-        }
-      } else if (found.back() > 0) {
-        const auto& previous = events[found.back() - 1].hands;
-        for (int h = 0; h < 2; ++h) before[h] = previous[h].empty() ? "" : previous[h].notation;
-      }
-      std::vector<Hand> asked =
-          u.hand ? std::vector<Hand>{*u.hand} : std::vector<Hand>{Hand::left, Hand::right};
-      std::vector<std::string> parts;
-      for (Hand h : asked) {
-        const auto& held = before[static_cast<int>(h)];
-        parts.push_back(hand_text(h) + " " +
-                        (held.empty() ? "was empty" : "held " + words_of(held)));
-      }
-      reply.text = "Before " + sentence(e) + " (" + when(e) + "), " + join(parts, "and") + ".";
-      if (!e.id.empty()) reply.referents = {e.id};
-      reply.reason = reasoning::describe(e);
-      break;
-    }
-    case Intent::ask_how_built:
-      return answer_how_built(turn, reply);
-    case Intent::ask_used: {
-      // The parts taken from the table, each once.
-      std::vector<Thing> used;
-      std::set<std::string> ids;
-      for (auto i : actions) {
-        const auto& e = events[i];
-        if (e.kind != ActionKind::pick || !ids.insert(e.id).second) continue;
-        Thing t;
-        t.id = e.id;
-        t.notation = e.subject;
-        if (auto parsed = assembly::parse_assembly(e.subject)) t.structure = *parsed;
-        if (t.part()) used.push_back(std::move(t));
-      }
-      NounPhrase np = u.object ? *u.object : NounPhrase{};
-      np.extreme = Extreme::none;
-      np.on_table = np.held = false;
-      auto r = resolve(np, used, false);
-      const std::string noun = np.noun.empty() || np.noun == "thing" ? "part" : np.noun;
-      std::string adjectives = np.colour.empty() ? "" : np.colour + " ";
-      if (r.matches.empty()) {
-        reply.text = "You have not used any " + adjectives + plural_of(noun) + " yet.";
-        return reply;
-      }
-      std::vector<std::string> items;
-      for (const auto& t : r.matches) {
-        items.push_back(with_article(part_words(t.part()->colour, t.part()->type)));
-        reply.referents.push_back(t.id);
-      }
-      const std::size_t n = r.matches.size();
-      reply.text = "You have used " + number_word(n) + " " + adjectives +
-                   (n == 1 ? noun : plural_of(noun)) + ": " + join(items, "and") + ".";
-      break;
-    }
-    case Intent::ask_why: {
-      const Thing* x = nullptr;
-      if (auto r = resolve_slot(turn, *u.object, turn.bound_object, true, false, x)) return *r;
-      reply.referents = {x->id};
-      const std::string it = capitalise(describe(*x));
-      // The last event that brought it where it is.
-      std::optional<std::size_t> cause;
-      for (std::size_t i = events.size(); i-- > 0;) {
-        const auto& e = events[i];
-        if (e.id != x->id) continue;
-        const bool brings_to_hand = e.kind == ActionKind::pick || e.kind == ActionKind::put ||
-                                    e.kind == ActionKind::screw || e.kind == ActionKind::connect;
-        const bool brings_to_table = e.kind == ActionKind::place || e.kind == ActionKind::new_part;
-        if ((x->hand && brings_to_hand) || (!x->hand && brings_to_table)) {
-          cause = i;
-          break;
-        }
-      }
-      const std::string where = x->hand ? "in " + hand_text(*x->hand) : "on the table";
-      if (!cause) {
-        reply.text = it + " has been " + where + " since I started watching.";
-        return reply;
-      }
-      const auto& e = events[*cause];
-      reply.text = it + " is " + where + " because " + sentence(e) + " " + when(e);
-      // An instruction werkbank gave for it before the event.
-      for (auto i = instructed_.rbegin(); i != instructed_.rend(); ++i)
-        if (i->t <= e.t && (i->action.object == x->id || i->action.target == x->id) &&
-            verb_names(i->action.verb, e.kind)) {
-          reply.text += ", as I had asked you to (\"" + i->text + "\")";
-          break;
-        }
-      reply.text += ". The event: " + reasoning::describe(e) + ".";
-      break;
-    }
-    default:
-      break;
+// The ids of the events that `np` names among those the verb allows: by description of
+// what each event moved (pick, place: X; put, screw: the part given, Y), or — for a
+// pronoun — by the scene id the pronoun means.
+std::vector<std::size_t> Dialog::Impl::matching(const Turn& turn,
+                                                const std::optional<NounPhrase>& np,
+                                                const std::string& verb,
+                                                const std::optional<NounPhrase>& target) const {
+  const auto& events = past();
+  std::vector<Thing> moved, onto;
+  std::vector<std::size_t> index;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const auto& e = events[i];
+    if (!is_person_action(e.kind) || (!verb.empty() && !verb_names(verb, e.kind))) continue;
+    const bool joined = e.kind == ActionKind::put || e.kind == ActionKind::screw;
+    moved.push_back(thing_of(joined ? e.object : e.subject));
+    onto.push_back(thing_of(e.subject));
+    moved.back().id = onto.back().id = std::to_string(i);
+    index.push_back(i);
   }
+  // The positions in `index` of the events `phrase` names among `candidates`.
+  auto chosen = [&](const std::optional<NounPhrase>& phrase, const std::vector<Thing>& candidates) {
+    std::set<std::size_t> positions;
+    if (!phrase) {
+      for (std::size_t k = 0; k < index.size(); ++k) positions.insert(k);
+      return positions;
+    }
+    if (phrase->pronoun != Pronoun::none) {
+      auto r = resolve(*phrase, turn.all, false);
+      for (const auto& m : r.matches)
+        for (std::size_t k = 0; k < index.size(); ++k)
+          if (events[index[k]].id == m.id) positions.insert(k);
+      return positions;
+    }
+    std::set<std::size_t> keep;
+    for (const auto& m : resolve(*phrase, candidates, false).matches) keep.insert(std::stoul(m.id));
+    for (std::size_t k = 0; k < index.size(); ++k)
+      if (keep.count(index[k])) positions.insert(k);
+    return positions;
+  };
+  const auto a = chosen(np, moved), b = chosen(target, onto);
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < index.size(); ++k)
+    if (a.count(k) && b.count(k)) out.push_back(index[k]);
+  return out;
+}
+
+// "What did I do last?"
+Reply Dialog::Impl::answer_last(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  const auto actions = person_actions();
+  if (actions.empty()) {
+    reply.text = "I have not seen you do anything yet.";
+    return reply;
+  }
+  const auto& e = past()[actions.back()];
+  reply.text = capitalise(said_in_past(e)) + " " + ago_of(e) + ".";
+  if (!e.id.empty()) reply.referents = {e.id};
+  reply.reason = reasoning::describe(e);
   mention(reply.referents);
   return reply;
 }
 
-// "How did I build the propeller?": the plan recovered from the events — back from the
-// Place of that structure through every Put, Screw and Pick of the ids that went into it
-// (an assembly keeps its id while parts are added; a placed subassembly picked again joins
-// with its own Place).
-Reply Dialog::answer_how_built(const Turn& turn, Reply reply) {
+// "What have I done so far?": the last ten actions.
+Reply Dialog::Impl::answer_done(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  const auto actions = person_actions();
+  if (actions.empty()) {
+    reply.text = "I have not seen you do anything yet.";
+    return reply;
+  }
   const auto& events = past();
+  std::vector<std::string> items;
+  const std::size_t first = actions.size() > 10 ? actions.size() - 10 : 0;
+  for (std::size_t k = first; k < actions.size(); ++k)
+    items.push_back(said_in_past(events[actions[k]]) + " (" + ago_of(events[actions[k]]) + ")");
+  reply.text = "You did " + number_word(actions.size()) + " thing" +
+               (actions.size() == 1 ? "" : "s") + (first ? ", the last ten of them: " : ": ") +
+               join(items, "and") + ".";
+  mention(reply.referents);
+  return reply;
+}
+
+// "When did I take the red bolt?"
+Reply Dialog::Impl::answer_when(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
   const auto& u = turn.u;
-  std::string key, called;
+  const auto& events = past();
+  auto found = matching(turn, u.object, u.verb, u.target);
+  const std::string what = u.object ? "the " + np_words(*u.object) : "that";
+  if (found.empty()) {
+    reply.text = "I have not seen you " + u.verb + " " + what + ".";
+    reply.reason = "no " + u.verb + " event matches";
+    return reply;
+  }
+  std::vector<std::string> items;
+  for (auto i : found) {
+    items.push_back(said_in_past(events[i]) + " " + ago_of(events[i]));
+    if (!events[i].id.empty() && std::find(reply.referents.begin(), reply.referents.end(),
+                                           events[i].id) == reply.referents.end())
+      reply.referents.push_back(events[i].id);
+  }
+  reply.text = (found.size() == 1 ? "" : capitalise(number_word(found.size())) + " times: ") +
+               join(items, "and") + ".";
+  reply.text = capitalise(reply.text);
+  mention(reply.referents);
+  return reply;
+}
+
+namespace {
+
+// The hands before event `i`, from the event itself: the acting hand held X (put, screw: the
+// other hand held Y); the other hand is as after it.
+std::array<std::string, 2> hands_before(const std::vector<ActionEvent>& events, std::size_t i) {
+  const auto& e = events[i];
+  std::array<std::string, 2> before;
+  for (Hand h : {Hand::left, Hand::right})
+    if (!e.hands[static_cast<int>(h)].empty())
+      before[static_cast<int>(h)] = e.hands[static_cast<int>(h)].notation;
+  if (e.hand) {
+    const int acting = static_cast<int>(*e.hand), other = 1 - acting;
+    if (e.kind == ActionKind::pick) before[acting].clear();
+    if (e.kind == ActionKind::place || e.kind == ActionKind::connect) before[acting] = e.subject;
+    if (e.kind == ActionKind::put || e.kind == ActionKind::screw) {
+      before[acting] = e.subject;
+      before[other] = e.object;
+    }
+  } else if (i > 0) {
+    const auto& previous = events[i - 1].hands;
+    for (int h = 0; h < 2; ++h) before[h] = previous[h].empty() ? "" : previous[h].notation;
+  }
+  return before;
+}
+
+}  // namespace
+
+// "What was in my left hand before I screwed?"
+Reply Dialog::Impl::answer_held_before(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  const auto& u = turn.u;
+  auto found = matching(turn, u.object, u.verb, u.target);
+  if (found.empty()) {
+    reply.text = "I have not seen you " + u.verb +
+                 (u.object ? " the " + np_words(*u.object) : std::string()) + ".";
+    return reply;
+  }
+  const auto& e = past()[found.back()];
+  const auto before = hands_before(past(), found.back());
+  std::vector<Hand> asked =
+      u.hand ? std::vector<Hand>{*u.hand} : std::vector<Hand>{Hand::left, Hand::right};
+  std::vector<std::string> parts;
+  for (Hand h : asked) {
+    const auto& held = before[static_cast<int>(h)];
+    parts.push_back(hand_text(h) + " " +
+                    (held.empty() ? "was empty" : "held " + describe(thing_of(held))));
+  }
+  reply.text = "Before " + said_in_past(e) + " (" + ago_of(e) + "), " + join(parts, "and") + ".";
+  if (!e.id.empty()) reply.referents = {e.id};
+  reply.reason = reasoning::describe(e);
+  mention(reply.referents);
+  return reply;
+}
+
+// "How many parts have I used?": the parts taken from the table, each once.
+Reply Dialog::Impl::answer_used(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  const auto& events = past();
+  std::vector<Thing> used;
+  std::set<std::string> ids;
+  for (auto i : person_actions()) {
+    const auto& e = events[i];
+    if (e.kind != ActionKind::pick || !ids.insert(e.id).second) continue;
+    Thing t = thing_of(e.subject);
+    t.id = e.id;
+    if (t.part()) used.push_back(std::move(t));
+  }
+  NounPhrase np = turn.u.object ? *turn.u.object : NounPhrase{};
+  np.extreme = Extreme::none;
+  np.on_table = np.held = false;
+  auto r = resolve(np, used, false);
+  const std::string noun = np.noun.empty() || np.noun == "thing" ? "part" : np.noun;
+  std::string adjectives = np.colour.empty() ? "" : np.colour + " ";
+  if (r.matches.empty()) {
+    reply.text = "You have not used any " + adjectives + plural_of(noun) + " yet.";
+    return reply;
+  }
+  std::vector<std::string> items;
+  for (const auto& t : r.matches) {
+    items.push_back(with_article(part_words(t.part()->colour, t.part()->type)));
+    reply.referents.push_back(t.id);
+  }
+  const std::size_t n = r.matches.size();
+  reply.text = "You have used " + number_word(n) + " " + adjectives +
+               (n == 1 ? noun : plural_of(noun)) + ": " + join(items, "and") + ".";
+  mention(reply.referents);
+  return reply;
+}
+
+// "Why is the bolt in my hand?": the last event that brought it where it is, and the
+// instruction werkbank gave for it.
+Reply Dialog::Impl::answer_why(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  const auto& events = past();
+  const Thing* x = nullptr;
+  if (auto r = resolve_slot(turn, *turn.u.object, turn.bound_object, true, false, x)) return *r;
+  reply.referents = {x->id};
+  const std::string it = capitalise(describe(*x));
+  std::optional<std::size_t> cause;
+  for (std::size_t i = events.size(); i-- > 0;) {
+    const auto& e = events[i];
+    if (e.id != x->id) continue;
+    const bool brings_to_hand = e.kind == ActionKind::pick || e.kind == ActionKind::put ||
+                                e.kind == ActionKind::screw || e.kind == ActionKind::connect;
+    const bool brings_to_table = e.kind == ActionKind::place || e.kind == ActionKind::new_part;
+    if ((x->hand && brings_to_hand) || (!x->hand && brings_to_table)) {
+      cause = i;
+      break;
+    }
+  }
+  const std::string where = x->hand ? "in " + hand_text(*x->hand) : "on the table";
+  if (!cause) {
+    reply.text = it + " has been " + where + " since I started watching.";
+    return reply;
+  }
+  const auto& e = events[*cause];
+  reply.text = it + " is " + where + " because " + said_in_past(e) + " " + ago_of(e);
+  for (auto i = instructed_.rbegin(); i != instructed_.rend(); ++i)
+    if (i->t <= e.t && (i->action.object == x->id || i->action.target == x->id) &&
+        verb_names(i->action.verb, e.kind)) {
+      reply.text += ", as I had asked you to (\"" + i->text + "\")";
+      break;
+    }
+  reply.text += ". The event: " + reasoning::describe(e) + ".";
+  mention(reply.referents);
+  return reply;
+}
+
+// The assembly "how did I build …?" asks about: a stored name, or a description of a thing
+// here; its structure key and how it is called, or the reply when there is none.
+std::optional<Reply> Dialog::Impl::how_built_target(const Turn& turn, Reply& reply,
+                                                    std::string& key, std::string& called) {
+  const auto& u = turn.u;
   if (!u.name.empty() && stored(u.name)) {
     key = structure_key(*stored(u.name));
     called = "the " + u.name;
-  } else if (u.object) {
-    const Thing* x = nullptr;
-    if (auto r = resolve_slot(turn, *u.object, turn.bound_object, true, true, x)) return *r;
-    if (!x->is_assembly()) {
-      reply.text = capitalise(describe(*x)) + " is a single part: nobody built it.";
-      return reply;
-    }
-    key = structure_key(*x->structure);
-    called = describe(*x);
-  } else {
+    return std::nullopt;
+  }
+  if (!u.object) {
     reply.act = Act::reject;
     reply.text = "I don't know an assembly called '" + u.name + "'.";
     return reply;
   }
+  const Thing* x = nullptr;
+  if (auto r = resolve_slot(turn, *u.object, turn.bound_object, true, true, x)) return *r;
+  if (!x->is_assembly()) {
+    reply.text = capitalise(describe(*x)) + " is a single part: nobody built it.";
+    return reply;
+  }
+  key = structure_key(*x->structure);
+  called = describe(*x);
+  return std::nullopt;
+}
+
+namespace {
+
+// The events that built the structure placed at `placed`: back from that Place through
+// every Put, Screw and Pick of the ids that went into it (an assembly keeps its id while
+// parts are added; a placed subassembly picked again joins with its own Place), in order.
+std::vector<std::size_t> building_steps(const std::vector<ActionEvent>& events,
+                                        std::size_t placed) {
+  std::set<std::string> ids{events[placed].id};
+  std::vector<std::size_t> steps{placed};
+  for (std::size_t i = placed; i-- > 0;) {
+    const auto& e = events[i];
+    if (e.id.empty() || !ids.count(e.id)) continue;
+    if (e.kind == ActionKind::put || e.kind == ActionKind::screw || e.kind == ActionKind::connect) {
+      steps.push_back(i);
+      if (i > 0)
+        for (const auto& held : events[i - 1].hands)
+          if (!held.empty()) ids.insert(held.id);
+    } else if (e.kind == ActionKind::pick || e.kind == ActionKind::place) {
+      steps.push_back(i);
+    }
+  }
+  std::reverse(steps.begin(), steps.end());
+  return steps;
+}
+
+// One building step as a plan step ("pick red-round-bolt", "put", "place a1"; "" for a
+// connect). A Place before the last is a subassembly put aside and picked again by its id
+// (`named`).
+std::string plan_step(const ActionEvent& e, bool last, const std::set<std::string>& named) {
+  auto part_kind = [](const std::string& notation) {
+    auto part = assembly::parse_part(notation);
+    return part ? part->kind() : notation;
+  };
+  switch (e.kind) {
+    case ActionKind::pick:
+      return "pick " + (named.count(e.id) ? e.id : part_kind(e.subject));
+    case ActionKind::put:
+      return "put";
+    case ActionKind::screw:
+      return "screw";
+    case ActionKind::place:
+      return last ? "place" : "place " + e.id;
+    default:
+      return "";
+  }
+}
+
+// One building step in words ("took the red round bolt with your left hand"), with `what`
+// the thing it moved.
+std::string step_words(const ActionEvent& e, bool last, const std::string& what) {
+  switch (e.kind) {
+    case ActionKind::pick:
+      return "took " + what + (e.hand ? " with " + hand_text(*e.hand) : "");
+    case ActionKind::put:
+      return "put " + what + " on the bolt";
+    case ActionKind::screw:
+      return "screwed " + what + " on";
+    case ActionKind::connect:
+      return "tightened it";
+    case ActionKind::place:
+      return last ? "placed it on the table" : "put it aside on the table";
+    default:
+      return "";
+  }
+}
+
+}  // namespace
+
+// "How did I build the propeller?": the plan recovered from the events (building_steps).
+Reply Dialog::Impl::answer_how_built(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  const auto& events = past();
+  std::string key, called;
+  if (auto r = how_built_target(turn, reply, key, called)) return *r;
   std::optional<std::size_t> placed;
   for (std::size_t i = events.size(); i-- > 0;) {
     const auto& e = events[i];
@@ -388,74 +487,21 @@ Reply Dialog::answer_how_built(const Turn& turn, Reply reply) {
     reply.text = "I have not seen you build " + called + ".";
     return reply;
   }
-  std::set<std::string> ids{events[*placed].id};
-  std::vector<std::size_t> steps{*placed};
-  for (std::size_t i = *placed; i-- > 0;) {
-    const auto& e = events[i];
-    if (e.id.empty() || !ids.count(e.id)) continue;
-    if (e.kind == ActionKind::put || e.kind == ActionKind::screw || e.kind == ActionKind::connect) {
-      steps.push_back(i);
-      if (i > 0)
-        for (const auto& held : events[i - 1].hands)
-          if (!held.empty()) ids.insert(held.id);
-    } else if (e.kind == ActionKind::pick || e.kind == ActionKind::place) {
-      steps.push_back(i);
-    }
-  }
-  std::reverse(steps.begin(), steps.end());
-  // A Place before the last is a subassembly put aside and picked again by its id.
+  const auto steps = building_steps(events, *placed);
   std::set<std::string> named;
   for (auto i : steps)
     if (events[i].kind == ActionKind::place && i != *placed) named.insert(events[i].id);
-  std::vector<std::string> words, plan;
-  auto part_kind = [](const std::string& notation) {
-    auto part = assembly::parse_part(notation);
-    return part ? part->kind() : notation;
-  };
+  std::vector<std::string> words;
+  std::string plan_text;
   for (auto i : steps) {
     const auto& e = events[i];
-    switch (e.kind) {
-      case ActionKind::pick:
-        plan.push_back("pick " + (named.count(e.id) ? e.id : part_kind(e.subject)));
-        break;
-      case ActionKind::put:
-        plan.push_back("put");
-        break;
-      case ActionKind::screw:
-        plan.push_back("screw");
-        break;
-      case ActionKind::place:
-        plan.push_back(i == *placed ? "place" : "place " + e.id);
-        break;
-      default:
-        break;
-    }
-    Thing t;
-    t.notation = e.kind == ActionKind::put || e.kind == ActionKind::screw ? e.object : e.subject;
-    if (auto parsed = assembly::parse_assembly(t.notation)) t.structure = *parsed;
-    const std::string what = describe(t);
-    switch (e.kind) {
-      case ActionKind::pick:
-        words.push_back("took " + what + (e.hand ? " with " + hand_text(*e.hand) : ""));
-        break;
-      case ActionKind::put:
-        words.push_back("put " + what + " on the bolt");
-        break;
-      case ActionKind::screw:
-        words.push_back("screwed " + what + " on");
-        break;
-      case ActionKind::connect:
-        words.push_back("tightened it");
-        break;
-      case ActionKind::place:
-        words.push_back(i == *placed ? "placed it on the table" : "put it aside on the table");
-        break;
-      default:
-        break;
-    }
+    const bool joined = e.kind == ActionKind::put || e.kind == ActionKind::screw;
+    if (auto step = plan_step(e, i == *placed, named); !step.empty())
+      plan_text += (plan_text.empty() ? "" : "; ") + step;
+    if (auto said = step_words(e, i == *placed, describe(thing_of(joined ? e.object : e.subject)));
+        !said.empty())
+      words.push_back(said);
   }
-  std::string plan_text;
-  for (const auto& p : plan) plan_text += (plan_text.empty() ? "" : "; ") + p;
   const std::string from = ago(now() - events[steps.front()].t),
                     to = ago(now() - events[*placed].t);
   reply.text = "You built " + called + " in " + number_word(steps.size()) + " steps" +

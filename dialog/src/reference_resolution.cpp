@@ -15,34 +15,224 @@ namespace werkbank::dialog {
 
 using namespace wording;
 
-Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing>& all,
-                                   bool for_naming, int depth) const {
-  // The candidates that lie on the table (not in a hand).
-  const auto lying_on_table = [](const std::vector<Thing>& candidates) {
-    std::vector<Thing> out;
-    for (const auto& t : candidates)
-      if (!t.hand) out.push_back(t);
-    return out;
-  };
-  // Smaller is further towards `side` (left, right, near, far); left for any other value.
-  const auto extreme_key = [](const Thing& t, Extreme side) {
-    switch (side) {
-      case Extreme::rightmost:
-        return -t.x;
-      case Extreme::nearest:
-        return t.y;
-      case Extreme::farthest:
-        return -t.y;
-      default:
-        return t.x;
+namespace {
+
+// The candidates that lie on the table (not in a hand).
+std::vector<Thing> lying_on_table(const std::vector<Thing>& candidates) {
+  std::vector<Thing> out;
+  for (const auto& t : candidates)
+    if (!t.hand) out.push_back(t);
+  return out;
+}
+
+// Smaller is further towards `side` (left, right, near, far); left for any other value.
+double extreme_key(const Thing& t, Extreme side) {
+  switch (side) {
+    case Extreme::rightmost:
+      return -t.x;
+    case Extreme::nearest:
+      return t.y;
+    case Extreme::farthest:
+      return -t.y;
+    default:
+      return t.x;
+  }
+}
+
+// Keeps the candidates for which `predicate` holds.
+template <typename Predicate>
+void keep_if(std::vector<Thing>& c, Predicate predicate) {
+  c.erase(std::remove_if(c.begin(), c.end(), [&](const Thing& t) { return !predicate(t); }),
+          c.end());
+}
+
+const Thing* by_id(const std::vector<Thing>& all, const std::string& id) {
+  for (const auto& t : all)
+    if (t.id == id) return &t;
+  return nullptr;
+}
+
+const Thing* only_assembly(const std::vector<Thing>& all) {
+  const Thing* only = nullptr;
+  int count = 0;
+  for (const auto& a : all)
+    if (a.is_assembly()) {
+      only = &a;
+      ++count;
     }
-  };
+  return count == 1 ? only : nullptr;
+}
+
+// Whether the part has the description's part attributes (type, colour, holes, head).
+bool part_matches(const NounPhrase& description, const assembly::Part& p) {
+  if (!description.types.empty()) {
+    const bool any_bolt =
+        p.type == "bolt" &&
+        std::any_of(description.types.begin(), description.types.end(),
+                    [](const std::string& t) { return t.find("bolt") != std::string::npos; });
+    if (!any_bolt && std::find(description.types.begin(), description.types.end(), p.type) ==
+                         description.types.end())
+      return false;
+  }
+  if (!description.colour.empty() && p.colour != description.colour) return false;
+  const auto* type = assembly::type_of(p);
+  if (description.holes > 0 && (!type || type->holes != description.holes)) return false;
+  if (!description.head.empty() && (!type || type->head != description.head)) return false;
+  return true;
+}
+
+// A part attribute: the part itself, or (when no single part matches) the bolt of a
+// partial assembly that can still take parts ("the red bolt" after a ring went on it).
+// Without part attributes a catalogue noun keeps the parts.
+void keep_by_part(const NounPhrase& np, const NounPhrase& description, std::vector<Thing>& c) {
+  const bool part_attributes = !description.types.empty() || !description.colour.empty() ||
+                               description.holes > 0 || !description.head.empty();
+  if (!part_attributes) {
+    if (description.part_only && np.name.empty())
+      keep_if(c, [](const Thing& t) { return t.part() != nullptr; });
+    return;
+  }
+  auto direct = c;
+  keep_if(direct, [&](const Thing& t) { return t.part() && part_matches(description, *t.part()); });
+  if (!direct.empty()) {
+    c = std::move(direct);
+    return;
+  }
+  keep_if(c, [&](const Thing& t) {
+    return t.is_assembly() && t.structure->free_ports().can_be_bolt() &&
+           !t.structure->parts().empty() &&
+           assembly::function_of(t.structure->parts().front()) == assembly::PartFunction::bolt &&
+           part_matches(description, t.structure->parts().front()) &&
+           std::all_of(
+               description.types.begin(), description.types.end(),
+               [](const std::string& type) { return type.find("bolt") != std::string::npos; });
+  });
+}
+
+// Whether `t` stands in the relation (left of, behind, next to, between …) to the landmarks;
+// nearest / farthest hold for every candidate (chosen by distance afterwards).
+bool related(const NounPhrase& np, const Thing& t, const std::vector<Thing>& landmarks,
+             const std::vector<Thing>& second, double near) {
+  if (np.relation == Relation::nearest_to || np.relation == Relation::farthest_from) return true;
+  if (np.relation == Relation::between) {
+    for (const auto& a : landmarks)
+      for (const auto& b : second) {
+        const double dx = b.x - a.x, dy = b.y - a.y, length2 = dx * dx + dy * dy;
+        if (length2 <= 0) continue;
+        const double s = ((t.x - a.x) * dx + (t.y - a.y) * dy) / length2;
+        const double off = std::abs((t.x - a.x) * dy - (t.y - a.y) * dx) / std::sqrt(length2);
+        if (s > 0 && s < 1 && off <= near) return true;
+      }
+    return false;
+  }
+  for (const auto& l : landmarks) {
+    switch (np.relation) {
+      case Relation::left_of:
+        if (t.x < l.x) return true;
+        break;
+      case Relation::right_of:
+        if (t.x > l.x) return true;
+        break;
+      case Relation::in_front_of:
+        if (t.y < l.y) return true;
+        break;
+      case Relation::behind:
+        if (t.y > l.y) return true;
+        break;
+      case Relation::next_to:
+        if (std::hypot(t.x - l.x, t.y - l.y) <= near) return true;
+        break;
+      default:
+        break;
+    }
+  }
+  return false;
+}
+
+// "the longest bar", "the smallest part": sizes from the catalogue; things without that
+// size (an assembly has no length) drop out when others have one. Equal sizes keep every
+// candidate (a question follows).
+void keep_by_size(const NounPhrase& np, std::vector<Thing>& c,
+                  std::optional<double> (*size_of)(const Thing&, bool)) {
+  if (np.size == Size::none || c.size() <= 1) return;
+  const bool length = np.size == Size::longest || np.size == Size::shortest;
+  const bool most = np.size == Size::longest || np.size == Size::biggest;
+  std::optional<double> best;
+  for (const auto& t : c)
+    if (auto v = size_of(t, length))
+      best = !best ? *v : most ? std::max(*best, *v) : std::min(*best, *v);
+  if (best) keep_if(c, [&](const Thing& t) { return size_of(t, length) == best; });
+}
+
+// "the second bolt from the left": count the candidates on the table from that side.
+Resolution by_ordinal(const NounPhrase& np, const std::vector<Thing>& c) {
   Resolution r;
-  auto by_id = [&](const std::string& id) -> const Thing* {
-    for (const auto& t : all)
-      if (t.id == id) return &t;
-    return nullptr;
-  };
+  std::vector<Thing> on_table = lying_on_table(c);
+  const Extreme side = np.extreme == Extreme::none ? Extreme::leftmost : np.extreme;
+  std::stable_sort(on_table.begin(), on_table.end(), [&](const Thing& a, const Thing& b) {
+    return extreme_key(a, side) < extreme_key(b, side);
+  });
+  const auto n = static_cast<std::size_t>(np.ordinal);
+  if (on_table.size() < n) {
+    r.problem = on_table.empty() ? "There is no " + np_words(np) + "."
+                                 : "There " + std::string(on_table.size() == 1 ? "is" : "are") +
+                                       " only " + number_word(on_table.size()) + " on the table.";
+    return r;
+  }
+  r.matches = {on_table[n - 1]};
+  return r;
+}
+
+// Superlatives ("the leftmost", "the middle one") are about table positions; hands count
+// only when nothing is on the table.
+void keep_extreme(const NounPhrase& np, std::vector<Thing>& c) {
+  if (np.extreme == Extreme::none || c.size() <= 1) return;
+  if (auto on_table = lying_on_table(c); !on_table.empty()) c = std::move(on_table);
+  auto key = [&](const Thing& t) { return extreme_key(t, np.extreme); };
+  if (np.extreme == Extreme::middle) {
+    std::sort(c.begin(), c.end(), [&](const Thing& a, const Thing& b) { return a.x < b.x; });
+    if (c.size() % 2 == 1)
+      c = {c[c.size() / 2]};
+    else
+      c = {c[c.size() / 2 - 1], c[c.size() / 2]};
+    return;
+  }
+  double best = key(c.front());
+  for (const auto& t : c) best = std::min(best, key(t));
+  keep_if(c, [&](const Thing& t) { return key(t) <= best; });
+}
+
+}  // namespace
+
+// The steps: a pronoun, else the candidates narrowed by "other", name, part attributes,
+// kind, hand or table, a spatial relation, size, then an ordinal or a superlative.
+Resolution Dialog::Impl::resolve(const NounPhrase& np, const std::vector<Thing>& all,
+                                 bool for_naming, int depth) const {
+  if (np.pronoun == Pronoun::it || np.pronoun == Pronoun::this_one)
+    return resolve_pronoun(np, all, for_naming);
+  if (np.pronoun == Pronoun::both) return resolve_both(np, all);
+  std::vector<Thing> c = all;
+  const NounPhrase description = np.pronoun == Pronoun::other ? keep_other(np, c) : np;
+  if (!np.name.empty()) keep_named(np.name, c);
+  keep_by_part(np, description, c);
+  if (description.assembly_only) keep_if(c, [](const Thing& t) { return t.is_assembly(); });
+  if (np.hand) keep_if(c, [&](const Thing& t) { return t.hand == np.hand; });
+  if (np.held) keep_if(c, [](const Thing& t) { return t.hand.has_value(); });
+  if (np.on_table) keep_if(c, [](const Thing& t) { return !t.hand.has_value(); });
+  Resolution r;
+  if (np.relation != Relation::none && np.landmark && !keep_related(np, all, depth, c, r.problem))
+    return r;
+  keep_by_size(np, c, &Impl::size_of);
+  if (np.ordinal > 0) return by_ordinal(np, c);
+  keep_extreme(np, c);
+  r.matches = std::move(c);
+  return r;
+}
+
+// "it", "this", "that (one)": the salience order (dialog.hpp); naming prefers the assembly
+// placed, taken or mentioned last.
+Resolution Dialog::Impl::resolve_pronoun(const NounPhrase& np, const std::vector<Thing>& all,
+                                         bool for_naming) const {
   auto most_recent = [&](bool assemblies_only) -> const Thing* {
     const Thing* best = nullptr;
     long best_time = -1;
@@ -57,261 +247,136 @@ Dialog::Resolution Dialog::resolve(const NounPhrase& np, const std::vector<Thing
     }
     return best_time >= 0 ? best : nullptr;
   };
-  auto only_assembly = [&]() -> const Thing* {
-    const Thing* only = nullptr;
-    int count = 0;
-    for (const auto& a : all)
-      if (a.is_assembly()) {
-        only = &a;
-        ++count;
-      }
-    return count == 1 ? only : nullptr;
-  };
-  if (np.pronoun == Pronoun::it || np.pronoun == Pronoun::this_one) {
-    const Thing* t = nullptr;
-    if (for_naming) t = most_recent(true);
-    // Nothing was placed, taken or mentioned yet: the only assembly there is.
-    if (!t && for_naming) t = only_assembly();
-    // The salience order (dialog.hpp): the object of the last instruction or observed action,
-    // then the last answer's one referent, then what the person holds.
-    if (!t) {
-      for (const auto& id : salient(all, 1))
-        if ((t = by_id(id))) break;
-    }
-    if (!t) t = most_recent(false);
-    // Nothing was placed, taken or mentioned yet: "this" is the only assembly there is.
-    if (!t && np.pronoun == Pronoun::this_one) t = only_assembly();
-    if (!t) {
-      r.problem = "I don't know yet what '" + core::printable(from_system_side(np.text), 40) +
-                  "' refers to.";
-      return r;
-    }
-    r.matches.push_back(*t);
+  Resolution r;
+  const Thing* t = nullptr;
+  if (for_naming) t = most_recent(true);
+  // Nothing was placed, taken or mentioned yet: the only assembly there is.
+  if (!t && for_naming) t = only_assembly(all);
+  // The salience order (dialog.hpp): the object of the last instruction or observed action,
+  // then the last answer's one referent, then what the person holds.
+  if (!t) {
+    for (const auto& id : salient(all, 1))
+      if ((t = by_id(all, id))) break;
+  }
+  if (!t) t = most_recent(false);
+  // Nothing was placed, taken or mentioned yet: "this" is the only assembly there is.
+  if (!t && np.pronoun == Pronoun::this_one) t = only_assembly(all);
+  if (!t) {
+    r.problem =
+        "I don't know yet what '" + core::printable(from_system_side(np.text), 40) + "' refers to.";
     return r;
   }
-  if (np.pronoun == Pronoun::both) {
-    for (const auto& id : salient(all, 2))
-      if (const Thing* t = by_id(id)) r.matches.push_back(*t);
-    if (r.matches.size() != 2) {
-      r.matches.clear();
-      r.problem = "I don't know which two things '" + from_system_side(np.text) + "' means.";
-    }
-    return r;
+  r.matches.push_back(*t);
+  return r;
+}
+
+// "both", "the two": the two salient things.
+Resolution Dialog::Impl::resolve_both(const NounPhrase& np, const std::vector<Thing>& all) const {
+  Resolution r;
+  for (const auto& id : salient(all, 2))
+    if (const Thing* t = by_id(all, id)) r.matches.push_back(*t);
+  if (r.matches.size() != 2) {
+    r.matches.clear();
+    r.problem = "I don't know which two things '" + from_system_side(np.text) + "' means.";
   }
-  std::vector<Thing> c = all;
-  auto keep = [&](auto predicate) {
-    c.erase(std::remove_if(c.begin(), c.end(), [&](const Thing& t) { return !predicate(t); }),
-            c.end());
-  };
+  return r;
+}
+
+NounPhrase Dialog::Impl::keep_other(const NounPhrase& np, std::vector<Thing>& c) const {
+  keep_if(c, [&](const Thing& t) {
+    return std::find(focus_.begin(), focus_.end(), t.id) == focus_.end();
+  });
   NounPhrase description = np;
-  if (np.pronoun == Pronoun::other) {
-    keep([&](const Thing& t) {
-      return std::find(focus_.begin(), focus_.end(), t.id) == focus_.end();
-    });
-    if (last_np_ && np.types.empty() && np.colour.empty() && np.holes == 0 && np.head.empty() &&
-        !np.assembly_only) {
-      // "the other one" after "the yellow cube": another cube, whatever its colour.
-      description.types = last_np_->types;
-      description.assembly_only = last_np_->assembly_only;
-      description.part_only = last_np_->part_only;
-    }
+  if (last_np_ && np.types.empty() && np.colour.empty() && np.holes == 0 && np.head.empty() &&
+      !np.assembly_only) {
+    // "the other one" after "the yellow cube": another cube, whatever its colour.
+    description.types = last_np_->types;
+    description.assembly_only = last_np_->assembly_only;
+    description.part_only = last_np_->part_only;
   }
-  if (!np.name.empty()) {
-    // By structure: the canonical key of the stored assembly (any of its names).
-    std::string key;
-    if (auto named = stored(np.name)) key = structure_key(*named);
-    keep([&](const Thing& t) {
-      if (!t.is_assembly()) return false;
-      if (!key.empty()) return structure_key(*t.structure) == key;
-      auto name = name_of(t);
-      return name && folded_equal(*name, np.name);
-    });
+  return description;
+}
+
+// By structure: the canonical key of the stored assembly (any of its names); without a
+// stored one, by the name the store gives the thing.
+void Dialog::Impl::keep_named(const std::string& name, std::vector<Thing>& c) const {
+  std::string key;
+  if (auto named = stored(name)) key = structure_key(*named);
+  keep_if(c, [&](const Thing& t) {
+    if (!t.is_assembly()) return false;
+    if (!key.empty()) return structure_key(*t.structure) == key;
+    auto given = name_of(t);
+    return given && folded_equal(*given, name);
+  });
+}
+
+// A landmark is anything on the table or in the hands, not only the candidates (the answer
+// to a clarification question may name a part outside them), and lies on the table.
+bool Dialog::Impl::landmark_of(const NounPhrase& l, const std::vector<Thing>& everything, int depth,
+                               Resolution& out) const {
+  out = resolve(l, everything, false, depth + 1);
+  if (!out.problem.empty()) return false;
+  if (out.matches.empty()) {
+    out.problem = "There is no " + np_words(l) + " on the table or in your hands.";
+    return false;
   }
-  // A part attribute: the part itself, or (when no single part matches) the bolt of a
-  // partial assembly that can still take parts ("the red bolt" after a ring went on it).
-  auto part_matches = [&](const assembly::Part& p) {
-    if (!description.types.empty()) {
-      const bool any_bolt =
-          p.type == "bolt" &&
-          std::any_of(description.types.begin(), description.types.end(),
-                      [](const std::string& t) { return t.find("bolt") != std::string::npos; });
-      if (!any_bolt && std::find(description.types.begin(), description.types.end(), p.type) ==
-                           description.types.end())
-        return false;
-    }
-    if (!description.colour.empty() && p.colour != description.colour) return false;
-    const auto* type = assembly::type_of(p);
-    if (description.holes > 0 && (!type || type->holes != description.holes)) return false;
-    if (!description.head.empty() && (!type || type->head != description.head)) return false;
-    return true;
+  std::erase_if(out.matches, [](const Thing& t) { return t.hand.has_value(); });
+  if (out.matches.empty()) {
+    out.problem = "The " + np_words(l) + " is in your hand, not on the table.";
+    return false;
+  }
+  return true;
+}
+
+bool Dialog::Impl::keep_related(const NounPhrase& np, const std::vector<Thing>& all, int depth,
+                                std::vector<Thing>& c, std::string& problem) const {
+  if (depth > 4) {
+    problem = "That description is nested too deeply for me.";
+    return false;
+  }
+  const std::vector<Thing> everything = scene_ ? things() : all;
+  Resolution landmark, second;
+  if (!landmark_of(*np.landmark, everything, depth, landmark)) {
+    problem = landmark.problem;
+    return false;
+  }
+  if (np.landmark2 && !landmark_of(*np.landmark2, everything, depth, second)) {
+    problem = second.problem;
+    return false;
+  }
+  auto is_landmark = [&](const Thing& t) {
+    for (const auto* set : {&landmark.matches, &second.matches})
+      for (const auto& l : *set)
+        if (l.id == t.id) return true;
+    return false;
   };
-  const bool part_attributes = !description.types.empty() || !description.colour.empty() ||
-                               description.holes > 0 || !description.head.empty();
-  if (part_attributes) {
-    auto direct = c;
-    direct.erase(
-        std::remove_if(direct.begin(), direct.end(),
-                       [&](const Thing& t) { return !t.part() || !part_matches(*t.part()); }),
-        direct.end());
-    if (direct.empty()) {
-      keep([&](const Thing& t) {
-        return t.is_assembly() && t.structure->free_ports().can_be_bolt() &&
-               !t.structure->parts().empty() &&
-               assembly::function_of(t.structure->parts().front()) ==
-                   assembly::PartFunction::bolt &&
-               part_matches(t.structure->parts().front()) &&
-               std::all_of(
-                   description.types.begin(), description.types.end(),
-                   [](const std::string& type) { return type.find("bolt") != std::string::npos; });
-      });
-    } else {
-      c = std::move(direct);
-    }
-  } else if (description.part_only && np.name.empty()) {
-    keep([](const Thing& t) { return t.part() != nullptr; });
-  }
-  if (description.assembly_only) keep([](const Thing& t) { return t.is_assembly(); });
-  if (np.hand) keep([&](const Thing& t) { return t.hand == np.hand; });
-  if (np.held) keep([](const Thing& t) { return t.hand.has_value(); });
-  if (np.on_table) keep([](const Thing& t) { return !t.hand.has_value(); });
-  if (np.relation != Relation::none && np.landmark) {
-    if (depth > 4) {
-      r.problem = "That description is nested too deeply for me.";
-      return r;
-    }
-    // A landmark is anything on the table or in the hands, not only the candidates (the
-    // answer to a clarification question may name a part outside them).
-    const std::vector<Thing> everything = scene_ ? things() : all;
-    auto landmark_of = [&](const NounPhrase& l, Resolution& out) {
-      out = resolve(l, everything, false, depth + 1);
-      if (!out.problem.empty()) return false;
-      if (out.matches.empty()) {
-        out.problem = "There is no " + np_words(l) + " on the table or in your hands.";
-        return false;
-      }
-      std::erase_if(out.matches, [](const Thing& t) { return t.hand.has_value(); });
-      if (out.matches.empty()) {
-        out.problem = "The " + np_words(l) + " is in your hand, not on the table.";
-        return false;
-      }
-      return true;
-    };
-    Resolution landmark, second;
-    if (!landmark_of(*np.landmark, landmark)) return landmark;
-    if (np.landmark2 && !landmark_of(*np.landmark2, second)) return second;
-    const double near = lexicon_.options().near_distance;
-    auto is_landmark = [&](const Thing& t) {
-      for (const auto* set : {&landmark.matches, &second.matches})
-        for (const auto& l : *set)
-          if (l.id == t.id) return true;
-      return false;
-    };
+  const double near = lexicon_.options().near_distance;
+  keep_if(c, [&](const Thing& t) {
+    return !t.hand && !is_landmark(t) && related(np, t, landmark.matches, second.matches, near);
+  });
+  if ((np.relation == Relation::nearest_to || np.relation == Relation::farthest_from) &&
+      !c.empty()) {
     auto distance = [&](const Thing& t) {
       double best = 1e300;
       for (const auto& l : landmark.matches)
         best = std::min(best, std::hypot(t.x - l.x, t.y - l.y));
       return best;
     };
-    keep([&](const Thing& t) {
-      if (t.hand || is_landmark(t)) return false;
-      if (np.relation == Relation::nearest_to || np.relation == Relation::farthest_from)
-        return true;  // chosen by distance below
-      if (np.relation == Relation::between) {
-        for (const auto& a : landmark.matches)
-          for (const auto& b : second.matches) {
-            const double dx = b.x - a.x, dy = b.y - a.y, length2 = dx * dx + dy * dy;
-            if (length2 <= 0) continue;
-            const double s = ((t.x - a.x) * dx + (t.y - a.y) * dy) / length2;
-            const double off = std::abs((t.x - a.x) * dy - (t.y - a.y) * dx) / std::sqrt(length2);
-            if (s > 0 && s < 1 && off <= near) return true;
-          }
-        return false;
-      }
-      for (const auto& l : landmark.matches) {
-        switch (np.relation) {
-          case Relation::left_of:
-            if (t.x < l.x) return true;
-            break;
-          case Relation::right_of:
-            if (t.x > l.x) return true;
-            break;
-          case Relation::in_front_of:
-            if (t.y < l.y) return true;
-            break;
-          case Relation::behind:
-            if (t.y > l.y) return true;
-            break;
-          case Relation::next_to:
-            if (std::hypot(t.x - l.x, t.y - l.y) <= near) return true;
-            break;
-          default:
-            break;
-        }
-      }
-      return false;
-    });
-    if ((np.relation == Relation::nearest_to || np.relation == Relation::farthest_from) &&
-        !c.empty()) {
-      const bool nearest = np.relation == Relation::nearest_to;
-      double best = distance(c.front());
-      for (const auto& t : c)
-        best = nearest ? std::min(best, distance(t)) : std::max(best, distance(t));
-      keep([&](const Thing& t) { return distance(t) == best; });
-    }
-  }
-  if (np.size != Size::none && c.size() > 1) {
-    // Sizes from the catalogue; things without that size (an assembly has no length) drop
-    // out when others have one. Equal sizes keep every candidate (a question follows).
-    const bool length = np.size == Size::longest || np.size == Size::shortest;
-    const bool most = np.size == Size::longest || np.size == Size::biggest;
-    std::optional<double> best;
+    const bool nearest = np.relation == Relation::nearest_to;
+    double best = distance(c.front());
     for (const auto& t : c)
-      if (auto v = size_of(t, length))
-        best = !best ? *v : most ? std::max(*best, *v) : std::min(*best, *v);
-    if (best) keep([&](const Thing& t) { return size_of(t, length) == best; });
+      best = nearest ? std::min(best, distance(t)) : std::max(best, distance(t));
+    keep_if(c, [&](const Thing& t) { return distance(t) == best; });
   }
-  if (np.ordinal > 0) {
-    // "the second bolt from the left": count the candidates on the table from that side.
-    std::vector<Thing> on_table = lying_on_table(c);
-    const Extreme side = np.extreme == Extreme::none ? Extreme::leftmost : np.extreme;
-    std::stable_sort(on_table.begin(), on_table.end(), [&](const Thing& a, const Thing& b) {
-      return extreme_key(a, side) < extreme_key(b, side);
-    });
-    const auto n = static_cast<std::size_t>(np.ordinal);
-    if (on_table.size() < n) {
-      r.problem = on_table.empty() ? "There is no " + np_words(np) + "."
-                                   : "There " + std::string(on_table.size() == 1 ? "is" : "are") +
-                                         " only " + number_word(on_table.size()) + " on the table.";
-      return r;
-    }
-    r.matches = {on_table[n - 1]};
-    return r;
-  }
-  if (np.extreme != Extreme::none && c.size() > 1) {
-    // Superlatives are about table positions; hands count only when nothing is on the table.
-    if (auto on_table = lying_on_table(c); !on_table.empty()) c = std::move(on_table);
-    auto key = [&](const Thing& t) { return extreme_key(t, np.extreme); };
-    if (np.extreme == Extreme::middle) {
-      std::sort(c.begin(), c.end(), [&](const Thing& a, const Thing& b) { return a.x < b.x; });
-      if (c.size() % 2 == 1)
-        c = {c[c.size() / 2]};
-      else
-        c = {c[c.size() / 2 - 1], c[c.size() / 2]};
-    } else {
-      double best = key(c.front());
-      for (const auto& t : c) best = std::min(best, key(t));
-      keep([&](const Thing& t) { return key(t) <= best; });
-    }
-  }
-  r.matches = std::move(c);
-  return r;
+  return true;
 }
 
 // Resolves one slot of an utterance: a thing (out), or a reply (no match, a problem, or a
 // question, which becomes the open question).
-std::optional<Reply> Dialog::resolve_slot(const Turn& turn, const NounPhrase& np,
-                                          const std::optional<std::string>& bound, bool object_slot,
-                                          bool for_naming, const Thing*& out) {
+std::optional<Reply> Dialog::Impl::resolve_slot(const Turn& turn, const NounPhrase& np,
+                                                const std::optional<std::string>& bound,
+                                                bool object_slot, bool for_naming,
+                                                const Thing*& out) {
   if (bound) {
     out = turn.find(*bound);
     if (out) return std::nullopt;
@@ -342,7 +407,7 @@ std::optional<Reply> Dialog::resolve_slot(const Turn& turn, const NounPhrase& np
   return std::nullopt;
 }
 
-Reply Dialog::no_match(const NounPhrase& np, const std::string& extra, Reply reply) {
+Reply Dialog::Impl::no_match(const NounPhrase& np, const std::string& extra, Reply reply) {
   reply.act = Act::reject;
   std::string where = " on the table or in your hands";
   if (np.hand)
@@ -371,7 +436,26 @@ Reply Dialog::no_match(const NounPhrase& np, const std::string& extra, Reply rep
   return reply;
 }
 
-Reply Dialog::clarify(const NounPhrase& np, const std::vector<Thing>& candidates, Reply reply) {
+namespace {
+
+// "left", "right" or "middle": where a candidate lies among the candidates on the table
+// (`on_table`, sorted from left to right), when that tells it apart; else "".
+std::string position_word(const Thing& t, const std::vector<const Thing*>& on_table) {
+  if (t.hand || on_table.size() < 2) return "";
+  const auto at = std::find(on_table.begin(), on_table.end(), &t) - on_table.begin();
+  if (at == 0 && on_table[0]->x < on_table[1]->x) return "left";
+  const auto last = static_cast<std::ptrdiff_t>(on_table.size()) - 1;
+  if (at == last && on_table[last]->x > on_table[last - 1]->x) return "right";
+  if (on_table.size() == 3 && at == 1 && on_table[0]->x < on_table[1]->x &&
+      on_table[1]->x < on_table[2]->x)
+    return "middle";
+  return "";
+}
+
+}  // namespace
+
+Reply Dialog::Impl::clarify(const NounPhrase& np, const std::vector<Thing>& candidates,
+                            Reply reply) {
   reply.act = Act::clarify;
   for (const auto& t : candidates) reply.candidates.push_back(t.id);
   // For each candidate the shortest description that fits it and no other candidate:
@@ -387,17 +471,7 @@ Reply Dialog::clarify(const NounPhrase& np, const std::vector<Thing>& candidates
     if (!t.hand) on_table.push_back(&t);
   std::sort(on_table.begin(), on_table.end(),
             [](const Thing* a, const Thing* b) { return a->x < b->x; });
-  auto position = [&](const Thing& t) -> std::string {
-    if (t.hand || on_table.size() < 2) return "";
-    const auto at = std::find(on_table.begin(), on_table.end(), &t) - on_table.begin();
-    if (at == 0 && on_table[0]->x < on_table[1]->x) return "left";
-    const auto last = static_cast<std::ptrdiff_t>(on_table.size()) - 1;
-    if (at == last && on_table[last]->x > on_table[last - 1]->x) return "right";
-    if (on_table.size() == 3 && at == 1 && on_table[0]->x < on_table[1]->x &&
-        on_table[1]->x < on_table[2]->x)
-      return "middle";
-    return "";
-  };
+  auto position = [&](const Thing& t) { return position_word(t, on_table); };
   using Describe = std::function<std::string(const Thing&)>;
   const std::vector<std::pair<std::string, Describe>> ways{
       {"colour",

@@ -127,7 +127,7 @@ std::string ago(double seconds) {
 
 using namespace wording;
 
-std::string Dialog::describe(const Thing& t, bool with_place) const {
+std::string Dialog::Impl::describe(const Thing& t, bool with_place) const {
   std::string words;
   if (const auto* p = t.part()) {
     words = "the " + part_words(p->colour, p->type);

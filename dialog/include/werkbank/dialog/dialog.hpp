@@ -33,7 +33,6 @@
 // events: the scene's history, or a session recalled from the database's log (recall(),
 // memory.hpp). Times are said relative to now ("12 seconds ago").
 
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,11 +43,13 @@
 #include "werkbank/assembly/store.hpp"
 #include "werkbank/dialog/german.hpp"
 #include "werkbank/dialog/lexicon.hpp"
-#include "werkbank/dialog/utterance.hpp"
+#include "werkbank/reasoning/events.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
 #include "werkbank/reasoning/scene_state.hpp"
 
 namespace werkbank::dialog {
+
+using reasoning::Hand;  // left / right, as in the two-hand model
 
 enum class Act { instruction, answer, naming, clarify, reject, unknown, guide };
 std::string_view to_string(Act act);
@@ -99,6 +100,9 @@ class Dialog {
   // `store` may be null: then names cannot be stored or looked up. It must outlive the
   // dialog. `lexicon` defaults to Lexicon::standard().
   explicit Dialog(assembly::AssemblyStore* store = nullptr, const Lexicon* lexicon = nullptr);
+  ~Dialog();
+  Dialog(Dialog&&) noexcept;
+  Dialog& operator=(Dialog&&) noexcept;
 
   // Answers one utterance about `scene` (the owner's snapshot). `t` is the time of the
   // utterance on the scene's clock (0: not known — the latest time the scene knows).
@@ -121,7 +125,7 @@ class Dialog {
   std::optional<Reply> refused(const reasoning::ObservedAction& action, std::string_view reason,
                                const reasoning::SceneState& scene);
 
-  bool guiding() const { return guide_ != nullptr; }
+  bool guiding() const;
   // The plan and its current step while guiding(); nullopt otherwise (also once the last
   // step was done).
   std::optional<GuideState> guide_state() const;
@@ -129,107 +133,13 @@ class Dialog {
   // The language of the utterances and replies (german.hpp): English, German, or each
   // utterance's own (the default). Feedback on observed actions uses the language of the
   // last utterance.
-  void set_language(LanguageChoice choice) { language_choice_ = choice; }
+  void set_language(LanguageChoice choice);
   // The language of the last reply.
-  Language language() const { return language_; }
+  Language language() const;
 
  private:
-  struct Thing;       // a table item or hand content the person can refer to
-  struct Pending;     // an open clarification question
-  struct Guide;       // guided instruction along a plan
-  struct Resolution;  // what a noun phrase refers to
-  struct Turn;        // one utterance being answered
-  struct Observed;    // an action event as guidance compares it with a plan step
-
-  // dialog.cpp: the turn, the things of the scene, the focus.
-  Reply respond_english(std::string_view utterance, double t);
-  Reply handle(const Utterance& u, const std::optional<std::string>& bound_object,
-               const std::optional<std::string>& bound_target, Reply reply);
-  std::vector<Thing> things() const;
-  // The referents of a reply become salient: an instruction's object (action = true) or an
-  // answer's referents.
-  void mention(const std::vector<std::string>& ids, bool action = false);
-  std::optional<std::string> name_of(const Thing& t) const;
-  std::optional<assembly::Assembly> stored(const std::string& name) const;
-
-  // reference_resolution.cpp
-  Resolution resolve(const NounPhrase& np, const std::vector<Thing>& all, bool for_naming,
-                     int depth = 0) const;
-  std::optional<Reply> resolve_slot(const Turn& turn, const NounPhrase& np,
-                                    const std::optional<std::string>& bound, bool object_slot,
-                                    bool for_naming, const Thing*& out);
-  Reply clarify(const NounPhrase& np, const std::vector<Thing>& candidates, Reply reply);
-  Reply no_match(const NounPhrase& np, const std::string& extra, Reply reply);
-
-  // wording.cpp
-  std::string describe(const Thing& t, bool with_place = false) const;
-
-  // acts.cpp: one function per act of the person.
-  std::string holding(Hand h) const;  // what the hand holds, described
-  Reply small_talk(const Turn& turn);
-  Reply instruct(const Turn& turn);
-  Reply instruction(const Utterance& u, const Thing& object, const Thing* target, Reply reply);
-  Reply instruct_join(const Utterance& u, const Thing& x, const Thing* y, Reply reply);
-  Reply answer_hands(const Turn& turn);
-  Reply answer_table(const Turn& turn);
-  Reply answer_count(const Turn& turn);
-  Reply answer_about(const Turn& turn);
-  Reply answer_about_stored(const Turn& turn, const assembly::Assembly& stored);
-  Reply answer_where(const Turn& turn, const Thing& x, Reply reply);
-  Reply answer_fits(const Turn& turn, const Thing& x, Reply reply);
-  Reply answer_next(const Turn& turn);
-  Reply answer_match(const Turn& turn);
-  Reply name_assembly(const Turn& turn);
-  Reply answer_fragment(const Turn& turn);
-  Reply answer_help(const Turn& turn);
-  Reply answer_buildable(const Turn& turn);
-
-  // A thing's size from the catalogue (data/parts.json), for long / short and big / small:
-  // `length` — a misc part's holes, a bolt's thread length (nothing for nuts and
-  // assemblies); else its bulk — (holes + threads) * 10 + thickness for a misc or nut part,
-  // its thread length for a bolt, 100 per part for an assembly.
-  static std::optional<double> size_of(const Thing& t, bool length);
-  // Salience (dialog.hpp): the ids "it" (n = 1) or "both" (n = 2) may mean, best first.
-  std::vector<std::string> salient(const std::vector<Thing>& all, std::size_t n) const;
-
-  // memory.cpp: questions about the past.
-  Reply answer_past(const Turn& turn);
-  Reply answer_how_built(const Turn& turn, Reply reply);
-  const std::vector<reasoning::ActionEvent>& past() const;
-  double now() const;
-
-  // guidance.cpp
-  Reply start_guide(const std::string& name, Reply reply);
-  std::string describe_step(std::size_t index) const;
-  std::string step_text(std::size_t index) const;
-  std::string guide_feedback(const Observed& observed);
-  bool step_done(const Observed& observed) const;
-  std::pair<std::string, std::string> explain_mistake(const Observed& observed) const;
-
-  const reasoning::SceneState& scene() const { return *scene_; }
-
-  const reasoning::SceneState* scene_ = nullptr;  // the snapshot of the current call
-  assembly::AssemblyStore* store_;
-  const Lexicon& lexicon_;
-  std::vector<std::string> focus_;         // the referents of the last utterance
-  std::vector<std::string> action_focus_;  // the object of the last instruction or action
-  std::vector<std::string> answer_focus_;  // the referents of the last answer
-  long action_when_ = -1, answer_when_ = -1;
-  std::optional<SessionMemory> memory_;  // a recalled session
-  double utterance_t_ = 0;               // the time of the utterance being answered
-  struct Instructed {
-    double t = 0;
-    Action action;
-    std::string text;
-  };
-  std::vector<Instructed> instructed_;   // the instructions werkbank gave, in order
-  std::optional<NounPhrase> last_np_;    // its description, for "the other one"
-  std::map<std::string, long> recency_;  // id -> when it was last placed, taken or mentioned
-  long clock_ = 0;
-  std::shared_ptr<Pending> pending_;
-  std::shared_ptr<Guide> guide_;
-  LanguageChoice language_choice_ = LanguageChoice::automatic;
-  Language language_ = Language::en;
+  class Impl;  // the acts, reference resolution, memory and guidance (dialog/src)
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace werkbank::dialog
