@@ -390,11 +390,12 @@ Reply Dialog::Impl::answer_count(const Turn& turn) {
   return reply;
 }
 
-// Where is it, what is it made of, is it complete, what fits on it.
-Reply Dialog::Impl::answer_about(const Turn& turn) {
-  Reply reply = turn.reply;
+// The thing a question about one thing (where is it, what is it made of, is it complete,
+// what fits on it) asks about, with the reply begun (`reply`); or the whole reply instead —
+// a named assembly that is not here is described from the store.
+std::optional<Reply> Dialog::Impl::about(const Turn& turn, const Thing*& x, Reply& reply) {
+  reply = turn.reply;
   reply.act = Act::answer;
-  // A named assembly that is not here can still be described from the store.
   if (!turn.u.object->name.empty() && store_ && turn.u.intent != Intent::ask_fits) {
     auto r = resolve(*turn.u.object, turn.all, false);
     if (r.matches.empty()) {
@@ -403,37 +404,45 @@ Reply Dialog::Impl::answer_about(const Turn& turn) {
       return answer_about_stored(turn, *named);
     }
   }
-  const Thing* x = nullptr;
   if (auto r = resolve_slot(turn, *turn.u.object, turn.bound_object, true, false, x)) return *r;
   reply.referents = {x->id};
-  const std::string it = capitalise(describe(*x));
-  if (turn.u.intent == Intent::ask_where) {
-    return answer_where(turn, *x, reply);
-  } else if (turn.u.intent == Intent::ask_made_of) {
-    if (!x->structure) {
-      reply.text = "I don't know what " + describe(*x) + " is made of.";
-    } else if (const auto* p = x->part()) {
-      reply.text =
-          it + " is a single part" + (p->colour == "wood" ? ", made of wood" : std::string()) + ".";
-    } else {
-      std::vector<std::string> parts;
-      for (const auto& p : x->structure->parts())
-        parts.push_back(with_article(part_words(p.colour, p.type)));
-      reply.text =
-          it + " is made of " + number_word(parts.size()) + " parts: " + join(parts, "and") + ".";
-    }
-  } else if (turn.u.intent == Intent::ask_complete) {
-    if (!x->structure || x->part()) {
-      reply.text = it + " is a single part, not an assembly.";
-    } else if (x->structure->is_complete()) {
-      reply.text = "Yes, " + describe(*x) + " is complete.";
-    } else {
-      reply.text = "No, " + describe(*x) +
-                   " is not complete yet: it needs a nut part (a cube or a rhomb nut) "
-                   "screwed on.";
-    }
+  return std::nullopt;
+}
+
+// "What is the propeller made of?"
+Reply Dialog::Impl::answer_made_of(const Turn& turn) {
+  const Thing* x = nullptr;
+  Reply reply;
+  if (auto r = about(turn, x, reply)) return *r;
+  if (!x->structure) {
+    reply.text = "I don't know what " + describe(*x) + " is made of.";
+  } else if (const auto* p = x->part()) {
+    reply.text = capitalise(describe(*x)) + " is a single part" +
+                 (p->colour == "wood" ? ", made of wood" : std::string()) + ".";
   } else {
-    return answer_fits(turn, *x, reply);
+    std::vector<std::string> parts;
+    for (const auto& q : x->structure->parts())
+      parts.push_back(with_article(part_words(q.colour, q.type)));
+    reply.text = capitalise(describe(*x)) + " is made of " + number_word(parts.size()) +
+                 " parts: " + join(parts, "and") + ".";
+  }
+  mention(reply.referents);
+  return reply;
+}
+
+// "Is it complete?"
+Reply Dialog::Impl::answer_complete(const Turn& turn) {
+  const Thing* x = nullptr;
+  Reply reply;
+  if (auto r = about(turn, x, reply)) return *r;
+  if (!x->structure || x->part()) {
+    reply.text = capitalise(describe(*x)) + " is a single part, not an assembly.";
+  } else if (x->structure->is_complete()) {
+    reply.text = "Yes, " + describe(*x) + " is complete.";
+  } else {
+    reply.text = "No, " + describe(*x) +
+                 " is not complete yet: it needs a nut part (a cube or a rhomb nut) "
+                 "screwed on.";
   }
   mention(reply.referents);
   return reply;
@@ -460,24 +469,28 @@ Reply Dialog::Impl::answer_about_stored(const Turn& turn, const Assembly& stored
   return reply;
 }
 
-Reply Dialog::Impl::answer_where(const Turn& turn, const Thing& x, Reply reply) {
-  if (x.hand) {
+// "Where is the red bolt?": in a hand, or on the table and next to what.
+Reply Dialog::Impl::answer_where(const Turn& turn) {
+  const Thing* x = nullptr;
+  Reply reply;
+  if (auto r = about(turn, x, reply)) return *r;
+  if (x->hand) {
     reply.text =
-        capitalise(describe(x)) + " is in your " + std::string(to_string(*x.hand)) + " hand.";
+        capitalise(describe(*x)) + " is in your " + std::string(to_string(*x->hand)) + " hand.";
   } else {
-    reply.text = capitalise(describe(x)) + " is on the table at " + coordinates(x.x, x.y);
+    reply.text = capitalise(describe(*x)) + " is on the table at " + coordinates(x->x, x->y);
     const Thing* nearest = nullptr;
     double best = 1e300;
     for (const auto& t : turn.all) {
-      if (t.hand || t.id == x.id) continue;
-      const double d = std::hypot(t.x - x.x, t.y - x.y);
+      if (t.hand || t.id == x->id) continue;
+      const double d = std::hypot(t.x - x->x, t.y - x->y);
       if (d < best) {
         best = d;
         nearest = &t;
       }
     }
     if (nearest) {
-      const double dx = x.x - nearest->x, dy = x.y - nearest->y;
+      const double dx = x->x - nearest->x, dy = x->y - nearest->y;
       const char* relation = std::abs(dx) >= std::abs(dy) ? (dx < 0 ? "left of" : "right of")
                                                           : (dy < 0 ? "in front of" : "behind");
       reply.text += ", " + std::string(relation) + " " + describe(*nearest);
@@ -488,36 +501,40 @@ Reply Dialog::Impl::answer_where(const Turn& turn, const Thing& x, Reply reply) 
   return reply;
 }
 
-Reply Dialog::Impl::answer_fits(const Turn& turn, const Thing& x, Reply reply) {
-  if (!x.structure || !x.structure->free_ports().can_be_bolt()) {
-    reply.text = "Nothing: " + describe(x) +
-                 (x.structure && x.structure->free_ports().can_be_misc()
+// "What fits on the bolt?": what can be put or screwed on it.
+Reply Dialog::Impl::answer_fits(const Turn& turn) {
+  const Thing* x = nullptr;
+  Reply reply;
+  if (auto r = about(turn, x, reply)) return *r;
+  if (!x->structure || !x->structure->free_ports().can_be_bolt()) {
+    reply.text = "Nothing: " + describe(*x) +
+                 (x->structure && x->structure->free_ports().can_be_misc()
                       ? " takes no parts; it goes onto a bolt."
                       : " has no bolt with thread left.");
     return reply;
   }
   std::vector<std::string> puts, screws;
   for (const auto& t : turn.all) {
-    if (t.id == x.id || !t.structure) continue;
-    if (assembly::put(*x.structure, *t.structure)) {
+    if (t.id == x->id || !t.structure) continue;
+    if (assembly::put(*x->structure, *t.structure)) {
       puts.push_back(describe(t));
       reply.referents.push_back(t.id);
-    } else if (assembly::screw(*x.structure, *t.structure)) {
+    } else if (assembly::screw(*x->structure, *t.structure)) {
       screws.push_back(describe(t));
       reply.referents.push_back(t.id);
     }
   }
   if (puts.empty() && screws.empty()) {
-    reply.text = "Nothing that is here fits on " + describe(x) + ".";
+    reply.text = "Nothing that is here fits on " + describe(*x) + ".";
   } else {
     reply.text = "You can ";
-    if (!puts.empty()) reply.text += "put " + join(puts, "or") + " on " + describe(x);
+    if (!puts.empty()) reply.text += "put " + join(puts, "or") + " on " + describe(*x);
     if (!puts.empty() && !screws.empty()) reply.text += ", and ";
     if (!screws.empty())
-      reply.text += "screw " + join(screws, "or") + " onto " + (puts.empty() ? describe(x) : "it");
+      reply.text += "screw " + join(screws, "or") + " onto " + (puts.empty() ? describe(*x) : "it");
     reply.text += ".";
   }
-  mention({x.id});
+  mention({x->id});
   return reply;
 }
 

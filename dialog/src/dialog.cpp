@@ -295,10 +295,13 @@ Reply Dialog::Impl::handle(const Utterance& u, const std::optional<std::string>&
     case Intent::ask_count:
       return answer_count(turn);
     case Intent::ask_where:
+      return answer_where(turn);
     case Intent::ask_made_of:
+      return answer_made_of(turn);
     case Intent::ask_complete:
+      return answer_complete(turn);
     case Intent::ask_fits:
-      return answer_about(turn);
+      return answer_fits(turn);
     case Intent::ask_next:
       return answer_next(turn);
     case Intent::ask_match:

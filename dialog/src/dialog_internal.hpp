@@ -182,12 +182,12 @@ class Dialog::Impl {
   Reply answer_hands(const Turn& turn);
   Reply answer_table(const Turn& turn);
   Reply answer_count(const Turn& turn);
-  Reply answer_about(const Turn& turn);
+  std::optional<Reply> about(const Turn& turn, const Thing*& x, Reply& reply);
   Reply answer_about_stored(const Turn& turn, const assembly::Assembly& stored);
-  Reply answer_where(const Turn& turn, const Thing& x, Reply reply);
-  Reply answer_made_of(const Thing& x, Reply reply);
-  Reply answer_complete(const Thing& x, Reply reply);
-  Reply answer_fits(const Turn& turn, const Thing& x, Reply reply);
+  Reply answer_where(const Turn& turn);
+  Reply answer_made_of(const Turn& turn);
+  Reply answer_complete(const Turn& turn);
+  Reply answer_fits(const Turn& turn);
   Reply answer_next(const Turn& turn);
   Reply answer_match(const Turn& turn);
   Reply name_assembly(const Turn& turn);

@@ -176,15 +176,23 @@ std::vector<std::size_t> Dialog::Impl::matching(const Turn& turn,
   return out;
 }
 
+namespace {
+
+// "I have not seen you do anything yet." when the person did nothing.
+std::optional<Reply> nothing_seen(Reply reply, const std::vector<std::size_t>& actions) {
+  if (!actions.empty()) return std::nullopt;
+  reply.text = "I have not seen you do anything yet.";
+  return reply;
+}
+
+}  // namespace
+
 // "What did I do last?"
 Reply Dialog::Impl::answer_last(const Turn& turn) {
   Reply reply = turn.reply;
   reply.act = Act::answer;
   const auto actions = person_actions();
-  if (actions.empty()) {
-    reply.text = "I have not seen you do anything yet.";
-    return reply;
-  }
+  if (auto none = nothing_seen(reply, actions)) return *none;
   const auto& e = past()[actions.back()];
   reply.text = capitalise(said_in_past(e)) + " " + ago_of(e) + ".";
   if (!e.id.empty()) reply.referents = {e.id};
@@ -198,10 +206,7 @@ Reply Dialog::Impl::answer_done(const Turn& turn) {
   Reply reply = turn.reply;
   reply.act = Act::answer;
   const auto actions = person_actions();
-  if (actions.empty()) {
-    reply.text = "I have not seen you do anything yet.";
-    return reply;
-  }
+  if (auto none = nothing_seen(reply, actions)) return *none;
   const auto& events = past();
   std::vector<std::string> items;
   const std::size_t first = actions.size() > 10 ? actions.size() - 10 : 0;

@@ -69,4 +69,74 @@ std::string to_json_line(const WorkbenchEvent& event) {
   return "{}";
 }
 
+namespace {
+
+std::string string_of(const json& j, const char* key) {
+  auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+StoredAssembly stored_of(const json& j) {
+  StoredAssembly s;
+  s.scene_id = string_of(j, "id");
+  s.notation = string_of(j, "notation");
+  s.canonical_key = string_of(j, "canonical_key");
+  if (auto id = j.find("db_id"); id != j.end() && id->is_number_integer())
+    s.database_id = id->get<long long>();
+  if (auto inserted = j.find("inserted"); inserted != j.end() && inserted->is_boolean())
+    s.inserted = inserted->get<bool>();
+  if (auto lines = j.find("liaison"); lines != j.end() && lines->is_array())
+    for (const auto& l : *lines)
+      if (l.is_string()) s.liaison_lines.push_back(l.get<std::string>());
+  return s;
+}
+
+}  // namespace
+
+Result<WorkbenchEvent> parse_event_line(std::string_view line) {
+  const json j = json::parse(line, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    return Result<WorkbenchEvent>::failure("not a JSON object");
+  WorkbenchEvent e;
+  const std::string event = string_of(j, "event");
+  if (event == "activity") {
+    auto o = reasoning::parse_observation_line(line);
+    if (!o) return o.error();
+    e.kind = WorkbenchEvent::Kind::activity;
+    e.t = o->t;
+    e.activity = o->activity;
+    return e;
+  }
+  if (event != "reply" && event != "stored" && event != "change") {
+    auto action = reasoning::parse_action_event(line);
+    if (!action) return action.error();
+    e.kind = WorkbenchEvent::Kind::action;
+    e.t = action->t;
+    e.action = std::move(action).value();
+    return e;
+  }
+  auto t = j.find("t");
+  if (t == j.end() || !t->is_number())
+    return Result<WorkbenchEvent>::failure("a " + event + " line has no numeric \"t\"");
+  e.t = t->get<double>();
+  if (event == "reply") {
+    e.kind = WorkbenchEvent::Kind::reply;
+    e.text = string_of(j, "text");
+    e.reply = string_of(j, "reply");
+  } else if (event == "stored") {
+    e.kind = WorkbenchEvent::Kind::stored;
+    e.stored = stored_of(j);
+    e.stored.t = e.t;
+  } else {
+    e.kind = WorkbenchEvent::Kind::change;
+    e.change.t = e.t;
+    e.change.reason = string_of(j, "reason");
+    const std::string kind = string_of(j, "change");
+    for (auto k : {reasoning::SceneChangeKind::appeared, reasoning::SceneChangeKind::disappeared,
+                   reasoning::SceneChangeKind::cluster_appeared})
+      if (reasoning::to_string(k) == kind) e.change.kind = k;
+  }
+  return e;
+}
+
 }  // namespace werkbank::pipeline

@@ -16,9 +16,11 @@
 #include "werkbank/assembly/assembly_svg.hpp"
 #include "werkbank/assembly/liaison.hpp"
 #include "werkbank/assembly/notation.hpp"
+#include "werkbank/core/json_lines.hpp"
+#include "werkbank/pipeline/streams.hpp"
 #include "werkbank/reasoning/events.hpp"
+#include "werkbank/reasoning/observation.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
-#include "werkbank/sim/session_generator.hpp"
 
 namespace werkbank::web {
 
@@ -29,42 +31,13 @@ using nlohmann::json;
 using reasoning::ActionEvent;
 using reasoning::ActionKind;
 
-// --- reading the recording --------------------------------------------------------------
-
-// Every JSON object line of `file` to `take`; a line that is not one is a problem.
-void read_lines(const fs::path& file, std::vector<std::string>& problems,
-                const std::function<void(const json&, const std::string&, int)>& take) {
-  std::ifstream in(file);
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    json j = json::parse(line, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) {
-      problems.push_back(file.string() + ":" + std::to_string(number) +
-                         ": not a JSON object - skipped");
-      continue;
-    }
-    take(j, line, number);
-  }
-}
-
-double number_field(const json& j, const char* key, double otherwise = 0) {
-  auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : otherwise;
-}
-
-std::string string_field(const json& j, const char* key) {
-  auto it = j.find(key);
-  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
-}
+// --- reading the recording: each stream through its reader ------------------------------
 
 bool is_action(ActionKind k) { return k != ActionKind::error && k != ActionKind::fusion; }
 
 struct Activity {
   double t = 0;
-  std::string model, hand, connect;
+  std::string model, connect;
   double p_end = 0;
 };
 
@@ -77,9 +50,17 @@ struct HandPoint {
   double t = 0, x = 0, y = 0;
 };
 
+// A probabilities.jsonl line: every parent model's end probability in one frame.
 struct Probabilities {
   double t = 0;
   std::map<std::string, double> p_end;
+};
+
+// An image.jsonl line: the time and size of one camera image (no pixels).
+struct ImageNote {
+  double t = 0;
+  bool table = false;  // the table camera's; else the person camera's
+  std::optional<int> width, height;
 };
 
 struct Timing {
@@ -92,7 +73,7 @@ struct Recording {
   std::vector<ActionEvent> actions;  // every action event, errors and fusions included
   std::vector<Activity> activities;
   std::vector<Reply> replies;
-  std::vector<json> stored;
+  std::vector<pipeline::StoredAssembly> stored;
   std::map<std::string, std::vector<HandPoint>> tracks;  // "left", "right"
   int hand_frames = 0;
   std::vector<Probabilities> probabilities;
@@ -105,95 +86,153 @@ struct Recording {
   std::string frame_png;  // the recorded person frame as PNG bytes
 };
 
-std::vector<ActionEvent> read_actions(const fs::path& file, std::vector<std::string>& problems,
-                                      Recording* recording) {
-  std::vector<ActionEvent> out;
-  read_lines(file, problems, [&](const json& j, const std::string& line, int number) {
-    const std::string event = string_field(j, "event");
-    const double t = number_field(j, "t");
-    if (recording) recording->end = std::max(recording->end, t);
-    if (event == "activity") {
-      if (recording)
-        recording->activities.push_back({t, string_field(j, "parent"), string_field(j, "hand"),
-                                         string_field(j, "connect"), number_field(j, "p_end")});
-      return;
+// Every record of the JSON Lines file `file` that `parse` reads; the lines it cannot read
+// are problems "FILE:LINE: reason - skipped" (core::read_json_lines).
+template <typename T>
+std::vector<T> read_stream(const fs::path& file, std::vector<std::string>& problems,
+                           const std::function<Result<T>(std::string_view)>& parse) {
+  std::ifstream in(file);
+  core::LineProblems found;
+  auto records = core::read_json_lines<T>(in, file.string(), parse, found);
+  for (const auto& p : found.list()) problems.push_back(p.message());
+  return records;
+}
+
+// The JSON object of a line of a stream that has no reader of its own (the Workbench's
+// image notes and end probabilities), with its time.
+Result<json> timed_object(std::string_view line) {
+  json j = json::parse(line, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return Result<json>::failure("not a JSON object");
+  auto t = j.find("t");
+  if (t == j.end() || !t->is_number()) return Result<json>::failure("no numeric \"t\"");
+  return j;
+}
+
+Result<ImageNote> parse_image_note(std::string_view line) {
+  auto j = timed_object(line);
+  if (!j) return j.error();
+  ImageNote note;
+  note.t = (*j)["t"].get<double>();
+  auto camera = j->find("camera");
+  note.table = camera != j->end() && camera->is_string() && camera->get<std::string>() == "table";
+  if (auto w = j->find("width"); w != j->end() && w->is_number()) note.width = w->get<int>();
+  if (auto h = j->find("height"); h != j->end() && h->is_number()) note.height = h->get<int>();
+  return note;
+}
+
+Result<Probabilities> parse_probabilities(std::string_view line) {
+  auto j = timed_object(line);
+  if (!j) return j.error();
+  Probabilities p;
+  p.t = (*j)["t"].get<double>();
+  auto map = j->find("p_end");
+  if (map == j->end() || !map->is_object())
+    return Result<Probabilities>::failure("no \"p_end\" object");
+  for (const auto& [model, value] : map->items())
+    if (value.is_number()) p.p_end[model] = value.get<double>();
+  return p;
+}
+
+// The events stream (pipeline/streams.hpp): actions, activities, replies, stored assemblies.
+void read_events(const fs::path& file, std::vector<std::string>& problems, Recording& r) {
+  for (auto& e :
+       read_stream<pipeline::WorkbenchEvent>(file, problems, pipeline::parse_event_line)) {
+    r.end = std::max(r.end, e.t);
+    switch (e.kind) {
+      case pipeline::WorkbenchEvent::Kind::action:
+        r.actions.push_back(std::move(e.action));
+        break;
+      case pipeline::WorkbenchEvent::Kind::activity:
+        r.activities.push_back({e.t, e.activity.model, e.activity.connect, e.activity.p_end});
+        break;
+      case pipeline::WorkbenchEvent::Kind::reply:
+        r.replies.push_back({e.t, e.text, e.reply});
+        break;
+      case pipeline::WorkbenchEvent::Kind::stored:
+        r.stored.push_back(std::move(e.stored));
+        break;
+      case pipeline::WorkbenchEvent::Kind::change:
+        break;
     }
-    if (event == "reply") {
-      if (recording)
-        recording->replies.push_back({t, string_field(j, "text"), string_field(j, "reply")});
-      return;
+  }
+}
+
+// The hands stream (reasoning/observation.hpp): the tracks of the hands in the image.
+void read_hands(const fs::path& file, std::vector<std::string>& problems, Recording& r) {
+  for (const auto& o :
+       read_stream<reasoning::Observation>(file, problems, reasoning::parse_observation_line)) {
+    r.end = std::max(r.end, o.t);
+    ++r.hand_frames;
+    for (const auto& h : o.hands)
+      r.tracks[std::string(reasoning::to_string(h.hand))].push_back(
+          {o.t, h.position.x, h.position.y});
+  }
+}
+
+void read_images(const fs::path& file, std::vector<std::string>& problems, Recording& r) {
+  for (const auto& note : read_stream<ImageNote>(file, problems, parse_image_note)) {
+    r.end = std::max(r.end, note.t);
+    if (note.table) {
+      ++r.table_images;
+      continue;
     }
-    if (event == "stored") {
-      if (recording) recording->stored.push_back(j);
-      return;
-    }
-    if (event == "change") return;
-    auto parsed = reasoning::parse_action_event(line);
-    if (!parsed) {
-      problems.push_back(file.string() + ":" + std::to_string(number) + ": " +
-                         parsed.error().message + " - skipped");
-      return;
-    }
-    out.push_back(std::move(parsed).value());
-  });
-  return out;
+    ++r.images;
+    if (note.width) r.width = *note.width;
+    if (note.height) r.height = *note.height;
+  }
+}
+
+void read_probabilities(const fs::path& file, std::vector<std::string>& problems, Recording& r) {
+  r.probabilities = read_stream<Probabilities>(file, problems, parse_probabilities);
+  for (const auto& p : r.probabilities)
+    for (const auto& [model, value] : p.p_end)
+      if (std::find(r.models.begin(), r.models.end(), model) == r.models.end())
+        r.models.push_back(model);
+}
+
+// timings.json: {"stages":[{"stage","seconds","calls"}]}.
+void read_timings(const fs::path& file, std::vector<std::string>& problems, Recording& r) {
+  std::ifstream in(file);
+  json j = json::parse(in, nullptr, false);
+  if (!j.is_object() || !j.contains("stages") || !j["stages"].is_array()) {
+    problems.push_back(file.string() + ": not a timings object - skipped");
+    return;
+  }
+  auto number = [](const json& s, const char* key) {
+    auto it = s.find(key);
+    return it != s.end() && it->is_number() ? it->get<double>() : 0.0;
+  };
+  for (const auto& s : j["stages"]) {
+    auto stage = s.find("stage");
+    r.timings.push_back({stage != s.end() && stage->is_string() ? stage->get<std::string>() : "",
+                         number(s, "seconds"), static_cast<int>(number(s, "calls"))});
+  }
+}
+
+// The recorded person frame as PNG bytes, for the trajectories' background.
+void read_frame(const fs::path& file, std::vector<std::string>& problems, Recording& r) {
+  const cv::Mat frame = cv::imread(file.string(), cv::IMREAD_COLOR);
+  std::vector<unsigned char> png;
+  if (frame.empty() || !cv::imencode(".png", frame, png)) {
+    problems.push_back(file.string() + ": not a readable image - skipped");
+    return;
+  }
+  r.frame_png.assign(png.begin(), png.end());
+  if (r.width == 0) r.width = frame.cols, r.height = frame.rows;
 }
 
 Recording read_recording(const fs::path& dir, std::vector<std::string>& problems) {
   Recording r;
-  r.actions = read_actions(dir / "events.jsonl", problems, &r);
-  if (fs::exists(dir / "hands.jsonl"))
-    read_lines(dir / "hands.jsonl", problems, [&](const json& j, const std::string&, int) {
-      const double t = number_field(j, "t");
-      r.end = std::max(r.end, t);
-      ++r.hand_frames;
-      auto hands = j.find("hands");
-      if (hands == j.end() || !hands->is_array()) return;
-      for (const auto& h : *hands)
-        if (h.is_object())
-          r.tracks[string_field(h, "hand")].push_back(
-              {t, number_field(h, "x"), number_field(h, "y")});
-    });
-  if (fs::exists(dir / "image.jsonl"))
-    read_lines(dir / "image.jsonl", problems, [&](const json& j, const std::string&, int) {
-      r.end = std::max(r.end, number_field(j, "t"));
-      if (string_field(j, "camera") == "table") {
-        ++r.table_images;
-        return;
-      }
-      ++r.images;
-      r.width = static_cast<int>(number_field(j, "width", r.width));
-      r.height = static_cast<int>(number_field(j, "height", r.height));
-    });
+  read_events(dir / "events.jsonl", problems, r);
+  if (fs::exists(dir / "hands.jsonl")) read_hands(dir / "hands.jsonl", problems, r);
+  if (fs::exists(dir / "image.jsonl")) read_images(dir / "image.jsonl", problems, r);
   if (fs::exists(dir / "probabilities.jsonl"))
-    read_lines(dir / "probabilities.jsonl", problems, [&](const json& j, const std::string&, int) {
-      Probabilities p;
-      p.t = number_field(j, "t");
-      auto map = j.find("p_end");
-      if (map == j.end() || !map->is_object()) return;
-      for (const auto& [model, value] : map->items()) {
-        if (!value.is_number()) continue;
-        p.p_end[model] = value.get<double>();
-        if (std::find(r.models.begin(), r.models.end(), model) == r.models.end())
-          r.models.push_back(model);
-      }
-      r.probabilities.push_back(std::move(p));
-    });
+    read_probabilities(dir / "probabilities.jsonl", problems, r);
   if (fs::exists(dir / "observations.jsonl"))
-    read_lines(dir / "observations.jsonl", problems, [&](const json& j, const std::string&, int) {
-      r.end = std::max(r.end, number_field(j, "t"));
-    });
-  if (fs::exists(dir / "timings.json")) {
-    std::ifstream in(dir / "timings.json");
-    json j = json::parse(in, nullptr, false);
-    if (j.is_object() && j.contains("stages") && j["stages"].is_array()) {
-      for (const auto& s : j["stages"])
-        r.timings.push_back({string_field(s, "stage"), number_field(s, "seconds"),
-                             static_cast<int>(number_field(s, "calls"))});
-    } else {
-      problems.push_back((dir / "timings.json").string() + ": not a timings object - skipped");
-    }
-  }
+    for (const auto& o : read_stream<reasoning::Observation>(dir / "observations.jsonl", problems,
+                                                             reasoning::parse_observation_line))
+      r.end = std::max(r.end, o.t);
+  if (fs::exists(dir / "timings.json")) read_timings(dir / "timings.json", problems, r);
   if (fs::exists(dir / "scene.json")) {
     auto scene = reasoning::load_scene(dir / "scene.json");
     if (scene)
@@ -201,17 +240,31 @@ Recording read_recording(const fs::path& dir, std::vector<std::string>& problems
     else
       problems.push_back(scene.error().message + " - skipped");
   }
-  if (fs::exists(dir / "person-frame.ppm")) {
-    const cv::Mat frame = cv::imread((dir / "person-frame.ppm").string(), cv::IMREAD_COLOR);
-    std::vector<unsigned char> png;
-    if (!frame.empty() && cv::imencode(".png", frame, png)) {
-      r.frame_png.assign(png.begin(), png.end());
-      if (r.width == 0) r.width = frame.cols, r.height = frame.rows;
-    } else {
-      problems.push_back((dir / "person-frame.ppm").string() + ": not a readable image - skipped");
-    }
-  }
+  if (fs::exists(dir / "person-frame.ppm")) read_frame(dir / "person-frame.ppm", problems, r);
   return r;
+}
+
+// The true actions of a truth file (an events stream; its activities and replies are no
+// actions).
+std::vector<ActionEvent> read_truth(const fs::path& file, std::vector<std::string>& problems) {
+  std::vector<ActionEvent> truth;
+  for (auto& e : read_stream<pipeline::WorkbenchEvent>(file, problems, pipeline::parse_event_line))
+    if (e.kind == pipeline::WorkbenchEvent::Kind::action && is_action(e.action.kind))
+      truth.push_back(std::move(e.action));
+  return truth;
+}
+
+// Whether a recognised action is the true one, as `werkbank eval session` compares them: the
+// same kind and, for a pick or new, the same part kind (colour-type, identity aside; any
+// assembly is "assembly").
+bool same_action(const ActionEvent& a, const ActionEvent& b) {
+  auto kind_of = [](const ActionEvent& e) -> std::string {
+    if (e.kind != ActionKind::new_part && e.kind != ActionKind::pick) return "";
+    const auto& token = e.subject;
+    if (!token.empty() && (token.front() == '(' || token.front() == '[')) return "assembly";
+    return token.substr(0, token.find('#'));
+  };
+  return a.kind == b.kind && kind_of(a) == kind_of(b);
 }
 
 // --- text -------------------------------------------------------------------------------
@@ -305,9 +358,7 @@ std::vector<int> match(const std::vector<ActionEvent>& truth,
       const auto& b = recognised[j];
       // The same action and, for a pick or new, the same part kind (colour-type, identity
       // aside), as `werkbank eval session` compares them.
-      if (used[j] || !(sim::comparable(a) == sim::comparable(b)) ||
-          std::abs(a.t - b.t) > kMatchSeconds)
-        continue;
+      if (used[j] || !same_action(a, b) || std::abs(a.t - b.t) > kMatchSeconds) continue;
       if (a.hand && b.hand && *a.hand != *b.hand) continue;
       if (best < 0 || std::abs(b.t - a.t) < std::abs(recognised[best].t - a.t))
         best = static_cast<int>(j);
@@ -541,8 +592,7 @@ std::string assemblies_section(const Recording& r, int& drawn, std::vector<std::
     for (int h = 0; h < 2; ++h)
       add(std::string(h == 0 ? "left" : "right") + " hand at the end", r.scene->hands[h].notation);
   }
-  for (const auto& s : r.stored)
-    add("stored (fused) at t=" + fixed(number_field(s, "t")) + " s", string_field(s, "notation"));
+  for (const auto& s : r.stored) add("stored (fused) at t=" + fixed(s.t) + " s", s.notation);
   if (found.empty()) return "<p class='none'>No assembly was built in this run.</p>";
   std::ostringstream s;
   for (const auto& [where, notation] : found) {
@@ -688,6 +738,78 @@ figure.assembly{border:1px solid #ddd;padding:8px;margin:12px 0}.pictures{displa
 ul.problems{font-size:12px;color:#a33}
 )";
 
+// For each true action, the index into r.actions of the recognised action it matched (-1
+// none); fills the counts of `out`.
+std::vector<int> match_truth(const Recording& r, const std::vector<ActionEvent>& truth,
+                             ReportResult& out) {
+  std::vector<ActionEvent> recognised;
+  std::vector<int> index;
+  for (size_t j = 0; j < r.actions.size(); ++j)
+    if (is_action(r.actions[j].kind)) {
+      recognised.push_back(r.actions[j]);
+      index.push_back(static_cast<int>(j));
+    }
+  std::vector<int> matched;
+  for (int k : match(truth, recognised))
+    matched.push_back(k >= 0 ? index[static_cast<size_t>(k)] : -1);
+  out.truth_actions = static_cast<int>(truth.size());
+  out.matched =
+      static_cast<int>(std::count_if(matched.begin(), matched.end(), [](int k) { return k >= 0; }));
+  return matched;
+}
+
+std::string summary(const Recording& r, const ReportResult& out, bool truth,
+                    const fs::path& truth_file) {
+  std::ostringstream h;
+  h << "<table class='summary'><tr><th>session</th><td>" << fixed(r.end) << " s</td></tr>"
+    << "<tr><th>person-camera frames</th><td>" << r.images << " images, " << r.hand_frames
+    << " hand frames</td></tr><tr><th>table-camera images</th><td>" << r.table_images
+    << "</td></tr><tr><th>recognised actions</th><td>" << out.actions << " (and "
+    << r.activities.size() << " activities)</td></tr>";
+  if (truth) {
+    const double p = out.actions > 0 ? static_cast<double>(out.matched) / out.actions : 0;
+    const double rc =
+        out.truth_actions > 0 ? static_cast<double>(out.matched) / out.truth_actions : 0;
+    h << "<tr><th>against the truth</th><td>" << out.matched << " of " << out.truth_actions
+      << " true actions found; precision " << fixed(p, 3) << ", recall " << fixed(rc, 3)
+      << " (same action, part kind and hand within " << fixed(kMatchSeconds, 1) << " s; "
+      << escape(truth_file.filename().string()) << ")</td></tr>";
+  }
+  h << "</table>\n";
+  return h.str();
+}
+
+// The sections of the page after the summary.
+std::string sections(const Recording& r, const std::vector<ActionEvent>* truth,
+                     const std::vector<int>& matched, const TimeAxis& axis, ReportResult& out) {
+  std::ostringstream h;
+  h << "<h2>Recognised actions over time</h2><p class='caption'>Each action the symbolic layer "
+       "inferred (events.jsonl), one row per kind"
+    << (truth ? "; the triangles below the dots are the true actions" : "; no truth was given")
+    << ". The last row: activities the person camera's recogniser took. Hover for details.</p>"
+    << timeline(r, truth, matched, axis) << "\n";
+  h << "<h2>Hand contents over time</h2><p class='caption'>What the two-hand model says each "
+       "hand holds, after every action.</p>"
+    << hands_chart(r, axis) << "\n";
+  h << "<h2>Table contents over time</h2><p class='caption'>Each scene id on the table from "
+       "its New or Place until its Pick.</p>"
+    << table_chart(r, axis) << "\n";
+  h << "<h2>Assemblies</h2><p class='caption'>Every assembly of the run: its parts on their "
+       "bolts (one row per bolt, as the thesis's Fig. 2.6/7.6; a part on two bolts numbered) and "
+       "its liaison graph (one coloured line per bolt through the parts it holds).</p>"
+    << assemblies_section(r, out.assemblies, out.problems) << "\n";
+  h << "<h2>Hand trajectories</h2><p class='caption'>The tracked hands in the person camera's "
+       "image ("
+    << (r.frame_png.empty() ? "a plain canvas of the image's size" : "over a recorded frame")
+    << ").</p>" << trajectories(r) << "\n";
+  h << "<h2>End probabilities</h2><p class='caption'>Each parent model's end probability "
+       "p_end per frame (as the thesis's Fig. 5.6); dashed: an activity taken.</p>"
+    << probabilities_chart(r, axis) << "\n";
+  h << "<h2>Dialog</h2>" << transcript(r) << "\n";
+  h << "<h2>Stage timings</h2>" << timings_section(r) << "\n";
+  return h.str();
+}
+
 }  // namespace
 
 Result<ReportResult> make_report(const ReportOptions& options) {
@@ -708,29 +830,13 @@ Result<ReportResult> make_report(const ReportOptions& options) {
   if (!truth_file.empty()) {
     if (!fs::is_regular_file(truth_file))
       return Result<ReportResult>::failure(truth_file.string() + ": no such truth file");
-    auto all = read_actions(truth_file, out.problems, nullptr);
-    truth.emplace();
-    for (auto& e : all)
-      if (is_action(e.kind)) truth->push_back(std::move(e));
+    truth = read_truth(truth_file, out.problems);
   }
-  std::vector<ActionEvent> recognised;
-  for (const auto& e : r.actions)
-    if (is_action(e.kind)) recognised.push_back(e);
-  // Indices into r.actions of the recognised ones, to mark the matched.
   std::vector<int> matched;
-  if (truth) {
-    const auto m = match(*truth, recognised);
-    std::vector<int> index;
-    for (size_t j = 0; j < r.actions.size(); ++j)
-      if (is_action(r.actions[j].kind)) index.push_back(static_cast<int>(j));
-    for (int k : m) matched.push_back(k >= 0 ? index[static_cast<size_t>(k)] : -1);
-    out.truth_actions = static_cast<int>(truth->size());
-    out.matched = static_cast<int>(
-        std::count_if(matched.begin(), matched.end(), [](int k) { return k >= 0; }));
-  } else {
-    out.truth_actions = -1;
-  }
-  out.actions = static_cast<int>(recognised.size());
+  out.truth_actions = -1;
+  if (truth) matched = match_truth(r, *truth, out);
+  out.actions = static_cast<int>(std::count_if(
+      r.actions.begin(), r.actions.end(), [](const ActionEvent& e) { return is_action(e.kind); }));
   out.hand_frames = r.hand_frames;
   TimeAxis axis;
   axis.end = std::max(1.0, r.end);
@@ -741,46 +847,8 @@ Result<ReportResult> make_report(const ReportOptions& options) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>" << escape(title)
     << "</title><style>" << kStyle << "</style></head><body>\n<h1>" << escape(title) << "</h1>\n";
-  h << "<table class='summary'><tr><th>session</th><td>" << fixed(r.end) << " s</td></tr>"
-    << "<tr><th>person-camera frames</th><td>" << r.images << " images, " << r.hand_frames
-    << " hand frames</td></tr><tr><th>table-camera images</th><td>" << r.table_images
-    << "</td></tr><tr><th>recognised actions</th><td>" << out.actions << " (and "
-    << r.activities.size() << " activities)</td></tr>";
-  if (truth) {
-    const double p = out.actions > 0 ? static_cast<double>(out.matched) / out.actions : 0;
-    const double rc =
-        out.truth_actions > 0 ? static_cast<double>(out.matched) / out.truth_actions : 0;
-    h << "<tr><th>against the truth</th><td>" << out.matched << " of " << out.truth_actions
-      << " true actions found; precision " << fixed(p, 3) << ", recall " << fixed(rc, 3)
-      << " (same action, part kind and hand within " << fixed(kMatchSeconds, 1) << " s; "
-      << escape(truth_file.filename().string()) << ")</td></tr>";
-  }
-  h << "</table>\n";
-
-  h << "<h2>Recognised actions over time</h2><p class='caption'>Each action the symbolic layer "
-       "inferred (events.jsonl), one row per kind"
-    << (truth ? "; the triangles below the dots are the true actions" : "; no truth was given")
-    << ". The last row: activities the person camera's recogniser took. Hover for details.</p>"
-    << timeline(r, truth ? &*truth : nullptr, matched, axis) << "\n";
-  h << "<h2>Hand contents over time</h2><p class='caption'>What the two-hand model says each "
-       "hand holds, after every action.</p>"
-    << hands_chart(r, axis) << "\n";
-  h << "<h2>Table contents over time</h2><p class='caption'>Each scene id on the table from "
-       "its New or Place until its Pick.</p>"
-    << table_chart(r, axis) << "\n";
-  h << "<h2>Assemblies</h2><p class='caption'>Every assembly of the run: its parts on their "
-       "bolts (one row per bolt, as the thesis's Fig. 2.6/7.6; a part on two bolts numbered) and "
-       "its liaison graph (one coloured line per bolt through the parts it holds).</p>"
-    << assemblies_section(r, out.assemblies, out.problems) << "\n";
-  h << "<h2>Hand trajectories</h2><p class='caption'>The tracked hands in the person camera's "
-       "image ("
-    << (r.frame_png.empty() ? "a plain canvas of the image's size" : "over a recorded frame")
-    << ").</p>" << trajectories(r) << "\n";
-  h << "<h2>End probabilities</h2><p class='caption'>Each parent model's end probability "
-       "p_end per frame (as the thesis's Fig. 5.6); dashed: an activity taken.</p>"
-    << probabilities_chart(r, axis) << "\n";
-  h << "<h2>Dialog</h2>" << transcript(r) << "\n";
-  h << "<h2>Stage timings</h2>" << timings_section(r) << "\n";
+  h << summary(r, out, truth.has_value(), truth_file);
+  h << sections(r, truth ? &*truth : nullptr, matched, axis, out);
   if (!out.problems.empty()) {
     h << "<h2>Problems reading the recording</h2><ul class='problems'>";
     for (const auto& p : out.problems) h << "<li>" << escape(p) << "</li>";

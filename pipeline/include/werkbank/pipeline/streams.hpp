@@ -22,8 +22,8 @@
 //
 // One format per stream: each module owns the reader and writer of its stream types, so the
 // Workbench records what `werkbank skin run --jsonl`, `werkbank track` and `werkbank gestures
-// recognise` write, and replays what they read. This file writes only the Workbench's own
-// events.
+// recognise` write, and replays what they read. This file writes and reads only the
+// Workbench's own events.
 //
 // Readers take what the writers write; a malformed line is the caller's to report
 // (core::JsonLinesReader: "FILE:LINE: reason - skipped").
@@ -93,5 +93,10 @@ std::string_view to_string(WorkbenchEvent::Kind kind);  // "action", "activity",
 // "notation":…,"liaison":[…],"canonical_key":…}, a reply {"t":…,"event":"reply","text":…,
 // "reply":…}.
 std::string to_json_line(const WorkbenchEvent& event);
+// Reads one line of the events stream back (a recording's events.jsonl): an action event
+// (reasoning::parse_action_event), an activity (reasoning::parse_observation_line), a stored
+// assembly, a reply or a change (its kind and reason). The error says what is wrong without
+// the line number ("not a JSON object", "unknown event \"jump\" (…)").
+Result<WorkbenchEvent> parse_event_line(std::string_view line);
 
 }  // namespace werkbank::pipeline
