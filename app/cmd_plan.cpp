@@ -1,47 +1,32 @@
 // `werkbank plan verify PLAN --against NAME [--db DB]`: does a construction plan build the
 // stored assembly? Runs the plan on reasoning's two-hand model (as `werkbank db add --plan`
-// and the dialog's guide do) and compares liaison graphs exactly.
-#include <fstream>
+// and the dialog's guide do) and compares liaison graphs exactly (dialog/verification.hpp).
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "registry.hpp"
 #include "werkbank/db/assembly_store.hpp"
-#include "werkbank/db/database.hpp"
 #include "werkbank/dialog/verification.hpp"
 
 namespace werkbank::app {
 namespace {
 
 struct VerifyOptions {
-  std::string plan;
-  std::string against;
-  std::string database;
+  std::string plan, against, database;
 };
 
 // Exit 0: match; 1: mismatch (the differences on stdout); 2: an error (on stderr).
 int run_verify(const VerifyOptions& options) {
-  std::ifstream in(options.plan);
-  if (!in) {
-    std::cerr << "werkbank plan verify: cannot open the plan file " << options.plan << "\n";
-    return 2;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  const auto path = options.database.empty() ? db::Database::default_path()
-                                             : std::filesystem::path(options.database);
-  auto database = db::Database::open(path, {.create = false});
-  if (!database) {
-    std::cerr << "werkbank plan verify: " << database.error().message << "\n";
-    return 2;
-  }
+  auto text = read_text(options.plan);
+  if (!text) return fail("plan verify", "cannot open the plan file " + options.plan, 2);
+  auto database =
+      db::Database::open(options.database.empty() ? db::Database::default_path()
+                                                  : std::filesystem::path(options.database),
+                         {.create = false});
+  if (!database) return fail("plan verify", database.error().message, 2);
   db::DatabaseAssemblyStore store(database.value());
-  auto verification = dialog::verify_plan_against(text.str(), options.plan, options.against, store);
-  if (!verification) {
-    std::cerr << "werkbank plan verify: " << verification.error().message << "\n";
-    return 2;
-  }
+  auto verification = dialog::verify_plan_against(*text, options.plan, options.against, store);
+  if (!verification) return fail("plan verify", verification.error().message, 2);
   std::cout << verification->report() << "\n";
   return verification->match ? 0 : 1;
 }
@@ -57,8 +42,7 @@ void setup(CLI::App& root, Invocation& invocation) {
   auto options = std::make_shared<VerifyOptions>();
   verify->add_option("PLAN", options->plan, "Plan file (one step per line)")->required();
   verify->add_option("--against", options->against, "Name of the stored assembly")->required();
-  verify->add_option("--db", options->database,
-                     "Assembly database (default: " + db::Database::default_path().string() + ")");
+  verify->add_option("--db", options->database, database_help());
   on_run(verify, invocation, [options] { return run_verify(*options); });
 }
 

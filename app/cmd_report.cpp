@@ -22,20 +22,14 @@ int run_report(const ReportOptions& o) {
   options.truth = o.truth;
   options.title = o.title;
   auto report = web::make_report(options);
-  if (!report) {
-    std::cerr << "werkbank report: " << report.error().message << "\n";
-    return 1;
-  }
+  if (!report) return fail("report", report.error().message);
   for (const auto& p : report->problems) std::cerr << "werkbank report: " << p << "\n";
   if (o.out == "-") {
     std::cout << report->html;
   } else {
     std::ofstream out(o.out, std::ios::binary);
     out << report->html;
-    if (!out) {
-      std::cerr << "werkbank report: cannot write " << o.out << "\n";
-      return 1;
-    }
+    if (!out) return fail("report", "cannot write " + o.out);
   }
   if (o.json) {
     nlohmann::json j{{"out", o.out},

@@ -2,10 +2,15 @@
 #include <algorithm>
 #include <csignal>
 #include <exception>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <sstream>
 
 #include "registry.hpp"
+#include "werkbank/core/data_files.hpp"
 #include "werkbank/core/text.hpp"
+#include "werkbank/db/database.hpp"
 #include "werkbank_version.hpp"
 
 namespace werkbank::app {
@@ -30,6 +35,33 @@ DemoRegistration::DemoRegistration(int order, std::string title, DemoBody body) 
 
 void on_run(CLI::App* cmd, Invocation& invocation, std::function<int()> body) {
   cmd->callback([&invocation, body = std::move(body)] { invocation.run = body; });
+}
+
+int fail(const std::string& command, const std::string& message, int code) {
+  std::cerr << "werkbank " << command << ": " << message << "\n";
+  return code;
+}
+
+Result<std::string> read_text(const std::string& file, bool dash_is_stdin) {
+  if (dash_is_stdin && file == "-")
+    return std::string(std::istreambuf_iterator<char>(std::cin), {});
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Error{"cannot read " + file};
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::vector<std::string> demo_script(const std::string& name, std::ostream& out) {
+  auto text = read_text(data_file("demo/" + name).string());
+  if (!text) out << text.error().message << "\n";
+  std::vector<std::string> lines;
+  std::istringstream in(text ? *text : "");
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') lines.push_back(line);
+  return lines;
+}
+
+std::string database_help(const std::string& prefix) {
+  return prefix + " (default: " + db::Database::default_path().string() + ")";
 }
 
 // The first word on the command line that names no subcommand where one is expected

@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "werkbank/core/result.hpp"
+
 namespace werkbank::app {
 
 // What the parsed command line asks to run; set by the chosen subcommand's callback.
@@ -52,6 +54,17 @@ inline CLI::App* sim_group(CLI::App& root) {
 
 // Makes `cmd`, when chosen on the command line, run `body` after parsing.
 void on_run(CLI::App* cmd, Invocation& invocation, std::function<int()> body);
+
+// Prints "werkbank COMMAND: MESSAGE" on stderr and returns `code` (1: a failure the command
+// reports, 2: a usage error).
+int fail(const std::string& command, const std::string& message, int code = 1);
+// The whole of `file` ("-" is standard input when `dash_is_stdin`), or "cannot read FILE".
+Result<std::string> read_text(const std::string& file, bool dash_is_stdin = false);
+// The lines of the demo script data/demo/NAME, without blank lines and '#' comments; empty
+// (after printing why to `out`) when it cannot be read.
+std::vector<std::string> demo_script(const std::string& name, std::ostream& out);
+// The default database's path after `prefix`: "Assembly database (default: PATH)".
+std::string database_help(const std::string& prefix = "Assembly database");
 
 using CommandSetup = void (*)(CLI::App& root, Invocation& invocation);
 
