@@ -10,8 +10,8 @@
 #include <set>
 #include <sstream>
 
-#include "quoting.hpp"
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/dialog/tokeniser.hpp"
 
 namespace werkbank::dialog {
 
@@ -52,39 +52,19 @@ bool has_umlaut(std::string_view w) {
   return false;
 }
 
-// The words of an utterance, lower case and as typed; a quoted span is one token, kept with
-// its quotes (quoting.hpp, as the English parser reads it); an apostrophe inside a word is dropped
-// ("geht's" -> "gehts").
+// The words of an utterance, lower case and as typed (tokeniser.hpp, German style); a quoted
+// span is one token, kept with its quotes.
 void split_words(std::string_view text, std::vector<std::string>& words,
                  std::vector<std::string>& originals) {
-  std::string original;
-  auto flush = [&] {
-    if (original.empty()) return;
-    words.push_back(german_lower(original));
-    originals.push_back(original);
-    original.clear();
-  };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const auto u = static_cast<unsigned char>(text[i]);
-    if (u == '"') {
-      flush();
-      std::size_t end = 0;
-      const std::string kept = quoted_span(text, i, end);
-      if (!kept.empty()) {
-        words.push_back("\"" + kept + "\"");
-        originals.push_back(words.back());
-      }
-      if (end == std::string_view::npos) break;
-      i = end;
-    } else if (std::isalnum(u) || u >= 0x80) {
-      original += static_cast<char>(u);
-    } else if (u == '\'' && !original.empty()) {
-      continue;
+  for (auto& token : utterance_tokens(text, TokenStyle::german)) {
+    if (token.quoted) {
+      words.push_back("\"" + token.original + "\"");
+      originals.push_back(words.back());
     } else {
-      flush();
+      words.push_back(std::move(token.word));
+      originals.push_back(std::move(token.original));
     }
   }
-  flush();
 }
 
 std::string english_plural(const std::string& noun) {
@@ -136,24 +116,25 @@ const std::map<std::string, std::string>& german_numbers() {
 
 }  // namespace
 
-Result<German> German::parse(std::string_view json_text, std::string_view source) {
-  const std::string where(source);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::exception& e) {
-    return Result<German>::failure(where + ": not valid JSON: " + e.what());
-  }
-  if (!j.is_object() || j.value("format", "") != "werkbank-lexicon-de/1")
-    return Result<German>::failure(where + ": format must be \"werkbank-lexicon-de/1\"");
-  German de;
-  std::set<std::string> vocabulary;
-  auto words_of = [&](const std::string& phrase) {
+// Reads the sections of lexicon-de.json into a German; a failure names the file and the entry.
+struct German::Reader {
+  German& de;
+  const std::string& where;
+  std::set<std::string> vocabulary;  // every known single word
+
+  std::vector<std::string> words_of(const std::string& phrase) {
     auto w = phrase_words(german_lower(phrase));
     vocabulary.insert(w.begin(), w.end());
     return w;
-  };
-  try {
+  }
+  void add_noun_form(const std::string& form, std::size_t index, bool plural) {
+    const auto lower = german_lower(form);
+    de.noun_forms_.emplace(lower, index);
+    de.plural_forms_.emplace(lower, plural);
+    vocabulary.insert(lower);
+  }
+
+  Status nouns(const nlohmann::json& j) {
     for (const auto& e : j.at("endings")) de.endings_.push_back(e.get<std::string>());
     std::sort(de.endings_.begin(), de.endings_.end(),
               [](const auto& a, const auto& b) { return a.size() > b.size(); });
@@ -162,26 +143,18 @@ Result<German> German::parse(std::string_view json_text, std::string_view source
       noun.de = n.at("de").get<std::string>();
       const std::string gender = n.at("gender").get<std::string>();
       if (gender != "m" && gender != "f" && gender != "n")
-        return Result<German>::failure(where + ": noun '" + noun.de +
-                                       "': gender must be m, f or n, got '" + gender + "'");
+        return Status::failure(where + ": noun '" + noun.de + "': gender must be m, f or n, got '" +
+                               gender + "'");
       noun.gender = gender[0];
       noun.plural = n.at("plural").get<std::string>();
       noun.en = n.at("en").get<std::string>();
       const std::size_t index = de.nouns_.size();
       de.nouns_.push_back(noun);
-      for (const auto& form : {noun.de, noun.plural}) {
-        const auto lower = german_lower(form);
-        de.noun_forms_.emplace(lower, index);
-        de.plural_forms_.emplace(lower, form == noun.plural && noun.plural != noun.de);
-        vocabulary.insert(lower);
-      }
+      for (const auto& form : {noun.de, noun.plural})
+        add_noun_form(form, index, form == noun.plural && noun.plural != noun.de);
       for (const char* key : {"also", "also_plural"})
-        for (const auto& also : n.value(key, std::vector<std::string>{})) {
-          const auto lower = german_lower(also);
-          de.noun_forms_.emplace(lower, index);
-          de.plural_forms_.emplace(lower, std::string(key) == "also_plural");
-          vocabulary.insert(lower);
-        }
+        for (const auto& also : n.value(key, std::vector<std::string>{}))
+          add_noun_form(also, index, std::string(key) == "also_plural");
     }
     for (const auto& a : j.at("adjectives")) {
       const auto stem = german_lower(a.at("stem").get<std::string>());
@@ -190,11 +163,16 @@ Result<German> German::parse(std::string_view json_text, std::string_view source
       de.adjective_reply_.emplace(en, stem);  // the first stem of an English word
       vocabulary.insert(stem);
     }
+    return ok_status();
+  }
+
+  // words, final_verbs, verb_slots, clause_final_drop, separable.
+  Status words(const nlohmann::json& j) {
     for (const auto& [phrase, en] : j.at("words").items()) {
       auto w = words_of(phrase);
-      if (w.empty()) return Result<German>::failure(where + ": words has an empty phrase");
+      if (w.empty()) return Status::failure(where + ": words has an empty phrase");
       if (w.size() > 6)
-        return Result<German>::failure(where + ": words.'" + phrase + "' is longer than six words");
+        return Status::failure(where + ": words.'" + phrase + "' is longer than six words");
       de.words_[w] = en.get<std::string>();
     }
     for (const auto& [verb, en] : j.at("final_verbs").items()) {
@@ -208,26 +186,50 @@ Result<German> German::parse(std::string_view json_text, std::string_view source
     for (const auto& [pair, en] : j.at("separable").items()) {
       auto w = words_of(pair);
       if (w.size() != 2)
-        return Result<German>::failure(where + ": separable.'" + pair +
-                                       "' must be a verb and its particle");
+        return Status::failure(where + ": separable.'" + pair +
+                               "' must be a verb and its particle");
       de.separable_[w] = en.get<std::string>();
     }
+    return ok_status();
+  }
+
+  Status replies(const nlohmann::json& j) {
     for (const auto& p : j.at("replies")) {
       Pattern pattern;
       pattern.en_text = p.at("en").get<std::string>();
       try {
         pattern.en = std::regex(pattern.en_text);
       } catch (const std::regex_error& e) {
-        return Result<German>::failure(where + ": replies: '" + pattern.en_text +
-                                       "' is no valid pattern: " + e.what());
+        return Status::failure(where + ": replies: '" + pattern.en_text +
+                               "' is no valid pattern: " + e.what());
       }
       pattern.de = p.at("de").get<std::string>();
       de.patterns_.push_back(std::move(pattern));
     }
+    return ok_status();
+  }
+};
+
+Result<German> German::parse(std::string_view json_text, std::string_view source) {
+  const std::string where(source);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::exception& e) {
+    return Result<German>::failure(where + ": not valid JSON: " + e.what());
+  }
+  if (!j.is_object() || j.value("format", "") != "werkbank-lexicon-de/1")
+    return Result<German>::failure(where + ": format must be \"werkbank-lexicon-de/1\"");
+  German de;
+  Reader read{de, where, {}};
+  try {
+    if (auto s = read.nouns(j); !s) return Result<German>::failure(s.error().message);
+    if (auto s = read.words(j); !s) return Result<German>::failure(s.error().message);
+    if (auto s = read.replies(j); !s) return Result<German>::failure(s.error().message);
   } catch (const nlohmann::json::exception& e) {
     return Result<German>::failure(where + ": " + e.what());
   }
-  de.vocabulary_.insert(vocabulary.begin(), vocabulary.end());
+  de.vocabulary_.insert(read.vocabulary.begin(), read.vocabulary.end());
   return de;
 }
 
@@ -336,34 +338,38 @@ std::vector<German::Token> German::translate(const std::vector<std::string>& wor
   return out;
 }
 
-std::string German::to_english(std::string_view utterance) const {
-  std::vector<std::string> words, originals;
-  split_words(utterance, words, originals);
-  auto erase = [&](std::size_t i) {
-    words.erase(words.begin() + static_cast<std::ptrdiff_t>(i));
-    originals.erase(originals.begin() + static_cast<std::ptrdiff_t>(i));
-  };
-  while (!words.empty() && words.back() == "bitte") erase(words.size() - 1);
-  // A separable verb: its particle at the end goes back to the verb.
+void German::Clause::erase(std::size_t i) {
+  words.erase(words.begin() + static_cast<std::ptrdiff_t>(i));
+  originals.erase(originals.begin() + static_cast<std::ptrdiff_t>(i));
+}
+
+// "bitte" at the end dropped; a separable verb's particle at the end goes back to the verb.
+void German::join_separable_verb(Clause& clause) const {
+  auto& words = clause.words;
+  while (!words.empty() && words.back() == "bitte") clause.erase(words.size() - 1);
   std::size_t verb = 0;
   while (verb < words.size() && (words[verb] == "bitte" || words[verb] == "jetzt" ||
                                  words[verb] == "dann" || words[verb] == "nun"))
     ++verb;
-  std::map<std::size_t, std::string> fixed;  // position -> its English
   if (words.size() >= verb + 2) {
     if (auto it = separable_.find({words[verb], words.back()}); it != separable_.end()) {
-      fixed[verb] = it->second;
-      erase(words.size() - 1);
+      clause.fixed[verb] = it->second;
+      clause.erase(words.size() - 1);
     }
   }
-  // A clause-final participle or infinitive goes behind its subject; an auxiliary after it
-  // is dropped.
+}
+
+// A clause-final participle or infinitive goes behind its subject (the last verb slot
+// before it); an auxiliary after it is dropped, unless a phrase of the lexicon ends the
+// clause ("was habe ich zuletzt gemacht").
+void German::move_final_verb(Clause& clause) const {
+  auto& words = clause.words;
+  auto& originals = clause.originals;
   if (words.size() >= 3 &&
       std::find(clause_final_drop_.begin(), clause_final_drop_.end(), words.back()) !=
           clause_final_drop_.end() &&
       final_verbs_.count(words[words.size() - 2]))
-    erase(words.size() - 1);
-  // … unless a phrase of the lexicon ends with it ("was habe ich zuletzt gemacht").
+    clause.erase(words.size() - 1);
   auto phrase_ends_last = [&] {
     for (std::size_t n = 2; n <= 6 && n <= words.size(); ++n)
       if (words_.count(
@@ -371,41 +377,50 @@ std::string German::to_english(std::string_view utterance) const {
         return true;
     return false;
   };
-  if (words.size() >= 3 && final_verbs_.count(words.back()) && !phrase_ends_last()) {
-    const std::size_t last = words.size() - 1;
-    for (std::size_t s = last; s-- > 0;) {
-      if (std::find(verb_slots_.begin(), verb_slots_.end(), words[s]) == verb_slots_.end())
-        continue;
-      if (s + 1 < last) {
-        const std::string w = words.back(), o = originals.back();
-        erase(last);
-        words.insert(words.begin() + static_cast<std::ptrdiff_t>(s + 1), w);
-        originals.insert(originals.begin() + static_cast<std::ptrdiff_t>(s + 1), o);
-        std::map<std::size_t, std::string> shifted;
-        for (auto& [k, v] : fixed) shifted[k > s ? k + 1 : k] = v;
-        fixed = std::move(shifted);
-        fixed[s + 1] = final_verbs_.at(w);
-      }
-      break;
+  if (words.size() < 3 || !final_verbs_.count(words.back()) || phrase_ends_last()) return;
+  const std::size_t last = words.size() - 1;
+  for (std::size_t s = last; s-- > 0;) {
+    if (std::find(verb_slots_.begin(), verb_slots_.end(), words[s]) == verb_slots_.end()) continue;
+    if (s + 1 < last) {
+      const std::string w = words.back(), o = originals.back();
+      clause.erase(last);
+      words.insert(words.begin() + static_cast<std::ptrdiff_t>(s + 1), w);
+      originals.insert(originals.begin() + static_cast<std::ptrdiff_t>(s + 1), o);
+      std::map<std::size_t, std::string> shifted;
+      for (auto& [k, v] : clause.fixed) shifted[k > s ? k + 1 : k] = v;
+      clause.fixed = std::move(shifted);
+      clause.fixed[s + 1] = final_verbs_.at(w);
     }
+    break;
   }
-  // Translate the fixed words alone, the rest phrase by phrase.
+}
+
+// The fixed words alone, the rest phrase by phrase.
+std::vector<German::Token> German::translate(const Clause& clause) const {
+  const auto& words = clause.words;
   std::vector<Token> tokens;
   for (std::size_t i = 0; i < words.size();) {
-    if (auto f = fixed.find(i); f != fixed.end()) {
+    if (auto f = clause.fixed.find(i); f != clause.fixed.end()) {
       tokens.push_back({f->second, "verb", words[i]});
       ++i;
       continue;
     }
     std::size_t j = i;
-    while (j < words.size() && !fixed.count(j)) ++j;
+    while (j < words.size() && !clause.fixed.count(j)) ++j;
     auto part = translate({words.begin() + static_cast<std::ptrdiff_t>(i),
                            words.begin() + static_cast<std::ptrdiff_t>(j)},
-                          {originals.begin() + static_cast<std::ptrdiff_t>(i),
-                           originals.begin() + static_cast<std::ptrdiff_t>(j)});
+                          {clause.originals.begin() + static_cast<std::ptrdiff_t>(i),
+                           clause.originals.begin() + static_cast<std::ptrdiff_t>(j)});
     tokens.insert(tokens.end(), part.begin(), part.end());
     i = j;
   }
+  return tokens;
+}
+
+// An article before a place is a head of its own: "die in meiner Hand" -> "the one in my
+// hand", "der am nächsten zur Schraube" -> "the one nearest to the bolt"; "das" / "dies"
+// with no noun after it is a pronoun: "this".
+void German::read_articles(std::vector<Token>& tokens) {
   static const std::set<std::string> articles{"der", "die", "das", "den", "dem"};
   static const std::set<std::string> pronouns{"das", "dies", "dieses"};
   static const std::vector<std::string> place_words{
@@ -413,21 +428,27 @@ std::string German::to_english(std::string_view utterance) const {
   for (std::size_t k = 0; k < tokens.size(); ++k) {
     const bool last = k + 1 == tokens.size();
     const Token* next = last ? nullptr : &tokens[k + 1];
-    // An article before a place is a head of its own: "die in meiner Hand" -> "the one in
-    // my hand", "der am nächsten zur Schraube" -> "the one nearest to the bolt".
     if (articles.count(tokens[k].german) && next && next->kind == "word" &&
         std::any_of(place_words.begin(), place_words.end(),
                     [&](const std::string& p) { return (next->english + " ").rfind(p, 0) == 0; })) {
       tokens[k].english = "the one";
       continue;
     }
-    // "das" / "dies" with no noun after it is a pronoun: "this".
     if (!pronouns.count(tokens[k].german)) continue;
     const bool np_follows =
         next && (next->kind == "noun" || next->kind == "adj" || next->kind == "number" ||
                  next->kind == "unknown" || next->english.rfind('"', 0) == 0);
     if (!np_follows) tokens[k].english = "this";
   }
+}
+
+std::string German::to_english(std::string_view utterance) const {
+  Clause clause;
+  split_words(utterance, clause.words, clause.originals);
+  join_separable_verb(clause);
+  move_final_verb(clause);
+  auto tokens = translate(clause);
+  read_articles(tokens);
   std::string out;
   for (const auto& t : tokens) {
     if (t.english.empty()) continue;
@@ -443,17 +464,29 @@ std::string German::adjective_de(const std::string& english) const {
   return it == adjective_reply_.end() ? "" : it->second;
 }
 
-std::string German::one_noun_phrase(std::string en, const std::string& grammatical_case,
-                                    char& gender) const {
-  const int c = case_index(grammatical_case);
-  for (const char* article : {"The ", "A ", "An ", "Your "})
-    if (en.rfind(article, 0) == 0) en[0] = static_cast<char>(std::tolower(en[0]));
-  auto starts = [&](const std::string& prefix) {
-    if (en.rfind(prefix, 0) != 0) return false;
-    en = en.substr(prefix.size());
-    return true;
-  };
-  // A place after the noun phrase.
+// The longest German noun whose English ends `en` ("red round bolt": Rundkopfschraube);
+// `plural` set when the English is a plural, `modifiers` the words before it.
+const German::Noun* German::head_of(const std::string& en, bool& plural,
+                                    std::string& modifiers) const {
+  const Noun* head = nullptr;
+  for (const auto& n : nouns_) {
+    for (const auto& form : {n.en, english_plural(n.en)}) {
+      const bool matches =
+          en == form ||
+          (en.size() > form.size() && en.compare(en.size() - form.size(), form.size(), form) == 0 &&
+           en[en.size() - form.size() - 1] == ' ');
+      if (!matches || (head && head->en.size() >= n.en.size())) continue;
+      head = &n;
+      plural = plural || form != n.en;
+      modifiers = en.size() > form.size() ? en.substr(0, en.size() - form.size() - 1) : "";
+    }
+  }
+  return head;
+}
+
+// The place after a noun phrase ("… in your left hand", "… on the table at (150, 100)",
+// "… next to the red cube") in German, cut off `en`; "" when there is none.
+std::string German::place_of(std::string& en) const {
   std::string place;
   for (const char* hand : {"left", "right"}) {
     const std::string tail = std::string(" in your ") + hand + " hand";
@@ -497,6 +530,20 @@ std::string German::one_noun_phrase(std::string en, const std::string& grammatic
     en.resize(at);
     break;
   }
+  return place;
+}
+
+std::string German::one_noun_phrase(std::string en, const std::string& grammatical_case,
+                                    char& gender) const {
+  const int c = case_index(grammatical_case);
+  for (const char* article : {"The ", "A ", "An ", "Your "})
+    if (en.rfind(article, 0) == 0) en[0] = static_cast<char>(std::tolower(en[0]));
+  auto starts = [&](const std::string& prefix) {
+    if (en.rfind(prefix, 0) != 0) return false;
+    en = en.substr(prefix.size());
+    return true;
+  };
+  std::string place = place_of(en);
   char kind = 'n';
   if (starts("the "))
     kind = 'd';
@@ -522,21 +569,9 @@ std::string German::one_noun_phrase(std::string en, const std::string& grammatic
     en.resize(paren);
   }
   // The head noun: the longest English noun at the end.
-  const Noun* head = nullptr;
   bool plural = !number.empty();
   std::string modifiers = en;
-  for (const auto& n : nouns_) {
-    for (const auto& form : {n.en, english_plural(n.en)}) {
-      const bool matches =
-          en == form ||
-          (en.size() > form.size() && en.compare(en.size() - form.size(), form.size(), form) == 0 &&
-           en[en.size() - form.size() - 1] == ' ');
-      if (!matches || (head && head->en.size() >= n.en.size())) continue;
-      head = &n;
-      plural = plural || form != n.en;
-      modifiers = en.size() > form.size() ? en.substr(0, en.size() - form.size() - 1) : "";
-    }
-  }
+  const Noun* head = head_of(en, plural, modifiers);
   std::string noun;
   if (head) {
     gender = head->gender;
@@ -612,6 +647,94 @@ std::string German::noun_phrase(const std::string& english, const std::string& g
   return out;
 }
 
+namespace {
+
+// {n:rel}, {n:verb}, {n:part}: a relation, a verb's infinitive or its participle in German.
+std::string verb_or_relation(const std::string& how, const std::string& text) {
+  static const std::map<std::string, std::string> words{
+      {"left of", "links von"}, {"right of", "rechts von"}, {"in front of", "vor"},
+      {"behind", "hinter"},     {"next to", "neben"},       {"put", "stecken"},
+      {"screw", "schrauben"},   {"take", "genommen"},       {"place", "abgelegt"},
+      {"connect", "verbunden"}};
+  std::string key = text;
+  if (how == "part" && text == "put") key = "put-part";
+  if (how == "part" && text == "screw") key = "screw-part";
+  static const std::map<std::string, std::string> participles{{"put-part", "gesteckt"},
+                                                              {"screw-part", "geschraubt"}};
+  auto p = participles.find(key);
+  auto w = words.find(key);
+  return p != participles.end() ? p->second : w != words.end() ? w->second : text;
+}
+
+// {n:ago}: "12 seconds ago" -> "vor 12 Sekunden"; "just now" -> "gerade eben".
+std::string ago(const std::string& text) {
+  static const std::map<std::string, std::pair<std::string, std::string>> units{
+      {"second", {"Sekunde", "Sekunden"}},
+      {"minute", {"Minute", "Minuten"}},
+      {"hour", {"Stunde", "Stunden"}},
+      {"day", {"Tag", "Tagen"}}};
+  std::istringstream words(text);
+  std::string n, unit;
+  words >> n >> unit;
+  const bool many = !unit.empty() && unit.back() == 's';
+  if (many) unit.pop_back();
+  auto u = units.find(unit);
+  return text == "just now" ? "gerade eben"
+         : u == units.end() ? text
+                            : "vor " + n + " " + (many ? u->second.second : u->second.first);
+}
+
+std::string with_first(std::string text, int (*change)(int)) {
+  if (!text.empty()) text[0] = static_cast<char>(change(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+// The text after the first word: "die Schraube" -> "Schraube".
+std::string without_article(std::string words) {
+  if (auto space = words.find(' '); space != std::string::npos) words = words.substr(space + 1);
+  return words;
+}
+
+}  // namespace
+
+// One slot of a reply template, {group:how}, filled with the group's English `text`;
+// `context` is the gender of the last noun said, for "the red one".
+std::string German::fill_slot(const std::string& how, const std::string& text,
+                              char& context) const {
+  if (how.empty()) return text;
+  if (how == "nom" || how == "acc" || how == "dat") return noun_phrase(text, how, &context);
+  if (how == "which") {
+    // "Which bolt" -> "Welche Schraube"; its gender is the one of "the red one" after it.
+    const std::string noun = without_article(one_noun_phrase("the " + text, "nom", context));
+    return std::string(context == 'm'   ? "Welcher "
+                       : context == 'n' ? "Welches "
+                                        : "Welche ") +
+           noun;
+  }
+  if (how == "plural") return without_article(one_noun_phrase("the " + text, "acc", context));
+  if (how == "one" || how == "none")
+    return (how == "none" ? "k" : "") + one_noun_phrase("a " + text, "nom", context);
+  if (how == "rel" || how == "verb" || how == "part") return verb_or_relation(how, text);
+  if (how == "adj") {
+    const auto stem = adjective_de(text);
+    return stem.empty() ? text : stem;
+  }
+  if (how == "num") {
+    auto n = german_numbers().find(text);
+    return n == german_numbers().end() ? text : n->second;
+  }
+  if (how == "ago") return ago(text);
+  if (how == "suggest") {
+    const auto near = closest_word(german_lower(text));
+    return near.empty() ? "" : " Meinst du '" + near + "'?";
+  }
+  // A clause, in the word order of its place.
+  if (how == "main" || how == "sub") return sentence(how + ":" + with_first(text, std::tolower));
+  if (how == "cap")
+    return with_first(noun_phrase(with_first(text, std::tolower), "nom", &context), std::toupper);
+  return text;
+}
+
 std::string German::sentence(const std::string& english) const {
   char context = 'n';  // the gender of the last noun said, for "the red one"
   for (const auto& p : patterns_) {
@@ -633,84 +756,11 @@ std::string German::sentence(const std::string& english) const {
       const auto colon = slot.find(':');
       const std::size_t group = static_cast<std::size_t>(std::atoi(slot.substr(0, colon).c_str()));
       const std::string how = colon == std::string::npos ? "" : slot.substr(colon + 1);
-      const std::string text = group < m.size() ? m[group].str() : "";
-      if (how.empty()) {
-        out += text;
-      } else if (how == "nom" || how == "acc" || how == "dat") {
-        out += noun_phrase(text, how, &context);
-      } else if (how == "which") {
-        // "Which bolt" -> "Welche Schraube"; its gender is the one of "the red one" after it.
-        std::string noun = one_noun_phrase("the " + text, "nom", context);
-        if (auto space = noun.find(' '); space != std::string::npos) noun = noun.substr(space + 1);
-        out += std::string(context == 'm'   ? "Welcher "
-                           : context == 'n' ? "Welches "
-                                            : "Welche ") +
-               noun;
-      } else if (how == "plural") {
-        std::string words = one_noun_phrase("the " + text, "acc", context);
-        if (auto space = words.find(' '); space != std::string::npos)
-          words = words.substr(space + 1);
-        out += words;
-      } else if (how == "one" || how == "none") {
-        out += (how == "none" ? "k" : "") + one_noun_phrase("a " + text, "nom", context);
-      } else if (how == "rel" || how == "verb" || how == "part") {
-        static const std::map<std::string, std::string> words{
-            {"left of", "links von"}, {"right of", "rechts von"}, {"in front of", "vor"},
-            {"behind", "hinter"},     {"next to", "neben"},       {"put", "stecken"},
-            {"screw", "schrauben"},   {"take", "genommen"},       {"place", "abgelegt"},
-            {"connect", "verbunden"}};
-        std::string key = text;
-        if (how == "part" && text == "put") key = "put-part";
-        if (how == "part" && text == "screw") key = "screw-part";
-        static const std::map<std::string, std::string> participles{{"put-part", "gesteckt"},
-                                                                    {"screw-part", "geschraubt"}};
-        auto p = participles.find(key);
-        auto w = words.find(key);
-        out += p != participles.end() ? p->second : w != words.end() ? w->second : text;
-      } else if (how == "adj") {
-        const auto stem = adjective_de(text);
-        out += stem.empty() ? text : stem;
-      } else if (how == "num") {
-        auto n = german_numbers().find(text);
-        out += n == german_numbers().end() ? text : n->second;
-      } else if (how == "ago") {
-        // "12 seconds ago" -> "vor 12 Sekunden"; "just now" -> "gerade eben".
-        static const std::map<std::string, std::pair<std::string, std::string>> units{
-            {"second", {"Sekunde", "Sekunden"}},
-            {"minute", {"Minute", "Minuten"}},
-            {"hour", {"Stunde", "Stunden"}},
-            {"day", {"Tag", "Tagen"}}};
-        std::istringstream words(text);
-        std::string n, unit;
-        words >> n >> unit;
-        const bool many = !unit.empty() && unit.back() == 's';
-        if (many) unit.pop_back();
-        auto u = units.find(unit);
-        out += text == "just now" ? "gerade eben"
-               : u == units.end() ? text
-                                  : "vor " + n + " " + (many ? u->second.second : u->second.first);
-      } else if (how == "suggest") {
-        const auto near = closest_word(german_lower(text));
-        if (!near.empty()) out += " Meinst du '" + near + "'?";
-      } else if (how == "main" || how == "sub") {
-        std::string clause = text;  // a clause, in the word order of its place
-        if (!clause.empty())
-          clause[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(clause[0])));
-        out += sentence(how + ":" + clause);
-      } else if (how == "cap") {
-        std::string lower = text;
-        if (!lower.empty())
-          lower[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lower[0])));
-        std::string s = noun_phrase(lower, "nom", &context);
-        if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
-        out += s;
-      } else {
-        out += text;
-      }
+      out += fill_slot(how, group < m.size() ? m[group].str() : "", context);
     }
     // A German sentence starts with a capital ("du hast …" at the start: "Du hast …").
     if (!out.empty() && english.find(':') != 3 && english.find(':') != 4)
-      out[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(out[0])));
+      out = with_first(out, std::toupper);
     return out;
   }
   return english;

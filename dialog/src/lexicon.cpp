@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -97,6 +98,21 @@ std::optional<int> Lexicon::number(std::string_view token) const {
   return std::atoi(std::string(token).c_str());
 }
 
+int Lexicon::ordinal(std::string_view token) const {
+  auto it = ordinals_.find(token);
+  return it == ordinals_.end() ? 0 : it->second;
+}
+
+const Lexicon::PhraseList& Lexicon::phrases(std::string_view key) const {
+  auto it = phrases_.find(key);
+  if (it == phrases_.end()) {
+    std::cerr << "werkbank: the parser asked the lexicon for phrases." << key
+              << ", a list the lexicon does not read (lexicon.cpp, kParserPhraseKeys)\n";
+    std::abort();
+  }
+  return it->second;
+}
+
 bool Lexicon::knows(std::string_view word) const {
   return words_.count(word) > 0 || number(word).has_value();
 }
@@ -141,92 +157,304 @@ std::vector<std::string> Lexicon::types_of(std::string_view noun_meaning) const 
   return types;
 }
 
+namespace {
+
+// The lists of "phrases" the parser reads (parser.hpp); a lexicon file has each and no other.
+constexpr std::string_view kParserPhraseKeys[] = {"filler.politeness",
+                                                  "filler.trailing",
+                                                  "filler.after_name",
+                                                  "article",
+                                                  "article.the",
+                                                  "hand.owner",
+                                                  "hand.left",
+                                                  "hand.right",
+                                                  "hand.after",
+                                                  "hand.noun",
+                                                  "hand.in",
+                                                  "side.left",
+                                                  "side.right",
+                                                  "side.front",
+                                                  "side.back",
+                                                  "size.longest",
+                                                  "size.shortest",
+                                                  "size.biggest",
+                                                  "size.smallest",
+                                                  "np.both",
+                                                  "np.both_after",
+                                                  "np.them_both",
+                                                  "np.it",
+                                                  "np.what_i_hold",
+                                                  "np.demonstrative",
+                                                  "np.one",
+                                                  "np.determiner",
+                                                  "np.other",
+                                                  "np.modifier_word",
+                                                  "np.hole",
+                                                  "np.head.round",
+                                                  "np.head.hexagon",
+                                                  "np.leftmost",
+                                                  "np.rightmost",
+                                                  "np.no_extreme_before",
+                                                  "np.nearest",
+                                                  "np.to",
+                                                  "np.to_me",
+                                                  "np.middle",
+                                                  "np.farthest",
+                                                  "np.counted_from",
+                                                  "np.with",
+                                                  "np.with_article",
+                                                  "np.with_head.round",
+                                                  "np.with_head.hexagon",
+                                                  "np.in_from",
+                                                  "np.in_hands",
+                                                  "np.of",
+                                                  "np.on_table",
+                                                  "np.nearest_to_me",
+                                                  "np.nearest_to",
+                                                  "np.farthest_from",
+                                                  "np.between",
+                                                  "np.between_and",
+                                                  "np.held_by_me",
+                                                  "np.side_lead",
+                                                  "np.in_front",
+                                                  "np.side",
+                                                  "np.behind",
+                                                  "np.next_to",
+                                                  "greeting",
+                                                  "thanks",
+                                                  "help",
+                                                  "help.after",
+                                                  "when.opener",
+                                                  "why.opener",
+                                                  "why.after",
+                                                  "how_built.opener",
+                                                  "how_built.verb",
+                                                  "how_built.participle",
+                                                  "past.verb_with_up",
+                                                  "verb.up",
+                                                  "past.particle",
+                                                  "past.target",
+                                                  "past.table",
+                                                  "what.opener",
+                                                  "what.help",
+                                                  "what.buildable",
+                                                  "what.buildable_after",
+                                                  "what.last",
+                                                  "what.done",
+                                                  "what.done_after",
+                                                  "held_before.in",
+                                                  "held_before.hands",
+                                                  "held_before.holding",
+                                                  "held_before.holding_hands",
+                                                  "held_before.before",
+                                                  "held_before.subject",
+                                                  "what.next_anywhere",
+                                                  "what.next",
+                                                  "what.made_of_opener",
+                                                  "what.made_of",
+                                                  "fits.verb",
+                                                  "fits.preposition",
+                                                  "what.table_word",
+                                                  "what.hand_word",
+                                                  "next.opener",
+                                                  "how_many.opener",
+                                                  "how_many.after",
+                                                  "used.opener",
+                                                  "used.after",
+                                                  "how_many.on_table",
+                                                  "how_many.held",
+                                                  "build.opener",
+                                                  "build.after",
+                                                  "where.opener",
+                                                  "hand_question.opener",
+                                                  "hand_question.state",
+                                                  "is.opener",
+                                                  "complete",
+                                                  "match.like",
+                                                  "where.after_is",
+                                                  "match.opener",
+                                                  "match.verb",
+                                                  "match.verb_after",
+                                                  "holding.opener",
+                                                  "holding.object",
+                                                  "naming.lead",
+                                                  "naming.verb",
+                                                  "naming.as",
+                                                  "naming.called",
+                                                  "naming.is",
+                                                  "naming.not_a_name",
+                                                  "take.verb_with_up",
+                                                  "place.on_table_at_end",
+                                                  "put.place_particle",
+                                                  "place.on_table",
+                                                  "screw.in",
+                                                  "instruction.target",
+                                                  "instruction.into",
+                                                  "instruction.hand_preposition",
+                                                  "fragment.left",
+                                                  "fragment.right",
+                                                  "fragment.back",
+                                                  "fragment.front"};
+
+using nlohmann::json;
+
+// One list of phrases, "section.key": each a string of one or more words.
+Result<Lexicon::PhraseList> read_phrase_list(const json& list, const std::string& where,
+                                             const std::string& name) {
+  using Out = Result<Lexicon::PhraseList>;
+  if (!list.is_array()) return Out::failure(where + ": " + name + " must be a list of phrases");
+  Lexicon::PhraseList phrases;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string entry = where + ": " + name + "[" + std::to_string(i) + "]";
+    if (!list[i].is_string())
+      return Out::failure(entry + " must be a phrase (a string), got " + list[i].dump());
+    auto words = phrase_words(list[i].get<std::string>());
+    if (words.empty()) return Out::failure(entry + " is an empty phrase");
+    phrases.push_back(std::move(words));
+  }
+  return phrases;
+}
+
+}  // namespace
+
+// Reads the sections of a lexicon file into a Lexicon; every failure names the file and
+// the key.
+struct Lexicon::Reader {
+  Lexicon& lexicon;
+  const std::string& where;
+  const assembly::Catalogue& catalogue;
+
+  Status options(const json& j) {
+    if (j.contains("options")) {
+      const auto& o = j.at("options");
+      auto& options = lexicon.options_;
+      options.near_distance = o.value("near_distance", options.near_distance);
+      options.suggestion_distance = o.value("suggestion_distance", options.suggestion_distance);
+      options.max_input_length = o.value("max_input_length", options.max_input_length);
+    }
+    if (auto valid = lexicon.options_.validate(); !valid)
+      return Status::failure(where + ": " + valid.error().message);
+    return ok_status();
+  }
+
+  // verbs, nouns or colours: meaning -> phrases; their words are known words.
+  Status meanings(const json& j, const char* section, PhraseTable& into) {
+    if (!j.contains(section) || !j.at(section).is_object())
+      return Status::failure(where + ": " + section + " must be an object");
+    for (const auto& [meaning, list] : j.at(section).items()) {
+      auto phrases = read_phrase_list(list, where, std::string(section) + "." + meaning);
+      if (!phrases) return Status::failure(phrases.error().message);
+      for (auto& words : *phrases) {
+        lexicon.words_.insert(words.begin(), words.end());
+        into[words] = meaning;
+      }
+      if (&into == &lexicon.verbs_)
+        for (const auto& p : list) lexicon.verb_phrases_[meaning].push_back(p.get<std::string>());
+    }
+    return ok_status();
+  }
+
+  Status meanings_are_known(const json& j) {
+    static const std::set<std::string> classes{"bolt", "bar", "nut", "assembly", "part", "one"};
+    for (const auto& [meaning, phrases] : j.at("nouns").items())
+      if (!classes.count(meaning) && !catalogue.find_type(meaning))
+        return Status::failure(where + ": nouns." + meaning +
+                               " is neither a catalogue type nor one of bolt, bar, nut, "
+                               "assembly, part, one");
+    for (const auto& [meaning, phrases] : j.at("colours").items())
+      if (!catalogue.is_colour(meaning))
+        return Status::failure(where + ": colours." + meaning +
+                               " is not a colour of the catalogue");
+    return ok_status();
+  }
+
+  // function_words, numbers and ordinals: known words.
+  Status words(const json& j) {
+    for (const auto& w : j.at("function_words")) lexicon.words_.insert(w.get<std::string>());
+    for (const char* section : {"numbers", "ordinals"}) {
+      auto& into = std::string_view(section) == "numbers" ? lexicon.numbers_ : lexicon.ordinals_;
+      if (!j.contains(section) || !j.at(section).is_object())
+        return Status::failure(where + ": " + section + " must be an object of words and numbers");
+      for (const auto& [word, value] : j.at(section).items()) {
+        if (!value.is_number_integer() || value.get<int>() < 0)
+          return Status::failure(where + ": " + section + "." + word +
+                                 " must be a whole number, got " + value.dump());
+        into[word] = value.get<int>();
+        lexicon.words_.insert(word);
+      }
+    }
+    return ok_status();
+  }
+
+  // The parser's phrases: every list of kParserPhraseKeys, in the order of the file. Their
+  // words are not made known by them (function_words does that).
+  Status phrases(const json& j) {
+    if (!j.contains("phrases") || !j.at("phrases").is_object())
+      return Status::failure(where + ": phrases must be an object of phrase lists");
+    const std::set<std::string_view> keys(std::begin(kParserPhraseKeys),
+                                          std::end(kParserPhraseKeys));
+    for (const auto& [key, list] : j.at("phrases").items()) {
+      if (!keys.count(key))
+        return Status::failure(where + ": phrases." + key + " is no list the parser reads");
+      auto phrases = read_phrase_list(list, where, "phrases." + key);
+      if (!phrases) return Status::failure(phrases.error().message);
+      lexicon.phrases_[key] = std::move(phrases).value();
+    }
+    for (const auto key : kParserPhraseKeys)
+      if (!lexicon.phrases_.count(key))
+        return Status::failure(where + ": phrases." + std::string(key) +
+                               " is missing (a list the parser reads)");
+    return ok_status();
+  }
+
+  // The catalogue's own words: every colour, every type name and its English words.
+  void catalogue_words() {
+    for (const auto& colour : catalogue.colours()) {
+      lexicon.colours_.emplace(std::vector<std::string>{colour}, colour);
+      lexicon.words_.insert(colour);
+    }
+    for (const auto& type : catalogue.types()) {
+      std::vector<std::string> phrases = type.words;
+      phrases.push_back(type.name);
+      for (const auto& phrase : phrases) {
+        auto words = phrase_words(phrase);
+        if (words.empty()) continue;
+        lexicon.words_.insert(words.begin(), words.end());
+        lexicon.nouns_.emplace(words, type.name);
+      }
+    }
+  }
+};
+
 Result<Lexicon> Lexicon::parse(std::string_view json_text, std::string_view source,
                                const assembly::Catalogue& catalogue) {
   const std::string where(source);
-  nlohmann::json j;
+  json j;
   try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range ("1e999")
+    j = json::parse(json_text);
+  } catch (const json::exception& e) {  // parse_error, or out_of_range ("1e999")
     return Result<Lexicon>::failure(where + ": not valid JSON: " + e.what());
   }
   if (!j.is_object() || j.value("format", "") != "werkbank-lexicon/1")
     return Result<Lexicon>::failure(where + ": format must be \"werkbank-lexicon/1\"");
   Lexicon lexicon;
   lexicon.catalogue_ = &catalogue;
+  Reader read{lexicon, where, catalogue};
   try {
-    if (j.contains("options")) {
-      const auto& o = j.at("options");
-      lexicon.options_.near_distance = o.value("near_distance", lexicon.options_.near_distance);
-      lexicon.options_.suggestion_distance =
-          o.value("suggestion_distance", lexicon.options_.suggestion_distance);
-      lexicon.options_.max_input_length =
-          o.value("max_input_length", lexicon.options_.max_input_length);
-    }
-    if (auto valid = lexicon.options_.validate(); !valid)
-      return Result<Lexicon>::failure(where + ": " + valid.error().message);
-    auto add_all = [&](const nlohmann::json& table, PhraseTable& into,
-                       const char* section) -> Status {
-      if (!table.is_object()) return Status::failure(where + ": " + section + " must be an object");
-      for (const auto& [meaning, phrases] : table.items()) {
-        if (!phrases.is_array())
-          return Status::failure(where + ": " + section + "." + meaning +
-                                 " must be a list of phrases");
-        for (const auto& p : phrases) {
-          auto words = phrase_words(p.get<std::string>());
-          if (words.empty())
-            return Status::failure(where + ": " + section + "." + meaning + " has an empty phrase");
-          for (const auto& w : words) lexicon.words_.insert(w);
-          into[words] = meaning;
-        }
-      }
-      return ok_status();
-    };
-    if (auto s = add_all(j.at("verbs"), lexicon.verbs_, "verbs"); !s)
-      return Result<Lexicon>::failure(s.error().message);
-    for (const auto& [meaning, phrases] : j.at("verbs").items())
-      for (const auto& p : phrases) lexicon.verb_phrases_[meaning].push_back(p.get<std::string>());
-    if (auto s = add_all(j.at("nouns"), lexicon.nouns_, "nouns"); !s)
-      return Result<Lexicon>::failure(s.error().message);
-    if (auto s = add_all(j.at("colours"), lexicon.colours_, "colours"); !s)
-      return Result<Lexicon>::failure(s.error().message);
-    for (const auto& [meaning, phrases] : j.at("nouns").items()) {
-      (void)phrases;
-      static const std::set<std::string> classes{"bolt", "bar", "nut", "assembly", "part", "one"};
-      if (!classes.count(meaning) && !catalogue.find_type(meaning))
-        return Result<Lexicon>::failure(where + ": nouns." + meaning +
-                                        " is neither a catalogue type nor one of bolt, bar, "
-                                        "nut, assembly, part, one");
-    }
-    for (const auto& [meaning, phrases] : j.at("colours").items()) {
-      (void)phrases;
-      if (!catalogue.is_colour(meaning))
-        return Result<Lexicon>::failure(where + ": colours." + meaning +
-                                        " is not a colour of the catalogue");
-    }
-    for (const auto& w : j.at("function_words")) lexicon.words_.insert(w.get<std::string>());
-    for (const auto& [word, value] : j.at("numbers").items()) {
-      lexicon.numbers_[word] = value.get<int>();
-      lexicon.words_.insert(word);
-    }
-  } catch (const nlohmann::json::exception& e) {
+    const std::function<Status()> steps[] = {
+        [&] { return read.options(j); },
+        [&] { return read.meanings(j, "verbs", lexicon.verbs_); },
+        [&] { return read.meanings(j, "nouns", lexicon.nouns_); },
+        [&] { return read.meanings(j, "colours", lexicon.colours_); },
+        [&] { return read.meanings_are_known(j); },
+        [&] { return read.words(j); },
+        [&] { return read.phrases(j); }};
+    for (const auto& step : steps)
+      if (auto status = step(); !status) return Result<Lexicon>::failure(status.error().message);
+  } catch (const json::exception& e) {
     return Result<Lexicon>::failure(where + ": " + e.what());
   }
-  // The catalogue's own words: every colour, every type name and its English words.
-  for (const auto& colour : catalogue.colours()) {
-    lexicon.colours_.emplace(std::vector<std::string>{colour}, colour);
-    lexicon.words_.insert(colour);
-  }
-  for (const auto& type : catalogue.types()) {
-    std::vector<std::string> phrases = type.words;
-    phrases.push_back(type.name);
-    for (const auto& phrase : phrases) {
-      auto words = phrase_words(phrase);
-      if (words.empty()) continue;
-      for (const auto& w : words) lexicon.words_.insert(w);
-      lexicon.nouns_.emplace(words, type.name);
-    }
-  }
+  read.catalogue_words();
   return lexicon;
 }
 

@@ -82,16 +82,31 @@ class German {
   const std::vector<Pattern>& patterns() const { return patterns_; }
 
  private:
+  struct Reader;  // german.cpp: reads the file's sections
   struct Token {
     std::string english;  // what it becomes; "" when dropped
     std::string kind;     // "noun", "adj", "number", "word", "verb", "unknown"
     std::string german;   // the one German word it came from, or "" (a phrase, a quote)
   };
+  // An utterance's words while it is rewritten: lower case, as typed, and the positions
+  // whose English is fixed already (a separable verb, a moved participle).
+  struct Clause {
+    std::vector<std::string> words, originals;
+    std::map<std::size_t, std::string> fixed;
+    void erase(std::size_t i);
+  };
+  void join_separable_verb(Clause& clause) const;
+  void move_final_verb(Clause& clause) const;
+  std::vector<Token> translate(const Clause& clause) const;
   std::vector<Token> translate(const std::vector<std::string>& words,
                                const std::vector<std::string>& originals) const;
+  static void read_articles(std::vector<Token>& tokens);
   std::string sentence(const std::string& english) const;
+  std::string fill_slot(const std::string& how, const std::string& text, char& context) const;
   std::string one_noun_phrase(std::string english, const std::string& grammatical_case,
                               char& gender_in_out) const;
+  std::string place_of(std::string& english) const;
+  const Noun* head_of(const std::string& english, bool& plural, std::string& modifiers) const;
   std::string adjective_de(const std::string& english) const;  // "red" -> "rot", or ""
 
   std::vector<std::string> endings_;

@@ -1,13 +1,16 @@
 #pragma once
 // The words of werkbank's controlled but forgiving English (thesis p. 42, 133-136): verb and
-// noun synonyms, colours, numbers and function words from data/dialog/lexicon.json, plus the
-// colours and type words of the part catalogue (data/parts.json). It also finds the closest
-// known word for a word it does not know (Levenshtein distance), so the dialog can say
-// "I don't know the word 'sprocket'. Did you mean 'socket'?".
+// noun synonyms, colours, numbers, ordinals, function words and the parser's phrases
+// (question openers, the key phrases of each intent, fillers, prepositions …) from
+// data/dialog/lexicon.json, plus the colours and type words of the part catalogue
+// (data/parts.json). It also finds the closest known word for a word it does not know
+// (Levenshtein distance), so the dialog can say "I don't know the word 'sprocket'. Did you
+// mean 'socket'?".
 //
 //   auto lexicon = Lexicon::load_file(data_file("dialog/lexicon.json"), Catalogue::standard());
 //   lexicon->verb({"pick", "up"});       // {"take", 2}: the longest phrase that matches
 //   lexicon->closest_word("sprocket");   // "socket"
+//   lexicon->phrases("greeting");        // {{"hello"}, {"hi"}, {"hey"}, {"good", "morning"}}
 
 #include <filesystem>
 #include <map>
@@ -64,6 +67,15 @@ class Lexicon {
   std::vector<std::string> verb_phrases(std::string_view meaning) const;
   // "three" -> 3, "3" -> 3; nullopt for anything else.
   std::optional<int> number(std::string_view token) const;
+  // "first" -> 1, "2nd" -> 2; 0 for anything else.
+  int ordinal(std::string_view token) const;
+
+  // A list of the parser's phrases by its key in "phrases" ("greeting", "np.determiner", …),
+  // each phrase as its words, in the order of the file: the parser takes the first that
+  // matches. Every key the parser reads is there (the loader refuses a file without one);
+  // asking for another key is a bug and aborts.
+  using PhraseList = std::vector<std::vector<std::string>>;
+  const PhraseList& phrases(std::string_view key) const;
 
   // Whether the dialog knows this single word (any phrase contains it, or it is a
   // function word, a number or a catalogue word).
@@ -90,13 +102,15 @@ class Lexicon {
   const std::set<std::string, std::less<>>& known_words() const { return words_; }
 
  private:
+  struct Reader;  // lexicon.cpp: reads the file's sections
   static std::optional<PhraseMatch> longest(const PhraseTable& table,
                                             const std::vector<std::string>& tokens, std::size_t at);
 
   const assembly::Catalogue* catalogue_ = nullptr;
   DialogOptions options_;
   PhraseTable verbs_, nouns_, colours_;
-  std::map<std::string, int, std::less<>> numbers_;
+  std::map<std::string, int, std::less<>> numbers_, ordinals_;
+  std::map<std::string, PhraseList, std::less<>> phrases_;
   std::map<std::string, std::vector<std::string>, std::less<>> verb_phrases_;
   std::set<std::string, std::less<>> words_;
 };

@@ -122,6 +122,7 @@ struct Utterance {
 // Lower case words; punctuation dropped, hyphens split, contractions expanded ("what's" ->
 // "what is"); a quoted span ("…" or '…' after call/name/is) stays one token with its
 // original spelling, prefixed by '"'. An unbalanced quote runs to the end of the line.
+// The words of utterance_tokens(text, TokenStyle::english) (tokeniser.hpp).
 std::vector<std::string> tokenize(std::string_view text);
 
 // Names of stored assemblies the parser should recognise in noun phrases ("take the
