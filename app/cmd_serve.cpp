@@ -34,7 +34,8 @@ struct ServeOptions {
 std::atomic<bool> interrupted{false};
 extern "C" void on_signal(int) { interrupted = true; }
 
-int run_serve(ServeOptions o) {
+// The flags that go together; 0 when they do, else the exit code (the message is printed).
+int check_serve_flags(ServeOptions& o) {
   if (!o.sim && !o.sources.any()) {
     o.sim = true;
     std::cerr << "werkbank serve: no source given; serving a simulated session (--sim)\n";
@@ -53,34 +54,36 @@ int run_serve(ServeOptions o) {
                  "plan, kept in memory; it needs --sim and no --db\n";
     return 2;
   }
-  web::LiveSessionOptions live_options;
-  live_options.speed = o.speed;
-  live_options.rounds = o.loop ? 0 : 1;
-  if (o.sim) live_options.table_painter = scenarios::simulated_table_painter();
-  if (auto s = live_options.validate(); !s) {
-    std::cerr << "werkbank serve: " << s.error().message << "\n";
-    return 2;
-  }
-  // The dialog's names: the database when there is one, else names of this run only.
+  return 0;
+}
+
+// The dialog's names: the database when there is one, else names of this run only (then
+// `plans` points at them, for --guided).
+struct Names {
   std::optional<db::Database> database;
   std::unique_ptr<assembly::AssemblyStore> store;
-  assembly::InMemoryAssemblyStore* plans = nullptr;  // --guided: the rounds' plans
-  if (!o.workbench.database.empty()) {
-    auto opened = db::Database::open(o.workbench.database);
-    if (!opened) {
-      std::cerr << "werkbank serve: " << opened.error().message << "\n";
-      return 1;
-    }
-    database.emplace(std::move(opened).value());
-    store = std::make_unique<db::DatabaseAssemblyStore>(*database);
-  } else {
+  assembly::InMemoryAssemblyStore* plans = nullptr;
+};
+
+Result<std::unique_ptr<Names>> open_names(const std::string& database) {
+  auto names = std::make_unique<Names>();
+  if (database.empty()) {
     auto in_memory = std::make_unique<assembly::InMemoryAssemblyStore>();
-    plans = in_memory.get();
-    store = std::move(in_memory);
+    names->plans = in_memory.get();
+    names->store = std::move(in_memory);
+    return names;
   }
-  // One person at every round (rendered once), a new table session each.
+  auto opened = db::Database::open(database);
+  if (!opened) return opened.error();
+  names->database.emplace(std::move(opened).value());
+  names->store = std::make_unique<db::DatabaseAssemblyStore>(*names->database);
+  return names;
+}
+
+// Round r's Workbench: one person at every round (rendered once), a new table session each.
+web::LiveSession::RoundFactory round_factory(const ServeOptions& o) {
   auto person = o.sim ? scenarios::simulated_person(static_cast<unsigned>(o.seed)) : nullptr;
-  auto factory = [o, person](int round) -> Result<pipeline::Workbench> {
+  return [o, person](int round) -> Result<pipeline::Workbench> {
     pipeline::WorkbenchOptions wo;
     if (auto s = apply_person_camera_flags(o.sources, wo); !s) return s.error();
     wo.session_title = o.sim ? "werkbank serve --sim, seed " + std::to_string(o.seed + round - 1)
@@ -96,23 +99,58 @@ int run_serve(ServeOptions o) {
     }
     return std::move(*bench);
   };
-  web::LiveSession live(factory, store.get(), live_options);
-  // --guided: round r's assembly is "model r" with the session's plan; the person asks to be
-  // guided through it as its first step is due. (The session's thread calls this and is the
-  // only one that uses the store.)
-  if (o.guided)
-    live.opening([seed = o.seed, plans](int round) -> std::optional<web::Opening> {
-      const auto seed_of_round = static_cast<unsigned>(seed + round - 1);
-      auto plan = scenarios::simulated_plan(seed_of_round);
-      if (!plan) {
-        std::cerr << "werkbank serve: round " << round << ": " << plan.error().message << "\n";
-        return std::nullopt;
-      }
-      const std::string name = "model " + std::to_string(round);
-      plans->add(name, plan->result);
-      if (!plans->add_plan(name, assembly::print_plan(plan->plan))) return std::nullopt;
-      return web::Opening{plan->first_step, "let's build the " + name};
-    });
+}
+
+// --guided: round r's assembly is "model r" with the session's plan; the person asks to be
+// guided through it as its first step is due. (The session's thread calls this and is the
+// only one that uses the store.)
+void open_guided_rounds(web::LiveSession& live, int seed, assembly::InMemoryAssemblyStore* plans) {
+  live.opening([seed, plans](int round) -> std::optional<web::Opening> {
+    const auto seed_of_round = static_cast<unsigned>(seed + round - 1);
+    auto plan = scenarios::simulated_plan(seed_of_round);
+    if (!plan) {
+      std::cerr << "werkbank serve: round " << round << ": " << plan.error().message << "\n";
+      return std::nullopt;
+    }
+    const std::string name = "model " + std::to_string(round);
+    plans->add(name, plan->result);
+    if (!plans->add_plan(name, assembly::print_plan(plan->plan))) return std::nullopt;
+    return web::Opening{plan->first_step, "let's build the " + name};
+  });
+}
+
+// Serves until Ctrl-C (or SIGTERM) stops the server.
+Status serve_until_stopped(web::WebServer& server) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::atomic<bool> served{false};
+  std::thread watcher([&server, &served] {
+    while (!interrupted && !served) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    server.stop();
+  });
+  const Status s = server.serve();
+  served = true;
+  watcher.join();
+  return s;
+}
+
+int run_serve(ServeOptions o) {
+  if (const int bad = check_serve_flags(o); bad != 0) return bad;
+  web::LiveSessionOptions live_options;
+  live_options.speed = o.speed;
+  live_options.rounds = o.loop ? 0 : 1;
+  if (o.sim) live_options.table_painter = scenarios::simulated_table_painter();
+  if (auto s = live_options.validate(); !s) {
+    std::cerr << "werkbank serve: " << s.error().message << "\n";
+    return 2;
+  }
+  auto names = open_names(o.workbench.database);
+  if (!names) {
+    std::cerr << "werkbank serve: " << names.error().message << "\n";
+    return 1;
+  }
+  web::LiveSession live(round_factory(o), names.value()->store.get(), live_options);
+  if (o.guided) open_guided_rounds(live, o.seed, names.value()->plans);
   live.on_problem([](const std::string& p) { std::cerr << "werkbank serve: " << p << "\n"; });
   web::WebServerOptions server_options;
   server_options.host = o.host;
@@ -130,16 +168,7 @@ int run_serve(ServeOptions o) {
                             (o.loop ? " and on" : "")
                       : std::string("the sources given"))
             << ", speed " << o.speed << "); Ctrl-C stops" << std::endl;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::atomic<bool> served{false};
-  std::thread watcher([&server, &served] {
-    while (!interrupted && !served) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    server.value().stop();
-  });
-  const Status s = server.value().serve();
-  served = true;
-  watcher.join();
+  const Status s = serve_until_stopped(server.value());
   live.stop();
   if (!s) {
     std::cerr << "werkbank serve: " << s.error().message << "\n";
@@ -154,7 +183,7 @@ void setup(CLI::App& root, Invocation& invocation) {
       "serve",
       "A live web page of the workbench: the person camera with skin regions and hand tracks, "
       "the table, the hands, the assemblies as pictures, the actions, and a text box for the "
-      "dialog; JSON API under /api/ (README, \"The live web view\")");
+      "dialog; JSON API under /api/ (docs/guide.md, \"The live web view\")");
   auto o = std::make_shared<ServeOptions>();
   cmd->add_option("--port", o->port, "TCP port (default 8080; 0 = any free port, printed)")
       ->check(CLI::Range(0, 65535));
