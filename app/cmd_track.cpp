@@ -1,18 +1,22 @@
 // `werkbank track`: a regions stream -> Kalman tracks -> the two hands as a `hands` stream
-// (DESIGN.md, "Person-camera streams"), thesis p. 97-100.
+// (docs/streams.md, "Person-camera streams"), thesis p. 97-100: the Workbench's hand tracking.
 #include <iostream>
 #include <memory>
 
+#include "command_failure.hpp"
 #include "registry.hpp"
 #include "werkbank/core/json_lines.hpp"
 #include "werkbank/eval/person_camera.hpp"
 #include "werkbank/perception/tracking/hand_tracker.hpp"
-#include "werkbank/perception/tracking/regions_io.hpp"
+#include "werkbank/pipeline/workbench.hpp"
 
 namespace werkbank::app {
 namespace {
 
 using namespace werkbank::perception;
+
+constexpr const char* kRegionsHint =
+    "; expected {\"t\":…,\"stream\":\"regions\",\"regions\":[{\"cx\":…,\"cy\":…}]}";
 
 struct TrackArgs {
   std::string input, out;
@@ -20,51 +24,41 @@ struct TrackArgs {
   TrackerOptions options;
 };
 
+// The Workbench from the regions until the hands: one hands line per regions frame.
 int run_track(const TrackArgs& a) {
+  const char* who = "werkbank track: ";
   if (auto s = a.options.validate(); !s) {
-    std::cerr << "werkbank track: " << s.error().message << "\n";
+    std::cerr << who << s.error().message << "\n";
     return 2;
   }
   auto out = core::Output::open(a.out);
-  if (!out) {
-    std::cerr << "werkbank track: " << out.error().message << "\n";
-    return 1;
+  if (failed(out, who)) return 1;
+  pipeline::WorkbenchOptions options;
+  options.stages = {pipeline::StreamType::regions, pipeline::StreamType::hands, false, false};
+  options.person_camera.tracker_gate = a.options.gate;
+  options.person_camera.tracker_max_misses = a.options.max_misses;
+  auto bench = pipeline::Workbench::create(options).value();  // no stage that can fail
+  std::unique_ptr<pipeline::Source> source;
+  if (a.generate > 0) {
+    const auto frames = eval::generated_regions_stream(a.generate);
+    source = pipeline::GeneratorSource::of("generated person", pipeline::StreamType::regions,
+                                           {frames.begin(), frames.end()});
+  } else {
+    auto lines = pipeline::JsonLinesSource::open(a.input, pipeline::StreamType::regions,
+                                                 {{}, false, kRegionsHint});
+    if (failed(lines, who)) return 1;
+    source = std::move(lines).value();
   }
   std::ostream& o = out.value().stream();
-  HandTracker tracker(a.options);
-  if (a.generate > 0) {
-    for (const auto& frame : eval::generated_regions_stream(a.generate))
-      o << reasoning::to_json_line(frame.t, hand_observations(tracker.step(frame.regions))) << "\n";
-    return 0;
-  }
-  auto in = core::Input::open(a.input);
-  if (!in) {
-    std::cerr << "werkbank track: " << in.error().message << "\n";
-    return 1;
-  }
-  core::JsonLinesReader reader(in.value().stream(), in.value().name());
-  std::string line;
-  while (reader.next(line)) {
-    auto parsed = parse_regions_line(line);
-    if (!parsed) {
-      reader.report(
-          parsed.error().message +
-          "; expected {\"t\":…,\"stream\":\"regions\",\"regions\":[{\"cx\":…,\"cy\":…}]}");
-      for (const auto& p : reader.take_new_problems())
-        std::cerr << "werkbank track: " << p.message() << "\n";
-      continue;
-    }
-    if (!*parsed) continue;  // a line of another stream
-    const auto& frame = **parsed;
-    o << reasoning::to_json_line(frame.t, hand_observations(tracker.step(frame.regions))) << "\n";
-  }
+  bench.tap_streams([&o](const pipeline::Packet& p) {
+    if (const auto* hands = std::get_if<pipeline::ImageHands>(&p))
+      o << reasoning::to_json_line(hands->t, hands->hands) << "\n";
+  });
+  bench.on_problem([who](const std::string& p) { std::cerr << who << p << "\n"; });
+  bench.add_source(std::move(source));
+  const Status ran = bench.run();
   o.flush();
-  for (const auto& p : reader.take_new_problems())
-    std::cerr << "werkbank track: " << p.message() << "\n";
-  if (auto verdict = reader.verdict(); !verdict) {
-    std::cerr << "werkbank track: " << verdict.error().message << "\n";
-    return 1;
-  }
+  if (failed(ran, who)) return 1;
   return 0;
 }
 

@@ -102,6 +102,7 @@ Status apply_person_camera_flags(const SourceFlags& o, pipeline::WorkbenchOption
   options.person_camera.skin_options = o.skin_options;
   options.person_camera.skin_model = o.skin_model;
   options.table_camera.model = o.table_model;
+  options.stages.table_camera = !o.table.empty();
   options.actions.models = o.action_models;
   options.actions.domain = o.action_domain;
   options.detector.connect_at_once = o.connect_at_once;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -136,6 +137,20 @@ Result<IsolatedGestureReport> evaluate_isolated_gestures(const IsolatedGestureOp
   }
   report.condensation = evaluate_condensation(*models, test);
   return report;
+}
+
+std::string isolated_report_json(const IsolatedGestureReport& r) {
+  auto result = [](const ClassificationResult& c) {
+    return nlohmann::json{{"correct", c.correct}, {"total", c.total}, {"accuracy", c.accuracy()}};
+  };
+  nlohmann::json j{{"train", r.train},
+                   {"test", r.test},
+                   {"models", r.models},
+                   {"samples", r.samples},
+                   {"condensation", result(r.condensation)}};
+  if (r.dollar) j["dollar1"] = result(*r.dollar);
+  if (r.nearest) j["nearest_neighbour"] = result(*r.nearest);
+  return j.dump();
 }
 
 std::string format_isolated_report(const IsolatedGestureReport& r) {

@@ -266,6 +266,7 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     wo.actions.models = o.action_models;
     wo.detector.connect_at_once = o.connect_at_once;
     wo.table_camera = o.table_camera;
+    wo.stages.table_camera = true;  // every frame's table image is recognised
     std::optional<sim::ActionScene> objects;
     if (!o.action_models.empty()) objects = sim::session_action_scene(session);
     wo.session_started_at = "2026-01-01T00:00:00Z";

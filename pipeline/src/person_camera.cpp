@@ -8,11 +8,13 @@
 #include "werkbank/core/data_files.hpp"
 
 #include "werkbank/perception/actions/action_recogniser.hpp"
-#include "werkbank/perception/activities/activity_recogniser.hpp"
+#include "werkbank/perception/actions/action_trace.hpp"
 #include "werkbank/perception/actions/domain.hpp"
+#include "werkbank/perception/activities/activity_recogniser.hpp"
+#include "werkbank/perception/skin/skin_initialisation.hpp"
+#include "werkbank/perception/skin/skin_segmenter.hpp"
 #include "werkbank/perception/tracking/hand_tracker.hpp"
 #include "werkbank/perception/tracking/regions_io.hpp"
-#include "werkbank/perception/skin/skin_segmenter.hpp"
 
 namespace werkbank::pipeline {
 
@@ -28,6 +30,38 @@ std::filesystem::path or_default(const std::filesystem::path& given, std::string
 
 struct SkinStage::Impl {
   perception::SkinSegmenter segmenter;
+  PersonCameraOptions options;
+  perception::SkinModel global;  // init global: the model; face: the prior
+  // Init face or a face_interval: the detector (on the heap, the segmenter keeps a pointer).
+  std::unique_ptr<perception::FaceDetector> detector;
+  std::vector<cv::Mat> wave;  // init wave: the images so far
+  std::optional<std::string> failure;
+
+  // Starts the segmenter on `image`: false while it has not (and maybe a frame with a note).
+  bool start(const Image& image, double t, std::vector<RegionsFrame>& out) {
+    if (options.skin_init == "wave") {
+      wave.push_back(image.bgr.clone());
+      if (static_cast<int>(wave.size()) < options.skin_wave_frames) return false;
+      if (auto s = segmenter.initialise_wave(wave); !s) {
+        failure = s.error().message;
+        return false;
+      }
+      return true;
+    }
+    auto s = perception::initialise_by_word(segmenter, options.skin_init, image.bgr, detector.get(),
+                                            global);
+    if (s) return true;
+    if (options.skin_init == "face" && options.skin_init_retries) {
+      RegionsFrame note;  // a face may appear later in a video
+      note.t = t;
+      note.frame = image.name;
+      note.note = s.error().message;
+      out.push_back(std::move(note));
+    } else {
+      failure = image.name + ": " + s.error().message;
+    }
+    return false;
+  }
 };
 
 SkinStage::SkinStage(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -39,24 +73,50 @@ Result<SkinStage> SkinStage::create(const PersonCameraOptions& options) {
   auto skin =
       perception::SkinOptions::load_file(or_default(options.skin_options, "skin/options.json"));
   if (!skin) return skin.error();
-  auto model =
-      perception::SkinModel::load_file(or_default(options.skin_model, "skin/global-model.json"));
-  if (!model) return model.error();
   auto segmenter = perception::SkinSegmenter::create(skin.value());
   if (!segmenter) return segmenter.error();
-  auto impl = std::make_unique<Impl>(Impl{std::move(segmenter).value()});
-  impl->segmenter.initialise_model(model.value());
+  auto impl = std::make_unique<Impl>(Impl{std::move(segmenter).value(), options, {}, {}, {}, {}});
+  if (options.skin_init == "global" || options.skin_init == "face") {
+    auto model =
+        perception::SkinModel::load_file(or_default(options.skin_model, "skin/global-model.json"));
+    if (!model) return model.error();
+    impl->global = std::move(model).value();
+  }
+  if (options.skin_init == "face" || skin->face_interval > 0) {
+    auto detector = perception::FaceDetector::create();
+    if (!detector) return detector.error();
+    impl->detector = std::make_unique<perception::FaceDetector>(std::move(detector).value());
+    impl->segmenter.set_face_detector(impl->detector.get());
+  }
+  if (options.skin_init == "global") impl->segmenter.initialise_model(impl->global);
   return SkinStage(std::move(impl));
 }
 
-StageContract SkinStage::contract() const {
+StageContract SkinStage::declared() {
   return {"skin segmentation", StreamType::image, StreamType::regions};
 }
 
 std::vector<RegionsFrame> SkinStage::process(const Image& image, double t) {
+  std::vector<RegionsFrame> out;
+  if (!impl_->segmenter.initialised() && !impl_->start(image, t, out)) return out;
+  const auto frame = impl_->segmenter.process(image.bgr, t);
+  // A picture that cannot be written is left out, as a frame without pictures.
+  if (!impl_->options.skin_pictures.empty())
+    (void)perception::write_skin_pictures(impl_->options.skin_pictures, image.name, image.bgr,
+                                          frame);
   // The regions stream's record, the one `werkbank skin run --jsonl` writes a line of.
-  return {perception::regions_frame(impl_->segmenter.process(image.bgr, t))};
+  out.push_back(
+      perception::regions_frame(frame, impl_->options.skin_frame_names ? image.name : ""));
+  return out;
 }
+
+Status SkinStage::take_failure() {
+  if (!impl_->failure) return ok_status();
+  auto failure = std::exchange(impl_->failure, std::nullopt);
+  return Status::failure(*failure);
+}
+
+bool SkinStage::started() const { return impl_->segmenter.initialised(); }
 
 // --- hand tracking ----------------------------------------------------------------------
 
@@ -75,7 +135,7 @@ TrackingStage::TrackingStage(TrackingStage&&) noexcept = default;
 TrackingStage& TrackingStage::operator=(TrackingStage&&) noexcept = default;
 TrackingStage::~TrackingStage() = default;
 
-StageContract TrackingStage::contract() const {
+StageContract TrackingStage::declared() {
   return {"hand tracking", StreamType::regions, StreamType::hands};
 }
 
@@ -88,7 +148,7 @@ std::vector<ImageHands> TrackingStage::process(const RegionsFrame& regions, doub
 
 struct ActivityStage::Impl {
   perception::ActivityRecogniser recogniser;
-  std::optional<std::array<double, 2>> left, right;
+  HandPair hands;
   bool stepped = false;  // the recogniser has seen a frame
 };
 
@@ -113,22 +173,20 @@ Result<ActivityStage> ActivityStage::create(const PersonCameraOptions& options) 
   return ActivityStage(std::make_unique<Impl>(
       Impl{perception::ActivityRecogniser(std::move(models).value(), std::move(domain).value()),
            {},
-           {},
            false}));
 }
 
-StageContract ActivityStage::contract() const {
+StageContract ActivityStage::declared() {
   return {"activity recognition", StreamType::hands, StreamType::observations};
 }
 
 std::vector<reasoning::Observation> ActivityStage::process(const ImageHands& hands, double t) {
-  for (const auto& h : hands.hands)
-    (h.hand == reasoning::Hand::left ? impl_->left : impl_->right) =
-        std::array<double, 2>{h.position.x, h.position.y};
-  if (!impl_->left || !impl_->right) return {};
+  impl_->hands.see(hands.hands);
+  const auto both = impl_->hands.positions();
+  if (!both) return {};
   impl_->stepped = true;
   std::vector<reasoning::Observation> out;
-  for (const auto& e : impl_->recogniser.step(*impl_->left, *impl_->right, t)) {
+  for (const auto& e : impl_->recogniser.step(both->first, both->second, t)) {
     if (!e.recognition.is_parent) continue;
     // The recogniser fills the domain's meaning (hand, action, a Connect's type).
     reasoning::Observation o;
@@ -148,7 +206,7 @@ struct ActionStage::Impl {
   double area_min_weight = 0;
   std::vector<reasoning::SceneObject> objects;         // Θ_t: the last objects line
   std::map<std::string, reasoning::SceneObject> seen;  // every object by id, as last seen
-  std::optional<std::array<double, 2>> left, right;
+  HandPair hands;
   std::vector<std::string> lines;
   std::optional<UnifiedAreasFrame> areas;
 
@@ -173,7 +231,8 @@ Result<ActionStage> ActionStage::create(const ActionRecognitionOptions& options)
   perception::ActionDomain domain = std::move(loaded).value();
   if (options.samples > 0) domain.samples = options.samples;
   const auto file = options.models.empty() ? domain.trajectories_file : options.models;
-  auto models = perception::GestureModelSet::load_file(file);
+  auto models = options.trained ? Result<perception::GestureModelSet>(*options.trained)
+                                : perception::GestureModelSet::load_file(file);
   if (!models) return models.error();
   if (!models->trained())
     return Result<ActionStage>::failure(
@@ -181,18 +240,18 @@ Result<ActionStage> ActionStage::create(const ActionRecognitionOptions& options)
   auto recogniser = perception::ActionRecogniser::create(domain, *models);
   if (!recogniser)
     return Result<ActionStage>::failure(file.string() + ": " + recogniser.error().message);
-  return ActionStage(std::make_unique<Impl>(Impl{std::move(recogniser).value(),
-                                                 domain.classifiers,
-                                                 domain.area_min_weight,
-                                                 {},
-                                                 {},
-                                                 {},
-                                                 {},
-                                                 {},
-                                                 {}}));
+  return ActionStage(std::make_unique<Impl>(
+      Impl{std::move(recogniser).value(),
+           domain.classifiers,
+           options.area_min_weight >= 0 ? options.area_min_weight : domain.area_min_weight,
+           {},
+           {},
+           {},
+           {},
+           {}}));
 }
 
-StageContract ActionStage::contract() const {
+StageContract ActionStage::declared() {
   return {"action recognition with object context", StreamType::hands, StreamType::observations};
 }
 
@@ -204,20 +263,16 @@ void ActionStage::see(const std::vector<reasoning::SceneObject>& objects) {
 std::vector<reasoning::RecognisedHandAction> ActionStage::process(const ImageHands& hands,
                                                                   double t) {
   impl_->lines.clear();
-  for (const auto& h : hands.hands)
-    (h.hand == reasoning::Hand::left ? impl_->left : impl_->right) =
-        std::array<double, 2>{h.position.x, h.position.y};
+  impl_->hands.see(hands.hands);
   // A hand the domain has no recogniser for (the office's left) need not be seen: the other
   // hand's position stands in for it.
   const auto& r = impl_->recogniser;
-  if ((r.has_hand(reasoning::Hand::left) && !impl_->left) ||
-      (r.has_hand(reasoning::Hand::right) && !impl_->right))
-    return {};
-  const auto left = impl_->left.value_or(impl_->right.value_or(std::array<double, 2>{0, 0}));
-  const auto right = impl_->right.value_or(left);
+  const auto both = impl_->hands.positions(
+      {r.has_hand(reasoning::Hand::left), r.has_hand(reasoning::Hand::right)});
+  if (!both) return {};
   std::vector<reasoning::SceneObject> seen;
   std::vector<reasoning::RecognisedHandAction> out;
-  const auto recognised = impl_->recogniser.step(left, right, impl_->objects, t);
+  const auto recognised = impl_->recogniser.step(both->first, both->second, impl_->objects, t);
   impl_->unify_areas(t);
   for (const auto& a : recognised) {
     impl_->lines.push_back(perception::to_json_line(a));
@@ -229,6 +284,19 @@ std::vector<reasoning::RecognisedHandAction> ActionStage::process(const ImageHan
 }
 
 const std::vector<std::string>& ActionStage::last_lines() const { return impl_->lines; }
+
+const std::vector<reasoning::SceneObject>& ActionStage::scene() const { return impl_->objects; }
+
+std::vector<std::array<double, 2>> ActionStage::hand_positions() const {
+  std::vector<std::array<double, 2>> at;
+  for (auto h : {reasoning::Hand::left, reasoning::Hand::right})
+    if (impl_->recogniser.has_hand(h)) at.push_back(impl_->recogniser.hand(h).position());
+  return at;
+}
+
+std::vector<std::string> ActionStage::trace_lines() const {
+  return perception::trace_lines(impl_->recogniser, impl_->areas ? impl_->areas->t : 0.0);
+}
 
 const std::optional<UnifiedAreasFrame>& ActionStage::last_areas() const { return impl_->areas; }
 

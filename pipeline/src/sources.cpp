@@ -2,8 +2,8 @@
 #include "werkbank/pipeline/sources.hpp"
 
 #include "werkbank/core/json_lines.hpp"
-#include "werkbank/perception/video/frame_source.hpp"
 #include "werkbank/perception/tracking/regions_io.hpp"
+#include "werkbank/perception/video/frame_source.hpp"
 #include "werkbank/sim/session_generator.hpp"
 
 namespace werkbank::pipeline {
@@ -30,7 +30,14 @@ StreamType stream_of(const Packet& packet) {
 struct JsonLinesSource::Impl {
   core::Input input;
   core::JsonLinesReader reader;
-  explicit Impl(core::Input in) : input(std::move(in)), reader(input.stream(), input.name()) {}
+  LineReading reading;
+  Impl(core::Input in, LineReading r)
+      : input(std::move(in)), reader(input.stream(), input.name()), reading(std::move(r)) {}
+  void report(const std::string& reason) { reader.report(reason + reading.hint); }
+  Packet deliver(const std::string& line, Packet packet) const {
+    if (reading.on_line) reading.on_line(line);
+    return packet;
+  }
 };
 
 JsonLinesSource::JsonLinesSource(std::unique_ptr<Impl> impl, StreamType stream)
@@ -38,7 +45,8 @@ JsonLinesSource::JsonLinesSource(std::unique_ptr<Impl> impl, StreamType stream)
 JsonLinesSource::~JsonLinesSource() = default;
 
 Result<std::unique_ptr<JsonLinesSource>> JsonLinesSource::open(const std::string& path,
-                                                               StreamType stream) {
+                                                               StreamType stream,
+                                                               LineReading reading) {
   using Opened = Result<std::unique_ptr<JsonLinesSource>>;
   if (stream == StreamType::image || stream == StreamType::events)
     return Opened::failure("a JSON Lines source delivers regions, hands or observations, not " +
@@ -46,7 +54,7 @@ Result<std::unique_ptr<JsonLinesSource>> JsonLinesSource::open(const std::string
   auto input = core::Input::open(path);
   if (!input) return input.error();
   // Impl holds a reader on the Input's stream: built in place, never moved.
-  auto impl = std::make_unique<Impl>(std::move(input).value());
+  auto impl = std::make_unique<Impl>(std::move(input).value(), std::move(reading));
   return std::unique_ptr<JsonLinesSource>(new JsonLinesSource(std::move(impl), stream));
 }
 
@@ -61,33 +69,35 @@ std::optional<Packet> JsonLinesSource::next() {
         // `werkbank track -` does.
         auto r = perception::parse_regions_line(line);
         if (!r) {
-          impl_->reader.report(r.error().message);
+          impl_->report(r.error().message);
           break;
         }
-        if (*r) return Packet(std::move(*r).value());
+        if (*r) return impl_->deliver(line, Packet(std::move(*r).value()));
         break;
       }
       case StreamType::hands: {
         // reasoning's reader of the hands line, the one its writer writes.
         auto o = reasoning::parse_observation_line(line);
         if (!o) {
-          impl_->reader.report(o.error().message);
+          impl_->report(o.error().message);
           break;
         }
+        if (o->stream != reasoning::StreamKind::hands && impl_->reading.other_streams)
+          return impl_->deliver(line, Packet(std::move(o).value()));
         if (o->stream != reasoning::StreamKind::hands) {
-          impl_->reader.report("not a hands line (expected \"stream\":\"hands\")");
+          impl_->report("not a hands line (expected \"stream\":\"hands\")");
           break;
         }
-        return Packet(ImageHands{o->t, std::move(o).value().hands});
+        return impl_->deliver(line, Packet(ImageHands{o->t, std::move(o).value().hands}));
       }
       default: {
         auto o = reasoning::parse_observation_line(line);
         if (o) {
           auto observation = std::move(o).value();
           observation.line = impl_->reader.line_number();
-          return Packet(std::move(observation));
+          return impl_->deliver(line, Packet(std::move(observation)));
         }
-        impl_->reader.report(o.error().message);
+        impl_->report(o.error().message);
         break;
       }
     }
@@ -108,17 +118,24 @@ Status JsonLinesSource::verdict() const { return impl_->reader.verdict(); }
 struct VideoSource::Impl {
   perception::FrameSource frames;
   Camera camera;
+  int max_frames = 0;
+  int delivered = 0;
 };
 
 VideoSource::VideoSource(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 VideoSource::~VideoSource() = default;
 
-Result<std::unique_ptr<VideoSource>> VideoSource::open(const std::string& spec, Camera camera) {
+Result<std::unique_ptr<VideoSource>> VideoSource::open(const std::string& spec, Camera camera,
+                                                       int max_frames) {
   auto frames = perception::FrameSource::open(spec);
   if (!frames) return frames.error();
-  return std::unique_ptr<VideoSource>(
-      new VideoSource(std::make_unique<Impl>(Impl{std::move(frames).value(), camera})));
+  return std::unique_ptr<VideoSource>(new VideoSource(
+      std::make_unique<Impl>(Impl{std::move(frames).value(), camera, max_frames, 0})));
 }
+
+int VideoSource::total() const { return impl_->frames.total(); }
+
+double VideoSource::fps() const { return impl_->frames.fps(); }
 
 std::string VideoSource::name() const { return impl_->frames.name(); }
 
@@ -126,7 +143,10 @@ std::optional<Packet> VideoSource::next() {
   Image image;
   image.camera = impl_->camera;
   std::string name;
+  if (impl_->max_frames > 0 && impl_->delivered >= impl_->max_frames) return std::nullopt;
   if (!impl_->frames.next(image.bgr, image.t, name)) return std::nullopt;
+  ++impl_->delivered;
+  image.name = std::move(name);
   return Packet(std::move(image));
 }
 

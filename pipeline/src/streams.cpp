@@ -69,4 +69,16 @@ std::string to_json_line(const WorkbenchEvent& event) {
   return "{}";
 }
 
+void HandPair::see(const std::vector<reasoning::HandObservation>& hands) {
+  for (const auto& h : hands)
+    (h.hand == reasoning::Hand::left ? left_ : right_) = Position{h.position.x, h.position.y};
+}
+
+std::optional<std::pair<HandPair::Position, HandPair::Position>> HandPair::positions(
+    std::array<bool, 2> needed) const {
+  if ((needed[0] && !left_) || (needed[1] && !right_)) return std::nullopt;
+  const Position left = left_.value_or(right_.value_or(Position{0, 0}));
+  return std::pair{left, right_.value_or(left)};
+}
+
 }  // namespace werkbank::pipeline

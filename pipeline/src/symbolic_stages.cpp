@@ -12,7 +12,7 @@ SymbolicStage::SymbolicStage(reasoning::PartMemoryOptions memory,
                              reasoning::ActionDetectorOptions detector, double activity_window)
     : session_(memory, detector, activity_window) {}
 
-StageContract SymbolicStage::contract() const {
+StageContract SymbolicStage::declared() {
   return {"symbolic layer", StreamType::observations, StreamType::events};
 }
 
@@ -110,7 +110,7 @@ assembly::ProcessStructure process_structure(const assembly::Assembly& built,
 FusionStage::FusionStage(db::Database* database, assembly::FusionOptions options)
     : database_(database), options_(options) {}
 
-StageContract FusionStage::contract() const {
+StageContract FusionStage::declared() {
   return {"assembly fusion", StreamType::events, StreamType::events};
 }
 

@@ -120,7 +120,7 @@ Result<TableObjectStage> TableObjectStage::create(const TableCameraOptions& opti
   return TableObjectStage(std::move(impl));
 }
 
-StageContract TableObjectStage::contract() const {
+StageContract TableObjectStage::declared() {
   return {"table object recognition", StreamType::image, StreamType::observations};
 }
 

@@ -28,6 +28,48 @@ Status WorkbenchOptions::validate() const {
   return ok_status();
 }
 
+namespace {
+
+// Visits a Packet with one lambda per alternative.
+template <typename... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <typename... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+StreamType person_until(const WorkbenchOptions& o) {
+  if (o.stages.person_until) return *o.stages.person_until;
+  return o.person_camera.gesture_models.empty() ? StreamType::hands : StreamType::observations;
+}
+
+}  // namespace
+
+Result<std::vector<StageContract>> stage_list(const WorkbenchOptions& options) {
+  using List = Result<std::vector<StageContract>>;
+  std::vector<StageContract> list;
+  if (const auto from = options.stages.person_from) {
+    const StreamType until = person_until(options);
+    if (*from != StreamType::image && *from != StreamType::regions && *from != StreamType::hands)
+      return List::failure("stages.person_from must be image, regions or hands, got " +
+                           std::string(to_string(*from)));
+    if (until <= *from || until == StreamType::events)
+      return List::failure(
+          "stages.person_until must be a stream after " + std::string(to_string(*from)) +
+          " (regions, hands or observations), got " + std::string(to_string(until)));
+    for (auto contract :
+         {SkinStage::declared(), TrackingStage::declared(), ActivityStage::declared()})
+      if (contract.input >= *from && contract.output <= until) list.push_back(std::move(contract));
+  }
+  if (options.actions.enabled()) list.push_back(ActionStage::declared());
+  if (options.stages.table_camera) list.push_back(TableObjectStage::declared());
+  if (options.stages.symbolic) {
+    list.push_back(SymbolicStage::declared());
+    list.push_back(FusionStage::declared());
+  }
+  return list;
+}
+
 Result<reasoning::PartMemoryOptions> load_part_memory_options(const std::filesystem::path& file,
                                                               bool unfiltered) {
   if (unfiltered) return reasoning::PartMemoryOptions::unfiltered();
@@ -39,15 +81,16 @@ struct Workbench::Impl {
   WorkbenchOptions options;
   std::optional<db::Database> database;
   std::optional<db::SessionId> session;
-  SymbolicStage symbolic;
+  // The stages of stage_list(options), in data-flow order, each built by create() (or
+  // absent from the configuration); `stages` their contracts, whose names time them.
+  std::vector<StageContract> stages;
+  SymbolicStage symbolic;  // the session's scene; a stage of the walk with stages.symbolic
   std::optional<FusionStage> fusion;
-  // Person-camera stages, built when the first packet that needs them arrives.
   std::optional<SkinStage> skin;
   std::optional<TrackingStage> tracking;
   std::optional<ActivityStage> activity;
-  bool activity_off = false;                      // its models could not be loaded: reported once
-  std::optional<TableObjectStage> table_objects;  // built with the first table-camera image
-  std::optional<ActionStage> actions;             // options.actions enabled: built by create()
+  std::optional<ActionStage> actions;
+  std::optional<TableObjectStage> table_objects;
   std::vector<std::unique_ptr<Source>> sources;
   std::map<int, Callback> subscribers;
   int next_subscriber = 1;
@@ -63,23 +106,27 @@ struct Workbench::Impl {
   int observations = 0;
   std::map<std::string, std::ofstream> recordings;  // by file stem ("regions", …)
   StreamTap tap;
+  ActionFrame action_frame;
   std::vector<StageTiming> timings;  // in the order the stages first ran
   int person_frames = 0;
 
   // Runs `process` (one stage's call) and adds its wall time to the stage's timing.
-  template <typename F>
-  auto timed(std::string_view stage, F&& process) {
+  template <typename S, typename F>
+  auto timed(const S& stage_of, F&& process) {
+    const std::string stage = stage_of.contract().name;
     const auto start = std::chrono::steady_clock::now();
     auto out = process();
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     auto it = std::find_if(timings.begin(), timings.end(),
                            [&](const StageTiming& s) { return s.stage == stage; });
-    if (it == timings.end()) it = timings.insert(timings.end(), StageTiming{std::string(stage)});
+    if (it == timings.end()) it = timings.insert(timings.end(), StageTiming{stage});
     it->seconds += seconds;
     ++it->calls;
     return out;
   }
+
+  Status build_stages();
 
   explicit Impl(WorkbenchOptions o)
       : options(std::move(o)),
@@ -206,8 +253,9 @@ struct Workbench::Impl {
     if (tap) tap(observation);
     if (auto s = record(StreamType::observations, reasoning::to_json_line(observation)); !s)
       return s;
+    if (!options.stages.symbolic) return recognise_actions_in(observation);
     const auto events =
-        timed("symbolic layer", [&] { return symbolic.process(observation, observation.t); });
+        timed(symbolic, [&] { return symbolic.process(observation, observation.t); });
     for (const auto& e : events)
       if (auto s = publish(e); !s) return s;
     for (auto& refusal : symbolic.take_refusals()) {
@@ -220,11 +268,8 @@ struct Workbench::Impl {
       e.reply = refusal_responder(refusal.observation, refusal.reason, symbolic.session().scene());
       if (auto p = publish(e); !p) return p;
     }
-    if (observation.stream == reasoning::StreamKind::objects && actions)
-      actions->see(observation.objects);
     if (auto s = fuse_placed(); !s) return s;
-    if (observation.stream == reasoning::StreamKind::hands && actions)
-      if (auto s = recognise_actions({observation.t, observation.hands}); !s) return s;
+    if (auto s = recognise_actions_in(observation); !s) return s;
     if (observation.stream == reasoning::StreamKind::text && responder) {
       WorkbenchEvent e;
       e.kind = WorkbenchEvent::Kind::reply;
@@ -236,10 +281,20 @@ struct Workbench::Impl {
     return ok_status();
   }
 
+  // Action recognition on an observation: an `objects` one is its scene, a `hands` one a frame.
+  Status recognise_actions_in(const reasoning::Observation& observation) {
+    if (!actions) return ok_status();
+    if (observation.stream == reasoning::StreamKind::objects) actions->see(observation.objects);
+    if (observation.stream == reasoning::StreamKind::hands)
+      return recognise_actions({observation.t, observation.hands});
+    return ok_status();
+  }
+
   // The placed assemblies the symbolic layer handed on: fused, stored, published.
   Status fuse_placed() {
+    if (!fusion) return ok_status();
     for (const auto& hand_off : symbolic.take_fusion_hand_offs()) {
-      auto fused = timed("assembly fusion", [&] { return fusion->process(hand_off, hand_off.t); });
+      auto fused = timed(*fusion, [&] { return fusion->process(hand_off, hand_off.t); });
       for (auto& s : fused) {
         WorkbenchEvent e;
         e.kind = WorkbenchEvent::Kind::stored;
@@ -261,6 +316,7 @@ struct Workbench::Impl {
 
   // The recognised actions no table change confirmed before t change the hands on their own.
   Status settle(double t) {
+    if (!options.stages.symbolic) return ok_status();
     for (const auto& e : symbolic.advance(t))
       if (auto s = publish(e); !s) return s;
     return fuse_placed();
@@ -270,10 +326,12 @@ struct Workbench::Impl {
   // symbolic layer (its action events published, a placed assembly fused).
   Status recognise_actions(const ImageHands& hands) {
     if (auto s = settle(hands.t); !s) return s;
-    const auto recognised =
-        timed("action recognition", [&] { return actions->process(hands, hands.t); });
+    const auto recognised = timed(*actions, [&] { return actions->process(hands, hands.t); });
     if (const auto& areas = actions->last_areas(); areas && areas->t == hands.t)
       if (auto s = record("areas", perception::to_json_line(areas->t, areas->areas)); !s) return s;
+    if (action_frame && actions->last_areas() && actions->last_areas()->t == hands.t)
+      action_frame(*actions, hands.t);
+    if (!options.stages.symbolic) return ok_status();
     for (const auto& a : recognised) {
       for (const auto& e : symbolic.take_recognised(a))
         if (auto s = publish(e); !s) return s;
@@ -286,19 +344,9 @@ struct Workbench::Impl {
     if (tap) tap(hands);
     if (auto s = record(StreamType::hands, reasoning::to_json_line(hands.t, hands.hands)); !s)
       return s;
-    if (!activity && !activity_off) {
-      auto created = ActivityStage::create(options.person_camera);
-      if (created) {
-        activity.emplace(std::move(created).value());
-      } else {
-        // The hands are still recorded and published; the symbolic layer gets no activities.
-        activity_off = true;
-        problem("activity recognition is off: " + created.error().message);
-      }
-    }
+    if (!activity && !actions) return unread(StreamType::hands);
     if (activity) {
-      const auto found =
-          timed("activity recognition", [&] { return activity->process(hands, hands.t); });
+      const auto found = timed(*activity, [&] { return activity->process(hands, hands.t); });
       if (auto s = record_end_probabilities(hands.t); !s) return s;
       for (const auto& o : found)
         if (auto s = observe(o); !s) return s;
@@ -310,11 +358,29 @@ struct Workbench::Impl {
   Status regions(const RegionsFrame& frame) {
     if (tap) tap(frame);
     if (auto s = record(StreamType::regions, to_json_line(frame)); !s) return s;
-    if (!tracking) tracking.emplace(options.person_camera);
-    const auto found = timed("hand tracking", [&] { return tracking->process(frame, frame.t); });
+    if (!tracking) return unread(StreamType::regions);
+    const auto found = timed(*tracking, [&] { return tracking->process(frame, frame.t); });
     for (const auto& h : found)
       if (auto s = hands(h); !s) return s;
     return ok_status();
+  }
+
+  // A packet of a stream the configuration has no stage for: the stream's end when a stage
+  // of the configuration made it (`werkbank track` ends at the hands), else an error naming
+  // the stream (a table image without table object recognition).
+  Status unread(StreamType stream, std::string_view what = {}) const {
+    for (const auto& stage : stages)
+      if (stage.output == stream) return ok_status();
+    return Status::failure(
+        "no stage of this Workbench reads " +
+        (what.empty() ? "the " + std::string(to_string(stream)) + " stream" : std::string(what)) +
+        " (its stages: " + stage_names() + ")");
+  }
+
+  std::string stage_names() const {
+    std::string names;
+    for (const auto& stage : stages) names += (names.empty() ? "" : ", ") + stage.name;
+    return names.empty() ? "none" : names;
   }
 
   // Pixels are not recorded; the image stream's file notes each frame's time and size (and
@@ -332,12 +398,9 @@ struct Workbench::Impl {
     if (tap) tap(image);
     if (auto s = record_image(image); !s) return s;
     if (auto s = record_frame(image); !s) return s;
-    if (!skin) {
-      auto created = SkinStage::create(options.person_camera);
-      if (!created) return Status::failure("skin segmentation: " + created.error().message);
-      skin.emplace(std::move(created).value());
-    }
-    const auto found = timed("skin segmentation", [&] { return skin->process(image, image.t); });
+    if (!skin) return unread(StreamType::image, "person-camera images");
+    const auto found = timed(*skin, [&] { return skin->process(image, image.t); });
+    if (auto s = skin->take_failure(); !s) return s;
     for (const auto& r : found)
       if (auto s = regions(r); !s) return s;
     return ok_status();
@@ -348,17 +411,13 @@ struct Workbench::Impl {
   Status table_image(const Image& image) {
     if (tap) tap(image);
     if (auto s = record_image(image); !s) return s;
-    if (!table_objects) {
-      auto created = TableObjectStage::create(options.table_camera);
-      if (!created) return Status::failure("table object recognition: " + created.error().message);
-      table_objects.emplace(std::move(created).value());
-    }
+    if (!table_objects) return unread(StreamType::image, "table-camera images");
     // §7.3: what the hands hold becomes the expectations when several new objects appear.
     table_objects->expect_from_hands(symbolic.session().scene().hands);
     // §6.7: where the actions expect objects (task-based recognition looks only there).
     table_objects->look_in(actions ? actions->last_areas() : std::optional<UnifiedAreasFrame>{});
     const auto found =
-        timed("table object recognition", [&] { return table_objects->process(image, image.t); });
+        timed(*table_objects, [&] { return table_objects->process(image, image.t); });
     for (const auto& o : found)
       if (auto s = observe(o); !s) return s;
     return ok_status();
@@ -370,9 +429,42 @@ Workbench::Workbench(Workbench&&) noexcept = default;
 Workbench& Workbench::operator=(Workbench&&) noexcept = default;
 Workbench::~Workbench() = default;
 
+namespace {
+
+// `created` into `stage`, or the failure named by the stage's contract.
+template <typename S>
+Status build(std::optional<S>& stage, Result<S> created) {
+  if (!created) return Status::failure(S::declared().name + ": " + created.error().message);
+  stage.emplace(std::move(created).value());
+  return ok_status();
+}
+
+}  // namespace
+
+// Every stage of the list, in data-flow order: the first that cannot start fails create().
+Status Workbench::Impl::build_stages() {
+  const auto& o = options;
+  for (const auto& stage : stages) {
+    Status built = ok_status();
+    if (stage == SkinStage::declared()) built = build(skin, SkinStage::create(o.person_camera));
+    if (stage == TrackingStage::declared()) tracking.emplace(o.person_camera);
+    if (stage == ActivityStage::declared())
+      built = build(activity, ActivityStage::create(o.person_camera));
+    if (stage == ActionStage::declared()) built = build(actions, ActionStage::create(o.actions));
+    if (stage == TableObjectStage::declared())
+      built = build(table_objects, TableObjectStage::create(o.table_camera));
+    if (stage == FusionStage::declared()) fusion.emplace(database ? &*database : nullptr, o.fusion);
+    if (!built) return built;
+  }
+  return ok_status();
+}
+
 Result<Workbench> Workbench::create(WorkbenchOptions options) {
   if (auto s = options.validate(); !s) return s.error();
+  auto stages = stage_list(options);
+  if (!stages) return stages.error();
   auto impl = std::make_unique<Impl>(std::move(options));
+  impl->stages = std::move(stages).value();
   auto& o = impl->options;
   if (!o.record.empty()) {
     std::error_code error;
@@ -389,13 +481,7 @@ Result<Workbench> Workbench::create(WorkbenchOptions options) {
     if (!session) return session.error();
     impl->session = session.value();
   }
-  impl->fusion.emplace(impl->database ? &*impl->database : nullptr, o.fusion);
-  if (o.actions.enabled()) {
-    auto actions = ActionStage::create(o.actions);
-    if (!actions)
-      return Result<Workbench>::failure("action recognition: " + actions.error().message);
-    impl->actions.emplace(std::move(actions).value());
-  }
+  if (auto s = impl->build_stages(); !s) return s.error();
   if (!o.scene.empty()) {
     auto scene = reasoning::load_scene(o.scene);
     if (!scene) return scene.error();
@@ -409,21 +495,14 @@ void Workbench::add_source(std::unique_ptr<Source> source) {
 }
 
 Status Workbench::push(const Packet& packet) {
-  Status done = ok_status();
-  switch (packet.index()) {
-    case 0:
-      done = impl_->image(std::get<Image>(packet));
-      break;
-    case 1:
-      done = impl_->regions(std::get<RegionsFrame>(packet));
-      break;
-    case 2:
-      done = impl_->hands(std::get<ImageHands>(packet));
-      break;
-    default:
-      done = impl_->observe(std::get<reasoning::Observation>(packet));
-      break;
-  }
+  // Each packet enters the walk at the stage that reads its stream.
+  Impl& bench = *impl_;
+  const Status done =
+      std::visit(Overloaded{[&](const Image& image) { return bench.image(image); },
+                            [&](const RegionsFrame& frame) { return bench.regions(frame); },
+                            [&](const ImageHands& hands) { return bench.hands(hands); },
+                            [&](const reasoning::Observation& o) { return bench.observe(o); }},
+                 packet);
   // A recording is complete after every packet (a live run may be stopped at any time); a
   // write that failed (a full disk, a file size limit) ends the run with one message, and
   // what was written before stays a valid recording up to its last complete line.
@@ -516,6 +595,10 @@ const reasoning::SymbolicSession& Workbench::session() const { return impl_->sym
 const std::vector<std::string>& Workbench::problems() const { return impl_->problems; }
 
 const std::vector<StageTiming>& Workbench::stage_timings() const { return impl_->timings; }
+
+const std::vector<StageContract>& Workbench::stages() const { return impl_->stages; }
+
+void Workbench::on_action_frame(ActionFrame frame) { impl_->action_frame = std::move(frame); }
 
 std::optional<long long> Workbench::session_id() const {
   if (!impl_->session) return std::nullopt;

@@ -197,16 +197,17 @@ TEST(Stages, ActivityRecognitionNeedsTrainedModels) {
   EXPECT_NE(created.error().message.find("construction.json is not trained: train it first"),
             std::string::npos)
       << created.error().message;
-  // At the Workbench's boundary the person camera then stops at the hands stream: said
-  // once, the hands still recorded.
+  // Without models the person camera's configuration ends at the hands stream: they are
+  // recorded, and nothing is a problem (it was "activity recognition is off" once per run
+  // until the Workbench built its stages in create(); stage_contract_test.cpp has the
+  // configuration that asks for activities and is refused).
   TempDirectory tmp("activity_off");
   WorkbenchOptions options;
   options.record = tmp.path();
   auto workbench = Workbench::create(options).value();
   for (int f = 0; f < 3; ++f)
     ASSERT_TRUE(workbench.push(ImageHands{f * 0.04, {{reasoning::Hand::left, {1, 2}}}}).ok());
-  ASSERT_EQ(workbench.problems().size(), 1u);
-  EXPECT_EQ(workbench.problems()[0].rfind("activity recognition is off: ", 0), 0u);
+  EXPECT_TRUE(workbench.problems().empty());
   EXPECT_EQ(lines_of(tmp.path() / "hands.jsonl").size(), 3u);
 }
 

@@ -42,6 +42,7 @@ sim::TableScene easy_scene() {
 TEST(WorkbenchTableCamera, RecognisedPartsBecomeTheTable) {
   WorkbenchOptions options;
   options.memory = reasoning::PartMemoryOptions::unfiltered();
+  options.stages.table_camera = true;
   auto created = Workbench::create(options);
   ASSERT_TRUE(created) << created.error().message;
   auto workbench = std::move(created).value();
@@ -75,6 +76,7 @@ TEST(WorkbenchTableCamera, AFolderOfTableImagesIsASource) {
   WorkbenchOptions options;
   options.memory = reasoning::PartMemoryOptions{};
   options.record = dir / "recording";
+  options.stages.table_camera = true;
   auto created = Workbench::create(options);
   ASSERT_TRUE(created) << created.error().message;
   auto workbench = std::move(created).value();
@@ -94,20 +96,18 @@ TEST(WorkbenchTableCamera, AFolderOfTableImagesIsASource) {
   fs::remove_all(dir);
 }
 
-// A model file that is not there stops the run at the first table image, naming the file.
+// A model file that is not there stops the run before it starts: create() fails naming the
+// stage and the file (it failed at the first table image while stages were built lazily).
 TEST(WorkbenchTableCamera, AMissingModelIsAFailure) {
   WorkbenchOptions options;
+  options.stages.table_camera = true;
   options.table_camera.model = "/nonexistent/model.yml.gz";
   auto created = Workbench::create(options);
-  ASSERT_TRUE(created) << created.error().message;
-  auto workbench = std::move(created).value();
-  auto* bench = &workbench;
-  const auto pushed = bench->push(Image{0.0, easy_scene().image, Camera::table});
-  ASSERT_FALSE(pushed);
-  EXPECT_NE(pushed.error().message.find("table object recognition: "), std::string::npos)
-      << pushed.error().message;
-  EXPECT_NE(pushed.error().message.find("/nonexistent/model.yml.gz"), std::string::npos)
-      << pushed.error().message;
+  ASSERT_FALSE(created);
+  EXPECT_EQ(created.error().message.rfind("table object recognition: ", 0), 0u)
+      << created.error().message;
+  EXPECT_NE(created.error().message.find("/nonexistent/model.yml.gz"), std::string::npos)
+      << created.error().message;
 }
 
 // Types of a stage's table observation, sorted ("blue-cube", …).

@@ -68,5 +68,7 @@ std::vector<TrajectoryExample> select_examples(std::vector<TrajectoryExample> al
 Result<IsolatedGestureReport> evaluate_isolated_gestures(const IsolatedGestureOptions& options);
 // The report as `werkbank gestures eval` prints it (last line "accuracy: 0.xxx" with $1).
 std::string format_isolated_report(const IsolatedGestureReport& report);
+// One JSON object, no newline: the counts and each recogniser's accuracy (correct / total).
+std::string isolated_report_json(const IsolatedGestureReport& report);
 
 }  // namespace werkbank::eval

@@ -1,5 +1,5 @@
 #pragma once
-// The person camera's stages (DESIGN.md data flow, thesis Ch. 4-5):
+// The person camera's stages (docs/streams.md data flow, thesis Ch. 4-5):
 //
 //   image ─[SkinStage]─> regions ─[TrackingStage]─> hands ─[ActivityStage]─> activities
 //   (BGR frame)          (skin regions, p. 85)      (two hands, p. 97-100)   (observations of
@@ -36,6 +36,10 @@
 #include "werkbank/reasoning/events.hpp"
 #include "werkbank/reasoning/observation.hpp"
 
+namespace werkbank::perception {
+struct GestureModelSet;
+}
+
 namespace werkbank::pipeline {
 
 // Which camera took an image: the person camera (skin segmentation, hands, activities) or the
@@ -47,6 +51,7 @@ struct Image {
   double t = 0;
   cv::Mat bgr;
   Camera camera = Camera::person;
+  std::string name{};  // the frame's name at its source ("0001" of 0001.png), or ""
 };
 
 struct PersonCameraOptions {
@@ -55,6 +60,20 @@ struct PersonCameraOptions {
   // The global skin model the segmenter starts from (thesis p. 84, initialisation 4);
   // "" = data/skin/global-model.json.
   std::filesystem::path skin_model;
+  // How the segmenter starts (thesis p. 82-84, perception/skin/skin_initialisation.hpp):
+  // "global" (skin_model), "face" (the first face found, skin_model as its prior), "patch:X,Y,
+  // W,H" (a patch of the first image) or "wave" (the waving hands of the first
+  // skin_wave_frames images, which give no regions). Until it has started, an image where
+  // the face or patch gives too few skin pixels is a regions frame with a note when
+  // skin_init_retries (a video: a face may come later), else the run's failure.
+  std::string skin_init = "global";
+  int skin_wave_frames = 75;
+  bool skin_init_retries = true;
+  // A folder for each image's NAME-overlay.png and NAME-label.png (the skin mask over the
+  // image, and the mask; `werkbank skin run --out`); "" = none.
+  std::filesystem::path skin_pictures;
+  // Each regions frame carries its image's name ("frame", `werkbank skin run` writes it).
+  bool skin_frame_names = false;
   // Association gate (pixels) and frames without a region before a track ends (hand_tracker.hpp).
   double tracker_gate = 30.0;
   int tracker_max_misses = 5;
@@ -70,12 +89,21 @@ struct PersonCameraOptions {
 // it keeps perception's components (and their OpenCV and Eigen types) out of this header.
 class SkinStage : public Stage<Image, RegionsFrame> {
  public:
+  // Fails when the options, the global model or (init face, or a face_interval) the face
+  // detector cannot be read.
   static Result<SkinStage> create(const PersonCameraOptions& options);
   SkinStage(SkinStage&&) noexcept;
   SkinStage& operator=(SkinStage&&) noexcept;
   ~SkinStage() override;
-  StageContract contract() const override;
+  // The contract without a stage (the Workbench lists its stages by it before building them).
+  static StageContract declared();
+  StageContract contract() const override { return declared(); }
+  // Before the segmenter has started: nothing (wave), a frame with a note, or nothing and a
+  // failure (take_failure).
   std::vector<RegionsFrame> process(const Image& image, double t) override;
+  // Why the segmenter could not start ("NAME: reason"), once; ok otherwise.
+  Status take_failure();
+  bool started() const;
 
  private:
   struct Impl;
@@ -89,7 +117,9 @@ class TrackingStage : public Stage<RegionsFrame, ImageHands> {
   TrackingStage(TrackingStage&&) noexcept;
   TrackingStage& operator=(TrackingStage&&) noexcept;
   ~TrackingStage() override;
-  StageContract contract() const override;
+  // The contract without a stage (the Workbench lists its stages by it before building them).
+  static StageContract declared();
+  StageContract contract() const override { return declared(); }
   std::vector<ImageHands> process(const RegionsFrame& regions, double t) override;
 
  private:
@@ -104,7 +134,9 @@ class ActivityStage : public Stage<ImageHands, reasoning::Observation> {
   ActivityStage(ActivityStage&&) noexcept;
   ActivityStage& operator=(ActivityStage&&) noexcept;
   ~ActivityStage() override;
-  StageContract contract() const override;
+  // The contract without a stage (the Workbench lists its stages by it before building them).
+  static StageContract declared();
+  StageContract contract() const override { return declared(); }
   // Parent recognitions only (a Pick/Place or a Connect, with its Put/Screw type); frames
   // before both hands are known give nothing.
   std::vector<reasoning::Observation> process(const ImageHands& hands, double t) override;
@@ -132,7 +164,13 @@ struct ActionRecognitionOptions {
   // "" = "construction".
   std::string domain;
   int samples = 0;  // N per hand; 0 = the domain's (3000, p. 125)
-  bool enabled() const { return !models.empty(); }
+  // Models trained in this process (`werkbank actions recognize` without --models trains on
+  // generated persons first): used instead of the `models` file when set.
+  std::shared_ptr<const perception::GestureModelSet> trained;
+  // Pieces of the unified context areas lighter than this are left out; < 0 = the domain's
+  // area_min_weight.
+  double area_min_weight = -1;
+  bool enabled() const { return !models.empty() || trained != nullptr; }
 };
 
 // The unified context areas of one frame (thesis p. 117, perception/unified_areas.hpp): from
@@ -157,7 +195,9 @@ class ActionStage : public Stage<ImageHands, reasoning::RecognisedHandAction> {
   ActionStage(ActionStage&&) noexcept;
   ActionStage& operator=(ActionStage&&) noexcept;
   ~ActionStage() override;
-  StageContract contract() const override;
+  // The contract without a stage (the Workbench lists its stages by it before building them).
+  static StageContract declared();
+  StageContract contract() const override { return declared(); }
   // The scene the next hands are seen in: an `objects` observation's objects.
   void see(const std::vector<reasoning::SceneObject>& objects);
   // Frames before the domain's hands are known give nothing; a Connect that is neither Put nor
@@ -166,6 +206,14 @@ class ActionStage : public Stage<ImageHands, reasoning::RecognisedHandAction> {
   // The recogniser's event lines of the last process() call (perception::to_json_line:
   // object, P_O shares, reason).
   const std::vector<std::string>& last_lines() const;
+  // The recognisers' state after the last frame they stepped on, one JSON line per hand
+  // (perception/actions/action_trace.hpp; `werkbank actions recognize --trace`).
+  std::vector<std::string> trace_lines() const;
+  // The scene Θ_t of the last frame (the last `objects` observation's objects) and the hand
+  // recognisers' positions after it (left first; a one-handed domain's one), for a picture of
+  // its areas (perception::areas_svg).
+  const std::vector<reasoning::SceneObject>& scene() const;
+  std::vector<std::array<double, 2>> hand_positions() const;
   // The unified context areas after the last frame the recognisers stepped on (nullopt before
   // the first); its `areas` line is perception::to_json_line(frame.t, frame.areas).
   const std::optional<UnifiedAreasFrame>& last_areas() const;

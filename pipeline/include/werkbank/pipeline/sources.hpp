@@ -66,11 +66,23 @@ class Source {
   virtual Status verdict() const { return ok_status(); }
 };
 
+// How a command that passes its input on reads a JsonLinesSource: `on_line` sees the text of each
+// line a packet is made of, just before the packet is delivered (so the line can be written on byte
+// for byte); with `other_streams` a hands source delivers a valid line of another stream as an
+// observation instead of reporting it (`werkbank gestures recognise` passes every line on); `hint`
+// follows the reason of each skipped line (what a valid one is).
+struct LineReading {
+  std::function<void(const std::string& line)> on_line;
+  bool other_streams = false;
+  std::string hint;
+};
+
 class JsonLinesSource : public Source {
  public:
   // `path` is a file or "-" (standard input); `stream` what its lines are.
-  static Result<std::unique_ptr<JsonLinesSource>> open(
-      const std::string& path, StreamType stream = StreamType::observations);
+  static Result<std::unique_ptr<JsonLinesSource>> open(const std::string& path,
+                                                       StreamType stream = StreamType::observations,
+                                                       LineReading reading = {});
   ~JsonLinesSource() override;
   std::string name() const override;
   StreamType stream() const override { return stream_; }
@@ -91,8 +103,14 @@ class VideoSource : public Source {
   // (perception::FrameSource; its messages). Frame times: the video's frame rate, else 25 Hz
   // (the thesis's camera). Its images are `camera`'s: a table camera's enter the Workbench at
   // object recognition (TableObjectStage), a person camera's at skin segmentation.
+  // `max_frames` > 0: the source ends after that many frames.
   static Result<std::unique_ptr<VideoSource>> open(const std::string& spec,
-                                                   Camera camera = Camera::person);
+                                                   Camera camera = Camera::person,
+                                                   int max_frames = 0);
+  // The frames the source holds (-1: a camera or a video that does not say) and its frame
+  // rate (perception::FrameSource).
+  int total() const;
+  double fps() const;
   ~VideoSource() override;
   std::string name() const override;
   StreamType stream() const override { return StreamType::image; }

@@ -1,8 +1,10 @@
 #pragma once
-// Stage: one box of DESIGN.md's data flow with a declared input and output stream and a
-// uniform `process(input, t)` (MediaPipe's calculators in small: GetContract, then Process).
-// A stage knows nothing of the stages around it; the Workbench connects them, records their
-// streams and replays a stream from its boundary.
+// Stage: one box of the data flow (docs/streams.md) with a declared input and output stream
+// and a uniform `process(input, t)` (MediaPipe's calculators in small: GetContract, then
+// Process). A stage knows nothing of the stages around it; the Workbench builds the stages its
+// configuration names (stage_list in workbench.hpp), walks them by the streams their contracts
+// read and write, records their streams, times each under its contract's name and replays a
+// stream from its boundary.
 //
 //   class Doubler : public Stage<RegionsFrame, RegionsFrame> {
 //    public:
@@ -28,6 +30,7 @@ struct StageContract {
   std::string name;  // "skin segmentation", "hand tracking", …
   StreamType input = StreamType::observations;
   StreamType output = StreamType::events;
+  bool operator==(const StageContract&) const = default;
 };
 
 template <typename In, typename Out>

@@ -1,5 +1,5 @@
 #pragma once
-// The typed streams between the Workbench's stages (DESIGN.md, "Data flow"), each with its
+// The typed streams between the Workbench's stages (docs/streams.md, "Data flow"), each with its
 // JSON Lines form, so that any stage can be recorded, replayed from its boundary and tested
 // without the stages before it (CONVENTIONS.md 11).
 //
@@ -28,6 +28,7 @@
 // Readers take what the writers write; a malformed line is the caller's to report
 // (core::JsonLinesReader: "FILE:LINE: reason - skipped").
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -54,6 +55,29 @@ using RegionsFrame = perception::RegionsFrame;
 struct ImageHands {
   double t = 0;
   std::vector<reasoning::HandObservation> hands;
+};
+
+// The two hands as the stages after the tracker see them: each hand where a hands frame last
+// had it (a frame names only the hands the tracker has selected, so a hand missing from one
+// frame stays where it was). Activity recognition starts once both are known; action
+// recognition of a one-handed domain (the office: the right hand) once its hand is.
+//
+//   HandPair pair;
+//   pair.see(hands.hands);
+//   if (auto both = pair.positions()) recogniser.step(both->first, both->second, t);
+class HandPair {
+ public:
+  using Position = std::array<double, 2>;  // x, y in image pixels
+  void see(const std::vector<reasoning::HandObservation>& hands);
+  const std::optional<Position>& left() const { return left_; }
+  const std::optional<Position>& right() const { return right_; }
+  // Left and right once the hands `needed` asks for are known, else nullopt. A hand not
+  // needed and not yet seen takes the other hand's position (and {0, 0} when neither is).
+  std::optional<std::pair<Position, Position>> positions(std::array<bool, 2> needed = {true,
+                                                                                       true}) const;
+
+ private:
+  std::optional<Position> left_, right_;
 };
 
 // A placed assembly after fusion (thesis §7.2) and storage in the assembly database.

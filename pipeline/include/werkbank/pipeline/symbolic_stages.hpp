@@ -1,5 +1,5 @@
 #pragma once
-// The symbolic stages of the Workbench (DESIGN.md data flow, thesis Fig. 2.10 and §7.2):
+// The symbolic stages of the Workbench (docs/streams.md data flow, thesis Fig. 2.10 and §7.2):
 //
 //   observations ─[SymbolicStage]─> events (scene changes, actions, activities)
 //                        │ fusion hand-offs of placed assemblies (p. 138)
@@ -36,7 +36,9 @@ class SymbolicStage : public Stage<reasoning::Observation, WorkbenchEvent> {
   explicit SymbolicStage(reasoning::PartMemoryOptions memory = {},
                          reasoning::ActionDetectorOptions detector = {},
                          double activity_window = 2.0);
-  StageContract contract() const override;
+  // The contract without a stage (the Workbench lists its stages by it before building them).
+  static StageContract declared();
+  StageContract contract() const override { return declared(); }
   // A scene change event before the action events it caused; an activity event for every
   // recognised activity taken; the action event of an observed explicit action
   // (StreamKind::action, SymbolicSession::apply_observed), or nothing and a refusal.
@@ -72,7 +74,9 @@ class FusionStage : public Stage<reasoning::FusionHandOff, StoredAssembly> {
  public:
   // `database` may be null: then the result is fused but not stored (database_id 0).
   explicit FusionStage(db::Database* database, assembly::FusionOptions options = {});
-  StageContract contract() const override;
+  // The contract without a stage (the Workbench lists its stages by it before building them).
+  static StageContract declared();
+  StageContract contract() const override { return declared(); }
   // The fused and stored assembly; nothing when fusion or storage failed (take_problems).
   std::vector<StoredAssembly> process(const reasoning::FusionHandOff& hand_off, double t) override;
   std::vector<std::string> take_problems() { return std::exchange(problems_, {}); }

@@ -1,5 +1,5 @@
 #pragma once
-// The table camera's stage (DESIGN.md data flow, thesis p. 36-38, §7.3):
+// The table camera's stage (docs/streams.md data flow, thesis p. 36-38, §7.3):
 //
 //   image ─[TableObjectStage]─> table observation (the per-frame part list the part memory reads)
 //
@@ -87,7 +87,9 @@ class TableObjectStage : public Stage<Image, reasoning::Observation> {
   TableObjectStage(TableObjectStage&&) noexcept;
   TableObjectStage& operator=(TableObjectStage&&) noexcept;
   ~TableObjectStage() override;
-  StageContract contract() const override;
+  // The contract without a stage (the Workbench lists its stages by it before building them).
+  static StageContract declared();
+  StageContract contract() const override { return declared(); }
   // One `table` observation per image.
   std::vector<reasoning::Observation> process(const Image& image, double t) override;
   // §7.3: the parts of an assembly just placed, for the next image. Fails on a broken notation.

@@ -1,6 +1,6 @@
 #pragma once
 // Workbench: the whole system as one object (issue 11). It owns its sources, runs the stages
-// of DESIGN.md's data flow in order, owns the one scene state, fuses and stores placed
+// of the data flow (docs/streams.md) in order, owns the one scene state, fuses and stores placed
 // assemblies, writes the session and its event log to the database, records every stream
 // and tells its subscribers every event, so a dialog, a report or a web page reads the same
 // scene.
@@ -53,7 +53,33 @@
 
 namespace werkbank::pipeline {
 
+// Which stages a Workbench builds and walks: its configuration (each command is one). Every
+// stage it names is built and validated by Workbench::create(), so a stage that cannot start
+// (a model that is missing or not trained) fails create() with the stage's name; a packet of a
+// stream no stage of the configuration reads is an error of push() naming the stream.
+//
+//   configuration              person_from  person_until  table_camera  symbolic
+//   `werkbank skin run`        image        regions       false         false
+//   `werkbank track`           regions      hands         false         false
+//   `werkbank gestures recog…` hands        observations  false         false
+//   `werkbank run --person V`  image        (default)     false         true
+//   `werkbank run --table V`   nullopt      -             true          true
+struct StageSelection {
+  // The person camera's stages, from the one that reads `person_from` (image: skin
+  // segmentation, regions: hand tracking, hands: activity recognition) to the one that writes
+  // `person_until` (regions, hands, or observations: recognised activities); nullopt = none.
+  std::optional<StreamType> person_from = StreamType::image;
+  // nullopt = observations when person_camera.gesture_models names a model file, else hands.
+  std::optional<StreamType> person_until;
+  // Object recognition on table-camera images (TableObjectStage).
+  bool table_camera = false;
+  // The symbolic layer and fusion on the observations; without them the run ends at the
+  // person camera's last stream (tap_streams gives it; nothing is published).
+  bool symbolic = true;
+};
+
 struct WorkbenchOptions {
+  StageSelection stages;
   reasoning::PartMemoryOptions memory;
   reasoning::ActionDetectorOptions detector;
   // Seconds in which a recognised activity chooses the hand / connection of the next action.
@@ -78,10 +104,10 @@ struct WorkbenchOptions {
   // A scene file to start from (reasoning::load_scene; table, hands, history); "" = an empty
   // table.
   std::filesystem::path scene;
-  // Created only when a person-camera packet arrives.
+  // The person camera's stages (stages.person_from, person_until).
   PersonCameraOptions person_camera;
-  // The table camera's object recognition (TableObjectStage), created when the first
-  // table-camera image (Image::camera == Camera::table) arrives; what it recognises enters the
+  // The table camera's object recognition (TableObjectStage, with stages.table_camera): what
+  // it recognises in a table-camera image (Image::camera == Camera::table) enters the
   // symbolic layer as that image's `table` observation.
   TableCameraOptions table_camera;
   // Action recognition with object context (thesis Ch. 6): with trained models
@@ -116,6 +142,11 @@ struct Snapshot {
   std::optional<TableObjectStage::Looked> table_looked;
 };
 
+// The stages `options` configures, in data-flow order (the order a packet walks them), each
+// by its contract; nothing is built. Fails on a configuration that does not hold together
+// (person_until before person_from, action recognition without the hands stream).
+Result<std::vector<StageContract>> stage_list(const WorkbenchOptions& options);
+
 // The part memory options of data/reasoning/part-memory.json, of `file` when given, or no
 // filtering at all (PartMemoryOptions::unfiltered) when `unfiltered`.
 Result<reasoning::PartMemoryOptions> load_part_memory_options(const std::filesystem::path& file,
@@ -133,8 +164,9 @@ class Workbench {
       std::function<std::string(const reasoning::Observation& action, std::string_view reason,
                                 const reasoning::SceneState& scene)>;
 
-  // Opens the database (and begins the session) and the recording folder, and loads the
-  // scene file.
+  // Builds every stage of stage_list(options) (a failure names the stage: "activity
+  // recognition: FILE is not trained: …"), opens the database (and begins the session) and
+  // the recording folder, and loads the scene file.
   static Result<Workbench> create(WorkbenchOptions options);
   Workbench(Workbench&&) noexcept;
   Workbench& operator=(Workbench&&) noexcept;
@@ -145,11 +177,10 @@ class Workbench {
   // is what run() returns. A live view paces the sources with it (sleeping until the packet's
   // time) and pushes packets of its own in between (typed text).
   using BeforePacket = std::function<Status(double t)>;
-  // Reads every source to its end, in time order. Fails only when a stage cannot be built
-  // (skin segmentation without its options) or the recording cannot be written; malformed
-  // lines, failed fusions and activity recognition without trained models (the person
-  // camera then stops at the hands stream) are problems, not failures. At the end, a source
-  // with nothing valid in it (Source::verdict) fails the run, after everything else ran.
+  // Reads every source to its end, in time order. Fails when a packet's stream has no stage
+  // in the configuration or the recording cannot be written; malformed lines and failed
+  // fusions are problems, not failures. At the end, a source with nothing valid in it
+  // (Source::verdict) fails the run, after everything else ran.
   Status run(const BeforePacket& before_packet = {});
   // One packet by hand, at its stream's boundary.
   Status push(const Packet& packet);
@@ -162,6 +193,11 @@ class Workbench {
   // One tap; an empty function removes it.
   using StreamTap = std::function<void(const Packet&)>;
   void tap_streams(StreamTap tap);
+  // With action recognition: after each hands frame its recognisers stepped on (both hands
+  // known), the stage at time t: its last_lines() (each recognised action's event line) and
+  // trace_lines(). One callback; an empty function removes it.
+  using ActionFrame = std::function<void(const ActionStage& stage, double t)>;
+  void on_action_frame(ActionFrame frame);
   void unsubscribe(int id);
   void set_text_responder(TextResponder responder);
   void set_refusal_responder(RefusalResponder responder);
@@ -186,6 +222,8 @@ class Workbench {
   const std::vector<std::string>& problems() const;
   // Every stage that ran, in the order it first ran (also the recording's timings.json).
   const std::vector<StageTiming>& stage_timings() const;
+  // The stages create() built (stage_list of the options), in data-flow order.
+  const std::vector<StageContract>& stages() const;
   // The database's id of this session's log; nullopt without a database.
   std::optional<long long> session_id() const;
 
