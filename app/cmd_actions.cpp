@@ -261,49 +261,6 @@ int run_generate(const GenerateArgs& a) {
   return 0;
 }
 
-struct EvalArgs {
-  ActionTableOptions table;
-  std::string something_else;  // the real clips' folder: evaluate on them instead
-  std::string write_streams;   // with something_else: write each clip's streams here
-  bool json = false;
-};
-
-// The recogniser on the real hands and objects of the Something-Else clips (real_actions.hpp).
-int run_eval_real(const ActionDomain& domain, const EvalArgs& a) {
-  const char* who = "werkbank eval actions: ";
-  const std::filesystem::path dir = a.something_else;
-  if (!std::filesystem::exists(dir / "annotations.json")) {
-    std::cerr << who << "skipped: no Something-Else clips in " << dir.string()
-              << " (annotations.json is missing; see ../shared/data/README.md)\n";
-    return 0;
-  }
-  auto clips = load_something_else(dir);
-  if (failed(clips, who)) return 1;
-  auto models = trajectories(domain, a.table.models, a.table.train, who);
-  if (failed(models, who)) return 1;
-  RealActionOptions options;
-  options.samples = a.table.evaluation.samples;
-  options.progress = [who](const std::string& line) { std::cerr << who << line << "\n"; };
-  if (!a.write_streams.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(a.write_streams, ec);
-    for (const auto& clip : *clips) {
-      auto streams = clip_streams(clip, options);
-      if (!streams) continue;
-      const auto path = std::filesystem::path(a.write_streams) / (clip.name + ".jsonl");
-      std::ofstream file(path);
-      if (!file || !(file << to_json_lines(*streams))) {
-        std::cerr << who << "cannot write " << path.string() << "\n";
-        return 1;
-      }
-    }
-  }
-  const auto report = evaluate_real_actions(*clips, domain, *models, options);
-  std::cout << (a.json ? real_action_report_json(report) + "\n"
-                       : format_real_action_report(report));
-  return 0;
-}
-
 struct EvalAreasArgs {
   std::string domain = "office", models;
   AreaEvaluationOptions options;
@@ -324,14 +281,12 @@ int run_eval_areas(const EvalAreasArgs& a) {
   return 0;
 }
 
-int run_eval(const EvalArgs& a) {
+int run_eval(const ActionTableOptions& a) {
   const char* who = "werkbank eval actions: ";
-  auto domain = load_action_domain(a.table.domain);
+  auto domain = load_action_domain(a.domain);
   if (failed(domain, who)) return 1;
-  if (domain->generator != "office" && !a.something_else.empty()) return run_eval_real(*domain, a);
-  const Status written =
-      write_action_table(*domain, a.table, std::cout,
-                         [who](const std::string& line) { std::cerr << who << line << "\n"; });
+  const Status written = write_action_table(
+      *domain, a, std::cout, [who](const std::string& line) { std::cerr << who << line << "\n"; });
   if (failed(written, who)) return 1;
   return 0;
 }
@@ -357,19 +312,19 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
       "actions",
       "Table 6.2 on generated sequences with object context, beside "
       "the Ch. 5 recogniser and a nearest-object baseline");
-  auto ea = std::make_shared<EvalArgs>();
-  ev->add_option("--domain", ea->table.domain, "Domain name (default construction)");
-  ev->add_option("--models", ea->table.models, "Trained trajectory models (default: train now)");
-  ev->add_option("--persons", ea->table.evaluation.persons, "Test persons (default 6, from 101)");
-  ev->add_option("--sequences", ea->table.evaluation.sequences_per_person,
+  auto ea = std::make_shared<ActionTableOptions>();
+  ev->add_option("--domain", ea->domain, "Domain name (default construction)");
+  ev->add_option("--models", ea->models, "Trained trajectory models (default: train now)");
+  ev->add_option("--persons", ea->evaluation.persons, "Test persons (default 6, from 101)");
+  ev->add_option("--sequences", ea->evaluation.sequences_per_person,
                  "Sequences per test person (default 6)");
-  ev->add_option("--first-person", ea->table.evaluation.first_person,
+  ev->add_option("--first-person", ea->evaluation.first_person,
                  "First test person (default 101; 201.. is the validation set the domain's "
                  "context areas were chosen on)");
-  ev->add_option("--samples", ea->table.evaluation.samples, "Override N per hand");
-  ev->add_flag("--sweep", ea->table.sweep,
+  ev->add_option("--samples", ea->evaluation.samples, "Override N per hand");
+  ev->add_flag("--sweep", ea->sweep,
                "Sweep F_necessary over 1.00 1.02 1.05 1.10 1.30 2.0 (F_missing mirrored)");
-  ev->add_flag("--no-activities", ea->table.no_activities, "Leave out the Ch. 5 recogniser");
+  ev->add_flag("--no-activities", ea->no_activities, "Leave out the Ch. 5 recogniser");
   ev->add_option("--something-else", ea->something_else,
                  "Instead: the real hands and objects of the Something-Else clips in DIR "
                  "(../shared/data/person/something-else): which object, beside the nearest-object "
@@ -378,11 +333,11 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
                  "With --something-else: write each clip's hands + objects streams to "
                  "DIR/CLIP.jsonl");
   ev->add_flag("--json", ea->json, "With --something-else: one JSON object");
-  ev->add_flag("--misses", ea->table.misses,
+  ev->add_flag("--misses", ea->misses,
                "Office: list every action not recognised with the events in its frames");
-  ev->add_option("--repetitions", ea->table.repetitions,
+  ev->add_option("--repetitions", ea->repetitions,
                  "Office: repetitions of each action per test person (default 10)");
-  add_training_options(ev, ea->table.train);
+  add_training_options(ev, ea->train);
   on_run(ev, invocation, [ea] { return run_eval(*ea); });
 
   auto* ea2 = eval_group(root)->add_subcommand(

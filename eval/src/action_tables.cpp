@@ -1,6 +1,8 @@
 // The tables of `werkbank eval actions` (action_tables.hpp).
 #include "werkbank/eval/action_tables.hpp"
 
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -8,6 +10,7 @@
 #include "werkbank/core/json_lines.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
 #include "werkbank/eval/office_evaluation.hpp"
+#include "werkbank/eval/real_actions.hpp"
 #include "werkbank/perception/actions/action_examples.hpp"
 
 namespace werkbank::eval {
@@ -107,11 +110,45 @@ Status write_office_table(const ActionDomain& domain, const ActionTableOptions& 
   return ok_status();
 }
 
+// The recogniser on the real hands and objects of the Something-Else clips (real_actions.hpp).
+Status write_real_action_table(const ActionDomain& domain, const ActionTableOptions& a,
+                               std::ostream& out, const Progress& progress) {
+  const std::filesystem::path dir = a.something_else;
+  if (!std::filesystem::exists(dir / "annotations.json")) {
+    progress("skipped: no Something-Else clips in " + dir.string() +
+             " (annotations.json is missing; see ../shared/data/README.md)");
+    return ok_status();
+  }
+  auto clips = load_something_else(dir);
+  if (!clips) return clips.error();
+  auto models = trajectory_models(domain, a.models, a.train, progress);
+  if (!models) return models.error();
+  RealActionOptions options;
+  options.samples = a.evaluation.samples;
+  options.progress = progress;
+  if (!a.write_streams.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(a.write_streams, ec);
+    for (const auto& clip : *clips) {
+      auto streams = clip_streams(clip, options);
+      if (!streams) continue;
+      const auto path = std::filesystem::path(a.write_streams) / (clip.name + ".jsonl");
+      std::ofstream file(path);
+      if (!file || !(file << to_json_lines(*streams)))
+        return Error{"cannot write " + path.string()};
+    }
+  }
+  const auto report = evaluate_real_actions(*clips, domain, *models, options);
+  out << (a.json ? real_action_report_json(report) + "\n" : format_real_action_report(report));
+  return ok_status();
+}
+
 }  // namespace
 
 Status write_action_table(const ActionDomain& domain_, ActionTableOptions a, std::ostream& out,
                           const Progress& progress) {
   if (domain_.generator == "office") return write_office_table(domain_, a, out, progress);
+  if (!a.something_else.empty()) return write_real_action_table(domain_, a, out, progress);
   const ActionDomain* domain = &domain_;
   a.evaluation.compare_activities = !a.no_activities && !a.sweep;
   // The Ch. 5 recogniser's domain: the same name (or the folder of the actions file).

@@ -43,11 +43,17 @@ struct ActionTableOptions {
   bool no_activities = false;  // leave out the Ch. 5 recogniser
   int repetitions = 0;         // office: of each action per person (0: 10)
   bool misses = false;         // office: list the actions not recognised
+  // Instead of generated sequences, the real hands and objects of the Something-Else clips
+  // in this folder (real_actions.hpp; skipped with a progress line when it has none), their
+  // streams written to write_streams/CLIP.jsonl when given, the report as JSON with `json`.
+  std::string something_else, write_streams;
+  bool json = false;
 };
 
 // Table 6.2 (a construction domain, beside the Ch. 5 recogniser and a nearest-object
 // baseline) or Table 6.3 (an office domain), each after a line saying what was trained and
-// tested; with `sweep` one line per F_necessary, written as it is measured.
+// tested; with `sweep` one line per F_necessary, written as it is measured; or (a
+// construction domain with something_else) the table of the real clips.
 Status write_action_table(const ActionDomain& domain, ActionTableOptions options, std::ostream& out,
                           const Progress& progress);
 

@@ -62,8 +62,10 @@ namespace werkbank::pipeline {
 //   `werkbank skin run`        image        regions       false         false
 //   `werkbank track`           regions      hands         false         false
 //   `werkbank gestures recog…` hands        observations  false         false
+//   `werkbank actions recog…`  nullopt      -             false         false  (actions.models)
 //   `werkbank run --person V`  image        (default)     false         true
-//   `werkbank run --table V`   nullopt      -             true          true
+//   `werkbank run --table V`   image        (default)     true          true
+//   table camera only          nullopt      -             true          true
 struct StageSelection {
   // The person camera's stages, from the one that reads `person_from` (image: skin
   // segmentation, regions: hand tracking, hands: activity recognition) to the one that writes
