@@ -1,7 +1,7 @@
 // `werkbank soak [--minutes M] [--window S] [--json]`: a generated session of M minutes of
 // stream time through every stage of the Workbench (eval/soak.hpp), one line per window of
 // S seconds with the resident memory and the time per person-camera frame. Exit 1 when the
-// memory at the end is more than 5 % above that after the first window (the README's
+// memory at the end is more than 5 % above that after the first window (docs/results.md's
 // target), 2 on an error.
 #include <iostream>
 #include <memory>

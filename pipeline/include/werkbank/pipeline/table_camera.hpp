@@ -1,5 +1,5 @@
 #pragma once
-// The table camera's stage (DESIGN.md data flow, thesis p. 36-38, §7.3):
+// The table camera's stage (docs/streams.md data flow, thesis p. 36-38, §7.3):
 //
 //   image ─[TableObjectStage]─> table observation (the per-frame part list the part memory reads)
 //
@@ -65,7 +65,7 @@ struct TableCameraOptions {
   // Task-based: the whole image every this many images (0 = only on the first image and when
   // there are no areas). Chosen on validation sessions (medium, persons 201-206, seed 1): the
   // largest of 100, 25, 10 whose action precision and recall stay within 0.02 of the whole
-  // image's (README "Task-based vs whole image").
+  // image's (docs/results.md, "Task-based vs whole image").
   int whole_image_every = 10;
   // Task-based: table-image pixels added around each piece's box (a part whose centre is in an
   // area reaches this far out of it: half a 5-hole bar at 0.8 mm/px).
@@ -87,7 +87,9 @@ class TableObjectStage : public Stage<Image, reasoning::Observation> {
   TableObjectStage(TableObjectStage&&) noexcept;
   TableObjectStage& operator=(TableObjectStage&&) noexcept;
   ~TableObjectStage() override;
-  StageContract contract() const override;
+  // The contract without a stage (the Workbench lists its stages by it before building them).
+  static StageContract declared();
+  StageContract contract() const override { return declared(); }
   // One `table` observation per image.
   std::vector<reasoning::Observation> process(const Image& image, double t) override;
   // §7.3: the parts of an assembly just placed, for the next image. Fails on a broken notation.
