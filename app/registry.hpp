@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <iostream>
 #include <map>
 #include <string>
 #include <vector>
@@ -58,6 +59,11 @@ void on_run(CLI::App* cmd, Invocation& invocation, std::function<int()> body);
 // Prints "werkbank COMMAND: MESSAGE" on stderr and returns `code` (1: a failure the command
 // reports, 2: a usage error).
 int fail(const std::string& command, const std::string& message, int code = 1);
+// Lines on standard error after `who` ("werkbank skin eval: "; "" for none): how a library
+// function's progress and messages reach the user.
+inline std::function<void(const std::string&)> lines_to_stderr(std::string who) {
+  return [who = std::move(who)](const std::string& line) { std::cerr << who << line << "\n"; };
+}
 // The whole of `file` ("-" is standard input when `dash_is_stdin`), or "cannot read FILE".
 Result<std::string> read_text(const std::string& file, bool dash_is_stdin = false);
 // The lines of the demo script data/demo/NAME, without blank lines and '#' comments; empty

@@ -36,4 +36,10 @@ std::vector<perception::RegionsFrame> generated_regions_stream(int person) {
   return out;
 }
 
+std::unique_ptr<pipeline::Source> generated_regions_source(int person) {
+  const auto frames = generated_regions_stream(person);
+  return pipeline::GeneratorSource::of("generated person", pipeline::StreamType::regions,
+                                       {frames.begin(), frames.end()});
+}
+
 }  // namespace werkbank::scenarios
