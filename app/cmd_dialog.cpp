@@ -3,20 +3,16 @@
 // conversation (data/demo/dialog-*.txt).
 #include <unistd.h>
 
-#include <chrono>
 #include <deque>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "registry.hpp"
-#include "werkbank/core/data_files.hpp"
 #include "werkbank/db/assembly_store.hpp"
-#include "werkbank/dialog/memory.hpp"
-#include "werkbank/dialog/verification.hpp"
 #include "werkbank/dialog/virtual_constructor.hpp"
 #include "werkbank/pipeline/dialog_attachment.hpp"
-#include "werkbank/reasoning/scene_io.hpp"
+#include "werkbank/pipeline/dialog_demo.hpp"
+#include "werkbank/pipeline/dialog_run.hpp"
 #include "werkbank/speech/voice_dialog.hpp"
 
 namespace werkbank::app {
@@ -30,65 +26,6 @@ struct DialogOptions {
   std::string lang = "auto";  // --lang: en, de, auto
   speech::VoiceDialogOptions speech;  // --speech-in, --speech-out, --voice, --speech-confidence
 };
-
-// The typed lines as observations stamped with the seconds since the dialog started (so that
-// answers about the past say "12 seconds ago"). With --act (dialog/virtual_constructor.hpp)
-// the event lines of each instruction carried out come first, shown as "  [act] …".
-std::unique_ptr<pipeline::Source> typed_lines(std::unique_ptr<pipeline::Source> typed,
-                                              std::deque<std::string>& acted, bool json) {
-  auto shared = std::shared_ptr<pipeline::Source>(std::move(typed));
-  const auto start = std::chrono::steady_clock::now();
-  return std::make_unique<pipeline::GeneratorSource>(
-      "stdin", pipeline::StreamType::observations,
-      [shared, start, &acted, json]() -> std::optional<pipeline::Packet> {
-        std::optional<pipeline::Packet> packet;
-        if (acted.empty()) {
-          packet = shared->next();
-        } else {
-          if (!json) std::cout << "  [act] " << acted.front() << "\n";
-          packet = pipeline::Packet(*pipeline::dialog_line_observation(acted.front()));
-          acted.pop_front();
-        }
-        if (packet && std::holds_alternative<reasoning::Observation>(*packet))
-          std::get<reasoning::Observation>(*packet).t =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return packet;
-      });
-}
-
-// --act: after each action event, what the hands hold (JSON: the event line).
-void show_hands(pipeline::Workbench& workbench, bool json) {
-  workbench.subscribe([json](const pipeline::WorkbenchEvent& e) {
-    if (e.kind != pipeline::WorkbenchEvent::Kind::action ||
-        e.action.kind == reasoning::ActionKind::fusion)
-      return;
-    if (json)
-      std::cout << reasoning::to_json_line(e.action) << "\n";
-    else
-      std::cout << "  [hands] " << reasoning::describe(e.action.hands) << "\n";
-  });
-}
-
-// --session N|last: questions about the past are answered from that session's log.
-Status recall_option(const std::string& session, db::Database& database, dialog::Dialog& dialog) {
-  if (session.empty()) return ok_status();
-  db::SessionId id = 0;
-  if (session == "last") {
-    auto sessions = database.list_sessions();
-    if (!sessions) return sessions.error();
-    if (sessions->empty()) return Status::failure("the database has no recorded session");
-    id = sessions->back().id;
-  } else {
-    std::istringstream number(session);
-    if (!(number >> id) || !number.eof())
-      return Status::failure("--session must be a session number or 'last', got '" + session + "'");
-  }
-  auto recalled = dialog::recall_session(database, id);
-  if (!recalled) return recalled.error();
-  for (const auto& p : recalled->problems) std::cerr << "werkbank dialog: " << p << "\n";
-  dialog.recall(std::move(recalled->memory));
-  return ok_status();
-}
 
 int fail(const Error& error) {
   std::cerr << "werkbank dialog: " << error.message << "\n";
@@ -109,7 +46,8 @@ int run_dialog(const DialogOptions& o) {
   db::DatabaseAssemblyStore store(database.value());
   dialog::Dialog dialog(&store);
   dialog.set_language(*dialog::language_choice(o.lang));
-  if (auto recalled = recall_option(o.session, database.value(), dialog); !recalled)
+  if (auto recalled = pipeline::recall_session(o.session, database.value(), dialog, std::cerr);
+      !recalled)
     return fail(recalled.error());
   std::unique_ptr<speech::VoiceDialog> spoken;
   if (o.speech.active()) {
@@ -128,7 +66,7 @@ int run_dialog(const DialogOptions& o) {
       for (auto& line : dialog::enact(*reply.action, bench_ref.scene()))
         acted.push_back(std::move(line));
   });
-  if (o.act) show_hands(bench_ref, o.json);
+  if (o.act) pipeline::show_hands(bench_ref, o.json, std::cout);
   if (spoken && spoken->listens()) {
     const auto deliver = [&](const std::string& utterance) {
       if (auto observation = pipeline::dialog_line_observation(utterance))
@@ -140,7 +78,7 @@ int run_dialog(const DialogOptions& o) {
   auto typed = pipeline::dialog_line_source(std::cin, "stdin", [terminal] {
     if (terminal) std::cout << "> " << std::flush;
   });
-  bench_ref.add_source(typed_lines(std::move(typed), acted, o.json));
+  bench_ref.add_source(pipeline::typed_lines(std::move(typed), acted, o.json, std::cout));
   if (auto run = bench_ref.run(); !run) return fail(run.error());
   if (terminal) std::cout << "\n";
   return 0;
@@ -186,59 +124,9 @@ void setup(CLI::App& root, Invocation& invocation) {
   on_run(cmd, invocation, [o] { return run_dialog(*o); });
 }
 
-// One "verify PLAN against NAME" line of the demo script: the verdict as `werkbank plan
-// verify` gives it; false (after printing why) on an error.
-bool verify(const std::string& line, const db::DatabaseAssemblyStore& store, std::ostream& out) {
-  const auto against = line.find(" against ");
-  const std::string file = line.substr(7, against - 7), name = line.substr(against + 9);
-  const auto text = read_text(data_file(file).string());
-  auto verification = dialog::verify_plan_against(text ? *text : "", file, name, store);
-  if (!verification)
-    return out << "  " << file << ": " << verification.error().message << "\n", false;
-  out << "  werkbank plan verify data/" << file << " --against \"" << name << "\"  ->  "
-      << verification->report() << "   (exit " << (verification->match ? 0 : 1) << ")\n";
-  return true;
-}
-
-// Plays the script data/demo/dialog.txt (its first comment says how it reads); false (after
-// printing why) when an event is refused, which a demo script must never have.
-bool play(pipeline::Conversation& conversation, const db::DatabaseAssemblyStore& store,
-          std::ostream& out) {
-  const auto script = demo_script("dialog.txt", out);
-  for (const auto& line : script) {
-    if (line.rfind("== ", 0) == 0) {
-      out << "\n" << line.substr(3) << "\n";
-    } else if (line.rfind("verify ", 0) == 0) {
-      if (!verify(line, store, out)) return false;
-    } else if (line[0] == '{') {
-      out << "  [observed] " << line << "\n";
-      auto observed = conversation.observe(line);
-      if (!observed) return out << "  werkbank: " << observed.error().message << "\n", false;
-      if (observed->has_value()) out << "  werkbank: " << (*observed)->text << "\n";
-    } else {
-      auto reply = conversation.respond(line);
-      out << "  person:   " << line << "\n  werkbank: " << reply.text << "   ["
-          << to_string(reply.act) << "]\n";
-    }
-  }
-  return !script.empty();
-}
-
-// The demo: a short conversation over a small session with the demo's database, plan
-// verification against the assembly just named, and a guided rebuild from its structure.
 int demo_dialog(DemoContext& context) {
-  auto& out = context.out;
-  const auto path = context.database.empty() ? db::Database::default_path() : context.database;
-  auto database = db::Database::open(path);
-  if (!database) return out << "cannot open the database: " << database.error().message << "\n", 1;
-  auto scene = reasoning::load_scene(data_file("dialog/demo_scene.json"));
-  if (!scene) return out << scene.error().message << "\n", 1;
-  db::DatabaseAssemblyStore store(database.value());
-  pipeline::Conversation conversation(*scene, &store);
-  out << "Scene " << data_file("dialog/demo_scene.json").string() << ", database " << path.string()
-      << ".\n"
-      << "Lines starting with '{' are actions the cameras observed.\n\n";
-  return play(conversation, store, out) ? 0 : 1;
+  const auto script = [&context] { return demo_script("dialog.txt", context.out); };
+  return pipeline::dialog_demo(context.database, script, context.out);
 }
 
 const CommandRegistration registration{50, &setup};

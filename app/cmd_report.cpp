@@ -1,12 +1,10 @@
 // `werkbank report RUN_DIR --out report.html [--truth EVENTS.jsonl] [--json]`: a recorded run
-// (`werkbank run --record RUN_DIR`) as one self-contained HTML page (web/report.hpp).
-#include <fstream>
+// (`werkbank run --record RUN_DIR`) as one self-contained HTML page (web/report_writing.hpp).
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "registry.hpp"
-#include "werkbank/web/report.hpp"
+#include "werkbank/web/report_writing.hpp"
 
 namespace werkbank::app {
 namespace {
@@ -21,36 +19,7 @@ int run_report(const ReportOptions& o) {
   options.run_dir = o.run_dir;
   options.truth = o.truth;
   options.title = o.title;
-  auto report = web::make_report(options);
-  if (!report) return fail("report", report.error().message);
-  for (const auto& p : report->problems) std::cerr << "werkbank report: " << p << "\n";
-  if (o.out == "-") {
-    std::cout << report->html;
-  } else {
-    std::ofstream out(o.out, std::ios::binary);
-    out << report->html;
-    if (!out) return fail("report", "cannot write " + o.out);
-  }
-  if (o.json) {
-    nlohmann::json j{{"out", o.out},
-                     {"actions", report->actions},
-                     {"assemblies", report->assemblies},
-                     {"hand_frames", report->hand_frames},
-                     {"problems", report->problems.size()}};
-    if (report->truth_actions >= 0) {
-      j["truth_actions"] = report->truth_actions;
-      j["matched"] = report->matched;
-    }
-    (o.out == "-" ? std::cerr : std::cout) << j.dump() << "\n";
-  } else if (o.out != "-") {
-    std::cout << "wrote " << o.out << ": " << report->actions << " actions";
-    if (report->truth_actions >= 0)
-      std::cout << " (" << report->matched << " of " << report->truth_actions
-                << " true actions found)";
-    std::cout << ", " << report->assemblies << " assemblies, " << report->hand_frames
-              << " hand frames\n";
-  }
-  return 0;
+  return web::write_report(options, o.out, o.json, std::cout, std::cerr);
 }
 
 void setup(CLI::App& root, Invocation& invocation) {

@@ -20,17 +20,7 @@ struct SoakFlags {
 
 int run_soak(SoakFlags flags) {
   flags.options.seconds = flags.minutes * 60;
-  if (!flags.json)
-    std::cout << "soak: " << flags.minutes << " min of stream time through every stage, windows of "
-              << flags.options.window << " s\n"
-              << "  stream time   frames      time/frame (wall, CPU)   resident memory   per "
-                 "window\n";
-  auto report = eval::run_soak(flags.options, [&flags](const eval::SoakWindow& w) {
-    std::cout << (flags.json ? "" : "  ") << eval::soak_window_line(w, flags.json) << std::endl;
-  });
-  if (!report) return fail("soak", report.error().message, 2);
-  std::cout << eval::soak_summary(*report, flags.json);
-  return eval::soak_memory_flat(*report) ? 0 : 1;
+  return eval::print_soak(flags.options, flags.json, std::cout, std::cerr);
 }
 
 void setup(CLI::App& root, Invocation& invocation) {

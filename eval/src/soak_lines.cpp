@@ -2,6 +2,7 @@
 #include "werkbank/eval/soak_lines.hpp"
 
 #include <cstdio>
+#include <ostream>
 
 namespace werkbank::eval {
 
@@ -47,6 +48,23 @@ std::string soak_summary(const SoakReport& report, bool json) {
   std::string out = text;
   for (const auto& p : report.problems) out += "  " + p + "\n";
   return out;
+}
+
+int print_soak(const SoakOptions& options, bool json, std::ostream& out, std::ostream& err) {
+  if (!json)
+    out << "soak: " << options.seconds / 60
+        << " min of stream time through every stage, windows of " << options.window << " s\n"
+        << "  stream time   frames      time/frame (wall, CPU)   resident memory   per "
+           "window\n";
+  auto report = run_soak(options, [json, &out](const SoakWindow& w) {
+    out << (json ? "" : "  ") << soak_window_line(w, json) << std::endl;
+  });
+  if (!report) {
+    err << "werkbank soak: " << report.error().message << "\n";
+    return 2;
+  }
+  out << soak_summary(*report, json);
+  return soak_memory_flat(*report) ? 0 : 1;
 }
 
 }  // namespace werkbank::eval

@@ -6,6 +6,7 @@
 //   run_soak(options, [](const SoakWindow& w) { std::cout << soak_window_line(w, false); });
 //   std::cout << soak_summary(*report, false);   // "memory: +1.2 % … : met"
 
+#include <iosfwd>
 #include <string>
 
 #include "werkbank/eval/soak.hpp"
@@ -19,5 +20,9 @@ inline bool soak_memory_flat(const SoakReport& report) { return report.memory_gr
 std::string soak_window_line(const SoakWindow& window, bool json);
 // The summary lines (text: with the problems, indented).
 std::string soak_summary(const SoakReport& report, bool json);
+
+// `werkbank soak`: the heading (text), a line per window as it ends, the summary; the exit
+// code (0 the memory flat, 1 not, 2 after `werkbank soak: …` on `err` on an error).
+int print_soak(const SoakOptions& options, bool json, std::ostream& out, std::ostream& err);
 
 }  // namespace werkbank::eval
