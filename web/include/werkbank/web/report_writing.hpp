@@ -4,7 +4,7 @@
 // found), A assemblies, H hand frames", or one JSON object (on `err` when the page went to
 // `out`). Problems go to `err` as `werkbank report: …`.
 //
-//   return write_report({.run_dir = "/tmp/run"}, "report.html", false, std::cout, std::cerr);
+//   return write_report({.run_dir = "run"}, "report.html", false, std::cout, std::cerr);
 
 #include <iosfwd>
 #include <string>
