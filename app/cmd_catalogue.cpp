@@ -4,6 +4,7 @@
 
 #include "registry.hpp"
 #include "werkbank/assembly/printing.hpp"
+#include "werkbank/assembly/tour.hpp"
 #include "werkbank/core/data_files.hpp"
 
 namespace werkbank::app {
@@ -30,15 +31,7 @@ void setup(CLI::App& root, Invocation& invocation) {
 }
 
 int demo_catalogue(DemoContext& context) {
-  const auto& catalogue = Catalogue::standard();
-  context.out << "The baufix parts werkbank knows (" << catalogue.types().size()
-              << " types, thesis p. 34 and Eq. 6.15), from " << data_file("parts.json").string()
-              << ":\n\n"
-              << assembly::catalogue_table(catalogue)
-              // Later sections print on a left-aligned stream, as they always have.
-              << std::left
-              << "\nA part is written colour-type[#id]: red-round-bolt#1, wood-bar3, "
-                 "orange-rhomb-nut.\n";
+  assembly::write_catalogue_tour(context.out);
   return 0;
 }
 

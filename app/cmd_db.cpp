@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "registry.hpp"
+#include "werkbank/db/built_assembly.hpp"
 #include "werkbank/db/commands.hpp"
 
 namespace werkbank::app {
@@ -107,22 +108,13 @@ void setup(CLI::App& root, Invocation& invocation) {
   ref(show);
   show->add_flag("--json", o->json, "As one JSON object");
   auto* name = sub("name", "Give an assembly a name (unique regardless of case)",
-                   on(false, [](auto& o, Database& d) -> Status {
-                     auto record = d.resolve(o.reference);
-                     if (!record) return record.error();
-                     if (auto named = d.name_assembly(record->id, o.name); !named) return named;
-                     std::cout << "assembly #" << record->id << " is called \"" << o.name << "\"\n";
-                     return ok_status();
+                   on(false, [](auto& o, Database& d) {
+                     return db::print_named(d, o.reference, o.name, std::cout);
                    }));
   ref(name);
   name->add_option("NAME", o->name, "The new name (any text; quote it)")->required();
   sub("unname", "Take a name away from its assembly",
-      on(false,
-         [](auto& o, Database& d) {
-           auto removed = d.unname(o.name);
-           if (removed) std::cout << "the name \"" << o.name << "\" is free again\n";
-           return removed;
-         }))
+      on(false, [](auto& o, Database& d) { return db::print_unnamed(d, o.name, std::cout); }))
       ->add_option("NAME", o->name, "The name")
       ->required();
   auto* add = sub("add", "Store an assembly (its subassemblies too)", [o] { return run_add(*o); });
@@ -145,65 +137,18 @@ void setup(CLI::App& root, Invocation& invocation) {
       ->required();
 }
 
-// Stores what the session built (the replay section's assembly) named "airplane" (or "demo
-// airplane #ID" when that name is taken) and logs the session's final scene; the name, or
-// nullopt after printing why not.
-std::optional<std::string> store_named(DemoContext& context, const std::filesystem::path& file,
-                                       const std::string& notation, const char* note) {
-  auto opened = Database::open(file);
-  if (!opened) return context.out << opened.error().message << "\n", std::nullopt;
-  Database& database = opened.value();
-  context.out << "What the session built: " << notation << note << "\n";
-  auto added = database.add_assembly(notation, db::Source::process);
-  if (!added) return context.out << added.error().message << "\n", std::nullopt;
-  context.out << (added->inserted ? "Stored as assembly #" : "Already stored as assembly #")
-              << added->id << ".\n";
-  std::string name = "airplane";
-  if (auto named = database.name_assembly(added->id, name); !named) {
-    context.out << named.error().message << "\n";
-    name = "demo airplane #" + std::to_string(added->id);
-    if (auto again = database.name_assembly(added->id, name); !again)
-      return context.out << again.error().message << "\n", std::nullopt;
-  }
-  context.out << "Named \"" << name << "\" (\"This is the " << name << "\", thesis p. 135).\n";
-  if (auto scene = context.facts.find("reasoning.scene"); scene != context.facts.end()) {
-    auto session = database.begin_session("werkbank demo");
-    if (session && database.append_event(*session, 0.0,
-                                         "{\"event\":\"scene\",\"scene\":" + scene->second + "}"))
-      context.out << "The session's final scene is logged as session #" << *session << ".\n";
-  }
-  return name;
-}
-
 // The demo: what the session built is stored in the database a new user gets, named, and
-// read back through a fresh connection, as `take the airplane` tomorrow would.
+// read back through a fresh connection (db/built_assembly.hpp).
 int demo_database(DemoContext& context) {
-  const auto file = context.database.empty() ? Database::default_path() : context.database;
-  const auto fact = context.facts.find("reasoning.assembly");
-  const bool built = fact != context.facts.end();
-  const std::string notation =
-      built ? fact->second : "(bolt#2 misc:(bolt#1 bar3 cube#1) nut:(bolt#3 cube#2))";
-  context.out << "The database file: " << file.string()
-              << (context.database.empty() ? " (the default, XDG data folder)" : " (--db)")
-              << ".\n";
-  const auto name =
-      store_named(context, file, notation, built ? "" : " (Fig. 2.5; no session ran before)");
-  if (!name) return 1;
-  context.facts["db.name"] = *name;
-  auto reopened = Database::open(file);
-  if (!reopened) return context.out << reopened.error().message << "\n", 1;
-  Database& database = reopened.value();
-  auto record = database.resolve(*name);
-  if (!record) return context.out << record.error().message << "\n", 1;
-  context.out << "\nRead back by name (\"" << *name << "\"):\n";
-  db::print_record(database, *record, context.out);
-  auto by_structure = database.find_by_structure(notation);
-  if (by_structure && *by_structure)
-    context.out << "Found by structure (canonical liaison-graph key) as well: #"
-                << (*by_structure)->id << ".\n";
-  if (auto count = database.assembly_count(); count)
-    context.out << "The database holds " << *count << " assemblies.\n";
-  context.facts["db.assembly"] = std::to_string(record->id);
+  const auto fact = [&](const char* key) -> std::optional<std::string> {
+    auto it = context.facts.find(key);
+    return it == context.facts.end() ? std::nullopt : std::optional(it->second);
+  };
+  auto kept = db::keep_built_assembly(
+      {context.database, fact("reasoning.assembly"), fact("reasoning.scene")}, context.out);
+  if (!kept) return 1;
+  context.facts["db.name"] = kept->name;
+  context.facts["db.assembly"] = std::to_string(kept->id);
   return 0;
 }
 

@@ -1,15 +1,12 @@
 // `werkbank eval symbolic|mistakes|session|hands`: flags only; the evaluations are in eval/
 // (symbolic_evaluation.hpp, mistake_evaluation.hpp, session_reports.hpp, hand_evaluation.hpp).
-#include <algorithm>
-#include <chrono>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "registry.hpp"
-#include "werkbank/core/data_files.hpp"
-#include "werkbank/eval/hand_evaluation.hpp"
+#include "werkbank/eval/clip_choice.hpp"
 #include "werkbank/eval/mistake_evaluation.hpp"
+#include "werkbank/eval/session_choices.hpp"
 #include "werkbank/eval/session_reports.hpp"
 #include "werkbank/eval/symbolic_evaluation.hpp"
 #include "werkbank/pipeline/workbench.hpp"
@@ -20,33 +17,22 @@ namespace {
 // `werkbank eval symbolic`: precision and recall of the symbolic action detection on
 // generated sessions (sim/session_generator.hpp), per noise level, with and without the part
 // memory's filtering.
-struct SymbolicFlags {
-  eval::SymbolicEvaluationOptions evaluation;
-  std::string options_file, write_session;
-  int n_rec = 0;  // overrides of the options file (0 / negative = the file's)
-  double t_skip = -1;
-};
-
-int run_symbolic(SymbolicFlags flags) {
-  auto memory = pipeline::load_part_memory_options(flags.options_file);
-  if (!memory) return fail("eval symbolic", memory.error().message, 1);
-  auto& e = flags.evaluation;
-  e.memory = memory.value();
-  if (flags.n_rec > 0) e.memory.n_rec = flags.n_rec;
-  if (flags.t_skip >= 0) e.memory.t_skip = flags.t_skip;
-  if (!flags.write_session.empty()) {
+int run_symbolic(const eval::SymbolicRequest& request) {
+  auto e = eval::symbolic_options(request);
+  if (!e) return fail("eval symbolic", e.error().message, 1);
+  if (!request.write_session.empty()) {
     auto written =
-        eval::write_generated_session(e.seed, e.generator, flags.write_session, std::cout);
+        eval::write_generated_session(e->seed, e->generator, request.write_session, std::cout);
     return written ? 0 : fail("eval symbolic", written.error().message, 1);
   }
-  auto run = eval::run_symbolic_evaluation(e, std::cout);
+  auto run = eval::run_symbolic_evaluation(*e, std::cout);
   return run ? 0 : fail("eval symbolic", run.error().message, 2);
 }
 
 void setup_symbolic(CLI::App& root, Invocation& invocation) {
   auto* cmd = eval_group(root)->add_subcommand(
       "symbolic", "Precision/recall of the symbolic action detection on generated sessions");
-  auto flags = std::make_shared<SymbolicFlags>();
+  auto flags = std::make_shared<eval::SymbolicRequest>();
   auto& e = flags->evaluation;
   cmd->add_option("--sessions", e.sessions, "Sessions per noise level (default 1000)");
   cmd->add_option("--seed", e.seed, "Seed of the first session (default 1)");
@@ -69,14 +55,8 @@ void setup_symbolic(CLI::App& root, Invocation& invocation) {
 // `werkbank eval mistakes`: how well guided building explains mistakes — one injected mistake
 // of each kind per generated plan.
 int run_mistakes(const eval::MistakeEvaluationOptions& options) {
-  std::cout << "Mistakes explained in guided building: " << options.sessions
-            << " generated plans from seed " << options.seed
-            << ", one mistake of each kind injected per plan where it can happen.\n\n"
-            << std::flush;
-  auto evaluation = eval::evaluate_mistakes(options);
-  if (!evaluation) return fail("eval mistakes", evaluation.error().message, 2);
-  std::cout << eval::format_mistakes(*evaluation);
-  return 0;
+  auto written = eval::write_mistake_evaluation(options, std::cout);
+  return written ? 0 : fail("eval mistakes", written.error().message, 2);
 }
 
 void setup_mistakes(CLI::App& root, Invocation& invocation) {
@@ -97,37 +77,18 @@ struct SessionFlags {
 };
 
 int run_session(SessionFlags a) {
-  const auto level = sim::table_difficulty_from_string(a.level);
-  if (!level)
-    return fail("eval session", "--level must be easy, medium or hard, got '" + a.level + "'", 2);
+  const auto level = sim::table_difficulty_option(a.level);
+  if (!level) return fail("eval session", level.error().message, 2);
   a.options.level = *level;
-  std::vector<pipeline::TableRecognition> modes;
-  std::stringstream words(a.table_recognition == "both" ? "whole,task-based,interval"
-                                                        : a.table_recognition);
-  for (std::string word; std::getline(words, word, ',');) {
-    const auto mode = pipeline::table_recognition_from_string(word);
-    if (!mode)
-      return fail("eval session",
-                  "--table-recognition must be whole, task-based, interval, a comma-separated "
-                  "list of them or both, got '" +
-                      word + "'",
-                  2);
-    modes.push_back(*mode);
-  }
+  auto modes = eval::parse_table_recognitions(a.table_recognition);
+  if (!modes) return fail("eval session", modes.error().message, 2);
   if (auto s = a.options.table_camera.validate(); !s)
     return fail("eval session", s.error().message, 2);
   a.options.gesture_models = a.models;
   a.options.action_models = a.action_models;
   a.options.reuse_identical_table_frames = !a.every_table_frame;
-  const auto started = std::chrono::steady_clock::now();
-  a.options.progress = [started](int done, int total) {
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    std::cerr << "\rsession " << done << " of " << total << " (" << static_cast<int>(s) << " s, "
-              << static_cast<int>(s / done) << " s per session)" << std::flush;
-    if (done == total) std::cerr << "\n";
-  };
-  auto reports = eval::session_reports(a.options, modes, a.json,
+  a.options.progress = eval::session_progress(std::cerr);
+  auto reports = eval::session_reports(a.options, *modes, a.json,
                                        [](const std::string& line) { std::cerr << line << "\n"; });
   if (!reports) return fail("eval session", reports.error().message, 1);
   std::cout << *reports;
@@ -199,23 +160,12 @@ int run_hands(HandFlags f) {
   if (auto v = f.options.chain.validate(); !v) return fail("eval hands", v.error().message, 2);
   auto set = eval::parse_clip_set(f.clips);
   if (!set) return fail("eval hands", set.error().message, 2);
-  const std::filesystem::path dir = f.data.empty()
-                                        ? shared_data_directory() / "person/something-else"
-                                        : std::filesystem::path(f.data);
-  auto all = eval::load_something_else(dir);
-  if (!all) return fail("eval hands", all.error().message, 1);
-  auto clips = f.names.empty() ? eval::select_clips(*all, *set) : std::vector<eval::HandClip>{};
-  std::string set_name = f.names.empty() ? eval::to_string(*set) : "";
-  for (const auto& name : f.names) {
-    auto it = std::find_if(all->begin(), all->end(), [&](const auto& c) { return c.name == name; });
-    if (it == all->end()) return fail("eval hands", "no clip " + name + " in " + dir.string(), 1);
-    clips.push_back(*it);
-    set_name += (set_name.empty() ? "" : " ") + name;
-  }
+  auto choice = eval::choose_hand_clips(f.data, *set, f.names);
+  if (!choice) return fail("eval hands", choice.error().message, 1);
   if (!f.quiet) f.options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  auto report = eval::evaluate_hands(clips, f.options);
+  auto report = eval::evaluate_hands(choice->clips, f.options);
   if (!report) return fail("eval hands", report.error().message, 1);
-  report.value().set = set_name;
+  report.value().set = choice->set;
   std::cout << (f.json ? eval::hand_report_json(*report) + "\n"
                        : eval::format_hand_report(*report));
   return 0;

@@ -1,24 +1,24 @@
 // `werkbank objects train|detect|eval`: object recognition on table images
 // (perception/objects/object_recogniser.hpp; the evaluation and its tables in eval/).
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "registry.hpp"
 #include "werkbank/core/data_files.hpp"
-#include "werkbank/eval/detection_pictures.hpp"
-#include "werkbank/eval/object_reports.hpp"
+#include "werkbank/eval/object_model_runs.hpp"
 
 namespace werkbank::app {
 namespace {
 
 std::string default_model() { return data_file("objects/baufix/model.yml.gz").string(); }
 
-void progress_line(const std::string& what, int done, int total) {
-  if (done == total || done % 25 == 0) {
+// "\rWHAT DONE/TOTAL" on stderr every 25 steps and at the end, unless `quiet`.
+eval::EvaluationProgress progress_lines(bool quiet) {
+  return [quiet](const std::string& what, int done, int total) {
+    if (quiet || (done != total && done % 25 != 0)) return;
     std::cerr << "\r" << what << " " << done << "/" << total << std::flush;
     if (done == total) std::cerr << "\n";
-  }
+  };
 }
 
 struct TrainArgs {
@@ -28,22 +28,17 @@ struct TrainArgs {
 };
 
 int run_train(const TrainArgs& a) {
-  auto set = eval::read_labelled_folder(a.images, a.labels);
-  if (!set) return fail("objects train", set.error().message);
-  auto model = perception::ObjectRecogniser::train(*set, a.options, [&](int d, int n) {
-    if (!a.quiet) progress_line("training", d, n);
-  });
-  if (!model) return fail("objects train", model.error().message);
-  std::error_code ec;
-  std::filesystem::create_directories(std::filesystem::path(a.out).parent_path(), ec);
-  if (auto ok = model->save(a.out); !ok) return fail("objects train", ok.error().message);
-  std::cout << "trained on " << set->size() << " images: " << model->colours().size()
-            << " colours, " << model->types().size() << " types; wrote " << a.out << "\n";
+  auto trained = eval::train_object_model(
+      a.images, a.labels, a.out, a.options,
+      [p = progress_lines(a.quiet)](int d, int n) { p("training", d, n); });
+  if (!trained) return fail("objects train", trained.error().message);
+  std::cout << *trained << "\n";
   return 0;
 }
 
 struct DetectArgs {
-  std::string input, model = default_model(), out = "-", expect;
+  eval::DetectionFiles files{"", default_model()};
+  std::string expect;
   eval::DetectionOutput output;
   perception::ObjectRecogniserOptions options;
 };
@@ -54,25 +49,16 @@ int run_detect(DetectArgs a) {
     if (!e) return fail("objects detect", "--expect: " + e.error().message, 2);
     a.output.expected = *e;
   }
-  auto model = perception::ObjectRecogniser::load(a.model, a.options);
-  if (!model) return fail("objects detect", model.error().message);
-  auto source = perception::FrameSource::open(a.input);
-  if (!source) return fail("objects detect", source.error().message);
-  std::ofstream file;
-  if (a.out != "-") file.open(a.out);
-  eval::recognise_frames(*model, source.value(), a.output, a.out == "-" ? std::cout : file);
-  for (const auto& p : source.value().take_problems()) std::cerr << p << "\n";
-  return 0;
+  auto detected = eval::detect_objects(a.files, a.output, a.options, std::cout, std::cerr);
+  return detected ? 0 : fail("objects detect", detected.error().message);
 }
 
 struct EvalArgs {
-  std::string images, labels, model, draw, level = "hard";
-  int cross_validate = 0, placements = 0;
-  std::string texture = "off", appearance = "off", part_objects = "on";
-  perception::ObjectRecogniserOptions options;
-  bool json = false, quiet = false, details = false;
+  eval::ObjectEvaluationRequest request;  // its model "": default_model()
+  std::string level = "hard", part_objects = "on";
+  int placements = 0;
+  bool quiet = false, details = false;
   std::uint64_t seed = 5;
-  std::string model_file() const { return model.empty() ? default_model() : model; }
 };
 
 // `--placements N`: placed assemblies with and without the expectations of §7.3.
@@ -85,28 +71,22 @@ int run_placements(const EvalArgs& a) {
   if (!level)
     return fail("objects eval", "--level must be easy, medium or hard, got " + a.level, 2);
   o.difficulty = *level;
-  auto model = perception::ObjectRecogniser::load(a.model_file(), a.options);
-  if (!model) return fail("objects eval", model.error().message);
-  const auto run =
-      eval::evaluate_placed_assemblies(*model, o, [&](const std::string& w, int d, int n) {
-        if (!a.quiet) progress_line(w, d, n);
-      });
-  std::cout << (a.json ? eval::placed_assemblies_json(run, a.options) + "\n"
-                       : eval::format_placed_assembly_report(run, a.level, a.seed, a.model_file(),
-                                                             a.options));
-  return run.placements > 0 ? 0 : 1;
+  const auto& r = a.request;
+  auto report =
+      eval::placed_assembly_text(r.model, o, a.level, r.options, r.json, progress_lines(a.quiet));
+  if (!report) return fail("objects eval", report.error().message);
+  std::cout << report->text;
+  return report->evaluated ? 0 : 1;
 }
 
 int run_eval(EvalArgs a) {
-  a.options.part_objects = a.part_objects == "on";
+  a.request.options.part_objects = a.part_objects == "on";
+  if (a.request.model.empty()) a.request.model = default_model();
   if (a.placements > 0) return run_placements(a);
-  if (a.images.empty()) return fail("objects eval", "--images is required (or --placements N)", 2);
-  eval::ObjectEvaluationRequest r{a.images,  a.labels,     a.model_file(), a.draw, a.cross_validate,
-                                  a.texture, a.appearance, a.options,      a.json, {}};
-  r.progress = [&](const std::string& what, int d, int n) {
-    if (!a.quiet) progress_line(what, d, n);
-  };
-  auto report = eval::object_evaluation_report(r);
+  if (a.request.images.empty())
+    return fail("objects eval", "--images is required (or --placements N)", 2);
+  a.request.progress = progress_lines(a.quiet);
+  auto report = eval::object_evaluation_report(a.request);
   if (!report) return fail("objects eval", report.error().message);
   std::cout << *report;
   return 0;
@@ -164,9 +144,11 @@ void setup_detect(CLI::App* group, Invocation& invocation) {
   auto* detect =
       group->add_subcommand("detect", "Recognise objects: writes the table stream (JSON Lines)");
   auto d = std::make_shared<DetectArgs>();
-  detect->add_option("input", d->input, "An image, a folder of images, or a video")->required();
-  detect->add_option("--model", d->model, "Model file (default data/objects/baufix/model.yml.gz)");
-  detect->add_option("--out", d->out, "Table stream file (default - = stdout)");
+  detect->add_option("input", d->files.input, "An image, a folder of images, or a video")
+      ->required();
+  detect->add_option("--model", d->files.model,
+                     "Model file (default data/objects/baufix/model.yml.gz)");
+  detect->add_option("--out", d->files.out, "Table stream file (default - = stdout)");
   detect->add_option("--draw", d->output.draw,
                      "Folder for each image with its boxes and labels drawn");
   detect->add_option("--svg", d->output.svg,
@@ -184,29 +166,30 @@ void setup_eval(CLI::App* group, Invocation& invocation) {
   auto* ev = group->add_subcommand(
       "eval", "Precision, recall and accuracy against labels, with the baseline");
   auto e = std::make_shared<EvalArgs>();
-  ev->add_option("--images", e->images, "Folder of images (required unless --placements)");
-  ev->add_option("--labels", e->labels, "Folder of label files (default: --images)");
-  ev->add_option("--model", e->model, "Model file (default data/objects/baufix/model.yml.gz)");
-  ev->add_option("--cross-validate", e->cross_validate,
+  ev->add_option("--images", e->request.images, "Folder of images (required unless --placements)");
+  ev->add_option("--labels", e->request.labels, "Folder of label files (default: --images)");
+  ev->add_option("--model", e->request.model,
+                 "Model file (default data/objects/baufix/model.yml.gz)");
+  ev->add_option("--cross-validate", e->request.cross_validate,
                  "Train and test inside the folder with K folds instead of --model")
       ->check(CLI::Range(2, 20));
-  ev->add_option("--texture", e->texture,
+  ev->add_option("--texture", e->request.texture,
                  "With --cross-validate: the texture features off, on, or chosen per fold by a "
                  "nested split of its training folds (choose)")
       ->check(CLI::IsMember({"off", "on", "choose"}));
-  ev->add_option("--appearance", e->appearance,
+  ev->add_option("--appearance", e->request.appearance,
                  "With --cross-validate: the appearance features off, on, or chosen per fold "
                  "(choose; with --texture choose all four combinations compete)")
       ->check(CLI::IsMember({"off", "on", "choose"}));
-  ev->add_option("--min-confidence", e->options.min_confidence,
+  ev->add_option("--min-confidence", e->request.options.min_confidence,
                  "Report a hypothesis only when its winning vote is at least this (default 0.3)")
       ->check(CLI::Range(0.0, 1.0));
-  add_judgement_options(ev, e->options);
-  ev->add_option("--part-weight", e->options.part_weight,
+  add_judgement_options(ev, e->request.options);
+  ev->add_option("--part-weight", e->request.options.part_weight,
                  "With a model that has a part detector: the weight of its votes in the area "
                  "containing a focus point (default 1; 0 none)")
       ->check(CLI::Range(0.0, 100.0));
-  ev->add_option("--part-min-confidence", e->options.part_min_confidence,
+  ev->add_option("--part-min-confidence", e->request.options.part_min_confidence,
                  "With a part detector: a focus point outside every reported area becomes an "
                  "object when its best part type has at least this probability (default 0.8)")
       ->check(CLI::Range(0.01, 1.0));
@@ -214,7 +197,7 @@ void setup_eval(CLI::App* group, Invocation& invocation) {
                  "With a part detector: whether focus points may become objects of their own "
                  "(on, the default, or off)")
       ->check(CLI::IsMember({"off", "on"}));
-  ev->add_option("--draw", e->draw,
+  ev->add_option("--draw", e->request.draw,
                  "Folder for each evaluated image with its detections drawn (with "
                  "--cross-validate: by the model that did not see it)");
   ev->add_option("--placements", e->placements,
@@ -226,7 +209,7 @@ void setup_eval(CLI::App* group, Invocation& invocation) {
                "With --placements: one line per placement and mode (the visual and fused graph)");
   ev->add_option("--level", e->level, "With --placements: easy, medium or hard (default hard)");
   ev->add_option("--seed", e->seed, "With --placements: the scenes' seed (default 5)");
-  ev->add_flag("--json", e->json, "One JSON object instead of the tables");
+  ev->add_flag("--json", e->request.json, "One JSON object instead of the tables");
   ev->add_flag("--quiet", e->quiet, "No progress on stderr");
   on_run(ev, invocation, [e] { return run_eval(*e); });
 }

@@ -5,43 +5,23 @@
 #include <memory>
 
 #include "registry.hpp"
-#include "werkbank/assembly/plan.hpp"
-#include "werkbank/sim/activity_generator.hpp"
-#include "werkbank/sim/person_camera.hpp"
-#include "werkbank/sim/table_camera.hpp"
-#include "werkbank/sim/two_camera_session.hpp"
+#include "werkbank/sim/written_folders.hpp"
 
 namespace werkbank::app {
 namespace {
 
 // `werkbank sim person`: the input of `werkbank skin run DIR --init global --jsonl | …`.
-struct PersonArgs {
-  std::string out, screw;
-  int person = 7;
-  std::uint64_t seed = 1;
-};
-
-int run_person(const PersonArgs& a) {
-  const auto seq = sim::generate_construction_sequence(sim::SimPerson::random(a.person, a.seed),
-                                                       a.seed, a.screw);
-  sim::PersonCameraOptions options;
-  options.seed = a.seed;
-  auto written = sim::write_person_frames(seq, options, a.out);
+int run_person(const sim::PersonFolder& a) {
+  auto written = sim::write_person_folder(a);
   if (!written) return fail("sim person", written.error().message, 1);
-  std::cout << "wrote " << *written << " frames (" << options.width << "x" << options.height
-            << ", 25 Hz) of generated person " << a.person << " to " << a.out << "\ntruth:";
-  for (const auto& act : seq.activities)
-    std::cout << " " << act.parent
-              << (act.connect_type.empty() ? "" : " (" + act.connect_type + ")") << " "
-              << act.start / seq.frame_rate << "-" << act.end / seq.frame_rate << " s;";
-  std::cout << "\n";
+  std::cout << *written;
   return 0;
 }
 
 void setup_person(CLI::App& root, Invocation& invocation) {
   auto* cmd = sim_group(root)->add_subcommand(
       "person", "A person camera: skin-coloured hands and face performing the test sequence");
-  auto a = std::make_shared<PersonArgs>();
+  auto a = std::make_shared<sim::PersonFolder>();
   cmd->add_option("--out", a->out, "Folder for frameNNNN.png")->required();
   cmd->add_option("--person", a->person, "Generated person (default 7)");
   cmd->add_option("--seed", a->seed, "Seed of the person, the sequence and the noise (default 1)");
@@ -57,17 +37,14 @@ struct TableArgs {
 };
 
 int run_table(const TableArgs& a) {
-  const auto level = sim::table_difficulty_from_string(a.level);
-  if (!level)
-    return fail("sim table", "--level must be easy, medium or hard, got '" + a.level + "'", 2);
+  const auto level = sim::table_difficulty_option(a.level);
+  if (!level) return fail("sim table", level.error().message, 2);
   sim::TableCameraOptions options;
   options.difficulty = *level;
   options.seed = a.seed;
-  auto written = sim::write_table_scenes(options, a.first, a.count, a.out);
+  auto written = sim::write_table_folder(options, a.first, a.count, a.out, a.level);
   if (!written) return fail("sim table", written.error().message, 1);
-  std::cout << "wrote " << a.count << " table images (" << options.width << "x" << options.height
-            << ", level " << a.level << ", seed " << a.seed << ", " << *written << " parts) to "
-            << a.out << ": NNNN.png, NNNN.xml (Pascal VOC), NNNN.json (truth, calibration)\n";
+  std::cout << *written;
   return 0;
 }
 
@@ -88,57 +65,25 @@ void setup_table(CLI::App& root, Invocation& invocation) {
 // `werkbank sim session`: person-camera and table-camera image folders, the truth per frame
 // and the true events, and the `werkbank run` command that runs on them.
 struct SessionArgs {
-  std::string plan, out, level = "medium", size = "192x144";
-  int person = 301;
-  std::uint64_t seed = 1;
+  sim::SessionFolder folder;
+  std::string size = "192x144";
 };
 
-void print_written(const SessionArgs& a, const sim::TwoCameraSessionOptions& options,
-                   const sim::TwoCameraSession& session, const sim::WrittenSession& w) {
-  std::cout << "wrote " << w.frames << " frames of each camera ("
-            << w.frames / session.sequence.frame_rate << " s at 25 Hz, level " << a.level
-            << ", generated person " << a.person << ", seed " << a.seed << ") of " << a.plan
-            << ":\n"
-            << "  " << w.person.string() << "/frameNNNN.png  person camera ("
-            << options.person_width << "x" << options.person_height << ")\n"
-            << "  " << w.table.string() << "/frameNNNN.png  table camera (640x480)\n"
-            << "  " << w.truth.string()
-            << "  per frame: hand positions, hand contents, table contents\n"
-            << "  " << w.events.string() << "  the " << session.events.size()
-            << " true events (the format of `werkbank run --record`'s events.jsonl)\n";
-  if (!session.placed.empty())
-    std::cout << "the last assembly placed: " << session.placed.back() << "\n";
-  const std::string dir = std::filesystem::path(a.out).string();
-  std::cout << "\nrun the pipeline on it (the activity models are trained once on generated "
-               "persons 1-5):\n"
-            << "  werkbank gestures train --generated --out models.json\n"
-            << "  werkbank run --person " << dir << "/person --table " << dir
-            << "/table --models models.json --record " << dir << "/run --db " << dir
-            << "/session.db\n";
-}
-
-int run_session(const SessionArgs& a) {
-  const auto level = sim::table_difficulty_from_string(a.level);
-  if (!level)
-    return fail("sim session", "--level must be easy, medium or hard, got '" + a.level + "'", 2);
+int run_session(const SessionArgs& args) {
+  const auto& a = args.folder;
+  const auto level = sim::table_difficulty_option(a.level);
+  if (!level) return fail("sim session", level.error().message, 2);
   sim::TwoCameraSessionOptions options;
   options.level = *level;
-  if (a.size == "640x480") {
+  if (args.size == "640x480") {
     options.person_width = 640;
     options.person_height = 480;
-  } else if (a.size != "192x144") {
-    return fail("sim session", "--size must be 192x144 or 640x480, got '" + a.size + "'", 2);
+  } else if (args.size != "192x144") {
+    return fail("sim session", "--size must be 192x144 or 640x480, got '" + args.size + "'", 2);
   }
-  auto text = read_text(a.plan);
-  if (!text) return fail("sim session", "cannot read plan " + a.plan, 1);
-  auto plan = assembly::parse_plan(*text, a.plan);
-  if (!plan) return fail("sim session", plan.error().message, 1);
-  auto session = sim::script_two_camera_session(*plan, sim::SimPerson::random(a.person, a.seed),
-                                                a.seed, options);
-  if (!session) return fail("sim session", a.plan + ": " + session.error().message, 1);
-  auto written = sim::write_two_camera_session(*session, a.out);
+  auto written = sim::write_session_folder(a, options);
   if (!written) return fail("sim session", written.error().message, 1);
-  print_written(a, options, *session, *written);
+  std::cout << *written;
   return 0;
 }
 
@@ -148,15 +93,15 @@ void setup_session(CLI::App& root, Invocation& invocation) {
       "Both cameras of one scripted construction session at 25 Hz, with per-frame truth and "
       "the true events");
   auto a = std::make_shared<SessionArgs>();
-  cmd->add_option("--plan", a->plan, "Construction plan (data/plans/*.plan)")->required();
-  cmd->add_option("--out", a->out,
+  cmd->add_option("--plan", a->folder.plan, "Construction plan (data/plans/*.plan)")->required();
+  cmd->add_option("--out", a->folder.out,
                   "Folder for person/, table/, truth.jsonl, truth-events.jsonl and plan.plan")
       ->required();
-  cmd->add_option("--seed", a->seed,
+  cmd->add_option("--seed", a->folder.seed,
                   "Seed of the person's movements, the scene and the noise (default 1)");
-  cmd->add_option("--person", a->person,
+  cmd->add_option("--person", a->folder.person,
                   "Generated person (default 301; persons 1-5 train the activity models)");
-  cmd->add_option("--level", a->level,
+  cmd->add_option("--level", a->folder.level,
                   "Difficulty of both cameras: easy, medium or hard (default medium)");
   cmd->add_option("--size", a->size, "Person camera: 192x144 (default, the thesis's) or 640x480");
   on_run(cmd, invocation, [a] { return run_session(*a); });

@@ -1,17 +1,12 @@
 // `werkbank speech grammar|recognise|say` and `werkbank eval speech`: the speech front-end's
 // parts on their own (speech/speech_files.hpp), and its evaluation (eval/speech_evaluation.hpp).
-#include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "registry.hpp"
-#include "werkbank/core/data_files.hpp"
-#include "werkbank/db/assembly_store.hpp"
-#include "werkbank/db/database.hpp"
-#include "werkbank/eval/speech_turn_lines.hpp"
+#include "werkbank/eval/speech_evaluation_table.hpp"
 #include "werkbank/speech/speech_files.hpp"
-#include "werkbank/speech/spoken_dialog.hpp"
+#include "werkbank/speech/stored_names.hpp"
 
 namespace werkbank::app {
 namespace {
@@ -23,39 +18,18 @@ struct SpeechCommandFlags {
   int words_per_minute = 0;
 };
 
-// The names of the database's assemblies ("" = the default database).
-Result<std::vector<std::string>> stored_names(const std::string& file) {
-  auto database =
-      db::Database::open(file.empty() ? db::Database::default_path() : std::filesystem::path(file));
-  if (!database) return database.error();
-  return db::DatabaseAssemblyStore(database.value()).names();
-}
-
 int print_grammar(const SpeechCommandFlags& flags) {
-  auto names = stored_names(flags.database);
+  auto names = speech::stored_assembly_names(flags.database);
   if (!names) return fail("speech grammar", names.error().message);
   auto grammar = speech::pronounceable_grammar(*names);
   if (!grammar) return fail("speech grammar", grammar.error().message);
   std::cout << grammar->jsgf;
-  std::cerr << grammar->words.size() << " words";
-  if (!grammar->left_out.empty()) {
-    std::cerr << "; left out (not in the pronunciation dictionary, or digits):";
-    for (const auto& w : grammar->left_out) std::cerr << " " << w;
-  }
-  std::cerr << "\n";
+  std::cerr << speech::grammar_word_note(*grammar);
   return 0;
 }
 
 int recognise_files(const SpeechCommandFlags& flags) {
-  speech::RecogniserOptions options;
-  options.language =
-      flags.general ? speech::LanguageModel::general : speech::LanguageModel::grammar;
-  if (!flags.general) {
-    auto names = stored_names(flags.database);
-    if (!names) return fail("speech recognise", names.error().message);
-    options.names = *names;
-  }
-  auto recogniser = speech::Recogniser::create(options);
+  auto recogniser = speech::recogniser_with_names(flags.database, flags.general);
   if (!recogniser) return fail("speech recognise", recogniser.error().message);
   return speech::recognise_wav_files(recogniser.value(), flags.inputs, flags.json, std::cout,
                                      std::cerr)
@@ -64,45 +38,15 @@ int recognise_files(const SpeechCommandFlags& flags) {
 }
 
 int say(const SpeechCommandFlags& flags) {
-  std::string text;
-  for (const auto& w : flags.inputs) text += (text.empty() ? "" : " ") + w;
-  speech::Voice voice = speech::SpeechOptions::standard().voice;
-  if (!flags.voice.empty()) voice.name = flags.voice;
-  if (flags.words_per_minute > 0) voice.words_per_minute = flags.words_per_minute;
-  auto said = speech::say(text, voice, flags.out);
+  auto said = speech::say_words(flags.inputs, flags.voice, flags.words_per_minute, flags.out);
   return said ? 0 : fail("speech say", said.error().message);
 }
 
-struct EvalSpeechFlags {
-  eval::SpeechEvaluationOptions options;
-  std::string table, turns, language = "both";
-  bool quick = false;
-};
-
-int run_eval_speech(EvalSpeechFlags flags) {
+int run_eval_speech(const eval::SpeechEvaluationRequest& request) {
   auto table =
-      dialog::UtteranceTable::load_file(flags.table.empty() ? data_file("dialog/utterances.json")
-                                                            : std::filesystem::path(flags.table));
+      eval::speech_evaluation_table(request, [](std::string_view line) { std::cerr << line; });
   if (!table) return fail("eval speech", table.error().message);
-  auto& o = flags.options;
-  if (flags.quick) {
-    o.voices = {"en-us"};
-    o.words_per_minute = {160};
-    o.snr_db = {20};
-    o.every = 10;
-  }
-  auto& validation = o.validation_voices;
-  validation.erase(std::remove(validation.begin(), validation.end(), "none"), validation.end());
-  o.grammar_model = flags.language != "general";
-  o.general_model = flags.language != "grammar";
-  auto result = eval::evaluate_speech(*table, o, [](std::string_view line) { std::cerr << line; });
-  if (!result) return fail("eval speech", result.error().message);
-  if (!flags.turns.empty()) {
-    std::ofstream out(flags.turns);
-    if (!out) return fail("eval speech", flags.turns + ": cannot write the turns");
-    eval::write_speech_turns(*result, out);
-  }
-  std::cout << result->table();
+  std::cout << *table;
   return 0;
 }
 
@@ -111,7 +55,7 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
       "speech",
       "The dialog's utterances spoken by eSpeak NG (voices x speeds x noise) and "
       "recognised with the grammar and with the general model: WER and act + referents");
-  auto e = std::make_shared<EvalSpeechFlags>();
+  auto e = std::make_shared<eval::SpeechEvaluationRequest>();
   eval->add_option("--table", e->table, "Utterance table (default data/dialog/utterances.json)");
   eval->add_option("--voices", e->options.voices, "Reported eSpeak NG voices");
   eval->add_option("--validation-voices", e->options.validation_voices,

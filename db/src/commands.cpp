@@ -149,6 +149,21 @@ Status print_show(Database& database, std::string_view reference, bool json, std
   return ok_status();
 }
 
+Status print_named(Database& database, std::string_view reference, const std::string& name,
+                   std::ostream& out) {
+  auto record = database.resolve(reference);
+  if (!record) return record.error();
+  if (auto named = database.name_assembly(record->id, name); !named) return named;
+  out << "assembly #" << record->id << " is called \"" << name << "\"\n";
+  return ok_status();
+}
+
+Status print_unnamed(Database& database, const std::string& name, std::ostream& out) {
+  auto removed = database.unname(name);
+  if (removed) out << "the name \"" << name << "\" is free again\n";
+  return removed;
+}
+
 Status print_plans(Database& database, std::string_view reference, std::ostream& out) {
   auto record = database.resolve(reference);
   if (!record) return record.error();

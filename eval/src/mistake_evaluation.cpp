@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <ostream>
 #include <random>
 #include <set>
 #include <sstream>
@@ -297,6 +298,17 @@ std::string format_mistakes(const MistakeEvaluation& e) {
       << "; correct steps: " << e.correct_steps << ", flagged as a mistake: " << e.false_alarms
       << "\n";
   return out.str();
+}
+
+Status write_mistake_evaluation(const MistakeEvaluationOptions& options, std::ostream& out) {
+  out << "Mistakes explained in guided building: " << options.sessions
+      << " generated plans from seed " << options.seed
+      << ", one mistake of each kind injected per plan where it can happen.\n\n"
+      << std::flush;
+  auto evaluation = evaluate_mistakes(options);
+  if (!evaluation) return evaluation.error();
+  out << format_mistakes(*evaluation);
+  return ok_status();
 }
 
 }  // namespace werkbank::eval

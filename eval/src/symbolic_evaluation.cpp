@@ -9,6 +9,7 @@
 
 #include "werkbank/assembly/plan.hpp"
 #include "werkbank/core/text.hpp"
+#include "werkbank/pipeline/workbench.hpp"
 #include "werkbank/reasoning/observation.hpp"
 #include "werkbank/reasoning/session.hpp"
 
@@ -241,6 +242,16 @@ Status write_generated_session(unsigned seed, const GeneratorOptions& generator,
   out << "# session of seed " << seed << " written to " << file.string() << "; its plan:\n"
       << assembly::print_plan(session.plan);
   return ok_status();
+}
+
+Result<SymbolicEvaluationOptions> symbolic_options(const SymbolicRequest& request) {
+  auto memory = pipeline::load_part_memory_options(request.options_file);
+  if (!memory) return memory.error();
+  SymbolicEvaluationOptions e = request.evaluation;
+  e.memory = memory.value();
+  if (request.n_rec > 0) e.memory.n_rec = request.n_rec;
+  if (request.t_skip >= 0) e.memory.t_skip = request.t_skip;
+  return e;
 }
 
 }  // namespace werkbank::eval

@@ -524,6 +524,11 @@ std::optional<TableDifficulty> table_difficulty_from_string(std::string_view wor
   return kDifficultyWords.parse(word);
 }
 
+Result<TableDifficulty> table_difficulty_option(std::string_view word) {
+  if (auto level = kDifficultyWords.parse(word)) return *level;
+  return Error{"--level must be easy, medium or hard, got '" + std::string(word) + "'"};
+}
+
 std::array<double, 2> TableCalibration::to_table(double u, double v) const {
   const auto& m = image_to_table;
   const double w = m[6] * u + m[7] * v + m[8];

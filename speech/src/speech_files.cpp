@@ -8,6 +8,7 @@
 
 #include "werkbank/core/text.hpp"
 #include "werkbank/speech/audio.hpp"
+#include "werkbank/speech/spoken_dialog.hpp"
 #include "werkbank/speech/voice_dialog.hpp"
 
 namespace werkbank::speech {
@@ -60,6 +61,16 @@ Status say(const std::string& text, const Voice& voice, const std::string& wav) 
   auto audio = synthesise(text, voice);
   if (!audio) return audio.error();
   return write_wav(wav, resample(*audio, 16000));
+}
+
+Status say_words(const std::vector<std::string>& words, const std::string& voice_name,
+                 int words_per_minute, const std::string& wav) {
+  std::string text;
+  for (const auto& w : words) text += (text.empty() ? "" : " ") + w;
+  Voice voice = SpeechOptions::standard().voice;
+  if (!voice_name.empty()) voice.name = voice_name;
+  if (words_per_minute > 0) voice.words_per_minute = words_per_minute;
+  return say(text, voice, wav);
 }
 
 }  // namespace werkbank::speech

@@ -31,6 +31,11 @@ Status print_list(Database& database, bool json, std::ostream& out);
 Status print_show(Database& database, std::string_view reference, bool json, std::ostream& out);
 // `db plans REF`: every plan with a "# plan …" header line.
 Status print_plans(Database& database, std::string_view reference, std::ostream& out);
+// `db name REF NAME`: "assembly #ID is called \"NAME\"".
+Status print_named(Database& database, std::string_view reference, const std::string& name,
+                   std::ostream& out);
+// `db unname NAME`: "the name \"NAME\" is free again".
+Status print_unnamed(Database& database, const std::string& name, std::ostream& out);
 // `db export`: everything as text (or the JSON document `db import` reads).
 Status print_export(Database& database, bool json, std::ostream& out);
 

@@ -15,6 +15,7 @@
 // (a correct step flagged as a mistake counts against precision) — as Assembly101 and
 // IndustReal report mistake detection.
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -51,5 +52,9 @@ Result<MistakeEvaluation> evaluate_mistakes(const MistakeEvaluationOptions& opti
 
 // The table of docs/results.md.
 std::string format_mistakes(const MistakeEvaluation& evaluation);
+
+// `werkbank eval mistakes`: a line that says what is evaluated (written at once), then the
+// evaluation's table on `out`.
+Status write_mistake_evaluation(const MistakeEvaluationOptions& options, std::ostream& out);
 
 }  // namespace werkbank::eval

@@ -70,6 +70,16 @@ struct SymbolicEvaluationOptions {
   reasoning::PartMemoryOptions memory;
   Status validate() const;
 };
+// `werkbank eval symbolic` as asked on the command line: the evaluation with the part memory
+// of `options_file` ("" = data/reasoning/part-memory.json), `n_rec` and `t_skip` where set.
+struct SymbolicRequest {
+  SymbolicEvaluationOptions evaluation;
+  std::string options_file, write_session;  // write_session: write that session instead
+  int n_rec = 0;  // overrides of the options file (0 / negative = the file's)
+  double t_skip = -1;
+};
+// The request's evaluation options with its part memory; an error names the options file.
+Result<SymbolicEvaluationOptions> symbolic_options(const SymbolicRequest& request);
 // Prints the evaluation's header and table to `out`; fails when the options are invalid.
 Status run_symbolic_evaluation(const SymbolicEvaluationOptions& options, std::ostream& out);
 // Writes the observation stream of the session of `seed` to `file` (JSON Lines) and its plan

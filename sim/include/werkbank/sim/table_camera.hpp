@@ -37,6 +37,8 @@ namespace werkbank::sim {
 enum class TableDifficulty { easy, medium, hard };
 std::string_view to_string(TableDifficulty difficulty);
 std::optional<TableDifficulty> table_difficulty_from_string(std::string_view word);
+// The same for a --level option: the error is "--level must be easy, medium or hard, got 'W'".
+Result<TableDifficulty> table_difficulty_option(std::string_view word);
 
 // BGR of a catalogue colour word ("red", "wood", …) under the reference light; grey for an
 // unknown word. The table camera's colours, also the person camera's held parts.

@@ -29,5 +29,9 @@ int recognise_wav_files(Recogniser& recogniser, const std::vector<std::string>& 
 
 // Speaks `text` to the speaker, or into `wav` (16 kHz mono, as a microphone records) when set.
 Status say(const std::string& text, const Voice& voice, const std::string& wav);
+// `speech say WORDS`: the words joined by spaces, said with the standard voice, or the voice
+// `voice_name` and `words_per_minute` where given ("" and 0: the standard voice's).
+Status say_words(const std::vector<std::string>& words, const std::string& voice_name,
+                 int words_per_minute, const std::string& wav);
 
 }  // namespace werkbank::speech
