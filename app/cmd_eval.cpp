@@ -9,7 +9,6 @@
 #include "werkbank/eval/session_choices.hpp"
 #include "werkbank/eval/session_reports.hpp"
 #include "werkbank/eval/symbolic_evaluation.hpp"
-#include "werkbank/pipeline/workbench.hpp"
 
 namespace werkbank::app {
 namespace {
