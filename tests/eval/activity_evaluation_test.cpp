@@ -94,7 +94,7 @@ TEST(ActivityEvaluation, ThirtySixSequencesOfSixUnseenPersons) {
   std::cout << format_report(report);
   EXPECT_EQ(report.sequences, 36);
   EXPECT_GE(report.parent_rate(), 0.95);  // docs/results.md's target
-  // The README's measured 99.5 % (215 of 216), with a margin of 4 parent models.
+  // docs/results.md's measured 99.5 % (215 of 216), with a margin of 4 parent models.
   EXPECT_GE(report.parent_rate(), 211.0 / 216);
   EXPECT_EQ(report.connect_correct, report.connects_recognised);
 }
@@ -139,7 +139,7 @@ TEST(TrajectoryEvaluation, DollarLogsAgainstTheDollarRecogniser) {
   EXPECT_GT(nearest.accuracy(), 0.989 - 0.03);
 }
 
-// The README's run itself (the authors' split, 208 test examples; deterministic): its
+// docs/results.md's run itself (the authors' split, 208 test examples; deterministic): its
 // numbers with a margin of 0.02 (4 test examples), and its target, Condensation above both
 // baselines.
 TEST(TrajectoryEvaluation, MidairAuthorsSplitAgainstTheDollarRecogniser) {

@@ -180,7 +180,7 @@ TEST(SkinEvaluation, FacePhotosAdaptiveBeatsStatic) {
   EXPECT_GT(adaptive / faces, fixed / faces);
 }
 
-// The README's lighting-ramp table on its first three photos at 200 px: the same evaluation
+// docs/results.md's lighting-ramp table on its first three photos at 200 px: the same evaluation
 // (evaluate_photos) with the same static model, the UCI global model.
 TEST(SkinEvaluation, LightingRampAdaptiveFollowsStaticFalls) {
   const fs::path images = shared("skin/pratheepan/images/face_photo");

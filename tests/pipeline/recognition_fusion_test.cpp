@@ -17,7 +17,7 @@ namespace werkbank::assembly {
 namespace {
 
 // The same 300 random assemblies (seed 77) and occluded parts as
-// AssemblyRecognitionEvaluation.RecoveryRates in tests/assembly; README.md quotes the numbers.
+// AssemblyRecognitionEvaluation.RecoveryRates in tests/assembly; results.md quotes the numbers.
 TEST(FusionOfRecognisedClusters, OneSmallPartOccludedThenFusedWithThePlansProcess) {
   testing_support::RandomAssemblies random(77);
   int occluded = 0, planned = 0, plan_builds_truth = 0, fused_ok = 0, truth_fused_ok = 0;
@@ -65,7 +65,7 @@ TEST(FusionOfRecognisedClusters, OneSmallPartOccludedThenFusedWithThePlansProces
   EXPECT_EQ(occluded, 149);
   EXPECT_EQ(planned, occluded);
   EXPECT_EQ(plan_builds_truth, planned);
-  // README.md: 130 of 149 (margin 2 %, 3 clusters).
+  // docs/results.md: 130 of 149 (margin 2 %, 3 clusters).
   EXPECT_GE(fused_ok, 130 - 3);
 }
 

@@ -12,7 +12,7 @@ Starts `werkbank serve --sim --loop --guided` on a free port, opens the page in 
     held when it answered;
   - updates arrive at least 10 times per second;
   - after a reload the page shows the same scene and the conversation again;
-and saves a screenshot (--screenshot FILE; the README shows docs/web-view.png).
+and saves a screenshot (--screenshot FILE; README.md shows docs/web-view.png).
 
 Exit code 77 (ctest: skipped) with a message when Chromium, its driver or selenium is absent.
 Usage: browser_test.py --werkbank BIN [--screenshot FILE [--picture]] [--seed N] [--speed X]

@@ -36,7 +36,7 @@
 namespace werkbank::eval {
 
 struct RealActionOptions {
-  double clip_fps = 12.0;              // the clips' frame rate (data README)
+  double clip_fps = 12.0;              // the clips' frame rate (the shared data's README)
   double frame_rate = 25.0;            // the person camera's and the trajectory models' (p. 111)
   double scale = 192.0 / 427.0;        // clip pixels to person-camera pixels
   std::array<double, 2> rest{60, 62};  // the other (left) hand, still
