@@ -49,6 +49,8 @@ find_package(Threads REQUIRED)
 # header needs the library's own definitions (OpenSSL, zlib, Brotli), which pkg-config gives.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+# libpq (libpq-dev): the assembly database on a PostgreSQL server (db/ only).
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET GLOBAL libpq)
 
 set(WERKBANK_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 

@@ -8,10 +8,12 @@
 //   werkbank db unname NAME                take a name away
 //   werkbank db add NOTATION [--name NAME] [--plan FILE] [--source S]
 //   werkbank db plans REF                  the construction plans of an assembly
+//   werkbank db sessions [--bench NAME]    the stored sessions (of one workbench)
 //   werkbank db export [--json]            everything (JSON: for `db import`)
 //   werkbank db import FILE                a `db export --json` document ("-": stdin)
 //
-// Every command takes --db PATH (default: Database::default_path(), the XDG data folder).
+// Every command takes --db PATH (default: Database::default_path(), the XDG data folder) or
+// --db postgresql://USER@HOST:PORT/DBNAME. The commands that only read open it read-only.
 // REF is a name, #ID, or a notation (found by structure).
 #include <iostream>
 #include <memory>
@@ -31,6 +33,7 @@ struct DbOptions {
   std::string reference, name, file;
   db::AssemblyToStore add;
   std::string source = "typed";
+  std::string bench;  // db sessions --bench
 };
 
 int done(const Status& status) {
@@ -39,9 +42,13 @@ int done(const Status& status) {
   return 1;
 }
 
-// Opens the database (`create` for the commands that write) and runs `body` on it.
-int with_database(const DbOptions& o, bool create, const std::function<Status(Database&)>& body) {
-  auto database = db::open_for_command(o.database, create);
+// How a command opens the database.
+enum class Access { read, write, create };
+
+// Opens the database (read-only, for writing, or created when missing) and runs `body` on it.
+int with_database(const DbOptions& o, Access access, const std::function<Status(Database&)>& body) {
+  auto database =
+      db::open_for_command(o.database, access == Access::create, access == Access::read);
   return done(database ? body(database.value()) : Status(database.error()));
 }
 
@@ -53,7 +60,7 @@ int run_add(DbOptions o) {
     return 2;
   }
   o.add.source = *source;
-  return with_database(o, true, [&](Database& database) -> Status {
+  return with_database(o, Access::create, [&](Database& database) -> Status {
     if (!o.add.plan_file.empty()) {
       auto text = read_text(o.add.plan_file, true);
       if (!text) return text.error();
@@ -66,7 +73,7 @@ int run_add(DbOptions o) {
 int run_import(const DbOptions& o) {
   auto text = read_text(o.file, true);
   if (!text) return done(text.error());
-  return with_database(o, true, [&](Database& database) {
+  return with_database(o, Access::create, [&](Database& database) {
     return db::import_document(database, o.file, *text, std::cout);
   });
 }
@@ -80,41 +87,44 @@ void setup(CLI::App& root, Invocation& invocation) {
   auto o = std::make_shared<DbOptions>();
   const std::string db_help = "Database file (default: " + Database::default_path().string() +
                               ", i.e. $XDG_DATA_HOME/werkbank/werkbank.db or "
-                              "~/.local/share/werkbank/werkbank.db)";
+                              "~/.local/share/werkbank/werkbank.db), or a PostgreSQL server: "
+                              "postgresql://USER@HOST:PORT/DBNAME (password from PGPASSWORD or "
+                              "~/.pgpass)";
   const auto sub = [&](const char* name, const char* help, std::function<int()> run) {
     auto* s = cmd->add_subcommand(name, help);
     s->add_option("--db", o->database, db_help);
     on_run(s, invocation, std::move(run));
     return s;
   };
-  // A command that opens the database (`create`: the commands that write) and runs `body`.
-  const auto on = [o](bool create, Body body) {
-    return [o, create, body] {
-      return with_database(*o, create, [&](Database& d) { return body(*o, d); });
+  // A command that opens the database and runs `body`.
+  const auto on = [o](Access access, Body body) {
+    return [o, access, body] {
+      return with_database(*o, access, [&](Database& d) { return body(*o, d); });
     };
   };
   const auto ref = [&](CLI::App* s) {
     s->add_option("REF", o->reference, "A name, #ID, or a notation")->required();
   };
   sub("init", "Create the database file (or bring its schema up to date)",
-      on(true, [](auto&, Database& d) { return db::print_summary(d, std::cout); }));
+      on(Access::create, [](auto&, Database& d) { return db::print_summary(d, std::cout); }));
   sub("list", "List every stored assembly",
-      on(false, [](auto& o, Database& d) { return db::print_list(d, o.json, std::cout); }))
+      on(Access::read, [](auto& o, Database& d) { return db::print_list(d, o.json, std::cout); }))
       ->add_flag("--json", o->json, "One JSON object per assembly");
   auto* show = sub("show", "Show one assembly: names, structure, subassemblies, plans",
-                   on(false, [](auto& o, Database& d) {
+                   on(Access::read, [](auto& o, Database& d) {
                      return db::print_show(d, o.reference, o.json, std::cout);
                    }));
   ref(show);
   show->add_flag("--json", o->json, "As one JSON object");
   auto* name = sub("name", "Give an assembly a name (unique regardless of case)",
-                   on(false, [](auto& o, Database& d) {
+                   on(Access::write, [](auto& o, Database& d) {
                      return db::print_named(d, o.reference, o.name, std::cout);
                    }));
   ref(name);
   name->add_option("NAME", o->name, "The new name (any text; quote it)")->required();
   sub("unname", "Take a name away from its assembly",
-      on(false, [](auto& o, Database& d) { return db::print_unnamed(d, o.name, std::cout); }))
+      on(Access::write,
+         [](auto& o, Database& d) { return db::print_unnamed(d, o.name, std::cout); }))
       ->add_option("NAME", o->name, "The name")
       ->required();
   auto* add = sub("add", "Store an assembly (its subassemblies too)", [o] { return run_add(*o); });
@@ -128,10 +138,15 @@ void setup(CLI::App& root, Invocation& invocation) {
   add->add_option("--source", o->source,
                   "Where the structure came from: visual, process, fused or typed (default)");
   ref(sub("plans", "Print the construction plans of an assembly",
-          on(false, [](auto& o, auto& d) { return db::print_plans(d, o.reference, std::cout); })));
+          on(Access::read,
+             [](auto& o, auto& d) { return db::print_plans(d, o.reference, std::cout); })));
   sub("export", "Print everything (--json: a document `db import` reads back)",
-      on(false, [](auto& o, Database& d) { return db::print_export(d, o.json, std::cout); }))
+      on(Access::read, [](auto& o, Database& d) { return db::print_export(d, o.json, std::cout); }))
       ->add_flag("--json", o->json, "As one JSON document");
+  sub("sessions", "List the stored sessions: id, bench, start, events, title",
+      on(Access::read,
+         [](auto& o, Database& d) { return db::print_sessions(d, o.bench, std::cout); }))
+      ->add_option("--bench", o->bench, "Only the sessions of this workbench");
   sub("import", "Add the contents of a `db export --json` document", [o] { return run_import(*o); })
       ->add_option("FILE", o->file, "The document ('-': standard input)")
       ->required();

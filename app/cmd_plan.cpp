@@ -22,7 +22,7 @@ int run_verify(const VerifyOptions& options) {
   auto database =
       db::Database::open(options.database.empty() ? db::Database::default_path()
                                                   : std::filesystem::path(options.database),
-                         {.create = false});
+                         {.create = false, .read_only = true});
   if (!database) return fail("plan verify", database.error().message, 2);
   db::DatabaseAssemblyStore store(database.value());
   auto verification = dialog::verify_plan_against(*text, options.plan, options.against, store);

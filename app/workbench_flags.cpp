@@ -13,7 +13,11 @@ void add_workbench_flags(CLI::App* cmd, WorkbenchFlags& flags, const std::string
     cmd->add_flag("--changes", flags.changes,
                   "Also print the part memory's scene changes that caused no action");
   cmd->add_option("--db", flags.database,
-                  "Store fused placed assemblies and the session's event log in this database");
+                  "Store fused placed assemblies and the session's event log in this database "
+                  "(a file, or postgresql://USER@HOST:PORT/DBNAME)");
+  cmd->add_option("--bench", flags.bench,
+                  "The workbench's name stored with the session and its events (default: the "
+                  "host name)");
   cmd->add_option("--record", flags.record, "Record every stream into DIR (" + recorded + ")");
 }
 

@@ -9,6 +9,8 @@ packages=(
   libopencv-dev libopencv-ml-dev opencv-data
   libeigen3-dev
   libsqlite3-dev libsqlitecpp-dev
+  # The database on a PostgreSQL server (libpq), and the server the tests start (.ci/run)
+  libpq-dev postgresql
   libboost-graph-dev
   nlohmann-json3-dev
   libcli11-dev

@@ -42,7 +42,7 @@ werkbank_module_tests(core)
 # The perception tests feed the recognisers with sim/'s generated persons (tests may bring
 # generators and recognisers together; the modules may not).
 werkbank_module_tests(perception werkbank::sim nlohmann_json::nlohmann_json ${OpenCV_LIBS})
-werkbank_module_tests(db nlohmann_json::nlohmann_json SQLite::SQLite3)
+werkbank_module_tests(db nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::LIBPQ)
 # The dialog's sessions run on the Workbench's scene (pipeline::Conversation), as
 # `werkbank dialog` does.
 werkbank_module_tests(dialog werkbank::pipeline nlohmann_json::nlohmann_json)

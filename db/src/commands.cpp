@@ -82,13 +82,14 @@ void print_links(Database& database, const AssemblyRecord& r, std::ostream& out)
 
 }  // namespace
 
-Result<Database> open_for_command(const std::string& file, bool create) {
+Result<Database> open_for_command(const std::string& file, bool create, bool read_only) {
   std::error_code ec;
   if (!create && file.empty() && !std::filesystem::exists(Database::default_path(), ec))
     return Error{"there is no database yet at " + Database::default_path().string() +
                  " (`werkbank db init` or `werkbank db add NOTATION` creates it)"};
   OpenOptions open;
-  open.create = create;
+  open.create = create && !read_only;
+  open.read_only = read_only;
   return Database::open(file.empty() ? Database::default_path() : std::filesystem::path(file),
                         open);
 }
@@ -201,8 +202,23 @@ Status print_export(Database& database, bool json, std::ostream& out) {
     out << "\n";
     for (const auto& s : *sessions)
       out << "session #" << s.id << " \"" << s.title << "\", started " << s.started_at << ", "
-          << s.event_count << " events\n";
+          << s.event_count << " events" << (s.bench.empty() ? "" : ", bench " + s.bench) << "\n";
   }
+  return ok_status();
+}
+
+Status print_sessions(Database& database, std::string_view bench, std::ostream& out) {
+  auto sessions = database.list_sessions(bench);
+  if (!sessions) return sessions.error();
+  if (sessions->empty()) {
+    out << "No sessions" << (bench.empty() ? "" : " of bench " + std::string(bench))
+        << " stored in " << database.path().string() << "\n";
+    return ok_status();
+  }
+  out << "id  bench  started  events  title\n";
+  for (const auto& s : *sessions)
+    out << s.id << "  " << (s.bench.empty() ? "-" : s.bench) << "  " << s.started_at << "  "
+        << s.event_count << "  " << s.title << "\n";
   return ok_status();
 }
 

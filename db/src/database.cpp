@@ -3,7 +3,7 @@
 #include "werkbank/db/database.hpp"
 #include "werkbank/core/enum_words.hpp"
 
-#include <sqlite3.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 #include <system_error>
+#include <thread>
 
 #include "connection.hpp"
 #include "schema.hpp"
@@ -57,6 +58,13 @@ Status OpenOptions::validate() const {
                            std::to_string(busy_timeout_ms));
   if (busy_retries < 0)
     return Status::failure("db.busy_retries must be >= 0, got " + std::to_string(busy_retries));
+  if (reconnect_ms < 0)
+    return Status::failure("db.reconnect_ms must be >= 0, got " + std::to_string(reconnect_ms));
+  for (char c : bench) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b < 0x20 || b == 0x7F)
+      return Status::failure("db.bench must not hold control characters, got '" + bench + "'");
+  }
   return ok_status();
 }
 
@@ -124,53 +132,44 @@ Status check_utf8(std::string_view text, std::string_view what) {
   return ok_status();
 }
 
-bool is_busy(const SQLite::Exception& e) {
-  const int code = e.getErrorCode();
-  return code == SQLITE_BUSY || code == SQLITE_LOCKED;
-}
-
-Error describe_failure(const Database::Impl& impl, const SQLite::Exception& e,
-                       std::string_view doing) {
+Error describe_failure(const Database::Impl& impl, const BackendError& e, std::string_view doing) {
+  impl.last_failure = e.kind;
   const std::string file = impl.display_name();
-  const std::string sqlite = e.getErrorStr() ? e.getErrorStr() : "";
+  const bool server = impl.sql && impl.dialect() == Dialect::postgresql;
   const std::string said = std::string(e.what());
-  switch (e.getErrorCode()) {
-    case SQLITE_NOTADB:
+  const std::string backend = server ? "PostgreSQL: " : "SQLite: ";
+  switch (e.kind) {
+    case FailureKind::not_a_database:
       return Error{file + " is not an SQLite database file (SQLite: " + said + ")"};
-    case SQLITE_CORRUPT:
+    case FailureKind::corrupt:
       return Error{file + " is corrupt (SQLite: " + said + ", while " + std::string(doing) +
                    "); restore a backup, or open another file with --db PATH"};
-    case SQLITE_BUSY:
-    case SQLITE_LOCKED:
+    case FailureKind::busy:
       return Error{file + " stayed busy while " + std::string(doing) + ": another process held " +
                    "its lock for longer than " + std::to_string(impl.options.busy_timeout_ms) +
                    " ms (tried " + std::to_string(impl.options.busy_retries + 1) +
                    " times); try again"};
-    case SQLITE_CANTOPEN:
+    case FailureKind::cannot_open:
+      if (server)
+        return Error{"cannot connect to the database server " + file + " (" + said +
+                     "); check that the server runs, the URI, and PGPASSWORD or ~/.pgpass"};
       return Error{"cannot open the database file " + file + " (SQLite: " + said +
                    "); check that its folder exists and is writable"};
-    case SQLITE_READONLY:
-      return Error{file + " is read-only, so " + std::string(doing) + " failed (SQLite: " + said +
+    case FailureKind::read_only:
+      return Error{file + " is read-only, so " + std::string(doing) + " failed (" + backend + said +
                    ")"};
-    case SQLITE_FULL:
+    case FailureKind::disk_full:
       return Error{"the disk holding " + file + " is full (" + std::string(doing) + ")"};
+    case FailureKind::connection_lost:
+      return Error{"the connection to the database server " + file + " was lost while " +
+                   std::string(doing) + " (" + said +
+                   "); nothing of the unfinished transaction was stored"};
     default:
-      return Error{file + ": " + std::string(doing) + " failed (SQLite: " + said + ")"};
+      return Error{file + ": " + std::string(doing) + " failed (" + backend + said + ")"};
   }
 }
 
 }  // namespace detail
-
-SQLite::Statement& Database::Impl::statement(const char* text) {
-  auto& slot = statements[text];
-  if (!slot) {
-    slot = std::make_unique<SQLite::Statement>(*sql, text);
-  } else {
-    slot->reset();
-    slot->clearBindings();
-  }
-  return *slot;
-}
 
 std::string Database::Impl::display_name() const {
   return path.empty() ? std::string("the in-memory database") : path.string();
@@ -178,7 +177,9 @@ std::string Database::Impl::display_name() const {
 
 // ---- opening ----------------------------------------------------------------------------
 
-int Database::schema_version_supported() { return static_cast<int>(detail::migrations().size()); }
+int Database::schema_version_supported() {
+  return static_cast<int>(detail::sqlite_migrations().size());
+}
 
 std::filesystem::path Database::default_path() {
   const char* xdg = std::getenv("XDG_DATA_HOME");
@@ -193,91 +194,20 @@ std::filesystem::path Database::default_path() {
 Database::Database(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Database::Database(Database&&) noexcept = default;
 Database& Database::operator=(Database&&) noexcept = default;
-Database::~Database() {
-  if (impl_) impl_->statements.clear();  // statements before their connection
-}
+Database::~Database() = default;
 
 const std::filesystem::path& Database::path() const { return impl_->path; }
 int Database::schema_version() const { return impl_->version; }
+const std::string& Database::bench() const { return impl_->bench; }
+
+bool Database::is_server(std::string_view location) { return detail::is_postgresql_uri(location); }
 
 namespace {
 
-int pragma_int(SQLite::Database& sql, const char* pragma) {
-  SQLite::Statement q(sql, pragma);
-  return q.executeStep() ? q.getColumn(0).getInt() : 0;
-}
-
-// Brings the schema forward, one migration per transaction. Another process may be doing
-// the same: the version is read again under the write lock.
-Status migrate(Database::Impl& impl) {
-  const int target = static_cast<int>(detail::migrations().size());
-  while (impl.version < target) {
-    for (int attempt = 0;; ++attempt) {
-      try {
-        impl.sql->exec("BEGIN IMMEDIATE");
-        break;
-      } catch (const SQLite::Exception& e) {
-        if (!detail::is_busy(e) || attempt >= impl.options.busy_retries)
-          return detail::describe_failure(impl, e, "migrating the schema");
-      }
-    }
-    try {
-      const int current = pragma_int(*impl.sql, "PRAGMA user_version");
-      if (current == impl.version) {
-        impl.sql->exec(std::string(detail::migrations()[static_cast<std::size_t>(current)]));
-        impl.sql->exec("PRAGMA user_version = " + std::to_string(current + 1));
-      }
-      impl.sql->exec("COMMIT");
-      impl.version = current == impl.version ? current + 1 : current;
-    } catch (const SQLite::Exception& e) {
-      try {
-        impl.sql->exec("ROLLBACK");
-      } catch (const SQLite::Exception&) {
-      }
-      return detail::describe_failure(
-          impl, e, "migrating the schema to version " + std::to_string(impl.version + 1));
-    }
-  }
-  return ok_status();
-}
-
-Result<Database::Impl*> configure(Database::Impl& impl, bool in_memory) {
-  // One statement, so one snapshot: another process may be creating the schema right now,
-  // and its tables and its version must be seen together.
-  SQLite::Statement header(*impl.sql,
-                           "SELECT (SELECT user_version FROM pragma_user_version), "
-                           "(SELECT application_id FROM pragma_application_id), "
-                           "(SELECT count(*) FROM sqlite_schema)");
-  header.executeStep();
-  impl.version = header.getColumn(0).getInt();
-  const int application = header.getColumn(1).getInt();
-  const int objects = header.getColumn(2).getInt();
-  header.reset();
-  const int supported = Database::schema_version_supported();
-  if (impl.version > supported)
-    return Error{impl.display_name() + " has schema version " + std::to_string(impl.version) +
-                 ", newer than this werkbank knows (" + std::to_string(supported) +
-                 "); it was left untouched — use a newer werkbank to open it"};
-  if (application != 0 && application != detail::kApplicationId)
-    return Error{impl.display_name() +
-                 " is an SQLite database of another program (application id " +
-                 std::to_string(application) + "), not a werkbank database; it was left untouched"};
-  if (impl.version == 0 && objects > 0)
-    return Error{impl.display_name() +
-                 " is an SQLite database, but not a werkbank database (it has tables and no "
-                 "werkbank schema version); it was left untouched"};
-  impl.sql->exec("PRAGMA foreign_keys = ON");
-  if (!in_memory) {
-    SQLite::Statement mode(*impl.sql, "PRAGMA journal_mode = WAL");
-    if (!mode.executeStep() || mode.getColumn(0).getString() != "wal")
-      return Error{impl.display_name() + ": cannot switch to the WAL journal (SQLite kept '" +
-                   mode.getColumn(0).getString() + "')"};
-    // In WAL mode NORMAL keeps every committed transaction through a crash of the process;
-    // only a power loss may cost the last transactions (never the file's integrity).
-    impl.sql->exec("PRAGMA synchronous = NORMAL");
-  }
-  if (auto migrated = migrate(impl); !migrated) return migrated.error();
-  return &impl;
+std::string host_name() {
+  char buffer[256] = {};
+  if (::gethostname(buffer, sizeof buffer - 1) != 0 || buffer[0] == '\0') return "workbench";
+  return buffer;
 }
 
 }  // namespace
@@ -288,81 +218,175 @@ Result<Database> Database::open(const std::filesystem::path& file, const OpenOpt
   auto impl = std::make_unique<Impl>();
   impl->path = file;
   impl->options = options;
+  impl->bench = options.bench.empty() ? host_name() : options.bench;
+  if (detail::is_postgresql_uri(file.string())) {
+    try {
+      impl->sql = detail::open_postgresql(file.string(), options.busy_timeout_ms);
+    } catch (const detail::BackendError& e) {
+      // Not yet a server connection: say so in the server's words.
+      return Error{"cannot connect to the database server " + file.string() + " (" + e.what() +
+                   "); check that the server runs, the URI, and PGPASSWORD or ~/.pgpass"};
+    }
+    auto configured =
+        guarded(*impl, "opening", [&] { return detail::configure_postgresql(*impl); });
+    if (!configured) return configured.error();
+    return Database(std::move(impl));
+  }
   std::error_code ec;
   const bool exists = std::filesystem::exists(file, ec);
   if (exists && std::filesystem::is_directory(file, ec))
     return Error{file.string() + " is a folder, not a database file"};
+  const bool create = options.create && !options.read_only;
   if (!exists) {
-    if (!options.create)
+    if (!create)
       return Error{"there is no database at " + file.string() +
                    " (create one with `werkbank db init --db " + file.string() + "`)"};
-    if (file.has_parent_path()) {
-      std::filesystem::create_directories(file.parent_path(), ec);
+    const auto folder = file.parent_path();
+    if (!folder.empty() && !std::filesystem::is_directory(folder, ec)) {
+      // Only the default database's own folder is made; any other was named by the user,
+      // who gets to say where folders are made.
+      if (file != default_path())
+        return Error{"the folder " + folder.string() + " for the database " + file.string() +
+                     " does not exist; create it first (werkbank creates only the default "
+                     "database's folder)"};
+      std::filesystem::create_directories(folder, ec);
       if (ec)
-        return Error{"cannot create the folder " + file.parent_path().string() +
-                     " for the database (" + ec.message() + ")"};
+        return Error{"cannot create the folder " + folder.string() + " for the database (" +
+                     ec.message() + ")"};
     }
   }
-  try {
-    const int flags = SQLite::OPEN_READWRITE | (options.create ? SQLite::OPEN_CREATE : 0);
-    impl->sql = std::make_unique<SQLite::Database>(file.string(), flags, options.busy_timeout_ms);
-  } catch (const SQLite::Exception& e) {
-    return detail::describe_failure(*impl, e, "opening");
+  auto connect = [&](const std::string& name, bool uri) -> Status {
+    impl->last_failure.reset();
+    try {
+      impl->sql =
+          detail::open_sqlite({name, options.read_only, create, options.busy_timeout_ms, uri});
+    } catch (const detail::BackendError& e) {
+      return detail::describe_failure(*impl, e, "opening");
+    }
+    return guarded(*impl, "opening", [&] { return detail::configure_sqlite(*impl, false); });
+  };
+  auto configured = connect(file.string(), false);
+  if (!configured && options.read_only && impl->last_failure == detail::FailureKind::read_only) {
+    // A WAL file in a folder this user cannot write to: SQLite cannot make its shared-memory
+    // file, so the file is read as immutable (nobody may write it meanwhile: it is read-only).
+    impl->sql.reset();
+    std::string uri = "file:";
+    for (char c : std::filesystem::absolute(file, ec).string()) {
+      if (c == '%' || c == '?' || c == '#') {
+        static constexpr char kHex[] = "0123456789ABCDEF";
+        uri += '%';
+        uri += kHex[static_cast<unsigned char>(c) >> 4];
+        uri += kHex[static_cast<unsigned char>(c) & 15];
+      } else {
+        uri += c;
+      }
+    }
+    configured = connect(uri + "?immutable=1", true);
   }
-  auto configured = guarded(*impl, "opening", [&] { return configure(*impl, false); });
   if (!configured) return configured.error();
   return Database(std::move(impl));
 }
 
 Result<Database> Database::open_in_memory() {
   auto impl = std::make_unique<Impl>();
+  impl->bench = host_name();
   try {
-    impl->sql = std::make_unique<SQLite::Database>(
-        ":memory:", SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE | SQLite::OPEN_MEMORY);
-  } catch (const SQLite::Exception& e) {
+    impl->sql = detail::open_sqlite({":memory:", false, true, 5000});
+  } catch (const detail::BackendError& e) {
     return detail::describe_failure(*impl, e, "opening");
   }
-  auto configured = guarded(*impl, "opening", [&] { return configure(*impl, true); });
+  auto configured =
+      guarded(*impl, "opening", [&] { return detail::configure_sqlite(*impl, true); });
   if (!configured) return configured.error();
   return Database(std::move(impl));
 }
 
 // ---- transactions -----------------------------------------------------------------------
 
+namespace {
+
+// Whether a failed write transaction may simply be run again: another bench took the same
+// key a moment earlier (PostgreSQL reports the unique violation only at the insert; run
+// again, the transaction finds the winner's row), the server chose it as a deadlock's victim,
+// or the connection was lost before the commit.
+bool worth_another_try(std::optional<detail::FailureKind> kind) {
+  return kind == detail::FailureKind::duplicate || kind == detail::FailureKind::retry ||
+         kind == detail::FailureKind::connection_lost;
+}
+
+}  // namespace
+
 Status Database::in_transaction(const std::function<Status()>& body) {
   Impl& impl = *impl_;
-  const bool outermost = impl.depth == 0;
-  for (int attempt = 0;; ++attempt) {
+  if (impl.depth > 0) {
+    // Inside a transaction: a savepoint, so that a failed part undoes only itself.
     try {
-      impl.statement(outermost ? "BEGIN IMMEDIATE" : "SAVEPOINT werkbank_nested").exec();
-      break;
-    } catch (const SQLite::Exception& e) {
-      if (!outermost || !detail::is_busy(e) || attempt >= impl.options.busy_retries)
-        return detail::describe_failure(impl, e, "starting a write transaction");
+      impl.statement("SAVEPOINT werkbank_nested").exec();
+    } catch (const detail::BackendError& e) {
+      return detail::describe_failure(impl, e, "starting a write transaction");
     }
-  }
-  ++impl.depth;
-  Status result = guarded(impl, "writing", body);
-  --impl.depth;
-  try {
-    if (result) {
-      impl.statement(outermost ? "COMMIT" : "RELEASE werkbank_nested").exec();
-      return result;
-    }
-  } catch (const SQLite::Exception& e) {
-    result = detail::describe_failure(impl, e, "committing");
-  }
-  try {
-    if (outermost) {
-      impl.sql->exec("ROLLBACK");
-    } else {
+    ++impl.depth;
+    Status result = guarded(impl, "writing", body);
+    --impl.depth;
+    try {
+      if (result) {
+        impl.statement("RELEASE werkbank_nested").exec();
+        return result;
+      }
       impl.sql->exec("ROLLBACK TO werkbank_nested");
       impl.sql->exec("RELEASE werkbank_nested");
+    } catch (const detail::BackendError& e) {
+      if (result) return detail::describe_failure(impl, e, "committing");
     }
-  } catch (const SQLite::Exception&) {
-    // SQLite may have rolled back on its own (e.g. after SQLITE_FULL); nothing left to undo.
+    return result;
   }
-  return result;
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(impl.options.reconnect_ms);
+  for (int attempt = 0;; ++attempt) {
+    impl.last_failure.reset();
+    Status result = ok_status();
+    bool began = false;
+    try {
+      if (impl.sql->lost()) impl.sql->reconnect();
+      impl.sql->begin_write();
+      began = true;
+    } catch (const detail::BackendError& e) {
+      result = detail::describe_failure(impl, e, "starting a write transaction");
+    }
+    if (began) {
+      ++impl.depth;
+      result = guarded(impl, "writing", body);
+      --impl.depth;
+      if (result) {
+        try {
+          impl.statement("COMMIT").exec();
+          return result;
+        } catch (const detail::BackendError& e) {
+          result = detail::describe_failure(impl, e, "committing");
+          if (e.kind == detail::FailureKind::connection_lost)
+            return Error{"the connection to the database server " + impl.display_name() +
+                         " was lost while committing (" + e.what() +
+                         "); whether the last change was stored is unknown — look before "
+                         "repeating it"};
+        }
+      }
+      try {
+        if (!impl.sql->lost()) impl.sql->exec("ROLLBACK");
+      } catch (const detail::BackendError&) {
+        // SQLite may have rolled back on its own (e.g. after SQLITE_FULL); nothing left to undo.
+      }
+    }
+    const bool busy = impl.last_failure == detail::FailureKind::busy;
+    const bool server = impl.dialect() == detail::Dialect::postgresql;
+    const bool again = busy ? attempt < impl.options.busy_retries
+                            : server && worth_another_try(impl.last_failure) &&
+                                  (impl.last_failure != detail::FailureKind::connection_lost
+                                       ? attempt < 20
+                                       : std::chrono::steady_clock::now() < deadline);
+    if (!again) return result;
+    if (impl.last_failure == detail::FailureKind::connection_lost)
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
 }
 
 // ---- assemblies -------------------------------------------------------------------------
@@ -394,7 +418,7 @@ std::optional<AssemblyRecord> load_assembly(Database::Impl& impl, AssemblyId id)
   return r;
 }
 
-std::vector<AssemblyId> ids_of(SQLite::Statement& q) {
+std::vector<AssemblyId> ids_of(detail::Query& q) {
   std::vector<AssemblyId> ids;
   while (q.executeStep()) ids.push_back(q.getColumn(0).getInt64());
   q.reset();
@@ -444,6 +468,7 @@ Result<AddedAssembly> Database::add_assembly(const NewAssembly& assembly) {
   if (auto utf8 = detail::check_utf8(recorded, "the time"); !utf8) return utf8.error();
   AddedAssembly added;
   auto status = in_transaction([&]() -> Status {
+    detail::lock_key(*impl_, structure->canonical_key);
     if (auto existing =
             find_structure(*impl_, structure->canonical_key, structure->liaison_lines)) {
       added = {*existing, false};
@@ -463,14 +488,15 @@ Result<AddedAssembly> Database::add_assembly(const NewAssembly& assembly) {
     }
     auto& insert = impl_->statement(
         "INSERT INTO assemblies (notation, liaison, canonical_key, source, recorded_at) "
-        "VALUES (?, ?, ?, ?, ?)");
+        "VALUES (?, ?, ?, ?, ?) RETURNING id");
     insert.bind(1, structure->notation);
     insert.bind(2, detail::join_lines(structure->liaison_lines));
     insert.bind(3, structure->canonical_key);
     insert.bind(4, std::string(to_string(assembly.source)));
     insert.bind(5, recorded);
-    insert.exec();
-    added = {impl_->sql->getLastInsertRowid(), true};
+    insert.executeStep();
+    added = {insert.getColumn(0).getInt64(), true};
+    insert.reset();
     for (const auto& [nested, child] : children) {
       if (auto linked = link_subassembly(added.id, nested->position, child, nested->role); !linked)
         return linked.error();
@@ -737,13 +763,15 @@ Result<PlanId> Database::add_plan(AssemblyId assembly, std::string_view title,
       return Status::failure("there is no assembly #" + std::to_string(assembly) +
                              " for the plan to build");
     auto& insert = impl_->statement(
-        "INSERT INTO plans (assembly_id, title, steps, recorded_at) VALUES (?, ?, ?, ?)");
+        "INSERT INTO plans (assembly_id, title, steps, recorded_at) VALUES (?, ?, ?, ?) "
+        "RETURNING id");
     insert.bind(1, static_cast<std::int64_t>(assembly));
     insert.bind(2, std::string(title));
     insert.bind(3, std::string(steps));
     insert.bind(4, when);
-    insert.exec();
-    id = impl_->sql->getLastInsertRowid();
+    insert.executeStep();
+    id = insert.getColumn(0).getInt64();
+    insert.reset();
     return ok_status();
   });
   if (!status) return status.error();
@@ -771,11 +799,14 @@ Result<SessionId> Database::begin_session(std::string_view title, std::string_vi
   const std::string when = started_at.empty() ? detail::now_utc() : std::string(started_at);
   SessionId id = 0;
   auto status = in_transaction([&]() -> Status {
-    auto& insert = impl_->statement("INSERT INTO sessions (title, started_at) VALUES (?, ?)");
+    auto& insert = impl_->statement(
+        "INSERT INTO sessions (title, started_at, bench) VALUES (?, ?, ?) RETURNING id");
     insert.bind(1, std::string(title));
     insert.bind(2, when);
-    insert.exec();
-    id = impl_->sql->getLastInsertRowid();
+    insert.bind(3, impl_->bench);
+    insert.executeStep();
+    id = insert.getColumn(0).getInt64();
+    insert.reset();
     return ok_status();
   });
   if (!status) return status.error();
@@ -796,12 +827,13 @@ Status Database::append_event(SessionId session, double t, std::string_view even
     exists.reset();
     if (!found) return Status::failure("there is no session #" + std::to_string(session));
     auto& insert = impl_->statement(
-        "INSERT INTO session_events (session_id, sequence, t, event) VALUES (?1, "
+        "INSERT INTO session_events (session_id, sequence, t, event, bench) VALUES (?1, "
         "(SELECT coalesce(max(sequence) + 1, 0) FROM session_events WHERE session_id = ?1), ?2, "
-        "?3)");
+        "?3, ?4)");
     insert.bind(1, static_cast<std::int64_t>(session));
     insert.bind(2, t);
     insert.bind(3, compact);
+    insert.bind(4, impl_->bench);
     insert.exec();
     return ok_status();
   });
@@ -811,25 +843,29 @@ Result<std::vector<SessionEvent>> Database::session_events(SessionId session) {
   return guarded(*impl_, "reading a session", [&]() -> Result<std::vector<SessionEvent>> {
     std::vector<SessionEvent> out;
     auto& q = impl_->statement(
-        "SELECT sequence, t, event FROM session_events WHERE session_id = ? ORDER BY sequence");
+        "SELECT sequence, t, event, bench FROM session_events WHERE session_id = ? ORDER BY "
+        "sequence");
     q.bind(1, static_cast<std::int64_t>(session));
     while (q.executeStep())
-      out.push_back(
-          {q.getColumn(0).getInt(), q.getColumn(1).getDouble(), q.getColumn(2).getString()});
+      out.push_back({q.getColumn(0).getInt(), q.getColumn(1).getDouble(),
+                     q.getColumn(2).getString(), q.getColumn(3).getString()});
     q.reset();
     return out;
   });
 }
 
-Result<std::vector<SessionRecord>> Database::list_sessions() {
+Result<std::vector<SessionRecord>> Database::list_sessions(std::string_view bench) {
   return guarded(*impl_, "listing sessions", [&]() -> Result<std::vector<SessionRecord>> {
     std::vector<SessionRecord> out;
     auto& q = impl_->statement(
         "SELECT s.id, s.title, s.started_at, (SELECT count(*) FROM session_events e WHERE "
-        "e.session_id = s.id) FROM sessions s ORDER BY s.id");
+        "e.session_id = s.id), s.bench FROM sessions s WHERE ?1 = '' OR s.bench = ?1 "
+        "ORDER BY s.id");
+    q.bind(1, std::string(bench));
     while (q.executeStep())
       out.push_back({q.getColumn(0).getInt64(), q.getColumn(1).getString(),
-                     q.getColumn(2).getString(), q.getColumn(3).getInt()});
+                     q.getColumn(2).getString(), q.getColumn(3).getInt(),
+                     q.getColumn(4).getString()});
     q.reset();
     return out;
   });
@@ -839,8 +875,11 @@ Result<std::vector<SessionRecord>> Database::list_sessions() {
 
 Status Database::check_integrity() {
   return guarded(*impl_, "checking integrity", [&]() -> Status {
-    SQLite::Statement q(*impl_->sql, "PRAGMA integrity_check");
+    auto& q = impl_->statement(impl_->dialect() == detail::Dialect::sqlite
+                                   ? "PRAGMA integrity_check"
+                                   : "SELECT 'ok' FROM werkbank_schema");
     std::string first = q.executeStep() ? q.getColumn(0).getString() : "no answer";
+    q.reset();
     if (first == "ok") return ok_status();
     return Status::failure(impl_->display_name() + " failed the integrity check: " + first);
   });

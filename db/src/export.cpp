@@ -1,12 +1,12 @@
 // The whole database as one JSON document, and back:
 //
-//   {"format": "werkbank-db", "schema": 2,
+//   {"format": "werkbank-db", "schema": 3,
 //    "assemblies": [{"id": 1, "notation": "(…)", "liaison": ["bolt#1 - …"],
 //                    "canonical_key": "…", "source": "fused", "recorded_at": "…",
 //                    "names": ["airplane"],
 //                    "subassemblies": [{"position": 1, "role": "misc", "id": 2}]}, …],
 //    "plans": [{"id": 1, "assembly": 1, "title": "…", "steps": "…", "recorded_at": "…"}],
-//    "sessions": [{"id": 1, "title": "…", "started_at": "…",
+//    "sessions": [{"id": 1, "title": "…", "started_at": "…", "bench": "…",
 //                  "events": [{"t": 12.9, "event": {…}}]}]}
 //
 // Import re-computes nothing: the stored liaison lines and keys are taken as written, so an
@@ -78,8 +78,11 @@ Result<std::string> Database::export_json() {
       if (!events) return events.error();
       json log = json::array();
       for (const auto& e : *events) log.push_back({{"t", e.t}, {"event", json::parse(e.json)}});
-      sessions.push_back(
-          {{"id", s.id}, {"title", s.title}, {"started_at", s.started_at}, {"events", log}});
+      sessions.push_back({{"id", s.id},
+                          {"title", s.title},
+                          {"started_at", s.started_at},
+                          {"bench", s.bench},
+                          {"events", log}});
     }
     doc["sessions"] = std::move(sessions);
     return doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
@@ -154,9 +157,12 @@ Status Database::import_json(std::string_view text) {
         return Status::failure(where + ": unknown source '" + *source +
                                "' (visual, process, fused or typed)");
       if (ids.count(*id)) return Status::failure(where + ": id " + std::to_string(*id) + " twice");
+      // COALESCE(NULL, …) gives a fresh id on both backends (an identity column refuses a
+      // NULL; SQLite's rowid takes it as "next").
       auto& insert = impl_->statement(
           "INSERT INTO assemblies (id, notation, liaison, canonical_key, source, recorded_at) "
-          "VALUES (?, ?, ?, ?, ?, ?)");
+          "VALUES (COALESCE(?, (SELECT coalesce(max(id), 0) + 1 FROM assemblies)), ?, ?, ?, ?, ?) "
+          "RETURNING id");
       if (keep_ids)
         insert.bind(1, static_cast<std::int64_t>(*id));
       else
@@ -166,8 +172,9 @@ Status Database::import_json(std::string_view text) {
       insert.bind(4, *key);
       insert.bind(5, *source);
       insert.bind(6, *recorded);
-      insert.exec();
-      ids[*id] = impl_->sql->getLastInsertRowid();
+      insert.executeStep();
+      ids[*id] = insert.getColumn(0).getInt64();
+      insert.reset();
     }
     for (std::size_t i = 0; i < assemblies.size(); ++i) {
       const json& a = assemblies[i];
@@ -219,7 +226,8 @@ Status Database::import_json(std::string_view text) {
         return Status::failure(where + ": assembly " + std::to_string(*assembly) +
                                " is not in the import");
       auto& insert = impl_->statement(
-          "INSERT INTO plans (id, assembly_id, title, steps, recorded_at) VALUES (?, ?, ?, ?, ?)");
+          "INSERT INTO plans (id, assembly_id, title, steps, recorded_at) VALUES (COALESCE(?, "
+          "(SELECT coalesce(max(id), 0) + 1 FROM plans)), ?, ?, ?, ?)");
       if (keep_ids && p.contains("id") && p["id"].is_number_integer())
         insert.bind(1, p["id"].get<std::int64_t>());
       else
@@ -238,16 +246,19 @@ Status Database::import_json(std::string_view text) {
       auto started = field<std::string>(s, "started_at", where);
       if (!title) return title.error();
       if (!started) return started.error();
-      auto& insert =
-          impl_->statement("INSERT INTO sessions (id, title, started_at) VALUES (?, ?, ?)");
+      auto& insert = impl_->statement(
+          "INSERT INTO sessions (id, title, started_at, bench) VALUES (COALESCE(?, (SELECT "
+          "coalesce(max(id), 0) + 1 FROM sessions)), ?, ?, ?) RETURNING id");
       if (keep_ids && s.contains("id") && s["id"].is_number_integer())
         insert.bind(1, s["id"].get<std::int64_t>());
       else
         insert.bind(1);
       insert.bind(2, *title);
       insert.bind(3, *started);
-      insert.exec();
-      const SessionId here = impl_->sql->getLastInsertRowid();
+      insert.bind(4, s.value("bench", std::string()));
+      insert.executeStep();
+      const SessionId here = insert.getColumn(0).getInt64();
+      insert.reset();
       if (!s.contains("events")) continue;
       if (!s["events"].is_array()) return Status::failure(where + ": \"events\" is not a list");
       for (const json& e : s["events"]) {
@@ -258,6 +269,16 @@ Status Database::import_json(std::string_view text) {
         if (auto appended = append_event(here, *t, e["event"].dump()); !appended) return appended;
       }
     }
+    // PostgreSQL's identity columns count on their own: after ids were taken from the
+    // import, the next fresh id must come after them.
+    if (impl_->dialect() == detail::Dialect::postgresql)
+      impl_->sql->exec(
+          "SELECT setval(pg_get_serial_sequence('assemblies', 'id'), "
+          "(SELECT coalesce(max(id), 0) + 1 FROM assemblies), false);"
+          "SELECT setval(pg_get_serial_sequence('plans', 'id'), "
+          "(SELECT coalesce(max(id), 0) + 1 FROM plans), false);"
+          "SELECT setval(pg_get_serial_sequence('sessions', 'id'), "
+          "(SELECT coalesce(max(id), 0) + 1 FROM sessions), false)");
     return ok_status();
   });
 }

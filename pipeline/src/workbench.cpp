@@ -474,7 +474,9 @@ Result<Workbench> Workbench::create(WorkbenchOptions options) {
                                         ": " + error.message());
   }
   if (!o.database.empty()) {
-    auto opened = db::Database::open(o.database);
+    db::OpenOptions open;
+    open.bench = o.bench;
+    auto opened = db::Database::open(o.database, open);
     if (!opened) return opened.error();
     impl->database.emplace(std::move(opened).value());
     auto session = impl->database->begin_session(o.session_title, o.session_started_at);

@@ -14,6 +14,7 @@ std::optional<Workbench> open_workbench(const WorkbenchFiles& files, const std::
   }
   options.memory = memory.value();
   options.database = files.database;
+  options.bench = files.bench;
   options.record = files.record;
   auto workbench = Workbench::create(options);
   if (!workbench) {

@@ -3,7 +3,10 @@
 #include "werkbank/db/database.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -43,15 +46,15 @@ Database memory() {
 
 TEST(DatabaseFile, NewFileHasWalForeignKeysAndTheLatestSchema) {
   TempFolder tmp;
-  const auto file = tmp / "sub" / "folder" / "werkbank.db";
+  const auto file = tmp / "werkbank.db";
   {
     auto db = Database::open(file);
     ASSERT_TRUE(db.ok()) << db.error().message;
-    EXPECT_EQ(db.value().schema_version(), 2);
-    EXPECT_EQ(Database::schema_version_supported(), 2);
+    EXPECT_EQ(db.value().schema_version(), 3);
+    EXPECT_EQ(Database::schema_version_supported(), 3);
   }
   EXPECT_TRUE(std::filesystem::exists(file));
-  EXPECT_EQ(raw_sql(file, "PRAGMA user_version"), "2");
+  EXPECT_EQ(raw_sql(file, "PRAGMA user_version"), "3");
   EXPECT_EQ(raw_sql(file, "PRAGMA journal_mode"), "wal");
   EXPECT_EQ(raw_sql(file, "PRAGMA application_id"), "2003987298");
   EXPECT_EQ(raw_sql(file, "SELECT count(*) FROM sqlite_schema WHERE type = 'table'"), "6");
@@ -120,7 +123,7 @@ TEST(DatabaseFile, NewerSchemaIsRefusedAndLeftUntouched) {
   const std::string before = read_bytes(file);
   auto db = Database::open(file);
   ASSERT_FALSE(db.ok());
-  EXPECT_NE(db.error().message.find("schema version 7, newer than this werkbank knows (2)"),
+  EXPECT_NE(db.error().message.find("schema version 7, newer than this werkbank knows (3)"),
             std::string::npos)
       << db.error().message;
   EXPECT_NE(db.error().message.find("left untouched"), std::string::npos);
@@ -252,7 +255,7 @@ TEST(DatabaseFile, MigratesAVersion1FileForward) {
   ASSERT_EQ(raw_sql(file, "PRAGMA user_version"), "1");
   auto db = Database::open(file);
   ASSERT_TRUE(db.ok()) << db.error().message;
-  EXPECT_EQ(db.value().schema_version(), 2);
+  EXPECT_EQ(db.value().schema_version(), 3);
   auto plane = db.value().find_by_name("AIRPLANE");
   ASSERT_TRUE(plane.ok());
   ASSERT_TRUE(plane->has_value());
@@ -262,11 +265,93 @@ TEST(DatabaseFile, MigratesAVersion1FileForward) {
   ASSERT_TRUE(plans.ok());
   ASSERT_EQ(plans->size(), 1u);
   EXPECT_EQ(plans->front().title, "the v1 plan");
-  // Version 2's tables are there.
+  // Version 2's tables are there, with version 3's bench.
   auto session = db.value().begin_session("after the migration", "2026-12-14T04:00:00Z");
   ASSERT_TRUE(session.ok()) << session.error().message;
   EXPECT_TRUE(db.value().append_event(*session, 1.5, R"({"event":"pick"})").ok());
-  EXPECT_EQ(raw_sql(file, "PRAGMA user_version"), "2");
+  EXPECT_EQ(raw_sql(file, "PRAGMA user_version"), "3");
+  EXPECT_EQ(raw_sql(file, "SELECT bench FROM sessions"), db.value().bench());
+  EXPECT_EQ(raw_sql(file, "SELECT bench FROM session_events"), db.value().bench());
+}
+
+// Issue 30: `--db /nonexistent-dir/sub/w.db` made /nonexistent-dir at the root. Only the
+// default database's own folder is created; any other missing folder is an error.
+TEST(DatabaseFile, AMissingFolderTheUserNamedIsAnErrorNotCreated) {
+  TempFolder tmp;
+  const auto file = tmp / "nonexistent-dir" / "sub" / "w.db";
+  auto db = Database::open(file);
+  ASSERT_FALSE(db.ok());
+  EXPECT_EQ(db.error().message, "the folder " + (tmp / "nonexistent-dir" / "sub").string() +
+                                    " for the database " + file.string() +
+                                    " does not exist; create it first (werkbank creates only "
+                                    "the default database's folder)");
+  EXPECT_FALSE(std::filesystem::exists(tmp / "nonexistent-dir"));
+}
+
+TEST(DatabaseFile, TheDefaultDatabasesFolderIsCreated) {
+  TempFolder tmp;
+  const char* old_xdg = std::getenv("XDG_DATA_HOME");
+  const std::string saved = old_xdg ? old_xdg : "";
+  ::setenv("XDG_DATA_HOME", (tmp / "xdg").c_str(), 1);
+  auto db = Database::open(Database::default_path());
+  if (old_xdg)
+    ::setenv("XDG_DATA_HOME", saved.c_str(), 1);
+  else
+    ::unsetenv("XDG_DATA_HOME");
+  ASSERT_TRUE(db.ok()) << db.error().message;
+  EXPECT_TRUE(std::filesystem::exists(tmp / "xdg" / "werkbank" / "werkbank.db"));
+}
+
+// Issue 30: a read-only database was refused even for `db list` and `plan verify`. Opened
+// read-only it is read, and nothing is written; as root (who may write any file) the reader
+// runs as the user nobody, for whom the file is really read-only.
+TEST(DatabaseFile, AReadOnlyFileIsReadWhenOpenedReadOnly) {
+  TempFolder tmp;
+  const auto file = tmp / "shelf.db";
+  {
+    auto db = Database::open(file);
+    ASSERT_TRUE(db.ok());
+    auto added = db.value().add_assembly("(red-round-bolt wood-bar3 yellow-cube)");
+    ASSERT_TRUE(added.ok());
+    ASSERT_TRUE(db.value().name_assembly(added->id, "wing").ok());
+  }
+  const std::string before = read_bytes(file);
+  std::filesystem::permissions(file, std::filesystem::perms::owner_read |
+                                         std::filesystem::perms::group_read |
+                                         std::filesystem::perms::others_read);
+  std::filesystem::permissions(
+      tmp.path(), std::filesystem::perms::owner_all | std::filesystem::perms::group_read |
+                      std::filesystem::perms::group_exec | std::filesystem::perms::others_read |
+                      std::filesystem::perms::others_exec);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(10);
+    // Writable, the open fails: the file is really read-only for this user.
+    if (Database::open(file).ok()) ::_exit(11);
+    OpenOptions read;
+    read.read_only = true;
+    auto db = Database::open(file, read);
+    if (!db) {
+      std::fprintf(stderr, "%s\n", db.error().message.c_str());
+      ::_exit(12);
+    }
+    auto wing = db.value().find_by_name("WING");
+    if (!wing || !wing->has_value()) ::_exit(13);
+    auto listed = db.value().list_assemblies();
+    if (!listed || listed->size() != 1) ::_exit(14);
+    // A write says why it cannot.
+    auto refused = db.value().name_assembly((*wing)->id, "other");
+    if (refused || refused.error().message.find("read-only") == std::string::npos) ::_exit(15);
+    ::_exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10 setuid, 11 writable, 12 refused, 13-15 contents";
+  EXPECT_EQ(read_bytes(file), before);
+  std::filesystem::permissions(file, std::filesystem::perms::owner_write,
+                               std::filesystem::perm_options::add);
 }
 
 // ---- assemblies -------------------------------------------------------------------------

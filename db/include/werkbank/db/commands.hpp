@@ -14,9 +14,10 @@
 
 namespace werkbank::db {
 
-// `file` ("" = Database::default_path()), created when `create`; without it a missing default
-// database is an error that says which command makes one.
-Result<Database> open_for_command(const std::string& file, bool create);
+// `file` ("" = Database::default_path(), or a PostgreSQL URI), created when `create`; without
+// it a missing default database is an error that says which command makes one. `read_only`:
+// for the commands that only read (a read-only file works; nothing is written).
+Result<Database> open_for_command(const std::string& file, bool create, bool read_only = false);
 
 // "\"a\", \"b\"" or "-" without names.
 std::string quoted_names(const std::vector<std::string>& names);
@@ -36,6 +37,8 @@ Status print_named(Database& database, std::string_view reference, const std::st
                    std::ostream& out);
 // `db unname NAME`: "the name \"NAME\" is free again".
 Status print_unnamed(Database& database, const std::string& name, std::ostream& out);
+// `db sessions [--bench NAME]`: one line per stored session (id, bench, start, events, title).
+Status print_sessions(Database& database, std::string_view bench, std::ostream& out);
 // `db export`: everything as text (or the JSON document `db import` reads).
 Status print_export(Database& database, bool json, std::ostream& out);
 

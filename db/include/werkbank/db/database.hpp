@@ -2,7 +2,8 @@
 // The assembly database: what was built, what it is called, how it was built (thesis p. 135,
 // 137-141, Fig. 7.2 "assembly database (plans + names)").
 //
-// One embedded SQLite file holds
+// One embedded SQLite file (the default) or one PostgreSQL database (a plant with many
+// workbenches, `postgresql://USER@HOST:PORT/DBNAME`) holds
 //   - assemblies: the notation as given, its liaison graph (one line per bolt, docs/streams.md),
 //     the canonical key of that graph (assembly/'s canonical form, the key under which an
 //     assembly is found by structure), where the structure came from (visual, process,
@@ -12,10 +13,11 @@
 //   - subassembly links with their role (bolt, misc, nut), so that fusion can retrieve the
 //     structure of a subassembly built earlier (thesis p. 140, step 1);
 //   - construction plans, each linked to the assembly it builds;
-//   - sessions with their event logs (one JSON object per event).
+//   - sessions with their event logs (one JSON object per event), each row with the
+//     workbench that wrote it (OpenOptions::bench).
 //
-// Nothing outside db/ sees SQL or an SQLite type. Every failure the caller can do something
-// about (a file that is not a database, a newer schema, a duplicate name, a busy database
+// Nothing outside db/ sees SQL, an SQLite or a libpq type. Every failure the caller can do
+// something about (a file that is not a database, a newer schema, a duplicate name, a busy database
 // that stayed busy) is a Result with a one-line message; lookups that find nothing return
 // an empty optional.
 //
@@ -28,7 +30,9 @@
 //
 // A Database is one connection; it is movable, not copyable, and not to be shared between
 // threads without a lock. Several processes may open the same file at once (WAL journal,
-// busy timeout, write transactions that take the write lock up front and retry when busy).
+// busy timeout, write transactions that take the write lock up front and retry when busy),
+// and many benches the same PostgreSQL database (a write transaction that lost a race for a
+// name, or its connection, is run again; two benches storing one structure store it once).
 
 #include <cstdint>
 #include <filesystem>
@@ -118,6 +122,7 @@ struct SessionEvent {
   int sequence = 0;  // 0, 1, 2 … in the order appended
   double t = 0.0;
   std::string json;
+  std::string bench;  // the workbench that wrote it ("" in databases from before benches)
 };
 
 struct SessionRecord {
@@ -125,13 +130,23 @@ struct SessionRecord {
   std::string title;
   std::string started_at;  // ISO 8601 UTC
   int event_count = 0;
+  std::string bench;  // the workbench that recorded it
 };
 
-// How a database file is opened. Defaults are the ones the werkbank command uses.
+// How a database is opened. Defaults are the ones the werkbank command uses.
 struct OpenOptions {
-  // Create the file (and its folder) when it does not exist. false: a missing file is an
-  // error, e.g. for `werkbank db list` on a typo'd --db path.
+  // Create the file when it does not exist. false: a missing file is an error, e.g. for
+  // `werkbank db list` on a typo'd --db path. Only the default database's own folder
+  // (default_path()'s) is ever created; any other missing folder is an error.
   bool create = true;
+  // Open for reading only (`db list`, `plan verify` …): a read-only file works, nothing is
+  // written, an older schema is an error rather than migrated. Implies create = false.
+  bool read_only = false;
+  // The workbench written into every session and event row; "" = the host name.
+  std::string bench;
+  // PostgreSQL: how long a bench keeps trying to reconnect after the server went away
+  // (restart) before a write reports the failure, in milliseconds. Must be >= 0.
+  int reconnect_ms = 10000;
   // How long a statement waits for another process's lock before it reports busy, in
   // milliseconds (SQLite busy timeout). Must be >= 0.
   int busy_timeout_ms = 5000;
@@ -156,7 +171,13 @@ class Database {
   // journal, busy timeout, schema migrated to schema_version_supported(). Fails with one
   // line naming the file when it is not an SQLite database, is corrupt, has a newer schema,
   // or cannot be created.
+  //
+  // A location "postgresql://USER@HOST:PORT/DBNAME" (or "postgres://…", any libpq URI
+  // without a password: that comes from PGPASSWORD or ~/.pgpass) opens that PostgreSQL
+  // database instead, with the same schema, migrated the same way.
   static Result<Database> open(const std::filesystem::path& file, const OpenOptions& options = {});
+  // Whether `location` (a --db value) names a PostgreSQL server rather than a file.
+  static bool is_server(std::string_view location);
   // A private database in memory (tests, scratch work); same schema, no file.
   static Result<Database> open_in_memory();
 
@@ -166,9 +187,11 @@ class Database {
   Database& operator=(const Database&) = delete;
   ~Database();
 
-  // The file ("" in memory) and the schema version it has after opening.
+  // The file or URI ("" in memory), the schema version it has after opening, and the
+  // workbench this connection writes into session rows.
   const std::filesystem::path& path() const;
   int schema_version() const;
+  const std::string& bench() const;
 
   // --- assemblies ---------------------------------------------------------------------
   // Stores an assembly (parsed and canonicalised by assembly/), or returns the stored one
@@ -223,11 +246,13 @@ class Database {
   Result<std::vector<PlanRecord>> plans_of(AssemblyId assembly);
 
   // --- sessions -----------------------------------------------------------------------
+  // A new session of this connection's bench (OpenOptions::bench).
   Result<SessionId> begin_session(std::string_view title, std::string_view started_at = {});
   // Appends one event (a JSON object; anything else is an error) to the session's log.
   Status append_event(SessionId session, double t, std::string_view event_json);
   Result<std::vector<SessionEvent>> session_events(SessionId session);
-  Result<std::vector<SessionRecord>> list_sessions();
+  // Every session, by id; with `bench`, only that workbench's.
+  Result<std::vector<SessionRecord>> list_sessions(std::string_view bench = {});
 
   // --- transactions -------------------------------------------------------------------
   // Runs `body` in one write transaction (BEGIN IMMEDIATE): committed when it returns ok,
@@ -243,10 +268,11 @@ class Database {
   Result<std::string> export_json();
   Status import_json(std::string_view json);
 
-  // PRAGMA integrity_check: ok, or the first problem SQLite reports.
+  // PRAGMA integrity_check: ok, or the first problem SQLite reports. PostgreSQL: every
+  // foreign key and check is enforced by the server; this checks that it answers.
   Status check_integrity();
 
-  struct Impl;  // defined in db/src; holds the SQLite connection
+  struct Impl;  // defined in db/src; holds the backend's connection
 
  private:
   explicit Database(std::unique_ptr<Impl> impl);

@@ -89,7 +89,11 @@ struct WorkbenchOptions {
   assembly::FusionOptions fusion;
   // The assembly database: placed assemblies are stored in it and the session is logged.
   // "" = none (assemblies are still fused; nothing is stored).
+  // A file, or a PostgreSQL URI (db::Database::open).
   std::filesystem::path database;
+  // The workbench the session and its events are stored under (db::OpenOptions::bench):
+  // `--bench NAME`; "" = the host name.
+  std::string bench;
   std::string session_title = "workbench session";
   std::string session_started_at;  // ISO 8601 UTC; "" = now (tests inject a time)
   // A folder for one JSON Lines file per stream that carried data (image.jsonl — times and

@@ -20,6 +20,7 @@ namespace werkbank::pipeline {
 struct WorkbenchFiles {
   std::string options_file;
   std::string database;
+  std::string bench;  // the workbench named in the session's rows; "" = the host name
   std::string record;
   bool unfiltered = false;  // N_rec 1, T_skip 0: every flicker is a change
 };
