@@ -10,7 +10,7 @@ foreach(source IN LISTS bench_sources)
   target_link_libraries(werkbank_bench_${name} PRIVATE
     werkbank::eval werkbank::pipeline werkbank::dialog werkbank::db werkbank::perception werkbank::sim werkbank::reasoning
     werkbank::assembly benchmark::benchmark nlohmann_json::nlohmann_json ${OpenCV_LIBS}
-    Boost::headers SQLite::SQLite3 Eigen3::Eigen)
+    Boost::headers SQLite::SQLite3 PkgConfig::LIBPQ Eigen3::Eigen)
   target_include_directories(werkbank_bench_${name} PRIVATE ${PROJECT_SOURCE_DIR})
   werkbank_project_options(werkbank_bench_${name})
 endforeach()

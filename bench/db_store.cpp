@@ -1,17 +1,27 @@
-// The assembly database (db/) against the issue's targets, each with a baseline in the same
-// run:
+// The assembly database (db/) on both backends in the same run, against the targets, each
+// with a baseline in the same run:
 //   - 100 000 assemblies inserted (parsed, canonicalised, stored with their nut subassembly
-//     and a name) in transactions of 1000: target < 10 s. Baseline: the same inserts one
-//     transaction each (autocommit), on 2 000 assemblies — compare items_per_second.
-//   - lookups by name and by structure with those 100 000 stored: target median < 200 µs
-//     (counter median_us, each lookup timed on its own). Baseline: the same name lookup
-//     without the index (SQLite's NOT INDEXED: a full scan of the names table).
+//     and a name) in transactions of 1000: SQLite target < 10 s; PostgreSQL (loopback
+//     server) <= 3x SQLite's time. Baseline: the same inserts one transaction each
+//     (autocommit), on 2 000 assemblies — compare items_per_second.
+//   - lookups by name and by structure with those 100 000 stored: target median < 200 µs on
+//     SQLite, <= 1 ms over loopback on PostgreSQL (counter median_us, each lookup timed on its
+//     own). Baseline: the same name lookup without the index (SQLite's NOT INDEXED).
+//   - benches at once: 1 and 8 processes, each storing its session's events one transaction
+//     per event (as `werkbank run --db` does); target: 8 benches >= 4x one bench's events/s
+//     on PostgreSQL (counter events_per_s).
 //
-//   build-db/bench/werkbank_bench_db_store
+//   build/bench/werkbank_bench_db_store                       SQLite only
+//   WERKBANK_BENCH_POSTGRES_URI=postgresql://USER@127.0.0.1:PORT/DB build/bench/werkbank_bench_db_store
 //
-// The database file lives in $TMPDIR (or /tmp) and is removed at the end.
+// (scripts/postgres-cluster.sh start DIR prints such a URI for a throwaway cluster.) The
+// SQLite file lives in $TMPDIR (or /tmp); the PostgreSQL database is a fresh one created on
+// that server; both are removed at the end. Benchmarks are named .../SQLite and .../PostgreSQL.
 #include <benchmark/benchmark.h>
+#include <libpq-fe.h>
+#include <signal.h>
 #include <sqlite3.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -74,6 +84,59 @@ void remove_database(const std::filesystem::path& file) {
 constexpr long kStored = 100000;
 constexpr long kBatch = 1000;
 
+// One backend of the run: where its database is (a file, or a PostgreSQL URI).
+struct Backend {
+  std::string name;      // "SQLite", "PostgreSQL"
+  std::string location;  // what --db takes
+  std::string admin;     // PostgreSQL: the server URI the bench database was created through
+  std::string database;  // PostgreSQL: the bench database's name
+};
+
+std::string server_sql(const std::string& uri, const std::string& sql) {
+  PGconn* conn = PQconnectdb(uri.c_str());
+  std::string error;
+  if (PQstatus(conn) != CONNECTION_OK) {
+    error = PQerrorMessage(conn);
+  } else {
+    PGresult* r = PQexec(conn, sql.c_str());
+    if (PQresultStatus(r) != PGRES_COMMAND_OK) error = PQresultErrorMessage(r);
+    PQclear(r);
+  }
+  PQfinish(conn);
+  return error;
+}
+
+// A fresh, empty database of the backend (the SQLite file removed, the PostgreSQL database
+// dropped and created again).
+bool reset(const Backend& b) {
+  if (b.admin.empty()) {
+    remove_database(b.location);
+    return true;
+  }
+  server_sql(b.admin, "DROP DATABASE IF EXISTS " + b.database + " WITH (FORCE)");
+  return server_sql(b.admin, "CREATE DATABASE " + b.database).empty();
+}
+
+void drop(const Backend& b) {
+  if (b.admin.empty())
+    remove_database(b.location);
+  else
+    server_sql(b.admin, "DROP DATABASE IF EXISTS " + b.database + " WITH (FORCE)");
+}
+
+Backend postgres_backend(const std::string& uri, const std::string& suffix) {
+  Backend b;
+  b.name = "PostgreSQL";
+  b.admin = uri;
+  b.database = "werkbank_bench_" + suffix + "_" + std::to_string(::getpid());
+  const auto query = uri.find('?');
+  const std::string base = uri.substr(0, query);
+  const auto slash = base.find('/', base.find("://") + 3);
+  b.location = base.substr(0, slash) + "/" + b.database +
+               (query == std::string::npos ? "" : uri.substr(query));
+  return b;
+}
+
 // Inserts assemblies [first, first + n), named "wing <i>", in transactions of `batch`
 // (batch 1: every insert commits on its own).
 bool insert(Database& db, long first, long n, long batch, benchmark::State& state) {
@@ -95,26 +158,16 @@ bool insert(Database& db, long first, long n, long batch, benchmark::State& stat
   return true;
 }
 
-// The 100 000-assembly database the lookups use, filled by BM_InsertBatched.
-std::filesystem::path& stored_file() {
-  static std::filesystem::path file = scratch("db_store");
-  return file;
-}
-
-void BM_InsertBatched(benchmark::State& state) {
+void insert_batched(benchmark::State& state, const Backend& b, long stored) {
   for (auto _ : state) {
-    remove_database(stored_file());
-    auto opened = Database::open(stored_file());
-    if (!opened) {
-      state.SkipWithError(opened.error().message.c_str());
-      return;
-    }
-    if (!insert(opened.value(), 0, kStored, kBatch, state)) return;
+    if (!reset(b)) return state.SkipWithError("cannot create the bench database");
+    auto opened = Database::open(b.location);
+    if (!opened) return state.SkipWithError(opened.error().message.c_str());
+    if (!insert(opened.value(), 0, stored, kBatch, state)) return;
   }
-  state.SetItemsProcessed(state.iterations() * kStored);
-  state.counters["assemblies"] = static_cast<double>(kStored);
+  state.SetItemsProcessed(state.iterations() * stored);
+  state.counters["assemblies"] = static_cast<double>(stored);
 }
-BENCHMARK(BM_InsertBatched)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 // What part of an insert is assembly/'s work, not the database's: parsing the notation and
 // computing the liaison graph and its canonical key (for the assembly and its nut
@@ -135,32 +188,22 @@ void BM_ParseAndCanonicalKeyOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_ParseAndCanonicalKeyOnly)->Iterations(20000)->Unit(benchmark::kMicrosecond);
 
-void BM_InsertAutocommit_Baseline(benchmark::State& state) {
-  const long n = state.range(0);
-  const auto file = scratch("db_autocommit");
+void insert_autocommit(benchmark::State& state, const Backend& b) {
+  const long n = 2000;
   for (auto _ : state) {
-    remove_database(file);
-    auto opened = Database::open(file);
-    if (!opened) {
-      state.SkipWithError(opened.error().message.c_str());
-      return;
-    }
+    if (!reset(b)) return state.SkipWithError("cannot create the bench database");
+    auto opened = Database::open(b.location);
+    if (!opened) return state.SkipWithError(opened.error().message.c_str());
     if (!insert(opened.value(), 0, n, 1, state)) return;
   }
-  remove_database(file);
   state.SetItemsProcessed(state.iterations() * n);
 }
-BENCHMARK(BM_InsertAutocommit_Baseline)
-    ->Arg(2000)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
 
 // Times every lookup on its own; reports the median and the 99th percentile in µs.
 template <typename Lookup>
-void timed_lookups(benchmark::State& state, Lookup&& lookup) {
+void timed_lookups(benchmark::State& state, long stored, Lookup&& lookup) {
   std::mt19937 rng(2003);
-  std::uniform_int_distribution<long> pick(0, kStored - 1);
+  std::uniform_int_distribution<long> pick(0, stored - 1);
   std::vector<double> micros;
   for (auto _ : state) {
     const long i = pick(rng);
@@ -179,46 +222,35 @@ void timed_lookups(benchmark::State& state, Lookup&& lookup) {
   state.counters["p99_us"] = micros[micros.size() * 99 / 100];
 }
 
-std::optional<Database>& lookup_database() {
-  static std::optional<Database> db;
-  if (!db) {
-    auto opened = Database::open(stored_file());
-    if (opened) db.emplace(std::move(opened).value());
-  }
-  return db;
-}
-
-void BM_FindByName(benchmark::State& state) {
-  auto& db = lookup_database();
-  if (!db) return state.SkipWithError("no database (BM_InsertBatched did not run)");
-  timed_lookups(state, [&](long i) {
+void find_by_name(benchmark::State& state, const Backend& b, long stored) {
+  auto db = Database::open(b.location, {.create = false});
+  if (!db) return state.SkipWithError(db.error().message.c_str());
+  timed_lookups(state, stored, [&](long i) {
     auto found = db->find_by_name("WING " + std::to_string(i));  // another case: folded
     return found.ok() && found->has_value();
   });
 }
-BENCHMARK(BM_FindByName)->Iterations(20000)->Unit(benchmark::kMicrosecond);
 
-void BM_FindByStructure(benchmark::State& state) {
-  auto& db = lookup_database();
-  if (!db) return state.SkipWithError("no database (BM_InsertBatched did not run)");
-  timed_lookups(state, [&](long i) {
+void find_by_structure(benchmark::State& state, const Backend& b, long stored) {
+  auto db = Database::open(b.location, {.create = false});
+  if (!db) return state.SkipWithError(db.error().message.c_str());
+  timed_lookups(state, stored, [&](long i) {
     auto found = db->find_by_structure(generated_notation(i));  // parse, canonicalise, find
     return found.ok() && found->has_value();
   });
 }
-BENCHMARK(BM_FindByStructure)->Iterations(20000)->Unit(benchmark::kMicrosecond);
 
 // Baseline: the same name lookup without the index, straight on the file (a full scan).
-void BM_FindByNameWithoutIndex_Baseline(benchmark::State& state) {
+void find_by_name_without_index(benchmark::State& state, const Backend& b, long stored) {
   sqlite3* raw = nullptr;
-  if (sqlite3_open_v2(stored_file().c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(b.location.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
     sqlite3_close(raw);
     return state.SkipWithError("cannot open the database");
   }
   sqlite3_stmt* q = nullptr;
   sqlite3_prepare_v2(raw, "SELECT assembly_id FROM names NOT INDEXED WHERE folded = ?", -1, &q,
                      nullptr);
-  timed_lookups(state, [&](long i) {
+  timed_lookups(state, stored, [&](long i) {
     const std::string folded = werkbank::db::fold_name("WING " + std::to_string(i));
     sqlite3_reset(q);
     sqlite3_bind_text(q, 1, folded.c_str(), static_cast<int>(folded.size()), SQLITE_TRANSIENT);
@@ -227,16 +259,106 @@ void BM_FindByNameWithoutIndex_Baseline(benchmark::State& state) {
   sqlite3_finalize(q);
   sqlite3_close(raw);
 }
-BENCHMARK(BM_FindByNameWithoutIndex_Baseline)->Iterations(200)->Unit(benchmark::kMicrosecond);
 
-void BM_Cleanup(benchmark::State& state) {
+// `benches` processes at once, each storing a session of `events` events, one transaction
+// per event (the way a running Workbench logs); events_per_s over all of them, from the start
+// signal to the last one done.
+void concurrent_benches(benchmark::State& state, const Backend& b, int benches, int events) {
   for (auto _ : state) {
-    lookup_database().reset();
-    remove_database(stored_file());
+    int start[2];
+    if (::pipe(start) != 0) return state.SkipWithError("pipe");
+    std::vector<pid_t> children;
+    for (int k = 0; k < benches; ++k) {
+      const pid_t pid = ::fork();
+      if (pid == 0) {
+        ::close(start[1]);
+        werkbank::db::OpenOptions options;
+        options.bench = "bench-" + std::to_string(k);
+        auto opened = Database::open(b.location, options);
+        if (!opened) ::_exit(2);
+        char go = 0;
+        if (::read(start[0], &go, 1) != 1) ::_exit(3);
+        auto session = opened->begin_session("bench");
+        if (!session) ::_exit(4);
+        for (int i = 0; i < events; ++i)
+          if (!opened->append_event(*session, i * 0.04, R"({"event":"pick","hand":"left"})"))
+            ::_exit(5);
+        ::_exit(0);
+      }
+      children.push_back(pid);
+    }
+    ::close(start[0]);
+    ::usleep(300000);  // every bench connected
+    const auto begin = std::chrono::steady_clock::now();
+    const std::string go(static_cast<std::size_t>(benches), 'g');
+    if (::write(start[1], go.data(), go.size()) != static_cast<ssize_t>(go.size()))
+      return state.SkipWithError("start");
+    ::close(start[1]);
+    bool failed = false;
+    for (pid_t pid : children) {
+      int status = 0;
+      ::waitpid(pid, &status, 0);
+      failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    if (failed) return state.SkipWithError("a bench failed");
+    state.SetIterationTime(seconds);
+    state.counters["events_per_s"] = benches * events / seconds;
   }
+  state.SetItemsProcessed(state.iterations() * benches * events);
 }
-BENCHMARK(BM_Cleanup)->Iterations(1);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  std::vector<Backend> backends;
+  Backend sqlite;
+  sqlite.name = "SQLite";
+  sqlite.location = scratch("db_store").string();
+  backends.push_back(sqlite);
+  const char* uri = std::getenv("WERKBANK_BENCH_POSTGRES_URI");
+  if (uri && *uri) backends.push_back(postgres_backend(uri, "store"));
+  // How many assemblies the insert stores and the lookups search (the targets: 100 000).
+  const char* count = std::getenv("WERKBANK_BENCH_DB_STORED");
+  const long stored = count && *count ? std::atol(count) : kStored;
+  for (const Backend& b : backends) {
+    benchmark::RegisterBenchmark(("BM_InsertBatched/" + b.name).c_str(),
+                                 [b, stored](benchmark::State& s) { insert_batched(s, b, stored); })
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("BM_FindByName/" + b.name).c_str(),
+                                 [b, stored](benchmark::State& s) { find_by_name(s, b, stored); })
+        ->Iterations(20000)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(
+        ("BM_FindByStructure/" + b.name).c_str(),
+        [b, stored](benchmark::State& s) { find_by_structure(s, b, stored); })
+        ->Iterations(20000)
+        ->Unit(benchmark::kMicrosecond);
+    if (b.admin.empty())
+      benchmark::RegisterBenchmark(
+          ("BM_FindByNameWithoutIndex_Baseline/" + b.name).c_str(),
+          [b, stored](benchmark::State& s) { find_by_name_without_index(s, b, stored); })
+          ->Iterations(200)
+          ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_InsertAutocommit_Baseline/" + b.name).c_str(),
+                                 [b](benchmark::State& s) { insert_autocommit(s, b); })
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond)
+        ->UseRealTime();
+    for (int benches : {1, 8})
+      benchmark::RegisterBenchmark(
+          ("BM_ConcurrentBenches/" + b.name + "/" + std::to_string(benches)).c_str(),
+          [b, benches](benchmark::State& s) { concurrent_benches(s, b, benches, 400); })
+          ->Iterations(1)
+          ->Unit(benchmark::kSecond)
+          ->UseManualTime();
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  for (const Backend& b : backends) drop(b);
+  return 0;
+}

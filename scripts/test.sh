@@ -11,6 +11,16 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh "$@"
 jobs=$(nproc 2>/dev/null || echo 2)
+# A throwaway PostgreSQL cluster (loopback port, its own temporary folder, stopped at the end)
+# for the database tests on the server backend; without one they skip with a message. An
+# existing server: set WERKBANK_TEST_POSTGRES_URI yourself.
+if [ -z "${WERKBANK_TEST_POSTGRES_URI:-}" ] && ls /usr/lib/postgresql/*/bin/initdb >/dev/null 2>&1; then
+  pg_dir=$(mktemp -d "${TMPDIR:-/tmp}/werkbank-pg.XXXXXX")
+  trap 'bash scripts/postgres-cluster.sh stop "$pg_dir"' EXIT
+  WERKBANK_TEST_POSTGRES_URI=$(bash scripts/postgres-cluster.sh start "$pg_dir" $((20000 + RANDOM % 20000)))
+  export WERKBANK_TEST_POSTGRES_URI
+  export WERKBANK_TEST_POSTGRES_RESTART="bash $PWD/scripts/postgres-cluster.sh restart $pg_dir"
+fi
 if [ "${1:-}" = --sanitize ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
