@@ -61,7 +61,8 @@ std::vector<std::string> demo_script(const std::string& name, std::ostream& out)
 }
 
 std::string database_help(const std::string& prefix) {
-  return prefix + " (default: " + db::Database::default_path().string() + ")";
+  return prefix + " (default: " + db::Database::default_path().string() +
+         "; or postgresql://USER@HOST:PORT/DBNAME, the password from PGPASSWORD or ~/.pgpass)";
 }
 
 // The first word on the command line that names no subcommand where one is expected

@@ -12,7 +12,8 @@
 //     on PostgreSQL (counter events_per_s).
 //
 //   build/bench/werkbank_bench_db_store                       SQLite only
-//   WERKBANK_BENCH_POSTGRES_URI=postgresql://USER@127.0.0.1:PORT/DB build/bench/werkbank_bench_db_store
+//   WERKBANK_BENCH_POSTGRES_URI=postgresql://USER@127.0.0.1:PORT/DB
+//   build/bench/werkbank_bench_db_store
 //
 // (scripts/postgres-cluster.sh start DIR prints such a URI for a throwaway cluster.) The
 // SQLite file lives in $TMPDIR (or /tmp); the PostgreSQL database is a fresh one created on

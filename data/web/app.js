@@ -380,7 +380,8 @@ function showStatus() {
   const t = Math.max(s ? s.t : 0, werkbank.person ? werkbank.person.t : 0,
                      werkbank.table ? werkbank.table.t : 0);
   status((werkbank.live ? 'live' : 'reconnecting…') +
-         (s ? ' · round ' + s.round + ' · t=' + t.toFixed(1) + ' s' +
+         (s ? (s.bench ? ' · bench ' + s.bench : '') + ' · round ' + s.round +
+              ' · t=' + t.toFixed(1) + ' s' +
               (s.done ? ' · session over' : '') : '') +
          ' · ' + werkbank.updatesPerSecond + ' updates/s');
 }

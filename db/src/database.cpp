@@ -202,15 +202,11 @@ const std::string& Database::bench() const { return impl_->bench; }
 
 bool Database::is_server(std::string_view location) { return detail::is_postgresql_uri(location); }
 
-namespace {
-
-std::string host_name() {
+std::string default_bench() {
   char buffer[256] = {};
   if (::gethostname(buffer, sizeof buffer - 1) != 0 || buffer[0] == '\0') return "workbench";
   return buffer;
 }
-
-}  // namespace
 
 Result<Database> Database::open(const std::filesystem::path& file, const OpenOptions& options) {
   if (auto valid = options.validate(); !valid) return valid.error();
@@ -218,7 +214,7 @@ Result<Database> Database::open(const std::filesystem::path& file, const OpenOpt
   auto impl = std::make_unique<Impl>();
   impl->path = file;
   impl->options = options;
-  impl->bench = options.bench.empty() ? host_name() : options.bench;
+  impl->bench = options.bench.empty() ? default_bench() : options.bench;
   if (detail::is_postgresql_uri(file.string())) {
     try {
       impl->sql = detail::open_postgresql(file.string(), options.busy_timeout_ms);
@@ -289,7 +285,7 @@ Result<Database> Database::open(const std::filesystem::path& file, const OpenOpt
 
 Result<Database> Database::open_in_memory() {
   auto impl = std::make_unique<Impl>();
-  impl->bench = host_name();
+  impl->bench = default_bench();
   try {
     impl->sql = detail::open_sqlite({":memory:", false, true, 5000});
   } catch (const detail::BackendError& e) {
@@ -459,6 +455,54 @@ std::string describe_assembly(const AssemblyRecord& r) {
 
 }  // namespace
 
+namespace {
+
+// Stores `structure` (and, with `subassemblies`, its nested assemblies, linked with their
+// roles), or finds the stored one, inside the caller's transaction. One statement per step
+// and no savepoints: on a server every statement is a round trip, and a failure here fails
+// the caller's whole transaction anyway.
+Result<AddedAssembly> store_structure(Database::Impl& impl, const detail::Structure& structure,
+                                      Source source, const std::string& recorded,
+                                      bool subassemblies) {
+  detail::lock_key(impl, structure.canonical_key);
+  if (auto existing = find_structure(impl, structure.canonical_key, structure.liaison_lines))
+    return AddedAssembly{*existing, false};
+  std::vector<std::pair<const detail::NestedAssembly*, AssemblyId>> children;
+  if (subassemblies) {
+    for (const auto& nested : structure.nested) {
+      auto described = detail::describe(nested.notation);
+      if (!described) return described.error();
+      auto child = store_structure(impl, *described, source, recorded, true);
+      if (!child) return child.error();
+      children.emplace_back(&nested, child->id);
+    }
+  }
+  auto& insert = impl.statement(
+      "INSERT INTO assemblies (notation, liaison, canonical_key, source, recorded_at) "
+      "VALUES (?, ?, ?, ?, ?) RETURNING id");
+  insert.bind(1, structure.notation);
+  insert.bind(2, detail::join_lines(structure.liaison_lines));
+  insert.bind(3, structure.canonical_key);
+  insert.bind(4, std::string(to_string(source)));
+  insert.bind(5, recorded);
+  insert.executeStep();
+  const AddedAssembly added{insert.getColumn(0).getInt64(), true};
+  insert.reset();
+  // The parent is new: none of its elements is linked yet.
+  for (const auto& [nested, child] : children) {
+    auto& link = impl.statement(
+        "INSERT INTO subassemblies (parent_id, position, child_id, role) VALUES (?, ?, ?, ?)");
+    link.bind(1, static_cast<std::int64_t>(added.id));
+    link.bind(2, nested->position);
+    link.bind(3, static_cast<std::int64_t>(child));
+    link.bind(4, std::string(to_string(nested->role)));
+    link.exec();
+  }
+  return added;
+}
+
+}  // namespace
+
 Result<AddedAssembly> Database::add_assembly(const NewAssembly& assembly) {
   if (auto utf8 = detail::check_utf8(assembly.notation, "the notation"); !utf8) return utf8.error();
   auto structure = detail::describe(assembly.notation);
@@ -468,39 +512,10 @@ Result<AddedAssembly> Database::add_assembly(const NewAssembly& assembly) {
   if (auto utf8 = detail::check_utf8(recorded, "the time"); !utf8) return utf8.error();
   AddedAssembly added;
   auto status = in_transaction([&]() -> Status {
-    detail::lock_key(*impl_, structure->canonical_key);
-    if (auto existing =
-            find_structure(*impl_, structure->canonical_key, structure->liaison_lines)) {
-      added = {*existing, false};
-      return ok_status();
-    }
-    std::vector<std::pair<const detail::NestedAssembly*, AssemblyId>> children;
-    if (assembly.store_subassemblies) {
-      for (const auto& nested : structure->nested) {
-        NewAssembly sub;
-        sub.notation = nested.notation;
-        sub.source = assembly.source;
-        sub.recorded_at = recorded;
-        auto child = add_assembly(sub);
-        if (!child) return child.error();
-        children.emplace_back(&nested, child->id);
-      }
-    }
-    auto& insert = impl_->statement(
-        "INSERT INTO assemblies (notation, liaison, canonical_key, source, recorded_at) "
-        "VALUES (?, ?, ?, ?, ?) RETURNING id");
-    insert.bind(1, structure->notation);
-    insert.bind(2, detail::join_lines(structure->liaison_lines));
-    insert.bind(3, structure->canonical_key);
-    insert.bind(4, std::string(to_string(assembly.source)));
-    insert.bind(5, recorded);
-    insert.executeStep();
-    added = {insert.getColumn(0).getInt64(), true};
-    insert.reset();
-    for (const auto& [nested, child] : children) {
-      if (auto linked = link_subassembly(added.id, nested->position, child, nested->role); !linked)
-        return linked.error();
-    }
+    auto stored = store_structure(*impl_, *structure, assembly.source, recorded,
+                                  assembly.store_subassemblies);
+    if (!stored) return stored.error();
+    added = *stored;
     return ok_status();
   });
   if (!status) return status.error();

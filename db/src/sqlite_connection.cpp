@@ -49,11 +49,15 @@ class SqliteQuery final : public Query {
   void bind(int index, std::int64_t value) override {
     call([&] { statement_.bind(index, static_cast<int64_t>(value)); });
   }
-  void bind(int index, double value) override { call([&] { statement_.bind(index, value); }); }
+  void bind(int index, double value) override {
+    call([&] { statement_.bind(index, value); });
+  }
   void bind(int index, const std::string& value) override {
     call([&] { statement_.bind(index, value); });
   }
-  void bind(int index) override { call([&] { statement_.bind(index); }); }
+  void bind(int index) override {
+    call([&] { statement_.bind(index); });
+  }
   bool executeStep() override {
     bool row = false;
     call([&] { row = statement_.executeStep(); });
@@ -64,16 +68,16 @@ class SqliteQuery final : public Query {
     call([&] { changed = statement_.exec(); });
     return changed;
   }
-  void reset() override { call([&] { statement_.reset(); }); }
+  void reset() override {
+    call([&] { statement_.reset(); });
+  }
   void clear() {
     call([&] {
       statement_.reset();
       statement_.clearBindings();
     });
   }
-  std::int64_t column_int64(int index) override {
-    return statement_.getColumn(index).getInt64();
-  }
+  std::int64_t column_int64(int index) override { return statement_.getColumn(index).getInt64(); }
   double column_double(int index) override { return statement_.getColumn(index).getDouble(); }
   std::string column_text(int index) override { return statement_.getColumn(index).getString(); }
   bool column_null(int index) override { return statement_.getColumn(index).isNull(); }
@@ -160,8 +164,8 @@ Status migrate(Database::Impl& impl) {
         impl.sql->exec("ROLLBACK");
       } catch (const BackendError&) {
       }
-      return describe_failure(impl, e,
-                              "migrating the schema to version " + std::to_string(impl.version + 1));
+      return describe_failure(
+          impl, e, "migrating the schema to version " + std::to_string(impl.version + 1));
     }
   }
   return ok_status();
@@ -201,10 +205,9 @@ Status configure_sqlite(Database::Impl& impl, bool in_memory) {
                            std::to_string(supported) +
                            "); it was left untouched — use a newer werkbank to open it");
   if (application != 0 && application != kApplicationId)
-    return Status::failure(impl.display_name() +
-                           " is an SQLite database of another program (application id " +
-                           std::to_string(application) +
-                           "), not a werkbank database; it was left untouched");
+    return Status::failure(
+        impl.display_name() + " is an SQLite database of another program (application id " +
+        std::to_string(application) + "), not a werkbank database; it was left untouched");
   if (impl.version == 0 && objects > 0)
     return Status::failure(impl.display_name() +
                            " is an SQLite database, but not a werkbank database (it has tables "

@@ -189,6 +189,12 @@ struct Workbench::Impl {
 
   // The recording's timings.json (seconds and calls per stage) and scene.json (the scene at
   // the end, reasoning/scene_io.hpp's format), written at the end of run().
+  // The workbench this run stores its session under (db::OpenOptions::bench).
+  std::string bench() const {
+    if (database) return database->bench();
+    return options.bench.empty() ? db::default_bench() : options.bench;
+  }
+
   Status record_end() const {
     if (options.record.empty()) return ok_status();
     {
@@ -202,7 +208,7 @@ struct Workbench::Impl {
       stages.push_back({{"stage", s.stage}, {"seconds", s.seconds}, {"calls", s.calls}});
     const auto file = options.record / "timings.json";
     std::ofstream out(file);
-    out << nlohmann::json{{"stages", stages}}.dump(1) << '\n';
+    out << nlohmann::json{{"bench", bench()}, {"stages", stages}}.dump(1) << '\n';
     if (!out) return Status::failure("cannot write the recording " + file.string());
     return ok_status();
   }
@@ -601,6 +607,8 @@ const std::vector<StageTiming>& Workbench::stage_timings() const { return impl_-
 const std::vector<StageContract>& Workbench::stages() const { return impl_->stages; }
 
 void Workbench::on_action_frame(ActionFrame frame) { impl_->action_frame = std::move(frame); }
+
+std::string Workbench::bench() const { return impl_->bench(); }
 
 std::optional<long long> Workbench::session_id() const {
   if (!impl_->session) return std::nullopt;

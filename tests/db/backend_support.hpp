@@ -67,7 +67,8 @@ class FreshDatabase {
     location_ = with_database_name(uri, name_);
   }
   ~FreshDatabase() {
-    if (!name_.empty()) server_sql(server_uri(), "DROP DATABASE IF EXISTS " + name_ + " WITH (FORCE)");
+    if (!name_.empty())
+      server_sql(server_uri(), "DROP DATABASE IF EXISTS " + name_ + " WITH (FORCE)");
   }
   FreshDatabase(const FreshDatabase&) = delete;
   FreshDatabase& operator=(const FreshDatabase&) = delete;
@@ -84,11 +85,11 @@ class FreshDatabase {
 };
 
 // In a TEST_P: a fresh database of the test's backend, or GTEST_SKIP with the reason.
-#define WERKBANK_FRESH_DATABASE(variable)                                                \
-  ::werkbank::db::testing_support::FreshDatabase variable(GetParam());                    \
-  if (variable.location().empty())                                                        \
+#define WERKBANK_FRESH_DATABASE(variable)                                                    \
+  ::werkbank::db::testing_support::FreshDatabase variable(GetParam());                       \
+  if (variable.location().empty())                                                           \
     GTEST_SKIP() << "no PostgreSQL server: set WERKBANK_TEST_POSTGRES_URI (scripts/test.sh " \
-                    "starts one) to run the PostgreSQL cases";                            \
+                    "starts one) to run the PostgreSQL cases";                               \
   ASSERT_EQ(variable.error(), "") << "cannot create a test database on the server"
 
 }  // namespace werkbank::db::testing_support

@@ -211,7 +211,8 @@ TEST_P(Backends, ExportImportsIntoAFreshDatabaseWithTheSameIds) {
   }
   Database target = open_or_fail(copy.location());
   auto imported = target.import_json(exported);
-  ASSERT_TRUE(imported.ok()) << imported.error().message << " " << fresh.location() << " " << copy.location();
+  ASSERT_TRUE(imported.ok()) << imported.error().message << " " << fresh.location() << " "
+                             << copy.location();
   auto again = target.export_json();
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(*again, exported);
@@ -241,7 +242,8 @@ std::string read_all(int fd) {
   std::string text;
   char buffer[4096];
   ssize_t n;
-  while ((n = ::read(fd, buffer, sizeof buffer)) > 0) text.append(buffer, static_cast<std::size_t>(n));
+  while ((n = ::read(fd, buffer, sizeof buffer)) > 0)
+    text.append(buffer, static_cast<std::size_t>(n));
   return text;
 }
 
@@ -261,7 +263,8 @@ std::vector<std::string> lines_of(const std::string& text) {
 // its own assembly (named "bench K", and the contested name "the one"), and a plan for
 // it; writes one line per committed result on `out` ("event K N", "named K", "taken K
 // MESSAGE", "plan K ID").
-[[noreturn]] void bench_process(const std::string& location, int k, int events, int start, int out) {
+[[noreturn]] void bench_process(const std::string& location, int k, int events, int start,
+                                int out) {
   OpenOptions options;
   options.bench = "bench-" + std::to_string(k);
   auto opened = Database::open(location, options);
@@ -289,9 +292,9 @@ std::vector<std::string> lines_of(const std::string& text) {
     if (i == events / 2) {
       if (auto own = db.name_assembly(added->id, "bench " + std::to_string(k)); !own) ::_exit(8);
       auto contested = db.name_assembly(added->id, "the one");
-      write_all(out, contested ? "named " + std::to_string(k) + "\n"
-                               : "taken " + std::to_string(k) + " " + contested.error().message +
-                                     "\n");
+      write_all(out, contested
+                         ? "named " + std::to_string(k) + "\n"
+                         : "taken " + std::to_string(k) + " " + contested.error().message + "\n");
       auto plan = db.add_plan(added->id, "plan " + std::to_string(k), "place\n");
       if (!plan) ::_exit(9);
       write_all(out, "plan " + std::to_string(k) + " " + std::to_string(*plan) + "\n");
@@ -438,8 +441,9 @@ TEST_P(Backends, BenchKilledInsideItsTransactionsLosesNothingCommitted) {
   ASSERT_TRUE(after.ok()) << after.error().message;
 }
 
-// The server restarted while benches write: each bench reconnects and goes on (or says
-// clearly that it could not); nothing it reported committed is lost, nothing is stored twice.
+// The server restarted while benches write: each bench reconnects and goes on, or — when the
+// connection went during a commit, whose outcome no client can know — says so clearly and
+// stops; nothing it reported committed is lost, nothing is stored twice.
 TEST(PostgresServer, RestartUnderLoadBenchesReconnect) {
   const char* restart = std::getenv("WERKBANK_TEST_POSTGRES_RESTART");
   if (testing_support::server_uri().empty() || !restart || !*restart)
@@ -487,6 +491,7 @@ TEST(PostgresServer, RestartUnderLoadBenchesReconnect) {
   ASSERT_EQ(std::system(restart), 0) << restart;
   Database db = open_or_fail(fresh.location());
   long reported = 0;
+  int finished = 0, failed_at_commit = 0;
   for (std::size_t c = 0; c < children.size(); ++c) {
     auto [pid, fd] = children[c];
     const std::string text = (c == 0 ? first : std::string()) + read_all(fd);
@@ -494,6 +499,7 @@ TEST(PostgresServer, RestartUnderLoadBenchesReconnect) {
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     std::string failure;
+    long mine = 0;
     for (const auto& line : lines_of(text)) {
       if (line.rfind("failed ", 0) == 0) {
         failure = line;
@@ -506,20 +512,35 @@ TEST(PostgresServer, RestartUnderLoadBenchesReconnect) {
       auto record = db.find_by_id(id);
       ASSERT_TRUE(record.ok() && record->has_value()) << "insert " << i << " lost";
       EXPECT_EQ((*record)->notation, generated_notation(i));
-      ++reported;
+      ++mine;
     }
-    // Reconnected and finished, or failed with a message that names the server.
-    EXPECT_TRUE((WIFEXITED(status) && WEXITSTATUS(status) == 0) ||
-                failure.find("database server") != std::string::npos)
+    reported += mine;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+      EXPECT_EQ(mine, 400) << "bench " << c;
+      ++finished;  // reconnected and went on
+      continue;
+    }
+    // Or it failed clearly: only a connection lost during the commit itself is not run
+    // again (whether that one transaction was stored cannot be known).
+    EXPECT_NE(failure.find("was lost while committing"), std::string::npos)
         << "bench " << c << ": status " << status << " " << failure;
-    EXPECT_EQ(failure, "") << "bench " << c << " did not reconnect";
+    ++failed_at_commit;
   }
-  EXPECT_EQ(reported, 3 * 400);
-  auto count = db.list_assemblies();
-  ASSERT_TRUE(count.ok());
+  EXPECT_GE(finished, 1) << "no bench reconnected";
+  auto all = db.list_assemblies();
+  ASSERT_TRUE(all.ok());
   long outer = 0;
-  for (const auto& a : *count) outer += a.notation.find(" nut:(") != std::string::npos;
-  EXPECT_EQ(outer, 3 * 400) << "an assembly stored twice or lost";
+  std::set<std::string> distinct;
+  for (const auto& a : *all) {
+    if (a.notation.find(" nut:(") == std::string::npos) continue;
+    ++outer;
+    distinct.insert(a.notation);
+  }
+  EXPECT_EQ(distinct.size(), static_cast<std::size_t>(outer)) << "an assembly stored twice";
+  // Everything reported is there; at most the one unknown commit of each failed bench more.
+  EXPECT_GE(outer, reported);
+  EXPECT_LE(outer, reported + failed_at_commit);
+  EXPECT_TRUE(db.check_integrity().ok());
 }
 
 }  // namespace

@@ -293,6 +293,7 @@ struct LiveSession::Impl {
       r = round;
     }
     json view = {{"round", r},
+                 {"bench", workbench->bench()},
                  {"t", snapshot.scene.t},
                  {"done", finished},
                  {"scene", json::parse(reasoning::to_json(snapshot.scene))},

@@ -80,6 +80,7 @@ struct Recording {
   std::vector<Probabilities> probabilities;
   std::vector<std::string> models;  // in the order first seen
   std::vector<Timing> timings;
+  std::string bench;  // the workbench that ran it (timings.json; "" in older recordings)
   int images = 0, table_images = 0;
   int width = 0, height = 0;  // the person camera's
   double end = 0;             // the last time of any stream
@@ -191,7 +192,7 @@ void read_probabilities(const fs::path& file, std::vector<std::string>& problems
         r.models.push_back(model);
 }
 
-// timings.json: {"stages":[{"stage","seconds","calls"}]}.
+// timings.json: {"bench": "NAME", "stages":[{"stage","seconds","calls"}]}.
 void read_timings(const fs::path& file, std::vector<std::string>& problems, Recording& r) {
   std::ifstream in(file);
   json j = json::parse(in, nullptr, false);
@@ -203,6 +204,7 @@ void read_timings(const fs::path& file, std::vector<std::string>& problems, Reco
     auto it = s.find(key);
     return it != s.end() && it->is_number() ? it->get<double>() : 0.0;
   };
+  if (j.contains("bench") && j["bench"].is_string()) r.bench = j["bench"].get<std::string>();
   for (const auto& s : j["stages"]) {
     auto stage = s.find("stage");
     r.timings.push_back({stage != s.end() && stage->is_string() ? stage->get<std::string>() : "",
@@ -751,7 +753,9 @@ std::vector<int> match_truth(const Recording& r, const std::vector<ActionEvent>&
 std::string summary(const Recording& r, const ReportResult& out, bool truth,
                     const fs::path& truth_file) {
   std::ostringstream h;
-  h << "<table class='summary'><tr><th>session</th><td>" << fixed(r.end) << " s</td></tr>"
+  h << "<table class='summary'>";
+  if (!r.bench.empty()) h << "<tr><th>workbench</th><td>" << escape(r.bench) << "</td></tr>";
+  h << "<tr><th>session</th><td>" << fixed(r.end) << " s</td></tr>"
     << "<tr><th>person-camera frames</th><td>" << r.images << " images, " << r.hand_frames
     << " hand frames</td></tr><tr><th>table-camera images</th><td>" << r.table_images
     << "</td></tr><tr><th>recognised actions</th><td>" << out.actions << " (and "

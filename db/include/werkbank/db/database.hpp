@@ -143,7 +143,7 @@ struct OpenOptions {
   // written, an older schema is an error rather than migrated. Implies create = false.
   bool read_only = false;
   // The workbench written into every session and event row; "" = the host name.
-  std::string bench;
+  std::string bench{};
   // PostgreSQL: how long a bench keeps trying to reconnect after the server went away
   // (restart) before a write reports the failure, in milliseconds. Must be >= 0.
   int reconnect_ms = 10000;
@@ -278,6 +278,10 @@ class Database {
   explicit Database(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+// The workbench name a bench gets without `--bench`: the host name ("workbench" when it has
+// none).
+std::string default_bench();
 
 // The case folding names are compared under: Unicode simple lower-case mapping of every
 // code point (so "Ä" and "ä", "Σ" and "σ" are the same), leading and trailing white space

@@ -232,6 +232,9 @@ class Workbench {
   const std::vector<StageContract>& stages() const;
   // The database's id of this session's log; nullopt without a database.
   std::optional<long long> session_id() const;
+  // The workbench the session is stored under (options.bench, the database's, or the host
+  // name); also in the recording's timings.json and on the live page.
+  std::string bench() const;
 
  private:
   struct Impl;
