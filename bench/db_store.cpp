@@ -224,19 +224,21 @@ void timed_lookups(benchmark::State& state, long stored, Lookup&& lookup) {
 }
 
 void find_by_name(benchmark::State& state, const Backend& b, long stored) {
-  auto db = Database::open(b.location, {.create = false});
-  if (!db) return state.SkipWithError(db.error().message.c_str());
+  auto opened = Database::open(b.location, {.create = false});
+  if (!opened) return state.SkipWithError(opened.error().message.c_str());
+  Database& db = opened.value();
   timed_lookups(state, stored, [&](long i) {
-    auto found = db->find_by_name("WING " + std::to_string(i));  // another case: folded
+    auto found = db.find_by_name("WING " + std::to_string(i));  // another case: folded
     return found.ok() && found->has_value();
   });
 }
 
 void find_by_structure(benchmark::State& state, const Backend& b, long stored) {
-  auto db = Database::open(b.location, {.create = false});
-  if (!db) return state.SkipWithError(db.error().message.c_str());
+  auto opened = Database::open(b.location, {.create = false});
+  if (!opened) return state.SkipWithError(opened.error().message.c_str());
+  Database& db = opened.value();
   timed_lookups(state, stored, [&](long i) {
-    auto found = db->find_by_structure(generated_notation(i));  // parse, canonicalise, find
+    auto found = db.find_by_structure(generated_notation(i));  // parse, canonicalise, find
     return found.ok() && found->has_value();
   });
 }
@@ -277,12 +279,13 @@ void concurrent_benches(benchmark::State& state, const Backend& b, int benches, 
         options.bench = "bench-" + std::to_string(k);
         auto opened = Database::open(b.location, options);
         if (!opened) ::_exit(2);
+        Database& db = opened.value();
         char go = 0;
         if (::read(start[0], &go, 1) != 1) ::_exit(3);
-        auto session = opened->begin_session("bench");
+        auto session = db.begin_session("bench");
         if (!session) ::_exit(4);
         for (int i = 0; i < events; ++i)
-          if (!opened->append_event(*session, i * 0.04, R"({"event":"pick","hand":"left"})"))
+          if (!db.append_event(*session, i * 0.04, R"({"event":"pick","hand":"left"})"))
             ::_exit(5);
         ::_exit(0);
       }

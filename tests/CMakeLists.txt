@@ -31,8 +31,14 @@ function(werkbank_module_tests module)
   if(CMAKE_BUILD_TYPE STREQUAL "Release")
     target_compile_options(werkbank_${module}_tests PRIVATE -O1)
   endif()
+  set(lock "")
+  if(module STREQUAL "db")
+    # The PostgreSQL cases share one server, and one of them restarts it: the db tests run
+    # one at a time (they take seconds), beside the other modules' tests.
+    set(lock RESOURCE_LOCK werkbank_postgres)
+  endif()
   gtest_discover_tests(werkbank_${module}_tests
-    PROPERTIES LABELS "unit;${module}"
+    PROPERTIES LABELS "unit;${module}" ${lock}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
