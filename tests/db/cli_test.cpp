@@ -2,6 +2,7 @@
 // build made; the tests skip with a message when it has not been built).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -38,11 +39,21 @@ class DatabaseCommand : public ::testing::Test {
     if (!std::filesystem::exists(WERKBANK_BINARY))
       FAIL() << "the werkbank binary " << WERKBANK_BINARY << " is not built";
   }
-  CommandRun werkbank(const std::string& args) {
+  CommandRun werkbank(const std::string& args) { return werkbank_prefixed("", args); }
+  // The same as the user nobody when the tests run as root (root may write any file, so a
+  // read-only file is read-only only for somebody else).
+  CommandRun werkbank_as_reader(const std::string& args) {
+    if (::geteuid() != 0) return werkbank(args);
+    std::filesystem::permissions(tmp_.path(), std::filesystem::perms::all);  // for out.txt
+    return werkbank_prefixed("runuser -u nobody -- ", args);
+  }
+  CommandRun werkbank_prefixed(const std::string& prefix, const std::string& args) {
     const auto out = tmp_ / "out.txt";
     const auto err = tmp_ / "err.txt";
+    std::filesystem::remove(out);
+    std::filesystem::remove(err);
     // A private HOME and XDG folder: the default database of these runs is inside tmp_.
-    const std::string command = "HOME=" + quote(tmp_.path().string()) +
+    const std::string command = prefix + "env HOME=" + quote(tmp_.path().string()) +
                                 " XDG_DATA_HOME= " + std::string(WERKBANK_BINARY) + " " + args +
                                 " >" + quote(out.string()) + " 2>" + quote(err.string());
     const int status = std::system(command.c_str());
@@ -164,7 +175,7 @@ TEST_F(DatabaseCommand, DefaultDatabaseIsInTheXdgDataFolder) {
   ASSERT_EQ(init.exit_code, 0) << init.err;
   const auto expected = tmp_.path() / ".local" / "share" / "werkbank" / "werkbank.db";
   EXPECT_EQ(init.out,
-            "werkbank database " + expected.string() + ": schema version 2, 0 assemblies\n");
+            "werkbank database " + expected.string() + ": schema version 3, 0 assemblies\n");
   EXPECT_TRUE(std::filesystem::exists(expected));
 }
 
@@ -181,6 +192,61 @@ TEST_F(DatabaseCommand, DemoStoresNamesAndReadsBackTheSessionsAssembly) {
   EXPECT_NE(twice.out.find("Already stored as assembly #"), std::string::npos) << twice.out;
   CommandRun show = werkbank("db show airplane --db " + quote(file.string()));
   EXPECT_EQ(show.exit_code, 0) << show.err;
+}
+
+// Issue 30: `db list` and `plan verify` on a database the user may only read.
+TEST_F(DatabaseCommand, ReadOnlyDatabaseServesTheCommandsThatRead) {
+  ASSERT_EQ(
+      werkbank("db add '(red-round-bolt wood-bar3 yellow-cube)' --name wing " + db()).exit_code, 0);
+  const auto plan = tmp_ / "wing.plan";
+  write_bytes(plan, "pick red-round-bolt\npick wood-bar3\nput\npick yellow-cube\nscrew\nplace\n");
+  std::filesystem::permissions(tmp_ / "w.db", std::filesystem::perms::owner_read |
+                                                  std::filesystem::perms::group_read |
+                                                  std::filesystem::perms::others_read);
+  const std::string before = read_bytes(tmp_ / "w.db");
+  CommandRun list = werkbank_as_reader("db list " + db());
+  EXPECT_EQ(list.exit_code, 0) << list.err;
+  EXPECT_NE(list.out.find("\"wing\""), std::string::npos) << list.out;
+  CommandRun verify =
+      werkbank_as_reader("plan verify " + quote(plan.string()) + " --against wing " + db());
+  EXPECT_EQ(verify.exit_code, 0) << verify.err;
+  EXPECT_EQ(verify.out, "match\n");
+  CommandRun name = werkbank_as_reader("db name wing other " + db());
+  EXPECT_EQ(name.exit_code, 1);
+  EXPECT_NE(name.err.find("is read-only"), std::string::npos) << name.err;
+  EXPECT_EQ(read_bytes(tmp_ / "w.db"), before);
+}
+
+// Issue 30: `--db /nonexistent-dir/sub/w.db` created /nonexistent-dir.
+TEST_F(DatabaseCommand, AFolderTheUserNamedIsNeverCreated) {
+  const auto file = tmp_ / "nonexistent-dir" / "sub" / "w.db";
+  CommandRun add =
+      werkbank("db add '(red-round-bolt wood-bar3 yellow-cube)' --db " + quote(file.string()));
+  EXPECT_EQ(add.exit_code, 1);
+  EXPECT_EQ(add.err, "werkbank db: the folder " + file.parent_path().string() +
+                         " for the database " + file.string() +
+                         " does not exist; create it first (werkbank creates only the default "
+                         "database's folder)\n");
+  EXPECT_FALSE(std::filesystem::exists(tmp_ / "nonexistent-dir"));
+}
+
+// Issue 32: the sessions of one bench.
+TEST_F(DatabaseCommand, SessionsOfOneBench) {
+  const std::string session =
+      std::string(WERKBANK_SOURCE_DIR) + "/data/sessions/demo-session.jsonl";
+  ASSERT_EQ(werkbank("run --observations " + quote(session) + " --bench bench-a " + db()).exit_code,
+            0);
+  ASSERT_EQ(werkbank("run --observations " + quote(session) + " --bench bench-b " + db()).exit_code,
+            0);
+  CommandRun a = werkbank("db sessions --bench bench-a " + db());
+  EXPECT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(std::count(a.out.begin(), a.out.end(), '\n'), 2) << a.out;  // header + one
+  EXPECT_EQ(a.out.rfind("id  bench  started  events  title\n1  bench-a  ", 0), 0u) << a.out;
+  EXPECT_NE(a.out.find("  werkbank run\n"), std::string::npos) << a.out;
+  CommandRun all = werkbank("db sessions " + db());
+  EXPECT_NE(all.out.find("\n2  bench-b  "), std::string::npos) << all.out;
+  CommandRun none = werkbank("db sessions --bench bench-c " + db());
+  EXPECT_EQ(none.out, "No sessions of bench bench-c stored in " + (tmp_ / "w.db").string() + "\n");
 }
 
 }  // namespace
