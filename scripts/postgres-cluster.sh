@@ -4,7 +4,7 @@
 # with trust authentication for its one user, a database "werkbank".
 #
 #   scripts/postgres-cluster.sh start DIR [PORT]   prints the URI, e.g.
-#                                                  postgresql://werkbank@127.0.0.1:54329/werkbank
+#                                                  postgresql://werkbank@127.0.0.1:54329/werkbank?…
 #   scripts/postgres-cluster.sh restart DIR        restarts the server (the tests' "server
 #                                                  restarted under load")
 #   scripts/postgres-cluster.sh stop DIR           stops the server, removes DIR
@@ -41,7 +41,8 @@ case "$command" in
       -o "-c listen_addresses=127.0.0.1 -p $port -k $dir -c max_connections=100" start \
       >/dev/null || { cat "$dir/server.log" >&2; exit 1; }
     "${as_owner[@]}" "$bin/createdb" -h 127.0.0.1 -p "$port" -U werkbank werkbank
-    echo "postgresql://werkbank@127.0.0.1:$port/werkbank"
+    # No TLS and no GSSAPI on loopback (nor their libraries' start-up in every test).
+    echo "postgresql://werkbank@127.0.0.1:$port/werkbank?sslmode=disable&gssencmode=disable"
     ;;
   restart)
     "${as_owner[@]}" "$bin/pg_ctl" -D "$dir/data" -l "$dir/server.log" -m fast -w -t 30 restart \
