@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "backend_support.hpp"
+#include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
 
 namespace werkbank::db {
@@ -138,6 +139,11 @@ TEST_P(Backends, PlansAndSessionsWithTheirBench) {
   ASSERT_TRUE(plans.ok());
   ASSERT_EQ(plans->size(), 1u);
   EXPECT_EQ((*plans)[0].steps, "pick red-round-bolt\npick wood-bar3\nput\n");
+  // … and so does bench B's dialog, through its store.
+  DatabaseAssemblyStore dialog_store(b);
+  auto dialog_plans = dialog_store.plans_of("WING");
+  ASSERT_TRUE(dialog_plans.ok()) << dialog_plans.error().message;
+  EXPECT_EQ(*dialog_plans, std::vector<std::string>{"pick red-round-bolt\npick wood-bar3\nput\n"});
   auto session_a = a.begin_session("at a", "2026-12-24T10:00:00Z");
   auto session_b = b.begin_session("at b", "2026-12-24T10:00:01Z");
   ASSERT_TRUE(session_a.ok() && session_b.ok());
