@@ -38,7 +38,7 @@ function(werkbank_module_tests module)
     set(lock RESOURCE_LOCK werkbank_postgres)
   endif()
   gtest_discover_tests(werkbank_${module}_tests
-    PROPERTIES LABELS "unit;${module}" ${lock}
+    PROPERTIES ${lock} LABELS "unit;${module}"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -198,7 +198,9 @@ void PgQuery::run() {
   clear_result();
   PGconn* conn = connection_.raw();
   if (prepared_generation != connection_.generation()) {
-    connection_.check(PQprepare(conn, name_.c_str(), text_.c_str(), 0, nullptr));
+    PGresult* prepared = PQprepare(conn, name_.c_str(), text_.c_str(), 0, nullptr);
+    connection_.check(prepared);  // frees it when it throws
+    PQclear(prepared);
     prepared_generation = connection_.generation();
   }
   std::vector<const char*> values;
