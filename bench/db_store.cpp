@@ -285,8 +285,7 @@ void concurrent_benches(benchmark::State& state, const Backend& b, int benches, 
         auto session = db.begin_session("bench");
         if (!session) ::_exit(4);
         for (int i = 0; i < events; ++i)
-          if (!db.append_event(*session, i * 0.04, R"({"event":"pick","hand":"left"})"))
-            ::_exit(5);
+          if (!db.append_event(*session, i * 0.04, R"({"event":"pick","hand":"left"})")) ::_exit(5);
         ::_exit(0);
       }
       children.push_back(pid);
