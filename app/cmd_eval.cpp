@@ -41,7 +41,9 @@ void setup_symbolic(CLI::App& root, Invocation& invocation) {
                   "Blocks of --sessions sessions (block b starts at seed + b * sessions); more "
                   "than 1: mean and minimum over the blocks (default 1)");
   cmd->add_option("--window", e.window,
-                  "Images of the majority-filter baseline (default 5, chosen on seeds 1-3000)");
+                  "Images of the majority-filter baseline (default 17, chosen on seeds 1-3000)");
+  cmd->add_option("--majority-t-skip", e.majority_t_skip,
+                  "Hysteresis of the majority-filter baseline's detector, seconds (default 0)");
   cmd->add_option("--n-rec", flags->n_rec, "N_rec instead of the options file's");
   cmd->add_option("--t-skip", flags->t_skip, "T_skip (s) instead of the options file's");
   cmd->add_option("--options", flags->options_file,
@@ -125,7 +127,8 @@ void setup_session(CLI::App& root, Invocation& invocation) {
                   "The table stage: whole (every image whole), task-based (thesis §6.7: only "
                   "inside the integrated recogniser's unified context areas, so with "
                   "--action-models), interval (task-based's baseline: the whole image every "
-                  "--whole-image-every images, nothing between), a comma-separated list, or "
+                  "--whole-image-every images, nothing between), changed (only where the image "
+                  "changed), a comma-separated list, or "
                   "both (= whole,task-based,interval: the same sessions each way, compared; "
                   "default whole)");
   cmd->add_option("--whole-image-every", a->options.table_camera.whole_image_every,

@@ -28,10 +28,12 @@ void add_source_flags(CLI::App* cmd, pipeline::SourceOptions& o) {
                   "writes); the objects recognised in each frame are the table stream");
   cmd->add_option("--table-model", o.table_model,
                   "Object model of the table camera (default data/objects/baufix/model.yml.gz)");
-  cmd->add_option("--table-recognition", o.table_recognition,
-                  "The table camera's recognition: whole (every image whole, default) or "
-                  "task-based (thesis §6.7: only inside the unified context areas of action "
-                  "recognition, --action-models; the whole image without areas)");
+  cmd->add_option(
+      "--table-recognition", o.table_recognition,
+      "The table camera's recognition: whole (every image whole, default) or "
+      "task-based (thesis §6.7: only inside the unified context areas of action "
+      "recognition, --action-models; the whole image without areas) or changed (only where the "
+      "image changed since it was recognised)");
   cmd->add_option("--whole-image-every", o.whole_image_every,
                   "Task-based: the whole table image every N images (default 10; 0 = only the "
                   "first and those without areas)");

@@ -1,11 +1,14 @@
 // One Condensation step (select, predict, update; thesis Fig. 5.4) with the 6 construction
-// child models, at N = 1 000, 3 500, 10 000, 100 000 samples; the baseline in the same run is a
-// naive step (multinomial selection by linear search, Eq. 5.9 with one exp per feature and
-// window term), at N = 1 000 and 3 500.
+// child models, at N = 1 000, 3 500, 10 000, 100 000 samples; the baseline in the same run is the
+// same filter written the obvious way: multinomial selection by binary search in the cumulative
+// weights (O(N log N), so the ratio does not grow with N), Eq. 5.9 with one exp per feature and
+// the model interpolated per window term, at N = 1 000, 3 500 and 10 000.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <random>
 
 #include "werkbank/core/data_files.hpp"
@@ -61,15 +64,15 @@ BENCHMARK(BM_CondensationStep)
     ->Arg(100000)
     ->Unit(benchmark::kMicrosecond);
 
-// Naive baseline: the same filter written the obvious way.
-struct NaiveFilter {
+// Baseline: the same filter written the obvious way (binary-search selection).
+struct BaselineFilter {
   const GestureModelSet& m;
   std::mt19937_64 rng{1};
   CondensationRecogniser helper;  // for initial_sample / predict only
   std::vector<Sample> s;
   std::vector<double> w;
   std::vector<std::vector<double>> hist;
-  explicit NaiveFilter(const GestureModelSet& models, int n) : m(models), helper(models) {
+  explicit BaselineFilter(const GestureModelSet& models, int n) : m(models), helper(models) {
     for (int i = 0; i < n; ++i) s.push_back(helper.initial_sample());
     w.assign(n, 1.0 / n);
   }
@@ -77,18 +80,17 @@ struct NaiveFilter {
     hist.push_back(z);
     const size_t n = s.size();
     std::vector<Sample> next;
+    std::vector<double> cumulative(n);
+    std::partial_sum(w.begin(), w.end(), cumulative.begin());
     std::uniform_real_distribution<double> u(0, 1);
     for (size_t k = 0; k < n; ++k) {
       if (k >= 0.9 * n) {
         next.push_back(helper.initial_sample());
         continue;
       }
-      double r = u(rng), c = 0;
-      size_t i = 0;
-      for (; i + 1 < n; ++i) {
-        c += w[i];
-        if (c >= r) break;
-      }
+      const double r = u(rng) * cumulative.back();
+      const size_t i = std::min<size_t>(
+          n - 1, std::lower_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin());
       Sample x = s[i];
       if (!helper.predict(x)) x = helper.initial_sample();
       next.push_back(x);
@@ -121,8 +123,8 @@ struct NaiveFilter {
   }
 };
 
-void BM_NaiveStep(benchmark::State& state) {
-  NaiveFilter f(models(), static_cast<int>(state.range(0)));
+void BM_BaselineStep(benchmark::State& state) {
+  BaselineFilter f(models(), static_cast<int>(state.range(0)));
   const auto& z = observations();
   size_t k = 0;
   for (auto _ : state) {
@@ -132,7 +134,7 @@ void BM_NaiveStep(benchmark::State& state) {
   state.counters["steps/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_NaiveStep)->Arg(1000)->Arg(3500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BaselineStep)->Arg(1000)->Arg(3500)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

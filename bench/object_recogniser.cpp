@@ -1,11 +1,13 @@
 // Table-image object recognition per 640x480 frame (perception/object_recogniser.hpp) against
-// the baseline of running the mean-shift segmentation alone on the whole image at full
-// resolution, in the same run; plus task-based recognition inside one context area (§6.7) and
-// the colour-threshold baseline, the recogniser without the judgement of competing
-// interpretations, and the model with the part detector around focus points (p. 37,
+// the baseline of running the mean-shift segmentation alone on the whole image at the scale the
+// recogniser segments it (processing_width), in the same run; plus task-based recognition inside
+// one context area (§6.7) and the colour-threshold baseline, the recogniser without the judgement
+// of competing interpretations, and the model with the part detector around focus points (p. 37,
 // data/objects/baufix/model-parts.yml.gz). One thread (cv::setNumThreads(1)). Targets: <= 40 ms
 // per frame, <= 10 ms task-based.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -76,11 +78,19 @@ void BM_RecogniseInContextArea(benchmark::State& state) {
 }
 BENCHMARK(BM_RecogniseInContextArea)->Unit(benchmark::kMillisecond);
 
+// The mean-shift segmentation alone, at the scale and with the radii the recogniser uses
+// (ObjectRecogniserOptions: the image scaled to processing_width first), so that the two
+// compare the same work: what the recogniser adds is classification, regions and the judgement.
 void BM_BaselineMeanShiftWholeImage(benchmark::State& state) {
   cv::setNumThreads(1);
-  cv::Mat out;
+  const perception::ObjectRecogniserOptions o;
+  cv::Mat small, out;
   for (auto _ : state) {
-    cv::pyrMeanShiftFiltering(frame().image, out, 5, 12, 1);
+    const double scale =
+        std::min(1.0, o.processing_width / static_cast<double>(frame().image.cols));
+    cv::resize(frame().image, small, cv::Size(), scale, scale, cv::INTER_AREA);
+    cv::pyrMeanShiftFiltering(small, out, o.mean_shift_spatial, o.mean_shift_colour,
+                              o.mean_shift_levels);
     benchmark::DoNotOptimize(out.data);
   }
 }

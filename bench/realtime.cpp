@@ -6,6 +6,7 @@
 //     three generated persons, 1 000 Condensation samples);
 //   table camera, 640x480 rendered scenes: the object recogniser (TableObjectStage) -> part
 //     memory and the symbolic stages (reasoning::SymbolicSession).
+// And the shipped configuration on a scripted session (BM_BothCamerasShipped, below).
 // The baseline in the same run: the person camera with the naive skin classification
 // (Eq. 4.1/4.11 evaluated per pixel, no lookup table; cv::medianBlur;
 // cv::connectedComponentsWithStats) instead of the skin stage's.
@@ -13,9 +14,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "werkbank/assembly/plan.hpp"
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
 #include "werkbank/perception/actions/domain.hpp"
@@ -26,6 +29,7 @@
 #include "werkbank/sim/activity_generator.hpp"
 #include "werkbank/sim/person_camera.hpp"
 #include "werkbank/sim/table_camera.hpp"
+#include "werkbank/sim/two_camera_session.hpp"
 
 namespace {
 
@@ -33,6 +37,7 @@ using namespace werkbank;
 constexpr double kPeriod = 1.0 / 25.0;  // both cameras at 25 Hz
 
 struct Setup {
+  pipeline::PersonCameraOptions shipped_options;  // the same models with the shipped N = 3500
   std::vector<cv::Mat> person;  // 192x144 frames of a generated person (seed 7, person 101)
   std::vector<pipeline::RegionsFrame> regions;      // their skin stage output
   std::vector<pipeline::ImageHands> hands;          // their tracking stage output
@@ -60,6 +65,12 @@ const Setup& setup() {
         std::filesystem::temp_directory_path() / "werkbank_bench_realtime_models.json";
     std::ofstream(file) << models.to_json();
     out.person_options.gesture_models = file;
+    models.parameters.samples =
+        perception::GestureModelSet::load_file(domain.models_file).value().parameters.samples;
+    const auto shipped =
+        std::filesystem::temp_directory_path() / "werkbank_bench_realtime_shipped_models.json";
+    std::ofstream(shipped) << models.to_json();
+    out.shipped_options.gesture_models = shipped;
     auto skin = pipeline::SkinStage::create(out.person_options).value();
     pipeline::TrackingStage tracking(out.person_options);
     for (int f = 0; f < frames; ++f) {
@@ -185,10 +196,11 @@ BENCHMARK(BM_PersonActivity)->Unit(benchmark::kMillisecond);
 
 // The whole person camera: skin (the stage's, or the naive baseline) -> tracking -> activities.
 struct PersonChain {
-  explicit PersonChain(const Setup& s)
-      : skin(pipeline::SkinStage::create(s.person_options).value()),
-        tracking(s.person_options),
-        activity(pipeline::ActivityStage::create(s.person_options).value()) {}
+  explicit PersonChain(const Setup& s) : PersonChain(s.person_options) {}
+  explicit PersonChain(const pipeline::PersonCameraOptions& o)
+      : skin(pipeline::SkinStage::create(o).value()),
+        tracking(o),
+        activity(pipeline::ActivityStage::create(o).value()) {}
   std::vector<reasoning::Observation> step(const cv::Mat& frame, double t, bool naive_skin) {
     std::vector<pipeline::RegionsFrame> regions;
     if (naive_skin)
@@ -298,6 +310,70 @@ void BM_BothCameras(benchmark::State& state) {
   real_time(state);
 }
 BENCHMARK(BM_BothCameras)->Unit(benchmark::kMillisecond);
+
+// --- the shipped configuration on a scripted session ----------------------------------------
+// Both cameras of a scripted two-camera session (sim/two_camera_session.hpp: the plan
+// demo-propeller, person 301, seed 7, medium level; the person camera's textured 192x144 frames,
+// the table camera's 640x480 frames with sensor noise of σ 2 grey levels added to every frame,
+// as a real camera's frames are never equal), the activity models with the shipped N = 3500,
+// the table camera recognising the whole image (arg 0) or only where it changed (arg 1,
+// TableRecognition::changed). The first 10 s (250 frames).
+struct SessionFrames {
+  std::vector<cv::Mat> person, table;
+};
+
+const SessionFrames& session_frames() {
+  static const SessionFrames s = [] {
+    SessionFrames out;
+    std::ifstream in(data_file("plans/demo-propeller.plan"));
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto plan = assembly::parse_plan(text, "demo-propeller.plan");
+    if (!plan) std::abort();
+    auto session =
+        sim::script_two_camera_session(*plan, sim::SimPerson::random(301, 1), 7, {}).value();
+    const int frames = std::min(session.frame_count(), 250);
+    for (int f = 0; f < frames; ++f) {
+      out.person.push_back(sim::render_session_person_frame(session, f));
+      cv::Mat table = sim::render_session_table_frame(session, f), noisy,
+              noise(table.size(), CV_16SC3);
+      cv::theRNG().state = 1000 + static_cast<std::uint64_t>(f);
+      cv::randn(noise, 0, 2);
+      table.convertTo(noisy, CV_16SC3);
+      noisy += noise;
+      noisy.convertTo(table, CV_8UC3);
+      out.table.push_back(table);
+    }
+    return out;
+  }();
+  return s;
+}
+
+void BM_BothCamerasShipped(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const auto& s = setup();
+  const auto& frames = session_frames();
+  PersonChain person(s.shipped_options);
+  pipeline::TableCameraOptions table_options;
+  if (state.range(0) == 1) table_options.recognition = pipeline::TableRecognition::changed;
+  TableChain table{pipeline::TableObjectStage::create(table_options).value(), {}};
+  std::size_t f = 0;
+  for (auto _ : state) {
+    const double t = static_cast<double>(f) * kPeriod;
+    const std::size_t k = f % frames.person.size();
+    if (k == 0 && f > 0) {  // the session again from its start
+      person = PersonChain(s.shipped_options);
+      table = TableChain{pipeline::TableObjectStage::create(table_options).value(), {}};
+    }
+    for (const auto& a : person.step(frames.person[k], t, false))
+      benchmark::DoNotOptimize(table.session.process(a));
+    table.step(frames.table[k], t);
+    ++f;
+  }
+  real_time(state);
+  state.counters["table_pixel_share"] =
+      table.objects.looked().pixel_share / std::max(1, table.objects.looked().images);
+}
+BENCHMARK(BM_BothCamerasShipped)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -3,12 +3,27 @@
 // hand) against a straightforward OpenCV baseline in the same run: convertTo, split, r-g by
 // division, the M = 3 mixture by Mat arithmetic and exp, threshold, medianBlur,
 // connectedComponentsWithStats. One thread (cv::setNumThreads(1)).
+//
+// And the comparison an OpenCV user would make (BM_SkinOnFrames against BM_OpenCvLutBaseline):
+// the same skin model as a quantised (r, g) table through cv::calcBackProject on chromaticity
+// images made by cv::divide, the same 5x5 median (cv::medianBlur) and cv::connectedComponents-
+// WithStats, on real frames (the shared Pratheepan face photos at 640x480 and the shared
+// Something-Else clips at their 427x240) and on the hard level's generated person frames
+// (640x480). Both start from the global model (data/skin/global-model.json) and do not adapt,
+// so the work is the same; the "mask_differs" counter is the share of pixels whose skin label
+// differs before the median (the quantisation of r = R/(R+G+B)).
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "werkbank/core/data_files.hpp"
+#include "werkbank/perception/skin/chromaticity_lut.hpp"
 #include "werkbank/perception/skin/skin_segmenter.hpp"
+#include "werkbank/sim/activity_generator.hpp"
+#include "werkbank/sim/person_camera.hpp"
 
 namespace {
 
@@ -104,6 +119,130 @@ void BM_OpenCvBaseline(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(k), benchmark::Counter::kIsRate);
 }
 
+// The frames of one set (0 Pratheepan face photos, 1 Something-Else clips, 2 hard-level
+// generated frames); empty with `missing` set when the shared data is absent.
+std::vector<cv::Mat> frame_set(int set, std::string* missing) {
+  namespace fs = std::filesystem;
+  std::vector<cv::Mat> frames;
+  if (set == 2) {
+    const auto seq =
+        werkbank::sim::generate_construction_sequence(werkbank::sim::SimPerson::random(150, 4), 4);
+    werkbank::sim::PersonCameraOptions o;
+    o.look = werkbank::sim::PersonSceneLook::at("hard", 7);
+    o.width = 640;
+    o.height = 480;
+    for (int f = 0; f < seq.frames() && frames.size() < 40; f += 5)
+      frames.push_back(werkbank::sim::render_person_frame(seq, f, o));
+    return frames;
+  }
+  const fs::path root =
+      werkbank::shared_data_directory() /
+      (set == 0 ? "skin/pratheepan/images/face_photo" : "person/something-else/videos");
+  std::error_code ec;
+  if (!fs::is_directory(root, ec)) {
+    *missing = root.string() + " is missing (shared data)";
+    return frames;
+  }
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(root, ec))
+    if (e.is_regular_file() && e.path().extension() == ".jpg") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  const std::size_t stride = set == 0 ? 1 : 8;  // the clips: every 8th frame, 40-odd frames
+  for (std::size_t i = 0; i < files.size(); i += stride) {
+    cv::Mat img = cv::imread(files[i].string(), cv::IMREAD_COLOR);
+    if (img.empty()) continue;
+    if (set == 0) cv::resize(img, img, cv::Size(640, 480), 0, 0, cv::INTER_AREA);
+    frames.push_back(img);
+  }
+  return frames;
+}
+
+const SkinModel& global_model() {
+  static const SkinModel m = [] {
+    auto loaded = SkinModel::load_file(werkbank::data_file("skin/global-model.json"));
+    if (!loaded) std::abort();
+    return loaded.value();
+  }();
+  return m;
+}
+
+// werkbank's pipeline on the set: classification, median, regions with their features.
+void BM_SkinOnFrames(benchmark::State& state) {
+  cv::setNumThreads(1);
+  std::string missing;
+  const auto frames = frame_set(static_cast<int>(state.range(0)), &missing);
+  if (frames.empty()) {
+    state.SkipWithError(missing.c_str());
+    return;
+  }
+  SkinOptions o;
+  o.adapt = false;
+  auto seg = SkinSegmenter::create(o, SkinLocus::thesis());
+  if (!seg) std::abort();
+  seg.value().initialise_model(global_model());
+  long k = 0, regions = 0;
+  for (auto _ : state) {
+    const SkinFrame f = seg.value().process(frames[k % frames.size()], k / 25.0);
+    regions += static_cast<long>(f.regions.size());
+    benchmark::DoNotOptimize(f.mask.data);
+    ++k;
+  }
+  state.counters["frames"] = static_cast<double>(frames.size());
+  state.counters["regions"] = static_cast<double>(regions) / std::max(1L, k);
+}
+
+// What an OpenCV user writes with the same model: the (r, g) labels as a 256 x 256 histogram,
+// r = 255 R / (R+G+B) and g by cv::divide, cv::calcBackProject, the intensity floor as a mask,
+// cv::medianBlur 5x5, cv::connectedComponentsWithStats.
+void BM_OpenCvLutBaseline(benchmark::State& state) {
+  cv::setNumThreads(1);
+  std::string missing;
+  const auto frames = frame_set(static_cast<int>(state.range(0)), &missing);
+  if (frames.empty()) {
+    state.SkipWithError(missing.c_str());
+    return;
+  }
+  const SkinOptions o;
+  const SkinLocus locus = SkinLocus::thesis();
+  ChromaticityLut lut;
+  lut.build(global_model(), o.min_intensity, &locus);
+  cv::Mat table(ChromaticityLut::bins, ChromaticityLut::bins, CV_32F);
+  for (int r = 0; r < ChromaticityLut::bins; ++r)
+    for (int g = 0; g < ChromaticityLut::bins; ++g) table.at<float>(r, g) = lut.label(r, g);
+  const int channels[] = {0, 1};
+  const float range[] = {0, 256};
+  const float* ranges[] = {range, range};
+  std::vector<cv::Mat> bgr;
+  cv::Mat sum, r, g, rg, mask, bright, smooth, labels, stats, centroids, ours;
+  double differs = 0, pixels = 0;
+  long k = 0;
+  for (auto _ : state) {
+    const cv::Mat& frame = frames[k % frames.size()];
+    cv::split(frame, bgr);
+    cv::add(bgr[0], bgr[1], sum, cv::noArray(), CV_16U);
+    cv::add(sum, bgr[2], sum, cv::noArray(), CV_16U);
+    cv::divide(bgr[2], sum, r, 255.0, CV_8U);
+    cv::divide(bgr[1], sum, g, 255.0, CV_8U);
+    cv::merge(std::vector<cv::Mat>{r, g}, rg);
+    cv::calcBackProject(&rg, 1, channels, table, mask, ranges);
+    cv::compare(sum, o.min_intensity, bright, cv::CMP_GE);
+    cv::bitwise_and(mask, bright, mask);
+    cv::medianBlur(mask, smooth, 5);
+    const int n = cv::connectedComponentsWithStats(smooth, labels, stats, centroids, 8, CV_32S);
+    benchmark::DoNotOptimize(n);
+    if (static_cast<std::size_t>(k) < frames.size()) {
+      state.PauseTiming();
+      lut.classify(frame, ours);
+      differs += cv::countNonZero(ours != mask);
+      pixels += static_cast<double>(frame.total());
+      state.ResumeTiming();
+    }
+    ++k;
+  }
+  state.counters["frames"] = static_cast<double>(frames.size());
+  state.counters["mask_differs"] = pixels > 0 ? differs / pixels : 0;
+}
+
 // The stages one by one on the first frame's data (one thread): 0 classification through the
 // lookup table, 1 cv::medianBlur 5x5 (the former median), 2 the binary box-count median now
 // used, 3 connected components and region features, 4 the model fit and lookup-table rebuild
@@ -164,6 +303,9 @@ BENCHMARK(BM_SkinStage)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SkinPipeline)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OpenCvBaseline)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond);
+// 0 Pratheepan face photos (640x480), 1 Something-Else clips (427x240), 2 hard level (640x480).
+BENCHMARK(BM_SkinOnFrames)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OpenCvLutBaseline)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

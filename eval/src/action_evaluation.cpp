@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -265,21 +266,31 @@ ActionReport evaluate_actions(const ActionDomain& domain_in, const GestureModelS
           }
         if (truth.action == "pick") {
           ++report.picks;
-          // Baseline: the nearest reported object of the right type where the reach ends.
+          // Baseline: the nearest reported object of the right type where the reach ends, in
+          // each of the reach's last k frames, and the majority of those (a tie: the later).
           const auto& down = seq.segments[static_cast<size_t>(act.segments.front())];
           const auto& track = truth.hand == Hand::left ? seq.left : seq.right;
           const auto end = track[static_cast<size_t>(down.end - 1)];
+          std::map<std::string, int> votes;
           std::string nearest;
-          double best = 1e300;
-          for (int f = down.end - 1; f >= std::max(0, down.end - 4) && nearest.empty(); --f)
+          int nearest_votes = 0;
+          for (int f = down.end - 1; f >= std::max(0, down.end - o.baseline_frames); --f) {
+            std::string in_frame;
+            double best = 1e300;
             for (const auto& obj : scene.frames[static_cast<size_t>(f)]) {
               if (obj.type != truth.type) continue;
               const double d = std::hypot(obj.position.x - end[0], obj.position.y - end[1]);
               if (d < best) {
                 best = d;
-                nearest = obj.id;
+                in_frame = obj.id;
               }
             }
+            if (in_frame.empty()) continue;
+            if (const int n = ++votes[in_frame]; n > nearest_votes) {
+              nearest_votes = n;
+              nearest = in_frame;
+            }
+          }
           if (nearest == truth.object) ++report.baseline_object;
         }
         if (!match) continue;

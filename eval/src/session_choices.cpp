@@ -13,7 +13,9 @@ Result<std::vector<pipeline::TableRecognition>> parse_table_recognitions(const s
     const auto mode = pipeline::table_recognition_from_string(word);
     if (!mode)
       return Error{
-          "--table-recognition must be whole, task-based, interval, a comma-separated list of "
+          "--table-recognition must be whole, task-based, interval, changed, a comma-separated "
+          "list "
+          "of "
           "them or both, got '" +
           word + "'"};
     modes.push_back(*mode);

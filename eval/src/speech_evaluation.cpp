@@ -181,6 +181,9 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
   result.threshold = options.threshold          ? *options.threshold
                      : validation_turns.empty() ? 0.0
                                                 : choose_threshold(validation_turns);
+  result.threshold_source = options.threshold          ? "given"
+                            : validation_turns.empty() ? "none"
+                                                       : "chosen";
   for (std::size_t i = 0; i < result.conditions.size(); ++i) {
     auto& row = result.conditions[i];
     for (const auto& turn : turns_of[i]) {
@@ -219,7 +222,10 @@ std::string SpeechEvaluation::table() const {
   }
   out << "\nReported voices together (" << utterances << " utterances per condition, " << skipped
       << " without words left out; threshold " << threshold
-      << " chosen on the validation voices):\n";
+      << (threshold_source == "given"    ? " given with --threshold"
+          : threshold_source == "chosen" ? " chosen on the validation voices"
+                                         : ": no validation voices to choose it on")
+      << "):\n";
   for (const auto& [key, value] : totals) {
     const auto& s = value.first;
     char rtf[16];

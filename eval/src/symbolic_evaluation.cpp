@@ -124,7 +124,10 @@ std::vector<TruthAction> detect_actions(const GeneratedSession& session,
 
 std::vector<EvaluationRow> evaluate_symbolic(const std::vector<double>& levels, int sessions,
                                              unsigned seed, const GeneratorOptions& generator,
-                                             const PartMemoryOptions& memory, int window) {
+                                             const PartMemoryOptions& memory, int window,
+                                             double majority_t_skip) {
+  PartMemoryOptions hysteresis = PartMemoryOptions::unfiltered();
+  hysteresis.t_skip = majority_t_skip;
   std::vector<EvaluationRow> rows;
   for (double level : levels) {
     EvaluationRow row;
@@ -137,7 +140,7 @@ std::vector<EvaluationRow> evaluate_symbolic(const std::vector<double>& levels, 
       score(row.filtered, s.truth, detect_actions(s, memory));
       score(row.unfiltered, s.truth, detect_actions(s, PartMemoryOptions::unfiltered()));
       s.frames = majority_filter(s.frames, window, memory.position_tolerance);
-      score(row.majority, s.truth, detect_actions(s, PartMemoryOptions::unfiltered()));
+      score(row.majority, s.truth, detect_actions(s, hysteresis));
     }
     rows.push_back(row);
   }
@@ -200,6 +203,9 @@ Status SymbolicEvaluationOptions::validate() const {
   if (levels.empty()) return Status::failure("--levels needs at least one noise level");
   if (blocks < 1) return Status::failure("--blocks must be >= 1, got " + std::to_string(blocks));
   if (window < 1) return Status::failure("--window must be >= 1, got " + std::to_string(window));
+  if (!(majority_t_skip >= 0))
+    return Status::failure("--majority-t-skip must be >= 0, got " +
+                           std::to_string(majority_t_skip));
   for (double level : levels)
     if (!(level >= 0))
       return Status::failure("--levels must be >= 0, got " + std::to_string(level));
@@ -216,10 +222,12 @@ Status run_symbolic_evaluation(const SymbolicEvaluationOptions& options, std::os
          "of images\n(1-3 images), dropped images 5 %, position jitter 2 mm; rates scale "
          "with the level.\nexact: detected action sequence equals the plan. Majority filter: a "
          "part is seen when detected in more than half of the last "
-      << options.window << " images, with its most frequent label, then no filtering.\n\n";
+      << options.window << " images, with its most frequent label, then a detector with T_skip "
+      << options.majority_t_skip << " s and no N_rec.\n\n";
   if (options.blocks == 1) {
     out << format_evaluation(evaluate_symbolic(options.levels, options.sessions, options.seed,
-                                               options.generator, options.memory, options.window));
+                                               options.generator, options.memory, options.window,
+                                               options.majority_t_skip));
     return ok_status();
   }
   std::vector<std::vector<EvaluationRow>> blocks;
@@ -227,7 +235,7 @@ Status run_symbolic_evaluation(const SymbolicEvaluationOptions& options, std::os
     blocks.push_back(evaluate_symbolic(
         options.levels, options.sessions,
         options.seed + static_cast<unsigned>(b) * static_cast<unsigned>(options.sessions),
-        options.generator, options.memory, options.window));
+        options.generator, options.memory, options.window, options.majority_t_skip));
   out << format_repeated_evaluation(blocks);
   return ok_status();
 }

@@ -38,6 +38,22 @@ bool cut_by(const cv::Rect& box, const cv::Rect& area, cv::Size image) {
          (box.br().y >= area.br().y && area.br().y < image.height);
 }
 
+// Overlapping boxes become their union, until none overlap.
+void merge_overlapping(std::vector<cv::Rect>& boxes) {
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t i = 0; i < boxes.size() && !merged; ++i)
+      for (size_t j = i + 1; j < boxes.size() && !merged; ++j)
+        if ((boxes[i] & boxes[j]).area() > 0) {
+          boxes[i] |= boxes[j];
+          boxes.erase(boxes.begin() + static_cast<long>(j));
+          merged = true;
+        }
+  }
+}
+
+constexpr int kChangeScale = 4;  // the change mask's images are this many times smaller
+
 }  // namespace
 
 std::string_view to_string(TableRecognition recognition) {
@@ -48,6 +64,8 @@ std::string_view to_string(TableRecognition recognition) {
       return "task-based";
     case TableRecognition::interval:
       return "interval";
+    case TableRecognition::changed:
+      return "changed";
   }
   return "whole";
 }
@@ -56,6 +74,7 @@ std::optional<TableRecognition> table_recognition_from_string(std::string_view w
   if (word == "whole") return TableRecognition::whole;
   if (word == "task-based") return TableRecognition::task_based;
   if (word == "interval") return TableRecognition::interval;
+  if (word == "changed") return TableRecognition::changed;
   return std::nullopt;
 }
 
@@ -69,6 +88,9 @@ Status TableCameraOptions::validate() const {
   if (area_margin < 0)
     return Status::failure("table_camera.area_margin must be >= 0, got " +
                            std::to_string(area_margin));
+  if (change_threshold < 1 || change_threshold > 255)
+    return Status::failure("table_camera.change_threshold must be in [1, 255], got " +
+                           std::to_string(change_threshold));
   return ok_status();
 }
 
@@ -84,11 +106,19 @@ struct TableObjectStage::Impl {
   int since_whole = -1;                            // images since the last whole one
   Looked looked;
 
+  cv::Mat reference;  // changed: the 4x smaller image the objects in `last` were seen in
+
   // §6.7: recognise inside the areas' boxes, keep the previous objects elsewhere (header).
   std::vector<perception::ObjectHypothesis> task_based(const cv::Mat& bgr) {
     std::vector<cv::Rect> boxes;
     for (const auto& b : boxes_of(*areas, options, bgr.cols, bgr.rows))
       boxes.emplace_back(b[0], b[1], b[2], b[3]);
+    return recognise_boxes(bgr, boxes);
+  }
+
+  // Recognises inside `boxes`, keeps the previous objects not wholly inside one (header).
+  std::vector<perception::ObjectHypothesis> recognise_boxes(const cv::Mat& bgr,
+                                                            const std::vector<cv::Rect>& boxes) {
     std::vector<perception::ObjectHypothesis> out;
     for (const auto& h : last)
       if (std::none_of(boxes.begin(), boxes.end(),
@@ -103,6 +133,37 @@ struct TableObjectStage::Impl {
     looked.pixel_share += pixels / std::max(1, bgr.cols * bgr.rows);
     return out;
   }
+
+  // Changed: the boxes where `small` differs from the reference (header); nullopt when the
+  // whole image is to be recognised (no reference yet, another size, more than half changed).
+  std::optional<std::vector<cv::Rect>> changed_boxes(const cv::Mat& small, cv::Size image) const {
+    if (reference.empty() || reference.size() != small.size()) return std::nullopt;
+    cv::Mat diff, channels[3], changed;
+    cv::absdiff(small, reference, diff);
+    cv::split(diff, channels);
+    cv::max(channels[0], channels[1], changed);
+    cv::max(changed, channels[2], changed);
+    cv::threshold(changed, changed, options.change_threshold, 255, cv::THRESH_BINARY);
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(changed, labels, stats, centroids, 8, CV_32S);
+    std::vector<cv::Rect> boxes;
+    const cv::Rect whole(0, 0, image.width, image.height);
+    for (int i = 1; i < n; ++i) {
+      cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT) * kChangeScale,
+                   stats.at<int>(i, cv::CC_STAT_TOP) * kChangeScale,
+                   stats.at<int>(i, cv::CC_STAT_WIDTH) * kChangeScale,
+                   stats.at<int>(i, cv::CC_STAT_HEIGHT) * kChangeScale);
+      box -= cv::Point(options.area_margin, options.area_margin);
+      box += cv::Size(2 * options.area_margin, 2 * options.area_margin);
+      box &= whole;
+      if (box.area() > 0) boxes.push_back(box);
+    }
+    merge_overlapping(boxes);
+    double area = 0;
+    for (const auto& b : boxes) area += b.area();
+    if (area > 0.5 * whole.area()) return std::nullopt;
+    return boxes;
+  }
 };
 
 TableObjectStage::TableObjectStage(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -116,7 +177,7 @@ Result<TableObjectStage> TableObjectStage::create(const TableCameraOptions& opti
   if (!recogniser) return recogniser.error();
   if (auto s = options.validate(); !s) return s.error();
   auto impl = std::make_unique<Impl>(
-      Impl{std::move(recogniser.value()), options, {}, {}, 0, 0, std::nullopt, {}, -1, {}});
+      Impl{std::move(recogniser.value()), options, {}, {}, 0, 0, std::nullopt, {}, -1, {}, {}});
   return TableObjectStage(std::move(impl));
 }
 
@@ -131,25 +192,48 @@ std::vector<reasoning::Observation> TableObjectStage::process(const Image& image
   Impl& m = *impl_;
   const double cpu_start = thread_cpu_seconds();
   ++m.looked.images;
-  const bool whole =
-      m.options.recognition == TableRecognition::whole || !m.areas || m.since_whole < 0 ||
-      !m.expected.empty() ||
-      (m.options.whole_image_every > 0 && m.since_whole + 1 >= m.options.whole_image_every);
+  const bool changed_mode = m.options.recognition == TableRecognition::changed;
+  cv::Mat small;
+  std::optional<std::vector<cv::Rect>> changed;
+  if (changed_mode) {
+    cv::resize(image.bgr, small, cv::Size(), 1.0 / kChangeScale, 1.0 / kChangeScale,
+               cv::INTER_AREA);
+    if (m.since_whole >= 0 && m.expected.empty())
+      changed = m.changed_boxes(small, image.bgr.size());
+  }
+  const bool whole = changed_mode ? !changed
+                                  : m.options.recognition == TableRecognition::whole || !m.areas ||
+                                        m.since_whole < 0 || !m.expected.empty() ||
+                                        (m.options.whole_image_every > 0 &&
+                                         m.since_whole + 1 >= m.options.whole_image_every);
   std::vector<perception::ObjectHypothesis> found;
   if (whole) {
     found = m.recogniser.recognise(image.bgr, m.expected);
     m.since_whole = 0;
     ++m.looked.whole_images;
     m.looked.pixel_share += 1;
+    if (changed_mode) m.reference = small;
+  } else if (changed_mode) {
+    found = changed->empty() ? m.last : m.recognise_boxes(image.bgr, *changed);
+    for (const auto& b : *changed) {
+      const cv::Rect r(b.x / kChangeScale, b.y / kChangeScale,
+                       (b.br().x + kChangeScale - 1) / kChangeScale - b.x / kChangeScale,
+                       (b.br().y + kChangeScale - 1) / kChangeScale - b.y / kChangeScale);
+      const cv::Rect inside_small = r & cv::Rect(0, 0, small.cols, small.rows);
+      small(inside_small).copyTo(m.reference(inside_small));
+    }
+    ++m.since_whole;
   } else {
     found = m.task_based(image.bgr);
     ++m.since_whole;
   }
   // §7.3: several new objects at once (an assembly was put down) while the hands hold parts:
   // those parts are expectations in the voting of this image.
-  if (whole && m.expected.empty() && !m.held.empty() && found.size() >= m.previous + 2) {
+  if ((whole || changed_mode) && m.expected.empty() && !m.held.empty() &&
+      found.size() >= m.previous + 2) {
     found = m.recogniser.recognise(image.bgr, m.held);
     ++m.used_hands;
+    if (changed_mode) m.reference = small;
   }
   m.previous = found.size();
   o.table = perception::table_frame(found, t, image.bgr.size(), m.options.mm_per_pixel);
@@ -198,17 +282,7 @@ std::vector<std::array<int, 4>> TableObjectStage::boxes_of(const perception::Uni
       box &= image;
       if (box.area() > 0) boxes.push_back(box);
     }
-  // Overlapping boxes become their union, until none overlap.
-  for (bool merged = true; merged;) {
-    merged = false;
-    for (size_t i = 0; i < boxes.size() && !merged; ++i)
-      for (size_t j = i + 1; j < boxes.size() && !merged; ++j)
-        if ((boxes[i] & boxes[j]).area() > 0) {
-          boxes[i] |= boxes[j];
-          boxes.erase(boxes.begin() + static_cast<long>(j));
-          merged = true;
-        }
-  }
+  merge_overlapping(boxes);
   std::vector<std::array<int, 4>> out;
   for (const auto& b : boxes) out.push_back({b.x, b.y, b.width, b.height});
   return out;

@@ -38,8 +38,9 @@ Status apply_camera_options(const SourceOptions& o, WorkbenchOptions& options) {
   options.detector.connect_at_once = o.connect_at_once;
   const auto recognition = table_recognition_from_string(o.table_recognition);
   if (!recognition)
-    return Status::failure("--table-recognition must be whole, task-based or interval, got '" +
-                           o.table_recognition + "'");
+    return Status::failure(
+        "--table-recognition must be whole, task-based, interval or changed, got '" +
+        o.table_recognition + "'");
   options.table_camera.recognition = *recognition;
   options.table_camera.whole_image_every = o.whole_image_every;
   return options.table_camera.validate();

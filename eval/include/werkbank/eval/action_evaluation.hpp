@@ -57,6 +57,9 @@ struct ActionEvaluationOptions {
   std::optional<ContextFactors> factors;  // override the domain's
   int samples = 0;                        // override N (0: the domain's)
   bool compare_activities = true;         // run the Ch. 5 recogniser beside it
+  // The nearest-object baseline: the object of the right type nearest to the hand's end of
+  // reach in each of the reach's last `baseline_frames` frames, and the majority of those.
+  int baseline_frames = 1;
 };
 
 struct ActionRow {
@@ -69,8 +72,8 @@ struct ActionReport {
   std::vector<ActionRow> children, parents;
   int pick_place = 0, pick_place_correct = 0;  // recognised Pick/Place with the right label
   int picks = 0, picks_object = 0, picks_recognised_object = 0;  // object of Eq. 6.9 right
-  int baseline_object = 0;           // nearest object of the right type at the end of the reach
-  int false_actions = 0;             // events matching no activity
+  int baseline_object = 0;  // nearest object of the right type at the end of the reach (majority)
+  int false_actions = 0;    // events matching no activity
   double mean_distinct_objects = 0;  // distinct bound objects among the samples (diversity)
   int contents_after_connect = 0, contents_resolved = 0;  // GHC resolved by the next action
   double parent_rate() const;

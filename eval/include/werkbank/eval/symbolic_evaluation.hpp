@@ -47,11 +47,13 @@ std::vector<sim::TruthAction> detect_actions(const sim::GeneratedSession& sessio
                                              const reasoning::PartMemoryOptions& memory);
 
 // `sessions` random sessions per level, seeded with `seed` (the same sessions for every
-// variant and, up to the noise, for every level); the majority filter over `window` images.
+// variant and, up to the noise, for every level); the majority filter over `window` images,
+// then a detector without N_rec but with the hysteresis `majority_t_skip` (an object missing
+// for less than this many seconds has not disappeared).
 std::vector<EvaluationRow> evaluate_symbolic(const std::vector<double>& levels, int sessions,
                                              unsigned seed, const sim::GeneratorOptions& generator,
                                              const reasoning::PartMemoryOptions& memory,
-                                             int window = 5);
+                                             int window = 17, double majority_t_skip = 0);
 
 // The table of docs/results.md.
 std::string format_evaluation(const std::vector<EvaluationRow>& rows);
@@ -64,7 +66,8 @@ struct SymbolicEvaluationOptions {
   int sessions = 1000;  // per noise level, >= 1
   unsigned seed = 1;    // of the first session
   int blocks = 1;       // blocks of `sessions` sessions; block b starts at seed + b * sessions
-  int window = 5;       // images of the majority-filter baseline
+  int window = 17;      // images of the majority-filter baseline (chosen on seeds 1-3000)
+  double majority_t_skip = 0;  // the baseline detector's hysteresis, seconds (>= 0)
   std::vector<double> levels{0, 0.5, 1, 2, 4};
   sim::GeneratorOptions generator;
   reasoning::PartMemoryOptions memory;
