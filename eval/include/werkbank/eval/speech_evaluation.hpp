@@ -81,8 +81,8 @@ struct SpeechEvaluation {
   // Where the threshold came from: "given" (options.threshold), "chosen" (on the validation
   // voices) or "none" (no threshold given and no validation voices: 0, every turn acted on).
   std::string threshold_source = "none";
-  int skipped = 0;       // utterances with no words to speak ("", "?!")
-  int utterances = 0;    // spoken per condition
+  int skipped = 0;     // utterances with no words to speak ("", "?!")
+  int utterances = 0;  // spoken per condition
   // The table of docs/results.md (Markdown) and the summary lines under it.
   std::string table() const;
 };
