@@ -355,14 +355,16 @@ void BM_BothCamerasShipped(benchmark::State& state) {
   PersonChain person(s.shipped_options);
   pipeline::TableCameraOptions table_options;
   if (state.range(0) == 1) table_options.recognition = pipeline::TableRecognition::changed;
-  TableChain table{pipeline::TableObjectStage::create(table_options).value(), {}};
+  TableChain table{pipeline::TableObjectStage::create(table_options).value(),
+                   reasoning::SymbolicSession()};
   std::size_t f = 0;
   for (auto _ : state) {
     const double t = static_cast<double>(f) * kPeriod;
     const std::size_t k = f % frames.person.size();
     if (k == 0 && f > 0) {  // the session again from its start
       person = PersonChain(s.shipped_options);
-      table = TableChain{pipeline::TableObjectStage::create(table_options).value(), {}};
+      table = TableChain{pipeline::TableObjectStage::create(table_options).value(),
+                         reasoning::SymbolicSession()};
     }
     for (const auto& a : person.step(frames.person[k], t, false))
       benchmark::DoNotOptimize(table.session.process(a));

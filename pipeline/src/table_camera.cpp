@@ -52,7 +52,7 @@ void merge_overlapping(std::vector<cv::Rect>& boxes) {
   }
 }
 
-constexpr int kChangeScale = 4;  // the change mask's images are this many times smaller
+constexpr int kChangeScale = 4;  // the change test's images are this many times smaller
 
 }  // namespace
 
@@ -113,12 +113,6 @@ struct TableObjectStage::Impl {
     std::vector<cv::Rect> boxes;
     for (const auto& b : boxes_of(*areas, options, bgr.cols, bgr.rows))
       boxes.emplace_back(b[0], b[1], b[2], b[3]);
-    return recognise_boxes(bgr, boxes);
-  }
-
-  // Recognises inside `boxes`, keeps the previous objects not wholly inside one (header).
-  std::vector<perception::ObjectHypothesis> recognise_boxes(const cv::Mat& bgr,
-                                                            const std::vector<cv::Rect>& boxes) {
     std::vector<perception::ObjectHypothesis> out;
     for (const auto& h : last)
       if (std::none_of(boxes.begin(), boxes.end(),
@@ -134,35 +128,19 @@ struct TableObjectStage::Impl {
     return out;
   }
 
-  // Changed: the boxes where `small` differs from the reference (header); nullopt when the
-  // whole image is to be recognised (no reference yet, another size, more than half changed).
-  std::optional<std::vector<cv::Rect>> changed_boxes(const cv::Mat& small, cv::Size image) const {
-    if (reference.empty() || reference.size() != small.size()) return std::nullopt;
+  // Changed: whether `small` differs from the reference anywhere (header): a pixel whose
+  // largest channel difference exceeds change_threshold. No reference yet, or another size: a
+  // change.
+  bool changed_since_reference(const cv::Mat& small) const {
+    if (reference.empty() || reference.size() != small.size()) return true;
     cv::Mat diff, channels[3], changed;
     cv::absdiff(small, reference, diff);
     cv::split(diff, channels);
     cv::max(channels[0], channels[1], changed);
     cv::max(changed, channels[2], changed);
-    cv::threshold(changed, changed, options.change_threshold, 255, cv::THRESH_BINARY);
-    cv::Mat labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(changed, labels, stats, centroids, 8, CV_32S);
-    std::vector<cv::Rect> boxes;
-    const cv::Rect whole(0, 0, image.width, image.height);
-    for (int i = 1; i < n; ++i) {
-      cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT) * kChangeScale,
-                   stats.at<int>(i, cv::CC_STAT_TOP) * kChangeScale,
-                   stats.at<int>(i, cv::CC_STAT_WIDTH) * kChangeScale,
-                   stats.at<int>(i, cv::CC_STAT_HEIGHT) * kChangeScale);
-      box -= cv::Point(options.area_margin, options.area_margin);
-      box += cv::Size(2 * options.area_margin, 2 * options.area_margin);
-      box &= whole;
-      if (box.area() > 0) boxes.push_back(box);
-    }
-    merge_overlapping(boxes);
-    double area = 0;
-    for (const auto& b : boxes) area += b.area();
-    if (area > 0.5 * whole.area()) return std::nullopt;
-    return boxes;
+    double largest = 0;
+    cv::minMaxLoc(changed, nullptr, &largest);
+    return largest > options.change_threshold;
   }
 };
 
@@ -194,18 +172,15 @@ std::vector<reasoning::Observation> TableObjectStage::process(const Image& image
   ++m.looked.images;
   const bool changed_mode = m.options.recognition == TableRecognition::changed;
   cv::Mat small;
-  std::optional<std::vector<cv::Rect>> changed;
-  if (changed_mode) {
+  if (changed_mode)
     cv::resize(image.bgr, small, cv::Size(), 1.0 / kChangeScale, 1.0 / kChangeScale,
                cv::INTER_AREA);
-    if (m.since_whole >= 0 && m.expected.empty())
-      changed = m.changed_boxes(small, image.bgr.size());
-  }
-  const bool whole = changed_mode ? !changed
-                                  : m.options.recognition == TableRecognition::whole || !m.areas ||
-                                        m.since_whole < 0 || !m.expected.empty() ||
-                                        (m.options.whole_image_every > 0 &&
-                                         m.since_whole + 1 >= m.options.whole_image_every);
+  const bool whole =
+      changed_mode ? m.since_whole < 0 || !m.expected.empty() || m.changed_since_reference(small)
+                   : m.options.recognition == TableRecognition::whole || !m.areas ||
+                         m.since_whole < 0 || !m.expected.empty() ||
+                         (m.options.whole_image_every > 0 &&
+                          m.since_whole + 1 >= m.options.whole_image_every);
   std::vector<perception::ObjectHypothesis> found;
   if (whole) {
     found = m.recogniser.recognise(image.bgr, m.expected);
@@ -214,14 +189,7 @@ std::vector<reasoning::Observation> TableObjectStage::process(const Image& image
     m.looked.pixel_share += 1;
     if (changed_mode) m.reference = small;
   } else if (changed_mode) {
-    found = changed->empty() ? m.last : m.recognise_boxes(image.bgr, *changed);
-    for (const auto& b : *changed) {
-      const cv::Rect r(b.x / kChangeScale, b.y / kChangeScale,
-                       (b.br().x + kChangeScale - 1) / kChangeScale - b.x / kChangeScale,
-                       (b.br().y + kChangeScale - 1) / kChangeScale - b.y / kChangeScale);
-      const cv::Rect inside_small = r & cv::Rect(0, 0, small.cols, small.rows);
-      small(inside_small).copyTo(m.reference(inside_small));
-    }
+    found = m.last;  // nothing changed: the objects seen in the reference image
     ++m.since_whole;
   } else {
     found = m.task_based(image.bgr);
@@ -229,11 +197,9 @@ std::vector<reasoning::Observation> TableObjectStage::process(const Image& image
   }
   // §7.3: several new objects at once (an assembly was put down) while the hands hold parts:
   // those parts are expectations in the voting of this image.
-  if ((whole || changed_mode) && m.expected.empty() && !m.held.empty() &&
-      found.size() >= m.previous + 2) {
+  if (whole && m.expected.empty() && !m.held.empty() && found.size() >= m.previous + 2) {
     found = m.recogniser.recognise(image.bgr, m.held);
     ++m.used_hands;
-    if (changed_mode) m.reference = small;
   }
   m.previous = found.size();
   o.table = perception::table_frame(found, t, image.bgr.size(), m.options.mm_per_pixel);

@@ -272,11 +272,11 @@ TEST(TableObjectStageTaskBased, BadOptionsAreRefusedByName) {
   EXPECT_FALSE(table_recognition_from_string("tasks"));
 }
 
-// Change-based recognition: the same two tables with sensor noise on every image. Noise alone
-// changes nothing, so nothing is recognised; from `before` to `after` the cube became a nut and
-// the bolt was taken: both are changes, both are seen (unlike task-based, which kept the bolt),
-// and only the changed boxes are looked at.
-TEST(TableObjectStageChanged, OnlyWhereTheImageChangedAndNoiseIsNoChange) {
+// Change-based recognition: the same two tables with sensor noise on every image. Noise alone is
+// no change, so nothing is recognised and the objects are kept; from `before` to `after` the
+// cube became a nut and the bolt was taken: the whole image is recognised again, and both
+// changes are seen (unlike task-based, which kept the bolt).
+TEST(TableObjectStageChanged, OnlyAChangedImageIsRecognisedAndNoiseIsNoChange) {
   const auto tables = two_tables();
   auto noisy = [](const cv::Mat& image, int seed) {
     cv::Mat noise(image.size(), CV_16SC3), out;
@@ -296,16 +296,15 @@ TEST(TableObjectStageChanged, OnlyWhereTheImageChangedAndNoiseIsNoChange) {
   EXPECT_EQ(observed(stage.process(Image{0.04, noisy(tables.before, 2), Camera::table}, 0.04)),
             first);
   EXPECT_EQ(stage.looked().whole_images, 1);
-  EXPECT_DOUBLE_EQ(stage.looked().pixel_share, 1.0);  // the noisy second image: nothing looked at
   EXPECT_EQ(observed(stage.process(Image{0.08, noisy(tables.after, 3), Camera::table}, 0.08)),
             (std::vector<std::string>{"orange-rhomb-nut", "wood-bar3"}));
-  EXPECT_EQ(stage.looked().whole_images, 1);
-  const double looked_at = stage.looked().pixel_share - 1;
-  EXPECT_GT(looked_at, 0.02);
-  EXPECT_LT(looked_at, 0.30);
-  // The reference was renewed inside the boxes: the same table again is no change.
-  stage.process(Image{0.12, noisy(tables.after, 4), Camera::table}, 0.12);
-  EXPECT_DOUBLE_EQ(stage.looked().pixel_share - 1, looked_at);
+  EXPECT_EQ(stage.looked().whole_images, 2);
+  // The reference is the recognised image now: the same table again is no change.
+  EXPECT_EQ(observed(stage.process(Image{0.12, noisy(tables.after, 4), Camera::table}, 0.12)),
+            (std::vector<std::string>{"orange-rhomb-nut", "wood-bar3"}));
+  EXPECT_EQ(stage.looked().images, 4);
+  EXPECT_EQ(stage.looked().whole_images, 2);
+  EXPECT_DOUBLE_EQ(stage.looked().pixel_share, 2.0);
   EXPECT_EQ(table_recognition_from_string("changed"), TableRecognition::changed);
   o.change_threshold = 0;
   ASSERT_FALSE(TableObjectStage::create(o));

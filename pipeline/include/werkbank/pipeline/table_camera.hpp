@@ -35,15 +35,14 @@
 //   TableCameraOptions o;  o.recognition = TableRecognition::task_based;
 //   stage.look_in(workbench.snapshot().areas);   // the Workbench does this before every image
 //
-// Change-based recognition (`recognition = changed`): only where the image changed since the
-// recognition that saw it. Both images are scaled down 4x (which averages the sensor noise
-// away), a pixel whose largest channel difference exceeds `change_threshold` has changed, and
-// each group of changed pixels gives a box, widened by `area_margin`; the boxes are recognised
-// and kept as in task-based recognition. The reference image is replaced only inside the boxes
-// looked at, so a slow change (a part nudged a pixel per image, the light drifting) adds up
-// until it is seen. The whole image is recognised on the first image, when §7.3 expectations
-// are pending, and when the changed boxes cover more than half of it. No change: no
-// recognition, the previous objects are kept.
+// Change-based recognition (`recognition = changed`): the whole image, but only when it changed
+// since the image last recognised (the reference). Both are scaled down 4x (which averages
+// sensor noise away) and the image has changed when a pixel's largest channel difference exceeds
+// `change_threshold`; otherwise the reference's objects are the table again. The reference is
+// renewed only by a recognition, so a slow change (a part nudged a pixel per image, the light
+// drifting) adds up until it is seen. (Recognising only the changed boxes lost objects next to
+// a change, crops not being seen as the whole image is: docs/results.md, "Real time".)
+
 #include <array>
 #include <filesystem>
 #include <memory>
@@ -61,8 +60,8 @@ namespace werkbank::pipeline {
 
 // Whole image every frame, task-based (§6.7, above), or task-based's baseline `interval`: the
 // whole image every whole_image_every images and nothing in between (as task-based with areas
-// that never have a piece), which shows what the areas themselves add; or only where the image
-// changed (above).
+// that never have a piece), which shows what the areas themselves add; or the whole image only
+// when it changed (above).
 enum class TableRecognition { whole, task_based, interval, changed };
 std::string_view to_string(TableRecognition recognition);
 std::optional<TableRecognition> table_recognition_from_string(std::string_view word);
@@ -82,7 +81,8 @@ struct TableCameraOptions {
   // area reaches this far out of it: half a 5-hole bar at 0.8 mm/px).
   int area_margin = 40;
   // Changed: the largest channel difference (grey levels, of the 4x smaller images) above which
-  // a pixel has changed.
+  // the image has changed. Well above sensor noise (σ 2-4 grey levels is σ 0.5-1 after the 4x
+  // averaging), below what a part taken, put down or moved does to its pixels.
   int change_threshold = 24;
   // Person-camera pixels to table coordinates in mm (3 x 3 homography, row-major), for the
   // areas. Default: the 192 x 144 person camera's table region (x 0-192, y 70-144, where the
