@@ -82,7 +82,7 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
   ev->add_option("--samples", ea->evaluation.samples, "Override N per hand");
   ev->add_option("--baseline-frames", ea->evaluation.baseline_frames,
                  "Frames at the end of the reach the nearest-object baseline votes over (default "
-                 "1)")
+                 "8, chosen on persons 201-206)")
       ->check(CLI::PositiveNumber);
   ev->add_flag("--sweep", ea->sweep,
                "Sweep F_necessary over 1.00 1.02 1.05 1.10 1.30 2.0 (F_missing mirrored)");

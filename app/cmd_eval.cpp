@@ -40,10 +40,12 @@ void setup_symbolic(CLI::App& root, Invocation& invocation) {
   cmd->add_option("--blocks", e.blocks,
                   "Blocks of --sessions sessions (block b starts at seed + b * sessions); more "
                   "than 1: mean and minimum over the blocks (default 1)");
-  cmd->add_option("--window", e.window,
-                  "Images of the majority-filter baseline (default 17, chosen on seeds 1-3000)");
+  cmd->add_option(
+      "--window", e.window,
+      "Images of the majority-filter baseline (default 13, chosen with --majority-t-skip on "
+      "seeds 1-1000)");
   cmd->add_option("--majority-t-skip", e.majority_t_skip,
-                  "Hysteresis of the majority-filter baseline's detector, seconds (default 0)");
+                  "Hysteresis of the majority-filter baseline's detector, seconds (default 0.8)");
   cmd->add_option("--n-rec", flags->n_rec, "N_rec instead of the options file's");
   cmd->add_option("--t-skip", flags->t_skip, "T_skip (s) instead of the options file's");
   cmd->add_option("--options", flags->options_file,

@@ -59,7 +59,8 @@ struct ActionEvaluationOptions {
   bool compare_activities = true;         // run the Ch. 5 recogniser beside it
   // The nearest-object baseline: the object of the right type nearest to the hand's end of
   // reach in each of the reach's last `baseline_frames` frames, and the majority of those.
-  int baseline_frames = 1;
+  // Chosen on validation persons 201-206 over 1, 2, 4, 8, 12 (docs/results.md).
+  int baseline_frames = 8;
 };
 
 struct ActionRow {

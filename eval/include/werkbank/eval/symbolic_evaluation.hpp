@@ -53,7 +53,7 @@ std::vector<sim::TruthAction> detect_actions(const sim::GeneratedSession& sessio
 std::vector<EvaluationRow> evaluate_symbolic(const std::vector<double>& levels, int sessions,
                                              unsigned seed, const sim::GeneratorOptions& generator,
                                              const reasoning::PartMemoryOptions& memory,
-                                             int window = 17, double majority_t_skip = 0);
+                                             int window = 13, double majority_t_skip = 0.8);
 
 // The table of docs/results.md.
 std::string format_evaluation(const std::vector<EvaluationRow>& rows);
@@ -66,8 +66,10 @@ struct SymbolicEvaluationOptions {
   int sessions = 1000;  // per noise level, >= 1
   unsigned seed = 1;    // of the first session
   int blocks = 1;       // blocks of `sessions` sessions; block b starts at seed + b * sessions
-  int window = 17;      // images of the majority-filter baseline (chosen on seeds 1-3000)
-  double majority_t_skip = 0;  // the baseline detector's hysteresis, seconds (>= 0)
+  // The majority-filter baseline: its window (images) and its detector's hysteresis (s, >= 0),
+  // chosen together on validation seeds 1-1000 at levels 1 and 2 (docs/results.md).
+  int window = 13;
+  double majority_t_skip = 0.8;
   std::vector<double> levels{0, 0.5, 1, 2, 4};
   sim::GeneratorOptions generator;
   reasoning::PartMemoryOptions memory;
