@@ -44,7 +44,8 @@ TEST(ActivityRecognition, GeneratedSequenceIsRecognised) {
   int total = 0;
   for (const auto& p : report.parents) total += p.total;
   EXPECT_EQ(total, 6);  // 6 parent models of 12 child models
-  EXPECT_GE(report.parent_rate(), 4.0 / 6) << format_report(report);
+  // All six are recognised (1000 samples, models of 3 persons); one miss is the margin.
+  EXPECT_GE(report.parent_rate(), 5.0 / 6) << format_report(report);
 }
 
 // The domain gives every parent recognition its hand and action, and its Put/Screw type; a

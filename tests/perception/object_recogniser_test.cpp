@@ -55,7 +55,9 @@ void count(const sim::TableScene& s, const std::vector<ObjectHypothesis>& hs, Co
 }  // namespace
 
 // The shipped model (data/objects/baufix/model.yml.gz, trained on rendered scenes of seed 1) on
-// four medium scenes of another seed: docs/results.md's medium-level target on a small subset.
+// four medium scenes of another seed: docs/results.md's medium-level figures (recall 0.956,
+// precision 0.992, type 0.996 on 200 test images) on a small subset, at the claim minus a
+// margin (here 29 of 32 parts found, all 29 detections right and rightly named).
 TEST(ObjectRecogniser, ShippedModelFindsMediumScenePartsOfAnotherSeed) {
   auto model = ObjectRecogniser::load(data_file("objects/baufix/model.yml.gz"));
   ASSERT_TRUE(model) << model.error().message;
@@ -67,9 +69,9 @@ TEST(ObjectRecogniser, ShippedModelFindsMediumScenePartsOfAnotherSeed) {
     count(s, model->recognise(s.image), c);
   }
   ASSERT_GT(c.truth, 15);
-  EXPECT_GE(c.found, 0.85 * c.truth) << c.found << " of " << c.truth;
-  EXPECT_GE(c.found, 0.9 * c.detections) << c.found << " of " << c.detections << " detections";
-  EXPECT_GE(c.right, 0.85 * c.found) << c.right << " of " << c.found;
+  EXPECT_GE(c.found, 0.90 * c.truth) << c.found << " of " << c.truth;
+  EXPECT_GE(c.found, 0.97 * c.detections) << c.found << " of " << c.detections << " detections";
+  EXPECT_GE(c.right, 0.97 * c.found) << c.right << " of " << c.found;
 }
 
 // Trained from VOC-labelled images, with and without the appearance features (oriented
