@@ -38,6 +38,22 @@ bool cut_by(const cv::Rect& box, const cv::Rect& area, cv::Size image) {
          (box.br().y >= area.br().y && area.br().y < image.height);
 }
 
+// Overlapping boxes become their union, until none overlap.
+void merge_overlapping(std::vector<cv::Rect>& boxes) {
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t i = 0; i < boxes.size() && !merged; ++i)
+      for (size_t j = i + 1; j < boxes.size() && !merged; ++j)
+        if ((boxes[i] & boxes[j]).area() > 0) {
+          boxes[i] |= boxes[j];
+          boxes.erase(boxes.begin() + static_cast<long>(j));
+          merged = true;
+        }
+  }
+}
+
+constexpr int kChangeScale = 4;  // the change test's images are this many times smaller
+
 }  // namespace
 
 std::string_view to_string(TableRecognition recognition) {
@@ -48,6 +64,8 @@ std::string_view to_string(TableRecognition recognition) {
       return "task-based";
     case TableRecognition::interval:
       return "interval";
+    case TableRecognition::changed:
+      return "changed";
   }
   return "whole";
 }
@@ -56,6 +74,7 @@ std::optional<TableRecognition> table_recognition_from_string(std::string_view w
   if (word == "whole") return TableRecognition::whole;
   if (word == "task-based") return TableRecognition::task_based;
   if (word == "interval") return TableRecognition::interval;
+  if (word == "changed") return TableRecognition::changed;
   return std::nullopt;
 }
 
@@ -69,6 +88,9 @@ Status TableCameraOptions::validate() const {
   if (area_margin < 0)
     return Status::failure("table_camera.area_margin must be >= 0, got " +
                            std::to_string(area_margin));
+  if (change_threshold < 1 || change_threshold > 255)
+    return Status::failure("table_camera.change_threshold must be in [1, 255], got " +
+                           std::to_string(change_threshold));
   return ok_status();
 }
 
@@ -83,6 +105,8 @@ struct TableObjectStage::Impl {
   std::vector<perception::ObjectHypothesis> last;  // the previous image's objects
   int since_whole = -1;                            // images since the last whole one
   Looked looked;
+
+  cv::Mat reference;  // changed: the 4x smaller image the objects in `last` were seen in
 
   // §6.7: recognise inside the areas' boxes, keep the previous objects elsewhere (header).
   std::vector<perception::ObjectHypothesis> task_based(const cv::Mat& bgr) {
@@ -103,6 +127,21 @@ struct TableObjectStage::Impl {
     looked.pixel_share += pixels / std::max(1, bgr.cols * bgr.rows);
     return out;
   }
+
+  // Changed: whether `small` differs from the reference anywhere (header): a pixel whose
+  // largest channel difference exceeds change_threshold. No reference yet, or another size: a
+  // change.
+  bool changed_since_reference(const cv::Mat& small) const {
+    if (reference.empty() || reference.size() != small.size()) return true;
+    cv::Mat diff, channels[3], changed;
+    cv::absdiff(small, reference, diff);
+    cv::split(diff, channels);
+    cv::max(channels[0], channels[1], changed);
+    cv::max(changed, channels[2], changed);
+    double largest = 0;
+    cv::minMaxLoc(changed, nullptr, &largest);
+    return largest > options.change_threshold;
+  }
 };
 
 TableObjectStage::TableObjectStage(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -116,7 +155,7 @@ Result<TableObjectStage> TableObjectStage::create(const TableCameraOptions& opti
   if (!recogniser) return recogniser.error();
   if (auto s = options.validate(); !s) return s.error();
   auto impl = std::make_unique<Impl>(
-      Impl{std::move(recogniser.value()), options, {}, {}, 0, 0, std::nullopt, {}, -1, {}});
+      Impl{std::move(recogniser.value()), options, {}, {}, 0, 0, std::nullopt, {}, -1, {}, {}});
   return TableObjectStage(std::move(impl));
 }
 
@@ -131,16 +170,27 @@ std::vector<reasoning::Observation> TableObjectStage::process(const Image& image
   Impl& m = *impl_;
   const double cpu_start = thread_cpu_seconds();
   ++m.looked.images;
+  const bool changed_mode = m.options.recognition == TableRecognition::changed;
+  cv::Mat small;
+  if (changed_mode)
+    cv::resize(image.bgr, small, cv::Size(), 1.0 / kChangeScale, 1.0 / kChangeScale,
+               cv::INTER_AREA);
   const bool whole =
-      m.options.recognition == TableRecognition::whole || !m.areas || m.since_whole < 0 ||
-      !m.expected.empty() ||
-      (m.options.whole_image_every > 0 && m.since_whole + 1 >= m.options.whole_image_every);
+      changed_mode ? m.since_whole < 0 || !m.expected.empty() || m.changed_since_reference(small)
+                   : m.options.recognition == TableRecognition::whole || !m.areas ||
+                         m.since_whole < 0 || !m.expected.empty() ||
+                         (m.options.whole_image_every > 0 &&
+                          m.since_whole + 1 >= m.options.whole_image_every);
   std::vector<perception::ObjectHypothesis> found;
   if (whole) {
     found = m.recogniser.recognise(image.bgr, m.expected);
     m.since_whole = 0;
     ++m.looked.whole_images;
     m.looked.pixel_share += 1;
+    if (changed_mode) m.reference = small;
+  } else if (changed_mode) {
+    found = m.last;  // nothing changed: the objects seen in the reference image
+    ++m.since_whole;
   } else {
     found = m.task_based(image.bgr);
     ++m.since_whole;
@@ -198,17 +248,7 @@ std::vector<std::array<int, 4>> TableObjectStage::boxes_of(const perception::Uni
       box &= image;
       if (box.area() > 0) boxes.push_back(box);
     }
-  // Overlapping boxes become their union, until none overlap.
-  for (bool merged = true; merged;) {
-    merged = false;
-    for (size_t i = 0; i < boxes.size() && !merged; ++i)
-      for (size_t j = i + 1; j < boxes.size() && !merged; ++j)
-        if ((boxes[i] & boxes[j]).area() > 0) {
-          boxes[i] |= boxes[j];
-          boxes.erase(boxes.begin() + static_cast<long>(j));
-          merged = true;
-        }
-  }
+  merge_overlapping(boxes);
   std::vector<std::array<int, 4>> out;
   for (const auto& b : boxes) out.push_back({b.x, b.y, b.width, b.height});
   return out;

@@ -272,5 +272,45 @@ TEST(TableObjectStageTaskBased, BadOptionsAreRefusedByName) {
   EXPECT_FALSE(table_recognition_from_string("tasks"));
 }
 
+// Change-based recognition: the same two tables with sensor noise on every image. Noise alone is
+// no change, so nothing is recognised and the objects are kept; from `before` to `after` the
+// cube became a nut and the bolt was taken: the whole image is recognised again, and both
+// changes are seen (unlike task-based, which kept the bolt).
+TEST(TableObjectStageChanged, OnlyAChangedImageIsRecognisedAndNoiseIsNoChange) {
+  const auto tables = two_tables();
+  auto noisy = [](const cv::Mat& image, int seed) {
+    cv::Mat noise(image.size(), CV_16SC3), out;
+    cv::theRNG().state = static_cast<std::uint64_t>(seed);
+    cv::randn(noise, 0, 4);
+    image.convertTo(out, CV_16SC3);
+    out += noise;
+    out.convertTo(out, CV_8UC3);
+    return out;
+  };
+  TableCameraOptions o;
+  o.recognition = TableRecognition::changed;
+  auto stage = TableObjectStage::create(o).value();
+  const std::vector<std::string> first{"blue-cube", "red-round-bolt", "wood-bar3"};
+  EXPECT_EQ(observed(stage.process(Image{0.0, noisy(tables.before, 1), Camera::table}, 0.0)),
+            first);
+  EXPECT_EQ(observed(stage.process(Image{0.04, noisy(tables.before, 2), Camera::table}, 0.04)),
+            first);
+  EXPECT_EQ(stage.looked().whole_images, 1);
+  EXPECT_EQ(observed(stage.process(Image{0.08, noisy(tables.after, 3), Camera::table}, 0.08)),
+            (std::vector<std::string>{"orange-rhomb-nut", "wood-bar3"}));
+  EXPECT_EQ(stage.looked().whole_images, 2);
+  // The reference is the recognised image now: the same table again is no change.
+  EXPECT_EQ(observed(stage.process(Image{0.12, noisy(tables.after, 4), Camera::table}, 0.12)),
+            (std::vector<std::string>{"orange-rhomb-nut", "wood-bar3"}));
+  EXPECT_EQ(stage.looked().images, 4);
+  EXPECT_EQ(stage.looked().whole_images, 2);
+  EXPECT_DOUBLE_EQ(stage.looked().pixel_share, 2.0);
+  EXPECT_EQ(table_recognition_from_string("changed"), TableRecognition::changed);
+  o.change_threshold = 0;
+  ASSERT_FALSE(TableObjectStage::create(o));
+  EXPECT_EQ(TableObjectStage::create(o).error().message,
+            "table_camera.change_threshold must be in [1, 255], got 0");
+}
+
 }  // namespace
 }  // namespace werkbank::pipeline
