@@ -89,7 +89,7 @@ void setup(CLI::App& root, Invocation& invocation) {
       "dialog",
       "Talk to werkbank in text: instructions, questions about the hands and the table, names, "
       "guided building. Reads stdin line by line; a line starting with '{' is a JSON event "
-      "(pick, place, put, screw, new) applied to the scene");
+      "(pick, place, put, screw, unscrew, new) applied to the scene");
   auto o = std::make_shared<DialogOptions>();
   cmd->add_option("--db", o->database, database_help());
   cmd->add_option("--scene", o->scene,

@@ -319,6 +319,7 @@ Reply Dialog::Impl::answer_hands(const Turn& turn) {
     parts.push_back("your " + std::string(to_string(h)) + " hand " +
                     (what.empty() ? "is empty" : "holds " + what));
   }
+  last_hand_question_ = turn.u;
   if (asked.size() == 2 && reply.referents.empty())
     reply.text = "Both your hands are empty.";
   else
@@ -538,17 +539,134 @@ Reply Dialog::Impl::answer_fits(const Turn& turn) {
   return reply;
 }
 
+// "Unscrew the cube", "take it apart", "take the ring off the bolt": the assembly whose
+// outermost part (its nut part, else its last misc part) comes off into the free hand.
+Reply Dialog::Impl::instruct_unscrew(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::reject;
+  const auto& u = turn.u;
+  std::vector<Thing> composites;
+  for (const auto& t : turn.all)
+    if (t.is_assembly()) composites.push_back(t);
+  auto outer = [](const Thing& a) {
+    Thing o = thing_of(assembly::print_notation(a.structure->components().back()));
+    o.id = a.id;
+    o.hand = a.hand;
+    o.x = a.x;
+    o.y = a.y;
+    return o;
+  };
+  const Thing* chosen = nullptr;
+  std::optional<Thing> named_part;  // the part the person named, when it is an outer part
+  auto held_first = [](std::vector<Thing>& c) {
+    std::stable_sort(c.begin(), c.end(), [](const Thing& a, const Thing& b) {
+      return a.hand.has_value() > b.hand.has_value();
+    });
+  };
+  const std::optional<NounPhrase>& about = u.target ? u.target : u.object;
+  if (about) {
+    const bool means_assembly = about->pronoun != Pronoun::none || !about->name.empty() ||
+                                about->assembly_only || about->noun == "assembly";
+    if (u.target || means_assembly) {
+      if (auto r = resolve_slot(turn, *about, turn.bound_object, true, true, chosen)) return *r;
+    } else {
+      std::vector<Thing> outers;
+      for (const auto& a : composites) outers.push_back(outer(a));
+      auto r = resolve(*about, outers, false);
+      held_first(r.matches);
+      if (!r.matches.empty()) {
+        chosen = turn.find(r.matches.front().id);
+        named_part = r.matches.front();
+      } else {
+        if (auto rr = resolve_slot(turn, *about, turn.bound_object, true, false, chosen))
+          return *rr;
+      }
+    }
+  } else {
+    std::vector<Thing> held;
+    for (const auto& a : composites)
+      if (a.hand) held.push_back(a);
+    if (held.empty()) {
+      reply.text = "You are not holding an assembly: take the one to take apart first.";
+      return reply;
+    }
+    if (held.size() == 2) {
+      reply.text =
+          "Both your hands hold an assembly: put one down first, the part that comes off "
+          "needs a free hand.";
+      return reply;
+    }
+    chosen = turn.find(held.front().id);
+  }
+  if (!chosen) return reply;
+  reply.referents = {chosen->id};
+  if (!chosen->is_assembly()) {
+    reply.text = capitalise(describe(*chosen)) +
+                 (chosen->part() ? " is a single part: there is nothing to unscrew."
+                                 : " cannot be taken apart.");
+    return reply;
+  }
+  const Thing removed = outer(*chosen);
+  const std::string removed_words = describe(removed);
+  const std::string verb = chosen->structure->is_complete() ? "Unscrew " : "Take ";
+  const std::string off = chosen->structure->is_complete() ? " from " : " off ";
+  if (named_part && u.target) {
+    // "unscrew the ring from the bolt" where the ring is not the outer part: say which is.
+  }
+  if (!chosen->hand) {
+    reply.act = Act::instruction;
+    reply.text = "Take " + describe(*chosen) + " first; then " +
+                 (verb == "Unscrew " ? "unscrew " : "take ") + removed_words + off + "it.";
+    auto hand = scene().hand(Hand::left).empty() ? Hand::left : Hand::right;
+    reply.action = Action{"take", chosen->id, "", std::string(to_string(hand))};
+    mention({chosen->id}, true);
+    return reply;
+  }
+  const Hand free = reasoning::other(*chosen->hand);
+  if (!scene().hand(free).empty()) {
+    reply.text = capitalise(hand_text(free)) + " is full: it holds " + holding(free) +
+                 ". Put it down first; " + removed_words + " needs a free hand.";
+    return reply;
+  }
+  reply.act = Act::instruction;
+  reply.text =
+      verb + removed_words + off + describe(*chosen) + ": it goes into " + hand_text(free) + ".";
+  reply.action = Action{"unscrew", chosen->id, "", std::string(to_string(*chosen->hand))};
+  reply.reason = "the outermost part of " + chosen->notation;
+  mention({chosen->id}, true);
+  return reply;
+}
+
 // "What next?"
 Reply Dialog::Impl::answer_next(const Turn& turn) {
   Reply reply = turn.reply;
   if (guide_) {
     reply.act = Act::guide;
     reply.text = describe_step(guide_->step);
-  } else {
-    reply.act = Act::answer;
+    if (guide_->off_plan && !guide_->advice.empty())
+      reply.text = "First put the last action right: " + guide_->advice + " Then: " + reply.text;
+    return reply;
+  }
+  reply.act = Act::answer;
+  // Only what this database can build: its named assemblies.
+  std::vector<std::string> names;
+  if (store_)
+    if (auto stored_names = store_->names()) names = std::move(stored_names).value();
+  if (!store_) {
     reply.text =
-        "We are not building anything. Say, for example, 'let's build the "
-        "airplane'.";
+        "We are not building anything, and I have no assembly database, so I know no plans.";
+  } else if (names.empty()) {
+    reply.text =
+        "We are not building anything, and the database has no assemblies to build yet: build "
+        "one, name it ('this is the tower'), and I can guide you through it.";
+  } else {
+    reply.text =
+        "We are not building anything. Say, for example, 'let's build the " + names.front() + "'.";
+    if (names.size() > 1) {
+      std::string listed;
+      for (const auto& n : names) listed += (listed.empty() ? "" : ", ") + n;
+      reply.text += " Assemblies I can guide you through: " + listed + ".";
+    }
   }
   return reply;
 }

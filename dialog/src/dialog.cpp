@@ -231,7 +231,15 @@ Reply Dialog::Impl::respond_english(std::string_view utterance, double t) {
   KnownNames known;
   if (store_)
     if (auto names = store_->names()) known = std::move(names).value();
-  const Utterance u = parse_utterance(utterance, lexicon_, known);
+  Utterance u = parse_utterance(utterance, lexicon_, known);
+  if (u.intent == Intent::hand_ellipsis && pending_) {
+    // "left hand?" answering "Which bolt …?": the one in that hand.
+    NounPhrase np;
+    np.hand = u.hand;
+    np.text = std::string(utterance);
+    u.intent = Intent::fragment;
+    u.object = np;
+  }
   if (auto answered = answer_pending(u, reply)) return *answered;
   return handle(u, std::nullopt, std::nullopt, reply);
 }
@@ -330,6 +338,18 @@ Reply Dialog::Impl::handle(const Utterance& u, const std::optional<std::string>&
       return answer_used(turn);
     case Intent::ask_why:
       return answer_why(turn);
+    case Intent::ask_held_at:
+      return answer_held_at(turn);
+    case Intent::ask_mistakes:
+      return answer_mistakes(turn);
+    case Intent::hand_ellipsis:
+      return answer_hand_ellipsis(turn);
+    case Intent::stop_guide:
+      return stop_guide(reply);
+    case Intent::restart_guide:
+      return restart_guide(reply);
+    case Intent::unscrew:
+      return instruct_unscrew(turn);
   }
   return reply;
 }

@@ -60,6 +60,28 @@ struct Guide {
   std::size_t step = 0;
   std::map<std::string, std::string> placed;  // name given by a place step -> scene id
   std::string mistake;                        // the kind of the last feedback's mistake, or ""
+  // The hands when each step up to the current one became due (expected[step] now): a
+  // mistake undone (the wrong part put back, the nut unscrewed) brings them back, and an
+  // undo of done steps brings back an earlier one.
+  std::vector<reasoning::HandStates> expected;
+  bool off_plan = false;  // a mistake not yet put right
+  std::string advice;     // the last mistake's feedback: what to do about it
+  // Mistakes on top of mistakes: the hands before each and the advice that was due then,
+  // so undoing the last one brings back the advice of the one before.
+  struct Detour {
+    reasoning::HandStates hands;
+    std::string advice;
+  };
+  std::vector<Detour> detours;
+  reasoning::HandStates hands;  // after the last action observed
+};
+
+// A mistake of a guided session, for "what did I do wrong?".
+struct Mistake {
+  double t = 0;
+  std::string kind;  // wrong-colour, …, or "" for an action no step asks for
+  std::string text;  // the feedback
+  bool put_right = false;
 };
 
 // What a noun phrase refers to.
@@ -89,7 +111,8 @@ struct Turn {
 struct Observed {
   ActionKind kind = ActionKind::pick;
   std::string id;        // the item picked, placed, made or added
-  std::string notation;  // its notation
+  std::string notation;  // its notation (put, screw, unscrew: the assembly after it)
+  std::string removed;   // unscrew: what came off
 };
 
 // An instruction werkbank gave.
@@ -114,7 +137,11 @@ class Dialog::Impl {
 
   // dialog.cpp: the turn.
   Reply respond(std::string_view utterance, const reasoning::SceneState& scene, double t);
-  void recall(SessionMemory memory) { memory_ = std::move(memory); }
+  void recall(SessionMemory memory) {
+    memory_ = std::move(memory);
+    past_focus_.reset();
+    held_moment_.reset();
+  }
   // guidance.cpp
   std::optional<Reply> observe(const reasoning::ActionEvent& event,
                                const reasoning::SceneState& after);
@@ -194,6 +221,8 @@ class Dialog::Impl {
   Reply answer_fragment(const Turn& turn);
   Reply answer_help(const Turn& turn);
   Reply answer_buildable(const Turn& turn);
+  // "unscrew the cube", "take it apart": the undo of Put / Screw on a held assembly.
+  Reply instruct_unscrew(const Turn& turn);
 
   // A thing's size from the catalogue (data/parts.json), for long / short and big / small:
   // `length` — a misc part's holes, a bolt's thread length (nothing for nuts and
@@ -209,6 +238,10 @@ class Dialog::Impl {
   Reply answer_how_built(const Turn& turn);
   Reply answer_used(const Turn& turn);
   Reply answer_why(const Turn& turn);
+  Reply answer_held_at(const Turn& turn);
+  Reply answer_mistakes(const Turn& turn);
+  // "left hand?": the last question about a hand, about this hand.
+  Reply answer_hand_ellipsis(const Turn& turn);
   // The event as the person did it, in the past tense: "you took the red round bolt with
   // your left hand".
   std::string said_in_past(const reasoning::ActionEvent& e) const;
@@ -226,6 +259,11 @@ class Dialog::Impl {
 
   // guidance.cpp
   Reply start_guide(const std::string& name, Reply reply);
+  Reply stop_guide(Reply reply);
+  Reply restart_guide(Reply reply);
+  // The feedback when the hands are back as the plan has them after a mistake or an undo
+  // (Guide::expected), or nullopt.
+  std::optional<std::string> back_on_plan(const Observed& observed);
   std::string describe_step(std::size_t index) const;
   std::string step_text(std::size_t index) const;
   std::string guide_feedback(const Observed& observed);
@@ -259,6 +297,17 @@ class Dialog::Impl {
   long clock_ = 0;
   std::shared_ptr<Pending> pending_;
   std::shared_ptr<Guide> guide_;
+  std::string guided_name_;  // the assembly guided last, for "restart"
+  std::vector<Mistake> mistakes_;
+  bool ever_guided_ = false;
+  // Questions about the past: the event talked about last ("before that" is before it),
+  // the last question about a hand and its moment (for "left hand?": the hands after event
+  // held_moment_, -1 before the first) .
+  std::optional<std::size_t> past_focus_;
+  std::optional<Utterance> last_hand_question_;
+  std::optional<long> held_moment_;
+  std::string held_moment_words_;
+  bool reuse_moment_ = false;
   LanguageChoice language_choice_ = LanguageChoice::automatic;
   Language language_ = Language::en;
 };
@@ -287,6 +336,9 @@ std::string capitalise(std::string s);
 std::string hand_text(Hand h);
 // "(120, 300)"
 std::string coordinates(double x, double y);
+// The notation without the parts' identities, as replies show it: "[red-hexagon-bolt
+// wood-bar5]" for "[red-hexagon-bolt#1 wood-bar5#2]" (identities are internal).
+std::string plain_notation(const Assembly& a);
 // The description of a noun phrase for "There is no …": the typed words without article,
 // from the system's side (from_system_side).
 std::string np_words(const NounPhrase& np);

@@ -230,6 +230,12 @@ Result<German> German::parse(std::string_view json_text, std::string_view source
     return Result<German>::failure(where + ": " + e.what());
   }
   de.vocabulary_.insert(read.vocabulary.begin(), read.vocabulary.end());
+  if (j.contains("frequent_words")) {
+    std::vector<std::string> frequent;
+    for (const auto& w : j.at("frequent_words"))
+      frequent.push_back(german_lower(w.get<std::string>()));
+    de.frequent_ = FrequentWords::of(frequent);
+  }
   return de;
 }
 
@@ -278,7 +284,7 @@ int German::german_words(std::string_view utterance, const Lexicon& english) con
 }
 
 std::string German::closest_word(std::string_view word) const {
-  return dialog::closest_word(word, vocabulary_, 2);
+  return dialog::closest_word(word, vocabulary_, 2, &frequent_);
 }
 
 std::vector<German::Token> German::translate(const std::vector<std::string>& words,

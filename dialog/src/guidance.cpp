@@ -2,6 +2,10 @@
 // performed actions fit the given construction plan"): the plan of a stored assembly (or one
 // made from its structure, Fig. 7.6), step by step, with feedback on every action event the
 // owner of the scene reports — events its two-hand model (reasoning/) has applied already.
+#include <algorithm>
+#include <array>
+#include <cctype>
+
 #include "dialog_internal.hpp"
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/core/text.hpp"
@@ -69,11 +73,53 @@ Reply Dialog::Impl::start_guide(const std::string& name, Reply reply) {
     reply.text = "The plan of the " + name + " has no steps.";
     return reply;
   }
+  guide->expected = {scene_ ? scene().hands : reasoning::HandStates{}};
+  guide->hands = guide->expected.front();
   guide_ = guide;
+  guided_name_ = name;
+  ever_guided_ = true;
   reply.act = Act::guide;
   reply.text = "Let's build the " + name + " (" + std::to_string(guide_->plan.steps.size()) +
                " steps). " + describe_step(0);
   reply.reason = origin;
+  return reply;
+}
+
+Reply Dialog::Impl::stop_guide(Reply reply) {
+  if (!guide_) {
+    reply.act = Act::answer;
+    reply.text = "We are not building anything, so there is nothing to stop.";
+    return reply;
+  }
+  reply.act = Act::guide;
+  reply.text = "OK, I stopped guiding you through the " + guide_->name + " at step " +
+               std::to_string(guide_->step + 1) + " of " +
+               std::to_string(guide_->plan.steps.size()) + ". Say 'restart' or 'let's build the " +
+               guide_->name + "' to begin again.";
+  guide_.reset();
+  return reply;
+}
+
+Reply Dialog::Impl::restart_guide(Reply reply) {
+  if (guided_name_.empty()) {
+    reply.act = Act::answer;
+    reply.text = "We have not built anything yet, so there is nothing to restart.";
+    return reply;
+  }
+  reply = start_guide(guided_name_, reply);
+  if (!guide_) return reply;
+  const auto& hands = scene().hands;
+  std::vector<std::string> held;
+  for (Hand h : {Hand::left, Hand::right})
+    if (!hands[static_cast<int>(h)].empty()) held.push_back(holding(h));
+  reply.text = "From the beginning: " + reply.text;
+  if (!held.empty()) {
+    // The plan starts with empty hands: putting down what is held is no mistake.
+    guide_->expected = {reasoning::HandStates{}};
+    guide_->off_plan = true;
+    guide_->advice = "First put down " + join(held, "and") + ".";
+    reply.text += " " + guide_->advice;
+  }
   return reply;
 }
 
@@ -275,6 +321,64 @@ std::pair<std::string, std::string> Dialog::Impl::explain_place(const Observed&)
           "You placed it too early: " + step_ref + " asks you to " + step_text(guide_->step) + "."};
 }
 
+namespace {
+
+// What a hand holds, for comparing hands with the plan's: the part's kind (identities and
+// scene ids do not matter) or the structure key of an assembly.
+std::string held_key(const reasoning::HandContent& c) {
+  if (c.empty()) return "";
+  auto parsed = assembly::parse_assembly(c.notation);
+  if (!parsed) return c.notation;
+  return parsed->is_part() ? parsed->part().kind() : structure_key(*parsed);
+}
+
+// Whether both hands hold the same things (in either hand: a plan names no hands).
+bool same_hands(const reasoning::HandStates& a, const reasoning::HandStates& b) {
+  std::array<std::string, 2> x{held_key(a[0]), held_key(a[1])}, y{held_key(b[0]), held_key(b[1])};
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  return x == y;
+}
+
+}  // namespace
+
+std::optional<std::string> Dialog::Impl::back_on_plan(const Observed& observed) {
+  auto& g = *guide_;
+  for (std::size_t k = std::min(g.step + 1, g.expected.size()); k-- > 0;) {
+    if (k == g.step && !g.off_plan) continue;  // nothing to put right
+    if (!same_hands(g.expected[k], scene().hands)) continue;
+    const std::size_t undone_from = k, undone_to = g.step;  // steps k+1 … step undone
+    g.step = k;
+    g.expected.resize(k + 1);
+    g.off_plan = false;
+    g.advice.clear();
+    g.detours.clear();
+    for (auto& m : mistakes_) m.put_right = true;
+    std::string lead;
+    if (undone_to > undone_from)
+      lead = "That undoes step" +
+             (undone_to - undone_from == 1
+                  ? " " + std::to_string(undone_to)
+                  : "s " + std::to_string(undone_from + 1) + " to " + std::to_string(undone_to)) +
+             ". ";
+    else if (observed.kind == ActionKind::place)
+      lead = "Good, that is back on the table. ";
+    else if (observed.kind == ActionKind::unscrew)
+      lead = "Good, that is undone. ";
+    else
+      lead = "Good, that puts it right. ";
+    return lead + describe_step(g.step);
+  }
+  // The last of several mistakes undone: the advice of the one before is due again.
+  if (!g.detours.empty() && same_hands(g.detours.back().hands, scene().hands)) {
+    g.advice = g.detours.back().advice;
+    g.detours.pop_back();
+    if (!mistakes_.empty()) mistakes_.back().put_right = true;
+    return "Good, that is undone. " + g.advice;
+  }
+  return std::nullopt;
+}
+
 std::string Dialog::Impl::guide_feedback(const Observed& observed) {
   auto& g = *guide_;
   const auto& step = g.plan.steps[g.step];
@@ -286,14 +390,28 @@ std::string Dialog::Impl::guide_feedback(const Observed& observed) {
       {assembly::StepKind::new_part, ActionKind::new_part}};
   const ActionKind expected = kinds.at(step.kind);
   guide_->mistake.clear();
+  if (observed.kind != expected || !step_done(observed) || g.off_plan) {
+    if (auto back = back_on_plan(observed)) return *back;
+  }
   if (observed.kind != expected || !step_done(observed)) {
-    auto m = explain_mistake(observed);
+    auto m =
+        observed.kind == ActionKind::unscrew
+            ? std::pair<std::string, std::string>{"", "You took " + guide_words(observed.removed) +
+                                                          " off, but step " +
+                                                          std::to_string(g.step + 1) +
+                                                          " asks you to " + step_text(g.step) + "."}
+            : explain_mistake(observed);
     guide_->mistake = m.first;
+    if (g.off_plan) g.detours.push_back({g.hands, g.advice});
+    g.off_plan = true;
+    g.advice = m.second;
     return m.second;
   }
   if (step.kind == assembly::StepKind::place && !step.argument.empty())
     g.placed[step.argument] = observed.id;
   ++g.step;
+  g.expected.resize(g.step);
+  g.expected.push_back(scene().hands);
   if (g.step >= g.plan.steps.size()) {
     std::string text = "Good. That was the last step: you have built the " + g.name + ".";
     if (auto want = stored(g.name)) {
@@ -316,12 +434,14 @@ std::optional<Reply> Dialog::Impl::observe(const reasoning::ActionEvent& event,
   Observed observed;
   observed.kind = event.kind;
   observed.id = event.id;
-  observed.notation = event.kind == ActionKind::put || event.kind == ActionKind::screw
+  observed.notation = event.kind == ActionKind::put || event.kind == ActionKind::screw ||
+                              event.kind == ActionKind::unscrew
                           ? event.result
                           : event.subject;
+  if (event.kind == ActionKind::unscrew) observed.removed = event.object;
   if (event.kind != ActionKind::pick && event.kind != ActionKind::put &&
       event.kind != ActionKind::screw && event.kind != ActionKind::place &&
-      event.kind != ActionKind::new_part)
+      event.kind != ActionKind::new_part && event.kind != ActionKind::unscrew)
     return std::nullopt;  // errors, Connect and Fusion are no steps of a plan
   recency_[observed.id] = ++clock_;
   if (observed.kind != ActionKind::new_part) {
@@ -336,14 +456,23 @@ std::optional<Reply> Dialog::Impl::observe(const reasoning::ActionEvent& event,
       guide_->plan.steps[guide_->step].kind != assembly::StepKind::new_part)
     return std::nullopt;
   scene_ = &after;
+  struct Remember {
+    std::shared_ptr<Guide> guide;
+    const reasoning::HandStates& hands;
+    ~Remember() {
+      if (guide) guide->hands = hands;
+    }
+  } remember{guide_, after.hands};
   Reply reply;
   reply.input = reasoning::to_json_line(event);
   reply.act = Act::guide;
   reply.referents = {observed.id};
   reply.text = guide_feedback(observed);
+  const bool mistaken = guide_ && guide_->off_plan && guide_->advice == reply.text;
   if (language_ == Language::de) reply.text = German::standard().reply(reply.text);
   if (guide_) reply.mistake = guide_->mistake;
   if (!reply.mistake.empty()) reply.reason = "mistake: " + reply.mistake;
+  if (mistaken) mistakes_.push_back({event.t, reply.mistake, reply.text, false});
   scene_ = nullptr;
   return reply;
 }
@@ -351,7 +480,57 @@ std::optional<Reply> Dialog::Impl::observe(const reasoning::ActionEvent& event,
 std::optional<Reply> Dialog::Impl::refused(const reasoning::ObservedAction& action,
                                            std::string_view reason,
                                            const reasoning::SceneState& scene) {
-  if (!guide_ || !action.hand) return std::nullopt;
+  if (action.kind == ActionKind::place) {
+    // "not tightened with a nut part … (p. 44, footnote 3)" in plain words.
+    std::optional<Hand> partial;
+    for (Hand h : {Hand::left, Hand::right}) {
+      const auto& c = scene.hands[static_cast<int>(h)];
+      if (c.kind == reasoning::HandKind::partial_assembly && (!action.hand || *action.hand == h))
+        partial = h;
+    }
+    if (partial && std::string(reason).find("partial assembly") != std::string::npos) {
+      scene_ = &scene;
+      const auto& c = scene.hands[static_cast<int>(*partial)];
+      std::string text = capitalise(describe(thing_of(c.notation))) +
+                         " is not finished: it falls apart without a nut part. Screw a cube or a "
+                         "rhomb nut onto it";
+      if (guide_) {
+        const auto due = due_misc();
+        text = capitalise(describe(thing_of(c.notation))) + " is not finished yet" +
+               (due.empty() ? ""
+                            : ": " + join(due, "and") + " still go" +
+                                  (due.size() == 1 ? "es" : "") + " on") +
+               ". Keep it in " + hand_text(*partial) + " and " + step_text(guide_->step);
+      }
+      text += ".";
+      scene_ = nullptr;
+      Reply reply;
+      reply.act = Act::reject;
+      reply.text = language_ == Language::de ? German::standard().reply(text) : text;
+      reply.reason = std::string(reason);
+      return reply;
+    }
+  }
+  // Otherwise the two-hand model's reason, without the parts' internal identities.
+  auto plain = [&]() -> std::optional<Reply> {
+    std::string text;
+    const std::string why(reason);
+    for (std::size_t i = 0; i < why.size(); ++i) {
+      if (why[i] == '#' && i > 0 && std::isalnum(static_cast<unsigned char>(why[i - 1])) &&
+          i + 1 < why.size() && std::isalnum(static_cast<unsigned char>(why[i + 1]))) {
+        while (i + 1 < why.size() && std::isalnum(static_cast<unsigned char>(why[i + 1]))) ++i;
+        continue;
+      }
+      text += why[i];
+    }
+    if (text == why) return std::nullopt;
+    Reply reply;
+    reply.act = Act::reject;
+    reply.text = text;
+    reply.reason = why;
+    return reply;
+  };
+  if (!guide_ || !action.hand) return plain();
   const Hand named = *action.hand;
   const Hand other = named == Hand::left ? Hand::right : Hand::left;
   const auto& named_holds = scene.hands[static_cast<int>(named)];
@@ -370,8 +549,9 @@ std::optional<Reply> Dialog::Impl::refused(const reasoning::ObservedAction& acti
     text = capitalise(hand_text(named)) + " is empty: place " + words(other_holds.id) + " with " +
            hand_text(other) + ".";
   scene_ = nullptr;
-  if (text.empty()) return std::nullopt;
+  if (text.empty()) return plain();
   guide_->mistake = "wrong-hand";
+  mistakes_.push_back({action.t > 0 ? action.t : scene.t, "wrong-hand", text, false});
   Reply reply;
   reply.act = Act::reject;
   reply.text = language_ == Language::de ? German::standard().reply(text) : text;

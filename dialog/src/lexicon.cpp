@@ -28,18 +28,27 @@ Status DialogOptions::validate() const {
 }
 
 int edit_distance(std::string_view a, std::string_view b) {
-  std::vector<int> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  // Three rows of the optimal string alignment table: i - 2, i - 1 and i.
+  std::vector<int> before(b.size() + 1), above(b.size() + 1), row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) above[j] = static_cast<int>(j);
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    int diagonal = row[0];
     row[0] = static_cast<int>(i);
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const int above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
+      row[j] =
+          std::min({above[j] + 1, row[j - 1] + 1, above[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        row[j] = std::min(row[j], before[j - 2] + 1);
     }
+    std::swap(before, above);
+    std::swap(above, row);
   }
-  return row[b.size()];
+  return above[b.size()];
+}
+
+FrequentWords FrequentWords::of(const std::vector<std::string>& words_by_frequency) {
+  FrequentWords f;
+  for (const auto& w : words_by_frequency) f.rank.emplace(w, static_cast<int>(f.rank.size()));
+  return f;
 }
 
 std::vector<std::string> phrase_words(std::string_view phrase) {
@@ -118,26 +127,38 @@ bool Lexicon::knows(std::string_view word) const {
 }
 
 std::string closest_word(std::string_view word, const std::set<std::string, std::less<>>& known,
-                         int max_distance) {
+                         int max_distance, const FrequentWords* frequent) {
   // Words much longer than any known word cannot be within a small distance.
   if (word.size() > 40) return "";
+  if (frequent && frequent->rank.count(word)) return "";  // a real word, not a typo
+  auto rank = [&](const std::string& w) {
+    if (!frequent) return 0;
+    auto it = frequent->rank.find(w);
+    return it == frequent->rank.end() ? static_cast<int>(frequent->rank.size()) : it->second;
+  };
   std::string best;
   int best_distance = max_distance + 1;
   for (const auto& k : known) {
     if (k.size() < 3) continue;  // "a", "in": suggesting them helps nobody
     const int gap = std::abs(static_cast<int>(k.size()) - static_cast<int>(word.size()));
-    if (gap >= best_distance) continue;
+    if (gap > best_distance) continue;
     const int d = edit_distance(word, k);
-    if (d < best_distance) {
+    if (d < best_distance || (d == best_distance && !best.empty() && rank(k) < rank(best))) {
       best_distance = d;
       best = k;
     }
+  }
+  if (best.empty() || !frequent) return best;
+  for (const auto& [w, r] : frequent->rank) {
+    if (known.count(w) || w.size() < 3) continue;
+    const int gap = std::abs(static_cast<int>(w.size()) - static_cast<int>(word.size()));
+    if (gap < best_distance && edit_distance(word, w) < best_distance) return "";
   }
   return best;
 }
 
 std::string Lexicon::closest_word(std::string_view word) const {
-  return dialog::closest_word(word, words_, options_.suggestion_distance);
+  return dialog::closest_word(word, words_, options_.suggestion_distance, &frequent_);
 }
 
 std::vector<std::string> Lexicon::types_of(std::string_view noun_meaning) const {
@@ -176,7 +197,10 @@ constexpr std::string_view kParserPhraseKeys[] = {
     "why.after", "how_built.opener", "how_built.verb", "how_built.participle",
     "past.verb_with_up", "verb.up", "past.particle", "past.target", "past.table", "what.opener",
     "what.help", "what.buildable", "what.buildable_after", "what.last", "what.done",
-    "what.done_after", "held_before.in", "held_before.hands", "held_before.holding",
+    "what.done_after", "past.subject", "past.just", "past.do", "past.first", "past.last",
+    "past.before_that", "past.wrong", "mistakes.question", "time.count", "time.second",
+    "time.minute", "time.hour", "time.ago", "guide.stop", "guide.restart", "hand_ellipsis.lead",
+    "unscrew.particle", "unscrew.from", "held_before.in", "held_before.hands", "held_before.holding",
     "held_before.holding_hands", "held_before.before", "held_before.subject",
     "what.next_anywhere", "what.next", "what.made_of_opener", "what.made_of", "fits.verb",
     "fits.preposition", "what.table_word", "what.hand_word", "next.opener", "how_many.opener",
@@ -262,8 +286,21 @@ struct Lexicon::Reader {
     return ok_status();
   }
 
-  // function_words, numbers and ordinals: known words.
+  // function_words, numbers and ordinals: known words; frequent_words (optional): the
+  // language's frequent words, most frequent first, for the typo corrector.
   Status words(const json& j) {
+    if (j.contains("frequent_words")) {
+      if (!j.at("frequent_words").is_array())
+        return Status::failure(where + ": frequent_words must be a list of words");
+      std::vector<std::string> frequent;
+      for (const auto& w : j.at("frequent_words")) {
+        if (!w.is_string())
+          return Status::failure(where + ": frequent_words must be a list of words, got " +
+                                 w.dump());
+        frequent.push_back(w.get<std::string>());
+      }
+      lexicon.frequent_ = FrequentWords::of(frequent);
+    }
     for (const auto& w : j.at("function_words")) lexicon.words_.insert(w.get<std::string>());
     for (const char* section : {"numbers", "ordinals"}) {
       auto& into = std::string_view(section) == "numbers" ? lexicon.numbers_ : lexicon.ordinals_;

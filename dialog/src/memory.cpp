@@ -83,7 +83,7 @@ using reasoning::ActionEvent;
 
 bool is_person_action(ActionKind k) {
   return k == ActionKind::pick || k == ActionKind::put || k == ActionKind::screw ||
-         k == ActionKind::place || k == ActionKind::connect;
+         k == ActionKind::place || k == ActionKind::connect || k == ActionKind::unscrew;
 }
 
 // Whether an event is an action the person's verb names (take = Pick, connect = Put or Screw).
@@ -92,6 +92,7 @@ bool verb_names(const std::string& verb, ActionKind k) {
   if (verb == "put") return k == ActionKind::put;
   if (verb == "screw") return k == ActionKind::screw;
   if (verb == "place") return k == ActionKind::place;
+  if (verb == "unscrew") return k == ActionKind::unscrew;
   if (verb == "connect")
     return k == ActionKind::put || k == ActionKind::screw || k == ActionKind::connect;
   return false;
@@ -113,6 +114,8 @@ std::string Dialog::Impl::said_in_past(const ActionEvent& e) const {
       return "you placed " + words_of(e.subject) + " on the table";
     case ActionKind::connect:
       return "you tightened " + words_of(e.subject);
+    case ActionKind::unscrew:
+      return "you took " + words_of(e.object) + " off " + words_of(e.subject);
     case ActionKind::new_part:
       return words_of(e.subject) + " appeared on the table";
     default:
@@ -143,7 +146,8 @@ std::vector<std::size_t> Dialog::Impl::matching(const Turn& turn,
   for (std::size_t i = 0; i < events.size(); ++i) {
     const auto& e = events[i];
     if (!is_person_action(e.kind) || (!verb.empty() && !verb_names(verb, e.kind))) continue;
-    const bool joined = e.kind == ActionKind::put || e.kind == ActionKind::screw;
+    const bool joined =
+        e.kind == ActionKind::put || e.kind == ActionKind::screw || e.kind == ActionKind::unscrew;
     moved.push_back(thing_of(joined ? e.object : e.subject));
     onto.push_back(thing_of(e.subject));
     moved.back().id = onto.back().id = std::to_string(i);
@@ -178,6 +182,12 @@ std::vector<std::size_t> Dialog::Impl::matching(const Turn& turn,
 
 namespace {
 
+// The verb of a question about the past as the answer says it: "take", "put down".
+std::string past_verb_words(const std::string& verb) {
+  if (verb == "place") return "put down";
+  return verb;
+}
+
 // "I have not seen you do anything yet." when the person did nothing.
 std::optional<Reply> nothing_seen(Reply reply, const std::vector<std::size_t>& actions) {
   if (!actions.empty()) return std::nullopt;
@@ -187,16 +197,75 @@ std::optional<Reply> nothing_seen(Reply reply, const std::vector<std::size_t>& a
 
 }  // namespace
 
-// "What did I do last?"
+// "What did I do last?", "what did I just pick up?", "which part did I take first?", "what
+// did I do before that?", "what did I put down 10 seconds ago?"
 Reply Dialog::Impl::answer_last(const Turn& turn) {
   Reply reply = turn.reply;
   reply.act = Act::answer;
+  const auto& u = turn.u;
   const auto actions = person_actions();
   if (auto none = nothing_seen(reply, actions)) return *none;
-  const auto& e = past()[actions.back()];
-  reply.text = capitalise(said_in_past(e)) + " " + ago_of(e) + ".";
+  const auto& events = past();
+  const auto found = matching(turn, u.object, u.verb, std::nullopt);
+  const std::string what = u.object ? " " + with_article(np_words(*u.object)) : " anything";
+  const std::string done = u.verb.empty() ? "do" : past_verb_words(u.verb);
+  if (found.empty()) {
+    reply.text = "I have not seen you " + done + (u.verb.empty() ? "" : what) + " yet.";
+    reply.reason =
+        "no " + (u.verb.empty() ? std::string("action") : u.verb + " event") + " matches";
+    return reply;
+  }
+  std::optional<std::size_t> chosen;
+  std::string lead;
+  switch (u.when) {
+    case PastTime::latest:
+      chosen = found.back();
+      break;
+    case PastTime::first:
+      chosen = found.front();
+      lead = "First, ";
+      break;
+    case PastTime::before_that: {
+      // Before the event talked about last; without one, before the last action.
+      const std::size_t anchor =
+          past_focus_ && *past_focus_ < events.size() ? *past_focus_ : actions.back();
+      for (auto i : found)
+        if (i < anchor) chosen = i;
+      lead = "Before that, ";
+      if (!chosen) {
+        reply.text = "Before that I saw you " + done + " nothing" +
+                     (u.verb.empty() ? "" : " of that kind") + ": " + said_in_past(events[anchor]) +
+                     " (" + ago_of(events[anchor]) + ") was the first.";
+        if (u.verb.empty())
+          reply.text = "Nothing before that: " + said_in_past(events[anchor]) + " (" +
+                       ago_of(events[anchor]) + ") was the first thing you did.";
+        reply.text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(reply.text[0])));
+        return reply;
+      }
+      break;
+    }
+    case PastTime::ago: {
+      const double at = now() - u.seconds_ago;
+      for (auto i : found)
+        if (events[i].t <= at + 0.5) chosen = i;
+      if (!chosen) {
+        reply.text = capitalise(u.time_words) + " you had not " + done +
+                     (u.verb.empty() ? " anything" : what) +
+                     " yet: " + said_in_past(events[found.front()]) + " " +
+                     ago_of(events[found.front()]) + ".";
+        return reply;
+      }
+      lead = capitalise(u.time_words) + " (" + ago_of(events[*chosen]) + "), ";
+      break;
+    }
+  }
+  const auto& e = events[*chosen];
+  reply.text = lead.empty()              ? capitalise(said_in_past(e)) + " " + ago_of(e) + "."
+               : u.when == PastTime::ago ? lead + said_in_past(e) + "."
+                                         : lead + said_in_past(e) + ", " + ago_of(e) + ".";
   if (!e.id.empty()) reply.referents = {e.id};
   reply.reason = reasoning::describe(e);
+  past_focus_ = *chosen;
   mention(reply.referents);
   return reply;
 }
@@ -241,6 +310,7 @@ Reply Dialog::Impl::answer_when(const Turn& turn) {
   }
   reply.text = (found.size() == 1 ? "" : capitalise(number_word(found.size())) + " times: ") +
                join(items, "and") + ".";
+  past_focus_ = found.back();
   reply.text = capitalise(reply.text);
   mention(reply.referents);
   return reply;
@@ -264,6 +334,10 @@ std::array<std::string, 2> hands_before(const std::vector<ActionEvent>& events, 
       before[acting] = e.subject;
       before[other] = e.object;
     }
+    if (e.kind == ActionKind::unscrew) {
+      before[acting] = e.subject;
+      before[other].clear();
+    }
   } else if (i > 0) {
     const auto& previous = events[i - 1].hands;
     for (int h = 0; h < 2; ++h) before[h] = previous[h].empty() ? "" : previous[h].notation;
@@ -286,6 +360,9 @@ Reply Dialog::Impl::answer_held_before(const Turn& turn) {
   }
   const auto& e = past()[found.back()];
   const auto before = hands_before(past(), found.back());
+  past_focus_ = found.back();
+  last_hand_question_ = u;
+  held_moment_.reset();
   std::vector<Hand> asked =
       u.hand ? std::vector<Hand>{*u.hand} : std::vector<Hand>{Hand::left, Hand::right};
   std::vector<std::string> parts;
@@ -516,6 +593,156 @@ Reply Dialog::Impl::answer_how_built(const Turn& turn) {
   reply.reason = "recovered from " + std::to_string(steps.size()) + " of " +
                  std::to_string(events.size()) + " events";
   mention(reply.referents);
+  return reply;
+}
+
+namespace {
+
+// The hands after event k of `events` (k = -1: before the first; with no events, `now`).
+std::array<std::string, 2> hands_after(const std::vector<ActionEvent>& events, long k,
+                                       const reasoning::HandStates& now) {
+  std::array<std::string, 2> out;
+  if (k < 0 && !events.empty()) return hands_before(events, 0);
+  const auto& hands = k < 0 ? now : events[static_cast<std::size_t>(k)].hands;
+  for (int h = 0; h < 2; ++h) out[h] = hands[h].empty() ? "" : hands[h].notation;
+  return out;
+}
+
+}  // namespace
+
+// "What was in my right hand 5 seconds ago?", "… before that?", "what was in my left hand?"
+Reply Dialog::Impl::answer_held_at(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  const auto& u = turn.u;
+  const auto& events = past();
+  const auto& hands_now = memory_ ? reasoning::HandStates{} : scene().hands;
+  last_hand_question_ = u;
+  const std::vector<Hand> asked =
+      u.hand ? std::vector<Hand>{*u.hand} : std::vector<Hand>{Hand::left, Hand::right};
+  const std::string whose = u.hand ? hand_text(*u.hand) : std::string("your hands");
+  auto held_words = [&](const std::array<std::string, 2>& held, Hand h) {
+    const auto& what = held[static_cast<int>(h)];
+    return hand_text(h) + " " + (what.empty() ? "was empty" : "held " + describe(thing_of(what)));
+  };
+  auto say = [&](const std::array<std::string, 2>& held) {
+    std::vector<std::string> parts;
+    for (Hand h : asked) parts.push_back(held_words(held, h));
+    return join(parts, "and");
+  };
+  long moment = -1;
+  std::string lead;
+  if (reuse_moment_ && held_moment_) {
+    moment = *held_moment_;
+    lead = held_moment_words_;
+  } else if (u.when == PastTime::ago) {
+    const double at = now() - u.seconds_ago;
+    if (at < 0) {
+      reply.text = capitalise(u.time_words) + " is before I began watching (" + ago(now()) +
+                   "), so I cannot say what " + whose + " held then.";
+      reply.reason = "the session's clock starts at 0; asked for t = " + std::to_string(at);
+      return reply;
+    }
+    for (std::size_t i = 0; i < events.size(); ++i)
+      if (events[i].t <= at) moment = static_cast<long>(i);
+    lead = capitalise(u.time_words);
+    reply.reason = "the hands after the last event at or before t = " + std::to_string(at);
+  } else if (u.when == PastTime::before_that) {
+    const auto actions = person_actions();
+    if (auto none = nothing_seen(reply, actions)) return *none;
+    const std::size_t anchor =
+        past_focus_ && *past_focus_ < events.size() ? *past_focus_ : actions.back();
+    moment = static_cast<long>(anchor) - 1;
+    lead = "Before " + said_in_past(events[anchor]) + " (" + ago_of(events[anchor]) + ")";
+    std::optional<std::size_t> previous;
+    for (auto i : actions)
+      if (i < anchor) previous = i;
+    if (previous) past_focus_ = *previous;
+    reply.referents = events[anchor].id.empty() ? std::vector<std::string>{}
+                                                : std::vector<std::string>{events[anchor].id};
+  } else {
+    // No moment: what each hand held last (now, or until the event that emptied it).
+    std::vector<std::string> parts;
+    for (Hand h : asked) {
+      const int hi = static_cast<int>(h);
+      if (!hands_now[hi].empty() && !memory_) {
+        parts.push_back(hand_text(h) + " holds " + holding(h) + " now");
+        continue;
+      }
+      std::optional<std::size_t> emptied;
+      std::string held;
+      for (std::size_t i = events.size(); i-- > 0 && held.empty();) {
+        const auto before = hands_before(events, i);
+        if (!before[hi].empty() && events[i].hands[hi].empty()) {
+          emptied = i;
+          held = before[hi];
+        }
+      }
+      if (!emptied) {
+        parts.push_back(hand_text(h) + " has held nothing since I began watching");
+        continue;
+      }
+      parts.push_back(hand_text(h) + " last held " + describe(thing_of(held)) + ", until " +
+                      said_in_past(events[*emptied]) + " " + ago_of(events[*emptied]));
+      past_focus_ = *emptied;
+    }
+    reply.text = capitalise(join(parts, "and")) + ".";
+    held_moment_.reset();
+    return reply;
+  }
+  held_moment_ = moment;
+  held_moment_words_ = lead;
+  const auto held = hands_after(events, moment, hands_now);
+  reply.text = lead + ", " + say(held) + ".";
+  // What changed since, for the hand asked about.
+  const bool at_a_time = held_moment_words_.rfind("Before ", 0) != 0;
+  if (at_a_time && u.hand && moment + 1 < static_cast<long>(events.size())) {
+    const int hi = static_cast<int>(*u.hand);
+    for (std::size_t i = static_cast<std::size_t>(moment + 1); i < events.size(); ++i) {
+      const auto& after = events[i].hands[hi];
+      if ((after.empty() ? "" : after.notation) == held[hi]) continue;
+      reply.text += " Then " + said_in_past(events[i]) + " (" + ago_of(events[i]) + ").";
+      break;
+    }
+  }
+  mention(reply.referents);
+  return reply;
+}
+
+// "Left hand?": the last question about the hands, about this hand (the same moment).
+Reply Dialog::Impl::answer_hand_ellipsis(const Turn& turn) {
+  Utterance again;
+  again.intent = Intent::ask_hand;
+  if (last_hand_question_) again = *last_hand_question_;
+  again.hand = turn.u.hand;
+  struct Reset {
+    bool& flag;
+    ~Reset() { flag = false; }
+  } reset{reuse_moment_};
+  reuse_moment_ = again.intent == Intent::ask_held_at;
+  return handle(again, turn.bound_object, turn.bound_target, turn.reply);
+}
+
+// "What did I do wrong?": the mistakes the guide saw, the last ones first put right or not.
+Reply Dialog::Impl::answer_mistakes(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::answer;
+  if (mistakes_.empty()) {
+    reply.text = ever_guided_
+                     ? "Nothing: every action I saw fitted the plan."
+                     : "I notice mistakes while I guide you along a plan ('let's build …'), and I "
+                       "have not guided you yet.";
+    return reply;
+  }
+  const std::size_t n = mistakes_.size(), first = n > 5 ? n - 5 : 0;
+  std::vector<std::string> said{"You made " + number_word(n) + (n == 1 ? " mistake" : " mistakes") +
+                                (first ? "; the last five." : ".")};
+  for (std::size_t i = first; i < n; ++i) {
+    const auto& m = mistakes_[i];
+    said.push_back(capitalise(ago(now() - m.t)) + ": " + m.text);
+    if (m.put_right) said.emplace_back("You put that right.");
+  }
+  for (const auto& sentence : said) reply.text += (reply.text.empty() ? "" : " ") + sentence;
   return reply;
 }
 

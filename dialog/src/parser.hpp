@@ -90,6 +90,13 @@ class UtteranceParser {
   Utterance what_question();
   std::optional<Utterance> what_about_the_session();
   std::optional<Utterance> what_held_before(std::size_t start);
+  // "what did I just pick up?", "which part did I take first?", "what did I do before
+  // that?", "what did I do wrong?"
+  std::optional<Utterance> what_did_i();
+  // "5 seconds ago", "a minute ago", "before that", "first", "last": fills u.when.
+  bool time_expression(Utterance& u);
+  // "left hand?", "and the right hand?", "what about my left hand?"
+  std::optional<Utterance> hand_ellipsis();
   std::optional<Utterance> what_about_the_scene(std::size_t start);
   std::optional<Utterance> what_fits();
   Utterance is_question(std::size_t start);

@@ -19,6 +19,8 @@ Utterance UtteranceParser::classify() {
   }
   const std::size_t start = pos_;
   if (auto social = social_phrase()) return *social;
+  if (auto ellipsis = hand_ellipsis()) return *ellipsis;
+  pos_ = start;
   if (auto past = past_question(start)) return *past;
   if (is(0, "what.opener")) return what_question();
   if (auto question = present_question(start)) return *question;
@@ -47,7 +49,39 @@ std::optional<Utterance> UtteranceParser::social_phrase() {
     u.intent = Intent::help;
     return finish_or_fail(u);
   }
+  const std::size_t start = pos_;
+  for (auto [key, intent] : {std::pair{"guide.stop", Intent::stop_guide},
+                             std::pair{"guide.restart", Intent::restart_guide}}) {
+    if (!accept(key)) continue;
+    skip_trailing_fillers();
+    if (at_end()) {
+      u.intent = intent;
+      return u;
+    }
+    pos_ = start;
+  }
   return std::nullopt;
+}
+
+std::optional<Utterance> UtteranceParser::hand_ellipsis() {
+  const std::size_t start = pos_;
+  accept("hand_ellipsis.lead");
+  accept("hand.in");
+  accept("hand.owner");
+  std::optional<Hand> hand = accept_hand_word();
+  if (!hand || !accept("hand.noun")) {
+    pos_ = start;
+    return std::nullopt;
+  }
+  skip_trailing_fillers();
+  if (!at_end()) {
+    pos_ = start;
+    return std::nullopt;
+  }
+  Utterance u;
+  u.intent = Intent::hand_ellipsis;
+  u.hand = hand;
+  return u;
 }
 
 // "when did I take the red bolt?", "why is the bolt in my hand?", "how did I build it?".
@@ -237,6 +271,7 @@ std::optional<Utterance> UtteranceParser::what_about_the_session() {
     u.intent = Intent::ask_buildable;
     return finish_or_fail(u);
   }
+  if (auto past = what_did_i()) return past;
   if (accept("what.last")) {
     u.intent = Intent::ask_last;
     return finish_or_fail(u);
@@ -269,6 +304,19 @@ std::optional<Utterance> UtteranceParser::what_held_before(std::size_t start) {
         asked = false;
     }
   }
+  if (asked) {
+    Utterance at = u;
+    at.intent = Intent::ask_held_at;
+    const std::size_t here = pos_;
+    if (time_expression(at)) {
+      skip_trailing_fillers();
+      if (at_end()) return at;
+    }
+    pos_ = here;
+    skip_trailing_fillers();
+    if (at_end()) return at;  // "what was in my right hand?": the last thing it held
+    pos_ = here;
+  }
   if (asked && accept("held_before.before")) {
     accept("held_before.subject");
     u.intent = Intent::ask_held_before;
@@ -277,6 +325,91 @@ std::optional<Utterance> UtteranceParser::what_held_before(std::size_t start) {
   }
   pos_ = q;
   return std::nullopt;
+}
+
+std::optional<Utterance> UtteranceParser::what_did_i() {
+  const std::size_t q = pos_;
+  Utterance u;
+  auto give_up = [&]() -> std::optional<Utterance> {
+    pos_ = q;
+    return std::nullopt;
+  };
+  if (accept("mistakes.question")) {
+    u.intent = Intent::ask_mistakes;
+    skip_trailing_fillers();
+    if (at_end()) return u;
+    return give_up();
+  }
+  std::optional<NounPhrase> kind;  // "which part did I take first?"
+  if (!is(0, "past.subject")) {
+    kind = noun_phrase();
+    if (!kind || !is(0, "past.subject")) return give_up();
+  }
+  accept("past.subject");
+  const bool just = accept("past.just");
+  if (accept("past.do")) {
+    if (accept("past.wrong")) {
+      u.intent = Intent::ask_mistakes;
+      skip_trailing_fillers();
+      if (at_end()) return u;
+      return give_up();
+    }
+  } else if (auto verb = lexicon_.verb(words_, pos_)) {
+    const bool pick = is(0, "past.verb_with_up");
+    pos_ += verb->length;
+    u.verb = verb->meaning;
+    if (pick) accept("verb.up");
+    accept("past.particle");
+  } else {
+    return give_up();
+  }
+  u.object = kind;
+  const bool timed = time_expression(u);
+  if (!timed && !just && u.verb.empty()) return give_up();  // "what did I do?": ask_done
+  skip_trailing_fillers();
+  if (!at_end()) return give_up();
+  u.intent = Intent::ask_last;
+  return u;
+}
+
+bool UtteranceParser::time_expression(Utterance& u) {
+  const std::size_t at = pos_;
+  if (accept("past.before_that")) {
+    u.when = PastTime::before_that;
+    return true;
+  }
+  if (accept("past.first")) {
+    u.when = PastTime::first;
+    return true;
+  }
+  if (accept("past.last")) {
+    u.when = PastTime::latest;
+    return true;
+  }
+  std::optional<int> n;
+  if (accept("time.count")) {
+    n = 1;
+  } else if (auto v = lexicon_.number(peek()); v && !at_end()) {
+    n = *v;
+    ++pos_;
+  }
+  if (n) {
+    double unit = 0;
+    if (accept("time.second"))
+      unit = 1;
+    else if (accept("time.minute"))
+      unit = 60;
+    else if (accept("time.hour"))
+      unit = 3600;
+    if (unit > 0 && accept("time.ago")) {
+      u.when = PastTime::ago;
+      u.seconds_ago = *n * unit;
+      u.time_words = text_of(at, pos_);
+      return true;
+    }
+  }
+  pos_ = at;
+  return false;
 }
 
 // "what next", "what is X made of", "what fits on X", "what is on the table", "what is in my

@@ -59,10 +59,18 @@ std::optional<Utterance> UtteranceParser::instruction_statement() {
     u.intent = Intent::screw;
   else if (verb->meaning == "place")
     u.intent = Intent::place;
+  else if (verb->meaning == "unscrew")
+    u.intent = Intent::unscrew;
   else
     u.intent = Intent::connect;
   if (u.intent == Intent::put || u.intent == Intent::place)
     if (auto placed = placed_on_the_table(u)) return placed;
+  if (u.intent == Intent::unscrew) {  // "take apart", "unscrew": what is held
+    const std::size_t here = pos_;
+    skip_trailing_fillers();
+    if (at_end()) return u;
+    pos_ = here;
+  }
   auto object = noun_phrase();
   if (!object) return std::nullopt;
   u.object = object;
@@ -114,6 +122,10 @@ bool UtteranceParser::instruction_clauses(Utterance& u, bool with_up) {
   switch (u.intent) {
     case Intent::take:
       if (with_up) accept("verb.up");
+      if (accept("unscrew.particle")) {  // "take the cube off", "take it apart"
+        u.intent = Intent::unscrew;
+        return instruction_clauses(u, false);
+      }
       hand_clause(u);
       // "take the bolt in my left hand": the hand that should take it.
       if (!u.hand && u.object->hand && u.object->has_attributes() &&
@@ -135,6 +147,13 @@ bool UtteranceParser::instruction_clauses(Utterance& u, bool with_up) {
       if (u.intent == Intent::place) return true;
       if (u.intent == Intent::screw && accept("screw.in")) return true;
       if (accept("instruction.target") || (accept("instruction.into") && (u.into = true))) {
+        u.target = noun_phrase();
+        if (!u.target) return false;
+      }
+      return true;
+    case Intent::unscrew:
+      accept("unscrew.particle");
+      if (accept("unscrew.from")) {  // "unscrew the cube from the propeller"
         u.target = noun_phrase();
         if (!u.target) return false;
       }

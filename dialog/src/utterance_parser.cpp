@@ -11,7 +11,7 @@
 namespace werkbank::dialog {
 
 namespace {
-constexpr core::EnumWords<Intent, 31> kIntentWords{{{
+constexpr core::EnumWords<Intent, 37> kIntentWords{{{
     {Intent::take, "take"},
     {Intent::put, "put"},
     {Intent::screw, "screw"},
@@ -40,6 +40,12 @@ constexpr core::EnumWords<Intent, 31> kIntentWords{{{
     {Intent::ask_how_built, "ask_how_built"},
     {Intent::ask_used, "ask_used"},
     {Intent::ask_why, "ask_why"},
+    {Intent::ask_held_at, "ask_held_at"},
+    {Intent::ask_mistakes, "ask_mistakes"},
+    {Intent::hand_ellipsis, "hand_ellipsis"},
+    {Intent::stop_guide, "stop_guide"},
+    {Intent::restart_guide, "restart_guide"},
+    {Intent::unscrew, "unscrew"},
     {Intent::empty, "empty"},
     {Intent::unknown_word, "unknown_word"},
     {Intent::not_understood, "not_understood"},

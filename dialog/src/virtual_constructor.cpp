@@ -63,6 +63,10 @@ std::vector<std::string> enact(const Action& action, const reasoning::SceneState
       lines.push_back(line("pick", h, id));
     }
     lines.push_back(line(action.verb, std::nullopt, ""));
+  } else if (action.verb == "unscrew") {
+    auto hand = holding(scene, action.object);
+    if (!hand) return lines;
+    lines.push_back(line("unscrew", hand, ""));
   }
   return lines;
 }

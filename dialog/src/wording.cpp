@@ -73,6 +73,15 @@ std::string coordinates(double x, double y) {
   return out.str();
 }
 
+std::string plain_notation(const Assembly& a) {
+  auto plain = assembly::relabel(a, [](const assembly::Part& p) {
+    assembly::Part q = p;
+    q.id.clear();
+    return q;
+  });
+  return plain ? plain->notation() : a.notation();
+}
+
 std::string np_words(const NounPhrase& np) {
   std::string text = np.text;
   for (const char* article : {"the ", "a ", "an ", "The ", "A ", "An "})
@@ -135,7 +144,7 @@ std::string Dialog::Impl::describe(const Thing& t, bool with_place) const {
     words = "the " + *name;
   } else if (t.structure) {
     words = std::string(t.structure->is_complete() ? "the assembly " : "the partial assembly ") +
-            t.structure->notation();
+            plain_notation(*t.structure);
   } else {
     words = "the " + t.notation;
   }

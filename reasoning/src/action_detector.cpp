@@ -744,6 +744,34 @@ Result<ActionEvent> ActionDetector::apply_observed(const ObservedAction& action)
       e.result = assembly::print_notation(c->result);
       break;
     }
+    case ActionKind::unscrew: {
+      auto d = hands_.disconnect(action.hand);
+      if (!d) return R::failure(d.error().message);
+      // What comes apart gets back the scene id it had before it was joined (the pick of
+      // that part), when that id is free; an assembly that stays one keeps its id.
+      auto earlier_id = [&](const assembly::Assembly& a, bool assembly) {
+        const std::string label = assembly::print_notation(a);
+        for (auto e = scene_.history.rbegin(); e != scene_.history.rend(); ++e)
+          if ((e->kind == ActionKind::pick || e->kind == ActionKind::place) &&
+              e->subject == label && !e->id.empty() && !id_in_use(e->id))
+            return e->id;
+        return assembly ? new_assembly_id() : new_part_id();
+      };
+      const auto& held = *hands_.hand(d->assembly_hand);
+      const std::string rest_id = d->rest.is_part() ? earlier_id(d->rest, false) : held.id;
+      const std::string removed_id = earlier_id(d->removed, !d->removed.is_part());
+      const std::string removed = assembly::print_notation(d->removed);
+      const std::string rest = assembly::print_notation(d->rest);
+      hands_.apply(*d, rest_id, removed_id);
+      auto& e = emit(
+          out, t, ActionKind::unscrew, d->assembly_hand, rest_id, d->assembly_label,
+          "observed: " + removed + (d->was_complete ? " unscrewed from " : " taken off ") +
+              d->assembly_label + " into the " + std::string(to_string(other(d->assembly_hand))) +
+              " hand (the undo of " + (d->was_complete ? "Screw" : "Put") + ")");
+      e.object = removed;
+      e.result = rest;
+      break;
+    }
     case ActionKind::place: {
       auto hand = hands_.placing_hand(action.hand);
       if (!hand) return R::failure(hand.error().message);
@@ -780,7 +808,7 @@ Result<ActionEvent> ActionDetector::apply_observed(const ObservedAction& action)
       break;
     }
     default:
-      return R::failure("an observed action is pick, put, screw, place or new, not " +
+      return R::failure("an observed action is pick, put, screw, unscrew, place or new, not " +
                         std::string(to_string(action.kind)));
   }
   scene_.t = t;

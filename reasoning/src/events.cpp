@@ -35,13 +35,14 @@ constexpr core::EnumWords<SceneChangeKind, 3> kChangeWords{{{
     {SceneChangeKind::disappeared, "disappeared"},
     {SceneChangeKind::cluster_appeared, "cluster"},
 }}};
-constexpr core::EnumWords<ActionKind, 8> kActionWords{{{
+constexpr core::EnumWords<ActionKind, 9> kActionWords{{{
     {ActionKind::new_part, "new"},
     {ActionKind::pick, "pick"},
     {ActionKind::put, "put"},
     {ActionKind::screw, "screw"},
     {ActionKind::connect, "connect"},
     {ActionKind::place, "place"},
+    {ActionKind::unscrew, "unscrew"},
     {ActionKind::fusion, "fusion"},
     {ActionKind::error, "error"},
 }}};
@@ -113,7 +114,7 @@ Result<ActionEvent> parse_action_event(std::string_view line) {
   if (!k)
     return Result<ActionEvent>::failure("unknown event \"" + kind +
                                         "\" (expected new, pick, put, screw, connect, place, "
-                                        "fusion or error)");
+                                        "unscrew, fusion or error)");
   e.kind = *k;
   if (auto h = detail::string_field(parsed, "hand"); !h.empty()) {
     e.hand = hand_from_string(h);

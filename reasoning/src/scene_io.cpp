@@ -140,20 +140,23 @@ Result<ObservedAction> parse_observed_action(std::string_view json_line) {
     return R::failure(std::string("event: not valid JSON: ") + e.what());
   }
   if (!j.is_object() || !j.contains("event") || !j.at("event").is_string())
-    return R::failure("event: needs \"event\": pick, place, put, screw or new");
+    return R::failure("event: needs \"event\": pick, place, put, screw, unscrew or new");
   const std::string kind = j.at("event").get<std::string>();
   const std::string where = "event " + kind;
   // The actions a person (or a test) may report; their words are the event stream's.
-  static constexpr core::EnumWords<ActionKind, 5> kObservable{{{
+  static constexpr core::EnumWords<ActionKind, 6> kObservable{{{
       {ActionKind::pick, "pick"},
       {ActionKind::place, "place"},
       {ActionKind::put, "put"},
       {ActionKind::screw, "screw"},
+      {ActionKind::unscrew, "unscrew"},
       {ActionKind::new_part, "new"},
   }}};
   ObservedAction action;
   if (auto observed = kObservable.parse(kind)) {
     action.kind = *observed;
+  } else if (kind == "take-apart" || kind == "take_apart") {  // the same undo, in other words
+    action.kind = ActionKind::unscrew;
   } else {
     return R::failure(where + ": unknown event (events: " + kObservable.list() + ")");
   }

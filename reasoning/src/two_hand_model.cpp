@@ -132,6 +132,60 @@ void TwoHandModel::apply(const Connection& connection, std::string id) {
   hands_[static_cast<int>(connection.bolt_hand)] = Held::of(connection.result, std::move(id));
 }
 
+Result<Disconnection> TwoHandModel::disconnect(std::optional<Hand> named) const {
+  using R = Result<Disconnection>;
+  auto composite = [this](Hand h) {
+    const auto& held = hand(h);
+    return held && held->structure && !held->structure->is_part();
+  };
+  std::optional<Hand> chosen = named;
+  if (!chosen) {
+    if (both_empty()) return R::failure("both hands are empty: there is nothing to unscrew");
+    if (both_full())
+      return R::failure("both hands are full (" + describe(states()) +
+                        "): put one thing down first, the part that comes off needs a hand");
+    chosen = is_empty(Hand::left) ? Hand::right : Hand::left;
+  }
+  const std::string name(to_string(*chosen));
+  if (is_empty(*chosen)) return R::failure("the " + name + " hand is empty");
+  const Held& held = *hand(*chosen);
+  if (!composite(*chosen))
+    return R::failure("the " + name + " hand holds " + held.label +
+                      (held.structure ? ", a single part: there is nothing to unscrew"
+                                      : ", which the catalogue does not know"));
+  if (!is_empty(other(*chosen)))
+    return R::failure("the " + std::string(to_string(other(*chosen))) + " hand already holds " +
+                      hand(other(*chosen))->label +
+                      ": the part that comes off needs an empty hand");
+  const auto& a = *held.structure;
+  // The outermost component: the nut part of a complete assembly, else the last misc part.
+  const auto& components = a.components();
+  std::vector<assembly::Assembly> kept(components.begin(), components.end() - 1);
+  std::vector<int> functions;
+  for (std::size_t i = 0; i + 1 < components.size(); ++i)
+    functions.push_back(components[i].is_part() ? -1 : a.function_part(i));
+  Disconnection d;
+  d.assembly_hand = *chosen;
+  d.assembly_label = held.label;
+  d.was_complete = a.is_complete();
+  d.removed = components.back();
+  if (kept.size() == 1) {
+    d.rest = kept.front();
+  } else {
+    auto rest = assembly::Assembly::compose(std::move(kept), std::move(functions), false);
+    if (!rest)
+      return R::failure("the " + name + " hand holds " + held.label +
+                        ", which cannot be taken apart: " + rest.error().message);
+    d.rest = std::move(rest).value();
+  }
+  return d;
+}
+
+void TwoHandModel::apply(const Disconnection& d, std::string rest_id, std::string removed_id) {
+  hands_[static_cast<int>(d.assembly_hand)] = Held::of(d.rest, std::move(rest_id));
+  hands_[static_cast<int>(other(d.assembly_hand))] = Held::of(d.removed, std::move(removed_id));
+}
+
 HandStates TwoHandModel::states() const {
   HandStates states;
   for (int i = 0; i < 2; ++i) {

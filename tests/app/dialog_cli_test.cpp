@@ -73,7 +73,8 @@ TEST(DialogCli, UtterancesAndEventLinesOnStdin) {
             "Your left hand holds the partial assembly [red-round-bolt wood-bar3] and your "
             "right hand is empty.");
   EXPECT_EQ(r[4]["referents"], nlohmann::json::array({"a1"}));
-  EXPECT_EQ(r[5]["reply"], "event jump: unknown event (events: pick, place, put, screw, new)");
+  EXPECT_EQ(r[5]["reply"],
+            "event jump: unknown event (events: pick, place, put, screw, unscrew, new)");
 }
 
 TEST(DialogCli, GuidedRebuildGivesFeedbackOnEachObservedAction) {

@@ -154,7 +154,7 @@ TEST(DialogSession, BuildAskNameVerifyAndRebuild) {
            "That is a ring, but step 1 asks for a red round bolt. Put it back and take a red "
            "round bolt."},
           {R"({"event":"place","hand":"left","x":80,"y":120})", "guide",
-           "That was place, but step 1 asks you to pick up a red round bolt."},
+           "Good, that is back on the table. Step 1 of 6: pick up a red round bolt."},
           {R"({"event":"pick","hand":"left","id":"p6"})", "guide",
            "Good. Step 2 of 6: pick up a three-hole bar."},
           {"what next?", "guide", "Step 2 of 6: pick up a three-hole bar."},
@@ -170,7 +170,7 @@ TEST(DialogSession, BuildAskNameVerifyAndRebuild) {
            "Good. That was the last step: you have built the propeller."},
           {"how many propellers are there?", "answer", "There are two propellers on the table."},
           {"what next?", "answer",
-           "We are not building anything. Say, for example, 'let's build the airplane'."},
+           "We are not building anything. Say, for example, 'let's build the propeller'."},
       });
   EXPECT_TRUE(database.value().check_integrity());
 }

@@ -133,7 +133,7 @@ TEST(DialogAttachment, AConversationIsAWorkbenchWithADialogAttached) {
   auto refused = talk.observe(R"({"event":"jump"})");
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().message,
-            "event jump: unknown event (events: pick, place, put, screw, new)");
+            "event jump: unknown event (events: pick, place, put, screw, unscrew, new)");
   EXPECT_EQ(talk.respond("what is in my left hand?").text,
             "Your left hand holds the red round bolt.");
   EXPECT_FALSE(talk.line("  \t"));

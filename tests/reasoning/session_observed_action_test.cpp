@@ -49,7 +49,7 @@ TEST(SessionObservedAction, ARefusalSaysWhyAndChangesNothing) {
   auto unknown = session.apply_observed(action(3, R"({"event":"jump"})"));
   ASSERT_FALSE(unknown);
   EXPECT_EQ(unknown.error().message,
-            "event jump: unknown event (events: pick, place, put, screw, new)");
+            "event jump: unknown event (events: pick, place, put, screw, unscrew, new)");
   EXPECT_EQ(to_json(session.scene()), before);
   // process() leaves action observations to apply_observed.
   EXPECT_TRUE(session.process(action(4, R"({"event":"place","hand":"left"})")).empty());

@@ -214,7 +214,7 @@ TEST(ObservedActions, AnImpossibleActionIsAnErrorThatChangesNothing) {
 
 TEST(ObservedActions, EventLinesAreCheckedWhenRead) {
   EXPECT_EQ(parse_observed_action(R"({"event":"jump"})").error().message,
-            "event jump: unknown event (events: pick, place, put, screw, new)");
+            "event jump: unknown event (events: pick, place, put, screw, unscrew, new)");
   EXPECT_EQ(parse_observed_action(R"({"event":"pick","hand":"middle"})").error().message,
             "event pick: \"hand\" must be \"left\" or \"right\"");
   EXPECT_EQ(parse_observed_action(R"({"event":"new","part":"red-cube"})").error().message,

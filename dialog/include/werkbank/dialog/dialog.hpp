@@ -55,7 +55,7 @@ enum class Act { instruction, answer, naming, clarify, reject, unknown, guide };
 std::string_view to_string(Act act);
 
 struct Action {
-  std::string verb;    // take, put, screw, place
+  std::string verb;    // take, put, screw, place, unscrew
   std::string object;  // scene id
   std::string target;  // scene id, or "" (take, place)
   std::string hand;    // take: the hand that takes; place: the hand that places; "" otherwise

@@ -121,6 +121,7 @@ class German {
   std::map<std::vector<std::string>, std::string> separable_;  // {verb, particle} -> English
   std::vector<Pattern> patterns_;
   std::set<std::string, std::less<>> vocabulary_;  // every known single word, for closest_word
+  FrequentWords frequent_;  // "frequent_words": frequent German words, for closest_word
 };
 
 }  // namespace werkbank::dialog

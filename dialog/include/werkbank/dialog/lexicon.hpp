@@ -41,12 +41,26 @@ struct PhraseMatch {
   std::size_t length = 0;
 };
 
-// Levenshtein distance between two words (insertions, deletions, substitutions cost 1).
+// Edit distance between two words: insertions, deletions, substitutions and the
+// transposition of two neighbouring letters cost 1 ("rigth" -> "right" is 1; optimal string
+// alignment, Damerau 1964).
 int edit_distance(std::string_view a, std::string_view b);
-// The word of `known` (of three letters or more) nearest to `word` within `max_distance`, or
-// ""; ties go to the alphabetically first.
+
+// The frequent words of a language, most frequent first (the lexicon's "frequent_words").
+// A frequent word is no typo ("yesterday" gets no suggestion), and of equally close known
+// words the more frequent one is suggested ("rigth": "right" before "fifth").
+struct FrequentWords {
+  std::map<std::string, int, std::less<>> rank;  // word -> 0 for the most frequent
+  static FrequentWords of(const std::vector<std::string>& words_by_frequency);
+};
+
+// The word of `known` (of three letters or more) nearest to `word` within `max_distance`,
+// or "". Ties go to the more frequent word of `frequent`, then to the alphabetically first.
+// With `frequent`: "" when `word` is itself a frequent word, or when a frequent word that
+// is not known is closer than every known one (the person meant a word the dialog does not
+// know, and a known word would mislead).
 std::string closest_word(std::string_view word, const std::set<std::string, std::less<>>& known,
-                         int max_distance);
+                         int max_distance, const FrequentWords* frequent = nullptr);
 
 class Lexicon {
  public:
@@ -113,6 +127,7 @@ class Lexicon {
   std::map<std::string, PhraseList, std::less<>> phrases_;
   std::map<std::string, std::vector<std::string>, std::less<>> verb_phrases_;
   std::set<std::string, std::less<>> words_;
+  FrequentWords frequent_;
 };
 
 // Splits a phrase into its words the way the tokenizer does ("three-hole bar" ->

@@ -101,11 +101,22 @@ enum class Intent {
   ask_how_built,    // "how did I build the propeller?"
   ask_used,         // "how many parts have I used?"
   ask_why,          // "why is the bolt in my hand?"
+  ask_held_at,      // "what was in my right hand 5 seconds ago / before that?"
+  ask_mistakes,     // "what did I do wrong?"
+  hand_ellipsis,    // "left hand?", "and the right hand?": the last hand question, that hand
+  stop_guide,       // "stop", "cancel", "forget the plan"
+  restart_guide,    // "restart", "start again"
+  unscrew,          // "unscrew the cube", "take it apart": the undo of put / screw
   empty,            // nothing but spaces or punctuation
   unknown_word,     // a word the lexicon does not know
   not_understood
 };
 std::string_view to_string(Intent intent);
+
+// The moment a question about the past asks about (Utterance::when): the latest matching
+// action ("what did I just take?", "… last?"), the first ("… first?"), the one before the
+// action talked about last ("before that"), or `seconds_ago` before now ("5 seconds ago").
+enum class PastTime { latest, first, before_that, ago };
 
 struct Utterance {
   Intent intent = Intent::not_understood;
@@ -114,9 +125,13 @@ struct Utterance {
   std::optional<Hand> hand;  // the hand of "take X with my left hand", "what is in my left hand"
   bool into = false;         // "screw X into Y": Y is the nut part
   std::string name;          // naming, build, match, ask_how_built
-  std::string verb;          // ask_when, ask_held_before: take, put, screw, place, connect
-  std::string word;          // unknown_word: the word; not_understood: what was left
-  std::string suggestion;    // unknown_word: the closest known word, or ""
+  std::string verb;        // ask_when, ask_held_before, ask_last: take, put, screw, place, connect,
+                           // unscrew ("" for ask_last: any action)
+  std::string word;        // unknown_word: the word; not_understood: what was left
+  std::string suggestion;  // unknown_word: the closest known word, or ""
+  PastTime when = PastTime::latest;  // ask_last, ask_held_at
+  double seconds_ago = 0;            // when == ago
+  std::string time_words;            // when == ago: as typed ("5 seconds ago")
 };
 
 // Lower case words; punctuation dropped, hyphens split, contractions expanded ("what's" ->

@@ -108,6 +108,9 @@ enum class ActionKind {
   screw,     // Screw(X,Y): bolt part X screwed into nut part Y
   connect,   // Connect: the held assembly completed before a Place (p. 138)
   place,     // Place(X): X put onto the table, the hand becomes empty
+  unscrew,   // the undo of Put/Screw: the outermost part of the assembly X in one hand
+             // (its nut part, else its last misc part) taken off into the other, empty hand
+             // (`object` the part taken off, `result` what is left; two_hand_model.hpp)
   fusion,    // a placed assembly handed on for fusion with the visual structure (§7.2)
   error,     // no rule explains the change; the hand states are unchanged (p. 47)
 };
@@ -121,7 +124,8 @@ struct ActionEvent {
   std::optional<Hand> hand;  // the hand that acts / ends up holding the result
   std::string id;            // scene id of the subject ("p3", "a1")
   std::string subject;       // X: part token or assembly notation
-  std::string object;        // Y of Put/Screw: what the other hand gave
+  std::string object;        // Y of Put/Screw: what the other hand gave; of Unscrew: what
+                             // came off into the other hand
   std::string result;        // the assembly that Put/Screw/Connect made, the visual
                              // structure for fusion
   std::string reason;        // why it was inferred, in words ("Put inferred: both hands …")

@@ -17,6 +17,11 @@
 //   {"event":"put","hand":"left","id":"a2"}           misc part of one hand onto the bolt part
 //   {"event":"screw","hand":"left","id":"a2"}         of the other; "hand" (optional) names the
 //                                                     bolt hand, "id" (optional) the result
+//   {"event":"unscrew","hand":"left"}                 the undo of Put/Screw: the outermost
+//                                                     part of the assembly in that hand (its
+//                                                     nut part, else its last misc part) into
+//                                                     the other, empty hand; "take-apart" is
+//                                                     the same event
 //   {"event":"new","id":"p7","part":"red-cube","x":50,"y":80}   a part added to the table
 // "hand" is optional everywhere (the two-hand model chooses), "t" (seconds) too.
 //
@@ -43,8 +48,9 @@ Result<SceneState> load_scene(const std::filesystem::path& path);
 // One observed explicit action, as an event line gives it.
 struct ObservedAction {
   double t = 0;
-  ActionKind kind = ActionKind::pick;  // pick, put, screw, place or new_part
-  std::optional<Hand> hand;            // pick/place: the hand; put/screw: the bolt hand
+  ActionKind kind = ActionKind::pick;  // pick, put, screw, unscrew, place or new_part
+  std::optional<Hand> hand;  // pick/place: the hand; put/screw: the bolt hand; unscrew: the
+                             // hand holding the assembly
   std::string id;            // pick: the table item; put/screw: the result (may be empty); new
   std::string notation;      // new: the part token or assembly notation (checked)
   bool is_assembly = false;  // new: an assembly rather than a part
@@ -52,7 +58,8 @@ struct ObservedAction {
 };
 
 // Errors say what was wrong: "event: not valid JSON: …", "event pick: \"hand\" must be
-// \"left\" or \"right\"", "event jump: unknown event (events: pick, place, put, screw, new)".
+// \"left\" or \"right\"", "event jump: unknown event (events: pick, place, put, screw, unscrew,
+// new)".
 Result<ObservedAction> parse_observed_action(std::string_view json_line);
 
 }  // namespace werkbank::reasoning

@@ -29,6 +29,12 @@
 //     complete). A partial assembly [BOLT MISC+] is not tightened and is not placed: an
 //     explicit Place of it is refused; the action detector, which only sees parts appear,
 //     infers a Connect first (p. 138) instead.
+//   - Unscrew (disconnect), the undo of Put / Screw: the assembly in one hand gives its
+//     outermost part — the nut part of a complete assembly (BOLT MISC* NUT), else the last
+//     misc part of a partial one [BOLT MISC+] — into the other hand, which must be empty;
+//     what is left stays in the first hand (a partial assembly, or the bolt part alone).
+//     Not in the thesis (Fig. 2.12 has no undo); a guided session needs it to recover from
+//     a wrong Put or Screw ("Unscrew the nut part, put a ring on the bolt, …").
 //   - An action that cannot be done changes nothing and says why (p. 47: "the hand states
 //     are not changed and the system generates an error message").
 //
@@ -62,6 +68,15 @@ enum class ConnectMode {
   put_or_screw,  // a part disappeared while both hands were full (p. 44): Put preferred
   screw_only,    // a complete assembly is needed (an assembly appeared, p. 44 / p. 138)
   put_only,      // a plan's `put` step, an observed Put
+};
+
+// A possible Unscrew: the assembly in `assembly_hand` split into what stays (`rest`) and
+// the outermost part that goes into the other hand (`removed`).
+struct Disconnection {
+  Hand assembly_hand = Hand::left;
+  assembly::Assembly rest, removed;
+  std::string assembly_label;  // the notation before
+  bool was_complete = false;   // the nut part came off (an unscrew) rather than a misc part
 };
 
 // A possible Put or Screw between the two hands.
@@ -99,6 +114,13 @@ class TwoHandModel {
   std::string result_id(const Connection& connection, std::string fresh) const;
   // Applies a connection: the result (scene id `id`) in the bolt hand, the other hand empty.
   void apply(const Connection& connection, std::string id);
+  // Whether the assembly in `named` (else in the one hand holding an assembly while the
+  // other is empty) can give its outermost part to the other hand. Errors: "both hands are
+  // empty", "the left hand holds the red round bolt, a single part: there is nothing to
+  // unscrew", "both hands are full (…): put one thing down first".
+  Result<Disconnection> disconnect(std::optional<Hand> named = std::nullopt) const;
+  // Applies it: `rest_id` for what stays, `removed_id` for the part in the other hand.
+  void apply(const Disconnection& disconnection, std::string rest_id, std::string removed_id);
   // The hand a Place empties (rules above). Errors: "both hands are empty", "the right hand
   // is empty", "both hands are full (…): say which hand places", "the left hand holds the
   // partial assembly [red-round-bolt wood-bar3], which is not tightened with a nut part:
