@@ -480,7 +480,11 @@ std::optional<Reply> Dialog::Impl::observe(const reasoning::ActionEvent& event,
 std::optional<Reply> Dialog::Impl::refused(const reasoning::ObservedAction& action,
                                            std::string_view reason,
                                            const reasoning::SceneState& scene) {
-  if (action.kind == ActionKind::place) {
+  // A plan that itself places a partial assembly keeps the two-hand model's reason: the
+  // plan cannot be done (plan verify says the same).
+  const bool plan_places =
+      guide_ && guide_->plan.steps[guide_->step].kind == assembly::StepKind::place;
+  if (action.kind == ActionKind::place && !plan_places) {
     // "not tightened with a nut part … (p. 44, footnote 3)" in plain words.
     std::optional<Hand> partial;
     for (Hand h : {Hand::left, Hand::right}) {

@@ -63,12 +63,11 @@ TEST(DialogCli, UtterancesAndEventLinesOnStdin) {
   EXPECT_EQ(r[2]["act"], "reject");
   EXPECT_EQ(r[2]["input"], "{\"event\":\"pick\",\"hand\":\"left\",\"id\":\"p4\"}");
   EXPECT_EQ(r[2]["reply"], "event pick: the left hand already holds red-round-bolt");
-  // A partial assembly is not placed (thesis p. 44, footnote 3).
+  // A partial assembly is not placed (thesis p. 44, footnote 3), said in plain words (issue 30).
   EXPECT_EQ(r[3]["act"], "reject");
   EXPECT_EQ(r[3]["reply"],
-            "event place: the left hand holds the partial assembly [red-round-bolt wood-bar3], "
-            "which is not tightened with a nut part: only a part or a complete assembly is "
-            "placed (p. 44, footnote 3)");
+            "The partial assembly [red-round-bolt wood-bar3] is not finished: it falls apart "
+            "without a nut part. Screw a cube or a rhomb nut onto it.");
   EXPECT_EQ(r[4]["reply"],
             "Your left hand holds the partial assembly [red-round-bolt wood-bar3] and your "
             "right hand is empty.");
@@ -98,7 +97,8 @@ TEST(DialogCli, GuidedRebuildGivesFeedbackOnEachObservedAction) {
   EXPECT_EQ(r[2]["act"], "guide");
   EXPECT_EQ(r[2]["input"], "{\"event\":\"pick\",\"hand\":\"right\",\"id\":\"p8\"}");
   EXPECT_EQ(r[2]["reply"], "Good. Step 2 of 6: pick up a three-hole bar.");
-  EXPECT_EQ(r[3]["reply"], "That was place, but step 2 asks you to pick up a three-hole bar.");
+  // Putting the bolt down again undoes step 1 (issue 30: no new mistake).
+  EXPECT_EQ(r[3]["reply"], "That undoes step 1. Step 1 of 6: pick up a red round bolt.");
 }
 
 // Issue 11: the command and a Workbench configured by hand (the scene file, the database as
@@ -220,8 +220,8 @@ TEST(DialogCli, TheSceneARunEndsWithIsTheDialogsScene) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto reply = nlohmann::json::parse(r.out);
   EXPECT_EQ(reply["reply"],
-            "On the table: the assembly (yellow-hexagon-bolt#1 red-felly#2 orange-rhomb-nut#3) at "
-            "(151, 760).");
+            "On the table: the assembly (yellow-hexagon-bolt red-felly orange-rhomb-nut) at "
+            "(151, 760).");  // no internal identities (issue 30)
   std::ofstream(dir + "dialog_cli_bad_scene.json") << R"({"tabel":[]})";
   const CommandRun bad =
       werkbank("dialog --scene " + dir + "dialog_cli_bad_scene.json --db " + db + " < /dev/null");

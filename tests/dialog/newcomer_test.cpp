@@ -5,6 +5,7 @@
 // without internal identities. Each test is named after what broke.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -337,6 +338,111 @@ TEST(NewcomerReplies, NoInternalIdentitiesInReplies) {
   ASSERT_TRUE(refused);
   EXPECT_EQ(refused->text, "event pick: the right hand already holds yellow-cube");
   EXPECT_EQ(refused->text.find('#'), std::string::npos);
+}
+
+// Every utterance the issue quotes, in one session as a newcomer would say them (English,
+// then German where it is natural): each is understood and answered with what it asks for.
+struct Said {
+  const char* line;
+  const char* act;       // the reply's act
+  const char* contains;  // a part of the reply that shows it was understood
+};
+
+void run_table(Conversation& talk, const std::vector<Said>& rows, double& t) {
+  for (const auto& row : rows) {
+    SCOPED_TRACE(row.line);
+    std::string line = row.line;
+    t += 1;
+    if (line[0] == '{') line.insert(1, "\"t\":" + std::to_string(static_cast<int>(t)) + ",");
+    auto r = line[0] == '{' ? talk.line(line) : std::optional<Reply>(talk.respond(line, t));
+    ASSERT_TRUE(r) << "no reply";
+    EXPECT_EQ(to_string(r->act), row.act) << r->text;
+    EXPECT_NE(r->text.find(row.contains), std::string::npos) << r->text;
+    EXPECT_EQ(r->text.find("footnote"), std::string::npos) << r->text;
+    EXPECT_EQ(r->text.find('#'), std::string::npos) << r->text;
+  }
+}
+
+TEST(NewcomerTable, EveryUtteranceOfTheIssueIsAnsweredSensibly) {
+  assembly::InMemoryAssemblyStore store;
+  add_propeller(store);
+  Conversation talk(table(), &store);
+  double t = 0;
+  run_table(
+      talk,
+      {
+          {"help", "answer", "I understand instructions"},
+          {"what can I build?", "answer", "propeller"},
+          {"what do I do next?", "answer", "'let's build the propeller'"},
+          {"let's build the propeller", "guide", "Step 1 of 8: pick up a red round bolt"},
+          {R"({"event":"pick","hand":"left","id":"p1"})", "guide", "Good. Step 2 of 8"},
+          {R"({"event":"pick","hand":"right","id":"p6"})", "guide", "Put it back"},
+          {"put it back", "instruction", "Place the blue cube on the table"},
+          {R"({"event":"place","hand":"right","x":600,"y":150})", "guide",
+           "Good, that is back on the table. Step 2 of 8"},
+          {R"({"event":"pick","hand":"right","id":"p4"})", "guide", "Good. Step 3 of 8"},
+          {R"({"event":"put","hand":"left"})", "guide", "Good. Step 4 of 8"},
+          {R"({"event":"pick","hand":"right","id":"p5"})", "guide", "closes the bolt"},
+          {R"({"event":"screw","hand":"left"})", "guide", "Unscrew the nut part"},
+          {"what next?", "guide", "Step 4 of 8"},
+          {"unscrew the cube", "instruction", "Unscrew the yellow cube from the assembly"},
+          {R"({"event":"unscrew","hand":"left"})", "guide", "Good, that is undone."},
+          {"take apart", "reject", "Put it down first"},
+          {R"({"event":"place","hand":"right","x":520,"y":150})", "guide",
+           "back on the table. Step 4 of 8"},
+          {"what did I do wrong?", "answer", "You made three mistakes."},
+          {"what was in my right hand 5 seconds ago?", "answer",
+           "5 seconds ago, your right hand was empty. Then you took the yellow cube off"},
+          {"what did I just pick up?", "answer", "You took the yellow cube"},
+          {"what did I just take?", "answer", "You took the yellow cube"},
+          {"what did I pick up last?", "answer", "You took the yellow cube"},
+          {"what did I put down?", "answer", "You placed the yellow cube on the table"},
+          {"what did I do before that?", "answer", "Before that, you took the yellow cube off"},
+          {"what did I pick up first?", "answer", "First, you took the red round bolt"},
+          {"which part did I take first?", "answer", "First, you took the red round bolt"},
+          {"what was in my right hand before that?", "answer", "your right hand was empty"},
+          {"left hand?", "answer", "your left hand was empty"},
+          {"stop", "guide", "I stopped guiding you through the propeller at step 4 of 8"},
+          {"what do I do next?", "answer", "'let's build the propeller'"},
+          {"restart", "guide", "From the beginning"},
+          {"cancel", "guide", "I stopped guiding you"},
+          {"forget the plan", "answer", "nothing to stop"},
+          {"what is in my rigth hand?", "unknown", "Did you mean 'right'?"},
+          {"hepl", "unknown", "Did you mean 'help'?"},
+          {"Waht is on the table?", "unknown", "Did you mean 'what'?"},
+          {"cna you help me?", "unknown", "Did you mean 'can'?"},
+          {"what is in my lft hand?", "unknown", "Did you mean 'left'?"},
+          {"bulid the propeller", "unknown", "Did you mean 'build'?"},
+      },
+      t);
+}
+
+TEST(NewcomerTable, TheSameInGerman) {
+  assembly::InMemoryAssemblyStore store;
+  add_propeller(store);
+  Conversation talk(table(), &store);
+  double t = 0;
+  run_table(
+      talk,
+      {
+          {"lass uns den propeller bauen", "guide", "Schritt 1 von 8"},
+          {R"({"event":"pick","hand":"left","id":"p1"})", "guide", "Schritt 2 von 8"},
+          {R"({"event":"pick","hand":"right","id":"p6"})", "guide", "Leg es zurück"},
+          {R"({"event":"place","hand":"right","x":600,"y":150})", "guide",
+           "Gut, das liegt wieder auf dem Tisch."},
+          {R"({"event":"pick","hand":"right","id":"p4"})", "guide", "Schritt 3 von 8"},
+          {R"({"event":"put","hand":"left"})", "guide", "Schritt 4 von 8"},
+          {"was habe ich zuletzt genommen?", "answer", "Du hast die Dreilochleiste"},
+          {"was habe ich zuerst genommen?", "answer", "Zuerst hast du die rote Rundkopfschraube"},
+          {"was war in meiner rechten hand?", "answer", "Deine rechte Hand hielt zuletzt"},
+          {"was habe ich falsch gemacht?", "answer", ""},
+          {"nimm es auseinander", "instruction", ""},
+          {"stopp", "guide", "nicht mehr"},
+          {"neu anfangen", "guide", "Von vorn"},
+          {"abbrechen", "guide", "nicht mehr"},
+          {"vergiss den plan", "answer", "nichts abzubrechen"},
+      },
+      t);
 }
 
 }  // namespace

@@ -178,6 +178,51 @@ TEST(ObservedActions, StartFromASceneAndApplyPickPutScrewPlaceNew) {
   EXPECT_EQ(d.scene().history.size(), 6u);
 }
 
+// Issue 30: after a wrong Screw the guide advised "Unscrew the nut part …", but
+// {"event":"unscrew"} was an unknown event. Unscrew takes off the outermost part (the nut
+// part, then the last misc part) into the free hand, and the parts get their ids back.
+TEST(ObservedActions, UnscrewUndoesScrewAndPutAndGivesThePartsTheirIdsBack) {
+  auto scene = parse_scene(kScene, "scene.json");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ActionDetector d;
+  d.start_from(*scene);
+  apply(d, R"({"event":"pick","id":"p2"})");
+  apply(d, R"({"event":"put"})");
+  apply(d, R"({"event":"pick","hand":"right","id":"p3"})");
+  apply(d, R"({"event":"screw","hand":"left"})");
+  auto unscrew = apply(d, R"({"event":"unscrew"})");
+  EXPECT_EQ(unscrew.kind, ActionKind::unscrew);
+  EXPECT_EQ(unscrew.hand, Hand::left);
+  EXPECT_EQ(unscrew.subject, "(green-hexagon-bolt wood-bar3 yellow-cube)");
+  EXPECT_EQ(unscrew.object, "yellow-cube");
+  EXPECT_EQ(unscrew.result, "[green-hexagon-bolt wood-bar3]");
+  EXPECT_EQ(unscrew.id, "a2");  // the assembly that stays one keeps its id
+  EXPECT_EQ(unscrew.hands[1].id, "p3");
+  EXPECT_EQ(unscrew.hands[1].notation, "yellow-cube");
+  EXPECT_EQ(to_string(ActionKind::unscrew), "unscrew");
+  // The right hand is full: the bar cannot come off.
+  auto refused = d.apply_observed(*parse_observed_action(R"({"event":"take-apart"})"));
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().message,
+            "both hands are full (left: [green-hexagon-bolt wood-bar3] | right: yellow-cube): put "
+            "one thing down first, the part that comes off needs a hand");
+  apply(d, R"({"event":"place","hand":"right","x":1,"y":2})");
+  auto apart = apply(d, R"({"event":"take-apart","hand":"left"})");
+  EXPECT_EQ(apart.object, "wood-bar3");
+  EXPECT_EQ(apart.hands[0].notation, "green-hexagon-bolt");
+  EXPECT_EQ(apart.hands[0].kind, HandKind::part);
+  EXPECT_EQ(apart.hands[1].id, "p2");
+  // A single part has nothing to unscrew; the event line reads back.
+  auto single = d.apply_observed(*parse_observed_action(R"({"event":"unscrew","hand":"left"})"));
+  ASSERT_FALSE(single.ok());
+  EXPECT_NE(single.error().message.find("a single part: there is nothing to unscrew"),
+            std::string::npos);
+  auto line = parse_action_event(to_json_line(apart));
+  ASSERT_TRUE(line.ok()) << line.error().message;
+  EXPECT_EQ(line->kind, ActionKind::unscrew);
+  EXPECT_EQ(line->object, "wood-bar3");
+}
+
 TEST(ObservedActions, AnImpossibleActionIsAnErrorThatChangesNothing) {
   auto scene = parse_scene(kScene, "scene.json");
   ASSERT_TRUE(scene.ok());

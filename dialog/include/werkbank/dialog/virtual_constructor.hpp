@@ -21,8 +21,9 @@ namespace werkbank::dialog {
 // `scene`: take — a Pick into the action's hand; place — a Place by the hand that holds it,
 // at a free spot right of the rightmost table item; put / screw — a Pick of each of the two
 // things still on the table (the target first, into the first empty hand), then the Put or
-// Screw (the two-hand model finds the bolt hand). Empty when the action names nothing the
-// scene has; the two-hand model refuses what cannot be done.
+// Screw (the two-hand model finds the bolt hand); unscrew — an Unscrew by the hand that
+// holds the assembly. Empty when the action names nothing the scene has; the two-hand model
+// refuses what cannot be done.
 std::vector<std::string> enact(const Action& action, const reasoning::SceneState& scene);
 
 }  // namespace werkbank::dialog
