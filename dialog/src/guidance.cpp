@@ -344,8 +344,11 @@ bool same_hands(const reasoning::HandStates& a, const reasoning::HandStates& b) 
 
 std::optional<std::string> Dialog::Impl::back_on_plan(const Observed& observed) {
   auto& g = *guide_;
+  // Only putting down or taking apart undoes done steps; any action may put a mistake right.
+  const bool undoes = observed.kind == ActionKind::place || observed.kind == ActionKind::unscrew;
   for (std::size_t k = std::min(g.step + 1, g.expected.size()); k-- > 0;) {
     if (k == g.step && !g.off_plan) continue;  // nothing to put right
+    if (k < g.step && !undoes) break;
     if (!same_hands(g.expected[k], scene().hands)) continue;
     const std::size_t undone_from = k, undone_to = g.step;  // steps k+1 … step undone
     g.step = k;

@@ -318,14 +318,18 @@ Reply Dialog::Impl::answer_when(const Turn& turn) {
 
 namespace {
 
+// The notations the two hands hold ("" for an empty hand).
+std::array<std::string, 2> notations_of(const reasoning::HandStates& hands) {
+  std::array<std::string, 2> out;
+  for (int h = 0; h < 2; ++h) out[h] = hands[h].empty() ? "" : hands[h].notation;
+  return out;
+}
+
 // The hands before event `i`, from the event itself: the acting hand held X (put, screw: the
 // other hand held Y); the other hand is as after it.
 std::array<std::string, 2> hands_before(const std::vector<ActionEvent>& events, std::size_t i) {
   const auto& e = events[i];
-  std::array<std::string, 2> before;
-  for (Hand h : {Hand::left, Hand::right})
-    if (!e.hands[static_cast<int>(h)].empty())
-      before[static_cast<int>(h)] = e.hands[static_cast<int>(h)].notation;
+  std::array<std::string, 2> before = notations_of(e.hands);
   if (e.hand) {
     const int acting = static_cast<int>(*e.hand), other = 1 - acting;
     if (e.kind == ActionKind::pick) before[acting].clear();
@@ -339,8 +343,7 @@ std::array<std::string, 2> hands_before(const std::vector<ActionEvent>& events, 
       before[other].clear();
     }
   } else if (i > 0) {
-    const auto& previous = events[i - 1].hands;
-    for (int h = 0; h < 2; ++h) before[h] = previous[h].empty() ? "" : previous[h].notation;
+    before = notations_of(events[i - 1].hands);
   }
   return before;
 }
@@ -601,11 +604,8 @@ namespace {
 // The hands after event k of `events` (k = -1: before the first; with no events, `now`).
 std::array<std::string, 2> hands_after(const std::vector<ActionEvent>& events, long k,
                                        const reasoning::HandStates& now) {
-  std::array<std::string, 2> out;
   if (k < 0 && !events.empty()) return hands_before(events, 0);
-  const auto& hands = k < 0 ? now : events[static_cast<std::size_t>(k)].hands;
-  for (int h = 0; h < 2; ++h) out[h] = hands[h].empty() ? "" : hands[h].notation;
-  return out;
+  return notations_of(k < 0 ? now : events[static_cast<std::size_t>(k)].hands);
 }
 
 }  // namespace

@@ -228,6 +228,27 @@ TEST(NewcomerGuide, TakingApartADoneStepMovesTheGuideBack) {
   EXPECT_EQ(talk.scene().hand(reasoning::Hand::right).id, "p4");
 }
 
+// Only putting down or taking apart undoes done steps: a wrong pick that leaves the hands as
+// an earlier step had them is still a mistake (`werkbank eval mistakes` found four such
+// wrong-colour picks taken as undos).
+TEST(NewcomerGuide, AWrongPickIsNoUndoEvenWhenTheHandsLookLikeAnEarlierStep) {
+  assembly::InMemoryAssemblyStore store;
+  store.add("pair", assembly::parse_assembly("(yellow-round-bolt wood-bar3 yellow-cube)").value());
+  ASSERT_TRUE(store.add_plan("pair", "pick red-round-bolt\nplace\npick yellow-round-bolt\n"));
+  Conversation talk(table(), &store);
+  run(talk,
+      {{"let's build the pair",
+        "Let's build the pair (3 steps). Step 1 of 3: pick up a red round bolt."},
+       {R"({"event":"pick","hand":"left","id":"p1"})",
+        "Good. Step 2 of 3: place the assembly on the table."},
+       {R"({"event":"place","hand":"left","x":120,"y":300})",
+        "Good. Step 3 of 3: pick up a yellow round bolt."},
+       {R"({"event":"pick","hand":"left","id":"p1"})",
+        "That is a red round bolt: the right part, but step 3 asks for a yellow round bolt. Put it "
+        "back and take a yellow round bolt.",
+        "wrong-colour"}});
+}
+
 TEST(NewcomerGuide, StopCancelForgetAndRestart) {
   assembly::InMemoryAssemblyStore store;
   add_propeller(store);
@@ -393,6 +414,8 @@ TEST(NewcomerTable, EveryUtteranceOfTheIssueIsAnsweredSensibly) {
           {"what did I do wrong?", "answer", "You made three mistakes."},
           {"what was in my right hand 5 seconds ago?", "answer",
            "5 seconds ago, your right hand was empty. Then you took the yellow cube off"},
+          {"what did I hold in my right hand 4 seconds ago?", "answer",
+           "4 seconds ago, your right hand held the yellow cube."},
           {"what did I just pick up?", "answer", "You took the yellow cube"},
           {"what did I just take?", "answer", "You took the yellow cube"},
           {"what did I pick up last?", "answer", "You took the yellow cube"},
@@ -435,7 +458,7 @@ TEST(NewcomerTable, TheSameInGerman) {
           {"was habe ich zuletzt genommen?", "answer", "Du hast die Dreilochleiste"},
           {"was habe ich zuerst genommen?", "answer", "Zuerst hast du die rote Rundkopfschraube"},
           {"was war in meiner rechten hand?", "answer", "Deine rechte Hand hielt zuletzt"},
-          {"was habe ich falsch gemacht?", "answer", ""},
+          {"was habe ich falsch gemacht?", "answer", "Du hast einen Fehler gemacht."},
           {"nimm es auseinander", "instruction", ""},
           {"stopp", "guide", "nicht mehr"},
           {"neu anfangen", "guide", "Von vorn"},
