@@ -557,7 +557,6 @@ Reply Dialog::Impl::instruct_unscrew(const Turn& turn) {
     return o;
   };
   const Thing* chosen = nullptr;
-  std::optional<Thing> named_part;  // the part the person named, when it is an outer part
   auto held_first = [](std::vector<Thing>& c) {
     std::stable_sort(c.begin(), c.end(), [](const Thing& a, const Thing& b) {
       return a.hand.has_value() > b.hand.has_value();
@@ -576,7 +575,6 @@ Reply Dialog::Impl::instruct_unscrew(const Turn& turn) {
       held_first(r.matches);
       if (!r.matches.empty()) {
         chosen = turn.find(r.matches.front().id);
-        named_part = r.matches.front();
       } else {
         if (auto rr = resolve_slot(turn, *about, turn.bound_object, true, false, chosen))
           return *rr;
@@ -610,9 +608,6 @@ Reply Dialog::Impl::instruct_unscrew(const Turn& turn) {
   const std::string removed_words = describe(removed);
   const std::string verb = chosen->structure->is_complete() ? "Unscrew " : "Take ";
   const std::string off = chosen->structure->is_complete() ? " from " : " off ";
-  if (named_part && u.target) {
-    // "unscrew the ring from the bolt" where the ring is not the outer part: say which is.
-  }
   if (!chosen->hand) {
     reply.act = Act::instruction;
     reply.text = "Take " + describe(*chosen) + " first; then " +

@@ -249,6 +249,36 @@ TEST(NewcomerGuide, AWrongPickIsNoUndoEvenWhenTheHandsLookLikeAnEarlierStep) {
         "wrong-colour"}});
 }
 
+// "unscrew the cube" became "Did you mean 'screw'?": it is an instruction now, and the
+// virtual constructor (`werkbank dialog --act`) carries it out as an unscrew event.
+TEST(NewcomerGuide, UnscrewIsAnInstructionTheVirtualConstructorCarriesOut) {
+  Conversation talk(table());
+  for (const char* line :
+       {R"({"event":"pick","hand":"left","id":"p1"})",
+        R"({"event":"pick","hand":"right","id":"p5"})", R"({"event":"screw","hand":"left"})",
+        R"({"event":"place","hand":"left","x":300,"y":300})"})
+    observe(talk, line);
+  // On the table: take it first.
+  auto first = talk.respond("unscrew the cube");
+  EXPECT_EQ(first.act, Act::instruction);
+  EXPECT_EQ(first.text,
+            "Take the assembly (red-round-bolt yellow-cube) first; then unscrew the yellow cube "
+            "from it.");
+  ASSERT_TRUE(first.action);
+  EXPECT_EQ(first.action->verb, "take");
+  observe(talk, R"({"event":"pick","hand":"left","id":"a1"})");
+  auto r = talk.respond("unscrew the cube");
+  ASSERT_TRUE(r.action);
+  EXPECT_EQ(r.action->verb, "unscrew");
+  const auto lines = enact(*r.action, talk.scene());
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], R"({"event":"unscrew","hand":"left"})");
+  observe(talk, lines[0]);
+  EXPECT_EQ(talk.scene().hand(reasoning::Hand::right).notation, "yellow-cube");
+  EXPECT_EQ(talk.respond("unscrew the red bolt").text,
+            "The red round bolt is a single part: there is nothing to unscrew.");
+}
+
 TEST(NewcomerGuide, StopCancelForgetAndRestart) {
   assembly::InMemoryAssemblyStore store;
   add_propeller(store);
