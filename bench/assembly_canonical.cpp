@@ -1,5 +1,8 @@
 // Canonical liaison-graph key and isomorphism test for assemblies of 5, 20 and 50 parts,
-// against Boost.Graph's isomorphism() on the same graphs as the baseline.
+// against Boost.Graph's isomorphism() on the same graphs as the baseline; and the canonical
+// key of the symmetric graphs of issue 33 against the search before it
+// (canonical_key_by_complete_search, given at most 200 000 nodes: it runs for minutes on
+// most of them, so it reports that it ran out instead).
 //   build/bench/werkbank_bench_assembly_canonical
 #include <benchmark/benchmark.h>
 
@@ -7,6 +10,8 @@
 #include <map>
 
 #include "tests/assembly/random_assemblies.hpp"
+#include "tests/assembly/symmetric_graphs.hpp"
+#include "werkbank/assembly/canonical_form.hpp"
 #include "werkbank/assembly/liaison.hpp"
 
 namespace {
@@ -68,6 +73,43 @@ void IsomorphicByBoost(benchmark::State& state) {
     if (!isomorphic_by_boost(c.graphs[k], c.shuffled[k])) state.SkipWithError("not isomorphic");
   }
 }
+
+// The symmetric graphs: 0 = 20 separate bar7 with 7 bolts each (the probe's 4 KB), 1 = 200 of
+// them (44 KB), 2 = a chain of 160 bar7 with 5 free bolts on each, 3 = the same of 200 bars,
+// 4 = a ring of 160 bar3 with a middle bolt each.
+const LiaisonGraph& symmetric(int which) {
+  static const std::vector<LiaisonGraph> graphs = [] {
+    std::vector<LiaisonGraph> g;
+    for (const std::string& text :
+         {symmetric_graphs::separate_bars(20, 7), symmetric_graphs::separate_bars(200, 7),
+          symmetric_graphs::bar_chain(160, 5), symmetric_graphs::bar_chain(200, 5),
+          symmetric_graphs::bar_ring(160)})
+      g.push_back(*LiaisonGraph::parse(text));
+    return g;
+  }();
+  return graphs.at(static_cast<std::size_t>(which));
+}
+
+void SymmetricCanonicalKey(benchmark::State& state) {
+  const LiaisonGraph& g = symmetric(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(g.canonical_key());
+  state.counters["parts"] = static_cast<double>(g.size());
+}
+
+void SymmetricCanonicalKeyBefore(benchmark::State& state) {
+  const LiaisonGraph& g = symmetric(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    if (!canonical_key_by_complete_search(g, 200000))
+      return state.SkipWithError("the search before needs more than 200000 nodes");
+  }
+  state.counters["parts"] = static_cast<double>(g.size());
+}
+
+BENCHMARK(SymmetricCanonicalKey)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(SymmetricCanonicalKeyBefore)
+    ->DenseRange(0, 4)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(CanonicalKey)->Arg(5)->Arg(20)->Arg(50)->Unit(benchmark::kMicrosecond);
 BENCHMARK(IsomorphicByCanonicalKeys)->Arg(5)->Arg(20)->Arg(50)->Unit(benchmark::kMicrosecond);
