@@ -8,6 +8,7 @@
 #include "werkbank/assembly/commands.hpp"
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/assembly/tour.hpp"
+#include "werkbank/core/bounded_lines.hpp"
 
 namespace werkbank::app {
 namespace {
@@ -15,9 +16,9 @@ namespace {
 using namespace werkbank::assembly;
 
 std::optional<std::string> read_file(const std::string& path, const char* what) {
-  auto text = read_text(path);
+  auto text = core::read_text_lines(path);
   if (!text)
-    std::cerr << "werkbank assembly: " << path << ": cannot open the " << what << " file\n";
+    std::cerr << "werkbank assembly: the " << what << " file: " << text.error().message << "\n";
   return text ? std::optional(*text) : std::nullopt;
 }
 

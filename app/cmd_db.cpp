@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "registry.hpp"
+#include "werkbank/core/bounded_lines.hpp"
 #include "werkbank/db/built_assembly.hpp"
 #include "werkbank/db/commands.hpp"
 
@@ -55,7 +56,7 @@ int run_add(DbOptions o) {
   o.add.source = *source;
   return with_database(o, true, [&](Database& database) -> Status {
     if (!o.add.plan_file.empty()) {
-      auto text = read_text(o.add.plan_file, true);
+      auto text = core::read_text_lines(o.add.plan_file);
       if (!text) return text.error();
       o.add.plan_text = std::move(text).value();
     }

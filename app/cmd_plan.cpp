@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "registry.hpp"
+#include "werkbank/core/bounded_lines.hpp"
 #include "werkbank/db/assembly_store.hpp"
 #include "werkbank/dialog/verification.hpp"
 
@@ -17,8 +18,8 @@ struct VerifyOptions {
 
 // Exit 0: match; 1: mismatch (the differences on stdout); 2: an error (on stderr).
 int run_verify(const VerifyOptions& options) {
-  auto text = read_text(options.plan);
-  if (!text) return fail("plan verify", "cannot open the plan file " + options.plan, 2);
+  auto text = core::read_text_lines(options.plan);
+  if (!text) return fail("plan verify", "the plan file: " + text.error().message, 2);
   auto database =
       db::Database::open(options.database.empty() ? db::Database::default_path()
                                                   : std::filesystem::path(options.database),

@@ -1,6 +1,8 @@
 // JSON Lines reading and the "-" convention for inputs and outputs (json_lines.hpp).
 #include "werkbank/core/json_lines.hpp"
 
+#include "werkbank/core/bounded_lines.hpp"
+
 #include <iostream>
 
 #include "werkbank/core/text.hpp"
@@ -19,12 +21,71 @@ Status LineProblems::verdict(const std::string& source) const {
                                      : "all " + std::to_string(lines) + " lines were skipped"));
 }
 
+LineRead read_bounded_line(std::istream& in, std::string& line, std::size_t max_bytes) {
+  line.clear();
+  std::streambuf* buffer = in.rdbuf();
+  if (buffer == nullptr || !in.good()) {
+    in.setstate(std::ios::failbit | std::ios::eofbit);
+    return LineRead::end;
+  }
+  using traits = std::char_traits<char>;
+  bool any = false, cut = false;
+  for (;;) {
+    const auto c = buffer->sbumpc();
+    if (traits::eq_int_type(c, traits::eof())) {
+      in.setstate(any ? std::ios::eofbit : std::ios::eofbit | std::ios::failbit);
+      break;
+    }
+    any = true;
+    if (traits::to_char_type(c) == '\n') break;
+    if (line.size() < max_bytes)
+      line.push_back(traits::to_char_type(c));
+    else
+      cut = true;
+  }
+  if (!any) return LineRead::end;
+  return cut ? LineRead::too_long : LineRead::line;
+}
+
+std::string too_long_reason(std::size_t max_bytes) {
+  return "line longer than " + std::to_string(max_bytes) +
+         " bytes, the limit (the rest of it was not read)";
+}
+
+Result<std::string> read_text_lines(const std::string& path, std::size_t max_line_bytes) {
+  auto opened = Input::open(path);
+  if (!opened) return opened.error();
+  Input input = std::move(opened).value();
+  std::string text, line;
+  int number = 0;
+  for (;;) {
+    const LineRead read = read_bounded_line(input.stream(), line, max_line_bytes);
+    if (read == LineRead::end) break;
+    ++number;
+    if (read == LineRead::too_long)
+      return Error{input.name() + ":" + std::to_string(number) + ": " +
+                   too_long_reason(max_line_bytes)};
+    text += line;
+    text += '\n';
+  }
+  return text;
+}
+
 JsonLinesReader::JsonLinesReader(std::istream& in, std::string source)
     : in_(in), source_(std::move(source)) {}
 
 bool JsonLinesReader::next(std::string& line) {
-  while (std::getline(in_, line)) {
+  for (;;) {
+    const LineRead read = read_bounded_line(in_, line, kMaxLineBytes);
+    if (read == LineRead::end) break;
     ++line_;
+    if (read == LineRead::too_long) {
+      ++problems_.lines;
+      report(too_long_reason(kMaxLineBytes));
+      line.clear();
+      line.shrink_to_fit();
+      continue;
+    }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") != std::string::npos) {
       ++problems_.lines;

@@ -5,6 +5,7 @@
 
 #include <sqlite3.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -134,6 +135,18 @@ Error describe_failure(const Database::Impl& impl, const SQLite::Exception& e,
   const std::string file = impl.display_name();
   const std::string sqlite = e.getErrorStr() ? e.getErrorStr() : "";
   const std::string said = std::string(e.what());
+  // A full disk reaches SQLite as SQLITE_FULL, but a file size limit (ulimit -f: EFBIG, with
+  // SIGXFSZ ignored) or a quota (EDQUOT) as a plain I/O error: the errno of the failed write
+  // says which.
+  const int system_errno = impl.sql ? sqlite3_system_errno(impl.sql->getHandle()) : 0;
+  if (e.getErrorCode() == SQLITE_FULL || system_errno == ENOSPC || system_errno == EFBIG ||
+      system_errno == EDQUOT) {
+    const std::string why = system_errno == EFBIG    ? "the file size limit was reached"
+                            : system_errno == EDQUOT ? "the disk quota was reached"
+                                                     : "no space left";
+    return Error{"the disk holding " + file + " is full (" + why + " while " + std::string(doing) +
+                 "; SQLite: " + said + ")"};
+  }
   switch (e.getErrorCode()) {
     case SQLITE_NOTADB:
       return Error{file + " is not an SQLite database file (SQLite: " + said + ")"};
@@ -152,8 +165,6 @@ Error describe_failure(const Database::Impl& impl, const SQLite::Exception& e,
     case SQLITE_READONLY:
       return Error{file + " is read-only, so " + std::string(doing) + " failed (SQLite: " + said +
                    ")"};
-    case SQLITE_FULL:
-      return Error{"the disk holding " + file + " is full (" + std::string(doing) + ")"};
     default:
       return Error{file + ": " + std::string(doing) + " failed (SQLite: " + said + ")"};
   }

@@ -3,6 +3,7 @@
 #include "structure.hpp"
 
 #include "werkbank/assembly/assembly.hpp"
+#include "werkbank/assembly/canonical_form.hpp"
 #include "werkbank/assembly/liaison.hpp"
 #include "werkbank/assembly/notation.hpp"
 
@@ -54,6 +55,12 @@ Result<Structure> describe(std::string_view text) {
   if (!graph)
     return Error{"the liaison lines '" + std::string(text) + "': " + graph.error().message};
   if (graph->empty()) return Error{"an empty structure: give a notation or liaison lines"};
+  // One record is one assembly: lines that fall apart into several are refused, not stored
+  // as one (store each on its own).
+  if (const auto parts = assembly::component_count(*graph); parts > 1)
+    return Error{"these are " + std::to_string(parts) +
+                 " assemblies, not one: the liaison lines fall apart into " +
+                 std::to_string(parts) + " groups joined by no bolt; store each on its own"};
   s.liaison_lines = graph->line_texts();
   s.canonical_key = graph->canonical_key();
   return s;

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "werkbank/core/bounded_lines.hpp"
+
 namespace werkbank::pipeline {
 
 int attach_dialog(Workbench& workbench, dialog::Dialog& dialog, ReplyCallback on_reply) {
@@ -63,6 +65,11 @@ std::optional<reasoning::Observation> dialog_line_observation(std::string_view l
   return o;
 }
 
+// The longest typed line kept: 2 000 characters of UTF-8 (the dialog's max_input_length) fit
+// in 8 000 bytes; the rest of a longer line is read and dropped, and the dialog answers the
+// cut line as too long.
+constexpr std::size_t kDialogLineBytes = 8000;
+
 std::unique_ptr<Source> dialog_line_source(std::istream& in, std::string name,
                                            std::function<void()> before_read) {
   auto number = std::make_shared<int>(0);
@@ -72,7 +79,10 @@ std::unique_ptr<Source> dialog_line_source(std::istream& in, std::string name,
         std::string line;
         for (;;) {
           if (before_read) before_read();
-          if (!std::getline(in, line)) return std::nullopt;
+          // At most kDialogLineBytes of a line are kept (the dialog refuses more than 2 000
+          // characters anyway, lexicon.hpp); the rest of a longer line is read, not kept.
+          if (core::read_bounded_line(in, line, kDialogLineBytes) == core::LineRead::end)
+            return std::nullopt;
           ++*number;
           if (!line.empty() && line.back() == '\r') line.pop_back();
           if (auto o = dialog_line_observation(line, 0, *number)) return Packet(std::move(*o));

@@ -1,6 +1,7 @@
 // Replaying an observation stream, printing the Workbench's events (replay.hpp).
 #include "werkbank/pipeline/replay.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -13,9 +14,14 @@ namespace {
 
 using namespace werkbank::reasoning;
 
+// Session times with two decimals; times no session reaches (a hostile -1.797e308 printed
+// 309 digits) in scientific notation.
 std::string seconds(double t) {
   std::ostringstream out;
-  out << std::fixed << std::setprecision(2) << t;
+  if (std::abs(t) < 1e9)
+    out << std::fixed << std::setprecision(2) << t;
+  else
+    out << std::setprecision(4) << t;
   return out.str();
 }
 

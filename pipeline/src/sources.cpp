@@ -1,7 +1,10 @@
 // Sources of the Workbench (sources.hpp).
 #include "werkbank/pipeline/sources.hpp"
 
+#include <cmath>
+
 #include "werkbank/core/json_lines.hpp"
+#include "werkbank/core/text.hpp"
 #include "werkbank/perception/tracking/regions_io.hpp"
 #include "werkbank/perception/video/frame_source.hpp"
 
@@ -32,7 +35,23 @@ struct JsonLinesSource::Impl {
   LineReading reading;
   Impl(core::Input in, LineReading r)
       : input(std::move(in)), reader(input.stream(), input.name()), reading(std::move(r)) {}
+  std::optional<double> last_t;  // of the last line delivered
   void report(const std::string& reason) { reader.report(reason + reading.hint); }
+  // Times of a stream are finite and never decrease (issue 33: a stream going back in time
+  // gave a wrong scene silently); a line that breaks this is reported and skipped.
+  bool in_time(double t) {
+    if (!std::isfinite(t)) {
+      report("\"t\" is not a finite number of seconds");
+      return false;
+    }
+    if (last_t && t < *last_t) {
+      report("\"t\" " + core::format_number(t) + " goes back from " + core::format_number(*last_t) +
+             " of the line before; times must not decrease");
+      return false;
+    }
+    last_t = t;
+    return true;
+  }
   Packet deliver(const std::string& line, Packet packet) const {
     if (reading.on_line) reading.on_line(line);
     return packet;
@@ -71,7 +90,8 @@ std::optional<Packet> JsonLinesSource::next() {
           impl_->report(r.error().message);
           break;
         }
-        if (*r) return impl_->deliver(line, Packet(std::move(*r).value()));
+        if (*r && impl_->in_time((*r)->t))
+          return impl_->deliver(line, Packet(std::move(*r).value()));
         break;
       }
       case StreamType::hands: {
@@ -81,6 +101,7 @@ std::optional<Packet> JsonLinesSource::next() {
           impl_->report(o.error().message);
           break;
         }
+        if (!impl_->in_time(o->t)) break;
         if (o->stream != reasoning::StreamKind::hands && impl_->reading.other_streams)
           return impl_->deliver(line, Packet(std::move(o).value()));
         if (o->stream != reasoning::StreamKind::hands) {
@@ -92,6 +113,7 @@ std::optional<Packet> JsonLinesSource::next() {
       default: {
         auto o = reasoning::parse_observation_line(line);
         if (o) {
+          if (!impl_->in_time(o->t)) break;
           auto observation = std::move(o).value();
           observation.line = impl_->reader.line_number();
           return impl_->deliver(line, Packet(std::move(observation)));

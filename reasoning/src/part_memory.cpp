@@ -7,9 +7,62 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <sstream>
+#include <unordered_map>
 
 namespace werkbank::reasoning {
+
+namespace {
+
+// Points in square cells a little larger than `radius`, so that two points within `radius`
+// of each other are in the same or neighbouring cells: what keeps the matching and the
+// clustering of one frame linear in its objects (a table line of 200 000 objects took 41 s
+// with the pairwise loops). Non-finite points are never within any radius and are left out.
+class Grid {
+ public:
+  explicit Grid(double radius) : cell_(radius > 0 ? radius * (1 + 1e-6) : 1.0) {}
+  static bool finite(double x, double y) { return std::isfinite(x) && std::isfinite(y); }
+  void add(double x, double y, std::size_t index) {
+    if (finite(x, y)) cells_[key(cell_of(x), cell_of(y))].push_back(index);
+  }
+  // The buckets of the 3 x 3 cells around (x, y) (none for a non-finite point).
+  template <typename Visit>
+  void around(double x, double y, Visit&& visit) {
+    if (!finite(x, y)) return;
+    const long long cx = cell_of(x), cy = cell_of(y);
+    for (long long i = cx - 1; i <= cx + 1; ++i)
+      for (long long j = cy - 1; j <= cy + 1; ++j) {
+        const auto it = cells_.find(key(i, j));
+        if (it != cells_.end()) visit(it->second);
+      }
+  }
+
+ private:
+  long long cell_of(double v) const {
+    const double c = std::floor(v / cell_);
+    constexpr double limit = 1e15;  // beyond it, one cell at each end
+    return static_cast<long long>(std::clamp(c, -limit, limit));
+  }
+  struct Key {
+    long long x, y;
+    bool operator==(const Key&) const = default;
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      return std::hash<long long>()(k.x) * 1000003u ^ std::hash<long long>()(k.y);
+    }
+  };
+  static Key key(long long x, long long y) { return {x, y}; }
+  double cell_;
+  std::unordered_map<Key, std::vector<std::size_t>, Hash> cells_;
+};
+
+// Above this many object-track pairs a frame is matched through the grid; below it the
+// plain loop is quicker. Both choose the same track.
+constexpr std::size_t kPlainMatchingPairs = 4096;
+
+}  // namespace
 
 Status PartMemoryOptions::validate() const {
   auto fail = [](const std::string& what) { return Status::failure("part_memory." + what); };
@@ -136,6 +189,13 @@ const std::vector<SceneChange>& PartMemory::process(const TableFrame& frame) {
   for (auto& track : tracks_) track.matched = false;
   const double tol2 = options_.position_tolerance * options_.position_tolerance;
   const double a = options_.position_smoothing;
+  // The tracks before this frame (new ones are matched at once, so never looked up).
+  const std::size_t tracks_before = tracks_.size();
+  std::optional<Grid> grid;
+  if (frame.objects.size() * tracks_.size() > kPlainMatchingPairs) {
+    grid.emplace(options_.position_tolerance);
+    for (std::size_t i = 0; i < tracks_.size(); ++i) grid->add(tracks_[i].x, tracks_[i].y, i);
+  }
 
   for (const auto& object : frame.objects) {
     ++statistics_.detections;
@@ -158,19 +218,37 @@ const std::vector<SceneChange>& PartMemory::process(const TableFrame& frame) {
         label = intern(copy);
       }
     }
-    // Nearest unmatched object of the same colour (and label, without replacement).
+    // Nearest unmatched object of the same colour (and label, without replacement); of
+    // equally near ones the last in the memory's order.
     Track* best = nullptr;
     double best_d2 = tol2;
-    for (auto& track : tracks_) {
-      if (track.matched || track.colour != colour) continue;
-      if (!options_.replace_labels && track.label != label) continue;
+    std::size_t best_index = 0;
+    const auto consider = [&](std::size_t i) {
+      Track& track = tracks_[i];
+      if (track.matched || track.colour != colour) return;
+      if (!options_.replace_labels && track.label != label) return;
       const double dx = track.x - object.position.x;
       const double dy = track.y - object.position.y;
       const double d2 = dx * dx + dy * dy;
-      if (d2 <= best_d2) {
+      if (d2 < best_d2 || (d2 == best_d2 && (best == nullptr || i > best_index))) {
         best_d2 = d2;
         best = &track;
+        best_index = i;
       }
+    };
+    if (grid) {
+      grid->around(object.position.x, object.position.y, [&](std::vector<std::size_t>& bucket) {
+        for (std::size_t k = 0; k < bucket.size();) {
+          if (tracks_[bucket[k]].matched) {  // matched earlier in this frame: out of the way
+            bucket[k] = bucket.back();
+            bucket.pop_back();
+            continue;
+          }
+          consider(bucket[k++]);
+        }
+      });
+    } else {
+      for (std::size_t i = 0; i < tracks_before; ++i) consider(i);
     }
     if (!best) {
       Track track;
@@ -217,34 +295,37 @@ const std::vector<SceneChange>& PartMemory::process(const TableFrame& frame) {
     track.confidence = std::max(track.confidence, object.confidence);
   }
 
-  // Missing objects: stored ones disappear after T_skip, candidates after the timeout.
-  for (size_t i = 0; i < tracks_.size();) {
+  // Missing objects: stored ones disappear after T_skip, candidates after the timeout (the
+  // others keep their order).
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
     Track& track = tracks_[i];
-    if (track.matched) {
-      ++i;
-      continue;
-    }
-    const double missing_for = t - track.last_seen;
-    if (track.stable) {
-      track.missing = true;
-      if (missing_for > options_.t_skip) {
-        SceneChange change;
-        change.t = t;
-        change.kind = SceneChangeKind::disappeared;
-        change.objects.push_back({track.id, object_of(track)});
-        change.reason = labels_[track.label] + " missing for " + core::format_number(missing_for) +
-                        " s > T_skip " + core::format_number(options_.t_skip) + " s";
-        changes_.push_back(std::move(change));
-        tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(i));
-        continue;
+    bool drop = false;
+    if (!track.matched) {
+      const double missing_for = t - track.last_seen;
+      if (track.stable) {
+        track.missing = true;
+        if (missing_for > options_.t_skip) {
+          SceneChange change;
+          change.t = t;
+          change.kind = SceneChangeKind::disappeared;
+          change.objects.push_back({track.id, object_of(track)});
+          change.reason = labels_[track.label] + " missing for " +
+                          core::format_number(missing_for) + " s > T_skip " +
+                          core::format_number(options_.t_skip) + " s";
+          changes_.push_back(std::move(change));
+          drop = true;
+        }
+      } else if (missing_for > options_.candidate_timeout) {
+        ++statistics_.dropped_candidates;
+        drop = true;
       }
-    } else if (missing_for > options_.candidate_timeout) {
-      ++statistics_.dropped_candidates;
-      tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(i));
-      continue;
     }
-    ++i;
+    if (drop) continue;
+    if (kept != i) tracks_[kept] = std::move(track);
+    ++kept;
   }
+  tracks_.resize(kept);
   promote_candidates(t);
   return changes_;
 }
@@ -262,22 +343,39 @@ void PartMemory::promote_candidates(double t) {
     return i;
   };
   const double r2 = options_.cluster_radius * options_.cluster_radius;
-  for (size_t i = 0; i < candidates.size(); ++i)
-    for (size_t j = i + 1; j < candidates.size(); ++j) {
+  const auto join = [&](size_t i, size_t j) {
+    const Track& p = tracks_[candidates[i]];
+    const Track& q = tracks_[candidates[j]];
+    const double dx = p.x - q.x, dy = p.y - q.y;
+    if (dx * dx + dy * dy <= r2 && std::abs(p.first_seen - q.first_seen) <= options_.cluster_window)
+      parent[root(i)] = root(j);
+  };
+  // Pairs within the radius: all pairs for a few candidates, neighbouring cells for many
+  // (the groups do not depend on the order in which pairs are joined).
+  if (candidates.size() * candidates.size() <= kPlainMatchingPairs) {
+    for (size_t i = 0; i < candidates.size(); ++i)
+      for (size_t j = i + 1; j < candidates.size(); ++j) join(i, j);
+  } else {
+    Grid grid(options_.cluster_radius);
+    for (size_t i = 0; i < candidates.size(); ++i) {
       const Track& p = tracks_[candidates[i]];
-      const Track& q = tracks_[candidates[j]];
-      const double dx = p.x - q.x, dy = p.y - q.y;
-      if (dx * dx + dy * dy <= r2 &&
-          std::abs(p.first_seen - q.first_seen) <= options_.cluster_window)
-        parent[root(i)] = root(j);
+      grid.around(p.x, p.y, [&](std::vector<std::size_t>& bucket) {
+        for (size_t j : bucket) join(j, i);
+      });
+      grid.add(p.x, p.y, i);
     }
-  std::vector<char> done(candidates.size(), 0);
-  for (size_t i = 0; i < candidates.size(); ++i) {
-    if (done[i]) continue;
-    std::vector<size_t> members;
-    for (size_t j = i; j < candidates.size(); ++j)
-      if (!done[j] && root(j) == root(i)) members.push_back(j);
-    for (size_t m : members) done[m] = 1;
+  }
+  // The groups in the order of their first member, members in order.
+  std::vector<std::vector<size_t>> groups;
+  {
+    std::unordered_map<size_t, size_t> group_of_root;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      auto [it, fresh] = group_of_root.emplace(root(i), groups.size());
+      if (fresh) groups.emplace_back();
+      groups[it->second].push_back(i);
+    }
+  }
+  for (const auto& members : groups) {
     bool ready = true;
     for (size_t m : members)
       if (tracks_[candidates[m]].recognitions < options_.n_rec) ready = false;

@@ -268,6 +268,9 @@ TEST(Faults, AFullDiskLosesNoCommittedAssembly) {
   EXPECT_EQ(run.exit_code, 1) << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   EXPECT_NE(run.err.find("werkbank run: "), std::string::npos) << run.err;
+  // Issue 33: the message said only "committing failed (SQLite: disk I/O error)".
+  EXPECT_NE(run.err.find(" is full (the file size limit was reached while "), std::string::npos)
+      << run.err;
   auto opened = db::Database::open(db, {.create = false});
   ASSERT_TRUE(opened) << opened.error().message;
   EXPECT_TRUE(opened.value().check_integrity());

@@ -338,6 +338,20 @@ TEST(DatabaseAssemblies, BadNotationSaysWhere) {
   EXPECT_EQ(*count, 0);
 }
 
+// Issue 33: ten separate bars were stored as one assembly.
+TEST(DatabaseAssemblies, SeparateAssembliesAreRefusedNotStoredAsOne) {
+  auto db = memory();
+  auto bad = db.add_assembly(
+      "red-round-bolt - wood-bar7#1; red-round-bolt - wood-bar7#1; red-round-bolt - wood-bar7#2; "
+      "blue-round-bolt - yellow-cube");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("these are 3 assemblies, not one"), std::string::npos)
+      << bad.error().message;
+  auto count = db.assembly_count();
+  ASSERT_TRUE(count.ok());
+  EXPECT_EQ(*count, 0);
+}
+
 TEST(DatabaseAssemblies, LiaisonLinesOnlyAreStoredWithoutNotation) {
   auto db = memory();
   auto added = db.add_assembly("bolt#1 - rhomb-nut - bar5#1 - cube#2; bolt#2 - bar5#1 - cube#1",

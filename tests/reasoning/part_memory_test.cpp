@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "werkbank/core/data_files.hpp"
 
 namespace werkbank::reasoning {
@@ -130,6 +132,75 @@ TEST(PartMemoryOptions, LoadsTheBundledFileAndNamesViolations) {
             "x.json: part_memory.position_smoothing must be in (0,1], got 1.5");
   EXPECT_FALSE(PartMemoryOptions::parse(R"({"t_skip":"soon"})", "x.json").ok());
   EXPECT_FALSE(PartMemoryOptions::parse("[1,2]", "x.json").ok());
+}
+
+// Issue 33: one table line of 200 000 objects took replay 41 s (50 000: 2.7 s), the matching
+// and the clustering were pairwise. 200 000 parts 60 mm apart, seen three times and moved a
+// little: each becomes one stable part, matched to its own earlier position.
+TEST(PartMemory, TwoHundredThousandObjectsInAFrameTakeLinearTime) {
+  std::vector<TableObject> objects;
+  for (int i = 0; i < 200000; ++i)
+    objects.push_back(
+        part(i % 2 ? "red" : "blue", "round-bolt", (i % 1000) * 60.0, (i / 1000) * 60.0));
+  auto o = options();
+  o.position_smoothing = 1;
+  PartMemory memory(o);
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t appeared = 0;
+  for (int k = 0; k < 3; ++k) {
+    for (auto& o : objects) o.position.x += 5;
+    for (const auto& change : memory.process(frame(0.1 * k, objects)))
+      appeared += change.objects.size();
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 10.0);  // under a second in a release build; minutes when quadratic
+  EXPECT_EQ(appeared, 200000u);
+  const auto stable = memory.stable_objects();
+  ASSERT_EQ(stable.size(), 200000u);
+  EXPECT_EQ(stable[1234].object.position.x, (1234 % 1000) * 60.0 + 15);
+  EXPECT_EQ(stable[1234].object.colour, "blue");
+  EXPECT_EQ(memory.statistics().dropped_candidates, 0);
+}
+
+// The grid that makes a large frame linear chooses the track the plain loop chooses: the
+// nearest of the same colour (and label), of equally near ones the last. Three equally near
+// tracks around each part, with and without a fourth nearer one; 3 parts take the plain loop,
+// 300 the grid.
+TEST(PartMemory, ALargeFrameMatchesTheNearestTrackAsASmallOneDoes) {
+  auto o = options();
+  o.n_rec = 1;
+  o.cluster_radius = 0;
+  o.position_smoothing = 1;
+  for (const bool nearer : {true, false}) {
+    for (const int parts : {3, 300}) {
+      PartMemory memory(o);
+      std::vector<TableObject> first;
+      for (int i = 0; i < parts; ++i) {
+        const double x = i * 1000.0;
+        first.push_back(part("red", "cube", x - 10, 0));
+        first.push_back(part("red", "cube", x + 10, 0));
+        first.push_back(part("red", "cube", x, 10));
+        if (nearer) first.push_back(part("red", "cube", x, 4));
+      }
+      memory.process(frame(0, first));
+      std::vector<TableObject> second;
+      for (int i = 0; i < parts; ++i) second.push_back(part("red", "cube", i * 1000.0, 0));
+      memory.process(frame(0.1, second));
+      const int per_part = nearer ? 4 : 3;
+      const auto stable = memory.stable_objects();
+      ASSERT_EQ(stable.size(), static_cast<std::size_t>(per_part * parts));
+      for (int i = 0; i < parts; ++i) {
+        // The nearest moved to (x, 0); without it, the last of the three equally near ones.
+        const int moved = per_part * i + (nearer ? 3 : 2);
+        EXPECT_EQ(stable[moved].object.position.y, 0.0) << parts << " parts, " << nearer;
+        EXPECT_EQ(stable[per_part * i].object.position.x, i * 1000.0 - 10) << parts;
+        if (nearer) {
+          EXPECT_EQ(stable[per_part * i + 2].object.position.y, 10.0) << parts;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -427,6 +429,108 @@ TEST(WebApi, AThousandMalformedRequestsLeaveTheServerAnswering) {
                                           "application/json");
   ASSERT_TRUE(reply);
   EXPECT_EQ(reply->status, 200);
+}
+
+// Issue 33: `Range: bytes=0-,0-,…` (2 700 ranges in 8 KB) made a 45.8 MB reply of app.js, and
+// 64 of them at once took the server to 3.56 GB. At most max_ranges ranges now, else a 416.
+TEST(WebLimits, ARequestGetsAFewRangesAtMost) {
+  Served served(picking_session());
+  std::string many = "bytes=0-";
+  for (int i = 1; i < 2700; ++i) many += ",0-";
+  const auto refused = served.client().Get("/app.js", {{"Range", many}});
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->status, 416);
+  EXPECT_EQ(body_of(refused)["error"], "at most 4 ranges per request, got 2700");
+  const auto few = served.client().Get("/app.js", {{"Range", "bytes=0-9,20-29"}});
+  ASSERT_TRUE(few);
+  EXPECT_EQ(few->status, 206);
+  EXPECT_LT(few->body.size(), 1000u);
+  const auto one = served.client().Get("/index.html", {{"Range", "bytes=0-14"}});
+  ASSERT_TRUE(one);
+  EXPECT_EQ(one->status, 206);
+  EXPECT_EQ(one->body, "<!DOCTYPE html>");
+}
+
+long resident_kilobytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
+TEST(WebLimits, MemoryGoesBackAfterABurstOfRangeRequests) {
+  Served served(picking_session());
+  std::string many = "bytes=0-";
+  for (int i = 1; i < 2700; ++i) many += ",0-";
+  const long before = resident_kilobytes();
+  std::vector<std::thread> clients;
+  std::atomic<int> refused{0};
+  for (int k = 0; k < 64; ++k)
+    clients.emplace_back([&] {
+      httplib::Client c("127.0.0.1", served.port());
+      for (int i = 0; i < 4; ++i) {
+        const auto r = c.Get("/app.js", {{"Range", many}});
+        if (r && r->status == 416) ++refused;
+      }
+    });
+  for (auto& c : clients) c.join();
+  std::this_thread::sleep_for(200ms);
+  const long after = resident_kilobytes();
+  EXPECT_GE(refused, 200);  // beyond max_connections a connection serves one request
+  // The burst used to leave 700-860 MB behind.
+  EXPECT_LT(after - before, 64 * 1024) << before << " kB before, " << after << " kB after";
+  std::cout << "resident: " << before << " kB before 256 requests of 2 700 ranges, " << after
+            << " kB after\n";
+}
+
+// 80 clients that sent a header line every 2 s made /api/health time out for 8 s. Now 200 of
+// them: each is dropped at its request deadline (or at once, beyond max_connections), and
+// health checks keep their answers coming.
+TEST(WebLimits, HealthAnswersWhileTwoHundredClientsTrickleTheirHeaders) {
+  WebServerOptions options;
+  options.request_deadline_ms = 1500;
+  Served served(picking_session(), {}, options);
+  std::atomic<bool> stop{false};
+  std::atomic<int> dropped{0};
+  std::vector<std::thread> slow;
+  for (int k = 0; k < 200; ++k)
+    slow.emplace_back([&] {
+      const int s = socket(AF_INET, SOCK_STREAM, 0);
+      sockaddr_in address{};
+      address.sin_family = AF_INET;
+      address.sin_port = htons(static_cast<uint16_t>(served.port()));
+      address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      if (connect(s, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0) {
+        std::string line = "GET /api/health HTTP/1.1\r\n";
+        for (int i = 0; !stop && i < 40; ++i) {
+          if (send(s, line.data(), line.size(), MSG_NOSIGNAL) <= 0) {
+            ++dropped;
+            break;
+          }
+          line = "X-Slow-" + std::to_string(i) + ": 1\r\n";
+          std::this_thread::sleep_for(250ms);
+        }
+      }
+      close(s);
+    });
+  std::this_thread::sleep_for(300ms);
+  int answered = 0;
+  double slowest = 0;
+  for (int i = 0; i < 10; ++i) {
+    httplib::Client c("127.0.0.1", served.port());
+    c.set_read_timeout(5, 0);
+    const auto start = std::chrono::steady_clock::now();
+    const auto r = c.Get("/api/health");
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    slowest = std::max(slowest, s);
+    if (r && r->status == 200) ++answered;
+    std::this_thread::sleep_for(200ms);
+  }
+  stop = true;
+  for (auto& t : slow) t.join();
+  EXPECT_EQ(answered, 10);
+  EXPECT_LT(slowest, 2.0);
 }
 
 }  // namespace

@@ -1,10 +1,22 @@
 // WebServer (server.hpp): routes, limits and JSON errors around cpp-httplib.
 #include "werkbank/web/server.hpp"
 
+#include <arpa/inet.h>
 #include <httplib.h>
+#include <malloc.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <pthread.h>
+#include <sys/mman.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <charconv>
+#include <chrono>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -54,6 +66,161 @@ std::string_view trimmed(std::string_view s) {
   return s.substr(first, last - first + 1);
 }
 
+// A client's socket whose reads end at the request's deadline (and wait at most the read
+// timeout each), so a client that trickles its headers or body is dropped however often it
+// sends a byte; writes wait at most the write timeout.
+class DeadlineStream final : public httplib::Stream {
+ public:
+  using Clock = std::chrono::steady_clock;
+  DeadlineStream(int sock, int read_timeout_ms, int write_timeout_ms)
+      : sock_(sock), read_timeout_ms_(read_timeout_ms), write_timeout_ms_(write_timeout_ms) {}
+  void set_deadline(Clock::time_point deadline) { deadline_ = deadline; }
+
+  bool is_readable() const override { return wait(POLLIN, read_wait_ms()); }
+  bool is_writable() const override { return wait(POLLOUT, write_timeout_ms_); }
+  ssize_t read(char* ptr, size_t size) override {
+    if (!is_readable()) return -1;
+    for (;;) {
+      const ssize_t n = ::recv(sock_, ptr, size, 0);
+      if (n >= 0 || errno != EINTR) return n;
+    }
+  }
+  ssize_t write(const char* ptr, size_t size) override {
+    if (!is_writable()) return -1;
+    for (;;) {
+      const ssize_t n = ::send(sock_, ptr, size, MSG_NOSIGNAL);
+      if (n >= 0 || errno != EINTR) return n;
+    }
+  }
+  void get_remote_ip_and_port(std::string& ip, int& port) const override {
+    address(::getpeername, ip, port);
+  }
+  void get_local_ip_and_port(std::string& ip, int& port) const override {
+    address(::getsockname, ip, port);
+  }
+  socket_t socket() const override { return sock_; }
+
+ private:
+  int read_wait_ms() const {
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline_ - Clock::now()).count();
+    return static_cast<int>(std::clamp<long long>(left, 0, read_timeout_ms_));
+  }
+  bool wait(short events, int ms) const {
+    pollfd fd{sock_, events, 0};
+    for (;;) {
+      const int r = ::poll(&fd, 1, ms);
+      if (r >= 0 || errno != EINTR) return r > 0 && (fd.revents & (events | POLLHUP)) != 0;
+    }
+  }
+  template <typename Get>
+  void address(Get get, std::string& ip, int& port) const {
+    sockaddr_storage a{};
+    socklen_t size = sizeof(a);
+    ip.clear();
+    port = 0;
+    if (get(sock_, reinterpret_cast<sockaddr*>(&a), &size) != 0) return;
+    char text[INET6_ADDRSTRLEN] = {};
+    if (a.ss_family == AF_INET) {
+      const auto* in = reinterpret_cast<const sockaddr_in*>(&a);
+      ::inet_ntop(AF_INET, &in->sin_addr, text, sizeof(text));
+      port = ntohs(in->sin_port);
+    } else if (a.ss_family == AF_INET6) {
+      const auto* in = reinterpret_cast<const sockaddr_in6*>(&a);
+      ::inet_ntop(AF_INET6, &in->sin6_addr, text, sizeof(text));
+      port = ntohs(in->sin6_port);
+    }
+    ip = text;
+  }
+
+  int sock_;
+  int read_timeout_ms_, write_timeout_ms_;
+  Clock::time_point deadline_ = Clock::now();
+};
+
+// httplib's server with the limits its own connection loop lacks (issue 33: 80 clients that
+// sent a header line every 2 s held the request threads, and /api/health timed out):
+//   - each request's headers and body must arrive within request_deadline_ms of its first
+//     byte (of the connection, for the first request);
+//   - beyond max_connections open connections a new one gets busy_deadline_ms for its whole
+//     request and no keep-alive, so slow clients cannot queue a quick one for long;
+//   - setup_request sees each request before routing (the Range check);
+//   - when the last connection closes, freed memory goes back to the system.
+class LimitedServer final : public httplib::Server {
+ public:
+  struct Limits {
+    int request_deadline_ms = 5000, busy_deadline_ms = 50, max_connections = 48;
+    int read_timeout_ms = 5000, write_timeout_ms = 5000, keep_alive_ms = 5000;
+    int keep_alive_requests = 100;
+  };
+  Limits limits;
+  std::function<void(httplib::Request&)> setup_request;
+
+ private:
+  bool process_and_close_socket(socket_t sock) override {
+    using Clock = DeadlineStream::Clock;
+    const bool busy = ++open_ > limits.max_connections;
+    const int deadline_ms = busy ? limits.busy_deadline_ms : limits.request_deadline_ms;
+    DeadlineStream stream(sock, limits.read_timeout_ms, limits.write_timeout_ms);
+    bool ok = false;
+    for (int left = busy ? 1 : limits.keep_alive_requests; left > 0; --left) {
+      // The first request may take its deadline to begin; later ones the keep-alive time.
+      const auto wait_until =
+          Clock::now() + std::chrono::milliseconds(ok ? limits.keep_alive_ms : deadline_ms);
+      if (!readable_before(sock, wait_until)) break;
+      stream.set_deadline(Clock::now() + std::chrono::milliseconds(deadline_ms));
+      bool closed = false;
+      ok = process_request(stream, left == 1, closed, setup_request);
+      if (!ok || closed) break;
+    }
+    ::shutdown(sock, SHUT_RDWR);
+    ::close(sock);
+    release_unused_stack();
+    if (--open_ == 0) ::malloc_trim(0);
+    return ok;
+  }
+
+  // httplib parses a Range header with std::regex, whose recursion on 2 700 ranges touches
+  // megabytes of a request thread's stack; those pages stayed resident (64 threads: hundreds
+  // of MB after a burst). Hands back the pages more than 64 KB below this frame.
+  static void release_unused_stack() {
+    pthread_attr_t attributes;
+    if (pthread_getattr_np(pthread_self(), &attributes) != 0) return;
+    void* base = nullptr;
+    std::size_t size = 0;
+    const bool known = pthread_attr_getstack(&attributes, &base, &size) == 0;
+    pthread_attr_destroy(&attributes);
+    if (!known) return;
+    const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+    const char here = 0;
+    const auto low = (reinterpret_cast<std::uintptr_t>(base) + 2 * page - 1) & ~(page - 1);
+    const auto high = (reinterpret_cast<std::uintptr_t>(&here) - 64 * 1024) & ~(page - 1);
+    if (high > low) ::madvise(reinterpret_cast<void*>(low), high - low, MADV_DONTNEED);
+  }
+
+  // Waits for the client's next bytes in slices, so that stop() is not held up.
+  bool readable_before(socket_t sock, DeadlineStream::Clock::time_point until) const {
+    for (;;) {
+      if (svr_sock_ == INVALID_SOCKET) return false;
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                            until - DeadlineStream::Clock::now())
+                            .count();
+      if (left <= 0) return false;
+      pollfd fd{sock, POLLIN, 0};
+      const int r = ::poll(&fd, 1, static_cast<int>(std::min<long long>(left, 100)));
+      if (r > 0) return true;
+      if (r < 0 && errno != EINTR) return false;
+    }
+  }
+
+  std::atomic<int> open_{0};
+};
+
+// Set by setup_request when a request asked for more ranges than allowed (its ranges are
+// dropped, so nothing is cut from the refusal), read by the pre-routing handler on the same
+// thread.
+thread_local std::size_t refused_ranges = 0;
+
 }  // namespace
 
 Status WebServerOptions::validate() const {
@@ -71,13 +238,22 @@ Status WebServerOptions::validate() const {
         std::to_string(threads));
   if (dialog_timeout_ms < 1) return Status::failure("web.dialog_timeout_ms must be >= 1");
   if (read_timeout_ms < 1) return Status::failure("web.read_timeout_ms must be >= 1");
+  if (request_deadline_ms < 1) return Status::failure("web.request_deadline_ms must be >= 1");
+  if (busy_deadline_ms < 1 || busy_deadline_ms > request_deadline_ms)
+    return Status::failure("web.busy_deadline_ms must be in [1, request_deadline_ms]");
+  if (max_connections < max_streams + 1 || max_connections >= threads)
+    return Status::failure(
+        "web.max_connections must be in [max_streams + 1, threads - 1] (room for the event "
+        "streams and threads to spare), got " +
+        std::to_string(max_connections));
+  if (max_ranges < 1) return Status::failure("web.max_ranges must be >= 1");
   return ok_status();
 }
 
 struct WebServer::Impl {
   LiveSession& session;
   WebServerOptions options;
-  httplib::Server server;
+  LimitedServer server;
   struct File {
     std::string content, type;
   };
@@ -234,14 +410,26 @@ struct WebServer::Impl {
     // Headers and body go out in two writes: without TCP_NODELAY, Nagle's algorithm and the
     // client's delayed ACK hold every keep-alive answer back ~40 ms.
     server.set_tcp_nodelay(true);
-    server.set_read_timeout(options.read_timeout_ms / 1000,
-                            (options.read_timeout_ms % 1000) * 1000);
-    server.set_write_timeout(5, 0);
-    server.set_keep_alive_timeout(5);
+    server.limits.request_deadline_ms = options.request_deadline_ms;
+    server.limits.busy_deadline_ms = options.busy_deadline_ms;
+    server.limits.max_connections = options.max_connections;
+    server.limits.read_timeout_ms = options.read_timeout_ms;
+    // Ranges: a few per request (2 700 ranges of a small file made a 45.8 MB reply).
+    server.setup_request = [max = options.max_ranges](httplib::Request& req) {
+      refused_ranges = req.ranges.size() > max ? req.ranges.size() : 0;
+      if (refused_ranges > 0) req.ranges.clear();
+    };
     server.set_default_headers(
         {{"Cache-Control", "no-store"}, {"X-Content-Type-Options", "nosniff"}});
     // A known path with another method is a 405; an unknown path a 404 (error handler).
     server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      if (refused_ranges > 0) {
+        send_error(res, 416,
+                   "at most " + std::to_string(options.max_ranges) + " ranges per request, got " +
+                       std::to_string(refused_ranges));
+        refused_ranges = 0;
+        return httplib::Server::HandlerResponse::Handled;
+      }
       const auto it = methods.find(req.path);
       if (it == methods.end()) {
         send_error(res, 404, "no such path: " + req.path.substr(0, 200));
@@ -274,6 +462,9 @@ struct WebServer::Impl {
               break;
             case 414:
               message = "the request line is longer than 8192 bytes";
+              break;
+            case 416:
+              message = "the Range header is malformed or asks for bytes the file lacks";
               break;
             default:
               message = "request refused (HTTP " + std::to_string(res.status) + ")";

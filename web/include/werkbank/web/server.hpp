@@ -22,7 +22,14 @@
 // cannot answer): 400 a malformed request, malformed JSON, or a missing, empty or too long
 // "text"; 404 an unknown path; 405 a method the path does not take; 413 a body over
 // `max_body` bytes; 414 a request line over 8192 bytes (httplib's limit; a header over 8192
-// bytes is a 400); 503 too many event streams, or no answer from the session in time.
+// bytes is a 400); 416 more than `max_ranges` byte ranges (or a malformed Range); 503 too
+// many event streams, or no answer from the session in time.
+//
+// Limits against slow or hostile clients (docs/guide.md, "Limits"): a request's headers and
+// body must arrive within `request_deadline_ms` of its first byte however often the client
+// sends one; beyond `max_connections` open connections a new one has `busy_deadline_ms` for
+// its whole request (a health check gets through, a trickling client is dropped); memory freed
+// after a burst goes back to the system when the last connection closes.
 // Nothing a client sends reaches SQL: the dialog's names go through the assembly store's
 // parameterised statements.
 //
@@ -51,6 +58,10 @@ struct WebServerOptions {
   int threads = 64;                  // request threads (each event stream holds one)
   int dialog_timeout_ms = 5000;      // the longest POST /api/dialog waits for the session
   int read_timeout_ms = 5000;        // a client that sends nothing for this long is dropped
+  int request_deadline_ms = 5000;    // a request's headers and body arrive within this
+  int max_connections = 48;          // open connections before new ones count as busy
+  int busy_deadline_ms = 50;         // a busy connection's whole request, and no keep-alive
+  std::size_t max_ranges = 4;        // byte ranges of one request; more is a 416
   Status validate() const;
 };
 
