@@ -4,6 +4,8 @@
 #include "werkbank/core/enum_words.hpp"
 
 #include <sqlite3.h>
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 
 #include <cerrno>
 #include <chrono>
@@ -137,13 +139,27 @@ Error describe_failure(const Database::Impl& impl, const SQLite::Exception& e,
   const std::string said = std::string(e.what());
   // A full disk reaches SQLite as SQLITE_FULL, but a file size limit (ulimit -f: EFBIG, with
   // SIGXFSZ ignored) or a quota (EDQUOT) as a plain I/O error: the errno of the failed write
-  // says which.
+  // says which. SQLite does not always keep that errno (a failed commit of the write-ahead log
+  // reports SQLITE_IOERR_WRITE with errno 0), so a failed write is also checked against the file
+  // size limit and the free space of the file's folder.
   const int system_errno = impl.sql ? sqlite3_system_errno(impl.sql->getHandle()) : 0;
+  const int extended = e.getExtendedErrorCode();
+  const bool write_failed = extended == SQLITE_IOERR_WRITE || extended == SQLITE_IOERR_FSYNC ||
+                            extended == SQLITE_IOERR_TRUNCATE || extended == SQLITE_IOERR_SHMSIZE;
+  rlimit size_limit{};
+  const bool limited = write_failed && ::getrlimit(RLIMIT_FSIZE, &size_limit) == 0 &&
+                       size_limit.rlim_cur != RLIM_INFINITY;
+  struct statvfs space {};
+  const bool no_space =
+      write_failed && !limited && !impl.path.empty() &&
+      ::statvfs(impl.path.parent_path().empty() ? "." : impl.path.parent_path().c_str(), &space) ==
+          0 &&
+      static_cast<double>(space.f_bavail) * space.f_frsize < 1024.0 * 1024.0;
   if (e.getErrorCode() == SQLITE_FULL || system_errno == ENOSPC || system_errno == EFBIG ||
-      system_errno == EDQUOT) {
-    const std::string why = system_errno == EFBIG    ? "the file size limit was reached"
-                            : system_errno == EDQUOT ? "the disk quota was reached"
-                                                     : "no space left";
+      system_errno == EDQUOT || limited || no_space) {
+    const std::string why = system_errno == EFBIG || limited ? "the file size limit was reached"
+                            : system_errno == EDQUOT         ? "the disk quota was reached"
+                                                             : "no space left";
     return Error{"the disk holding " + file + " is full (" + why + " while " + std::string(doing) +
                  "; SQLite: " + said + ")"};
   }

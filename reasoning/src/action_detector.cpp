@@ -341,9 +341,17 @@ void ActionDetector::on_new_group(const SceneChange& change, std::vector<ActionE
   }
   std::string seen;
   for (const auto& r : recognised) seen += (seen.empty() ? "" : ", ") + r;
+  // The reason names at most kPartsNamed parts: it is repeated in the reason of every part of
+  // the group (8 lines of 8 000 parts printed 1 GB when it named them all).
+  constexpr std::size_t kPartsNamed = 12;
+  std::string named;
+  for (std::size_t i = 0; i < recognised.size() && i < kPartsNamed; ++i)
+    named += (named.empty() ? "" : ", ") + recognised[i];
+  if (recognised.size() > kPartsNamed)
+    named += ", … and " + std::to_string(recognised.size() - kPartsNamed) + " more";
   const std::string what =
       std::to_string(change.objects.size() == 1 ? recognised.size() : change.objects.size()) +
-      " new parts at once (" + seen + ")";
+      " new parts at once (" + named + ")";
 
   if (best && best->fraction >= options_.placed_fraction) {
     const Candidate chosen = *best;

@@ -3,9 +3,12 @@
 // line, and one whose `t` is not finite, is reported by file and line and skipped.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
+#include "werkbank/pipeline/replay.hpp"
 #include "werkbank/pipeline/sources.hpp"
 #include "werkbank/pipeline/workbench.hpp"
 
@@ -63,6 +66,46 @@ TEST(StreamTime, AStreamWithNoLineInTimeIsAnError) {
   ASSERT_FALSE(source->verdict().ok());
   EXPECT_EQ(source->verdict().error().message,
             file.string() + ": no valid line: its one line was skipped");
+}
+
+}  // namespace
+}  // namespace werkbank::pipeline
+
+namespace werkbank::pipeline {
+namespace {
+
+// Issue 33: 8 table lines of 8 000 parts (3.7 MB) printed 1.03 GB: each part's New named all
+// 8 000 parts of its group. Now the output grows with the parts, not with their square.
+TEST(ReplayLimits, EightLinesOfEightThousandPartsPrintMegabytesNotAGigabyte) {
+  std::string text;
+  for (int k = 0; k < 8; ++k) {
+    text += "{\"t\":" + std::to_string(0.1 * k) + ",\"stream\":\"table\",\"objects\":[";
+    for (int i = 0; i < 8000; ++i)
+      text += std::string(i ? "," : "") + "{\"type\":\"round-bolt\",\"colour\":\"red\",\"x\":" +
+              std::to_string((i % 100) * 60) + ",\"y\":" + std::to_string((i / 100) * 60) + "}";
+    text += "]}\n";
+  }
+  const auto file = written("eight_lines.jsonl", text);
+  std::ostringstream out, err;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(run_replay({file.string(), {}, false, false}, out, err), 0) << err.str();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(out.str().size(), 20u << 20);
+  EXPECT_NE(out.str().find("8000 new parts at once (red-round-bolt, "), std::string::npos);
+  EXPECT_NE(out.str().find(", … and 7988 more)"), std::string::npos);
+  EXPECT_LT(seconds, 30.0);
+}
+
+// A time no session reaches is printed in scientific notation, not as 309 digits.
+TEST(ReplayLimits, AHugeTimeIsPrintedShort) {
+  const auto file = written("huge_time.jsonl", std::string("{\"t\":-1.797e308,") + kTable + "\n");
+  std::ostringstream out, err;
+  EXPECT_EQ(run_replay({file.string(), {}, false, true}, out, err), 0) << err.str();
+  EXPECT_NE(out.str().find("at t=-1.797e+308, after 1 observations"), std::string::npos)
+      << out.str();
+  std::istringstream lines(out.str());
+  for (std::string line; std::getline(lines, line);) EXPECT_LT(line.size(), 200u) << line;
 }
 
 }  // namespace
