@@ -1,7 +1,7 @@
 // Canonical liaison-graph key and isomorphism test for assemblies of 5, 20 and 50 parts,
 // against Boost.Graph's isomorphism() on the same graphs as the baseline; and the canonical
 // key of the symmetric graphs of issue 33 against the search before it
-// (canonical_key_by_complete_search, given at most 200 000 nodes: it runs for minutes on
+// (canonical_key_by_complete_search, given at most 5 000 nodes: it runs for minutes on
 // most of them, so it reports that it ran out instead).
 //   build/bench/werkbank_bench_assembly_canonical
 #include <benchmark/benchmark.h>
@@ -99,8 +99,8 @@ void SymmetricCanonicalKey(benchmark::State& state) {
 void SymmetricCanonicalKeyBefore(benchmark::State& state) {
   const LiaisonGraph& g = symmetric(static_cast<int>(state.range(0)));
   for (auto _ : state) {
-    if (!canonical_key_by_complete_search(g, 200000))
-      return state.SkipWithError("the search before needs more than 200000 nodes");
+    if (!canonical_key_by_complete_search(g, 5000))
+      return state.SkipWithError("the search before needs more than 5000 nodes");
   }
   state.counters["parts"] = static_cast<double>(g.size());
 }

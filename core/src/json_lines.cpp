@@ -3,6 +3,9 @@
 
 #include "werkbank/core/bounded_lines.hpp"
 
+#include <ext/stdio_sync_filebuf.h>
+
+#include <cstdio>
 #include <iostream>
 
 #include "werkbank/core/text.hpp"
@@ -21,6 +24,35 @@ Status LineProblems::verdict(const std::string& source) const {
                                      : "all " + std::to_string(lines) + " lines were skipped"));
 }
 
+namespace {
+
+// Standard input synchronised with C's stdio has no buffer of its own: each character went
+// through a virtual call and a locked getc (200 MB of one line took 5 s). Such a stream is
+// read straight from its FILE, unlocked.
+LineRead read_bounded_line(std::FILE* file, std::istream& in, std::string& line,
+                           std::size_t max_bytes) {
+  bool any = false, cut = false;
+  ::flockfile(file);
+  for (;;) {
+    const int c = ::getc_unlocked(file);
+    if (c == EOF) {
+      in.setstate(any ? std::ios::eofbit : std::ios::eofbit | std::ios::failbit);
+      break;
+    }
+    any = true;
+    if (c == '\n') break;
+    if (line.size() < max_bytes)
+      line.push_back(static_cast<char>(c));
+    else
+      cut = true;
+  }
+  ::funlockfile(file);
+  if (!any) return LineRead::end;
+  return cut ? LineRead::too_long : LineRead::line;
+}
+
+}  // namespace
+
 LineRead read_bounded_line(std::istream& in, std::string& line, std::size_t max_bytes) {
   line.clear();
   std::streambuf* buffer = in.rdbuf();
@@ -28,6 +60,8 @@ LineRead read_bounded_line(std::istream& in, std::string& line, std::size_t max_
     in.setstate(std::ios::failbit | std::ios::eofbit);
     return LineRead::end;
   }
+  if (auto* synced = dynamic_cast<__gnu_cxx::stdio_sync_filebuf<char>*>(buffer))
+    return read_bounded_line(synced->file(), in, line, max_bytes);
   using traits = std::char_traits<char>;
   bool any = false, cut = false;
   for (;;) {
