@@ -19,6 +19,7 @@
 #include <memory>
 
 #include "registry.hpp"
+#include "werkbank/core/bounded_lines.hpp"
 #include "werkbank/db/built_assembly.hpp"
 #include "werkbank/db/commands.hpp"
 
@@ -62,7 +63,7 @@ int run_add(DbOptions o) {
   o.add.source = *source;
   return with_database(o, Access::create, [&](Database& database) -> Status {
     if (!o.add.plan_file.empty()) {
-      auto text = read_text(o.add.plan_file, true);
+      auto text = core::read_text_lines(o.add.plan_file);
       if (!text) return text.error();
       o.add.plan_text = std::move(text).value();
     }

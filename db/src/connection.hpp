@@ -32,6 +32,8 @@ enum class FailureKind {
   cannot_open,      // the file (or the server) could not be opened
   read_only,        // a write on a database opened read-only (or a read-only file)
   disk_full,        // no space left
+  write_failed,     // a write to the file failed (an I/O error: a full disk or a file size limit
+                    // reaches SQLite so, describe_failure looks which)
   duplicate,        // a unique key (name, id) is taken: another writer was first
   retry,            // serialization failure or deadlock: run the transaction again
   connection_lost,  // the server went away (restarted, network)

@@ -3,8 +3,11 @@
 #include "werkbank/db/database.hpp"
 #include "werkbank/core/enum_words.hpp"
 
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -138,6 +141,25 @@ Error describe_failure(const Database::Impl& impl, const BackendError& e, std::s
   const bool server = impl.sql && impl.dialect() == Dialect::postgresql;
   const std::string said = std::string(e.what());
   const std::string backend = server ? "PostgreSQL: " : "SQLite: ";
+  // A full disk reaches SQLite as SQLITE_FULL, but a file size limit (ulimit -f: EFBIG, with
+  // SIGXFSZ ignored) or a quota as a plain write error, and SQLite does not always keep the
+  // errno of the failed write: a failed write is checked against the file size limit and the
+  // free space of the file's folder.
+  if (!server && (e.kind == FailureKind::disk_full || e.kind == FailureKind::write_failed)) {
+    rlimit size_limit{};
+    const bool limited =
+        ::getrlimit(RLIMIT_FSIZE, &size_limit) == 0 && size_limit.rlim_cur != RLIM_INFINITY;
+    struct statvfs space {};
+    const bool no_space =
+        !impl.path.empty() &&
+        ::statvfs(impl.path.parent_path().empty() ? "." : impl.path.parent_path().c_str(),
+                  &space) == 0 &&
+        static_cast<double>(space.f_bavail) * space.f_frsize < 1024.0 * 1024.0;
+    if (e.kind == FailureKind::disk_full || limited || no_space)
+      return Error{"the disk holding " + file + " is full (" +
+                   (limited ? "the file size limit was reached" : "no space left") + " while " +
+                   std::string(doing) + "; SQLite: " + said + ")"};
+  }
   switch (e.kind) {
     case FailureKind::not_a_database:
       return Error{file + " is not an SQLite database file (SQLite: " + said + ")"};

@@ -27,6 +27,16 @@ FailureKind kind_of(const SQLite::Exception& e) {
       return FailureKind::read_only;
     case SQLITE_FULL:
       return FailureKind::disk_full;
+    case SQLITE_IOERR:
+      switch (e.getExtendedErrorCode()) {
+        case SQLITE_IOERR_WRITE:
+        case SQLITE_IOERR_FSYNC:
+        case SQLITE_IOERR_TRUNCATE:
+        case SQLITE_IOERR_SHMSIZE:
+          return FailureKind::write_failed;
+        default:
+          return FailureKind::other;
+      }
     case SQLITE_CONSTRAINT:
       return e.getExtendedErrorCode() == SQLITE_CONSTRAINT_PRIMARYKEY ||
                      e.getExtendedErrorCode() == SQLITE_CONSTRAINT_UNIQUE
