@@ -52,10 +52,8 @@ int run_generate(const ActionGenerationRun& a) {
 int demo_actions(DemoContext& context) { return eval::actions_demo(context.out); }
 
 int demo_office(DemoContext& context) {
-  // Beside the demo database; without one (an in-memory demo) in the temporary directory.
-  const auto dir = context.database.empty() ? std::filesystem::temp_directory_path()
-                                            : context.database.parent_path();
-  return eval::office_demo(context.out, dir / "office-areas.svg");
+  // Into the demo's own temporary folder, which it named at its start.
+  return eval::office_demo(context.out, context.folder / "office-areas.svg");
 }
 
 void add_training_options(CLI::App* cmd, ActivityTrainingOptions& t) {
@@ -96,6 +94,7 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
   ev->add_option("--repetitions", ea->repetitions,
                  "Office: repetitions of each action per test person (default 10)");
   add_training_options(ev, ea->train);
+  examples(ev, {"werkbank eval actions", "werkbank eval actions --models models.json --persons 2"});
   on_run(ev, invocation, [ea] {
     const char* who = "werkbank eval actions: ";
     return failed(write_action_table(*ea, std::cout, lines_to_stderr(who)), who) ? 1 : 0;
@@ -120,6 +119,7 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
                   "min_weight values (default 0 0.001 0.003 0.01 0.03 0.1)");
   ea2->add_flag("--misses", ua->misses,
                 "List every object outside its area: the frame and where the samples' weight was");
+  examples(ea2, {"werkbank eval areas", "werkbank eval areas --domain construction --persons 2"});
   on_run(ea2, invocation, [ua] {
     const char* who = "werkbank eval areas: ";
     return failed(write_area_table(*ua, std::cout, lines_to_stderr(who)), who) ? 1 : 0;
@@ -150,6 +150,7 @@ void setup(CLI::App& root, Invocation& invocation) {
                  "hands and objects streams (JSON Lines; one file with both or several; - for "
                  "standard input)")
       ->required();
+  examples(rc, {"werkbank actions recognize hands.jsonl objects.jsonl --models actions.json"});
   on_run(rc, invocation, [ra] { return run_recognize(*ra); });
 
   auto* ar = g->add_subcommand(
@@ -166,6 +167,7 @@ void setup(CLI::App& root, Invocation& invocation) {
                  "The picture's time in s (default: the frame whose areas weigh most)");
   ar->add_option("STREAM", aa->inputs, "hands and objects streams (JSON Lines; - for stdin)")
       ->required();
+  examples(ar, {"werkbank actions areas hands.jsonl objects.jsonl --svg areas.svg"});
   on_run(ar, invocation, [aa] { return run_areas(*aa); });
 
   auto* tr = g->add_subcommand(
@@ -182,6 +184,7 @@ void setup(CLI::App& root, Invocation& invocation) {
       "{\"t\":S,\"stream\":\"label\",\"end\":E,\"hand\":\"left|right|both\","
       "\"child\":C,\"parent\":P} (docs/streams.md; werkbank actions generate --labelled)");
   add_training_options(tr, ta->train);
+  examples(tr, {"werkbank actions train --generated --out actions.json"});
   on_run(tr, invocation, [ta] {
     const char* who = "werkbank actions train: ";
     return failed(train_action_models(*ta, lines_to_stderr(who)), who) ? 1 : 0;
@@ -204,6 +207,8 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "Instead: write the training set of actions train --generated (persons 1-5 x "
                   "12 sequences, seed 1) as labelled streams DIR/pP-sK.jsonl");
   add_training_options(gen, ga->train);
+  examples(gen, {"werkbank actions generate --out session.jsonl",
+                 "werkbank actions generate --domain office --labelled --out office.jsonl"});
   on_run(gen, invocation, [ga] { return run_generate(*ga); });
 
   setup_eval(root, invocation);

@@ -26,9 +26,10 @@ int fail(const std::string& message) {
   return 1;
 }
 
-// Prints `text` and returns 0, or prints the error and returns 1.
-int print(const Result<std::string>& text) {
-  if (!text) return fail(text.error().message);
+// Prints `text` and returns 0, or prints the error (after `who` for the commands that read a
+// file: "werkbank assembly fuse: ") and returns 1.
+int print(const Result<std::string>& text, const std::string& who = "") {
+  if (!text) return fail(who + text.error().message);
   return std::cout << *text, 0;
 }
 
@@ -43,7 +44,8 @@ int run_fuse(const AssemblyFlags& f) {
   if (!visual_text) return 1;
   auto process_text = read_file(f.process, "process");
   if (!process_text) return 1;
-  return print(fusion_text(*visual_text, f.visual, *process_text, f.process, f.explain));
+  return print(fusion_text(*visual_text, f.visual, *process_text, f.process, f.explain),
+               "werkbank assembly fuse: ");
 }
 
 int run_recognise(const AssemblyFlags& f) {
@@ -51,14 +53,14 @@ int run_recognise(const AssemblyFlags& f) {
   RecognitionOptions options;
   if (!f.options.empty()) {
     auto o = RecognitionOptions::load_file(f.options);
-    if (!o) return fail(o.error().message);
+    if (!o) return fail("werkbank assembly recognise: " + o.error().message);
     options = *o;
   }
   if (!f.layout.empty()) return print(layout_text(f.layout, options));
   if (file.empty()) return fail("werkbank assembly recognise: give CLUSTER.json or --layout");
   auto text = read_file(file, "cluster");
   if (!text) return 1;
-  return print(recognition_text(*text, file, options));
+  return print(recognition_text(*text, file, options), "werkbank assembly recognise: ");
 }
 
 int run_parse(const std::string& text) {
@@ -97,6 +99,7 @@ void setup(CLI::App& root, Invocation& invocation) {
       "same", "Print 'same' or 'different': do A and B have isomorphic liaison graphs?");
   same_cmd->add_option("A", f->text, "Notation or liaison lines separated by ';'")->required();
   same_cmd->add_option("B", f->other, "Notation or liaison lines separated by ';'")->required();
+  examples(same_cmd, {"werkbank assembly same '(bolt bar3 cube)' 'bolt - bar3 - cube'"});
   on_run(same_cmd, invocation, [f] { return print(same_text(f->text, f->other)); });
   on_text("describe", "Print every structural description of TEXT, one per line (thesis p. 35)",
           "An assembly (notation) or liaison lines",
@@ -111,6 +114,8 @@ void setup(CLI::App& root, Invocation& invocation) {
                    "File of lines NAME: e - e - … (first: the assembly built)")
       ->required();
   fuse_cmd->add_flag("--explain", f->explain, "Print the fusion steps as '#' lines first");
+  examples(fuse_cmd,
+           {"werkbank assembly fuse --visual visual.txt --process process.txt --explain"});
   on_run(fuse_cmd, invocation, [f] { return run_fuse(*f); });
 
   auto* recognise = cmd->add_subcommand(
@@ -121,9 +126,23 @@ void setup(CLI::App& root, Invocation& invocation) {
                         "Instead: print the cluster JSON laid out from this assembly");
   recognise->add_option("--options", f->options,
                         "Recognition options JSON (hole_pitch, axis_tolerance, bolt_reach)");
+  examples(recognise,
+           {"werkbank assembly recognise cluster.json",
+            "werkbank assembly recognise --layout '(red-round-bolt wood-bar3 yellow-cube)'"});
   on_run(recognise, invocation, [f] { return run_recognise(*f); });
   on_text("plan", "Print a two-hand construction plan for TEXT (subassemblies first, Fig. 7.6)",
           "An assembly in the notation", [](const std::string& t) { return print(plan_text(t)); });
+  const auto example = [cmd](const char* name, std::initializer_list<std::string> lines) {
+    examples(cmd->get_subcommand(name), lines);
+  };
+  example("parse", {"werkbank assembly parse '(red-round-bolt wood-bar3 yellow-cube)'",
+                    "werkbank assembly parse '(bolt misc:(bolt bar3 cube) cube)'"});
+  example("liaison", {"werkbank assembly liaison '(bolt#1 misc:(bolt#2 bar3 cube#2) cube#1)'"});
+  example("canon",
+          {"werkbank assembly canon 'bolt#1 - bar3#1 - cube#1; bolt#2 - bar3#1 - cube#2'"});
+  example("describe", {"werkbank assembly describe '(bolt#2 misc:(bolt#1 bar3 cube#1) "
+                       "nut:(bolt#3 cube#2))'"});
+  example("plan", {"werkbank assembly plan '(red-round-bolt wood-bar3 yellow-cube)'"});
 }
 
 int demo_assembly(DemoContext& context) {

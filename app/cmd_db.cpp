@@ -135,6 +135,21 @@ void setup(CLI::App& root, Invocation& invocation) {
   sub("import", "Add the contents of a `db export --json` document", [o] { return run_import(*o); })
       ->add_option("FILE", o->file, "The document ('-': standard input)")
       ->required();
+  const auto example = [cmd](const char* name, std::initializer_list<std::string> lines) {
+    examples(cmd->get_subcommand(name), lines);
+  };
+  example("init", {"werkbank db init --db workbench.db"});
+  example("list", {"werkbank db list --db workbench.db", "werkbank db list --json"});
+  example("show", {"werkbank db show propeller --db workbench.db", "werkbank db show '#1' --json"});
+  example("name", {"werkbank db name '#1' propeller --db workbench.db"});
+  example("unname", {"werkbank db unname propeller --db workbench.db"});
+  example("add", {"werkbank db add '(red-round-bolt wood-bar3 yellow-cube)' --name propeller",
+                  "werkbank db add '(red-round-bolt wood-bar3 yellow-cube)' --name propeller "
+                  "--plan propeller.plan --db workbench.db"});
+  example("plans", {"werkbank db plans propeller --db workbench.db"});
+  example("export", {"werkbank db export --db workbench.db",
+                     "werkbank db export --json --db workbench.db > backup.json"});
+  example("import", {"werkbank db import backup.json --db other.db"});
 }
 
 // The demo: what the session built is stored in the database a new user gets, named, and

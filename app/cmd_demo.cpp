@@ -1,5 +1,8 @@
 // `werkbank demo`: every module's demo section, in order, end to end.
+#include <stdlib.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -17,7 +20,21 @@ int run_demo(const DemoOptions& options) {
   auto demos = registered_demos();
   std::stable_sort(demos.begin(), demos.end(),
                    [](const auto& a, const auto& b) { return a.order < b.order; });
-  DemoContext context{std::cout, options.database, {}};
+  // Everything the demo writes goes into a new temporary folder it names first (the
+  // database too, unless --db names one): never the user's default database.
+  std::string pattern = (std::filesystem::temp_directory_path() / "werkbank-demo-XXXXXX").string();
+  if (mkdtemp(pattern.data()) == nullptr) {
+    std::cerr << "werkbank demo: cannot make a temporary folder " << pattern << "\n";
+    return 1;
+  }
+  const std::filesystem::path folder = pattern;
+  const std::filesystem::path database =
+      options.database.empty() ? folder / "werkbank.db" : std::filesystem::path(options.database);
+  std::cout << "The demo writes its files into " << folder.string()
+            << " (remove it when you are done)";
+  if (!options.database.empty()) std::cout << "; its session goes into " << database.string();
+  std::cout << ".\n";
+  DemoContext context{std::cout, database, {}, folder};
   int shown = 0;
   for (const auto& d : demos) {
     if (!options.only.empty() && d.title.find(options.only) == std::string::npos) continue;
@@ -40,9 +57,11 @@ void setup(CLI::App& root, Invocation& invocation) {
   auto* cmd = root.add_subcommand("demo", "Show end to end what werkbank can do");
   auto options = std::make_shared<DemoOptions>();
   cmd->add_option("--db", options->database,
-                  "Database file the demo stores its session in (default: the user's "
-                  "default database)");
+                  "Database file the demo stores its session in (default: werkbank.db in the "
+                  "temporary folder the demo names at its start)");
   cmd->add_option("--only", options->only, "Run only the sections whose title contains TEXT");
+  examples(cmd, {"werkbank demo", "werkbank demo --only 'assembly database'",
+                 "werkbank demo --db demo.db"});
   on_run(cmd, invocation, [options] { return run_demo(*options); });
 }
 

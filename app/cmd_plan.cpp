@@ -15,18 +15,19 @@ struct VerifyOptions {
   std::string plan, against, database;
 };
 
-// Exit 0: match; 1: mismatch (the differences on stdout); 2: an error (on stderr).
+// Exit 0: match; 1: mismatch (the differences on stdout) or a plan or database that cannot
+// be read or used (on stderr); 2 is left to usage errors.
 int run_verify(const VerifyOptions& options) {
   auto text = read_text(options.plan);
-  if (!text) return fail("plan verify", "cannot open the plan file " + options.plan, 2);
+  if (!text) return fail("plan verify", "cannot open the plan file " + options.plan);
   auto database =
       db::Database::open(options.database.empty() ? db::Database::default_path()
                                                   : std::filesystem::path(options.database),
                          {.create = false});
-  if (!database) return fail("plan verify", database.error().message, 2);
+  if (!database) return fail("plan verify", database.error().message);
   db::DatabaseAssemblyStore store(database.value());
   auto verification = dialog::verify_plan_against(*text, options.plan, options.against, store);
-  if (!verification) return fail("plan verify", verification.error().message, 2);
+  if (!verification) return fail("plan verify", verification.error().message);
   std::cout << verification->report() << "\n";
   return verification->match ? 0 : 1;
 }
@@ -38,11 +39,12 @@ void setup(CLI::App& root, Invocation& invocation) {
   auto* verify = plan->add_subcommand(
       "verify",
       "Run PLAN with two hands and compare what it builds with the stored assembly NAME: "
-      "prints 'match' (exit 0) or the differences (exit 1); errors exit 2");
+      "prints 'match' (exit 0) or the differences (exit 1, as for a plan that cannot be read)");
   auto options = std::make_shared<VerifyOptions>();
   verify->add_option("PLAN", options->plan, "Plan file (one step per line)")->required();
   verify->add_option("--against", options->against, "Name of the stored assembly")->required();
   verify->add_option("--db", options->database, database_help());
+  examples(verify, {"werkbank plan verify propeller.plan --against propeller --db workbench.db"});
   on_run(verify, invocation, [options] { return run_verify(*options); });
 }
 

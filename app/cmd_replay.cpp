@@ -4,6 +4,9 @@
 //     fusion of placed assemblies; the demo section replays data/sessions/demo-session.jsonl.
 //   `werkbank run [--person SPEC] [--observations FILE…] [--generate SEED] …`: the whole
 //     pipeline on the sources given, every event as a JSON line, then the scene.
+#include <signal.h>
+
+#include <csignal>
 #include <iostream>
 #include <memory>
 
@@ -37,6 +40,8 @@ void setup_replay(CLI::App& root, Invocation& invocation) {
   cmd->add_flag("--json", options->json,
                 "Print the event stream as JSON Lines, then {\"scene\":…} with table and hands");
   add_workbench_flags(cmd, options->workbench, "observations.jsonl, events.jsonl");
+  examples(cmd, {"werkbank replay $WERKBANK_REPO/data/sessions/demo-session.jsonl",
+                 "werkbank replay session.jsonl --json --db workbench.db"});
   on_run(cmd, invocation, [options] { return run_replay(*options); });
 }
 
@@ -45,9 +50,21 @@ struct RunOptions {
   WorkbenchFlags workbench;
 };
 
+volatile std::sig_atomic_t interrupted = 0;
+
+extern "C" void on_interrupt(int) { interrupted = 1; }
+
+// Ctrl-C (SIGINT) asks the run to stop before its next packet instead of killing it, so the
+// events so far, the scene and the recording's end are written. No SA_RESTART: a source
+// waiting for standard input ends at once.
 int run_workbench(RunOptions o) {
   o.run.files = o.workbench;
   o.run.changes = o.workbench.changes;
+  struct sigaction action {};
+  action.sa_handler = &on_interrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  o.run.interrupted = [] { return interrupted != 0; };
   return scenarios::run_workbench(o.run, std::cout, std::cerr);
 }
 
@@ -58,13 +75,22 @@ void setup_run(CLI::App& root, Invocation& invocation) {
   add_source_flags(cmd, o->run.sources);
   cmd->add_flag("--sim", o->run.sim,
                 "Add a simulated session (as `werkbank serve --sim`): sim/'s generated table "
-                "session and a rendered person camera, as fast as the stages go");
-  cmd->add_option("--seed", o->run.seed, "Seed of the --sim session (default 1)");
+                "session and a rendered person camera, as fast as the stages go")
+      ->group("Sources");
+  cmd->add_option("--seed", o->run.seed, "Seed of the --sim session (default 1)")->group("Sources");
   cmd->add_flag("--dialog", o->run.dialog,
                 "Answer the text observations (--observations lines {\"t\":…,\"stream\":"
-                "\"text\",\"text\":…}) with the dialog on the scene at their time: reply events");
+                "\"text\",\"text\":…}) with the dialog on the scene at their time: reply events")
+      ->group("Output");
+  cmd->add_flag("--summary", o->run.summary_to_out,
+                "Print the short summary for a person (actions, table, hands) on standard "
+                "output after the JSON lines, not on standard error")
+      ->group("Output");
   add_workbench_flags(cmd, o->workbench,
                       "image, regions, hands, observations, events, probabilities, timings");
+  examples(cmd, {"werkbank run --observations session.jsonl --dialog",
+                 "werkbank run --person hands.mp4 --models models.json --record run/",
+                 "werkbank run --sim --summary | tail -3"});
   on_run(cmd, invocation, [o] { return run_workbench(*o); });
 }
 

@@ -29,6 +29,13 @@ int run_serve(ServeOptions o) {
   o.serve.description =
       s.sim ? "a simulated session, seed " + std::to_string(s.seed) + (s.loop ? " and on" : "")
             : std::string("the sources given");
+  // Without trained gesture models the person camera runs until the hands: say so where the
+  // user looks (this line on standard output, which the page's address is on too).
+  if ((s.sim || !s.sources.person.empty()) && s.sources.models.empty() &&
+      s.sources.person_stream != "hands")
+    o.serve.description +=
+        "; activity recognition is off: no --models given (train them once with `werkbank "
+        "gestures train --generated --out models.json`, then add --models models.json)";
   web::GuidedOpenings guided;
   if (s.guided)
     guided = [seed = s.seed](assembly::InMemoryAssemblyStore& plans) {
@@ -50,31 +57,43 @@ void setup(CLI::App& root, Invocation& invocation) {
   auto o = std::make_shared<ServeOptions>();
   cmd->add_option("--port", o->serve.server.port,
                   "TCP port (default 8080; 0 = any free port, printed)")
-      ->check(CLI::Range(0, 65535));
+      ->check(CLI::Range(0, 65535))
+      ->group("Server");
   cmd->add_option("--host", o->serve.server.host,
-                  "Address to listen on (default 127.0.0.1, this machine only; 0.0.0.0 = all)");
+                  "Address to listen on (default 127.0.0.1, this machine only; 0.0.0.0 = all)")
+      ->group("Server");
   cmd->add_flag("--sim", o->sources.sim,
                 "Serve a simulated session: sim/'s generated table session and a rendered "
-                "person camera (the default when no source is given)");
+                "person camera (the default when no source is given)")
+      ->group("Simulated session");
   cmd->add_option("--seed", o->sources.seed, "Seed of the simulated session (default 1)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->group("Simulated session");
   cmd->add_flag("--loop", o->sources.loop,
                 "With --sim: one table session after another (seed, seed+1, …), each a new "
-                "scene, with the same simulated person");
+                "scene, with the same simulated person")
+      ->group("Simulated session");
   cmd->add_flag("--guided", o->sources.guided,
                 "With --sim: guided mode; each round's plan is stored as \"model N\" and the "
                 "person asks \"let's build the model N\" as its first step is due, so the "
-                "page shows the plan with the current step");
+                "page shows the plan with the current step")
+      ->group("Simulated session");
   cmd->add_option("--speed", o->serve.live.speed,
                   "Session seconds per wall-clock second (default 1 = real time; 0 = as fast "
                   "as possible)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--page", o->serve.server.page, "Folder of the page's files (default data/web)");
+      ->check(CLI::NonNegativeNumber)
+      ->group("Server");
+  cmd->add_option("--page", o->serve.server.page, "Folder of the page's files (default data/web)")
+      ->group("Server");
   cmd->add_option("--max-body", o->serve.server.max_body,
                   "Largest request body in bytes (default 16384; larger ones get 413)")
-      ->check(CLI::Range(64, 1 << 24));
+      ->check(CLI::Range(64, 1 << 24))
+      ->group("Server");
   add_source_flags(cmd, o->sources.sources);
   add_workbench_flags(cmd, o->workbench, "image, regions, hands, observations, events", false);
+  examples(cmd, {"werkbank serve --sim",
+                 "werkbank serve --person 0 --models models.json --db workbench.db",
+                 "werkbank serve --sim --guided --port 0"});
   on_run(cmd, invocation, [o] { return run_serve(*o); });
 }
 

@@ -40,6 +40,8 @@ void setup(CLI::App& root, Invocation& invocation) {
   run->add_option("--wave-seconds", ra->wave_seconds, "Length of the waving-hands initialisation");
   run->add_flag("--jsonl", ra->jsonl,
                 "Write the regions stream (JSON Lines, docs/streams.md) for `werkbank track -`");
+  examples(run, {"werkbank skin run photo.jpg --out overlay/",
+                 "werkbank skin run 0 --jsonl | werkbank track -"});
   on_run(run, invocation, [ra] {
     const char* who = "werkbank skin run: ";
     return failed(pipeline::segment_skin(*ra, std::cout, lines_to_stderr(who), progress), who) ? 1
@@ -63,6 +65,7 @@ void setup(CLI::App& root, Invocation& invocation) {
                    "Baseline model scored in the same run: static, no locus, the same median "
                    "(default data/skin/gaussian-uci.json, a single Gaussian; 'none' = off)");
   eval->add_flag("--json", ea->json, "One JSON summary on stdout (the table goes to stderr)");
+  examples(eval, {"werkbank skin eval --images photos/ --masks masks/"});
   on_run(eval, invocation, [ea] {
     return eval::evaluate_skin_photos(*ea, std::cout, std::clog,
                                       lines_to_stderr("werkbank skin eval: "), progress);
@@ -74,6 +77,7 @@ void setup(CLI::App& root, Invocation& invocation) {
   pixels->add_option("--locus", pa->locus, "Fitted locus (default data/skin/locus-uci.json)");
   pixels->add_option("--model", pa->model, "Global model (default data/skin/global-model.json)");
   pixels->add_option("--options", pa->options, "Options file (default data/skin/options.json)");
+  examples(pixels, {"werkbank skin pixels Skin_NonSkin.txt"});
   on_run(pixels, invocation, [pa] {
     return eval::evaluate_skin_pixels(*pa, std::cout, std::clog,
                                       lines_to_stderr("werkbank skin pixels: "));
@@ -87,6 +91,7 @@ void setup(CLI::App& root, Invocation& invocation) {
   fit->add_option("--kind", fa->kind, "mixture or unimodal");
   fit->add_option("--components", fa->components, "M (default from the options file)");
   fit->add_option("--options", fa->options, "Options file (default data/skin/options.json)");
+  examples(fit, {"werkbank skin fit Skin_NonSkin.txt --out model.json"});
   on_run(fit, invocation, [fa] {
     return eval::fit_skin_model(*fa, std::cout, std::cerr, lines_to_stderr("werkbank skin fit: "));
   });
@@ -98,6 +103,8 @@ void setup(CLI::App& root, Invocation& invocation) {
   locus->add_option("--out", la->out, "Locus file to write");
   locus->add_option("--locus", la->locus, "Locus file to show (or 'thesis')");
   locus->add_option("--test", la->test, "UCI-format file: share of skin/non-skin inside");
+  examples(locus, {"werkbank skin locus --locus thesis",
+                   "werkbank skin locus --fit Skin_NonSkin.txt --out locus.json"});
   on_run(locus, invocation, [la] {
     return eval::run_skin_locus(*la, std::cout, lines_to_stderr("werkbank skin locus: "));
   });

@@ -20,6 +20,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <iosfwd>
 #include <iostream>
 #include <map>
@@ -53,6 +54,15 @@ inline CLI::App* sim_group(CLI::App& root) {
   return subcommand_group(root, "sim", "Generated data with ground truth (scene simulator)");
 }
 
+// Ends `cmd`'s --help with "Examples:" and 1 to 3 command lines, after the footer it has.
+inline void examples(CLI::App* cmd, std::initializer_list<std::string> lines) {
+  std::string text = cmd->get_footer();
+  if (!text.empty()) text += "\n\n";
+  text += "Examples:";
+  for (const auto& line : lines) text += "\n  " + line;
+  cmd->footer(text);
+}
+
 // Makes `cmd`, when chosen on the command line, run `body` after parsing.
 void on_run(CLI::App* cmd, Invocation& invocation, std::function<int()> body);
 
@@ -82,8 +92,9 @@ struct CommandRegistration {
 // (the session's assembly for the database section, say).
 struct DemoContext {
   std::ostream& out;
-  std::filesystem::path database;  // the database file the demo writes (--db)
+  std::filesystem::path database;  // the database file the demo writes (--db, else in folder)
   std::map<std::string, std::string> facts;
+  std::filesystem::path folder;  // the temporary folder the demo named; its files go there
 };
 
 using DemoBody = int (*)(DemoContext& context);

@@ -9,6 +9,7 @@
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/core/enum_words.hpp"
+#include "werkbank/core/json_problems.hpp"
 
 namespace werkbank::assembly {
 
@@ -125,7 +126,8 @@ Result<Catalogue> Catalogue::parse(std::string_view json_text, std::string_view 
   try {
     doc = json::parse(json_text);
   } catch (const json::exception& e) {  // parse_error, or out_of_range ("1e999")
-    return Result<Catalogue>::failure(std::string(source) + ": not valid JSON (" + e.what() + ")");
+    return Result<Catalogue>::failure(std::string(source) + ": " +
+                                      core::json_problem(json_text, e.what()));
   }
   const std::string src(source);
   if (!doc.is_object() || !doc.contains("types") || !doc["types"].is_array()) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -12,6 +13,7 @@
 #include <sstream>
 
 #include "werkbank/assembly/description.hpp"
+#include "werkbank/core/json_problems.hpp"
 
 namespace werkbank::assembly {
 
@@ -61,13 +63,19 @@ Result<RecognitionOptions> RecognitionOptions::load_file(const std::string& path
   std::ifstream in(path);
   if (!in) return Result<RecognitionOptions>::failure(path + ": cannot open");
   RecognitionOptions o;
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  json j;
   try {
-    json j = json::parse(in);
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    return Result<RecognitionOptions>::failure(path + ": " + core::json_problem(text, e.what()));
+  }
+  try {
     if (j.contains("hole_pitch")) o.hole_pitch = j.at("hole_pitch").get<double>();
     if (j.contains("axis_tolerance")) o.axis_tolerance = j.at("axis_tolerance").get<double>();
     if (j.contains("bolt_reach")) o.bolt_reach = j.at("bolt_reach").get<double>();
   } catch (const json::exception& e) {
-    return Result<RecognitionOptions>::failure(path + ": " + e.what());
+    return Result<RecognitionOptions>::failure(path + ": " + core::json_library_words(e.what()));
   }
   if (auto s = o.validate(); !s)
     return Result<RecognitionOptions>::failure(path + ": " + s.error().message);
@@ -80,7 +88,7 @@ Result<Cluster> parse_cluster(std::string_view json_text, std::string_view sourc
   try {
     doc = json::parse(json_text);
   } catch (const json::exception& e) {  // parse_error, or out_of_range ("1e999")
-    return Result<Cluster>::failure(src + ": not valid JSON (" + e.what() + ")");
+    return Result<Cluster>::failure(src + ": " + core::json_problem(json_text, e.what()));
   }
   if (!doc.is_object() || !doc.contains("parts") || !doc["parts"].is_array()) {
     return Result<Cluster>::failure(src + ": expected an object with an array \"parts\"");

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/core/json_problems.hpp"
 #include "werkbank/dialog/tokeniser.hpp"
 
 namespace werkbank::dialog {
@@ -216,7 +217,7 @@ Result<German> German::parse(std::string_view json_text, std::string_view source
   try {
     j = nlohmann::json::parse(json_text);
   } catch (const nlohmann::json::exception& e) {
-    return Result<German>::failure(where + ": not valid JSON: " + e.what());
+    return Result<German>::failure(where + ": " + core::json_problem(json_text, e.what()));
   }
   if (!j.is_object() || j.value("format", "") != "werkbank-lexicon-de/1")
     return Result<German>::failure(where + ": format must be \"werkbank-lexicon-de/1\"");
@@ -227,7 +228,7 @@ Result<German> German::parse(std::string_view json_text, std::string_view source
     if (auto s = read.words(j); !s) return Result<German>::failure(s.error().message);
     if (auto s = read.replies(j); !s) return Result<German>::failure(s.error().message);
   } catch (const nlohmann::json::exception& e) {
-    return Result<German>::failure(where + ": " + e.what());
+    return Result<German>::failure(where + ": " + core::json_library_words(e.what()));
   }
   de.vocabulary_.insert(read.vocabulary.begin(), read.vocabulary.end());
   return de;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/core/json_problems.hpp"
 
 namespace werkbank::dialog {
 
@@ -327,7 +328,7 @@ Result<Lexicon> Lexicon::parse(std::string_view json_text, std::string_view sour
   try {
     j = json::parse(json_text);
   } catch (const json::exception& e) {  // parse_error, or out_of_range ("1e999")
-    return Result<Lexicon>::failure(where + ": not valid JSON: " + e.what());
+    return Result<Lexicon>::failure(where + ": " + core::json_problem(json_text, e.what()));
   }
   if (!j.is_object() || j.value("format", "") != "werkbank-lexicon/1")
     return Result<Lexicon>::failure(where + ": format must be \"werkbank-lexicon/1\"");
@@ -346,7 +347,7 @@ Result<Lexicon> Lexicon::parse(std::string_view json_text, std::string_view sour
     for (const auto& step : steps)
       if (auto status = step(); !status) return Result<Lexicon>::failure(status.error().message);
   } catch (const json::exception& e) {
-    return Result<Lexicon>::failure(where + ": " + e.what());
+    return Result<Lexicon>::failure(where + ": " + core::json_library_words(e.what()));
   }
   read.catalogue_words();
   return lexicon;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "werkbank/assembly/notation.hpp"
+#include "werkbank/core/json_problems.hpp"
 #include "werkbank/reasoning/scene_io.hpp"
 
 namespace werkbank::dialog {
@@ -29,8 +30,13 @@ Result<assembly::InMemoryAssemblyStore> UtteranceTable::store() const {
 Result<UtteranceTable> UtteranceTable::parse(std::string_view json_text, std::string_view source) {
   const std::string where(source);
   UtteranceTable table;
+  nlohmann::json j;
   try {
-    const auto j = nlohmann::json::parse(json_text);
+    j = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::exception& e) {
+    return Result<UtteranceTable>::failure(where + ": " + core::json_problem(json_text, e.what()));
+  }
+  try {
     if (j.value("format", "") != "werkbank-utterance-table/1")
       return Result<UtteranceTable>::failure(where +
                                              ": format must be \"werkbank-utterance-table/1\"");
@@ -54,7 +60,7 @@ Result<UtteranceTable> UtteranceTable::parse(std::string_view json_text, std::st
       table.cases.push_back(std::move(u));
     }
   } catch (const nlohmann::json::exception& e) {
-    return Result<UtteranceTable>::failure(where + ": " + e.what());
+    return Result<UtteranceTable>::failure(where + ": " + core::json_library_words(e.what()));
   }
   return table;
 }

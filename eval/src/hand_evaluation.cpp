@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/core/json_problems.hpp"
 #include "werkbank/perception/skin/skin_segmenter.hpp"
 #include "werkbank/perception/tracking/hand_tracker.hpp"
 #include "werkbank/perception/tracking/regions_io.hpp"
@@ -62,7 +63,8 @@ Result<std::vector<HandClip>> parse_something_else(const std::string& text,
   try {
     root = json::parse(text);
   } catch (const json::parse_error& e) {
-    return Result<std::vector<HandClip>>::failure(where + ": not JSON: " + e.what());
+    return Result<std::vector<HandClip>>::failure(where + ": " +
+                                                  core::json_problem(text, e.what()));
   }
   if (!root.is_object())
     return Result<std::vector<HandClip>>::failure(where + ": expected an object of clips by name");

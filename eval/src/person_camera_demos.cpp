@@ -1,6 +1,7 @@
 // The demo sections of the person camera (person_camera_demos.hpp).
 #include "werkbank/eval/person_camera_demos.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <opencv2/imgcodecs.hpp>
@@ -73,12 +74,28 @@ int skin_demo(std::ostream& out, int* regions) {
       << init << ":\n";
   out << "model: " << to_string(seg->model().kind) << " with " << seg->model().components.size()
       << " components, S_class = " << std::setprecision(4) << seg->model().s_class << "\n";
-  out << "regions (area >= " << options->min_region_area << " px):\n";
-  for (const auto& r : f.regions)
+  // The largest few regions, not every speck: a photo without hands has dozens of small
+  // skin-coloured regions, which say nothing a person needs.
+  constexpr std::size_t shown = 5;
+  std::vector<const SkinRegion*> largest;
+  for (const auto& r : f.regions) largest.push_back(&r);
+  std::stable_sort(largest.begin(), largest.end(),
+                   [](const SkinRegion* a, const SkinRegion* b) { return a->area > b->area; });
+  const std::size_t faces = static_cast<std::size_t>(std::count_if(
+      f.regions.begin(), f.regions.end(), [](const SkinRegion& r) { return r.face; }));
+  out << f.regions.size() << " skin regions (area >= " << options->min_region_area << " px), "
+      << faces << (faces == 1 ? " of them the face" : " of them faces");
+  if (f.regions.size() - faces < 2)
+    out << "; no pair of hands in this image (the tracker needs two regions besides the face)";
+  out << (largest.empty() ? "\n" : "; the largest:\n");
+  for (std::size_t i = 0; i < largest.size() && i < shown; ++i) {
+    const auto& r = *largest[i];
     out << "  area " << r.area << " at (" << std::fixed << std::setprecision(1) << r.x << ", "
         << r.y << "), box " << r.box.width << "x" << r.box.height << ", compactness "
         << std::setprecision(2) << r.compactness << ", eccentricity " << r.eccentricity
         << (r.face ? ", face" : "") << "\n";
+  }
+  if (largest.size() > shown) out << "  … and " << largest.size() - shown << " smaller regions\n";
   out.unsetf(std::ios::fixed);
   if (regions) *regions = static_cast<int>(f.regions.size());
   return 0;

@@ -61,7 +61,7 @@ int print_soak(const SoakOptions& options, bool json, std::ostream& out, std::os
   });
   if (!report) {
     err << "werkbank soak: " << report.error().message << "\n";
-    return 2;
+    return 1;
   }
   out << soak_summary(*report, json);
   return soak_memory_flat(*report) ? 0 : 1;

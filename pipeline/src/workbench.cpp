@@ -531,8 +531,13 @@ Status Workbench::run(const BeforePacket& before_packet) {
         earliest = i;
     if (!earliest) break;
     const Packet packet = std::move(*pending[*earliest]);
+    // A stop asked for before a packet (Ctrl-C, a server that closes) still ends the recording
+    // (timings.json, scene.json): what was produced until then is kept.
     if (before_packet)
-      if (auto s = before_packet(time_of(packet)); !s) return s;
+      if (auto s = before_packet(time_of(packet)); !s) {
+        if (auto ended = impl_->record_end(); !ended) return ended;
+        return s;
+      }
     if (auto s = push(packet); !s) return s;
     refill(*earliest);
   }

@@ -90,12 +90,19 @@ int add_sources(const SourceOptions& o, Workbench& bench, const std::string& com
   // no video) ends the run when it is the only source; with other sources (and a caller that
   // asks) the run goes on without it and the caller exits 1 at the end.
   if (!o.person.empty()) {
+    const auto stream = stream_type_from_string(o.person_stream);
+    if (stream != StreamType::image && stream != StreamType::regions &&
+        stream != StreamType::hands) {
+      err << "werkbank " << command << ": --person-stream must be image, regions or hands, got "
+          << o.person_stream << "\n";
+      return 2;
+    }
     auto source = person_source(o);
     const bool others =
         !o.table.empty() || !o.observations.empty() || !o.objects.empty() || o.generate >= 0;
     if (!source && (!others || person_failed == nullptr)) {
       err << "werkbank " << command << ": " << source.error().message << "\n";
-      return 2;
+      return 1;
     }
     if (source) {
       bench.add_source(std::move(source).value());

@@ -8,6 +8,7 @@
 
 #include "json_util.hpp"
 #include "werkbank/assembly/notation.hpp"
+#include "werkbank/core/json_problems.hpp"
 
 namespace werkbank::reasoning {
 
@@ -55,7 +56,7 @@ Result<SceneState> parse_scene(std::string_view json_text, std::string_view sour
   try {
     j = nlohmann::json::parse(json_text);
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range ("1e999")
-    return Result<SceneState>::failure(where + ": not valid JSON: " + e.what());
+    return Result<SceneState>::failure(where + ": " + core::json_problem(json_text, e.what()));
   }
   if (!j.is_object()) return Result<SceneState>::failure(where + ": a scene must be an object");
   // The last line of `werkbank run` wraps the scene: {"scene":{...}}.
@@ -137,7 +138,7 @@ Result<ObservedAction> parse_observed_action(std::string_view json_line) {
   try {
     j = nlohmann::json::parse(json_line);
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range ("1e999")
-    return R::failure(std::string("event: not valid JSON: ") + e.what());
+    return R::failure("event: not valid JSON: " + core::json_library_words(e.what()));
   }
   if (!j.is_object() || !j.contains("event") || !j.at("event").is_string())
     return R::failure("event: needs \"event\": pick, place, put, screw or new");

@@ -1,8 +1,13 @@
 // `werkbank run` and the rounds of `werkbank serve` (workbench_runs.hpp).
 #include "werkbank/scenarios/workbench_runs.hpp"
 
+#include <map>
+#include <optional>
 #include <ostream>
+#include <sstream>
+#include <vector>
 
+#include "werkbank/core/text.hpp"
 #include "werkbank/pipeline/dialog_attachment.hpp"
 #include "werkbank/pipeline/streams.hpp"
 #include "werkbank/scenarios/generated_session.hpp"
@@ -21,7 +26,79 @@ int add_sources(const pipeline::SourceOptions& sources, pipeline::Workbench& ben
   return 0;
 }
 
+namespace {
+
+// What a person reads after the JSON lines of `werkbank run` (workbench_runs.hpp).
+struct RunSummary {
+  std::map<std::string, int> actions;  // by kind: "pick" -> 5
+  int total_actions = 0, stored = 0, replies = 0;
+  std::optional<double> first, last;
+
+  void take(const WorkbenchEvent& e) {
+    if (!first) first = e.t;
+    last = e.t;
+    if (e.kind == WorkbenchEvent::Kind::action) {
+      ++actions[std::string(reasoning::to_string(e.action.kind))];
+      ++total_actions;
+    }
+    if (e.kind == WorkbenchEvent::Kind::stored) ++stored;
+    if (e.kind == WorkbenchEvent::Kind::reply) ++replies;
+  }
+
+  std::string text(const reasoning::SceneState& scene, bool interrupted,
+                   const std::string& record) const {
+    std::ostringstream s;
+    const char* who = "werkbank run: ";
+    if (interrupted)
+      s << who << "interrupted (Ctrl-C) at t = " << core::format_number(scene.t)
+        << " s; what came before is kept\n";
+    s << who;
+    if (!first) {
+      s << "no events";
+    } else {
+      s << core::format_number(scene.t) << " s of session, " << total_actions
+        << (total_actions == 1 ? " action" : " actions");
+      if (!actions.empty()) {
+        s << " (";
+        bool comma = false;
+        for (const char* kind : {"new", "pick", "put", "screw", "connect", "place", "error"}) {
+          auto it = actions.find(kind);
+          if (it == actions.end()) continue;
+          s << (comma ? ", " : "") << it->second << " " << kind;
+          comma = true;
+        }
+        for (const auto& [kind, count] : actions)
+          if (kind != "new" && kind != "pick" && kind != "put" && kind != "screw" &&
+              kind != "connect" && kind != "place" && kind != "error")
+            s << (comma ? ", " : "") << count << " " << kind, comma = true;
+        s << ")";
+      }
+      if (stored > 0)
+        s << ", " << stored << (stored == 1 ? " assembly" : " assemblies") << " stored";
+      if (replies > 0) s << ", " << replies << (replies == 1 ? " reply" : " replies");
+    }
+    int parts = 0, assemblies = 0;
+    for (const auto& item : scene.table) (item.is_assembly ? assemblies : parts)++;
+    s << "\n"
+      << who << "the table: " << parts << (parts == 1 ? " part, " : " parts, ") << assemblies
+      << (assemblies == 1 ? " assembly" : " assemblies") << "; " << reasoning::describe(scene.hands)
+      << "\n";
+    if (!record.empty())
+      s << who << "recorded in " << record << " (werkbank report " << record
+        << " --out report.html)\n";
+    return s.str();
+  }
+};
+
+}  // namespace
+
 int run_workbench(const RunOptions& o, std::ostream& out, std::ostream& err) {
+  if (!o.sim && !o.sources.any()) {
+    err << "werkbank run: no source given: name one with --observations FILE, --person "
+           "VIDEO|FOLDER|CAMERA, --table FOLDER, --generate SEED, --replay DIR or --sim\n"
+           "Run 'werkbank run --help' for its options.\n";
+    return 2;
+  }
   pipeline::WorkbenchOptions wo;
   if (auto s = pipeline::apply_camera_options(o.sources, wo); !s) {
     err << "werkbank run: " << s.error().message << "\n";
@@ -41,15 +118,30 @@ int run_workbench(const RunOptions& o, std::ostream& out, std::ostream& err) {
   assembly::InMemoryAssemblyStore names;
   dialog::Dialog dialog(&names);
   if (o.dialog) pipeline::attach_dialog(*bench, dialog);
-  bench->subscribe([&o, &out](const WorkbenchEvent& e) {
+  RunSummary summary;
+  bench->subscribe([&o, &out, &summary](const WorkbenchEvent& e) {
     if (e.kind != WorkbenchEvent::Kind::change || o.changes)
       out << pipeline::to_json_line(e) << "\n";
+    if (e.kind != WorkbenchEvent::Kind::change) summary.take(e);
   });
-  if (auto s = bench->run(); !s) {
-    err << "werkbank run: " << s.error().message << "\n";
+  bool interrupted = false;
+  const auto before_packet = [&](double) -> Status {
+    if (!o.interrupted || !o.interrupted()) return ok_status();
+    interrupted = true;
+    return Status::failure("interrupted");
+  };
+  const auto ran = bench->run(before_packet);
+  // Ctrl-C while a source waits for input (standard input, say) ends that source instead.
+  if (o.interrupted && o.interrupted()) interrupted = true;
+  if (!ran && !interrupted) {
+    err << "werkbank run: " << ran.error().message << "\n";
     return 1;
   }
   out << "{\"scene\":" << to_json(bench->scene()) << "}\n";
+  out.flush();
+  (o.summary_to_out ? out : err) << summary.text(bench->scene(), interrupted, o.files.record)
+                                 << std::flush;
+  if (interrupted) return 130;
   return person_failed ? 1 : 0;
 }
 
@@ -71,6 +163,24 @@ int ServeSources::check(std::ostream& err) {
     err << "werkbank serve: --guided guides the person along each simulated session's "
            "plan, kept in memory; it needs --sim and no --db\n";
     return 2;
+  }
+  // A stream file that cannot be read, or has no valid line, ends the command before the
+  // server starts (a server on a session that cannot run helps nobody): exit 1.
+  std::vector<std::string> files = sources.observations;
+  files.insert(files.end(), sources.objects.begin(), sources.objects.end());
+  for (const auto& file : files) {
+    if (file == "-") continue;
+    auto lines = pipeline::JsonLinesSource::open(file);
+    if (!lines) {
+      err << "werkbank serve: " << lines.error().message << "\n";
+      return 1;
+    }
+    while (lines.value()->next()) {
+    }
+    if (auto valid = lines.value()->verdict(); !valid) {
+      err << "werkbank serve: " << valid.error().message << "\n";
+      return 1;
+    }
   }
   return 0;
 }

@@ -37,7 +37,7 @@ int recognise_wav_files(Recogniser& recogniser, const std::vector<std::string>& 
     auto heard =
         audio ? recogniser.recognise(*audio) : Result<Recognition>::failure(audio.error().message);
     if (!heard) {
-      err << heard.error().message << " - skipped\n";
+      err << "werkbank speech recognise: " << heard.error().message << " - skipped\n";
       ++failures;
       continue;
     }

@@ -5,10 +5,12 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/core/json_problems.hpp"
 #include "werkbank/core/text.hpp"
 
 namespace werkbank::speech {
@@ -25,8 +27,14 @@ Result<SpeechOptions> SpeechOptions::load_file(const std::filesystem::path& path
   std::ifstream in(path);
   if (!in) return Result<SpeechOptions>::failure(where + ": cannot open the speech options");
   SpeechOptions options;
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  nlohmann::json j;
   try {
-    const auto j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    return Result<SpeechOptions>::failure(where + ": " + core::json_problem(text, e.what()));
+  }
+  try {
     options.confidence_threshold = j.value("confidence_threshold", options.confidence_threshold);
     if (j.contains("voice")) {
       options.voice.name = j.at("voice").value("name", options.voice.name);
@@ -34,7 +42,7 @@ Result<SpeechOptions> SpeechOptions::load_file(const std::filesystem::path& path
           j.at("voice").value("words_per_minute", options.voice.words_per_minute);
     }
   } catch (const nlohmann::json::exception& e) {
-    return Result<SpeechOptions>::failure(where + ": " + e.what());
+    return Result<SpeechOptions>::failure(where + ": " + core::json_library_words(e.what()));
   }
   if (auto valid = options.validate(); !valid)
     return Result<SpeechOptions>::failure(where + ": " + valid.error().message);

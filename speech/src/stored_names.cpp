@@ -1,13 +1,19 @@
 #include "werkbank/speech/stored_names.hpp"
 
+#include <filesystem>
+
 #include "werkbank/db/assembly_store.hpp"
 #include "werkbank/db/database.hpp"
 
 namespace werkbank::speech {
 
 Result<std::vector<std::string>> stored_assembly_names(const std::string& file) {
-  auto database =
-      db::Database::open(file.empty() ? db::Database::default_path() : std::filesystem::path(file));
+  // A database the user names must be there; without one, the default database's names, or
+  // none when there is none yet (a read-only command creates no database).
+  if (file.empty() && !std::filesystem::exists(db::Database::default_path()))
+    return std::vector<std::string>{};
+  auto database = db::Database::open(
+      file.empty() ? db::Database::default_path() : std::filesystem::path(file), {.create = false});
   if (!database) return database.error();
   return db::DatabaseAssemblyStore(database.value()).names();
 }

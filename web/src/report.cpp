@@ -224,7 +224,7 @@ void read_frame(const fs::path& file, std::vector<std::string>& problems, Record
 
 Recording read_recording(const fs::path& dir, std::vector<std::string>& problems) {
   Recording r;
-  read_events(dir / "events.jsonl", problems, r);
+  if (fs::exists(dir / "events.jsonl")) read_events(dir / "events.jsonl", problems, r);
   if (fs::exists(dir / "hands.jsonl")) read_hands(dir / "hands.jsonl", problems, r);
   if (fs::exists(dir / "image.jsonl")) read_images(dir / "image.jsonl", problems, r);
   if (fs::exists(dir / "probabilities.jsonl"))
@@ -439,6 +439,43 @@ std::string timeline(const Recording& r, const std::vector<ActionEvent>* truth,
   return s.str();
 }
 
+// The labels of a chart's bars that do not fit into their bar: numbered in the bar, written
+// out in full below the chart. A label is never cut ("[red-hexagon-bo").
+struct BarLegend {
+  std::vector<std::string> labels;
+  int number(const std::string& label) {
+    auto it = std::find(labels.begin(), labels.end(), label);
+    if (it != labels.end()) return static_cast<int>(it - labels.begin()) + 1;
+    labels.push_back(label);
+    return static_cast<int>(labels.size());
+  }
+  std::string html() const {
+    if (labels.empty()) return "";
+    std::ostringstream s;
+    s << "<ol class='legend'>";
+    for (const auto& label : labels) s << "<li>" << escape(label) << "</li>";
+    s << "</ol>";
+    return s.str();
+  }
+};
+
+// The text in a bar of `width` pixels: the whole label when it fits (font_size * 0.6 per
+// character), else its number in `legend` when that fits, else nothing (the bar's title still
+// has it).
+std::string bar_label(const std::string& label, double x, double y, double width, double font_size,
+                      BarLegend& legend) {
+  const double per_character = 0.6 * font_size;
+  std::string text = label;
+  if (static_cast<double>(label.size()) * per_character > width) {
+    if (width < 3 * per_character) return "";
+    text = std::to_string(legend.number(label));
+  }
+  std::ostringstream s;
+  s << "<text x='" << x << "' y='" << y << "' font-size='" << font_size << "'>" << escape(text)
+    << "</text>";
+  return s.str();
+}
+
 // Segments of constant content of one hand, from the action events' hand states.
 struct Segment {
   double from = 0, to = 0;
@@ -462,6 +499,7 @@ std::string hands_chart(const Recording& r, const TimeAxis& axis) {
     if (!current[h].empty()) lanes[h].push_back({since[h], axis.end, current[h]});
   const double top = 10, row = 34, bottom = top + 2 * row;
   std::ostringstream s;
+  BarLegend legend;
   s << svg_open(900, bottom + 50, "hand contents over time");
   const char* names[2] = {"left hand", "right hand"};
   for (int h = 0; h < 2; ++h) {
@@ -475,10 +513,7 @@ std::string hands_chart(const Recording& r, const TimeAxis& axis) {
         << row - 8 << "' fill='" << (assembly ? "#f2c078" : "#9ecae1") << "' stroke='#555'><title>"
         << escape(seg.label) << " from t=" << fixed(seg.from) << "s to " << fixed(seg.to)
         << "s</title></rect>";
-      if (x1 - x0 > 60)
-        s << "<text x='" << x0 + 4 << "' y='" << y + row / 2 + 4
-          << "' font-size='10' clip-path='none'>" << escape(seg.label.substr(0, (x1 - x0) / 6))
-          << "</text>";
+      s << bar_label(seg.label, x0 + 4, y + row / 2 + 4, x1 - x0 - 6, 10, legend);
     }
   }
   s << axis.draw(top, bottom) << "<g font-size='11'><rect x='600' y='" << bottom + 36
@@ -486,7 +521,7 @@ std::string hands_chart(const Recording& r, const TimeAxis& axis) {
     << "'>a part</text><rect x='680' y='" << bottom + 36
     << "' width='12' height='10' fill='#f2c078'/><text x='696' y='" << bottom + 45
     << "'>an assembly</text></g></svg>";
-  return s.str();
+  return s.str() + legend.html();
 }
 
 std::string table_chart(const Recording& r, const TimeAxis& axis) {
@@ -510,6 +545,7 @@ std::string table_chart(const Recording& r, const TimeAxis& axis) {
   if (order.empty()) return "<p class='none'>No part was seen on the table.</p>";
   const double top = 10, row = 16, bottom = top + row * static_cast<double>(order.size());
   std::ostringstream s;
+  BarLegend legend;
   s << svg_open(900, bottom + 40, "table contents over time");
   for (size_t i = 0; i < order.size(); ++i) {
     const double y = top + row * static_cast<double>(i);
@@ -525,13 +561,11 @@ std::string table_chart(const Recording& r, const TimeAxis& axis) {
         << "' stroke='#777' stroke-width='0.5'><title>" << escape(id + ": " + seg.label)
         << " on the table from t=" << fixed(seg.from) << "s to " << fixed(seg.to)
         << "s</title></rect>";
-      if (x1 - x0 > 60)
-        s << "<text x='" << x0 + 3 << "' y='" << y + 12 << "' font-size='9'>"
-          << escape(what.substr(0, (x1 - x0) / 5)) << "</text>";
+      s << bar_label(what, x0 + 3, y + 12, x1 - x0 - 4, 9, legend);
     }
   }
   s << axis.draw(top, bottom) << "</svg>";
-  return s.str();
+  return s.str() + legend.html();
 }
 
 // The liaison graph as nodes and lines: the parts on a circle, each bolt's line a path from
@@ -712,9 +746,16 @@ std::string timings_section(const Recording& r) {
   }
   const double y = row * static_cast<double>(r.timings.size()) + 24;
   s << "<text x='" << left << "' y='" << y
-    << "' font-size='12'>wall time of the stages (s): " << fixed(total, 3) << " for "
-    << fixed(r.end) << " s of session"
-    << (r.end > 0 ? " (real-time factor " + fixed(total / r.end, 3) + ")" : "") << "</text></svg>";
+    << "' font-size='12'>wall time of the stages: " << fixed(total, 3) << " s for " << fixed(r.end)
+    << " s of session" << (r.end > 0 ? "; real-time factor " + fixed(total / r.end, 3) : "")
+    << "</text></svg>";
+  if (r.end > 0)
+    s << "<p class='caption'>The real-time factor is the stages' wall time divided by the "
+         "session's length: "
+      << fixed(total / r.end, 3) << " s of computing per second of session. "
+      << (total / r.end < 1 ? "Below 1, the stages keep up with a live camera."
+                            : "At 1 or more, the stages are slower than a live camera.")
+      << "</p>";
   return s.str();
 }
 
@@ -725,7 +766,7 @@ table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;paddin
 .none{color:#777;font-style:italic}.caption{color:#444;font-size:13px}
 figure.assembly{border:1px solid #ddd;padding:8px;margin:12px 0}.pictures{display:flex;gap:24px;align-items:center;flex-wrap:wrap}
 .pictures p{font-size:12px;color:#444;margin:4px 0;max-width:420px}code{font-size:12px}
-ul.problems{font-size:12px;color:#a33}
+ul.problems{font-size:12px;color:#a33}ol.legend{font-size:12px;margin:4px 0 0 0}
 )";
 
 // For each true action, the index into r.actions of the recognised action it matched (-1
@@ -766,6 +807,9 @@ std::string summary(const Recording& r, const ReportResult& out, bool truth,
       << escape(truth_file.filename().string()) << ")</td></tr>";
   }
   h << "</table>\n";
+  if (!out.events)
+    h << "<p class='none'>The run inferred no events (no events.jsonl): nothing was picked, "
+         "placed or said; the streams it recorded are shown below.</p>\n";
   return h.str();
 }
 
@@ -807,11 +851,18 @@ Result<ReportResult> make_report(const ReportOptions& options) {
   if (!fs::is_directory(dir))
     return Result<ReportResult>::failure(
         dir.string() + " is not a folder (a recording of `werkbank run --record`)");
-  if (!fs::exists(dir / "events.jsonl"))
+  // A run that inferred nothing records no events.jsonl, but its other streams or its end.
+  bool recorded = false;
+  for (const char* file : {"events.jsonl", "observations.jsonl", "hands.jsonl", "regions.jsonl",
+                           "image.jsonl", "timings.json", "scene.json"})
+    recorded = recorded || fs::exists(dir / file);
+  if (!recorded)
     return Result<ReportResult>::failure(
-        (dir / "events.jsonl").string() +
-        " is missing: not a recording of `werkbank run --record` (or a run without events)");
+        dir.string() +
+        " holds none of the files of a recording (events.jsonl, observations.jsonl, "
+        "timings.json, …): not a recording of `werkbank run --record`");
   ReportResult out;
+  out.events = fs::exists(dir / "events.jsonl");
   const Recording r = read_recording(dir, out.problems);
   std::optional<std::vector<ActionEvent>> truth;
   fs::path truth_file = options.truth;

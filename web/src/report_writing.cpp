@@ -15,6 +15,7 @@ void print_summary(const ReportResult& report, const std::string& file, bool jso
                      {"actions", report.actions},
                      {"assemblies", report.assemblies},
                      {"hand_frames", report.hand_frames},
+                     {"events", report.events},
                      {"problems", report.problems.size()}};
     if (report.truth_actions >= 0) {
       j["truth_actions"] = report.truth_actions;
@@ -22,6 +23,11 @@ void print_summary(const ReportResult& report, const std::string& file, bool jso
     }
     (file == "-" ? err : out) << j.dump() << "\n";
   } else if (file != "-") {
+    if (!report.events) {
+      out << "wrote " << file << ": the run had no events (nothing picked, placed or said), "
+          << report.hand_frames << " hand frames\n";
+      return;
+    }
     out << "wrote " << file << ": " << report.actions << " actions";
     if (report.truth_actions >= 0)
       out << " (" << report.matched << " of " << report.truth_actions << " true actions found)";

@@ -9,6 +9,7 @@
 
 #include "domain_files.hpp"
 #include "werkbank/core/enum_words.hpp"
+#include "werkbank/core/json_problems.hpp"
 
 namespace werkbank::perception {
 namespace {
@@ -190,7 +191,7 @@ Result<ActionDomain> ActionDomain::parse(const std::string& text, const std::str
   try {
     j = json::parse(text);
   } catch (const std::exception& e) {
-    return Error{where + ": not valid JSON (" + std::string(e.what()) + ")"};
+    return Error{where + ": " + core::json_problem(text, e.what())};
   }
   if (!j.is_object()) return Error{where + ": an action domain file is one JSON object"};
   Parser p{where, ""};

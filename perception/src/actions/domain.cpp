@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "domain_files.hpp"
+#include "werkbank/core/json_problems.hpp"
 
 namespace werkbank::perception {
 namespace {
@@ -56,7 +57,7 @@ Result<Domain> Domain::parse(const std::string& text, const std::string& where,
   try {
     j = json::parse(text);
   } catch (const std::exception& e) {
-    return Error{where + ": not valid JSON (" + std::string(e.what()) + ")"};
+    return Error{where + ": " + core::json_problem(text, e.what())};
   }
   if (!j.is_object()) return Error{where + ": a domain file is one JSON object"};
   Domain d;

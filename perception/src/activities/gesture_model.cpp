@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "werkbank/core/json_problems.hpp"
+
 namespace werkbank::perception {
 namespace {
 
@@ -119,8 +121,13 @@ Status GestureModelSet::validate() const {
 
 Result<GestureModelSet> GestureModelSet::parse(const std::string& text, const std::string& where) {
   GestureModelSet set;
+  json j;
   try {
-    const json j = json::parse(text);
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    return Result<GestureModelSet>::failure(where + ": " + core::json_problem(text, e.what()));
+  }
+  try {
     set.name = j.value("name", where);
     set.features = j.at("features").get<std::vector<std::string>>();
     read_if(j, "frame_rate", set.frame_rate);
@@ -205,7 +212,8 @@ Result<GestureModelSet> GestureModelSet::parse(const std::string& text, const st
         return Result<GestureModelSet>::failure(where + ": connect scale needs 3 values");
     }
   } catch (const std::exception& e) {
-    return Result<GestureModelSet>::failure(where + ": not a gesture model file: " + e.what());
+    return Result<GestureModelSet>::failure(
+        where + ": not a gesture model file: " + core::json_library_words(e.what()));
   }
   if (auto s = set.validate(); !s) return Result<GestureModelSet>::failure(s.error().message);
   return set;

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "werkbank/core/json_problems.hpp"
 #include "werkbank/perception/activities/dollar_recogniser.hpp"
 
 namespace werkbank::perception {
@@ -43,7 +44,8 @@ Result<TrajectoryExample> parse_example_line(const std::string& line, const std:
     if (h.contains("right")) e.right = h.at("right").get<std::vector<std::array<double, 2>>>();
     if (h.contains("left")) e.left = h.at("left").get<std::vector<std::array<double, 2>>>();
   } catch (const std::exception& ex) {
-    return Result<TrajectoryExample>::failure(where + ": not a trajectory example (" + ex.what() +
+    return Result<TrajectoryExample>::failure(where + ": not a trajectory example (" +
+                                              core::json_library_words(ex.what()) +
                                               "); expected {\"label\":…,\"t\":[…],\"hands\":"
                                               "{\"right\":[[x,y],…]}}");
   }

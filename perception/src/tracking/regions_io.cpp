@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "werkbank/core/json_problems.hpp"
 #include "werkbank/perception/skin/skin_segmenter.hpp"
 
 namespace werkbank::perception {
@@ -74,7 +75,7 @@ Result<std::optional<RegionsFrame>> parse_regions_line(std::string_view text) {
   try {
     j = json::parse(text);
   } catch (const std::exception& e) {
-    return Parsed::failure(std::string("not valid JSON (") + e.what() + ")");
+    return Parsed::failure("not valid JSON (" + core::json_library_words(e.what()) + ")");
   }
   if (!j.is_object()) return Parsed::failure("not a JSON object");
   if (!j.contains("t") || !j["t"].is_number()) return Parsed::failure("no numeric \"t\"");

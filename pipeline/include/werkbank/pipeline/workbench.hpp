@@ -175,9 +175,10 @@ class Workbench {
   ~Workbench();
 
   void add_source(std::unique_ptr<Source> source);
-  // Runs before each packet run() pushes, with the packet's time; a failure stops the run and
-  // is what run() returns. A live view paces the sources with it (sleeping until the packet's
-  // time) and pushes packets of its own in between (typed text).
+  // Runs before each packet run() pushes, with the packet's time; a failure stops the run
+  // (the recording still gets its timings.json and scene.json) and is what run() returns. A live
+  // view paces the sources with it (sleeping until the packet's time) and pushes packets of its own
+  // in between (typed text).
   using BeforePacket = std::function<Status(double t)>;
   // Reads every source to its end, in time order. Fails when a packet's stream has no stage
   // in the configuration or the recording cannot be written; malformed lines and failed

@@ -62,8 +62,8 @@ struct SourceOptions {
 Status apply_camera_options(const SourceOptions& sources, WorkbenchOptions& options);
 
 // Adds the sources (all but the generated session) to `workbench`; on a failure prints
-// `werkbank COMMAND: …` and returns the exit code (1 a file that cannot be opened, 2 a bad
-// value), else 0. With `person_failed`, a person camera that cannot be opened beside other
+// `werkbank COMMAND: …` and returns the exit code (1 a file or camera that cannot be opened,
+// 2 a bad value), else 0. With `person_failed`, a person camera that cannot be opened beside other
 // sources is skipped with a message and `*person_failed` set (the caller exits 1 at the end).
 int add_sources(const SourceOptions& sources, Workbench& workbench, const std::string& command,
                 std::ostream& err, bool* person_failed = nullptr);

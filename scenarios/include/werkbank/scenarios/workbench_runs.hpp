@@ -23,7 +23,15 @@ int add_sources(const pipeline::SourceOptions& sources, pipeline::Workbench& wor
                 const std::string& command, std::ostream& err, bool* person_failed = nullptr);
 
 // `werkbank run`: every event as a JSON line (scene changes that caused no action only with
-// `changes`), then {"scene":…}.
+// `changes`), then {"scene":…}, then a short summary for a person on `err` (on `out` with
+// `summary_to_out`):
+//
+//   werkbank run: 24.0 s of session, 11 actions (5 pick, 2 put, 2 screw, 2 place), 2 replies
+//   werkbank run: the table: 3 parts, 1 assembly; left: empty | right: green-cube#5
+//
+// No source at all is a usage error (exit 2). When `interrupted` says so before a packet
+// (Ctrl-C), the run stops there: the events so far, the scene and the recording's
+// timings.json and scene.json are written, the summary says it was interrupted; exit 130.
 struct RunOptions {
   pipeline::SourceOptions sources;
   pipeline::WorkbenchFiles files;
@@ -31,6 +39,8 @@ struct RunOptions {
   bool sim = false;  // `werkbank serve --sim`'s session, as fast as the stages go
   int seed = 1;
   bool dialog = false;  // answer the text observations on the live scene
+  bool summary_to_out = false;
+  std::function<bool()> interrupted;
 };
 int run_workbench(const RunOptions& options, std::ostream& out, std::ostream& err);
 
@@ -43,8 +53,9 @@ struct ServeSources {
   int seed = 1;
   bool loop = false;
   bool guided = false;
-  // The flags that go together; 0 when they do, else the exit code (the message printed on
-  // `err`). No source at all means `sim` (said on `err`).
+  // The flags that go together and stream files that can be read, each with a valid line; 0
+  // when they do, else the exit code (2 flags, 1 a file; the message printed on `err`). No
+  // source at all means `sim` (said on `err`).
   int check(std::ostream& err);
 };
 

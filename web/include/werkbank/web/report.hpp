@@ -49,10 +49,12 @@ struct ReportResult {
   int matched = 0;
   int assemblies = 0;  // assemblies drawn
   int hand_frames = 0;
+  bool events = true;  // the recording has an events.jsonl (a run without events has none)
 };
 
-// Fails when run_dir is not a folder with an events.jsonl, or the truth file given cannot be
-// read.
+// Fails when run_dir is not a folder with the files of a recording (events.jsonl,
+// observations.jsonl, timings.json, …; a run that inferred nothing has no events.jsonl), or
+// the truth file given cannot be read.
 Result<ReportResult> make_report(const ReportOptions& options);
 
 }  // namespace werkbank::web
