@@ -237,7 +237,9 @@ void setup_help(CLI::App& root, Invocation& invocation) {
       prefix = prefix.empty() ? "werkbank" : prefix + " " + level->get_name();
       level = next;
     }
-    std::cout << (prefix.empty() ? level->help() : level->help(prefix));
+    // The formatter, not App::help(): the root's help() would show the chosen subcommand's.
+    const std::string name = prefix.empty() ? "werkbank" : prefix + " " + level->get_name();
+    std::cout << level->get_formatter()->make_help(level, name, CLI::AppFormatMode::Normal);
     return 0;
   });
 }

@@ -91,8 +91,14 @@ if(WERKBANK_SYSTEM_PYTHON)
   # Every relative link and repository path the documents name exists.
   add_test(NAME examples.document_links
            COMMAND ${WERKBANK_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-doc-links.py)
+  # docs/tutorial.md's commands verbatim: their goldens, and the output the tutorial shows
+  # after each of them is what it prints (tests/examples/tutorial_test.py).
+  add_test(NAME examples.tutorial
+           COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/tutorial_test.py
+                   --binary $<TARGET_FILE:werkbank> --docs-root ${PROJECT_SOURCE_DIR})
   set_tests_properties(examples.documents examples.runner examples.document_links
-                       PROPERTIES LABELS app)
+                       examples.tutorial PROPERTIES LABELS app)
+  set_tests_properties(examples.tutorial PROPERTIES TIMEOUT 600)
   set_tests_properties(examples.documents PROPERTIES TIMEOUT 900)
 endif()
 # The fuzz targets' seeds and regressions, one test per parser (tests/fuzz/README.md).

@@ -30,14 +30,19 @@ namespace {
 
 // What a person reads after the JSON lines of `werkbank run` (workbench_runs.hpp).
 struct RunSummary {
-  std::map<std::string, int> actions;  // by kind: "pick" -> 5
-  int total_actions = 0, stored = 0, replies = 0;
+  std::map<std::string, int> actions;  // by kind: "pick" -> 5 (no fusions, no errors)
+  int total_actions = 0, errors = 0, stored = 0, replies = 0;
   std::optional<double> first, last;
 
   void take(const WorkbenchEvent& e) {
     if (!first) first = e.t;
     last = e.t;
-    if (e.kind == WorkbenchEvent::Kind::action) {
+    // The actions a person did, as `werkbank report` counts them: a fusion is the system's
+    // (its stored assembly is counted), an error an action the two-hand model refused.
+    if (e.kind == WorkbenchEvent::Kind::action && e.action.kind == reasoning::ActionKind::error) {
+      ++errors;
+    } else if (e.kind == WorkbenchEvent::Kind::action &&
+               e.action.kind != reasoning::ActionKind::fusion) {
       ++actions[std::string(reasoning::to_string(e.action.kind))];
       ++total_actions;
     }
@@ -61,7 +66,7 @@ struct RunSummary {
       if (!actions.empty()) {
         s << " (";
         bool comma = false;
-        for (const char* kind : {"new", "pick", "put", "screw", "connect", "place", "error"}) {
+        for (const char* kind : {"new", "pick", "put", "screw", "unscrew", "connect", "place"}) {
           auto it = actions.find(kind);
           if (it == actions.end()) continue;
           s << (comma ? ", " : "") << it->second << " " << kind;
@@ -69,10 +74,11 @@ struct RunSummary {
         }
         for (const auto& [kind, count] : actions)
           if (kind != "new" && kind != "pick" && kind != "put" && kind != "screw" &&
-              kind != "connect" && kind != "place" && kind != "error")
+              kind != "unscrew" && kind != "connect" && kind != "place")
             s << (comma ? ", " : "") << count << " " << kind, comma = true;
         s << ")";
       }
+      if (errors > 0) s << ", " << errors << " refused by the two-hand model";
       if (stored > 0)
         s << ", " << stored << (stored == 1 ? " assembly" : " assemblies") << " stored";
       if (replies > 0) s << ", " << replies << (replies == 1 ? " reply" : " replies");

@@ -4,6 +4,7 @@
 // does not have, with a missing input file and with a binary one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -194,7 +195,8 @@ TEST_P(EverySubcommand, ABinaryInputFileExits1WithAMessageOfItsOwn) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("werkbank "), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
-  EXPECT_LT(r.err.size(), 1500u) << r.err;
+  // A few lines, never a flood (streams: the first five problems, a count, a verdict).
+  EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 8) << r.err;
 }
 
 std::vector<std::string> all_subcommands() {

@@ -94,7 +94,7 @@ TEST(NewUser, PlanVerifyQuotesAndCutsABinaryPlan) {
             0);
   const auto run = werkbank("plan verify " + plan.string() + " --against airplane --db " +
                             (dir / "w.db").string());
-  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.exit_code, 1);  // a bad input file (issue 30: one exit-code rule)
   ASSERT_EQ(lines_of(run.err).size(), 1u) << run.err;
   EXPECT_LT(run.err.size(), 300u) << run.err;
   EXPECT_NE(run.err.find(": unknown step \""), std::string::npos) << run.err;
@@ -131,9 +131,11 @@ TEST(NewUser, RunGoesOnWithTheOtherStreamWithoutTheCamera) {
       std::string(WERKBANK_SOURCE_DIR) + "/data/sessions/demo-session.jsonl";
   const auto run = werkbank("run --person 97 --observations " + session);
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err,
+  // The camera's line, then the run's summary for a person.
+  EXPECT_EQ(run.err.substr(0, run.err.find('\n') + 1),
             "werkbank run: cannot open camera 97 (no camera with that index; cameras are "
             "/dev/video*); going on without the person camera\n");
+  EXPECT_NE(run.err.find("\nwerkbank run: the table: "), std::string::npos) << run.err;
   EXPECT_NE(run.out.find("\"event\":\"place\""), std::string::npos);
   EXPECT_NE(run.out.find("{\"scene\":"), std::string::npos);
 }

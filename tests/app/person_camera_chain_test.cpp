@@ -135,7 +135,10 @@ TEST(PersonCameraChain, TheWorkbenchAgreesWithThePipes) {
       werkbank("run --person '" + (dir / "frames").string() + "' --models '" +
                (dir / "models.json").string() + "' --record '" + (dir / "recorded").string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_EQ(run.err, "");
+  // No problem on stderr: only the run's summary for a person (three lines with --record).
+  const auto said = lines_of(run.err);
+  EXPECT_EQ(said.size(), 3u) << run.err;
+  for (const auto& line : said) EXPECT_EQ(line.rfind("werkbank run: ", 0), 0u) << line;
   const auto events = lines_of(run.out);
   ASSERT_FALSE(events.empty());
   EXPECT_EQ(events.back().rfind(R"({"scene":)", 0), 0u) << events.back();

@@ -200,7 +200,9 @@ TEST_F(RecordedRun, TheReportDrawsTheRunAgainstItsTruth) {
 TEST_F(RecordedRun, TheReportNamesAFolderThatIsNoRecording) {
   CommandRun r = werkbank("report " + q(dir() / "frames") + " --out -");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_TRUE(has(r.err, "events.jsonl is missing: not a recording")) << r.err;
+  EXPECT_TRUE(has(r.err, "holds none of the files of a recording (events.jsonl, "
+                         "observations.jsonl, timings.json, …): not a recording"))
+      << r.err;
   // A malformed line is named with its file and line, and the rest is drawn.
   const fs::path broken = dir() / "broken";
   fs::remove_all(broken);
@@ -260,14 +262,14 @@ TEST_F(RecordedRun, CameraZeroReadsAFileBackedFakeCamera) {
   ::setenv("WERKBANK_CAMERA_0", (dir() / "nothing").c_str(), 1);
   const CommandRun missing = werkbank("run --person 0");
   ::unsetenv("WERKBANK_CAMERA_0");
-  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.exit_code, 1);  // a camera that cannot be opened is a bad input
   EXPECT_TRUE(has(missing.err, "camera 0 (WERKBANK_CAMERA_0=" + (dir() / "nothing").string() +
                                    "): " + (dir() / "nothing").string() +
                                    ": no such file, folder or camera index"))
       << missing.err;
   // Without the variable: the error of a machine without that camera.
   const CommandRun none = werkbank("run --person 97");
-  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_EQ(none.exit_code, 1);
   EXPECT_TRUE(has(none.err,
                   "werkbank run: cannot open camera 97 (no camera with that index; "
                   "cameras are /dev/video*)"))
