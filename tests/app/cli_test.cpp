@@ -12,6 +12,7 @@
 namespace {
 
 using werkbank::testing_support::CommandRun;
+using werkbank::testing_support::listed_subcommands;
 using werkbank::testing_support::werkbank;
 
 TEST(Cli, HelpListsSubcommands) {
@@ -37,25 +38,6 @@ TEST(Cli, UnknownFlagIsNamedAndExitsWith2) {
   const CommandRun r = werkbank("catalogue --frobnicate");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--frobnicate"), std::string::npos) << r.err;
-}
-
-// The subcommand names listed under "Subcommands:" in a help text.
-std::vector<std::string> listed_subcommands(const std::string& help) {
-  std::vector<std::string> names;
-  std::istringstream in(help);
-  std::string line;
-  bool in_list = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("Subcommands:", 0) == 0) {
-      in_list = true;
-    } else if (in_list && line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ') {
-      // "  recognise, recognize   …": the name, without its aliases.
-      names.push_back(line.substr(2, line.find_first_of(" ,", 2) - 2));
-    } else if (in_list && !line.empty() && line[0] != ' ') {
-      in_list = false;
-    }
-  }
-  return names;
 }
 
 TEST(Cli, EverySubcommandHasHelp) {

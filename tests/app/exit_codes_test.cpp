@@ -21,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing_support::CommandRun;
+using testing_support::listed_subcommands;
 
 // One subcommand's invocation with an input file: `args` with {} for the file. "" = the
 // command reads no input file (`why` says so).
@@ -92,23 +93,6 @@ const std::map<std::string, InputCase>& input_cases() {
       {"soak", {"--models {} --minutes 1", ""}},
   };
   return cases;
-}
-
-// The subcommand names listed under "Subcommands:" in a help text.
-std::vector<std::string> listed_subcommands(const std::string& help) {
-  std::vector<std::string> names;
-  std::istringstream in(help);
-  bool in_list = false;
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("Subcommands:", 0) == 0) {
-      in_list = true;
-    } else if (in_list && line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ') {
-      names.push_back(line.substr(2, line.find_first_of(" ,", 2) - 2));
-    } else if (in_list && !line.empty() && line[0] != ' ') {
-      in_list = false;
-    }
-  }
-  return names;
 }
 
 // Every leaf subcommand ("db list", "run"), from the help texts.

@@ -23,38 +23,18 @@
 #include "werkbank/db/database.hpp"
 #include "werkbank/pipeline/workbench.hpp"
 
-extern char** environ;
-
 namespace werkbank {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+using testing_support::spawn_werkbank;
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::path(testing::TempDir()) / ("werkbank_faults_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-// Starts `werkbank ARGS…` with stdout and stderr into files; returns its pid.
-pid_t spawn_werkbank(const std::vector<std::string>& args, const fs::path& out,
-                     const fs::path& err) {
-  std::vector<std::string> argv_text{WERKBANK_BINARY};
-  argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  const int failed = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  EXPECT_EQ(failed, 0) << "cannot start " << argv[0];
-  return failed ? -1 : pid;
 }
 
 int wait_for(pid_t pid) {

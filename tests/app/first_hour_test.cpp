@@ -23,14 +23,14 @@
 
 #include "run_werkbank.hpp"
 
-extern char** environ;
-
 namespace werkbank {
 namespace {
 
 namespace fs = std::filesystem;
 using testing_support::CommandRun;
+using testing_support::listed_subcommands;
 using testing_support::slurp;
+using testing_support::spawn_werkbank;
 using testing_support::werkbank;
 
 bool has(const std::string& text, const std::string& part) {
@@ -103,22 +103,6 @@ TEST(Help, HelpCommandPrintsTheCommandsHelp) {
   const CommandRun wrong = werkbank("help plan verfiy");
   EXPECT_EQ(wrong.exit_code, 2);
   EXPECT_TRUE(has(wrong.err, "did you mean \"verify\"?")) << wrong.err;
-}
-
-// The subcommand names listed under "Subcommands:" in a help text.
-std::vector<std::string> listed_subcommands(const std::string& help) {
-  std::vector<std::string> names;
-  bool in_list = false;
-  for (const auto& line : lines_of(help)) {
-    if (line.rfind("Subcommands:", 0) == 0) {
-      in_list = true;
-    } else if (in_list && line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ') {
-      names.push_back(line.substr(2, line.find_first_of(" ,", 2) - 2));
-    } else if (in_list && !line.empty() && line[0] != ' ') {
-      in_list = false;
-    }
-  }
-  return names;
 }
 
 // Every command's help ends with "Examples:" and 1 to 3 command lines; each example names
@@ -266,18 +250,9 @@ TEST(Run, InterruptedItKeepsWhatItMade) {
   const fs::path fifo = dir / "observations.fifo";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   const fs::path out = dir / "out", err = dir / "err", record = dir / "record";
-  std::vector<std::string> args = {WERKBANK_BINARY, "run",      "--observations",
-                                   fifo.string(),   "--record", record.string()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t pid = spawn_werkbank(
+      {"run", "--observations", fifo.string(), "--record", record.string()}, out, err);
+  ASSERT_GT(pid, 0);
   const auto lines = lines_of(slurp(session));
   ASSERT_GT(lines.size(), 20u);
   std::ofstream feed(fifo);

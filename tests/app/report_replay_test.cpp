@@ -200,8 +200,9 @@ TEST_F(RecordedRun, TheReportDrawsTheRunAgainstItsTruth) {
 TEST_F(RecordedRun, TheReportNamesAFolderThatIsNoRecording) {
   CommandRun r = werkbank("report " + q(dir() / "frames") + " --out -");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_TRUE(has(r.err, "holds none of the files of a recording (events.jsonl, "
-                         "observations.jsonl, timings.json, …): not a recording"))
+  EXPECT_TRUE(has(r.err,
+                  "holds none of the files of a recording (events.jsonl, "
+                  "observations.jsonl, timings.json, …): not a recording"))
       << r.err;
   // A malformed line is named with its file and line, and the rest is drawn.
   const fs::path broken = dir() / "broken";
