@@ -65,7 +65,7 @@ TEST(Recognition, OccludedRhombNutIsMissingAndAPartAloneIsUnexplained) {
 TEST(Recognition, ClusterJsonErrorsNameThePart) {
   EXPECT_EQ(parse_cluster("{\"parts\":[{\"type\":\"bar3\",\"x\":1}]}", "c.json").error().message,
             "c.json: parts[0]: y is missing or not a number");
-  EXPECT_EQ(parse_cluster("[", "c.json").error().message.substr(0, 24), "c.json: not valid JSON (");
+  EXPECT_EQ(parse_cluster("[", "c.json").error().message.substr(0, 24), "c.json: not valid JSON: ");
   EXPECT_EQ(parse_cluster("{\"parts\":[{\"type\":\"sprocket\",\"x\":1,\"y\":2}]}", "c.json")
                 .error()
                 .message.substr(0, 46),

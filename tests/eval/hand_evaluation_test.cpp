@@ -88,7 +88,8 @@ TEST(HandEvaluation, ReadsAnnotationsAndNamesWhatIsWrong) {
             std::string::npos);
   auto bad = parse_something_else("{\"c1\": [", "a.json", videos);
   ASSERT_FALSE(bad);
-  EXPECT_EQ(bad.error().message.rfind("a.json: not JSON", 0), 0u);
+  EXPECT_EQ(bad.error().message.rfind("a.json: not valid JSON: line 1, column 9: ", 0), 0u)
+      << bad.error().message;
   auto no_folder = parse_something_else(R"({"zz":[]})", "a.json", videos);
   ASSERT_FALSE(no_folder);
   EXPECT_NE(no_folder.error().message.find("clip zz: no frame folder"), std::string::npos);
