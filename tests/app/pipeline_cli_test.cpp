@@ -66,12 +66,13 @@ TEST(PipelineCli, RunOnAGeneratedSessionPrintsEventsAndTheScene) {
             std::string::npos);
 }
 
-// The table stage's recognition flags: a word that is none of the three is refused by name,
+// The table stage's recognition flags: a word that is none of the four is refused by name,
 // in `run` and in `eval session` (before any model is trained).
 TEST(PipelineCli, ABadTableRecognitionIsRefusedByName) {
   const auto run = werkbank("run --generate 6 --table-recognition tasks");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("--table-recognition must be whole, task-based or interval, got 'tasks'"),
+  EXPECT_NE(run.err.find(
+                "--table-recognition must be whole, task-based, interval or changed, got 'tasks'"),
             std::string::npos)
       << run.err;
   const auto interval = werkbank(
@@ -83,7 +84,7 @@ TEST(PipelineCli, ABadTableRecognitionIsRefusedByName) {
       << interval.err;
   const auto eval = werkbank("eval session --sessions 1 --table-recognition whole,tasks");
   EXPECT_EQ(eval.exit_code, 2);
-  EXPECT_NE(eval.err.find("interval, a comma-separated list of them or both, got 'tasks'"),
+  EXPECT_NE(eval.err.find("interval, changed, a comma-separated list of them or both, got 'tasks'"),
             std::string::npos)
       << eval.err;
   EXPECT_EQ(eval.err.find("training"), std::string::npos) << eval.err;
