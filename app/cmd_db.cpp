@@ -155,6 +155,9 @@ void setup(CLI::App& root, Invocation& invocation) {
     examples(cmd->get_subcommand(name), lines);
   };
   example("init", {"werkbank db init --db workbench.db"});
+  example("sessions",
+          {"werkbank db sessions --db workbench.db",
+           "werkbank db sessions --bench bench-2 --db postgresql://werkbank@plant:5432/werkbank"});
   example("list", {"werkbank db list --db workbench.db", "werkbank db list --json"});
   example("show", {"werkbank db show propeller --db workbench.db", "werkbank db show '#1' --json"});
   example("name", {"werkbank db name '#1' propeller --db workbench.db"});

@@ -52,6 +52,7 @@ const std::map<std::string, InputCase>& input_cases() {
       {"db add", {"'(red-round-bolt wood-bar3 yellow-cube)' --plan {} --db {}.db", ""}},
       {"db plans", {"'#1' --db {}", ""}},
       {"db export", {"--db {}", ""}},
+      {"db sessions", {"--db {}", ""}},
       {"db import", {"{} --db {}.db", ""}},
       {"plan verify", {"{} --against propeller --db {}", ""}},
       {"dialog", {"--scene {} --db {}.db </dev/null", ""}},

@@ -246,6 +246,9 @@ TEST(Run, ANewUsersFirstTryWithAMissingFileExits1) {
 // Ctrl-C in the middle of a run: the events so far and the scene on stdout, the recording's
 // scene.json and timings.json, a message, exit 130; what came after is not taken.
 TEST(Run, InterruptedItKeepsWhatItMade) {
+  // The run may have closed the pipe when the lines after Ctrl-C are written: that write
+  // fails, it must not kill the test (SIGPIPE).
+  signal(SIGPIPE, SIG_IGN);
   const auto dir = scratch("interrupt");
   const fs::path fifo = dir / "observations.fifo";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
