@@ -166,15 +166,20 @@ const SkinModel& global_model() {
   return m;
 }
 
-// werkbank's pipeline on the set: classification, median, regions with their features.
-void BM_SkinOnFrames(benchmark::State& state) {
+// The frames of the set state.range(0) names (one thread); none, and the benchmark skipped
+// with what is missing, when the shared data is absent.
+std::vector<cv::Mat> frames_or_skip(benchmark::State& state) {
   cv::setNumThreads(1);
   std::string missing;
-  const auto frames = frame_set(static_cast<int>(state.range(0)), &missing);
-  if (frames.empty()) {
-    state.SkipWithError(missing.c_str());
-    return;
-  }
+  auto frames = frame_set(static_cast<int>(state.range(0)), &missing);
+  if (frames.empty()) state.SkipWithError(missing.c_str());
+  return frames;
+}
+
+// werkbank's pipeline on the set: classification, median, regions with their features.
+void BM_SkinOnFrames(benchmark::State& state) {
+  const auto frames = frames_or_skip(state);
+  if (frames.empty()) return;
   SkinOptions o;
   o.adapt = false;
   auto seg = SkinSegmenter::create(o, SkinLocus::thesis());
@@ -195,13 +200,8 @@ void BM_SkinOnFrames(benchmark::State& state) {
 // r = 255 R / (R+G+B) and g by cv::divide, cv::calcBackProject, the intensity floor as a mask,
 // cv::medianBlur 5x5, cv::connectedComponentsWithStats.
 void BM_OpenCvLutBaseline(benchmark::State& state) {
-  cv::setNumThreads(1);
-  std::string missing;
-  const auto frames = frame_set(static_cast<int>(state.range(0)), &missing);
-  if (frames.empty()) {
-    state.SkipWithError(missing.c_str());
-    return;
-  }
+  const auto frames = frames_or_skip(state);
+  if (frames.empty()) return;
   const SkinOptions o;
   const SkinLocus locus = SkinLocus::thesis();
   ChromaticityLut lut;
