@@ -13,6 +13,7 @@
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/core/text.hpp"
 #include "werkbank/db/database.hpp"
+#include "werkbank/dialog/lexicon.hpp"
 #include "werkbank_version.hpp"
 
 namespace werkbank::app {
@@ -67,29 +68,14 @@ std::string database_help(const std::string& prefix) {
          "; or postgresql://USER@HOST:PORT/DBNAME, the password from PGPASSWORD or ~/.pgpass)";
 }
 
-// Edit distance of `a` and `b` (Levenshtein: insertions, deletions, substitutions; a swap of
-// two neighbours counts once, as in "dialgo").
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i)
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min(
-          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  return d[a.size()][b.size()];
-}
-
 // The candidate closest to `word` (at most a third of its letters off, at least one), or
 // one that `word` begins; "" when none is close.
 std::string closest(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(1, word.size() / 3) + 1;
   for (const auto& c : candidates) {
-    const std::size_t distance = edit_distance(word, c);
+    // The dialog's edit distance (a swap of two neighbours counts once, as in "dialgo").
+    const auto distance = static_cast<std::size_t>(dialog::edit_distance(word, c));
     if (distance < best_distance) {
       best = c;
       best_distance = distance;
