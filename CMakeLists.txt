@@ -67,6 +67,7 @@ add_subdirectory(scenarios)
 add_subdirectory(speech)
 add_subdirectory(eval)
 add_subdirectory(web)
+add_subdirectory(cli)
 add_subdirectory(app)
 
 if(WERKBANK_FUZZ)

@@ -4,7 +4,6 @@
 #include <iostream>
 #include <memory>
 
-#include "command_failure.hpp"
 #include "registry.hpp"
 #include "werkbank/eval/action_demos.hpp"
 #include "werkbank/eval/action_runs.hpp"
@@ -98,7 +97,6 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
   ev->add_option("--repetitions", ea->repetitions,
                  "Office: repetitions of each action per test person (default 10)");
   add_training_options(ev, ea->train);
-  examples(ev, {"werkbank eval actions", "werkbank eval actions --models models.json --persons 2"});
   on_run(ev, invocation, [ea] {
     const char* who = "werkbank eval actions: ";
     return failed(write_action_table(*ea, std::cout, lines_to_stderr(who)), who) ? 1 : 0;
@@ -123,19 +121,13 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
                   "min_weight values (default 0 0.001 0.003 0.01 0.03 0.1)");
   ea2->add_flag("--misses", ua->misses,
                 "List every object outside its area: the frame and where the samples' weight was");
-  examples(ea2, {"werkbank eval areas", "werkbank eval areas --domain construction --persons 2"});
   on_run(ea2, invocation, [ua] {
     const char* who = "werkbank eval areas: ";
     return failed(write_area_table(*ua, std::cout, lines_to_stderr(who)), who) ? 1 : 0;
   });
 }
 
-void setup(CLI::App& root, Invocation& invocation) {
-  auto* g = root.add_subcommand(
-      "actions",
-      "Action recognition with object context (thesis Ch. 6): recognize, train, generate");
-  g->require_subcommand(1);
-
+void setup_recognize(CLI::App* g, Invocation& invocation) {
   auto* rc = g->add_subcommand(
       "recognize",
       "Pick(X)/Place(X)/Connect with the manipulated object from hands + objects streams");
@@ -154,9 +146,10 @@ void setup(CLI::App& root, Invocation& invocation) {
                  "hands and objects streams (JSON Lines; one file with both or several; - for "
                  "standard input)")
       ->required();
-  examples(rc, {"werkbank actions recognize hands.jsonl objects.jsonl --models actions.json"});
   on_run(rc, invocation, [ra] { return run_recognize(*ra); });
+}
 
+void setup_areas(CLI::App* g, Invocation& invocation) {
   auto* ar = g->add_subcommand(
       "areas",
       "Unified context areas per frame (thesis 6.7) as an areas stream and as an SVG picture");
@@ -171,9 +164,10 @@ void setup(CLI::App& root, Invocation& invocation) {
                  "The picture's time in s (default: the frame whose areas weigh most)");
   ar->add_option("STREAM", aa->inputs, "hands and objects streams (JSON Lines; - for stdin)")
       ->required();
-  examples(ar, {"werkbank actions areas hands.jsonl objects.jsonl --svg areas.svg"});
   on_run(ar, invocation, [aa] { return run_areas(*aa); });
+}
 
+void setup_train(CLI::App* g, Invocation& invocation) {
   auto* tr = g->add_subcommand(
       "train",
       "Train the one-hand trajectory models and Put/Screw, on generated persons or from "
@@ -188,12 +182,13 @@ void setup(CLI::App& root, Invocation& invocation) {
       "{\"t\":S,\"stream\":\"label\",\"end\":E,\"hand\":\"left|right|both\","
       "\"child\":C,\"parent\":P} (docs/streams.md; werkbank actions generate --labelled)");
   add_training_options(tr, ta->train);
-  examples(tr, {"werkbank actions train --generated --out actions.json"});
   on_run(tr, invocation, [ta] {
     const char* who = "werkbank actions train: ";
     return failed(train_action_models(*ta, lines_to_stderr(who)), who) ? 1 : 0;
   });
+}
 
+void setup_generate(CLI::App* g, Invocation& invocation) {
   auto* gen = g->add_subcommand(
       "generate", "One generated test sequence as hands + objects lines (truth on stderr)");
   auto ga = std::make_shared<ActionGenerationRun>();
@@ -211,10 +206,13 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "Instead: write the training set of actions train --generated (persons 1-5 x "
                   "12 sequences, seed 1) as labelled streams DIR/pP-sK.jsonl");
   add_training_options(gen, ga->train);
-  examples(gen, {"werkbank actions generate --out session.jsonl",
-                 "werkbank actions generate --domain office --labelled --out office.jsonl"});
   on_run(gen, invocation, [ga] { return run_generate(*ga); });
+}
 
+void setup(CLI::App& root, Invocation& invocation) {
+  command_group(root, "actions",
+                "Action recognition with object context (thesis Ch. 6): recognize, train, generate",
+                invocation, {&setup_recognize, &setup_areas, &setup_train, &setup_generate});
   setup_eval(root, invocation);
 }
 

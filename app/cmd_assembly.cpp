@@ -8,19 +8,11 @@
 #include "werkbank/assembly/commands.hpp"
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/assembly/tour.hpp"
-#include "werkbank/core/bounded_lines.hpp"
 
 namespace werkbank::app {
 namespace {
 
 using namespace werkbank::assembly;
-
-std::optional<std::string> read_file(const std::string& path, const char* what) {
-  auto text = core::read_text_lines(path);
-  if (!text)
-    std::cerr << "werkbank assembly: the " << what << " file: " << text.error().message << "\n";
-  return text ? std::optional(*text) : std::nullopt;
-}
 
 int fail(const std::string& message) {
   std::cerr << message << "\n";
@@ -40,15 +32,6 @@ struct AssemblyFlags {
   bool explain = false;
 };
 
-int run_fuse(const AssemblyFlags& f) {
-  auto visual_text = read_file(f.visual, "visual liaison");
-  if (!visual_text) return 1;
-  auto process_text = read_file(f.process, "process");
-  if (!process_text) return 1;
-  return print(fusion_text(*visual_text, f.visual, *process_text, f.process, f.explain),
-               "werkbank assembly fuse: ");
-}
-
 int run_recognise(const AssemblyFlags& f) {
   const auto& file = f.file;
   RecognitionOptions options;
@@ -59,9 +42,7 @@ int run_recognise(const AssemblyFlags& f) {
   }
   if (!f.layout.empty()) return print(layout_text(f.layout, options));
   if (file.empty()) return fail("werkbank assembly recognise: give CLUSTER.json or --layout");
-  auto text = read_file(file, "cluster");
-  if (!text) return 1;
-  return print(recognition_text(*text, file, options), "werkbank assembly recognise: ");
+  return print(recognition_text(file, options), "werkbank assembly recognise: ");
 }
 
 int run_parse(const std::string& text) {
@@ -100,7 +81,6 @@ void setup(CLI::App& root, Invocation& invocation) {
       "same", "Print 'same' or 'different': do A and B have isomorphic liaison graphs?");
   same_cmd->add_option("A", f->text, "Notation or liaison lines separated by ';'")->required();
   same_cmd->add_option("B", f->other, "Notation or liaison lines separated by ';'")->required();
-  examples(same_cmd, {"werkbank assembly same '(bolt bar3 cube)' 'bolt - bar3 - cube'"});
   on_run(same_cmd, invocation, [f] { return print(same_text(f->text, f->other)); });
   on_text("describe", "Print every structural description of TEXT, one per line (thesis p. 35)",
           "An assembly (notation) or liaison lines",
@@ -115,9 +95,9 @@ void setup(CLI::App& root, Invocation& invocation) {
                    "File of lines NAME: e - e - … (first: the assembly built)")
       ->required();
   fuse_cmd->add_flag("--explain", f->explain, "Print the fusion steps as '#' lines first");
-  examples(fuse_cmd,
-           {"werkbank assembly fuse --visual visual.txt --process process.txt --explain"});
-  on_run(fuse_cmd, invocation, [f] { return run_fuse(*f); });
+  on_run(fuse_cmd, invocation, [f] {
+    return print(fusion_text(f->visual, f->process, f->explain), "werkbank assembly fuse: ");
+  });
 
   auto* recognise = cmd->add_subcommand(
       "recognise", "Recognise the assembly structure of a cluster of parts (thesis §2.2.3)");
@@ -127,23 +107,9 @@ void setup(CLI::App& root, Invocation& invocation) {
                         "Instead: print the cluster JSON laid out from this assembly");
   recognise->add_option("--options", f->options,
                         "Recognition options JSON (hole_pitch, axis_tolerance, bolt_reach)");
-  examples(recognise,
-           {"werkbank assembly recognise cluster.json",
-            "werkbank assembly recognise --layout '(red-round-bolt wood-bar3 yellow-cube)'"});
   on_run(recognise, invocation, [f] { return run_recognise(*f); });
   on_text("plan", "Print a two-hand construction plan for TEXT (subassemblies first, Fig. 7.6)",
           "An assembly in the notation", [](const std::string& t) { return print(plan_text(t)); });
-  const auto example = [cmd](const char* name, std::initializer_list<std::string> lines) {
-    examples(cmd->get_subcommand(name), lines);
-  };
-  example("parse", {"werkbank assembly parse '(red-round-bolt wood-bar3 yellow-cube)'",
-                    "werkbank assembly parse '(bolt misc:(bolt bar3 cube) cube)'"});
-  example("liaison", {"werkbank assembly liaison '(bolt#1 misc:(bolt#2 bar3 cube#2) cube#1)'"});
-  example("canon",
-          {"werkbank assembly canon 'bolt#1 - bar3#1 - cube#1; bolt#2 - bar3#1 - cube#2'"});
-  example("describe", {"werkbank assembly describe '(bolt#2 misc:(bolt#1 bar3 cube#1) "
-                       "nut:(bolt#3 cube#2))'"});
-  example("plan", {"werkbank assembly plan '(red-round-bolt wood-bar3 yellow-cube)'"});
 }
 
 int demo_assembly(DemoContext& context) {
@@ -151,7 +117,7 @@ int demo_assembly(DemoContext& context) {
   out << "Assemblies in the notation of the recursive grammar (thesis p. 35), and their liaison "
          "graphs (p. 139):\n\n";
   AssemblyTour tour{demo_script("assembly-examples.txt", out),
-                    demo_script("fig25-descriptions.txt", out), &read_file};
+                    demo_script("fig25-descriptions.txt", out)};
   if (tour.examples.empty() || tour.fig25.size() != 3) return 1;
   std::string key;
   const bool all_well = write_assembly_tour(tour, out, key);

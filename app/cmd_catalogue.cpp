@@ -27,8 +27,6 @@ void setup(CLI::App& root, Invocation& invocation) {
   auto json = std::make_shared<bool>(false);
   cmd->add_option("--file", *file, "Catalogue file to load and check (default: data/parts.json)");
   cmd->add_flag("--json", *json, "One JSON object per part type");
-  examples(cmd, {"werkbank catalogue", "werkbank catalogue --json",
-                 "werkbank catalogue --file my-parts.json"});
   on_run(cmd, invocation, [file, json] { return run_catalogue(*file, *json); });
 }
 

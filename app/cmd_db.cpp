@@ -1,20 +1,6 @@
 // `werkbank db …`: the assembly database (db/commands.hpp does the work), and the demo's
-// database section.
-//
-//   werkbank db init                       create (or migrate) the database file
-//   werkbank db list [--json]              every stored assembly
-//   werkbank db show REF                   one assembly: names, structure, links, plans
-//   werkbank db name REF NAME              give an assembly a(nother) name
-//   werkbank db unname NAME                take a name away
-//   werkbank db add NOTATION [--name NAME] [--plan FILE] [--source S]
-//   werkbank db plans REF                  the construction plans of an assembly
-//   werkbank db sessions [--bench NAME]    the stored sessions (of one workbench)
-//   werkbank db export [--json]            everything (JSON: for `db import`)
-//   werkbank db import FILE                a `db export --json` document ("-": stdin)
-//
-// Every command takes --db PATH (default: Database::default_path(), the XDG data folder) or
-// --db postgresql://USER@HOST:PORT/DBNAME. The commands that only read open it read-only.
-// REF is a name, #ID, or a notation (found by structure).
+// database section. Every command takes --db PATH or postgresql://…; the commands that only
+// read open it read-only. REF is a name, #ID, or a notation (found by structure).
 #include <iostream>
 #include <memory>
 
@@ -151,24 +137,6 @@ void setup(CLI::App& root, Invocation& invocation) {
   sub("import", "Add the contents of a `db export --json` document", [o] { return run_import(*o); })
       ->add_option("FILE", o->file, "The document ('-': standard input)")
       ->required();
-  const auto example = [cmd](const char* name, std::initializer_list<std::string> lines) {
-    examples(cmd->get_subcommand(name), lines);
-  };
-  example("init", {"werkbank db init --db workbench.db"});
-  example("sessions",
-          {"werkbank db sessions --db workbench.db",
-           "werkbank db sessions --bench bench-2 --db postgresql://werkbank@plant:5432/werkbank"});
-  example("list", {"werkbank db list --db workbench.db", "werkbank db list --json"});
-  example("show", {"werkbank db show propeller --db workbench.db", "werkbank db show '#1' --json"});
-  example("name", {"werkbank db name '#1' propeller --db workbench.db"});
-  example("unname", {"werkbank db unname propeller --db workbench.db"});
-  example("add", {"werkbank db add '(red-round-bolt wood-bar3 yellow-cube)' --name propeller",
-                  "werkbank db add '(red-round-bolt wood-bar3 yellow-cube)' --name propeller "
-                  "--plan propeller.plan --db workbench.db"});
-  example("plans", {"werkbank db plans propeller --db workbench.db"});
-  example("export", {"werkbank db export --db workbench.db",
-                     "werkbank db export --json --db workbench.db > backup.json"});
-  example("import", {"werkbank db import backup.json --db other.db"});
 }
 
 // The demo: what the session built is stored in the database a new user gets, named, and

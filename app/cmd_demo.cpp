@@ -60,8 +60,6 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "Database file the demo stores its session in (default: werkbank.db in the "
                   "temporary folder the demo names at its start)");
   cmd->add_option("--only", options->only, "Run only the sections whose title contains TEXT");
-  examples(cmd, {"werkbank demo", "werkbank demo --only 'assembly database'",
-                 "werkbank demo --db demo.db"});
   on_run(cmd, invocation, [options] { return run_demo(*options); });
 }
 

@@ -121,9 +121,6 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "Below this confidence werkbank asks \"Did you say …?\" instead of acting "
                   "(default from data/speech/options.json)")
       ->check(CLI::Range(0.0, 1.0));
-  examples(cmd, {"werkbank dialog --scene $WERKBANK_REPO/data/dialog/demo_scene.json",
-                 "echo \"what is in my left hand?\" | werkbank dialog --db workbench.db",
-                 "werkbank dialog --lang de --db workbench.db"});
   on_run(cmd, invocation, [o] { return run_dialog(*o); });
 }
 

@@ -52,8 +52,6 @@ void setup_symbolic(CLI::App& root, Invocation& invocation) {
                   "Part memory options (default: data/reasoning/part-memory.json)");
   cmd->add_option("--write-session", flags->write_session,
                   "Write the observation stream of the session of --seed to FILE instead");
-  examples(cmd, {"werkbank eval symbolic --sessions 100",
-                 "werkbank eval symbolic --levels 0,0.1 --seed 3"});
   on_run(cmd, invocation, [flags] { return run_symbolic(*flags); });
 }
 
@@ -70,7 +68,6 @@ void setup_mistakes(CLI::App& root, Invocation& invocation) {
   auto options = std::make_shared<eval::MistakeEvaluationOptions>();
   cmd->add_option("--sessions", options->sessions, "Generated plans (default 200)");
   cmd->add_option("--seed", options->seed, "Seed of the first plan (default 1)");
-  examples(cmd, {"werkbank eval mistakes", "werkbank eval mistakes --sessions 50 --seed 2"});
   on_run(cmd, invocation, [options] { return run_mistakes(*options); });
 }
 
@@ -144,7 +141,6 @@ void setup_session(CLI::App& root, Invocation& invocation) {
   cmd->add_flag("--json", a->json,
                 "One JSON object with the measures and every session (with --table-recognition "
                 "both: {\"table_recognition\":[one report per recognition, in the order given]})");
-  examples(cmd, {"werkbank eval session --sessions 5 --level easy"});
   on_run(cmd, invocation, [a] { return run_session(*a); });
 }
 
@@ -221,7 +217,6 @@ void setup_hands(CLI::App& root, Invocation& invocation) {
                   "Write a picture of every annotated frame here (box, centres, skin masks)");
   cmd->add_flag("--json", f->json, "One JSON object instead of the table");
   cmd->add_flag("--quiet", f->quiet, "No progress lines on stderr");
-  examples(cmd, {"werkbank eval hands --clip first-clip --max-frames 100"});
   on_run(cmd, invocation, [f] { return run_hands(*f); });
 }
 

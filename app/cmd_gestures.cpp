@@ -4,7 +4,6 @@
 #include <iostream>
 #include <memory>
 
-#include "command_failure.hpp"
 #include "registry.hpp"
 #include "werkbank/eval/gesture_runs.hpp"
 #include "werkbank/eval/person_camera_demos.hpp"
@@ -38,7 +37,6 @@ void setup_eval_activities(CLI::App& root, Invocation& invocation) {
   act->add_option("--spec", ao->spec, "Model spec (default: the domain's models file)");
   act->add_option("--domain", ao->domain,
                   "Domain name (data/domains/NAME) or folder/file (default construction)");
-  examples(act, {"werkbank eval activities", "werkbank eval activities --persons 2 --sequences 3"});
   on_run(act, invocation, [ao] {
     return failed(write_activity_table(*ao, std::cout), "werkbank eval activities: ") ? 1 : 0;
   });
@@ -54,7 +52,6 @@ void setup(CLI::App& root, Invocation& invocation) {
   imp->add_option("SET", ia->set, "dollar1 or midair")->required();
   imp->add_option("DIR", ia->dir, "The set's folder")->required();
   imp->add_option("--out", ia->out, "Output file (default: standard output)");
-  examples(imp, {"werkbank gestures import dollar1 dollar1-folder/ --out dollar1.jsonl"});
   on_run(imp, invocation, [ia] {
     return failed(import_gestures(*ia, std::cout, std::cerr), "werkbank gestures import: ") ? 1 : 0;
   });
@@ -68,8 +65,6 @@ void setup(CLI::App& root, Invocation& invocation) {
   tr->add_option("--out", ta->out, "Model file to write")->required();
   tr->add_flag("--generated", ta->generated,
                "Train the construction models on generated persons instead of EXAMPLES");
-  examples(tr, {"werkbank gestures train --generated --out models.json",
-                "werkbank gestures train examples.jsonl --out models.json"});
   on_run(tr, invocation, [ta] {
     if (ta->examples.empty() && !ta->generated)
       return fail("gestures train", "give EXAMPLES or --generated", 2);
@@ -90,7 +85,6 @@ void setup(CLI::App& root, Invocation& invocation) {
   ev->add_option("--samples", eo->samples, "Override N");
   auto eval_json = std::make_shared<bool>(false);
   ev->add_flag("--json", *eval_json, "One JSON object: counts and the three accuracies");
-  examples(ev, {"werkbank gestures eval --models models.json --test examples.jsonl"});
   on_run(ev, invocation, [eo, subjects, eval_json] {
     eo->train_subjects = subject_list((*subjects)[0]);
     eo->test_subjects = subject_list((*subjects)[1]);
@@ -107,9 +101,6 @@ void setup(CLI::App& root, Invocation& invocation) {
                  "Domain name (data/domains/NAME) or folder/file (default construction)");
   rc->add_option("--out", ra->out, "Write the stream here (default: standard output)");
   rc->add_option("OBS", ra->input, "Hands stream (JSON Lines; - for standard input)")->required();
-  examples(rc,
-           {"werkbank gestures recognise hands.jsonl --models models.json",
-            "werkbank track regions.jsonl | werkbank gestures recognise - --models models.json"});
   on_run(rc, invocation, [ra] {
     const char* who = "werkbank gestures recognise: ";
     return failed(pipeline::recognise_activities(*ra, lines_to_stderr("")), who) ? 1 : 0;

@@ -137,7 +137,6 @@ void setup_train(CLI::App* group, Invocation& invocation) {
                   "Also the contour features (p. 37): Sobel edges as straight segments and "
                   "elliptical arcs, grouped into closed contours, in a forest of their own");
   train->add_flag("--quiet", t->quiet, "No progress on stderr");
-  examples(train, {"werkbank objects train --images scenes/ --out model.yml.gz"});
   on_run(train, invocation, [t] { return run_train(*t); });
 }
 
@@ -160,8 +159,6 @@ void setup_detect(CLI::App* group, Invocation& invocation) {
   detect->add_option("--mm-per-pixel", d->output.mm_per_pixel,
                      "Table camera scale for table coordinates (default 0.8, the simulator's)");
   add_judgement_options(detect, d->options);
-  examples(detect, {"werkbank objects detect table.png",
-                    "werkbank objects detect scenes/ --out table.jsonl --svg seen.svg"});
   on_run(detect, invocation, [d] { return run_detect(*d); });
 }
 
@@ -214,17 +211,12 @@ void setup_eval(CLI::App* group, Invocation& invocation) {
   ev->add_option("--seed", e->seed, "With --placements: the scenes' seed (default 5)");
   ev->add_flag("--json", e->request.json, "One JSON object instead of the tables");
   ev->add_flag("--quiet", e->quiet, "No progress on stderr");
-  examples(ev, {"werkbank objects eval --images scenes/",
-                "werkbank objects eval --placements 20 --level medium"});
   on_run(ev, invocation, [e] { return run_eval(*e); });
 }
 
 void setup(CLI::App& root, Invocation& invocation) {
-  auto* group = root.add_subcommand("objects", "Object recognition on table images (p. 36-38)");
-  group->require_subcommand(1);
-  setup_train(group, invocation);
-  setup_detect(group, invocation);
-  setup_eval(group, invocation);
+  command_group(root, "objects", "Object recognition on table images (p. 36-38)", invocation,
+                {&setup_train, &setup_detect, &setup_eval});
 }
 
 const CommandRegistration registration{77, &setup};

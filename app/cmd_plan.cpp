@@ -48,7 +48,6 @@ void setup(CLI::App& root, Invocation& invocation) {
   verify->add_option("PLAN", options->plan, "Plan file (one step per line)")->required();
   verify->add_option("--against", options->against, "Name of the stored assembly")->required();
   verify->add_option("--db", options->database, database_help());
-  examples(verify, {"werkbank plan verify propeller.plan --against propeller --db workbench.db"});
   on_run(verify, invocation, [options] { return run_verify(*options); });
 }
 

@@ -40,8 +40,6 @@ void setup_replay(CLI::App& root, Invocation& invocation) {
   cmd->add_flag("--json", options->json,
                 "Print the event stream as JSON Lines, then {\"scene\":…} with table and hands");
   add_workbench_flags(cmd, options->workbench, "observations.jsonl, events.jsonl");
-  examples(cmd, {"werkbank replay $WERKBANK_REPO/data/sessions/demo-session.jsonl",
-                 "werkbank replay session.jsonl --json --db workbench.db"});
   on_run(cmd, invocation, [options] { return run_replay(*options); });
 }
 
@@ -88,9 +86,6 @@ void setup_run(CLI::App& root, Invocation& invocation) {
       ->group("Output");
   add_workbench_flags(cmd, o->workbench,
                       "image, regions, hands, observations, events, probabilities, timings");
-  examples(cmd, {"werkbank run --observations session.jsonl --dialog",
-                 "werkbank run --person hands.mp4 --models models.json --record run/",
-                 "werkbank run --sim --summary | tail -3"});
   on_run(cmd, invocation, [o] { return run_workbench(*o); });
 }
 

@@ -37,9 +37,6 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "RUN_DIR/truth-events.jsonl when it exists)");
   cmd->add_option("--title", o->title, "The page's title (default: werkbank run RUN_DIR)");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
-  examples(cmd,
-           {"werkbank run --generate 3 --record run/ && werkbank report run/ --out report.html",
-            "werkbank report run/ --truth truth.jsonl --json"});
   on_run(cmd, invocation, [o] { return run_report(*o); });
 }
 

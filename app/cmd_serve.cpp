@@ -91,9 +91,6 @@ void setup(CLI::App& root, Invocation& invocation) {
       ->group("Server");
   add_source_flags(cmd, o->sources.sources);
   add_workbench_flags(cmd, o->workbench, "image, regions, hands, observations, events", false);
-  examples(cmd, {"werkbank serve --sim",
-                 "werkbank serve --person 0 --models models.json --db workbench.db",
-                 "werkbank serve --sim --guided --port 0"});
   on_run(cmd, invocation, [o] { return run_serve(*o); });
 }
 

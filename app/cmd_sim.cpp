@@ -26,8 +26,6 @@ void setup_person(CLI::App& root, Invocation& invocation) {
   cmd->add_option("--person", a->person, "Generated person (default 7)");
   cmd->add_option("--seed", a->seed, "Seed of the person, the sequence and the noise (default 1)");
   cmd->add_option("--screw", a->screw, "Screw L, Screw R or Screw LR (default: drawn)");
-  examples(cmd, {"werkbank sim person --out person/",
-                 "werkbank sim person --out person/ --person 3 --screw \"Screw L\""});
   on_run(cmd, invocation, [a] { return run_person(*a); });
 }
 
@@ -61,8 +59,6 @@ void setup_table(CLI::App& root, Invocation& invocation) {
                   "Index of the first image (default 0); scene i is the same for every count")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", a->seed, "Seed of the scenes (default 1)");
-  examples(cmd, {"werkbank sim table --out scenes/",
-                 "werkbank sim table --out scenes/ --level hard --count 50"});
   on_run(cmd, invocation, [a] { return run_table(*a); });
 }
 
@@ -108,9 +104,6 @@ void setup_session(CLI::App& root, Invocation& invocation) {
   cmd->add_option("--level", a->folder.level,
                   "Difficulty of both cameras: easy, medium or hard (default medium)");
   cmd->add_option("--size", a->size, "Person camera: 192x144 (default, the thesis's) or 640x480");
-  examples(
-      cmd,
-      {"werkbank sim session --plan $WERKBANK_REPO/data/plans/demo-propeller.plan --out session/"});
   on_run(cmd, invocation, [a] { return run_session(*a); });
 }
 

@@ -4,7 +4,6 @@
 #include <iostream>
 #include <memory>
 
-#include "command_failure.hpp"
 #include "registry.hpp"
 #include "werkbank/eval/person_camera_demos.hpp"
 #include "werkbank/eval/skin_runs.hpp"
@@ -23,10 +22,7 @@ void progress(int done, int total) {
   if (done >= total) std::cerr << "\n";
 }
 
-void setup(CLI::App& root, Invocation& invocation) {
-  auto* skin = root.add_subcommand("skin", "Adaptive skin colour segmentation (thesis Ch. 4)");
-  skin->require_subcommand(1);
-
+void setup_run(CLI::App* skin, Invocation& invocation) {
   auto* run = skin->add_subcommand("run", "Segment an image, image folder, video or camera");
   auto ra = std::make_shared<pipeline::SkinRunOptions>();
   run->add_option("INPUT", ra->input, "Image, folder of images, video file or camera index")
@@ -40,14 +36,14 @@ void setup(CLI::App& root, Invocation& invocation) {
   run->add_option("--wave-seconds", ra->wave_seconds, "Length of the waving-hands initialisation");
   run->add_flag("--jsonl", ra->jsonl,
                 "Write the regions stream (JSON Lines, docs/streams.md) for `werkbank track -`");
-  examples(run, {"werkbank skin run photo.jpg --out overlay/",
-                 "werkbank skin run 0 --jsonl | werkbank track -"});
   on_run(run, invocation, [ra] {
     const char* who = "werkbank skin run: ";
     return failed(pipeline::segment_skin(*ra, std::cout, lines_to_stderr(who), progress), who) ? 1
                                                                                                : 0;
   });
+}
 
+void setup_eval(CLI::App* skin, Invocation& invocation) {
   auto* eval = skin->add_subcommand("eval", "Precision, recall, F1 against ground-truth masks");
   auto ea = std::make_shared<eval::SkinPhotoRun>();
   eval->add_option("--images", ea->images, "Folder of photos")->required();
@@ -65,19 +61,20 @@ void setup(CLI::App& root, Invocation& invocation) {
                    "Baseline model scored in the same run: static, no locus, the same median "
                    "(default data/skin/gaussian-uci.json, a single Gaussian; 'none' = off)");
   eval->add_flag("--json", ea->json, "One JSON summary on stdout (the table goes to stderr)");
-  examples(eval, {"werkbank skin eval --images photos/ --masks masks/"});
   on_run(eval, invocation, [ea] {
     return eval::evaluate_skin_photos(*ea, std::cout, std::clog,
                                       lines_to_stderr("werkbank skin eval: "), progress);
   });
+}
 
+// `skin pixels`, `skin fit`, `skin locus`: the pixel models and the locus on UCI-format files.
+void setup_pixel_models(CLI::App* skin, Invocation& invocation) {
   auto* pixels = skin->add_subcommand("pixels", "Pixel models on a UCI-format file (B G R label)");
   auto pa = std::make_shared<eval::SkinPixelRun>();
   pixels->add_option("FILE", pa->file, "UCI-format pixel file")->required();
   pixels->add_option("--locus", pa->locus, "Fitted locus (default data/skin/locus-uci.json)");
   pixels->add_option("--model", pa->model, "Global model (default data/skin/global-model.json)");
   pixels->add_option("--options", pa->options, "Options file (default data/skin/options.json)");
-  examples(pixels, {"werkbank skin pixels Skin_NonSkin.txt"});
   on_run(pixels, invocation, [pa] {
     return eval::evaluate_skin_pixels(*pa, std::cout, std::clog,
                                       lines_to_stderr("werkbank skin pixels: "));
@@ -91,7 +88,6 @@ void setup(CLI::App& root, Invocation& invocation) {
   fit->add_option("--kind", fa->kind, "mixture or unimodal");
   fit->add_option("--components", fa->components, "M (default from the options file)");
   fit->add_option("--options", fa->options, "Options file (default data/skin/options.json)");
-  examples(fit, {"werkbank skin fit Skin_NonSkin.txt --out model.json"});
   on_run(fit, invocation, [fa] {
     return eval::fit_skin_model(*fa, std::cout, std::cerr, lines_to_stderr("werkbank skin fit: "));
   });
@@ -103,11 +99,14 @@ void setup(CLI::App& root, Invocation& invocation) {
   locus->add_option("--out", la->out, "Locus file to write");
   locus->add_option("--locus", la->locus, "Locus file to show (or 'thesis')");
   locus->add_option("--test", la->test, "UCI-format file: share of skin/non-skin inside");
-  examples(locus, {"werkbank skin locus --locus thesis",
-                   "werkbank skin locus --fit Skin_NonSkin.txt --out locus.json"});
   on_run(locus, invocation, [la] {
     return eval::run_skin_locus(*la, std::cout, lines_to_stderr("werkbank skin locus: "));
   });
+}
+
+void setup(CLI::App& root, Invocation& invocation) {
+  command_group(root, "skin", "Adaptive skin colour segmentation (thesis Ch. 4)", invocation,
+                {&setup_run, &setup_eval, &setup_pixel_models});
 }
 
 // ------------------------------------------------------------------------------------

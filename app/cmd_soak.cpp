@@ -39,7 +39,6 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "Action events and activities the scene keeps (default 2000; a small one "
                   "reaches the cap in a short run)");
   cmd->add_flag("--json", flags->json, "One JSON line per window, then a summary line");
-  examples(cmd, {"werkbank soak --minutes 5", "werkbank soak --minutes 60 --json"});
   on_run(cmd, invocation, [flags] { return run_soak(*flags); });
 }
 

@@ -75,7 +75,6 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
                    "lines to this file");
   eval->add_flag("--quick", e->quick,
                  "A small subset: en-us, 160 wpm, 20 dB, every 10th utterance");
-  examples(eval, {"werkbank eval speech --quick"});
   on_run(eval, invocation, [e] { return run_eval_speech(*e); });
 }
 
@@ -90,7 +89,6 @@ void setup(CLI::App& root, Invocation& invocation) {
       "Print the recogniser's JSGF grammar: the sentence frames of "
       "data/speech/sentences.jsgf with the lexicon's words and the database's names");
   grammar->add_option("--db", flags->database, names_help);
-  examples(grammar, {"werkbank speech grammar --db workbench.db"});
   on_run(grammar, invocation, [flags] { return print_grammar(*flags); });
 
   auto* recognise = group->add_subcommand(
@@ -100,8 +98,6 @@ void setup(CLI::App& root, Invocation& invocation) {
   recognise->add_flag("--general", flags->general,
                       "Use PocketSphinx's general English model instead of the grammar");
   recognise->add_flag("--json", flags->json, "One JSON line per file: file, text, confidence");
-  examples(recognise, {"werkbank speech recognise take-the-bar.wav",
-                       "werkbank speech recognise recordings/ --json"});
   on_run(recognise, invocation, [flags] { return recognise_files(*flags); });
 
   auto* speak =
@@ -110,7 +106,6 @@ void setup(CLI::App& root, Invocation& invocation) {
   speak->add_option("--out", flags->out, "WAV file to write (16 kHz mono); default: the speaker");
   speak->add_option("--voice", flags->voice, "eSpeak NG voice: en-us, en-gb-x-rp, en-us+f3, …");
   speak->add_option("--wpm", flags->words_per_minute, "Words per minute (80-450)");
-  examples(speak, {"werkbank speech say \"take the red bolt\" --out take.wav"});
   on_run(speak, invocation, [flags] { return say(*flags); });
   setup_eval(root, invocation);
 }

@@ -3,7 +3,6 @@
 #include <iostream>
 #include <memory>
 
-#include "command_failure.hpp"
 #include "registry.hpp"
 #include "werkbank/pipeline/person_camera_runs.hpp"
 #include "werkbank/scenarios/person_camera.hpp"
@@ -31,7 +30,6 @@ void setup(CLI::App& root, Invocation& invocation) {
   cmd->add_option("--gate", a->tracker.gate, "Association gate, pixels");
   cmd->add_option("--max-misses", a->tracker.max_misses,
                   "Frames without a region before a track ends");
-  examples(cmd, {"werkbank track regions.jsonl --out hands.jsonl", "werkbank track --generate 3"});
   on_run(cmd, invocation, [a, generate] {
     if (a->input.empty() && *generate <= 0) {
       std::cerr << "werkbank track: give INPUT (- for standard input) or --generate N\n";

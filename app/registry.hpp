@@ -46,6 +46,17 @@ inline CLI::App* subcommand_group(CLI::App& root, const std::string& name,
   return g;
 }
 
+// A group `name` that requires one subcommand, each added to it by one of `setups`.
+using SubcommandSetup = void (*)(CLI::App* group, Invocation& invocation);
+inline CLI::App* command_group(CLI::App& root, const std::string& name,
+                               const std::string& description, Invocation& invocation,
+                               std::initializer_list<SubcommandSetup> setups) {
+  auto* group = root.add_subcommand(name, description);
+  group->require_subcommand(1);
+  for (auto setup : setups) setup(group, invocation);
+  return group;
+}
+
 // The two shared groups, one description each: `werkbank eval …` and `werkbank sim …`.
 inline CLI::App* eval_group(CLI::App& root) {
   return subcommand_group(root, "eval", "Evaluations on data with known ground truth");
@@ -54,21 +65,20 @@ inline CLI::App* sim_group(CLI::App& root) {
   return subcommand_group(root, "sim", "Generated data with ground truth (scene simulator)");
 }
 
-// Ends `cmd`'s --help with "Examples:" and 1 to 3 command lines, after the footer it has.
-inline void examples(CLI::App* cmd, std::initializer_list<std::string> lines) {
-  std::string text = cmd->get_footer();
-  if (!text.empty()) text += "\n\n";
-  text += "Examples:";
-  for (const auto& line : lines) text += "\n  " + line;
-  cmd->footer(text);
-}
-
 // Makes `cmd`, when chosen on the command line, run `body` after parsing.
 void on_run(CLI::App* cmd, Invocation& invocation, std::function<int()> body);
 
 // Prints "werkbank COMMAND: MESSAGE" on stderr and returns `code` (1: a failure the command
 // reports, 2: a usage error).
 int fail(const std::string& command, const std::string& message, int code = 1);
+// Prints `who` ("werkbank skin fit: ") and the error of a failed result; true when it failed.
+//   if (failed(SkinModel::load_file(file), "werkbank skin fit: ")) return 1;
+template <typename T>
+bool failed(const Result<T>& result, const char* who) {
+  if (result) return false;
+  std::cerr << who << result.error().message << "\n";
+  return true;
+}
 // Lines on standard error after `who` ("werkbank skin eval: "; "" for none): how a library
 // function's progress and messages reach the user.
 inline std::function<void(const std::string&)> lines_to_stderr(std::string who) {

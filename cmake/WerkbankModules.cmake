@@ -35,7 +35,9 @@ set(WERKBANK_ALLOWED_eval speech scenarios pipeline dialog db perception sim rea
 set(WERKBANK_ALLOWED_web pipeline dialog db perception reasoning assembly core)
 # Speech in and out for the dialog: it hears the dialog's language and speaks its replies.
 set(WERKBANK_ALLOWED_speech dialog db reasoning assembly core)
-set(WERKBANK_ALLOWED_app web eval scenarios speech pipeline dialog db perception sim reasoning assembly core)
+# The command line's machinery (usage errors, help, help examples), apart from the commands.
+set(WERKBANK_ALLOWED_cli core)
+set(WERKBANK_ALLOWED_app cli web eval scenarios speech pipeline dialog db perception sim reasoning assembly core)
 
 # Which third-party families each module may link. Families: opencv, sqlite, eigen, boost,
 # json, cli11, httplib, pocketsphinx (with sphinxbase), espeak. CONVENTIONS.md: third-party types stay at the edges.
@@ -51,6 +53,7 @@ set(WERKBANK_THIRD_PARTY_pipeline opencv json)
 set(WERKBANK_THIRD_PARTY_scenarios opencv)
 set(WERKBANK_THIRD_PARTY_eval opencv eigen json)
 set(WERKBANK_THIRD_PARTY_web httplib opencv json)
+set(WERKBANK_THIRD_PARTY_cli cli11)
 set(WERKBANK_THIRD_PARTY_app opencv eigen sqlite boost json cli11)
 
 set_property(GLOBAL PROPERTY WERKBANK_MODULES "")

@@ -60,6 +60,7 @@ werkbank_module_tests(scenarios nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # acts (pipeline::Conversation); the engine tests skip when speech was built without engines.
 werkbank_module_tests(speech werkbank::pipeline nlohmann_json::nlohmann_json)
 werkbank_module_tests(eval nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+werkbank_module_tests(cli)
 # The app's tests also run a Workbench by hand, to compare it with the command that
 # configures it (`werkbank dialog`).
 werkbank_module_tests(app werkbank::pipeline nlohmann_json::nlohmann_json)

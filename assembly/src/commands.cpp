@@ -1,5 +1,7 @@
 #include "werkbank/assembly/commands.hpp"
 
+#include "werkbank/core/bounded_lines.hpp"
+
 #include "werkbank/assembly/description.hpp"
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/assembly/plan.hpp"
@@ -37,12 +39,26 @@ Result<std::string> plan_text(const std::string& text) {
   return print_plan(*plan);
 }
 
-Result<std::string> fusion_text(const std::string& visual_text, const std::string& visual_file,
-                                const std::string& process_text, const std::string& process_file,
+namespace {
+
+// The text of `file`, or "the WHAT file: why it cannot be read".
+Result<std::string> read_input(const std::string& file, const char* what) {
+  auto text = core::read_text_lines(file);
+  if (!text) return Error{std::string("the ") + what + " file: " + text.error().message};
+  return text;
+}
+
+}  // namespace
+
+Result<std::string> fusion_text(const std::string& visual_file, const std::string& process_file,
                                 bool explain) {
-  auto visual = LiaisonGraph::parse(visual_text, visual_file);
+  auto visual_text = read_input(visual_file, "visual liaison");
+  if (!visual_text) return visual_text.error();
+  auto process_text = read_input(process_file, "process");
+  if (!process_text) return process_text.error();
+  auto visual = LiaisonGraph::parse(*visual_text, visual_file);
   if (!visual) return visual.error();
-  auto process = parse_process(process_text, process_file);
+  auto process = parse_process(*process_text, process_file);
   if (!process) return process.error();
   auto fused = fuse(*visual, *process);
   if (!fused) return fused.error();
@@ -60,9 +76,10 @@ Result<std::string> layout_text(const std::string& notation, const RecognitionOp
   return cluster_json(*c) + "\n";
 }
 
-Result<std::string> recognition_text(const std::string& text, const std::string& file,
-                                     const RecognitionOptions& options) {
-  auto cluster = parse_cluster(text, file);
+Result<std::string> recognition_text(const std::string& file, const RecognitionOptions& options) {
+  auto text = read_input(file, "cluster");
+  if (!text) return text.error();
+  auto cluster = parse_cluster(*text, file);
   if (!cluster) return cluster.error();
   auto r = recognise(*cluster, options);
   if (!r) return Error{file + ": " + r.error().message};

@@ -8,16 +8,18 @@
 #include "werkbank/assembly/notation.hpp"
 #include "werkbank/assembly/plan.hpp"
 #include "werkbank/assembly/printing.hpp"
+#include "werkbank/core/bounded_lines.hpp"
 #include "werkbank/core/data_files.hpp"
 
 namespace werkbank::assembly {
 namespace {
 
 // Fusion of Fig. 7.4 (§7.2): the visual and process structures of data/examples/ fused.
-bool write_fusion(const AssemblyTour& tour, std::ostream& out) {
-  auto visual_lines = tour.read(data_file("examples/fig74_visual.txt").string(), "visual");
-  auto process_lines = tour.read(data_file("examples/fig74_process.txt").string(), "process");
-  if (!visual_lines || !process_lines) return false;
+bool write_fusion(std::ostream& out) {
+  auto visual_lines = core::read_text_lines(data_file("examples/fig74_visual.txt").string());
+  auto process_lines = core::read_text_lines(data_file("examples/fig74_process.txt").string());
+  for (const auto* read : {&visual_lines, &process_lines})
+    if (!*read) return out << "  " << read->error().message << "\n", false;
   auto visual = LiaisonGraph::parse(*visual_lines, "fig74_visual.txt");
   auto process = parse_process(*process_lines, "fig74_process.txt");
   if (!visual || !process) return false;
@@ -69,7 +71,7 @@ bool write_assembly_tour(const AssemblyTour& tour, std::ostream& out, std::strin
   fig25_key = first_key;
   out << "\nFusion of Fig. 7.4 (§7.2): the camera missed the rhomb nut; the observed "
          "construction process knows it.\n";
-  if (!write_fusion(tour, out)) return false;
+  if (!write_fusion(out)) return false;
   out << "\nA plan for Fig. 2.5(c) with two hands, subassemblies first (Fig. 7.6):\n";
   std::istringstream steps(print_plan(*generate_plan(*parse_assembly(tour.fig25[2]))));
   for (std::string line; std::getline(steps, line);) out << "  " << line << "\n";

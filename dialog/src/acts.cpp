@@ -541,61 +541,67 @@ Reply Dialog::Impl::answer_fits(const Turn& turn) {
 
 // "Unscrew the cube", "take it apart", "take the ring off the bolt": the assembly whose
 // outermost part (its nut part, else its last misc part) comes off into the free hand.
-Reply Dialog::Impl::instruct_unscrew(const Turn& turn) {
-  Reply reply = turn.reply;
-  reply.act = Act::reject;
+namespace {
+
+// The part that comes off first when `a` is taken apart (its outermost component), at `a`'s
+// place and in `a`'s hand.
+Thing outermost_part(const Thing& a) {
+  Thing o = thing_of(assembly::print_notation(a.structure->components().back()));
+  o.id = a.id;
+  o.hand = a.hand;
+  o.x = a.x;
+  o.y = a.y;
+  return o;
+}
+
+}  // namespace
+
+std::optional<Reply> Dialog::Impl::choose_to_unscrew(const Turn& turn, const Reply& reply,
+                                                     const Thing*& chosen) {
   const auto& u = turn.u;
   std::vector<Thing> composites;
   for (const auto& t : turn.all)
     if (t.is_assembly()) composites.push_back(t);
-  auto outer = [](const Thing& a) {
-    Thing o = thing_of(assembly::print_notation(a.structure->components().back()));
-    o.id = a.id;
-    o.hand = a.hand;
-    o.x = a.x;
-    o.y = a.y;
-    return o;
-  };
-  const Thing* chosen = nullptr;
-  auto held_first = [](std::vector<Thing>& c) {
-    std::stable_sort(c.begin(), c.end(), [](const Thing& a, const Thing& b) {
-      return a.hand.has_value() > b.hand.has_value();
-    });
-  };
   const std::optional<NounPhrase>& about = u.target ? u.target : u.object;
-  if (about) {
-    const bool means_assembly = about->pronoun != Pronoun::none || !about->name.empty() ||
-                                about->assembly_only || about->noun == "assembly";
-    if (u.target || means_assembly) {
-      if (auto r = resolve_slot(turn, *about, turn.bound_object, true, true, chosen)) return *r;
-    } else {
-      std::vector<Thing> outers;
-      for (const auto& a : composites) outers.push_back(outer(a));
-      auto r = resolve(*about, outers, false);
-      held_first(r.matches);
-      if (!r.matches.empty()) {
-        chosen = turn.find(r.matches.front().id);
-      } else {
-        if (auto rr = resolve_slot(turn, *about, turn.bound_object, true, false, chosen))
-          return *rr;
-      }
-    }
-  } else {
+  if (!about) {  // "take it apart": the assembly held
     std::vector<Thing> held;
     for (const auto& a : composites)
       if (a.hand) held.push_back(a);
+    Reply why = reply;
     if (held.empty()) {
-      reply.text = "You are not holding an assembly: take the one to take apart first.";
-      return reply;
+      why.text = "You are not holding an assembly: take the one to take apart first.";
+      return why;
     }
     if (held.size() == 2) {
-      reply.text =
+      why.text =
           "Both your hands hold an assembly: put one down first, the part that comes off "
           "needs a free hand.";
-      return reply;
+      return why;
     }
     chosen = turn.find(held.front().id);
+    return std::nullopt;
   }
+  const bool means_assembly = about->pronoun != Pronoun::none || !about->name.empty() ||
+                              about->assembly_only || about->noun == "assembly";
+  if (u.target || means_assembly)
+    return resolve_slot(turn, *about, turn.bound_object, true, true, chosen);
+  // "unscrew the cube": the assembly whose outermost part it is, a held one first.
+  std::vector<Thing> outers;
+  for (const auto& a : composites) outers.push_back(outermost_part(a));
+  auto r = resolve(*about, outers, false);
+  std::stable_sort(r.matches.begin(), r.matches.end(), [](const Thing& a, const Thing& b) {
+    return a.hand.has_value() > b.hand.has_value();
+  });
+  if (r.matches.empty()) return resolve_slot(turn, *about, turn.bound_object, true, false, chosen);
+  chosen = turn.find(r.matches.front().id);
+  return std::nullopt;
+}
+
+Reply Dialog::Impl::instruct_unscrew(const Turn& turn) {
+  Reply reply = turn.reply;
+  reply.act = Act::reject;
+  const Thing* chosen = nullptr;
+  if (auto r = choose_to_unscrew(turn, reply, chosen)) return *r;
   if (!chosen) return reply;
   reply.referents = {chosen->id};
   if (!chosen->is_assembly()) {
@@ -604,7 +610,7 @@ Reply Dialog::Impl::instruct_unscrew(const Turn& turn) {
                                  : " cannot be taken apart.");
     return reply;
   }
-  const Thing removed = outer(*chosen);
+  const Thing removed = outermost_part(*chosen);
   const std::string removed_words = describe(removed);
   const std::string verb = chosen->structure->is_complete() ? "Unscrew " : "Take ";
   const std::string off = chosen->structure->is_complete() ? " from " : " off ";

@@ -223,6 +223,10 @@ class Dialog::Impl {
   Reply answer_buildable(const Turn& turn);
   // "unscrew the cube", "take it apart": the undo of Put / Screw on a held assembly.
   Reply instruct_unscrew(const Turn& turn);
+  // Which assembly `turn` means to take apart, into `chosen`; a reply when the turn ends there
+  // (nothing held, both hands full, an unresolved reference).
+  std::optional<Reply> choose_to_unscrew(const Turn& turn, const Reply& reply,
+                                         const Thing*& chosen);
 
   // A thing's size from the catalogue (data/parts.json), for long / short and big / small:
   // `length` — a misc part's holes, a bolt's thread length (nothing for nuts and
@@ -239,6 +243,7 @@ class Dialog::Impl {
   Reply answer_used(const Turn& turn);
   Reply answer_why(const Turn& turn);
   Reply answer_held_at(const Turn& turn);
+  Reply answer_held_last(Reply reply, const std::vector<Hand>& asked);
   Reply answer_mistakes(const Turn& turn);
   // "left hand?": the last question about a hand, about this hand.
   Reply answer_hand_ellipsis(const Turn& turn);

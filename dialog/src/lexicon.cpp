@@ -28,24 +28,6 @@ Status DialogOptions::validate() const {
   return ok_status();
 }
 
-int edit_distance(std::string_view a, std::string_view b) {
-  // Three rows of the optimal string alignment table: i - 2, i - 1 and i.
-  std::vector<int> before(b.size() + 1), above(b.size() + 1), row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) above[j] = static_cast<int>(j);
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    row[0] = static_cast<int>(i);
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      row[j] =
-          std::min({above[j] + 1, row[j - 1] + 1, above[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        row[j] = std::min(row[j], before[j - 2] + 1);
-    }
-    std::swap(before, above);
-    std::swap(above, row);
-  }
-  return above[b.size()];
-}
-
 FrequentWords FrequentWords::of(const std::vector<std::string>& words_by_frequency) {
   FrequentWords f;
   for (const auto& w : words_by_frequency) f.rank.emplace(w, static_cast<int>(f.rank.size()));

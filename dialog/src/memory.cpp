@@ -610,6 +610,40 @@ std::array<std::string, 2> hands_after(const std::vector<ActionEvent>& events, l
 
 }  // namespace
 
+// "what did my left hand hold?" without a moment: what each hand held last (now, or until
+// the event that emptied it).
+Reply Dialog::Impl::answer_held_last(Reply reply, const std::vector<Hand>& asked) {
+  const auto& events = past();
+  const auto& hands_now = memory_ ? reasoning::HandStates{} : scene().hands;
+  std::vector<std::string> parts;
+  for (Hand h : asked) {
+    const int hi = static_cast<int>(h);
+    if (!hands_now[hi].empty() && !memory_) {
+      parts.push_back(hand_text(h) + " holds " + holding(h) + " now");
+      continue;
+    }
+    std::optional<std::size_t> emptied;
+    std::string held;
+    for (std::size_t i = events.size(); i-- > 0 && held.empty();) {
+      const auto before = hands_before(events, i);
+      if (!before[hi].empty() && events[i].hands[hi].empty()) {
+        emptied = i;
+        held = before[hi];
+      }
+    }
+    if (!emptied) {
+      parts.push_back(hand_text(h) + " has held nothing since I began watching");
+      continue;
+    }
+    parts.push_back(hand_text(h) + " last held " + describe(thing_of(held)) + ", until " +
+                    said_in_past(events[*emptied]) + " " + ago_of(events[*emptied]));
+    past_focus_ = *emptied;
+  }
+  reply.text = capitalise(join(parts, "and")) + ".";
+  held_moment_.reset();
+  return reply;
+}
+
 // "What was in my right hand 5 seconds ago?", "… before that?", "what was in my left hand?"
 Reply Dialog::Impl::answer_held_at(const Turn& turn) {
   Reply reply = turn.reply;
@@ -661,34 +695,7 @@ Reply Dialog::Impl::answer_held_at(const Turn& turn) {
     reply.referents = events[anchor].id.empty() ? std::vector<std::string>{}
                                                 : std::vector<std::string>{events[anchor].id};
   } else {
-    // No moment: what each hand held last (now, or until the event that emptied it).
-    std::vector<std::string> parts;
-    for (Hand h : asked) {
-      const int hi = static_cast<int>(h);
-      if (!hands_now[hi].empty() && !memory_) {
-        parts.push_back(hand_text(h) + " holds " + holding(h) + " now");
-        continue;
-      }
-      std::optional<std::size_t> emptied;
-      std::string held;
-      for (std::size_t i = events.size(); i-- > 0 && held.empty();) {
-        const auto before = hands_before(events, i);
-        if (!before[hi].empty() && events[i].hands[hi].empty()) {
-          emptied = i;
-          held = before[hi];
-        }
-      }
-      if (!emptied) {
-        parts.push_back(hand_text(h) + " has held nothing since I began watching");
-        continue;
-      }
-      parts.push_back(hand_text(h) + " last held " + describe(thing_of(held)) + ", until " +
-                      said_in_past(events[*emptied]) + " " + ago_of(events[*emptied]));
-      past_focus_ = *emptied;
-    }
-    reply.text = capitalise(join(parts, "and")) + ".";
-    held_moment_.reset();
-    return reply;
+    return answer_held_last(reply, asked);
   }
   held_moment_ = moment;
   held_moment_words_ = lead;

@@ -105,8 +105,8 @@ TEST(Help, HelpCommandPrintsTheCommandsHelp) {
   EXPECT_TRUE(has(wrong.err, "did you mean \"verify\"?")) << wrong.err;
 }
 
-// Every command's help ends with "Examples:" and 1 to 3 command lines; each example names
-// flags its command has.
+// Every command's help ends with "Examples:" and 1 to 3 command lines (data/help-examples.txt);
+// each example names flags its command has.
 TEST(Help, EveryCommandEndsWithExamples) {
   std::vector<std::string> todo = {""};
   int checked = 0;
@@ -115,6 +115,7 @@ TEST(Help, EveryCommandEndsWithExamples) {
     todo.pop_back();
     const CommandRun r = werkbank(path + " --help");
     ASSERT_EQ(r.exit_code, 0) << path;
+    EXPECT_EQ(r.err, "") << path;  // data/help-examples.txt applied without a complaint
     const auto lines = lines_of(r.out);
     std::size_t at = lines.size();
     for (std::size_t i = 0; i < lines.size(); ++i)

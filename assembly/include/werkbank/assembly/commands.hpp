@@ -19,14 +19,13 @@ Result<std::string> same_text(const std::string& a, const std::string& b);
 Result<std::string> descriptions_text(const std::string& text);
 // `assembly plan TEXT`: the printed two-hand construction plan.
 Result<std::string> plan_text(const std::string& text);
-// `assembly fuse`: the fused liaison lines, after the fusion steps as "# " lines when `explain`.
-Result<std::string> fusion_text(const std::string& visual, const std::string& visual_file,
-                                const std::string& process, const std::string& process_file,
+// `assembly fuse`: the fused liaison lines of the two files, after the fusion steps as "# "
+// lines when `explain`; "the process file: …" when one cannot be read.
+Result<std::string> fusion_text(const std::string& visual_file, const std::string& process_file,
                                 bool explain);
 // `assembly recognise --layout NOTATION`: the cluster JSON laid out from the assembly.
 Result<std::string> layout_text(const std::string& notation, const RecognitionOptions& options);
 // `assembly recognise CLUSTER`: the recognition report of the cluster JSON read from `file`.
-Result<std::string> recognition_text(const std::string& cluster, const std::string& file,
-                                     const RecognitionOptions& options);
+Result<std::string> recognition_text(const std::string& file, const RecognitionOptions& options);
 
 }  // namespace werkbank::assembly

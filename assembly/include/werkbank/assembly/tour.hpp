@@ -3,13 +3,11 @@
 // graphs, a mistake named with its column, the three descriptions of Fig. 2.5 as one assembly, the
 // fusion of Fig. 7.4 (§7.2) and a two-hand plan for Fig. 2.5(c) (Fig. 7.6).
 //
-//   AssemblyTour tour{examples, fig25, read};
+//   AssemblyTour tour{examples, fig25};  // Fig. 7.4's files are read from data/examples/
 //   std::string key;
 //   const bool all_well = write_assembly_tour(tour, std::cout, key);
 
-#include <functional>
 #include <iosfwd>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,9 +16,6 @@ namespace werkbank::assembly {
 struct AssemblyTour {
   std::vector<std::string> examples;  // assemblies in the notation, one per entry
   std::vector<std::string> fig25;     // the three structural descriptions of Fig. 2.5
-  // The text of the file at `path` (`what` names it in a message), or nullopt when it cannot
-  // be read: the example files of Fig. 7.4 under data/examples/.
-  std::function<std::optional<std::string>(const std::string& path, const char* what)> read;
 };
 
 // The section on the part catalogue: the standard catalogue's table and how a part is written.

@@ -39,4 +39,10 @@ std::string printable(std::string_view text, std::size_t max_bytes = 200);
 // what every werkbank::Error does with its message (result.hpp).
 std::string printable_message(std::string text);
 
+// Edit distance between two words: insertions, deletions, substitutions and the
+// transposition of two neighbouring letters cost 1 ("rigth" -> "right" is 1; optimal string
+// alignment, Damerau 1964). The dialog's typo suggestions and the command line's "did you
+// mean" both use it.
+int edit_distance(std::string_view a, std::string_view b);
+
 }  // namespace werkbank::core

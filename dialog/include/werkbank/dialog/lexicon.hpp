@@ -22,6 +22,7 @@
 
 #include "werkbank/assembly/catalogue.hpp"
 #include "werkbank/core/result.hpp"
+#include "werkbank/core/text.hpp"
 
 namespace werkbank::dialog {
 
@@ -41,10 +42,8 @@ struct PhraseMatch {
   std::size_t length = 0;
 };
 
-// Edit distance between two words: insertions, deletions, substitutions and the
-// transposition of two neighbouring letters cost 1 ("rigth" -> "right" is 1; optimal string
-// alignment, Damerau 1964).
-int edit_distance(std::string_view a, std::string_view b);
+// Edit distance between two words (core/text.hpp): what makes a word a typo of another.
+using core::edit_distance;
 
 // The frequent words of a language, most frequent first (the lexicon's "frequent_words").
 // A frequent word is no typo ("yesterday" gets no suggestion), and of equally close known
