@@ -480,6 +480,31 @@ std::optional<Reply> Dialog::Impl::observe(const reasoning::ActionEvent& event,
   return reply;
 }
 
+namespace {
+
+// The two-hand model's refusal `reason` without the parts' internal identities ("bolt#2" ->
+// "bolt"); nothing when it has none.
+std::optional<Reply> plain_refusal(std::string_view reason) {
+  std::string text;
+  const std::string why(reason);
+  for (std::size_t i = 0; i < why.size(); ++i) {
+    if (why[i] == '#' && i > 0 && std::isalnum(static_cast<unsigned char>(why[i - 1])) &&
+        i + 1 < why.size() && std::isalnum(static_cast<unsigned char>(why[i + 1]))) {
+      while (i + 1 < why.size() && std::isalnum(static_cast<unsigned char>(why[i + 1]))) ++i;
+      continue;
+    }
+    text += why[i];
+  }
+  if (text == why) return std::nullopt;
+  Reply reply;
+  reply.act = Act::reject;
+  reply.text = text;
+  reply.reason = why;
+  return reply;
+}
+
+}  // namespace
+
 std::optional<Reply> Dialog::Impl::refused(const reasoning::ObservedAction& action,
                                            std::string_view reason,
                                            const reasoning::SceneState& scene) {
@@ -519,25 +544,7 @@ std::optional<Reply> Dialog::Impl::refused(const reasoning::ObservedAction& acti
     }
   }
   // Otherwise the two-hand model's reason, without the parts' internal identities.
-  auto plain = [&]() -> std::optional<Reply> {
-    std::string text;
-    const std::string why(reason);
-    for (std::size_t i = 0; i < why.size(); ++i) {
-      if (why[i] == '#' && i > 0 && std::isalnum(static_cast<unsigned char>(why[i - 1])) &&
-          i + 1 < why.size() && std::isalnum(static_cast<unsigned char>(why[i + 1]))) {
-        while (i + 1 < why.size() && std::isalnum(static_cast<unsigned char>(why[i + 1]))) ++i;
-        continue;
-      }
-      text += why[i];
-    }
-    if (text == why) return std::nullopt;
-    Reply reply;
-    reply.act = Act::reject;
-    reply.text = text;
-    reply.reason = why;
-    return reply;
-  };
-  if (!guide_ || !action.hand) return plain();
+  if (!guide_ || !action.hand) return plain_refusal(reason);
   const Hand named = *action.hand;
   const Hand other = named == Hand::left ? Hand::right : Hand::left;
   const auto& named_holds = scene.hands[static_cast<int>(named)];
@@ -556,7 +563,7 @@ std::optional<Reply> Dialog::Impl::refused(const reasoning::ObservedAction& acti
     text = capitalise(hand_text(named)) + " is empty: place " + words(other_holds.id) + " with " +
            hand_text(other) + ".";
   scene_ = nullptr;
-  if (text.empty()) return plain();
+  if (text.empty()) return plain_refusal(reason);
   guide_->mistake = "wrong-hand";
   mistakes_.push_back({action.t > 0 ? action.t : scene.t, "wrong-hand", text, false});
   Reply reply;
