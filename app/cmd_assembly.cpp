@@ -21,10 +21,7 @@ int fail(const std::string& message) {
 
 // Prints `text` and returns 0, or prints the error (after `who` for the commands that read a
 // file: "werkbank assembly fuse: ") and returns 1.
-int print(const Result<std::string>& text, const std::string& who = "") {
-  if (!text) return fail(who + text.error().message);
-  return std::cout << *text, 0;
-}
+int print(const Result<std::string>& text, const char* who = "") { return printed(text, who); }
 
 // The arguments and options of the subcommands.
 struct AssemblyFlags {

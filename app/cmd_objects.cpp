@@ -31,9 +31,8 @@ int run_train(const TrainArgs& a) {
   auto trained = eval::train_object_model(
       a.images, a.labels, a.out, a.options,
       [p = progress_lines(a.quiet)](int d, int n) { p("training", d, n); });
-  if (!trained) return fail("objects train", trained.error().message);
-  std::cout << *trained << "\n";
-  return 0;
+  if (trained) std::cout << *trained << "\n";
+  return exit_code(trained, "werkbank objects train: ");
 }
 
 struct DetectArgs {
@@ -49,8 +48,8 @@ int run_detect(DetectArgs a) {
     if (!e) return fail("objects detect", "--expect: " + e.error().message, 2);
     a.output.expected = *e;
   }
-  auto detected = eval::detect_objects(a.files, a.output, a.options, std::cout, std::cerr);
-  return detected ? 0 : fail("objects detect", detected.error().message);
+  return exit_code(eval::detect_objects(a.files, a.output, a.options, std::cout, std::cerr),
+                   "werkbank objects detect: ");
 }
 
 struct EvalArgs {
@@ -86,10 +85,7 @@ int run_eval(EvalArgs a) {
   if (a.request.images.empty())
     return fail("objects eval", "--images is required (or --placements N)", 2);
   a.request.progress = progress_lines(a.quiet);
-  auto report = eval::object_evaluation_report(a.request);
-  if (!report) return fail("objects eval", report.error().message);
-  std::cout << *report;
-  return 0;
+  return printed(eval::object_evaluation_report(a.request), "werkbank objects eval: ");
 }
 
 // An off|on option that sets `flag`.

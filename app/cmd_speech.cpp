@@ -37,17 +37,10 @@ int recognise_files(const SpeechCommandFlags& flags) {
              : 0;
 }
 
-int say(const SpeechCommandFlags& flags) {
-  auto said = speech::say_words(flags.inputs, flags.voice, flags.words_per_minute, flags.out);
-  return said ? 0 : fail("speech say", said.error().message);
-}
-
 int run_eval_speech(const eval::SpeechEvaluationRequest& request) {
-  auto table =
-      eval::speech_evaluation_table(request, [](std::string_view line) { std::cerr << line; });
-  if (!table) return fail("eval speech", table.error().message);
-  std::cout << *table;
-  return 0;
+  return printed(
+      eval::speech_evaluation_table(request, [](std::string_view line) { std::cerr << line; }),
+      "werkbank eval speech: ");
 }
 
 void setup_eval(CLI::App& root, Invocation& invocation) {
@@ -106,7 +99,11 @@ void setup(CLI::App& root, Invocation& invocation) {
   speak->add_option("--out", flags->out, "WAV file to write (16 kHz mono); default: the speaker");
   speak->add_option("--voice", flags->voice, "eSpeak NG voice: en-us, en-gb-x-rp, en-us+f3, …");
   speak->add_option("--wpm", flags->words_per_minute, "Words per minute (80-450)");
-  on_run(speak, invocation, [flags] { return say(*flags); });
+  on_run(speak, invocation, [flags] {
+    return exit_code(
+        speech::say_words(flags->inputs, flags->voice, flags->words_per_minute, flags->out),
+        "werkbank speech say: ");
+  });
   setup_eval(root, invocation);
 }
 

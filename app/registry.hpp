@@ -79,6 +79,17 @@ bool failed(const Result<T>& result, const char* who) {
   std::cerr << who << result.error().message << "\n";
   return true;
 }
+// Prints `text` and returns 0, or prints `who` and its error on stderr and returns 1.
+inline int printed(const Result<std::string>& text, const char* who) {
+  if (failed(text, who)) return 1;
+  std::cout << *text;
+  return 0;
+}
+// The exit code of a command that ends with `result`: 0, or 1 after failed()'s message.
+template <typename T>
+int exit_code(const Result<T>& result, const char* who) {
+  return failed(result, who) ? 1 : 0;
+}
 // Lines on standard error after `who` ("werkbank skin eval: "; "" for none): how a library
 // function's progress and messages reach the user.
 inline std::function<void(const std::string&)> lines_to_stderr(std::string who) {
