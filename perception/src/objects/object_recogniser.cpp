@@ -770,6 +770,11 @@ Result<ObjectRecogniser> ObjectRecogniser::train(const std::vector<LabelledImage
                                                  const ObjectRecogniserOptions& options,
                                                  const Progress& progress) {
   if (auto ok = options.validate(); !ok) return ok.error();
+  // The forests draw from OpenCV's thread-wide generator: started afresh (at its default state,
+  // so the first training of a process is what it always was), a model depends on its images
+  // and options only, not on what was trained before it in the same run (a cross-validation's
+  // earlier folds).
+  cv::theRNG() = cv::RNG();
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   std::set<std::string> colour_set, type_set;
