@@ -37,12 +37,6 @@ int recognise_files(const SpeechCommandFlags& flags) {
              : 0;
 }
 
-int run_eval_speech(const eval::SpeechEvaluationRequest& request) {
-  return printed(
-      eval::speech_evaluation_table(request, [](std::string_view line) { std::cerr << line; }),
-      "werkbank eval speech: ");
-}
-
 void setup_eval(CLI::App& root, Invocation& invocation) {
   auto* eval = eval_group(root)->add_subcommand(
       "speech",
@@ -59,7 +53,10 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
   eval->add_option("--threshold", e->options.threshold,
                    "Apply this confidence threshold instead of choosing one on the validation "
                    "voices");
-  eval->add_option("--every", e->options.every, "Take every n-th utterance (default: all)");
+  eval->add_option("--every", e->options.every,
+                   "Every n-th utterance from --first (default all; validation voices speak the "
+                   "1st, 3rd, … of them, reported voices the others)");
+  eval->add_option("--first", e->options.first, "The first utterance taken (default 0)");
   eval->add_option("--language", e->language,
                    "Which language models: grammar, general or both (default both)")
       ->check(CLI::IsMember({"grammar", "general", "both"}));
@@ -68,7 +65,10 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
                    "lines to this file");
   eval->add_flag("--quick", e->quick,
                  "A small subset: en-us, 160 wpm, 20 dB, every 10th utterance");
-  on_run(eval, invocation, [e] { return run_eval_speech(*e); });
+  on_run(eval, invocation, [e] {
+    const auto progress = [](std::string_view line) { std::cerr << line; };
+    return printed(eval::speech_evaluation_table(*e, progress), "werkbank eval speech: ");
+  });
 }
 
 void setup(CLI::App& root, Invocation& invocation) {

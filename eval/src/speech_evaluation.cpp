@@ -61,6 +61,17 @@ double choose_threshold(const std::vector<SpokenTurn>& turns) {
   return best;
 }
 
+UtteranceSplit utterance_split(std::size_t count, std::size_t every, std::size_t first,
+                               bool with_validation) {
+  UtteranceSplit split;
+  bool to_validation = with_validation;
+  for (std::size_t i = first; i < count; i += std::max<std::size_t>(1, every)) {
+    (to_validation ? split.validation : split.reported).push_back(i);
+    if (with_validation) to_validation = !to_validation;
+  }
+  return split;
+}
+
 Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
                                          const SpeechEvaluationOptions& options,
                                          const Progress& progress) {
@@ -89,6 +100,7 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
     std::string words;
     Outcome typed;
     std::vector<std::string> names;
+    bool validation = false;  // spoken by the validation voices (else by the reported ones)
   };
   SpeechEvaluation result;
   std::vector<Spoken> spoken;
@@ -96,9 +108,14 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
   std::vector<const dialog::UtteranceCase*> english;
   for (const auto& c : table.cases)
     if (c.language == "en") english.push_back(&c);
-  for (std::size_t i = 0; i < english.size(); i += std::max<std::size_t>(1, options.every)) {
+  const auto split = utterance_split(english.size(), options.every, options.first,
+                                     !options.validation_voices.empty());
+  std::vector<std::pair<std::size_t, bool>> taken;  // index, for the validation voices
+  for (std::size_t i : split.validation) taken.emplace_back(i, true);
+  for (std::size_t i : split.reported) taken.emplace_back(i, false);
+  for (const auto& [i, for_validation] : taken) {
     const auto& c = *english[i];
-    Spoken s{i, &c, speech::spoken_words(c.utterance, lexicon), {}, {}};
+    Spoken s{i, &c, speech::spoken_words(c.utterance, lexicon), {}, {}, for_validation};
     if (s.words.empty()) {
       ++result.skipped;
       continue;
@@ -120,6 +137,10 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
     for (int wpm : options.words_per_minute) {
       std::vector<speech::Audio> clean;
       for (const auto& s : spoken) {
+        if (s.validation != validation) {
+          clean.emplace_back();  // spoken by the other voices
+          continue;
+        }
         auto audio = speech::synthesise(s.c->utterance, {voice, wpm});
         if (!audio) return R::failure(audio.error().message);
         clean.push_back(speech::resample(*audio, 16000));
@@ -132,6 +153,7 @@ Result<SpeechEvaluation> evaluate_speech(const dialog::UtteranceTable& table,
           std::vector<SpokenTurn> turns;
           for (std::size_t k = 0; k < spoken.size(); ++k) {
             const auto& s = spoken[k];
+            if (s.validation != validation) continue;
             if (lm == 0 && s.names != grammar_names) {
               if (auto set = recogniser.set_names(s.names); !set)
                 return R::failure(set.error().message);

@@ -3,6 +3,8 @@
 // speech` (docs/results.md, Speech).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/speech_evaluation.hpp"
 #include "werkbank/speech/recogniser.hpp"
@@ -17,6 +19,23 @@ TEST(SpeechEvaluation, ChoosesTheThresholdWithTheFewestWrongDecisions) {
   EXPECT_DOUBLE_EQ(choose_threshold({{0.9, true}, {0.8, true}, {0.3, false}, {0.2, false}}), 0.35);
   // All right: acting always (threshold 0) is best.
   EXPECT_DOUBLE_EQ(choose_threshold({{0.9, true}, {0.1, true}}), 0.0);
+}
+
+// The utterances that choose the threshold are never reported: alternately split when both
+// kinds of voices speak in one run; `first` shifts the selection (every 20th from 5 shares
+// nothing with every 10th from 0).
+TEST(SpeechEvaluation, ValidationAndReportedVoicesSpeakDisjointUtterances) {
+  const auto both = utterance_split(10, 2, 0, true);
+  EXPECT_EQ(both.validation, (std::vector<std::size_t>{0, 4, 8}));
+  EXPECT_EQ(both.reported, (std::vector<std::size_t>{2, 6}));
+  const auto reported_only = utterance_split(10, 2, 1, false);
+  EXPECT_TRUE(reported_only.validation.empty());
+  EXPECT_EQ(reported_only.reported, (std::vector<std::size_t>{1, 3, 5, 7, 9}));
+  const auto tenth = utterance_split(402, 10, 0, false).reported;
+  const auto twentieth = utterance_split(402, 20, 5, false).reported;
+  EXPECT_EQ(twentieth.size(), 20u);
+  for (std::size_t i : twentieth) EXPECT_EQ(std::count(tenth.begin(), tenth.end(), i), 0) << i;
+  EXPECT_EQ(utterance_split(3, 0, 0, false).reported, (std::vector<std::size_t>{0, 1, 2}));
 }
 
 TEST(SpeechEvaluation, ASmallSubsetWithTheGrammarAt20Decibels) {

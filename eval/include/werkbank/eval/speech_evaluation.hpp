@@ -29,12 +29,25 @@ struct SpeechEvaluationOptions {
   std::vector<int> words_per_minute = {140, 190};
   std::vector<double> snr_db = {20, 10};
   std::size_t every = 1;      // every n-th utterance of the table (1: all; the CI test takes a few)
+  std::size_t first = 0;      // the first one taken: `first`, `first + every`, …
   bool grammar_model = true;  // werkbank's grammar
   bool general_model = true;  // PocketSphinx's general English model
   std::uint32_t seed = 1;     // of the noise
   // The confidence threshold applied; unset: chosen on the validation voices' grammar turns.
   std::optional<double> threshold;
 };
+
+// Which English utterances (indices into the table's English cases, `count` of them) the
+// validation voices and the reported voices speak: `first`, `first + every`, … — and when
+// there are both, alternately: the 1st, 3rd, 5th … of those to the validation voices, the 2nd,
+// 4th … to the reported ones, so no utterance that chose the threshold is reported.
+//   utterance_split(10, 2, 0, true)  -> validation {0, 4, 8}, reported {2, 6}
+//   utterance_split(10, 2, 1, false) -> validation {}, reported {1, 3, 5, 7, 9}
+struct UtteranceSplit {
+  std::vector<std::size_t> validation, reported;
+};
+UtteranceSplit utterance_split(std::size_t count, std::size_t every, std::size_t first,
+                               bool with_validation);
 
 struct SpeechCondition {
   std::string voice;
