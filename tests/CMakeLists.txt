@@ -103,6 +103,11 @@ if(WERKBANK_SYSTEM_PYTHON)
   add_test(NAME examples.tutorial
            COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/tutorial_test.py
                    --binary $<TARGET_FILE:werkbank> --docs-root ${PROJECT_SOURCE_DIR})
+  # scripts/sum-session-reports.py, which sums the per-seed session reports of docs/results.md.
+  add_test(NAME scripts.sum_session_reports
+           COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sum_session_reports_test.py
+                   --werkbank $<TARGET_FILE:werkbank>)
+  set_tests_properties(scripts.sum_session_reports PROPERTIES LABELS app TIMEOUT 120)
   set_tests_properties(examples.documents examples.runner examples.document_links
                        examples.tutorial PROPERTIES LABELS app)
   set_tests_properties(examples.tutorial PROPERTIES TIMEOUT 600)
