@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # README command 2: install what is missing, build, run the whole test suite.
-# Usage: scripts/test.sh [--sanitize]
+# Usage: scripts/test.sh [--sanitize | --long]
+#   --long      runs only the long suite (claims of docs/results.md pinned on runs of a minute
+#               or more), which the default run leaves out
 #   --sanitize  builds with -fsanitize=address,undefined and runs the modules' unit tests,
 #               except the app's and eval's (they run the real binary and whole evaluations)
 #               the database command tests (they run the werkbank binary too) and the long
@@ -9,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh "$@"
+if [ "${1:-}" = --sanitize ]; then bash scripts/build.sh --sanitize; else bash scripts/build.sh; fi
 jobs=$(nproc 2>/dev/null || echo 2)
 # A throwaway PostgreSQL cluster (loopback port, its own temporary folder, stopped at the end)
 # for the database tests on the server backend; without one they skip with a message. An
@@ -31,5 +33,11 @@ if [ "${1:-}" = --sanitize ]; then
   # under ASan it took 10 minutes of the CI's budget, in one process 4 seconds.
   build-asan/tests/werkbank_dialog_tests --gtest_filter='Cases/UtteranceTableCases.*' --gtest_brief=1
 else
-  ctest --test-dir build --output-on-failure -j "$jobs"
+  # Everything but the long suite (claims pinned on runs of a minute or more: `ctest
+  # --test-dir build -L long`, or `bash scripts/test.sh --long`).
+  if [ "${1:-}" = --long ]; then
+    ctest --test-dir build --output-on-failure -j "$jobs" -L long
+  else
+    ctest --test-dir build --output-on-failure -j "$jobs" -LE long
+  fi
 fi

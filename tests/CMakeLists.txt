@@ -108,6 +108,12 @@ if(WERKBANK_SYSTEM_PYTHON)
            COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sum_session_reports_test.py
                    --werkbank $<TARGET_FILE:werkbank>)
   set_tests_properties(scripts.sum_session_reports PROPERTIES LABELS app TIMEOUT 120)
+  # The long suite (`ctest -L long`; scripts/test.sh leaves it out): claims of docs/results.md
+  # whose runs take a minute or more, pinned at the reported value minus a stated margin.
+  add_test(NAME long.rendered_scenes
+           COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/long/rendered_scenes_test.py
+                   --werkbank $<TARGET_FILE:werkbank>)
+  set_tests_properties(long.rendered_scenes PROPERTIES LABELS long TIMEOUT 900)
   set_tests_properties(examples.documents examples.runner examples.document_links
                        examples.tutorial PROPERTIES LABELS app)
   set_tests_properties(examples.tutorial PROPERTIES TIMEOUT 600)
