@@ -26,7 +26,7 @@ fi
 if [ "${1:-}" = --sanitize ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  ctest --test-dir build-asan -L unit -LE '^(app|eval)$' -E 'Evaluation|^DatabaseCommand\.|^Cases/UtteranceTableCases\.' \
+  ctest --test-dir build-asan -L unit -LE ':(app|eval)$' -E 'Evaluation|^DatabaseCommand\.|^Cases/UtteranceTableCases\.' \
     --output-on-failure \
     -j "$jobs"
   # The dialog's utterance table (738 cases) in one process: as ctest's one process per case

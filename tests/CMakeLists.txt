@@ -1,7 +1,9 @@
 # One GoogleTest binary per module: tests/<module>/*.cpp -> werkbank_<module>_tests.
-# Every test is labelled "unit" and its module's name; the sanitizer build runs the modules'
+# Every test is labelled "unit:MODULE" (`ctest -L unit`, `ctest -L dialog`); the sanitizer build runs the modules'
 # own tests (not the app's and eval's, which run the real binary and whole evaluations and
 # stay in the normal build), see scripts/test.sh.
+set(WERKBANK_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${WERKBANK_TEST_TMPDIR})
 function(werkbank_module_tests module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT sources)
@@ -37,8 +39,12 @@ function(werkbank_module_tests module)
     # one at a time (they take seconds), beside the other modules' tests.
     set(lock RESOURCE_LOCK werkbank_postgres)
   endif()
+  # One label "unit:MODULE" (`ctest -L unit`, `ctest -L dialog`): a list "unit;MODULE" reaches
+  # the discovered tests split, as "unit" only. Each build has its own TEST_TMPDIR (testing::TempDir()), so two
+  # checkouts running their tests at once never share a scratch folder.
   gtest_discover_tests(werkbank_${module}_tests
-    PROPERTIES ${lock} LABELS "unit;${module}"
+    PROPERTIES ${lock} LABELS "unit:${module}"
+               ENVIRONMENT "TEST_TMPDIR=${WERKBANK_TEST_TMPDIR}/"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
