@@ -68,7 +68,7 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
       "Table 6.2 on generated sequences with object context, beside "
       "the Ch. 5 recogniser and a nearest-object baseline");
   auto ea = std::make_shared<ActionTableOptions>();
-  ev->add_option("--domain", ea->domain, "Domain name (default construction)");
+  ev->add_option("--domain", ea->domain, "Action domain NAME|FILE (default construction)");
   ev->add_option("--models", ea->models, "Trained trajectory models (default: train now)");
   ev->add_option("--persons", ea->evaluation.persons, "Test persons (default 6, from 101)");
   ev->add_option("--sequences", ea->evaluation.sequences_per_person,
@@ -107,7 +107,7 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
       "Unified context areas (thesis 6.7): image share per frame and recall of the "
       "manipulated objects, per min_weight");
   auto ua = std::make_shared<AreaTableOptions>();
-  ea2->add_option("--domain", ua->domain, "office or construction (default office)");
+  ea2->add_option("--domain", ua->domain, "Action domain NAME|FILE (default office)");
   ea2->add_option("--models", ua->models, "Trained trajectory models (default: train now)");
   ea2->add_option("--first-person", ua->evaluation.first_person,
                   "First person (default 101, test; 201.. validation)");
@@ -133,8 +133,7 @@ void setup_recognize(CLI::App* g, Invocation& invocation) {
       "Pick(X)/Place(X)/Connect with the manipulated object from hands + objects streams");
   rc->alias("recognise");
   auto ra = std::make_shared<pipeline::ActionRunOptions>();
-  rc->add_option("--domain", ra->domain,
-                 "Action domain (data/domains/NAME/actions.json) or file (default construction)");
+  rc->add_option("--domain", ra->domain, "Action domain NAME|FILE (default construction)");
   rc->add_option("--models", ra->models,
                  "Trained trajectory models (werkbank actions train); default: train on "
                  "generated persons first");
@@ -154,7 +153,7 @@ void setup_areas(CLI::App* g, Invocation& invocation) {
       "areas",
       "Unified context areas per frame (thesis 6.7) as an areas stream and as an SVG picture");
   auto aa = std::make_shared<pipeline::AreaRunOptions>();
-  ar->add_option("--domain", aa->domain, "Action domain (default office)");
+  ar->add_option("--domain", aa->domain, "Action domain NAME|FILE (default office)");
   ar->add_option("--models", aa->models, "Trained trajectory models (default: train now)");
   ar->add_option("--min-weight", aa->min_weight,
                  "Leave out pieces lighter than this (default: the domain's area_min_weight)");
@@ -173,7 +172,7 @@ void setup_train(CLI::App* g, Invocation& invocation) {
       "Train the one-hand trajectory models and Put/Screw, on generated persons or from "
       "labelled example streams (p. 100)");
   auto ta = std::make_shared<ActionTrainingRun>();
-  tr->add_option("--domain", ta->domain, "Action domain (default construction)");
+  tr->add_option("--domain", ta->domain, "Action domain NAME|FILE (default construction)");
   tr->add_option("--out", ta->out, "Model file to write")->required();
   tr->add_flag("--generated", ta->generated, "Train on generated persons");
   tr->add_option(
@@ -192,7 +191,7 @@ void setup_generate(CLI::App* g, Invocation& invocation) {
   auto* gen = g->add_subcommand(
       "generate", "One generated test sequence as hands + objects lines (truth on stderr)");
   auto ga = std::make_shared<ActionGenerationRun>();
-  gen->add_option("--domain", ga->domain, "construction or office (default construction)");
+  gen->add_option("--domain", ga->domain, "Action domain NAME|FILE (default construction)");
   gen->add_option("--repetitions", ga->repetitions,
                   "Office: repetitions of each action (default 10, as eval actions)");
   gen->add_option("--person", ga->person, "Generated person (default 101, a test person)");

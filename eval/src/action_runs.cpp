@@ -3,7 +3,6 @@
 #include "werkbank/eval/action_runs.hpp"
 
 #include <fstream>
-#include <optional>
 #include <ostream>
 
 #include "werkbank/core/json_lines.hpp"
@@ -40,10 +39,9 @@ Status train_action_models(const ActionTrainingRun& a, const Progress& progress)
 namespace {
 
 // The training sequences of `actions train --generated` as labelled streams, DIR/pP-sK.jsonl.
-Status write_training_set(const ActionGenerationRun& a, const Progress& progress) {
-  auto domain = load_action_domain(a.domain);
-  if (!domain) return domain.error();
-  auto files = write_training_streams(*domain, a.train, a.training);
+Status write_training_set(const ActionGenerationRun& a, const ActionDomain& domain,
+                          const Progress& progress) {
+  auto files = write_training_streams(domain, a.train, a.training);
   if (!files) return files.error();
   progress(std::to_string(*files) + " labelled training streams (persons " +
            std::to_string(a.train.first_person) + "-" +
@@ -56,25 +54,24 @@ Status write_training_set(const ActionGenerationRun& a, const Progress& progress
 
 Result<std::string> write_generated_actions(const ActionGenerationRun& a,
                                             const Progress& progress) {
-  if ((a.labelled || !a.training.empty()) && a.domain != "construction")
+  // The domain by name or file; its generator says which world to generate.
+  auto domain = load_action_domain(a.domain);
+  if (!domain) return domain.error();
+  ActionGenerationRun run = a;
+  run.domain = domain->generator;
+  if ((run.labelled || !run.training.empty()) && run.domain != "construction")
     return Error("--labelled and --training write construction sequences only");
-  if (!a.training.empty()) {
-    if (auto written = write_training_set(a, progress); !written) return written.error();
+  if (!run.training.empty()) {
+    if (auto written = write_training_set(run, *domain, progress); !written) return written.error();
     return std::string();
   }
-  const auto generated = generate_actions(a);
-  auto out = core::Output::open(a.out);
+  const auto generated = generate_actions(run);
+  auto out = core::Output::open(run.out);
   if (!out) return out.error();
-  std::optional<ActionDomain> domain;
-  if (a.labelled) {
-    auto loaded = load_action_domain(a.domain);
-    if (!loaded) return loaded.error();
-    domain = std::move(loaded).value();
-  }
-  auto text = generated_actions_text(generated, domain ? &*domain : nullptr);
+  auto text = generated_actions_text(generated, run.labelled ? &*domain : nullptr);
   if (!text) return text.error();
   out.value().stream() << *text << std::flush;
-  return truth_lines(generated, a.domain == "office");
+  return truth_lines(generated, run.domain == "office");
 }
 
 Status write_action_table(const ActionTableOptions& options, std::ostream& out,

@@ -48,19 +48,23 @@ Result<GestureModelSet> train_from_labelled_files(const ActionDomain& domain,
   auto spec = GestureModelSet::load_file(domain.trajectories_file);
   if (!spec) return spec;
   std::vector<LabelledStream> streams;
-  size_t children = 0, connects = 0;
+  size_t children = 0, found = 0, connects = 0;
   for (const auto& file : files) {
     auto in = core::Input::open(file);
     if (!in) return in.error();
-    auto stream = read_labelled_stream(in.value().stream(), in.value().name(), domain);
+    auto read = read_labelled_stream(in.value().stream(), in.value().name(), domain);
+    if (!read) return read.error();
+    const size_t labelled = read->children.size();
+    auto stream = find_child_segments(std::move(read).value(), domain);
     if (!stream) return stream.error();
     children += stream->children.size();
+    found += stream->children.size() - labelled;
     for (const auto& p : stream->parents) connects += !p.connect.empty();
     streams.push_back(std::move(stream).value());
   }
-  progress("training " + spec->name + " on " + std::to_string(children) + " child segments and " +
-           std::to_string(connects) + " Connects of " + std::to_string(files.size()) +
-           " labelled streams");
+  progress("training " + spec->name + " on " + std::to_string(children) + " child segments (" +
+           std::to_string(found) + " found in parent labels) and " + std::to_string(connects) +
+           " Connects of " + std::to_string(files.size()) + " labelled streams");
   return train_from_labelled(*spec, domain, streams);
 }
 

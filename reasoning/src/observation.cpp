@@ -130,8 +130,11 @@ Result<Observation> parse_observation_line(std::string_view line) {
       object.id = detail::string_field(oj, "id");
       object.type = detail::string_field(oj, "type");
       object.colour = detail::string_field(oj, "colour");
+      object.assembly = detail::string_field(oj, "assembly");
       if (object.id.empty()) return Result<Observation>::failure(where + " has no \"id\"");
-      if (object.type.empty()) return Result<Observation>::failure(where + " has no \"type\"");
+      if (object.type.empty() && object.is_assembly()) object.type = "assembly";
+      if (object.type.empty())
+        return Result<Observation>::failure(where + " has no \"type\" and no \"assembly\"");
       auto x = number_field(oj, "x", where);
       if (!x) return x.error();
       auto y = number_field(oj, "y", where);
@@ -217,7 +220,9 @@ std::string to_json_line(double t, const std::vector<HandObservation>& hands) {
 std::string to_json_line(double t, const std::vector<SceneObject>& objects) {
   json j{{"t", t}, {"stream", "objects"}, {"objects", json::array()}};
   for (const auto& o : objects) {
-    json oj{{"id", o.id}, {"type", o.type}};
+    json oj{{"id", o.id}};
+    if (o.is_assembly()) oj["assembly"] = o.assembly;
+    if (!o.is_assembly() || o.type != "assembly") oj["type"] = o.type;
     if (!o.colour.empty()) oj["colour"] = o.colour;
     oj["x"] = o.position.x;
     oj["y"] = o.position.y;

@@ -117,8 +117,10 @@ TEST(ActionsCli, LabelledStreamsTrainAndBadLabelLinesNameFileAndLine) {
   const auto t = run("actions train --examples " + file + " --out " + models);
   ASSERT_EQ(t.exit_code, 0) << t.err;
   // p. 105's sequence: 3 Picks + 1 Place of 2 children, 2 Connects of 2; both Connects typed.
-  EXPECT_NE(t.err.find("on 12 child segments and 2 Connects of 1 labelled streams"),
-            std::string::npos)
+  EXPECT_NE(
+      t.err.find(
+          "on 12 child segments (0 found in parent labels) and 2 Connects of 1 labelled streams"),
+      std::string::npos)
       << t.err;
   EXPECT_NE(t.err.find("trained 8 trajectory models and 2 Put/Screw references"), std::string::npos)
       << t.err;
@@ -142,4 +144,84 @@ TEST(ActionsCli, LabelledStreamsTrainAndBadLabelLinesNameFileAndLine) {
   EXPECT_NE(real.err.find("skipped: no Something-Else clips in /nonexistent/something-else"),
             std::string::npos)
       << real.err;
+}
+
+namespace {
+
+// The lines of `from` without the child label lines: a stream labelled at the parent level.
+void write_parent_labels_only(const std::string& from, const std::string& to) {
+  std::ifstream in(from);
+  std::ofstream out(to);
+  for (std::string line; std::getline(in, line);)
+    if (line.find("\"child\":") == std::string::npos) out << line << "\n";
+}
+
+}  // namespace
+
+// Issue 27: `--domain NAME|FILE` means the same in every command, a name (data/domains/NAME)
+// and the domain's file give the same result.
+TEST(ActionsCli, EveryActionsCommandTakesADomainByNameAndByFile) {
+  const std::string dir = ::testing::TempDir() + "actions_cli_domain_";
+  const std::string file =
+      std::string(WERKBANK_SOURCE_DIR) + "/data/domains/construction/actions.json";
+  const auto g = run("actions generate --labelled --person 1 --seed 1 --domain " + file +
+                     " --out " + dir + "labelled.jsonl");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  EXPECT_NE(g.err.find("truth: pick right"), std::string::npos) << g.err;
+  for (const std::string& domain : {std::string("construction"), file}) {
+    SCOPED_TRACE(domain);
+    const auto t = run("actions train --domain " + domain + " --examples " + dir +
+                       "labelled.jsonl --out " + dir + "models.json");
+    ASSERT_EQ(t.exit_code, 0) << t.err;
+    EXPECT_NE(t.err.find("trained 8 trajectory models"), std::string::npos) << t.err;
+    const auto r = run("actions recognize --domain " + domain + " --models " + dir +
+                       "models.json " + dir + "labelled.jsonl");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("\"event\":\"pick\""), std::string::npos) << r.out;
+    const auto a = run("actions areas --domain " + domain + " --models " + dir + "models.json " +
+                       "--out " + dir + "areas.jsonl " + dir + "labelled.jsonl");
+    ASSERT_EQ(a.exit_code, 0) << a.err;
+    const auto e = run("eval actions --domain " + domain + " --models " + dir +
+                       "models.json --persons 1 --sequences 1 --no-activities --samples 300");
+    ASSERT_EQ(e.exit_code, 0) << e.err;
+    EXPECT_NE(e.out.find("Pick"), std::string::npos) << e.out;
+    const auto u = run("eval areas --domain " + domain + " --models " + dir +
+                       "models.json --persons 1 --sequences 1 --samples 300 --min-weight 0.1");
+    ASSERT_EQ(u.exit_code, 0) << u.err;
+    EXPECT_NE(u.out.find("Unified context areas (construction"), std::string::npos) << u.out;
+  }
+  const auto bad = run("actions train --domain nowhere --examples " + dir +
+                       "labelled.jsonl --out " + dir + "models.json");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("no action domain 'nowhere': no "), std::string::npos) << bad.err;
+}
+
+// Issue 27, "Done when": parent-level labels alone train the models (their child segments
+// found), and recognise names the picked objects of another sequence, through real files.
+TEST(ActionsCli, ParentLabelsAloneTrainModelsThatRecogniseANewSequence) {
+  const std::string dir = ::testing::TempDir() + "actions_cli_parents_";
+  std::vector<std::string> files;
+  for (int person = 1; person <= 2; ++person) {
+    const std::string full = dir + "p" + std::to_string(person) + "-full.jsonl";
+    const auto g = run("actions generate --labelled --seed 1 --person " + std::to_string(person) +
+                       " --out " + full);
+    ASSERT_EQ(g.exit_code, 0) << g.err;
+    files.push_back(dir + "p" + std::to_string(person) + ".jsonl");
+    write_parent_labels_only(full, files.back());
+  }
+  const auto t = run("actions train --domain construction --examples " + files[0] + " " + files[1] +
+                     " --out " + dir + "models.json");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  // Two sequences of p. 105's plan: 2 x (4 Picks/Places + 2 Connects), 2 children each.
+  EXPECT_NE(t.err.find("on 24 child segments (24 found in parent labels) and 4 Connects"),
+            std::string::npos)
+      << t.err;
+  const auto g = run("actions generate --person 101 --out " + dir + "test.jsonl");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const auto r = run("actions recognize --domain construction --models " + dir + "models.json " +
+                     dir + "test.jsonl");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"event\":\"pick\",\"hand\":\"right\",\"object\":\"o"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\"event\":\"connect\""), std::string::npos) << r.out;
 }

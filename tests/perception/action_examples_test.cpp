@@ -92,6 +92,18 @@ TEST(ActionExamples, ReadsHandsAndLabelLinesIntoSegmentsAndExamples) {
   EXPECT_EQ(examples->connects[0].label, "Put");
 }
 
+TEST(ActionExamples, AnObjectsLineWithAnAssemblyIsReadNotAnError) {
+  // Issue 27: a labelled stream whose objects lines hold a placed assembly stopped training
+  // with 'object 2 has no "type"'.
+  const std::string objects =
+      R"j({"t":0,"stream":"objects","objects":[{"id":"o3","type":"round-bolt","colour":"red","x":60,"y":58},{"id":"o6","assembly":"(blue-round-bolt green-cube)","x":120,"y":90}]})j";
+  std::istringstream in(objects + "\n" + small_stream());
+  auto stream = read_labelled_stream(in, "ex.jsonl", construction());
+  ASSERT_TRUE(stream) << stream.error().message;
+  EXPECT_EQ(stream->t.size(), 10u);
+  EXPECT_EQ(stream->children.size(), 2u);
+}
+
 TEST(ActionExamples, BadLinesAreErrorsNamingFileAndLine) {
   const std::string hands = hands_line(0, 1, 2, 3, 4) + "\n" + hands_line(1, 1, 2, 3, 4) + "\n";
   EXPECT_EQ(error_of(hands + "{\"t\":0,\"stream\":\"label\"\n"), "ex.jsonl:3: not valid JSON");

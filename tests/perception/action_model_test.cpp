@@ -9,6 +9,7 @@
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/perception/actions/action_model.hpp"
+#include "werkbank/perception/actions/action_recogniser.hpp"
 #include "werkbank/perception/activities/condensation.hpp"
 
 using namespace werkbank::perception;
@@ -299,4 +300,30 @@ TEST(CondensationWithContext, ContextFactorMultipliesTheWeights) {
   EXPECT_NEAR(share_a(plain), count_a(plain) / n, 1e-9);
   // Σ_a π = 2 na / (2 na + (n - na)).
   EXPECT_NEAR(share_a(with), 2 * na / (2 * na + (n - na)), 1e-9);
+}
+
+// Issue 27: an assembly of the objects stream is an object of kind assembly: an "X" context
+// takes it, and a pick of it tells the two-hand model its notation.
+TEST(ActionModel, APickedAssemblyIsLabelledByItsNotation) {
+  ContextType any;
+  EXPECT_TRUE(any.matches_object("assembly"));
+  const ContextType assembly{ContextTypeKind::object_type, "assembly"};
+  EXPECT_TRUE(assembly.matches_object("assembly"));
+  EXPECT_FALSE(assembly.matches_object("cube"));
+  RecognisedAction pick;
+  pick.action = "pick";
+  pick.object = "o6";
+  pick.type = "assembly";
+  SceneObject placed;
+  placed.id = "o6";
+  placed.type = "assembly";
+  placed.assembly = "(blue-round-bolt green-cube)";
+  SceneObject cube{"o3", "cube", "red", {1, 2}};
+  const std::vector<SceneObject> seen{cube, placed};
+  const auto h = to_hand_action(pick, seen);
+  ASSERT_TRUE(h);
+  EXPECT_EQ(h->label, "(blue-round-bolt green-cube)");
+  pick.object = "o3";
+  pick.type = "cube";
+  EXPECT_EQ(to_hand_action(pick, seen)->label, "red-cube");
 }

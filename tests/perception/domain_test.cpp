@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/perception/actions/action_model.hpp"
 #include "werkbank/perception/actions/domain.hpp"
 
 namespace werkbank::perception {
@@ -82,6 +83,34 @@ TEST(Domain, ErrorsNameTheFileAndTheField) {
   }
   EXPECT_NE(parse("{").error().message.find("domain.json: not valid JSON"), std::string::npos);
   EXPECT_FALSE(load_domain("no-such-domain"));
+}
+
+// Issue 27: `--domain office` is the shipped office domain in every command, even beside a
+// folder "office" of the user's recordings; a path (with '/' or ending .json) is a file or
+// folder.
+TEST(Domain, ANameIsAShippedDomainAndAPathIsAFileOrFolder) {
+  const auto here = std::filesystem::current_path();
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "werkbank_domain_names";
+  std::filesystem::create_directories(dir / "office");
+  std::filesystem::copy_file(data_file("domains/office/actions.json"), dir / "kitchen.json",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::current_path(dir);
+  const auto office = load_action_domain("office");
+  const auto folder = load_action_domain("./office");
+  const auto file = load_action_domain("kitchen.json");
+  const auto missing = load_action_domain("kitchen");
+  std::filesystem::current_path(here);
+  ASSERT_TRUE(office) << office.error().message;
+  EXPECT_EQ(office->file, data_file("domains/office/actions.json"));
+  ASSERT_FALSE(folder);
+  EXPECT_EQ(folder.error().message,
+            "no action domain in the folder ./office: it holds no actions.json");
+  ASSERT_TRUE(file) << file.error().message;
+  EXPECT_EQ(file->name, "office");
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().message.find("give it with a '/', ./kitchen, or ending .json"),
+            std::string::npos)
+      << missing.error().message;
 }
 
 TEST(Domain, CheckNamesAParentTheModelsLack) {

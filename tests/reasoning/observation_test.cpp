@@ -100,6 +100,34 @@ TEST(ObservationStream, ReadsAndWritesTheObjectsStream) {
   EXPECT_DOUBLE_EQ(again->t, 0.04);
 }
 
+TEST(ObservationStream, AnAssemblyInTheObjectsStreamIsAnObjectOfKindAssembly) {
+  // As in the table stream, a placed assembly gives its notation instead of a type (issue 27:
+  // `actions train --examples` stopped at 'object 2 has no "type"').
+  const auto o = parse_observation_line(
+      R"j({"t":0.04,"stream":"objects","objects":[{"id":"o3","type":"cube","colour":"red","x":1,"y":2},{"id":"o6","assembly":"(blue-round-bolt green-cube)","x":120.5,"y":98}]})j");
+  ASSERT_TRUE(o) << o.error().message;
+  ASSERT_EQ(o->objects.size(), 2u);
+  EXPECT_FALSE(o->objects[0].is_assembly());
+  EXPECT_TRUE(o->objects[1].is_assembly());
+  EXPECT_EQ(o->objects[1].type, "assembly");
+  EXPECT_EQ(o->objects[1].assembly, "(blue-round-bolt green-cube)");
+  EXPECT_DOUBLE_EQ(o->objects[1].position.x, 120.5);
+  // Written back as it was read.
+  const std::string line = to_json_line(*o);
+  EXPECT_NE(
+      line.find(R"j({"assembly":"(blue-round-bolt green-cube)","id":"o6","x":120.5,"y":98.0})j"),
+      std::string::npos)
+      << line;
+  const auto again = parse_observation_line(line);
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ(again->objects[1].assembly, "(blue-round-bolt green-cube)");
+  // Neither type nor assembly: the message says both.
+  const auto bad =
+      parse_observation_line(R"({"t":0,"stream":"objects","objects":[{"id":"o1","x":1,"y":2}]})");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, "object 1 has no \"type\" and no \"assembly\"");
+}
+
 TEST(ObservationStream, ReportsMalformedLinesWithTheirNumberAndKeepsTheRest) {
   std::istringstream in(
       "{\"t\":1,\"stream\":\"table\",\"objects\":[]}\n"

@@ -95,6 +95,67 @@ std::string where(const LabelledStream& stream, int line) {
   return stream.source + ":" + std::to_string(line) + ": ";
 }
 
+// A hand's speed per frame (px per frame; the first frame 0), averaged over the frame and its
+// two neighbours; a speed below `rest` counts as `rest` (the hand rests).
+std::vector<double> resting_speed(const std::vector<std::array<double, 2>>& p, double rest) {
+  const size_t n = p.size();
+  std::vector<double> v(n, 0.0), out(n, 0.0);
+  for (size_t f = 1; f < n; ++f) v[f] = std::hypot(p[f][0] - p[f - 1][0], p[f][1] - p[f - 1][1]);
+  for (size_t f = 0; f < n; ++f) {
+    const size_t from = f ? f - 1 : 0, to = std::min(n - 1, f + 1);
+    double sum = 0;
+    for (size_t g = from; g <= to; ++g) sum += v[g];
+    out[f] = std::max(rest, sum / static_cast<double>(to - from + 1));
+  }
+  return out;
+}
+
+// The bounds first = b_0 < b_1 < … < b_k = last of k pieces of at least m frames whose inner
+// bounds have the least summed speed (dynamic programming over the cuts); empty when the
+// frames are too few. Of equal sums the latest cuts win: a child starts where the hand sets
+// off again after a rest.
+std::vector<size_t> least_speed_bounds(const std::vector<double>& speed, size_t first, size_t last,
+                                       size_t k, size_t m) {
+  if (k == 0 || last < first + k * m) return {};
+  const size_t n = last - first;
+  constexpr double kNone = 1e300;
+  // cost[i][c]: the least sum of cuts 1..i with cut i at frame first + c; from: cut i - 1.
+  std::vector<std::vector<double>> cost(k, std::vector<double>(n + 1, kNone));
+  std::vector<std::vector<size_t>> from(k, std::vector<size_t>(n + 1, 0));
+  cost[0][0] = 0;
+  for (size_t i = 1; i < k; ++i)
+    for (size_t c = i * m; c + (k - i) * m <= n; ++c) {
+      const double here = speed[first + c];
+      for (size_t b = (i - 1) * m; b + m <= c; ++b)
+        if (cost[i - 1][b] < kNone && cost[i - 1][b] + here <= cost[i][c]) {
+          cost[i][c] = cost[i - 1][b] + here;
+          from[i][c] = b;
+        }
+    }
+  size_t best = 0;
+  if (k > 1) {
+    double least = kNone;
+    for (size_t c = (k - 1) * m; c + m <= n; ++c)
+      if (cost[k - 1][c] <= least) least = cost[k - 1][c], best = c;
+  }
+  std::vector<size_t> bounds(k + 1, first);
+  bounds[k] = last;
+  for (size_t i = k - 1; i >= 1; --i) {
+    bounds[i] = first + best;
+    best = from[i][best];
+  }
+  return bounds;
+}
+
+// Whether a child label of `parent`'s model and of one of its hands lies inside it.
+bool has_child_labels(const LabelledStream& stream, const LabelledSegment& parent,
+                      const std::string& hand) {
+  return std::any_of(stream.children.begin(), stream.children.end(), [&](const auto& c) {
+    return c.parent == parent.parent && (c.hand == hand || c.hand == "both" || hand == "both") &&
+           c.start < parent.end - kTimeTolerance && c.end > parent.start + kTimeTolerance;
+  });
+}
+
 }  // namespace
 
 std::string to_label_line(const LabelledSegment& s) {
@@ -175,6 +236,41 @@ Result<LabelledStream> read_labelled_stream(const std::filesystem::path& path,
   return read_labelled_stream(in, path.string(), domain);
 }
 
+Result<LabelledStream> find_child_segments(LabelledStream stream, const ActionDomain& domain,
+                                           int min_frames, double rest_speed) {
+  const auto left = resting_speed(stream.left, rest_speed),
+             right = resting_speed(stream.right, rest_speed);
+  std::vector<double> both(left.size());
+  for (size_t f = 0; f < both.size(); ++f)
+    both[f] = (domain.hands[0] ? left[f] : 0.0) + (domain.hands[1] ? right[f] : 0.0);
+  std::vector<LabelledSegment> found;
+  for (const auto& p : stream.parents) {
+    if (has_child_labels(stream, p, p.hand)) continue;
+    const auto* parent = find_parent(domain, p.parent);
+    if (!parent->transitions.empty())
+      return Error{where(stream, p.line) + "the parent \"" + p.parent +
+                   "\" branches between its children; label its child segments"};
+    const auto [first, last] = frames_of(stream, p.start, p.end);
+    const auto& speed = p.hand == "left" ? left : p.hand == "right" ? right : both;
+    const auto bounds = least_speed_bounds(speed, first, last, parent->children.size(),
+                                           static_cast<size_t>(std::max(min_frames, 1)));
+    if (bounds.empty())
+      return Error{where(stream, p.line) + "the label holds " + std::to_string(last - first) +
+                   " frames, too few for " + std::to_string(parent->children.size()) +
+                   " children of " + std::to_string(min_frames) + " frames"};
+    for (size_t c = 0; c < parent->children.size(); ++c) {
+      LabelledSegment child = p;
+      child.connect.clear();
+      child.child = parent->children[c];
+      child.start = c == 0 ? p.start : stream.t[bounds[c]];
+      child.end = c + 1 == parent->children.size() ? p.end : stream.t[bounds[c + 1]];
+      found.push_back(std::move(child));
+    }
+  }
+  for (auto& c : found) stream.children.push_back(std::move(c));
+  return stream;
+}
+
 Result<ActionExamples> action_examples(const LabelledStream& stream, const ActionDomain& domain,
                                        const GestureModelSet& spec) {
   // Raw frame differences over the whole stream, as the generator's examples (eval's
@@ -241,8 +337,10 @@ Result<GestureModelSet> train_from_labelled(const GestureModelSet& spec, const A
                                             double reject_factor) {
   std::vector<FeatureExample> examples;
   std::vector<ConnectExample> connects;
-  for (const auto& stream : streams) {
-    auto e = action_examples(stream, domain, spec);
+  for (const auto& labelled : streams) {
+    auto stream = find_child_segments(labelled, domain);
+    if (!stream) return stream.error();
+    auto e = action_examples(*stream, domain, spec);
     if (!e) return e.error();
     for (auto& x : e.value().trajectories) examples.push_back(std::move(x));
     for (auto& c : e.value().connects) connects.push_back(c);

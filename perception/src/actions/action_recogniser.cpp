@@ -238,8 +238,13 @@ std::optional<reasoning::RecognisedHandAction> to_hand_action(const RecognisedAc
   r.kind = a.action == "pick" ? reasoning::ActionKind::pick : reasoning::ActionKind::place;
   if (r.kind == reasoning::ActionKind::pick) {
     r.label = a.type;
-    for (const auto& o : seen)
-      if (o.id == a.object && !o.colour.empty()) r.label = o.colour + "-" + a.type;
+    for (const auto& o : seen) {
+      if (o.id != a.object) continue;
+      if (o.is_assembly())
+        r.label = o.assembly;
+      else if (!o.colour.empty())
+        r.label = o.colour + "-" + a.type;
+    }
   }
   return r;
 }

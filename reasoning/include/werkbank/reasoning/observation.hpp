@@ -37,11 +37,17 @@ struct HandObservation {
 // pixels, with an id that stays the same from frame to frame (the `objects` stream):
 //   {"t":0.04,"stream":"objects","objects":[{"id":"o3","type":"round-bolt","colour":"red",
 //    "x":111.0,"y":100.1}]}
+// As in the table stream, a placed assembly gives its notation instead of a type
+// ({"id":"o6","assembly":"(blue-round-bolt green-cube)","x":…,"y":…}): an object of kind
+// assembly, whose `type` reads "assembly" (the type an action's context names for it, and the
+// type the recogniser reports for a Connect's result).
 struct SceneObject {
   std::string id;
-  std::string type;
+  std::string type;    // "assembly" for an assembly
   std::string colour;  // "" when the recogniser gives none
   TablePosition position;
+  std::string assembly = {};  // the notation of an assembly, "" for a part or another object
+  bool is_assembly() const { return !assembly.empty(); }
 };
 
 // A recognised activity (the `activities` stream, written by perception's recognisers; the
@@ -98,7 +104,9 @@ Result<ObservationStream> load_observations(const std::filesystem::path& path);
 std::string to_json_line(const TableFrame& frame);
 // {"t":…,"stream":"hands","hands":[{"hand":"left","x":…,"y":…},…]}
 std::string to_json_line(double t, const std::vector<HandObservation>& hands);
-// {"t":…,"stream":"objects","objects":[{"id":…,"type":…,"colour":…,"x":…,"y":…},…]}
+// {"t":…,"stream":"objects","objects":[{"id":…,"type":…,"colour":…,"x":…,"y":…},…]}; an
+// assembly as {"id":…,"assembly":NOTATION,"x":…,"y":…}
+
 std::string to_json_line(double t, const std::vector<SceneObject>& objects);
 // {"t":…,"event":"activity","parent":…,"p_end":…[,"hand":…][,"action":…][,"connect":…]}
 std::string to_json_line(double t, const ActivityObservation& activity);

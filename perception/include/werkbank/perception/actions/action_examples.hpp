@@ -22,6 +22,8 @@
 //   Screw R, Screw LR) makes one Put/Screw example from the end of its first child segment to
 //   its own end, as the recogniser classifies a Connect (put_screw.hpp).
 // - "object" (optional): the id of the object the action manipulated, for readers.
+// Parent labels alone are enough: a parent segment with no child label of its hand inside it
+// gets its child segments found at the hand's velocity minima (find_child_segments).
 //
 // A malformed line, an unknown model or hand, a child outside its parent, or a segment that
 // holds no hands frame is an error naming the file and line.
@@ -79,8 +81,24 @@ struct ActionExamples {
 Result<ActionExamples> action_examples(const LabelledStream& stream, const ActionDomain& domain,
                                        const GestureModelSet& spec);
 
-// p. 100: trains `spec` from the child segments of `streams` and, when they hold Connects with
-// a type, the Put/Screw references (reject_factor as train_connect_classifier).
+// The child segments of every parent segment of `stream` that has no child label of its hand
+// inside it, found at velocity minima: a parent of k children in a chain is cut at the k - 1
+// frames where the hand moves slowest (speed in px per frame, averaged over the frame and its
+// two neighbours, below `rest_speed` counted as rest; the least sum over the cuts by dynamic
+// programming, of equal sums the latest cuts: a child starts where the hand sets off after a
+// rest), each child at least `min_frames` frames long. Why velocity minima and not a Viterbi
+// alignment over the child models: parent labels alone give no child model to align with, and
+// the construction's children meet where the hand is slowest (it turns at the part it grasps
+// or puts down, and rests while the hands join the parts). A "both" parent is cut where the
+// two hands' summed speed is least, its children "both" as the generator labels them. The
+// found segments carry the parent's line, object and hand. An error when a parent without
+// child labels branches (the order of its children is not known) or is too short for them.
+Result<LabelledStream> find_child_segments(LabelledStream stream, const ActionDomain& domain,
+                                           int min_frames = 3, double rest_speed = 0.5);
+
+// p. 100: trains `spec` from the child segments of `streams` (found by find_child_segments
+// where only the parent is labelled) and, when they hold Connects with a type, the Put/Screw
+// references (reject_factor as train_connect_classifier).
 Result<GestureModelSet> train_from_labelled(const GestureModelSet& spec, const ActionDomain& domain,
                                             const std::vector<LabelledStream>& streams,
                                             double reject_factor = 3.0);

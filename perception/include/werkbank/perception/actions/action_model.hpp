@@ -176,7 +176,8 @@ struct ActionDomain {
                                     const std::filesystem::path& folder);
 };
 
-// The action domain by name (data/domains/NAME/actions.json) or by path (a file or its folder).
+// The action domain by name (data/domains/NAME/actions.json; a name is a word without '/' that
+// does not end in ".json") or by path (a file or its folder), as every `--domain` takes it.
 Result<ActionDomain> load_action_domain(const std::string& name_or_path);
 
 // Builds one hand's model set for the Condensation engine: child µ of the domain gets the

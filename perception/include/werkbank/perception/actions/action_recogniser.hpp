@@ -132,8 +132,8 @@ std::string to_json_line(const RecognisedAction& action);
 // The symbolic layer's form of a recognised action (reasoning::ActionDetector::
 // take_recognised): a pick's label is the colour and type of its object as last seen in
 // `seen` (the objects seen so far: at its recognition the hand hides the part; the type alone
-// when no colour is known), a connect is a Put or a Screw by its post-processed type; nullopt
-// for a connect without one.
+// when no colour is known; an assembly's notation for an assembly), a connect is a Put or a Screw
+// by its post-processed type; nullopt for a connect without one.
 std::optional<reasoning::RecognisedHandAction> to_hand_action(const RecognisedAction& action,
                                                               std::span<const SceneObject> objects);
 

@@ -74,7 +74,8 @@ class Domain {
                               const std::filesystem::path& folder);
 };
 
-// A domain by name (data/domains/NAME/domain.json) or by path (a file or its folder).
+// A domain by name (data/domains/NAME/domain.json; a name is a word without '/' that does not
+// end in ".json") or by path (a file or its folder), as load_action_domain.
 Result<Domain> load_domain(const std::string& name_or_path);
 
 }  // namespace werkbank::perception
