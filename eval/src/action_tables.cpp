@@ -12,6 +12,7 @@
 #include "werkbank/eval/office_evaluation.hpp"
 #include "werkbank/eval/real_actions.hpp"
 #include "werkbank/perception/actions/action_examples.hpp"
+#include "werkbank/perception/actions/learned_context.hpp"
 
 namespace werkbank::eval {
 
@@ -65,6 +66,11 @@ Result<GestureModelSet> train_from_labelled_files(const ActionDomain& domain,
   progress("training " + spec->name + " on " + std::to_string(children) + " child segments (" +
            std::to_string(found) + " found in parent labels) and " + std::to_string(connects) +
            " Connects of " + std::to_string(files.size()) + " labelled streams");
+  // The context areas the examples' objects give (not yet saved with the models: a domain file
+  // takes them).
+  auto learned = learn_context_areas(domain, streams, {});
+  if (!learned) return learned.error();
+  for (const auto& area : learned->areas) progress("context learned: " + describe(area));
   return train_from_labelled(*spec, domain, streams);
 }
 

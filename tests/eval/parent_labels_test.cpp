@@ -13,6 +13,7 @@
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/action_evaluation.hpp"
 #include "werkbank/perception/actions/action_examples.hpp"
+#include "werkbank/perception/actions/learned_context.hpp"
 
 using namespace werkbank;
 using namespace werkbank::perception;
@@ -50,8 +51,9 @@ const Streams& streams() {
   return s;
 }
 
-eval::ActionReport recognised_by(const GestureModelSet& models) {
-  ActionDomain domain = streams().domain;
+eval::ActionReport recognised_by(const GestureModelSet& models,
+                                 const ActionDomain& domain_in = streams().domain) {
+  ActionDomain domain = domain_in;
   domain.samples = 1000;  // a small N keeps the test fast
   eval::ActionEvaluationOptions o;
   o.persons = 3;
@@ -117,5 +119,35 @@ TEST(ParentLabels, ModelsFromParentLabelsRecogniseAsWellAsFromChildLabels) {
   std::cout << "from child labels: parents " << a.parent_rate() << ", pick/place "
             << a.pick_place_rate() << ", picked object " << a.picks_object << " of " << a.picks
             << "; from parent labels: " << b.parent_rate() << ", " << b.pick_place_rate() << ", "
+            << b.picks_object << " of " << b.picks << "\n";
+}
+
+// The context areas learned from the same parent-labelled streams (learned_context.hpp) in
+// place of the domain's hand-set ones.
+TEST(ParentLabels, LearnedContextAreasRecogniseHeldOutSequences) {
+  const auto& s = streams();
+  auto spec = GestureModelSet::load_file(s.domain.trajectories_file);
+  ASSERT_TRUE(spec) << spec.error().message;
+  auto models = train_from_labelled(*spec, s.domain, s.parents);
+  ASSERT_TRUE(models) << models.error().message;
+  auto learned = learn_context_areas(s.domain, s.parents, {});
+  ASSERT_TRUE(learned) << learned.error().message;
+  const auto a = recognised_by(*models), b = recognised_by(*models, learned->domain);
+  for (const auto& area : learned->areas) std::cout << describe(area) << "\n";
+  // Measured: Pick down's object ahead within -29.3..15.6 deg and 30.7 px while the hand
+  // approaches (hand-set: -35..35, 55 px), within 6.4 px while it comes down (hand-set 8).
+  ASSERT_EQ(learned->areas.size(), 5u);
+  EXPECT_EQ(describe(learned->areas[0]),
+            "Pick down step 1: relative -29.3..15.6 deg, radius 30.7 px from 223 frames");
+  EXPECT_EQ(describe(learned->areas[1]),
+            "Pick down step 2: absolute -180.0..180.0 deg, radius 6.4 px from 267 frames");
+  // Held-out persons 101-103 (N = 1000), measured: hand-set areas 27 of 36 parents, Pick/Place
+  // right 0.917, 17 of 18 objects; learned areas 27 of 36, 0.958, 18 of 18.
+  EXPECT_GE(b.pick_place_rate(), a.pick_place_rate());
+  EXPECT_GE(b.picks_object, a.picks_object);
+  EXPECT_EQ(b.picks_object, 18);
+  std::cout << "hand-set areas: parents " << a.parent_rate() << ", pick/place "
+            << a.pick_place_rate() << ", picked object " << a.picks_object << " of " << a.picks
+            << "; learned: " << b.parent_rate() << ", " << b.pick_place_rate() << ", "
             << b.picks_object << " of " << b.picks << "\n";
 }

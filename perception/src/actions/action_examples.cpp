@@ -177,6 +177,7 @@ Result<LabelledStream> read_labelled_stream(std::istream& in, const std::string&
   out.source = source;
   core::JsonLinesReader reader(in, source);
   std::string line;
+  std::vector<reasoning::SceneObject> objects;  // the last objects line's
   while (reader.next(line)) {
     const std::string at = source + ":" + std::to_string(reader.line_number()) + ": ";
     json j;
@@ -198,6 +199,7 @@ Result<LabelledStream> read_labelled_stream(std::istream& in, const std::string&
     }
     auto observation = reasoning::parse_observation_line(line);
     if (!observation) return Error{at + observation.error().message};
+    if (observation->stream == reasoning::StreamKind::objects) objects = observation->objects;
     if (observation->stream != reasoning::StreamKind::hands) continue;
     std::array<bool, 2> seen{false, false};
     std::array<double, 2> left{0, 0}, right{0, 0};
@@ -217,6 +219,7 @@ Result<LabelledStream> read_labelled_stream(std::istream& in, const std::string&
     out.t.push_back(observation->t);
     out.left.push_back(left);
     out.right.push_back(right);
+    out.objects.push_back(objects);
   }
   if (out.t.empty()) return Error{source + ": no hands line"};
   for (const auto* list : {&out.children, &out.parents})

@@ -4,8 +4,9 @@
 //
 // A labelled stream is JSON Lines: the `hands` stream of docs/streams.md (every hand of the domain
 // on every line, t increasing) plus label lines that mark segments of it. `objects` lines may be in
-// the same file (the recogniser reads them; training ignores them), so a labelled file is also
-// a stream `werkbank actions recognize` takes. A label line is
+// the same file (the recogniser reads them; the trajectory training ignores them, the context
+// areas are learned from them), so a labelled file is also a stream `werkbank actions
+// recognize` takes. A label line is
 //
 //   {"t":1.04,"stream":"label","end":1.60,"hand":"right","child":"Pick down","parent":"Pick",
 //    "object":"o5"}
@@ -41,6 +42,7 @@
 #include "werkbank/perception/actions/action_model.hpp"
 #include "werkbank/perception/activities/gesture_model.hpp"
 #include "werkbank/perception/activities/put_screw.hpp"
+#include "werkbank/reasoning/observation.hpp"
 
 namespace werkbank::perception {
 
@@ -62,6 +64,9 @@ struct LabelledStream {
   std::string source;                              // the file name, for messages
   std::vector<double> t;                           // per hands frame
   std::vector<std::array<double, 2>> left, right;  // per hands frame (a missing hand: zeros)
+  // Per hands frame: the objects of the last objects line at or before it (none before the
+  // first), where the labelled objects lay (learned_context.hpp).
+  std::vector<std::vector<reasoning::SceneObject>> objects;
   std::vector<LabelledSegment> children, parents;
 };
 

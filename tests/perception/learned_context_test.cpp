@@ -1,0 +1,112 @@
+// Context areas learned from labelled recordings (learned_context.hpp) on a hand-made example
+// whose answer is known.
+#include "werkbank/perception/actions/learned_context.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "werkbank/core/data_files.hpp"
+
+using namespace werkbank;
+using namespace werkbank::perception;
+
+namespace {
+
+// The right hand moves along +x at 2 px per frame (x = 20 + 2 f, y = 50) for 24 frames; one
+// Pick of o5 labelled at the parent level over frames 0-19 (found children: Pick down over
+// the first frames). To pin Pick down's steps the child is labelled too: frames 0-19. The
+// object lies, per frame of Pick down, at the hand plus (r, θ) relative to the direction of
+// motion: frames 6-11 (u in (0.3, 0.6], the domain's relative step 1) at θ = -20, -12, -4, 4,
+// 12, 20 degrees and r = 30, 35, … 55 px; frames 12-19 (the absolute step 2) at r = 2, 3, … 9
+// px, θ = 90 degrees.
+std::string hand_made_stream() {
+  std::ostringstream s;
+  s.precision(17);
+  s << R"({"t":0,"stream":"label","end":0.8,"hand":"right","child":"Pick down","parent":"Pick","object":"o5"})"
+    << "\n"
+    << R"({"t":0,"stream":"label","end":0.96,"hand":"right","parent":"Pick","object":"o5"})"
+    << "\n";
+  for (int f = 0; f < 24; ++f) {
+    const double t = f / 25.0, hx = 20 + 2 * f, hy = 50;
+    double r = 60, theta = 0;
+    if (f >= 6 && f <= 11) r = 30 + 5 * (f - 6), theta = -20 + 8 * (f - 6);
+    if (f >= 12) r = 2 + (f - 12), theta = 90;
+    const double a = theta * std::numbers::pi / 180;
+    s << "{\"t\":" << t << ",\"stream\":\"objects\",\"objects\":[{\"id\":\"o5\",\"type\":\"cube\","
+      << "\"x\":" << hx + r * std::cos(a) << ",\"y\":" << hy + r * std::sin(a) << "}]}\n";
+    s << "{\"t\":" << t << ",\"stream\":\"hands\",\"hands\":[{\"hand\":\"left\",\"x\":10,\"y\":10},"
+      << "{\"hand\":\"right\",\"x\":" << hx << ",\"y\":" << hy << "}]}\n";
+  }
+  return s.str();
+}
+
+struct Learned {
+  ActionDomain domain;
+  Result<LearnedContext> learned;
+};
+
+Learned learn(double coverage) {
+  auto domain = ActionDomain::load(data_file("domains/construction/actions.json"));
+  EXPECT_TRUE(domain) << domain.error().message;
+  std::istringstream in(hand_made_stream());
+  auto stream = read_labelled_stream(in, "hand-made.jsonl", *domain);
+  EXPECT_TRUE(stream) << stream.error().message;
+  ContextLearningOptions o;
+  o.coverage = coverage;
+  return {*domain, learn_context_areas(*domain, {*stream}, o)};
+}
+
+}  // namespace
+
+TEST(LearnedContext, AllFramesGiveTheExtremeAnglesAndTheLargestDistance) {
+  const auto [domain, learned] = learn(1.0);
+  ASSERT_TRUE(learned) << learned.error().message;
+  ASSERT_EQ(learned->areas.size(), 2u);
+  const auto& relative = learned->areas[0];
+  EXPECT_EQ(relative.child, "Pick down");
+  EXPECT_EQ(relative.step, 1u);
+  EXPECT_EQ(relative.frames, 6);
+  EXPECT_EQ(relative.area.orientation, ContextOrientation::relative);
+  EXPECT_NEAR(relative.area.alpha, -20.0, 1e-9);
+  EXPECT_NEAR(relative.area.beta, 20.0, 1e-9);
+  EXPECT_NEAR(relative.area.radius, 55.0, 1e-9);
+  const auto& absolute = learned->areas[1];
+  EXPECT_EQ(absolute.step, 2u);
+  EXPECT_EQ(absolute.frames, 8);
+  EXPECT_EQ(absolute.area.orientation, ContextOrientation::absolute);
+  EXPECT_DOUBLE_EQ(absolute.area.alpha, -180.0);
+  EXPECT_DOUBLE_EQ(absolute.area.beta, 180.0);
+  EXPECT_NEAR(absolute.area.radius, 9.0, 1e-9);
+  // In the domain the recogniser runs: the learned geometry in place of the hand-set 55 px
+  // and 8 px, the irrelevant first step and the other children as they were.
+  const auto& pick_down = learned->domain.children[0].context;
+  EXPECT_NEAR(pick_down[1].area.radius, 55.0, 1e-9);
+  EXPECT_NEAR(pick_down[1].area.alpha, -20.0, 1e-9);
+  EXPECT_NEAR(pick_down[2].area.radius, 9.0, 1e-9);
+  EXPECT_EQ(pick_down[0].importance, ContextImportance::irrelevant);
+  EXPECT_EQ(describe(relative),
+            "Pick down step 1: relative -20.0..20.0 deg, radius 55.0 px from 6 frames");
+}
+
+TEST(LearnedContext, CoverageTakesTheQuantilesAboutTheMeanAngle) {
+  const auto [domain, learned] = learn(0.8);
+  ASSERT_TRUE(learned) << learned.error().message;
+  ASSERT_EQ(learned->areas.size(), 2u);
+  // Six angles -20 … 20 (step 8): the quantiles 0.1 and 0.9 lie half a step inside the ends
+  // (position 0.5 and 4.5 of 0..5): -16 and 16; distances 30 … 55: the quantile 0.8 at
+  // position 4 is 50. Eight distances 2 … 9: position 5.6, 7.6.
+  EXPECT_NEAR(learned->areas[0].area.alpha, -16.0, 1e-9);
+  EXPECT_NEAR(learned->areas[0].area.beta, 16.0, 1e-9);
+  EXPECT_NEAR(learned->areas[0].area.radius, 50.0, 1e-9);
+  EXPECT_NEAR(learned->areas[1].area.radius, 7.6, 1e-9);
+}
+
+TEST(LearnedContext, BadOptionsAreNamed) {
+  ContextLearningOptions o;
+  o.coverage = 1.5;
+  EXPECT_EQ(o.validate().error().message,
+            "context learning coverage must be in (0, 1], got 1.500000");
+}
