@@ -4,8 +4,9 @@
 //
 // A labelled stream is JSON Lines: the `hands` stream of docs/streams.md (every hand of the domain
 // on every line, t increasing) plus label lines that mark segments of it. `objects` lines may be in
-// the same file (the recogniser reads them; training ignores them), so a labelled file is also
-// a stream `werkbank actions recognize` takes. A label line is
+// the same file (the recogniser reads them; the trajectory training ignores them, the context
+// areas are learned from them), so a labelled file is also a stream `werkbank actions
+// recognize` takes. A label line is
 //
 //   {"t":1.04,"stream":"label","end":1.60,"hand":"right","child":"Pick down","parent":"Pick",
 //    "object":"o5"}
@@ -22,6 +23,8 @@
 //   Screw R, Screw LR) makes one Put/Screw example from the end of its first child segment to
 //   its own end, as the recogniser classifies a Connect (put_screw.hpp).
 // - "object" (optional): the id of the object the action manipulated, for readers.
+// Parent labels alone are enough: a parent segment with no child label of its hand inside it
+// gets its child segments found at the hand's velocity minima (find_child_segments).
 //
 // A malformed line, an unknown model or hand, a child outside its parent, or a segment that
 // holds no hands frame is an error naming the file and line.
@@ -39,6 +42,7 @@
 #include "werkbank/perception/actions/action_model.hpp"
 #include "werkbank/perception/activities/gesture_model.hpp"
 #include "werkbank/perception/activities/put_screw.hpp"
+#include "werkbank/reasoning/observation.hpp"
 
 namespace werkbank::perception {
 
@@ -60,6 +64,9 @@ struct LabelledStream {
   std::string source;                              // the file name, for messages
   std::vector<double> t;                           // per hands frame
   std::vector<std::array<double, 2>> left, right;  // per hands frame (a missing hand: zeros)
+  // Per hands frame: the objects of the last objects line at or before it (none before the
+  // first), where the labelled objects lay (learned_context.hpp).
+  std::vector<std::vector<reasoning::SceneObject>> objects;
   std::vector<LabelledSegment> children, parents;
 };
 
@@ -79,8 +86,24 @@ struct ActionExamples {
 Result<ActionExamples> action_examples(const LabelledStream& stream, const ActionDomain& domain,
                                        const GestureModelSet& spec);
 
-// p. 100: trains `spec` from the child segments of `streams` and, when they hold Connects with
-// a type, the Put/Screw references (reject_factor as train_connect_classifier).
+// The child segments of every parent segment of `stream` that has no child label of its hand
+// inside it, found at velocity minima: a parent of k children in a chain is cut at the k - 1
+// frames where the hand moves slowest (speed in px per frame, averaged over the frame and its
+// two neighbours, below `rest_speed` counted as rest; the least sum over the cuts by dynamic
+// programming, of equal sums the latest cuts: a child starts where the hand sets off after a
+// rest), each child at least `min_frames` frames long. Why velocity minima and not a Viterbi
+// alignment over the child models: parent labels alone give no child model to align with, and
+// the construction's children meet where the hand is slowest (it turns at the part it grasps
+// or puts down, and rests while the hands join the parts). A "both" parent is cut where the
+// two hands' summed speed is least, its children "both" as the generator labels them. The
+// found segments carry the parent's line, object and hand. An error when a parent without
+// child labels branches (the order of its children is not known) or is too short for them.
+Result<LabelledStream> find_child_segments(LabelledStream stream, const ActionDomain& domain,
+                                           int min_frames = 3, double rest_speed = 0.5);
+
+// p. 100: trains `spec` from the child segments of `streams` (found by find_child_segments
+// where only the parent is labelled) and, when they hold Connects with a type, the Put/Screw
+// references (reject_factor as train_connect_classifier).
 Result<GestureModelSet> train_from_labelled(const GestureModelSet& spec, const ActionDomain& domain,
                                             const std::vector<LabelledStream>& streams,
                                             double reject_factor = 3.0);
