@@ -33,6 +33,8 @@ void setup_run(CLI::App* skin, Invocation& invocation) {
   run->add_option("--out", ra->out, "Folder for overlay and label images");
   run->add_option("--options", ra->options, "Options file (default data/skin/options.json)");
   run->add_option("--max-frames", ra->max_frames, "Stop after N frames");
+  run->add_option("--fps", ra->fps, "Frame rate of INPUT, Hz (default: a video's own, else 25)")
+      ->check(CLI::PositiveNumber);
   run->add_option("--wave-seconds", ra->wave_seconds, "Length of the waving-hands initialisation");
   run->add_flag("--jsonl", ra->jsonl,
                 "Write the regions stream (JSON Lines, docs/streams.md) for `werkbank track -`");

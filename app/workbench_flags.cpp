@@ -32,6 +32,12 @@ void add_source_flags(CLI::App* cmd, pipeline::SourceOptions& o) {
                   "Person camera: a video, an image folder, a camera index, or (with "
                   "--person-stream) a recorded regions/hands stream, - for stdin")
       ->group("Sources");
+  cmd->add_option(
+         "--fps", o.fps,
+         "Frame rate of --person in Hz (default: a video's own rate, else 25, the thesis's "
+         "camera; an image folder taken at 12 Hz needs --fps 12)")
+      ->check(CLI::PositiveNumber)
+      ->group("Sources");
   cmd->add_option("--person-stream", o.person_stream,
                   "What --person delivers: image (default), regions or hands")
       ->group("Sources");

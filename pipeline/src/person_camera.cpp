@@ -4,6 +4,7 @@
 // chain (`skin run --jsonl | track - | gestures recognise -`) write and read the same lines.
 #include "werkbank/pipeline/person_camera.hpp"
 
+#include <cstdio>
 #include <map>
 #include "werkbank/core/data_files.hpp"
 
@@ -141,7 +142,45 @@ StageContract TrackingStage::declared() {
 
 std::vector<ImageHands> TrackingStage::process(const RegionsFrame& regions, double t) {
   // The hands `werkbank track` writes for the same regions.
-  return {ImageHands{t, perception::hand_observations(impl_->tracker.step(regions.regions))}};
+  const double area = static_cast<double>(regions.width) * regions.height;
+  return {ImageHands{t, perception::hand_observations(impl_->tracker.step(regions.regions, area))}};
+}
+
+// --- hand evidence ------------------------------------------------------------------------
+
+void HandEvidence::see(const std::vector<reasoning::HandObservation>& hands) {
+  for (const auto& h : hands) {
+    if (!h.score) continue;
+    auto& scores = scores_[h.hand == reasoning::Hand::left ? 0 : 1];
+    scores.push_back(*h.score);
+    if (static_cast<int>(scores.size()) > frames_) scores.erase(scores.begin());
+  }
+}
+
+std::optional<double> HandEvidence::score(reasoning::Hand hand) const {
+  const auto& scores = scores_[hand == reasoning::Hand::left ? 0 : 1];
+  if (scores.empty()) return std::nullopt;
+  double sum = 0;
+  for (double s : scores) sum += s;
+  return sum / static_cast<double>(scores.size());
+}
+
+std::optional<double> HandEvidence::both() const {
+  const auto left = score(reasoning::Hand::left), right = score(reasoning::Hand::right);
+  if (left && right) return std::min(*left, *right);
+  return left ? left : right;
+}
+
+std::string HandSummary::no_hand_note(double min_hand_score) const {
+  if (images == 0 || !scored || hand_frames > 0) return "";
+  char scores[64];
+  std::snprintf(scores, sizeof scores, "%.2f; the best was %.2f", min_hand_score, best);
+  std::string note = "the person camera found no hand in its " + std::to_string(images) +
+                     " images (no tracked region's hand score reached " + scores + ")";
+  if (rejected > 0)
+    note += ", so its " + std::to_string(rejected) + " recognised activit" +
+            (rejected == 1 ? "y was" : "ies were") + " rejected";
+  return note;
 }
 
 // --- activity recognition ---------------------------------------------------------------
@@ -150,6 +189,15 @@ struct ActivityStage::Impl {
   perception::ActivityRecogniser recogniser;
   HandPair hands;
   bool stepped = false;  // the recogniser has seen a frame
+  HandEvidence evidence;
+  double min_hand_score = 0.5;
+  int rejected = 0;
+
+  // The activity's hand score (its acting hand's, the lower of both for a two-handed one);
+  // nullopt when the hands carry no scores.
+  std::optional<double> hand_score(const reasoning::ActivityObservation& a) const {
+    return a.hand ? evidence.score(*a.hand) : evidence.both();
+  }
 };
 
 ActivityStage::ActivityStage(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -173,7 +221,10 @@ Result<ActivityStage> ActivityStage::create(const PersonCameraOptions& options) 
   return ActivityStage(std::make_unique<Impl>(
       Impl{perception::ActivityRecogniser(std::move(models).value(), std::move(domain).value()),
            {},
-           false}));
+           false,
+           HandEvidence(options.hand_evidence_frames),
+           options.min_hand_score,
+           0}));
 }
 
 StageContract ActivityStage::declared() {
@@ -182,6 +233,7 @@ StageContract ActivityStage::declared() {
 
 std::vector<reasoning::Observation> ActivityStage::process(const ImageHands& hands, double t) {
   impl_->hands.see(hands.hands);
+  impl_->evidence.see(hands.hands);
   const auto both = impl_->hands.positions();
   if (!both) return {};
   impl_->stepped = true;
@@ -193,6 +245,12 @@ std::vector<reasoning::Observation> ActivityStage::process(const ImageHands& han
     o.t = e.recognition.t;
     o.stream = reasoning::StreamKind::activity;
     o.activity = e.activity;
+    // No hands, no actions: an activity of regions that were no hands is dropped.
+    o.activity.hand_score = impl_->hand_score(o.activity);
+    if (o.activity.hand_score && *o.activity.hand_score < impl_->min_hand_score) {
+      ++impl_->rejected;
+      continue;
+    }
     out.push_back(std::move(o));
   }
   return out;
@@ -299,6 +357,8 @@ std::vector<std::string> ActionStage::trace_lines() const {
 }
 
 const std::optional<UnifiedAreasFrame>& ActionStage::last_areas() const { return impl_->areas; }
+
+int ActivityStage::rejected() const { return impl_->rejected; }
 
 std::vector<ActivityStage::EndProbability> ActivityStage::end_probabilities() const {
   std::vector<EndProbability> out;

@@ -54,7 +54,7 @@ Status segment_skin(const SkinRunOptions& a, std::ostream& out, const LineSink& 
   camera.skin_init = a.init;
   camera.skin_pictures = a.out;
   camera.skin_frame_names = true;
-  auto source = VideoSource::open(a.input, Camera::person, a.max_frames);
+  auto source = VideoSource::open(a.input, Camera::person, a.max_frames, a.fps);
   if (!source) return source.error();
   const int total = source.value()->total();
   camera.skin_init_retries = total != 1;  // a single image has no later frame

@@ -147,9 +147,11 @@ VideoSource::VideoSource(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 VideoSource::~VideoSource() = default;
 
 Result<std::unique_ptr<VideoSource>> VideoSource::open(const std::string& spec, Camera camera,
-                                                       int max_frames) {
+                                                       int max_frames, double fps) {
   auto frames = perception::FrameSource::open(spec);
   if (!frames) return frames.error();
+  if (fps != 0)
+    if (auto set = frames.value().set_fps(fps); !set) return set.error();
   return std::unique_ptr<VideoSource>(new VideoSource(
       std::make_unique<Impl>(Impl{std::move(frames).value(), camera, max_frames, 0})));
 }

@@ -25,6 +25,12 @@ Status WorkbenchOptions::validate() const {
   if (!(activity_window >= 0))
     return Status::failure("workbench.activity_window must be >= 0, got " +
                            std::to_string(activity_window));
+  if (!(person_camera.min_hand_score >= 0 && person_camera.min_hand_score <= 1))
+    return Status::failure("person_camera.min_hand_score must be in [0,1], got " +
+                           std::to_string(person_camera.min_hand_score));
+  if (person_camera.hand_evidence_frames < 1)
+    return Status::failure("person_camera.hand_evidence_frames must be >= 1, got " +
+                           std::to_string(person_camera.hand_evidence_frames));
   return ok_status();
 }
 
@@ -109,6 +115,28 @@ struct Workbench::Impl {
   ActionFrame action_frame;
   std::vector<StageTiming> timings;  // in the order the stages first ran
   int person_frames = 0;
+  HandSummary hand_summary;  // the person camera's hands (Workbench::person_camera)
+  HandEvidence hand_evidence{options.person_camera.hand_evidence_frames};
+
+  // One hands frame into the summary: a frame with a hand when either hand's evidence
+  // reaches the activities' min_hand_score.
+  void count_hands(const ImageHands& hands) {
+    ++hand_summary.hands_frames;
+    hand_evidence.see(hands.hands);
+    double best = -1;
+    for (auto h : {reasoning::Hand::left, reasoning::Hand::right})
+      if (const auto s = hand_evidence.score(h)) best = std::max(best, *s);
+    if (best < 0) return;
+    hand_summary.scored = true;
+    hand_summary.best = std::max(hand_summary.best, best);
+    if (best >= options.person_camera.min_hand_score) ++hand_summary.hand_frames;
+  }
+
+  HandSummary person_camera() const {
+    HandSummary s = hand_summary;
+    if (activity) s.rejected = activity->rejected();
+    return s;
+  }
 
   // Runs `process` (one stage's call) and adds its wall time to the stage's timing.
   template <typename S, typename F>
@@ -206,9 +234,18 @@ struct Workbench::Impl {
     nlohmann::json stages = nlohmann::json::array();
     for (const auto& s : timings)
       stages.push_back({{"stage", s.stage}, {"seconds", s.seconds}, {"calls", s.calls}});
+    nlohmann::json timing{{"bench", bench()}, {"stages", stages}};
+    if (const auto h = person_camera(); h.images > 0 || h.hands_frames > 0)
+      timing["person_camera"] = {
+          {"images", h.images},
+          {"hands_frames", h.hands_frames},
+          {"hand_frames", h.hand_frames},
+          {"best_hand_score", h.scored ? nlohmann::json(h.best) : nlohmann::json()},
+          {"rejected", h.rejected},
+          {"no_hand", h.no_hand_note(options.person_camera.min_hand_score)}};
     const auto file = options.record / "timings.json";
     std::ofstream out(file);
-    out << nlohmann::json{{"bench", bench()}, {"stages", stages}}.dump(1) << '\n';
+    out << timing.dump(1) << '\n';
     if (!out) return Status::failure("cannot write the recording " + file.string());
     return ok_status();
   }
@@ -348,6 +385,7 @@ struct Workbench::Impl {
 
   Status hands(const ImageHands& hands) {
     if (tap) tap(hands);
+    count_hands(hands);
     if (auto s = record(StreamType::hands, reasoning::to_json_line(hands.t, hands.hands)); !s)
       return s;
     if (!activity && !actions) return unread(StreamType::hands);
@@ -405,6 +443,7 @@ struct Workbench::Impl {
     if (auto s = record_image(image); !s) return s;
     if (auto s = record_frame(image); !s) return s;
     if (!skin) return unread(StreamType::image, "person-camera images");
+    ++hand_summary.images;
     const auto found = timed(*skin, [&] { return skin->process(image, image.t); });
     if (auto s = skin->take_failure(); !s) return s;
     for (const auto& r : found)
@@ -610,6 +649,8 @@ const std::vector<std::string>& Workbench::problems() const { return impl_->prob
 const std::vector<StageTiming>& Workbench::stage_timings() const { return impl_->timings; }
 
 const std::vector<StageContract>& Workbench::stages() const { return impl_->stages; }
+
+HandSummary Workbench::person_camera() const { return impl_->person_camera(); }
 
 void Workbench::on_action_frame(ActionFrame frame) { impl_->action_frame = std::move(frame); }
 

@@ -54,7 +54,7 @@ Result<std::unique_ptr<Source>> person_source(const SourceOptions& o) {
   using Opened = Result<std::unique_ptr<Source>>;
   const auto stream = stream_type_from_string(o.person_stream);
   if (stream == StreamType::image) {
-    auto video = VideoSource::open(o.person);
+    auto video = VideoSource::open(o.person, Camera::person, 0, o.fps);
     if (!video) return video.error();
     return std::unique_ptr<Source>(std::move(video).value());
   }

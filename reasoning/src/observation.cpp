@@ -87,6 +87,11 @@ Result<Observation> parse_observation_line(std::string_view line) {
     }
     a.action = detail::string_field(j, "action");
     a.connect = detail::string_field(j, "connect");
+    if (j.contains("hand_score")) {
+      auto p = number_field(j, "hand_score", "the activity");
+      if (!p) return p.error();
+      a.hand_score = *p;
+    }
   } else if (stream == "table") {
     o.stream = StreamKind::table;
     o.table.t = o.t;
@@ -115,7 +120,13 @@ Result<Observation> parse_observation_line(std::string_view line) {
       if (!x) return x.error();
       auto y = number_field(hj, "y", where);
       if (!y) return y.error();
-      o.hands.push_back({*hand, {*x, *y}});
+      std::optional<double> score;
+      if (hj.contains("score")) {
+        auto s = number_field(hj, "score", where);
+        if (!s) return s.error();
+        score = *s;
+      }
+      o.hands.push_back({*hand, {*x, *y}, score});
     }
   } else if (stream == "objects") {
     o.stream = StreamKind::objects;
@@ -203,14 +214,17 @@ std::string to_json_line(double t, const ActivityObservation& activity) {
   if (activity.hand) j["hand"] = std::string(to_string(*activity.hand));
   if (!activity.action.empty()) j["action"] = activity.action;
   if (!activity.connect.empty()) j["connect"] = activity.connect;
+  if (activity.hand_score) j["hand_score"] = std::round(*activity.hand_score * 1000) / 1000;
   return j.dump();
 }
 
 std::string to_json_line(double t, const std::vector<HandObservation>& hands) {
   json j{{"t", t}, {"stream", "hands"}, {"hands", json::array()}};
-  for (const auto& h : hands)
-    j["hands"].push_back(
-        {{"hand", std::string(to_string(h.hand))}, {"x", h.position.x}, {"y", h.position.y}});
+  for (const auto& h : hands) {
+    json hj{{"hand", std::string(to_string(h.hand))}, {"x", h.position.x}, {"y", h.position.y}};
+    if (h.score) hj["score"] = std::round(*h.score * 1000) / 1000;
+    j["hands"].push_back(hj);
+  }
   return j.dump();
 }
 

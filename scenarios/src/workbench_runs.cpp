@@ -145,8 +145,17 @@ int run_workbench(const RunOptions& o, std::ostream& out, std::ostream& err) {
   }
   out << "{\"scene\":" << to_json(bench->scene()) << "}\n";
   out.flush();
-  (o.summary_to_out ? out : err) << summary.text(bench->scene(), interrupted, o.files.record)
-                                 << std::flush;
+  auto& said = o.summary_to_out ? out : err;
+  said << summary.text(bench->scene(), interrupted, o.files.record);
+  // No hands, no actions: say so when the person camera saw none (vtest.avi's street).
+  const auto hands = bench->person_camera();
+  if (const auto note = hands.no_hand_note(wo.person_camera.min_hand_score); !note.empty())
+    said << "werkbank run: " << note << "\n";
+  else if (hands.rejected > 0)
+    said << "werkbank run: " << hands.rejected << " recognised activit"
+         << (hands.rejected == 1 ? "y" : "ies") << " rejected: the hand score stayed below "
+         << wo.person_camera.min_hand_score << "\n";
+  said << std::flush;
   if (interrupted) return 130;
   return person_failed ? 1 : 0;
 }

@@ -225,4 +225,76 @@ TEST(PersonCameraChain, RealFramesThroughPipes) {
       << r.replay;
 }
 
+fs::path shared_data() {
+  const char* env = std::getenv("WERKBANK_SHARED_DATA");
+  return env ? fs::path(env) : fs::path(WERKBANK_SOURCE_DIR) / ".." / "shared" / "data";
+}
+
+// No hands, no actions (issue 29): OpenCV's street video (pedestrians, no hand near a camera)
+// gave a "Pick/Place R" with p_end 0.999 from specks of skin colour; each activity now carries
+// its hand score and one of regions that were no hands is rejected, and the run says that the
+// person camera found no hand.
+TEST(PersonCameraChain, NoHandsNoActivities) {
+  const fs::path video = shared_data() / "images" / "vtest.avi";
+  if (!fs::exists(video))
+    GTEST_SKIP() << "vtest.avi not found at " << video
+                 << " (OpenCV's street video in ../shared/data/images; set WERKBANK_SHARED_DATA)";
+  const fs::path dir = fresh_dir("werkbank_no_hands");
+  const CommandRun trained =
+      werkbank("gestures train --generated --out '" + (dir / "models.json").string() + "'");
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  const CommandRun run =
+      werkbank("run --person '" + video.string() + "' --models '" + (dir / "models.json").string() +
+               "' --record '" + (dir / "rec").string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(with(lines_of(run.out), R"("event":"activity")").empty()) << run.out;
+  EXPECT_TRUE(has(run.err, "werkbank run: the person camera found no hand in its 795 images"))
+      << run.err;
+  const std::string timings = slurp((dir / "rec" / "timings.json").string());
+  EXPECT_TRUE(has(timings, R"("hand_frames": 0)")) << timings;
+  EXPECT_TRUE(has(timings, R"("images": 795)")) << timings;
+  // The video's own frame rate (10 Hz, cv::CAP_PROP_FPS): the second frame at 0.1 s.
+  const auto images = lines_of(slurp((dir / "rec" / "image.jsonl").string()));
+  ASSERT_GE(images.size(), 2u);
+  EXPECT_TRUE(has(images[1], R"("t":0.100000)")) << images[1];
+}
+
+// A generated person's activities carry the hand score that let them through.
+TEST(PersonCameraChain, GeneratedActivitiesCarryTheirHandScore) {
+  const fs::path dir = fresh_dir("werkbank_hand_scores");
+  ASSERT_NO_FATAL_FAILURE(generate_person_and_models(dir));
+  const CommandRun run = werkbank("run --person '" + (dir / "frames").string() + "' --models '" +
+                                  (dir / "models.json").string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto activities = with(lines_of(run.out), R"("event":"activity")");
+  ASSERT_EQ(activities.size(), 6u) << run.out;
+  for (const auto& a : activities) EXPECT_TRUE(has(a, R"("hand_score":1.0)")) << a;
+  EXPECT_FALSE(has(run.err, "no hand")) << run.err;
+}
+
+// An image folder's frames at 25 Hz unless --fps says otherwise; a video's at its own rate
+// unless --fps says otherwise.
+TEST(PersonCameraChain, FrameRateOfFoldersAndVideos) {
+  const fs::path dir = fresh_dir("werkbank_fps");
+  const CommandRun frames =
+      werkbank("sim person --person 7 --out '" + (dir / "frames").string() + "'");
+  ASSERT_EQ(frames.exit_code, 0) << frames.err;
+  const auto second_image = [&](const std::string& flags, const std::string& person) {
+    const fs::path rec = dir / ("rec" + std::to_string(std::hash<std::string>{}(flags + person)));
+    const CommandRun run =
+        werkbank("run --person '" + person + "' " + flags + " --record '" + rec.string() + "'");
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    const auto images = lines_of(slurp((rec / "image.jsonl").string()));
+    return images.size() >= 2 ? images[1] : std::string();
+  };
+  const std::string folder = (dir / "frames").string();
+  EXPECT_TRUE(has(second_image("", folder), R"("t":0.040000)"));
+  EXPECT_TRUE(has(second_image("--fps 12", folder), R"("t":0.083333)"));
+  const CommandRun bad = werkbank("run --person '" + folder + "' --fps 0");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  const fs::path video = shared_data() / "images" / "vtest.avi";
+  if (!fs::exists(video)) GTEST_SKIP() << "vtest.avi not found at " << video;
+  EXPECT_TRUE(has(second_image("--fps 20", video.string()), R"("t":0.050000)"));
+}
+
 }  // namespace

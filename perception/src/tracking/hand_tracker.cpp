@@ -14,6 +14,8 @@ Status TrackerOptions::validate() const {
     return Status::failure("tracker options: merge_area_fraction must be >= 0");
   if (!(process_noise > 0 && measurement_noise > 0))
     return Status::failure("tracker options: process and measurement noise must be > 0");
+  if (!(min_area_share > 0 && min_area_share <= 1))
+    return Status::failure("tracker options: min_area_share must be in (0,1]");
   return ok_status();
 }
 
@@ -55,7 +57,8 @@ std::vector<std::pair<int, int>> region_pixels(const TrackerRegion& r) {
 }
 }  // namespace
 
-HandsFrame HandTracker::step(const std::vector<TrackerRegion>& regions) {
+HandsFrame HandTracker::step(const std::vector<TrackerRegion>& regions, double image_area) {
+  image_area_ = image_area;
   // 1. Every filter predicts and takes the nearest region within the gate.
   std::vector<int> assigned(tracks_.size(), -1);
   std::vector<std::array<double, 2>> previous(tracks_.size());
@@ -172,20 +175,27 @@ HandsFrame HandTracker::step(const std::vector<TrackerRegion>& regions) {
   HandsFrame out;
   out.frame = frame_++;
   for (const auto& t : tracks_) {
-    if (t.id == left_id_) out.left = {true, t.id, t.x, t.y};
-    if (t.id == right_id_) out.right = {true, t.id, t.x, t.y};
+    if (t.id == left_id_) out.left = {true, t.id, t.x, t.y, hand_score(t)};
+    if (t.id == right_id_) out.right = {true, t.id, t.x, t.y, hand_score(t)};
   }
   return out;
 }
 
+double HandTracker::hand_score(const Track& t) const {
+  if (!(image_area_ > 0)) return -1;
+  if (t.misses > 0) return 0;
+  return std::min(1.0, t.area / (image_area_ * options_.min_area_share));
+}
+
 namespace {
-double hand_score(const Track& t) { return t.lifetime * (1 + t.max_distance); }
+double selection_score(const Track& t) { return t.lifetime * (1 + t.max_distance); }
 }  // namespace
 
 const Track* HandTracker::best_track() const {
   const Track* best = nullptr;
   for (const auto& t : tracks_)
-    if (!t.face && t.misses == 0 && (best == nullptr || hand_score(t) > hand_score(*best)))
+    if (!t.face && t.misses == 0 &&
+        (best == nullptr || selection_score(t) > selection_score(*best)))
       best = &t;
   return best;
 }
@@ -207,7 +217,7 @@ void HandTracker::select_hands() {
     if (!t.face && t.id != left_id_ && t.id != right_id_ && t.misses == 0 && t.lifetime >= 3)
       candidates.push_back(&t);
   std::sort(candidates.begin(), candidates.end(), [](const Track* a, const Track* b) {
-    const double sa = hand_score(*a), sb = hand_score(*b);
+    const double sa = selection_score(*a), sb = selection_score(*b);
     return sa != sb ? sa > sb : a->id < b->id;
   });
   if (left_id_ < 0 && right_id_ < 0 && candidates.size() >= 2) {
@@ -229,8 +239,12 @@ void HandTracker::select_hands() {
 
 std::vector<reasoning::HandObservation> hand_observations(const HandsFrame& h) {
   std::vector<reasoning::HandObservation> out;
-  if (h.left.valid) out.push_back({reasoning::Hand::left, {h.left.x, h.left.y}});
-  if (h.right.valid) out.push_back({reasoning::Hand::right, {h.right.x, h.right.y}});
+  const auto score = [](const HandState& s) {
+    return s.score >= 0 ? std::optional<double>(s.score) : std::nullopt;
+  };
+  if (h.left.valid) out.push_back({reasoning::Hand::left, {h.left.x, h.left.y}, score(h.left)});
+  if (h.right.valid)
+    out.push_back({reasoning::Hand::right, {h.right.x, h.right.y}, score(h.right)});
   return out;
 }
 

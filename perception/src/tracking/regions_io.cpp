@@ -65,6 +65,10 @@ std::string to_json_line(const RegionsFrame& f) {
   }
   line["regions"] = regions;
   if (f.training_pixels >= 0) line["training_pixels"] = f.training_pixels;
+  if (f.width > 0 && f.height > 0) {
+    line["width"] = f.width;
+    line["height"] = f.height;
+  }
   if (!f.note.empty()) line["note"] = f.note;
   return line.dump();
 }
@@ -88,6 +92,11 @@ Result<std::optional<RegionsFrame>> parse_regions_line(std::string_view text) {
   if (j.contains("training_pixels") && j["training_pixels"].is_number_integer())
     f.training_pixels = j["training_pixels"].get<int>();
   if (j.contains("note") && j["note"].is_string()) f.note = j["note"].get<std::string>();
+  if (j.contains("width") && j["width"].is_number_integer() && j.contains("height") &&
+      j["height"].is_number_integer()) {
+    f.width = j["width"].get<int>();
+    f.height = j["height"].get<int>();
+  }
   if (!j.contains("regions") || !j["regions"].is_array())
     return Parsed::failure("a regions line needs \"regions\":[{\"cx\":…,\"cy\":…}]");
   const json& rs = j["regions"];
@@ -145,6 +154,8 @@ RegionsFrame regions_frame(const SkinFrame& frame, const std::string& name) {
   f.t = frame.t;
   f.frame = name;
   f.training_pixels = frame.training_pixels;
+  f.width = frame.mask.cols;
+  f.height = frame.mask.rows;
   for (const auto& r : frame.regions) {
     TrackerRegion tr;
     tr.cx = round3(r.x);

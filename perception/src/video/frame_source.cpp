@@ -132,7 +132,7 @@ bool FrameSource::next(cv::Mat& frame, double& t, std::string& name) {
   while (index_ < static_cast<int>(files_.size())) {
     const fs::path p = files_[static_cast<size_t>(index_)];
     frame = cv::imread(p.string(), cv::IMREAD_COLOR);
-    t = index_ / 25.0;
+    t = index_ / fps_;
     name = p.stem().string();
     ++index_;
     if (!frame.empty()) {
@@ -168,7 +168,7 @@ bool FrameSource::next_captured(cv::Mat& frame, double& t, std::string& name) {
     problems_.push_back(input_ + ": " + std::to_string(unreadable) + " unreadable frame" +
                         (unreadable == 1 ? "" : "s") + " before frame " + std::to_string(index_) +
                         " - skipped");
-  t = camera_ ? index_ / 25.0 : index_ / fps_;
+  t = index_ / fps_;
   name = "frame" + std::to_string(index_);
   ++index_;
   ++delivered_;
@@ -193,6 +193,14 @@ int FrameSource::total() const {
   return capture_ ? (camera_ ? -1 : total_) : static_cast<int>(files_.size());
 }
 
-double FrameSource::fps() const { return capture_ && !camera_ ? fps_ : 25.0; }
+double FrameSource::fps() const { return fps_; }
+
+Status FrameSource::set_fps(double fps) {
+  if (!(fps > 0 && fps <= 1000))
+    return Status::failure(name_of_source() + ": the frame rate must be in (0,1000] Hz, got " +
+                           std::to_string(fps));
+  fps_ = fps;
+  return ok_status();
+}
 
 }  // namespace werkbank::perception

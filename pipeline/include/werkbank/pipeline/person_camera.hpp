@@ -83,6 +83,43 @@ struct PersonCameraOptions {
   // A trained two-hand model set (Eq. 5.2 features); "" = the domain's models file, which
   // must then have been trained (`werkbank gestures train`).
   std::filesystem::path gesture_models;
+  // No hands, no actions: a recognised activity is taken only when its acting hand (both for
+  // a two-handed one) was a hand, i.e. the mean hand score of its last hand_evidence_frames
+  // hands frames (HandEvidence) is at least min_hand_score; else it is rejected (counted in
+  // ActivityStage::rejected). A hands stream without scores is not gated.
+  double min_hand_score = 0.5;
+  int hand_evidence_frames = 25;
+};
+
+// The evidence that the tracked hands are hands: per hand the mean of its hand scores
+// (reasoning::HandObservation::score) over the last `frames` hands frames in which it was seen.
+//
+//   HandEvidence evidence(25);
+//   evidence.see(hands.hands);
+//   if (auto s = evidence.score(reasoning::Hand::right); s && *s < 0.5) { /* not a hand */ }
+class HandEvidence {
+ public:
+  explicit HandEvidence(int frames = 25) : frames_(frames) {}
+  void see(const std::vector<reasoning::HandObservation>& hands);
+  // The hand's mean score; nullopt before it was seen with a score.
+  std::optional<double> score(reasoning::Hand hand) const;
+  // The lower of the two hands' scores (a two-handed activity); nullopt when neither has one.
+  std::optional<double> both() const;
+
+ private:
+  int frames_;
+  std::vector<double> scores_[2];  // the last `frames_` scores of left, right
+};
+
+// What the person camera saw of hands over a run (Workbench::person_camera): frames, the hands
+// frames in which some hand's evidence (HandEvidence) reached min_hand_score, the best evidence
+// and the activities rejected for want of a hand. scored = false: no hands frame had scores.
+struct HandSummary {
+  int images = 0, hand_frames = 0, hands_frames = 0, rejected = 0;
+  bool scored = false;
+  double best = 0;
+  // "" or, when images were seen and no hand: why no activity can come of them.
+  std::string no_hand_note(double min_hand_score) const;
 };
 
 // The three stages have the same movable pimpl shape on purpose (`duplicates` pairs them):
@@ -148,6 +185,8 @@ class ActivityStage : public Stage<ImageHands, reasoning::Observation> {
     double p_end = 0;
   };
   std::vector<EndProbability> end_probabilities() const;
+  // Recognised activities dropped because their hand evidence stayed below min_hand_score.
+  int rejected() const;
 
  private:
   struct Impl;

@@ -27,6 +27,7 @@ struct SkinRunOptions {
   std::string model, options;  // "" = data/skin/'s global-model.json and options.json
   std::string out;             // a folder for the overlay and label pictures ("" = none)
   int max_frames = 0;          // > 0: stop after that many frames
+  double fps = 0;              // frame rate, Hz; 0 = a video's own, an image folder's 25
   double wave_seconds = 3.0;   // the waving-hands initialisation
   // The regions stream (docs/streams.md) instead of one readable line per frame.
   bool jsonl = false;

@@ -99,10 +99,11 @@ class VideoSource : public Source {
   // (perception::FrameSource; its messages). Frame times: the video's frame rate, else 25 Hz
   // (the thesis's camera). Its images are `camera`'s: a table camera's enter the Workbench at
   // object recognition (TableObjectStage), a person camera's at skin segmentation.
-  // `max_frames` > 0: the source ends after that many frames.
+  // `max_frames` > 0: the source ends after that many frames. `fps` > 0: frame times at that
+  // rate instead (an image folder's frames taken at 12 Hz, a video that says a wrong rate).
   static Result<std::unique_ptr<VideoSource>> open(const std::string& spec,
                                                    Camera camera = Camera::person,
-                                                   int max_frames = 0);
+                                                   int max_frames = 0, double fps = 0);
   // The frames the source holds (-1: a camera or a video that does not say) and its frame
   // rate (perception::FrameSource).
   int total() const;

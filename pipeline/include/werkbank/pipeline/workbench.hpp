@@ -104,7 +104,9 @@ struct WorkbenchOptions {
   // (with action recognition, per hands frame the unified context areas,
   // perception::to_json_line: {"t":…,"stream":"areas","objects":[…],"classifiers":[…]}),
   // person-frame.ppm (one person-camera frame, the 50th or the first) and, at the end of
-  // run(), timings.json ({"stages":[{"stage","seconds","calls"}]}) and scene.json (the scene,
+  // run(), timings.json ({"stages":[{"stage","seconds","calls"}]}, with a person camera also
+  // "person_camera":{"images","hands_frames","hand_frames","best_hand_score","rejected",
+  // "no_hand"}, person_camera()) and scene.json (the scene,
   // reasoning/scene_io.hpp). "" = no recording.
   std::filesystem::path record;
   // A scene file to start from (reasoning::load_scene; table, hands, history); "" = an empty
@@ -229,6 +231,9 @@ class Workbench {
   const std::vector<std::string>& problems() const;
   // Every stage that ran, in the order it first ran (also the recording's timings.json).
   const std::vector<StageTiming>& stage_timings() const;
+  // What the person camera saw of hands so far (also the recording's timings.json,
+  // "person_camera"): images, hands frames, frames with a hand, rejected activities.
+  HandSummary person_camera() const;
   // The stages create() built (stage_list of the options), in data-flow order.
   const std::vector<StageContract>& stages() const;
   // The database's id of this session's log; nullopt without a database.

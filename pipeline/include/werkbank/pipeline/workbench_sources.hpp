@@ -35,6 +35,9 @@ std::optional<Workbench> open_workbench(const WorkbenchFiles& files, const std::
 struct SourceOptions {
   std::string person;
   std::string person_stream = "image";
+  // The person camera's frame rate (Hz): 0 = a video's own (cv::CAP_PROP_FPS), an image
+  // folder's or a camera's 25 Hz (the thesis's camera).
+  double fps = 0;
   std::vector<std::string> observations;
   int generate = -1;  // a generated session's seed (scenarios::add_sources adds it)
   std::string models, domain, skin_options, skin_model;

@@ -30,6 +30,9 @@ namespace werkbank::reasoning {
 struct HandObservation {
   Hand hand = Hand::left;
   TablePosition position;
+  // The evidence that the tracked region is a hand, in [0,1] (the tracker's hand score,
+  // perception/tracking/hand_tracker.hpp); nullopt when the stream does not say.
+  std::optional<double> score{};
 };
 
 // One object of the symbolic scene Θ_t (thesis Eq. 6.7/6.13) that the integrated action
@@ -56,6 +59,10 @@ struct ActivityObservation {
   std::optional<Hand> hand;  // the acting hand, when the domain names one
   std::string action;        // the domain's symbolic action ("pick_or_place", "connect"), or ""
   std::string connect;       // a Connect's post-processed type ("Put", "Screw L", …), or ""
+  // The evidence that the acting hand(s) were hands: the mean hand score of the last frames
+  // (pipeline::PersonCameraOptions::hand_evidence_frames); nullopt when the hands stream had
+  // no scores.
+  std::optional<double> hand_score{};
 };
 
 enum class StreamKind { table, hands, objects, text, activity, action, other };
@@ -96,11 +103,12 @@ Result<ObservationStream> load_observations(const std::filesystem::path& path);
 // The JSON line of a table frame ({"t":…,"stream":"table","objects":[…]}), as the
 // session generator writes it.
 std::string to_json_line(const TableFrame& frame);
-// {"t":…,"stream":"hands","hands":[{"hand":"left","x":…,"y":…},…]}
+// {"t":…,"stream":"hands","hands":[{"hand":"left","x":…,"y":…[,"score":…]},…]}
 std::string to_json_line(double t, const std::vector<HandObservation>& hands);
 // {"t":…,"stream":"objects","objects":[{"id":…,"type":…,"colour":…,"x":…,"y":…},…]}
 std::string to_json_line(double t, const std::vector<SceneObject>& objects);
-// {"t":…,"event":"activity","parent":…,"p_end":…[,"hand":…][,"action":…][,"connect":…]}
+// {"t":…,"event":"activity","parent":…,"p_end":…[,"hand":…][,"action":…][,"connect":…]
+//  [,"hand_score":…]}
 std::string to_json_line(double t, const ActivityObservation& activity);
 // Any observation in the form parse_observation_line reads back (table, hands, activity;
 // text as {"t":…,"stream":"text","text":…}; an action as {"t":…,"stream":"action","line":…};

@@ -43,6 +43,11 @@ struct TrackerOptions {
   // its filters' last own areas; else it goes to the nearest filter alone and the others
   // count a miss (a hand occluded next to the other must not drag its filter onto it).
   double merge_area_fraction = 0.75;
+  // The hand score of a selected hand in a frame (the evidence that the tracked region is a
+  // hand, in [0,1]): its region's share of the image, over this share, at most 1; 0 in a frame
+  // where its track took no region. A workbench camera sees a hand large: a region smaller
+  // than this is a speck of skin colour (a distant face, a brown patch of a street).
+  double min_area_share = 0.003;
   Status validate() const;
 };
 
@@ -64,6 +69,7 @@ struct HandState {
   bool valid = false;
   int track = -1;
   double x = 0, y = 0;
+  double score = -1;  // the hand score (TrackerOptions::min_area_share); -1 = image size unknown
 };
 struct HandsFrame {
   int frame = 0;
@@ -73,8 +79,12 @@ struct HandsFrame {
 class HandTracker {
  public:
   explicit HandTracker(TrackerOptions options = {});
-  // One frame of regions; returns the two hands after it.
-  HandsFrame step(const std::vector<TrackerRegion>& regions);
+  // One frame of regions; returns the two hands after it. With the image's area (pixels) the
+  // hands carry their hand score.
+  HandsFrame step(const std::vector<TrackerRegion>& regions, double image_area = 0);
+  // The hand score of a track in the last frame (TrackerOptions::min_area_share); -1 when the
+  // image's area is unknown.
+  double hand_score(const Track& track) const;
   const std::vector<Track>& tracks() const { return tracks_; }
   // One hand (a person with one hand in view): of the tracks that took a region this frame
   // (misses == 0) and are not faces, the one with the highest p. 100 score, lifetime x (1 +
@@ -96,10 +106,11 @@ class HandTracker {
   int next_id_ = 1;
   int frame_ = 0;
   int left_id_ = -1, right_id_ = -1;
+  double image_area_ = 0;
 };
 
-// The valid hands of a frame as the `hands` stream's records (left first), for
-// reasoning::to_json_line(t, hands).
+// The valid hands of a frame as the `hands` stream's records (left first, with their hand
+// score when known), for reasoning::to_json_line(t, hands).
 std::vector<reasoning::HandObservation> hand_observations(const HandsFrame& hands);
 
 }  // namespace werkbank::perception

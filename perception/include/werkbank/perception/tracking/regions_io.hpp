@@ -9,7 +9,8 @@
 // a `polygon` (outer contour) or a `pixels` list may follow — the tracker splits merged
 // regions by them (Fig. 5.2); without either the bounding box stands in. The skin
 // segmentation also writes its region features (compactness, eccentricity, moving) and per
-// frame the image name and training pixels; readers ignore fields they do not know.
+// frame the image name, the image's width and height (which give the tracker's hand scores)
+// and training pixels; readers ignore fields they do not know.
 //
 //   core::JsonLinesReader reader(input.stream(), input.name());
 //   while (reader.next(line)) {
@@ -45,6 +46,7 @@ struct RegionsFrame {
   std::string frame;                // the source image's name, or ""
   int training_pixels = -1;         // pixels the skin model was updated with; -1 unknown
   std::string note;                 // why a frame has no regions (e.g. no face found yet)
+  int width = 0, height = 0;        // the image's size in pixels; 0 unknown
 };
 
 std::string to_json_line(const RegionsFrame& frame);

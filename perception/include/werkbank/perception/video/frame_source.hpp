@@ -7,7 +7,9 @@
 //   while (source->next(frame, t, name)) segmenter.process(frame, t);
 //   for (const auto& p : source->take_problems()) std::cerr << p << "\n";
 //
-// Times: a video's own frame rate; image folders and cameras at 25 Hz (the thesis's rate).
+// Times: a video's own frame rate (cv::CAP_PROP_FPS; 25 Hz when it does not say); image
+// folders and cameras at 25 Hz (the thesis's rate); set_fps() gives any source another rate
+// (`werkbank run --fps`).
 // A file-backed fake camera (tests, demos, a machine without a device): when the environment
 // variable WERKBANK_CAMERA_<N> names a video or an image folder, camera index N reads it
 // instead of /dev/video (`WERKBANK_CAMERA_0=/tmp/person werkbank run --person 0`); its
@@ -54,7 +56,11 @@ class FrameSource {
   std::string name() const;
   // Frames in all: -1 for a camera (or a video that does not say).
   int total() const;
+  // The rate the frames' times are counted at (Hz).
   double fps() const;
+  // Frame times at `fps` Hz from now on (a folder's frames were taken at 12 Hz, say); fails
+  // outside (0,1000].
+  Status set_fps(double fps);
 
  private:
   FrameSource();
