@@ -35,6 +35,7 @@ void setup_run(CLI::App* skin, Invocation& invocation) {
   run->add_option("--max-frames", ra->max_frames, "Stop after N frames");
   run->add_option("--fps", ra->fps, "Frame rate of INPUT, Hz (default: a video's own, else 25)")
       ->check(CLI::PositiveNumber);
+  run->add_flag("--moving", ra->moving, "Moving skin, static model (eval hands' chain)");
   run->add_option("--wave-seconds", ra->wave_seconds, "Length of the waving-hands initialisation");
   run->add_flag("--jsonl", ra->jsonl,
                 "Write the regions stream (JSON Lines, docs/streams.md) for `werkbank track -`");

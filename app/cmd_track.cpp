@@ -28,6 +28,8 @@ void setup(CLI::App& root, Invocation& invocation) {
   cmd->add_option("--out", a->out, "Write the hands stream here (default: standard output)");
   cmd->add_option("--generate", *generate, "Track the regions of generated person N instead");
   cmd->add_option("--gate", a->tracker.gate, "Association gate, pixels");
+  cmd->add_option("--selection", a->tracker.selection,
+                  "The two hands: travel (p. 100, default) or area (the largest regions)");
   cmd->add_option("--max-misses", a->tracker.max_misses,
                   "Frames without a region before a track ends");
   on_run(cmd, invocation, [a, generate] {

@@ -32,6 +32,7 @@ std::filesystem::path or_default(const std::filesystem::path& given, std::string
 struct SkinStage::Impl {
   perception::SkinSegmenter segmenter;
   PersonCameraOptions options;
+  perception::MovingSkin motion;
   perception::SkinModel global;  // init global: the model; face: the prior
   // Init face or a face_interval: the detector (on the heap, the segmenter keeps a pointer).
   std::unique_ptr<perception::FaceDetector> detector;
@@ -74,9 +75,17 @@ Result<SkinStage> SkinStage::create(const PersonCameraOptions& options) {
   auto skin =
       perception::SkinOptions::load_file(or_default(options.skin_options, "skin/options.json"));
   if (!skin) return skin.error();
+  if (options.skin_adapt) skin.value().adapt = *options.skin_adapt;
+  if (auto m = options.motion.validate(); !m) return m.error();
   auto segmenter = perception::SkinSegmenter::create(skin.value());
   if (!segmenter) return segmenter.error();
-  auto impl = std::make_unique<Impl>(Impl{std::move(segmenter).value(), options, {}, {}, {}, {}});
+  auto impl = std::make_unique<Impl>(Impl{std::move(segmenter).value(),
+                                          options,
+                                          perception::MovingSkin(options.motion),
+                                          {},
+                                          {},
+                                          {},
+                                          {}});
   if (options.skin_init == "global" || options.skin_init == "face") {
     auto model =
         perception::SkinModel::load_file(or_default(options.skin_model, "skin/global-model.json"));
@@ -100,7 +109,10 @@ StageContract SkinStage::declared() {
 std::vector<RegionsFrame> SkinStage::process(const Image& image, double t) {
   std::vector<RegionsFrame> out;
   if (!impl_->segmenter.initialised() && !impl_->start(image, t, out)) return out;
-  const auto frame = impl_->segmenter.process(image.bgr, t);
+  auto frame = impl_->segmenter.process(image.bgr, t);
+  // Moving skin: the regions of the skin that moved (mode none: every skin region).
+  if (impl_->options.motion.mode != perception::MotionMode::none)
+    frame.regions = impl_->motion.regions(image.bgr, frame.mask);
   // A picture that cannot be written is left out, as a frame without pictures.
   if (!impl_->options.skin_pictures.empty())
     (void)perception::write_skin_pictures(impl_->options.skin_pictures, image.name, image.bgr,
@@ -128,6 +140,7 @@ struct TrackingStage::Impl {
 TrackingStage::TrackingStage(const PersonCameraOptions& options) {
   perception::TrackerOptions tracker;
   tracker.gate = options.tracker_gate;
+  tracker.selection = options.tracker_selection;
   tracker.max_misses = options.tracker_max_misses;
   assert(tracker.validate().ok());
   impl_ = std::make_unique<Impl>(Impl{perception::HandTracker(tracker)});

@@ -54,6 +54,10 @@ Status segment_skin(const SkinRunOptions& a, std::ostream& out, const LineSink& 
   camera.skin_init = a.init;
   camera.skin_pictures = a.out;
   camera.skin_frame_names = true;
+  if (a.moving) {
+    camera.motion.mode = perception::MotionMode::restrict;
+    camera.skin_adapt = false;
+  }
   auto source = VideoSource::open(a.input, Camera::person, a.max_frames, a.fps);
   if (!source) return source.error();
   const int total = source.value()->total();
@@ -94,6 +98,7 @@ Status track_hands(const TrackRunOptions& a, std::unique_ptr<Source> regions,
   WorkbenchOptions options;
   options.stages = {StreamType::regions, StreamType::hands, false, false};
   options.person_camera.tracker_gate = a.tracker.gate;
+  options.person_camera.tracker_selection = a.tracker.selection;
   options.person_camera.tracker_max_misses = a.tracker.max_misses;
   auto bench = Workbench::create(options).value();  // no stage that can fail
   if (!regions) {

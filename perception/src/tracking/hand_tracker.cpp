@@ -14,6 +14,8 @@ Status TrackerOptions::validate() const {
     return Status::failure("tracker options: merge_area_fraction must be >= 0");
   if (!(process_noise > 0 && measurement_noise > 0))
     return Status::failure("tracker options: process and measurement noise must be > 0");
+  if (selection != "travel" && selection != "area")
+    return Status::failure("tracker options: selection must be travel or area, got " + selection);
   if (!(min_area_share > 0 && min_area_share <= 1))
     return Status::failure("tracker options: min_area_share must be in (0,1]");
   return ok_status();
@@ -216,8 +218,10 @@ void HandTracker::select_hands() {
   for (const auto& t : tracks_)
     if (!t.face && t.id != left_id_ && t.id != right_id_ && t.misses == 0 && t.lifetime >= 3)
       candidates.push_back(&t);
-  std::sort(candidates.begin(), candidates.end(), [](const Track* a, const Track* b) {
-    const double sa = selection_score(*a), sb = selection_score(*b);
+  const bool by_area = options_.selection == "area";
+  std::sort(candidates.begin(), candidates.end(), [by_area](const Track* a, const Track* b) {
+    const double sa = by_area ? a->area : selection_score(*a);
+    const double sb = by_area ? b->area : selection_score(*b);
     return sa != sb ? sa > sb : a->id < b->id;
   });
   if (left_id_ < 0 && right_id_ < 0 && candidates.size() >= 2) {

@@ -31,6 +31,7 @@
 
 #include "werkbank/core/result.hpp"
 #include "werkbank/perception/actions/unified_areas.hpp"
+#include "werkbank/perception/skin/moving_skin.hpp"
 #include "werkbank/pipeline/stage.hpp"
 #include "werkbank/reasoning/action_detector.hpp"
 #include "werkbank/reasoning/events.hpp"
@@ -74,9 +75,20 @@ struct PersonCameraOptions {
   std::filesystem::path skin_pictures;
   // Each regions frame carries its image's name ("frame", `werkbank skin run` writes it).
   bool skin_frame_names = false;
+  // Moving skin (perception/skin/moving_skin.hpp) between the segmentation and the regions:
+  // mode restrict keeps the skin pixels that changed since the previous frame (skin AND frame
+  // difference, the chain `werkbank eval hands` validates; `werkbank skin run --moving`),
+  // none (the default) keeps every skin region: moving skin loses a hand held still, and on
+  // generated person 7 one of its six activities (docs/results.md, "Real frames").
+  perception::MotionOptions motion{perception::MotionMode::none};
+  // The segmenter's model update (p. 87-89) after initialisation: nullopt = skin_options'
+  // `adapt`; false = a static model, as the validated chain.
+  std::optional<bool> skin_adapt{};
   // Association gate (pixels) and frames without a region before a track ends (hand_tracker.hpp).
   double tracker_gate = 30.0;
   int tracker_max_misses = 5;
+  // How the tracker chooses the two hands (perception::TrackerOptions::selection).
+  std::string tracker_selection = "travel";
   // The recognition domain (perception/domain.hpp): a name under data/domains/ or a path;
   // "" = "construction".
   std::string domain;

@@ -28,7 +28,10 @@ struct SkinRunOptions {
   std::string out;             // a folder for the overlay and label pictures ("" = none)
   int max_frames = 0;          // > 0: stop after that many frames
   double fps = 0;              // frame rate, Hz; 0 = a video's own, an image folder's 25
-  double wave_seconds = 3.0;   // the waving-hands initialisation
+  // Moving skin and a static model: the skin of `werkbank eval hands`'s validated chain
+  // (PersonCameraOptions::motion restrict, skin_adapt false).
+  bool moving = false;
+  double wave_seconds = 3.0;  // the waving-hands initialisation
   // The regions stream (docs/streams.md) instead of one readable line per frame.
   bool jsonl = false;
 };

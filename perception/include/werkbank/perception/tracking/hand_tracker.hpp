@@ -48,6 +48,10 @@ struct TrackerOptions {
   // where its track took no region. A workbench camera sees a hand large: a region smaller
   // than this is a speck of skin colour (a distant face, a brown patch of a street).
   double min_area_share = 0.003;
+  // How the two hands are chosen among the tracks: "travel" = the p. 100 score, lifetime x
+  // (1 + largest distance from its start point); "area" = the largest own regions (with moving
+  // skin the better on the real clips' validation split, docs/results.md).
+  std::string selection = "travel";
   Status validate() const;
 };
 
