@@ -31,6 +31,7 @@
 
 #include "werkbank/core/result.hpp"
 #include "werkbank/perception/actions/unified_areas.hpp"
+#include "werkbank/perception/skin/moving_skin.hpp"
 #include "werkbank/pipeline/stage.hpp"
 #include "werkbank/reasoning/action_detector.hpp"
 #include "werkbank/reasoning/events.hpp"
@@ -74,15 +75,63 @@ struct PersonCameraOptions {
   std::filesystem::path skin_pictures;
   // Each regions frame carries its image's name ("frame", `werkbank skin run` writes it).
   bool skin_frame_names = false;
+  // Moving skin (perception/skin/moving_skin.hpp) between the segmentation and the regions:
+  // mode restrict keeps the skin pixels that changed since the previous frame (skin AND frame
+  // difference, the chain `werkbank eval hands` validates; `werkbank skin run --moving`),
+  // none (the default) keeps every skin region: moving skin loses a hand held still, and on
+  // generated person 7 one of its six activities (docs/results.md, "Real frames").
+  perception::MotionOptions motion{perception::MotionMode::none};
+  // The segmenter's model update (p. 87-89) after initialisation: nullopt = skin_options'
+  // `adapt`; false = a static model, as the validated chain.
+  std::optional<bool> skin_adapt{};
   // Association gate (pixels) and frames without a region before a track ends (hand_tracker.hpp).
   double tracker_gate = 30.0;
   int tracker_max_misses = 5;
+  // How the tracker chooses the two hands (perception::TrackerOptions::selection).
+  std::string tracker_selection = "travel";
   // The recognition domain (perception/domain.hpp): a name under data/domains/ or a path;
   // "" = "construction".
   std::string domain;
   // A trained two-hand model set (Eq. 5.2 features); "" = the domain's models file, which
   // must then have been trained (`werkbank gestures train`).
   std::filesystem::path gesture_models;
+  // No hands, no actions: a recognised activity is taken only when its acting hand (both for
+  // a two-handed one) was a hand, i.e. the mean hand score of its last hand_evidence_frames
+  // hands frames (HandEvidence) is at least min_hand_score; else it is rejected (counted in
+  // ActivityStage::rejected). A hands stream without scores is not gated.
+  double min_hand_score = 0.5;
+  int hand_evidence_frames = 25;
+};
+
+// The evidence that the tracked hands are hands: per hand the mean of its hand scores
+// (reasoning::HandObservation::score) over the last `frames` hands frames in which it was seen.
+//
+//   HandEvidence evidence(25);
+//   evidence.see(hands.hands);
+//   if (auto s = evidence.score(reasoning::Hand::right); s && *s < 0.5) { /* not a hand */ }
+class HandEvidence {
+ public:
+  explicit HandEvidence(int frames = 25) : frames_(frames) {}
+  void see(const std::vector<reasoning::HandObservation>& hands);
+  // The hand's mean score; nullopt before it was seen with a score.
+  std::optional<double> score(reasoning::Hand hand) const;
+  // The lower of the two hands' scores (a two-handed activity); nullopt when neither has one.
+  std::optional<double> both() const;
+
+ private:
+  int frames_;
+  std::vector<double> scores_[2];  // the last `frames_` scores of left, right
+};
+
+// What the person camera saw of hands over a run (Workbench::person_camera): frames, the hands
+// frames in which some hand's evidence (HandEvidence) reached min_hand_score, the best evidence
+// and the activities rejected for want of a hand. scored = false: no hands frame had scores.
+struct HandSummary {
+  int images = 0, hand_frames = 0, hands_frames = 0, rejected = 0;
+  bool scored = false;
+  double best = 0;
+  // "" or, when images were seen and no hand: why no activity can come of them.
+  std::string no_hand_note(double min_hand_score) const;
 };
 
 // The three stages have the same movable pimpl shape on purpose (`duplicates` pairs them):
@@ -148,6 +197,8 @@ class ActivityStage : public Stage<ImageHands, reasoning::Observation> {
     double p_end = 0;
   };
   std::vector<EndProbability> end_probabilities() const;
+  // Recognised activities dropped because their hand evidence stayed below min_hand_score.
+  int rejected() const;
 
  private:
   struct Impl;

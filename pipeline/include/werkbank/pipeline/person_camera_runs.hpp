@@ -27,7 +27,11 @@ struct SkinRunOptions {
   std::string model, options;  // "" = data/skin/'s global-model.json and options.json
   std::string out;             // a folder for the overlay and label pictures ("" = none)
   int max_frames = 0;          // > 0: stop after that many frames
-  double wave_seconds = 3.0;   // the waving-hands initialisation
+  double fps = 0;              // frame rate, Hz; 0 = a video's own, an image folder's 25
+  // Moving skin and a static model: the skin of `werkbank eval hands`'s validated chain
+  // (PersonCameraOptions::motion restrict, skin_adapt false).
+  bool moving = false;
+  double wave_seconds = 3.0;  // the waving-hands initialisation
   // The regions stream (docs/streams.md) instead of one readable line per frame.
   bool jsonl = false;
 };
