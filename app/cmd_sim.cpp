@@ -12,10 +12,7 @@ namespace {
 
 // `werkbank sim person`: the input of `werkbank skin run DIR --init global --jsonl | …`.
 int run_person(const sim::PersonFolder& a) {
-  auto written = sim::write_person_folder(a);
-  if (!written) return fail("sim person", written.error().message, 1);
-  std::cout << *written;
-  return 0;
+  return printed(sim::write_person_folder(a), "werkbank sim person: ");
 }
 
 void setup_person(CLI::App& root, Invocation& invocation) {
@@ -42,10 +39,8 @@ int run_table(const TableArgs& a) {
   sim::TableCameraOptions options;
   options.difficulty = *level;
   options.seed = a.seed;
-  auto written = sim::write_table_folder(options, a.first, a.count, a.out, a.level);
-  if (!written) return fail("sim table", written.error().message, 1);
-  std::cout << *written;
-  return 0;
+  return printed(sim::write_table_folder(options, a.first, a.count, a.out, a.level),
+                 "werkbank sim table: ");
 }
 
 void setup_table(CLI::App& root, Invocation& invocation) {
@@ -81,10 +76,7 @@ int run_session(const SessionArgs& args) {
   } else if (args.size != "192x144") {
     return fail("sim session", "--size must be 192x144 or 640x480, got '" + args.size + "'", 2);
   }
-  auto written = sim::write_session_folder(a, options);
-  if (!written) return fail("sim session", written.error().message, 1);
-  std::cout << *written;
-  return 0;
+  return printed(sim::write_session_folder(a, options), "werkbank sim session: ");
 }
 
 void setup_session(CLI::App& root, Invocation& invocation) {
