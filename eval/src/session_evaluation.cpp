@@ -62,25 +62,6 @@ std::string timeline(const std::vector<reasoning::ActionEvent>& events) {
 
 bool is_action(ActionKind kind) { return kind != ActionKind::fusion; }
 
-// Greedy matching in time order: each true event takes the earliest unmatched detection of
-// the same comparable kind within the window.
-int match_events(const std::vector<reasoning::ActionEvent>& truth,
-                 const std::vector<reasoning::ActionEvent>& detected, double window) {
-  std::vector<bool> used(detected.size(), false);
-  int matched = 0;
-  for (const auto& t : truth) {
-    const auto want = sim::comparable(t);
-    for (size_t i = 0; i < detected.size(); ++i) {
-      if (used[i] || std::abs(detected[i].t - t.t) > window) continue;
-      if (!(sim::comparable(detected[i]) == want)) continue;
-      used[i] = true;
-      ++matched;
-      break;
-    }
-  }
-  return matched;
-}
-
 bool same_structure(const std::string& truth_notation, const std::vector<std::string>& lines) {
   auto truth = assembly::parse_assembly(truth_notation);
   if (!truth) return false;
@@ -168,6 +149,29 @@ double summed_share(const std::vector<SessionOutcome>& sessions, A SessionOutcom
 }
 
 }  // namespace
+
+int match_session_events(const std::vector<reasoning::ActionEvent>& truth,
+                         const std::vector<reasoning::ActionEvent>& detected, double window,
+                         bool with_hand) {
+  auto key = [with_hand](const reasoning::ActionEvent& e) {
+    auto c = sim::comparable(e);
+    if (!with_hand) c.hand.reset();
+    return c;
+  };
+  std::vector<bool> used(detected.size(), false);
+  int matched = 0;
+  for (const auto& t : truth) {
+    const auto want = key(t);
+    for (size_t i = 0; i < detected.size(); ++i) {
+      if (used[i] || std::abs(detected[i].t - t.t) > window) continue;
+      if (!(key(detected[i]) == want)) continue;
+      used[i] = true;
+      ++matched;
+      break;
+    }
+  }
+  return matched;
+}
 
 double SessionEvaluationReport::table_precision() const {
   return summed_share(sessions, &SessionOutcome::table_matched, &SessionOutcome::table_found);
@@ -446,7 +450,9 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       outcome.hand_latencies.push_back({session.events[static_cast<size_t>(awaited)].kind, -1});
     outcome.truth_events = static_cast<int>(session.events.size());
     outcome.detected_events = static_cast<int>(detected.size());
-    outcome.matched_events = match_events(session.events, detected, o.match_window);
+    outcome.matched_events = match_session_events(session.events, detected, o.match_window);
+    outcome.matched_ignoring_hand =
+        match_session_events(session.events, detected, o.match_window, false);
     outcome.truth_timeline = timeline(session.events);
     outcome.detected_timeline = timeline(detected);
     if (!session.placed.empty()) {
@@ -500,6 +506,10 @@ std::string format_session_report(const SessionEvaluationReport& r) {
       << " of " << detected << " detected\n";
   out << "  action recall                             " << r.recall() << "   " << matched << " of "
       << truth << " true\n";
+  long long unhanded = 0;
+  for (const auto& s : r.sessions) unhanded += s.matched_ignoring_hand;
+  out << "  (ignoring the hand: precision, recall)    " << share(unhanded, detected) << "   "
+      << share(unhanded, truth) << " (" << unhanded << " matched)\n";
   out << "  final assembly exactly right              " << r.assemblies_right() << "   of "
       << r.sessions.size() << " sessions\n";
   out << "  hand contents right (per second)          " << r.hand_contents_right() << "   of "
@@ -626,6 +636,7 @@ std::string session_report_json(const SessionEvaluationReport& r) {
                    {"truth_events", s.truth_events},
                    {"detected_events", s.detected_events},
                    {"matched_events", s.matched_events},
+                   {"matched_ignoring_hand", s.matched_ignoring_hand},
                    {"assembly_right", s.assembly_right},
                    {"true_assembly", s.true_assembly},
                    {"stored_assembly", s.stored_assembly},

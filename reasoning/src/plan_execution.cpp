@@ -19,7 +19,8 @@ struct Placed {
 
 }  // namespace
 
-PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyStore* store) {
+PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyStore* store,
+                 const PickHandChoice& choose) {
   PlanRun run;
   std::map<std::string, Placed> named;
   int next_id = 1;
@@ -42,7 +43,8 @@ PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyStore* stor
     e.t = static_cast<double>(i);
     switch (step.kind) {
       case assembly::StepKind::pick: {
-        auto hand = run.hands.picking_hand();
+        const std::optional<Hand> chosen = choose ? choose(i, run.hands) : std::nullopt;
+        auto hand = run.hands.picking_hand(chosen);
         if (!hand) {
           fail(hand.error().message);
           break;
@@ -81,7 +83,8 @@ PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyStore* stor
         e.hand = *hand;
         e.subject = assembly::print_notation(*taken);
         e.id = id;
-        e.reason = "the " + std::string(to_string(*hand)) + " hand was empty";
+        e.reason = "the " + std::string(to_string(*hand)) +
+                   (chosen ? " hand was chosen" : " hand was empty");
         break;
       }
       case assembly::StepKind::put:

@@ -112,6 +112,8 @@ SimPerson SimPerson::random(int id, std::uint64_t seed) {
   p.skew = u(0.0, 1.0);
   p.jitter = u(0.2, 0.6);
   p.pause = u(0.6, 1.5);
+  p.left_handed = u(0.0, 1.0) < 0.15;
+  p.swap_rate = u(0.05, 0.15);
   return p;
 }
 
@@ -128,6 +130,8 @@ SimPerson SimPerson::outside_range(int id, std::uint64_t seed) {
   p.skew = u(0.0, 1.0);
   p.jitter = u(0.6, 1.0);
   p.pause = below_or_above(0.3, 0.6, 1.5, 2.5);
+  p.left_handed = u(0.0, 1.0) < 0.15;
+  p.swap_rate = u(0.05, 0.15);
   return p;
 }
 

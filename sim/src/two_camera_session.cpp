@@ -2,12 +2,14 @@
 #include "werkbank/sim/two_camera_session.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <random>
 
 #include "werkbank/assembly/part.hpp"
@@ -58,33 +60,53 @@ std::vector<std::string> colours_of(const std::string& notation) {
 
 std::string level_word(TableDifficulty level) { return std::string(to_string(level)); }
 
-}  // namespace
+// Where grid slot k of a session lies (table mm): the ten places of a 5 x 2 grid, far row
+// first, in an order shuffled per session, so that the order of the picks says nothing about
+// the side of the table (and so about the hand) a part lies on.
+struct TableGrid {
+  std::array<int, kGridSlots> order{};
+  explicit TableGrid(std::mt19937_64& rng) {
+    for (int k = 0; k < kGridSlots; ++k) order[static_cast<size_t>(k)] = k;
+    std::shuffle(order.begin(), order.end(), rng);
+  }
+  std::array<double, 2> at(int slot) const {
+    const int place = order[static_cast<size_t>(slot)];
+    return {-200.0 + 100.0 * (place % kGridColumns), 300.0 - 125.0 * (place / kGridColumns)};
+  }
+};
 
-Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
-                                                   const SimPerson& person, std::uint64_t seed,
-                                                   const TwoCameraSessionOptions& options) {
-  auto run = reasoning::run_plan(plan);
-  if (!run.ok()) return Error{"the plan cannot be run: " + run.failure};
-  std::mt19937_64 rng(seed * 2862933555777941757ULL + 3037000493ULL);
-  auto uniform = [&](double a, double b) {
-    return std::uniform_real_distribution<double>(a, b)(rng);
-  };
+// Where the thing each pick takes lies on the table, by the layout of the table loop below:
+// a part gets the next grid slot, as does a `new` part; a placed assembly lies in the row
+// near the person, which starts at the table's left (x -215 mm).
+std::vector<std::optional<double>> picked_x(const assembly::Plan& plan, const TableGrid& grid) {
+  std::vector<std::optional<double>> out(plan.steps.size());
+  std::vector<std::string> placed;
+  int slot = 0;
+  for (size_t i = 0; i < plan.steps.size() && slot < kGridSlots; ++i) {
+    const auto& step = plan.steps[i];
+    const bool is_placed = std::find(placed.begin(), placed.end(), step.argument) != placed.end();
+    if (step.kind == StepKind::pick && is_placed)
+      out[i] = -215.0;
+    else if (step.kind == StepKind::pick && assembly::parse_part(step.argument))
+      out[i] = grid.at(slot++)[0];
+    else if (step.kind == StepKind::new_part)
+      ++slot;
+    else if (step.kind == StepKind::place && !step.argument.empty())
+      placed.push_back(step.argument);
+  }
+  return out;
+}
 
-  TwoCameraSession session;
-  session.plan = plan;
-  session.person = person;
-  session.seed = seed;
-  session.options = options;
-
-  // One scripted activity per step (none for `new`).
+// One scripted activity per step (none for `new`); `activity_of` maps steps to activities.
+std::vector<ScriptedActivity> script_of(const assembly::Plan& plan, const reasoning::PlanRun& run,
+                                        std::mt19937_64& rng, std::vector<int>& activity_of) {
   std::vector<ScriptedActivity> script;
-  std::vector<int> activity_of(plan.steps.size(), -1);
+  activity_of.assign(plan.steps.size(), -1);
   for (size_t i = 0; i < plan.steps.size(); ++i) {
-    const ActionEvent& e = run.steps[i];
     switch (plan.steps[i].kind) {
       case StepKind::pick:
       case StepKind::place:
-        script.push_back({false, e.hand == Hand::left, ""});
+        script.push_back({false, run.steps[i].hand == Hand::left, ""});
         break;
       case StepKind::put:
         script.push_back({true, false, "Put"});
@@ -99,12 +121,44 @@ Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
     }
     activity_of[i] = static_cast<int>(script.size()) - 1;
   }
-  session.sequence = generate_scripted_sequence(person, seed, script);
-  session.actions.resize(script.size());
+  return script;
+}
+
+// The truth per frame: hand positions (in the person camera's pixels), what the hands hold
+// after the events so far, and the things on the table.
+void add_frame_truth(TwoCameraSession& session, const std::vector<TableThing>& things) {
+  const ActivitySequence& seq = session.sequence;
+  const double scale = session.options.person_width / 192.0;
+  reasoning::HandStates hands;
+  size_t next_event = 0;
+  for (int f = 0; f < seq.frames(); ++f) {
+    while (next_event < session.events.size() &&
+           session.events[next_event].t <= f / seq.frame_rate + 1e-9)
+      hands = session.events[next_event++].hands;
+    SessionFrameTruth truth;
+    truth.t = f / seq.frame_rate;
+    truth.left = seq.left[static_cast<size_t>(f)];
+    truth.right = seq.right[static_cast<size_t>(f)];
+    for (auto* p : {&truth.left, &truth.right}) {
+      (*p)[0] *= scale;
+      (*p)[1] *= scale;
+    }
+    truth.hands = hands;
+    for (const auto& th : things)
+      if (f >= th.appears && (th.disappears < 0 || f < th.disappears))
+        truth.table.push_back(th.placement);
+    session.frames.push_back(std::move(truth));
+  }
+}
+
+// Per scripted activity: its action, hand and (for a pick) the part's type and colour.
+std::vector<ActionTruth> actions_of(const assembly::Plan& plan, const reasoning::PlanRun& run,
+                                    const std::vector<int>& activity_of, size_t activities) {
+  std::vector<ActionTruth> actions(activities);
   for (size_t i = 0; i < plan.steps.size(); ++i) {
     if (activity_of[i] < 0) continue;
     const ActionEvent& e = run.steps[i];
-    ActionTruth& a = session.actions[static_cast<size_t>(activity_of[i])];
+    ActionTruth& a = actions[static_cast<size_t>(activity_of[i])];
     a.activity = activity_of[i];
     a.hand = e.hand;
     a.action = plan.steps[i].kind == StepKind::pick    ? "pick"
@@ -119,18 +173,62 @@ Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
       a.type = "assembly";
     }
   }
+  return actions;
+}
+
+}  // namespace
+
+reasoning::Hand person_picking_hand(const SimPerson& person, double part_x_mm, double draw,
+                                    double middle_mm) {
+  Hand hand = person.left_handed ? Hand::left : Hand::right;
+  if (part_x_mm < -middle_mm) hand = Hand::left;
+  if (part_x_mm > middle_mm) hand = Hand::right;
+  return draw < person.swap_rate ? reasoning::other(hand) : hand;
+}
+
+Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
+                                                   const SimPerson& person, std::uint64_t seed,
+                                                   const TwoCameraSessionOptions& options) {
+  // The person's choices (the grid's order, the hands) have a generator of their own, so that
+  // the movements and the table's look are drawn as before they existed.
+  std::mt19937_64 choice_rng(seed * 6364136223846793005ULL +
+                             static_cast<std::uint64_t>(person.id) * 1442695040888963407ULL + 1);
+  const TableGrid grid(choice_rng);
+  const auto part_x = picked_x(plan, grid);
+  auto run = reasoning::run_plan(
+      plan, nullptr, [&](size_t step, const reasoning::TwoHandModel& hands) -> std::optional<Hand> {
+        if (!hands.both_empty() || !part_x[step]) return std::nullopt;  // no choice to make
+        const double draw = std::uniform_real_distribution<double>(0, 1)(choice_rng);
+        return person_picking_hand(person, *part_x[step], draw);
+      });
+  if (!run.ok()) return Error{"the plan cannot be run: " + run.failure};
+  std::mt19937_64 rng(seed * 2862933555777941757ULL + 3037000493ULL);
+  auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(rng);
+  };
+
+  TwoCameraSession session;
+  session.plan = plan;
+  session.person = person;
+  session.seed = seed;
+  session.options = options;
+
+  std::vector<int> activity_of;
+  const auto script = script_of(plan, run, rng, activity_of);
+  session.sequence = generate_scripted_sequence(person, seed, script);
+  session.actions = actions_of(plan, run, activity_of, script.size());
   const ActivitySequence& seq = session.sequence;
   const int frames = seq.frames();
 
-  // The table: every part a pick takes from the table lies on a grid (far side first), in
-  // the order picked; `new` parts appear in the next free slot when their step comes.
+  // The table: every part a pick takes from the table lies on the grid, in the order picked;
+  // `new` parts appear in the next free slot when their step comes.
   std::vector<TableThing> things;
   int slot = 0;
   auto grid_place = [&](const assembly::Part& part) {
     TablePartPlacement p;
     p.type = part.type;
     p.colour = part.colour;
-    p.table_xy = {-200.0 + 100.0 * (slot % kGridColumns), 300.0 - 125.0 * (slot / kGridColumns)};
+    p.table_xy = grid.at(slot);
     p.angle = std::numbers::pi / 2 + uniform(-0.25, 0.25);
     ++slot;
     return p;
@@ -182,28 +280,7 @@ Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
     session.events.push_back(e);
   }
 
-  // The truth per frame.
-  reasoning::HandStates hands;
-  size_t next_event = 0;
-  for (int f = 0; f < frames; ++f) {
-    while (next_event < session.events.size() &&
-           session.events[next_event].t <= f / seq.frame_rate + 1e-9)
-      hands = session.events[next_event++].hands;
-    SessionFrameTruth truth;
-    truth.t = f / seq.frame_rate;
-    truth.left = seq.left[static_cast<size_t>(f)];
-    truth.right = seq.right[static_cast<size_t>(f)];
-    const double scale = options.person_width / 192.0;
-    for (auto* p : {&truth.left, &truth.right}) {
-      (*p)[0] *= scale;
-      (*p)[1] *= scale;
-    }
-    truth.hands = hands;
-    for (const auto& th : things)
-      if (f >= th.appears && (th.disappears < 0 || f < th.disappears))
-        truth.table.push_back(th.placement);
-    session.frames.push_back(std::move(truth));
-  }
+  add_frame_truth(session, things);
   return session;
 }
 

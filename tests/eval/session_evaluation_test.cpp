@@ -64,6 +64,36 @@ TEST(SessionEvaluation, OneTinySessionGivesConcreteNumbers) {
   EXPECT_NE(table.find("objects"), std::string::npos) << table;
 }
 
+// Events are matched with their hand (issue 28): of four detections the one pick into the
+// wrong hand is not a match, so precision and recall are 3 of 4 instead of 4 of 4.
+TEST(SessionEvaluation, APickIntoTheWrongHandIsNotAMatch) {
+  using reasoning::ActionKind;
+  using reasoning::Hand;
+  auto event = [](double t, ActionKind kind, Hand hand, std::string subject) {
+    reasoning::ActionEvent e;
+    e.t = t;
+    e.kind = kind;
+    e.hand = hand;
+    e.subject = std::move(subject);
+    return e;
+  };
+  const std::vector<reasoning::ActionEvent> truth{
+      event(1.0, ActionKind::pick, Hand::right, "red-round-bolt#1"),
+      event(3.0, ActionKind::pick, Hand::left, "wood-bar3#2"),
+      event(5.0, ActionKind::put, Hand::right, "red-round-bolt#1"),
+      event(7.0, ActionKind::place, Hand::right, "(red-round-bolt#1 wood-bar3#2)")};
+  auto detected = truth;
+  for (auto& e : detected) e.t += 1.2;
+  EXPECT_EQ(match_session_events(truth, detected, 2.0), 4);
+  detected[0].hand = Hand::left;  // the two-hand model's rule, not the person's hand
+  detected[1].hand = Hand::right;
+  EXPECT_EQ(match_session_events(truth, detected, 2.0), 2);
+  EXPECT_EQ(match_session_events(truth, detected, 2.0, false), 4);
+  detected[1].hand = Hand::left;
+  EXPECT_EQ(match_session_events(truth, detected, 2.0), 3);  // P = R = 0.75
+  EXPECT_EQ(match_session_events(truth, detected, 0.5), 0);  // and time still counts
+}
+
 std::string latencies(const SessionOutcome& s) {
   std::string out;
   for (const auto& l : s.hand_latencies)

@@ -47,5 +47,22 @@ TEST(SessionGenerator, ComparesDetectedEventsByKindAndSubjectKind) {
   EXPECT_FALSE(comparable(pick) == comparable(put));
 }
 
+// The hand is part of the comparable form (issue 28): a pick into the wrong hand is another
+// action; a `new` has no hand.
+TEST(SessionGenerator, ComparesTheHandToo) {
+  reasoning::ActionEvent left, right;
+  left.kind = right.kind = reasoning::ActionKind::pick;
+  left.subject = right.subject = "red-round-bolt#3";
+  left.hand = reasoning::Hand::left;
+  right.hand = reasoning::Hand::right;
+  EXPECT_EQ(comparable(left).hand, reasoning::Hand::left);
+  EXPECT_FALSE(comparable(left) == comparable(right));
+  reasoning::ActionEvent added;
+  added.kind = reasoning::ActionKind::new_part;
+  added.subject = "red-round-bolt#3";
+  added.hand = reasoning::Hand::left;  // ignored: nothing holds a new part
+  EXPECT_FALSE(comparable(added).hand.has_value());
+}
+
 }  // namespace
 }  // namespace werkbank::sim

@@ -5,7 +5,8 @@
 // through every stage of the Workbench (skin → tracking → activities; objects; symbolic
 // layer; fusion) with a dialog attached, and the results are compared with the truth:
 //   - actions: precision and recall of the detected action events against the true ones
-//     (same kind and, for pick/new, the same part kind, within `match_window` seconds);
+//     (same kind, same hand, and for pick/new the same part kind, within `match_window`
+//     seconds; the match ignoring the hand is reported beside it, to say what the hands cost);
 //   - the final assembly: the last assembly stored (fused) has the liaison graph of the last
 //     one placed (assembly::isomorphic);
 //   - hand contents: at every full second both hands hold what the truth says (the same
@@ -92,6 +93,7 @@ struct StageTime {
 struct SessionOutcome {
   int person = 0;
   int truth_events = 0, detected_events = 0, matched_events = 0;
+  int matched_ignoring_hand = 0;  // matched by kind and part kind alone
   bool assembly_right = false;
   int seconds = 0, seconds_right = 0;
   int questions = 0, answers_right = 0;
@@ -144,6 +146,13 @@ struct SessionEvaluationReport {
 };
 
 Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions& options);
+
+// The events matched: greedy in time order, each true event takes the earliest unmatched
+// detection of the same comparable form (sim::comparable: kind, part kind, hand; `with_hand`
+// false leaves the hand out) within `window` seconds.
+int match_session_events(const std::vector<reasoning::ActionEvent>& truth,
+                         const std::vector<reasoning::ActionEvent>& detected, double window,
+                         bool with_hand = true);
 
 // The report as the thesis's tables: the results, then the per-stage time.
 std::string format_session_report(const SessionEvaluationReport& report);

@@ -14,6 +14,8 @@
 //   if (!run.ok()) std::cerr << run.failure << "\n";   // "line 4: screw: …"
 //   else std::cout << assembly::print_notation(*run.result) << "\n";
 
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,7 +37,16 @@ struct PlanRun {
   bool ok() const { return failed_step < 0; }
 };
 
-// `store` (may be null) finds stored assemblies for `pick NAME`.
-PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyStore* store = nullptr);
+// Who chooses the hand of a pick: from the step's index and the hands before it, the hand that
+// takes the part (it must be empty), or nullopt for the two-hand model's rule (the empty hand,
+// left first). A simulated person's own choice comes in here (sim/two_camera_session.hpp):
+// the person decides which hand, the plan's semantics what that hand then holds.
+using PickHandChoice =
+    std::function<std::optional<Hand>(std::size_t step, const TwoHandModel& hands)>;
+
+// `store` (may be null) finds stored assemblies for `pick NAME`; `choose` (may be empty) the
+// hands of the picks.
+PlanRun run_plan(const assembly::Plan& plan, const assembly::AssemblyStore* store = nullptr,
+                 const PickHandChoice& choose = {});
 
 }  // namespace werkbank::reasoning

@@ -23,12 +23,19 @@ struct SimPerson {
   double skew = 0.5;       // 0..1: how much hand down/up leans toward the table centre
   double jitter = 0.5;     // σ of the measured hand position, pixels
   double pause = 1.0;      // scale of the pauses between activities
+  // Which hand picks when both are free (sim's own rule, person_picking_hand in
+  // two_camera_session.hpp): the hand on the part's side of the table, the dominant one near
+  // the middle; `swap_rate` of those picks are made with the other hand all the same.
+  bool left_handed = false;
+  double swap_rate = 0.1;  // in [0, 1]
   // A person drawn from the population, reproducibly from (id, seed): speed 0.8-1.25,
-  // amplitude 0.85-1.15, jitter 0.2-0.6 px, pause scale 0.6-1.5 (the training range).
+  // amplitude 0.85-1.15, jitter 0.2-0.6 px, pause scale 0.6-1.5 (the training range); left-
+  // handed with probability 0.15, swap rate 0.05-0.15 (drawn after the others, so a person's
+  // movements are those drawn before handedness existed).
   static SimPerson random(int id, std::uint64_t seed);
   // A person outside that range in speed, amplitude and pauses (each below or above it, at
   // random): speed 0.6-0.8 or 1.25-1.5, amplitude 0.7-0.85 or 1.15-1.3, pause scale 0.3-0.6
-  // or 1.5-2.5, jitter 0.6-1.0 px.
+  // or 1.5-2.5, jitter 0.6-1.0 px; handedness and swap rate as random's.
   static SimPerson outside_range(int id, std::uint64_t seed);
 };
 

@@ -17,6 +17,7 @@
 //   auto s = generate_session(rng, GeneratorOptions{});
 //   for (const auto& frame : s.frames) session.process(frame);   // a reasoning::SymbolicSession
 
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -61,9 +62,16 @@ struct GeneratorOptions {
   NoiseOptions noise;
 };
 
-// One action of the ground truth, comparable with detected events: its kind and, for a
-// pick or new, the colour-type of the part ("assembly" for a picked assembly).
-using TruthAction = reasoning::ActionKey;
+// One action of the ground truth, comparable with detected events: its kind, for a pick or
+// new the colour-type of the part ("assembly" for a picked assembly), and its hand (the hand
+// that picks or places, the one that keeps a Put's or Screw's result; none for new). Two
+// actions are the same only with the same hand.
+struct TruthAction {
+  reasoning::ActionKind kind = reasoning::ActionKind::pick;
+  std::string subject;
+  std::optional<reasoning::Hand> hand;
+  bool operator==(const TruthAction&) const = default;
+};
 
 struct GeneratedSession {
   assembly::Plan plan;
@@ -74,11 +82,15 @@ struct GeneratedSession {
 
 GeneratedSession generate_session(std::mt19937& rng, const GeneratorOptions& options);
 
-// The comparable form of a detected event (reasoning::action_key; fusion and error events
-// have no subject: kind error is compared as itself so that an error counts as a wrong
-// detection).
+// The comparable form of a detected event (reasoning::action_key and the hand; fusion and
+// error events have no subject: kind error is compared as itself so that an error counts as a
+// wrong detection).
 inline TruthAction comparable(const reasoning::ActionEvent& event) {
-  return reasoning::action_key(event);
+  auto key = reasoning::action_key(event);
+  const bool handed = event.kind != reasoning::ActionKind::new_part &&
+                      event.kind != reasoning::ActionKind::fusion &&
+                      event.kind != reasoning::ActionKind::error;
+  return {key.kind, std::move(key.subject), handed ? event.hand : std::nullopt};
 }
 
 }  // namespace werkbank::sim

@@ -9,8 +9,13 @@
 //   - the table camera's frames: the parts on the table (table_camera.hpp), a part vanishing
 //     when a hand grasps it and a placed assembly's parts appearing where it is put down;
 //   - the truth per frame: hand positions, hand contents, table contents, and the true action
-//     events (reasoning's event lines, the plan run on the two-hand model, timed at the frame
-//     where the hand touches the table or the joining ends).
+//     events (reasoning's event lines, timed at the frame where the hand touches the table or
+//     the joining ends).
+// The person chooses the hands (person_picking_hand, the simulator's own rule: the hand on
+// the part's side of the table, the dominant one near the middle, now and then the other),
+// not the two-hand model's "empty hand, left first"; the plan's semantics (reasoning::run_plan
+// with that choice) say what each hand then holds. The parts lie on a 5 x 2 grid in an order
+// shuffled per session.
 //
 //   auto plan = assembly::parse_plan(text, "demo-propeller.plan").value();
 //   auto session = script_two_camera_session(plan, SimPerson::random(301, 1), 7, {}).value();
@@ -67,6 +72,14 @@ struct TwoCameraSession {
   std::vector<ActionTruth> actions;
   int frame_count() const { return static_cast<int>(frames.size()); }
 };
+
+// The hand a simulated person picks with while both hands are free — the simulator's rule,
+// sharing nothing with reasoning's two-hand model: the left hand for a part left of
+// -middle_mm (table x, mm: to the person's right), the right one right of middle_mm, the
+// dominant hand (SimPerson::left_handed) in between; then the other hand when `draw` (uniform
+// in [0, 1)) is below the person's swap_rate.
+reasoning::Hand person_picking_hand(const SimPerson& person, double part_x_mm, double draw,
+                                    double middle_mm = 50);
 
 // Fails when the plan cannot be run ("line 4: screw: …") or needs more parts than the
 // table holds (at most 10 picked parts).
