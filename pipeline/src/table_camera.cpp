@@ -15,12 +15,19 @@ namespace {
 // The table-image pixel of a person-camera pixel: person_to_table, then the inverse of the
 // table camera's calibration (perception::table_frame).
 cv::Point2d table_pixel(const TableCameraOptions& o, std::array<double, 2> p, int w, int h) {
-  const auto& m = o.person_to_table;
-  const double z = m[6] * p[0] + m[7] * p[1] + m[8];
-  const double x = (m[0] * p[0] + m[1] * p[1] + m[2]) / z;
-  const double y = (m[3] * p[0] + m[4] * p[1] + m[5]) / z;
-  return {x / o.mm_per_pixel + w / 2.0, h - y / o.mm_per_pixel};
+  const auto at = person_to_table_position(o, p[0], p[1]);
+  return {at.x / o.mm_per_pixel + w / 2.0, h - at.y / o.mm_per_pixel};
 }
+
+}  // namespace
+
+reasoning::TablePosition person_to_table_position(const TableCameraOptions& o, double u, double v) {
+  const auto& m = o.person_to_table;
+  const double z = m[6] * u + m[7] * v + m[8];
+  return {(m[0] * u + m[1] * v + m[2]) / z, (m[3] * u + m[4] * v + m[5]) / z};
+}
+
+namespace {
 
 double thread_cpu_seconds() {
   timespec ts{};

@@ -346,10 +346,30 @@ struct Workbench::Impl {
     return ok_status();
   }
 
+  // The tracked hands, in table coordinates (person_to_table), to the symbolic layer: the
+  // action detector attributes a Pick to the hand that came nearest the part (issue 28).
+  // They are not recorded as observations (the hands stream is): a replay from the
+  // observations attributes picks without them.
+  Status hands_to_symbolic(const ImageHands& hands) {
+    if (!options.stages.symbolic || hands.hands.empty()) return ok_status();
+    reasoning::Observation seen;
+    seen.t = hands.t;
+    seen.stream = reasoning::StreamKind::hands;
+    for (const auto& h : hands.hands)
+      seen.hands.push_back(
+          {h.hand, person_to_table_position(options.table_camera, h.position.x, h.position.y)});
+    // A hands observation changes nothing itself; recognised actions whose window ended
+    // before it are applied first (SymbolicStage::process).
+    for (const auto& e : symbolic.process(seen, seen.t))
+      if (auto s = publish(e); !s) return s;
+    return fuse_placed();
+  }
+
   Status hands(const ImageHands& hands) {
     if (tap) tap(hands);
     if (auto s = record(StreamType::hands, reasoning::to_json_line(hands.t, hands.hands)); !s)
       return s;
+    if (auto s = hands_to_symbolic(hands); !s) return s;
     if (!activity && !actions) return unread(StreamType::hands);
     if (activity) {
       const auto found = timed(*activity, [&] { return activity->process(hands, hands.t); });

@@ -53,6 +53,12 @@ Status ActionDetectorOptions::validate() const {
   if (!(hand_position_max_age >= 0))
     return Status::failure("action_detector.hand_position_max_age must be >= 0, got " +
                            std::to_string(hand_position_max_age));
+  if (!(hand_association_window >= 0))
+    return Status::failure("action_detector.hand_association_window must be >= 0, got " +
+                           std::to_string(hand_association_window));
+  if (!(hand_history_seconds > 0))
+    return Status::failure("action_detector.hand_history_seconds must be > 0, got " +
+                           std::to_string(hand_history_seconds));
   return ok_status();
 }
 
@@ -80,10 +86,16 @@ std::string ActionDetector::result_id(const Connection& connection) {
 }
 
 void ActionDetector::observe_hands(double t, const std::vector<HandObservation>& hands) {
+  HandSample sample;
+  sample.t = t;
   for (const auto& h : hands) {
     hand_position_[static_cast<int>(h.hand)] = h.position;
     hand_position_t_[static_cast<int>(h.hand)] = t;
+    sample.at[static_cast<int>(h.hand)] = h.position;
   }
+  hand_track_.push_back(sample);
+  while (!hand_track_.empty() && hand_track_.front().t < t - options_.hand_history_seconds)
+    hand_track_.pop_front();
   scene_.t = std::max(scene_.t, t);
 }
 
@@ -134,9 +146,27 @@ std::vector<FusionHandOff> ActionDetector::take_fusion_hand_offs() {
   return out;
 }
 
-Hand ActionDetector::choose_picking_hand(const TablePosition& at) const {
+std::optional<Hand> ActionDetector::associated_hand(const TablePosition& at,
+                                                    double last_seen) const {
+  if (last_seen < 0) return std::nullopt;
+  double nearest[2] = {-1, -1};
+  for (const auto& sample : hand_track_) {
+    if (std::abs(sample.t - last_seen) > options_.hand_association_window) continue;
+    for (int h = 0; h < 2; ++h) {
+      if (!sample.at[h]) continue;
+      const double d = std::hypot(sample.at[h]->x - at.x, sample.at[h]->y - at.y);
+      if (nearest[h] < 0 || d < nearest[h]) nearest[h] = d;
+    }
+  }
+  if (nearest[0] < 0 || nearest[1] < 0) return std::nullopt;
+  return nearest[1] < nearest[0] ? Hand::right : Hand::left;
+}
+
+Hand ActionDetector::choose_picking_hand(const TablePosition& at, double last_seen) const {
   if (auto empty = hands_.first_empty(); empty && !hands_.both_empty()) return *empty;
-  // Both empty: the nearer hand when recent hand positions are known, else hand 1 (left).
+  // Both empty: the hand that came nearest to the part when it was last seen (the
+  // hand-to-object association), else the nearer hand by the latest positions, else hand 1.
+  if (auto associated = associated_hand(at, last_seen)) return *associated;
   double best = -1;
   Hand chosen = Hand::left;
   for (Hand h : {Hand::left, Hand::right}) {
@@ -208,7 +238,7 @@ void ActionDetector::on_disappeared(const SceneChange& change, std::vector<Actio
     e.object = c.other_label;
     e.result = assembly::print_notation(c.result);
   }
-  Hand hand = choose_picking_hand(item.item.position);
+  Hand hand = choose_picking_hand(item.item.position, change.last_seen);
   if (auto hinted = hinted_hand(change.t); hinted && hands_.is_empty(*hinted)) hand = *hinted;
   const std::string by_activity = use_hand_hint(hand);
   hands_.take(hand, held);

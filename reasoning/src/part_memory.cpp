@@ -309,6 +309,7 @@ const std::vector<SceneChange>& PartMemory::process(const TableFrame& frame) {
           SceneChange change;
           change.t = t;
           change.kind = SceneChangeKind::disappeared;
+          change.last_seen = track.last_seen;
           change.objects.push_back({track.id, object_of(track)});
           change.reason = labels_[track.label] + " missing for " +
                           core::format_number(missing_for) + " s > T_skip " +

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -479,6 +480,51 @@ TEST(WorkbenchActivities, AConnectTypeChoosesPutOrScrew) {
   EXPECT_NE(screw[11].reason.find("(Screw R as the recognised activity Connect at t=4.5 says)"),
             std::string::npos)
       << screw[11].reason;
+}
+
+// The hand-to-object association (issue 28): the Workbench hands the tracked hands (person-
+// camera pixels, mapped to the table by TableCameraOptions::person_to_table) to the action
+// detector, which gives a Pick to the hand that came nearest the part when it was last seen —
+// here the right hand, reaching to the bolt in the table's middle; without tracked hands the
+// two-hand model's rule gives it to the left hand. The disappearance is reported T_skip
+// (1.2 s) after the part was last seen, when both hands are back at rest, as far from the
+// bolt as each other: the latest positions alone would not tell.
+TEST(Workbench, AttributesAPickToTheTrackedHandNearestThePart) {
+  auto pick_hand = [](bool with_hands) {
+    WorkbenchOptions options;
+    auto bench = Workbench::create(options).value();
+    std::optional<Hand> picked;
+    bench.subscribe([&](const WorkbenchEvent& e) {
+      if (e.kind == WorkbenchEvent::Kind::action && e.action.kind == ActionKind::pick)
+        picked = e.action.hand;
+    });
+    // The bolt at table (0, 150) mm: person-camera pixel (96, 70 + 150 * 74/384) = (96, 98.9);
+    // the hands rest at (60, 62) and (132, 62), table (-96, -41.5) and (96, -41.5) mm.
+    for (int f = 0; f <= 100; ++f) {
+      const double t = f * 0.04;
+      const bool reaching = t >= 0.6 && t <= 1.2;
+      const reasoning::TablePosition right =
+          reaching ? reasoning::TablePosition{96, 99} : reasoning::TablePosition{132, 62};
+      if (with_hands) {
+        EXPECT_TRUE(bench.push(ImageHands{t, {{Hand::left, {60, 62}}, {Hand::right, right}}}).ok());
+      }
+      reasoning::Observation table;
+      table.t = t;
+      table.stream = reasoning::StreamKind::table;
+      table.table.t = t;
+      if (t < 1.0) {
+        reasoning::TableObject bolt;
+        bolt.type = "round-bolt";
+        bolt.colour = "red";
+        bolt.position = {0, 150};
+        table.table.objects.push_back(bolt);
+      }
+      EXPECT_TRUE(bench.push(table).ok());
+    }
+    return picked;
+  };
+  EXPECT_EQ(pick_hand(true), Hand::right);
+  EXPECT_EQ(pick_hand(false), Hand::left);
 }
 
 }  // namespace

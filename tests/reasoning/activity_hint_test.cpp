@@ -74,5 +74,30 @@ TEST(ObservationLines, EveryKindWritesWhatTheReaderReads) {
   }
 }
 
+// The hand-to-object association (issue 28): with both hands empty, a pick goes to the hand
+// that came nearest the part within 0.5 s of the moment it was last seen (t = 0.5: the right
+// hand, 10 mm away), even when the other hand is nearer by the time the disappearance is
+// reported (t = 1.0: the left hand at 30 mm); without hand positions, to the left hand.
+TEST(HandPositions, ThePickGoesToTheHandNearestThePartWhenItWasLastSeen) {
+  const std::string bolt_at_half =
+      R"({"t":0.5,"stream":"table","objects":[{"type":"round-bolt","colour":"red","x":100,"y":100}]})";
+  const std::vector<std::string> table{kBolt, bolt_at_half, kEmpty};
+  const std::vector<std::string> with_hands{
+      kBolt,
+      R"({"t":0.5,"stream":"hands","hands":[{"hand":"left","x":300,"y":300},{"hand":"right","x":100,"y":110}]})",
+      bolt_at_half,
+      R"({"t":1,"stream":"hands","hands":[{"hand":"left","x":100,"y":130},{"hand":"right","x":400,"y":0}]})",
+      kEmpty};
+  SymbolicSession seen(PartMemoryOptions::unfiltered());
+  auto events = run(seen, with_hands);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[1].kind, ActionKind::pick);
+  EXPECT_EQ(events[1].hand, Hand::right);
+  SymbolicSession unseen(PartMemoryOptions::unfiltered());
+  events = run(unseen, table);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[1].hand, Hand::left);
+}
+
 }  // namespace
 }  // namespace werkbank::reasoning

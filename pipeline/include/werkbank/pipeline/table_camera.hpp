@@ -93,6 +93,11 @@ struct TableCameraOptions {
   Status validate() const;
 };
 
+// A person-camera pixel in table coordinates (mm) by `person_to_table`: where the Workbench's
+// symbolic layer sees a tracked hand (reasoning::ActionDetector's hand-to-object association).
+reasoning::TablePosition person_to_table_position(const TableCameraOptions& options, double u,
+                                                  double v);
+
 // The movable pimpl shape of the person camera's stages, on purpose (`duplicates` pairs them): it
 // keeps the recogniser and its OpenCV types out of this header.
 class TableObjectStage : public Stage<Image, reasoning::Observation> {

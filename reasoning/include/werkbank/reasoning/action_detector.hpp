@@ -29,6 +29,7 @@
 //     for (const auto& event : detector.apply(change)) std::cout << describe(event) << "\n";
 //   detector.scene();   // table, hands, history
 
+#include <deque>
 #include <map>
 #include <optional>
 #include <set>
@@ -52,6 +53,14 @@ struct ActionDetectorOptions {
   // Hand positions from a "hands" stream older than this (seconds) are not used to choose
   // the picking hand. >= 0.
   double hand_position_max_age = 1.0;
+  // The hand-to-object association of a Pick while both hands are empty: the hand whose
+  // position (a "hands" stream in the table's coordinates) came nearest to the part within
+  // this many seconds of the moment the part was last seen; without positions in that time,
+  // the latest ones (hand_position_max_age), else hand 1. >= 0.
+  double hand_association_window = 0.5;
+  // How long hand positions are kept for that association: longer than the part memory's
+  // T_skip (1.2 s) plus the window, since a disappearance is reported T_skip after it. > 0.
+  double hand_history_seconds = 3.0;
   // A new part that the camera sees only after the rest of a placed assembly (it was
   // occluded when the assembly was put down) is taken as that assembly's part when it
   // appears within late_part_window seconds of the Place, within late_part_radius (table
@@ -106,7 +115,8 @@ class ActionDetector {
   // Applies one scene change and returns the action events it caused (also appended to
   // scene().history).
   std::vector<ActionEvent> apply(const SceneChange& change);
-  // The latest hand positions (a "hands" observation), used to choose the picking hand.
+  // The latest hand positions (a "hands" observation, table coordinates), kept for
+  // hand_history_seconds to choose the picking hand (hand_association_window).
   void observe_hands(double t, const std::vector<HandObservation>& hands);
   // Advances the scene's time without a change.
   void set_time(double t) { scene_.t = t; }
@@ -181,7 +191,8 @@ class ActionDetector {
   void on_new_group(const SceneChange& change, std::vector<ActionEvent>& out);
   void add_part(double t, const StableObject& object, std::vector<ActionEvent>& out,
                 const std::string& reason);
-  Hand choose_picking_hand(const TablePosition& at) const;
+  Hand choose_picking_hand(const TablePosition& at, double last_seen) const;
+  std::optional<Hand> associated_hand(const TablePosition& at, double last_seen) const;
   std::string new_part_id();
   std::string new_assembly_id();
   std::string result_id(const Connection& connection);
@@ -202,6 +213,11 @@ class ActionDetector {
   int next_assembly_ = 1;
   std::optional<TablePosition> hand_position_[2];
   double hand_position_t_[2] = {0, 0};
+  struct HandSample {
+    double t = 0;
+    std::optional<TablePosition> at[2];
+  };
+  std::deque<HandSample> hand_track_;  // the last hand_history_seconds of positions
   // Recognised activities waiting for the action they name (take_activity).
   struct ActivityHint {
     double t = 0, until = 0;

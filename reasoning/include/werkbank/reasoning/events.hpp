@@ -98,6 +98,7 @@ struct SceneChange {
   SceneChangeKind kind = SceneChangeKind::appeared;
   std::vector<StableObject> objects;  // one object, or the whole cluster
   std::string reason;                 // "wood-bar3 missing for 0.62 s > T_skip 0.5 s"
+  double last_seen = -1;              // disappeared: when the object was last seen (-1 unknown)
 };
 
 // The actions of Fig. 2.12 plus what the detector reports when it cannot explain a change.
