@@ -122,6 +122,8 @@ void setup_session(CLI::App& root, Invocation& invocation) {
                 "A recognised Connect (Put/Screw) connects both hands' contents at once, not "
                 "at the table camera's next disappearance (default on: chosen on validation "
                 "persons 201-206)");
+  cmd->add_flag("--hand-positions,!--no-hand-positions", a->options.hand_positions,
+                "The tracked hands choose a pick's hand (hand-to-object association; default on)");
   cmd->add_flag("--recognise-every-table-frame", a->every_table_frame,
                 "Recognise every table-camera image, also those equal to the one before (the "
                 "results are the same; slower)");

@@ -269,6 +269,7 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     wo.person_camera.gesture_models = o.gesture_models;
     wo.actions.models = o.action_models;
     wo.detector.connect_at_once = o.connect_at_once;
+    wo.detector.use_hand_positions = o.hand_positions;
     wo.table_camera = o.table_camera;
     wo.stages.table_camera = true;  // every frame's table image is recognised
     std::optional<sim::ActionScene> objects;

@@ -164,6 +164,7 @@ std::optional<Hand> ActionDetector::associated_hand(const TablePosition& at,
 
 Hand ActionDetector::choose_picking_hand(const TablePosition& at, double last_seen) const {
   if (auto empty = hands_.first_empty(); empty && !hands_.both_empty()) return *empty;
+  if (!options_.use_hand_positions) return Hand::left;
   // Both empty: the hand that came nearest to the part when it was last seen (the
   // hand-to-object association), else the nearer hand by the latest positions, else hand 1.
   if (auto associated = associated_hand(at, last_seen)) return *associated;

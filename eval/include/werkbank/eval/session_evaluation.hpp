@@ -75,6 +75,11 @@ struct SessionEvaluationOptions {
   // Put/Screw, or the integrated recogniser's) connects both hands' contents at once
   // (default on; its choice: docs/results.md, "End to end on two cameras").
   bool connect_at_once = true;
+  // reasoning::ActionDetectorOptions::use_hand_positions: the tracked hands choose the hand of
+  // a Pick while both are empty (hand-to-object association; default on: on validation
+  // persons 201-206 on and off gave the same numbers, docs/results.md, "End to end on two
+  // cameras").
+  bool hand_positions = true;
   double match_window = 2.0;     // seconds between a detected and a true event
   double initial_scene = 0.5;    // detections before this time are the initial table
   double question_period = 2.0;  // seconds between the dialog's hand questions

@@ -58,6 +58,10 @@ struct ActionDetectorOptions {
   // this many seconds of the moment the part was last seen; without positions in that time,
   // the latest ones (hand_position_max_age), else hand 1. >= 0.
   double hand_association_window = 0.5;
+  // false: hand positions are not used at all (the two-hand model's rule and the recognised
+  // activities' hands alone), the baseline of the association (`werkbank eval session
+  // --no-hand-positions`).
+  bool use_hand_positions = true;
   // How long hand positions are kept for that association: longer than the part memory's
   // T_skip (1.2 s) plus the window, since a disappearance is reported T_skip after it. > 0.
   double hand_history_seconds = 3.0;
