@@ -348,10 +348,11 @@ struct Workbench::Impl {
 
   // The tracked hands, in table coordinates (person_to_table), to the symbolic layer: the
   // action detector attributes a Pick to the hand that came nearest the part (issue 28).
-  // They are not recorded as observations (the hands stream is): a replay from the
-  // observations attributes picks without them.
+  // They are not recorded as observations (the hands stream is), and they move the scene's
+  // time: `werkbank run` turns them off (workbench_sources.cpp) so that its replays agree.
   Status hands_to_symbolic(const ImageHands& hands) {
-    if (!options.stages.symbolic || hands.hands.empty()) return ok_status();
+    if (!options.stages.symbolic || !options.detector.use_hand_positions || hands.hands.empty())
+      return ok_status();
     reasoning::Observation seen;
     seen.t = hands.t;
     seen.stream = reasoning::StreamKind::hands;

@@ -37,6 +37,10 @@ Status apply_camera_options(const SourceOptions& o, WorkbenchOptions& options) {
   options.actions.models = o.action_models;
   options.actions.domain = o.action_domain;
   options.detector.connect_at_once = o.connect_at_once;
+  // `werkbank run` keeps the two-hand model's rule for now: the tracked hands the Workbench
+  // would hand to the symbolic layer are not in a recording's observations, so a replay from
+  // them would end at another scene time (RecordedRun.AReplayFromEachStageGivesTheSameEvents).
+  options.detector.use_hand_positions = false;
   const auto recognition = table_recognition_from_string(o.table_recognition);
   if (!recognition)
     return Status::failure(
