@@ -91,11 +91,8 @@ int run_session(SessionFlags a) {
   a.options.action_models = a.action_models;
   a.options.reuse_identical_table_frames = !a.every_table_frame;
   a.options.progress = eval::session_progress(std::cerr);
-  auto reports = eval::session_reports(a.options, *modes, a.json,
-                                       [](const std::string& line) { std::cerr << line << "\n"; });
-  if (!reports) return fail("eval session", reports.error().message, 1);
-  std::cout << *reports;
-  return 0;
+  return printed(eval::session_reports(a.options, *modes, a.json, lines_to_stderr("")),
+                 "werkbank eval session: ");
 }
 
 void setup_session(CLI::App& root, Invocation& invocation) {
@@ -168,7 +165,7 @@ int run_hands(HandFlags f) {
   if (!set) return fail("eval hands", set.error().message, 2);
   auto choice = eval::choose_hand_clips(f.data, *set, f.names);
   if (!choice) return fail("eval hands", choice.error().message, 1);
-  if (!f.quiet) f.options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  if (!f.quiet) f.options.progress = lines_to_stderr("");
   auto report = eval::evaluate_hands(choice->clips, f.options);
   if (!report) return fail("eval hands", report.error().message, 1);
   report.value().set = choice->set;
