@@ -8,14 +8,17 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "motion_direction.hpp"
 #include "werkbank/perception/activities/put_screw.hpp"
 
 namespace werkbank::perception {
 namespace {
 
+using motion::kDegrees;
+using motion::kDirectionFrames;
+using motion::kDirectionMinimum;
+
 constexpr int kOtherHandId = 1;
-constexpr size_t kDirectionFrames = 3;     // the hand's direction: displacement over 3 frames
-constexpr double kDirectionMinimum = 1.5;  // px over those frames; slower: keep the direction
 
 // The index of the context segment context_at() returns.
 int segment_index(const ActionChildModel& m, int step, int length) {

@@ -8,13 +8,14 @@
 #include <sstream>
 #include <utility>
 
+#include "motion_direction.hpp"
+
 namespace werkbank::perception {
 namespace {
 
-// As the recogniser's direction of motion (action_recogniser.cpp).
-constexpr size_t kDirectionFrames = 3;
-constexpr double kDirectionMinimum = 1.5;
-constexpr double kDegrees = 180.0 / std::numbers::pi;
+using motion::kDegrees;
+using motion::kDirectionFrames;
+using motion::kDirectionMinimum;
 
 // An angle in degrees to (-180, 180].
 double wrapped(double degrees) {

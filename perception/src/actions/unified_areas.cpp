@@ -9,12 +9,15 @@
 #include <numbers>
 #include <sstream>
 
+#include "motion_direction.hpp"
 #include "werkbank/perception/actions/action_recogniser.hpp"
 
 namespace werkbank::perception {
 namespace {
 
-constexpr double kDegrees = 180.0 / std::numbers::pi;
+using motion::kDegrees;
+using motion::kDirectionFrames;
+using motion::kDirectionMinimum;
 
 std::string type_name(const ContextType& t) {
   return t.kind == ContextTypeKind::object_type ? t.type : "X";
