@@ -75,7 +75,8 @@ void setup_pixel_models(CLI::App* skin, Invocation& invocation) {
   auto* pixels = skin->add_subcommand("pixels", "Pixel models on a UCI-format file (B G R label)");
   auto pa = std::make_shared<eval::SkinPixelRun>();
   pixels->add_option("FILE", pa->file, "UCI-format pixel file")->required();
-  pixels->add_option("--locus", pa->locus, "Fitted locus (default data/skin/locus-uci.json)");
+  pixels->add_option("--locus", pa->locus,
+                     "A locus file to score (default: fitted on the training half)");
   pixels->add_option("--model", pa->model, "Global model (default data/skin/global-model.json)");
   pixels->add_option("--options", pa->options, "Options file (default data/skin/options.json)");
   on_run(pixels, invocation, [pa] {

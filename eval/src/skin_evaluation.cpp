@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -72,6 +73,36 @@ std::pair<std::vector<LabelledPixel>, std::vector<LabelledPixel>> split_pixels(
   std::pair<std::vector<LabelledPixel>, std::vector<LabelledPixel>> out;
   for (std::size_t i = 0; i < order.size(); ++i)
     (i < cut ? out.first : out.second).push_back(pixels[order[i]]);
+  return out;
+}
+
+std::pair<std::vector<LabelledPixel>, std::vector<LabelledPixel>> split_distinct_pixels(
+    const std::vector<LabelledPixel>& pixels, double train_share, std::uint64_t seed) {
+  const auto colour = [](const LabelledPixel& p) {
+    return (std::uint32_t{p.b} << 16) | (std::uint32_t{p.g} << 8) | std::uint32_t{p.r};
+  };
+  // Distinct rows in first-seen order, grouped by colour.
+  std::map<std::uint32_t, std::vector<LabelledPixel>> by_colour;
+  std::vector<std::uint32_t> colours;
+  std::size_t distinct = 0;
+  for (const auto& p : pixels) {
+    auto [it, added] = by_colour.try_emplace(colour(p));
+    if (added) colours.push_back(it->first);
+    const bool twin = std::any_of(it->second.begin(), it->second.end(),
+                                  [&](const LabelledPixel& q) { return q.skin == p.skin; });
+    if (twin) continue;
+    it->second.push_back(p);
+    ++distinct;
+  }
+  std::mt19937_64 rng(seed);
+  std::shuffle(colours.begin(), colours.end(), rng);
+  const auto cut = static_cast<std::size_t>(train_share * static_cast<double>(distinct));
+  std::pair<std::vector<LabelledPixel>, std::vector<LabelledPixel>> out;
+  for (const auto c : colours) {
+    auto& half = out.first.size() < cut ? out.first : out.second;
+    const auto& rows = by_colour[c];
+    half.insert(half.end(), rows.begin(), rows.end());
+  }
   return out;
 }
 

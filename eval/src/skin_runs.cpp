@@ -80,13 +80,14 @@ int evaluate_skin_pixels(const SkinPixelRun& a, std::ostream& out, std::ostream&
                          const Progress& note) {
   auto options = load_options(a.options);
   if (failed(options, note)) return 1;
-  auto fitted =
-      SkinLocus::load_file(a.locus.empty() ? data_file("skin/locus-uci.json") : fs::path(a.locus));
-  if (failed(fitted, note)) return 1;
   PixelTableOptions o;
   o.file = a.file;
-  o.fitted = *fitted;
-  o.fitted_name = fs::path(a.locus.empty() ? "locus-uci.json" : a.locus).filename().string();
+  if (!a.locus.empty()) {
+    auto fitted = SkinLocus::load_file(a.locus);
+    if (failed(fitted, note)) return 1;
+    o.fitted = *fitted;
+    o.fitted_name = fs::path(a.locus).filename().string();
+  }
   o.options = *options;
   if (auto g = load_model(a.model); g)
     o.global = *g;

@@ -288,11 +288,13 @@ std::string photo_summary_json(const PhotoReport& r, PhotoSplit split) {
 }
 
 Result<std::pair<std::vector<LabelledPixel>, std::vector<LabelledPixel>>> load_pixel_split(
-    const fs::path& file) {
+    const fs::path& file, PixelSplit kind) {
   auto pixels = load_uci_pixels(file);
   if (!pixels) return pixels.error();
   if (pixels->empty()) return Error{file.string() + ": no pixels"};
-  return split_pixels(*pixels, kPixelTrainShare, kPixelSplitSeed);
+  return kind == PixelSplit::distinct
+             ? split_distinct_pixels(*pixels, kPixelTrainShare, kPixelSplitSeed)
+             : split_pixels(*pixels, kPixelTrainShare, kPixelSplitSeed);
 }
 
 std::vector<Chromaticity> skin_chromaticities(const std::vector<LabelledPixel>& pixels) {
@@ -303,7 +305,7 @@ std::vector<Chromaticity> skin_chromaticities(const std::vector<LabelledPixel>& 
 }
 
 Result<PixelTable> evaluate_pixel_models(const PixelTableOptions& o) {
-  auto split = load_pixel_split(o.file);
+  auto split = load_pixel_split(o.file, PixelSplit::distinct);
   if (!split) return split.error();
   const auto& [train, test] = *split;
   PixelTable table;
@@ -330,12 +332,19 @@ Result<PixelTable> evaluate_pixel_models(const PixelTableOptions& o) {
     table.rows.push_back(r);
   };
   const SkinLocus thesis = SkinLocus::thesis();
-  const SkinLocus& fitted = o.fitted;
+  SkinLocus fitted = thesis;
+  if (o.fitted) {
+    fitted = *o.fitted;
+  } else {
+    auto fit = fit_skin_locus(skin, LocusFitOptions{});
+    if (!fit) return fit.error();
+    fitted = fit->locus;
+  }
   row(
       "locus of the thesis (Eq. 4.3-4.9)",
       [&](const LabelledPixel& p) { return thesis.contains(p.chroma()); }, nullptr);
   row(
-      "fitted locus (" + o.fitted_name + ")",
+      o.fitted ? "fitted locus (" + o.fitted_name + ")" : std::string("locus fitted on train half"),
       [&](const LabelledPixel& p) { return fitted.contains(p.chroma()); }, nullptr);
   for (const ModelKind kind : {ModelKind::unimodal, ModelKind::mixture}) {
     ModelTrainOptions t = o.options.model;
@@ -367,7 +376,7 @@ Result<PixelTable> evaluate_pixel_models(const PixelTableOptions& o) {
       return model.probability(c.r, c.g);
     };
     row(
-        "global model file, S_class",
+        "global model file (own split), S_class",
         [&](const LabelledPixel& p) { return score(p) >= model.s_class; }, score);
   }
   return table;
@@ -376,7 +385,7 @@ Result<PixelTable> evaluate_pixel_models(const PixelTableOptions& o) {
 std::string format_pixel_table(const PixelTable& t) {
   std::ostringstream out;
   out << "pixels: " << t.pixels << " (" << t.file << "), train half " << t.train << ", test half "
-      << t.test << " (seed " << kPixelSplitSeed << ")\n";
+      << t.test << " (distinct rows, each colour in one half, seed " << kPixelSplitSeed << ")\n";
   out << std::left << std::setw(38) << "model (test half)" << std::right << std::setw(9) << "TPR"
       << std::setw(9) << "FPR" << std::setw(16) << "TPR@FPR<=1%"
       << "\n";

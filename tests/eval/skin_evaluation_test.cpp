@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <set>
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/skin_evaluation.hpp"
@@ -71,6 +72,28 @@ TEST(SkinPixels, RatesSplitAndOperatingPoint) {
   EXPECT_LE(th, 10.0);
 }
 
+TEST(SkinPixels, TheDistinctSplitKeepsEachColourInOneHalfAndNoRepeats) {
+  // Colour 1 three times as skin and once as non-skin, colour 2 twice, colours 3-6 once.
+  std::vector<LabelledPixel> px{
+      {1, 1, 1, true}, {1, 1, 1, true},  {2, 2, 2, false}, {1, 1, 1, false}, {2, 2, 2, false},
+      {3, 3, 3, true}, {4, 4, 4, false}, {5, 5, 5, true},  {6, 6, 6, false}, {1, 1, 1, true}};
+  auto [a, b] = split_distinct_pixels(px, 0.5, 7);
+  // 7 distinct rows: (1,skin) (1,non-skin) and colours 2-6 once each.
+  EXPECT_EQ(a.size() + b.size(), 7u);
+  EXPECT_GE(a.size(), 3u);  // whole colours until half of the 7 rows are reached
+  auto colours = [](const std::vector<LabelledPixel>& half) {
+    std::set<int> out;
+    for (const auto& p : half) out.insert(p.r);
+    return out;
+  };
+  const auto ca = colours(a), cb = colours(b);
+  for (const int c : ca) EXPECT_EQ(cb.count(c), 0u) << "colour " << c << " in both halves";
+  EXPECT_EQ(ca.size() + cb.size(), 6u);
+  auto [c, d] = split_distinct_pixels(px, 0.5, 7);
+  ASSERT_EQ(c.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(c[i].r, a[i].r);
+}
+
 TEST(SkinPixels, MaskScore) {
   cv::Mat truth = cv::Mat::zeros(10, 10, CV_8U), pred = cv::Mat::zeros(10, 10, CV_8U);
   truth(cv::Rect(0, 0, 5, 10)).setTo(255);  // 50 skin pixels
@@ -89,42 +112,57 @@ TEST(SkinPixels, MaskScore) {
 
 fs::path shared(const std::string& relative) { return shared_data_directory() / relative; }
 
-TEST(SkinEvaluation, UciPixelsSubsample) {
+TEST(SkinEvaluation, UciPixelsWithoutTwins) {
   const fs::path file = shared("skin/uci/Skin_NonSkin.txt");
   if (!fs::exists(file)) GTEST_SKIP() << "UCI skin pixels not found at " << file;
   auto all = load_uci_pixels(file);
   ASSERT_TRUE(all) << all.error().message;
   ASSERT_EQ(all->size(), 245057u);
-  std::vector<LabelledPixel> sub;
-  for (std::size_t i = 0; i < all->size(); i += 5) sub.push_back((*all)[i]);
-  auto [train, test] = split_pixels(sub, 0.5, 7);
+  // The random split of all rows (the earlier table): the share of test rows with an exact twin
+  // in the training half.
+  const auto key = [](const LabelledPixel& p) {
+    return (int{p.b} << 17) | (int{p.g} << 9) | (int{p.r} << 1) | (p.skin ? 1 : 0);
+  };
+  {
+    auto [random_train, random_test] = split_pixels(*all, 0.5, 7);
+    std::set<int> seen;
+    for (const auto& p : random_train) seen.insert(key(p));
+    std::size_t twins = 0;
+    for (const auto& p : random_test) twins += seen.count(key(p));
+    std::cout << "random split: " << twins << " of " << random_test.size()
+              << " test rows have a twin in training\n";
+    EXPECT_EQ(twins, 101240u);  // 82.6 %
+  }
+  auto [train, test] = split_distinct_pixels(*all, 0.5, 7);
+  std::set<int> in_train;
+  for (const auto& p : train) in_train.insert(key(p));
+  for (const auto& p : test) ASSERT_EQ(in_train.count(key(p)), 0u);
+  EXPECT_EQ(train.size() + test.size(), 51444u);
+  EXPECT_EQ(train.size(), 25722u);
   std::vector<Chromaticity> skin;
   for (const auto& p : train)
     if (p.skin) skin.push_back(p.chroma());
-  // The thesis's locus keeps only ~69 % of this camera-independent skin (issue 7).
+  EXPECT_EQ(skin.size(), 7449u);
+  // docs/results.md "UCI pixels, test half": the thesis's locus 0.6271, the locus fitted on the
+  // training half 0.9484 / 0.0902, the mixture 0.9842 / 0.0125.
   const SkinLocus thesis = SkinLocus::thesis();
   const auto t =
       rate_pixels(test, [&](const LabelledPixel& p) { return thesis.contains(p.chroma()); });
-  EXPECT_NEAR(t.true_positive_rate(), 0.69, 0.03);
+  EXPECT_NEAR(t.true_positive_rate(), 0.6271, 0.0005);
   auto fit = fit_skin_locus(skin, LocusFitOptions{});
   ASSERT_TRUE(fit);
   const auto f =
       rate_pixels(test, [&](const LabelledPixel& p) { return fit->locus.contains(p.chroma()); });
-  EXPECT_NEAR(f.true_positive_rate(), 0.95, 0.01);
+  EXPECT_NEAR(f.true_positive_rate(), 0.9484, 0.0005);
+  EXPECT_NEAR(f.false_positive_rate(), 0.0902, 0.0005);
   auto m = train_skin_model(skin, ModelTrainOptions{});
   ASSERT_TRUE(m);
   const auto g = rate_pixels(test, [&](const LabelledPixel& p) {
     const auto c = p.chroma();
     return m->probability(c.r, c.g) >= m->s_class;
   });
-  EXPECT_NEAR(g.true_positive_rate(), 0.985, 0.01);
-  // docs/results.md: 0.27 % false positives on the whole test half (target <= 1 %); on this fifth
-  // of it within 0.2 points of that.
-  EXPECT_NEAR(g.false_positive_rate(), 0.0027, 0.002);
-  std::cout << "UCI subsample (test): thesis locus TPR " << t.true_positive_rate() << " FPR "
-            << t.false_positive_rate() << "; fitted locus TPR " << f.true_positive_rate() << " FPR "
-            << f.false_positive_rate() << "; mixture TPR " << g.true_positive_rate() << " FPR "
-            << g.false_positive_rate() << "\n";
+  EXPECT_NEAR(g.true_positive_rate(), 0.9842, 0.0005);
+  EXPECT_NEAR(g.false_positive_rate(), 0.0125, 0.0005);
 }
 
 struct Photo {

@@ -39,6 +39,13 @@ Result<std::vector<LabelledPixel>> parse_uci_pixels(const std::string& text,
 std::pair<std::vector<LabelledPixel>, std::vector<LabelledPixel>> split_pixels(
     const std::vector<LabelledPixel>& pixels, double train_share, std::uint64_t seed);
 
+// The split without twins: repeated rows (the same B G R and label) are kept once, and each
+// colour (B G R) goes wholly to one half, so no test row has an exact twin - nor its colour
+// with the other label - in the training half. `train_share` of the distinct rows, in whole
+// colours, goes to the first half; the colours' order is a seeded shuffle.
+std::pair<std::vector<LabelledPixel>, std::vector<LabelledPixel>> split_distinct_pixels(
+    const std::vector<LabelledPixel>& pixels, double train_share, std::uint64_t seed);
+
 struct PixelRates {
   std::size_t skin = 0, non_skin = 0;
   std::size_t true_positives = 0, false_positives = 0;
@@ -144,9 +151,11 @@ std::string format_photo_summary(const PhotoReport& report);
 std::string photo_summary_json(const PhotoReport& report, PhotoSplit split);
 
 struct PixelTableOptions {
-  std::filesystem::path file;    // UCI-format pixel file
-  perception::SkinLocus fitted;  // the fitted locus
-  std::string fitted_name = "locus-uci.json";
+  std::filesystem::path file;  // UCI-format pixel file
+  // A locus file to score; without one the table fits the locus on its own training half
+  // (p. 78-80, 95 % of the skin pixels), as it fits the models.
+  std::optional<perception::SkinLocus> fitted;
+  std::string fitted_name;
   perception::SkinOptions options;              // model training options (M, S_class, clamps)
   std::optional<perception::SkinModel> global;  // the global model file's row, when loaded
 };
@@ -159,21 +168,26 @@ struct PixelRow {
 };
 
 struct PixelTable {
-  std::size_t pixels = 0, train = 0, test = 0;
+  std::size_t pixels = 0, train = 0, test = 0;  // distinct rows (split_distinct_pixels)
   std::string file;
   std::vector<PixelRow> rows;
 };
 
-// The rows of `werkbank skin pixels`: the thesis's locus, the fitted locus, Gaussian and
-// mixture with S_class and with the fitted locus, and the global model file.
+// The rows of `werkbank skin pixels`, on the split without twins: the thesis's locus, the
+// fitted locus, Gaussian and mixture with S_class and with the fitted locus, and the global
+// model file (fitted elsewhere: its row is a clean test only if it was fitted on this split's
+// training half).
 Result<PixelTable> evaluate_pixel_models(const PixelTableOptions& options);
 std::string format_pixel_table(const PixelTable& table);
 // One JSON object per row ({"model","tpr","fpr"}), one per line.
 std::string pixel_table_json_lines(const PixelTable& table);
 
-// The UCI file split with the fixed seed; fails on an empty file.
+// The UCI file split with the fixed seed; fails on an empty file. `random` is the split the
+// shipped files were fitted on (`skin fit`, `skin locus --fit`); `distinct` is the split
+// without twins that `skin pixels` scores on.
+enum class PixelSplit { random, distinct };
 Result<std::pair<std::vector<LabelledPixel>, std::vector<LabelledPixel>>> load_pixel_split(
-    const std::filesystem::path& file);
+    const std::filesystem::path& file, PixelSplit kind = PixelSplit::random);
 // The chromaticities of the skin pixels.
 std::vector<Chromaticity> skin_chromaticities(const std::vector<LabelledPixel>& pixels);
 
