@@ -120,6 +120,14 @@ if(WERKBANK_SYSTEM_PYTHON)
            COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/long/rendered_scenes_test.py
                    --werkbank $<TARGET_FILE:werkbank>)
   set_tests_properties(long.rendered_scenes PROPERTIES LABELS long TIMEOUT 900)
+  add_test(NAME long.action_tables
+           COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/long/action_tables_test.py
+                   --werkbank $<TARGET_FILE:werkbank>)
+  set_tests_properties(long.action_tables PROPERTIES LABELS long TIMEOUT 1200)
+  add_test(NAME long.lego
+           COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/long/lego_test.py
+                   --werkbank $<TARGET_FILE:werkbank>)
+  set_tests_properties(long.lego PROPERTIES LABELS long TIMEOUT 3600)
   set_tests_properties(examples.documents examples.runner examples.document_links
                        examples.tutorial PROPERTIES LABELS app)
   set_tests_properties(examples.tutorial PROPERTIES TIMEOUT 600)
