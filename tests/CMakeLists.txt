@@ -127,7 +127,7 @@ if(WERKBANK_SYSTEM_PYTHON)
   add_test(NAME long.lego
            COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/long/lego_test.py
                    --werkbank $<TARGET_FILE:werkbank>)
-  set_tests_properties(long.lego PROPERTIES LABELS long TIMEOUT 3600)
+  set_tests_properties(long.lego PROPERTIES LABELS long TIMEOUT 7200)
   set_tests_properties(examples.documents examples.runner examples.document_links
                        examples.tutorial PROPERTIES LABELS app)
   set_tests_properties(examples.tutorial PROPERTIES TIMEOUT 600)

@@ -3,7 +3,7 @@
 started from the same random state): 5-fold cross-validation inside the shared folder, every
 feature combination competing per fold. Each measure must reach the reported value minus 0.01
 (the run is deterministic on one machine; the margin allows another OpenCV build's forest).
-Labelled `long` (about 25 minutes on 2 cores): `ctest --test-dir build -L long`. Skips (exit 0
+Labelled `long` (11 CPU minutes; 25-56 minutes of wall time on a shared 2-core machine): `ctest --test-dir build -L long`. Skips (exit 0
 with a message) when the shared photos are absent.
 """
 import argparse

@@ -109,6 +109,50 @@ TEST(GestureModel, TrainingGivesMeanAndDeviation) {
   EXPECT_NE(missing.error().message.find("'down'"), std::string::npos);
 }
 
+// "clusters": a gesture drawn in two ways (a circle clockwise and anticlockwise) gets one
+// child model per way, both under parents named as the label; a cluster of one example joins
+// its nearest; a label with fewer than 4 examples stays one model.
+TEST(GestureModel, ClustersGiveOneMeanTrajectoryPerWayOfDrawing) {
+  GestureModelSet spec;
+  spec.name = "clustered";
+  spec.features = {"vx", "vy"};
+  spec.from_labels = true;
+  spec.clusters = 3;
+  std::vector<FeatureExample> ex;
+  auto circle = [](double turn, double wobble) {
+    std::vector<std::vector<double>> f;
+    for (int t = 0; t < 16; ++t) {
+      const double a = 2 * std::numbers::pi * t / 16;
+      f.push_back({-std::sin(a) * 10 + wobble, turn * std::cos(a) * 10});
+    }
+    return f;
+  };
+  for (int k = 0; k < 3; ++k) ex.push_back({"circle", "a", circle(1, 0.1 * k)});
+  for (int k = 0; k < 3; ++k) ex.push_back({"circle", "a", circle(-1, 0.1 * k)});
+  ex.push_back({"circle", "a", circle(1, 0.5)});  // a fourth of the first way: 4 + 3
+  for (int k = 0; k < 3; ++k)
+    ex.push_back({"line", "a", std::vector<std::vector<double>>(8, {5, 0})});
+  auto t = train_models(spec, ex);
+  ASSERT_TRUE(t) << t.error().message;
+  // circle: two ways (3 clusters asked; the third would have been one example), line: 3 examples.
+  ASSERT_EQ(t->children.size(), 3u);
+  EXPECT_EQ(t->children[0].name, "circle~1");
+  EXPECT_EQ(t->children[1].name, "circle~2");
+  EXPECT_EQ(t->children[2].name, "line");
+  EXPECT_EQ(t->children[0].examples + t->children[1].examples, 7);
+  EXPECT_EQ(std::min(t->children[0].examples, t->children[1].examples), 3);
+  // The two means turn opposite ways: vy at the first frame is +10 and -10.
+  EXPECT_NEAR(t->children[0].mean[0][1] * t->children[1].mean[0][1], -100.0, 1e-9);
+  ASSERT_EQ(t->parents.size(), 3u);
+  EXPECT_EQ(t->parents[0].name, "circle");
+  EXPECT_EQ(t->parents[1].name, "circle");
+  EXPECT_EQ(t->parents[2].name, "line");
+  auto bad = GestureModelSet::parse(
+      R"({"features":["vx","vy"],"clusters":0,"children":"labels","parents":[]})", "k0");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, "k0: \"clusters\" must be at least 1");
+}
+
 TEST(GestureModel, ResamplesFramesLinearly) {
   const auto r = resample_frames({{0}, {10}}, 5);
   ASSERT_EQ(r.size(), 5u);

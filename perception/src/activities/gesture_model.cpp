@@ -132,6 +132,9 @@ Result<GestureModelSet> GestureModelSet::parse(const std::string& text, const st
     set.features = j.at("features").get<std::vector<std::string>>();
     read_if(j, "frame_rate", set.frame_rate);
     read_if(j, "resample", set.resample);
+    read_if(j, "clusters", set.clusters);
+    if (set.clusters < 1)
+      return Result<GestureModelSet>::failure(where + ": \"clusters\" must be at least 1");
     if (j.contains("parameters")) {
       const json& p = j.at("parameters");
       auto& r = set.parameters;
@@ -296,20 +299,148 @@ std::vector<std::vector<double>> resample_frames(const std::vector<std::vector<d
   return out;
 }
 
+namespace {
+
+double squared_distance(const std::vector<std::vector<double>>& a,
+                        const std::vector<std::vector<double>>& b) {
+  double d = 0;
+  for (size_t t = 0; t < a.size(); ++t)
+    for (size_t j = 0; j < a[t].size(); ++j) d += (a[t][j] - b[t][j]) * (a[t][j] - b[t][j]);
+  return d;
+}
+
+// k-means of equal-length frame sequences, deterministic: the first centre is the example
+// nearest the mean, each further one the example farthest from the centres so far; then
+// Lloyd's iterations. Returns each example's cluster in 0..k-1, clusters of fewer than
+// `min_size` merged into their nearest, renumbered in order of first appearance.
+std::vector<int> cluster_sequences(const std::vector<std::vector<std::vector<double>>>& x, int k,
+                                   size_t min_size) {
+  const size_t n = x.size();
+  std::vector<int> of(n, 0);
+  if (k <= 1 || n < 2 * min_size) return of;
+  auto mean_of = [&](const std::vector<size_t>& members) {
+    auto c = x[members.front()];
+    for (auto& f : c) std::fill(f.begin(), f.end(), 0.0);
+    for (size_t i : members)
+      for (size_t t = 0; t < c.size(); ++t)
+        for (size_t j = 0; j < c[t].size(); ++j) c[t][j] += x[i][t][j] / members.size();
+    return c;
+  };
+  std::vector<size_t> all(n);
+  for (size_t i = 0; i < n; ++i) all[i] = i;
+  const auto centre_all = mean_of(all);
+  std::vector<std::vector<std::vector<double>>> centres;
+  auto nearest = [&](const auto& seq, const auto& cs) {
+    size_t best = 0;
+    for (size_t c = 1; c < cs.size(); ++c)
+      if (squared_distance(seq, cs[c]) < squared_distance(seq, cs[best])) best = c;
+    return best;
+  };
+  centres.push_back(x[nearest(centre_all, x)]);
+  while (static_cast<int>(centres.size()) < std::min<int>(k, static_cast<int>(n))) {
+    size_t far = 0;
+    double far_d = -1;
+    for (size_t i = 0; i < n; ++i) {
+      const double d = squared_distance(x[i], centres[nearest(x[i], centres)]);
+      if (d > far_d) {
+        far_d = d;
+        far = i;
+      }
+    }
+    centres.push_back(x[far]);
+  }
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    bool moved = false;
+    for (size_t i = 0; i < n; ++i) {
+      const int c = static_cast<int>(nearest(x[i], centres));
+      moved = moved || c != of[i];
+      of[i] = c;
+    }
+    // Merge the smallest cluster below min_size into the nearest other, one at a time.
+    for (;;) {
+      std::vector<std::vector<size_t>> members(centres.size());
+      for (size_t i = 0; i < n; ++i) members[static_cast<size_t>(of[i])].push_back(i);
+      size_t small = members.size();
+      for (size_t c = 0; c < members.size(); ++c)
+        if (members[c].size() < min_size &&
+            (small == members.size() || members[c].size() < members[small].size()))
+          small = c;
+      std::vector<std::vector<std::vector<double>>> next;
+      std::vector<int> renumber(members.size(), -1);
+      for (size_t c = 0; c < members.size(); ++c)
+        if (c != small && !members[c].empty()) {
+          renumber[c] = static_cast<int>(next.size());
+          next.push_back(mean_of(members[c]));
+        }
+      for (size_t i = 0; i < n; ++i)
+        of[i] = renumber[static_cast<size_t>(of[i])] >= 0 ? renumber[static_cast<size_t>(of[i])]
+                                                          : static_cast<int>(nearest(x[i], next));
+      centres = std::move(next);
+      if (small == members.size()) break;
+      moved = true;
+    }
+    if (!moved) break;
+  }
+  return of;
+}
+
+// The spec of one child (and one parent named as the label) per cluster of each label's
+// examples, and the examples relabelled with their cluster's child name.
+GestureModelSet clustered_spec(const GestureModelSet& spec, const std::vector<std::string>& labels,
+                               std::vector<FeatureExample>& examples) {
+  GestureModelSet set = one_child_per_label_spec({}, spec.parameters, spec.resample);
+  for (const auto& label : labels) {
+    std::vector<FeatureExample*> mine;
+    double mean_len = 0;
+    for (auto& e : examples)
+      if (e.label == label && e.frames.size() >= 2) {
+        mine.push_back(&e);
+        mean_len += static_cast<double>(e.frames.size());
+      }
+    const int length =
+        mine.empty() ? 2 : std::max(2, static_cast<int>(std::lround(mean_len / mine.size())));
+    std::vector<std::vector<std::vector<double>>> x;
+    for (const auto* e : mine) x.push_back(resample_frames(e->frames, length));
+    const auto of = cluster_sequences(x, spec.clusters, 2);
+    const int k = of.empty() ? 1 : *std::max_element(of.begin(), of.end()) + 1;
+    for (int c = 0; c < k; ++c) {
+      const std::string child = k == 1 ? label : label + "~" + std::to_string(c + 1);
+      set.children.push_back(ChildModel{child, {}, {}, 0});
+      set.parents.push_back(
+          ParentModel{label, {static_cast<int>(set.children.size()) - 1}, {{0.0}}});
+    }
+    if (k > 1)
+      for (size_t i = 0; i < mine.size(); ++i)
+        mine[i]->label = label + "~" + std::to_string(of[i] + 1);
+  }
+  return set;
+}
+
+}  // namespace
+
 Result<GestureModelSet> train_models(const GestureModelSet& spec,
-                                     const std::vector<FeatureExample>& examples) {
+                                     const std::vector<FeatureExample>& given) {
   GestureModelSet out = spec;
+  std::vector<FeatureExample> clustered;
+  const std::vector<FeatureExample>* use = &given;
   if (spec.from_labels) {
     std::vector<std::string> labels;
-    for (const auto& e : examples)
+    for (const auto& e : given)
       if (std::find(labels.begin(), labels.end(), e.label) == labels.end())
         labels.push_back(e.label);
     std::sort(labels.begin(), labels.end());
-    out = one_child_per_label_spec(labels, spec.parameters, spec.resample);
+    if (spec.clusters > 1) {
+      clustered = given;
+      out = clustered_spec(spec, labels, clustered);
+      use = &clustered;
+    } else {
+      out = one_child_per_label_spec(labels, spec.parameters, spec.resample);
+    }
     out.name = spec.name;
     out.features = spec.features;
     out.frame_rate = spec.frame_rate;
   }
+  const auto& examples = *use;
   const size_t m = spec.features.size();
   for (auto& child : out.children) {
     std::vector<const FeatureExample*> mine;

@@ -76,6 +76,11 @@ struct GestureModelSet {
   std::vector<ChildModel> children;
   std::vector<ParentModel> parents;
   bool from_labels = false;  // "children": "labels": one parent of one child per label
+  // With "children": "labels", "clusters": K > 1 divides each label's examples into up to K
+  // clusters by k-means on their resampled frames and trains one child model (and one parent
+  // of it, named as the label) per cluster: a mixture of mean trajectories for a gesture
+  // drawn in more than one way. Clusters of fewer than 2 examples join their nearest.
+  int clusters = 1;
   // The trained Put/Screw references (p. 106-107). Which parent triggers them, and their
   // rejection factor, are the domain's (perception/domain.hpp), not the model file's.
   ConnectClassifierModel connect;
