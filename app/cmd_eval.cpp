@@ -52,6 +52,8 @@ void setup_symbolic(CLI::App& root, Invocation& invocation) {
                   "Part memory options (default: data/reasoning/part-memory.json)");
   cmd->add_option("--write-session", flags->write_session,
                   "Write the observation stream of the session of --seed to FILE instead");
+  cmd->add_flag("--noise-memory", flags->noise_memory,
+                "Noise with memory (misreads for seconds, long occlusions, merged parts)");
   on_run(cmd, invocation, [flags] { return run_symbolic(*flags); });
 }
 

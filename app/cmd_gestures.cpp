@@ -30,6 +30,8 @@ void setup_eval_activities(CLI::App& root, Invocation& invocation) {
                   "Id of the first test person (default 101)");
   act->add_flag("!--no-outside", ao->table.outside,
                 "Skip the persons outside the training range (ids from 501)");
+  act->add_flag("--via-points", ao->table.evaluation.via_points,
+                "Test persons move by via-points with overshoot and tremor (issue 28)");
   act->add_option("--train-persons", ao->table.train.persons, "Training persons");
   act->add_option("--train-sequences", ao->table.train.sequences_per_person,
                   "Sequences per training person");

@@ -89,8 +89,9 @@ ActivityReport evaluate_activities(const GestureModelSet& models, const Domain& 
   for (const auto& p : models.parents) report.parents.push_back({p.name, 0, 0});
   ActivityRecogniser recogniser(models, domain);
   for (int p = o.first_person; p < o.first_person + o.persons; ++p) {
-    const auto person = o.outside_range ? sim::SimPerson::outside_range(p, o.seed)
-                                        : sim::SimPerson::random(p, o.seed);
+    auto person = o.outside_range ? sim::SimPerson::outside_range(p, o.seed)
+                                  : sim::SimPerson::random(p, o.seed);
+    if (o.via_points) person.motion = sim::SimPerson::Motion::via_points;
     for (int k = 0; k < o.sequences_per_person; ++k) {
       const auto seq = sim::generate_construction_sequence(
           person, o.seed * 100 + static_cast<std::uint64_t>(k), "", o.script);

@@ -259,6 +259,7 @@ Result<SymbolicEvaluationOptions> symbolic_options(const SymbolicRequest& reques
   e.memory = memory.value();
   if (request.n_rec > 0) e.memory.n_rec = request.n_rec;
   if (request.t_skip >= 0) e.memory.t_skip = request.t_skip;
+  if (request.noise_memory) e.generator.noise = sim::NoiseOptions::with_memory();
   return e;
 }
 

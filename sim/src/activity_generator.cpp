@@ -16,7 +16,8 @@ using P = std::array<double, 2>;
 struct Builder {
   const SimPerson& person;
   std::mt19937_64 rng;
-  std::vector<P> left, right;  // true positions
+  std::vector<P> left, right;          // true positions
+  std::vector<double> turn_l, turn_r;  // the hands' turns (via_points only)
   ActivitySequence seq;
   P rest_l, rest_r;
 
@@ -25,6 +26,14 @@ struct Builder {
     rest_r = {96 + 36 * p.amplitude, 62};
     left.push_back(rest_l);
     right.push_back(rest_r);
+    turn_l.push_back(0);
+    turn_r.push_back(0);
+  }
+  bool via() const { return person.motion == SimPerson::Motion::via_points; }
+  // Keeps the turns as long as the positions (each hand keeps its last turn).
+  void keep_turns() {
+    while (turn_l.size() < left.size()) turn_l.push_back(turn_l.back());
+    while (turn_r.size() < right.size()) turn_r.push_back(turn_r.back());
   }
   double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
   int frames_for(double seconds) {
@@ -32,6 +41,7 @@ struct Builder {
   }
   void hold(int n, bool oscillate_l = false, bool oscillate_r = false, double freq = 0,
             double amp = 0) {
+    if (via() && (oscillate_l || oscillate_r)) return screw(n, oscillate_l, oscillate_r, freq, amp);
     const P l = left.back(), r = right.back();
     for (int i = 1; i <= n; ++i) {
       const double o = amp * std::sin(2 * std::numbers::pi * freq * i / 25.0);
@@ -42,6 +52,7 @@ struct Builder {
   void pause() { hold(static_cast<int>(std::lround(uniform(5, 15) * person.pause))); }
   // Moves the hands to the targets (nullptr: stays) with a minimum-jerk profile.
   int move(const P* tl, const P* tr, int n) {
+    if (via()) return move_via(tl, tr, n);
     const P l0 = left.back(), r0 = right.back();
     for (int i = 1; i <= n; ++i) {
       const double s = min_jerk(static_cast<double>(i) / n);
@@ -50,7 +61,92 @@ struct Builder {
     }
     return n;
   }
+  // One hand's path of a via_points movement (ViaPath).
+  struct ViaPath {
+    P from, via, beyond, to;
+    double skew = 1, turn_from = 0, turn_to = 0;
+    P at(double tau, double share) const {  // share: of the frames before the correction
+      if (tau <= share) {
+        const double s = min_jerk(std::pow(tau / share, skew));
+        const double a = (1 - s) * (1 - s), b = 2 * s * (1 - s), c = s * s;
+        return {a * from[0] + b * via[0] + c * beyond[0], a * from[1] + b * via[1] + c * beyond[1]};
+      }
+      const double s = 0.5 - 0.5 * std::cos(std::numbers::pi * (tau - share) / (1 - share));
+      return {beyond[0] + s * (to[0] - beyond[0]), beyond[1] + s * (to[1] - beyond[1])};
+    }
+  };
+  ViaPath via_path(P from, P to) {
+    std::normal_distribution<double> z(0, 1);
+    const double dx = to[0] - from[0], dy = to[1] - from[1];
+    const double len = std::max(1e-6, std::hypot(dx, dy));
+    const P side{-dy / len, dx / len};
+    const double off = person.curvature * len * z(rng);
+    const double over = person.overshoot * len * uniform(0.4, 1.6);
+    const double miss = 0.03 * len * z(rng);
+    return {from,
+            {from[0] + 0.5 * dx + off * side[0], from[1] + 0.5 * dy + off * side[1]},
+            {to[0] + over * dx / len + miss * side[0], to[1] + over * dy / len + miss * side[1]},
+            to,
+            uniform(0.7, 1.4)};
+  }
+  // A movement through a via-point, beyond the target and back; its duration grows with the
+  // distance (about Fitts's law: n frames for 40 px, log2(1 + d / 10) / log2(5) of them).
+  int move_via(const P* tl, const P* tr, int n) {
+    keep_turns();
+    const P l0 = left.back(), r0 = right.back();
+    const double d = std::max(tl ? std::hypot((*tl)[0] - l0[0], (*tl)[1] - l0[1]) : 0.0,
+                              tr ? std::hypot((*tr)[0] - r0[0], (*tr)[1] - r0[1]) : 0.0);
+    const int frames =
+        std::max(4, static_cast<int>(std::lround(n * std::log2(1 + d / 10) / std::log2(5.0) *
+                                                 uniform(0.85, 1.2))));
+    const double share = uniform(0.7, 0.85);
+    ViaPath pl = via_path(l0, tl ? *tl : l0), pr = via_path(r0, tr ? *tr : r0);
+    const double tl0 = turn_l.back(), tr0 = turn_r.back();
+    const double tl1 = tl ? uniform(-0.5, 0.5) : tl0, tr1 = tr ? uniform(-0.5, 0.5) : tr0;
+    for (int i = 1; i <= frames; ++i) {
+      const double tau = static_cast<double>(i) / frames;
+      left.push_back(tl ? pl.at(tau, share) : l0);
+      right.push_back(tr ? pr.at(tau, share) : r0);
+      const double s = min_jerk(tau);
+      turn_l.push_back(tl0 + s * (tl1 - tl0));
+      turn_r.push_back(tr0 + s * (tr1 - tr0));
+    }
+    return frames;
+  }
+  // Screwing (via_points): each turn of its own rate and amplitude (0.75-1.25 and 0.5-1.5 of
+  // the drawn ones), a faster stroke down than up, the wrist turning with it, and a regrasp
+  // pause after a third of the turns; `n` frames in all.
+  void screw(int n, bool osc_l, bool osc_r, double freq, double amp) {
+    keep_turns();
+    const P l = left.back(), r = right.back();
+    const double tl = turn_l.back(), tr = turn_r.back();
+    int done = 0;
+    while (done < n) {
+      const int period =
+          std::max(4, static_cast<int>(std::lround(25.0 / (freq * uniform(0.75, 1.25)))));
+      const double a = amp * uniform(0.5, 1.5);
+      for (int i = 1; i <= period && done < n; ++i, ++done) {
+        const double ph = 2 * std::numbers::pi * i / period;
+        const double o = a * (std::sin(ph) + 0.3 * std::sin(2 * ph)) / 1.2;
+        const double w = 0.45 * std::sin(ph + std::numbers::pi / 2);
+        left.push_back({l[0], l[1] + (osc_l ? o : 0)});
+        right.push_back({r[0], r[1] + (osc_r ? o : 0)});
+        turn_l.push_back(tl + (osc_l ? w : 0));
+        turn_r.push_back(tr + (osc_r ? w : 0));
+      }
+      if (uniform(0, 1) < 0.33) {
+        const int pause = std::min(n - done, static_cast<int>(std::lround(uniform(2, 5))));
+        for (int i = 0; i < pause; ++i, ++done) {
+          left.push_back(left.back());
+          right.push_back(right.back());
+          turn_l.push_back(turn_l.back());
+          turn_r.push_back(turn_r.back());
+        }
+      }
+    }
+  }
   int segment(const std::string& child, const std::string& parent, int start) {
+    keep_turns();
     seq.segments.push_back({child, parent, start, static_cast<int>(left.size())});
     return static_cast<int>(seq.segments.size()) - 1;
   }
@@ -114,6 +210,10 @@ SimPerson SimPerson::random(int id, std::uint64_t seed) {
   p.pause = u(0.6, 1.5);
   p.left_handed = u(0.0, 1.0) < 0.15;
   p.swap_rate = u(0.05, 0.15);
+  p.tremor = u(0.2, 0.6);
+  p.tremor_hz = u(8, 12);
+  p.overshoot = u(0.03, 0.12);
+  p.curvature = u(0.05, 0.2);
   return p;
 }
 
@@ -132,10 +232,31 @@ SimPerson SimPerson::outside_range(int id, std::uint64_t seed) {
   p.pause = below_or_above(0.3, 0.6, 1.5, 2.5);
   p.left_handed = u(0.0, 1.0) < 0.15;
   p.swap_rate = u(0.05, 0.15);
+  p.tremor = u(0.2, 0.6);
+  p.tremor_hz = u(8, 12);
+  p.overshoot = u(0.03, 0.12);
+  p.curvature = u(0.05, 0.2);
   return p;
 }
 
 namespace {
+
+// Physiological tremor (via_points): each hand shakes at the person's frequency (0.9-1.1 of
+// it per hand) in x and y with their own phases; the turns go into the sequence.
+void add_tremor(Builder& b, const SimPerson& person, ActivitySequence& s) {
+  b.keep_turns();
+  for (auto* hand : {&b.left, &b.right}) {
+    const double hz = person.tremor_hz * b.uniform(0.9, 1.1);
+    const double px = b.uniform(0, 6.28), py = b.uniform(0, 6.28);
+    for (size_t i = 0; i < hand->size(); ++i) {
+      const double t = 2 * std::numbers::pi * hz * static_cast<double>(i) / 25.0;
+      (*hand)[i][0] += person.tremor * std::sin(t + px);
+      (*hand)[i][1] += person.tremor * std::sin(1.07 * t + py);
+    }
+  }
+  s.left_turn = b.turn_l;
+  s.right_turn = b.turn_r;
+}
 
 // Performs `script` (a pause first and after each activity) and measures the hands.
 ActivitySequence perform(Builder& b, const SimPerson& person,
@@ -150,6 +271,7 @@ ActivitySequence perform(Builder& b, const SimPerson& person,
   }
   ActivitySequence& s = b.seq;
   s.person = person.id;
+  if (b.via()) add_tremor(b, person, s);
   std::normal_distribution<double> jitter(0.0, person.jitter);
   const size_t n = b.left.size();
   for (size_t i = 0; i < n; ++i) {

@@ -4,11 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "werkbank/core/data_files.hpp"
 #include "werkbank/sim/table_camera.hpp"
 
 namespace werkbank::sim {
@@ -22,25 +25,104 @@ double skin_pattern(int x, int y) {
 
 using Point = std::array<double, 2>;
 
-// Paints a shaded skin ellipse: full skin colour at the centre, (1 - shading) at the rim; with
-// `top_light` the upper half falls off less (0.6 of it), and `texture` scales the skin pattern.
-void paint_skin_ellipse(cv::Mat& img, Point c, double rx, double ry, const cv::Scalar& skin,
-                        double shading, bool top_light = false, double texture = 0) {
-  const int x0 = std::max(0, static_cast<int>(std::floor(c[0] - rx)));
-  const int x1 = std::min(img.cols - 1, static_cast<int>(std::ceil(c[0] + rx)));
-  const int y0 = std::max(0, static_cast<int>(std::floor(c[1] - ry)));
-  const int y1 = std::min(img.rows - 1, static_cast<int>(std::ceil(c[1] + ry)));
+// A fixed pseudo-random value in [-1, 1] per pixel, channel and seed (a skin's blotches).
+double pixel_hash(int x, int y, int k, std::uint64_t seed) {
+  std::uint64_t h = seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(x) * 73856093ULL +
+                    static_cast<std::uint64_t>(y) * 19349663ULL + static_cast<std::uint64_t>(k);
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdULL;
+  h ^= h >> 33;
+  return static_cast<double>(h % 20001) / 10000.0 - 1.0;
+}
+
+// How a skin ellipse is painted: full colour at the centre, (1 - shading) at the rim; with
+// `top_light` the upper half falls off less (0.6 of it), `texture` scales the skin pattern,
+// `variation` the per-pixel blotches (σ per channel); `angle` turns the ellipse.
+struct SkinPaint {
+  cv::Scalar skin;
+  double shading = 0;
+  bool top_light = false;
+  double texture = 0;
+  cv::Scalar variation{0, 0, 0};
+  std::uint64_t seed = 0;
+};
+
+void paint_skin_ellipse(cv::Mat& img, Point c, double rx, double ry, const SkinPaint& p,
+                        double angle = 0) {
+  const double reach = angle == 0 ? 0 : std::max(rx, ry);
+  const double ex = angle == 0 ? rx : reach, ey = angle == 0 ? ry : reach;
+  const int x0 = std::max(0, static_cast<int>(std::floor(c[0] - ex)));
+  const int x1 = std::min(img.cols - 1, static_cast<int>(std::ceil(c[0] + ex)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(c[1] - ey)));
+  const int y1 = std::min(img.rows - 1, static_cast<int>(std::ceil(c[1] + ey)));
+  const double ca = std::cos(angle), sa = std::sin(angle);
+  const bool varies = p.variation[0] > 0 || p.variation[1] > 0 || p.variation[2] > 0;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
-      const double dx = (x - c[0]) / rx, dy = (y - c[1]) / ry;
+      const double ux = x - c[0], uy = y - c[1];
+      const double dx = angle == 0 ? ux / rx : (ux * ca + uy * sa) / rx;
+      const double dy = angle == 0 ? uy / ry : (-ux * sa + uy * ca) / ry;
       const double d2 = dx * dx + dy * dy;
       if (d2 > 1.0) continue;
-      const double fall = top_light && dy <= 0 ? 0.6 : 1.0;
-      const double light =
-          (1.0 - shading * d2 * fall) * (1.0 + (texture > 0 ? texture * skin_pattern(x, y) : 0));
+      const double fall = p.top_light && dy <= 0 ? 0.6 : 1.0;
+      const double light = (1.0 - p.shading * d2 * fall) *
+                           (1.0 + (p.texture > 0 ? p.texture * skin_pattern(x, y) : 0));
       auto& px = img.at<cv::Vec3b>(y, x);
-      for (int k = 0; k < 3; ++k) px[k] = cv::saturate_cast<std::uint8_t>(skin[k] * light);
+      for (int k = 0; k < 3; ++k) {
+        // 1.73: a uniform value in [-1, 1] has σ 1/sqrt(3).
+        const double blotch = varies ? 1.73 * p.variation[k] * pixel_hash(x, y, k, p.seed) : 0;
+        px[k] = cv::saturate_cast<std::uint8_t>(p.skin[k] * light + blotch);
+      }
     }
+}
+
+// Where the forearm comes from (the elbow beside the torso) in a 192 x 144 image.
+Point elbow_of(bool left) { return {left ? 50.0 : 142.0, 40.0}; }
+
+// A hand at `c` (192 x 144 coordinates times `s`): a disc, or a palm with four fingers and a
+// thumb pointing away from the elbow, turned by `turn`.
+void paint_hand(cv::Mat& img, Point c, bool left, double turn, double radius, double s,
+                HandShape shape, const SkinPaint& p) {
+  if (shape == HandShape::disc) {
+    paint_skin_ellipse(img, c, radius * s, radius * s, p);
+    return;
+  }
+  const Point elbow = elbow_of(left);
+  const double a = std::atan2(c[1] - elbow[1] * s, c[0] - elbow[0] * s) + turn;
+  const double ca = std::cos(a), sa = std::sin(a);
+  auto at = [&](double along, double across) {
+    return Point{c[0] + (along * ca - across * sa) * radius * s / 9.0,
+                 c[1] + (along * sa + across * ca) * radius * s / 9.0};
+  };
+  const double r = radius * s / 9.0;  // the shapes below are for a 9 px hand
+  paint_skin_ellipse(img, at(-1.5, 0), 7.0 * r, 6.0 * r, p, a);
+  for (int k = 0; k < 4; ++k) {
+    const double across = -4.2 + 2.8 * k;
+    const double length = k == 0 || k == 3 ? 3.2 : 4.0;
+    paint_skin_ellipse(img, at(5.0 + length, across), length * r, 1.45 * r, p,
+                       a + 0.08 * (k - 1.5));
+  }
+  const double thumb_side = left ? 1.0 : -1.0;  // the thumb toward the body's middle
+  paint_skin_ellipse(img, at(1.0, thumb_side * 6.5), 3.5 * r, 1.5 * r, p, a + thumb_side * 0.9);
+}
+
+// Skin-coloured things at the image's sides (PersonCameraOptions::skin_things).
+void paint_skin_things(cv::Mat& img, const PersonCameraOptions& o) {
+  std::mt19937_64 rng(o.seed * 6364136223846793005ULL + 11);
+  auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  const double s = img.cols / 192.0;
+  for (size_t i = 0; i < o.skin_things.size(); ++i) {
+    const double w = u(8, 16) * s, h = u(10, 22) * s;
+    const double x = i % 2 == 0 ? u(1, 26) * s : img.cols - u(1, 26) * s - w;
+    const double y = u(0, 130) * s;
+    const SkinPaint paint{o.skin_things[i], 0.2, true, 0, {0, 0, 0}, 0};
+    paint_skin_ellipse(img, {x + w / 2, std::min(y + h / 2, img.rows - h / 2)}, w / 2, h / 2,
+                       paint);
+  }
+}
+
+double turn_at(const std::vector<double>& turns, int f) {
+  return f < static_cast<int>(turns.size()) ? turns[static_cast<size_t>(f)] : 0.0;
 }
 
 // The session's person camera (PersonSceneLook): background, person, hands, held parts, drift.
@@ -57,7 +139,8 @@ class SceneRenderer {
                             {seq.right[f][0] * s_, seq.right[f][1] * s_}};
     for (int h = 0; h < 2; ++h) forearm(img, hands[h], h == 0);
     for (int h = 0; h < 2; ++h) {
-      skin_ellipse(img, hands[h], o_.hand_radius * s_, o_.hand_radius * s_);
+      paint_hand(img, hands[h], h == 0, turn_at(h == 0 ? seq.left_turn : seq.right_turn, f),
+                 o_.hand_radius, s_, o_.hand_shape, paint());
       held_parts(img, hands[h], held[static_cast<size_t>(h)], h == 0);
     }
     drift(img, f / seq.frame_rate);
@@ -72,6 +155,7 @@ class SceneRenderer {
     auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
     const int edge = static_cast<int>(table_edge());
     img.rowRange(0, edge).setTo(look_.wall);
+    paint_skin_things(img, o_);
     // The shelf behind the person: boxes, books and tools of random colours.
     for (int i = 0; i < look_.clutter; ++i) {
       const double w = u(6, 22) * s_, h = u(5, 18) * s_;
@@ -123,7 +207,7 @@ class SceneRenderer {
 
   // The forearm from the elbow (at the torso's side) to the wrist: sleeve, then skin.
   void forearm(cv::Mat& img, Point hand, bool left) {
-    const Point elbow{(left ? 50.0 : 142.0) * s_, 40 * s_};
+    const Point elbow{elbow_of(left)[0] * s_, elbow_of(left)[1] * s_};
     const Point sleeve_end{elbow[0] + look_.sleeve * (hand[0] - elbow[0]),
                            elbow[1] + look_.sleeve * (hand[1] - elbow[1])};
     const int width = std::max(1, static_cast<int>(look_.forearm_width * s_));
@@ -143,7 +227,10 @@ class SceneRenderer {
 
   // A shaded, textured skin ellipse (the hands, the face, the forearms' skin), lit from above.
   void skin_ellipse(cv::Mat& img, Point c, double rx, double ry) const {
-    paint_skin_ellipse(img, c, rx, ry, o_.skin, o_.shading, true, look_.skin_texture);
+    paint_skin_ellipse(img, c, rx, ry, paint());
+  }
+  SkinPaint paint() const {
+    return {o_.skin, o_.shading, true, look_.skin_texture, o_.skin_variation, o_.seed};
   }
 
   // The parts a hand holds: small blocks of their colours between the fingers, towards the
@@ -168,6 +255,7 @@ class SceneRenderer {
     const double a = look_.lighting_drift * std::sin(2 * std::numbers::pi * t / 20.0 + phase);
     const cv::Scalar gain(1.0 - 0.5 * a, 1.0 + 0.2 * a, 1.0 + a);
     cv::multiply(img, gain, img);
+    if (o_.white_balance != cv::Scalar(1, 1, 1)) cv::multiply(img, o_.white_balance, img);
   }
 
   const PersonCameraOptions& o_;
@@ -230,9 +318,14 @@ cv::Mat render_person_frame(const ActivitySequence& seq, int f, const PersonCame
       for (int k = 0; k < 3; ++k) px[k] = cv::saturate_cast<std::uint8_t>(o.background[k] * shade);
     }
   }
-  paint_skin_ellipse(img, seq.face[f], o.face_radius_x, o.face_radius_y, o.skin, o.shading);
-  paint_skin_ellipse(img, seq.left[f], o.hand_radius, o.hand_radius, o.skin, o.shading);
-  paint_skin_ellipse(img, seq.right[f], o.hand_radius, o.hand_radius, o.skin, o.shading);
+  paint_skin_things(img, o);
+  const SkinPaint paint{o.skin, o.shading, false, 0, o.skin_variation, o.seed};
+  paint_skin_ellipse(img, seq.face[f], o.face_radius_x, o.face_radius_y, paint);
+  paint_hand(img, seq.left[f], true, turn_at(seq.left_turn, f), o.hand_radius, 1.0, o.hand_shape,
+             paint);
+  paint_hand(img, seq.right[f], false, turn_at(seq.right_turn, f), o.hand_radius, 1.0, o.hand_shape,
+             paint);
+  if (o.white_balance != cv::Scalar(1, 1, 1)) cv::multiply(img, o.white_balance, img);
   if (o.noise > 0) {
     std::mt19937_64 rng(o.seed * 1000003ULL + static_cast<std::uint64_t>(f));
     std::normal_distribution<double> n(0.0, o.noise);
@@ -255,6 +348,54 @@ Result<int> write_person_frames(const ActivitySequence& seq, const PersonCameraO
       return Error{"cannot write " + path.string()};
   }
   return seq.frames();
+}
+
+Result<std::vector<SkinTone>> load_skin_tones(const std::filesystem::path& given) {
+  const auto path = given.empty() ? data_file("skin/skin-tones.json") : given;
+  std::ifstream in(path);
+  if (!in) return Error{"cannot read " + path.string()};
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("tones") || !j["tones"].is_array())
+    return Error{path.string() + ":1: not a skin-tone table (an object with \"tones\": [...])"};
+  std::vector<SkinTone> tones;
+  for (const auto& t : j["tones"]) {
+    const auto& bgr = t.value("bgr", nlohmann::json());
+    const auto& sigma = t.value("sigma", nlohmann::json());
+    if (!bgr.is_array() || bgr.size() != 3 || !sigma.is_array() || sigma.size() != 3 ||
+        !t.value("share", nlohmann::json()).is_number())
+      return Error{path.string() + ": tone " + std::to_string(tones.size() + 1) +
+                   " needs bgr [3], sigma [3] and share"};
+    tones.push_back(
+        {cv::Scalar(bgr[0].get<double>(), bgr[1].get<double>(), bgr[2].get<double>()),
+         cv::Scalar(sigma[0].get<double>(), sigma[1].get<double>(), sigma[2].get<double>()),
+         t["share"].get<double>()});
+  }
+  if (tones.empty()) return Error{path.string() + ": no tones"};
+  return tones;
+}
+
+PersonCameraOptions PersonCameraOptions::of_person(const std::vector<SkinTone>& tones, int person,
+                                                   std::uint64_t seed) {
+  PersonCameraOptions o;
+  o.seed = seed;
+  o.hand_shape = HandShape::palm_fingers;
+  if (tones.empty()) return o;
+  std::mt19937_64 rng(seed * 2862933555777941757ULL + static_cast<std::uint64_t>(person) * 97 + 5);
+  auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  std::normal_distribution<double> z(0, 1);
+  std::vector<double> shares;
+  for (const auto& t : tones) shares.push_back(t.share);
+  std::discrete_distribution<size_t> which(shares.begin(), shares.end());
+  const size_t own = which(rng);
+  for (int k = 0; k < 3; ++k) {
+    o.skin[k] = std::clamp(tones[own].bgr[k] + 0.5 * tones[own].sigma[k] * z(rng), 20.0, 250.0);
+    o.skin_variation[k] = 0.5 * tones[own].sigma[k];
+  }
+  const double warm = u(-1, 1);  // -1 cool daylight .. 1 warm tungsten
+  o.white_balance = cv::Scalar(0.975 - 0.175 * warm, 0.99 - 0.04 * warm, 1.0 + 0.1 * warm);
+  const int things = std::uniform_int_distribution<int>(2, 4)(rng);
+  for (int i = 0; i < things; ++i) o.skin_things.push_back(tones[which(rng)].bgr);
+  return o;
 }
 
 cv::Mat lighting_ramp_frame(const cv::Mat& bgr, double s) {

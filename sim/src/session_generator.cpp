@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "werkbank/assembly/catalogue.hpp"
 #include "werkbank/assembly/notation.hpp"
@@ -40,11 +41,84 @@ Part random_part(std::mt19937& rng, PartFunction function, const std::string& on
   return Part{pick_one(rng, type->colours), type->name, ""};
 }
 
+// The label a misread reports for a `colour` `type` part: another colour of its type (with
+// probability colour_share) or another type of its colour; the other kind when one has none.
+std::pair<std::string, std::string> misread_label(std::mt19937& rng, const std::string& colour,
+                                                  const std::string& type, double colour_share) {
+  const auto& catalogue = Catalogue::standard();
+  std::vector<std::string> colours, types;
+  for (const auto& t : catalogue.types()) {
+    if (t.name == type)
+      for (const auto& c : t.colours)
+        if (c != colour) colours.push_back(c);
+    if (t.name != type && catalogue.offers(colour, t.name)) types.push_back(t.name);
+  }
+  const bool colour_error = std::uniform_real_distribution<double>(0, 1)(rng) < colour_share
+                                ? !colours.empty()
+                                : types.empty();
+  if (colour_error && !colours.empty()) return {pick_one(rng, colours), type};
+  if (!types.empty()) return {colour, pick_one(rng, types)};
+  return {colour, type};
+}
+
+// The memory of the noise (NoiseOptions' misreads, long occlusions and merges).
+struct NoiseMemory {
+  std::vector<double> misread_until;
+  std::vector<std::pair<std::string, std::string>> misread_as;  // colour, type
+  std::vector<std::vector<double>> merged_until;                // [i][j], i < j
+  explicit NoiseMemory(size_t things)
+      : misread_until(things, -1),
+        misread_as(things),
+        merged_until(things, std::vector<double>(things, -1)) {}
+};
+
+// Merges the visible things (`shown[k]` is frame.objects[k]'s thing) closer than
+// merge_distance whose merge has started: the later one's detection is dropped, the earlier
+// one moves to their middle.
+void merge_touching(TableFrame& frame, std::vector<int>& shown, NoiseMemory& memory,
+                    const NoiseOptions& n, double t, double dt, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<bool> drop(shown.size(), false);
+  for (size_t a = 0; a < shown.size(); ++a)
+    for (size_t b = a + 1; b < shown.size(); ++b) {
+      if (drop[a] || drop[b]) continue;
+      auto& oa = frame.objects[a];
+      const auto& ob = frame.objects[b];
+      if (std::hypot(oa.position.x - ob.position.x, oa.position.y - ob.position.y) >=
+          n.merge_distance)
+        continue;
+      const auto i = static_cast<size_t>(std::min(shown[a], shown[b]));
+      const auto j = static_cast<size_t>(std::max(shown[a], shown[b]));
+      double& until = memory.merged_until[i][j];
+      if (t >= until && unit(rng) < n.merge_rate * dt)
+        until = t + n.merge_min + unit(rng) * std::max(0.0, n.merge_max - n.merge_min);
+      if (t >= until) continue;
+      oa.position = {(oa.position.x + ob.position.x) / 2, (oa.position.y + ob.position.y) / 2};
+      drop[b] = true;
+    }
+  for (size_t k = shown.size(); k-- > 0;)
+    if (drop[k]) {
+      frame.objects.erase(frame.objects.begin() + static_cast<std::ptrdiff_t>(k));
+      shown.erase(shown.begin() + static_cast<std::ptrdiff_t>(k));
+    }
+}
+
 }  // namespace
+
+NoiseOptions NoiseOptions::with_memory() {
+  NoiseOptions n;
+  n.misread_rate = 0.02;
+  n.long_occlusion_rate = 0.01;
+  n.merge_rate = 0.1;
+  return n;
+}
 
 NoiseOptions NoiseOptions::scaled(double level) const {
   NoiseOptions n = *this;
   n.occlusion_rate *= level;
+  n.misread_rate *= level;
+  n.long_occlusion_rate *= level;
+  n.merge_rate *= level;
   n.label_flip_probability = std::min(1.0, n.label_flip_probability * level);
   n.spurious_probability = std::min(1.0, n.spurious_probability * level);
   n.dropped_frame_probability = std::min(0.9, n.dropped_frame_probability * level);
@@ -207,11 +281,13 @@ GeneratedSession generate_session(std::mt19937& rng, const GeneratorOptions& opt
   std::uniform_real_distribution<double> unit(0, 1);
   std::normal_distribution<double> jitter(0, 1);
   const auto& catalogue = Catalogue::standard();
+  NoiseMemory memory(things.size());
   for (int k = 0;; ++k) {
     const double t = k * dt;
     if (t > end) break;
     TableFrame frame;
     frame.t = std::round(t * 1000) / 1000;
+    std::vector<int> shown;  // the thing of each of frame.objects
     for (size_t i = 0; i < things.size(); ++i) {
       const Thing& th = things[i];
       if (th.appears < 0 || t < th.appears || (th.disappears >= 0 && t >= th.disappears)) continue;
@@ -220,20 +296,35 @@ GeneratedSession generate_session(std::mt19937& rng, const GeneratorOptions& opt
         occluded_until[i] = t + 0.1 + unit(noise_rng) * std::max(0.0, n.occlusion_max - 0.1);
         continue;
       }
+      if (n.long_occlusion_rate > 0 && unit(noise_rng) < n.long_occlusion_rate * dt) {
+        occluded_until[i] =
+            t + n.long_occlusion_min +
+            unit(noise_rng) * std::max(0.0, n.long_occlusion_max - n.long_occlusion_min);
+        continue;
+      }
       TableObject o;
       o.colour = th.colour;
       o.type = th.type;
+      if (n.misread_rate > 0 && t >= memory.misread_until[i] &&
+          unit(noise_rng) < n.misread_rate * dt) {
+        memory.misread_until[i] =
+            t + n.misread_min + unit(noise_rng) * std::max(0.0, n.misread_max - n.misread_min);
+        memory.misread_as[i] = misread_label(noise_rng, th.colour, th.type, n.misread_colour_share);
+      }
+      if (t < memory.misread_until[i]) std::tie(o.colour, o.type) = memory.misread_as[i];
       if (unit(noise_rng) < n.label_flip_probability) {
         std::vector<std::string> others;
         for (const auto& type : catalogue.types())
-          if (type.name != th.type && catalogue.offers(th.colour, type.name))
+          if (type.name != o.type && catalogue.offers(o.colour, type.name))
             others.push_back(type.name);
         if (!others.empty()) o.type = pick_one(noise_rng, others);
       }
       o.position = {th.x + n.position_sigma * jitter(noise_rng),
                     th.y + n.position_sigma * jitter(noise_rng)};
       frame.objects.push_back(o);
+      shown.push_back(static_cast<int>(i));
     }
+    if (n.merge_rate > 0) merge_touching(frame, shown, memory, n, t, dt, noise_rng);
     if (unit(noise_rng) < n.spurious_probability) {
       const auto& type = pick_one(noise_rng, catalogue.types());
       TableObject o;

@@ -1,6 +1,7 @@
 // Generated construction sequences (thesis p. 105) and their skin regions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "werkbank/sim/activity_generator.hpp"
@@ -90,4 +91,91 @@ TEST(ActivityGenerator, RegionsMergeAtTheConnect) {
   for (const auto& r : frames[f]) both += (r.sources & 3) == 3;
   EXPECT_EQ(both, 1);
   EXPECT_TRUE(frames[f][1].is_face || frames[f][0].is_face);
+}
+
+// --- issue 28: movements outside the trajectory models' family --------------------------------
+
+namespace {
+
+SimPerson via_person(int id) {
+  auto p = SimPerson::random(id, 1);
+  p.motion = SimPerson::Motion::via_points;
+  p.jitter = 0;
+  return p;
+}
+
+// The largest distance of the hand's path in [start, end) from the straight line between its
+// ends (pixels).
+double off_the_line(const std::vector<std::array<double, 2>>& hand, int start, int end) {
+  const auto a = hand[static_cast<size_t>(start)], b = hand[static_cast<size_t>(end - 1)];
+  const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+  double most = 0;
+  for (int i = start; i < end; ++i) {
+    const auto p = hand[static_cast<size_t>(i)];
+    most = std::max(most,
+                    std::abs((b[0] - a[0]) * (a[1] - p[1]) - (a[0] - p[0]) * (b[1] - a[1])) / len);
+  }
+  return most;
+}
+
+}  // namespace
+
+// The earlier simulator stays the default: straight minimum-jerk lines, no turns.
+TEST(ActivityGenerator, TheEarlierMovementsStayTheDefault) {
+  auto p = SimPerson::random(3, 1);
+  p.jitter = 0;
+  const auto seq = generate_construction_sequence(p, 5, "Screw LR");
+  EXPECT_TRUE(seq.left_turn.empty());
+  const auto& down = seq.segments[0];  // Hand down R
+  EXPECT_LT(off_the_line(seq.right, down.start, down.end), 0.01);
+}
+
+// Via-points: the hand down curves off the straight line, goes beyond the place it ends at
+// (overshoot) and comes back; the hands turn; they shake with tremor while they hold.
+TEST(ActivityGenerator, ViaPointMovementsCurveOvershootAndTurn) {
+  const auto seq = generate_construction_sequence(via_person(3), 5, "Screw LR");
+  ASSERT_EQ(seq.activities.size(), 6u);
+  ASSERT_EQ(seq.left_turn.size(), seq.left.size());
+  ASSERT_EQ(seq.right_turn.size(), seq.right.size());
+  const auto& down = seq.segments[0];                                      // Hand down R
+  EXPECT_NEAR(off_the_line(seq.right, down.start, down.end), 1.40, 0.01);  // pixels
+  double deepest = 0;
+  for (int i = down.start; i < down.end; ++i)
+    deepest = std::max(deepest, seq.right[static_cast<size_t>(i)][1]);
+  EXPECT_NEAR(deepest - seq.right[static_cast<size_t>(down.end - 1)][1], 1.02, 0.01);
+  double turn_min = 0, turn_max = 0;
+  for (double t : seq.right_turn) {
+    turn_min = std::min(turn_min, t);
+    turn_max = std::max(turn_max, t);
+  }
+  EXPECT_NEAR(turn_min, -0.47, 0.01);  // radians
+  EXPECT_NEAR(turn_max, 0.64, 0.01);
+}
+
+// Screwing (via_points): the strokes differ from turn to turn in amplitude and length.
+TEST(ActivityGenerator, ScrewsOfVaryingAmplitudeAndRate) {
+  auto person = via_person(3);
+  person.tremor = 0;  // the strokes alone
+  const auto seq = generate_construction_sequence(person, 5, "Screw L");
+  const auto& screw = seq.activities[4];
+  ASSERT_EQ(screw.connect_type, "Screw L");
+  const auto& approach = seq.segments[static_cast<size_t>(screw.segments[0])];
+  // The left hand's local maxima of y between the approach and the contact (the end of the
+  // screwing): their heights and the frames between them.
+  std::vector<double> peaks;
+  std::vector<int> at;
+  for (int i = approach.end + 1; i + 1 < screw.contact; ++i) {
+    const double y = seq.left[static_cast<size_t>(i)][1];
+    if (y > seq.left[static_cast<size_t>(i - 1)][1] &&
+        y >= seq.left[static_cast<size_t>(i + 1)][1]) {
+      peaks.push_back(y);
+      at.push_back(i);
+    }
+  }
+  // Seven strokes, 58.40 to 62.03 px deep, 4 to 13 images apart (a sinusoid: all alike).
+  ASSERT_EQ(peaks.size(), 7u);
+  EXPECT_NEAR(
+      *std::max_element(peaks.begin(), peaks.end()) - *std::min_element(peaks.begin(), peaks.end()),
+      62.03 - 58.40, 0.01);
+  EXPECT_EQ(at, (std::vector<int>{228, 241, 249, 253, 263, 270, 282}));
 }

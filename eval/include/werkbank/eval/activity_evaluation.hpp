@@ -36,6 +36,9 @@ struct ActivityEvaluationOptions {
   int late_frames = 12;        // how long after the end of an activity its recognition may come
   bool outside_range = false;  // persons by SimPerson::outside_range instead of ::random
   sim::Script script = sim::Script::thesis;
+  // The test persons move by via-points (SimPerson::Motion::via_points, issue 28) instead of
+  // the minimum-jerk lines the models are trained on.
+  bool via_points = false;
 };
 
 // The labelled child segments and Connect examples of generated training sequences.

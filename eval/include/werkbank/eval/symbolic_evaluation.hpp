@@ -82,6 +82,7 @@ struct SymbolicRequest {
   std::string options_file, write_session;  // write_session: write that session instead
   int n_rec = 0;  // overrides of the options file (0 / negative = the file's)
   double t_skip = -1;
+  bool noise_memory = false;  // the generator's noise: NoiseOptions::with_memory() (issue 28)
 };
 // The request's evaluation options with its part memory; an error names the options file.
 Result<SymbolicEvaluationOptions> symbolic_options(const SymbolicRequest& request);

@@ -28,14 +28,28 @@ struct SimPerson {
   // the middle; `swap_rate` of those picks are made with the other hand all the same.
   bool left_handed = false;
   double swap_rate = 0.1;  // in [0, 1]
+  // How the hands move (issue 28). min_jerk_line: every movement a straight minimum-jerk line
+  // whose duration and length are the person's speed and amplitude times a draw (the earlier
+  // simulator, and the trajectory models' own family). via_points: a curved path through a
+  // drawn via-point, a skewed velocity profile, an overshoot of the target and a correction
+  // back, a duration that grows with the distance, physiological tremor, screws whose
+  // amplitude and rate change from turn to turn with regrasp pauses, and a hand that turns
+  // (ActivitySequence::left_turn). The fields below act only with via_points.
+  enum class Motion { min_jerk_line, via_points };
+  Motion motion = Motion::min_jerk_line;
+  double tremor = 0.4;      // amplitude, pixels
+  double tremor_hz = 10;    // frequency (8-12 Hz is physiological tremor)
+  double overshoot = 0.08;  // share of a movement's length beyond the target
+  double curvature = 0.12;  // σ of the via-point's sideways offset, share of the length
   // A person drawn from the population, reproducibly from (id, seed): speed 0.8-1.25,
   // amplitude 0.85-1.15, jitter 0.2-0.6 px, pause scale 0.6-1.5 (the training range); left-
   // handed with probability 0.15, swap rate 0.05-0.15 (drawn after the others, so a person's
-  // movements are those drawn before handedness existed).
+  // movements are those drawn before handedness existed); then tremor 0.2-0.6 px at 8-12 Hz,
+  // overshoot 0.03-0.12, curvature 0.05-0.2 (motion stays min_jerk_line: set it to use them).
   static SimPerson random(int id, std::uint64_t seed);
   // A person outside that range in speed, amplitude and pauses (each below or above it, at
   // random): speed 0.6-0.8 or 1.25-1.5, amplitude 0.7-0.85 or 1.15-1.3, pause scale 0.3-0.6
-  // or 1.5-2.5, jitter 0.6-1.0 px; handedness and swap rate as random's.
+  // or 1.5-2.5, jitter 0.6-1.0 px; handedness, swap rate and the via_points fields as random's.
   static SimPerson outside_range(int id, std::uint64_t seed);
 };
 
@@ -64,6 +78,9 @@ struct ActivitySequence {
   double frame_rate = 25.0;
   int person = 0;
   std::vector<std::array<double, 2>> left, right, face;  // measured (with jitter)
+  // How far each hand has turned in the image from the forearm's direction, radians, per
+  // frame (SimPerson::Motion::via_points; empty: never turns).
+  std::vector<double> left_turn, right_turn;
   std::vector<ActivitySegment> segments;
   std::vector<ActivityInstance> activities;
   int frames() const { return static_cast<int>(left.size()); }

@@ -51,6 +51,23 @@ struct PersonSceneLook {
   static PersonSceneLook at(std::string_view level, std::uint64_t seed);
 };
 
+// One skin tone of real skin pixels (data/skin/skin-tones.json, derived from the UCI skin rows
+// by scripts/derive-skin-tones.py): a cluster centre, its per-channel spread and its share of
+// the pixels, B, G, R.
+struct SkinTone {
+  cv::Scalar bgr;
+  cv::Scalar sigma;
+  double share = 0;
+};
+// Reads the table (default data/skin/skin-tones.json); an error names the file and what is wrong.
+Result<std::vector<SkinTone>> load_skin_tones(const std::filesystem::path& path = {});
+
+// The hands' shape in the image.
+enum class HandShape {
+  disc,          // a shaded disc of hand_radius (the earlier simulator)
+  palm_fingers,  // a palm and four fingers and a thumb that turn with the hand (issue 28)
+};
+
 struct PersonCameraOptions {
   int width = 192, height = 144;  // must hold the sequence's positions (192 x 144)
   double hand_radius = 9.0;       // pixels, as render_regions()
@@ -62,6 +79,26 @@ struct PersonCameraOptions {
   double noise = 2.0;                   // σ of the per-pixel camera noise, grey levels
   std::uint64_t seed = 1;               // of the noise
   PersonSceneLook look;                 // off: the plain discs
+  // Issue 28's person camera (all off by default: the earlier simulator's images).
+  HandShape hand_shape = HandShape::disc;
+  // σ of the skin's per-pixel variation, grey levels per channel (fixed in the image, like
+  // the blotches of a skin; 0: none).
+  cv::Scalar skin_variation{0, 0, 0};
+  // The session's light: every pixel's channels multiplied by these gains (a colour
+  // temperature other than the camera's white balance; 1, 1, 1: none).
+  cv::Scalar white_balance{1, 1, 1};
+  // Skin-coloured things (boxes, a wooden tool, a cardboard tube) at the image's left and right
+  // sides, one of each colour, B, G, R; placed from `seed`.
+  std::vector<cv::Scalar> skin_things;
+
+  // The person camera of issue 28's world for `person` in session `seed`: a skin tone drawn
+  // from `tones` by their shares plus half its spread (so two persons of the same cluster
+  // still differ), per-pixel variation of half the cluster's spread, a white balance of
+  // warm tungsten to cool daylight (gains B 0.8-1.15, G 0.95-1.03, R 0.9-1.1, drawn together),
+  // 2-4 skin-coloured things of other tones, palm-and-finger hands. `tones` empty: the
+  // earlier skin {110, 140, 200}.
+  static PersonCameraOptions of_person(const std::vector<SkinTone>& tones, int person,
+                                       std::uint64_t seed);
 };
 
 // What each hand holds in a frame, as the catalogue colours of its parts (left, right): drawn

@@ -49,6 +49,31 @@ struct NoiseOptions {
   // Position jitter of every detection (mm, standard deviation).
   double position_sigma = 2.0;
 
+  // Noise with memory (issue 28; every rate 0 by default, the earlier simulator's i.i.d.
+  // noise, which draws the same numbers as before). A misread: per visible part and second,
+  // the rate at which the camera starts to report it as one other part for misread_min ..
+  // misread_max seconds (one label all that time): with probability misread_colour_share
+  // another colour of its type (a colour error), else another type of its colour.
+  double misread_rate = 0;
+  double misread_min = 1.0, misread_max = 4.0;
+  double misread_colour_share = 0.5;
+  // Long occlusions (an arm resting over a part, longer than T_skip 1.2 s): per visible part
+  // and second, the rate at which one starts; each lasts long_occlusion_min .. max seconds.
+  double long_occlusion_rate = 0;
+  double long_occlusion_min = 1.5, long_occlusion_max = 4.0;
+  // Touching parts merged: two visible parts less than merge_distance mm apart are reported as
+  // one (the first's label, at their middle) for merge_min .. merge_max seconds, starting at
+  // merge_rate per such pair and second.
+  double merge_rate = 0;
+  double merge_distance = 40;
+  double merge_min = 0.5, merge_max = 3.0;
+
+  // The noise of issue 28's world at level 1: the defaults above plus misreads (0.02 per part
+  // and second, 1-4 s, half of them colour errors), long occlusions (0.01 per part and second,
+  // 1.5-4 s) and merges of touching parts (0.1 per pair and second, 0.5-3 s). Not chosen on
+  // any reported number: rates of the same order as the i.i.d. ones'.
+  static NoiseOptions with_memory();
+
   // Every rate multiplied by `level` (0: no noise); durations stay.
   NoiseOptions scaled(double level) const;
 };
