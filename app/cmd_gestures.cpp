@@ -32,6 +32,7 @@ void setup_eval_activities(CLI::App& root, Invocation& invocation) {
                 "Skip the persons outside the training range (ids from 501)");
   act->add_flag("--via-points", ao->table.evaluation.via_points,
                 "Test persons move by via-points with overshoot and tremor (issue 28)");
+  act->add_flag("--train-via-points", ao->table.train.via_points, "Training persons too");
   act->add_option("--train-persons", ao->table.train.persons, "Training persons");
   act->add_option("--train-sequences", ao->table.train.sequences_per_person,
                   "Sequences per training person");

@@ -23,6 +23,7 @@ void setup_person(CLI::App& root, Invocation& invocation) {
   cmd->add_option("--person", a->person, "Generated person (default 7)");
   cmd->add_option("--seed", a->seed, "Seed of the person, the sequence and the noise (default 1)");
   cmd->add_option("--screw", a->screw, "Screw L, Screw R or Screw LR (default: drawn)");
+  cmd->add_option("--world", a->world, "1: the earlier simulator (default); 2: issue 28's");
   on_run(cmd, invocation, [a] { return run_person(*a); });
 }
 

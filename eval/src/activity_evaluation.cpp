@@ -46,7 +46,8 @@ std::vector<ConnectExample> connect_examples(const sim::ActivitySequence& s) {
 std::vector<sim::ActivitySequence> training_sequences(const ActivityTrainingOptions& o) {
   std::vector<sim::ActivitySequence> out;
   for (int p = o.first_person; p < o.first_person + o.persons; ++p) {
-    const auto person = sim::SimPerson::random(p, o.seed);
+    auto person = sim::SimPerson::random(p, o.seed);
+    if (o.via_points) person.motion = sim::SimPerson::Motion::via_points;
     for (int k = 0; k < o.sequences_per_person; ++k) {
       static const char* kinds[] = {"Screw L", "Screw R", "Screw LR"};
       out.push_back(sim::generate_construction_sequence(

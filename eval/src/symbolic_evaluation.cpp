@@ -220,7 +220,13 @@ Status run_symbolic_evaluation(const SymbolicEvaluationOptions& options, std::os
       << "); level 1 is the default noise:\n"
          "occlusions 0.05/part/s of 0.1-0.4 s, label flips 5 %, spurious detections 10 % "
          "of images\n(1-3 images), dropped images 5 %, position jitter 2 mm; rates scale "
-         "with the level.\nexact: detected action sequence equals the plan. Majority filter: a "
+         "with the level.\n"
+      << (options.generator.noise.misread_rate > 0
+              ? "With memory (issue 28): misreads 0.02/part/s of 1-4 s (half of them colour "
+                "errors), long occlusions 0.01/part/s of 1.5-4 s, touching parts merged "
+                "0.1/pair/s for 0.5-3 s.\n"
+              : "")
+      << "exact: detected action sequence equals the plan. Majority filter: a "
          "part is seen when detected in more than half of the last "
       << options.window << " images, with its most frequent label, then a detector with T_skip "
       << options.majority_t_skip << " s and no N_rec.\n\n";

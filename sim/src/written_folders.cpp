@@ -47,12 +47,29 @@ std::string written_session_summary(const SessionFolder& a, const TwoCameraSessi
 }  // namespace
 
 Result<std::string> write_person_folder(const PersonFolder& a) {
-  const auto seq =
-      generate_construction_sequence(SimPerson::random(a.person, a.seed), a.seed, a.screw);
+  if (a.world != 1 && a.world != 2) return Error{"--world must be 1 or 2"};
+  auto person = SimPerson::random(a.person, a.seed);
   PersonCameraOptions options;
   options.seed = a.seed;
+  if (a.world == 2) {
+    person.motion = SimPerson::Motion::via_points;
+    auto tones = load_skin_tones();
+    if (!tones) return tones.error();
+    options = PersonCameraOptions::of_person(*tones, a.person, a.seed);
+  }
+  const auto seq = generate_construction_sequence(person, a.seed, a.screw);
   auto written = write_person_frames(seq, options, a.out);
   if (!written) return written.error();
+  // The measured hand positions per frame, for scoring a tracker on the frames.
+  const auto positions = std::filesystem::path(a.out) / "hands-truth.jsonl";
+  std::ofstream truth(positions);
+  for (int f = 0; f < seq.frames(); ++f) {
+    const auto& l = seq.left[static_cast<size_t>(f)];
+    const auto& r = seq.right[static_cast<size_t>(f)];
+    truth << "{\"frame\":" << f << ",\"left\":[" << l[0] << "," << l[1] << "],\"right\":[" << r[0]
+          << "," << r[1] << "]}\n";
+  }
+  if (!truth) return Error{"cannot write " + positions.string()};
   std::ostringstream out;
   out << "wrote " << *written << " frames (" << options.width << "x" << options.height
       << ", 25 Hz) of generated person " << a.person << " to " << a.out << "\n"

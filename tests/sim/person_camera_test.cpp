@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "werkbank/sim/person_camera.hpp"
+#include "werkbank/sim/written_folders.hpp"
 
 using namespace werkbank::sim;
 
@@ -204,4 +205,28 @@ TEST(PersonCamera, SkinColouredThingsInTheBackground) {
   EXPECT_EQ(changed_left, 125);  // pixels of the first thing
   EXPECT_EQ(changed_right, 162);
   EXPECT_EQ(changed_middle, 0);
+}
+
+// `werkbank sim person --world 2`: issue 28's person camera, and the true hand positions
+// beside the frames (for scripts/score-sim-hands.py).
+TEST(PersonCamera, AFolderOfTheNewWorldWithTheHandsTruth) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "werkbank_person_world2";
+  std::filesystem::remove_all(dir);
+  PersonFolder folder{dir.string(), "Screw L", 7, 1, 2};
+  auto text = write_person_folder(folder);
+  ASSERT_TRUE(text) << text.error().message;
+  std::ifstream truth(dir / "hands-truth.jsonl");
+  std::string first, line;
+  std::getline(truth, first);
+  int lines = 1;
+  while (std::getline(truth, line)) ++lines;
+  EXPECT_EQ(first.rfind("{\"frame\":0,\"left\":[", 0), 0u) << first;
+  EXPECT_TRUE(std::filesystem::exists(dir / "frame0000.png"));
+  EXPECT_TRUE(std::filesystem::exists(
+      dir / ("frame" + std::string(4 - std::to_string(lines - 1).size(), '0') +
+             std::to_string(lines - 1) + ".png")));
+  folder.world = 3;
+  auto refused = write_person_folder(folder);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().message, "--world must be 1 or 2");
 }

@@ -27,6 +27,7 @@ struct ActivityTrainingOptions {
   int persons = 5;
   int sequences_per_person = 12;
   std::uint64_t seed = 1;
+  bool via_points = false;  // the training persons move by via-points (issue 28)
 };
 struct ActivityEvaluationOptions {
   int first_person = 101;  // never used in training

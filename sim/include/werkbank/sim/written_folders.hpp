@@ -19,8 +19,13 @@ struct PersonFolder {
   std::string out, screw;  // screw: "Screw L", "Screw R", "Screw LR" or "" (drawn)
   int person = 7;
   std::uint64_t seed = 1;
+  // 1: the earlier simulator (skin {110, 140, 200}, discs, minimum-jerk lines); 2: issue 28's
+  // (a skin tone of data/skin/skin-tones.json, palm and fingers, white balance, skin-coloured
+  // things, via-point movements: PersonCameraOptions::of_person, SimPerson::Motion).
+  int world = 1;
 };
-// Writes frameNNNN.png to `folder.out`; "wrote N frames … truth: PARENT START-END s; …".
+// Writes frameNNNN.png and hands-truth.jsonl (per frame {"frame", "left": [x, y], "right"})
+// to `folder.out`; "wrote N frames … truth: PARENT START-END s; …".
 Result<std::string> write_person_folder(const PersonFolder& folder);
 
 // Writes `count` table scenes from index `first` to `out`; "wrote N table images (… level
