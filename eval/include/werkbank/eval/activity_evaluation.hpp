@@ -27,6 +27,7 @@ struct ActivityTrainingOptions {
   int persons = 5;
   int sequences_per_person = 12;
   std::uint64_t seed = 1;
+  bool via_points = false;  // the training persons move by via-points (issue 28)
 };
 struct ActivityEvaluationOptions {
   int first_person = 101;  // never used in training
@@ -36,6 +37,9 @@ struct ActivityEvaluationOptions {
   int late_frames = 12;        // how long after the end of an activity its recognition may come
   bool outside_range = false;  // persons by SimPerson::outside_range instead of ::random
   sim::Script script = sim::Script::thesis;
+  // The test persons move by via-points (SimPerson::Motion::via_points, issue 28) instead of
+  // the minimum-jerk lines the models are trained on.
+  bool via_points = false;
 };
 
 // The labelled child segments and Connect examples of generated training sequences.
