@@ -19,10 +19,8 @@ void setup_eval_activities(CLI::App& root, Invocation& invocation) {
   auto* act = eval_group(root)->add_subcommand(
       "activities", "Table 5.1 on generated persons: child/parent models and Put/Screw");
   auto ao = std::make_shared<ActivityTableRun>();
-  act->add_option("--persons", ao->table.evaluation.persons,
-                  "Test persons (never used in training)");
-  act->add_option("--sequences", ao->table.evaluation.sequences_per_person,
-                  "Sequences per test person");
+  act->add_option("--persons", ao->table.evaluation.persons, "Test persons (not in training)");
+  act->add_option("--sequences", ao->table.evaluation.sequences_per_person, "Sequences per person");
   act->add_option("--seed", ao->table.evaluation.seed,
                   "Seed of the test persons and their sequences (default 2; docs/results.md's "
                   "validation set is --first-person 301 --seed 77)");

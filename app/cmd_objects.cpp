@@ -142,11 +142,9 @@ void setup_detect(CLI::App* group, Invocation& invocation) {
   auto d = std::make_shared<DetectArgs>();
   detect->add_option("input", d->files.input, "An image, a folder of images, or a video")
       ->required();
-  detect->add_option("--model", d->files.model,
-                     "Model file (default data/objects/baufix/model.yml.gz)");
+  detect->add_option("--model", d->files.model, "Model (default data/objects/baufix/model.yml.gz)");
   detect->add_option("--out", d->files.out, "Table stream file (default - = stdout)");
-  detect->add_option("--draw", d->output.draw,
-                     "Folder for each image with its boxes and labels drawn");
+  detect->add_option("--draw", d->output.draw, "Folder for the images with boxes and labels drawn");
   detect->add_option("--svg", d->output.svg,
                      "Folder for each image's boxes and labels as an SVG drawing of its size, "
                      "without its pixels");
@@ -164,8 +162,7 @@ void setup_eval(CLI::App* group, Invocation& invocation) {
   auto e = std::make_shared<EvalArgs>();
   ev->add_option("--images", e->request.images, "Folder of images (required unless --placements)");
   ev->add_option("--labels", e->request.labels, "Folder of label files (default: --images)");
-  ev->add_option("--model", e->request.model,
-                 "Model file (default data/objects/baufix/model.yml.gz)");
+  ev->add_option("--model", e->request.model, "Model (default data/objects/baufix/model.yml.gz)");
   ev->add_option("--cross-validate", e->request.cross_validate,
                  "Train and test inside the folder with K folds instead of --model")
       ->check(CLI::Range(2, 20));

@@ -63,8 +63,7 @@ void setup_eval(CLI::App& root, Invocation& invocation) {
   eval->add_option("--turns", e->turns,
                    "Write every recognised utterance (said, heard, confidence, right) as JSON "
                    "lines to this file");
-  eval->add_flag("--quick", e->quick,
-                 "A small subset: en-us, 160 wpm, 20 dB, every 10th utterance");
+  eval->add_flag("--quick", e->quick, "A small subset: en-us, 160 wpm, 20 dB, every 10th");
   on_run(eval, invocation, [e] {
     const auto progress = [](std::string_view line) { std::cerr << line; };
     return printed(eval::speech_evaluation_table(*e, progress), "werkbank eval speech: ");

@@ -30,8 +30,7 @@ void setup(CLI::App& root, Invocation& invocation) {
   cmd->add_option("--gate", a->tracker.gate, "Association gate, pixels");
   cmd->add_option("--selection", a->tracker.selection,
                   "The two hands: travel (p. 100, default) or area (the largest regions)");
-  cmd->add_option("--max-misses", a->tracker.max_misses,
-                  "Frames without a region before a track ends");
+  cmd->add_option("--max-misses", a->tracker.max_misses, "Missed frames before a track ends");
   on_run(cmd, invocation, [a, generate] {
     if (a->input.empty() && *generate <= 0) {
       std::cerr << "werkbank track: give INPUT (- for standard input) or --generate N\n";
