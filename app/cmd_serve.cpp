@@ -17,10 +17,12 @@ struct ServeOptions {
   web::ServeOptions serve;
   scenarios::ServeSources sources;
   WorkbenchFlags workbench;
+  std::string camera;
 };
 
 int run_serve(ServeOptions o) {
   o.sources.files = o.workbench;
+  o.sources.browser_camera = o.serve.browser_camera = o.camera == "browser";
   if (const int bad = o.sources.check(std::cerr); bad != 0) return bad;
   const auto& s = o.sources;
   o.serve.live.rounds = s.loop ? 0 : 1;
@@ -28,10 +30,11 @@ int run_serve(ServeOptions o) {
   o.serve.database = o.workbench.database;
   o.serve.description =
       s.sim ? "a simulated session, seed " + std::to_string(s.seed) + (s.loop ? " and on" : "")
-            : std::string("the sources given");
+      : s.browser_camera ? std::string("the page's webcam as the person camera")
+                         : std::string("the sources given");
   // Without trained gesture models the person camera runs until the hands: say so where the
   // user looks (this line on standard output, which the page's address is on too).
-  if ((s.sim || !s.sources.person.empty()) && s.sources.models.empty() &&
+  if ((s.sim || s.browser_camera || !s.sources.person.empty()) && s.sources.models.empty() &&
       s.sources.person_stream != "hands")
     o.serve.description +=
         "; activity recognition is off: no --models given (train them once with `werkbank "
@@ -89,6 +92,10 @@ void setup(CLI::App& root, Invocation& invocation) {
                   "Largest request body in bytes (default 16384; larger ones get 413)")
       ->check(CLI::Range(64, 1 << 24))
       ->group("Server");
+  cmd->add_option("--camera", o->camera,
+                  "browser: the person camera is the webcam of the page's browser, which sends "
+                  "its frames (POST /api/camera)")
+      ->check(CLI::IsMember({"browser"}));
   add_source_flags(cmd, o->sources.sources);
   add_workbench_flags(cmd, o->workbench, "image, regions, hands, observations, events", false);
   on_run(cmd, invocation, [o] { return run_serve(*o); });

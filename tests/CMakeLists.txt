@@ -92,6 +92,15 @@ if(WERKBANK_SYSTEM_PYTHON)
                    --screenshot ${CMAKE_BINARY_DIR}/report.png)
   set_tests_properties(web.report_browser PROPERTIES LABELS "web;browser" SKIP_RETURN_CODE 77
                                                      TIMEOUT 120)
+  # `werkbank serve --camera browser` with Chromium's fake camera playing a shared real clip
+  # (tests/web/camera_browser_test.py; the MJPEG file is made in the test's folder): skipped
+  # without the browser or ../shared/data.
+  add_test(NAME web.camera_browser
+           COMMAND ${WERKBANK_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/camera_browser_test.py
+                   --werkbank $<TARGET_FILE:werkbank>
+                   --work ${CMAKE_BINARY_DIR}/camera-browser)
+  set_tests_properties(web.camera_browser PROPERTIES LABELS "web;browser" SKIP_RETURN_CODE 77
+                                                     TIMEOUT 180)
 endif()
 # The documents' `sh` examples run against the build's werkbank and compared with the output
 # recorded in tests/examples/golden/ (tests/examples/README.md); the runner's own light test.

@@ -388,6 +388,47 @@ function showStatus() {
 
 window.addEventListener('error', (e) => werkbank.errors.push(String(e.message)));
 
+// `werkbank serve --camera browser`: the person camera is this browser's webcam. The page
+// shows it and posts its frames (JPEG, scaled down to the server's width) at the server's
+// rate to /api/camera; the person camera panel shows what the chain found in them.
+async function startCamera(camera) {
+  $('webcam-panel').hidden = false;
+  werkbank.camera = { sent: 0, refused: 0, width: 0, height: 0 };
+  const video = $('webcam');
+  try {
+    // The camera's own format (no cropping to the default 4:3 640x480); scaled down below.
+    video.srcObject = await navigator.mediaDevices.getUserMedia(
+      { video: { resizeMode: 'none' }, audio: false });
+    await video.play();
+  } catch (e) {
+    $('webcam-note').textContent = 'The webcam could not be opened: ' + e;
+    werkbank.errors.push('camera: ' + e);
+    return;
+  }
+  const canvas = document.createElement('canvas');
+  const send = async () => {
+    const started = performance.now();
+    if (video.videoWidth > 0) {
+      const w = Math.min(camera.width, video.videoWidth);
+      canvas.width = w;
+      canvas.height = Math.round(video.videoHeight * w / video.videoWidth);
+      canvas.getContext('2d').drawImage(video, 0, 0, canvas.width, canvas.height);
+      const jpeg = await new Promise((resolve) => canvas.toBlob(resolve, 'image/jpeg', 0.9));
+      try {
+        const r = await fetch('/api/camera', { method: 'POST', body: jpeg,
+                                               headers: { 'Content-Type': 'image/jpeg' } });
+        if (r.ok) ++werkbank.camera.sent; else ++werkbank.camera.refused;
+      } catch (e) {
+        ++werkbank.camera.refused;
+      }
+      werkbank.camera.width = canvas.width;
+      werkbank.camera.height = canvas.height;
+    }
+    setTimeout(send, Math.max(0, 1000 / camera.fps - (performance.now() - started)));
+  };
+  send();
+}
+
 async function start() {
   $('person-frame').addEventListener('load', () => {
     frameLoading = false;
@@ -399,12 +440,18 @@ async function start() {
     const text = $('say').value.trim();
     if (text) say(text);
   });
+  const health = await getJson('/api/health');
+  if (health && health.camera) startCamera(health.camera);
   const scene = await getJson('/api/scene');
   if (scene) renderScene(scene);
-  const person = await getJson('/api/person');
-  if (person) renderPerson(person);
-  const table = await getJson('/api/table');
-  if (table) { werkbank.table = table; renderTableView(); }
+  // With the browser's camera the person view comes with its frames, and there is no table
+  // camera: asking before them would be a 404.
+  if (!(health && health.camera)) {
+    const person = await getJson('/api/person');
+    if (person) renderPerson(person);
+    const table = await getJson('/api/table');
+    if (table) { werkbank.table = table; renderTableView(); }
+  }
   connect();
 }
 

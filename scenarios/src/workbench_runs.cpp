@@ -161,7 +161,12 @@ int run_workbench(const RunOptions& o, std::ostream& out, std::ostream& err) {
 }
 
 int ServeSources::check(std::ostream& err) {
-  if (!sim && !sources.any()) {
+  if (browser_camera && (sim || !sources.person.empty())) {
+    err << "werkbank serve: --camera browser is the person camera; give it or --sim/--person, "
+           "not both\n";
+    return 2;
+  }
+  if (!sim && !sources.any() && !browser_camera) {
     sim = true;
     err << "werkbank serve: no source given; serving a simulated session (--sim)\n";
   }

@@ -50,14 +50,16 @@ def find_browser():
     return chromium, driver
 
 
-def start_browser(chromium, driver_path, window_size):
-    """Headless Chromium through its driver, with the browser's log kept (script errors)."""
+def start_browser(chromium, driver_path, window_size, extra_flags=()):
+    """Headless Chromium through its driver, with the browser's log kept (script errors);
+    `extra_flags` go to Chromium too (camera_browser_test.py's fake camera)."""
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
     options = webdriver.ChromeOptions()
     options.binary_location = chromium
     for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                 "--window-size=" + window_size, "--disable-extensions", "--no-first-run"):
+                 "--window-size=" + window_size, "--disable-extensions", "--no-first-run",
+                 *extra_flags):
         options.add_argument(flag)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     return webdriver.Chrome(service=Service(driver_path), options=options)

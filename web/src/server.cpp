@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "werkbank/core/data_files.hpp"
+#include "werkbank/web/browser_camera.hpp"
 
 namespace werkbank::web {
 namespace {
@@ -253,6 +254,7 @@ Status WebServerOptions::validate() const {
 struct WebServer::Impl {
   LiveSession& session;
   WebServerOptions options;
+  BrowserCamera* camera = nullptr;  // `--camera browser`: POST /api/camera feeds it
   LimitedServer server;
   struct File {
     std::string content, type;
@@ -264,7 +266,8 @@ struct WebServer::Impl {
   std::atomic<bool> serving{false};
   int port = 0;
 
-  Impl(LiveSession& s, WebServerOptions o) : session(s), options(std::move(o)) {}
+  Impl(LiveSession& s, WebServerOptions o, BrowserCamera* c)
+      : session(s), options(std::move(o)), camera(c) {}
 
   Status load_page() {
     const auto folder = options.page.empty() ? data_file("web") : options.page;
@@ -298,7 +301,10 @@ struct WebServer::Impl {
       res.set_content(files.at("/index.html").content, files.at("/index.html").type);
     });
     get("/api/health", [this](const httplib::Request&, httplib::Response& res) {
-      send_json(res, session.health_json());
+      if (!camera) return send_json(res, session.health_json());
+      json health = json::parse(session.health_json());
+      health["camera"] = json::parse(camera->health_json());
+      send_json(res, health.dump());
     });
     get("/api/scene", [this](const httplib::Request&, httplib::Response& res) {
       send_json(res, session.scene_json());
@@ -334,9 +340,21 @@ struct WebServer::Impl {
     methods["/api/dialog"] = {"POST"};
     server.Post("/api/dialog",
                 [this](const httplib::Request& req, httplib::Response& res) { dialog(req, res); });
+    if (!camera) return;
+    methods["/api/camera"] = {"POST"};
+    server.Post("/api/camera", [this](const httplib::Request& req, httplib::Response& res) {
+      if (auto posted = camera->post(req.body); !posted)
+        return send_error(res, 400, posted.error().message);
+      send_json(res, camera->health_json());
+    });
   }
 
   void dialog(const httplib::Request& req, httplib::Response& res) {
+    // With a camera the server takes bodies of a frame's size; an utterance's stays max_body.
+    if (req.body.size() > options.max_body)
+      return send_error(
+          res, 413,
+          "the request body is larger than " + std::to_string(options.max_body) + " bytes");
     const json body = json::parse(req.body, nullptr, false);
     if (body.is_discarded())
       return send_error(res, 400, "the body is not JSON; send {\"text\":\"…\"}");
@@ -406,7 +424,8 @@ struct WebServer::Impl {
     server.new_task_queue = [n = options.threads] {
       return new httplib::ThreadPool(static_cast<size_t>(n));
     };
-    server.set_payload_max_length(options.max_body);
+    server.set_payload_max_length(
+        camera ? std::max(options.max_body, camera->options().max_frame_bytes) : options.max_body);
     // Headers and body go out in two writes: without TCP_NODELAY, Nagle's algorithm and the
     // client's delayed ACK hold every keep-alive answer back ~40 ms.
     server.set_tcp_nodelay(true);
@@ -479,9 +498,12 @@ struct WebServer::Impl {
   }
 };
 
-Result<WebServer> WebServer::create(LiveSession& session, WebServerOptions options) {
+Result<WebServer> WebServer::create(LiveSession& session, WebServerOptions options,
+                                    BrowserCamera* camera) {
   if (auto s = options.validate(); !s) return s.error();
-  auto impl = std::make_unique<Impl>(session, std::move(options));
+  if (camera)
+    if (auto s = camera->options().validate(); !s) return s.error();
+  auto impl = std::make_unique<Impl>(session, std::move(options), camera);
   if (auto s = impl->load_page(); !s) return s.error();
   impl->limits();
   impl->routes();

@@ -67,10 +67,18 @@ int serve(const ServeOptions& options, LiveSession::RoundFactory rounds, GuidedO
     err << "werkbank serve: " << names.error().message << "\n";
     return 1;
   }
+  // The camera outlives the session and the server; closing it ends a round waiting for a frame.
+  BrowserCamera camera(options.camera);
+  if (options.browser_camera)
+    rounds = [rounds = std::move(rounds), &camera](int round) {
+      auto bench = rounds(round);
+      if (bench) bench.value().add_source(camera.source());
+      return bench;
+    };
   LiveSession live(std::move(rounds), names.value()->store.get(), options.live);
   if (guided) live.opening(guided(*names.value()->plans));
   live.on_problem([&err](const std::string& p) { err << "werkbank serve: " << p << "\n"; });
-  auto server = WebServer::create(live, options.server);
+  auto server = WebServer::create(live, options.server, options.browser_camera ? &camera : nullptr);
   if (!server) {
     err << "werkbank serve: " << server.error().message << "\n";
     return 1;
@@ -79,6 +87,7 @@ int serve(const ServeOptions& options, LiveSession::RoundFactory rounds, GuidedO
   out << "werkbank serve: " << server.value().url() << " (" << options.description << ", speed "
       << options.live.speed << "); Ctrl-C stops" << std::endl;
   const Status s = serve_until_stopped(server.value());
+  camera.close();
   live.stop();
   if (!s) {
     err << "werkbank serve: " << s.error().message << "\n";

@@ -53,6 +53,9 @@ struct ServeSources {
   int seed = 1;
   bool loop = false;
   bool guided = false;
+  // `--camera browser`: the person camera is the page's webcam (web::BrowserCamera, added to
+  // each round by web::serve), a source of its own: not with --sim or --person.
+  bool browser_camera = false;
   // The flags that go together and stream files that can be read, each with a valid line; 0
   // when they do, else the exit code (2 flags, 1 a file; the message printed on `err`). No
   // source at all means `sim` (said on `err`).

@@ -17,6 +17,10 @@
 //   GET  /api/events        Server-Sent Events: scene, person, table, event, reset messages,
 //                           numbered; Last-Event-ID (or ?after=N) resumes after N
 //   POST /api/dialog        {"text":"what is in my left hand?"} -> the dialog's JSON reply
+//   POST /api/camera        with a BrowserCamera (`--camera browser`) only: one JPEG frame of
+//                           the page's webcam -> the camera's counts (browser_camera.hpp); a
+//                           body that is no image is a 400. /api/health then has "camera"
+//                           (the width and rate the page sends at, frames received, dropped)
 //
 // Every error is a JSON object {"error":"…"} with a 4xx status (5xx only when the session
 // cannot answer): 400 a malformed request, malformed JSON, or a missing, empty or too long
@@ -65,11 +69,15 @@ struct WebServerOptions {
   Status validate() const;
 };
 
+class BrowserCamera;
+
 class WebServer {
  public:
   // Reads the page's files and binds the address; fails naming what is wrong (a missing
   // folder, an address in use).
-  static Result<WebServer> create(LiveSession& session, WebServerOptions options);
+  // With `camera` (not owned, outlives the server) POST /api/camera feeds it.
+  static Result<WebServer> create(LiveSession& session, WebServerOptions options,
+                                  BrowserCamera* camera = nullptr);
   WebServer(WebServer&&) noexcept;
   WebServer& operator=(WebServer&&) noexcept;
   ~WebServer();  // stops

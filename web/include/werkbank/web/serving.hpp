@@ -1,7 +1,8 @@
 #pragma once
 // `werkbank serve`'s run: a LiveSession of the rounds given, its dialog's names (the
-// database, or names of this run only), the WebServer on it, served until Ctrl-C (or
-// SIGTERM). The start line goes to `out`, problems to `err` as `werkbank serve: …`.
+// database, or names of this run only), the WebServer on it (with the browser's camera when
+// asked), served until Ctrl-C (or SIGTERM). The start line goes to `out`, problems to `err` as
+// `werkbank serve: …`.
 //
 //   ServeOptions options;
 //   options.description = "the sources given";
@@ -14,6 +15,7 @@
 #include <string>
 
 #include "werkbank/assembly/store.hpp"
+#include "werkbank/web/browser_camera.hpp"
 #include "werkbank/web/live_session.hpp"
 #include "werkbank/web/server.hpp"
 
@@ -25,6 +27,10 @@ struct ServeOptions {
   std::string database;  // the dialog's names; "" = in memory for this run
   // What is served, in the start line: "a simulated session, seed 1", "the sources given".
   std::string description;
+  // `--camera browser`: the person camera is the page's webcam (browser_camera.hpp); each
+  // round's Workbench gets its source beside the rounds' own.
+  bool browser_camera = false;
+  BrowserCameraOptions camera;
 };
 
 // The opening of each round, given the names kept in memory (`--guided` stores its plans
