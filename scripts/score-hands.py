@@ -37,12 +37,17 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--data", required=True, help="the something-else folder")
     parser.add_argument("--hands", required=True, help="folder of CLIP.hands.jsonl files")
-    parser.add_argument("--clips", default="test", choices=["validation", "test", "all"])
+    parser.add_argument("--clips", default="test",
+                        help="validation, test, all, or clip names joined by commas (2,4)")
     parser.add_argument("--any", action="store_true", help="a hit when any hand is in the box")
     a = parser.parse_args()
     annotations = json.load(open(os.path.join(a.data, "annotations.json")))
     clips = sorted(annotations)
-    clips = {"validation": clips[:5], "test": clips[5:], "all": clips}[a.clips]
+    sets = {"validation": clips[:5], "test": clips[5:], "all": clips}
+    clips = sets.get(a.clips) or a.clips.split(",")
+    unknown = [c for c in clips if c not in annotations]
+    if unknown:
+        sys.exit("no clip named " + ", ".join(unknown) + " in " + a.data)
     total_frames, total_hits, total_errors = 0, 0, []
     for clip in clips:
         folder = os.path.join(a.data, "videos", clip)
