@@ -149,6 +149,7 @@ void setup_session(CLI::App& root, Invocation& invocation) {
 struct HandFlags {
   std::string data, clips = "test", motion = "restrict", adapt = "off";
   std::vector<std::string> names;
+  std::vector<double> reject;
   bool json = false, quiet = false;
   eval::HandEvaluationOptions options;
 };
@@ -160,6 +161,8 @@ int run_hands(HandFlags f) {
     return fail("eval hands", "--adapt must be on or off", 2);
   f.options.chain.motion.mode = *mode;
   f.options.chain.adapt = f.adapt == "on";
+  if (f.reject.size() == 3)
+    f.options.chain.rejection = {f.reject[0], f.reject[1], int(f.reject[2]), 30.0};
   if (auto v = f.options.chain.validate(); !v) return fail("eval hands", v.error().message, 2);
   auto set = eval::parse_clip_set(f.clips);
   if (!set) return fail("eval hands", set.error().message, 2);
@@ -211,6 +214,11 @@ void setup_hands(CLI::App& root, Invocation& invocation) {
   cmd->add_option("--gate", c.gate, "The chain tracker's gate, pixels (default 30)");
   cmd->add_option("--max-misses", c.max_misses,
                   "The chain tracker: frames without a region before a track ends (default 5)");
+  cmd->add_option("--reject", f->reject,
+                  "Rejection cue: min area share, compactness, frames "
+                  "(default 0.01,0,1)")
+      ->expected(3)
+      ->delimiter(',');
   cmd->add_option("--max-frames", f->options.max_frames, "Frames per clip (default all)");
   cmd->add_option("--dump", f->options.dump,
                   "Write a picture of every annotated frame here (box, centres, skin masks)");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -213,7 +214,18 @@ Status HandChainOptions::validate() const {
   if (hold < 0) return Error{"hold must be >= 0 frames"};
   if (selection != "travel" && selection != "area")
     return Error{"hand selection " + selection + " is not one of travel, area"};
+  if (auto r = rejection.validate(); !r) return r;
   return motion.validate();
+}
+
+Status RegionRejection::validate() const {
+  if (!(min_area_share >= 0 && min_area_share < 1))
+    return Error{"rejection.min_area_share must be in [0, 1)"};
+  if (!(min_compactness >= 0 && min_compactness <= 1))
+    return Error{"rejection.min_compactness must be in [0, 1]"};
+  if (min_frames < 1) return Error{"rejection.min_frames must be >= 1"};
+  if (!(gate > 0)) return Error{"rejection.gate must be > 0 pixels"};
+  return ok_status();
 }
 
 namespace {
@@ -261,12 +273,95 @@ std::vector<perception::TrackerRegion> tracker_regions(
   return perception::regions_frame(frame).regions;
 }
 
+// The regions within `gate` pixels of `centre` (none without a centre).
+std::vector<perception::SkinRegion> near(std::vector<perception::SkinRegion> regions,
+                                         const Centre& centre, double gate) {
+  if (!centre) return {};
+  std::erase_if(regions, [&](const perception::SkinRegion& r) {
+    return std::hypot(r.x - (*centre)[0], r.y - (*centre)[1]) > gate;
+  });
+  return regions;
+}
+
+// RegionRejection over a clip: each region's run of frames (a region of the previous frame
+// within the gate continues it).
+class Rejection {
+ public:
+  explicit Rejection(RegionRejection o) : o_(o) {}
+  std::vector<perception::SkinRegion> kept(const std::vector<perception::SkinRegion>& regions,
+                                           const cv::Size& image) {
+    std::vector<int> runs;
+    std::vector<perception::SkinRegion> out;
+    for (const auto& r : regions) {
+      int run = 1;
+      for (std::size_t j = 0; j < previous_.size(); ++j)
+        if (std::hypot(previous_[j][0] - r.x, previous_[j][1] - r.y) <= o_.gate)
+          run = std::max(run, previous_runs_[j] + 1);
+      runs.push_back(run);
+      const double share = double(r.area) / std::max(1, image.area());
+      if (share >= o_.min_area_share && r.compactness >= o_.min_compactness && run >= o_.min_frames)
+        out.push_back(r);
+    }
+    previous_.clear();
+    for (const auto& r : regions) previous_.push_back({r.x, r.y});
+    previous_runs_ = std::move(runs);
+    return out;
+  }
+
+ private:
+  RegionRejection o_;
+  std::vector<std::array<double, 2>> previous_;
+  std::vector<int> previous_runs_;
+};
+
+// Every method of kHandMethods on one clip, frame by frame.
 struct Chains {
   perception::SkinSegmenter global, chain;
-  perception::MovingSkin motion;
-  perception::HandTracker global_tracker, chain_tracker;
+  perception::MovingSkin motion, motion_alone, combined_motion;
+  perception::HandTracker global_tracker, chain_tracker, combined_tracker;
   bool waiting_for_motion = false;
-  Selection global_selection, chain_selection;
+  Selection global_selection, chain_selection, combined_selection;
+  Rejection rejection, combined_moving_rejection, combined_still_rejection;
+  double combined_gate = 30.0;  // a still region continues the hand within this (the tracker's)
+  cv::Mat global_mask;          // of the last frame (pictures)
+  // The chain's skin model from the first moving skin region (init "moving").
+  void initialise_from_motion(const cv::Mat& bgr,
+                              const std::vector<perception::SkinRegion>& moving) {
+    if (!waiting_for_motion || moving.empty()) return;
+    const auto& first = *std::max_element(
+        moving.begin(), moving.end(), [](const auto& a, const auto& b) { return a.area < b.area; });
+    cv::Mat region = cv::Mat::zeros(bgr.size(), CV_8U);
+    cv::fillPoly(region, std::vector<std::vector<cv::Point>>{first.polygon}, 255);
+    cv::bitwise_and(region, motion.moving_skin(), region);
+    if (chain.initialise_mask(bgr, region, "the first moving skin region"))
+      waiting_for_motion = false;
+  }
+  std::array<Centre, kHandMethodCount> step(const cv::Mat& bgr, double t) {
+    std::array<Centre, kHandMethodCount> c;
+    // The baselines: the global model's regions as `werkbank run` segments them.
+    const perception::SkinFrame g = global.process(bgr, t);
+    global_mask = g.mask;
+    c[0] = largest(g.regions);
+    global_tracker.step(perception::regions_frame(g).regions);
+    c[1] = global_selection.step(global_tracker);
+    // The chain: moving skin of its own segmenter, then the tracker.
+    const perception::SkinFrame s = chain.process(bgr, t);
+    const auto moving = motion.regions(bgr, s.mask);
+    initialise_from_motion(bgr, moving);
+    c[2] = largest(moving);
+    chain_tracker.step(tracker_regions(t, moving));
+    c[3] = chain_selection.step(chain_tracker);
+    // Motion alone: the frame difference's regions over the whole image.
+    c[4] = largest(motion_alone.regions(bgr, cv::Mat(bgr.size(), CV_8U, cv::Scalar(255))));
+    c[5] = largest(rejection.kept(g.regions, bgr.size()));
+    // Combined: kept moving skin of the chain's model, else its kept still skin near the hand.
+    auto regions = combined_moving_rejection.kept(combined_motion.regions(bgr, s.mask), bgr.size());
+    auto still = combined_still_rejection.kept(s.regions, bgr.size());
+    if (regions.empty()) regions = near(still, combined_selection.last, combined_gate);
+    combined_tracker.step(tracker_regions(t, regions));
+    c[6] = combined_selection.step(combined_tracker);
+    return c;
+  }
 };
 
 perception::TrackerOptions tracker_options(const HandChainOptions& o) {
@@ -325,14 +420,27 @@ Result<HandReport> evaluate_hands(const std::vector<HandClip>& clips,
     if (!global) return global.error();
     auto chain_seg = perception::SkinSegmenter::create(chain_skin);
     if (!chain_seg) return chain_seg.error();
+    const bool by_area = options.chain.selection == "area";
+    const int hold = options.chain.hold;
+    perception::MotionOptions alone = options.chain.motion;
+    alone.mode = perception::MotionMode::restrict;
     Chains c{std::move(global).value(),
              std::move(chain_seg).value(),
              perception::MovingSkin(options.chain.motion),
+             perception::MovingSkin(alone),
+             perception::MovingSkin(alone),
              perception::HandTracker(),
              perception::HandTracker(tracker_options(options.chain)),
+             perception::HandTracker(tracker_options(options.chain)),
              options.chain.init == "moving",
-             Selection{options.chain.selection == "area", 0, {}, 0},
-             Selection{options.chain.selection == "area", options.chain.hold, {}, 0}};
+             Selection{by_area, 0, {}, 0},
+             Selection{by_area, hold, {}, 0},
+             Selection{by_area, hold, {}, 0},
+             Rejection(options.chain.rejection),
+             Rejection(options.chain.rejection),
+             Rejection(options.chain.rejection),
+             options.chain.gate,
+             {}};
     c.global.initialise_model(*model);
     c.chain.initialise_model(*model);
 
@@ -345,38 +453,15 @@ Result<HandReport> evaluate_hands(const std::vector<HandClip>& clips,
       const cv::Mat bgr = cv::imread(clip.frames[i].string(), cv::IMREAD_COLOR);
       if (bgr.empty())
         return Result<HandReport>::failure(clip.frames[i].string() + ": cannot read the image");
-      const double t = static_cast<double>(i) / options.fps;
-      // The baselines: the global model's regions as `werkbank run` segments them.
-      const perception::SkinFrame g = c.global.process(bgr, t);
-      const Centre baseline = largest(g.regions);
-      c.global_tracker.step(perception::regions_frame(g).regions);
-      const Centre tracked = c.global_selection.step(c.global_tracker);
-      // The chain: moving skin of its own segmenter, then the tracker.
-      const perception::SkinFrame s = c.chain.process(bgr, t);
-      const auto moving = c.motion.regions(bgr, s.mask);
-      if (c.waiting_for_motion && !moving.empty()) {
-        // Initialise from the first moving skin region: its moving skin pixels.
-        const auto& first =
-            *std::max_element(moving.begin(), moving.end(),
-                              [](const auto& a, const auto& b) { return a.area < b.area; });
-        cv::Mat region = cv::Mat::zeros(bgr.size(), CV_8U);
-        cv::fillPoly(region, std::vector<std::vector<cv::Point>>{first.polygon}, 255);
-        cv::bitwise_and(region, c.motion.moving_skin(), region);
-        if (c.chain.initialise_mask(bgr, region, "the first moving skin region"))
-          c.waiting_for_motion = false;
-      }
-      const Centre moving_largest = largest(moving);
-      c.chain_tracker.step(tracker_regions(t, moving));
-      const Centre chain = c.chain_selection.step(c.chain_tracker);
+      const auto centres = c.step(bgr, static_cast<double>(i) / options.fps);
       ++row.frames;
       if (!clip.hand[i]) continue;
       if (!options.dump.empty()) {
-        auto written =
-            dump_frame(options.dump / (clip.name + "-" + clip.frames[i].stem().string() + ".png"),
-                       bgr, g.mask, c.motion.moving_skin(), *clip.hand[i], baseline, chain);
+        auto written = dump_frame(
+            options.dump / (clip.name + "-" + clip.frames[i].stem().string() + ".png"), bgr,
+            c.global_mask, c.motion.moving_skin(), *clip.hand[i], centres[0], centres[3]);
         if (!written) return written.error();
       }
-      const Centre centres[kHandMethodCount] = {baseline, tracked, moving_largest, chain};
       for (int m = 0; m < kHandMethodCount; ++m) row.score[m].add(*clip.hand[i], centres[m]);
     }
     for (int m = 0; m < kHandMethodCount; ++m) report.total[m].add(row.score[m]);
@@ -428,7 +513,10 @@ std::string describe(const HandChainOptions& o) {
     out << ", moving share " << o.motion.min_moving_share;
   if (o.motion.max_frame_share < 1.0) out << ", camera motion above " << o.motion.max_frame_share;
   out << "), gate " << o.gate << " px, max misses " << o.max_misses << ", hold " << o.hold
-      << ", selection " << o.selection;
+      << ", selection " << o.selection
+      << "; rejection: area share >= " << o.rejection.min_area_share
+      << ", compactness >= " << o.rejection.min_compactness
+      << ", frames >= " << o.rejection.min_frames;
   return out.str();
 }
 
@@ -445,21 +533,21 @@ std::string format_hand_report(const HandReport& report) {
       << "per method: hit rate (selected centre in the hand box), median and mean centre error "
          "(px)\n\n";
   char line[512];
-  std::snprintf(line, sizeof line, "%-8s %6s %5s | %-17s | %-17s | %-17s | %-17s\n", "clip",
+  std::snprintf(line, sizeof line, "%-8s %6s %5s | %-17s | %-17s | %-17s | %-17s | %-17s\n", "clip",
                 "frames", "hands", "largest region", "tracker (global)", "largest moving",
-                "chain: tracker");
+                "chain: tracker", "combined");
   out << line;
   const auto row = [&](const std::string& name, int f, const HitScore* s) {
-    std::snprintf(line, sizeof line, "%-8s %6d %5d | %-17s | %-17s | %-17s | %-17s\n", name.c_str(),
-                  f, s[0].frames, cell(s[0]).c_str(), cell(s[1]).c_str(), cell(s[2]).c_str(),
-                  cell(s[3]).c_str());
+    std::snprintf(line, sizeof line, "%-8s %6d %5d | %-17s | %-17s | %-17s | %-17s | %-17s\n",
+                  name.c_str(), f, s[0].frames, cell(s[0]).c_str(), cell(s[1]).c_str(),
+                  cell(s[2]).c_str(), cell(s[3]).c_str(), cell(s[6]).c_str());
     out << line;
   };
   for (const auto& c : report.clips) row(c.clip, c.frames, c.score);
   row("total", frames, report.total);
   out << "\n";
   for (int m = 0; m < kHandMethodCount; ++m) {
-    std::snprintf(line, sizeof line, "%-36s hit %.3f (%d/%d), median %.1f px, mean %.1f px\n",
+    std::snprintf(line, sizeof line, "%-42s hit %.3f (%d/%d), median %.1f px, mean %.1f px\n",
                   kHandMethods[m], report.total[m].hit_rate(), report.total[m].hits,
                   report.total[m].frames, report.total[m].median_error(),
                   report.total[m].mean_error());
@@ -495,7 +583,11 @@ std::string hand_report_json(const HandReport& report) {
                 {"hold", o.hold},
                 {"selection", o.selection},
                 {"gate", o.gate},
-                {"max_misses", o.max_misses}}},
+                {"max_misses", o.max_misses},
+                {"rejection",
+                 {{"min_area_share", o.rejection.min_area_share},
+                  {"min_compactness", o.rejection.min_compactness},
+                  {"min_frames", o.rejection.min_frames}}}}},
               {"clips", clips},
               {"methods", methods},
               {"seconds", report.seconds}}

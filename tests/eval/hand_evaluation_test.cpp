@@ -166,6 +166,16 @@ TEST(HandEvaluation, OneRealClipGivesItsNumbers) {
   EXPECT_EQ(report->total[3].selected, 9);
   EXPECT_NEAR(report->total[0].median_error(), 132.4, 0.1);
   EXPECT_NEAR(report->total[3].median_error(), 44.7, 0.1);
+  // The cues alone and combined, on the same frames: frame difference alone finds the moving
+  // object, not the hand; rejecting regions under 1 % of the image leaves the global model's
+  // wrong ones; the combination selects a hand in 7 frames, each in the box.
+  EXPECT_EQ(report->total[4].hits, 0);
+  EXPECT_EQ(report->total[4].selected, 9);
+  EXPECT_EQ(report->total[5].hits, 2);
+  EXPECT_EQ(report->total[5].selected, 9);
+  EXPECT_EQ(report->total[6].hits, 7);
+  EXPECT_EQ(report->total[6].selected, 7);
+  EXPECT_NEAR(report->total[6].median_error(), 44.5, 0.1);
 }
 
 }  // namespace

@@ -138,8 +138,8 @@ TEST(BrowserCameraApi, PostedFramesGoThroughThePersonCamerasChain) {
   EXPECT_EQ(refused->status, 400);
   EXPECT_EQ(json::parse(refused->body)["error"],
             "the body (13 bytes) is not an image; send one JPEG frame of the camera");
-  const auto long_text = client.Post(
-      "/api/dialog", json{{"text", std::string(20000, 'a')}}.dump(), "application/json");
+  const auto long_text = client.Post("/api/dialog", json{{"text", std::string(20000, 'a')}}.dump(),
+                                     "application/json");
   ASSERT_TRUE(long_text);
   EXPECT_EQ(long_text->status, 413);
 

@@ -122,12 +122,9 @@ const BrowserCameraOptions& BrowserCamera::options() const { return state_->opti
 
 std::string BrowserCamera::health_json() const {
   std::lock_guard lock(state_->mutex);
-  return nlohmann::json{{"width", state_->options.width},
-                        {"fps", state_->options.fps},
-                        {"received", state_->received},
-                        {"taken", state_->taken},
-                        {"dropped", state_->dropped},
-                        {"last_width", state_->last_width},
+  return nlohmann::json{{"width", state_->options.width},    {"fps", state_->options.fps},
+                        {"received", state_->received},      {"taken", state_->taken},
+                        {"dropped", state_->dropped},        {"last_width", state_->last_width},
                         {"last_height", state_->last_height}}
       .dump();
 }

@@ -78,6 +78,20 @@ struct HitScore {
   double mean_error() const;    // -1 without errors
 };
 
+// Rejection of skin regions that are not hands, by size, shape and persistence (a cue of its
+// own in the report, and a part of the combined chain): a region is kept when it covers at
+// least `min_area_share` of the image, its compactness (4 pi area / perimeter^2) is at least
+// `min_compactness`, and a region of the previous frame lay within `gate` pixels of it for its
+// last `min_frames` - 1 frames (it persists). The defaults: the choice on the validation clips
+// (docs/results.md, "Cues side by side"): size only.
+struct RegionRejection {
+  double min_area_share = 0.01;
+  double min_compactness = 0.0;
+  int min_frames = 1;
+  double gate = 30.0;
+  Status validate() const;
+};
+
 // The chain being evaluated (the baselines are fixed: the global model's segmentation).
 // The defaults are the choice on the validation clips (docs/results.md, "Real frames:
 // something-else").
@@ -96,6 +110,8 @@ struct HandChainOptions {
   // from its start), p. 100), "area" = the track that took the largest region this frame (the
   // largest region, Kalman-filtered and gated). The global-model tracker baseline uses the same.
   std::string selection = "area";
+  // The size/shape/persistence cue and the combined chain's rejection.
+  RegionRejection rejection;
   Status validate() const;
 };
 
@@ -112,11 +128,22 @@ struct HandEvaluationOptions {
   std::function<void(const std::string&)> progress;  // a line per clip, or nothing
 };
 
-// The methods in report order.
-inline constexpr const char* kHandMethods[] = {
-    "largest skin region (global model)", "tracker (global model)",
-    "largest moving skin region (chain)", "chain: tracker"};
-inline constexpr int kHandMethodCount = 4;
+// The methods in report order: each cue alone, then the chains that combine them, on the same
+// frames in the same run. Skin: the largest skin region of the global model; tracker: the
+// Kalman tracker's prediction and gate on those regions; moving skin: the largest region of
+// skin AND frame difference; motion: the largest region of frame difference alone (no skin);
+// rejection: the largest global-model skin region kept by RegionRejection; the chain: moving
+// skin + tracker (the options' chain); combined: the rejection's regions of moving skin (the
+// chain's model), or, in a frame without one, those of the still skin within the tracker's gate
+// of the last hand (a hand held still), then the tracker.
+inline constexpr const char* kHandMethods[] = {"skin: largest region (global model)",
+                                               "tracker on skin (global model)",
+                                               "moving skin: largest region",
+                                               "chain: moving skin + tracker",
+                                               "motion alone: largest moving region",
+                                               "rejection: largest kept skin region",
+                                               "combined: kept moving|still skin + tracker"};
+inline constexpr int kHandMethodCount = 7;
 
 struct HandClipRow {
   std::string clip;
