@@ -157,15 +157,8 @@ struct HandFlags {
 };
 
 int run_hands(HandFlags f) {
-  auto mode = perception::parse_motion_mode(f.motion);
-  if (!mode) return fail("eval hands", mode.error().message, 2);
-  if (f.adapt != "on" && f.adapt != "off")
-    return fail("eval hands", "--adapt must be on or off", 2);
-  f.options.chain.motion.mode = *mode;
-  f.options.chain.adapt = f.adapt == "on";
-  if (f.reject.size() == 3)
-    f.options.chain.rejection = {f.reject[0], f.reject[1], int(f.reject[2]), 30.0};
-  if (auto v = f.options.chain.validate(); !v) return fail("eval hands", v.error().message, 2);
+  if (auto v = f.options.chain.set_from_words(f.motion, f.adapt, f.reject); !v)
+    return fail("eval hands", v.error().message, 2);
   auto set = eval::parse_clip_set(f.clips);
   if (!set) return fail("eval hands", set.error().message, 2);
   auto choice = eval::choose_hand_clips(f.data, *set, f.names);
@@ -217,8 +210,7 @@ void setup_hands(CLI::App& root, Invocation& invocation) {
   cmd->add_option("--max-misses", c.max_misses,
                   "The chain tracker: frames without a region before a track ends (default 5)");
   cmd->add_option("--reject", f->reject,
-                  "Rejection cue: min area share, compactness, frames "
-                  "(default 0.01,0,1)")
+                  "Rejection: min area share, compactness, frames (default 0.01,0,1)")
       ->expected(3)
       ->delimiter(',');
   cmd->add_option("--max-frames", f->options.max_frames, "Frames per clip (default all)");

@@ -28,17 +28,7 @@ int run_serve(ServeOptions o) {
   o.serve.live.rounds = s.loop ? 0 : 1;
   if (s.sim) o.serve.live.table_painter = scenarios::simulated_table_painter();
   o.serve.database = o.workbench.database;
-  o.serve.description =
-      s.sim ? "a simulated session, seed " + std::to_string(s.seed) + (s.loop ? " and on" : "")
-      : s.browser_camera ? std::string("the page's webcam as the person camera")
-                         : std::string("the sources given");
-  // Without trained gesture models the person camera runs until the hands: say so where the
-  // user looks (this line on standard output, which the page's address is on too).
-  if ((s.sim || s.browser_camera || !s.sources.person.empty()) && s.sources.models.empty() &&
-      s.sources.person_stream != "hands")
-    o.serve.description +=
-        "; activity recognition is off: no --models given (train them once with `werkbank "
-        "gestures train --generated --out models.json`, then add --models models.json)";
+  o.serve.description = s.description();
   web::GuidedOpenings guided;
   if (s.guided)
     guided = [seed = s.seed](assembly::InMemoryAssemblyStore& plans) {

@@ -206,6 +206,20 @@ double HitScore::mean_error() const {
 
 // --- the chains -------------------------------------------------------------------------
 
+Status HandChainOptions::set_from_words(const std::string& motion_mode,
+                                        const std::string& adapt_word,
+                                        const std::vector<double>& rejection_numbers) {
+  auto mode = perception::parse_motion_mode(motion_mode);
+  if (!mode) return mode.error();
+  if (adapt_word != "on" && adapt_word != "off") return Error{"--adapt must be on or off"};
+  motion.mode = *mode;
+  adapt = adapt_word == "on";
+  if (rejection_numbers.size() == 3)
+    rejection = {rejection_numbers[0], rejection_numbers[1], static_cast<int>(rejection_numbers[2]),
+                 rejection.gate};
+  return validate();
+}
+
 Status HandChainOptions::validate() const {
   if (init != "global" && init != "moving")
     return Error{"skin initialisation " + init + " is not one of global, moving"};

@@ -160,6 +160,21 @@ int run_workbench(const RunOptions& o, std::ostream& out, std::ostream& err) {
   return person_failed ? 1 : 0;
 }
 
+std::string ServeSources::description() const {
+  std::string out =
+      sim ? "a simulated session, seed " + std::to_string(seed) + (loop ? " and on" : "")
+      : browser_camera ? std::string("the page's webcam as the person camera")
+                       : std::string("the sources given");
+  // Without trained gesture models the person camera runs until the hands: say so where the
+  // user looks (this line on standard output, which the page's address is on too).
+  if ((sim || browser_camera || !sources.person.empty()) && sources.models.empty() &&
+      sources.person_stream != "hands")
+    out +=
+        "; activity recognition is off: no --models given (train them once with `werkbank "
+        "gestures train --generated --out models.json`, then add --models models.json)";
+  return out;
+}
+
 int ServeSources::check(std::ostream& err) {
   if (browser_camera && (sim || !sources.person.empty())) {
     err << "werkbank serve: --camera browser is the person camera; give it or --sim/--person, "

@@ -113,6 +113,11 @@ struct HandChainOptions {
   // The size/shape/persistence cue and the combined chain's rejection.
   RegionRejection rejection;
   Status validate() const;
+  // The command line's words: the moving-skin mode (restrict, filter, none), the model update
+  // (on, off) and, when three numbers are given, the rejection's min area share, compactness
+  // and frames; then validate().
+  Status set_from_words(const std::string& motion_mode, const std::string& adapt_word,
+                        const std::vector<double>& rejection_numbers);
 };
 
 struct HandEvaluationOptions {

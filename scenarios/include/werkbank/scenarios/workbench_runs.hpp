@@ -60,6 +60,9 @@ struct ServeSources {
   // when they do, else the exit code (2 flags, 1 a file; the message printed on `err`). No
   // source at all means `sim` (said on `err`).
   int check(std::ostream& err);
+  // What the page says it serves: the simulated session, the page's webcam or the sources
+  // given, and that activity recognition is off when a person camera runs without models.
+  std::string description() const;
 };
 
 // Round r's Workbench: one person at every round (rendered once), a new table session each.
