@@ -121,18 +121,44 @@ nlohmann::json latencies_json(const std::vector<SessionOutcome::HandLatency>& la
 
 // Recognised parts against the true ones of one frame: each true part takes the nearest
 // unmatched recognised one of its type and colour within `within` mm.
-int match_table(const std::vector<reasoning::TableObject>& found,
+// The table objects as parts: a recognised assembly as each of its parts at its position,
+// with `reach` (mm) as well as the match distance (a part's centre in an assembly drawn
+// assembled lies up to 75 mm from the bolt: a seven-hole bar on its end hole).
+struct SeenPart {
+  reasoning::TableObject part;
+  double reach = 0;
+};
+std::vector<SeenPart> seen_parts(const std::vector<reasoning::TableObject>& found) {
+  std::vector<SeenPart> out;
+  for (const auto& f : found) {
+    if (!f.is_assembly()) {
+      out.push_back({f, 0});
+      continue;
+    }
+    if (auto a = assembly::parse_assembly(f.assembly))
+      for (const auto& p : a->parts()) {
+        reasoning::TableObject o = f;
+        o.assembly.clear();
+        o.type = p.type;
+        o.colour = p.colour;
+        out.push_back({o, 75});
+      }
+  }
+  return out;
+}
+
+int match_table(const std::vector<SeenPart>& found,
                 const std::vector<sim::TablePartPlacement>& truth, double within) {
   std::vector<bool> used(found.size(), false);
   int matched = 0;
   for (const auto& t : truth) {
     int best = -1;
-    double best_d = within;
+    double best_d = 1e300;
     for (size_t i = 0; i < found.size(); ++i) {
-      if (used[i] || found[i].type != t.type || found[i].colour != t.colour) continue;
-      const double d =
-          std::hypot(found[i].position.x - t.table_xy[0], found[i].position.y - t.table_xy[1]);
-      if (d <= best_d) best = static_cast<int>(i), best_d = d;
+      const auto& f = found[i].part;
+      if (used[i] || f.type != t.type || f.colour != t.colour) continue;
+      const double d = std::hypot(f.position.x - t.table_xy[0], f.position.y - t.table_xy[1]);
+      if (d <= within + found[i].reach && d < best_d) best = static_cast<int>(i), best_d = d;
     }
     if (best >= 0) used[static_cast<size_t>(best)] = true, ++matched;
   }
@@ -201,9 +227,9 @@ double SessionEvaluationReport::precision() const {
 double SessionEvaluationReport::recall() const {
   return summed_share(sessions, &SessionOutcome::matched_events, &SessionOutcome::truth_events);
 }
-double SessionEvaluationReport::assemblies_right() const {
+double SessionEvaluationReport::assemblies_right(bool SessionOutcome::*which) const {
   long long r = 0;
-  for (const auto& s : sessions) r += s.assembly_right;
+  for (const auto& s : sessions) r += s.*which;
   return share(r, static_cast<long long>(sessions.size()));
 }
 double SessionEvaluationReport::hand_contents_right() const {
@@ -280,7 +306,7 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     SessionOutcome outcome;
     outcome.person = person_id;
     std::vector<reasoning::ActionEvent> detected;
-    std::vector<std::string> stored_lines;
+    pipeline::StoredAssembly stored;       // the last one
     std::vector<HandContent> asked_truth;  // the true content of the hand asked, in order
     std::vector<reasoning::Hand> asked_hand;
     size_t answered = 0;
@@ -292,7 +318,7 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       if (e.kind == pipeline::WorkbenchEvent::Kind::action && is_action(e.action.kind) &&
           e.t > o.initial_scene)
         detected.push_back(e.action);
-      if (e.kind == pipeline::WorkbenchEvent::Kind::stored) stored_lines = e.stored.liaison_lines;
+      if (e.kind == pipeline::WorkbenchEvent::Kind::stored) stored = e.stored;
     });
     pipeline::attach_dialog(bench, talk, [&](const dialog::Reply& reply) {
       if (answered >= asked_truth.size()) return;
@@ -404,9 +430,9 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
               pipeline::TableObjectStage::boxes_of(areas->areas, o.table_camera, 640, 480);
       if (last_table) {
         outcome.table_truth += static_cast<long long>(truth.table.size());
-        outcome.table_found += static_cast<long long>(last_table->table.objects.size());
-        outcome.table_matched +=
-            match_table(last_table->table.objects, truth.table, o.table_match_mm);
+        const auto seen = seen_parts(last_table->table.objects);
+        outcome.table_found += static_cast<long long>(seen.size());
+        outcome.table_matched += match_table(seen, truth.table, o.table_match_mm);
       }
       // Hand-state latency: a true event starts the wait; the first frame whose hands are
       // right ends it; the next true event ends it unreached.
@@ -458,9 +484,13 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     outcome.detected_timeline = timeline(detected);
     if (!session.placed.empty()) {
       outcome.true_assembly = session.placed.back();
-      outcome.assembly_right = same_structure(session.placed.back(), stored_lines);
+      outcome.assembly_right = same_structure(session.placed.back(), stored.liaison_lines);
+      outcome.camera_assembly_right = !stored.visual_lines.empty() &&
+                                      same_structure(session.placed.back(), stored.visual_lines);
+      outcome.process_assembly_right = same_structure(session.placed.back(), stored.process_lines);
     }
-    for (const auto& l : stored_lines) outcome.stored_assembly += l + "; ";
+    for (const auto& l : stored.liaison_lines) outcome.stored_assembly += l + "; ";
+    for (const auto& l : stored.visual_lines) outcome.visual_assembly += l + "; ";
     if (const auto looked = bench.snapshot().table_looked) outcome.table_looked = *looked;
     for (const auto& [f, pixel] : changes) {
       ++outcome.table_changes;
@@ -512,7 +542,13 @@ std::string format_session_report(const SessionEvaluationReport& r) {
   out << "  (ignoring the hand: precision, recall)    " << share(unhanded, detected) << "   "
       << share(unhanded, truth) << " (" << unhanded << " matched)\n";
   out << "  final assembly exactly right              " << r.assemblies_right() << "   of "
-      << r.sessions.size() << " sessions\n";
+      << r.sessions.size() << " sessions (fused)\n";
+  out << "    from the table camera alone             "
+      << r.assemblies_right(&SessionOutcome::camera_assembly_right)
+      << "   (the visual liaison graph)\n";
+  out << "    from the process alone                  "
+      << r.assemblies_right(&SessionOutcome::process_assembly_right)
+      << "   (the hands' process structure)\n";
   out << "  hand contents right (per second)          " << r.hand_contents_right() << "   of "
       << seconds << " s\n";
   out << "  dialog: \"what is in my left/right hand?\"  " << r.dialog_right() << "   of "
@@ -617,6 +653,8 @@ std::string session_report_json(const SessionEvaluationReport& r) {
   j["action_precision"] = r.precision();
   j["action_recall"] = r.recall();
   j["assembly_right"] = r.assemblies_right();
+  j["assembly_right_camera"] = r.assemblies_right(&SessionOutcome::camera_assembly_right);
+  j["assembly_right_process"] = r.assemblies_right(&SessionOutcome::process_assembly_right);
   j["hand_contents_right"] = r.hand_contents_right();
   j["dialog_right"] = r.dialog_right();
   j["hands_found"] = r.hands_found();
@@ -641,6 +679,9 @@ std::string session_report_json(const SessionEvaluationReport& r) {
                    {"assembly_right", s.assembly_right},
                    {"true_assembly", s.true_assembly},
                    {"stored_assembly", s.stored_assembly},
+                   {"visual_assembly", s.visual_assembly},
+                   {"assembly_right_camera", s.camera_assembly_right},
+                   {"assembly_right_process", s.process_assembly_right},
                    {"seconds", s.seconds},
                    {"seconds_right", s.seconds_right},
                    {"questions", s.questions},

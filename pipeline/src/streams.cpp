@@ -60,6 +60,10 @@ std::string to_json_line(const WorkbenchEvent& event) {
              {"liaison", s.liaison_lines},
              {"canonical_key", s.canonical_key}};
       if (!s.notation.empty()) j["notation"] = s.notation;
+      if (!s.visual_lines.empty()) {
+        j["visual"] = s.visual_lines;
+        j["process"] = s.process_lines;
+      }
       return j.dump();
     }
     case WorkbenchEvent::Kind::reply:  // typed text may be any bytes: invalid UTF-8 replaced
@@ -85,9 +89,12 @@ StoredAssembly stored_of(const json& j) {
     s.database_id = id->get<long long>();
   if (auto inserted = j.find("inserted"); inserted != j.end() && inserted->is_boolean())
     s.inserted = inserted->get<bool>();
-  if (auto lines = j.find("liaison"); lines != j.end() && lines->is_array())
-    for (const auto& l : *lines)
-      if (l.is_string()) s.liaison_lines.push_back(l.get<std::string>());
+  for (const auto& [key, to] :
+       {std::pair{"liaison", &s.liaison_lines}, std::pair{"visual", &s.visual_lines},
+        std::pair{"process", &s.process_lines}})
+    if (auto lines = j.find(key); lines != j.end() && lines->is_array())
+      for (const auto& l : *lines)
+        if (l.is_string()) to->push_back(l.get<std::string>());
   return s;
 }
 

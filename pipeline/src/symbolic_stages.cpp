@@ -124,6 +124,8 @@ std::vector<StoredAssembly> FusionStage::process(const reasoning::FusionHandOff&
   // the process structure stands for it (its connections are all the hands tell).
   const auto visual =
       hand_off.visual ? assembly::LiaisonGraph::from_assembly(*hand_off.visual) : process_graph;
+  stored.process_lines = process_graph.line_texts();
+  if (hand_off.visual) stored.visual_lines = visual.line_texts();
   std::optional<db::DatabaseAssemblyStore> store;
   if (database_) store.emplace(*database_);
   auto fused = assembly::fuse(visual, process_structure(hand_off.process, hand_off.id),

@@ -8,6 +8,7 @@
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/perception/objects/object_recogniser.hpp"
+#include "werkbank/perception/objects/table_assembly.hpp"
 
 namespace werkbank::pipeline {
 namespace {
@@ -209,7 +210,13 @@ std::vector<reasoning::Observation> TableObjectStage::process(const Image& image
     ++m.used_hands;
   }
   m.previous = found.size();
-  o.table = perception::table_frame(found, t, image.bgr.size(), m.options.mm_per_pixel);
+  if (m.options.assemblies) {
+    perception::TableAssemblyOptions mapping;
+    mapping.mm_per_pixel = m.options.mm_per_pixel;
+    o.table = perception::table_frame_with_assemblies(found, t, image.bgr.size(), mapping);
+  } else {
+    o.table = perception::table_frame(found, t, image.bgr.size(), m.options.mm_per_pixel);
+  }
   m.expected.clear();
   m.last = std::move(found);
   m.looked.cpu_seconds += thread_cpu_seconds() - cpu_start;

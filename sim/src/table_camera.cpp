@@ -216,7 +216,7 @@ class SceneBuilder {
       if (!type) continue;
       const Pose pose{(p.table_xy[0] - origin[0]) / s + o_.width / 2.0,
                       o_.height - (p.table_xy[1] - origin[1]) / s, p.angle};
-      draw_part(*type, p.colour, part_shape(*type), pose, -1);
+      draw_part(*type, p.colour, part_shape(*type, p.standing), pose, -1);
     }
     finish_truth();
     apply_camera();

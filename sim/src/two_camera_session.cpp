@@ -12,6 +12,7 @@
 #include <optional>
 #include <random>
 
+#include "werkbank/assembly/catalogue.hpp"
 #include "werkbank/assembly/part.hpp"
 #include "werkbank/reasoning/plan_execution.hpp"
 
@@ -24,6 +25,9 @@ using reasoning::Hand;
 
 constexpr int kGridColumns = 5;
 constexpr int kGridSlots = 10;
+// Placed assemblies lie in a row near the person (table y 75 mm), the first at this x (mm).
+constexpr double kPlacedRowX = -170;
+constexpr double kHolePitchMm = 25;  // baufix: two bar holes apart (sim/table_camera.cpp)
 
 // A thing on the table during frames [appears, disappears).
 struct TableThing {
@@ -77,7 +81,7 @@ struct TableGrid {
 
 // Where the thing each pick takes lies on the table, by the layout of the table loop below:
 // a part gets the next grid slot, as does a `new` part; a placed assembly lies in the row
-// near the person, which starts at the table's left (x -215 mm).
+// near the person, which starts at the table's left (kPlacedRowX).
 std::vector<std::optional<double>> picked_x(const assembly::Plan& plan, const TableGrid& grid) {
   std::vector<std::optional<double>> out(plan.steps.size());
   std::vector<std::string> placed;
@@ -86,7 +90,7 @@ std::vector<std::optional<double>> picked_x(const assembly::Plan& plan, const Ta
     const auto& step = plan.steps[i];
     const bool is_placed = std::find(placed.begin(), placed.end(), step.argument) != placed.end();
     if (step.kind == StepKind::pick && is_placed)
-      out[i] = -215.0;
+      out[i] = kPlacedRowX;
     else if (step.kind == StepKind::pick && assembly::parse_part(step.argument))
       out[i] = grid.at(slot++)[0];
     else if (step.kind == StepKind::new_part)
@@ -176,6 +180,47 @@ std::vector<ActionTruth> actions_of(const assembly::Plan& plan, const reasoning:
   return actions;
 }
 
+// A placed assembly of one bolt drawn assembled, as the table camera's 2.5D mapping expects to
+// see it (perception/objects/table_assembly.hpp): the bolt stands at `centre` in the holes of
+// its parts, seen as its head; under it the misc parts in their order on the bolt, the first
+// one on top, each turned by about 45 degrees against the one below (a cube's corners show
+// beside a bar) and a bar shifted so that one of its holes
+// (drawn at random) lies under the head; the nut part at the bottom. In drawing order (the
+// bottom first). Nothing for an assembly of several bolts (a nested one).
+std::vector<TablePartPlacement> assembled_stack(const std::vector<assembly::Part>& parts,
+                                                std::array<double, 2> centre,
+                                                std::mt19937_64& rng) {
+  const auto& catalogue = assembly::Catalogue::standard();
+  int bolts = 0;
+  for (const auto& p : parts)
+    if (const auto* t = catalogue.find_type(p.type))
+      bolts += t->function == assembly::PartFunction::bolt;
+  if (bolts != 1 || parts.size() < 2) return {};
+  auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(rng);
+  };
+  std::vector<TablePartPlacement> out;
+  double angle = uniform(0, std::numbers::pi);
+  for (size_t k = parts.size(); k-- > 0;) {  // the nut part first, the bolt last
+    TablePartPlacement p;
+    p.type = parts[k].type;
+    p.colour = parts[k].colour;
+    p.table_xy = centre;
+    p.angle = angle;
+    p.standing = k == 0;
+    const auto* type = catalogue.find_type(p.type);
+    if (type && p.type.rfind("bar", 0) == 0) {
+      const int hole = std::uniform_int_distribution<int>(0, type->holes - 1)(rng);
+      const double along = (hole - (type->holes - 1) / 2.0) * kHolePitchMm;
+      // The part's x axis is (cos a, sin a) in the image, (cos a, -sin a) on the table.
+      p.table_xy = {centre[0] - along * std::cos(angle), centre[1] + along * std::sin(angle)};
+    }
+    out.push_back(p);
+    angle += std::numbers::pi / 4 + uniform(-0.15, 0.15);
+  }
+  return out;
+}
+
 }  // namespace
 
 reasoning::Hand person_picking_hand(const SimPerson& person, double part_x_mm, double draw,
@@ -203,6 +248,8 @@ Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
       });
   if (!run.ok()) return Error{"the plan cannot be run: " + run.failure};
   std::mt19937_64 rng(seed * 2862933555777941757ULL + 3037000493ULL);
+  // The placed assemblies' drawing has its own generator: the rest is drawn as before it.
+  std::mt19937_64 stack_rng(seed * 0x9E3779B97F4A7C15ULL + 11);
   auto uniform = [&](double a, double b) {
     return std::uniform_real_distribution<double>(a, b)(rng);
   };
@@ -260,21 +307,26 @@ Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
         things.push_back({grid_place(*part), frame, -1, -1});
       }
     } else if (step.kind == StepKind::place) {
-      // The assembly's parts in a row near the person, 45 mm apart, right of what lies there.
-      double x = -215;
+      // Near the person, right of what lies there: one bolt's assembly assembled, a nested
+      // one as its parts in a row 45 mm apart.
+      double x = kPlacedRowX;
       for (const auto& th : things)
-        if (th.group >= 0 && th.disappears < 0) x = std::max(x, th.placement.table_xy[0] + 60);
+        if (th.group >= 0 && th.disappears < 0) x = std::max(x, th.placement.table_xy[0] + 110);
       const int group = groups++;
       if (!step.argument.empty()) placed_group[step.argument] = group;
-      for (const auto& part : parts_of(e.subject)) {
+      const auto parts = parts_of(e.subject);
+      std::vector<TablePartPlacement> row;  // its angles drawn in any case: rng as before
+      for (size_t k = 0; k < parts.size(); ++k) {
         TablePartPlacement p;
-        p.type = part.type;
-        p.colour = part.colour;
-        p.table_xy = {x, 75};
+        p.type = parts[k].type;
+        p.colour = parts[k].colour;
+        p.table_xy = {x + 45.0 * static_cast<double>(k), 75};
         p.angle = std::numbers::pi / 2 + uniform(-0.15, 0.15);
-        things.push_back({p, frame, -1, group});
-        x += 45;
+        row.push_back(p);
       }
+      auto drawn = assembled_stack(parts, {x, 75}, stack_rng);
+      if (drawn.empty()) drawn = row;
+      for (auto& p : drawn) things.push_back({p, frame, -1, group});
       session.placed.push_back(e.subject);
     }
     session.events.push_back(e);

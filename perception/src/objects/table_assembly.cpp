@@ -5,7 +5,9 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "werkbank/assembly/notation.hpp"
 #include "werkbank/core/text.hpp"
+#include "werkbank/perception/objects/object_recogniser.hpp"
 
 namespace werkbank::perception {
 namespace {
@@ -205,6 +207,97 @@ Result<TableAssemblyRecognition> recognise_table_assembly(
   auto r = assembly::recognise(out->cluster, options.recognition());
   if (!r) return Result<TableAssemblyRecognition>::failure(r.error().message);
   out.value().recognition = std::move(r).value();
+  return out;
+}
+
+namespace {
+
+std::vector<cv::Point2f> hull_points(const ObjectHypothesis& h) {
+  std::vector<cv::Point2f> out;
+  if (h.hull.size() >= 3) {
+    for (const auto& p : h.hull) out.emplace_back(p);
+    return out;
+  }
+  const cv::Rect& b = h.box;
+  return {cv::Point2f(b.x, b.y), cv::Point2f(b.br().x, b.y), cv::Point2f(b.br().x, b.br().y),
+          cv::Point2f(b.x, b.br().y)};
+}
+
+// Whether two hulls overlap or lie within `gap` pixels of each other (a part covered by
+// another is seen only up to the other's edge: a bar's hull ends at the head of the bolt
+// standing in its end hole).
+bool hulls_meet(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, double gap) {
+  std::vector<cv::Point2f> both;
+  if (cv::intersectConvexConvex(a, b, both) > 0) return true;
+  for (const auto& p : a)
+    if (cv::pointPolygonTest(b, p, true) >= -gap) return true;
+  for (const auto& p : b)
+    if (cv::pointPolygonTest(a, p, true) >= -gap) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> overlapping_objects(const std::vector<ObjectHypothesis>& objects) {
+  constexpr int kGap = 3;  // pixels (2.4 mm at the table camera's 0.8 mm per pixel)
+  const int n = static_cast<int>(objects.size());
+  std::vector<std::vector<cv::Point2f>> hulls;
+  for (const auto& o : objects) hulls.push_back(hull_points(o));
+  std::vector<int> root(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) root[static_cast<size_t>(i)] = i;
+  const auto find = [&](int i) {
+    while (root[static_cast<size_t>(i)] != i) i = root[static_cast<size_t>(i)];
+    return i;
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (((objects[static_cast<size_t>(i)].box + cv::Size(2 * kGap, 2 * kGap) -
+            cv::Point(kGap, kGap)) &
+           objects[static_cast<size_t>(j)].box)
+                  .area() > 0 &&
+          hulls_meet(hulls[static_cast<size_t>(i)], hulls[static_cast<size_t>(j)], kGap))
+        root[static_cast<size_t>(find(j))] = find(i);
+  std::vector<std::vector<int>> groups;
+  std::vector<int> group_of(static_cast<size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    const int r = find(i);
+    if (group_of[static_cast<size_t>(r)] < 0) {
+      group_of[static_cast<size_t>(r)] = static_cast<int>(groups.size());
+      groups.emplace_back();
+    }
+    groups[static_cast<size_t>(group_of[static_cast<size_t>(r)])].push_back(i);
+  }
+  std::erase_if(groups, [](const std::vector<int>& g) { return g.size() < 2; });
+  return groups;
+}
+
+reasoning::TableFrame table_frame_with_assemblies(const std::vector<ObjectHypothesis>& objects,
+                                                  double t, cv::Size size,
+                                                  const TableAssemblyOptions& options) {
+  const reasoning::TableFrame parts = table_frame(objects, t, size, options.mm_per_pixel);
+  std::vector<bool> in_assembly(objects.size(), false);
+  reasoning::TableFrame out;
+  out.t = t;
+  for (const auto& group : overlapping_objects(objects)) {
+    std::vector<ObjectHypothesis> region;
+    for (const int i : group) region.push_back(objects[static_cast<size_t>(i)]);
+    const auto seen = recognise_table_assembly(region, options);
+    if (!seen || !seen->recognition.structure || !seen->recognition.unexplained.empty() ||
+        seen->cluster.parts.size() != region.size())
+      continue;
+    reasoning::TableObject a;
+    a.assembly = assembly::print_notation(*seen->recognition.structure);
+    for (const int i : group) {
+      const auto& p = parts.objects[static_cast<size_t>(i)];
+      a.position.x += p.position.x / static_cast<double>(group.size());
+      a.position.y += p.position.y / static_cast<double>(group.size());
+      a.confidence = std::min(a.confidence, p.confidence);
+      in_assembly[static_cast<size_t>(i)] = true;
+    }
+    out.objects.push_back(a);
+  }
+  for (size_t i = 0; i < objects.size(); ++i)
+    if (!in_assembly[i]) out.objects.push_back(parts.objects[i]);
   return out;
 }
 

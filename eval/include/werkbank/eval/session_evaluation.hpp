@@ -8,14 +8,16 @@
 //     (same kind, same hand, and for pick/new the same part kind, within `match_window`
 //     seconds; the match ignoring the hand is reported beside it, to say what the hands cost);
 //   - the final assembly: the last assembly stored (fused) has the liaison graph of the last
-//     one placed (assembly::isomorphic);
+//     one placed (assembly::isomorphic); so too, apart, the two inputs of that fusion: the
+//     table camera's visual graph alone and the hands' process structure alone;
 //   - hand contents: at every full second both hands hold what the truth says (the same
 //     part kinds);
 //   - the dialog: "what is in my left hand?" / "… right hand?" asked every 2 s, right when
 //     the answer says empty exactly when the hand is empty and otherwise refers to a thing
 //     of the true part kinds;
 //   - the table contents: per frame, the table stage's objects against the parts the truth has
-//     on the table (same type and colour within `table_match_mm`), precision and recall;
+//     on the table (same type and colour within `table_match_mm`; a recognised assembly as
+//     its parts at its position, within 75 mm more), precision and recall;
 //   - per-stage time (wall clock, from the Workbench's stream tap), and the table stage's CPU
 //     time per image it recognised (TableObjectStage::looked).
 //
@@ -99,7 +101,10 @@ struct SessionOutcome {
   int person = 0;
   int truth_events = 0, detected_events = 0, matched_events = 0;
   int matched_ignoring_hand = 0;  // matched by kind and part kind alone
-  bool assembly_right = false;
+  bool assembly_right = false;  // the fused graph stored last is the last one placed
+  // The same for the two inputs of that fusion (§7.2): the visual graph (false when the table
+  // camera saw no assembly) and the process structure's graph.
+  bool camera_assembly_right = false, process_assembly_right = false;
   int seconds = 0, seconds_right = 0;
   int questions = 0, answers_right = 0;
   // Per true event that changes a hand (pick, place, put, screw): the seconds from the event
@@ -114,6 +119,7 @@ struct SessionOutcome {
   // `hand_radius` pixels of the true hand centre.
   int hand_frames = 0, hands_found = 0;
   std::string true_assembly, stored_assembly;  // notation / liaison key
+  std::string visual_assembly;                 // the visual graph's lines, "" when none
   // Table contents, summed over the frames: true parts, recognised parts, matched ones.
   long long table_truth = 0, table_found = 0, table_matched = 0;
   pipeline::TableObjectStage::Looked table_looked;
@@ -131,7 +137,8 @@ struct SessionEvaluationReport {
   int frames = 0;              // frames of each camera
   double precision() const;
   double recall() const;
-  double assemblies_right() const;
+  // The share of sessions whose final assembly is right: fused (default), or by `which`.
+  double assemblies_right(bool SessionOutcome::*which = &SessionOutcome::assembly_right) const;
   double hand_contents_right() const;
   double dialog_right() const;
   double hands_found() const;

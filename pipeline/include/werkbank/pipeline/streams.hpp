@@ -88,6 +88,11 @@ struct StoredAssembly {
   bool inserted = false;                   // false: the database had this structure already
   std::string notation;                    // the process notation when fusion confirmed it, else ""
   std::vector<std::string> liaison_lines;  // the fused liaison graph, one line per bolt
+  // §7.2's two inputs of the fusion: the visual liaison graph (the assembly the table camera
+  // recognised; empty when it saw only parts, and the process structure stood in for it) and
+  // the process structure's graph (what the hands built). JSON "visual" and "process", written
+  // when the visual graph is not empty.
+  std::vector<std::string> visual_lines, process_lines;
   std::string canonical_key;               // its canonical key (assembly/liaison.hpp)
   std::vector<std::string> report;         // fusion's steps, in words
 };

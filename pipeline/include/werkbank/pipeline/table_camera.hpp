@@ -3,7 +3,9 @@
 //
 //   image ─[TableObjectStage]─> table observation (the per-frame part list the part memory reads)
 //
-// It wraps perception::ObjectRecogniser behind the uniform Stage interface. When an assembly
+// It wraps perception::ObjectRecogniser behind the uniform Stage interface; overlapping objects
+// that the 2.5D mapping (perception/objects/table_assembly.hpp) explains as one assembly are
+// one table object, that assembly (`assemblies`). When an assembly
 // has just been placed (several new objects at once), `expect_assembly` hands the recogniser
 // the parts the hand states say it holds; they enter the voting of the next image only.
 //
@@ -72,6 +74,11 @@ struct TableCameraOptions {
   // Scale of the top-down table camera (table coordinates in mm, sim/table_camera.hpp).
   double mm_per_pixel = 0.8;
   TableRecognition recognition = TableRecognition::whole;
+  // §7.2's visual structure: objects whose hulls overlap, explained by the 2.5D mapping as one
+  // assembly (perception::table_frame_with_assemblies), are one table object, that assembly;
+  // the part memory then sees it placed as a whole and fusion gets it as the visual structure.
+  // false = parts only (the table stream before the mapping was in the Workbench).
+  bool assemblies = true;
   // Task-based: the whole image every this many images (0 = only on the first image and when
   // there are no areas). Chosen on validation sessions (medium, persons 201-206, seed 1): the
   // largest of 100, 25, 10 whose action precision and recall stay within 0.02 of the whole

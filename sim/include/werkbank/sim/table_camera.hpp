@@ -92,9 +92,13 @@ struct TablePartPlacement {
   std::string type, colour;              // catalogue words; an unknown type is not drawn
   std::array<double, 2> table_xy{0, 0};  // its centre, table coordinates (mm)
   double angle = 0;                      // in the image, radians
+  // A bolt standing in the holes of the parts drawn before it, seen from above as its head
+  // only (a placed assembly drawn assembled; two_camera_session.hpp).
+  bool standing = false;
 };
 
-// The table camera's image of exactly `parts` (no random parts, assemblies or hand; the
+// The table camera's image of exactly `parts`, drawn in their order, a later part over an
+// earlier one (no random parts, assemblies or hand; the
 // level's cloth, light and noise), seeing the table from `origin`: the table point at the
 // middle of the image's bottom edge. The truth's ids follow `parts` (1, 2, …; a part outside
 // the image has an empty box). For a scene known elsewhere, e.g. `werkbank serve --sim`'s

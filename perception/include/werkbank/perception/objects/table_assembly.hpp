@@ -40,6 +40,7 @@
 #include "werkbank/assembly/recognition.hpp"
 #include "werkbank/core/result.hpp"
 #include "werkbank/perception/objects/object_rules.hpp"
+#include "werkbank/reasoning/events.hpp"
 
 namespace werkbank::perception {
 
@@ -74,5 +75,21 @@ Result<TableAssemblyRecognition> table_assembly_cluster(
 // The mapping, then assembly::recognise on the cluster.
 Result<TableAssemblyRecognition> recognise_table_assembly(
     const std::vector<ObjectHypothesis>& objects, const TableAssemblyOptions& options = {});
+
+// The regions of one image's objects that may be assemblies: the groups of objects whose
+// hulls overlap or come within 3 pixels of each other (a part covered by another is seen up to
+// the other's edge: a bar under the head of the bolt standing in it, a lying bolt's thread
+// under a cube), two objects or more each, as indices into `objects`. Parts lying apart are
+// no region; parts lying loose side by side are one, and the 2.5D mapping then decides.
+std::vector<std::vector<int>> overlapping_objects(const std::vector<ObjectHypothesis>& objects);
+
+// One image's objects as the `table` stream's frame (table_frame) with the visual structures
+// of §7.2: a region of overlapping objects whose mapping explains every one of them by one
+// structural description becomes a single table object, that assembly (its notation; the mean
+// of its parts' positions; the lowest of their confidences). The table objects of any other
+// region stay parts. `size` and options.mm_per_pixel: the top-down camera's image.
+reasoning::TableFrame table_frame_with_assemblies(const std::vector<ObjectHypothesis>& objects,
+                                                  double t, cv::Size size,
+                                                  const TableAssemblyOptions& options = {});
 
 }  // namespace werkbank::perception
