@@ -121,6 +121,9 @@ void setup_session(CLI::App& root, Invocation& invocation) {
                 "persons 201-206)");
   cmd->add_flag("--hand-positions,!--no-hand-positions", a->options.hand_positions,
                 "The tracked hands choose a pick's hand (hand-to-object association; default on)");
+  cmd->add_flag("--table-assemblies,!--no-table-assemblies", a->options.table_camera.assemblies,
+                "Objects seen overlapping that the 2.5D mapping explains are one assembly, "
+                "fusion's visual structure (default on)");
   cmd->add_flag("--recognise-every-table-frame", a->every_table_frame,
                 "Recognise every table-camera image, also those equal to the one before (the "
                 "results are the same; slower)");

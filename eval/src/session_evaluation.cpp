@@ -380,7 +380,7 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     double next_question = o.question_period;
     int next_second = 1;
     const int frames = session.frame_count();
-    const std::vector<sim::TablePartPlacement>* drawn = nullptr;
+    int drawn = -1;  // the frame whose table image is table_image
     cv::Mat table_image;
     for (int f = 0; f < frames; ++f) {
       const auto& truth = session.frames[static_cast<size_t>(f)];
@@ -392,13 +392,12 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
                              pipeline::Camera::person};
       clock.add("render person", seconds_since(start));
       start = Clock::now();
-      // The table image changes only with the table (its noise is the scene's).
-      if (drawn == nullptr || drawn->size() != truth.table.size() ||
-          !std::equal(truth.table.begin(), truth.table.end(), drawn->begin(),
-                      [](const auto& a, const auto& b) { return a.table_xy == b.table_xy; })) {
-        if (drawn != nullptr) record_changes(f, *drawn, truth.table);
+      // The table image changes only with the table and the arms over it (its noise is the
+      // scene's).
+      if (drawn < 0 || !sim::same_table_image(session, drawn, f)) {
+        if (drawn >= 0) record_changes(f, session.frames[static_cast<size_t>(drawn)].table, truth.table);
         table_image = sim::render_session_table_frame(session, f);
-        drawn = &truth.table;
+        drawn = f;
         table_changed = true;
       }
       clock.add("render table", seconds_since(start));

@@ -205,8 +205,8 @@ class SceneBuilder {
     scene_.calibration.image_to_table = {s, 0, -o.width / 2.0 * s, 0, -s, o.height * s, 0, 0, 1};
   }
 
-  TableScene build_from(const std::vector<TablePartPlacement>& parts,
-                        std::array<double, 2> origin) {
+  TableScene build_from(const std::vector<TablePartPlacement>& parts, std::array<double, 2> origin,
+                        const std::vector<TableArm>& arms) {
     const double s = o_.mm_per_pixel;
     scene_.calibration.image_to_table = {
         s, 0, -o_.width / 2.0 * s + origin[0], 0, -s, o_.height * s + origin[1], 0, 0, 1};
@@ -218,6 +218,11 @@ class SceneBuilder {
                       o_.height - (p.table_xy[1] - origin[1]) / s, p.angle};
       draw_part(*type, p.colour, part_shape(*type, p.standing), pose, -1);
     }
+    const auto pixel = [&](std::array<double, 2> xy) {
+      return cv::Point2d((xy[0] - origin[0]) / s + o_.width / 2.0,
+                         o_.height - (xy[1] - origin[1]) / s);
+    };
+    for (const auto& arm : arms) draw_arm(pixel(arm.shoulder_xy), pixel(arm.hand_xy));
     finish_truth();
     apply_camera();
     return std::move(scene_);
@@ -412,9 +417,14 @@ class SceneBuilder {
 
   // An arm from the person's side (the bottom edge) ending in a hand over the table.
   void draw_hand() {
-    scene_.hand = true;
     const cv::Point2d from(uniform(100, o_.width - 100), o_.height + 40);
     const cv::Point2d to(uniform(150, o_.width - 150), uniform(150, o_.height - 120));
+    draw_arm(from, to);
+  }
+
+  // An arm from `from` to the hand at `to` (image pixels), with its soft shadow.
+  void draw_arm(cv::Point2d from, cv::Point2d to) {
+    scene_.hand = true;
     cv::Mat m = cv::Mat::zeros(o_.height, o_.width, CV_8U);
     cv::line(m, from, to, cv::Scalar(255), 70);
     const double a = std::atan2(to.y - from.y, to.x - from.x) * 180 / kPi;
@@ -543,8 +553,8 @@ cv::Vec3d part_colour_bgr(std::string_view colour) { return colour_bgr(colour); 
 
 TableScene render_table_parts(const TableCameraOptions& options,
                               const std::vector<TablePartPlacement>& parts,
-                              std::array<double, 2> origin) {
-  return SceneBuilder(options, 0).build_from(parts, origin);
+                              std::array<double, 2> origin, const std::vector<TableArm>& arms) {
+  return SceneBuilder(options, 0).build_from(parts, origin, arms);
 }
 
 std::string table_scene_voc_xml(const TableScene& scene, const std::string& image_name) {

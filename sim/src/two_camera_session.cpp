@@ -347,11 +347,44 @@ cv::Mat render_session_person_frame(const TwoCameraSession& session, int f) {
   return render_person_frame(session.sequence, f, o, held);
 }
 
-cv::Mat render_session_table_frame(const TwoCameraSession& session, int f) {
+std::vector<TableArm> session_table_arms(const TwoCameraSession& session, int f) {
+  const auto& o = session.options;
+  const auto& frame = session.frames[static_cast<size_t>(f)];
+  const double scale = o.person_width / 192.0;
+  const auto& m = o.person_to_table;
+  std::vector<TableArm> out;
+  for (const auto& [hand, shoulder] :
+       {std::pair{frame.left, o.left_shoulder}, std::pair{frame.right, o.right_shoulder}}) {
+    const double u = hand[0] / scale, v = hand[1] / scale;
+    const double z = m[6] * u + m[7] * v + m[8];
+    const std::array<double, 2> xy{(m[0] * u + m[1] * v + m[2]) / z,
+                                   (m[3] * u + m[4] * v + m[5]) / z};
+    if (xy[1] > 0) out.push_back({shoulder, xy});
+  }
+  return out;
+}
+
+TableScene render_session_table_scene(const TwoCameraSession& session, int f) {
   TableCameraOptions o;
   o.difficulty = session.options.level;
   o.seed = session.seed;
-  return render_table_parts(o, session.frames[static_cast<size_t>(f)].table).image;
+  return render_table_parts(o, session.frames[static_cast<size_t>(f)].table, {0, 0},
+                            session_table_arms(session, f));
+}
+
+cv::Mat render_session_table_frame(const TwoCameraSession& session, int f) {
+  return render_session_table_scene(session, f).image;
+}
+
+bool same_table_image(const TwoCameraSession& session, int f, int g) {
+  const auto& a = session.frames[static_cast<size_t>(f)].table;
+  const auto& b = session.frames[static_cast<size_t>(g)].table;
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(),
+                    [](const TablePartPlacement& p, const TablePartPlacement& q) {
+                      return p.type == q.type && p.colour == q.colour && p.table_xy == q.table_xy;
+                    }) &&
+         session_table_arms(session, f) == session_table_arms(session, g);
 }
 
 ActionScene session_action_scene(const TwoCameraSession& session, const SceneNoise& noise) {
@@ -393,25 +426,15 @@ Result<WrittenSession> write_two_camera_session(const TwoCameraSession& session,
   const ActionScene scene = session_action_scene(session);
   plan << assembly::print_plan(session.plan);
   for (const auto& e : session.events) events << reasoning::to_json_line(e) << "\n";
-  std::vector<std::uint8_t> table_png;  // the table image changes only with the table
-  const std::vector<TablePartPlacement>* drawn = nullptr;
+  std::vector<std::uint8_t> table_png;  // the table image changes only with the table and arms
   for (int f = 0; f < session.frame_count(); ++f) {
     char name[32];
     std::snprintf(name, sizeof name, "frame%04d.png", f);
     const auto person_path = w.person / name;
     if (!cv::imwrite(person_path.string(), render_session_person_frame(session, f)))
       return Error{"cannot write " + person_path.string()};
-    const auto& table = session.frames[static_cast<size_t>(f)].table;
-    const bool same =
-        drawn != nullptr && drawn->size() == table.size() &&
-        std::equal(table.begin(), table.end(), drawn->begin(),
-                   [](const TablePartPlacement& a, const TablePartPlacement& b) {
-                     return a.type == b.type && a.colour == b.colour && a.table_xy == b.table_xy;
-                   });
-    if (!same) {
+    if (f == 0 || !same_table_image(session, f - 1, f))
       cv::imencode(".png", render_session_table_frame(session, f), table_png);
-      drawn = &table;
-    }
     const auto table_path = w.table / name;
     std::ofstream png(table_path, std::ios::binary);
     png.write(reinterpret_cast<const char*>(table_png.data()),

@@ -135,7 +135,11 @@ TEST(TableObjectStageHands, HeldPartsAreExpectedWhenSeveralObjectsAppear) {
   reasoning::HandStates hands;
   hands[0] = {reasoning::HandKind::complete_assembly, "a1", notation};
 
-  auto with = TableObjectStage::create({}).value();
+  // Parts only: the votes are compared part by part (with the 2.5D mapping the assembly's bolt
+  // and bar7 are one table object, VisualFusion.*).
+  TableCameraOptions parts_only;
+  parts_only.assemblies = false;
+  auto with = TableObjectStage::create(parts_only).value();
   with.expect_from_hands(hands);
   EXPECT_TRUE(observed(with.process(Image{0.0, empty_table, Camera::table}, 0.0)).empty());
   const auto held = observed(with.process(Image{0.04, scene.image, Camera::table}, 0.04));
@@ -145,7 +149,7 @@ TEST(TableObjectStageHands, HeldPartsAreExpectedWhenSeveralObjectsAppear) {
             held.size());
   EXPECT_EQ(with.images_with_hand_expectations(), 1);
 
-  auto without = TableObjectStage::create({}).value();
+  auto without = TableObjectStage::create(parts_only).value();
   without.process(Image{0.0, empty_table, Camera::table}, 0.0);
   const auto plain = observed(without.process(Image{0.04, scene.image, Camera::table}, 0.04));
   EXPECT_EQ(without.images_with_hand_expectations(), 0);

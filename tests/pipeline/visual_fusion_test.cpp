@@ -98,5 +98,11 @@ TEST(VisualFusion, TheWorkbenchStoresTheFusedAssemblyWithItsVisualGraph) {
             (std::vector<std::string>{"red-round-bolt#1 - wood-bar3#2 - yellow-cube#3"}));
 }
 
+// One table, two cameras (docs/streams.md): the simulator draws the person camera's hands
+// over the table camera's image by the homography the Workbench maps tracked hands with.
+TEST(VisualFusion, TheSimulatorAndTheWorkbenchShareThePersonCamerasHomography) {
+  EXPECT_EQ(sim::TwoCameraSessionOptions{}.person_to_table, TableCameraOptions{}.person_to_table);
+}
+
 }  // namespace
 }  // namespace werkbank::pipeline

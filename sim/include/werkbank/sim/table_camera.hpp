@@ -97,15 +97,25 @@ struct TablePartPlacement {
   bool standing = false;
 };
 
+// An arm over the table (table coordinates, mm): from the shoulder, off the table at the
+// person's side (y < 0), to the hand; drawn as the hard level's arm (a 56 mm wide arm ending in
+// a 88 x 64 mm hand), over the parts, its pixels 65535 in TableScene::labels.
+struct TableArm {
+  std::array<double, 2> shoulder_xy{0, -60}, hand_xy{0, 0};
+  bool operator==(const TableArm&) const = default;
+};
+
 // The table camera's image of exactly `parts`, drawn in their order, a later part over an
 // earlier one (no random parts, assemblies or hand; the
 // level's cloth, light and noise), seeing the table from `origin`: the table point at the
 // middle of the image's bottom edge. The truth's ids follow `parts` (1, 2, …; a part outside
 // the image has an empty box). For a scene known elsewhere, e.g. `werkbank serve --sim`'s
 // table session.
+// `arms` are drawn over the parts (a part under one is less visible).
 TableScene render_table_parts(const TableCameraOptions& options,
                               const std::vector<TablePartPlacement>& parts,
-                              std::array<double, 2> origin = {0, 0});
+                              std::array<double, 2> origin = {0, 0},
+                              const std::vector<TableArm>& arms = {});
 
 // Writes `count` scenes as DIR/NNNN.png, DIR/NNNN.xml (Pascal VOC: one <object> per part with
 // <name>TYPE COLOUR</name>, the visible box, <difficult>1</difficult> when less than a quarter

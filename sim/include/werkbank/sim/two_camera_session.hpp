@@ -48,6 +48,15 @@ struct TwoCameraSessionOptions {
   // at the same level (PersonSceneLook::at).
   TableDifficulty level = TableDifficulty::medium;
   int person_width = 192, person_height = 144;  // 192 x 144 (the thesis's) or 640 x 480
+  // The one table both cameras see (docs/streams.md, "One table, two cameras"): the person
+  // camera's pixels (of 192 x 144) to table coordinates in mm, a 3 x 3 homography, row-major.
+  // The same as the Workbench's default (pipeline::TableCameraOptions::person_to_table; a
+  // pipeline test holds them equal): x = (u - 96) * 512/192, y = (v - 70) * 384/74.
+  std::array<double, 9> person_to_table{512.0 / 192,      0, -256, 0, 384.0 / 74,
+                                        -70 * 384.0 / 74, 0, 0,    1};
+  // Where the arms come from: each shoulder's table position (mm; y < 0 is off the table, on
+  // the person's side), left and right.
+  std::array<double, 2> left_shoulder{-150, -60}, right_shoulder{150, -60};
 };
 
 // What is true in one frame (both cameras' frame f, t = f / 25 s).
@@ -87,9 +96,21 @@ Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
                                                    const SimPerson& person, std::uint64_t seed,
                                                    const TwoCameraSessionOptions& options);
 
-// Frame f (0 <= f < frame_count()) of each camera, CV_8UC3 BGR.
+// Frame f (0 <= f < frame_count()) of each camera, CV_8UC3 BGR. The table camera's image
+// shows the frame's parts and, over them, the arm of each hand that is over the table.
 cv::Mat render_session_person_frame(const TwoCameraSession& session, int f);
 cv::Mat render_session_table_frame(const TwoCameraSession& session, int f);
+// The table frame with its truth (labels: which part or arm, 65535, each pixel shows).
+TableScene render_session_table_scene(const TwoCameraSession& session, int f);
+
+// The arms over the table in frame f: a hand whose person-camera position maps onto the table
+// (table y > 0 by options.person_to_table: during a reach) is drawn at that table position,
+// its arm from its shoulder. None while the hands are at rest or connecting (above the table).
+std::vector<TableArm> session_table_arms(const TwoCameraSession& session, int f);
+
+// Whether the table camera's frames f and g are the same image (the same parts where they
+// were, the same arms): a caller need not draw or recognise g again.
+bool same_table_image(const TwoCameraSession& session, int f, int g);
 
 // The scene Θ_t the person camera's integrated action recogniser reads (the `objects` stream,
 // person-camera pixels of 192 x 144; action_scene.hpp): each picked part lies where the hand
