@@ -395,7 +395,8 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
       // The table image changes only with the table and the arms over it (its noise is the
       // scene's).
       if (drawn < 0 || !sim::same_table_image(session, drawn, f)) {
-        if (drawn >= 0) record_changes(f, session.frames[static_cast<size_t>(drawn)].table, truth.table);
+        if (drawn >= 0)
+          record_changes(f, session.frames[static_cast<size_t>(drawn)].table, truth.table);
         table_image = sim::render_session_table_frame(session, f);
         drawn = f;
         table_changed = true;

@@ -101,7 +101,7 @@ struct SessionOutcome {
   int person = 0;
   int truth_events = 0, detected_events = 0, matched_events = 0;
   int matched_ignoring_hand = 0;  // matched by kind and part kind alone
-  bool assembly_right = false;  // the fused graph stored last is the last one placed
+  bool assembly_right = false;    // the fused graph stored last is the last one placed
   // The same for the two inputs of that fusion (§7.2): the visual graph (false when the table
   // camera saw no assembly) and the process structure's graph.
   bool camera_assembly_right = false, process_assembly_right = false;

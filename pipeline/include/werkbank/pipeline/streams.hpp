@@ -93,8 +93,8 @@ struct StoredAssembly {
   // the process structure's graph (what the hands built). JSON "visual" and "process", written
   // when the visual graph is not empty.
   std::vector<std::string> visual_lines, process_lines;
-  std::string canonical_key;               // its canonical key (assembly/liaison.hpp)
-  std::vector<std::string> report;         // fusion's steps, in words
+  std::string canonical_key;        // its canonical key (assembly/liaison.hpp)
+  std::vector<std::string> report;  // fusion's steps, in words
 };
 
 // What the Workbench tells its subscribers, in the order it happened.
