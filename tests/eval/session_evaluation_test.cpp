@@ -47,14 +47,15 @@ TEST(SessionEvaluation, OneTinySessionGivesConcreteNumbers) {
   EXPECT_DOUBLE_EQ(r.recall(), 1.0);
   EXPECT_FALSE(s.assembly_right);  // a single bolt is no assembly: nothing was stored
   // The table contents: the bolt lies there until the pick's frame 39 and again from the
-  // place's frame 97; three different images (bolt, empty table, placed bolt) were recognised,
-  // whole, and every frame's contents are right.
+  // place's frame 97, and every frame's contents are right. 77 images were recognised, whole:
+  // the three tables (bolt, empty table, placed bolt) and, since the arms are drawn over the
+  // table (issue 28), every frame of the two reaches, whose arm moves (3 before it).
   EXPECT_EQ(r.table_recognition, "whole");
   EXPECT_EQ(s.table_truth, 39 + r.frames - 97);
   EXPECT_EQ(s.table_matched, s.table_truth);
   EXPECT_EQ(s.table_found, s.table_truth);
-  EXPECT_EQ(s.table_looked.images, 3);
-  EXPECT_EQ(s.table_looked.whole_images, 3);
+  EXPECT_EQ(s.table_looked.images, 77);
+  EXPECT_EQ(s.table_looked.whole_images, 77);
   EXPECT_DOUBLE_EQ(r.table_precision(), 1.0);
   EXPECT_DOUBLE_EQ(r.table_recall(), 1.0);
   const std::string table = format_session_report(r);
@@ -129,13 +130,14 @@ TEST(SessionEvaluation, ReusedTableImagesGiveTheSameResultsAndTheHandLatencyIsMe
   EXPECT_EQ(a.truth_timeline, "pick red-round-bolt 1.56 s, pick wood-bar3 3.88 s, put 7.56 s");
   EXPECT_EQ(a.detected_timeline, "pick red-round-bolt 2.72 s, pick wood-bar3 5.04 s");
   EXPECT_EQ(latencies(a), "pick 1.160000; pick 1.160000; put -1.000000; ");
-  // Packets of "objects": the table images recognised — the first, and after each pick.
+  // Packets of "objects": the table images recognised — the first, after each pick, and every
+  // frame of a reach, whose arm over the table moves (3 before the arms were drawn).
   long long recognised = 0, all = 0;
   for (const auto& st : reused.stages)
     if (st.stage == "objects") recognised = st.packets;
   for (const auto& st : every.stages)
     if (st.stage == "objects") all = st.packets;
-  EXPECT_EQ(recognised, 3);
+  EXPECT_EQ(recognised, 78);
   EXPECT_EQ(all, every.frames);
 
   o.reuse_identical_table_frames = true;
