@@ -9,6 +9,7 @@
 
 #include "werkbank/core/json_lines.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
+#include "werkbank/eval/labelled_evaluation.hpp"
 #include "werkbank/eval/office_evaluation.hpp"
 #include "werkbank/eval/real_actions.hpp"
 #include "werkbank/perception/actions/action_examples.hpp"
@@ -66,12 +67,28 @@ Result<GestureModelSet> train_from_labelled_files(const ActionDomain& domain,
   progress("training " + spec->name + " on " + std::to_string(children) + " child segments (" +
            std::to_string(found) + " found in parent labels) and " + std::to_string(connects) +
            " Connects of " + std::to_string(files.size()) + " labelled streams");
-  // The context areas the examples' objects give (not yet saved with the models: a domain file
-  // takes them).
-  auto learned = learn_context_areas(domain, streams, {});
-  if (!learned) return learned.error();
-  for (const auto& area : learned->areas) progress("context learned: " + describe(area));
-  return train_from_labelled(*spec, domain, streams);
+  // The context areas the examples' objects give, saved with the models (the recogniser runs
+  // them in place of the domain file's).
+  auto learning = learn_context_areas(domain, streams, {});
+  if (!learning) return learning.error();
+  LearnedContext learned = std::move(learning).value();
+  for (const auto& area : learned.areas) progress("context learned: " + describe(area));
+  // The F factors by leave-one-recording-out when there are recordings enough to leave one out.
+  if (streams.size() >= 3) {
+    auto choice = choose_factors(domain, *spec, streams, default_factor_grid(), {}, progress);
+    if (!choice) return choice.error();
+    learned.domain.factors = choice->chosen;
+    std::ostringstream chosen;
+    chosen << std::fixed << std::setprecision(2) << "F factors chosen by leave-one-recording-out: "
+           << choice->chosen.necessary << "/" << choice->chosen.missing;
+    progress(chosen.str());
+  }
+  auto trained = train_from_labelled(*spec, domain, streams);
+  if (!trained) return trained;
+  GestureModelSet models = std::move(trained).value();
+  models.context =
+      context_section(learned.domain, std::to_string(files.size()) + " labelled streams");
+  return models;
 }
 
 namespace {

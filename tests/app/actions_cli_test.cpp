@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "run_werkbank.hpp"
 
@@ -224,4 +226,63 @@ TEST(ActionsCli, ParentLabelsAloneTrainModelsThatRecogniseANewSequence) {
   EXPECT_NE(r.out.find("\"event\":\"pick\",\"hand\":\"right\",\"object\":\"o"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("\"event\":\"connect\""), std::string::npos) << r.out;
+}
+
+// Issue 27 item 2: the learned context areas are saved in the model file's context section,
+// and recognize runs them: a section that names no child of the domain stops it, and an area
+// too small to hold any object takes the objects out of its picks.
+TEST(ActionsCli, TrainSavesTheLearnedAreasAndRecognizeRunsThem) {
+  const std::string dir = ::testing::TempDir() + "actions_cli_saved_";
+  const auto g1 = run("actions generate --labelled --seed 1 --person 1 --out " + dir + "p1.jsonl");
+  ASSERT_EQ(g1.exit_code, 0) << g1.err;
+  const auto t = run("actions train --examples " + dir + "p1.jsonl --out " + dir + "models.json");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  nlohmann::json models;
+  std::ifstream(dir + "models.json") >> models;
+  ASSERT_TRUE(models.contains("context")) << models.dump();
+  const auto& section = models.at("context");
+  EXPECT_EQ(section.at("learned_from"), "1 labelled streams");
+  EXPECT_EQ(section.at("factors").at("necessary"), 2.0);
+  const auto& pick_down = section.at("children").at(0);
+  ASSERT_EQ(pick_down.at("name"), "Pick down");
+  ASSERT_EQ(pick_down.at("context").size(), 3u);
+  // The radius the training reported is the one in the file, in place of the hand-set 8 px.
+  const double radius = pick_down.at("context").at(2).at("radius").get<double>();
+  std::ostringstream reported;
+  reported.setf(std::ios::fixed);
+  reported.precision(1);
+  reported << "context learned: Pick down step 2: absolute -180.0..180.0 deg, radius " << radius
+           << " px";
+  EXPECT_NE(t.err.find(reported.str()), std::string::npos) << reported.str() << "\n" << t.err;
+  EXPECT_NE(radius, 8.0);
+  EXPECT_TRUE(section.at("children").at(1).at("context").empty());  // Pick up: none
+
+  const auto g = run("actions generate --person 101 --out " + dir + "test.jsonl");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const auto recognise = [&](const nlohmann::json& m) {
+    std::ofstream(dir + "edited.json") << m.dump(1);
+    return run("actions recognize --models " + dir + "edited.json " + dir + "test.jsonl");
+  };
+  const auto as_trained = recognise(models);
+  ASSERT_EQ(as_trained.exit_code, 0) << as_trained.err;
+  EXPECT_NE(as_trained.out.find("\"event\":\"pick\",\"hand\":\"right\",\"object\":\"o"),
+            std::string::npos)
+      << as_trained.out;
+  auto tiny = models;
+  for (auto& step : tiny["context"]["children"][0]["context"])
+    if (step.contains("radius")) step["radius"] = 0.01;
+  const auto no_objects = recognise(tiny);
+  ASSERT_EQ(no_objects.exit_code, 0) << no_objects.err;
+  EXPECT_EQ(no_objects.out.find("\"object\":\"o"), std::string::npos) << no_objects.out;
+  EXPECT_NE(no_objects.out.find("{\"t\":1.8,\"event\":\"pick\",\"hand\":\"right\",\"p\":0.0"),
+            std::string::npos)
+      << no_objects.out;  // the pick is still there, with no object bound
+  auto other = models;
+  other["context"]["children"][0]["name"] = "Pick sideways";
+  const auto wrong = recognise(other);
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.err.find("context.children[0].name 'Pick sideways' is not a child model of "
+                           "domain construction"),
+            std::string::npos)
+      << wrong.err;
 }

@@ -22,7 +22,9 @@ namespace {
 // motion: frames 6-11 (u in (0.3, 0.6], the domain's relative step 1) at θ = -20, -12, -4, 4,
 // 12, 20 degrees and r = 30, 35, … 55 px; frames 12-19 (the absolute step 2) at r = 2, 3, … 9
 // px, θ = 90 degrees.
-std::string hand_made_stream() {
+// With `distractor`, a second cube o6 lies 3 px behind the hand (against its motion) in every
+// frame.
+std::string hand_made_stream(bool distractor = false) {
   std::ostringstream s;
   s.precision(17);
   s << R"({"t":0,"stream":"label","end":0.8,"hand":"right","child":"Pick down","parent":"Pick","object":"o5"})"
@@ -36,7 +38,10 @@ std::string hand_made_stream() {
     if (f >= 12) r = 2 + (f - 12), theta = 90;
     const double a = theta * std::numbers::pi / 180;
     s << "{\"t\":" << t << ",\"stream\":\"objects\",\"objects\":[{\"id\":\"o5\",\"type\":\"cube\","
-      << "\"x\":" << hx + r * std::cos(a) << ",\"y\":" << hy + r * std::sin(a) << "}]}\n";
+      << "\"x\":" << hx + r * std::cos(a) << ",\"y\":" << hy + r * std::sin(a) << "}";
+    if (distractor)
+      s << ",{\"id\":\"o6\",\"type\":\"cube\",\"x\":" << hx - 3 << ",\"y\":" << hy << "}";
+    s << "]}\n";
     s << "{\"t\":" << t << ",\"stream\":\"hands\",\"hands\":[{\"hand\":\"left\",\"x\":10,\"y\":10},"
       << "{\"hand\":\"right\",\"x\":" << hx << ",\"y\":" << hy << "}]}\n";
   }
@@ -48,10 +53,10 @@ struct Learned {
   Result<LearnedContext> learned;
 };
 
-Learned learn(double coverage) {
+Learned learn(double coverage, bool distractor = false) {
   auto domain = ActionDomain::load(data_file("domains/construction/actions.json"));
   EXPECT_TRUE(domain) << domain.error().message;
-  std::istringstream in(hand_made_stream());
+  std::istringstream in(hand_made_stream(distractor));
   auto stream = read_labelled_stream(in, "hand-made.jsonl", *domain);
   EXPECT_TRUE(stream) << stream.error().message;
   ContextLearningOptions o;
@@ -88,7 +93,8 @@ TEST(LearnedContext, AllFramesGiveTheExtremeAnglesAndTheLargestDistance) {
   EXPECT_NEAR(pick_down[2].area.radius, 9.0, 1e-9);
   EXPECT_EQ(pick_down[0].importance, ContextImportance::irrelevant);
   EXPECT_EQ(describe(relative),
-            "Pick down step 1: relative -20.0..20.0 deg, radius 55.0 px from 6 frames");
+            "Pick down step 1: relative -20.0..20.0 deg, radius 55.0 px from 6 frames, another "
+            "object inside in 0 % of them: needs context");
 }
 
 TEST(LearnedContext, CoverageTakesTheQuantilesAboutTheMeanAngle) {
@@ -109,4 +115,74 @@ TEST(LearnedContext, BadOptionsAreNamed) {
   o.coverage = 1.5;
   EXPECT_EQ(o.validate().error().message,
             "context learning coverage must be in (0, 1], got 1.500000");
+}
+
+// Which model needs context: the cube o6 3 px behind the hand lies inside the absolute 9 px area
+// of Pick down's last step in all 8 frames (as often as the labelled o5): that step singles
+// nothing out and becomes irrelevant. The relative area ahead of the hand never holds o6
+// (it lies at 180 degrees to the motion) and keeps its context.
+TEST(LearnedContext, AnAreaThatHoldsAnotherObjectAsOftenNeedsNoContext) {
+  const auto [domain, learned] = learn(1.0, true);
+  ASSERT_TRUE(learned) << learned.error().message;
+  ASSERT_EQ(learned->areas.size(), 2u);
+  EXPECT_DOUBLE_EQ(learned->areas[0].others, 0.0);
+  EXPECT_TRUE(learned->areas[0].needed);
+  EXPECT_DOUBLE_EQ(learned->areas[1].others, 1.0);
+  EXPECT_FALSE(learned->areas[1].needed);
+  const auto& pick_down = learned->domain.children[0].context;
+  EXPECT_EQ(pick_down[1].importance, ContextImportance::necessary);
+  EXPECT_EQ(pick_down[2].importance, ContextImportance::irrelevant);
+  EXPECT_NE(describe(learned->areas[1]).find("another object inside in 100 % of them: no context"),
+            std::string::npos)
+      << describe(learned->areas[1]);
+}
+
+// The learned context saved with the models (the model file's context section) and read back
+// into a fresh domain, as the recogniser does (action_model.hpp).
+TEST(LearnedContext, TheSavedSectionPutsTheLearnedAreasInPlaceOfTheDomains) {
+  const auto [domain, learned] = learn(1.0, true);
+  ASSERT_TRUE(learned) << learned.error().message;
+  auto loaded = GestureModelSet::load_file(data_file("gestures/construction_hands.json"));
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  GestureModelSet models = loaded.value();
+  models.context = context_section(learned->domain, "1 labelled stream");
+  auto reread = GestureModelSet::parse(models.to_json(), "models.json");
+  ASSERT_TRUE(reread) << reread.error().message;
+  ActionDomain taught = domain;
+  ASSERT_TRUE(apply_context_section(taught, reread->context, "models.json"));
+  const auto& pick_down = taught.children[0].context;
+  ASSERT_EQ(pick_down.size(), 3u);
+  EXPECT_DOUBLE_EQ(pick_down[1].area.radius, 55.0);
+  EXPECT_NEAR(pick_down[1].area.alpha, -20.0, 1e-9);
+  EXPECT_EQ(pick_down[1].area.orientation, ContextOrientation::relative);
+  EXPECT_EQ(pick_down[1].type.kind, ContextTypeKind::any_object);
+  EXPECT_EQ(pick_down[2].importance, ContextImportance::irrelevant);
+  EXPECT_DOUBLE_EQ(pick_down[0].until, 0.3);
+  EXPECT_TRUE(taught.children[1].context.empty());  // Pick up: no context
+  EXPECT_EQ(taught.children[4].context[1].type.kind, ContextTypeKind::other_hand);
+  EXPECT_DOUBLE_EQ(taught.factors.necessary, 2.0);
+  // No section: the domain file's hand-set areas.
+  ActionDomain untouched = domain;
+  ASSERT_TRUE(apply_context_section(untouched, "", "models.json"));
+  EXPECT_DOUBLE_EQ(untouched.children[0].context[2].area.radius, 8.0);
+}
+
+TEST(LearnedContext, ASectionOfAnotherDomainOrABadAreaIsNamed) {
+  auto loaded = ActionDomain::load(data_file("domains/construction/actions.json"));
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  ActionDomain domain = loaded.value();
+  EXPECT_EQ(apply_context_section(domain, R"({"children":[{"name":"Pick sideways","context":[]}]})",
+                                  "m.json")
+                .error()
+                .message,
+            "m.json: context.children[0].name 'Pick sideways' is not a child model of domain "
+            "construction (trained for another domain?)");
+  EXPECT_EQ(apply_context_section(
+                domain,
+                R"({"children":[{"name":"Pick down","context":[{"until":1,"importance":"necessary","type":"X","radius":0}]}]})",
+                "m.json")
+                .error()
+                .message,
+            "m.json: context.children[0].context[0].radius must be > 0 for a necessary context");
+  EXPECT_DOUBLE_EQ(domain.children[0].context[2].area.radius, 8.0);  // left as it was
 }

@@ -110,24 +110,50 @@ struct Parser {
         m.context.push_back(c);
       }
     } else if (j.contains("context")) {
-      const json& s = j.at("context");
-      if (!s.is_array()) return fail(field + ".context must be an array");
-      double last = 0;
-      for (size_t i = 0; i < s.size(); ++i) {
-        ContextStep c;
-        const std::string f = field + ".context[" + std::to_string(i) + "]";
-        if (!step(s[i], f, c)) return false;
-        if (!(c.until > last) || c.until > 1.0)
-          return fail(f + ".until must grow and lie in (0, 1], got " + std::to_string(c.until));
-        last = c.until;
-        m.context.push_back(c);
-      }
-      if (!m.context.empty() && m.context.back().until != 1.0)
-        return fail(field + ".context must end with until 1");
+      return context(j.at("context"), field + ".context", m.context);
     }
     return true;
   }
+  // A context as segments ("until" growing to 1); [] is a child without context.
+  bool context(const json& s, const std::string& field, std::vector<ContextStep>& out) {
+    if (!s.is_array()) return fail(field + " must be an array");
+    double last = 0;
+    for (size_t i = 0; i < s.size(); ++i) {
+      ContextStep c;
+      const std::string f = field + "[" + std::to_string(i) + "]";
+      if (!step(s[i], f, c)) return false;
+      if (!(c.until > last) || c.until > 1.0)
+        return fail(f + ".until must grow and lie in (0, 1], got " + std::to_string(c.until));
+      last = c.until;
+      out.push_back(c);
+    }
+    if (!out.empty() && out.back().until != 1.0) return fail(field + " must end with until 1");
+    return true;
+  }
+  bool factors(const json& f, const std::string& field, ContextFactors& out) {
+    if (!f.is_object()) return fail(field + " must be an object");
+    if (!number(f, "necessary", field, out.necessary) ||
+        !number(f, "optional", field, out.optional) || !number(f, "missing", field, out.missing) ||
+        !number(f, "nocontext", field, out.nocontext))
+      return false;
+    if (auto s = out.validate(); !s) return fail(s.error().message);
+    return true;
+  }
 };
+
+// A context step in the domain file's form.
+json step_json(const ContextStep& c) {
+  json j = {{"until", c.until}, {"importance", kImportanceWords.word(c.importance)}};
+  if (c.importance == ContextImportance::irrelevant) return j;
+  j["orientation"] = kOrientationWords.word(c.area.orientation);
+  j["alpha"] = c.area.alpha;
+  j["beta"] = c.area.beta;
+  j["radius"] = c.area.radius;
+  j["type"] = c.type.kind == ContextTypeKind::any_object   ? std::string("X")
+              : c.type.kind == ContextTypeKind::other_hand ? std::string("other-hand")
+                                                           : c.type.type;
+  return j;
+}
 
 }  // namespace
 
@@ -236,12 +262,7 @@ Result<ActionDomain> ActionDomain::parse(const std::string& text, const std::str
   if (j.contains("factors")) {
     const json& f = j.at("factors");
     if (!f.is_object()) return Error{where + ": factors must be an object"};
-    if (!p.number(f, "necessary", "factors", d.factors.necessary) ||
-        !p.number(f, "optional", "factors", d.factors.optional) ||
-        !p.number(f, "missing", "factors", d.factors.missing) ||
-        !p.number(f, "nocontext", "factors", d.factors.nocontext))
-      return Error{p.error};
-    if (auto s = d.factors.validate(); !s) return Error{where + ": " + s.error().message};
+    if (!p.factors(f, "factors", d.factors)) return Error{p.error};
   }
   if (j.contains("classifiers")) {
     const json& cj = j.at("classifiers");
@@ -339,6 +360,61 @@ Result<ActionDomain> load_action_domain(const std::string& name_or_path) {
   auto file = internal::find_domain_file(name_or_path, "actions.json", "action domain");
   if (!file) return file.error();
   return ActionDomain::load(file.value());
+}
+
+std::string context_section(const ActionDomain& domain, const std::string& learned_from) {
+  json children = json::array();
+  for (const auto& m : domain.children) {
+    json steps = json::array();
+    for (const auto& c : m.context) steps.push_back(step_json(c));
+    children.push_back({{"name", m.name}, {"context", steps}});
+  }
+  const auto& f = domain.factors;
+  json j = {{"domain", domain.name},
+            {"factors",
+             {{"necessary", f.necessary},
+              {"optional", f.optional},
+              {"missing", f.missing},
+              {"nocontext", f.nocontext}}},
+            {"children", children}};
+  if (!learned_from.empty()) j["learned_from"] = learned_from;
+  return j.dump();
+}
+
+Status apply_context_section(ActionDomain& domain, const std::string& section,
+                             const std::string& where) {
+  if (section.empty()) return ok_status();
+  json j;
+  try {
+    j = json::parse(section);
+  } catch (const std::exception& e) {
+    return Error{where + ": context: " + core::json_problem(section, e.what())};
+  }
+  Parser p{where, ""};
+  if (!j.is_object()) return Error{where + ": context must be an object"};
+  ActionDomain taught = domain;
+  if (j.contains("factors") && !p.factors(j.at("factors"), "context.factors", taught.factors))
+    return Error{p.error};
+  const json* children = j.contains("children") ? &j.at("children") : nullptr;
+  if (!children || !children->is_array())
+    return Error{where + ": context.children must be an array of {name, context}"};
+  for (size_t i = 0; i < children->size(); ++i) {
+    const json& c = (*children)[i];
+    const std::string field = "context.children[" + std::to_string(i) + "]";
+    std::string name;
+    if (!c.is_object() || !p.string(c, "name", field, name, true))
+      return Error{p.error.empty() ? where + ": " + field + " must be an object" : p.error};
+    const int index = taught.child_index(name);
+    if (index < 0)
+      return Error{where + ": " + field + ".name '" + name + "' is not a child model of domain " +
+                   domain.name + " (trained for another domain?)"};
+    std::vector<ContextStep> steps;
+    if (!c.contains("context") || !p.context(c.at("context"), field + ".context", steps))
+      return Error{p.error.empty() ? where + ": " + field + ".context is missing" : p.error};
+    taught.children[static_cast<size_t>(index)].context = std::move(steps);
+  }
+  domain = std::move(taught);
+  return ok_status();
 }
 
 Result<GestureModelSet> hand_model_set(const ActionDomain& domain,

@@ -257,18 +257,22 @@ Result<ActionRecogniser> ActionRecogniser::create(const ActionDomain& domain,
   if (!trajectories.trained())
     return Error{"the trajectory models " + trajectories.name +
                  " are not trained (werkbank actions train)"};
-  if (auto s = domain.factors.validate(); !s) return Error{s.error().message};
+  // The context learned with the models, in place of the domain file's (action_model.hpp).
+  ActionDomain taught = domain;
+  if (auto s = apply_context_section(taught, trajectories.context, trajectories.name); !s)
+    return s.error();
+  if (auto s = taught.factors.validate(); !s) return Error{s.error().message};
   ActionRecogniser r;
   for (Hand h : {Hand::left, Hand::right}) {
-    if (!domain.hands[static_cast<size_t>(h)]) continue;
-    auto models = hand_model_set(domain, trajectories, hand_letter(h));
+    if (!taught.hands[static_cast<size_t>(h)]) continue;
+    auto models = hand_model_set(taught, trajectories, hand_letter(h));
     if (!models) return models.error();
     r.hands_[static_cast<size_t>(h)] =
-        std::make_unique<HandActionRecogniser>(domain, std::move(models).value(), h);
+        std::make_unique<HandActionRecogniser>(taught, std::move(models).value(), h);
   }
   r.connect_model_ = trajectories.connect;
   r.frame_rate_ = trajectories.frame_rate;
-  r.connect_window_ = domain.connect_window;
+  r.connect_window_ = taught.connect_window;
   return r;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -33,9 +34,16 @@ double quantile(std::vector<double> values, double q) {
   return values[below] + (at - static_cast<double>(below)) * (values[above] - values[below]);
 }
 
-// What the examples say of one context step: distances, and angles to the direction of motion.
+// What the examples say of one context step: distances, and angles to the direction of motion;
+// per frame the hand, its direction and the other objects the step's type matches.
+struct SceneFrame {
+  std::array<double, 2> hand{};
+  std::optional<double> direction;  // degrees; none while the hand rests
+  std::vector<std::array<double, 2>> others;
+};
 struct StepSamples {
   std::vector<double> distances, angles;
+  std::vector<SceneFrame> frames;
 };
 using Samples = std::map<std::pair<size_t, size_t>, StepSamples>;  // by (child, step)
 
@@ -55,6 +63,7 @@ void collect(const LabelledStream& stream, const LabelledSegment& segment, bool 
     const auto& c = model.context[step];
     if (c.importance == ContextImportance::irrelevant) continue;
     std::array<double, 2> object{};
+    SceneFrame scene{hand[f], std::nullopt, {}};
     if (c.type.kind == ContextTypeKind::other_hand) {
       object = other[f];
     } else {
@@ -63,14 +72,21 @@ void collect(const LabelledStream& stream, const LabelledSegment& segment, bool 
                                    [&](const auto& o) { return o.id == segment.object; });
       if (segment.object.empty() || it == seen.end()) continue;
       object = {it->position.x, it->position.y};
+      for (const auto& o : seen)
+        if (o.id != segment.object && c.type.matches_object(o.type))
+          scene.others.push_back({o.position.x, o.position.y});
     }
     auto& s = samples[{child, step}];
     const double dx = object[0] - hand[f][0], dy = object[1] - hand[f][1];
     s.distances.push_back(std::hypot(dx, dy));
     const auto& from = hand[f >= kDirectionFrames ? f - kDirectionFrames : 0];
     const double mx = hand[f][0] - from[0], my = hand[f][1] - from[1];
-    if (std::hypot(mx, my) > kDirectionMinimum && std::hypot(dx, dy) > 0)
-      s.angles.push_back(wrapped((std::atan2(dy, dx) - std::atan2(my, mx)) * kDegrees));
+    if (std::hypot(mx, my) > kDirectionMinimum) {
+      scene.direction = std::atan2(my, mx) * kDegrees;
+      if (std::hypot(dx, dy) > 0)
+        s.angles.push_back(wrapped((std::atan2(dy, dx) - std::atan2(my, mx)) * kDegrees));
+    }
+    s.frames.push_back(std::move(scene));
   }
 }
 
@@ -88,6 +104,22 @@ ContextArea learned_area(const StepSamples& samples, ContextArea area, double co
   return area;
 }
 
+// The share of `frames` whose `area` holds another object (a relative area of a resting hand:
+// any within its radius).
+double others_inside(const std::vector<SceneFrame>& frames, const ContextArea& area) {
+  if (frames.empty()) return 0.0;
+  ContextArea round = area;
+  round.alpha = -180.0, round.beta = 180.0;
+  int inside = 0;
+  for (const auto& f : frames) {
+    const auto& a = f.direction || area.orientation == ContextOrientation::absolute ? area : round;
+    inside += std::any_of(f.others.begin(), f.others.end(), [&](const auto& o) {
+      return a.contains(f.hand, f.direction.value_or(0.0), o);
+    });
+  }
+  return static_cast<double>(inside) / static_cast<double>(frames.size());
+}
+
 }  // namespace
 
 Status ContextLearningOptions::validate() const {
@@ -96,6 +128,8 @@ Status ContextLearningOptions::validate() const {
   if (min_frames < 1)
     return Error{"context learning min_frames must be at least 1, got " +
                  std::to_string(min_frames)};
+  if (!(distinct >= 0.0 && distinct <= 1.0))
+    return Error{"context learning distinct must be in [0, 1], got " + std::to_string(distinct)};
   return ok_status();
 }
 
@@ -107,6 +141,11 @@ std::string describe(const LearnedArea& a) {
     << (a.area.orientation == ContextOrientation::relative ? "relative " : "absolute ")
     << a.area.alpha << ".." << a.area.beta << " deg, radius " << a.area.radius << " px from "
     << a.frames << " frames";
+  if (a.others >= 0) {
+    s.precision(0);
+    s << ", another object inside in " << 100.0 * a.others << " % of them: "
+      << (a.needed ? "needs context" : "no context (the area does not single the object out)");
+  }
   return s.str();
 }
 
@@ -133,8 +172,16 @@ Result<LearnedContext> learn_context_areas(const ActionDomain& domain,
     if (static_cast<int>(s.distances.size()) < options.min_frames) continue;
     auto& step = out.domain.children[key.first].context[key.second];
     step.area = learned_area(s, step.area, options.coverage);
-    out.areas.push_back({domain.children[key.first].name, key.second,
-                         static_cast<int>(s.distances.size()), step.area});
+    LearnedArea learned{domain.children[key.first].name, key.second,
+                        static_cast<int>(s.distances.size()), step.area};
+    if (step.type.kind != ContextTypeKind::other_hand) {
+      // Concentrated or spread: the area must hold the labelled object (in `coverage` of the
+      // frames) more often than another object by the factor 1 / distinct.
+      learned.others = others_inside(s.frames, step.area);
+      learned.needed = learned.others <= options.distinct * options.coverage;
+      if (!learned.needed) step.importance = ContextImportance::irrelevant;
+    }
+    out.areas.push_back(learned);
   }
   return out;
 }

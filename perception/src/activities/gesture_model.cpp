@@ -211,6 +211,7 @@ Result<GestureModelSet> GestureModelSet::parse(const std::string& text, const st
       if (set.connect.scale.size() != 3)
         return Result<GestureModelSet>::failure(where + ": connect scale needs 3 values");
     }
+    if (j.contains("context")) set.context = j.at("context").dump();
   } catch (const std::exception& e) {
     return Result<GestureModelSet>::failure(
         where + ": not a gesture model file: " + core::json_library_words(e.what()));
@@ -275,6 +276,7 @@ std::string GestureModelSet::to_json() const {
                     {"scale", connect.scale},
                     {"reject_distance", connect.reject_distance}};
   }
+  if (!context.empty()) j["context"] = json::parse(context);
   return j.dump(1);
 }
 

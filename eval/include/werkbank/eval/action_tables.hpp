@@ -29,7 +29,8 @@ Result<GestureModelSet> trajectory_models(const ActionDomain& domain, const std:
                                           const Progress& progress);
 
 // The trajectory models and Put/Screw trained from labelled example streams (files, "-" for
-// standard input; perception/actions/action_examples.hpp), `progress` told how many segments.
+// standard input; perception/actions/action_examples.hpp), `progress` told how many segments,
+// with the context areas learned from them in the models' context section (learned_context.hpp).
 Result<GestureModelSet> train_from_labelled_files(const ActionDomain& domain,
                                                   const std::vector<std::string>& files,
                                                   const Progress& progress);

@@ -180,6 +180,22 @@ struct ActionDomain {
 // does not end in ".json") or by path (a file or its folder), as every `--domain` takes it.
 Result<ActionDomain> load_action_domain(const std::string& name_or_path);
 
+// The context learned with the models (CONVENTIONS.md 17: learned values are saved with the
+// model): the "context" section of a trained model file (GestureModelSet::context) holds the F
+// factors and every child's context steps in the domain file's form, a child with "context":[]
+// needing none:
+//   "context":{"domain":"construction","learned_from":"2 labelled streams",
+//              "factors":{"necessary":2.0,"optional":1.0,"missing":0.5,"nocontext":1.0},
+//              "children":[{"name":"Pick down","context":[{"until":0.3,"importance":
+//                           "irrelevant"},…]},{"name":"Pick up","context":[]},…]}
+// context_section writes `domain`'s; apply_context_section puts a section's factors and contexts
+// in place of `domain`'s ("" leaves it as it is: a model file without the section runs the
+// domain file's hand-set areas). An error names `where` and the field, or a child the domain
+// does not have.
+std::string context_section(const ActionDomain& domain, const std::string& learned_from = "");
+Status apply_context_section(ActionDomain& domain, const std::string& section,
+                             const std::string& where);
+
 // Builds one hand's model set for the Condensation engine: child µ of the domain gets the
 // trajectory model "TRAJECTORY SUFFIX" of `trajectories` (suffix "L" or "R"), parents chain
 // them by Eq. 5.5. The error names the missing trajectory model.

@@ -140,7 +140,9 @@ std::optional<reasoning::RecognisedHandAction> to_hand_action(const RecognisedAc
 class ActionRecogniser {
  public:
   // `trajectories` must be trained and hold "TRAJECTORY L" and "TRAJECTORY R" for every
-  // child model of the domain; its Put/Screw references classify Connects.
+  // child model of the domain; its Put/Screw references classify Connects, and its context
+  // section (the areas and F factors learned with it, apply_context_section) takes the place
+  // of the domain's.
   static Result<ActionRecogniser> create(const ActionDomain& domain,
                                          const GestureModelSet& trajectories);
   void reset();

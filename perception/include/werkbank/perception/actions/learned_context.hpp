@@ -15,7 +15,9 @@
 // relative area spans the angles between the quantiles (1 - coverage) / 2 and
 // (1 + coverage) / 2, taken about their circular mean (so 145°..215° behind the hand stays one
 // span). An absolute area keeps its angles. Irrelevant steps and steps with fewer than
-// `min_frames` frames keep the domain's geometry.
+// `min_frames` frames keep the domain's geometry. Whether a step needs its context at all is
+// decided from the other objects of the same frames (ContextLearningOptions::distinct).
+// `context_section(learned.domain)` (action_model.hpp) saves the result with the models.
 //
 //   auto learned = learn_context_areas(domain, streams, {});
 //   for (const auto& a : learned->areas) std::cout << describe(a) << "\n";
@@ -33,6 +35,12 @@ namespace werkbank::perception {
 struct ContextLearningOptions {
   double coverage = 0.9;  // the share of the examples' frames an area holds, in (0, 1]
   int min_frames = 5;     // fewer frames at a step: its area stays the domain's; >= 1
+  // Which step needs its context: a step on objects keeps its importance when its learned area
+  // holds another object of its type in at most distinct x coverage of the frames (the labelled
+  // object in `coverage` of them: at least 1 / distinct times as often), else it becomes
+  // irrelevant (the object's place relative to the hand is spread like the scene's: the area
+  // would bind any object). In [0, 1]; 0.5. A child none of whose steps stays needs no context.
+  double distinct = 0.5;
   Status validate() const;
 };
 
@@ -42,8 +50,11 @@ struct LearnedArea {
   size_t step = 0;
   int frames = 0;  // how many example frames it was learned from
   ContextArea area;
+  double others = -1;  // the share of frames whose area holds another object (-1: other-hand)
+  bool needed = true;  // whether the step keeps its context (ContextLearningOptions::distinct)
 };
-// "Pick down step 1: relative -20.0..20.0 deg, radius 55.0 px from 6 frames".
+// "Pick down step 1: relative -20.0..20.0 deg, radius 55.0 px from 6 frames, another object
+// inside in 0 % of them: needs context".
 std::string describe(const LearnedArea& area);
 
 struct LearnedContext {

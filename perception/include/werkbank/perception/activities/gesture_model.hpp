@@ -79,6 +79,10 @@ struct GestureModelSet {
   // The trained Put/Screw references (p. 106-107). Which parent triggers them, and their
   // rejection factor, are the domain's (perception/domain.hpp), not the model file's.
   ConnectClassifierModel connect;
+  // The model file's "context" section as JSON text ("" when it has none): the context areas
+  // and F factors learned with the models from labelled recordings. The action layer writes and
+  // applies it (actions/learned_context.hpp, apply_context_section); this layer keeps it as read.
+  std::string context;
 
   int feature_count() const { return static_cast<int>(features.size()); }
   int child_index(const std::string& child_name) const;
