@@ -79,8 +79,9 @@ Result<GestureModelSet> train_from_labelled_files(const ActionDomain& domain,
     if (!choice) return choice.error();
     learned.domain.factors = choice->chosen;
     std::ostringstream chosen;
-    chosen << std::fixed << std::setprecision(2) << "F factors chosen by leave-one-recording-out: "
-           << choice->chosen.necessary << "/" << choice->chosen.missing;
+    chosen << std::fixed << std::setprecision(2)
+           << "F factors chosen by leave-one-recording-out: " << choice->chosen.necessary << "/"
+           << choice->chosen.missing;
     progress(chosen.str());
   }
   auto trained = train_from_labelled(*spec, domain, streams);

@@ -65,7 +65,8 @@ double LabelledScore::score() const {
   return total ? static_cast<double>(recognised + object_right - extra) / total : 0.0;
 }
 
-Result<LabelledScore> score_on_labelled(const ActionDomain& domain_in, const GestureModelSet& models,
+Result<LabelledScore> score_on_labelled(const ActionDomain& domain_in,
+                                        const GestureModelSet& models,
                                         const std::vector<LabelledStream>& streams,
                                         const LabelledScoreOptions& options) {
   ActionDomain domain = domain_in;
@@ -97,9 +98,10 @@ Result<FactorChoice> choose_factors(const ActionDomain& domain, const GestureMod
                                     LabelledScoreOptions options,
                                     const std::function<void(const std::string&)>& progress) {
   if (streams.size() < 3)
-    return Error{"choosing the F factors by leave-one-recording-out needs at least 3 labelled "
-                 "recordings, got " +
-                 std::to_string(streams.size())};
+    return Error{
+        "choosing the F factors by leave-one-recording-out needs at least 3 labelled "
+        "recordings, got " +
+        std::to_string(streams.size())};
   if (grid.empty()) return Error{"the F factor grid is empty"};
   if (options.samples <= 0) options.samples = 1000;
   FactorChoice choice;

@@ -12,6 +12,7 @@
 
 #include "werkbank/core/data_files.hpp"
 #include "werkbank/eval/action_evaluation.hpp"
+#include "werkbank/eval/labelled_evaluation.hpp"
 #include "werkbank/perception/actions/action_examples.hpp"
 #include "werkbank/perception/actions/learned_context.hpp"
 
@@ -138,16 +139,61 @@ TEST(ParentLabels, LearnedContextAreasRecogniseHeldOutSequences) {
   // approaches (hand-set: -35..35, 55 px), within 6.4 px while it comes down (hand-set 8).
   ASSERT_EQ(learned->areas.size(), 5u);
   EXPECT_EQ(describe(learned->areas[0]),
-            "Pick down step 1: relative -29.3..15.6 deg, radius 30.7 px from 223 frames");
+            "Pick down step 1: relative -29.3..15.6 deg, radius 30.7 px from 223 frames, another "
+            "object inside in 37 % of them: needs context");
   EXPECT_EQ(describe(learned->areas[1]),
-            "Pick down step 2: absolute -180.0..180.0 deg, radius 6.4 px from 267 frames");
+            "Pick down step 2: absolute -180.0..180.0 deg, radius 6.4 px from 267 frames, another "
+            "object inside in 3 % of them: needs context");
   // Held-out persons 101-103 (N = 1000), measured: hand-set areas 27 of 36 parents, Pick/Place
   // right 0.917, 17 of 18 objects; learned areas 27 of 36, 0.958, 18 of 18.
   EXPECT_GE(b.pick_place_rate(), a.pick_place_rate());
   EXPECT_GE(b.picks_object, a.picks_object);
   EXPECT_EQ(b.picks_object, 18);
+  // Saved with the models (their context section), the domain file's areas give way to them.
+  GestureModelSet saved = models.value();
+  saved.context = context_section(learned->domain);
+  const auto c = recognised_by(saved);
+  EXPECT_EQ(c.picks_object, b.picks_object);
+  EXPECT_DOUBLE_EQ(c.pick_place_rate(), b.pick_place_rate());
+  EXPECT_DOUBLE_EQ(c.parent_rate(), b.parent_rate());
   std::cout << "hand-set areas: parents " << a.parent_rate() << ", pick/place "
             << a.pick_place_rate() << ", picked object " << a.picks_object << " of " << a.picks
             << "; learned: " << b.parent_rate() << ", " << b.pick_place_rate() << ", "
             << b.picks_object << " of " << b.picks << "\n";
+}
+
+// The F factors by leave-one-recording-out inside three training recordings
+// (labelled_evaluation.hpp): every grid row is scored on the 3 held-out recordings' labels
+// (3 x 6 actions, 3 x 3 picks with their object), the chosen one is the best row.
+TEST(ParentLabels, TheFFactorsAreChosenByLeavingOneRecordingOut) {
+  const auto& s = streams();
+  auto spec = GestureModelSet::load_file(s.domain.trajectories_file);
+  ASSERT_TRUE(spec) << spec.error().message;
+  const std::vector<LabelledStream> three(s.parents.begin(), s.parents.begin() + 3);
+  std::vector<std::string> said;
+  auto choice = eval::choose_factors(s.domain, *spec, three, eval::default_factor_grid(), {},
+                                     [&](const std::string& line) { said.push_back(line); });
+  ASSERT_TRUE(choice) << choice.error().message;
+  ASSERT_EQ(choice->grid.size(), 4u);
+  double best = -1e9;
+  for (const auto& row : choice->grid) {
+    std::cout << eval::describe(row) << "\n";
+    EXPECT_EQ(row.held_out.actions, 18);
+    EXPECT_EQ(row.held_out.with_object, 9);
+    EXPECT_LE(row.held_out.recognised, 18);
+    best = std::max(best, row.held_out.score());
+  }
+  bool chosen_is_best = false;
+  for (const auto& row : choice->grid)
+    chosen_is_best |=
+        row.factors.necessary == choice->chosen.necessary && row.held_out.score() == best;
+  EXPECT_TRUE(chosen_is_best);
+  EXPECT_EQ(said.size(), 4u);
+  const std::vector<LabelledStream> two(s.parents.begin(), s.parents.begin() + 2);
+  EXPECT_EQ(eval::choose_factors(s.domain, *spec, two, eval::default_factor_grid(), {},
+                                 [](const std::string&) {})
+                .error()
+                .message,
+            "choosing the F factors by leave-one-recording-out needs at least 3 labelled "
+            "recordings, got 2");
 }

@@ -177,12 +177,13 @@ TEST(LearnedContext, ASectionOfAnotherDomainOrABadAreaIsNamed) {
                 .message,
             "m.json: context.children[0].name 'Pick sideways' is not a child model of domain "
             "construction (trained for another domain?)");
-  EXPECT_EQ(apply_context_section(
-                domain,
-                R"({"children":[{"name":"Pick down","context":[{"until":1,"importance":"necessary","type":"X","radius":0}]}]})",
-                "m.json")
-                .error()
-                .message,
-            "m.json: context.children[0].context[0].radius must be > 0 for a necessary context");
+  EXPECT_EQ(
+      apply_context_section(
+          domain,
+          R"({"children":[{"name":"Pick down","context":[{"until":1,"importance":"necessary","type":"X","radius":0}]}]})",
+          "m.json")
+          .error()
+          .message,
+      "m.json: context.children[0].context[0].radius must be > 0 for a necessary context");
   EXPECT_DOUBLE_EQ(domain.children[0].context[2].area.radius, 8.0);  // left as it was
 }

@@ -58,10 +58,9 @@ struct FactorChoice {
 // Leave-one-recording-out over `grid` (default: F_necessary 1.05, 1.3, 2, 4 with F_missing
 // 0.95, 0.7, 0.5, 0.25; F_optional and F_nocontext 1): per fold, the trajectory models and
 // the context areas are taught from the other recordings (train_from_labelled,
-// learn_context_areas) and each grid row recognises the held-out one at `options.samples` (default 1000)
-// samples per hand. The chosen row has the best summed score (of equal ones the first). Needs
-// at least 3 recordings (else an error says so); streams must have their child segments
-// (find_child_segments).
+// learn_context_areas) and each grid row recognises the held-out one at `options.samples`
+// (default 1000) samples per hand. The chosen row has the best summed score (of equal ones the
+// first). Needs at least 3 recordings (else an error says so); parent labels alone are enough.
 std::vector<perception::ContextFactors> default_factor_grid();
 Result<FactorChoice> choose_factors(const perception::ActionDomain& domain,
                                     const perception::GestureModelSet& spec,
