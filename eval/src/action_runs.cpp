@@ -57,6 +57,8 @@ Result<std::string> write_generated_actions(const ActionGenerationRun& a,
   // The domain by name or file; its generator says which world to generate.
   auto domain = load_action_domain(a.domain);
   if (!domain) return domain.error();
+  if (domain->generator.empty())
+    return Error("domain " + domain->name + " has no generator: it is taught from recordings");
   ActionGenerationRun run = a;
   run.domain = domain->generator;
   if ((run.labelled || !run.training.empty()) && run.domain != "construction")

@@ -28,7 +28,11 @@ Result<GestureModelSet> trajectory_models(const ActionDomain& domain, const std:
       return Error{models + " is not trained (werkbank actions train --generated --out FILE)"};
     return m;
   }
-  auto spec = GestureModelSet::load_file(domain.trajectories_file);
+  if (domain.generator.empty())
+    return Error{"domain " + domain.name +
+                 " is taught from recordings: give --models FILE (werkbank actions train "
+                 "--examples …)"};
+  auto spec = trajectory_spec(domain);
   if (!spec) return spec;
   if (domain.generator == "office") {
     const OfficeTrainingOptions office;
@@ -47,7 +51,7 @@ Result<GestureModelSet> trajectory_models(const ActionDomain& domain, const std:
 Result<GestureModelSet> train_from_labelled_files(const ActionDomain& domain,
                                                   const std::vector<std::string>& files,
                                                   const Progress& progress) {
-  auto spec = GestureModelSet::load_file(domain.trajectories_file);
+  auto spec = trajectory_spec(domain);
   if (!spec) return spec;
   std::vector<LabelledStream> streams;
   size_t children = 0, found = 0, connects = 0;

@@ -187,3 +187,66 @@ TEST(LearnedContext, ASectionOfAnotherDomainOrABadAreaIsNamed) {
       "m.json: context.children[0].context[0].radius must be > 0 for a necessary context");
   EXPECT_DOUBLE_EQ(domain.children[0].context[2].area.radius, 8.0);  // left as it was
 }
+
+// Issue 27 item 4: a minimal domain file names actions, hands and object types only; its
+// children, trajectory spec and (from recordings) context steps are made and learned.
+TEST(MinimalDomain, ActionsHandsAndObjectTypesAreEnough) {
+  auto parsed = ActionDomain::parse(
+      R"({"name":"kitchen","hands":["right"],"objects":["pot","shaker"],
+          "actions":[{"name":"stir"},{"name":"salt","children":["reach","shake"]}]})",
+      "kitchen.json", ".");
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  const ActionDomain& d = *parsed;
+  ASSERT_EQ(d.children.size(), 5u);
+  EXPECT_EQ(d.children[0].name, "stir approach");
+  EXPECT_EQ(d.children[2].trajectory, "stir leave");
+  EXPECT_EQ(d.children[4].name, "salt shake");
+  EXPECT_TRUE(d.children[0].context.empty());
+  ASSERT_EQ(d.parents.size(), 2u);
+  EXPECT_EQ(d.parents[1].action, "touch");
+  EXPECT_EQ(d.parents[1].children, (std::vector<std::string>{"salt reach", "salt shake"}));
+  EXPECT_FALSE(d.hands[0]);
+  EXPECT_TRUE(d.hands[1]);
+  EXPECT_TRUE(d.learn_context_steps);
+  ASSERT_EQ(d.classifiers.size(), 1u);
+  EXPECT_EQ(d.classifiers[0].types, (std::vector<std::string>{"pot", "shaker"}));
+  auto spec = trajectory_spec(d);
+  ASSERT_TRUE(spec) << spec.error().message;
+  ASSERT_EQ(spec->children.size(), 5u);  // the right hand's only
+  EXPECT_EQ(spec->children[0].name, "stir approach R");
+  EXPECT_FALSE(spec->trained());
+  EXPECT_EQ(
+      ActionDomain::parse(R"({"name":"k","actions":[{"name":"a"}],"factors":{}})", "k.json", ".")
+          .error()
+          .message,
+      "k.json: a minimal domain file (with \"actions\") has no \"factors\": it is learned "
+      "from the recordings");
+}
+
+// The kitchen recordings of the guide's worked example: every child of stir gets a context on
+// the pots, of salt on the shaker (the labelled objects' one type), learned from r1-r4.
+TEST(MinimalDomain, TheContextStepsAndTheirTypesAreLearnedFromTheRecordings) {
+  auto domain = ActionDomain::load(data_file("examples/kitchen/actions.json"));
+  ASSERT_TRUE(domain) << domain.error().message;
+  std::vector<LabelledStream> streams;
+  for (int k = 1; k <= 4; ++k) {
+    auto s = read_labelled_stream(
+        data_file("examples/kitchen/r" + std::to_string(k) + ".jsonl").string(), *domain);
+    ASSERT_TRUE(s) << s.error().message;
+    streams.push_back(*s);
+  }
+  auto learned = learn_context_areas(*domain, streams, {});
+  ASSERT_TRUE(learned) << learned.error().message;
+  const auto& d = learned->domain;
+  const auto& stir_act = d.children[static_cast<size_t>(d.child_index("stir act"))].context;
+  ASSERT_EQ(stir_act.size(), 2u);
+  EXPECT_EQ(stir_act[1].type.type, "pot");
+  EXPECT_EQ(stir_act[1].importance, ContextImportance::necessary);
+  EXPECT_GT(stir_act[1].area.radius, 5.0);
+  EXPECT_LT(stir_act[1].area.radius, 30.0);  // the hand circles 7 px about the pot
+  const auto& salt_act = d.children[static_cast<size_t>(d.child_index("salt act"))].context;
+  EXPECT_EQ(salt_act[1].type.type, "shaker");
+  // Leaving a pot, the area around the hand soon holds the other pot: no context there.
+  const auto& stir_leave = d.children[static_cast<size_t>(d.child_index("stir leave"))].context;
+  EXPECT_EQ(stir_leave[1].importance, ContextImportance::irrelevant);
+}

@@ -211,6 +211,74 @@ int ActionDomain::child_index(const std::string& n) const {
   return -1;
 }
 
+// A minimal domain file (action_model.hpp): actions, hands, optional children, object types.
+Result<ActionDomain> parse_minimal(const json& j, const std::string& where) {
+  Parser p{where, ""};
+  ActionDomain d;
+  if (!p.string(j, "name", "domain", d.name, true)) return Error{p.error};
+  for (const char* key : {"trajectories", "children", "parents", "factors", "generator"})
+    if (j.contains(key))
+      return Error{where + ": a minimal domain file (with \"actions\") has no \"" + key +
+                   "\": it is learned from the recordings"};
+  d.generator = "";
+  d.learn_context_steps = true;
+  d.factors = {};  // the thesis's (p. 111) until cross-validation chooses
+  d.area_min_weight = 0.01;
+  if (!p.number(j, "area_min_weight", "domain", d.area_min_weight)) return Error{p.error};
+  d.hands = {true, true};
+  if (j.contains("hands")) {
+    const json& h = j.at("hands");
+    if (!h.is_array() || h.empty()) return Error{where + ": hands must list \"left\" / \"right\""};
+    d.hands = {false, false};
+    for (const auto& w : h) {
+      if (w != "left" && w != "right")
+        return Error{where + ": hands must list \"left\" and/or \"right\", got " + w.dump()};
+      d.hands[w == "left" ? 0 : 1] = true;
+    }
+  }
+  if (j.contains("objects")) {
+    AreaClassifier all{"all", {}};
+    const json& o = j.at("objects");
+    if (!o.is_array()) return Error{where + ": objects must be an array of type names"};
+    for (const auto& t : o) {
+      if (!t.is_string() || t.get<std::string>().empty())
+        return Error{where + ": objects must hold non-empty strings, got " + t.dump()};
+      all.types.push_back(t.get<std::string>());
+    }
+    if (!all.types.empty()) d.classifiers.push_back(std::move(all));
+  }
+  const json& actions = j.at("actions");
+  if (!actions.is_array() || actions.empty())
+    return Error{where + ": actions must be a non-empty array of {\"name\": …}"};
+  for (size_t i = 0; i < actions.size(); ++i) {
+    const std::string field = "actions[" + std::to_string(i) + "]";
+    const json& a = actions[i];
+    ActionParentModel parent;
+    if (!a.is_object() || !p.string(a, "name", field, parent.name, true))
+      return Error{p.error.empty() ? where + ": " + field + " must be an object" : p.error};
+    parent.action = "touch";
+    std::vector<std::string> children{"approach", "act", "leave"};
+    if (a.contains("children")) {
+      const json& c = a.at("children");
+      if (!c.is_array() || c.empty() ||
+          !std::all_of(c.begin(), c.end(), [](const json& w) { return w.is_string(); }))
+        return Error{where + ": " + field + ".children must be a non-empty array of names"};
+      children = c.get<std::vector<std::string>>();
+    }
+    for (const auto& c : children) {
+      ActionChildModel m;
+      m.name = m.trajectory = parent.name + " " + c;
+      if (d.child_index(m.name) >= 0)
+        return Error{where + ": " + field + ": child '" + m.name + "' is named twice"};
+      m.precondition = HoldingState::empty;
+      d.children.push_back(m);
+      parent.children.push_back(m.name);
+    }
+    d.parents.push_back(std::move(parent));
+  }
+  return d;
+}
+
 Result<ActionDomain> ActionDomain::parse(const std::string& text, const std::string& where,
                                          const std::filesystem::path& folder) {
   json j;
@@ -220,6 +288,7 @@ Result<ActionDomain> ActionDomain::parse(const std::string& text, const std::str
     return Error{where + ": " + core::json_problem(text, e.what())};
   }
   if (!j.is_object()) return Error{where + ": an action domain file is one JSON object"};
+  if (j.contains("actions")) return parse_minimal(j, where);
   Parser p{where, ""};
   ActionDomain d;
   std::string trajectories;
@@ -415,6 +484,24 @@ Status apply_context_section(ActionDomain& domain, const std::string& section,
   }
   domain = std::move(taught);
   return ok_status();
+}
+
+Result<GestureModelSet> trajectory_spec(const ActionDomain& domain) {
+  if (!domain.trajectories_file.empty())
+    return GestureModelSet::load_file(domain.trajectories_file);
+  GestureModelSet spec;
+  spec.name = domain.name + "-hands";
+  spec.features = {"vx", "vy"};
+  spec.parameters.samples = domain.samples;
+  for (const auto& c : domain.children)
+    for (const char* suffix : {" L", " R"}) {
+      if (!domain.hands[suffix[1] == 'L' ? 0 : 1]) continue;
+      const int index = static_cast<int>(spec.children.size());
+      spec.children.push_back({c.trajectory + suffix, {}, {}, 0});
+      spec.parents.push_back({c.trajectory + suffix, {index}, {{0.0}}});  // Eq. 5.5, k = 1
+    }
+  if (auto valid = spec.validate(); !valid) return valid.error();
+  return spec;
 }
 
 Result<GestureModelSet> hand_model_set(const ActionDomain& domain,

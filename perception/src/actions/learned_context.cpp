@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <utility>
 
@@ -39,11 +40,12 @@ double quantile(std::vector<double> values, double q) {
 struct SceneFrame {
   std::array<double, 2> hand{};
   std::optional<double> direction;  // degrees; none while the hand rests
-  std::vector<std::array<double, 2>> others;
+  std::vector<std::pair<std::array<double, 2>, std::string>> others;  // position, type
 };
 struct StepSamples {
   std::vector<double> distances, angles;
   std::vector<SceneFrame> frames;
+  std::set<std::string> types;  // of the labelled objects
 };
 using Samples = std::map<std::pair<size_t, size_t>, StepSamples>;  // by (child, step)
 
@@ -72,9 +74,9 @@ void collect(const LabelledStream& stream, const LabelledSegment& segment, bool 
                                    [&](const auto& o) { return o.id == segment.object; });
       if (segment.object.empty() || it == seen.end()) continue;
       object = {it->position.x, it->position.y};
+      samples[{child, step}].types.insert(it->type);
       for (const auto& o : seen)
-        if (o.id != segment.object && c.type.matches_object(o.type))
-          scene.others.push_back({o.position.x, o.position.y});
+        if (o.id != segment.object) scene.others.push_back({{o.position.x, o.position.y}, o.type});
     }
     auto& s = samples[{child, step}];
     const double dx = object[0] - hand[f][0], dy = object[1] - hand[f][1];
@@ -104,9 +106,10 @@ ContextArea learned_area(const StepSamples& samples, ContextArea area, double co
   return area;
 }
 
-// The share of `frames` whose `area` holds another object (a relative area of a resting hand:
-// any within its radius).
-double others_inside(const std::vector<SceneFrame>& frames, const ContextArea& area) {
+// The share of `frames` whose `area` holds another object of `type` (a relative area of a
+// resting hand: any within its radius).
+double others_inside(const std::vector<SceneFrame>& frames, const ContextArea& area,
+                     const ContextType& type) {
   if (frames.empty()) return 0.0;
   ContextArea round = area;
   round.alpha = -180.0, round.beta = 180.0;
@@ -114,10 +117,44 @@ double others_inside(const std::vector<SceneFrame>& frames, const ContextArea& a
   for (const auto& f : frames) {
     const auto& a = f.direction || area.orientation == ContextOrientation::absolute ? area : round;
     inside += std::any_of(f.others.begin(), f.others.end(), [&](const auto& o) {
-      return a.contains(f.hand, f.direction.value_or(0.0), o);
+      return type.matches_object(o.second) &&
+             a.contains(f.hand, f.direction.value_or(0.0), o.first);
     });
   }
   return static_cast<double>(inside) / static_cast<double>(frames.size());
+}
+
+// A minimal domain's candidate context of a child (learn_context_steps): ahead of the moving
+// hand over the first half, around it over the second, on any object until learned.
+std::vector<ContextStep> candidate_steps() {
+  ContextStep ahead, around;
+  ahead.until = 0.5;
+  ahead.importance = around.importance = ContextImportance::necessary;
+  ahead.area.orientation = ContextOrientation::relative;
+  around.area.orientation = ContextOrientation::absolute;
+  ahead.area.radius = around.area.radius = 1.0;  // learned
+  ahead.type.kind = around.type.kind = ContextTypeKind::any_object;
+  return {ahead, around};
+}
+
+// The samples of every child segment of `streams` by (child, step).
+Result<Samples> collect_all(const ActionDomain& domain,
+                            const std::vector<LabelledStream>& streams) {
+  Samples samples;
+  for (const auto& labelled : streams) {
+    auto stream = find_child_segments(labelled, domain);
+    if (!stream) return stream.error();
+    for (const auto& segment : stream->children) {
+      const int child = domain.child_index(segment.child);
+      const auto& model = domain.children[static_cast<size_t>(child)];
+      if (model.context.empty()) continue;
+      for (int h = 0; h < 2; ++h)
+        if ((segment.hand == "both" && domain.hands[static_cast<size_t>(h)]) ||
+            segment.hand == (h == 0 ? "left" : "right"))
+          collect(*stream, segment, h == 0, static_cast<size_t>(child), model, samples);
+    }
+  }
+  return samples;
 }
 
 }  // namespace
@@ -153,21 +190,29 @@ Result<LearnedContext> learn_context_areas(const ActionDomain& domain,
                                            const std::vector<LabelledStream>& streams,
                                            const ContextLearningOptions& options) {
   if (auto valid = options.validate(); !valid) return valid.error();
-  Samples samples;
-  for (const auto& labelled : streams) {
-    auto stream = find_child_segments(labelled, domain);
-    if (!stream) return stream.error();
-    for (const auto& segment : stream->children) {
-      const int child = domain.child_index(segment.child);
-      const auto& model = domain.children[static_cast<size_t>(child)];
-      if (model.context.empty()) continue;
-      for (int h = 0; h < 2; ++h)
-        if ((segment.hand == "both" && domain.hands[static_cast<size_t>(h)]) ||
-            segment.hand == (h == 0 ? "left" : "right"))
-          collect(*stream, segment, h == 0, static_cast<size_t>(child), model, samples);
+  ActionDomain working = domain;
+  std::vector<bool> candidate(domain.children.size(), false);
+  if (domain.learn_context_steps)
+    for (size_t c = 0; c < working.children.size(); ++c)
+      if (working.children[c].context.empty()) {
+        working.children[c].context = candidate_steps();
+        candidate[c] = true;
+      }
+  auto collected = collect_all(working, streams);
+  if (!collected) return collected.error();
+  const Samples& samples = *collected;
+  LearnedContext out{working, {}};
+  // A candidate step without examples enough stays irrelevant; one whose labelled objects were
+  // all of one type expects that type.
+  for (size_t c = 0; c < candidate.size(); ++c)
+    for (size_t k = 0; candidate[c] && k < working.children[c].context.size(); ++k) {
+      auto& step = out.domain.children[c].context[k];
+      const auto it = samples.find({c, k});
+      if (it == samples.end() || static_cast<int>(it->second.distances.size()) < options.min_frames)
+        step.importance = ContextImportance::irrelevant;
+      else if (it->second.types.size() == 1)
+        step.type = {ContextTypeKind::object_type, *it->second.types.begin()};
     }
-  }
-  LearnedContext out{domain, {}};
   for (const auto& [key, s] : samples) {
     if (static_cast<int>(s.distances.size()) < options.min_frames) continue;
     auto& step = out.domain.children[key.first].context[key.second];
@@ -177,11 +222,16 @@ Result<LearnedContext> learn_context_areas(const ActionDomain& domain,
     if (step.type.kind != ContextTypeKind::other_hand) {
       // Concentrated or spread: the area must hold the labelled object (in `coverage` of the
       // frames) more often than another object by the factor 1 / distinct.
-      learned.others = others_inside(s.frames, step.area);
+      learned.others = others_inside(s.frames, step.area, step.type);
       learned.needed = learned.others <= options.distinct * options.coverage;
       if (!learned.needed) step.importance = ContextImportance::irrelevant;
     }
     out.areas.push_back(learned);
+  }
+  // A candidate child none of whose steps needs context has none.
+  for (size_t c = 0; c < candidate.size(); ++c) {
+    auto& context = out.domain.children[c].context;
+    if (candidate[c] && !out.domain.children[c].has_context()) context.clear();
   }
   return out;
 }

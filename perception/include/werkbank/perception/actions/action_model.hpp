@@ -25,6 +25,16 @@
 // "TRAJECTORY L" (and R). `type` is an object type, "X" (any object: the thesis's variable
 // of Pick(X)) or "other-hand" (the other hand, L or R, Eq. 6.13). Instead of "until" segments
 // a context may list one entry per model time step ("steps":[…], Table 6.1).
+//
+// A minimal file (issue 27: a new domain taught from recordings) names only the actions, the
+// hands and the object types; everything else is learned from labelled recordings:
+//   {"name":"kitchen","hands":["right"],"objects":["pot","shaker","board"],
+//    "actions":[{"name":"stir"},{"name":"salt","children":["reach","shake","back"]}]}
+// Each action is a parent of action "touch" (its object is reported, the hand contents stay)
+// whose children (default approach, act, leave) are child models "ACTION CHILD" of precondition
+// empty, no effect and a context learned from the recordings (learn_context_steps); object
+// types are free strings (the one area classifier "all" knows them); F factors are the thesis's
+// until `actions train` chooses them by cross-validation; `trajectory_spec` makes the models.
 
 #include <array>
 #include <cstdint>
@@ -167,8 +177,11 @@ struct ActionDomain {
   // (Fig. 6.2a), has no direction and holds no object; true (the default): it keeps the last
   // direction.
   bool relative_areas_at_rest = true;
-  // Which generated world `werkbank eval actions` tests it on: "construction" or "office".
+  // Which generated world `werkbank eval actions` tests it on: "construction" or "office" ("":
+  // none, a minimal domain).
   std::string generator = "construction";
+  // A minimal domain (below): the context steps themselves are learned (learned_context.hpp).
+  bool learn_context_steps = false;
 
   int child_index(const std::string& name) const;
   static Result<ActionDomain> load(const std::filesystem::path& file);
@@ -195,6 +208,11 @@ Result<ActionDomain> load_action_domain(const std::string& name_or_path);
 std::string context_section(const ActionDomain& domain, const std::string& learned_from = "");
 Status apply_context_section(ActionDomain& domain, const std::string& section,
                              const std::string& where);
+
+// The trajectory models' spec of `domain`: its "trajectories" file, or for a minimal domain one
+// untrained one-hand model per child and hand ("stir act R": features vx, vy at 25 Hz, the
+// recogniser's default parameters with the domain's N).
+Result<GestureModelSet> trajectory_spec(const ActionDomain& domain);
 
 // Builds one hand's model set for the Condensation engine: child µ of the domain gets the
 // trajectory model "TRAJECTORY SUFFIX" of `trajectories` (suffix "L" or "R"), parents chain
