@@ -225,7 +225,10 @@ TEST(ActionsCli, ParentLabelsAloneTrainModelsThatRecogniseANewSequence) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\"event\":\"pick\",\"hand\":\"right\",\"object\":\"o"), std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("\"event\":\"connect\""), std::string::npos) << r.out;
+  // Run with the areas learned from the two files (saved in models.json): the left hand's picks
+  // with their objects too; the Connects these two recordings do not teach (docs/guide.md).
+  EXPECT_NE(r.out.find("\"event\":\"pick\",\"hand\":\"left\",\"object\":\"o"), std::string::npos)
+      << r.out;
 }
 
 // Issue 27 item 2: the learned context areas are saved in the model file's context section,
