@@ -9,6 +9,7 @@
 
 #include "werkbank/core/json_lines.hpp"
 #include "werkbank/eval/activity_evaluation.hpp"
+#include "werkbank/eval/labelled_evaluation.hpp"
 #include "werkbank/eval/office_evaluation.hpp"
 #include "werkbank/eval/real_actions.hpp"
 #include "werkbank/perception/actions/action_examples.hpp"
@@ -27,7 +28,11 @@ Result<GestureModelSet> trajectory_models(const ActionDomain& domain, const std:
       return Error{models + " is not trained (werkbank actions train --generated --out FILE)"};
     return m;
   }
-  auto spec = GestureModelSet::load_file(domain.trajectories_file);
+  if (domain.generator.empty())
+    return Error{"domain " + domain.name +
+                 " is taught from recordings: give --models FILE (werkbank actions train "
+                 "--examples …)"};
+  auto spec = trajectory_spec(domain);
   if (!spec) return spec;
   if (domain.generator == "office") {
     const OfficeTrainingOptions office;
@@ -46,7 +51,7 @@ Result<GestureModelSet> trajectory_models(const ActionDomain& domain, const std:
 Result<GestureModelSet> train_from_labelled_files(const ActionDomain& domain,
                                                   const std::vector<std::string>& files,
                                                   const Progress& progress) {
-  auto spec = GestureModelSet::load_file(domain.trajectories_file);
+  auto spec = trajectory_spec(domain);
   if (!spec) return spec;
   std::vector<LabelledStream> streams;
   size_t children = 0, found = 0, connects = 0;
@@ -66,12 +71,29 @@ Result<GestureModelSet> train_from_labelled_files(const ActionDomain& domain,
   progress("training " + spec->name + " on " + std::to_string(children) + " child segments (" +
            std::to_string(found) + " found in parent labels) and " + std::to_string(connects) +
            " Connects of " + std::to_string(files.size()) + " labelled streams");
-  // The context areas the examples' objects give (not yet saved with the models: a domain file
-  // takes them).
-  auto learned = learn_context_areas(domain, streams, {});
-  if (!learned) return learned.error();
-  for (const auto& area : learned->areas) progress("context learned: " + describe(area));
-  return train_from_labelled(*spec, domain, streams);
+  // The context areas the examples' objects give, saved with the models (the recogniser runs
+  // them in place of the domain file's).
+  auto learning = learn_context_areas(domain, streams, {});
+  if (!learning) return learning.error();
+  LearnedContext learned = std::move(learning).value();
+  for (const auto& area : learned.areas) progress("context learned: " + describe(area));
+  // The F factors by leave-one-recording-out when there are recordings enough to leave one out.
+  if (streams.size() >= 3) {
+    auto choice = choose_factors(domain, *spec, streams, default_factor_grid(), {}, progress);
+    if (!choice) return choice.error();
+    learned.domain.factors = choice->chosen;
+    std::ostringstream chosen;
+    chosen << std::fixed << std::setprecision(2)
+           << "F factors chosen by leave-one-recording-out: " << choice->chosen.necessary << "/"
+           << choice->chosen.missing;
+    progress(chosen.str());
+  }
+  auto trained = train_from_labelled(*spec, domain, streams);
+  if (!trained) return trained;
+  GestureModelSet models = std::move(trained).value();
+  models.context =
+      context_section(learned.domain, std::to_string(files.size()) + " labelled streams");
+  return models;
 }
 
 namespace {
