@@ -105,8 +105,7 @@ void setup_session(CLI::App& root, Invocation& invocation) {
   auto a = std::make_shared<SessionFlags>();
   cmd->add_option("--sessions", a->options.sessions, "Generated sessions (default 50)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--level", a->level,
-                  "Difficulty of both cameras: easy, medium or hard (default medium)");
+  cmd->add_option("--level", a->level, "Both cameras: easy, medium or hard (default medium)");
   cmd->add_option("--persons", a->options.persons,
                   "Generated persons, in turn (default 301-306: never used in training, 1-5, "
                   "or for a choice, 201-203)");
@@ -126,6 +125,8 @@ void setup_session(CLI::App& root, Invocation& invocation) {
   cmd->add_flag("--table-assemblies,!--no-table-assemblies", a->options.table_camera.assemblies,
                 "Objects seen overlapping that the 2.5D mapping explains are one assembly, "
                 "fusion's visual structure (default on)");
+  cmd->add_flag("!--no-arms", a->options.world.arms, "No arms drawn over the table");
+  cmd->add_flag("!--no-stacks", a->options.world.assembled, "Placed assemblies as parts in a row");
   cmd->add_flag("--recognise-every-table-frame", a->every_table_frame,
                 "Recognise every table-camera image, also those equal to the one before (the "
                 "results are the same; slower)");

@@ -281,7 +281,7 @@ Result<SessionEvaluationReport> evaluate_sessions(const SessionEvaluationOptions
     const auto generated = sim::generate_session(plan_rng, plans);
     const int person_id = o.persons[static_cast<size_t>(k) % o.persons.size()];
     const std::uint64_t seed = o.seed * 1000 + static_cast<std::uint64_t>(k);
-    sim::TwoCameraSessionOptions so;
+    sim::TwoCameraSessionOptions so = o.world;
     so.level = o.level;
     auto scripted = sim::script_two_camera_session(
         fixed ? *fixed : generated.plan, sim::SimPerson::random(person_id, o.seed), seed, so);

@@ -324,7 +324,8 @@ Result<TwoCameraSession> script_two_camera_session(const assembly::Plan& plan,
         p.angle = std::numbers::pi / 2 + uniform(-0.15, 0.15);
         row.push_back(p);
       }
-      auto drawn = assembled_stack(parts, {x, 75}, stack_rng);
+      auto drawn = options.assembled ? assembled_stack(parts, {x, 75}, stack_rng)
+                                     : std::vector<TablePartPlacement>{};
       if (drawn.empty()) drawn = row;
       for (auto& p : drawn) things.push_back({p, frame, -1, group});
       session.placed.push_back(e.subject);
@@ -349,6 +350,7 @@ cv::Mat render_session_person_frame(const TwoCameraSession& session, int f) {
 
 std::vector<TableArm> session_table_arms(const TwoCameraSession& session, int f) {
   const auto& o = session.options;
+  if (!o.arms) return {};
   const auto& frame = session.frames[static_cast<size_t>(f)];
   const double scale = o.person_width / 192.0;
   const auto& m = o.person_to_table;

@@ -36,12 +36,16 @@
 #include "werkbank/pipeline/table_camera.hpp"
 #include "werkbank/reasoning/events.hpp"
 #include "werkbank/sim/table_camera.hpp"
+#include "werkbank/sim/two_camera_session.hpp"
 
 namespace werkbank::eval {
 
 struct SessionEvaluationOptions {
   int sessions = 50;
   sim::TableDifficulty level = sim::TableDifficulty::medium;
+  // The generated sessions' world (its level is `level`): e.g. arms or assembled stacks off,
+  // to tell what each costs (`werkbank eval session --table-world`).
+  sim::TwoCameraSessionOptions world;
   // Generated persons, in turn (sim::SimPerson::random(id, seed)); the default 301-306 are
   // none of the training persons (1-5) nor the validation persons (201-206).
   std::vector<int> persons{301, 302, 303, 304, 305, 306};

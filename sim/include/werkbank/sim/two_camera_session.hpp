@@ -57,6 +57,11 @@ struct TwoCameraSessionOptions {
   // Where the arms come from: each shoulder's table position (mm; y < 0 is off the table, on
   // the person's side), left and right.
   std::array<double, 2> left_shoulder{-150, -60}, right_shoulder{150, -60};
+  // What the table camera is shown of the person's work, each switchable to tell the stages'
+  // losses apart: the arms over the table during a reach, and a placed one-bolt assembly drawn
+  // assembled (else as its parts in a row 45 mm apart, the earlier simulator's drawing).
+  bool arms = true;
+  bool assembled = true;
 };
 
 // What is true in one frame (both cameras' frame f, t = f / 25 s).
