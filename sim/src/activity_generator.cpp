@@ -198,6 +198,23 @@ struct Builder {
 
 }  // namespace
 
+namespace {
+
+// The fields drawn after the movement's (both kinds of person, in this order, so that adding
+// them left every earlier person's movements as they were): handedness, swaps, tremor,
+// overshoot and curvature.
+void draw_habits(SimPerson& p, std::mt19937_64& rng) {
+  auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  p.left_handed = u(0.0, 1.0) < 0.15;
+  p.swap_rate = u(0.05, 0.15);
+  p.tremor = u(0.2, 0.6);
+  p.tremor_hz = u(8, 12);
+  p.overshoot = u(0.03, 0.12);
+  p.curvature = u(0.05, 0.2);
+}
+
+}  // namespace
+
 SimPerson SimPerson::random(int id, std::uint64_t seed) {
   std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(id));
   auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
@@ -208,12 +225,7 @@ SimPerson SimPerson::random(int id, std::uint64_t seed) {
   p.skew = u(0.0, 1.0);
   p.jitter = u(0.2, 0.6);
   p.pause = u(0.6, 1.5);
-  p.left_handed = u(0.0, 1.0) < 0.15;
-  p.swap_rate = u(0.05, 0.15);
-  p.tremor = u(0.2, 0.6);
-  p.tremor_hz = u(8, 12);
-  p.overshoot = u(0.03, 0.12);
-  p.curvature = u(0.05, 0.2);
+  draw_habits(p, rng);
   return p;
 }
 
@@ -230,12 +242,7 @@ SimPerson SimPerson::outside_range(int id, std::uint64_t seed) {
   p.skew = u(0.0, 1.0);
   p.jitter = u(0.6, 1.0);
   p.pause = below_or_above(0.3, 0.6, 1.5, 2.5);
-  p.left_handed = u(0.0, 1.0) < 0.15;
-  p.swap_rate = u(0.05, 0.15);
-  p.tremor = u(0.2, 0.6);
-  p.tremor_hz = u(8, 12);
-  p.overshoot = u(0.03, 0.12);
-  p.curvature = u(0.05, 0.2);
+  draw_habits(p, rng);
   return p;
 }
 
